@@ -1,0 +1,197 @@
+"""Symbolic derivation, once per (geometry, mode), of everything the robot needs.
+
+From the points B_i(rho) and C_i(X) of a mode (built from `Geometry` and `ModeSpec`) this
+module derives, with CasADi SX:
+- the constraints F_i = ||B_i - C_i||^2 - l^2,
+- A = dF/dX, B = dF/drho, their determinants and the factors of those determinants
+  (found from the structural zeros of the matrices, not typed in),
+- the inverse kinematics of each leg from F_i, which is quadratic in rho_i,
+- the coefficients the closed-form direct kinematics needs.
+Each result is a CasADi Function and a numpy function evaluating the same expression graph.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from functools import lru_cache
+from typing import Callable
+
+import casadi as ca
+import numpy as np
+
+from .geometry import ACTUATOR_AXIS, Geometry
+from .modes import FULL_COORDS, Mode, ModeSpec, spec
+from .numpy_eval import to_numpy
+
+
+def _rotate(vec: np.ndarray, axis: tuple[float, float, float], alpha: ca.SX) -> ca.SX:
+    """Rodrigues' rotation of a constant 3-vector about a unit axis by alpha (symbolic)."""
+    n = np.asarray(axis, dtype=float)
+    v = np.asarray(vec, dtype=float)
+    parallel = n * float(n @ v)
+    perpendicular = v - parallel
+    cross = np.cross(n, v)
+    return ca.DM(parallel) + ca.DM(perpendicular) * ca.cos(alpha) + ca.DM(cross) * ca.sin(alpha)
+
+
+def full_pose_sx(mode_spec: ModeSpec, X: ca.SX) -> list[ca.SX]:
+    """Full pose [x, y, z, alpha] of a mode pose X (locked coordinates are 0)."""
+    full: list[ca.SX] = [ca.SX(0.0)] * len(FULL_COORDS)
+    for k, idx in enumerate(mode_spec.index):
+        full[idx] = X[k]
+    return full
+
+
+def points_sx(geometry: Geometry, mode_spec: ModeSpec, X: ca.SX, rho: ca.SX) -> tuple[list, list]:
+    """Base points B_i(rho) and platform points C_i(X), each a list of three SX 3-vectors."""
+    x, y, z, alpha = full_pose_sx(mode_spec, X)
+    P = ca.vertcat(x, y, z)
+    b = geometry.base_points()
+    c = geometry.platform_offsets()
+    B = [ca.DM(b[i]) + rho[i] * ca.DM(ACTUATOR_AXIS) for i in range(3)]
+    if mode_spec.axis is None:
+        C = [P + ca.DM(c[i]) for i in range(3)]
+    else:
+        C = [P + _rotate(c[i], mode_spec.axis, alpha) for i in range(3)]
+    return B, C
+
+
+def determinant_factors(M: ca.SX) -> list[ca.SX]:
+    """Factors of det(M) found by cofactor expansion along rows/columns with a single
+    structural non-zero; their product is det(M) exactly (the cofactor sign is folded into
+    the factor it belongs to)."""
+    n = M.size1()
+    if n == 1:
+        return [M[0, 0]]
+    for j in range(n):
+        rows = [i for i in range(n) if not M[i, j].is_zero()]
+        if len(rows) == 1:
+            return _expand(M, rows[0], j)
+    for i in range(n):
+        cols = [j for j in range(n) if not M[i, j].is_zero()]
+        if len(cols) == 1:
+            return _expand(M, i, cols[0])
+    return [ca.det(M)]
+
+
+def _expand(M: ca.SX, i: int, j: int) -> list[ca.SX]:
+    keep_r = [r for r in range(M.size1()) if r != i]
+    keep_c = [c for c in range(M.size2()) if c != j]
+    sign = -1.0 if (i + j) % 2 else 1.0
+    return [sign * M[i, j]] + determinant_factors(M[keep_r, keep_c])
+
+
+@dataclass
+class ModeModel:
+    """Everything derived for one mode of one robot.
+
+    `functions` holds CasADi Functions (inputs X (3), rho (3) or sigma (3)); `numpy` holds
+    the numpy translations of the same Functions, taking arrays (..., 3).
+    Names: F, jacobians (A, B), det_a, det_b, det_a_factors, det_b_factors, ik, ik_discriminant,
+    dk_circles, dk_trig, points.
+    """
+
+    geometry: Geometry
+    spec: ModeSpec
+    functions: dict[str, ca.Function] = field(default_factory=dict)
+    numpy: dict[str, Callable[..., tuple[np.ndarray, ...]]] = field(default_factory=dict)
+    angle_free_legs: tuple[int, ...] = ()
+    angle_leg: int | None = None
+    translation_index: tuple[int, ...] = ()
+    n_det_a_factors: int = 1
+
+    def add(self, name: str, inputs: list, outputs: list, in_names: list[str], out_names: list[str]) -> None:
+        fun = ca.Function(f"m{int(self.spec.mode)}_{name}", inputs, outputs, in_names, out_names)
+        self.functions[name] = fun
+        self.numpy[name] = to_numpy(fun)
+
+
+@lru_cache(maxsize=64)
+def build_mode_model(geometry: Geometry, mode: Mode) -> ModeModel:
+    """Derive the model of `mode` for `geometry` (cached: geometry is a frozen value)."""
+    ms = spec(mode)
+    X = ca.SX.sym("X", 3)
+    rho = ca.SX.sym("rho", 3)
+    sigma = ca.SX.sym("sigma", 3)
+    B, C = points_sx(geometry, ms, X, rho)
+    F = ca.vertcat(*[ca.sumsqr(B[i] - C[i]) - geometry.l**2 for i in range(3)])
+    A = ca.jacobian(F, X)
+    Bm = ca.jacobian(F, rho)
+    a_factors = determinant_factors(A)
+    b_factors = determinant_factors(Bm)
+    model = ModeModel(geometry=geometry, spec=ms, n_det_a_factors=len(a_factors))
+
+    model.add("F", [X, rho], [F], ["X", "rho"], ["F"])
+    model.add("jacobians", [X, rho], [ca.densify(A), ca.densify(Bm)], ["X", "rho"], ["A", "B"])
+    model.add("det_a", [X, rho], [ca.det(A)], ["X", "rho"], ["det_a"])
+    model.add("det_b", [X, rho], [ca.det(Bm)], ["X", "rho"], ["det_b"])
+    model.add("det_a_factors", [X, rho], [ca.vertcat(*a_factors)], ["X", "rho"], ["factors"])
+    model.add("det_b_factors", [X, rho], [ca.vertcat(*b_factors)], ["X", "rho"], ["factors"])
+    model.add(
+        "points",
+        [X, rho],
+        [ca.horzcat(*B).T, ca.horzcat(*C).T],
+        ["X", "rho"],
+        ["B", "C"],
+    )
+
+    # Inverse kinematics: F_i is a quadratic a rho_i^2 + b rho_i + c (B_i moves along a line),
+    # so rho_i = (-b + sigma_i sqrt(b^2 - 4ac)) / 2a, and dF_i/drho_i = sigma_i sqrt(disc):
+    # the working-mode sign is the sign of B_ii by construction.
+    zero = ca.SX.zeros(3)
+    rho_solution, discriminant = [], []
+    for i in range(3):
+        Fi = F[i]
+        a = 0.5 * ca.substitute(ca.hessian(Fi, rho[i])[0], rho, zero)
+        b = ca.substitute(ca.gradient(Fi, rho[i]), rho, zero)
+        c = ca.substitute(Fi, rho, zero)
+        disc = b * b - 4.0 * a * c
+        discriminant.append(disc)
+        rho_solution.append((-b + sigma[i] * ca.sqrt(disc)) / (2.0 * a))
+    model.add("ik", [X, sigma], [ca.vertcat(*rho_solution)], ["X", "sigma"], ["rho"])
+    model.add("ik_discriminant", [X], [ca.vertcat(*discriminant)], ["X"], ["disc"])
+
+    _derive_dk(model, F, X, rho)
+    return model
+
+
+def _derive_dk(model: ModeModel, F: ca.SX, X: ca.SX, rho: ca.SX) -> None:
+    """Coefficients for the closed-form DK.
+
+    Legs whose F_i does not depend on alpha are spheres/circles in the translation
+    coordinates w: F_i = |w|^2 + g_i . w + h_i (checked here, not assumed); the remaining leg
+    is F = k0 + kc cos(alpha) + ks sin(alpha) at fixed w.
+    """
+    ms = model.spec
+    ai = ms.angle_index
+    trans = tuple(k for k in range(3) if k != ai)
+    free = tuple(i for i in range(3) if ai is None or not ca.depends_on(F[i], X[ai]))
+    angle_legs = tuple(i for i in range(3) if i not in free)
+    if len(free) != len(trans) or len(angle_legs) > 1:
+        raise NotImplementedError(
+            f"mode {int(ms.mode)}: DK needs one alpha-free leg per translation coordinate"
+        )
+    w = ca.vertcat(*[X[k] for k in trans])
+    zero_w = ca.SX.zeros(w.numel())
+    h, g = [], []
+    for i in free:
+        H = ca.hessian(F[i], w)[0]
+        if not (ca.is_equal(ca.simplify(H - 2.0 * ca.SX.eye(w.numel())), ca.SX.zeros(H.shape), 1)
+                or float(ca.norm_fro(ca.evalf(H - 2.0 * ca.SX.eye(w.numel())))) < 1e-14):
+            raise NotImplementedError(f"mode {int(ms.mode)}, leg {i + 1}: not a sphere in w")
+        h.append(ca.substitute(F[i], w, zero_w))
+        g.append(ca.substitute(ca.gradient(F[i], w), w, zero_w).T)
+    model.angle_free_legs = free
+    model.translation_index = trans
+    model.add("dk_circles", [rho], [ca.vertcat(*h), ca.densify(ca.vertcat(*g))], ["rho"], ["h", "g"])
+    if angle_legs:
+        i = angle_legs[0]
+        model.angle_leg = i
+        at = [ca.substitute(F[i], X[ai], ca.SX(v)) for v in (0.0, math.pi / 2.0, math.pi)]
+        k0 = 0.5 * (at[0] + at[2])
+        kc = 0.5 * (at[0] - at[2])
+        ks = at[1] - k0
+        Xw = ca.SX.sym("Xw", 3)  # the pose with any alpha: k's do not depend on it
+        kk = ca.substitute(ca.vertcat(k0, kc, ks), X, Xw)
+        model.add("dk_trig", [Xw, rho], [kk], ["X", "rho"], ["k"])
