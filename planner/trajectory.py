@@ -1,0 +1,59 @@
+"""`Trajectory`: a sampled motion of the robot, the one source of truth for every writer.
+
+Both the optimiser's plan (`Plan.sample(dt)`) and the Ruckig profile produce one. All
+arrays share the first dimension n (samples); times in s, lengths in the robot's unit, rad.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """Samples of a motion.
+
+    t:        (n,) time from the start, s, non-decreasing.
+    segment:  (n,) int index of the plan segment (dwells belong to the segment they follow).
+    mode:     (n,) int operation mode (1-4) in force.
+    rho, v, a, j: (n, 3) actuator positions and their 1st, 2nd, 3rd time derivatives.
+    pose:     (n, 4) full platform pose (x, y, z, alpha); a mode's locked coordinates are 0.
+    det_a, det_b: (n,) determinants of A and B at the sample.
+    """
+
+    t: np.ndarray
+    segment: np.ndarray
+    mode: np.ndarray
+    rho: np.ndarray
+    v: np.ndarray
+    a: np.ndarray
+    j: np.ndarray
+    pose: np.ndarray
+    det_a: np.ndarray
+    det_b: np.ndarray
+
+    def __post_init__(self) -> None:
+        n = len(self.t)
+        for name, cols in (("segment", None), ("mode", None), ("rho", 3), ("v", 3), ("a", 3),
+                           ("j", 3), ("pose", 4), ("det_a", None), ("det_b", None)):
+            arr = getattr(self, name)
+            want = (n,) if cols is None else (n, cols)
+            if arr.shape != want:
+                raise ValueError(f"Trajectory.{name}: expected shape {want}, got {arr.shape}")
+
+    def __len__(self) -> int:
+        return len(self.t)
+
+    @property
+    def duration(self) -> float:
+        return float(self.t[-1] - self.t[0]) if len(self.t) else 0.0
+
+    CSV_COLUMNS = ("t", "segment", "mode", "rho1", "rho2", "rho3", "v1", "v2", "v3", "a1", "a2",
+                   "a3", "j1", "j2", "j3", "x", "y", "z", "alpha", "det_a", "det_b")
+
+    def table(self) -> np.ndarray:
+        """(n, 21) float array in the order of CSV_COLUMNS."""
+        return np.column_stack([self.t, self.segment, self.mode, self.rho, self.v, self.a,
+                                self.j, self.pose, self.det_a, self.det_b])
