@@ -15,6 +15,12 @@ from .symbolic import ModeModel
 
 POLISH_TOL = 1e-13
 POLISH_ITERATIONS = 6
+TANGENCY_TOL = 1e-12
+"""Relative size of a negative discriminant (or of |cos| - 1 for the angle) that is taken as
+rounding of a tangency: a double root, which is where the robot is in a parallel singularity
+(e.g. the home pose in modes 1 and 3 when sigma1 != sigma2)."""
+ACCEPT_TOL = 1e-10
+"""A solution is returned only if, after polishing, max |F_i| <= ACCEPT_TOL * l^2."""
 
 
 def _line_sphere_roots(p0: np.ndarray, d: np.ndarray, g0: np.ndarray, h0: np.ndarray) -> np.ndarray:
@@ -23,6 +29,12 @@ def _line_sphere_roots(p0: np.ndarray, d: np.ndarray, g0: np.ndarray, h0: np.nda
     b = 2.0 * np.einsum("...i,...i->...", p0, d) + np.einsum("...i,...i->...", g0, d)
     c = np.einsum("...i,...i->...", p0, p0) + np.einsum("...i,...i->...", g0, p0) + h0
     disc = b * b - 4.0 * a * c
+    # Rounding scale of disc: a tangency (double root) computes as disc = +-that. h0 is
+    # |g0|^2/4 - radius^2 computed from terms of size |g0|^2/4, hence that term.
+    pp = np.einsum("...i,...i->...", p0, p0)
+    gg = np.einsum("...i,...i->...", g0, g0)
+    scale = b * b + 4.0 * np.abs(a) * (pp + np.sqrt(pp * gg) + 0.25 * gg + np.abs(h0))
+    disc = np.where((disc < 0.0) & (disc >= -TANGENCY_TOL * scale), 0.0, disc)
     with np.errstate(invalid="ignore", divide="ignore"):
         root = np.sqrt(disc)
         return np.stack([(-b - root) / (2.0 * a), (-b + root) / (2.0 * a)], axis=-1)
@@ -72,13 +84,21 @@ def solve_all(model: ModeModel, rho: np.ndarray) -> np.ndarray:
         k0, kc, ks = np.moveaxis(model.numpy["dk_trig"](X, rho[..., None, :])[0], -1, 0)
         with np.errstate(invalid="ignore", divide="ignore"):
             phi = np.arctan2(ks, kc)
-            delta = np.arccos(-k0 / np.hypot(kc, ks))
+            ratio = -k0 / np.hypot(kc, ks)
+            # |ratio| rounded just above 1 is a tangency (double root in alpha).
+            ratio = np.where((np.abs(ratio) > 1.0) & (np.abs(ratio) <= 1.0 + TANGENCY_TOL),
+                             np.sign(ratio), ratio)
+            delta = np.arccos(ratio)
         angles = np.stack([phi - delta, phi + delta], axis=-1)  # (..., 2, 2)
         poses = np.repeat(X[..., :, None, :], 2, axis=-2)  # (..., 2, 2, 3)
         poses[..., ai] = wrap(angles)
         poses = poses.reshape(rho.shape[:-1] + (4, 3))
     poses[~np.isfinite(poses).all(axis=-1)] = np.nan
-    return polish(model, poses, rho[..., None, :])
+    poses = polish(model, poses, rho[..., None, :])
+    with np.errstate(invalid="ignore"):
+        F = model.numpy["F"](poses, rho[..., None, :])[0]
+        poses[~(np.abs(F).max(axis=-1) <= ACCEPT_TOL * model.geometry.l**2)] = np.nan
+    return poses
 
 
 def polish(model: ModeModel, poses: np.ndarray, rho: np.ndarray) -> np.ndarray:

@@ -62,11 +62,15 @@ ALL_MODES: tuple[Mode, ...] = tuple(Mode)
 
 def as_mode(mode: int | Mode) -> Mode:
     """Validate a mode number (1-4)."""
-    if isinstance(mode, bool):
+    # bool (also numpy's) is not a mode number, and neither is 1.5 (int() would truncate it).
+    if isinstance(mode, (bool, np.bool_)):
         raise ValueError(f"mode: must be one of 1, 2, 3, 4, got {mode!r}")
     try:
-        return Mode(int(mode))
-    except (ValueError, TypeError):
+        number = int(mode)
+        if isinstance(mode, (float, np.floating)) and number != mode:
+            raise ValueError
+        return Mode(number)
+    except (ValueError, TypeError, OverflowError):
         raise ValueError(f"mode: must be one of 1, 2, 3, 4, got {mode!r}") from None
 
 
@@ -83,6 +87,8 @@ WORKING_MODES: tuple[tuple[int, int, int], ...] = tuple(
 def as_working_mode(working_mode) -> np.ndarray:
     """Validate a working mode: three entries, each +1 or -1; returns float array (3,)."""
     arr = np.asarray(working_mode)
+    if arr.dtype == bool:
+        raise ValueError(f"working_mode: entries must be +1 or -1, got booleans {arr.tolist()}")
     if arr.shape != (3,):
         raise ValueError(f"working_mode: must have 3 entries of +1/-1, got shape {arr.shape}")
     if not np.all(np.isin(arr, (1, -1))):
