@@ -1,0 +1,118 @@
+"""PNG maps (matplotlib, Agg backend): one colour per region/aspect, singularity curves drawn."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.colors import ListedColormap  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
+from matplotlib.patches import Patch  # noqa: E402
+
+PALETTE = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
+           "#bcbd22", "#17becf", "#7f7f7f", "#aec7e8", "#ffbb78", "#98df8a", "#ff9896"]
+AXIS_LABEL = {"x": "x (length unit)", "z": "z (length unit)", "alpha": "alpha (rad)",
+              "rho2": "rho2 - rho1 (length unit)", "rho3": "rho3 - rho1 (length unit)"}
+FACTOR_STYLES = ["-", "--", ":"]
+
+
+def _cmap(n: int) -> ListedColormap:
+    """Colour 0 = white (background), then one palette colour per label."""
+    colours = ["#ffffff"] + [PALETTE[k % len(PALETTE)] for k in range(max(n, 1))]
+    return ListedColormap(colours)
+
+
+def _extent(u: np.ndarray, v: np.ndarray) -> list[float]:
+    du, dv = u[1] - u[0], v[1] - v[0]
+    return [u[0] - du / 2, u[-1] + du / 2, v[0] - dv / 2, v[-1] + dv / 2]
+
+
+def save_aspect_map(amap, path: str | Path, title: str | None = None,
+                    mark: list[tuple[float, float, str]] | None = None,
+                    lines: list[tuple[str, float, str]] | None = None) -> Path:
+    """PNG of an `AspectMap`: aspects coloured, det A factor zero sets in black (one line
+    style per factor), workspace boundary (serial singularities) in grey.
+
+    mark: points (u, v, text) to annotate; lines: ("u"|"v", value, text) straight lines
+    (e.g. a transition manifold) drawn in magenta."""
+    path = Path(path)
+    fig, ax = plt.subplots(figsize=(7.5, 5.6))
+    n = amap.n_aspects
+    ax.imshow(amap.labels.T, origin="lower", extent=_extent(amap.u, amap.v), aspect="auto",
+              cmap=_cmap(n), vmin=0, vmax=max(n, 1), interpolation="nearest")
+    U, V = np.meshgrid(amap.u, amap.v, indexing="ij")
+    handles = []
+    for k in range(amap.factors.shape[-1]):
+        f = amap.factors[..., k]
+        if np.nanmin(f) < 0 < np.nanmax(f):
+            ax.contour(U, V, f, levels=[0.0], colors="k", linewidths=1.2,
+                       linestyles=FACTOR_STYLES[k % 3])
+        handles.append(Line2D([], [], color="k", ls=FACTOR_STYLES[k % 3],
+                              label=f"parallel sing. (det A factor {k + 1} = 0)"))
+    ax.contour(U, V, amap.reachable.astype(float), levels=[0.5], colors="0.4", linewidths=1.0,
+               linestyles="-")
+    handles.append(Line2D([], [], color="0.4", label="serial sing. (workspace boundary)"))
+    for lab in range(1, n + 1):
+        s = "".join("+" if x > 0 else "-" for x in amap.aspect_signs[lab - 1])
+        handles.append(Patch(color=PALETTE[(lab - 1) % len(PALETTE)],
+                             label=f"aspect {lab} (signs {s}, area {amap.areas[lab - 1]:.3f})"))
+    for kind, value, text in lines or []:
+        if kind == "u":
+            ax.axvline(value, color="m", lw=1.5)
+        else:
+            ax.axhline(value, color="m", lw=1.5)
+        handles.append(Line2D([], [], color="m", label=text))
+    for u0, v0, text in mark or []:
+        ax.plot([u0], [v0], "k*", ms=12, mfc="yellow")
+        ax.annotate(text, (u0, v0), textcoords="offset points", xytext=(6, 6), fontsize=8)
+    ax.set_xlabel(AXIS_LABEL.get(amap.axes[0], amap.axes[0]))
+    ax.set_ylabel(AXIS_LABEL.get(amap.axes[1], amap.axes[1]))
+    wm = ",".join(f"{s:+d}" for s in amap.working_mode)
+    ax.set_title(title or f"Mode {int(amap.mode)} workspace (y = 0), working mode ({wm}), "
+                 f"{amap.model} model: {n} aspects", fontsize=10)
+    ax.legend(handles=handles, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return path
+
+
+def save_joint_space_map(jmap, path: str | Path, title: str | None = None) -> Path:
+    """PNG of a `JointSpaceMap`: cells coloured by (region, number of DK solutions); the
+    boundaries where the number of solutions changes are drawn in black."""
+    path = Path(path)
+    fig, ax = plt.subplots(figsize=(7.5, 5.6))
+    n = jmap.n_regions
+    # colour = region; 4-solution cells darker (alpha blend via a second layer)
+    ax.imshow(jmap.regions.T, origin="lower", extent=_extent(jmap.rho2, jmap.rho3), aspect="equal",
+              cmap=_cmap(n), vmin=0, vmax=max(n, 1), interpolation="nearest")
+    four = np.ma.masked_where(jmap.counts != 4, np.ones_like(jmap.counts, dtype=float))
+    ax.imshow(four.T, origin="lower", extent=_extent(jmap.rho2, jmap.rho3), aspect="equal",
+              cmap=ListedColormap(["k"]), alpha=0.35, interpolation="nearest")
+    holes = np.ma.masked_where(jmap.holes == 0, np.ones_like(jmap.counts, dtype=float))
+    ax.imshow(holes.T, origin="lower", extent=_extent(jmap.rho2, jmap.rho3), aspect="equal",
+              cmap=ListedColormap(["#dddddd"]), interpolation="nearest")
+    R2, R3 = np.meshgrid(jmap.rho2, jmap.rho3, indexing="ij")
+    ax.contour(R2, R3, jmap.counts.astype(float), levels=[1.0, 3.0], colors="k", linewidths=0.8)
+    handles = [Patch(color=PALETTE[(k - 1) % len(PALETTE)],
+                     label=f"region {k}: {jmap.region_holes[k]} hole(s), "
+                           f"{'/'.join(str(c) for c in jmap.region_counts[k])} DK solutions")
+               for k in range(1, n + 1)]
+    handles += [Patch(color="k", alpha=0.35, label="darker: 4 DK solutions"),
+                Patch(color="#dddddd", label="hole (no solution, enclosed)"),
+                Line2D([], [], color="k", lw=0.8, label="parallel sing. (solution count changes)")]
+    ax.legend(handles=handles, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    ax.set_xlabel(AXIS_LABEL["rho2"])
+    ax.set_ylabel(AXIS_LABEL["rho3"])
+    ax.set_title(title or f"Mode {int(jmap.mode)} joint space, slice rho1 = 0 ({jmap.model} "
+                 f"model): {n} regions, {sum(jmap.region_holes.values())} holes", fontsize=10)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return path
