@@ -116,3 +116,55 @@ def save_joint_space_map(jmap, path: str | Path, title: str | None = None) -> Pa
     fig.savefig(path, dpi=110, bbox_inches="tight")
     plt.close(fig)
     return path
+
+
+def save_transition_figure(maps: dict, reach: dict, splits: dict, path: str | Path,
+                           title: str) -> Path:
+    """2 x 2 panels (modes 1-4) of `AspectMap`s: aspects coloured, aspects that cannot be
+    reached from the home pose without crossing a parallel singularity hatched, transition
+    lines in magenta, the home pose as a star and the splits on the lines as red crosses.
+
+    maps {mode: AspectMap}; reach: `reachable_aspects` result; splits {mode: [(u, v, legend text)]}."""
+    path = Path(path)
+    fig, axes = plt.subplots(2, 2, figsize=(12, 9))
+    line_of = {1: [("v", 0.0, "z = 0: to modes 2, 3"), ("u", 0.0, "x = 0: to mode 4")],
+               2: [("v", 0.0, "alpha = 0: to mode 1")], 3: [("v", 0.0, "alpha = 0: to mode 1")],
+               4: [("v", 0.0, "alpha = 0: to mode 1")]}
+    for m, ax in zip((1, 2, 3, 4), axes.ravel()):
+        amap = maps[m]
+        n = amap.n_aspects
+        ext = _extent(amap.u, amap.v)
+        ax.imshow(amap.labels.T, origin="lower", extent=ext, aspect="auto", cmap=_cmap(n),
+                  vmin=0, vmax=max(n, 1), interpolation="nearest")
+        U, V = np.meshgrid(amap.u, amap.v, indexing="ij")
+        unreachable = [k for k in range(1, n + 1) if k not in reach["reachable"][m]]
+        if unreachable:
+            hatch = np.isin(amap.labels, unreachable).astype(float)
+            ax.contourf(U, V, hatch, levels=[0.5, 1.5], colors="none", hatches=["///"])
+        for k in range(amap.factors.shape[-1]):
+            f = amap.factors[..., k]
+            if np.nanmin(f) < 0 < np.nanmax(f):
+                ax.contour(U, V, f, levels=[0.0], colors="k", linewidths=1.0,
+                           linestyles=FACTOR_STYLES[k % 3])
+        ax.contour(U, V, amap.reachable.astype(float), levels=[0.5], colors="0.4", linewidths=0.8)
+        for kind, value, text in line_of[m]:
+            (ax.axvline if kind == "u" else ax.axhline)(value, color="m", lw=1.6, label=text)
+        ax.plot([0.0], [0.0], "k*", ms=13, mfc="yellow", label="home pose")
+        for u0, v0, text in splits.get(m, []):
+            ax.plot([u0], [v0], "rX", ms=10, label=text)
+        handles, labels = ax.get_legend_handles_labels()
+        handles += [Patch(facecolor="white", edgecolor="k", hatch="///",
+                          label="not reachable from home")]
+        for lab in range(1, n + 1):
+            s = "".join("+" if x > 0 else "-" for x in amap.aspect_signs[lab - 1])
+            handles.append(Patch(color=PALETTE[(lab - 1) % len(PALETTE)], label=f"aspect {lab} ({s})"))
+        ax.legend(handles=handles, fontsize=6.5, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+        ax.set_xlabel(AXIS_LABEL.get(amap.axes[0], amap.axes[0]))
+        ax.set_ylabel(AXIS_LABEL.get(amap.axes[1], amap.axes[1]))
+        ax.set_title(f"Mode {m}: {n} aspects, reachable {reach['reachable'][m]}", fontsize=9)
+    fig.suptitle(title, fontsize=11)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=100, bbox_inches="tight")
+    plt.close(fig)
+    return path

@@ -184,7 +184,9 @@ def reachable_aspects(working_mode, model: str = "corrected", resolution: int = 
 
     Nodes are (mode, component); mode 1's aspect meets mode m's aspect where a non-singular
     point of the transition line lies in both. Returns {"home": {mode: component},
-    "edges": [...], "reachable": {mode: sorted components}, "all": {mode: n_aspects}}."""
+    "edges": [...], "reachable": {mode: sorted components}, "on_manifold": {mode: components
+    meeting a transition line to/from mode 1 (whatever mode 1's aspect)}, "all": {mode:
+    n_aspects}}."""
     from .query import aspect_components
 
     wm = tuple(int(v) for v in as_working_mode(working_mode))
@@ -206,6 +208,10 @@ def reachable_aspects(working_mode, model: str = "corrected", resolution: int = 
         ok = (c1 > 0) & (co > 0)
         for a, b in set(zip(c1[ok].tolist(), co[ok].tolist())):
             edges.add(((1, a), (other, b)))
+    on_manifold = {m: sorted({b for (a, b) in ((e[0], e[1][1]) for e in edges if e[0][0] == 1
+                                                 and e[1][0] == m)})
+                   for m in (2, 3, 4)}
+    on_manifold[1] = sorted({e[0][1] for e in edges if e[0][0] == 1})
     adj: dict[tuple[int, int], set] = {}
     for a, b in edges:
         adj.setdefault(a, set()).add(b)
@@ -223,5 +229,6 @@ def reachable_aspects(working_mode, model: str = "corrected", resolution: int = 
         "home": {m: c for m, (c, _) in home.items()},
         "edges": sorted(edges),
         "reachable": {m: sorted(c for mm, c in seen if mm == m) for m in (1, 2, 3, 4)},
+        "on_manifold": {m: on_manifold[m] for m in (1, 2, 3, 4)},
         "all": {m: cached_map(as_mode(m), wm, model, resolution).n_aspects for m in (1, 2, 3, 4)},
     }
