@@ -7,7 +7,9 @@ import numpy as np
 
 def wrap(angle: np.ndarray | float) -> np.ndarray:
     """Angle(s) mapped to [-pi, pi)."""
-    return (np.asarray(angle, dtype=float) + np.pi) % (2.0 * np.pi) - np.pi
+    out = (np.asarray(angle, dtype=float) + np.pi) % (2.0 * np.pi) - np.pi
+    # the modulo of a tiny negative number rounds to 2 pi, which would give +pi
+    return np.where(out >= np.pi, out - 2.0 * np.pi, out)[()]
 
 
 def pose_difference(mode_angle_index: int | None, a: np.ndarray, b: np.ndarray) -> np.ndarray:

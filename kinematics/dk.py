@@ -95,6 +95,9 @@ def solve_all(model: ModeModel, rho: np.ndarray) -> np.ndarray:
         poses = poses.reshape(rho.shape[:-1] + (4, 3))
     poses[~np.isfinite(poses).all(axis=-1)] = np.nan
     poses = polish(model, poses, rho[..., None, :])
+    if model.angle_leg is not None:  # Newton may step across -pi: wrap again
+        ai = model.spec.angle_index
+        poses[..., ai] = wrap(poses[..., ai])
     with np.errstate(invalid="ignore"):
         F = model.numpy["F"](poses, rho[..., None, :])[0]
         poses[~(np.abs(F).max(axis=-1) <= ACCEPT_TOL * model.geometry.l**2)] = np.nan
