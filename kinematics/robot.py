@@ -81,7 +81,9 @@ class Robot:
     def det_a_factors(self, mode: int | Mode, pose, rho) -> np.ndarray:
         """Factors of det A, shape (..., k): k = 1 in mode 1, 2 in modes 2-4. Their product is
         det A; their signs label the aspect."""
-        return self._eval(mode, "det_a_factors", pose, rho)[0]
+        out = self._eval(mode, "det_a_factors", pose, rho)[0]
+        # A single factor comes back without its trailing axis: restore (..., 1).
+        return out[..., None] if self.model(mode).n_det_a_factors == 1 else out
 
     def det_b_factors(self, mode: int | Mode, pose, rho) -> np.ndarray:
         """Factors B_ii = 2 (rho_i - C_i,y) of det B, shape (..., 3)."""
