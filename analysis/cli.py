@@ -128,19 +128,16 @@ def _cmd_transitions(a: argparse.Namespace) -> int:
     from .query import cached_map
     from kinematics import as_mode
 
-    from .transitions import find_splits, reachable_aspects
+    from .transitions import TRANSITION_LINES, all_splits, reachable_aspects, split_markers
 
     wm = a.working_mode
     t0 = time.perf_counter()
     reach = reachable_aspects(wm, a.model, resolution=a.n)
-    splits: dict[int, list[tuple[float, float, str]]] = {}
+    sp_all = all_splits(wm, a.model)
+    splits = split_markers(sp_all)
     lines = []
-    for m, o in ((1, 2), (1, 3), (1, 4), (2, 1), (3, 1), (4, 1)):
-        sp = find_splits(m, o, wm, a.model)
-        for s in sp:
-            pt = (s.value, 0.0) if not (m == 1 and o == 4) else (0.0, s.value)
-            splits.setdefault(m, []).append(pt + (f"split at {s.coordinate} = {s.value:.6f}",))
-        held = "z" if (m, o) in ((1, 2), (1, 3)) else ("x" if m == 1 else "alpha")
+    for m, o, held in TRANSITION_LINES:
+        sp = [s for s in sp_all if (s.mode, s.other) == (m, o)]
         vals = ", ".join(f"{s.coordinate} = {s.value:.12f} (factor {s.factor + 1})" for s in sp) or "none"
         lines.append(f"  mode {m} line {held} = 0 (to mode {o}): splits {vals}")
     maps = {m: cached_map(as_mode(m), wm, a.model, a.n) for m in (1, 2, 3, 4)}

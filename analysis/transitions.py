@@ -232,3 +232,25 @@ def reachable_aspects(working_mode, model: str = "corrected", resolution: int = 
         "on_manifold": {m: on_manifold[m] for m in (1, 2, 3, 4)},
         "all": {m: cached_map(as_mode(m), wm, model, resolution).n_aspects for m in (1, 2, 3, 4)},
     }
+
+
+TRANSITION_LINES: tuple[tuple[int, int, str], ...] = (
+    (1, 2, "z"), (1, 3, "z"), (1, 4, "x"), (2, 1, "alpha"), (3, 1, "alpha"), (4, 1, "alpha"))
+"""(mode, other mode, coordinate held at 0) of every transition line."""
+
+
+def all_splits(working_mode, model: str = "corrected") -> list[Split]:
+    """The splits on every transition line of `TRANSITION_LINES`, in that order."""
+    out: list[Split] = []
+    for m, o, _ in TRANSITION_LINES:
+        out += find_splits(m, o, working_mode, model)
+    return out
+
+
+def split_markers(splits: list[Split]) -> dict[int, list[tuple[float, float, str]]]:
+    """Slice coordinates (u, v, text) of splits, per mode, for `save_transition_figure`."""
+    marks: dict[int, list[tuple[float, float, str]]] = {}
+    for s in splits:
+        pt = (0.0, s.value) if (s.mode, s.other) == (1, 4) else (s.value, 0.0)
+        marks.setdefault(s.mode, []).append(pt + (f"split at {s.coordinate} = {s.value:.6f}",))
+    return marks

@@ -154,12 +154,15 @@ class AspectMap:
 
 def aspect_map(mode: int | Mode, working_mode=(1, 1, 1), n: int | tuple[int, int] = 400,
                model: str = "corrected", robot: Robot | None = None,
-               min_fraction: float = 1e-3, progress: bool | None = None) -> AspectMap:
+               min_fraction: float = 1e-3, progress: bool | None = None,
+               merge_seam: bool = True) -> AspectMap:
     """Aspect map of `working_mode` in `mode`'s slice on an n x n grid (or n = (n0, n1)).
 
     Components with fewer than max(4, min_fraction * reachable cells) cells are slivers
     (grid artefacts where a singularity curve runs along the workspace boundary): they get
-    label 0 and are counted in `n_slivers`. robot overrides `model` (reported as "custom")."""
+    label 0 and are counted in `n_slivers`. robot overrides `model` (reported as "custom").
+    merge_seam=False does not join components across alpha = +-pi (how a [-pi, pi) picture
+    looks; only used to explain the paper's mode-4 count)."""
     t0 = time.perf_counter()
     m = as_mode(mode)
     sigma = as_working_mode(working_mode)
@@ -195,7 +198,8 @@ def aspect_map(mode: int | Mode, working_mode=(1, 1, 1), n: int | tuple[int, int
     nonsingular = reachable & (signs != 0).all(axis=-1)
     code = ((signs > 0).astype(int) * (2 ** np.arange(k))).sum(axis=-1)
     classes = np.where(nonsingular, code, -1)
-    labels, n_lab = label_classes(classes, periodic=periodic, connectivity=4)
+    labels, n_lab = label_classes(classes, periodic=periodic if merge_seam else (False, False),
+                                  connectivity=4)
     sizes = np.bincount(labels.ravel(), minlength=n_lab + 1)[1:]
     min_cells = max(4, int(min_fraction * reachable.sum()))
     keep = np.nonzero(sizes >= min_cells)[0] + 1
