@@ -1,0 +1,18 @@
+"""mmpr planner: singularity-free, jerk-limited motions of the 3-PRPiR robot across modes.
+
+Public API: `plan(robot, request) -> Plan`, the problem statement (`PlanRequest`, `Waypoint`,
+`Limits`, `Margins`, `Transitions`), `Plan`, `Trajectory`, `SegmentProblem` (one segment as
+a library NLP), and the `PlanningError` family.
+"""
+
+from .errors import (NoRouteError, PlanningError, ProfileError, SingularPoseError, SolverError,
+                     UnreachablePoseError, VerificationError)
+from .planning import Plan, PlannerOptions, PlanStatus, plan
+from .problem import Limits, Margins, PlanRequest, Transitions, Waypoint
+from .trajectory import Trajectory
+
+__all__ = [
+    "Limits", "Margins", "NoRouteError", "Plan", "PlanRequest", "PlanStatus", "PlannerOptions",
+    "PlanningError", "ProfileError", "SingularPoseError", "SolverError", "Trajectory",
+    "Transitions", "UnreachablePoseError", "VerificationError", "Waypoint", "plan",
+]

@@ -1,0 +1,123 @@
+"""Which modes to pass through: a search over (mode, aspect label) states.
+
+A segment cannot leave its aspect (det A = 0 separates aspects), so a stop can only be
+joined to a stop of another aspect by switching modes on transition manifolds. The aspect
+label of a pose is the vector of signs of the det A factors of its mode. Everything here is
+invariant under a translation along y (all actuators and the platform move together), so
+switch candidates are sampled on the manifolds' other free coordinate only.
+Labels are necessary, not sufficient (mode 4 has two aspects with the same signs): the
+planner tries the routes in order and takes the first that the optimiser joins.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+
+from kinematics import FULL_COORDS, Mode, Robot, manifold
+
+from .problem import Margins
+
+SAMPLES_PER_MANIFOLD = 161
+MAX_SWITCHES = 3
+
+
+@dataclass(frozen=True)
+class SwitchCandidate:
+    """A full pose (4,) (y = 0) where modes `a` -> `b` may switch, with its labels in both."""
+
+    a: Mode
+    b: Mode
+    full: np.ndarray
+    label_a: tuple[int, ...]
+    label_b: tuple[int, ...]
+    clearance: float  # min over both modes of |det A| / margin and |det B| / margin
+
+
+@dataclass(frozen=True)
+class Route:
+    """Modes of the segments between two stops and the switch candidate of each change."""
+
+    modes: tuple[Mode, ...]
+    switches: tuple[SwitchCandidate, ...]
+
+
+def label(robot: Robot, mode: Mode, pose: np.ndarray, sigma) -> tuple[int, ...]:
+    rho = robot.ik(mode, pose, sigma)
+    return tuple(int(s) for s in robot.aspect_signs(mode, pose, rho))
+
+
+def switch_candidates(robot: Robot, a: Mode, b: Mode, sigma, margins: Margins, policy: str,
+                      inflate: float = 1.0) -> list[SwitchCandidate]:
+    """Poses of the a<->b manifold that are reachable and clear of singularities in both
+    modes by the margins (times `inflate`): the home pose only, or a sampled manifold."""
+    m = manifold(a, b)
+    free = [c for c in m.free if c != "y"]
+    if policy == "home" or not free:
+        fulls = np.zeros((1, 4))
+    else:
+        if len(free) != 1:
+            raise NotImplementedError(f"manifold {a}<->{b} with free coordinates {free}")
+        span = 2.0 * robot.geometry.l
+        grid = np.linspace(-span, span, SAMPLES_PER_MANIFOLD)
+        fulls = np.zeros((len(grid), 4))
+        fulls[:, FULL_COORDS.index(free[0])] = grid
+    out = []
+    pa, pb = robot.from_full(a, fulls), robot.from_full(b, fulls)
+    ra, rb = robot.ik(a, pa, sigma), robot.ik(b, pb, sigma)
+    ok = np.isfinite(ra).all(axis=1) & np.isfinite(rb).all(axis=1)
+    for k in np.nonzero(ok)[0]:
+        clear = []
+        for mode, p, r in ((a, pa[k], ra[k]), (b, pb[k], rb[k])):
+            da, db = robot.margins(mode, p, r)
+            clear.append(float(da) / max(margins.det_a[mode] * inflate, 1e-300))
+            clear.append(float(db) / max(margins.det_b[mode] * inflate, 1e-300))
+        if min(clear) < 1.0:
+            continue
+        out.append(SwitchCandidate(a, b, fulls[k], label(robot, a, pa[k], sigma),
+                                   label(robot, b, pb[k], sigma), min(clear)))
+    return out
+
+
+def find_routes(robot: Robot, start: tuple[Mode, np.ndarray], goal: tuple[Mode, np.ndarray], sigma,
+                margins: Margins, policy: str, limit: int = 6) -> list[Route]:
+    """Routes from start to goal (mode, pose), fewest mode switches first (up to `limit`).
+
+    Between two stops in the same mode and aspect label the direct route comes first."""
+    (ma, pa), (mb, pb) = start, goal
+    la, lb = label(robot, ma, pa, sigma), label(robot, mb, pb, sigma)
+    cands: dict[tuple[Mode, Mode], list[SwitchCandidate]] = {}
+    for a in Mode:
+        for b in Mode:
+            if a != b:
+                cands[(a, b)] = switch_candidates(robot, a, b, sigma, margins, policy, inflate=1.2)
+    routes: list[Route] = []
+    queue: deque = deque([((ma,), la, ())])
+    while queue and len(routes) < limit:
+        modes, lab, switches = queue.popleft()
+        if modes[-1] == mb and lab == lb:
+            routes.append(Route(modes, switches))
+            continue
+        if len(switches) >= MAX_SWITCHES:
+            continue
+        here = modes[-1]
+        for nxt in Mode:
+            if nxt == here:
+                continue
+            options = [c for c in cands[(here, nxt)] if c.label_a == lab]
+            # One candidate per reachable label in the next mode: the clearest.
+            best: dict[tuple[int, ...], SwitchCandidate] = {}
+            for c in options:
+                if c.label_b not in best or c.clearance > best[c.label_b].clearance:
+                    best[c.label_b] = c
+            for lab_b, c in best.items():
+                if len(modes) >= 2 and modes[-2] == nxt and lab_b == _label_before(switches):
+                    continue  # going straight back where we came from
+                queue.append((modes + (nxt,), lab_b, switches + (c,)))
+    return routes
+
+
+def _label_before(switches: tuple[SwitchCandidate, ...]) -> tuple[int, ...] | None:
+    return switches[-1].label_a if switches else None
