@@ -160,7 +160,7 @@ def write_report(docs: str | Path = "docs", n: int = 1000) -> Path:
     w(f"| J3 | Mode 3 joint space | 4 regions: two with 2 or 4 solutions, two with only 2 | {jsrow(3, 'corrected')} | = corrected | agree |")
     j4 = js[(4, "corrected", n)]
     w(f"| J4 | Mode 4 joint space | 2 regions with one hole (each), 2 or 4 solutions | {jsrow(4, 'corrected')} | {jsrow(4, 'paper')} | "
-      f"explained: in the corrected model the two annuli (one per pair of assembly modes) cross, so they form {j4.n_regions} region with {j4.n_holes} holes; "
+      f"explained: in the corrected model the two loop-shaped sheets (disjoint in the printed variant) overlap, so they form {j4.n_regions} region with {j4.n_holes} holes; "
       "with the printed mode-4 IK they are disjoint: 2 regions, one hole each |")
     w("| J5 | Except in mode 1 the joint-space regions are not connected | modes 2-4 disconnected | "
       f"regions: mode 2 {js[(2, 'corrected', n)].n_regions}, mode 3 {js[(3, 'corrected', n)].n_regions}, mode 4 {j4.n_regions} | "
