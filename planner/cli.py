@@ -1,0 +1,404 @@
+"""`mmpr-plan`: YAML scenarios in, verified CSV trajectories out.
+
+    mmpr-plan SCENARIO.yaml [more.yaml ...] [-o OUT] [--plot PNG] [--trajectory-yaml FILE]
+              [--jobs N] [-q | -v]
+
+Exit status: 0 every scenario planned and verified; 2 invalid input (usage, unreadable file,
+YAML syntax, schema, value out of its domain), reported before any planning; 3 a valid
+scenario with no motion (a `PlanningError`); 1 an internal error. With several scenarios the
+worst status wins (1 > 2 > 3 > 0: a crash is worse than bad input, which is worse than a
+scenario without a motion). Status lines and errors go to stderr, never data; nothing partial
+is ever written (see `planner.writers`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import os
+import sys
+import time
+import traceback
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Sequence, TextIO
+
+from planner.errors import PlanningError
+from planner.scenario import Scenario, ScenarioError
+
+__all__ = ["EXIT_INTERNAL", "EXIT_INVALID", "EXIT_NO_MOTION", "EXIT_OK", "Job", "Outcome",
+           "main", "run_job"]
+
+EXIT_OK = 0
+EXIT_INTERNAL = 1
+EXIT_INVALID = 2
+EXIT_NO_MOTION = 3
+_SEVERITY = {EXIT_OK: 0, EXIT_NO_MOTION: 1, EXIT_INVALID: 2, EXIT_INTERNAL: 3}
+
+PROG = "mmpr-plan"
+
+
+def worst(statuses: Sequence[int]) -> int:
+    """The most severe exit status (0 for none)."""
+    return max(statuses, key=lambda s: _SEVERITY.get(s, 4), default=EXIT_OK)
+
+
+# -- jobs -----------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Job:
+    """One scenario to plan and where its outputs go (None: not wanted)."""
+
+    scenario: Scenario
+    label: str
+    csv: Path
+    plot: Path | None = None
+    trajectory_yaml: Path | None = None
+    verbose: bool = False
+
+
+@dataclass
+class Outcome:
+    """What happened to one job: exit status, a one-line summary, and extra detail lines."""
+
+    label: str
+    status: int
+    summary: str
+    details: list[str] = field(default_factory=list)
+
+
+def _planning_message(exc: PlanningError) -> str:
+    text = str(exc) or "(no message)"
+    segment = getattr(exc, "segment", None)
+    if segment is not None and "segment" not in text:
+        text = f"segment {segment}: {text}"
+    return f"{type(exc).__name__}: {text}"
+
+
+def run_job(job: Job) -> Outcome:
+    """Plan one scenario and write its outputs atomically. Never raises (except on ^C)."""
+    from planner.writers import atomic_write_many, csv_bytes, plot_png_bytes, trajectory_yaml_bytes
+
+    scenario = job.scenario
+    t0 = time.perf_counter()
+    try:
+        try:
+            from planner import plan
+        except ImportError as exc:
+            return Outcome(job.label, EXIT_INTERNAL, f"internal error: the planner is not "
+                                                     f"available ({exc})")
+        robot, request = scenario.to_request()
+        result = plan(robot, request)
+        traj = result.trajectory(scenario.output.dt)
+        t_plan = time.perf_counter() - t0
+        files = [(job.csv, csv_bytes(traj))]
+        if job.trajectory_yaml is not None:
+            files.append((job.trajectory_yaml, trajectory_yaml_bytes(traj)))
+        if job.plot is not None:
+            files.append((job.plot, plot_png_bytes(traj, request.limits, request.margins,
+                                                   title=scenario.display_name)))
+        atomic_write_many(files)
+    except PlanningError as exc:
+        return Outcome(job.label, EXIT_NO_MOTION, f"no motion: {_planning_message(exc)}")
+    except ScenarioError as exc:  # to_request re-validates; cannot normally happen here
+        return Outcome(job.label, EXIT_INVALID, "invalid: " + "; ".join(exc.lines()))
+    except KeyboardInterrupt:
+        raise
+    except Exception as exc:  # the CLI edge: report, do not crash the other scenarios
+        details = traceback.format_exc().rstrip().splitlines() if job.verbose else []
+        return Outcome(job.label, EXIT_INTERNAL,
+                       f"internal error: {type(exc).__name__}: {exc}"
+                       + ("" if job.verbose else " (run with -v for the traceback)"), details)
+    modes = _mode_sequence(traj.mode)
+    summary = (f"ok: {int(traj.segment.max()) + 1 if len(traj) else 0} segment(s), modes "
+               f"{'-'.join(str(m) for m in modes)}, {traj.duration:.3f} s, {len(traj)} samples "
+               f"-> {job.csv}")
+    details = []
+    if job.verbose:
+        details.append(f"planned and sampled in {t_plan:.2f} s, written in "
+                       f"{time.perf_counter() - t0 - t_plan:.2f} s")
+        details.extend(f"wrote {p}" for p in (job.csv, job.trajectory_yaml, job.plot) if p)
+    return Outcome(job.label, EXIT_OK, summary, details)
+
+
+def _mode_sequence(mode) -> list[int]:
+    out: list[int] = []
+    for m in (int(v) for v in mode):
+        if not out or out[-1] != m:
+            out.append(m)
+    return out
+
+
+# -- reporting ------------------------------------------------------------------------------------
+class Reporter:
+    """Status lines on stderr (one per scenario) and, on a terminal, a progress bar."""
+
+    def __init__(self, stream: TextIO, total: int, quiet: bool, verbose: bool):
+        self.stream = stream
+        self.total = total
+        self.done = 0
+        self.quiet = quiet
+        self.verbose = verbose
+        try:
+            self.bar = (not quiet) and total > 0 and stream.isatty()
+        except (AttributeError, ValueError):
+            self.bar = False
+
+    def _clear(self) -> None:
+        if self.bar:
+            self.stream.write("\r\033[K")
+
+    def _draw(self) -> None:
+        if self.bar:
+            width = 30
+            filled = int(width * self.done / max(self.total, 1))
+            self.stream.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {self.done}/{self.total}")
+            self.stream.flush()
+
+    def start(self) -> None:
+        self._draw()
+
+    def report(self, outcome: Outcome, count: bool = True) -> None:
+        if count:
+            self.done += 1
+        if not (self.quiet and outcome.status == EXIT_OK):
+            self._clear()
+            self.stream.write(f"{outcome.label}: {outcome.summary}\n")
+            if self.verbose or outcome.status != EXIT_OK:
+                for line in outcome.details:
+                    self.stream.write(f"    {line}\n")
+        self._draw()
+        self.stream.flush()
+
+    def error(self, message: str) -> None:
+        self._clear()
+        self.stream.write(f"{PROG}: error: {message}\n")
+        self._draw()
+        self.stream.flush()
+
+    def finish(self) -> None:
+        if self.bar:
+            self._clear()
+            self.stream.flush()
+
+
+# -- arguments ------------------------------------------------------------------------------------
+class UsageError(Exception):
+    """Bad command line (exit 2)."""
+
+
+def _jobs(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {value}")
+    return value
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog=PROG,
+        description="Plan verified, jerk-limited actuator trajectories of the 3-PRPiR robot "
+                    "from YAML scenario files, written as CSV.",
+        epilog="Exit status: 0 planned and verified; 2 invalid input; 3 no motion for a valid "
+               "scenario; 1 internal error. With several scenarios, the worst.")
+    p.add_argument("scenarios", nargs="+", metavar="SCENARIO.yaml", type=Path,
+                   help="scenario file(s)")
+    p.add_argument("-o", "--output", metavar="OUT",
+                   help="CSV file (one scenario) or directory (default: <scenario stem>.csv in "
+                        "the current directory)")
+    p.add_argument("--plot", metavar="PNG",
+                   help="also write a PNG plot (a directory with several scenarios)")
+    p.add_argument("--trajectory-yaml", metavar="FILE",
+                   help="also write a ROS JointTrajectory-shaped YAML (a directory with several "
+                        "scenarios)")
+    p.add_argument("-j", "--jobs", type=_jobs, default=1, metavar="N",
+                   help="plan up to N scenarios in parallel processes (default 1)")
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("-q", "--quiet", action="store_true", help="report failures only")
+    g.add_argument("-v", "--verbose", action="store_true",
+                   help="more detail: timings, files written, the planner's log, tracebacks")
+    return p
+
+
+def _is_dir_target(value: str | None, several: bool) -> bool:
+    """Whether an output option names a directory: several scenarios, an existing directory,
+    or a path written with a trailing slash."""
+    return value is not None and (several or value.endswith(("/", os.sep)) or Path(value).is_dir())
+
+
+def _target(option: str, raw: str | None, stem: str, suffix: str, several: bool,
+            default_dir: Path | None) -> Path | None:
+    """Where one output of one scenario goes; raises UsageError for impossible places."""
+    if raw is None:
+        return None if default_dir is None else default_dir / f"{stem}{suffix}"
+    value = Path(raw)
+    if _is_dir_target(raw, several):
+        if value.exists() and not value.is_dir():
+            raise UsageError(f"{option}: {value} is a file, but several scenarios need a directory")
+        return value / f"{stem}{suffix}"
+    parent = value.parent
+    if not parent.is_dir():
+        raise UsageError(f"{option}: directory {parent} does not exist")
+    return value
+
+
+def _check_targets(jobs: list[Job], inputs: list[Path]) -> None:
+    """No two outputs on one file, none on an input scenario, directories writable."""
+    seen: dict[Path, str] = {}
+    input_files = {p.resolve() for p in inputs if p.is_file()}
+    for job in jobs:
+        for kind, path in (("csv", job.csv), ("plot", job.plot), ("trajectory yaml", job.trajectory_yaml)):
+            if path is None:
+                continue
+            key = path.resolve()
+            if key in seen:
+                raise UsageError(f"{job.label} and {seen[key]} would both write {path}; give "
+                                 f"distinct scenario stems or separate output options")
+            if key in input_files:
+                raise UsageError(f"the {kind} output {path} is an input scenario file")
+            if path.is_dir():
+                raise UsageError(f"the {kind} output {path} is a directory")
+            seen[key] = job.label
+
+
+def _make_dirs(option: str, raw: str | None, several: bool) -> None:
+    """Create a missing output directory (only once every check has passed)."""
+    if _is_dir_target(raw, several) and not Path(raw).exists():  # type: ignore[arg-type]
+        value = Path(raw)  # type: ignore[arg-type]
+        try:
+            value.mkdir(parents=True)
+        except OSError as exc:
+            raise UsageError(f"{option}: cannot create directory {value}: {exc.strerror}") from None
+
+
+def _check_writable(jobs: list[Job]) -> None:
+    dirs = {p.parent for job in jobs for p in (job.csv, job.plot, job.trajectory_yaml) if p}
+    for d in sorted(dirs):
+        if not os.access(d if str(d) else ".", os.W_OK | os.X_OK):
+            raise UsageError(f"cannot write to directory {d}")
+
+
+def _setup_logging(verbose: bool) -> None:
+    if verbose:
+        handler = logging.StreamHandler(sys.stderr)
+        handler.setFormatter(logging.Formatter("    %(name)s: %(message)s"))
+        for name in ("planner", "kinematics"):
+            log = logging.getLogger(name)
+            log.setLevel(logging.INFO)
+            if not log.handlers:
+                log.addHandler(handler)
+
+
+def _pool(workers: int) -> ProcessPoolExecutor:
+    import multiprocessing as mp
+    method = "forkserver" if "forkserver" in mp.get_all_start_methods() else "spawn"
+    ctx = mp.get_context(method)
+    if method == "forkserver":
+        ctx.set_forkserver_preload(["planner.cli", "planner.writers"])
+    return ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
+
+
+def _on_sigterm(signum, frame) -> None:  # pragma: no cover - exercised by a signal
+    raise KeyboardInterrupt
+
+
+def _terminate_as_interrupt() -> None:
+    """SIGTERM unwinds like ^C, so temporary files are removed and no output is partial."""
+    import signal
+    import threading
+    if threading.current_thread() is threading.main_thread():
+        try:
+            if signal.getsignal(signal.SIGTERM) in (signal.SIG_DFL, None):
+                signal.signal(signal.SIGTERM, _on_sigterm)
+        except (ValueError, OSError):
+            pass
+
+
+# -- main -------------------------------------------------------------------------------------------
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command; returns the exit status (the console script exits with it)."""
+    stderr = sys.stderr
+    parser = build_parser()
+    try:
+        args = parser.parse_args(None if argv is None else list(argv))
+    except SystemExit as exc:  # argparse printed usage and the error
+        return EXIT_OK if exc.code in (0, None) else EXIT_INVALID
+
+    _setup_logging(args.verbose)
+    _terminate_as_interrupt()
+    paths: list[Path] = args.scenarios
+    several = len(paths) > 1
+    reporter = Reporter(stderr, len(paths), args.quiet, args.verbose)
+    statuses: list[int] = []
+
+    # 1. Validate every scenario before planning anything.
+    loaded: list[tuple[Path, Scenario]] = []
+    for path in paths:
+        try:
+            loaded.append((path, Scenario.from_yaml(path)))
+        except ScenarioError as exc:
+            statuses.append(EXIT_INVALID)
+            for line in exc.lines():
+                reporter.report(Outcome(str(path), EXIT_INVALID, f"invalid: {line}"), count=False)
+            reporter.done += 1
+
+    # 2. Decide where every output goes; bad places are usage errors, before any planning.
+    jobs: list[Job] = []
+    try:
+        for option, value in (("-o", args.output), ("--plot", args.plot),
+                              ("--trajectory-yaml", args.trajectory_yaml)):
+            if several and value is not None and Path(value).exists() and not Path(value).is_dir():
+                raise UsageError(f"{option}: {value} is a file, but several scenarios need a directory")
+        for path, scenario in loaded:
+            stem = scenario.stem
+            jobs.append(Job(
+                scenario=scenario, label=str(path),
+                csv=_target("-o", args.output, stem, ".csv", several, Path(".")),  # type: ignore[arg-type]
+                plot=_target("--plot", args.plot, stem, ".png", several, None),
+                trajectory_yaml=_target("--trajectory-yaml", args.trajectory_yaml, stem, ".yaml",
+                                        several, None),
+                verbose=args.verbose))
+        _check_targets(jobs, paths)
+        if jobs:
+            for option, value in (("-o", args.output), ("--plot", args.plot),
+                                  ("--trajectory-yaml", args.trajectory_yaml)):
+                _make_dirs(option, value, several)
+            _check_writable(jobs)
+    except UsageError as exc:
+        reporter.finish()
+        parser.print_usage(stderr)
+        stderr.write(f"{PROG}: error: {exc}\n")
+        return EXIT_INVALID
+
+    # 3. Plan: in this process, or in a pool of worker processes.
+    reporter.start()
+    try:
+        if args.jobs > 1 and len(jobs) > 1:
+            with _pool(min(args.jobs, len(jobs))) as pool:
+                futures = {pool.submit(run_job, job): job for job in jobs}
+                for fut in as_completed(futures):
+                    try:
+                        outcome = fut.result()
+                    except Exception as exc:  # a worker died
+                        outcome = Outcome(futures[fut].label, EXIT_INTERNAL,
+                                          f"internal error: worker failed: {type(exc).__name__}: {exc}")
+                    statuses.append(outcome.status)
+                    reporter.report(outcome)
+        else:
+            for job in jobs:
+                outcome = run_job(job)
+                statuses.append(outcome.status)
+                reporter.report(outcome)
+    except KeyboardInterrupt:
+        reporter.finish()
+        stderr.write(f"{PROG}: interrupted\n")
+        return 130
+    reporter.finish()
+    return worst(statuses)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

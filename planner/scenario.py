@@ -1,0 +1,514 @@
+"""Scenario files: the YAML a user writes, validated into a `PlanRequest`.
+
+A scenario is a YAML mapping (see `scenarios/` and `Scenario`'s fields)::
+
+    name: mode2-to-mode4                     # optional (default: the file's stem)
+    robot: {d1: 0.5, d2: 1.0, d3: 0.1, d4: 0.1, l: 1.0}   # optional; the paper's by default
+    working_mode: [1, 1, 1]                  # optional; signs of rho_i - C_i,y
+    limits: {max_velocity: 1.0, max_acceleration: 5.0, max_jerk: 50.0, stroke: [-3, 3]}
+    margins: {det_a: 0.01, det_b: {1: 0.2}}  # optional; scalar = every mode, mapping = those modes
+    transitions: {policy: home, dwell: 0.5}  # optional; home | manifold, dwell s at rest
+    objective: time                          # optional; time | smooth
+    start: {mode: 2, pose: {x: 0.1, y: 0.0, alpha: 0.2}}
+    goal:  {mode: 4, pose: {y: 0.3, z: 0.2, alpha: -0.1}}
+    waypoints: []                            # optional ordered list of {mode, pose}
+    output: {dt: 0.001}                      # optional; CSV sample period, s
+
+Pose keys are the mode's own coordinates (mode 1: x, y, z; modes 2, 3: x, y, alpha; mode 4:
+y, z, alpha), lengths in the robot's unit and alpha in rad (|alpha| <= pi). Margins not given
+keep their per-mode defaults, `planner.problem.DEFAULT_DET_A_MARGIN` (mode 1: 0.05, 2: 0.002,
+3: 0.004, 4: 0.02) and `DEFAULT_DET_B_MARGIN` (0.05 in every mode). Unknown keys, duplicate
+keys, wrong types and values out of their domain are all errors: `ScenarioError`, whose
+`issues` name the field path, e.g. ``goal.pose.alpha: field required``.
+
+The file is read with PyYAML's safe loader (a `yaml.SafeLoader` subclass that also rejects
+duplicate keys and reads YAML-1.2 style exponents such as ``1e-3`` as numbers).
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+import re
+from pathlib import Path
+from typing import Annotated, Any, ClassVar, Literal, Sequence, get_args
+
+import yaml
+from pydantic import (AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field,
+                      PrivateAttr, ValidationError, ValidationInfo, field_validator)
+from pydantic_core import InitErrorDetails, PydanticCustomError
+
+from kinematics import Mode, Robot, spec
+from planner.problem import Limits, Margins, PlanRequest, Transitions, Waypoint
+
+__all__ = ["Issue", "Scenario", "ScenarioError", "load_yaml", "format_loc"]
+
+MIN_DT = 1e-6
+"""Smallest accepted sample period, s (smaller would make gigantic files)."""
+MAX_DT = 1.0
+"""Largest accepted sample period, s."""
+
+
+# -- errors ---------------------------------------------------------------------------------
+Issue = tuple[str, str]
+"""(field path, message), e.g. ('goal.pose.alpha', 'field required'); path '' = the file."""
+
+
+class ScenarioError(ValueError):
+    """An invalid scenario: unreadable file, YAML syntax, schema or value out of its domain.
+
+    `issues` lists (field path, message) pairs; `source` is the file (or None)."""
+
+    def __init__(self, issues: Sequence[Issue], source: str | Path | None = None):
+        self.issues: tuple[Issue, ...] = tuple(issues)
+        self.source = None if source is None else str(source)
+        super().__init__(str(self))
+
+    def lines(self) -> list[str]:
+        """One 'path: message' line per issue (without the source)."""
+        return [f"{p}: {m}" if p else m for p, m in self.issues]
+
+    def __str__(self) -> str:
+        prefix = f"{self.source}: " if self.source else ""
+        return "\n".join(prefix + line for line in self.lines())
+
+
+def format_loc(loc: Sequence[str | int]) -> str:
+    """A pydantic loc tuple as a field path: ('waypoints', 0, 'pose', 'x') -> 'waypoints[0].pose.x'."""
+    out = ""
+    for part in loc:
+        if isinstance(part, int) and not isinstance(part, bool):
+            out += f"[{part}]"
+        else:
+            out += ("." if out else "") + str(part)
+    return out
+
+
+def _short(value: Any, limit: int = 60) -> str:
+    text = repr(value)
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def _allowed_keys(loc: Sequence[str | int]) -> list[str] | None:
+    """Field names of the model that a loc (ending in the unknown key) points into."""
+    model: Any = Scenario
+    for part in loc[:-1]:
+        if isinstance(part, int):
+            continue
+        if not (isinstance(model, type) and issubclass(model, BaseModel)) or part not in model.model_fields:
+            return None
+        model = _model_of(model.model_fields[part].annotation)
+    if isinstance(model, type) and issubclass(model, BaseModel):
+        return list(model.model_fields)
+    return None
+
+
+def _model_of(annotation: Any) -> Any:
+    """The BaseModel inside an annotation such as `X`, `X | None`, `list[X]`, `tuple[X, ...]`."""
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return annotation
+    for arg in get_args(annotation):
+        found = _model_of(arg)
+        if found is not None:
+            return found
+    return None
+
+
+def _issue_from_error(err: dict[str, Any]) -> Issue:
+    """Our wording of one pydantic error dict."""
+    loc = list(err["loc"])
+    kind = err["type"]
+    msg: str = err["msg"]
+    key_error = bool(loc) and loc[-1] == "[key]"
+    if key_error:
+        loc = loc[:-1]
+    path = format_loc(loc)
+    if kind == "missing":
+        return path, "field required"
+    if kind == "extra_forbidden":
+        allowed = _allowed_keys(loc)
+        if allowed:
+            close = difflib.get_close_matches(str(loc[-1]), allowed, n=1)
+            hint = f"; did you mean {close[0]!r}?" if close else ""
+            return path, f"unknown key (allowed: {', '.join(allowed)}){hint}"
+        return path, "unknown key"
+    if kind == "value_error" and msg.startswith("Value error, "):
+        msg = msg[len("Value error, "):]
+    elif kind == "assertion_error" and msg.startswith("Assertion failed, "):
+        msg = msg[len("Assertion failed, "):]
+    msg = msg[:1].lower() + msg[1:]
+    if key_error:
+        return path, f"invalid key: {msg}"
+    if kind not in ("value_error", "unknown_pose_key") and "input" in err:
+        msg += f", got {_short(err['input'])}"
+    return path, msg
+
+
+def _issues_from_validation(exc: ValidationError) -> list[Issue]:
+    seen: list[Issue] = []
+    for err in exc.errors(include_url=False):
+        issue = _issue_from_error(err)
+        if issue not in seen:
+            seen.append(issue)
+    return seen
+
+
+# -- YAML -----------------------------------------------------------------------------------
+class _Loader(yaml.SafeLoader):
+    """SafeLoader that rejects duplicate keys and reads 1e-3 (no dot) as a float."""
+
+
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?[eE][-+]?[0-9]+$"),
+    list("-+0123456789"),
+)
+
+
+def _construct_mapping(loader: _Loader, node: yaml.MappingNode, deep: bool = False) -> dict:
+    loader.flatten_mapping(node)
+    out: dict = {}
+    for key_node, value_node in node.value:
+        key = loader.construct_object(key_node, deep=deep)
+        try:
+            hash(key)
+        except TypeError:
+            raise yaml.constructor.ConstructorError(
+                "while constructing a mapping", node.start_mark, "found an unhashable key",
+                key_node.start_mark) from None
+        if key in out:
+            raise yaml.constructor.ConstructorError(
+                None, None, f"duplicate key {key!r}", key_node.start_mark)
+        out[key] = loader.construct_object(value_node, deep=deep)
+    return out
+
+
+_Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+
+
+def load_yaml(text: str, source: str | Path | None = None) -> Any:
+    """Parse YAML text safely; syntax errors become a ScenarioError with line and column."""
+    try:
+        return yaml.load(text, Loader=_Loader)  # noqa: S506 - a SafeLoader subclass
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark else ""
+        what = " ".join(str(p) for p in (exc.context, exc.problem) if p)
+        raise ScenarioError([("", f"YAML syntax error: {where}{what}")], source) from None
+    except yaml.YAMLError as exc:
+        raise ScenarioError([("", f"YAML syntax error: {exc}")], source) from None
+
+
+# -- field types -------------------------------------------------------------------------------
+def _finite(**constraints: float) -> Any:
+    return Field(strict=True, allow_inf_nan=False, **constraints)
+
+
+Number = Annotated[float, _finite()]
+"""A finite real number (an int is accepted; bools and strings are not)."""
+Positive = Annotated[float, _finite(gt=0)]
+NonNegative = Annotated[float, _finite(ge=0)]
+
+
+def _check_angle(value: float) -> float:
+    if abs(value) > math.pi:
+        raise ValueError(f"must be within [-pi, pi] rad, got {value!r} (alpha is in radians)")
+    return value
+
+
+Angle = Annotated[Number, AfterValidator(_check_angle)]
+
+
+def _is_number(value: Any) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+def _mode_number(value: Any) -> int:
+    if isinstance(value, bool) or not isinstance(value, int) or value not in (1, 2, 3, 4):
+        raise ValueError(f"must be one of 1, 2, 3, 4, got {_short(value)}")
+    return value
+
+
+def _mode_key(value: Any) -> int:
+    if isinstance(value, str) and value.strip() in ("1", "2", "3", "4"):
+        return int(value)
+    return _mode_number(value)
+
+
+ModeNumber = Annotated[int, BeforeValidator(_mode_number)]
+ModeKey = Annotated[int, BeforeValidator(_mode_key)]
+
+
+def _sign(value: Any) -> int:
+    if isinstance(value, bool) or not isinstance(value, int) or value not in (1, -1):
+        raise ValueError(f"must be 1 or -1, got {_short(value)}")
+    return value
+
+
+Sign = Annotated[int, BeforeValidator(_sign)]
+
+
+def _check_scalar(value: Any, minimum: float, strict: bool, what: str) -> float:
+    """A finite number > minimum (strict) or >= minimum, else ValueError (one message)."""
+    if not math.isfinite(value):
+        raise ValueError(f"must be finite, got {value!r}")
+    if (value <= minimum) if strict else (value < minimum):
+        raise ValueError(f"must be {'>' if strict else '>='} {minimum:g}, got {value!r}{what}")
+    return float(value)
+
+
+def _per_actuator(value: Any) -> Any:
+    if _is_number(value):
+        _check_scalar(value, 0.0, True, "")
+        return (value, value, value)
+    if isinstance(value, (list, tuple)):
+        if len(value) != 3:
+            raise ValueError(f"expected a number or a list of 3 numbers (one per actuator), "
+                             f"got a list of {len(value)}")
+        return tuple(value)
+    raise ValueError(f"expected a number or a list of 3 numbers (one per actuator), got {_short(value)}")
+
+
+PerActuator = Annotated[tuple[Positive, Positive, Positive], BeforeValidator(_per_actuator)]
+"""A positive limit per actuator (3,); a scalar applies to all three."""
+
+
+def _margin_table(value: Any) -> Any:
+    if _is_number(value):
+        _check_scalar(value, 0.0, False, "")
+        return {int(m): value for m in Mode}
+    if isinstance(value, dict):
+        return value
+    raise ValueError(f"expected a number (every mode) or a mapping {{mode: margin}}, got {_short(value)}")
+
+
+MarginTable = Annotated[dict[ModeKey, NonNegative], BeforeValidator(_margin_table)]
+"""Margins per mode; a scalar in the file applies to every mode."""
+
+
+# -- models -----------------------------------------------------------------------------------
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
+
+
+class RobotSpec(_Model):
+    """Robot dimensions in its length unit (the paper's by default)."""
+
+    d1: Positive = 0.5
+    d2: Positive = 1.0
+    d3: Positive = 0.1
+    d4: Positive = 0.1
+    l: Positive = 1.0
+
+
+class LimitsSpec(_Model):
+    """Actuator limits: per actuator (a scalar or 3 values); stroke [min, max] for every rho_i."""
+
+    max_velocity: PerActuator
+    max_acceleration: PerActuator
+    max_jerk: PerActuator
+    stroke: tuple[Number, Number] | None = None
+
+    @field_validator("stroke")
+    @classmethod
+    def _ordered(cls, value: tuple[float, float] | None) -> tuple[float, float] | None:
+        if value is not None and not value[0] < value[1]:
+            raise ValueError(f"need [min, max] with min < max, got {list(value)}")
+        return value
+
+
+class MarginsSpec(_Model):
+    """Singularity margins |det A| >= det_a, |det B| >= det_b; modes not listed keep defaults."""
+
+    det_a: MarginTable = Field(default_factory=dict)
+    det_b: MarginTable = Field(default_factory=dict)
+
+
+class TransitionsSpec(_Model):
+    """Mode switches: through the home pose or anywhere on the transition manifold."""
+
+    policy: Literal["home", "manifold"] = "home"
+    dwell: NonNegative = 0.5
+
+
+class OutputSpec(_Model):
+    """Sampling of the written trajectory."""
+
+    dt: Annotated[float, _finite(ge=MIN_DT, le=MAX_DT)] = 0.001
+
+
+class _Pose1(_Model):
+    x: Number
+    y: Number
+    z: Number
+
+
+class _Pose23(_Model):
+    x: Number
+    y: Number
+    alpha: Angle
+
+
+class _Pose4(_Model):
+    y: Number
+    z: Number
+    alpha: Angle
+
+
+_POSE_MODELS: dict[int, type[_Model]] = {1: _Pose1, 2: _Pose23, 3: _Pose23, 4: _Pose4}
+
+
+class StopSpec(_Model):
+    """A pose at rest in a mode; `pose` holds exactly the mode's coordinates."""
+
+    mode: ModeNumber
+    pose: dict[str, Number]
+
+    @field_validator("pose", mode="before")
+    @classmethod
+    def _mode_coordinates(cls, value: Any, info: ValidationInfo) -> Any:
+        mode = info.data.get("mode")
+        if mode is None or not isinstance(value, dict):
+            return value  # the mode's own error is reported; `pose` is checked as a mapping
+        coords = spec(mode).coords
+        extra = [k for k in value if k not in coords]
+        if extra:
+            raise ValidationError.from_exception_data("pose", [
+                InitErrorDetails(
+                    type=PydanticCustomError(
+                        "unknown_pose_key", "unknown key: mode {mode} poses have {coords}",
+                        {"mode": mode, "coords": ", ".join(coords)}),
+                    loc=(k,), input=value[k])
+                for k in extra])
+        model = _POSE_MODELS[mode].model_validate(value)
+        return {c: getattr(model, c) for c in coords}
+
+    def values(self) -> tuple[float, float, float]:
+        """The pose (3,) in the mode's coordinate order."""
+        return tuple(self.pose[c] for c in spec(self.mode).coords)  # type: ignore[return-value]
+
+    def waypoint(self) -> Waypoint:
+        return Waypoint(Mode(self.mode), self.values())
+
+
+class Scenario(_Model):
+    """A validated scenario file. Build with `from_yaml`, `from_text` or `from_data`."""
+
+    name: Annotated[str, Field(strict=True, min_length=1)] | None = None
+    robot: RobotSpec = Field(default_factory=RobotSpec)
+    working_mode: tuple[Sign, Sign, Sign] = (1, 1, 1)
+    limits: LimitsSpec
+    margins: MarginsSpec = Field(default_factory=MarginsSpec)
+    transitions: TransitionsSpec = Field(default_factory=TransitionsSpec)
+    objective: Literal["time", "smooth"] = "time"
+    start: StopSpec
+    goal: StopSpec
+    waypoints: tuple[StopSpec, ...] = ()
+    output: OutputSpec = Field(default_factory=OutputSpec)
+
+    _source: Path | None = PrivateAttr(default=None)
+
+    SUFFIXES: ClassVar[tuple[str, ...]] = (".yaml", ".yml")
+
+    # -- construction ---------------------------------------------------------------------
+    @classmethod
+    def from_data(cls, data: Any, source: str | Path | None = None) -> "Scenario":
+        """Validate parsed YAML data (a mapping); raises ScenarioError naming each field."""
+        if data is None:
+            raise ScenarioError([("", "the scenario is empty (expected a mapping with at least "
+                                      "limits, start and goal)")], source)
+        if not isinstance(data, dict):
+            raise ScenarioError([("", f"expected a mapping of scenario keys at the top level, "
+                                      f"got {type(data).__name__}")], source)
+        try:
+            scenario = cls.model_validate(data)
+        except ValidationError as exc:
+            raise ScenarioError(_issues_from_validation(exc), source) from None
+        scenario._source = None if source is None else Path(source)
+        scenario._check_domain(source)
+        return scenario
+
+    @classmethod
+    def from_text(cls, text: str, source: str | Path | None = None) -> "Scenario":
+        """Parse and validate YAML text."""
+        return cls.from_data(load_yaml(text, source), source)
+
+    @classmethod
+    def from_yaml(cls, path: str | Path) -> "Scenario":
+        """Read, parse and validate a scenario file; raises ScenarioError (never OSError)."""
+        path = Path(path)
+        try:
+            raw = path.read_bytes()
+        except OSError as exc:
+            raise ScenarioError([("", f"cannot read the file: {exc.strerror or exc}")], path) from None
+        try:
+            text = raw.decode("utf-8")
+        except UnicodeDecodeError as exc:
+            raise ScenarioError([("", f"not UTF-8 text ({exc.reason} at byte {exc.start})")], path) from None
+        return cls.from_text(text, path)
+
+    def _check_domain(self, source: str | Path | None) -> None:
+        """Build the request once so every value the planner's types reject is an input error."""
+        self.to_request(source)
+
+    # -- derived values ---------------------------------------------------------------------
+    @property
+    def source(self) -> Path | None:
+        """The file the scenario was read from, if any."""
+        return self._source
+
+    @property
+    def stem(self) -> str:
+        """Base name for output files: the source file's stem, else the name, else 'scenario'."""
+        if self._source is not None:
+            return self._source.stem
+        return self.name or "scenario"
+
+    @property
+    def display_name(self) -> str:
+        return self.name or self.stem
+
+    def to_robot(self) -> Robot:
+        r = self.robot
+        return Robot(r.d1, r.d2, r.d3, r.d4, r.l)
+
+    def to_limits(self) -> Limits:
+        lim = self.limits
+        return Limits(lim.max_velocity, lim.max_acceleration, lim.max_jerk, lim.stroke)
+
+    def to_margins(self) -> Margins:
+        return Margins({Mode(k): v for k, v in self.margins.det_a.items()},
+                       {Mode(k): v for k, v in self.margins.det_b.items()})
+
+    def to_request(self, source: str | Path | None = None) -> tuple[Robot, PlanRequest]:
+        """The robot and the planning problem; a value out of domain raises ScenarioError."""
+        source = self._source if source is None else source
+        section = "robot"
+        try:
+            robot = self.to_robot()
+            section = "limits"
+            limits = self.to_limits()
+            section = "margins"
+            margins = self.to_margins()
+            section = "transitions"
+            transitions = Transitions(self.transitions.policy, self.transitions.dwell)
+            section = ""
+            request = PlanRequest(
+                start=self.start.waypoint(), goal=self.goal.waypoint(), limits=limits,
+                waypoints=tuple(w.waypoint() for w in self.waypoints),
+                working_mode=self.working_mode, margins=margins, transitions=transitions,
+                objective=self.objective)
+        except ValueError as exc:
+            raise ScenarioError([_issue_from_value_error(section, str(exc))], source) from None
+        return robot, request
+
+
+def _issue_from_value_error(section: str, message: str) -> Issue:
+    """'d1: must be positive' raised while building `section` -> ('robot.d1', 'must be positive')."""
+    field, sep, rest = message.partition(": ")
+    if sep and re.fullmatch(r"[A-Za-z_][\w.]*", field):
+        if section and not field.startswith(section + "."):
+            field = f"{section}.{field}"
+        return field, rest
+    return section, message
+
