@@ -20,9 +20,10 @@ import sys
 import time
 import traceback
 from concurrent.futures import ProcessPoolExecutor, as_completed
+from contextlib import contextmanager, suppress
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Sequence, TextIO
+from typing import Iterator, Sequence, TextIO
 
 from planner.errors import PlanningError
 from planner.scenario import Scenario, ScenarioError
@@ -305,22 +306,27 @@ def _on_sigterm(signum, frame) -> None:  # pragma: no cover - exercised by a sig
     raise KeyboardInterrupt
 
 
-def _terminate_as_interrupt() -> None:
-    """SIGTERM unwinds like ^C, so temporary files are removed and no output is partial."""
+@contextmanager
+def _terminate_as_interrupt() -> Iterator[None]:
+    """While active, SIGTERM unwinds like ^C, so temporary files are removed and no output
+    is partial; the previous handler is restored afterwards."""
     import signal
     import threading
+    previous = None
     if threading.current_thread() is threading.main_thread():
-        try:
+        with suppress(ValueError, OSError):
             if signal.getsignal(signal.SIGTERM) in (signal.SIG_DFL, None):
-                signal.signal(signal.SIGTERM, _on_sigterm)
-        except (ValueError, OSError):
-            pass
+                previous = signal.signal(signal.SIGTERM, _on_sigterm)
+    try:
+        yield
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
 
 
 # -- main -------------------------------------------------------------------------------------------
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command; returns the exit status (the console script exits with it)."""
-    stderr = sys.stderr
     parser = build_parser()
     try:
         args = parser.parse_args(None if argv is None else list(argv))
@@ -328,7 +334,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_OK if exc.code in (0, None) else EXIT_INVALID
 
     _setup_logging(args.verbose)
-    _terminate_as_interrupt()
+    with _terminate_as_interrupt():
+        return _run(args, parser)
+
+
+def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
+    stderr = sys.stderr
     paths: list[Path] = args.scenarios
     several = len(paths) > 1
     reporter = Reporter(stderr, len(paths), args.quiet, args.verbose)
