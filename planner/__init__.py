@@ -9,10 +9,11 @@ from .errors import (NoRouteError, PlanningError, ProfileError, SingularPoseErro
                      UnreachablePoseError, VerificationError)
 from .planning import Plan, PlannerOptions, PlanStatus, plan
 from .problem import Limits, Margins, PlanRequest, Transitions, Waypoint
+from .segment import SegmentProblem, SegmentSolution
 from .trajectory import Trajectory
 
 __all__ = [
-    "Limits", "Margins", "NoRouteError", "Plan", "PlanRequest", "PlanStatus", "PlannerOptions",
+    "Limits", "Margins", "NoRouteError", "SegmentProblem", "SegmentSolution", "Plan", "PlanRequest", "PlanStatus", "PlannerOptions",
     "PlanningError", "ProfileError", "SingularPoseError", "SolverError", "Trajectory",
     "Transitions", "UnreachablePoseError", "VerificationError", "Waypoint", "plan",
 ]

@@ -10,7 +10,7 @@ from kinematics import Mode, Robot
 
 from .errors import SolverError
 from .guess import straight_line
-from .nlp import STROKE_NONE, ChainProblem
+from .nlp import ChainProblem
 from .problem import Limits
 
 
@@ -46,6 +46,14 @@ class SegmentSetup:
     eps_b: float
 
 
+def segment_setup(robot: Robot, mode: Mode, start_pose: np.ndarray, sigma, eps_a: float,
+                  eps_b: float) -> SegmentSetup:
+    """Aspect signs of a segment taken at its start pose (working mode sigma)."""
+    rho0 = robot.ik(mode, start_pose, sigma)
+    fac = robot.det_a_factors(mode, start_pose, rho0)
+    return SegmentSetup(float(np.sign(np.prod(fac))), np.sign(fac), eps_a, eps_b)
+
+
 @dataclass(frozen=True)
 class ChainResult:
     segments: list[SegmentResult]
@@ -54,57 +62,65 @@ class ChainResult:
 
 def solve(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch_guess: list[np.ndarray],
           setups: list[SegmentSetup], limits: Limits, sigma, weight: float,
-          node_poses: list[np.ndarray], warm: list[dict] | None = None) -> ChainResult:
+          node_poses: list[tuple], warm: list[dict] | None = None) -> ChainResult:
     """Solve the chain.
 
     stops: pose (3,) of every stop node (in the mode of its segments, alpha unwrapped);
-    switch_guess: free-coordinate guess of every switch node; node_poses: the pose of every
-    node in the mode of the segment that starts (or, for the goal, ends) there, used for the
-    straight-line guesses; warm: previous segment solutions (same knots) to start from."""
-    opti = problem.opti
-    opti.set_value(problem.vmax, limits.max_velocity)
-    opti.set_value(problem.amax, limits.max_acceleration)
-    opti.set_value(problem.jmax, limits.max_jerk)
-    lo, hi = limits.stroke if limits.stroke is not None else (-STROKE_NONE, STROKE_NONE)
-    opti.set_value(problem.stroke, [lo, hi])
-    opti.set_value(problem.sigma, np.asarray(sigma, float))
-    opti.set_value(problem.weight, weight)
-    for p, value in zip(problem.stop_params, stops):
-        opti.set_value(p, value)
-    for q, value in zip(problem.switch_vars, switch_guess):
-        opti.set_initial(q, value)
+    switch_guess: free-coordinate guess of every switch node; node_poses: per node, its pose
+    in the mode of the segment ending there and of the one starting there (None at the ends),
+    for the straight-line guesses; warm: previous segment solutions (same knots) to start from."""
+    xs, ps = problem.x.slices, problem.p.slices
+    x0 = np.zeros(problem.x.size)
+    lbx = np.full(problem.x.size, -np.inf)
+    ubx = np.full(problem.x.size, np.inf)
+    pv = np.zeros(problem.p.size)
+    pv[ps["vmax"]], pv[ps["amax"]], pv[ps["jmax"]] = limits.max_velocity, limits.max_acceleration, limits.max_jerk
+    pv[ps["sigma"]] = np.asarray(sigma, float)
+    pv[ps["weight"]] = weight
+    for n, value in enumerate(stops):
+        pv[ps[f"stop{n}"]] = value
+    for n, value in enumerate(switch_guess):
+        x0[xs[f"switch{n}"]] = value
     for s, (seg, setup) in enumerate(zip(problem.segments, setups)):
-        opti.set_value(seg.sign_a, setup.sign_a)
-        opti.set_value(seg.sign_f, setup.sign_f)
-        opti.set_value(seg.eps_a, setup.eps_a)
-        opti.set_value(seg.eps_b, setup.eps_b)
+        key = seg.key
+        pv[ps[key + "sign_a"]] = setup.sign_a
+        pv[ps[key + "sign_f"]] = setup.sign_f
+        pv[ps[key + "eps_a"]] = setup.eps_a
+        pv[ps[key + "eps_b"]] = setup.eps_b
         g = warm[s] if warm is not None else straight_line(
             robot, seg.mode, node_poses[s][1], node_poses[s + 1][0], sigma, seg.N, limits)
-        opti.set_initial(seg.X, g["X"].T)
-        opti.set_initial(seg.rho, g["rho"].T)
-        opti.set_initial(seg.v_scaled, np.clip(g["v"] / limits.max_velocity, -1, 1).T)
-        opti.set_initial(seg.a_scaled, np.clip(g["a"] / limits.max_acceleration, -1, 1).T)
-        opti.set_initial(seg.j_scaled, np.clip(g["j"] / limits.max_jerk, -1, 1).T)
-        opti.set_initial(seg.T, g["T"])
-    try:
-        sol = opti.solve()
-    except RuntimeError as exc:
-        stats = opti.stats()
-        raise SolverError(
-            f"IPOPT failed ({stats.get('return_status', exc)}) after "
-            f"{stats.get('iter_count', '?')} iterations"
-        ) from None
-    stats = dict(opti.stats())
+        x0[xs[key + "X"]] = g["X"].ravel()
+        x0[xs[key + "rho"]] = g["rho"].ravel()
+        x0[xs[key + "v"]] = np.clip(g["v"] / limits.max_velocity, -1, 1).ravel()
+        x0[xs[key + "a"]] = np.clip(g["a"] / limits.max_acceleration, -1, 1).ravel()
+        x0[xs[key + "j"]] = np.clip(g["j"] / limits.max_jerk, -1, 1).ravel()
+        x0[xs[key + "T"]] = g["T"]
+        if limits.stroke is not None:
+            lbx[xs[key + "rho"]], ubx[xs[key + "rho"]] = limits.stroke
+        for name in ("v", "a", "j"):
+            lbx[xs[key + name]], ubx[xs[key + name]] = -1.0, 1.0
+        for name in ("v", "a"):  # at rest at both ends
+            sl = xs[key + name]
+            lbx[sl.start:sl.start + 3] = ubx[sl.start:sl.start + 3] = 0.0
+            lbx[sl.stop - 3:sl.stop] = ubx[sl.stop - 3:sl.stop] = 0.0
+        lbx[xs[key + "T"]], ubx[xs[key + "T"]] = 1e-3, 1e3
+    x0 = np.clip(x0, lbx, ubx)
+    lbg, ubg = problem.bounds_g
+    solver = problem.solver()
+    out = solver(x0=x0, p=pv, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
+    stats = solver.stats()
+    if not stats["success"]:
+        raise SolverError(f"IPOPT failed ({stats['return_status']}) after {stats['iter_count']} iterations")
+    xo = np.asarray(out["x"]).ravel()
     segments = []
     for seg in problem.segments:
-        T = float(sol.value(seg.T))
-        t = np.linspace(0.0, T, seg.N + 1)
+        key, N = seg.key, seg.N
+        T = float(xo[xs[key + "T"]][0])
+        part = {name: xo[xs[key + name]].reshape(-1, 3) for name in ("X", "rho", "v", "a", "j")}
         segments.append(SegmentResult(
-            mode=seg.mode, t=t,
-            X=np.atleast_2d(sol.value(seg.X)).T.copy(),
-            rho=np.atleast_2d(sol.value(seg.rho)).T.copy(),
-            v=np.atleast_2d(sol.value(seg.v)).T.copy(),
-            a=np.atleast_2d(sol.value(seg.a)).T.copy(),
-            j=np.atleast_2d(sol.value(seg.j)).T.copy(),
-        ))
-    return ChainResult(segments, {k: stats[k] for k in ("return_status", "iter_count", "t_wall_total", "success") if k in stats})
+            mode=seg.mode, t=np.linspace(0.0, T, N + 1), X=part["X"], rho=part["rho"],
+            v=part["v"] * limits.max_velocity, a=part["a"] * limits.max_acceleration,
+            j=part["j"] * limits.max_jerk))
+    problem._last_x = xo
+    keep = ("return_status", "iter_count", "success", "t_wall_total")
+    return ChainResult(segments, {k: stats[k] for k in keep if k in stats})

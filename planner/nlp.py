@@ -1,4 +1,4 @@
-"""The trajectory-optimisation NLP (CasADi Opti + IPOPT) for a chain of segments.
+"""The trajectory-optimisation NLP (CasADi SX + IPOPT) for a chain of segments.
 
 Problem statement, once per (robot, route signature, knots): each segment s moves the robot
 in one mode from rest to rest on N_s intervals of piecewise-constant jerk with free duration
@@ -10,7 +10,9 @@ where s_A, s_f are the signs at the segment's start (its aspect) and sigma the w
 Segments are joined at nodes: stops (fixed poses, parameters) or switch poses on a transition
 manifold whose free coordinates are decision variables, shared by the two segments.
 Everything that changes between requests (stops, limits, margins, signs, weights) is a
-parameter, so a problem is built once, cached, and warm-started.
+parameter or a variable bound, so a problem is built once, cached, and warm-started.
+Velocity, acceleration and jerk are variables scaled by their limits, so the limits are
+simple bounds (-1, 1) that IPOPT handles without constraint rows.
 """
 
 from __future__ import annotations
@@ -20,17 +22,13 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
-from kinematics import FULL_COORDS, Mode, Robot, manifold, spec
-
-STROKE_NONE = 1e3
-"""Stroke bound used when the request has none (a parameter cannot be infinite)."""
+from kinematics import FULL_COORDS, Mode, Robot, spec
 
 IPOPT_OPTIONS = {
-    "expand": True,
     "print_time": False,
     "ipopt.print_level": 0,
     "ipopt.sb": "yes",
-    "ipopt.max_iter": 400,
+    "ipopt.max_iter": 300,
     "ipopt.tol": 1e-9,
     "ipopt.constr_viol_tol": 1e-10,
     "ipopt.mu_strategy": "adaptive",
@@ -40,155 +38,177 @@ IPOPT_OPTIONS = {
 @dataclass(frozen=True)
 class Signature:
     """What a built problem depends on: modes of the segments, the kind of each inner node
-    ('stop' or 'switch'), knots per segment, and whether a stroke limit is imposed."""
+    ('stop' or 'switch'), knots per segment, and the zero coordinates of each switch node."""
 
     modes: tuple[Mode, ...]
     nodes: tuple[str, ...]  # inner nodes, len = len(modes) - 1
     knots: tuple[int, ...]
-    switch_zero: tuple[tuple[str, ...], ...] = ()  # zero coords of each switch node, in order
+    switch_zero: tuple[tuple[str, ...], ...] = ()
+
+
+class _Packer:
+    """Collects symbols (decision variables or parameters) into one vector."""
+
+    def __init__(self, prefix: str):
+        self.prefix = prefix
+        self.parts: list[ca.SX] = []
+        self.slices: dict[str, slice] = {}
+        self.size = 0
+
+    def new(self, name: str, rows: int, cols: int = 1) -> ca.SX:
+        sym = ca.SX.sym(f"{self.prefix}{name}", rows, cols)
+        self.slices[name] = slice(self.size, self.size + rows * cols)
+        self.size += rows * cols
+        self.parts.append(ca.vec(sym))
+        return sym
+
+    def vector(self) -> ca.SX:
+        return ca.vertcat(*self.parts)
 
 
 @dataclass
 class SegmentVars:
-    """Decision variables of one segment (Opti MX): X, rho, v, a (3, N+1), jerk (3, N), T."""
+    """Symbols of one segment: X, rho, v, a (3, N+1), jerk (3, N), T; `key` names their slots."""
 
     mode: Mode
     N: int
-    X: ca.MX
-    rho: ca.MX
-    v: ca.MX
-    a: ca.MX
-    j: ca.MX
-    T: ca.MX
-    v_scaled: ca.MX = None  # the variables behind v, a, j: v = vmax * v_scaled, ...
-    a_scaled: ca.MX = None
-    j_scaled: ca.MX = None
-    # Parameters of the segment's aspect and margins.
-    sign_a: ca.MX = None
-    sign_f: ca.MX = None
-    eps_a: ca.MX = None
-    eps_b: ca.MX = None
+    key: str
+    X: ca.SX
+    rho: ca.SX
+    v: ca.SX
+    a: ca.SX
+    j: ca.SX
+    T: ca.SX
 
 
 @dataclass
 class ChainProblem:
-    """A built NLP for one `Signature` (see module docstring)."""
+    """A built NLP for one `Signature` (see module docstring); solved by `chain.solve`."""
 
     robot: Robot
     signature: Signature
-    opti: ca.Opti
     segments: list[SegmentVars]
-    stop_params: list[ca.MX]  # (3,) pose parameter of each stop node, in that node's mode
-    switch_vars: list[ca.MX]  # free coordinates of each switch node
+    x: _Packer
+    p: _Packer
+    g: list[ca.SX]
+    lbg: list[np.ndarray]
+    ubg: list[np.ndarray]
+    objective: ca.SX
     switch_free: list[tuple[str, ...]]
-    vmax: ca.MX
-    amax: ca.MX
-    jmax: ca.MX
-    stroke: ca.MX
-    sigma: ca.MX
-    weight: ca.MX
-    objective: ca.MX
-    extra: dict = field(default_factory=dict)
+    extra_cost: ca.SX = field(default_factory=lambda: ca.SX(0.0))
+    _solver: ca.Function | None = None
+    _last_x: np.ndarray | None = None
+
+    def add_constraint(self, expr: ca.SX, lb: float = 0.0, ub: float = np.inf) -> None:
+        """lb <= expr <= ub (element-wise), expr built from this problem's symbols."""
+        expr = ca.vec(ca.SX(expr))
+        self.g.append(expr)
+        self.lbg.append(np.broadcast_to(np.asarray(lb, float), (expr.numel(),)).copy())
+        self.ubg.append(np.broadcast_to(np.asarray(ub, float), (expr.numel(),)).copy())
+        self._solver = None
+
+    def add_cost(self, expr: ca.SX) -> None:
+        """Add a scalar term to the objective."""
+        self.extra_cost = self.extra_cost + expr
+        self._solver = None
+
+    def solver(self) -> ca.Function:
+        if self._solver is None:
+            nlp = {"x": self.x.vector(), "p": self.p.vector(),
+                   "f": self.objective + self.extra_cost, "g": ca.vertcat(*self.g)}
+            self._solver = ca.nlpsol(f"mmpr_{'_'.join(str(int(m)) for m in self.signature.modes)}",
+                                     "ipopt", nlp, dict(IPOPT_OPTIONS))
+        return self._solver
+
+    @property
+    def bounds_g(self) -> tuple[np.ndarray, np.ndarray]:
+        return np.concatenate(self.lbg), np.concatenate(self.ubg)
 
 
-def _node_pose(node_full: list, mode: Mode) -> ca.MX:
-    return ca.vertcat(*[node_full[i] for i in spec(mode).index])
+def _node_pose(full: list, mode: Mode) -> ca.SX:
+    return ca.vertcat(*[full[i] for i in spec(mode).index])
 
 
 def build(robot: Robot, sig: Signature) -> ChainProblem:
-    """Build the NLP of a route signature (not solved; see `solve`)."""
-    opti = ca.Opti()
-    vmax, amax, jmax = (opti.parameter(3) for _ in range(3))
-    stroke = opti.parameter(2)
-    sigma = opti.parameter(3)
-    weight = opti.parameter()
-    segments: list[SegmentVars] = []
-    for mode, N in zip(sig.modes, sig.knots):
-        segments.append(_segment(opti, robot, mode, N, vmax, amax, jmax, stroke, sigma))
+    """Build the NLP of a route signature (not solved; see `chain.solve`)."""
+    x, p = _Packer("x_"), _Packer("p_")
+    g: list[ca.SX] = []
+    lbg: list[np.ndarray] = []
+    ubg: list[np.ndarray] = []
 
-    # Nodes: 0 = start stop, inner nodes, last = goal stop.
-    stop_params: list[ca.MX] = []
-    switch_vars: list[ca.MX] = []
+    def constrain(expr, lb, ub):
+        expr = ca.vec(expr)
+        g.append(expr)
+        lbg.append(np.full(expr.numel(), lb))
+        ubg.append(np.full(expr.numel(), ub))
+
+    vmax, amax, jmax = p.new("vmax", 3), p.new("amax", 3), p.new("jmax", 3)
+    sigma = p.new("sigma", 3)
+    weight = p.new("weight", 1)
+    segments = []
+    for s, (mode, N) in enumerate(zip(sig.modes, sig.knots)):
+        segments.append(_segment(robot, mode, N, f"s{s}_", x, p, constrain, vmax, amax, jmax, sigma))
+
     switch_free: list[tuple[str, ...]] = []
     kinds = ("stop", *sig.nodes, "stop")
     zero_iter = iter(sig.switch_zero)
+    n_stop = 0
     for n, kind in enumerate(kinds):
         before = segments[n - 1] if n > 0 else None
         after = segments[n] if n < len(segments) else None
         if kind == "stop":
-            p = opti.parameter(3)
-            stop_params.append(p)
+            pose = p.new(f"stop{n_stop}", 3)
+            n_stop += 1
             if before is not None:
-                opti.subject_to(before.X[:, -1] == p)
+                constrain(before.X[:, -1] - pose, 0.0, 0.0)
             if after is not None:
-                opti.subject_to(after.X[:, 0] == p)
+                constrain(after.X[:, 0] - pose, 0.0, 0.0)
         else:
             zero = next(zero_iter)
             free = tuple(c for c in FULL_COORDS if c not in zero)
-            q = opti.variable(len(free))
-            switch_vars.append(q)
+            q = x.new(f"switch{len(switch_free)}", len(free))
             switch_free.append(free)
-            full = [ca.MX(0.0)] * len(FULL_COORDS)
+            full = [ca.SX(0.0)] * len(FULL_COORDS)
             for i, c in enumerate(free):
                 full[FULL_COORDS.index(c)] = q[i]
-            opti.subject_to(before.X[:, -1] == _node_pose(full, before.mode))
-            opti.subject_to(after.X[:, 0] == _node_pose(full, after.mode))
+            constrain(before.X[:, -1] - _node_pose(full, before.mode), 0.0, 0.0)
+            constrain(after.X[:, 0] - _node_pose(full, after.mode), 0.0, 0.0)
 
     total_time = sum(s.T for s in segments)
-    smooth = sum(s.T / s.N * ca.sumsqr(s.j) / 3.0 for s in segments)
+    smooth = sum(s.T / s.N * ca.sumsqr(s.j / ca.repmat(jmax, 1, s.N)) / 3.0 for s in segments)
     objective = total_time + weight * smooth
-    opti.minimize(objective)
-    opti.solver("ipopt", dict(IPOPT_OPTIONS))
-    return ChainProblem(robot, sig, opti, segments, stop_params, switch_vars, switch_free,
-                        vmax, amax, jmax, stroke, sigma, weight, objective)
+    return ChainProblem(robot, sig, segments, x, p, g, lbg, ubg, objective, switch_free)
 
 
-def _segment(opti: ca.Opti, robot: Robot, mode: Mode, N: int, vmax, amax, jmax, stroke,
-             sigma) -> SegmentVars:
+def _segment(robot: Robot, mode: Mode, N: int, key: str, x: _Packer, p: _Packer, constrain,
+             vmax, amax, jmax, sigma) -> SegmentVars:
     model = robot.model(mode)
     k = model.n_det_a_factors
-    X = opti.variable(3, N + 1)
-    rho = opti.variable(3, N + 1)
-    # Velocity, acceleration and jerk are scaled by their limits: variables of order 1.
-    vs = opti.variable(3, N + 1)
-    as_ = opti.variable(3, N + 1)
-    js = opti.variable(3, N)
-    T = opti.variable()
+    X = x.new(key + "X", 3, N + 1)
+    rho = x.new(key + "rho", 3, N + 1)
+    vs = x.new(key + "v", 3, N + 1)  # scaled by vmax: bounds (-1, 1)
+    as_ = x.new(key + "a", 3, N + 1)
+    js = x.new(key + "j", 3, N)
+    T = x.new(key + "T", 1)
     V = vs * ca.repmat(vmax, 1, N + 1)
     A = as_ * ca.repmat(amax, 1, N + 1)
     J = js * ca.repmat(jmax, 1, N)
     h = T / N
-    p1 = rho[:, :-1] + h * V[:, :-1] + h**2 / 2 * A[:, :-1] + h**3 / 6 * J
-    v1 = V[:, :-1] + h * A[:, :-1] + h**2 / 2 * J
-    a1 = A[:, :-1] + h * J
-    opti.subject_to(rho[:, 1:] == p1)
-    opti.subject_to(vs[:, 1:] * ca.repmat(vmax, 1, N) == v1)
-    opti.subject_to(as_[:, 1:] * ca.repmat(amax, 1, N) == a1)
-    # Rest at both ends.
-    opti.subject_to(vs[:, 0] == 0)
-    opti.subject_to(as_[:, 0] == 0)
-    opti.subject_to(vs[:, -1] == 0)
-    opti.subject_to(as_[:, -1] == 0)
-    opti.subject_to(opti.bounded(-1, vs, 1))
-    opti.subject_to(opti.bounded(-1, as_, 1))
-    opti.subject_to(opti.bounded(-1, js, 1))
-    opti.subject_to(opti.bounded(stroke[0], ca.vec(rho), stroke[1]))
-    opti.subject_to(opti.bounded(1e-3, T, 1e3))
+    constrain(rho[:, 1:] - (rho[:, :-1] + h * V[:, :-1] + h**2 / 2 * A[:, :-1] + h**3 / 6 * J), 0.0, 0.0)
+    constrain(V[:, 1:] - (V[:, :-1] + h * A[:, :-1] + h**2 / 2 * J), 0.0, 0.0)
+    constrain(A[:, 1:] - (A[:, :-1] + h * J), 0.0, 0.0)
 
     fn = model.functions
-    F = fn["F"].map(N + 1)(X, rho)
-    opti.subject_to(ca.vec(F) == 0)
-    sign_a = opti.parameter()
-    sign_f = opti.parameter(k)
-    eps_a = opti.parameter()
-    eps_b = opti.parameter()
+    constrain(fn["F"].map(N + 1)(X, rho), 0.0, 0.0)
+    sign_a, sign_f = p.new(key + "sign_a", 1), p.new(key + "sign_f", k)
+    eps_a, eps_b = p.new(key + "eps_a", 1), p.new(key + "eps_b", 1)
     det_a = fn["det_a"].map(N + 1)(X, rho)
     det_b = fn["det_b"].map(N + 1)(X, rho)
-    fa = fn["det_a_factors"].map(N + 1)(X, rho)
     fb = fn["det_b_factors"].map(N + 1)(X, rho)
-    opti.subject_to(sign_a * det_a >= eps_a)
+    constrain(sign_a * det_a - eps_a, 0.0, np.inf)
     if k > 1:
-        opti.subject_to(ca.vec(ca.repmat(sign_f, 1, N + 1) * fa) >= 0)
-    opti.subject_to(ca.vec(ca.repmat(sigma, 1, N + 1) * fb) >= 0)
-    opti.subject_to(sigma[0] * sigma[1] * sigma[2] * det_b >= eps_b)
-    return SegmentVars(mode, N, X, rho, V, A, J, T, vs, as_, js, sign_a, sign_f, eps_a, eps_b)
+        fa = fn["det_a_factors"].map(N + 1)(X, rho)
+        constrain(ca.repmat(sign_f, 1, N + 1) * fa, 0.0, np.inf)
+    constrain(ca.repmat(sigma, 1, N + 1) * fb, 0.0, np.inf)
+    constrain(sigma[0] * sigma[1] * sigma[2] * det_b - eps_b, 0.0, np.inf)
+    return SegmentVars(mode, N, key, X, rho, V, A, J, T)

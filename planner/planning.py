@@ -13,7 +13,7 @@ import numpy as np
 from kinematics import FULL_COORDS, Mode, Robot, UnreachableError, wrap
 
 from . import jerk_profile
-from .chain import SegmentResult, SegmentSetup, solve
+from .chain import SegmentResult, segment_setup, solve
 from .errors import (NoRouteError, PlanningError, SingularPoseError, SolverError,
                      UnreachablePoseError, VerificationError)
 from .nlp import ChainProblem, Signature, build
@@ -278,10 +278,8 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
             start_pose = _node_pose(robot, nodes[s], m, stop_pose.get(s))
             end_pose = _node_pose(robot, nodes[s + 1], m, stop_pose.get(s + 1))
             node_poses.append((start_pose, end_pose))
-            rho0 = robot.ik(m, start_pose, sigma)
-            fac = robot.det_a_factors(m, start_pose, rho0)
-            setups.append(SegmentSetup(float(np.sign(np.prod(fac))), np.sign(fac),
-                                       req.margins.det_a[m] * inflate, req.margins.det_b[m] * inflate))
+            setups.append(segment_setup(robot, m, start_pose, sigma, req.margins.det_a[m] * inflate,
+                                        req.margins.det_b[m] * inflate))
         # node_poses for the guess: pose of node s in the mode of the segment starting there.
         guess_nodes = [(None, node_poses[0][0])] + [
             (node_poses[s][1], node_poses[s + 1][0] if s + 1 < len(seg_modes) else None)

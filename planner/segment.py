@@ -1,0 +1,93 @@
+"""`SegmentProblem`: one segment's NLP as a library, for use inside other planners.
+
+Build it, add constraints or costs on its symbols with CasADi (`problem.X`, `problem.rho`,
+`problem.v`, `problem.a`, `problem.j`, `problem.T`: SX matrices), solve, read the result; the
+result carries the dense check of mmpr's own constraints (your added ones are yours to check).
+
+    seg = SegmentProblem(Robot(), mode=2, knots=40)
+    X = seg.X                                      # (3, N+1) platform poses (SX)
+    seg.add_constraint((X[0, :] - 0.0)**2 + (X[1, :] - 0.12)**2, lb=0.05**2)   # an obstacle
+    sol = seg.solve(start=[0.1, 0, 0.2], goal=[-0.1, 0.3, -0.3], limits=Limits(1, 5, 50))
+    sol.T, sol.X, sol.rho, sol.check.ok
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from kinematics import Mode, Robot, as_mode, wrap
+
+from .chain import SegmentResult, segment_setup, solve
+from .errors import SingularPoseError
+from .nlp import Signature, build
+from .planning import OBJECTIVE_WEIGHT, PlannerOptions, _check_stop
+from .problem import Limits, Margins, PlanRequest, Waypoint
+from .verify import SegmentCheck, check_segment
+
+
+@dataclass(frozen=True)
+class SegmentSolution(SegmentResult):
+    """A solved segment (see `SegmentResult`) with its dense check and IPOPT statistics."""
+
+    check: SegmentCheck = None
+    stats: dict = None
+
+
+class SegmentProblem:
+    """Rest-to-rest motion in one mode and working mode on `knots` intervals."""
+
+    def __init__(self, robot: Robot, mode: int | Mode, knots: int = 40,
+                 options: PlannerOptions = PlannerOptions()):
+        if int(knots) < 2:
+            raise ValueError(f"knots: need at least 2, got {knots}")
+        self.robot = robot
+        self.mode = as_mode(mode)
+        self.options = options
+        self._chain = build(robot, Signature((self.mode,), (), (int(knots),)))
+        seg = self._chain.segments[0]
+        self.X, self.rho, self.v, self.a, self.j, self.T = seg.X, seg.rho, seg.v, seg.a, seg.j, seg.T
+
+    @property
+    def knots(self) -> int:
+        return self._chain.segments[0].N
+
+    def add_constraint(self, expr: ca.SX, lb=0.0, ub=np.inf) -> None:
+        """Impose lb <= expr <= ub element-wise; expr is built from X, rho, v, a, j, T."""
+        self._chain.add_constraint(expr, lb, ub)
+
+    def add_cost(self, expr: ca.SX) -> None:
+        """Add a scalar cost (built from this problem's symbols) to the objective."""
+        self._chain.add_cost(expr)
+
+    def solve(self, start, goal, limits: Limits, working_mode=(1, 1, 1),
+              margins: Margins = Margins(), objective: str = "time") -> SegmentSolution:
+        """Solve from `start` to `goal` (mode poses (3,), at rest). The goal's alpha is reached
+        the short way round; give goal alpha +- 2 pi to go the other way."""
+        req = PlanRequest(Waypoint(self.mode, start), Waypoint(self.mode, goal), limits,
+                          working_mode=working_mode, margins=margins, objective=objective)
+        for name, wp in (("start", req.start), ("goal", req.goal)):
+            _check_stop(self.robot, req, name, wp)
+        sigma = np.asarray(req.working_mode, float)
+        x0, x1 = req.start.pose, req.goal.pose.copy()
+        ai = self.robot.model(self.mode).spec.angle_index
+        if ai is not None and abs(x1[ai] - x0[ai]) <= np.pi:
+            x1[ai] = x0[ai] + wrap(x1[ai] - x0[ai])
+        inflate = self.options.margin_inflation
+        ea, eb = margins.det_a[self.mode], margins.det_b[self.mode]
+        setup = segment_setup(self.robot, self.mode, x0, sigma, ea * inflate, eb * inflate)
+        end = segment_setup(self.robot, self.mode, x1, sigma, ea, eb)
+        if not np.array_equal(setup.sign_f, end.sign_f):
+            raise SingularPoseError(
+                f"goal is in another aspect (det A factor signs {end.sign_f.astype(int).tolist()} vs "
+                f"{setup.sign_f.astype(int).tolist()}): no motion inside mode {int(self.mode)} joins them")
+        res = solve(self._chain, self.robot, [x0, x1], [], [setup], limits.scaled(self.options.limit_factor),
+                    sigma, OBJECTIVE_WEIGHT[objective], [(None, x0), (x1, None)])
+        seg = res.segments[0]
+        check = check_segment(self.robot, self.mode, seg.t, seg.X, seg.rho, seg.v, seg.a, seg.j, sigma,
+                              setup.sign_a, setup.sign_f, ea, eb, limits, x0, x1,
+                              self.options.samples_per_interval)
+        return SegmentSolution(seg.mode, seg.t, seg.X, seg.rho, seg.v, seg.a, seg.j, check=check,
+                               stats=res.stats)
