@@ -4,6 +4,12 @@ The SX Function's instruction list is translated, once, into a Python function w
 instruction is one numpy operation on whole arrays. Numpy therefore evaluates the very
 expression graph CasADi differentiates, with any leading batch shape: inputs of shape
 (..., n_in) give outputs of shape (..., *out_shape).
+
+Speed: the batch is evaluated in chunks of `CHUNK` entries so that the temporaries stay in
+cache; CasADi's register allocation is kept (an instruction whose output register held a
+temporary array writes into it with `out=`, so a chunk allocates only a few arrays);
+constant sub-expressions are folded at translation time; floating-point warnings are
+silenced once per call (NaN results, e.g. sqrt of a negative, are the caller's business).
 """
 
 from __future__ import annotations
@@ -55,6 +61,94 @@ _UNARY = {
 }
 
 
+CHUNK = 4096
+"""Batch entries evaluated per pass over the instruction list."""
+
+# ufuncs for the operations that can write into an existing array (out=)
+_UFUNC_BINARY = {
+    ca.OP_ADD: "np.add", ca.OP_SUB: "np.subtract", ca.OP_MUL: "np.multiply",
+    ca.OP_DIV: "np.divide", ca.OP_POW: "np.power", ca.OP_CONSTPOW: "np.power",
+    ca.OP_ATAN2: "np.arctan2", ca.OP_FMIN: "np.minimum", ca.OP_FMAX: "np.maximum",
+    ca.OP_COPYSIGN: "np.copysign",
+}
+_UFUNC_UNARY = {
+    ca.OP_NEG: "np.negative", ca.OP_SQ: "np.square", ca.OP_SQRT: "np.sqrt", ca.OP_EXP: "np.exp",
+    ca.OP_LOG: "np.log", ca.OP_SIN: "np.sin", ca.OP_COS: "np.cos", ca.OP_TAN: "np.tan",
+    ca.OP_ASIN: "np.arcsin", ca.OP_ACOS: "np.arccos", ca.OP_ATAN: "np.arctan",
+    ca.OP_FABS: "np.abs", ca.OP_SIGN: "np.sign", ca.OP_FLOOR: "np.floor", ca.OP_CEIL: "np.ceil",
+    ca.OP_SINH: "np.sinh", ca.OP_COSH: "np.cosh", ca.OP_TANH: "np.tanh",
+}
+
+
+def _translate(fun: ca.Function) -> list[str]:
+    """Body lines evaluating `fun` on one chunk: inputs `c{i}_{k}` (arrays of the chunk's
+    length, or views), outputs written to `o{j}[:, nz]`."""
+    lines: list[str] = []
+    # kind of each register: "const" (a python float known here), "view" (an input column or
+    # an alias), "own" (a temporary array this chunk allocated: may be overwritten)
+    kind: dict[int, str] = {}
+    value: dict[int, float] = {}
+    out_nz = [fun.sparsity_out(k).find() for k in range(fun.n_out())]
+
+    def ref(r: int) -> str:
+        return repr(value[r]) if kind[r] == "const" else f"w{r}"
+
+    for k in range(fun.n_instructions()):
+        op = fun.instruction_id(k)
+        i_in = fun.instruction_input(k)
+        i_out = fun.instruction_output(k)
+        if op == ca.OP_INPUT:
+            r = i_out[0]
+            lines.append(f"w{r} = c{i_in[0]}_{fun.sparsity_in(i_in[0]).find()[i_in[1]]}")
+            kind[r] = "view"
+            continue
+        if op == ca.OP_OUTPUT:
+            r = i_in[0]
+            lines.append(f"o{i_out[0]}[lo:hi, {out_nz[i_out[0]][i_out[1]]}] = {ref(r)}")
+            continue
+        r = i_out[0]
+        if op == ca.OP_CONST:
+            kind[r], value[r] = "const", float(fun.instruction_constant(k))
+            continue
+        args = [i_in[0]] if (op in _UNARY or op in _UFUNC_UNARY) else [i_in[0], i_in[1]]
+        if all(kind[a] == "const" for a in args):  # fold constants now
+            env = {f"w{a}": value[a] for a in args}
+            tmpl = _UNARY.get(op) or _BINARY.get(op)
+            if tmpl is None:
+                raise NotImplementedError(f"CasADi operation {op} has no numpy translation")
+            expr = tmpl.format(*[f"w{a}" for a in args])
+            with np.errstate(all="ignore"):
+                kind[r], value[r] = "const", float(eval(expr, {"np": np}, env))  # noqa: S307
+            continue
+        if op == ca.OP_ASSIGN:
+            a = args[0]
+            lines.append(f"w{r} = w{a}")
+            kind[r] = "view"
+            if kind[a] == "own":
+                kind[a] = "view"  # now shared: neither may be written into
+            continue
+        # the output register's old array (if it is a temporary) is dead: write into it
+        target = r if kind.get(r) == "own" else None
+        operands = [ref(a) for a in args]
+        if op == ca.OP_TWICE:
+            ufunc, operands = "np.multiply", [operands[0], "2.0"]
+        elif op == ca.OP_INV:
+            ufunc, operands = "np.divide", ["1.0", operands[0]]
+        else:
+            ufunc = _UFUNC_BINARY.get(op) or _UFUNC_UNARY.get(op)
+        if ufunc is not None:
+            out = f", out=w{r}" if target is not None else ""
+            lines.append(f"w{r} = {ufunc}({', '.join(operands)}{out})")
+        elif op in _BINARY:
+            lines.append(f"w{r} = " + _BINARY[op].format(*operands))
+        elif op in _UNARY:
+            lines.append(f"w{r} = " + _UNARY[op].format(*operands))
+        else:
+            raise NotImplementedError(f"CasADi operation {op} has no numpy translation")
+        kind[r] = "own"
+    return lines
+
+
 def to_numpy(fun: ca.Function) -> Callable[..., tuple[np.ndarray, ...]]:
     """Translate an SX Function with dense vector inputs into a batched numpy function.
 
@@ -64,45 +158,48 @@ def to_numpy(fun: ca.Function) -> Callable[..., tuple[np.ndarray, ...]]:
     """
     if not fun.is_a("SXFunction"):
         raise TypeError("to_numpy needs an SX Function")
-    n_out = fun.n_out()
-    lines = [f"def _f({', '.join(f'in{i}' for i in range(fun.n_in()))}):"]
-    lines.append(
-        "    _shape = np.broadcast_shapes("
-        + "".join(f"np.shape(in{i})[:-1], " for i in range(fun.n_in()))
-        + ")"
-    )
-    lines.append("    _zero = np.zeros(_shape)")
-    out_sizes = [fun.sparsity_out(k).numel() for k in range(n_out)]
-    for k in range(n_out):
-        lines.append(f"    out{k} = [_zero] * {out_sizes[k]}")
-    out_nz = [fun.sparsity_out(k).find() for k in range(n_out)]
-    for k in range(fun.n_instructions()):
-        op = fun.instruction_id(k)
-        i_in = fun.instruction_input(k)
-        i_out = fun.instruction_output(k)
-        if op == ca.OP_INPUT:
-            lines.append(f"    w{i_out[0]} = in{i_in[0]}[..., {fun.sparsity_in(i_in[0]).find()[i_in[1]]}]")
-        elif op == ca.OP_OUTPUT:
-            lines.append(f"    out{i_out[0]}[{out_nz[i_out[0]][i_out[1]]}] = _zero + w{i_in[0]}")
-        elif op == ca.OP_CONST:
-            lines.append(f"    w{i_out[0]} = {float(fun.instruction_constant(k))!r}")
-        elif op in _BINARY:
-            lines.append(f"    w{i_out[0]} = " + _BINARY[op].format(f"w{i_in[0]}", f"w{i_in[1]}"))
-        elif op in _UNARY:
-            lines.append(f"    w{i_out[0]} = " + _UNARY[op].format(f"w{i_in[0]}"))
-        else:
-            raise NotImplementedError(f"CasADi operation {op} has no numpy translation")
-    rets = []
-    for k in range(n_out):
-        sp = fun.sparsity_out(k)
-        rows, cols = sp.size1(), sp.size2()
-        # CasADi stores column-major: element (r, c) is at index r + c*rows.
-        if cols == 1:
-            expr = f"np.stack(out{k}, axis=-1)" if rows > 1 else f"out{k}[0]"
-        else:
-            expr = f"np.stack(out{k}, axis=-1).reshape(_shape + ({cols}, {rows})).swapaxes(-1, -2)"
-        rets.append(expr)
-    lines.append("    return (" + "".join(f"{r}, " for r in rets) + ")")
+    n_in, n_out = fun.n_in(), fun.n_out()
+    sizes_in = [fun.sparsity_in(i).numel() for i in range(n_in)]
+    body = _translate(fun)
+    args = ", ".join(f"in{i}" for i in range(n_in))
+    outs = ", ".join(f"o{j}" for j in range(n_out))
+    lines = [f"def _chunk({args}, {outs}, lo, hi):"]
+    for i in range(n_in):
+        for k in range(sizes_in[i]):
+            lines.append(f"    c{i}_{k} = in{i}[lo:hi, {k}]")
+    lines += ["    " + line for line in body] or ["    pass"]
     namespace: dict = {"np": np}
     exec(compile("\n".join(lines), f"<numpy:{fun.name()}>", "exec"), namespace)  # noqa: S102
-    return namespace["_f"]
+    chunk = namespace["_chunk"]
+    out_shapes = [(fun.sparsity_out(j).size1(), fun.sparsity_out(j).size2()) for j in range(n_out)]
+    out_sizes = [rows * cols for rows, cols in out_shapes]
+    dense = [fun.sparsity_out(j).nnz() == out_sizes[j] for j in range(n_out)]
+
+    def evaluate(*inputs):
+        if len(inputs) != n_in:
+            raise TypeError(f"{fun.name()}: expected {n_in} inputs, got {len(inputs)}")
+        arrays = [np.asarray(v, dtype=float) for v in inputs]
+        shape = np.broadcast_shapes(*[a.shape[:-1] for a in arrays])
+        n = int(np.prod(shape, dtype=np.int64))
+        flat = []
+        for a, size in zip(arrays, sizes_in):
+            if a.shape[-1:] != (size,):
+                raise ValueError(f"{fun.name()}: input of shape {a.shape}, expected (..., {size})")
+            if a.shape[:-1] != shape:
+                a = np.broadcast_to(a, shape + (size,))
+            flat.append(a.reshape(n, size) if a.ndim != 2 else a)
+        results = [np.empty((n, size)) if d else np.zeros((n, size)) for size, d in zip(out_sizes, dense)]
+        with np.errstate(all="ignore"):
+            for lo in range(0, n, CHUNK):
+                chunk(*flat, *results, lo, min(lo + CHUNK, n))
+        rets = []
+        for res, (rows, cols) in zip(results, out_shapes):
+            if cols == 1:
+                rets.append(res.reshape(shape + (rows,)) if rows > 1 else res.reshape(shape))
+            else:  # CasADi stores column-major: element (r, c) is at index r + c * rows
+                rets.append(res.reshape(shape + (cols, rows)).swapaxes(-1, -2))
+        return tuple(rets)
+
+    evaluate.__name__ = f"numpy_{fun.name()}"
+    evaluate.source = "\n".join(lines)  # type: ignore[attr-defined]
+    return evaluate

@@ -138,17 +138,20 @@ def build_mode_model(geometry: Geometry, mode: Mode) -> ModeModel:
 
     # Inverse kinematics: F_i is a quadratic a rho_i^2 + b rho_i + c (B_i moves along a line),
     # so rho_i = (-b + sigma_i sqrt(b^2 - 4ac)) / 2a, and dF_i/drho_i = sigma_i sqrt(disc):
-    # the working-mode sign is the sign of B_ii by construction.
+    # the working-mode sign is the sign of B_ii by construction. Evaluated in vertex form,
+    # rho_v = -b / 2a and b^2 - 4ac = -4a F_i(rho_v): F_i at the vertex is |B_i - C_i|^2 - l^2
+    # with no y-component left, so there is no cancellation between b^2 and 4ac (which are
+    # ~ 4 y^2 far up the guides) and fewer operations.
     zero = ca.SX.zeros(3)
     rho_solution, discriminant = [], []
     for i in range(3):
         Fi = F[i]
         a = 0.5 * ca.substitute(ca.hessian(Fi, rho[i])[0], rho, zero)
         b = ca.substitute(ca.gradient(Fi, rho[i]), rho, zero)
-        c = ca.substitute(Fi, rho, zero)
-        disc = b * b - 4.0 * a * c
+        vertex = -b / (2.0 * a)
+        disc = -4.0 * a * ca.substitute(Fi, rho[i], vertex)
         discriminant.append(disc)
-        rho_solution.append((-b + sigma[i] * ca.sqrt(disc)) / (2.0 * a))
+        rho_solution.append(vertex + sigma[i] * ca.sqrt(disc) / (2.0 * a))
     model.add("ik", [X, sigma], [ca.vertcat(*rho_solution)], ["X", "sigma"], ["rho"])
     model.add("ik_discriminant", [X], [ca.vertcat(*discriminant)], ["X"], ["disc"])
 
