@@ -35,6 +35,10 @@ IPOPT_OPTIONS = {
 }
 
 
+MAX_ANGLE_STEP = np.pi / 4
+"""Largest change of alpha between two knots, rad."""
+
+
 @dataclass(frozen=True)
 class Signature:
     """What a built problem depends on: modes of the segments, the kind of each inner node
@@ -198,6 +202,11 @@ def _segment(robot: Robot, mode: Mode, N: int, key: str, x: _Packer, p: _Packer,
     constrain(V[:, 1:] - (V[:, :-1] + h * A[:, :-1] + h**2 / 2 * J), 0.0, 0.0)
     constrain(A[:, 1:] - (A[:, :-1] + h * J), 0.0, 0.0)
 
+    ai = model.spec.angle_index
+    if ai is not None:
+        # F is 2 pi-periodic in alpha: without this, alpha could jump by 2 pi between knots
+        # and the chosen way round (short or long) would mean nothing.
+        constrain(X[ai, 1:] - X[ai, :-1], -MAX_ANGLE_STEP, MAX_ANGLE_STEP)
     fn = model.functions
     constrain(fn["F"].map(N + 1)(X, rho), 0.0, 0.0)
     sign_a, sign_f = p.new(key + "sign_a", 1), p.new(key + "sign_f", k)

@@ -10,7 +10,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from kinematics import FULL_COORDS, Mode, Robot, UnreachableError, wrap
+from kinematics import FULL_COORDS, HOME_COORDS, Mode, Robot, UnreachableError, manifold, wrap
 
 from . import jerk_profile
 from .chain import SegmentResult, segment_setup, solve
@@ -52,7 +52,12 @@ class Node:
 
     kind: str  # "stop" | "switch"
     full: np.ndarray
-    modes: tuple[Mode, Mode | None]  # mode before and after (None at the ends)
+    modes: tuple[Mode | None, Mode | None]  # mode before and after (None at the ends)
+    zero: tuple[str, ...] = ()  # switch: full-pose coordinates held at 0 (the rest are free)
+
+    @property
+    def free(self) -> tuple[str, ...]:
+        return tuple(c for c in FULL_COORDS if c not in self.zero)
 
 
 @dataclass
@@ -249,7 +254,8 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
                 sw = route.switches[k]
                 full = sw.full.copy()
                 full[1] = 0.5 * (stop_full[i][1] + stop_full[i + 1][1])
-                nodes.append(Node("switch", full, (sw.a, sw.b)))
+                zero = HOME_COORDS if req.transitions.policy == "home" else manifold(sw.a, sw.b).zero
+                nodes.append(Node("switch", full, (sw.a, sw.b), zero))
         nodes.append(Node("stop", stop_full[i + 1], (req.stops[i + 1].mode, None)))
     # Unwrap the angle of each stop relative to the node before it (in the same mode).
     stop_idx = [k for k, n in enumerate(nodes) if n.kind == "stop"]
@@ -263,7 +269,7 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
             pose[ai] = prev[ai] + wrap(pose[ai] - prev[ai]) + 2 * np.pi * flips[s_i] * (
                 -np.sign(wrap(pose[ai] - prev[ai])) or 1.0)
         stop_pose[k] = pose
-    switch_zero = tuple(tuple(c for c in FULL_COORDS if c not in _free(n)) for n in nodes if n.kind == "switch")
+    switch_zero = tuple(n.zero for n in nodes if n.kind == "switch")
     kinds = tuple(n.kind for n in nodes[1:-1])
     last: Exception | None = None
     knots = options.knots
@@ -285,7 +291,7 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
             (node_poses[s][1], node_poses[s + 1][0] if s + 1 < len(seg_modes) else None)
             for s in range(len(seg_modes))]
         stops = [stop_pose[k] for k in stop_idx]
-        switch_guess = [n.full[[FULL_COORDS.index(c) for c in _free(n)]] for n in nodes if n.kind == "switch"]
+        switch_guess = [n.full[[FULL_COORDS.index(c) for c in n.free]] for n in nodes if n.kind == "switch"]
         try:
             res = solve(problem, robot, stops, switch_guess, setups, req.limits.scaled(lf), sigma,
                         OBJECTIVE_WEIGHT[req.objective], guess_nodes)
@@ -322,23 +328,15 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
 
 def _check_switch(robot: Robot, node: Node, before: SegmentResult, after: SegmentResult) -> list[str]:
     """A switch happens on the manifold, with the same platform pose and rho on both sides."""
-    from kinematics import manifold
-
     fa, fb = robot.to_full(before.mode, before.X[-1]), robot.to_full(after.mode, after.X[0])
     out = []
-    m = manifold(*node.modes)
-    if not (m.contains(fa, 1e-8) and m.contains(fb, 1e-8)):
-        out.append(f"switch {int(before.mode)}->{int(after.mode)} is off its manifold by {float(max(m.distance(fa), m.distance(fb))):.3g}")
+    idx = [FULL_COORDS.index(c) for c in node.zero]
+    off = float(max(np.abs(fa[idx]).max(), np.abs(fb[idx]).max()))
+    if off > 1e-8 or not manifold(*node.modes).contains(fa, 1e-8):
+        out.append(f"switch {int(before.mode)}->{int(after.mode)} is off its manifold by {off:.3g}")
     if np.abs(fa - fb).max() > 1e-8 or np.abs(before.rho[-1] - after.rho[0]).max() > 1e-8:
         out.append(f"switch {int(before.mode)}->{int(after.mode)}: pose or rho differs across the switch")
     return out
-
-
-def _free(node: Node) -> tuple[str, ...]:
-    from kinematics import manifold
-
-    a, b = node.modes
-    return manifold(a, b).free
 
 
 def _node_pose(robot: Robot, node: Node, mode: Mode, stop_pose: np.ndarray | None) -> np.ndarray:
@@ -350,5 +348,6 @@ def _node_pose(robot: Robot, node: Node, mode: Mode, stop_pose: np.ndarray | Non
 def _final_nodes(robot: Robot, nodes: list[Node], segments: list[SegmentResult]) -> list[Node]:
     out = [Node(nodes[0].kind, robot.to_full(segments[0].mode, segments[0].X[0]), nodes[0].modes)]
     for s, seg in enumerate(segments):
-        out.append(Node(nodes[s + 1].kind, robot.to_full(seg.mode, seg.X[-1]), nodes[s + 1].modes))
+        n = nodes[s + 1]
+        out.append(Node(n.kind, robot.to_full(seg.mode, seg.X[-1]), n.modes, n.zero))
     return out

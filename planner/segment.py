@@ -21,7 +21,7 @@ import numpy as np
 from kinematics import Mode, Robot, as_mode, wrap
 
 from .chain import SegmentResult, segment_setup, solve
-from .errors import SingularPoseError
+from .errors import NoRouteError
 from .nlp import Signature, build
 from .planning import OBJECTIVE_WEIGHT, PlannerOptions, _check_stop
 from .problem import Limits, Margins, PlanRequest, Waypoint
@@ -80,7 +80,7 @@ class SegmentProblem:
         setup = segment_setup(self.robot, self.mode, x0, sigma, ea * inflate, eb * inflate)
         end = segment_setup(self.robot, self.mode, x1, sigma, ea, eb)
         if not np.array_equal(setup.sign_f, end.sign_f):
-            raise SingularPoseError(
+            raise NoRouteError(
                 f"goal is in another aspect (det A factor signs {end.sign_f.astype(int).tolist()} vs "
                 f"{setup.sign_f.astype(int).tolist()}): no motion inside mode {int(self.mode)} joins them")
         res = solve(self._chain, self.robot, [x0, x1], [], [setup], limits.scaled(self.options.limit_factor),
