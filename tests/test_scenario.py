@@ -1,0 +1,219 @@
+"""Scenario schema: parsing, defaults, margins semantics, request building, shipped files."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from kinematics import Mode, Robot
+from planner.problem import DEFAULT_DET_A_MARGIN, DEFAULT_DET_B_MARGIN, PlanRequest
+from planner.scenario import Scenario, ScenarioError, format_loc, load_yaml
+from test_cli_helpers import SCENARIOS, VALID_YAML
+
+SHIPPED = sorted(SCENARIOS.glob("*.yaml"))
+INFEASIBLE = sorted((SCENARIOS / "infeasible").glob("*.yaml"))
+
+
+def issues(text: str) -> list[tuple[str, str]]:
+    with pytest.raises(ScenarioError) as info:
+        Scenario.from_text(text, "x.yaml")
+    return list(info.value.issues)
+
+
+def test_minimal_scenario_gets_documented_defaults():
+    s = Scenario.from_text(VALID_YAML)
+    robot, req = s.to_request()
+    assert robot == Robot()
+    assert isinstance(req, PlanRequest)
+    assert req.working_mode == (1, 1, 1)
+    assert req.transitions.policy == "home" and req.transitions.dwell == 0.5
+    assert req.objective == "time"
+    assert s.output.dt == 0.001
+    assert req.margins.det_a == DEFAULT_DET_A_MARGIN
+    assert req.margins.det_b == DEFAULT_DET_B_MARGIN
+    assert req.waypoints == ()
+    np.testing.assert_array_equal(req.limits.max_velocity, [1.0, 1.0, 1.0])
+    assert req.limits.stroke is None
+
+
+def test_pose_values_in_the_modes_coordinate_order():
+    text = VALID_YAML.replace("{mode: 1, pose: {x: 0.1, y: 0.1, z: 0.05}}",
+                              "{mode: 4, pose: {alpha: -0.1, z: 0.2, y: 0.3}}")
+    _, req = Scenario.from_text(text).to_request()
+    assert req.goal.mode == Mode.PLANAR_YZ
+    np.testing.assert_array_equal(req.goal.pose, [0.3, 0.2, -0.1])   # (y, z, alpha)
+    np.testing.assert_array_equal(req.start.pose, [0.1, 0.0, 0.2])   # (x, y, alpha)
+
+
+def test_scalar_margin_applies_to_every_mode_mapping_overrides_listed_modes_only():
+    s = Scenario.from_text(VALID_YAML + "margins: {det_a: 0.03, det_b: {2: 0.2, 4: 0.0}}\n")
+    m = s.to_margins()
+    assert m.det_a == {mode: 0.03 for mode in Mode}
+    assert m.det_b[Mode(2)] == 0.2 and m.det_b[Mode(4)] == 0.0
+    assert m.det_b[Mode(1)] == DEFAULT_DET_B_MARGIN[Mode(1)]
+    assert m.det_b[Mode(3)] == DEFAULT_DET_B_MARGIN[Mode(3)]
+    only_a = Scenario.from_text(VALID_YAML + "margins: {det_a: {1: 0.2}}\n").to_margins()
+    assert only_a.det_a[Mode(1)] == 0.2 and only_a.det_a[Mode(2)] == DEFAULT_DET_A_MARGIN[Mode(2)]
+    assert only_a.det_b == DEFAULT_DET_B_MARGIN
+
+
+def test_per_actuator_limits_and_stroke():
+    text = VALID_YAML.replace(
+        "limits: {max_velocity: 1.0, max_acceleration: 5.0, max_jerk: 50.0}",
+        "limits: {max_velocity: [1, 2, 3], max_acceleration: 5, max_jerk: 50.0, stroke: [-3, 3]}")
+    _, req = Scenario.from_text(text).to_request()
+    np.testing.assert_array_equal(req.limits.max_velocity, [1.0, 2.0, 3.0])
+    np.testing.assert_array_equal(req.limits.max_acceleration, [5.0, 5.0, 5.0])
+    assert req.limits.stroke == (-3.0, 3.0)
+
+
+def test_full_example_of_the_issue_parses():
+    text = (SCENARIOS / "mode2-to-mode4.yaml").read_text()
+    s = Scenario.from_text(text)
+    assert s.name == "mode2-to-mode4"
+    _, req = s.to_request()
+    assert req.margins.det_a[Mode(2)] == 0.005 and req.margins.det_b[Mode(3)] == 0.01
+
+
+def test_waypoints_keep_their_order():
+    text = VALID_YAML + ("waypoints:\n"
+                         "  - {mode: 3, pose: {x: 0.0, y: 0.1, alpha: 0.1}}\n"
+                         "  - {mode: 1, pose: {x: 0.0, y: 0.2, z: 0.0}}\n")
+    _, req = Scenario.from_text(text).to_request()
+    assert [int(w.mode) for w in req.waypoints] == [3, 1]
+    assert [int(w.mode) for w in req.stops] == [2, 3, 1, 1]
+
+
+def test_yaml_12_exponents_are_numbers_and_duplicates_are_errors():
+    assert load_yaml("dt: 1e-3") == {"dt": 0.001}
+    assert load_yaml("dt: -2E+2") == {"dt": -200.0}
+    assert load_yaml("v: 1e3x") == {"v": "1e3x"}
+    s = Scenario.from_text(VALID_YAML + "output: {dt: 1e-3}\n")
+    assert s.output.dt == 0.001
+    [(path, msg)] = issues(VALID_YAML + "name: again\n")
+    assert path == "" and "duplicate key 'name'" in msg and "line 5" in msg
+
+
+def test_loader_is_safe():
+    [(_, msg)] = issues(VALID_YAML + "evil: !!python/object/apply:os.system ['true']\n")
+    assert "YAML syntax error" in msg
+
+
+def test_stem_source_and_display_name(tmp_path: Path):
+    p = tmp_path / "my-case.yaml"
+    p.write_text(VALID_YAML.replace("name: helper\n", ""))
+    s = Scenario.from_yaml(p)
+    assert s.stem == "my-case" and s.source == p and s.display_name == "my-case"
+    assert Scenario.from_text(VALID_YAML).stem == "helper"
+
+
+def test_scenario_pickles_with_its_source(tmp_path: Path):
+    import pickle
+    p = tmp_path / "a.yaml"
+    p.write_text(VALID_YAML)
+    s = pickle.loads(pickle.dumps(Scenario.from_yaml(p)))
+    assert s.source == p and s.stem == "a"
+
+
+def test_error_message_format():
+    err = ScenarioError([("goal.pose.alpha", "field required"), ("", "bad file")], "s.yaml")
+    assert str(err) == "s.yaml: goal.pose.alpha: field required\ns.yaml: bad file"
+    assert format_loc(("waypoints", 2, "pose", "x")) == "waypoints[2].pose.x"
+    assert issues(VALID_YAML.replace(", z: 0.05", "")) == [("goal.pose.z", "field required")]
+
+
+def test_robot_domain_errors_name_the_field():
+    # Robot rejects what the schema lets through only in odd cases; the schema catches these
+    [(path, msg)] = issues(VALID_YAML + "robot: {d1: -0.5}\n")
+    assert path == "robot.d1" and "greater than 0" in msg
+
+
+# -- shipped scenarios -----------------------------------------------------------------------------
+def test_enough_scenarios_are_shipped_each_with_a_comment():
+    assert len(SHIPPED) >= 12
+    assert len(INFEASIBLE) >= 3
+    for path in SHIPPED + INFEASIBLE:
+        first = path.read_text().lstrip().splitlines()[0]
+        assert first.startswith("#"), f"{path.name}: starts without a comment saying what it shows"
+
+
+def test_shipped_scenarios_cover_the_issue():
+    scen = [Scenario.from_yaml(p) for p in SHIPPED]
+    stops = [(int(s.start.mode), int(s.goal.mode)) for s in scen]
+    for m in (1, 2, 3, 4):
+        assert (m, m) in stops, f"no move inside mode {m}"
+        assert any(a == m and b != m for a, b in stops), f"mode {m} never starts a cross-mode plan"
+        assert any(b == m and a != m for a, b in stops), f"mode {m} never ends a cross-mode plan"
+    tours = [s for s in scen if {int(s.start.mode), int(s.goal.mode),
+                                 *(int(w.mode) for w in s.waypoints)} == {1, 2, 3, 4}]
+    assert tours and any(s.waypoints for s in tours)
+    assert any(s.robot.model_dump() != Scenario.model_fields["robot"].default_factory().model_dump()
+               for s in scen)
+    assert sum(s.transitions.policy == "manifold" for s in scen) >= 2
+    assert any(s.objective == "smooth" for s in scen)
+
+
+@pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.stem)
+def test_shipped_scenario_stops_are_reachable_and_clear_of_singularities(path: Path):
+    """Every start, waypoint and goal: finite IK in the working mode, |det A| and |det B|
+    above the margins (with room: x1.1), and inside the stroke."""
+    s = Scenario.from_yaml(path)
+    robot, req = s.to_request()
+    for wp in req.stops:
+        rho = robot.ik(wp.mode, wp.pose, req.working_mode)
+        assert np.all(np.isfinite(rho)), f"{path.name}: {wp} unreachable"
+        da, db = robot.margins(wp.mode, wp.pose, rho)
+        assert da >= 1.1 * req.margins.det_a[wp.mode], f"{path.name}: |det A| = {da} at {wp}"
+        assert db >= 1.1 * req.margins.det_b[wp.mode], f"{path.name}: |det B| = {db} at {wp}"
+        if req.limits.stroke:
+            assert req.limits.stroke[0] <= rho.min() and rho.max() <= req.limits.stroke[1]
+
+
+def _aspect(robot, wp, wm):
+    rho = robot.ik(wp.mode, wp.pose, wm)
+    return tuple(robot.aspect_signs(wp.mode, wp.pose, rho))
+
+
+def test_aspect_change_scenarios_really_change_aspect():
+    for name in ("aspect-change-mode2", "aspect-change-mode4"):
+        robot, req = Scenario.from_yaml(SCENARIOS / f"{name}.yaml").to_request()
+        assert req.start.mode == req.goal.mode and req.transitions.policy == "manifold"
+        assert _aspect(robot, req.start, req.working_mode) != _aspect(robot, req.goal, req.working_mode)
+    _, req = Scenario.from_yaml(SCENARIOS / "aspect-change-mode2.yaml").to_request()
+    assert req.start.pose[0] > -9 / 40 > req.goal.pose[0]
+
+
+def test_straight_line_scenario_crosses_a_singularity_between_same_aspect_stops():
+    robot, req = Scenario.from_yaml(SCENARIOS / "straight-line-singular.yaml").to_request()
+    mode, wm = req.start.mode, req.working_mode
+    assert req.goal.mode == mode
+    assert _aspect(robot, req.start, wm) == _aspect(robot, req.goal, wm)
+    s = np.linspace(0, 1, 201)[:, None]
+    line = req.start.pose + s * (req.goal.pose - req.start.pose)
+    rho = robot.ik(mode, line, wm)
+    det_a = robot.det_a(mode, line, rho)
+    assert np.all(np.isfinite(det_a)) and np.any(np.sign(det_a) != np.sign(det_a[0]))
+
+
+def test_tight_margin_scenario_is_tight():
+    robot, req = Scenario.from_yaml(SCENARIOS / "tight-margin.yaml").to_request()
+    rho = robot.ik(req.goal.mode, req.goal.pose, req.working_mode)
+    da, _ = robot.margins(req.goal.mode, req.goal.pose, rho)
+    margin = req.margins.det_a[req.goal.mode]
+    assert margin > DEFAULT_DET_A_MARGIN[req.goal.mode] and da < 1.5 * margin
+
+
+@pytest.mark.parametrize("path", INFEASIBLE, ids=lambda p: p.stem)
+def test_infeasible_scenarios_are_valid_input(path: Path):
+    Scenario.from_yaml(path).to_request()  # they must exit 3, not 2
+
+
+def test_scenario_files_are_plain_yaml():
+    for path in SHIPPED + INFEASIBLE:
+        data = yaml.safe_load(path.read_text())
+        assert isinstance(data, dict) and {"limits", "start", "goal"} <= set(data)
+        assert math.isfinite(Scenario.from_data(data).output.dt)
