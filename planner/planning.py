@@ -110,8 +110,11 @@ class Plan:
                                t)
 
     def trajectory(self, dt: float = 1e-3) -> Trajectory:
-        """The motion an actuator controller plays, sampled every dt s."""
-        return self.sample(dt)
+        """The motion an actuator controller plays, sampled every dt s: the verified Ruckig
+        profile (planner.profile; `profile(plan, dt)` gives its phases and findings)."""
+        from .profile import profile
+
+        return profile(self, dt).trajectory
 
 
 def sample_segments(robot: Robot, sigma, segments: list[SegmentResult], starts: np.ndarray,
