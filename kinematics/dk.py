@@ -11,116 +11,70 @@ from __future__ import annotations
 import numpy as np
 
 from .angles import pose_difference, wrap
-from .symbolic import ModeModel
+from .symbolic import TANGENCY_TOL, ModeModel  # noqa: F401  (TANGENCY_TOL: see symbolic.py)
 
 POLISH_TOL = 1e-13
 POLISH_ITERATIONS = 6
-TANGENCY_TOL = 1e-12
-"""Relative size of a negative discriminant (or of |cos| - 1 for the angle) that is taken as
-rounding of a tangency: a double root, which is where the robot is in a parallel singularity
-(e.g. the home pose in modes 1 and 3 when sigma1 != sigma2)."""
 ACCEPT_TOL = 1e-10
 """A solution is returned only if, after polishing, max |F_i| <= ACCEPT_TOL * l^2."""
 
 
-def _line_sphere_roots(p0: np.ndarray, d: np.ndarray, g0: np.ndarray, h0: np.ndarray) -> np.ndarray:
-    """Parameters t (..., 2) where p0 + t d meets |w|^2 + g0.w + h0 = 0 (NaN if none)."""
-    a = np.einsum("...i,...i->...", d, d)
-    b = 2.0 * np.einsum("...i,...i->...", p0, d) + np.einsum("...i,...i->...", g0, d)
-    c = np.einsum("...i,...i->...", p0, p0) + np.einsum("...i,...i->...", g0, p0) + h0
-    disc = b * b - 4.0 * a * c
-    # Rounding scale of disc: a tangency (double root) computes as disc = +-that. h0 is
-    # |g0|^2/4 - radius^2 computed from terms of size |g0|^2/4, hence that term.
-    pp = np.einsum("...i,...i->...", p0, p0)
-    gg = np.einsum("...i,...i->...", g0, g0)
-    scale = b * b + 4.0 * np.abs(a) * (pp + np.sqrt(pp * gg) + 0.25 * gg + np.abs(h0))
-    disc = np.where((disc < 0.0) & (disc >= -TANGENCY_TOL * scale), 0.0, disc)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        root = np.sqrt(disc)
-        return np.stack([(-b - root) / (2.0 * a), (-b + root) / (2.0 * a)], axis=-1)
-
-
-def _intersect_spheres(h: np.ndarray, g: np.ndarray) -> np.ndarray:
-    """Common points (..., 2, k) of k spheres |w|^2 + g_i.w + h_i = 0 in R^k, k = 2 or 3."""
-    k = g.shape[-1]
-    # Differences of sphere equations are planes (radical planes) n_j . w = c_j.
-    n = g[..., 1:, :] - g[..., :1, :]
-    c = -(h[..., 1:] - h[..., :1])
-    with np.errstate(invalid="ignore", divide="ignore"):
-        if k == 2:
-            n1 = n[..., 0, :]
-            d = np.stack([-n1[..., 1], n1[..., 0]], axis=-1)
-            p0 = n1 * (c[..., 0] / np.einsum("...i,...i->...", n1, n1))[..., None]
-        elif k == 3:
-            n1, n2 = n[..., 0, :], n[..., 1, :]
-            d = np.cross(n1, n2)
-            n11 = np.einsum("...i,...i->...", n1, n1)
-            n22 = np.einsum("...i,...i->...", n2, n2)
-            n12 = np.einsum("...i,...i->...", n1, n2)
-            det = n11 * n22 - n12 * n12
-            a1 = (c[..., 0] * n22 - c[..., 1] * n12) / det
-            a2 = (c[..., 1] * n11 - c[..., 0] * n12) / det
-            p0 = n1 * a1[..., None] + n2 * a2[..., None]
-        else:
-            raise NotImplementedError(f"sphere intersection in R^{k}")
-    t = _line_sphere_roots(p0, d, g[..., 0, :], h[..., 0])
-    return p0[..., None, :] + t[..., :, None] * d[..., None, :]
+def _max_abs(F: np.ndarray) -> np.ndarray:
+    """max_i |F_i| over the last axis (size 3), NaN if any is NaN; cheaper than .max(-1)."""
+    return np.maximum(np.maximum(np.abs(F[..., 0]), np.abs(F[..., 1])), np.abs(F[..., 2]))
 
 
 def solve_all(model: ModeModel, rho: np.ndarray) -> np.ndarray:
     """All real DK solutions: (..., K, 3) mode poses, NaN rows where there are fewer than
-    K = 2 (mode 1) or 4 (modes 2-4). Angles are in [-pi, pi)."""
+    K = 2 (mode 1) or 4 (modes 2-4). Angles are in [-pi, pi).
+
+    The closed form (`dk_solve`, derived in symbolic.py) gives every candidate and its F;
+    only candidates with max |F_i| > POLISH_TOL get Newton steps, and those still above
+    ACCEPT_TOL * l^2 afterwards are dropped."""
     rho = np.asarray(rho, dtype=float)
-    h, g = model.numpy["dk_circles"](rho)
-    w = _intersect_spheres(h, g)  # (..., 2, ntrans)
-    trans = model.translation_index
-    if model.angle_leg is None:
-        poses = np.empty(rho.shape[:-1] + (2, 3))
-        poses[..., list(trans)] = w
-    else:
-        ai = model.spec.angle_index
-        X = np.zeros(rho.shape[:-1] + (2, 3))
-        X[..., list(trans)] = w
-        k0, kc, ks = np.moveaxis(model.numpy["dk_trig"](X, rho[..., None, :])[0], -1, 0)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            phi = np.arctan2(ks, kc)
-            ratio = -k0 / np.hypot(kc, ks)
-            # |ratio| rounded just above 1 is a tangency (double root in alpha).
-            ratio = np.where((np.abs(ratio) > 1.0) & (np.abs(ratio) <= 1.0 + TANGENCY_TOL),
-                             np.sign(ratio), ratio)
-            delta = np.arccos(ratio)
-        angles = np.stack([phi - delta, phi + delta], axis=-1)  # (..., 2, 2)
-        poses = np.repeat(X[..., :, None, :], 2, axis=-2)  # (..., 2, 2, 3)
-        poses[..., ai] = wrap(angles)
-        poses = poses.reshape(rho.shape[:-1] + (4, 3))
-    poses[~np.isfinite(poses).all(axis=-1)] = np.nan
-    poses = polish(model, poses, rho[..., None, :])
-    if model.angle_leg is not None:  # Newton may step across -pi: wrap again
-        ai = model.spec.angle_index
-        poses[..., ai] = wrap(poses[..., ai])
-    with np.errstate(invalid="ignore"):
-        F = model.numpy["F"](poses, rho[..., None, :])[0]
-        poses[~(np.abs(F).max(axis=-1) <= ACCEPT_TOL * model.geometry.l**2)] = np.nan
-    return poses
+    batch = rho.shape[:-1]
+    flat, F = model.numpy["dk_solve"](rho.reshape(-1, 3))
+    k = flat.shape[-1] // 3
+    poses = flat.reshape(-1, k, 3)
+    res = _max_abs(F.reshape(-1, k, 3))
+    finite = np.isfinite(res)
+    todo = finite & (res > POLISH_TOL)
+    if todo.any():
+        idx = np.nonzero(todo)
+        rho_b = np.broadcast_to(rho.reshape(-1, 1, 3), poses.shape)
+        fixed, fres = polish(model, poses[idx], rho_b[idx], with_residual=True)
+        if model.spec.angle_index is not None:  # Newton may step across -pi: wrap again
+            ai = model.spec.angle_index
+            fixed[:, ai] = wrap(fixed[:, ai])
+        poses[idx] = fixed
+        finite[idx] = fres <= ACCEPT_TOL * model.geometry.l**2
+    poses[~finite] = np.nan
+    ai = model.spec.angle_index
+    if ai is not None:  # alpha = pi by rounding of the closed form's wrap
+        col = poses[..., ai]
+        col[col >= np.pi] -= 2.0 * np.pi
+    return poses.reshape(batch + (k, 3))
 
 
-def polish(model: ModeModel, poses: np.ndarray, rho: np.ndarray) -> np.ndarray:
-    """Newton steps X <- X - A^-1 F on the entries whose |F| exceeds POLISH_TOL."""
-    poses = poses.copy()
+def polish(model: ModeModel, poses: np.ndarray, rho: np.ndarray, with_residual: bool = False):
+    """Newton steps X <- X - A^-1 F on the entries whose |F| exceeds POLISH_TOL.
+    Returns the poses (and, with_residual, their final max |F_i|)."""
+    poses = np.array(poses, dtype=float)
     rho_b = np.broadcast_to(rho, poses.shape)
-    for _ in range(POLISH_ITERATIONS):
+    for _ in range(POLISH_ITERATIONS + 1):
         F = model.numpy["F"](poses, rho_b)[0]
-        bad = np.isfinite(F).all(axis=-1) & (np.abs(F).max(axis=-1) > POLISH_TOL)
-        if not bad.any():
+        res = _max_abs(F)
+        bad = np.isfinite(res) & (res > POLISH_TOL)
+        if not bad.any() or _ == POLISH_ITERATIONS:
             break
-        A, _ = model.numpy["jacobians"](poses[bad], rho_b[bad])
+        A, _B = model.numpy["jacobians"](poses[bad], rho_b[bad])
         with np.errstate(invalid="ignore", divide="ignore"):
             try:
                 step = np.linalg.solve(A, F[bad][..., None])[..., 0]
             except np.linalg.LinAlgError:
                 step = np.stack([np.linalg.lstsq(a, f, rcond=None)[0] for a, f in zip(A, F[bad])])
         poses[bad] -= step
-    return poses
+    return (poses, res) if with_residual else poses
 
 
 def select_nearest(

@@ -198,3 +198,93 @@ def _derive_dk(model: ModeModel, F: ca.SX, X: ca.SX, rho: ca.SX) -> None:
         Xw = ca.SX.sym("Xw", 3)  # the pose with any alpha: k's do not depend on it
         kk = ca.substitute(ca.vertcat(k0, kc, ks), X, Xw)
         model.add("dk_trig", [Xw, rho], [kk], ["X", "rho"], ["k"])
+    _derive_dk_solve(model, F, X, rho, h, g)
+
+
+TANGENCY_TOL = 1e-12
+"""Relative size of a negative discriminant (or of |cos| - 1 for the angle) that the DK takes
+as rounding of a tangency: a double root, which is where the robot is in a parallel
+singularity (e.g. the home pose in modes 1 and 3 when sigma1 != sigma2)."""
+
+
+def _dot(u: list, v: list) -> ca.SX:
+    return sum((p * q for p, q in zip(u, v)), ca.SX(0.0))
+
+
+def _derive_dk_solve(model: ModeModel, F: ca.SX, X: ca.SX, rho: ca.SX, h: list, g: list) -> None:
+    """The whole closed-form DK as one SX Function `dk_solve`: rho -> (poses, residuals),
+    both (K*3,) solution-major (K = 2 in mode 1, 4 otherwise), with F at every solution.
+
+    y enters F only through y - rho_i (B_i slides along y, the platform translates along y:
+    checked below), so the solution is computed for rho - mean(rho) and shifted back, which
+    keeps the sphere coefficients small whatever the height. The alpha-free legs give
+    spheres |w|^2 + g_i.w + h_i = 0; their radical planes meet in a line p0 + t d, which meets
+    sphere 0 at t = (-b +- sqrt(b^2 - 4ac)) / 2a; a discriminant negative by rounding only is a
+    tangency (set to 0). In modes 2-4 the angle leg k0 + kc cos + ks sin = 0 then gives
+    alpha = atan2(ks, kc) -+ acos(-k0 / hypot(kc, ks)), wrapped to [-pi, pi).
+    """
+    ms = model.spec
+    yi = ms.coords.index("y")
+    t_sym = ca.SX.sym("t")
+    shifted = ca.substitute(F, ca.vertcat(X[yi], rho), ca.vertcat(X[yi] + t_sym, rho + t_sym))
+    check = ca.Function("check", [X, rho, t_sym], [shifted - F])
+    probe = np.random.default_rng(0).uniform(-2.0, 2.0, (5, 7))
+    if max(float(ca.norm_inf(check(p[:3], p[3:6], p[6]))) for p in probe) > 1e-9:
+        raise NotImplementedError(f"mode {int(ms.mode)}: F is not invariant along y")
+    shift = (rho[0] + rho[1] + rho[2]) / 3.0
+    rs = rho - shift
+    hs = [ca.substitute(e, rho, rs) for e in h]
+    gs = [[ca.substitute(e, rho, rs) for e in ca.vertsplit(row.T)] for row in g]
+    k = len(gs[0])
+    n = [[gs[j][q] - gs[0][q] for q in range(k)] for j in range(1, k)]
+    c = [-(hs[j] - hs[0]) for j in range(1, k)]
+    if k == 2:
+        n1 = n[0]
+        d = [-n1[1], n1[0]]
+        s = c[0] / _dot(n1, n1)
+        p0 = [n1[0] * s, n1[1] * s]
+    else:
+        n1, n2 = n
+        d = [n1[1] * n2[2] - n1[2] * n2[1], n1[2] * n2[0] - n1[0] * n2[2], n1[0] * n2[1] - n1[1] * n2[0]]
+        n11, n22, n12 = _dot(n1, n1), _dot(n2, n2), _dot(n1, n2)
+        det = n11 * n22 - n12 * n12
+        a1 = (c[0] * n22 - c[1] * n12) / det
+        a2 = (c[1] * n11 - c[0] * n12) / det
+        p0 = [n1[q] * a1 + n2[q] * a2 for q in range(3)]
+    g0, h0 = gs[0], hs[0]
+    qa = _dot(d, d)
+    qb = 2.0 * _dot(p0, d) + _dot(g0, d)
+    qc = _dot(p0, p0) + _dot(g0, p0) + h0
+    disc = qb * qb - 4.0 * qa * qc
+    # rounding scale of disc; h0 = |g0|^2/4 - radius^2 is computed from terms of size |g0|^2/4
+    pp, gg = _dot(p0, p0), _dot(g0, g0)
+    scale = qb * qb + 4.0 * ca.fabs(qa) * (pp + ca.sqrt(pp * gg) + 0.25 * gg + ca.fabs(h0))
+    disc = disc - (disc < 0) * (disc >= -TANGENCY_TOL * scale) * disc
+    root = ca.sqrt(disc)
+    ws = [[p0[q] + t * d[q] for q in range(k)] for t in ((-qb - root) / (2.0 * qa), (-qb + root) / (2.0 * qa))]
+    trans = model.translation_index
+    ai = ms.angle_index
+    poses = []
+    for w in ws:
+        pose = [None, None, None]
+        for q, idx in enumerate(trans):
+            pose[idx] = w[q]
+        if ai is None:
+            poses.append(pose)
+            continue
+        Xw = ca.vertcat(*[pose[q] if q != ai else ca.SX(0.0) for q in range(3)])
+        k0, kc, ks = ca.vertsplit(model.functions["dk_trig"](Xw, rs))
+        phi = ca.atan2(ks, kc)
+        ratio = -k0 / ca.sqrt(kc * kc + ks * ks)
+        mag = ca.fabs(ratio)
+        ratio = ratio + (mag > 1.0) * (mag <= 1.0 + TANGENCY_TOL) * (ca.sign(ratio) - ratio)
+        delta = ca.acos(ratio)
+        for alpha in (phi - delta, phi + delta):
+            alpha = alpha + 2.0 * math.pi * (alpha < -math.pi) - 2.0 * math.pi * (alpha >= math.pi)
+            poses.append([alpha if q == ai else pose[q] for q in range(3)])
+    out_pose, out_res = [], []
+    for pose in poses:
+        pose = [pose[q] + shift if q == yi else pose[q] for q in range(3)]
+        out_pose += pose
+        out_res += ca.vertsplit(model.functions["F"](ca.vertcat(*pose), rho))
+    model.add("dk_solve", [rho], [ca.vertcat(*out_pose), ca.vertcat(*out_res)], ["rho"], ["poses", "F"])

@@ -344,3 +344,22 @@ def test_dk_nearest_follows_a_slow_motion_across_alpha_pi_continuously(robot, mo
             ref = follow[k] = robot.dk_nearest(mode, rho[k], sigma, ref)
         assert np.abs(follow - p).max() <= 1e-9
         assert np.all(np.abs(np.diff(follow[:, ai])) < 0.01)  # no 2 pi jump
+
+
+@robots
+@modes
+@working_modes
+@settings(max_examples=5, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
+@given(u=unit_batch)
+def test_ik_and_dk_keep_their_accuracy_far_up_the_guides(robot, mode, sigma, u):
+    """y up to +-100: no cancellation between y^2 terms (IK |F| <= 1e-12, DK round trip
+    <= 1e-9 away from singularities)."""
+    X = box(robot, mode, u, y_span=100.0)
+    rho = robot.ik(mode, X, sigma)
+    ok = np.isfinite(rho).all(axis=-1)
+    assume(ok.any())
+    X, rho = X[ok], rho[ok]
+    assert np.all(np.abs(robot.constraints(mode, X, rho)) <= 1e-12)
+    keep = well_conditioned(robot, mode, X, rho)
+    err = matches(mode, robot.dk(mode, rho[keep]), X[keep])
+    assert np.all(err <= 1e-9), err.max()
