@@ -1,0 +1,224 @@
+"""Writers: CSV, JointTrajectory YAML, PNG plot, atomic writes (synthetic trajectories)."""
+
+from __future__ import annotations
+
+import os
+import stat
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from planner import writers
+from planner.problem import Limits, Margins
+from planner.trajectory import Trajectory
+from planner.writers import (atomic_write_many, csv_bytes, plot_png_bytes, read_csv,
+                             trajectory_yaml_bytes, write_csv, write_plot, write_trajectory_yaml)
+from test_cli_helpers import synthetic_trajectory
+
+HEADER = "t,segment,mode,rho1,rho2,rho3,v1,v2,v3,a1,a2,a3,j1,j2,j3,x,y,z,alpha,det_a,det_b"
+
+try:
+    YAML_LOADER = yaml.CSafeLoader
+except AttributeError:  # pragma: no cover
+    YAML_LOADER = yaml.SafeLoader
+
+
+@pytest.fixture(scope="module")
+def traj() -> Trajectory:
+    return synthetic_trajectory()
+
+
+def test_csv_header_and_one_row_per_sample(traj, tmp_path: Path):
+    path = write_csv(traj, tmp_path / "a.csv")
+    lines = path.read_text().splitlines()
+    assert lines[0] == HEADER
+    assert len(lines) == len(traj) + 1
+    assert all(len(line.split(",")) == 21 for line in lines)
+    assert path.read_bytes().endswith(b"\n") and b"\r" not in path.read_bytes()
+
+
+def test_csv_round_trips_exactly(traj, tmp_path: Path):
+    back = read_csv(write_csv(traj, tmp_path / "a.csv"))
+    np.testing.assert_array_equal(back.table(), traj.table())
+    assert back.segment.dtype.kind == "i" and back.mode.dtype.kind == "i"
+
+
+def test_csv_integer_columns_and_float_format(traj):
+    rows = [r.split(",") for r in csv_bytes(traj).decode().splitlines()[1:]]
+    assert {r[1] for r in rows} == {"0", "1"} and {r[2] for r in rows} == {"1", "2"}
+    for r in rows[:50]:
+        for cell in r[3:]:
+            assert float(cell) == float(repr(float(cell)))   # shortest round-trip repr
+            assert "nan" not in cell and "inf" not in cell
+
+
+def test_csv_locked_coordinates_are_written_at_zero(traj):
+    back = np.array([r.split(",") for r in csv_bytes(traj).decode().splitlines()[1:]], dtype=float)
+    mode = back[:, 2]
+    assert np.all(back[mode == 2, 17] == 0.0)   # z locked in mode 2
+    assert np.all(back[mode == 1, 18] == 0.0)   # alpha locked in mode 1
+
+
+def test_same_trajectory_gives_byte_identical_files(traj, tmp_path: Path):
+    assert csv_bytes(traj) == csv_bytes(synthetic_trajectory())
+    assert trajectory_yaml_bytes(traj) == trajectory_yaml_bytes(synthetic_trajectory())
+    lim, mar = Limits(1.0, 5.0, 50.0), Margins()
+    assert plot_png_bytes(traj, lim, mar, "x") == plot_png_bytes(synthetic_trajectory(), lim, mar, "x")
+
+
+def test_trajectory_yaml_is_a_joint_trajectory(traj, tmp_path: Path):
+    path = write_trajectory_yaml(traj, tmp_path / "a.yaml")
+    doc = yaml.load(path.read_text(), Loader=YAML_LOADER)
+    assert doc["joint_names"] == ["rho1", "rho2", "rho3"]
+    assert doc["header"]["stamp"] == {"sec": 0, "nanosec": 0}
+    pts = doc["points"]
+    assert len(pts) == len(traj)
+    for k in (0, 1, len(traj) // 2, len(traj) - 1):
+        p = pts[k]
+        assert set(p) == {"positions", "velocities", "accelerations", "effort", "time_from_start"}
+        assert p["positions"] == traj.rho[k].tolist()
+        assert p["velocities"] == traj.v[k].tolist()
+        assert p["accelerations"] == traj.a[k].tolist()
+        tfs = p["time_from_start"]
+        assert isinstance(tfs["sec"], int) and 0 <= tfs["nanosec"] < 1_000_000_000
+        assert abs(tfs["sec"] + tfs["nanosec"] * 1e-9 - traj.t[k]) < 1e-9
+    # all values are numbers for a YAML 1.1 reader (PyYAML reads '1e-05' as a string)
+    assert all(isinstance(x, float) for p in pts for x in p["velocities"])
+
+
+@pytest.mark.parametrize("t, expect", [(0.0, (0, 0)), (1.5, (1, 500_000_000)),
+                                       (2.9999999999, (3, 0)), (0.001, (0, 1_000_000)),
+                                       (12.000000001, (12, 1))])
+def test_time_from_start_split(t, expect):
+    assert writers._time_from_start(t) == expect
+
+
+def test_yaml_floats_read_back_as_floats_by_yaml_11():
+    for value in (1e-05, -2.5e-10, 1e22, 0.1, -0.0, 3.0):
+        text = writers._yaml_float(value)
+        assert yaml.safe_load(text) == value and isinstance(yaml.safe_load(text), float)
+
+
+def test_plot_is_a_png_without_software_stamp(traj, tmp_path: Path):
+    path = write_plot(traj, tmp_path / "a.png", Limits([1.0, 0.8, 1.0], 5.0, 50.0, (-3.0, 3.0)),
+                      Margins(), title="synthetic")
+    data = path.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    assert b"Software" not in data and b"matplotlib" not in data.lower()
+    from matplotlib.image import imread
+    img = imread(path)
+    assert img.shape[0] > img.shape[1] > 500      # stacked panels: taller than wide
+
+
+def test_plot_without_limits_or_margins(traj):
+    assert plot_png_bytes(traj)[:4] == b"\x89PNG"
+
+
+def test_single_sample_trajectory_is_written(traj, tmp_path: Path):
+    one = Trajectory(**{f: getattr(traj, f)[:1] for f in ("t", "segment", "mode", "rho", "v", "a",
+                                                          "j", "pose", "det_a", "det_b")})
+    assert len(csv_bytes(one).splitlines()) == 2
+    assert plot_png_bytes(one)[:4] == b"\x89PNG"
+
+
+@pytest.mark.parametrize("field, value, message", [
+    ("rho", np.nan, "non-finite rho1"), ("det_b", np.inf, "non-finite det_b"),
+    ("t", None, "t decreases"), ("mode", 1.5, "not integral")])
+def test_writers_refuse_bad_trajectories(traj, tmp_path: Path, field, value, message):
+    arr = np.array(getattr(traj, field), dtype=float)
+    if field == "t":
+        arr[5] = arr[3]
+        arr[6] = arr[2]
+    elif arr.ndim == 2:
+        arr[7, 0] = value
+    else:
+        arr[7] = value
+    bad = replace(traj, **{field: arr})
+    for write in (write_csv, write_trajectory_yaml, write_plot):
+        target = tmp_path / "out.bin"
+        with pytest.raises(ValueError, match=message):
+            write(bad, target)
+        assert not target.exists()
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_empty_trajectory_is_refused(tmp_path: Path):
+    empty = Trajectory(np.zeros(0), np.zeros(0, int), np.zeros(0, int), *(np.zeros((0, 3)),) * 4,
+                       np.zeros((0, 4)), np.zeros(0), np.zeros(0))
+    with pytest.raises(ValueError, match="no samples"):
+        write_csv(empty, tmp_path / "e.csv")
+    assert not (tmp_path / "e.csv").exists()
+
+
+# -- atomic writes ------------------------------------------------------------------------------------
+def test_atomic_write_replaces_existing_file_and_keeps_its_mode(tmp_path: Path):
+    target = tmp_path / "a.csv"
+    target.write_text("old")
+    os.chmod(target, 0o640)
+    writers.atomic_write(target, b"new")
+    assert target.read_bytes() == b"new"
+    assert stat.S_IMODE(target.stat().st_mode) == 0o640
+    assert [p.name for p in tmp_path.iterdir()] == ["a.csv"]
+
+
+def test_new_file_gets_umask_permissions_not_mkstemp_0600(tmp_path: Path):
+    old = os.umask(0o022)
+    try:
+        writers.atomic_write(tmp_path / "n.csv", b"x")
+    finally:
+        os.umask(old)
+    assert stat.S_IMODE((tmp_path / "n.csv").stat().st_mode) == 0o644
+
+
+def test_failure_while_staging_leaves_nothing_and_existing_untouched(tmp_path: Path, monkeypatch):
+    a, b = tmp_path / "a.csv", tmp_path / "b.yaml"
+    a.write_text("keep me")
+    real_fdopen = os.fdopen
+    count = {"n": 0}
+
+    def flaky_fdopen(fd, *args, **kwargs):
+        count["n"] += 1
+        if count["n"] == 2:
+            os.close(fd)
+            raise OSError(28, "No space left on device")
+        return real_fdopen(fd, *args, **kwargs)
+
+    monkeypatch.setattr(writers.os, "fdopen", flaky_fdopen)
+    with pytest.raises(OSError, match="No space"):
+        atomic_write_many([(a, b"new a"), (b, b"new b")])
+    assert a.read_text() == "keep me" and not b.exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.csv"]
+
+
+def test_interrupt_during_rename_cleans_up_temporaries(tmp_path: Path, monkeypatch):
+    a = tmp_path / "a.csv"
+    a.write_text("keep me")
+
+    def interrupted(src, dst):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(writers.os, "replace", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        writers.atomic_write(a, b"new")
+    assert a.read_text() == "keep me"
+    assert [p.name for p in tmp_path.iterdir()] == ["a.csv"]
+
+
+def test_missing_directory_raises_and_writes_nothing(traj, tmp_path: Path):
+    with pytest.raises(FileNotFoundError):
+        write_csv(traj, tmp_path / "nope" / "a.csv")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_write_many_writes_all(tmp_path: Path):
+    out = atomic_write_many([(tmp_path / "1", b"one"), (tmp_path / "2", b"two")])
+    assert [p.read_bytes() for p in out] == [b"one", b"two"]
+
+
+def test_relative_target_in_current_directory(traj, tmp_path: Path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    write_csv(traj, "rel.csv")
+    assert (tmp_path / "rel.csv").read_text().startswith(HEADER)
