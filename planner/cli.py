@@ -111,7 +111,8 @@ def run_job(job: Job) -> Outcome:
                        f"internal error: {type(exc).__name__}: {exc}"
                        + ("" if job.verbose else " (run with -v for the traceback)"), details)
     modes = _mode_sequence(traj.mode)
-    summary = (f"ok: {int(traj.segment.max()) + 1 if len(traj) else 0} segment(s), modes "
+    n_seg = int(traj.segment.max()) + 1 if len(traj) else 0
+    summary = (f"ok: {n_seg} segment{'' if n_seg == 1 else 's'}, mode{'' if len(modes) == 1 else 's'} "
                f"{'-'.join(str(m) for m in modes)}, {traj.duration:.3f} s, {len(traj)} samples "
                f"-> {job.csv}")
     details = []
