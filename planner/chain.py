@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from kinematics import Mode, Robot
+from kinematics import Mode, Robot, spec
 
 from .errors import SolverError
 from .guess import straight_line
@@ -62,7 +62,8 @@ class ChainResult:
 
 def solve(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch_guess: list[np.ndarray],
           setups: list[SegmentSetup], limits: Limits, sigma, weight: float,
-          node_poses: list[tuple], warm: list[dict] | None = None) -> ChainResult:
+          node_poses: list[tuple], warm: list[dict] | None = None,
+          pose_bounds: dict[str, tuple[float, float]] | None = None) -> ChainResult:
     """Solve the chain.
 
     stops: pose (3,) of every stop node (in the mode of its segments, alpha unwrapped);
@@ -104,6 +105,12 @@ def solve(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch_g
             lbx[sl.start:sl.start + 3] = ubx[sl.start:sl.start + 3] = 0.0
             lbx[sl.stop - 3:sl.stop] = ubx[sl.stop - 3:sl.stop] = 0.0
         lbx[xs[key + "T"]], ubx[xs[key + "T"]] = 1e-3, 1e3
+        for c, (lo, hi) in (pose_bounds or {}).items():
+            coords = spec(seg.mode).coords
+            if c in coords:
+                sl = xs[key + "X"]
+                rows = slice(sl.start + coords.index(c), sl.stop, 3)
+                lbx[rows], ubx[rows] = lo, hi
     x0 = np.clip(x0, lbx, ubx)
     lbg, ubg = problem.bounds_g
     solver = problem.solver()

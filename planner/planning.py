@@ -169,6 +169,11 @@ def _check_stop(robot: Robot, req: PlanRequest, which: str, wp: Waypoint) -> Non
         raise SingularPoseError(
             f"{which}: |det B| = {float(db):.4g} is below the mode-{int(wp.mode)} margin {eb:.4g} "
             f"(too close to a serial singularity)")
+    full = robot.to_full(wp.mode, wp.pose)
+    for c, (lo, hi) in (req.pose_bounds or {}).items():
+        v = full[FULL_COORDS.index(c)]
+        if not lo <= v <= hi:
+            raise UnreachablePoseError(f"{which}: {c} = {v:.6g} is outside the pose bounds [{lo}, {hi}]")
     if req.limits.stroke is not None:
         lo, hi = req.limits.stroke
         if rho.min() < lo or rho.max() > hi:
@@ -297,7 +302,7 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
         switch_guess = [n.full[[FULL_COORDS.index(c) for c in n.free]] for n in nodes if n.kind == "switch"]
         try:
             res = solve(problem, robot, stops, switch_guess, setups, req.limits.scaled(lf), sigma,
-                        OBJECTIVE_WEIGHT[req.objective], guess_nodes)
+                        OBJECTIVE_WEIGHT[req.objective], guess_nodes, pose_bounds=req.pose_bounds)
         except SolverError as exc:
             last = SolverError(f"route {' -> '.join(str(int(m)) for m in seg_modes)}: {exc}")
             knots *= 2
@@ -311,7 +316,7 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
             checks.append(check_segment(
                 robot, seg.mode, seg.t, seg.X, seg.rho, seg.v, seg.a, seg.j, sigma, setup.sign_a,
                 setup.sign_f, req.margins.det_a[seg.mode], req.margins.det_b[seg.mode], req.limits,
-                x_start, x_goal, options.samples_per_interval))
+                x_start, x_goal, options.samples_per_interval, req.pose_bounds))
             if nodes[s + 1].kind == "switch":
                 checks[-1].failures.extend(_check_switch(robot, nodes[s + 1], seg, res.segments[s + 1]))
         failed = [(s, c) for s, c in enumerate(checks) if not c.ok]

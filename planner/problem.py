@@ -10,7 +10,7 @@ from typing import Literal
 
 import numpy as np
 
-from kinematics import Mode, as_mode
+from kinematics import FULL_COORDS, Mode, as_mode
 from kinematics.modes import as_working_mode
 
 DEFAULT_DET_A_MARGIN: dict[Mode, float] = {
@@ -126,9 +126,21 @@ class PlanRequest:
     margins: Margins = field(default_factory=Margins)
     transitions: Transitions = field(default_factory=Transitions)
     objective: Literal["time", "smooth"] = "time"
+    pose_bounds: dict[str, tuple[float, float]] | None = None
+    """Optional bounds on full-pose coordinates ('x', 'y', 'z', 'alpha'), kept in every mode."""
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "working_mode", tuple(int(s) for s in as_working_mode(self.working_mode)))
+        if self.pose_bounds is not None:
+            bounds = {}
+            for c, b in self.pose_bounds.items():
+                if c not in FULL_COORDS:
+                    raise ValueError(f"pose_bounds: unknown coordinate {c!r} (use x, y, z, alpha)")
+                lo, hi = (float(v) for v in b)
+                if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
+                    raise ValueError(f"pose_bounds.{c}: need finite min < max, got {list(b)}")
+                bounds[c] = (lo, hi)
+            object.__setattr__(self, "pose_bounds", bounds)
         object.__setattr__(self, "waypoints", tuple(self.waypoints))
         if self.objective not in ("time", "smooth"):
             raise ValueError(f"objective: must be 'time' or 'smooth', got {self.objective!r}")

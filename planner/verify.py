@@ -84,7 +84,8 @@ def dense_times(t_knots: np.ndarray, a: np.ndarray, jerk: np.ndarray, per_interv
 
 def check_segment(robot: Robot, mode: Mode, t_knots, X_knots, rho_k, v_k, a_k, j_k, sigma,
                   sign_a: float, sign_f: np.ndarray, eps_a: float, eps_b: float, limits: Limits,
-                  x_start: np.ndarray, x_goal: np.ndarray, per_interval: int = 16) -> SegmentCheck:
+                  x_start: np.ndarray, x_goal: np.ndarray, per_interval: int = 16,
+                  pose_bounds: dict[str, tuple[float, float]] | None = None) -> SegmentCheck:
     """Check one segment's continuous trajectory (see module docstring)."""
     out = SegmentCheck()
     t = dense_times(t_knots, a_k, j_k, per_interval)
@@ -124,6 +125,12 @@ def check_segment(robot: Robot, mode: Mode, t_knots, X_knots, rho_k, v_k, a_k, j
         lo, hi = limits.stroke
         if rho.min() < lo - LIMIT_RTOL * max(1.0, abs(lo)) or rho.max() > hi + LIMIT_RTOL * max(1.0, abs(hi)):
             out.failures.append(f"stroke [{lo}, {hi}] left: rho in [{rho.min():.6g}, {rho.max():.6g}]")
+    coords = robot.model(mode).spec.coords
+    for c, (lo, hi) in (pose_bounds or {}).items():
+        if c in coords:
+            col = poses[:, coords.index(c)]
+            if col.min() < lo - LIMIT_RTOL or col.max() > hi + LIMIT_RTOL:
+                out.failures.append(f"pose bound {c} in [{lo}, {hi}] left: [{col.min():.6g}, {col.max():.6g}]")
     end_err = float(np.abs(pose_difference(ai, poses[-1], x_goal)).max())
     if end_err > GOAL_TOL:
         out.failures.append(f"goal missed by {end_err:.3g}")

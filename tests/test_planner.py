@@ -162,3 +162,19 @@ def test_plan_reports_how_it_was_obtained():
     assert p.stats["ipopt"]["success"] and p.stats["route"] == [1, 4]
     assert p.duration == pytest.approx(sum(s.T for s in p.segments) + 0.5)
     assert all(c.ok for c in p.checks)
+
+
+def test_pose_bounds_are_kept_where_the_free_motion_leaves_them():
+    a, b = [0.1, 0.0, 0.2], [-0.1, 0.3, -0.3]
+    free = plan(ROBOT, PlanRequest(Waypoint(2, a), Waypoint(2, b), LIMITS)).sample(1e-3)
+    assert free.pose[:, 3].min() < -0.3 - 1e-4, "the free motion overshoots alpha"
+    req = PlanRequest(Waypoint(2, a), Waypoint(2, b), LIMITS, pose_bounds={"alpha": (-0.3, 0.2)})
+    traj = plan(ROBOT, req).sample(1e-3)
+    check_trajectory(ROBOT, req, traj)
+    assert traj.pose[:, 3].min() >= -0.3 - 1e-9 and traj.pose[:, 3].max() <= 0.2 + 1e-9
+
+
+def test_pose_bounds_that_exclude_a_stop_are_an_error():
+    with pytest.raises(UnreachablePoseError, match=r"goal: x = .* outside the pose bounds"):
+        plan(ROBOT, PlanRequest(Waypoint(2, [0.0, 0.0, 0.0]), Waypoint(2, [0.2, 0.0, 0.0]), LIMITS,
+                                pose_bounds={"x": (-0.1, 0.1)}))
