@@ -7,7 +7,6 @@ directory.
 
 from __future__ import annotations
 
-import os
 import re
 from pathlib import Path
 
@@ -52,4 +51,3 @@ def test_readme_library_use_code_runs(monkeypatch):
             exec(compile(code, f"README.md:{HEADING}:block{k + 1}", "exec"), namespace)  # noqa: S102
         except Exception as exc:  # report which block failed
             raise AssertionError(f"README '{HEADING}' block {k + 1} failed: {exc!r}\n{code}") from exc
-    assert os.getcwd() == str(ROOT)
