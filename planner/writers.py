@@ -171,9 +171,11 @@ def plot_png_bytes(traj: Trajectory, limits: "Limits | None" = None,
     t = traj.t
     intervals = _mode_intervals(traj)
     with matplotlib.rc_context({"svg.hashsalt": "mmpr", "path.simplify": True}):
-        fig = Figure(figsize=(10.0, 15.0), dpi=100, layout="constrained")
+        fig = Figure(figsize=(10.0, 15.0), dpi=100)
         FigureCanvasAgg(fig)
-        axes = fig.subplots(7, 1, sharex=True)
+        # fixed margins: a layout engine would double the rendering time
+        axes = fig.subplots(7, 1, sharex=True, gridspec_kw=dict(
+            left=0.085, right=0.985, top=0.95, bottom=0.04, hspace=0.12))
         if title:
             fig.suptitle(title)
 
