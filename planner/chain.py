@@ -63,13 +63,16 @@ class ChainResult:
 def solve(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch_guess: list[np.ndarray],
           setups: list[SegmentSetup], limits: Limits, sigma, weight: float,
           node_poses: list[tuple], warm: list[dict] | None = None,
-          pose_bounds: dict[str, tuple[float, float]] | None = None) -> ChainResult:
+          pose_bounds: dict[str, tuple[float, float]] | None = None,
+          bound_inset: float = 0.0) -> ChainResult:
     """Solve the chain.
 
     stops: pose (3,) of every stop node (in the mode of its segments, alpha unwrapped);
     switch_guess: free-coordinate guess of every switch node; node_poses: per node, its pose
     in the mode of the segment ending there and of the one starting there (None at the ends),
-    for the straight-line guesses; warm: previous segment solutions (same knots) to start from."""
+    for the straight-line guesses; warm: previous segment solutions (same knots) to start from;
+    pose_bounds: bounds on full-pose coordinates, kept by every knot, the inner knots
+    `bound_inset` x (max - min) inside."""
     xs, ps = problem.x.slices, problem.p.slices
     x0 = np.zeros(problem.x.size)
     lbx = np.full(problem.x.size, -np.inf)
@@ -109,8 +112,11 @@ def solve(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch_g
             coords = spec(seg.mode).coords
             if c in coords:
                 sl = xs[key + "X"]
-                rows = slice(sl.start + coords.index(c), sl.stop, 3)
-                lbx[rows], ubx[rows] = lo, hi
+                rows = np.arange(sl.start + coords.index(c), sl.stop, 3)
+                # Inner knots keep a little inside, so that the motion between knots does too.
+                inset = bound_inset * (hi - lo)
+                lbx[rows], ubx[rows] = lo + inset, hi - inset
+                lbx[rows[[0, -1]]], ubx[rows[[0, -1]]] = lo, hi
     x0 = np.clip(x0, lbx, ubx)
     lbg, ubg = problem.bounds_g
     solver = problem.solver()

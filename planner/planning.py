@@ -30,8 +30,9 @@ OBJECTIVE_WEIGHT = {"time": 1e-3, "smooth": 1.0}
 class PlannerOptions:
     """Knots per segment; refinements after a failed dense check (each doubles the knots,
     tightens the limits and inflates the margins); the optimiser plans within
-    `limit_factor` x the limits and `margin_inflation` x the margins so that the continuous
-    motion between knots (and Ruckig's profile) keeps the real ones."""
+    `limit_factor` x the limits and `margin_inflation` x the margins, and its inner knots
+    `bound_inset` x the range inside pose bounds, so that the continuous motion between knots
+    (and Ruckig's profile) keeps the real ones."""
 
     knots: int = 40
     refinements: int = 2
@@ -39,6 +40,7 @@ class PlannerOptions:
     margin_inflation: float = 1.1
     samples_per_interval: int = 16
     max_routes: int = 4
+    bound_inset: float = 2e-3
 
 
 class PlanStatus(Enum):
@@ -199,7 +201,7 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
         if not routes:
             raise NoRouteError(_no_route_message(robot, req, names[i], a, names[i + 1], b))
         legs.append(routes)
-    last_error: PlanningError | None = None
+    first_error: PlanningError | None = None
     tried = 0
     for choice in _route_choices(legs, options.max_routes):
         for flips in _alpha_flips(req, choice):
@@ -210,9 +212,12 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
                 result.stats["t_plan"] = time.perf_counter() - t0
                 return result
             except (SolverError, VerificationError) as exc:
-                last_error = exc
-    assert last_error is not None
-    raise last_error
+                # The first attempt (preferred route, short way round) says most about why.
+                first_error = first_error or exc
+    assert first_error is not None
+    if tried > 1:
+        raise type(first_error)(f"{first_error} ({tried} routes and turn directions tried)")
+    raise first_error
 
 
 def _no_route_message(robot, req, na, a, nb, b) -> str:
@@ -302,7 +307,8 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
         switch_guess = [n.full[[FULL_COORDS.index(c) for c in n.free]] for n in nodes if n.kind == "switch"]
         try:
             res = solve(problem, robot, stops, switch_guess, setups, req.limits.scaled(lf), sigma,
-                        OBJECTIVE_WEIGHT[req.objective], guess_nodes, pose_bounds=req.pose_bounds)
+                        OBJECTIVE_WEIGHT[req.objective], guess_nodes, pose_bounds=req.pose_bounds,
+                        bound_inset=options.bound_inset * (1 + attempt))
         except SolverError as exc:
             last = SolverError(f"route {' -> '.join(str(int(m)) for m in seg_modes)}: {exc}")
             knots *= 2

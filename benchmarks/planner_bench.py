@@ -1,0 +1,102 @@
+"""Planner speed: one warm segment per mode and knot count, and whole cross-mode plans.
+
+    .venv/bin/python benchmarks/planner_bench.py [--quick] [--pairs 12]
+
+Baseline, in the same process: the first (cold) solve of the same problem, which includes
+building the NLP and IPOPT's set-up; "ratio" is cold / warm median.
+"""
+
+from __future__ import annotations
+
+import argparse
+import platform
+import sys
+import time
+from pathlib import Path
+
+import casadi
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+
+from kinematics import Robot  # noqa: E402
+from planner import Limits, PlanRequest, SegmentProblem, Waypoint, plan  # noqa: E402
+from planner import planning  # noqa: E402
+
+ROBOT = Robot()
+LIMITS = Limits(1.0, 5.0, 50.0)
+
+
+def pairs(mode: int, n: int, seed: int) -> list[tuple[np.ndarray, np.ndarray]]:
+    from test_planner import feasible_pair  # the tests' generator of feasible pairs
+
+    rng = np.random.default_rng(seed)
+    return [feasible_pair(mode, rng) for _ in range(n)]
+
+
+def segment_table(n_pairs: int, knots: tuple[int, ...]) -> list[str]:
+    rows = ["| mode | N | cold (ms) | warm median (ms) | warm p90 (ms) | median IPOPT iterations | ratio cold/warm | solved |",
+            "|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for mode in (1, 2, 3, 4):
+        prs = pairs(mode, n_pairs, 10 + mode)
+        for N in knots:
+            t0 = time.perf_counter()
+            seg = SegmentProblem(ROBOT, mode, N)
+            seg.solve(*prs[0], LIMITS)
+            cold = time.perf_counter() - t0
+            times, iters, ok = [], [], 0
+            for a, b in prs:
+                t = time.perf_counter()
+                sol = seg.solve(a, b, LIMITS)
+                times.append(time.perf_counter() - t)
+                iters.append(sol.stats["iter_count"])
+                ok += sol.check.ok
+            med = float(np.median(times))
+            rows.append(f"| {mode} | {N} | {cold * 1e3:.1f} | {med * 1e3:.1f} | "
+                        f"{np.percentile(times, 90) * 1e3:.1f} | {np.median(iters):.0f} | {cold / med:.1f}x | {ok}/{len(prs)} |")
+    return rows
+
+
+def plan_table(repeats: int) -> list[str]:
+    cases = {
+        "1 segment (mode 2)": PlanRequest(Waypoint(2, [0.1, 0.0, 0.2]), Waypoint(2, [-0.1, 0.3, -0.3]), LIMITS),
+        "2 segments (2 -> 4, home)": PlanRequest(Waypoint(2, [0.1, 0.0, 0.2]), Waypoint(4, [0.3, 0.2, -0.1]), LIMITS),
+        "4 segments (1 -> 2 -> 3, home)": PlanRequest(
+            Waypoint(1, [0.05, 0.0, 0.08]), Waypoint(3, [0.05, -0.05, -0.2]), LIMITS,
+            waypoints=(Waypoint(2, [0.08, 0.05, 0.3]),)),
+    }
+    rows = ["| plan | segments | cold (ms) | warm median (ms) | ratio cold/warm | IPOPT iterations | duration (s) |",
+            "|---|---:|---:|---:|---:|---:|---:|"]
+    for name, req in cases.items():
+        planning._problem.cache_clear()
+        t0 = time.perf_counter()
+        p = plan(ROBOT, req)
+        cold = time.perf_counter() - t0
+        times = []
+        for _ in range(repeats):
+            t = time.perf_counter()
+            p = plan(ROBOT, req)
+            times.append(time.perf_counter() - t)
+        med = float(np.median(times))
+        rows.append(f"| {name} | {len(p.segments)} | {cold * 1e3:.0f} | {med * 1e3:.0f} | {cold / med:.1f}x | "
+                    f"{p.stats['ipopt']['iter_count']} | {p.duration:.3f} |")
+    return rows
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="a few problems only (proves the script works)")
+    ap.add_argument("--pairs", type=int, default=12, help="start/goal pairs per mode")
+    args = ap.parse_args(argv)
+    n_pairs = 2 if args.quick else args.pairs
+    knots = (40,) if args.quick else (40, 60)
+    print(f"Planner speed; {platform.machine()}, {platform.python_version()}, casadi {casadi.__version__}, "
+          f"numpy {np.__version__}; {n_pairs} pairs per mode\n")
+    print("\n".join(segment_table(n_pairs, knots)))
+    print()
+    print("\n".join(plan_table(2 if args.quick else 7)))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
