@@ -217,17 +217,19 @@ def ruckig_segment(seg: SegmentResult, limits: Limits, index: int = 0,
     n = seg.N
     h = np.diff(seg.t)
     P = _PHASES
-    t0 = np.zeros((3, n * P)); dur = np.zeros((3, n * P)); jj = np.zeros((3, n * P))
-    pp = np.zeros((3, n * P)); vv = np.zeros((3, n * P)); aa = np.zeros((3, n * P))
-    t_knots = np.zeros(n + 1)
+    # Per actuator, the phases' durations, jerks and start states, as flat Python lists
+    # (numpy arrays are built once at the end: per-interval array writes cost more than Ruckig).
+    cols = [[[] for _ in range(5)] for _ in range(3)]
+    bases = [0.0]
     cur_p, cur_v, cur_a = seg.rho[0].tolist(), [0.0] * 3, [0.0] * 3  # segments start at rest
     rho_t, v_t, a_t = seg.rho.tolist(), seg.v.tolist(), seg.a.tolist()
     v_t[-1], a_t[-1] = [0.0] * 3, [0.0] * 3  # and end at rest
+    h = h.tolist()
     where = f"segment {index} (mode {int(seg.mode)})"
     for k in range(n):
         inp.current_position, inp.current_velocity, inp.current_acceleration = cur_p, cur_v, cur_a
         inp.target_position, inp.target_velocity, inp.target_acceleration = rho_t[k + 1], v_t[k + 1], a_t[k + 1]
-        inp.minimum_duration = float(h[k])
+        inp.minimum_duration = h[k]
         try:
             result = otg.calculate(inp, traj)
         except (RuckigError, ValueError) as exc:
@@ -240,48 +242,46 @@ def ruckig_segment(seg: SegmentResult, limits: Limits, index: int = 0,
             raise ProfileError(
                 f"{where}, knot {k} -> {k + 1}: Ruckig needs {d:.9g} s > the knot interval "
                 f"{h[k]:.9g} s within the actuator limits (the knot states are on or beyond them)")
-        base = t_knots[k]
-        t_knots[k + 1] = base + d
-        col = slice(k * P, (k + 1) * P)
+        bases.append(bases[-1] + d)
         end_p, end_v, end_a = [0.0] * 3, [0.0] * 3, [0.0] * 3
         for i, prof in enumerate(traj.profiles[0]):
             br = prof.brake
             bt = br.duration
             ts, js, ps, vs, as_ = prof.t, prof.j, prof.p, prof.v, prof.a
+            c = cols[i]
             if bt > 0:
-                bts = br.t
-                durs = [bts[0], bts[1]] + ts
-                jv = br.j + js
-                pv, vv_, av = br.p + ps[:7], br.v + vs[:7], br.a + as_[:7]
+                c[0] += br.t
+                c[1] += br.j
+                c[2] += br.p
+                c[3] += br.v
+                c[4] += br.a
             else:
-                durs = [0.0, 0.0] + ts
-                jv = [0.0, 0.0] + js
-                pv, vv_, av = ps[:1] * 2 + ps[:7], vs[:1] * 2 + vs[:7], as_[:1] * 2 + as_[:7]
-            tail = d - bt - sum(ts)
-            durs.append(max(tail, 0.0)); jv.append(0.0)
-            pv.append(ps[7]); vv_.append(vs[7]); av.append(as_[7])
-            dd = np.asarray(durs)
-            t0[i, col] = base + np.concatenate([[0.0], np.cumsum(dd[:-1])])
-            dur[i, col] = dd
-            jj[i, col] = jv
-            pp[i, col] = pv
-            vv[i, col] = vv_
-            aa[i, col] = av
-            # State at the end of this interval (the tail holds a constant acceleration).
-            tl = max(tail, 0.0)
-            end_p[i] = ps[7] + tl * (vs[7] + tl * as_[7] / 2)
-            end_v[i] = vs[7] + tl * as_[7]
+                c[0] += (0.0, 0.0)
+                c[1] += (0.0, 0.0)
+                c[2] += (ps[0], ps[0])
+                c[3] += (vs[0], vs[0])
+                c[4] += (as_[0], as_[0])
+            # The tail after Ruckig's 7 phases holds a constant acceleration (zero length
+            # when the actuator is synchronised to the interval, as here).
+            tail = max(d - bt - sum(ts), 0.0)
+            c[0] += ts; c[0].append(tail)
+            c[1] += js; c[1].append(0.0)
+            c[2] += ps
+            c[3] += vs
+            c[4] += as_
+            end_p[i] = ps[7] + tail * (vs[7] + tail * as_[7] / 2)
+            end_v[i] = vs[7] + tail * as_[7]
             end_a[i] = as_[7]
         cur_p, cur_v, cur_a = end_p, end_v, end_a
+    dur, jj, pp, vv, aa = (np.array([cols[i][q] for i in range(3)]) for q in range(5))
+    t_knots = np.array(bases)
+    D = dur.reshape(3, n, P)
+    t0 = (t_knots[None, :-1, None] + np.cumsum(D, axis=2) - D).reshape(3, n * P)
     return SegmentPhases(seg.mode, t_knots, t0, dur, jj, pp, vv, aa)
 
 
 # --------------------------------------------------------------------------------------------
 # Sampling and verification
-
-
-def _dwells(plan) -> list[float]:
-    return [plan._dwell_after(s) for s in range(len(plan.segments))]
 
 
 def _starts(plan, phases: list[SegmentPhases]) -> np.ndarray:
