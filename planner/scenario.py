@@ -248,18 +248,19 @@ def _sign(value: Any) -> int:
 Sign = Annotated[int, BeforeValidator(_sign)]
 
 
-def _check_scalar(value: Any, minimum: float, strict: bool, what: str) -> float:
-    """A finite number > minimum (strict) or >= minimum, else ValueError (one message)."""
+def _check_scalar(value: float, minimum: float, strict: bool) -> float:
+    """A finite number > minimum (strict) or >= minimum, else one ValueError (rather than
+    one error per actuator or mode after broadcasting)."""
     if not math.isfinite(value):
         raise ValueError(f"must be finite, got {value!r}")
     if (value <= minimum) if strict else (value < minimum):
-        raise ValueError(f"must be {'>' if strict else '>='} {minimum:g}, got {value!r}{what}")
+        raise ValueError(f"must be {'>' if strict else '>='} {minimum:g}, got {value!r}")
     return float(value)
 
 
 def _per_actuator(value: Any) -> Any:
     if _is_number(value):
-        _check_scalar(value, 0.0, True, "")
+        _check_scalar(value, 0.0, True)
         return (value, value, value)
     if isinstance(value, (list, tuple)):
         if len(value) != 3:
@@ -275,7 +276,7 @@ PerActuator = Annotated[tuple[Positive, Positive, Positive], BeforeValidator(_pe
 
 def _margin_table(value: Any) -> Any:
     if _is_number(value):
-        _check_scalar(value, 0.0, False, "")
+        _check_scalar(value, 0.0, False)
         return {int(m): value for m in Mode}
     if isinstance(value, dict):
         return value

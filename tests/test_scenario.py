@@ -217,3 +217,12 @@ def test_scenario_files_are_plain_yaml():
         data = yaml.safe_load(path.read_text())
         assert isinstance(data, dict) and {"limits", "start", "goal"} <= set(data)
         assert math.isfinite(Scenario.from_data(data).output.dt)
+
+
+def test_documented_margin_defaults_match_the_planners():
+    import planner.scenario as mod
+    doc = " ".join(mod.__doc__.split())
+    a = DEFAULT_DET_A_MARGIN
+    assert (f"mode 1: {a[Mode(1)]:g}, 2: {a[Mode(2)]:g}, 3: {a[Mode(3)]:g}, 4: {a[Mode(4)]:g}") in doc
+    assert len(set(DEFAULT_DET_B_MARGIN.values())) == 1
+    assert f"`DEFAULT_DET_B_MARGIN` ({DEFAULT_DET_B_MARGIN[Mode(1)]:g} in every mode)" in doc
