@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 
@@ -60,12 +61,38 @@ class ChainResult:
     stats: dict
 
 
-def solve(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch_guess: list[np.ndarray],
-          setups: list[SegmentSetup], limits: Limits, sigma, weight: float,
-          node_poses: list[tuple], warm: list[dict] | None = None,
-          pose_bounds: dict[str, tuple[float, float]] | None = None,
-          bound_inset: float = 0.0) -> ChainResult:
-    """Solve the chain.
+@dataclass(frozen=True)
+class NumericNLP:
+    """A ChainProblem's numbers for one request: initial guess x0, simple bounds lbx/ubx,
+    parameters p, constraint bounds lbg/ubg (all 1-D arrays)."""
+
+    x0: np.ndarray
+    lbx: np.ndarray
+    ubx: np.ndarray
+    p: np.ndarray
+    lbg: np.ndarray
+    ubg: np.ndarray
+
+
+Backend = Callable[[ChainProblem, NumericNLP], tuple[np.ndarray, dict]]
+"""Solves a prepared NLP: returns (x, stats) with stats['success'] and stats['return_status']."""
+
+
+def ipopt_backend(problem: ChainProblem, nlp: NumericNLP) -> tuple[np.ndarray, dict]:
+    """IPOPT through CasADi's nlpsol (the default)."""
+    solver = problem.solver()
+    out = solver(x0=nlp.x0, p=nlp.p, lbx=nlp.lbx, ubx=nlp.ubx, lbg=nlp.lbg, ubg=nlp.ubg)
+    stats = solver.stats()
+    keep = ("return_status", "iter_count", "success", "t_wall_total")
+    return np.asarray(out["x"]).ravel(), {k: stats[k] for k in keep if k in stats}
+
+
+def prepare(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch_guess: list[np.ndarray],
+            setups: list[SegmentSetup], limits: Limits, sigma, weight: float,
+            node_poses: list[tuple], warm: list[dict] | None = None,
+            pose_bounds: dict[str, tuple[float, float]] | None = None,
+            bound_inset: float = 0.0) -> NumericNLP:
+    """The numbers of the chain NLP for one request.
 
     stops: pose (3,) of every stop node (in the mode of its segments, alpha unwrapped);
     switch_guess: free-coordinate guess of every switch node; node_poses: per node, its pose
@@ -119,21 +146,35 @@ def solve(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch_g
                 lbx[rows[[0, -1]]], ubx[rows[[0, -1]]] = lo, hi
     x0 = np.clip(x0, lbx, ubx)
     lbg, ubg = problem.bounds_g
-    solver = problem.solver()
-    out = solver(x0=x0, p=pv, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
-    stats = solver.stats()
-    if not stats["success"]:
-        raise SolverError(f"IPOPT failed ({stats['return_status']}) after {stats['iter_count']} iterations")
-    xo = np.asarray(out["x"]).ravel()
+    return NumericNLP(x0, lbx, ubx, pv, lbg, ubg)
+
+
+def unpack(problem: ChainProblem, x: np.ndarray, limits: Limits) -> list[SegmentResult]:
+    """Segment results from a solution vector x of `problem`."""
+    xs = problem.x.slices
     segments = []
     for seg in problem.segments:
         key, N = seg.key, seg.N
-        T = float(xo[xs[key + "T"]][0])
-        part = {name: xo[xs[key + name]].reshape(-1, 3) for name in ("X", "rho", "v", "a", "j")}
+        T = float(x[xs[key + "T"]][0])
+        part = {name: x[xs[key + name]].reshape(-1, 3) for name in ("X", "rho", "v", "a", "j")}
         segments.append(SegmentResult(
             mode=seg.mode, t=np.linspace(0.0, T, N + 1), X=part["X"], rho=part["rho"],
             v=part["v"] * limits.max_velocity, a=part["a"] * limits.max_acceleration,
             j=part["j"] * limits.max_jerk))
-    problem._last_x = xo
-    keep = ("return_status", "iter_count", "success", "t_wall_total")
-    return ChainResult(segments, {k: stats[k] for k in keep if k in stats})
+    return segments
+
+
+def solve(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch_guess: list[np.ndarray],
+          setups: list[SegmentSetup], limits: Limits, sigma, weight: float,
+          node_poses: list[tuple], warm: list[dict] | None = None,
+          pose_bounds: dict[str, tuple[float, float]] | None = None,
+          bound_inset: float = 0.0, backend: Backend | None = None) -> ChainResult:
+    """Prepare (see `prepare`) and solve the chain with `backend` (IPOPT by default)."""
+    nlp = prepare(problem, robot, stops, switch_guess, setups, limits, sigma, weight, node_poses,
+                  warm, pose_bounds, bound_inset)
+    x, stats = (backend or ipopt_backend)(problem, nlp)
+    if not stats["success"]:
+        raise SolverError(f"{'IPOPT' if backend is None else 'the NLP solver'} failed "
+                          f"({stats['return_status']}) after {stats.get('iter_count', '?')} iterations")
+    problem._last_x = x
+    return ChainResult(unpack(problem, x, limits), stats)

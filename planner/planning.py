@@ -13,7 +13,7 @@ import numpy as np
 from kinematics import FULL_COORDS, HOME_COORDS, Mode, Robot, UnreachableError, manifold, wrap
 
 from . import jerk_profile
-from .chain import SegmentResult, segment_setup, solve
+from .chain import Backend, SegmentResult, segment_setup, solve
 from .errors import (NoRouteError, PlanningError, SingularPoseError, SolverError,
                      UnreachablePoseError, VerificationError)
 from .nlp import ChainProblem, Signature, build
@@ -41,6 +41,7 @@ class PlannerOptions:
     samples_per_interval: int = 16
     max_routes: int = 4
     bound_inset: float = 2e-3
+    backend: Backend | None = None  # NLP solver; None: IPOPT (benchmarks plug in others)
 
 
 class PlanStatus(Enum):
@@ -308,7 +309,7 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
         try:
             res = solve(problem, robot, stops, switch_guess, setups, req.limits.scaled(lf), sigma,
                         OBJECTIVE_WEIGHT[req.objective], guess_nodes, pose_bounds=req.pose_bounds,
-                        bound_inset=options.bound_inset * (1 + attempt))
+                        bound_inset=options.bound_inset * (1 + attempt), backend=options.backend)
         except SolverError as exc:
             last = SolverError(f"route {' -> '.join(str(int(m)) for m in seg_modes)}: {exc}")
             knots *= 2
