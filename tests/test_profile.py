@@ -20,6 +20,15 @@ from planner.profile import DEFAULT_DT, profile, profile_once, ruckig_segment, s
 RTOL = 1e-9
 LIMITS = Limits(1, 5, 50)
 
+
+def _stroke_at_the_ends(mode, a, b):
+    """(min, max) of rho at two poses (+-1e-12): the stroke is reached at the stops."""
+    rho = Robot().ik(mode, np.array([a, b], float), (1, 1, 1))
+    return float(rho.min()) - 1e-12, float(rho.max()) + 1e-12
+
+
+STROKE_A, STROKE_B = [0.0, 0.1, 0.1], [0.2, 0.2, -0.2]
+
 REQUESTS = {
     "mode1": PlanRequest(Waypoint(1, [0.1, 0, 0.2]), Waypoint(1, [-0.2, 0.3, -0.1]), LIMITS),
     "mode2": PlanRequest(Waypoint(2, [0.1, 0, 0.2]), Waypoint(2, [-0.1, 0.3, -0.3]), LIMITS),
@@ -29,6 +38,9 @@ REQUESTS = {
     # Low jerk limit: the jerk limit binds, velocity and acceleration stay well inside theirs.
     "jerk_bound": PlanRequest(Waypoint(1, [0.1, 0, 0.2]), Waypoint(1, [-0.2, 0.3, -0.1]), Limits(1, 5, 5)),
     # The straight line dips below 1.1 x this det A margin: the path bends to keep it.
+    # Per-actuator limits; the stroke is reached at the start and at the goal.
+    "stroke_bound": PlanRequest(Waypoint(4, STROKE_A), Waypoint(4, STROKE_B),
+                                Limits([1, 1, 0.8], [5, 5, 4], 50, _stroke_at_the_ends(4, STROKE_A, STROKE_B))),
     "margin_bound": PlanRequest(Waypoint(1, [0.297, -0.131, 0.241]), Waypoint(1, [-0.29, -0.167, 0.243]),
                                 LIMITS, margins=Margins(det_a={1: 1.68})),
 }
@@ -52,8 +64,9 @@ def profiles():
 
 def get(robot, plans, profiles, name):
     if name not in plans:
-        plans[name] = plan(robot, REQUESTS[name])
-        profiles[name] = profile(plans[name], DEFAULT_DT)
+        p = plan(robot, REQUESTS[name])
+        profiles[name] = profile(p, DEFAULT_DT)
+        plans[name] = profiles[name].plan  # the plan profiled (a re-plan if it was refined)
     return plans[name], profiles[name]
 
 
@@ -70,6 +83,9 @@ def check_samples(robot: Robot, request, traj) -> None:
                              ("jerk", traj.j, lim.max_jerk)):
         ratio = (np.abs(arr) / bound).max()
         assert ratio <= 1 + RTOL, f"{name}: {ratio:.12f}"
+    if lim.stroke is not None:
+        lo, hi = lim.stroke
+        assert traj.rho.min() >= lo - RTOL * max(1, abs(lo)) and traj.rho.max() <= hi + RTOL * max(1, abs(hi))
     for mode in np.unique(traj.mode):
         sel = traj.mode == mode
         m = int(mode)
@@ -224,6 +240,14 @@ def test_det_a_margin_binds(robot, plans, profiles):
     ends = np.abs(prof.trajectory.det_a[[0, -1]]).min()
     # The path bends to keep the optimiser's inflated margin (1.1 eps) inside the motion.
     assert eps <= low <= 1.1 * eps * (1 + 1e-3) and low < 0.999 * ends
+
+
+def test_stroke_reached_not_crossed(robot, plans, profiles):
+    p, prof = get(robot, plans, profiles, "stroke_bound")
+    lo, hi = p.request.limits.stroke
+    rho = prof.trajectory.rho
+    assert lo <= rho.min() <= lo + 1e-11 and hi - 1e-11 <= rho.max() <= hi
+    assert not np.allclose(p.request.limits.max_velocity, p.request.limits.max_velocity[0])
 
 
 def test_verifier_catches_violations(robot, plans, profiles):
