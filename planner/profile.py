@@ -24,6 +24,7 @@ number of times; then a `ProfileError` says why.
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass, field
 
@@ -497,8 +498,11 @@ def profile(plan, dt: float = DEFAULT_DT, refinements: int = REFINEMENTS) -> Pro
     current = plan
     default = PlannerOptions()
     knots = int(plan.stats.get("knots", plan.segments[0].N))
-    factor = float(plan.stats.get("limit_factor", default.limit_factor ** plan.stats.get("attempts", 1)))
-    inflation = float(plan.stats.get("margin_inflation", default.margin_inflation))
+    opts = plan.stats.get("options")
+    opts = opts if isinstance(opts, PlannerOptions) else default
+    # The factor and inflation of the plan's last attempt (plan() tightens them per attempt).
+    factor = float(plan.stats.get("limit_factor", opts.limit_factor ** plan.stats.get("attempts", 1)))
+    inflation = float(plan.stats.get("margin_inflation", opts.margin_inflation))
     for r in range(refinements + 1):
         try:
             prof = profile_once(current, dt)
@@ -511,8 +515,8 @@ def profile(plan, dt: float = DEFAULT_DT, refinements: int = REFINEMENTS) -> Pro
             if "margin" in str(exc) or "aspect" in str(exc):
                 inflation *= REFINE_INFLATION
             try:
-                current = make_plan(plan.robot, plan.request,
-                                    PlannerOptions(knots=knots, limit_factor=factor, margin_inflation=inflation))
+                current = make_plan(plan.robot, plan.request, dataclasses.replace(
+                    opts, knots=knots, limit_factor=factor, margin_inflation=inflation))
             except PlanningError as exc2:
                 raise ProfileError("Ruckig profile failed and re-planning failed: "
                                    + " | ".join(failures) + f" | re-plan: {exc2}") from None
