@@ -198,7 +198,8 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
     legs: list[list[Route]] = []
     for i, (a, b) in enumerate(zip(req.stops[:-1], req.stops[1:])):
         routes = find_routes(robot, (a.mode, a.pose), (b.mode, b.pose), sigma, req.margins,
-                             req.transitions.policy, limit=options.max_routes)
+                             req.transitions.policy, limit=options.max_routes, limits=req.limits,
+                             dwell=req.transitions.dwell)
         if not routes:
             raise NoRouteError(_no_route_message(robot, req, names[i], a, names[i + 1], b))
         legs.append(routes)

@@ -13,12 +13,14 @@ from __future__ import annotations
 
 from collections import deque
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
 from kinematics import FULL_COORDS, Mode, Robot, manifold
 
-from .problem import Margins
+from .problem import Limits, Margins
+from .timing import lower_bound
 
 SAMPLES_PER_MANIFOLD = 161
 MAX_SWITCHES = 3
@@ -82,23 +84,24 @@ def switch_candidates(robot: Robot, a: Mode, b: Mode, sigma, margins: Margins, p
 
 
 def find_routes(robot: Robot, start: tuple[Mode, np.ndarray], goal: tuple[Mode, np.ndarray], sigma,
-                margins: Margins, policy: str, limit: int = 6) -> list[Route]:
-    """Routes from start to goal (mode, pose), fewest mode switches first (up to `limit`).
+                margins: Margins, policy: str, limit: int = 6, limits: Limits | None = None,
+                dwell: float = 0.0) -> list[Route]:
+    """Routes from start to goal (mode, pose): fewest mode switches first, then (with `limits`)
+    the shortest estimated duration; at most `limit` of them.
 
-    Between two stops in the same mode and aspect label the direct route comes first."""
+    Between two stops in the same mode and aspect label the direct route comes first. Per
+    switch, the candidate is the one nearest to the middle of start and goal among those
+    well clear of the margins (the optimiser then moves it)."""
     (ma, pa), (mb, pb) = start, goal
     la, lb = label(robot, ma, pa, sigma), label(robot, mb, pb, sigma)
-    cands: dict[tuple[Mode, Mode], list[SwitchCandidate]] = {}
-    for a in Mode:
-        for b in Mode:
-            if a != b:
-                cands[(a, b)] = switch_candidates(robot, a, b, sigma, margins, policy, inflate=1.2)
-    routes: list[Route] = []
+    middle = 0.5 * (robot.to_full(ma, pa) + robot.to_full(mb, pb))
+    cands = _candidates(robot, tuple(int(s) for s in sigma), _margins_key(margins), policy)
+    found: list[Route] = []
     queue: deque = deque([((ma,), la, ())])
-    while queue and len(routes) < limit:
+    while queue and len(found) < 3 * limit:
         modes, lab, switches = queue.popleft()
         if modes[-1] == mb and lab == lb:
-            routes.append(Route(modes, switches))
+            found.append(Route(modes, switches))
             continue
         if len(switches) >= MAX_SWITCHES:
             continue
@@ -106,17 +109,48 @@ def find_routes(robot: Robot, start: tuple[Mode, np.ndarray], goal: tuple[Mode, 
         for nxt in Mode:
             if nxt == here:
                 continue
-            options = [c for c in cands[(here, nxt)] if c.label_a == lab]
-            # One candidate per reachable label in the next mode: the clearest.
-            best: dict[tuple[int, ...], SwitchCandidate] = {}
-            for c in options:
-                if c.label_b not in best or c.clearance > best[c.label_b].clearance:
-                    best[c.label_b] = c
-            for lab_b, c in best.items():
+            by_label: dict[tuple[int, ...], list[SwitchCandidate]] = {}
+            for c in cands[(here, nxt)]:
+                if c.label_a == lab:
+                    by_label.setdefault(c.label_b, []).append(c)
+            for lab_b, options in by_label.items():
                 if len(modes) >= 2 and modes[-2] == nxt and lab_b == _label_before(switches):
                     continue  # going straight back where we came from
-                queue.append((modes + (nxt,), lab_b, switches + (c,)))
-    return routes
+                queue.append((modes + (nxt,), lab_b, switches + (_pick(options, middle),)))
+    if limits is not None:
+        found.sort(key=lambda r: (len(r.switches), _estimate(robot, r, start, goal, sigma, limits, dwell)))
+    return found[:limit]
+
+
+def _pick(options: list[SwitchCandidate], middle: np.ndarray) -> SwitchCandidate:
+    clear = max(c.clearance for c in options)
+    good = [c for c in options if c.clearance >= min(2.0, clear)]
+    return min(good, key=lambda c: float(np.abs(np.delete(c.full - middle, 1)).sum()))
+
+
+def _estimate(robot: Robot, route: Route, start, goal, sigma, limits: Limits, dwell: float) -> float:
+    """Sum of the jerk-limited bounds between consecutive nodes, plus the dwells (s)."""
+    y = 0.5 * (robot.to_full(*start)[1] + robot.to_full(*goal)[1])
+    rhos = [robot.ik(start[0], start[1], sigma)]
+    for sw in route.switches:
+        full = sw.full.copy()
+        full[1] = y
+        rhos.append(robot.ik(sw.a, robot.from_full(sw.a, full), sigma))
+    rhos.append(robot.ik(goal[0], goal[1], sigma))
+    return sum(lower_bound(a, b, limits) for a, b in zip(rhos[:-1], rhos[1:])) + dwell * len(route.switches)
+
+
+def _margins_key(margins: Margins) -> tuple:
+    return (tuple(sorted((int(k), v) for k, v in margins.det_a.items())),
+            tuple(sorted((int(k), v) for k, v in margins.det_b.items())))
+
+
+@lru_cache(maxsize=64)
+def _candidates(robot: Robot, sigma: tuple[int, ...], margins_key: tuple, policy: str
+                ) -> dict[tuple[Mode, Mode], list[SwitchCandidate]]:
+    margins = Margins(dict(margins_key[0]), dict(margins_key[1]))
+    return {(a, b): switch_candidates(robot, a, b, sigma, margins, policy, inflate=1.2)
+            for a in Mode for b in Mode if a != b}
 
 
 def _label_before(switches: tuple[SwitchCandidate, ...]) -> tuple[int, ...] | None:
