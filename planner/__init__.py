@@ -8,12 +8,13 @@ a library NLP), and the `PlanningError` family.
 from .errors import (NoRouteError, PlanningError, ProfileError, SingularPoseError, SolverError,
                      UnreachablePoseError, VerificationError)
 from .planning import Plan, PlannerOptions, PlanStatus, plan
+from .profile import Profile, profile
 from .problem import Limits, Margins, PlanRequest, Transitions, Waypoint
 from .segment import SegmentProblem, SegmentSolution
 from .trajectory import Trajectory
 
 __all__ = [
     "Limits", "Margins", "NoRouteError", "SegmentProblem", "SegmentSolution", "Plan", "PlanRequest", "PlanStatus", "PlannerOptions",
-    "PlanningError", "ProfileError", "SingularPoseError", "SolverError", "Trajectory",
+    "PlanningError", "Profile", "ProfileError", "profile", "SingularPoseError", "SolverError", "Trajectory",
     "Transitions", "UnreachablePoseError", "VerificationError", "Waypoint", "plan",
 ]

@@ -99,8 +99,9 @@ def prepare(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch
     in the mode of the segment ending there and of the one starting there (None at the ends),
     for the straight-line guesses; warm: previous segment solutions (same knots) to start from;
     pose_bounds: bounds on full-pose coordinates, kept by every knot, the inner knots
-    `bound_inset` x (max - min) inside."""
+    `bound_inset` x (max - min) inside; the stroke holds at knots and mid-interval."""
     xs, ps = problem.x.slices, problem.p.slices
+    lbg, ubg = (b.copy() for b in problem.bounds_g)
     x0 = np.zeros(problem.x.size)
     lbx = np.full(problem.x.size, -np.inf)
     ubx = np.full(problem.x.size, np.inf)
@@ -128,6 +129,7 @@ def prepare(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch
         x0[xs[key + "T"]] = g["T"]
         if limits.stroke is not None:
             lbx[xs[key + "rho"]], ubx[xs[key + "rho"]] = limits.stroke
+            lbg[problem.g_slices[key + "rho_mid"]], ubg[problem.g_slices[key + "rho_mid"]] = limits.stroke
         for name in ("v", "a", "j"):
             lbx[xs[key + name]], ubx[xs[key + name]] = -1.0, 1.0
         for name in ("v", "a"):  # at rest at both ends
@@ -145,7 +147,6 @@ def prepare(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch
                 lbx[rows], ubx[rows] = lo + inset, hi - inset
                 lbx[rows[[0, -1]]], ubx[rows[[0, -1]]] = lo, hi
     x0 = np.clip(x0, lbx, ubx)
-    lbg, ubg = problem.bounds_g
     return NumericNLP(x0, lbx, ubx, pv, lbg, ubg)
 
 

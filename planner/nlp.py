@@ -99,6 +99,7 @@ class ChainProblem:
     ubg: list[np.ndarray]
     objective: ca.SX
     switch_free: list[tuple[str, ...]]
+    g_slices: dict[str, slice] = field(default_factory=dict)  # named rows of g
     extra_cost: ca.SX = field(default_factory=lambda: ca.SX(0.0))
     _solver: ca.Function | None = None
     _last_x: np.ndarray | None = None
@@ -140,8 +141,13 @@ def build(robot: Robot, sig: Signature) -> ChainProblem:
     lbg: list[np.ndarray] = []
     ubg: list[np.ndarray] = []
 
-    def constrain(expr, lb, ub):
+    g_slices: dict[str, slice] = {}
+
+    def constrain(expr, lb, ub, name: str | None = None):
         expr = ca.vec(expr)
+        if name is not None:
+            start = sum(e.numel() for e in g)
+            g_slices[name] = slice(start, start + expr.numel())
         g.append(expr)
         lbg.append(np.full(expr.numel(), lb))
         ubg.append(np.full(expr.numel(), ub))
@@ -181,7 +187,7 @@ def build(robot: Robot, sig: Signature) -> ChainProblem:
     total_time = sum(s.T for s in segments)
     smooth = sum(s.T / s.N * ca.sumsqr(s.j / ca.repmat(jmax, 1, s.N)) / 3.0 for s in segments)
     objective = total_time + weight * smooth
-    return ChainProblem(robot, sig, segments, x, p, g, lbg, ubg, objective, switch_free)
+    return ChainProblem(robot, sig, segments, x, p, g, lbg, ubg, objective, switch_free, g_slices)
 
 
 def _segment(robot: Robot, mode: Mode, N: int, key: str, x: _Packer, p: _Packer, constrain,
@@ -201,6 +207,10 @@ def _segment(robot: Robot, mode: Mode, N: int, key: str, x: _Packer, p: _Packer,
     constrain(rho[:, 1:] - (rho[:, :-1] + h * V[:, :-1] + h**2 / 2 * A[:, :-1] + h**3 / 6 * J), 0.0, 0.0)
     constrain(V[:, 1:] - (V[:, :-1] + h * A[:, :-1] + h**2 / 2 * J), 0.0, 0.0)
     constrain(A[:, 1:] - (A[:, :-1] + h * J), 0.0, 0.0)
+    # rho half-way through each interval: the stroke is imposed there too (bounds set per
+    # request), since a cubic can overshoot between knots.
+    rho_mid = rho[:, :-1] + h / 2 * V[:, :-1] + h**2 / 8 * A[:, :-1] + h**3 / 48 * J
+    constrain(rho_mid, -np.inf, np.inf, name=key + "rho_mid")
 
     ai = model.spec.angle_index
     if ai is not None:

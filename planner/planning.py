@@ -333,7 +333,8 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
             return Plan(robot, req, res.segments, final_nodes,
                         PlanStatus.SOLVED if attempt == 0 else PlanStatus.REFINED,
                         {"ipopt": res.stats, "attempts": attempt + 1, "knots": knots,
-                         "route": [int(m) for m in seg_modes]}, checks)
+                         "route": [int(m) for m in seg_modes], "options": options,
+                         "limit_factor": lf, "margin_inflation": inflate}, checks)
         s, c = failed[0]
         last = VerificationError(f"segment {s} (mode {int(res.segments[s].mode)}): dense check failed: "
                                  + "; ".join(c.failures))

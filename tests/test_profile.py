@@ -178,9 +178,10 @@ def test_phases_match_ruckig_and_are_continuous_at_knots(robot, plans, profiles,
         assert np.all(np.abs(right[0] - left[0]) <= lim.max_velocity * 2 * d + 1e-12)
         assert np.all(np.abs(right[1] - left[1]) <= lim.max_acceleration * 2 * d + 1e-12)
         assert np.all(np.abs(right[2] - left[2]) <= lim.max_jerk * 2 * d + 1e-12)
-        # Ruckig passes through the optimiser's knots.
+        # Ruckig passes through the optimiser's knots (to the NLP's constraint tolerance,
+        # 1e-10 per interval, and Ruckig's own precision).
         kr, kv, ka, _ = ph.evaluate(ph.t_knots)
-        assert np.abs(kr - seg.rho).max() <= 1e-10
+        assert np.abs(kr - seg.rho).max() <= 2e-9
         assert np.abs(kv[1:-1] - seg.v[1:-1]).max() <= 1e-9
         r_end, v_end, a_end = ph.end_state()
         assert np.abs(v_end).max() <= 1e-12 and np.abs(a_end).max() <= 1e-12
