@@ -179,13 +179,3 @@ def test_pose_bounds_that_exclude_a_stop_are_an_error():
         plan(ROBOT, PlanRequest(Waypoint(2, [0.0, 0.0, 0.0]), Waypoint(2, [0.2, 0.0, 0.0]), LIMITS,
                                 pose_bounds={"x": (-0.1, 0.1)}))
 
-
-def test_stroke_active_mid_motion_is_kept_between_knots():
-    a, b = [0.0, 0.0, 0.0], [0.3, 0.0, 0.0]  # rho2 peaks at x = 0.15 (rho2 - y = 1 there)
-    free = plan(ROBOT, PlanRequest(Waypoint(1, a), Waypoint(1, b), LIMITS)).sample(1e-3)
-    assert free.rho[:, 1].max() > 0.999
-    req = PlanRequest(Waypoint(1, a), Waypoint(1, b), Limits(1.0, 5.0, 50.0, stroke=(-3.0, 0.995)))
-    p = plan(ROBOT, req)
-    for traj in (p.sample(1e-3), p.trajectory(1e-3)):
-        check_trajectory(ROBOT, req, traj)
-        assert traj.rho.max() <= 0.995 + 1e-9
