@@ -38,7 +38,7 @@ sys.path.insert(0, str(ROOT))
 from kinematics import Robot  # noqa: E402
 from planner import plan  # noqa: E402
 from planner.errors import PlanningError  # noqa: E402
-from planner.profile import profile_once, ruckig_segment  # noqa: E402
+from planner.actuator_profile import profile_once, ruckig_segment  # noqa: E402
 from planner.scenario import Scenario, ScenarioError  # noqa: E402
 
 

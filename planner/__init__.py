@@ -8,7 +8,7 @@ a library NLP), and the `PlanningError` family.
 from .errors import (NoRouteError, PlanningError, ProfileError, SingularPoseError, SolverError,
                      UnreachablePoseError, VerificationError)
 from .planning import Plan, PlannerOptions, PlanStatus, plan
-from .profile import Profile, profile
+from .actuator_profile import Profile, profile
 from .problem import Limits, Margins, PlanRequest, Transitions, Waypoint
 from .segment import SegmentProblem, SegmentSolution
 from .trajectory import Trajectory

@@ -45,6 +45,10 @@ DEFAULT_DT = 1e-3
 """Output (control) period, s."""
 
 SYNCHRONIZATION = Synchronization.Time
+JERK_SLACK = 0.02
+"""Ruckig's jerk limit on an interval is first (1 + JERK_SLACK) x the optimiser's |jerk| there
+(plus JERK_FLOOR x j_max), never above the actuator's limit."""
+JERK_FLOOR = 1e-3
 """All actuators start and end every knot interval together (Phase synchronisation would
 fall back to Time for the non-collinear knot states of a path anyway; `No` lets them drift)."""
 
@@ -227,15 +231,28 @@ def ruckig_segment(seg: SegmentResult, limits: Limits, index: int = 0,
     v_t[-1], a_t[-1] = [0.0] * 3, [0.0] * 3  # and end at rest
     h = h.tolist()
     where = f"segment {index} (mode {int(seg.mode)})"
+    jmax = limits.max_jerk.tolist()
+    jerk_cap = np.minimum(np.abs(seg.j) * (1.0 + JERK_SLACK) + JERK_FLOOR * limits.max_jerk,
+                          limits.max_jerk).tolist()
     for k in range(n):
         inp.current_position, inp.current_velocity, inp.current_acceleration = cur_p, cur_v, cur_a
         inp.target_position, inp.target_velocity, inp.target_acceleration = rho_t[k + 1], v_t[k + 1], a_t[k + 1]
         inp.minimum_duration = h[k]
-        try:
-            result = otg.calculate(inp, traj)
-        except (RuckigError, ValueError) as exc:
-            raise ProfileError(f"{where}, knot {k} -> {k + 1}: Ruckig rejected the input: "
-                               f"{str(exc).strip()}") from None
+        # First with the jerk capped just above the optimiser's own jerk on this interval:
+        # the profile then stays close to the optimiser's cubic instead of switching between
+        # +-j_max (Ruckig's choice when it has room). If Ruckig needs more room, the
+        # actuators' limits.
+        for cap in (jerk_cap[k], jmax):
+            inp.max_jerk = cap
+            try:
+                result = otg.calculate(inp, traj)
+            except (RuckigError, ValueError) as exc:
+                if cap is jmax:
+                    raise ProfileError(f"{where}, knot {k} -> {k + 1}: Ruckig rejected the input: "
+                                       f"{str(exc).strip()}") from None
+                continue
+            if result in (Result.Working, Result.Finished) and traj.duration <= h[k] * (1 + DURATION_RTOL) + 1e-15:
+                break
         if result not in (Result.Working, Result.Finished):
             raise ProfileError(f"{where}, knot {k} -> {k + 1}: Ruckig failed ({result})")
         d = traj.duration

@@ -114,8 +114,8 @@ class Plan:
 
     def trajectory(self, dt: float = 1e-3) -> Trajectory:
         """The motion an actuator controller plays, sampled every dt s: the verified Ruckig
-        profile (planner.profile; `profile(plan, dt)` gives its phases and findings)."""
-        from .profile import profile
+        profile (planner.actuator_profile; `profile(plan, dt)` gives its phases and findings)."""
+        from .actuator_profile import profile
 
         return profile(self, dt).trajectory
 

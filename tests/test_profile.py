@@ -1,4 +1,4 @@
-"""The Ruckig stage (planner.profile): every sample of the profile, checked independently.
+"""The Ruckig stage (planner.actuator_profile): every sample of the profile, checked independently.
 
 The checks here use the kinematics API and the samples (and Ruckig itself, to cross-check
 the numpy evaluation of its phases); the plans are cached per module.
@@ -10,12 +10,12 @@ import dataclasses
 
 import numpy as np
 import pytest
-from ruckig import InputParameter, Result, Ruckig, Synchronization
+from ruckig import InputParameter, Result, Ruckig, RuckigError, Synchronization
 from ruckig import Trajectory as RuckigTrajectory
 
 from kinematics import Robot, manifold, wrap
 from planner import Limits, Margins, PlanningError, PlanRequest, ProfileError, Waypoint, plan
-from planner.profile import DEFAULT_DT, profile, profile_once, ruckig_segment, sample_and_verify
+from planner.actuator_profile import JERK_FLOOR, JERK_SLACK, DEFAULT_DT, profile, profile_once, ruckig_segment, sample_and_verify
 
 RTOL = 1e-9
 LIMITS = Limits(1, 5, 50)
@@ -160,11 +160,20 @@ def test_phases_match_ruckig_and_are_continuous_at_knots(robot, plans, profiles,
             inp.target_position = seg.rho[k + 1]
             inp.target_velocity = np.zeros(3) if last else seg.v[k + 1]
             inp.target_acceleration = np.zeros(3) if last else seg.a[k + 1]
-            inp.max_velocity, inp.max_acceleration, inp.max_jerk = lim.max_velocity, lim.max_acceleration, lim.max_jerk
+            inp.max_velocity, inp.max_acceleration = lim.max_velocity, lim.max_acceleration
             inp.minimum_duration = seg.t[k + 1] - seg.t[k]
             inp.synchronization = Synchronization.Time
             rt = RuckigTrajectory(3)
-            assert otg.calculate(inp, rt) == Result.Working
+            # As the stage does: the jerk capped near the optimiser's, else the actuators' limit.
+            cap = np.minimum(np.abs(seg.j[k]) * (1 + JERK_SLACK) + JERK_FLOOR * lim.max_jerk, lim.max_jerk)
+            for inp.max_jerk in (cap, lim.max_jerk):
+                try:
+                    if (otg.calculate(inp, rt) == Result.Working
+                            and rt.duration <= inp.minimum_duration * (1 + 1e-9) + 1e-15):
+                        break
+                except RuckigError:
+                    continue
+            assert rt.duration == pytest.approx(inp.minimum_duration, rel=1e-9, abs=1e-15)
             taus = np.sort(rng.uniform(0, rt.duration, 5))
             ours = ph.evaluate(ph.t_knots[k] + taus)
             for q, tau in enumerate(taus):
