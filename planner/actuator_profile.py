@@ -39,7 +39,7 @@ from .chain import SegmentResult
 from .errors import PlanningError, ProfileError
 from .problem import Limits
 from .trajectory import Trajectory
-from .verify import F_TOL, GOAL_TOL, LIMIT_RTOL, follow_dk
+from .verify import GOAL_TOL, SegmentCheck, check_kinematics, check_limits, follow_dk
 
 DEFAULT_DT = 1e-3
 """Output (control) period, s."""
@@ -145,21 +145,13 @@ class SegmentPhases:
 
 
 @dataclass
-class SegmentReport:
-    """Verification findings on one segment of a profile (`failures` empty when it passed)."""
+class SegmentReport(SegmentCheck):
+    """Verification findings on one segment of a profile (`failures` empty when it passed);
+    max_ratio is exact, over Ruckig's phases."""
 
-    failures: list[str] = field(default_factory=list)
-    max_residual: float = 0.0
-    min_det_a: float = np.inf  # min over the samples of sign_a * det A
-    min_det_b: float = np.inf  # min |det B|
-    max_ratio: dict[str, float] = field(default_factory=dict)  # exact, over the phases
     max_deviation: float = 0.0  # max |rho_ruckig - rho_opt| over the samples
     max_pose_deviation: float = 0.0  # max |pose_ruckig - pose_opt| (alpha wrapped)
     max_knot_error: float = 0.0  # max |Ruckig state - optimiser knot| (rho)
-
-    @property
-    def ok(self) -> bool:
-        return not self.failures
 
 
 @dataclass
@@ -385,46 +377,12 @@ def sample_and_verify(plan, phases: list[SegmentPhases], dt: float, limits: Limi
         if problem:
             rep.failures.append(problem)
             raise ProfileError(f"segment {s} (mode {int(m)}): {problem}")
-        F = robot.constraints(m, poses, rho)
-        rep.max_residual = float(np.abs(F).max())
-        if rep.max_residual > F_TOL:
-            rep.failures.append(f"|F| = {rep.max_residual:.3g} > {F_TOL}")
-        fac = robot.det_a_factors(m, poses, rho)
-        sign_f = np.sign(fac[0])
-        sign_a = float(np.prod(sign_f))
-        det_a = robot.det_a(m, poses, rho)
-        det_b = robot.det_b(m, poses, rho)
-        fb = robot.det_b_factors(m, poses, rho)
-        eps_a, eps_b = req.margins.det_a[m], req.margins.det_b[m]
-        rep.min_det_a = float(np.min(sign_a * det_a))
-        rep.min_det_b = float(np.min(np.abs(det_b)))
-        tt = lo + tl
-        if rep.min_det_a < eps_a * (1 - LIMIT_RTOL):
-            k = int(np.argmin(sign_a * det_a))
-            rep.failures.append(f"det A margin: {sign_a * det_a[k]:.4g} < {eps_a:.4g} at t = {tt[k]:.4f} s")
-        if np.any(fac * sign_f <= 0):
-            k = int(np.argmax((fac * sign_f <= 0).any(axis=1)))
-            rep.failures.append(f"a det A factor changes sign at t = {tt[k]:.4f} s (aspect left)")
-        if np.any(fb * sigma <= 0):
-            k = int(np.argmax((fb * sigma <= 0).any(axis=1)))
-            rep.failures.append(f"working mode changes (a B_ii changes sign) at t = {tt[k]:.4f} s")
-        if rep.min_det_b < eps_b * (1 - LIMIT_RTOL):
-            k = int(np.argmin(np.abs(det_b)))
-            rep.failures.append(f"det B margin: {abs(det_b[k]):.4g} < {eps_b:.4g} at t = {tt[k]:.4f} s")
+        fac0 = robot.det_a_factors(m, poses[:1], rho[:1])[0]
+        sign_f = np.sign(fac0)
+        det_a, det_b = check_kinematics(rep, robot, m, poses, rho, lo + tl, sigma, float(np.prod(sign_f)),
+                                        sign_f, req.margins.det_a[m], req.margins.det_b[m])
         # Limits: on the samples and exactly on Ruckig's phases.
-        vx, ax, jx, (rlo, rhi) = ph.extrema()
-        for name, arr, exact, lim in (("velocity", v, vx, limits.max_velocity),
-                                      ("acceleration", a, ax, limits.max_acceleration),
-                                      ("jerk", j, jx, limits.max_jerk)):
-            ratio = float(max(np.max(np.abs(arr) / lim), np.max(exact / lim)))
-            rep.max_ratio[name] = ratio
-            if ratio > 1 + LIMIT_RTOL:
-                rep.failures.append(f"{name} limit exceeded by a factor {ratio:.9f}")
-        if limits.stroke is not None:
-            slo, shi = limits.stroke
-            rmin, rmax = min(rho.min(), rlo.min()), max(rho.max(), rhi.max())
-            if rmin < slo - LIMIT_RTOL * max(1.0, abs(slo)) or rmax > shi + LIMIT_RTOL * max(1.0, abs(shi)):
-                rep.failures.append(f"stroke [{slo}, {shi}] left: rho in [{rmin:.6g}, {rmax:.6g}]")
+        check_limits(rep, v, a, j, rho, limits, exact=ph.extrema())
         # Start, goal, waypoints; the switch: same full pose and rho on both sides.
         for node, pose, name in ((s, poses[0], "start"), (s + 1, poses[-1], "end")):
             if node in stops:

@@ -73,6 +73,56 @@ def follow_dk(robot: Robot, mode: Mode, rho: np.ndarray, sigma, reference: np.nd
     return chosen, None
 
 
+def check_kinematics(out: SegmentCheck, robot: Robot, mode: Mode, poses: np.ndarray, rho: np.ndarray,
+                     t: np.ndarray, sigma, sign_a: float, sign_f: np.ndarray, eps_a: float,
+                     eps_b: float) -> tuple[np.ndarray, np.ndarray]:
+    """Closure (|F|), sign-consistent margins and working mode on samples (m, 3) at times t;
+    findings go into `out`. Returns (det A, det B), each (m,)."""
+    F = robot.constraints(mode, poses, rho)
+    out.max_residual = float(np.abs(F).max())
+    if out.max_residual > F_TOL:
+        out.failures.append(f"|F| = {out.max_residual:.3g} > {F_TOL}")
+    det_a = robot.det_a(mode, poses, rho)
+    det_b = robot.det_b(mode, poses, rho)
+    fac = robot.det_a_factors(mode, poses, rho)
+    fb = robot.det_b_factors(mode, poses, rho)
+    out.min_det_a = float(np.min(sign_a * det_a))
+    out.min_det_b = float(np.min(np.abs(det_b)))
+    if out.min_det_a < eps_a * (1 - LIMIT_RTOL):
+        k = int(np.argmin(sign_a * det_a))
+        out.failures.append(f"det A margin: {sign_a * det_a[k]:.4g} < {eps_a:.4g} at t = {t[k]:.4f} s")
+    if np.any(fac * sign_f <= 0):
+        k = int(np.argmax((fac * sign_f <= 0).any(axis=1)))
+        out.failures.append(f"a det A factor changes sign at t = {t[k]:.4f} s (aspect left)")
+    if np.any(fb * np.asarray(sigma) <= 0):
+        k = int(np.argmax((fb * np.asarray(sigma) <= 0).any(axis=1)))
+        out.failures.append(f"working mode changes (a B_ii changes sign) at t = {t[k]:.4f} s")
+    if out.min_det_b < eps_b * (1 - LIMIT_RTOL):
+        k = int(np.argmin(np.abs(det_b)))
+        out.failures.append(f"det B margin: {abs(det_b[k]):.4g} < {eps_b:.4g} at t = {t[k]:.4f} s")
+    return det_a, det_b
+
+
+def check_limits(out: SegmentCheck, v: np.ndarray, a: np.ndarray, j: np.ndarray, rho: np.ndarray,
+                 limits: Limits, exact: tuple | None = None) -> None:
+    """Velocity, acceleration, jerk and stroke limits on samples (m, 3) (relative tolerance
+    LIMIT_RTOL). `exact` = (max |v|, max |a|, max |j|, (min rho, max rho)) per actuator, when the
+    caller knows the extremes between samples too."""
+    ex = exact or (0.0, 0.0, 0.0, (np.inf, -np.inf))
+    for name, arr, top, lim in (("velocity", v, ex[0], limits.max_velocity),
+                                ("acceleration", a, ex[1], limits.max_acceleration),
+                                ("jerk", j, ex[2], limits.max_jerk)):
+        ratio = float(max(np.max(np.abs(arr) / lim), np.max(np.asarray(top) / lim)))
+        out.max_ratio[name] = ratio
+        if ratio > 1 + LIMIT_RTOL:
+            out.failures.append(f"{name} limit exceeded by a factor {ratio:.9f}")
+    if limits.stroke is not None:
+        lo, hi = limits.stroke
+        rmin, rmax = min(rho.min(), np.min(ex[3][0])), max(rho.max(), np.max(ex[3][1]))
+        if rmin < lo - LIMIT_RTOL * max(1.0, abs(lo)) or rmax > hi + LIMIT_RTOL * max(1.0, abs(hi)):
+            out.failures.append(f"stroke [{lo}, {hi}] left: rho in [{rmin:.6g}, {rmax:.6g}]")
+
+
 def dense_times(t_knots: np.ndarray, a: np.ndarray, jerk: np.ndarray, per_interval: int) -> np.ndarray:
     """Knot times, `per_interval` points inside every interval and every velocity peak."""
     frac = np.linspace(0.0, 1.0, per_interval + 1)[:-1]
@@ -96,35 +146,8 @@ def check_segment(robot: Robot, mode: Mode, t_knots, X_knots, rho_k, v_k, a_k, j
     if problem:
         out.failures.append(problem)
         return out
-    F = robot.constraints(mode, poses, rho)
-    out.max_residual = float(np.abs(F).max())
-    if out.max_residual > F_TOL:
-        out.failures.append(f"|F| = {out.max_residual:.3g} > {F_TOL}")
-    det_a = robot.det_a(mode, poses, rho)
-    fac = robot.det_a_factors(mode, poses, rho)
-    fb = robot.det_b_factors(mode, poses, rho)
-    out.min_det_a = float(np.min(sign_a * det_a))
-    out.min_det_b = float(np.min(np.abs(np.prod(fb, axis=1))))
-    if out.min_det_a < eps_a * (1 - LIMIT_RTOL):
-        k = int(np.argmin(sign_a * det_a))
-        out.failures.append(f"det A margin: {sign_a * det_a[k]:.4g} < {eps_a:.4g} at t = {t[k]:.4f} s")
-    if np.any(fac * sign_f <= 0):
-        k = int(np.argmax((fac * sign_f <= 0).any(axis=1)))
-        out.failures.append(f"a det A factor changes sign at t = {t[k]:.4f} s (aspect left)")
-    if np.any(fb * np.asarray(sigma) <= 0):
-        out.failures.append("working mode changes (a B_ii changes sign)")
-    if out.min_det_b < eps_b * (1 - LIMIT_RTOL):
-        out.failures.append(f"det B margin: {out.min_det_b:.4g} < {eps_b:.4g}")
-    for name, arr, lim in (("velocity", v, limits.max_velocity), ("acceleration", a, limits.max_acceleration),
-                           ("jerk", j, limits.max_jerk)):
-        ratio = float(np.max(np.abs(arr) / lim))
-        out.max_ratio[name] = ratio
-        if ratio > 1 + LIMIT_RTOL:
-            out.failures.append(f"{name} limit exceeded by a factor {ratio:.6f}")
-    if limits.stroke is not None:
-        lo, hi = limits.stroke
-        if rho.min() < lo - LIMIT_RTOL * max(1.0, abs(lo)) or rho.max() > hi + LIMIT_RTOL * max(1.0, abs(hi)):
-            out.failures.append(f"stroke [{lo}, {hi}] left: rho in [{rho.min():.6g}, {rho.max():.6g}]")
+    check_kinematics(out, robot, mode, poses, rho, t, sigma, sign_a, sign_f, eps_a, eps_b)
+    check_limits(out, v, a, j, rho, limits)
     coords = robot.model(mode).spec.coords
     for c, (lo, hi) in (pose_bounds or {}).items():
         if c in coords:
