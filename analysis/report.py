@@ -14,8 +14,7 @@ from kinematics import WORKING_MODES, Mode
 from .joint_space import joint_space_map
 from .plotting import save_aspect_map, save_joint_space_map, save_transition_figure
 from .query import cached_map
-from .transitions import (PAPER_SPLITS, all_splits, closed_form_split, find_splits,
-                          reachable_aspects, reachable_interval, split_markers)
+from .transitions import (PAPER_SPLITS, all_splits, closed_form_split, reachable_aspects, reachable_interval, split_markers)
 from .variants import robot_for
 from .workspace import aspect_map
 

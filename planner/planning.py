@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import itertools
 import time
 from dataclasses import dataclass, field
 from enum import Enum
@@ -109,8 +108,7 @@ class Plan:
         t = np.arange(0.0, total, dt)
         t = np.append(t, total) if t[-1] < total - 1e-12 else t
         return sample_segments(self.robot, self.request.working_mode, self.segments,
-                               self.segment_starts(), [self._dwell_after(s) for s in range(len(self.segments))],
-                               t)
+                               self.segment_starts(), t)
 
     def trajectory(self, dt: float = 1e-3) -> Trajectory:
         """The motion an actuator controller plays, sampled every dt s: the verified Ruckig
@@ -121,8 +119,9 @@ class Plan:
 
 
 def sample_segments(robot: Robot, sigma, segments: list[SegmentResult], starts: np.ndarray,
-                    dwells: list[float], t: np.ndarray) -> Trajectory:
-    """Sample chained segments (each followed by its dwell at rest) at times t (m,)."""
+                    t: np.ndarray) -> Trajectory:
+    """Sample chained segments starting at `starts` (s) at times t (m,); between a segment's
+    end and the next start (a dwell) the robot is at rest."""
     cols = {k: [] for k in ("t", "segment", "mode", "rho", "v", "a", "j", "pose", "det_a", "det_b")}
     for s, seg in enumerate(segments):
         lo = starts[s]

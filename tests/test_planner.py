@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import itertools
 
-import casadi as ca
 import numpy as np
 import pytest
 
