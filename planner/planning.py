@@ -230,8 +230,19 @@ def _no_route_message(robot, req, na, a, nb, b) -> str:
         return (f"{nb} is in another aspect of mode {int(b.mode)} than {na} (det A factor signs "
                 f"{list(lb)} vs {list(la)}); no change of aspect is possible with the "
                 f"'{policy}' transition policy" + (" (try policy: manifold)" if policy == "home" else ""))
-    return (f"no sequence of mode switches ({policy} policy) joins {na} (mode {int(a.mode)}, aspect "
-            f"{list(la)}) to {nb} (mode {int(b.mode)}, aspect {list(lb)}) with the margins kept")
+    msg = (f"no sequence of mode switches ({policy} policy) joins {na} (mode {int(a.mode)}, aspect "
+           f"{list(la)}) to {nb} (mode {int(b.mode)}, aspect {list(lb)}) with the margins kept")
+    blocked = []
+    for m in Mode:  # the home pose is where every switch of the home policy happens
+        home = robot.home_pose(m)
+        rho = robot.ik(m, home, req.working_mode)
+        da, db = robot.margins(m, home, rho)
+        if not (da >= req.margins.det_a[m] and db >= req.margins.det_b[m]):
+            blocked.append(f"mode {int(m)} (|det A| = {float(da):.3g}, |det B| = {float(db):.3g})")
+    if blocked:
+        msg += (f"; in working mode {list(req.working_mode)} the home pose is within the margins of a "
+                f"singularity in " + ", ".join(blocked))
+    return msg
 
 
 def _route_choices(legs: list[list[Route]], limit: int):

@@ -178,3 +178,11 @@ def test_pose_bounds_that_exclude_a_stop_are_an_error():
         plan(ROBOT, PlanRequest(Waypoint(2, [0.0, 0.0, 0.0]), Waypoint(2, [0.2, 0.0, 0.0]), LIMITS,
                                 pose_bounds={"x": (-0.1, 0.1)}))
 
+
+
+def test_no_route_names_the_singular_home_pose_of_the_working_mode():
+    # With sigma1 != sigma2 the home pose is a parallel singularity in modes 1 and 3.
+    req = PlanRequest(Waypoint(1, [0.05, 0.0, 0.2]), Waypoint(2, [0.1, 0.0, 0.1]), LIMITS,
+                      working_mode=(1, -1, 1))
+    with pytest.raises(NoRouteError, match=r"home pose is within the margins of a singularity in mode 1 .*mode 3"):
+        plan(ROBOT, req)
