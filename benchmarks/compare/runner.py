@@ -1,0 +1,324 @@
+"""Run every contender on the problems, in one process, and report in Markdown."""
+
+from __future__ import annotations
+
+import datetime
+import json
+import os
+import platform
+import re
+import sys
+import time
+from dataclasses import asdict
+from pathlib import Path
+
+import numpy as np
+
+from .contenders import (Mmpr, OmplRrt, Outcome, Problem, Slsqp, StraightLine, ompl_available,
+                         time_lower_bound)
+from .generator import PROBLEMS_DIR
+
+BENCH_DIR = Path(__file__).resolve().parents[1]
+ROOT = BENCH_DIR.parent
+RESULTS = BENCH_DIR / "RESULTS.md"
+SECTION = "## Comparison with alternatives"
+BEGIN, END = "<!-- compare_bench: begin (generated) -->", "<!-- compare_bench: end -->"
+
+FAMILIES = ("random", "singular", "boundary", "cross")
+MMPR, COLD, SLSQP, LINE, OMPL = "mmpr", "mmpr cold", "SLSQP", "straight line + Ruckig", "OMPL RRTConnect + Ruckig"
+
+
+# -- configuration ------------------------------------------------------------------------------
+class Config:
+    def __init__(self, quick: bool):
+        self.quick = quick
+        self.slsqp_cap = 5.0 if quick else 30.0
+        self.slsqp_maxiter = 200
+        self.ompl_time = 1.0 if quick else 5.0
+        self.warm_repeats = 1 if quick else 3
+        self.kin_sizes = (10_000,) if quick else (100_000,)
+        self.kin_runs = 1 if quick else 5
+        self.cli_runs = 1 if quick else 5
+
+
+def load_problems(directory: Path = PROBLEMS_DIR) -> list[Problem]:
+    paths = sorted(directory.glob("*.yaml"))
+    if not paths:
+        from .generator import generate, write
+
+        paths = write(generate(), directory)
+    return [Problem.load(p) for p in paths]
+
+
+def _key(pb: Problem) -> tuple:
+    m = re.match(r"(m\d|x\d\d)-", pb.name)
+    return (m.group(1) if m else pb.name, pb.family)
+
+
+def stratified(problems: list[Problem], per_group: int, per_cross: int) -> list[Problem]:
+    """The first `per_group` problems of every (mode, family) and `per_cross` cross-mode ones
+    (spread over the ordered mode pairs): the subset that SLSQP is run on."""
+    out, seen = [], {}
+    cross = [p for p in problems if p.family == "cross"]
+    for pb in problems:
+        if pb.family == "cross":
+            continue
+        k = _key(pb)
+        if seen.get(k, 0) < per_group:
+            seen[k] = seen.get(k, 0) + 1
+            out.append(pb)
+    step = max(1, len(cross) // max(per_cross, 1))
+    return out + cross[::step][:per_cross]
+
+
+def quick_problems(problems: list[Problem]) -> list[Problem]:
+    return stratified(problems, 1, 1)
+
+
+# -- running ----------------------------------------------------------------------------------
+def run(problems: list[Problem], cfg: Config, log=print) -> dict:
+    slsqp_set = stratified(problems, 1, 2) if cfg.quick else stratified(problems, 2, 6)
+    if cfg.quick:
+        slsqp_set = slsqp_set[:2]
+    contenders = [(COLD, Mmpr(cold=True), problems),
+                  (MMPR, Mmpr(repeats=cfg.warm_repeats), problems),
+                  (LINE, StraightLine(), problems)]
+    if ompl_available():
+        contenders.append((OMPL, OmplRrt(time_limit=cfg.ompl_time), problems))
+    contenders.append((SLSQP, Slsqp(maxiter=cfg.slsqp_maxiter, time_cap=cfg.slsqp_cap), slsqp_set))
+    lb = {pb.name: time_lower_bound(pb.robot, pb.request) for pb in problems}
+    results: dict[str, dict[str, Outcome]] = {}
+    t_all = time.perf_counter()
+    for name, fn, pbs in contenders:
+        t0 = time.perf_counter()
+        res = results[name] = {}
+        for pb in pbs:
+            res[pb.name] = fn(pb)
+        ok = sum(o.success for o in res.values())
+        log(f"{name}: {ok}/{len(pbs)} in {time.perf_counter() - t0:.1f} s")
+    return {"results": results, "lower_bound": lb, "problems": problems, "slsqp_set": [p.name for p in slsqp_set],
+            "ompl": ompl_available(), "wall": time.perf_counter() - t_all, "config": cfg}
+
+
+def kinematics_throughput(cfg: Config) -> list[dict]:
+    sys.path.insert(0, str(BENCH_DIR))
+    import kinematics_bench  # noqa: PLC0415
+
+    from kinematics import Robot  # noqa: PLC0415
+
+    rng = np.random.default_rng(0)
+    return [kinematics_bench.bench(Robot(), m, n, cfg.kin_runs, rng) for m in (1, 2, 3, 4) for n in cfg.kin_sizes]
+
+
+def cli_cold_wall(cfg: Config) -> dict:
+    sys.path.insert(0, str(BENCH_DIR))
+    import tempfile  # noqa: PLC0415
+
+    import cli_bench  # noqa: PLC0415
+
+    with tempfile.TemporaryDirectory() as tmp:
+        cmd = [str(cli_bench.SCRIPT), str(cli_bench.SCENARIO), "-q", "-o", "out.csv"]
+        cli_bench._time(cmd, Path(tmp))  # file cache
+        walls = [cli_bench._time(cmd, Path(tmp)) for _ in range(cfg.cli_runs)]
+    return {"scenario": cli_bench.SCENARIO.name, "median": float(np.median(walls)), "runs": len(walls),
+            "min": min(walls), "max": max(walls)}
+
+
+# -- report ---------------------------------------------------------------------------------
+def _versions() -> str:
+    import casadi
+    import ruckig
+    import scipy
+
+    v = [f"python {platform.python_version()}", f"numpy {np.__version__}", f"scipy {scipy.__version__}",
+         f"casadi {casadi.__version__}", f"ruckig {getattr(ruckig, '__version__', '?')}"]
+    try:
+        from importlib.metadata import version
+
+        v.append(f"ompl {version('ompl')}")
+    except Exception:  # noqa: BLE001
+        v.append("ompl not installed")
+    return ", ".join(v)
+
+
+def _cpu() -> str:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+def _ms(x: float) -> str:
+    if not np.isfinite(x):
+        return "-"
+    return f"{x * 1e3:.0f}" if x >= 0.1 else f"{x * 1e3:.1f}"
+
+
+def _pct(a, q):
+    return float(np.percentile(a, q)) if len(a) else float("nan")
+
+
+def _fmt(x, spec=".3f", suffix=""):
+    return f"{x:{spec}}{suffix}" if np.isfinite(x) else "-"
+
+
+def margins_active(o: Outcome) -> bool:
+    """mmpr's solution has a margin binding (its optimiser keeps 1.1x the margin, more after a
+    refinement): the smallest |det A|/eps_A or |det B|/eps_B along the motion is within 5 % of it."""
+    refined = o.extra.get("status") == "refined"
+    return o.extra.get("margin_ratio", np.inf) < 1.05 * 1.1 * (1.65 if refined else 1.0)
+
+
+def report(out: dict, kin: list[dict] | None, cli: dict | None, command: str) -> str:
+    res, lb, problems, cfg = out["results"], out["lower_bound"], out["problems"], out["config"]
+    byname = {p.name: p for p in problems}
+    names = [MMPR, COLD, SLSQP, LINE] + ([OMPL] if OMPL in res else [])
+    mm = res[MMPR]
+    L = []
+    fam_count = {f: sum(p.family == f for p in problems) for f in FAMILIES}
+    L.append(f"Run of {datetime.date.today().isoformat()}: {platform.machine()} ({_cpu()}), {os.cpu_count()} CPUs, "
+             f"{platform.system()} {platform.release()}; {_versions()}; BLAS threads "
+             f"{os.environ.get('OPENBLAS_NUM_THREADS', 'default')} (set for every contender). "
+             f"Whole run {out['wall'] / 60:.1f} min{' (--quick)' if cfg.quick else ''}.")
+    L.append("")
+    L.append(f"Problems: {len(problems)} from `benchmarks/problems/` ({', '.join(f'{n} {f}' for f, n in fam_count.items())}); "
+             f"SLSQP on {len(out['slsqp_set'])} of them (the first of each mode and family, "
+             f"cross-mode spread over the mode pairs), time cap {cfg.slsqp_cap:g} s and maxiter "
+             f"{cfg.slsqp_maxiter} per problem; OMPL time limit {cfg.ompl_time:g} s per piece.")
+    L.append("")
+    L.append("| contender | problems | success | planning time median (ms) | p90 (ms) | duration / lower bound median | p90 | "
+             "mmpr faster by (median time, same problems) | mmpr duration / contender's (median, both solved) |")
+    L.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for n in names:
+        r = res[n]
+        times = [o.t_plan for o in r.values()]
+        ratios = [o.duration / lb[k] for k, o in r.items() if o.success]
+        ok = sum(o.success for o in r.values())
+        same = list(r)
+        t_mm = float(np.median([mm[k].t_plan for k in same]))
+        speed = float(np.median(times)) / t_mm
+        both = [k for k in same if r[k].success and mm[k].success]
+        dur = float(np.median([mm[k].duration / r[k].duration for k in both])) if both else float("nan")
+        L.append(f"| {n} | {len(r)} | {ok}/{len(r)} ({100 * ok / len(r):.0f} %) | {_ms(np.median(times))} | "
+                 f"{_ms(_pct(times, 90))} | {_fmt(_pct(ratios, 50))} | {_fmt(_pct(ratios, 90))} | "
+                 f"{'-' if n == MMPR else f'{speed:.1f}x'} | {'-' if n == MMPR else _fmt(dur)} |")
+    L.append("")
+    L.append("Success by family (successes / problems run):")
+    L.append("")
+    L.append("| contender | " + " | ".join(FAMILIES) + " |")
+    L.append("|---|" + "---:|" * len(FAMILIES))
+    for n in names:
+        r = res[n]
+        cells = []
+        for f in FAMILIES:
+            ks = [k for k in r if byname[k].family == f]
+            cells.append(f"{sum(r[k].success for k in ks)}/{len(ks)}" if ks else "-")
+        L.append(f"| {n} | " + " | ".join(cells) + " |")
+    L.append("")
+    # mmpr's duration ratio with and without an active margin
+    act = [k for k, o in mm.items() if o.success and margins_active(o)]
+    free = [k for k, o in mm.items() if o.success and not margins_active(o)]
+    med = lambda ks: float(np.median([mm[k].duration / lb[k] for k in ks])) if ks else float("nan")  # noqa: E731
+    L.append(f"mmpr duration / lower bound: median {_fmt(med(free))} on the {len(free)} plans where no margin "
+             f"is active, {_fmt(med(act))} on the {len(act)} where one is (smallest |det A|/eps_A or "
+             f"|det B|/eps_B along the motion within 5 % of the optimiser's inflated margin); single-mode "
+             f"without active margin: {_fmt(med([k for k in free if byname[k].family != 'cross']))}, "
+             f"cross-mode: {_fmt(med([k for k in free if byname[k].family == 'cross']))}.")
+    L.append("")
+    # targets
+    sl = res[SLSQP]
+    t_sl = float(np.median([o.t_plan for o in sl.values()]))
+    t_mm_sl = float(np.median([mm[k].t_plan for k in sl]))
+    ok_sl = sum(o.success for o in sl.values()) / len(sl)
+    ok_mm_sl = sum(mm[k].success for k in sl) / len(sl)
+    ok_mm = sum(o.success for o in mm.values()) / len(mm)
+    L.append("Targets (computed in this run):")
+    L.append("")
+    f20 = t_sl / t_mm_sl
+    L.append(f"- mmpr >= 20x faster than SLSQP at equal or better success: {f20:.0f}x "
+             f"(median {_ms(t_mm_sl)} ms vs {_ms(t_sl)} ms on SLSQP's {len(sl)} problems), success "
+             f"{100 * ok_mm_sl:.0f} % vs {100 * ok_sl:.0f} %: "
+             f"{'met' if f20 >= 20 and ok_mm_sl >= ok_sl else 'MISSED'}.")
+    L.append(f"- 100 % success on the feasible set: {100 * ok_mm:.1f} % ({sum(o.success for o in mm.values())}/{len(mm)}): "
+             f"{'met' if ok_mm == 1 else 'MISSED by ' + str(len(mm) - sum(o.success for o in mm.values())) + ' problems'}.")
+    L.append(f"- median duration ratio <= 1.15 where the margins are not active: {_fmt(med(free))}: "
+             f"{'met' if med(free) <= 1.15 else 'MISSED'}.")
+    if OMPL in res:
+        om = res[OMPL]
+        t_om = float(np.median([o.t_plan for o in om.values()]))
+        t_mmo = float(np.median([mm[k].t_plan for k in om]))
+        both = [k for k in om if om[k].success and mm[k].success]
+        d_mm = float(np.median([mm[k].duration / lb[k] for k in both])) if both else float("nan")
+        d_om = float(np.median([om[k].duration / lb[k] for k in both])) if both else float("nan")
+        ahead = t_mmo < t_om and d_mm < d_om
+        L.append(f"- ahead of OMPL + Ruckig on planning time and duration: time median {_ms(t_mmo)} vs {_ms(t_om)} ms "
+                 f"({t_om / t_mmo:.1f}x), duration / bound median {_fmt(d_mm)} vs {_fmt(d_om)} on the {len(both)} "
+                 f"both solve; success {sum(o.success for o in mm.values())} vs {sum(o.success for o in om.values())}: "
+                 f"{'met' if ahead else 'MISSED'}.")
+    else:
+        L.append("- ahead of OMPL + Ruckig: not measured (the `ompl` package is not installed here).")
+    L.append("")
+    if kin:
+        L.append("Batch kinematics in the same process (`kinematics_bench.bench`, median of "
+                 f"{cfg.kin_runs} runs): " + "; ".join(
+                     f"mode {r['mode']}: IK {r['ik']:.3g} poses/s, DK {r['dk']:.3g} rho/s" for r in kin)
+                 + f" (n = {kin[0]['n']:.0e}).")
+    if cli:
+        L.append(f"`mmpr-plan` cold wall time ({cli['scenario']}, fresh process each, `cli_bench`): median "
+                 f"{cli['median']:.2f} s over {cli['runs']} runs (min {cli['min']:.2f}, max {cli['max']:.2f}).")
+    L.append("")
+    # failures
+    L.append("Failures (problem: error):")
+    L.append("")
+    for n in names:
+        bad = [(k, o.error) for k, o in res[n].items() if not o.success]
+        if not bad:
+            L.append(f"- {n}: none.")
+            continue
+        if n in (MMPR, COLD):
+            L.append(f"- {n}: " + "; ".join(f"`{k}`: {e}" for k, e in bad))
+        else:
+            kinds: dict[str, list[str]] = {}
+            for k, e in bad:
+                kinds.setdefault(_kind(e), []).append(k)
+            L.append(f"- {n}: " + "; ".join(f"{kind} ({len(ks)}): {', '.join(ks)}" for kind, ks in kinds.items()))
+    L.append("")
+    L.append(f"Command: `{command}`.")
+    return "\n".join(L)
+
+
+def _kind(err: str | None) -> str:
+    e = err or "?"
+    for pat, kind in (("time cap", "time cap"), ("DK branch", "DK branch lost"), ("det A margin", "det A margin"),
+                      ("changes sign", "aspect left"), ("det B margin", "det B margin"), ("no path", "no path found"),
+                      ("goal missed", "goal missed"), ("limit exceeded", "limit exceeded"),
+                      ("NLP solver failed", "solver failed"), ("dense check failed", "dense check failed")):
+        if pat in e:
+            return kind
+    return e[:80]
+
+
+def write_results(text: str, path: Path = RESULTS) -> None:
+    """Replace the generated block of the '## Comparison with alternatives' section (the rest of
+    the file, and any hand-written text after the block, are kept)."""
+    doc = path.read_text()
+    block = f"{BEGIN}\n{text}\n{END}"
+    if SECTION not in doc:
+        doc = doc.rstrip("\n") + f"\n\n{SECTION}\n\n{block}\n"
+    else:
+        head, rest = doc.split(SECTION, 1)
+        if BEGIN in rest and END in rest:
+            a, b = rest.index(BEGIN), rest.index(END) + len(END)
+            rest = rest[:a] + block + rest[b:]
+        else:
+            rest = f"\n\n{block}\n" + rest
+        doc = head + SECTION + rest
+    path.write_text(doc)
+
+
+def dump_raw(out: dict, path: Path) -> None:
+    data = {n: {k: asdict(o) for k, o in r.items()} for n, r in out["results"].items()}
+    path.write_text(json.dumps({"results": data, "lower_bound": out["lower_bound"]}, indent=1, default=float))
