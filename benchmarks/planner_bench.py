@@ -3,7 +3,8 @@
     .venv/bin/python benchmarks/planner_bench.py [--quick] [--pairs 12]
 
 Baseline, in the same process: the first (cold) solve of the same problem, which includes
-building the NLP and IPOPT's set-up; "ratio" is cold / warm median.
+building the NLP and IPOPT's set-up; "ratio" is cold / warm median. CPU time (process time)
+is given beside wall time because it varies less when the machine is shared.
 """
 
 from __future__ import annotations
@@ -35,8 +36,8 @@ def pairs(mode: int, n: int, seed: int) -> list[tuple[np.ndarray, np.ndarray]]:
 
 
 def segment_table(n_pairs: int, knots: tuple[int, ...]) -> list[str]:
-    rows = ["| mode | N | cold (ms) | warm median (ms) | warm p90 (ms) | median IPOPT iterations | ratio cold/warm | solved |",
-            "|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    rows = ["| mode | N | cold (ms) | warm median (ms) | warm p90 (ms) | warm median CPU (ms) | median IPOPT iterations | ratio cold/warm | solved |",
+            "|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for mode in (1, 2, 3, 4):
         prs = pairs(mode, n_pairs, 10 + mode)
         for N in knots:
@@ -44,16 +45,17 @@ def segment_table(n_pairs: int, knots: tuple[int, ...]) -> list[str]:
             seg = SegmentProblem(ROBOT, mode, N)
             seg.solve(*prs[0], LIMITS)
             cold = time.perf_counter() - t0
-            times, iters, ok = [], [], 0
+            times, cpu, iters, ok = [], [], [], 0
             for a, b in prs:
-                t = time.perf_counter()
+                t, c = time.perf_counter(), time.process_time()
                 sol = seg.solve(a, b, LIMITS)
                 times.append(time.perf_counter() - t)
+                cpu.append(time.process_time() - c)
                 iters.append(sol.stats["iter_count"])
                 ok += sol.check.ok
             med = float(np.median(times))
             rows.append(f"| {mode} | {N} | {cold * 1e3:.1f} | {med * 1e3:.1f} | "
-                        f"{np.percentile(times, 90) * 1e3:.1f} | {np.median(iters):.0f} | {cold / med:.1f}x | {ok}/{len(prs)} |")
+                        f"{np.percentile(times, 90) * 1e3:.1f} | {np.median(cpu) * 1e3:.1f} | {np.median(iters):.0f} | {cold / med:.1f}x | {ok}/{len(prs)} |")
     return rows
 
 
