@@ -6,7 +6,8 @@ margins and the aspect, the working mode, the velocity / acceleration / jerk lim
 goal) with the request's own limits and margins. Planning time is the wall time from the
 request to a verified motion (verification included, for every contender).
 
-- `Mmpr(cold=False)`: `plan()` with the built problem cached (the second call of a problem);
+- `Mmpr(cold=False)`: `plan()` with the built problem cached (a call that builds nothing:
+  `planner.planning._problem`'s cache has no miss during it);
 - `Mmpr(cold=True)`: the first call: `planner.planning._problem.cache_clear()` first, so the
   NLP is built and IPOPT set up again;
 - `Slsqp`: the very same chain NLP (`ChainProblem`: knots, constraints, bounds, x0 from
@@ -226,13 +227,18 @@ class Mmpr:
         if self.cold:
             planning._problem.cache_clear()
             return self._once(pb)
-        try:
-            plan(pb.robot, pb.request)  # untimed: builds (or finds) the problem
-        except PlanningError:
-            pass
-        runs = [self._once(pb) for _ in range(self.repeats)]
-        out = runs[0]
-        out.t_plan = float(np.median([r.t_plan for r in runs]))
+        # Warm: a call that builds no problem (lru_cache miss) is timed; the median of
+        # `repeats` such calls (one only when a call takes more than 0.5 s).
+        runs: list[Outcome] = []
+        for _ in range(self.repeats + 2):
+            misses = planning._problem.cache_info().misses
+            out = self._once(pb)
+            if planning._problem.cache_info().misses == misses:
+                runs.append(out)
+            if len(runs) >= self.repeats or (runs and runs[0].t_plan > 0.5):
+                break
+        out = runs[0] if runs else out
+        out.t_plan = float(np.median([r.t_plan for r in runs])) if runs else out.t_plan
         return out
 
     def _once(self, pb: Problem) -> Outcome:

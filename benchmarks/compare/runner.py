@@ -77,7 +77,7 @@ def quick_problems(problems: list[Problem]) -> list[Problem]:
 
 # -- running ----------------------------------------------------------------------------------
 def run(problems: list[Problem], cfg: Config, log=print) -> dict:
-    slsqp_set = stratified(problems, 1, 2) if cfg.quick else stratified(problems, 2, 6)
+    slsqp_set = stratified(problems, 1, 2) if cfg.quick else stratified(problems, 2, 6)  # 28 of 224
     if cfg.quick:
         slsqp_set = slsqp_set[:2]
     contenders = [(COLD, Mmpr(cold=True), problems),
