@@ -5,8 +5,9 @@ joined to a stop of another aspect by switching modes on transition manifolds. T
 label of a pose is the vector of signs of the det A factors of its mode. Everything here is
 invariant under a translation along y (all actuators and the platform move together), so
 switch candidates are sampled on the manifolds' other free coordinate only.
-Labels are necessary, not sufficient (mode 4 has two aspects with the same signs): the
-planner tries the routes in order and takes the first that the optimiser joins.
+With alpha's periodicity taken into account the labels identify the aspects in every mode
+(docs/paper_reproduction.md counts them on grids); should two aspects ever share a label,
+the optimiser would fail to join them and the planner tries the next route.
 """
 
 from __future__ import annotations
