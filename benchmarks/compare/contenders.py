@@ -404,7 +404,7 @@ class OmplRrt:
     name = "OMPL RRTConnect + Ruckig"
 
     def __init__(self, time_limit: float = 5.0, simplify_rounds: int = 3, inflate: float = 1.1,
-                 resolution: float = 0.002, max_splits: int = 4, seed: int = 1, angle_weight: float = 0.5):
+                 resolution: float = 0.002, max_splits: int = 7, seed: int = 1, angle_weight: float = 0.5):
         from ompl import util as ou
 
         ou.setLogLevel(ou.LogLevel.LOG_NONE)

@@ -135,7 +135,7 @@ def _versions() -> str:
     try:
         from importlib.metadata import version
 
-        v.append(f"ompl {version('ompl')}")
+        v.append(f"ompl {version('ompl')}" if ompl_available() else "ompl not importable")
     except Exception:  # noqa: BLE001
         v.append("ompl not installed")
     return ", ".join(v)
