@@ -59,6 +59,32 @@ def segment_table(n_pairs: int, knots: tuple[int, ...]) -> list[str]:
     return rows
 
 
+def replan_table(n_pairs: int, N: int = 40) -> list[str]:
+    """Replanning: the goal moves by delta (in every coordinate) after a solve; re-solved cold
+    (straight-line guess) and warm (from the previous solution, `warm_start=True`)."""
+    rows = ["| mode | goal moved by | cold median (ms) | cold iterations | warm median (ms) | warm iterations | ratio cold/warm |",
+            "|---:|---:|---:|---:|---:|---:|---:|"]
+    for mode in (1, 2, 3, 4):
+        prs = pairs(mode, n_pairs, 10 + mode)
+        seg = SegmentProblem(ROBOT, mode, N)
+        seg.solve(*prs[0], LIMITS)
+        seg.solve(*prs[0], LIMITS, warm_start=True)  # both IPOPT instances built before timing
+        for delta in (1e-3, 1e-2):
+            res = {True: ([], []), False: ([], [])}
+            for a, b in prs:
+                moved = b + delta
+                for warm in (False, True):
+                    seg.solve(a, b, LIMITS)
+                    t = time.perf_counter()
+                    sol = seg.solve(a, moved, LIMITS, warm_start=warm)
+                    res[warm][0].append(time.perf_counter() - t)
+                    res[warm][1].append(sol.stats["iter_count"])
+            cold, warm = (float(np.median(res[w][0])) for w in (False, True))
+            rows.append(f"| {mode} | {delta:g} | {cold * 1e3:.1f} | {np.median(res[False][1]):.0f} | "
+                        f"{warm * 1e3:.1f} | {np.median(res[True][1]):.0f} | {cold / warm:.1f}x |")
+    return rows
+
+
 def plan_table(repeats: int) -> list[str]:
     cases = {
         "1 segment (mode 2)": PlanRequest(Waypoint(2, [0.1, 0.0, 0.2]), Waypoint(2, [-0.1, 0.3, -0.3]), LIMITS),
@@ -95,6 +121,8 @@ def main(argv: list[str] | None = None) -> int:
     print(f"Planner speed; {platform.machine()}, {platform.python_version()}, casadi {casadi.__version__}, "
           f"numpy {np.__version__}; {n_pairs} pairs per mode\n")
     print("\n".join(segment_table(n_pairs, knots)))
+    print()
+    print("\n".join(replan_table(n_pairs)))
     print()
     print("\n".join(plan_table(2 if args.quick else 7)))
     return 0

@@ -78,13 +78,21 @@ Backend = Callable[[ChainProblem, NumericNLP], tuple[np.ndarray, dict]]
 """Solves a prepared NLP: returns (x, stats) with stats['success'] and stats['return_status']."""
 
 
-def ipopt_backend(problem: ChainProblem, nlp: NumericNLP) -> tuple[np.ndarray, dict]:
-    """IPOPT through CasADi's nlpsol (the default)."""
-    solver = problem.solver()
-    out = solver(x0=nlp.x0, p=nlp.p, lbx=nlp.lbx, ubx=nlp.ubx, lbg=nlp.lbg, ubg=nlp.ubg)
+def ipopt_backend(problem: ChainProblem, nlp: NumericNLP, warm: bool = False) -> tuple[np.ndarray, dict]:
+    """IPOPT through CasADi's nlpsol (the default). With `warm` and a previous solution of
+    this problem, IPOPT starts from it (primal and dual) instead of from nlp.x0."""
+    warm = warm and problem.last is not None
+    solver = problem.solver(warm=warm)
+    start = dict(x0=problem.last["x"], lam_g0=problem.last["lam_g"], lam_x0=problem.last["lam_x"]) \
+        if warm else dict(x0=nlp.x0)
+    out = solver(p=nlp.p, lbx=nlp.lbx, ubx=nlp.ubx, lbg=nlp.lbg, ubg=nlp.ubg, **start)
     stats = solver.stats()
     keep = ("return_status", "iter_count", "success", "t_wall_total")
-    return np.asarray(out["x"]).ravel(), {k: stats[k] for k in keep if k in stats}
+    stats = {k: stats[k] for k in keep if k in stats}
+    stats["warm_start"] = warm
+    if stats["success"]:
+        problem.last = {k: np.asarray(out[k]).ravel() for k in ("x", "lam_g", "lam_x")}
+    return np.asarray(out["x"]).ravel(), stats
 
 
 def prepare(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch_guess: list[np.ndarray],
@@ -169,13 +177,14 @@ def solve(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch_g
           setups: list[SegmentSetup], limits: Limits, sigma, weight: float,
           node_poses: list[tuple], warm: list[dict] | None = None,
           pose_bounds: dict[str, tuple[float, float]] | None = None,
-          bound_inset: float = 0.0, backend: Backend | None = None) -> ChainResult:
-    """Prepare (see `prepare`) and solve the chain with `backend` (IPOPT by default)."""
+          bound_inset: float = 0.0, backend: Backend | None = None,
+          warm_start: bool = False) -> ChainResult:
+    """Prepare (see `prepare`) and solve the chain with `backend` (IPOPT by default;
+    `warm_start`: from this problem's previous solution, see `ipopt_backend`)."""
     nlp = prepare(problem, robot, stops, switch_guess, setups, limits, sigma, weight, node_poses,
                   warm, pose_bounds, bound_inset)
-    x, stats = (backend or ipopt_backend)(problem, nlp)
+    x, stats = backend(problem, nlp) if backend is not None else ipopt_backend(problem, nlp, warm_start)
     if not stats["success"]:
         raise SolverError(f"{'IPOPT' if backend is None else 'the NLP solver'} failed "
                           f"({stats['return_status']}) after {stats.get('iter_count', '?')} iterations")
-    problem._last_x = x
     return ChainResult(unpack(problem, x, limits), stats)

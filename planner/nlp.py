@@ -35,6 +35,17 @@ IPOPT_OPTIONS = {
 }
 
 
+WARM_START_OPTIONS = {
+    "ipopt.warm_start_init_point": "yes",
+    "ipopt.mu_init": 1e-6,
+    "ipopt.warm_start_bound_push": 1e-9,
+    "ipopt.warm_start_bound_frac": 1e-9,
+    "ipopt.warm_start_slack_bound_push": 1e-9,
+    "ipopt.warm_start_slack_bound_frac": 1e-9,
+    "ipopt.warm_start_mult_bound_push": 1e-9,
+}
+"""IPOPT options for re-solving from the previous solution (replanning a nearby request)."""
+
 MAX_ANGLE_STEP = np.pi / 4
 """Largest change of alpha between two knots, rad."""
 
@@ -101,8 +112,8 @@ class ChainProblem:
     switch_free: list[tuple[str, ...]]
     g_slices: dict[str, slice] = field(default_factory=dict)  # named rows of g
     extra_cost: ca.SX = field(default_factory=lambda: ca.SX(0.0))
-    _solver: ca.Function | None = None
-    _last_x: np.ndarray | None = None
+    _solvers: dict = field(default_factory=dict)  # "cold" / "warm" -> nlpsol
+    last: dict | None = None  # the last solution: x, lam_g, lam_x (for warm starts)
 
     def add_constraint(self, expr: ca.SX, lb: float = 0.0, ub: float = np.inf) -> None:
         """lb <= expr <= ub (element-wise), expr built from this problem's symbols."""
@@ -110,20 +121,25 @@ class ChainProblem:
         self.g.append(expr)
         self.lbg.append(np.broadcast_to(np.asarray(lb, float), (expr.numel(),)).copy())
         self.ubg.append(np.broadcast_to(np.asarray(ub, float), (expr.numel(),)).copy())
-        self._solver = None
+        self._solvers.clear()
+        self.last = None
 
     def add_cost(self, expr: ca.SX) -> None:
         """Add a scalar term to the objective."""
         self.extra_cost = self.extra_cost + expr
-        self._solver = None
+        self._solvers.clear()
 
-    def solver(self) -> ca.Function:
-        if self._solver is None:
+    def solver(self, warm: bool = False) -> ca.Function:
+        """IPOPT for this NLP; `warm` starts from given primal and dual values (the previous
+        solution) with a small barrier parameter instead of IPOPT's cold initialisation."""
+        key = "warm" if warm else "cold"
+        if key not in self._solvers:
             nlp = {"x": self.x.vector(), "p": self.p.vector(),
                    "f": self.objective + self.extra_cost, "g": ca.vertcat(*self.g)}
-            self._solver = ca.nlpsol(f"mmpr_{'_'.join(str(int(m)) for m in self.signature.modes)}",
-                                     "ipopt", nlp, dict(IPOPT_OPTIONS))
-        return self._solver
+            opts = dict(IPOPT_OPTIONS, **(WARM_START_OPTIONS if warm else {}))
+            name = f"mmpr_{'_'.join(str(int(m)) for m in self.signature.modes)}_{key}"
+            self._solvers[key] = ca.nlpsol(name, "ipopt", nlp, opts)
+        return self._solvers[key]
 
     @property
     def bounds_g(self) -> tuple[np.ndarray, np.ndarray]:

@@ -28,10 +28,12 @@ OBJECTIVE_WEIGHT = {"time": 1e-3, "smooth": 1.0}
 @dataclass(frozen=True)
 class PlannerOptions:
     """Knots per segment; refinements after a failed dense check (each doubles the knots,
-    tightens the limits and inflates the margins); the optimiser plans within
-    `limit_factor` x the limits and `margin_inflation` x the margins, and its inner knots
-    `bound_inset` x the range inside pose bounds, so that the continuous motion between knots
-    (and Ruckig's profile) keeps the real ones."""
+    tightens the limits and inflates the margins). The optimiser plans within `limit_factor` x
+    the limits and `margin_inflation` x the margins, and its inner knots `bound_inset` x the
+    range inside pose bounds, so that the continuous motion between knots (and Ruckig's
+    profile) keeps the real ones. `warm_start` re-solves from the cached problem's previous
+    solution: for replanning loops whose requests change a little (a plan then depends on
+    what was planned before it, so it is off by default)."""
 
     knots: int = 40
     refinements: int = 2
@@ -41,6 +43,7 @@ class PlannerOptions:
     max_routes: int = 4
     bound_inset: float = 2e-3
     backend: Backend | None = None  # NLP solver; None: IPOPT (benchmarks plug in others)
+    warm_start: bool = False  # start IPOPT from the cached problem's last solution (replanning)
 
 
 class PlanStatus(Enum):
@@ -320,7 +323,8 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
         try:
             res = solve(problem, robot, stops, switch_guess, setups, req.limits.scaled(lf), sigma,
                         OBJECTIVE_WEIGHT[req.objective], guess_nodes, pose_bounds=req.pose_bounds,
-                        bound_inset=options.bound_inset * (1 + attempt), backend=options.backend)
+                        bound_inset=options.bound_inset * (1 + attempt), backend=options.backend,
+                        warm_start=options.warm_start and attempt == 0)
         except SolverError as exc:
             last = SolverError(f"route {' -> '.join(str(int(m)) for m in seg_modes)}: {exc}")
             knots *= 2

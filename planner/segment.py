@@ -63,9 +63,11 @@ class SegmentProblem:
         self._chain.add_cost(expr)
 
     def solve(self, start, goal, limits: Limits, working_mode=(1, 1, 1),
-              margins: Margins = Margins(), objective: str = "time") -> SegmentSolution:
+              margins: Margins = Margins(), objective: str = "time",
+              warm_start: bool = False) -> SegmentSolution:
         """Solve from `start` to `goal` (mode poses (3,), at rest). The goal's alpha is reached
-        the short way round; give goal alpha +- 2 pi to go the other way."""
+        the short way round; give goal alpha +- 2 pi to go the other way. `warm_start`: start
+        from this problem's previous solution (replanning a nearby request)."""
         req = PlanRequest(Waypoint(self.mode, start), Waypoint(self.mode, goal), limits,
                           working_mode=working_mode, margins=margins, objective=objective)
         for name, wp in (("start", req.start), ("goal", req.goal)):
@@ -84,7 +86,7 @@ class SegmentProblem:
                 f"goal is in another aspect (det A factor signs {end.sign_f.astype(int).tolist()} vs "
                 f"{setup.sign_f.astype(int).tolist()}): no motion inside mode {int(self.mode)} joins them")
         res = solve(self._chain, self.robot, [x0, x1], [], [setup], limits.scaled(self.options.limit_factor),
-                    sigma, OBJECTIVE_WEIGHT[objective], [(None, x0), (x1, None)])
+                    sigma, OBJECTIVE_WEIGHT[objective], [(None, x0), (x1, None)], warm_start=warm_start)
         seg = res.segments[0]
         check = check_segment(self.robot, self.mode, seg.t, seg.X, seg.rho, seg.v, seg.a, seg.j, sigma,
                               setup.sign_a, setup.sign_f, ea, eb, limits, x0, x1,

@@ -186,3 +186,17 @@ def test_no_route_names_the_singular_home_pose_of_the_working_mode():
                       working_mode=(1, -1, 1))
     with pytest.raises(NoRouteError, match=r"home pose is within the margins of a singularity in mode 1 .*mode 3"):
         plan(ROBOT, req)
+
+
+def test_warm_start_replans_a_nearby_goal_in_fewer_iterations_to_the_same_optimum():
+    seg = SegmentProblem(ROBOT, 2, knots=40)
+    start, goal = np.array([0.1, 0.0, 0.2]), np.array([-0.1, 0.3, -0.3])
+    seg.solve(start, goal, LIMITS)
+    moved = goal + np.array([1e-3, -1e-3, 1e-3])
+    cold = seg.solve(start, moved, LIMITS)
+    seg.solve(start, goal, LIMITS)
+    warm = seg.solve(start, moved, LIMITS, warm_start=True)
+    assert warm.stats["warm_start"] and not cold.stats["warm_start"]
+    assert warm.check.ok
+    assert warm.stats["iter_count"] < cold.stats["iter_count"]
+    assert warm.T == pytest.approx(cold.T, rel=1e-7)
