@@ -218,6 +218,18 @@ def report(out: dict, kin: list[dict] | None, cli: dict | None, command: str) ->
             cells.append(f"{sum(r[k].success for k in ks)}/{len(ks)}" if ks else "-")
         L.append(f"| {n} | " + " | ".join(cells) + " |")
     L.append("")
+    L.append("Duration / lower bound by family, median over each contender's successes (p90 in brackets):")
+    L.append("")
+    L.append("| contender | " + " | ".join(FAMILIES) + " |")
+    L.append("|---|" + "---:|" * len(FAMILIES))
+    for n in names:
+        r = res[n]
+        cells = []
+        for f in FAMILIES:
+            rs = [r[k].duration / lb[k] for k in r if byname[k].family == f and r[k].success]
+            cells.append(f"{_pct(rs, 50):.3f} ({_pct(rs, 90):.3f})" if rs else "-")
+        L.append(f"| {n} | " + " | ".join(cells) + " |")
+    L.append("")
     # mmpr's duration ratio with and without an active margin
     act = [k for k, o in mm.items() if o.success and margins_active(o)]
     free = [k for k, o in mm.items() if o.success and not margins_active(o)]
@@ -321,4 +333,6 @@ def write_results(text: str, path: Path = RESULTS) -> None:
 
 def dump_raw(out: dict, path: Path) -> None:
     data = {n: {k: asdict(o) for k, o in r.items()} for n, r in out["results"].items()}
-    path.write_text(json.dumps({"results": data, "lower_bound": out["lower_bound"]}, indent=1, default=float))
+    path.write_text(json.dumps({"results": data, "lower_bound": out["lower_bound"], "wall": out["wall"],
+                                "slsqp_set": out["slsqp_set"], "config": vars(out["config"])},
+                               indent=1, default=float))
