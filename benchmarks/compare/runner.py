@@ -76,7 +76,23 @@ def quick_problems(problems: list[Problem]) -> list[Problem]:
 
 
 # -- running ----------------------------------------------------------------------------------
+def git_state() -> str:
+    """HEAD and the uncommitted changes under planner/ and kinematics/ (what was measured)."""
+    import subprocess  # noqa: PLC0415
+
+    try:
+        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True,
+                              text=True, timeout=10).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--", "planner", "kinematics"], cwd=ROOT,
+                               capture_output=True, text=True, timeout=10).stdout.split("\n")
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    files = [ln[3:] for ln in dirty if ln.strip()]
+    return f"{head}" + (f" with uncommitted changes in {', '.join(files)}" if files else "")
+
+
 def run(problems: list[Problem], cfg: Config, log=print) -> dict:
+    state = git_state()
     slsqp_set = stratified(problems, 1, 2) if cfg.quick else stratified(problems, 2, 6)  # 28 of 224
     if cfg.quick:
         slsqp_set = slsqp_set[:2]
@@ -97,7 +113,7 @@ def run(problems: list[Problem], cfg: Config, log=print) -> dict:
         ok = sum(o.success for o in res.values())
         log(f"{name}: {ok}/{len(pbs)} in {time.perf_counter() - t0:.1f} s")
     return {"results": results, "lower_bound": lb, "problems": problems, "slsqp_set": [p.name for p in slsqp_set],
-            "ompl": ompl_available(), "wall": time.perf_counter() - t_all, "config": cfg}
+            "ompl": ompl_available(), "wall": time.perf_counter() - t_all, "config": cfg, "git": state}
 
 
 def kinematics_throughput(cfg: Config) -> list[dict]:
@@ -182,6 +198,7 @@ def report(out: dict, kin: list[dict] | None, cli: dict | None, command: str) ->
     L.append(f"Run of {datetime.date.today().isoformat()}: {platform.machine()} ({_cpu()}), {os.cpu_count()} CPUs, "
              f"{platform.system()} {platform.release()}; {_versions()}; BLAS threads "
              f"{os.environ.get('OPENBLAS_NUM_THREADS', 'default')} (set for every contender). "
+             f"Code measured: {out.get('git', 'unknown')}. "
              f"Whole run {out['wall'] / 60:.1f} min{' (--quick)' if cfg.quick else ''}.")
     L.append("")
     L.append(f"Problems: {len(problems)} from `benchmarks/problems/` ({', '.join(f'{n} {f}' for f, n in fam_count.items())}); "
@@ -334,5 +351,6 @@ def write_results(text: str, path: Path = RESULTS) -> None:
 def dump_raw(out: dict, path: Path) -> None:
     data = {n: {k: asdict(o) for k, o in r.items()} for n, r in out["results"].items()}
     path.write_text(json.dumps({"results": data, "lower_bound": out["lower_bound"], "wall": out["wall"],
-                                "slsqp_set": out["slsqp_set"], "config": vars(out["config"])},
+                                "slsqp_set": out["slsqp_set"], "config": vars(out["config"]),
+                                "git": out.get("git")},
                                indent=1, default=float))
