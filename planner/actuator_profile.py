@@ -212,7 +212,6 @@ def ruckig_segment(seg: SegmentResult, limits: Limits, index: int = 0,
     inp = _input(limits)
     traj = RuckigTrajectory(3)
     n = seg.N
-    h = np.diff(seg.t)
     P = _PHASES
     # Per actuator, the phases' durations, jerks and start states, as flat Python lists
     # (numpy arrays are built once at the end: per-interval array writes cost more than Ruckig).
@@ -221,37 +220,43 @@ def ruckig_segment(seg: SegmentResult, limits: Limits, index: int = 0,
     cur_p, cur_v, cur_a = seg.rho[0].tolist(), [0.0] * 3, [0.0] * 3  # segments start at rest
     rho_t, v_t, a_t = seg.rho.tolist(), seg.v.tolist(), seg.a.tolist()
     v_t[-1], a_t[-1] = [0.0] * 3, [0.0] * 3  # and end at rest
-    h = h.tolist()
     where = f"segment {index} (mode {int(seg.mode)})"
     jmax = limits.max_jerk.tolist()
     jerk_cap = np.minimum(np.abs(seg.j) * (1.0 + JERK_SLACK) + JERK_FLOOR * limits.max_jerk,
                           limits.max_jerk).tolist()
-    for k in range(n):
+    # A time-optimal segment (planner.shortcut) is Ruckig's own rest-to-rest motion: one
+    # problem end to end reproduces it; re-solving its phases one by one would sit exactly on
+    # the limits. Otherwise one problem per knot interval.
+    steps = [(0, n)] if seg.time_optimal else [(k, k + 1) for k in range(n)]
+    t_seg = seg.t.tolist()
+    h = [t_seg[k1] - t_seg[k0] for k0, k1 in steps]
+    for q, (k0, k1) in enumerate(steps):
+        k = k0
         inp.current_position, inp.current_velocity, inp.current_acceleration = cur_p, cur_v, cur_a
-        inp.target_position, inp.target_velocity, inp.target_acceleration = rho_t[k + 1], v_t[k + 1], a_t[k + 1]
-        inp.minimum_duration = h[k]
+        inp.target_position, inp.target_velocity, inp.target_acceleration = rho_t[k1], v_t[k1], a_t[k1]
+        inp.minimum_duration = h[q]
         # First with the jerk capped just above the optimiser's own jerk on this interval:
         # the profile then stays close to the optimiser's cubic instead of switching between
         # +-j_max (Ruckig's choice when it has room). If Ruckig needs more room, the
         # actuators' limits.
-        for cap in (jerk_cap[k], jmax):
+        for cap in ((jmax,) if seg.time_optimal else (jerk_cap[k], jmax)):
             inp.max_jerk = cap
             try:
                 result = otg.calculate(inp, traj)
             except (RuckigError, ValueError) as exc:
                 if cap is jmax:
-                    raise ProfileError(f"{where}, knot {k} -> {k + 1}: Ruckig rejected the input: "
+                    raise ProfileError(f"{where}, knot {k} -> {k1}: Ruckig rejected the input: "
                                        f"{str(exc).strip()}") from None
                 continue
-            if result in (Result.Working, Result.Finished) and traj.duration <= h[k] * (1 + DURATION_RTOL) + 1e-15:
+            if result in (Result.Working, Result.Finished) and traj.duration <= h[q] * (1 + DURATION_RTOL) + 1e-15:
                 break
         if result not in (Result.Working, Result.Finished):
-            raise ProfileError(f"{where}, knot {k} -> {k + 1}: Ruckig failed ({result})")
+            raise ProfileError(f"{where}, knot {k} -> {k1}: Ruckig failed ({result})")
         d = traj.duration
-        if d > h[k] * (1 + DURATION_RTOL) + 1e-15:
+        if d > h[q] * (1 + DURATION_RTOL) + 1e-15:
             raise ProfileError(
-                f"{where}, knot {k} -> {k + 1}: Ruckig needs {d:.9g} s > the knot interval "
-                f"{h[k]:.9g} s within the actuator limits (the knot states are on or beyond them)")
+                f"{where}, knot {k} -> {k1}: Ruckig needs {d:.9g} s > the knot interval "
+                f"{h[q]:.9g} s within the actuator limits (the knot states are on or beyond them)")
         bases.append(bases[-1] + d)
         end_p, end_v, end_a = [0.0] * 3, [0.0] * 3, [0.0] * 3
         for i, prof in enumerate(traj.profiles[0]):
@@ -284,9 +289,12 @@ def ruckig_segment(seg: SegmentResult, limits: Limits, index: int = 0,
             end_a[i] = as_[7]
         cur_p, cur_v, cur_a = end_p, end_v, end_a
     dur, jj, pp, vv, aa = (np.array([cols[i][q] for i in range(3)]) for q in range(5))
-    t_knots = np.array(bases)
-    D = dur.reshape(3, n, P)
-    t0 = (t_knots[None, :-1, None] + np.cumsum(D, axis=2) - D).reshape(3, n * P)
+    starts = np.array(bases)
+    D = dur.reshape(3, len(steps), P)
+    t0 = (starts[None, :-1, None] + np.cumsum(D, axis=2) - D).reshape(3, len(steps) * P)
+    # Knot times: where Ruckig's problems start and end; for a time-optimal segment, its own
+    # knots (the phase switches of the same Ruckig motion), the last one Ruckig's duration.
+    t_knots = starts if not seg.time_optimal else np.append(seg.t[:-1], starts[-1])
     return SegmentPhases(seg.mode, t_knots, t0, dur, jj, pp, vv, aa)
 
 

@@ -27,6 +27,7 @@ class SegmentResult:
     v: np.ndarray
     a: np.ndarray
     j: np.ndarray
+    time_optimal: bool = False  # Ruckig's rest-to-rest motion (planner.shortcut), not the NLP's
 
     @property
     def T(self) -> float:

@@ -18,6 +18,7 @@ from .errors import (NoRouteError, PlanningError, SingularPoseError, SolverError
 from .nlp import ChainProblem, Signature, build
 from .problem import PlanRequest, Waypoint
 from .route import Route, find_routes
+from .shortcut import try_shortcut
 from .trajectory import Trajectory
 from .verify import SegmentCheck, check_segment, follow_dk
 
@@ -44,6 +45,8 @@ class PlannerOptions:
     bound_inset: float = 2e-3
     backend: Backend | None = None  # NLP solver; None: IPOPT (benchmarks plug in others)
     warm_start: bool = False  # start IPOPT from the cached problem's last solution (replanning)
+    shortcut: bool = True  # 'time' objective: segments whose time-optimal rest-to-rest motion
+    # of the actuators passes the dense check take it (planner.shortcut)
 
 
 class PlanStatus(Enum):
@@ -343,12 +346,25 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
                 checks[-1].failures.extend(_check_switch(robot, nodes[s + 1], seg, res.segments[s + 1]))
         failed = [(s, c) for s, c in enumerate(checks) if not c.ok]
         if not failed:
-            final_nodes = _final_nodes(robot, nodes, res.segments)
-            return Plan(robot, req, res.segments, final_nodes,
+            segments = list(res.segments)
+            shortcuts = []
+            # The shortcut is the fastest motion there is: it serves the 'time' objective only.
+            take = options.shortcut and req.objective == "time"
+            for s, seg in enumerate(segments if take else []):
+                x_goal = node_poses[s][1] if nodes[s + 1].kind == "stop" else seg.X[-1]
+                found = try_shortcut(robot, seg, setups[s], sigma, req.margins.det_a[seg.mode],
+                                     req.margins.det_b[seg.mode], req.limits, x_goal,
+                                     seg.N * options.samples_per_interval, req.pose_bounds)
+                if found is not None:
+                    segments[s], checks[s] = found
+                    shortcuts.append(s)
+            final_nodes = _final_nodes(robot, nodes, segments)
+            return Plan(robot, req, segments, final_nodes,
                         PlanStatus.SOLVED if attempt == 0 else PlanStatus.REFINED,
                         {"ipopt": res.stats, "attempts": attempt + 1, "knots": knots,
                          "route": [int(m) for m in seg_modes], "options": options,
-                         "limit_factor": lf, "margin_inflation": inflate}, checks)
+                         "limit_factor": lf, "margin_inflation": inflate, "shortcuts": shortcuts},
+                        checks)
         s, c = failed[0]
         last = VerificationError(f"segment {s} (mode {int(res.segments[s].mode)}): dense check failed: "
                                  + "; ".join(c.failures))

@@ -14,8 +14,9 @@ from ruckig import InputParameter, Result, Ruckig, RuckigError, Synchronization
 from ruckig import Trajectory as RuckigTrajectory
 
 from kinematics import Robot, manifold, wrap
-from planner import Limits, Margins, PlanningError, PlanRequest, ProfileError, Waypoint, plan
+from planner import Limits, Margins, PlannerOptions, PlanningError, PlanRequest, ProfileError, Waypoint, plan
 from planner.actuator_profile import JERK_FLOOR, JERK_SLACK, DEFAULT_DT, profile, profile_once, ruckig_segment, sample_and_verify
+from planner.timing import lower_bound
 
 RTOL = 1e-9
 LIMITS = Limits(1, 5, 50)
@@ -44,7 +45,12 @@ REQUESTS = {
     "margin_bound": PlanRequest(Waypoint(1, [0.297, -0.131, 0.241]), Waypoint(1, [-0.29, -0.167, 0.243]),
                                 LIMITS, margins=Margins(det_a={1: 1.68})),
 }
-NAMES = list(REQUESTS)
+# The Ruckig stage proper: the optimiser's knots handed to Ruckig one interval at a time.
+# "+shortcut" names plan with the defaults, where a segment may be replaced by the
+# time-optimal rest-to-rest motion (planner.shortcut), which Ruckig reproduces end to end.
+KNOT_CHAIN = PlannerOptions(shortcut=False)
+SHORTCUT_NAMES = ["mode1+shortcut", "cross2to4+shortcut"]
+NAMES = list(REQUESTS) + SHORTCUT_NAMES
 
 
 @pytest.fixture(scope="module")
@@ -64,7 +70,8 @@ def profiles():
 
 def get(robot, plans, profiles, name):
     if name not in plans:
-        p = plan(robot, REQUESTS[name])
+        base, _, variant = name.partition("+")
+        p = plan(robot, REQUESTS[base], PlannerOptions() if variant else KNOT_CHAIN)
         profiles[name] = profile(p, DEFAULT_DT)
         plans[name] = profiles[name].plan  # the plan profiled (a re-plan if it was refined)
     return plans[name], profiles[name]
@@ -331,3 +338,20 @@ def test_dt_must_be_positive(robot, plans, profiles):
     p, _ = get(robot, plans, profiles, "mode1")
     with pytest.raises(ValueError, match="dt"):
         profile(p, 0.0)
+
+
+@pytest.mark.parametrize("name", SHORTCUT_NAMES)
+def test_time_optimal_segments_are_reproduced_end_to_end(robot, plans, profiles, name):
+    """A shortcut segment is Ruckig's own rest-to-rest motion at the lower bound: its profile
+    ends at the segment's duration and switches jerk only a few times."""
+    p, prof = get(robot, plans, profiles, name)
+    assert p.stats["shortcuts"], "the plan should take at least one shortcut"
+    for s in p.stats["shortcuts"]:
+        seg, ph = p.segments[s], prof.segments[s]
+        assert seg.time_optimal
+        bound = lower_bound(seg.rho[0], seg.rho[-1], p.request.limits)
+        assert seg.T == pytest.approx(bound, rel=1e-9)
+        assert ph.T == pytest.approx(seg.T, rel=1e-9)
+        tl = np.linspace(0.0, seg.T, 400)
+        jerk = ph.evaluate(tl)[3]
+        assert (np.diff(np.sign(np.round(jerk, 9)), axis=0) != 0).sum() <= 3 * 8
