@@ -8,9 +8,10 @@ import numpy as np
 import pytest
 
 from kinematics import Mode, Robot, wrap
-from planner import (Limits, Margins, NoRouteError, PlanRequest, PlanStatus, SegmentProblem,
+from planner import (Limits, Margins, NoRouteError, PlannerOptions, PlanRequest, PlanStatus, SegmentProblem,
                      SingularPoseError, Transitions, UnreachablePoseError, Waypoint, plan)
 from planner.route import label
+from planner.timing import lower_bound
 from trajectory_checks import check_trajectory
 
 ROBOT = Robot()
@@ -200,3 +201,20 @@ def test_warm_start_replans_a_nearby_goal_in_fewer_iterations_to_the_same_optimu
     assert warm.check.ok
     assert warm.stats["iter_count"] < cold.stats["iter_count"]
     assert warm.T == pytest.approx(cold.T, rel=1e-7)
+
+
+def test_time_optimal_shortcut_reaches_the_lower_bound_and_is_verified():
+    req = PlanRequest(Waypoint(1, [0.1, 0.0, 0.2]), Waypoint(1, [-0.2, 0.3, -0.1]), LIMITS)
+    p = plan(ROBOT, req)
+    optimised = plan(ROBOT, req, PlannerOptions(shortcut=False))
+    assert p.stats["shortcuts"] == [0] and p.segments[0].time_optimal
+    rho = ROBOT.ik(1, np.array([req.start.pose, req.goal.pose]), SIGMA)
+    assert p.duration == pytest.approx(lower_bound(rho[0], rho[1], LIMITS), rel=1e-9)
+    assert p.duration < optimised.duration
+    for traj in (p.sample(1e-3), p.trajectory(1e-3)):
+        check_trajectory(ROBOT, req, traj)
+
+
+def test_smooth_objective_takes_no_shortcut():
+    req = PlanRequest(Waypoint(1, [0.1, 0.0, 0.2]), Waypoint(1, [-0.2, 0.3, -0.1]), LIMITS, objective="smooth")
+    assert plan(ROBOT, req).stats["shortcuts"] == []
