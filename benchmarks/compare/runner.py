@@ -282,11 +282,16 @@ def report(out: dict, kin: list[dict] | None, cli: dict | None, command: str) ->
         both = [k for k in om if om[k].success and mm[k].success]
         d_mm = float(np.median([mm[k].duration / lb[k] for k in both])) if both else float("nan")
         d_om = float(np.median([om[k].duration / lb[k] for k in both])) if both else float("nan")
-        ahead = t_mmo < t_om and d_mm < d_om
+        q = np.array([mm[k].duration / om[k].duration for k in both])
+        shorter, longer = int((q < 0.999).sum()), int((q > 1.001).sum())
+        ahead = t_mmo < t_om and longer == 0 and shorter > 0
         L.append(f"- ahead of OMPL + Ruckig on planning time and duration: time median {_ms(t_mmo)} vs {_ms(t_om)} ms "
-                 f"({t_om / t_mmo:.1f}x), duration / bound median {_fmt(d_mm)} vs {_fmt(d_om)} on the {len(both)} "
-                 f"both solve; success {sum(o.success for o in mm.values())} vs {sum(o.success for o in om.values())}: "
-                 f"{'met' if ahead else 'MISSED'}.")
+                 f"({t_om / t_mmo:.1f}x); duration / bound median {_fmt(d_mm)} vs {_fmt(d_om)}, mean "
+                 f"{_fmt(float(np.mean([mm[k].duration / lb[k] for k in both])))} vs "
+                 f"{_fmt(float(np.mean([om[k].duration / lb[k] for k in both])))} on the {len(both)} both solve, "
+                 f"mmpr shorter on {shorter}, equal within 0.1 % on {len(both) - shorter - longer}, longer on "
+                 f"{longer}; success {sum(o.success for o in mm.values())} vs {sum(o.success for o in om.values())}: "
+                 f"{'met' if ahead else 'MISSED'} (met: faster at the median and never longer).")
     else:
         L.append("- ahead of OMPL + Ruckig: not measured (the `ompl` package is not installed here).")
     L.append("")
