@@ -154,42 +154,36 @@ def _issues_from_validation(exc: ValidationError) -> list[Issue]:
 
 
 # -- YAML -----------------------------------------------------------------------------------
-class _Loader(yaml.SafeLoader):
-    """SafeLoader that rejects duplicate keys and reads 1e-3 (no dot) as a float."""
+_EXPONENT_FLOAT = re.compile(r"^[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?[eE][-+]?[0-9]+$")
+"""Numbers like 1e-3 (no dot), which YAML 1.1 resolvers leave as strings."""
 
 
-_Loader.add_implicit_resolver(
-    "tag:yaml.org,2002:float",
-    re.compile(r"^[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?[eE][-+]?[0-9]+$"),
-    list("-+0123456789"),
-)
-
-
-def _construct_mapping(loader: _Loader, node: yaml.MappingNode, deep: bool = False) -> dict:
-    loader.flatten_mapping(node)
-    out: dict = {}
-    for key_node, value_node in node.value:
-        key = loader.construct_object(key_node, deep=deep)
-        try:
-            hash(key)
-        except TypeError:
-            raise yaml.constructor.ConstructorError(
-                "while constructing a mapping", node.start_mark, "found an unhashable key",
-                key_node.start_mark) from None
-        if key in out:
-            raise yaml.constructor.ConstructorError(
-                None, None, f"duplicate key {key!r}", key_node.start_mark)
-        out[key] = loader.construct_object(value_node, deep=deep)
-    return out
-
-
-_Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+def _check_and_fix(node: yaml.Node, value: Any) -> Any:
+    """Walk the composed node tree beside the loaded value: reject duplicate mapping keys
+    (PyYAML keeps the last one silently) and read unquoted 1e-3 as the number it means."""
+    if isinstance(node, yaml.MappingNode) and isinstance(value, dict):
+        keys = [k.value if isinstance(k, yaml.ScalarNode) else id(k) for k, _ in node.value]
+        for i, key in enumerate(keys):
+            if key in keys[:i]:
+                mark = node.value[i][0].start_mark
+                raise yaml.constructor.ConstructorError(None, None, f"duplicate key {key!r}", mark)
+        for (_, v_node), k in zip(node.value, list(value)):
+            value[k] = _check_and_fix(v_node, value[k])
+        return value
+    if isinstance(node, yaml.SequenceNode) and isinstance(value, list):
+        return [_check_and_fix(n, v) for n, v in zip(node.value, value)]
+    if (isinstance(node, yaml.ScalarNode) and node.style is None and isinstance(value, str)
+            and _EXPONENT_FLOAT.match(value)):
+        return float(value.replace("_", ""))
+    return value
 
 
 def load_yaml(text: str, source: str | Path | None = None) -> Any:
     """Parse YAML text safely; syntax errors become a ScenarioError with line and column."""
     try:
-        return yaml.load(text, Loader=_Loader)  # noqa: S506 - a SafeLoader subclass
+        data = yaml.safe_load(text)
+        node = yaml.compose(text, Loader=yaml.SafeLoader)
+        return _check_and_fix(node, data) if node is not None else data
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark else ""

@@ -56,8 +56,9 @@ def test_trajectory_yaml_matches_the_csv(planned):
     out, _ = planned
     path = next(p for p in SHIPPED if p.stem == "mode1-to-mode2")
     tr = read_csv(out / "csv" / f"{path.stem}.csv")
-    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-    doc = yaml.load((out / "traj" / f"{path.stem}.yaml").read_text(), Loader=loader)
+    # The C safe loader (when PyYAML has it) reads the long trajectory quickly.
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)((out / "traj" / f"{path.stem}.yaml").read_text())
+    doc = loader.get_single_data()
     assert len(doc["points"]) == len(tr)
     for k in (0, len(tr) // 3, len(tr) - 1):
         assert doc["points"][k]["positions"] == tr.rho[k].tolist()

@@ -71,7 +71,7 @@ def test_same_trajectory_gives_byte_identical_files(traj, tmp_path: Path):
 
 def test_trajectory_yaml_is_a_joint_trajectory(traj, tmp_path: Path):
     path = write_trajectory_yaml(traj, tmp_path / "a.yaml")
-    doc = yaml.load(path.read_text(), Loader=YAML_LOADER)
+    doc = YAML_LOADER(path.read_text()).get_single_data()
     assert doc["joint_names"] == ["rho1", "rho2", "rho3"]
     assert doc["header"]["stamp"] == {"sec": 0, "nanosec": 0}
     pts = doc["points"]
