@@ -1,6 +1,6 @@
 """mmpr against the alternatives, side by side in one process, on the same problems (issue 7).
 
-    .venv/bin/python benchmarks/compare_bench.py              # full run (~25 min on 2 cores), prints Markdown
+    .venv/bin/python benchmarks/compare_bench.py              # full run (~16 min on 2 cores), prints Markdown
     .venv/bin/python benchmarks/compare_bench.py --write      # ... and updates benchmarks/RESULTS.md
     .venv/bin/python benchmarks/compare_bench.py --quick      # a few problems, < 1 min (CI; no timing asserts)
     .venv/bin/python benchmarks/compare_bench.py --generate   # rewrite benchmarks/problems/ (seeded)
