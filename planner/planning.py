@@ -211,7 +211,7 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
     first_error: PlanningError | None = None
     tried = 0
     for choice in _route_choices(legs, options.max_routes):
-        for flips in _alpha_flips(req, choice):
+        for flips in _alpha_flips(robot, req, choice):
             tried += 1
             try:
                 result = _plan_route(robot, req, choice, flips, options)
@@ -259,8 +259,12 @@ def _route_choices(legs: list[list[Route]], limit: int):
             yield tuple(alt if k == i else r[0] for k, r in enumerate(legs))
 
 
-def _alpha_flips(req: PlanRequest, choice) -> list[tuple[int, ...]]:
-    """Turn direction per stop (0: the short way, +-1: the other way round through +-pi)."""
+def _alpha_flips(robot: Robot, req: PlanRequest, choice) -> list[tuple[int, ...]]:
+    """Turn direction per stop (0: the short way, 1: the other way round through +-pi).
+
+    All short first, then one stop at a time the other way. A stop reached directly from the
+    stop before it (same mode, no switch) whose short way's straight line leaves the aspect,
+    while the other way's does not, is tried the other way first."""
     n = len(req.stops)
     flips = [tuple([0] * n)]
     for i, wp in enumerate(req.stops[1:], start=1):
@@ -268,7 +272,35 @@ def _alpha_flips(req: PlanRequest, choice) -> list[tuple[int, ...]]:
             f = [0] * n
             f[i] = 1
             flips.append(tuple(f))
+    preferred = [0] * n
+    for i, (route, prev, wp) in enumerate(zip(choice, req.stops[:-1], req.stops[1:]), start=1):
+        ai = robot.model(wp.mode).spec.angle_index
+        if ai is None or route.switches or prev.mode != wp.mode:
+            continue
+        short = wrap(wp.pose[ai] - prev.pose[ai])
+        ways = [short, short - 2 * np.pi * np.sign(short or 1.0)]
+        crosses = [_line_leaves_aspect(robot, wp.mode, prev.pose, wp.pose, ai, d, req.working_mode) for d in ways]
+        if crosses[0] and not crosses[1]:
+            preferred[i] = 1
+    if any(preferred):
+        flips.insert(0, tuple(preferred))
+        flips = list(dict.fromkeys(flips))
     return flips
+
+
+def _line_leaves_aspect(robot: Robot, mode: Mode, a: np.ndarray, b: np.ndarray, ai: int,
+                        turn: float, sigma) -> bool:
+    """Whether the straight line from a to b (alpha turning by `turn`) changes a det A factor's
+    sign or leaves the workspace."""
+    s = np.linspace(0.0, 1.0, 101)[:, None]
+    d = b - a
+    d[ai] = turn
+    line = a + s * d
+    rho = robot.ik(mode, line, sigma)
+    if not np.isfinite(rho).all():
+        return True
+    signs = robot.aspect_signs(mode, line, rho)
+    return bool((signs != signs[0]).any())
 
 
 def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips, options) -> Plan:
@@ -330,6 +362,8 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
                         warm_start=options.warm_start and attempt == 0)
         except SolverError as exc:
             last = SolverError(f"route {' -> '.join(str(int(m)) for m in seg_modes)}: {exc}")
+            if "Infeasible_Problem_Detected" in str(exc):
+                break  # more knots do not make an infeasible problem feasible
             knots *= 2
             continue
         checks = []
