@@ -210,17 +210,23 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
         legs.append(routes)
     first_error: PlanningError | None = None
     tried = 0
-    for choice in _route_choices(legs, options.max_routes):
-        for flips in _alpha_flips(robot, req, choice):
+    # First pass: a local infeasibility (IPOPT) moves on to the next turn direction or route
+    # at once; only if every one fails are those refined (more knots) in a second pass.
+    infeasible: list = []
+    candidates = [(c, f) for c in _route_choices(legs, options.max_routes) for f in _alpha_flips(robot, req, c)]
+    for refine_infeasible, todo in ((False, candidates), (True, infeasible)):
+        for choice, flips in list(todo):
             tried += 1
             try:
-                result = _plan_route(robot, req, choice, flips, options)
+                result = _plan_route(robot, req, choice, flips, options, refine_infeasible)
                 result.stats["routes_tried"] = tried
                 result.stats["t_plan"] = time.perf_counter() - t0
                 return result
             except (SolverError, VerificationError) as exc:
                 # The first attempt (preferred route, short way round) says most about why.
                 first_error = first_error or exc
+                if not refine_infeasible and "Infeasible_Problem_Detected" in str(exc):
+                    infeasible.append((choice, flips))
     assert first_error is not None
     if tried > 1:
         raise type(first_error)(f"{first_error} ({tried} routes and turn directions tried)")
@@ -303,7 +309,8 @@ def _line_leaves_aspect(robot: Robot, mode: Mode, a: np.ndarray, b: np.ndarray, 
     return bool((signs != signs[0]).any())
 
 
-def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips, options) -> Plan:
+def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips, options,
+                refine_infeasible: bool = True) -> Plan:
     sigma = np.asarray(req.working_mode, float)
     # Nodes and segment modes of the whole chain.
     nodes: list[Node] = []
@@ -362,8 +369,8 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
                         warm_start=options.warm_start and attempt == 0)
         except SolverError as exc:
             last = SolverError(f"route {' -> '.join(str(int(m)) for m in seg_modes)}: {exc}")
-            if "Infeasible_Problem_Detected" in str(exc):
-                break  # more knots do not make an infeasible problem feasible
+            if not refine_infeasible and "Infeasible_Problem_Detected" in str(exc):
+                break  # try the other turn directions and routes before more knots
             knots *= 2
             continue
         checks = []
