@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from kinematics import Mode, Robot, pose_difference
+from kinematics.dk import select_nearest
 
 from . import jerk_profile
 from .problem import Limits
@@ -49,8 +50,6 @@ def follow_dk(robot: Robot, mode: Mode, rho: np.ndarray, sigma, reference: np.nd
     ambiguous or lost."""
     model = robot.model(mode)
     sols = robot.dk(mode, rho)
-    from kinematics.dk import select_nearest  # noqa: PLC0415 (internal helper, same package family)
-
     sigma = np.asarray(sigma, float)
     chosen = select_nearest(model, sols, rho, sigma, reference)
     if not np.all(np.isfinite(chosen)):

@@ -223,30 +223,26 @@ def report(out: dict, kin: list[dict] | None, cli: dict | None, command: str) ->
                  f"{_ms(_pct(times, 90))} | {_fmt(_pct(ratios, 50))} | {_fmt(_pct(ratios, 90))} | "
                  f"{'-' if n == MMPR else f'{speed:.1f}x'} | {'-' if n == MMPR else _fmt(dur)} |")
     L.append("")
-    L.append("Success by family (successes / problems run):")
-    L.append("")
-    L.append("| contender | " + " | ".join(FAMILIES) + " |")
-    L.append("|---|" + "---:|" * len(FAMILIES))
-    for n in names:
-        r = res[n]
-        cells = []
-        for f in FAMILIES:
-            ks = [k for k in r if byname[k].family == f]
-            cells.append(f"{sum(r[k].success for k in ks)}/{len(ks)}" if ks else "-")
-        L.append(f"| {n} | " + " | ".join(cells) + " |")
-    L.append("")
-    L.append("Duration / lower bound by family, median over each contender's successes (p90 in brackets):")
-    L.append("")
-    L.append("| contender | " + " | ".join(FAMILIES) + " |")
-    L.append("|---|" + "---:|" * len(FAMILIES))
-    for n in names:
-        r = res[n]
-        cells = []
-        for f in FAMILIES:
-            rs = [r[k].duration / lb[k] for k in r if byname[k].family == f and r[k].success]
-            cells.append(f"{_pct(rs, 50):.3f} ({_pct(rs, 90):.3f})" if rs else "-")
-        L.append(f"| {n} | " + " | ".join(cells) + " |")
-    L.append("")
+    def family_table(title: str, cell) -> None:
+        """One row per contender, one column per family; cell(results, keys of the family)."""
+        L.extend([title, "", "| contender | " + " | ".join(FAMILIES) + " |",
+                  "|---|" + "---:|" * len(FAMILIES)])
+        for n in names:
+            r = res[n]
+            cells = [cell(r, [k for k in r if byname[k].family == f]) for f in FAMILIES]
+            L.append(f"| {n} | " + " | ".join(cells) + " |")
+        L.append("")
+
+    def success_cell(r, ks) -> str:
+        return f"{sum(r[k].success for k in ks)}/{len(ks)}" if ks else "-"
+
+    def duration_cell(r, ks) -> str:
+        rs = [r[k].duration / lb[k] for k in ks if r[k].success]
+        return f"{_pct(rs, 50):.3f} ({_pct(rs, 90):.3f})" if rs else "-"
+
+    family_table("Success by family (successes / problems run):", success_cell)
+    family_table("Duration / lower bound by family, median over each contender's successes "
+                 "(p90 in brackets):", duration_cell)
     # mmpr's duration ratio with and without an active margin
     act = [k for k, o in mm.items() if o.success and margins_active(o)]
     free = [k for k, o in mm.items() if o.success and not margins_active(o)]
