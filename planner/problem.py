@@ -6,25 +6,49 @@ Units: lengths in the robot's unit, time in s, angles in rad.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Literal
 
 import numpy as np
 
-from kinematics import FULL_COORDS, Mode, as_mode
+from kinematics import FULL_COORDS, Mode, Robot, as_mode
 from kinematics.modes import as_working_mode
 
-DEFAULT_DET_A_MARGIN: dict[Mode, float] = {
-    Mode.TRANSLATION: 0.05,
-    Mode.PLANAR_XY: 0.002,
-    Mode.PPR_X: 0.004,
-    Mode.PLANAR_YZ: 0.02,
-}
-"""Default |det A| margins. det A's scale differs a lot between modes (at the home pose of
-working mode (1, 1, 1): 1.90, 0.071, 0.142, 0.626 in modes 1-4), so each default is about
-3 % of that value."""
+MARGIN_FRACTION_DET_A = 0.03
+"""Default |det A| margin of a mode: this fraction of |det A| at the home pose (y = 0), the
+largest over the 8 working modes, of the robot's own geometry. det A's scale differs a lot
+between modes (the paper's robot: 1.90, 0.071, 0.142, 0.626 in modes 1-4) and with the
+dimensions (a robot in millimetres has det A 1e9 times larger in mode 1), so no constant fits."""
 
-DEFAULT_DET_B_MARGIN: dict[Mode, float] = {m: 0.05 for m in Mode}
-"""Default |det B| margins (det B is 4.69 at the home pose in every mode: about 1 %)."""
+MARGIN_FRACTION_DET_B = 0.01
+"""Default |det B| margin: this fraction of |det B| at the home pose (4.69 for the paper's robot)."""
+
+
+@lru_cache(maxsize=32)
+def default_margins(robot: Robot | None = None) -> tuple[dict[Mode, float], dict[Mode, float]]:
+    """(det A, det B) default margins per mode for `robot` (default: the paper's), see
+    MARGIN_FRACTION_DET_A / _B. Raises ValueError if the home pose is out of reach."""
+    from kinematics import WORKING_MODES  # noqa: PLC0415
+
+    robot = robot or Robot()
+    det_a, det_b = {}, {}
+    for m in Mode:
+        home = robot.home_pose(m)
+        rho = np.array([robot.ik(m, home, wm) for wm in WORKING_MODES])
+        da, db = robot.margins(m, np.broadcast_to(home, rho.shape), rho)
+        if not (np.isfinite(da).any() and np.nanmax(da) > 0):
+            raise ValueError(f"margins: the home pose of mode {int(m)} is out of reach of {robot!r}; "
+                             f"give margins.det_a and margins.det_b explicitly")
+        det_a[m] = float(MARGIN_FRACTION_DET_A * np.nanmax(da))
+        det_b[m] = float(MARGIN_FRACTION_DET_B * np.nanmax(db))
+    return det_a, det_b
+
+
+def __getattr__(name: str):
+    # The paper robot's defaults, computed on first use (they need the kinematics models).
+    if name in ("DEFAULT_DET_A_MARGIN", "DEFAULT_DET_B_MARGIN"):
+        return dict(default_margins()[0 if name.endswith("A_MARGIN") else 1])
+    raise AttributeError(name)
 
 
 def _per_actuator(name: str, value) -> np.ndarray:
@@ -56,6 +80,13 @@ class Limits:
                 raise ValueError(f"stroke: need finite min < max, got {list(self.stroke)}")
             object.__setattr__(self, "stroke", (lo, hi))
 
+    def stroke_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """(lo (3,), hi (3,)) of the actuators' stroke (+-inf without one)."""
+        if self.stroke is None:
+            return np.full(3, -np.inf), np.full(3, np.inf)
+        lo, hi = self.stroke
+        return np.broadcast_to(np.asarray(lo, float), (3,)).copy(), np.broadcast_to(np.asarray(hi, float), (3,)).copy()
+
     def scaled(self, factor: float) -> "Limits":
         """The same limits times `factor` (stroke unchanged): the optimiser plans inside them."""
         return Limits(self.max_velocity * factor, self.max_acceleration * factor,
@@ -64,20 +95,35 @@ class Limits:
 
 @dataclass(frozen=True)
 class Margins:
-    """Singularity margins per mode: |det A| >= det_a[mode] and |det B| >= det_b[mode]."""
+    """Singularity margins per mode: |det A| >= det_a[mode] and |det B| >= det_b[mode].
 
-    det_a: dict[Mode, float] = field(default_factory=lambda: dict(DEFAULT_DET_A_MARGIN))
-    det_b: dict[Mode, float] = field(default_factory=lambda: dict(DEFAULT_DET_B_MARGIN))
+    Modes not given take the defaults of `robot` (`default_margins`; None: the paper's robot);
+    `plan()` re-derives them for the robot it plans for (`resolve`), so a request written without
+    margins is right for any geometry. `given_a` / `given_b`: the modes given explicitly."""
+
+    det_a: dict[Mode, float] = field(default_factory=dict)
+    det_b: dict[Mode, float] = field(default_factory=dict)
+    robot: Robot | None = field(default=None, compare=False, repr=False)
+    given_a: frozenset = field(init=False, default=frozenset())
+    given_b: frozenset = field(init=False, default=frozenset())
 
     def __post_init__(self) -> None:
-        for name in ("det_a", "det_b"):
-            table = {as_mode(k): float(v) for k, v in getattr(self, name).items()}
-            default = DEFAULT_DET_A_MARGIN if name == "det_a" else DEFAULT_DET_B_MARGIN
+        defaults = default_margins(self.robot)
+        for name, default in (("det_a", defaults[0]), ("det_b", defaults[1])):
+            table = {as_mode(k): float(v) for k, v in (getattr(self, name) or {}).items()}
+            object.__setattr__(self, "given_" + name[-1], frozenset(table))
             for m in Mode:
                 table.setdefault(m, default[m])
                 if not np.isfinite(table[m]) or table[m] < 0:
                     raise ValueError(f"margins.{name}: must be >= 0 and finite, got {table[m]} for mode {int(m)}")
             object.__setattr__(self, name, table)
+
+    def resolve(self, robot: Robot) -> "Margins":
+        """These margins for `robot`: the given ones kept, the others derived from its geometry."""
+        if (self.robot or Robot()) == robot:
+            return self
+        return Margins({m: self.det_a[m] for m in self.given_a}, {m: self.det_b[m] for m in self.given_b},
+                       robot=robot)
 
     @classmethod
     def uniform(cls, det_a: float, det_b: float) -> "Margins":
