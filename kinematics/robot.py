@@ -13,6 +13,7 @@ import casadi as ca
 import numpy as np
 
 from . import dk as _dk
+from . import interval as _iv
 from . import transitions as _tr
 from .errors import UnreachableError
 from .geometry import Geometry
@@ -105,6 +106,31 @@ class Robot:
         """Base points B_i and platform points C_i, each (..., 3, 3) (rows are legs)."""
         B, C = self._eval(mode, "points", pose, rho)
         return B, C
+
+    # -- interval enclosures ------------------------------------------------------------------
+    def interval(self, mode: int | Mode, name: str):
+        """Interval evaluator of the Function `name` (F, jacobians, det_a, det_b, det_a_factors,
+        det_b_factors, points) of a mode: a callable (X_lo, X_hi, rho_lo, rho_hi) -> list of
+        (lo, hi), one per output, shaped like the point evaluation (A and B (..., 3, 3);
+        det_a_factors always (..., k)). Inputs are boxes, arrays (..., 3); every output interval
+        encloses the exact value over the box (outward rounding: kinematics.interval)."""
+        model = self.model(mode)
+        fun = _iv.model_interval(model, name)
+        single = name == "det_a_factors" and model.n_det_a_factors == 1
+
+        def evaluate(X_lo, X_hi, rho_lo, rho_hi) -> list[tuple[np.ndarray, np.ndarray]]:
+            out = fun(_batch("X_lo", X_lo), _batch("X_hi", X_hi),
+                      _batch("rho_lo", rho_lo), _batch("rho_hi", rho_hi))
+            return [(lo[..., None], hi[..., None]) for lo, hi in out] if single else out
+
+        return evaluate
+
+    def interval_at(self, mode: int | Mode, name: str, pose, rho) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Rigorous enclosures of `name` at points pose, rho (..., 3): the exact real value of
+        the Function at these doubles lies in each (lo, hi) (unlike the rounded point value)."""
+        pose = _batch("pose", pose)
+        rho = _batch("rho", rho)
+        return self.interval(mode, name)(pose, pose, rho, rho)
 
     # -- inverse kinematics -------------------------------------------------------------------
     def ik(self, mode: int | Mode, pose, working_mode: Sequence[int] = (1, 1, 1), *,

@@ -1,0 +1,326 @@
+"""Interval arithmetic with outward rounding, and an interval evaluator of CasADi SX Functions.
+
+An interval is a pair of float arrays (lo, hi) of one shape (a batch). Every operation
+rounds its result outward with `np.nextafter`: one ulp after +, -, *, / (IEEE results are
+correctly rounded, so one ulp is an enclosure) and two ulps after sin, cos and sqrt (libm and
+numpy's SIMD paths are accurate to about one ulp, not correctly rounded). The enclosure
+therefore holds in real arithmetic: for every real point in the input boxes, the exact
+value of the expression lies in the output interval. NaN never appears in an output: an
+undefined or unbounded result (division by an interval containing 0, sqrt of a negative
+number, overflow) is [-inf, inf], which no bound can pass.
+
+`interval_function(fun)` translates an SX Function's instruction list once, like
+`numpy_eval.to_numpy`, into Python code in which each instruction is one vectorised interval
+operation; a register used twice in one multiplication is squared (x*x >= 0), and CasADi's
+OP_SQ is the square rule too.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Callable
+
+import casadi as ca
+import numpy as np
+
+Interval = tuple[np.ndarray, np.ndarray]
+
+_INF = np.inf
+TWO_PI = 2.0 * math.pi
+_TRIG_SLACK = 1e-12
+"""Relative widening of the test "does [lo, hi] contain an extremum of sin/cos": a test that
+errs towards yes only widens the enclosure (the extremum is +-1)."""
+
+
+def down(x):
+    """The next float below x (elementwise)."""
+    return np.nextafter(x, -_INF)
+
+
+def up(x):
+    """The next float above x (elementwise)."""
+    return np.nextafter(x, _INF)
+
+
+def point(x) -> Interval:
+    """The degenerate interval [x, x]."""
+    x = np.asarray(x, dtype=float)
+    return x, x
+
+
+def add(al, ah, bl, bh) -> Interval:
+    return down(al + bl), up(ah + bh)
+
+
+def sub(al, ah, bl, bh) -> Interval:
+    return down(al - bh), up(ah - bl)
+
+
+def neg(al, ah) -> Interval:
+    return -ah, -al
+
+
+def twice(al, ah) -> Interval:
+    # 2x is exact in binary floating point (overflow gives inf, which stays an enclosure)
+    return 2.0 * al, 2.0 * ah
+
+
+def mul(al, ah, bl, bh) -> Interval:
+    p1, p2, p3, p4 = al * bl, al * bh, ah * bl, ah * bh
+    lo = np.minimum(np.minimum(p1, p2), np.minimum(p3, p4))
+    hi = np.maximum(np.maximum(p1, p2), np.maximum(p3, p4))
+    return down(lo), up(hi)
+
+
+def sq(al, ah) -> Interval:
+    """x^2: the square rule (>= 0; the minimum is 0 when the interval contains 0)."""
+    l2, h2 = al * al, ah * ah
+    lo = np.where((al > 0) | (ah < 0), np.minimum(l2, h2), 0.0)
+    return np.maximum(down(lo), 0.0), up(np.maximum(l2, h2))
+
+
+def div(al, ah, bl, bh) -> Interval:
+    """a / b; [-inf, inf] where b contains 0."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        q1, q2, q3, q4 = al / bl, al / bh, ah / bl, ah / bh
+    lo = down(np.minimum(np.minimum(q1, q2), np.minimum(q3, q4)))
+    hi = up(np.maximum(np.maximum(q1, q2), np.maximum(q3, q4)))
+    zero = (bl <= 0.0) & (bh >= 0.0)
+    return np.where(zero, -_INF, lo), np.where(zero, _INF, hi)
+
+
+def inv(al, ah) -> Interval:
+    return div(1.0, 1.0, al, ah)
+
+
+def fabs(al, ah) -> Interval:
+    lo = np.where(al >= 0, al, np.where(ah <= 0, -ah, 0.0))
+    return lo, np.maximum(np.abs(al), np.abs(ah))
+
+
+def sqrt(al, ah) -> Interval:
+    """sqrt; undefined (-> [-inf, inf]) where the interval reaches below 0."""
+    with np.errstate(invalid="ignore"):
+        lo = np.maximum(down(down(np.sqrt(al))), 0.0)
+        hi = up(up(np.sqrt(ah)))
+    bad = al < 0
+    return np.where(bad, -_INF, lo), np.where(bad, _INF, hi)
+
+
+def _contains_phase(al, ah, phase: float):
+    """True where [al, ah] may contain phase + 2 pi k for an integer k (errs towards True)."""
+    ul = (al - phase) / TWO_PI
+    uh = (ah - phase) / TWO_PI
+    slack = _TRIG_SLACK * (1.0 + np.abs(ul) + np.abs(uh))
+    return np.floor(uh + slack) >= np.ceil(ul - slack)
+
+
+def _trig(al, ah, f, phase_max: float) -> Interval:
+    """Exact enclosure of a 2 pi-periodic f (sin or cos) with maxima at phase_max + 2 pi k
+    and minima half a period later: the endpoint values, and +-1 where an extremum is in."""
+    al = np.asarray(al, dtype=float)
+    ah = np.asarray(ah, dtype=float)
+    fl, fh = f(al), f(ah)
+    lo = down(down(np.minimum(fl, fh)))
+    hi = up(up(np.maximum(fl, fh)))
+    finite = np.isfinite(al) & np.isfinite(ah)
+    has_max = ~finite | _contains_phase(al, ah, phase_max)
+    has_min = ~finite | _contains_phase(al, ah, phase_max + math.pi)
+    lo = np.where(has_min, -1.0, np.maximum(lo, -1.0))
+    hi = np.where(has_max, 1.0, np.minimum(hi, 1.0))
+    return lo, hi
+
+
+def sin(al, ah) -> Interval:
+    with np.errstate(invalid="ignore"):
+        return _trig(al, ah, np.sin, 0.5 * math.pi)
+
+
+def cos(al, ah) -> Interval:
+    with np.errstate(invalid="ignore"):
+        return _trig(al, ah, np.cos, 0.0)
+
+
+def hull(al, ah, bl, bh) -> Interval:
+    return np.minimum(al, bl), np.maximum(ah, bh)
+
+
+def sum_axis(lo: np.ndarray, hi: np.ndarray, axis: int = -1) -> Interval:
+    """Sum along an axis, rounding outward after each addition."""
+    lo = np.moveaxis(lo, axis, 0)
+    hi = np.moveaxis(hi, axis, 0)
+    sl, sh = lo[0], hi[0]
+    for k in range(1, lo.shape[0]):
+        sl, sh = add(sl, sh, lo[k], hi[k])
+    return sl, sh
+
+
+def point_matvec(Y: np.ndarray, xl: np.ndarray, xh: np.ndarray) -> Interval:
+    """Y x for a point matrix Y (..., m, n) and an interval vector x (..., n) -> (..., m)."""
+    pl, ph = mul(Y, Y, xl[..., None, :], xh[..., None, :])
+    return sum_axis(pl, ph, -1)
+
+
+def point_matmat(Y: np.ndarray, Ml: np.ndarray, Mh: np.ndarray) -> Interval:
+    """Y M for a point matrix Y (..., m, n) and an interval matrix M (..., n, p) -> (..., m, p)."""
+    pl, ph = mul(Y[..., :, :, None], Y[..., :, :, None], Ml[..., None, :, :], Mh[..., None, :, :])
+    return sum_axis(pl, ph, -2)
+
+
+def matvec(Ml, Mh, xl, xh) -> Interval:
+    """M x for an interval matrix (..., m, n) and an interval vector (..., n) -> (..., m)."""
+    pl, ph = mul(Ml, Mh, xl[..., None, :], xh[..., None, :])
+    return sum_axis(pl, ph, -1)
+
+
+def sanitize(lo: np.ndarray, hi: np.ndarray) -> Interval:
+    """Replace undefined (NaN) bounds by the whole real line."""
+    bad = np.isnan(lo) | np.isnan(hi)
+    return np.where(bad, -_INF, lo), np.where(bad, _INF, hi)
+
+
+_BINARY = {ca.OP_ADD: "add", ca.OP_SUB: "sub", ca.OP_MUL: "mul", ca.OP_DIV: "div"}
+_UNARY = {ca.OP_NEG: "neg", ca.OP_TWICE: "twice", ca.OP_SQ: "sq", ca.OP_SQRT: "sqrt",
+          ca.OP_SIN: "sin", ca.OP_COS: "cos", ca.OP_INV: "inv", ca.OP_FABS: "fabs"}
+_OP_NAMES = {getattr(ca, n): n for n in dir(ca) if n.startswith("OP_")}
+
+
+def _literal(x: float) -> str:
+    """Python source for the double x (repr round-trips; inf and nan have no literal)."""
+    return repr(x) if math.isfinite(x) else f"np.float64({str(x)!r})"
+
+
+def _translate(fun: ca.Function) -> list[str]:
+    """Body lines evaluating `fun` on intervals: input element k of input i is (c{i}_{k}l,
+    c{i}_{k}h), register r is (l{r}, h{r}); outputs go to (o{j}l[:, nz], o{j}h[:, nz])."""
+    lines: list[str] = []
+    const: dict[int, tuple[float, float]] = {}  # registers known here (folded, enclosed)
+    out_nz = [fun.sparsity_out(k).find() for k in range(fun.n_out())]
+    ns = globals()
+
+    def ref(r: int) -> tuple[str, str]:
+        if r in const:
+            return _literal(const[r][0]), _literal(const[r][1])
+        return f"l{r}", f"h{r}"
+
+    for k in range(fun.n_instructions()):
+        op = fun.instruction_id(k)
+        i_in = fun.instruction_input(k)
+        i_out = fun.instruction_output(k)
+        if op == ca.OP_INPUT:
+            r = i_out[0]
+            nz = fun.sparsity_in(i_in[0]).find()[i_in[1]]
+            lines.append(f"l{r}, h{r} = c{i_in[0]}_{nz}l, c{i_in[0]}_{nz}h")
+            const.pop(r, None)
+            continue
+        if op == ca.OP_OUTPUT:
+            lo, hi = ref(i_in[0])
+            nz = out_nz[i_out[0]][i_out[1]]
+            lines.append(f"o{i_out[0]}l[:, {nz}] = {lo}; o{i_out[0]}h[:, {nz}] = {hi}")
+            continue
+        r = i_out[0]
+        if op == ca.OP_CONST:
+            c = float(fun.instruction_constant(k))
+            const[r] = (c, c)  # CasADi's constant is this double: a point interval
+            continue
+        if op == ca.OP_ASSIGN:
+            if i_in[0] in const:
+                const[r] = const[i_in[0]]
+            else:
+                lines.append(f"l{r}, h{r} = l{i_in[0]}, h{i_in[0]}")
+                const.pop(r, None)
+            continue
+        if op in _UNARY:
+            name, args = _UNARY[op], [i_in[0]]
+        elif op in _BINARY:
+            name, args = _BINARY[op], [i_in[0], i_in[1]]
+            if op == ca.OP_MUL and i_in[0] == i_in[1]:
+                name, args = "sq", [i_in[0]]  # x*x: the square rule, not [lo*hi, ...]
+        else:
+            raise NotImplementedError(
+                f"{fun.name()}: CasADi operation {_OP_NAMES.get(op, op)} has no interval rule")
+        operands = [s for a in args for s in ref(a)]
+        if all(a in const for a in args):  # fold: the enclosure of the constant expression
+            lo, hi = ns[name](*[np.float64(const[a][0] if i % 2 == 0 else const[a][1])
+                                 for a in args for i in range(2)])
+            const[r] = (float(lo), float(hi))
+            continue
+        lines.append(f"l{r}, h{r} = {name}({', '.join(operands)})")
+        const.pop(r, None)
+    return lines
+
+
+def interval_function(fun: ca.Function) -> Callable[..., list[Interval]]:
+    """Translate an SX Function with dense vector inputs into a batched interval function.
+
+    The result takes, for every input i, two arrays lo_i, hi_i of shape (..., n_i) (leading
+    shapes broadcast), and returns one (lo, hi) per output, shaped like `to_numpy`'s outputs:
+    (..., rows, cols) with unit column dimensions dropped. Each output interval encloses the
+    exact (real) value of the output over the input boxes."""
+    if not fun.is_a("SXFunction"):
+        raise TypeError("interval_function needs an SX Function")
+    n_in, n_out = fun.n_in(), fun.n_out()
+    sizes_in = [fun.sparsity_in(i).numel() for i in range(n_in)]
+    body = _translate(fun)
+    args = ", ".join(f"in{i}l, in{i}h" for i in range(n_in))
+    outs = ", ".join(f"o{j}l, o{j}h" for j in range(n_out))
+    lines = [f"def _run({args}, {outs}):"]
+    for i in range(n_in):
+        for k in range(sizes_in[i]):
+            lines.append(f"    c{i}_{k}l = in{i}l[:, {k}]; c{i}_{k}h = in{i}h[:, {k}]")
+    lines += ["    " + line for line in body] or ["    pass"]
+    namespace: dict = dict(globals())
+    exec(compile("\n".join(lines), f"<interval:{fun.name()}>", "exec"), namespace)  # noqa: S102
+    run = namespace["_run"]
+    out_shapes = [(fun.sparsity_out(j).size1(), fun.sparsity_out(j).size2()) for j in range(n_out)]
+
+    def evaluate(*bounds: np.ndarray) -> list[Interval]:
+        if len(bounds) != 2 * n_in:
+            raise TypeError(f"{fun.name()}: expected {2 * n_in} arrays (lo, hi per input), "
+                            f"got {len(bounds)}")
+        arrays = [np.asarray(b, dtype=float) for b in bounds]
+        for i, size in enumerate(sizes_in):
+            for a, side in ((arrays[2 * i], "lo"), (arrays[2 * i + 1], "hi")):
+                if a.ndim == 0 or a.shape[-1] != size:
+                    raise ValueError(f"{fun.name()}: input {fun.name_in(i)} {side} has shape "
+                                     f"{a.shape}, expected (..., {size})")
+        shape = np.broadcast_shapes(*[a.shape[:-1] for a in arrays])
+        n = int(np.prod(shape, dtype=np.int64))
+        flat = [np.broadcast_to(a, shape + a.shape[-1:]).reshape(n, a.shape[-1]) for a in arrays]
+        for i in range(n_in):
+            lo, hi = flat[2 * i], flat[2 * i + 1]
+            if np.any(lo > hi):
+                raise ValueError(f"{fun.name()}: input {fun.name_in(i)} has lo > hi")
+        results = []
+        for rows, cols in out_shapes:
+            results += [np.zeros((n, rows * cols)), np.zeros((n, rows * cols))]
+        with np.errstate(all="ignore"):
+            run(*flat, *results)
+        rets = []
+        for j, (rows, cols) in enumerate(out_shapes):
+            pair = []
+            for res in sanitize(results[2 * j], results[2 * j + 1]):
+                if cols == 1:
+                    pair.append(res.reshape(shape + (rows,)) if rows > 1 else res.reshape(shape))
+                else:  # column-major, as in to_numpy
+                    pair.append(res.reshape(shape + (cols, rows)).swapaxes(-1, -2))
+            rets.append((pair[0], pair[1]))
+        return rets
+
+    evaluate.__name__ = f"interval_{fun.name()}"
+    evaluate.source = "\n".join(lines)  # type: ignore[attr-defined]
+    return evaluate
+
+
+_MODEL_CACHE: dict[tuple, Callable[..., list[Interval]]] = {}
+
+
+def model_interval(model, name: str) -> Callable[..., list[Interval]]:
+    """The interval translation of `model.functions[name]` (a `symbolic.ModeModel`), cached."""
+    key = (model.geometry, model.spec.mode, name)
+    if key not in _MODEL_CACHE:
+        if name not in model.functions:
+            raise KeyError(f"mode {int(model.spec.mode)} has no function {name!r}; "
+                           f"known: {sorted(model.functions)}")
+        _MODEL_CACHE[key] = interval_function(model.functions[name])
+    return _MODEL_CACHE[key]
