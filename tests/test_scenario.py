@@ -221,8 +221,10 @@ def test_scenario_files_are_plain_yaml():
 
 def test_documented_margin_defaults_match_the_planners():
     import planner.scenario as mod
+    from planner.problem import MARGIN_FRACTION_DET_A, MARGIN_FRACTION_DET_B
     doc = " ".join(mod.__doc__.split())
-    a = DEFAULT_DET_A_MARGIN
-    assert (f"mode 1: {a[Mode(1)]:g}, 2: {a[Mode(2)]:g}, 3: {a[Mode(3)]:g}, 4: {a[Mode(4)]:g}") in doc
-    assert len(set(DEFAULT_DET_B_MARGIN.values())) == 1
-    assert f"`DEFAULT_DET_B_MARGIN` ({DEFAULT_DET_B_MARGIN[Mode(1)]:g} in every mode)" in doc
+    a, b = DEFAULT_DET_A_MARGIN, DEFAULT_DET_B_MARGIN
+    assert (f"det A: mode 1: {a[Mode(1)]:.3g}, 2: {a[Mode(2)]:.3g}, 3: {a[Mode(3)]:.3g}, "
+            f"4: {a[Mode(4)]:.3g}, det B: {b[Mode(1)]:.3g}") in doc
+    assert f"{MARGIN_FRACTION_DET_A * 100:g} % of |det A|" in doc
+    assert f"{MARGIN_FRACTION_DET_B * 100:g} % of |det B|" in doc
