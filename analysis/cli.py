@@ -4,6 +4,8 @@
     mmpr-analyze workspace --mode 4 --working-mode 1,1,-1 [--model ...] [--n 1000] [--out ...]
     mmpr-analyze transitions [--working-mode 1,1,1] [--n 400] [--out FILE.png]
     mmpr-analyze report [--docs docs] [--n 1000]
+    mmpr-analyze atlas --mode 2 [--from home|POSE] [--grid 60x60] [--working-mode 1,1,1] [--y 0]
+                       [-o DIR] [--scheduler ADDRESS | --workers N] [--chunk 16]
 
 Each prints its counts (add --json for a machine-readable line) and writes a PNG map.
 Bad arguments give a message naming the argument and exit status 2.
@@ -59,6 +61,50 @@ def _png(text: str) -> Path:
     return p
 
 
+def _atlas_grid(text: str) -> tuple[int, int]:
+    parts = text.lower().split("x")
+    try:
+        vals = tuple(int(p) for p in parts)
+    except ValueError:
+        vals = ()
+    if len(vals) == 1:
+        vals = vals * 2
+    if len(vals) != 2 or not all(2 <= n <= 1000 for n in vals):
+        raise argparse.ArgumentTypeError(f"must be N or N0xN1 with 2..1000 cells per axis, got {text!r}")
+    return vals  # type: ignore[return-value]
+
+
+def _floats(count: int, what: str):
+    def parse(text: str) -> tuple[float, ...]:
+        try:
+            vals = tuple(float(p) for p in text.split(","))
+        except ValueError:
+            vals = ()
+        if len(vals) != count or not all(v == v and abs(v) != float("inf") for v in vals):
+            raise argparse.ArgumentTypeError(f"must be {what}, got {text!r}")
+        return vals
+    return parse
+
+
+def _start(text: str) -> tuple[int | None, tuple[float, float, float] | None]:
+    """'home' -> (None, None); 'a,b,c' -> (None, pose); 'M:a,b,c' -> (M, pose)."""
+    if text.strip().lower() == "home":
+        return None, None
+    mode, _, rest = text.rpartition(":")
+    m = _mode(mode) if mode else None
+    return m, _floats(3, "home, three comma-separated pose values, or MODE:a,b,c")(rest)
+
+
+def _positive(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        n = 0
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"must be a positive integer, got {text!r}")
+    return n
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="mmpr-analyze", description=__doc__.split("\n\n")[0])
     sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
@@ -85,6 +131,27 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("report", help="regenerate docs/paper_reproduction.md and docs/figures/")
     p.add_argument("--docs", type=Path, default=Path("docs"), help="docs directory (default ./docs)")
     p.add_argument("--n", type=_grid, default=1000, help="grid size of the timed maps (default 1000)")
+    p = sub.add_parser("atlas", help="plan from a start to every pose of a mode's slice (reach atlas)")
+    p.add_argument("--mode", type=_mode, required=True, help="operation mode 1-4 of the goals")
+    p.add_argument("--from", dest="start", type=_start, default=(None, None), metavar="home|POSE",
+                   help="start: home (default), a pose a,b,c of --mode, or MODE:a,b,c")
+    p.add_argument("--grid", type=_atlas_grid, default=(60, 60), metavar="N0xN1",
+                   help="cells along the slice's two axes (default 60x60)")
+    p.add_argument("--working-mode", type=_working_mode, default=(1, 1, 1),
+                   help="sigma1,sigma2,sigma3 each +1/-1 (default 1,1,1)")
+    p.add_argument("--y", type=_floats(1, "a finite number"), default=(0.0,), help="height y of the goals (default 0)")
+    p.add_argument("--policy", choices=("home", "manifold"), default="home",
+                   help="mode-switch policy (default home)")
+    p.add_argument("--limits", type=_floats(3, "three numbers V,A,J"), default=(1.0, 5.0, 50.0),
+                   metavar="V,A,J", help="max velocity, acceleration, jerk of every actuator (default 1,5,50)")
+    p.add_argument("-o", "--out-dir", type=Path, default=Path("."), metavar="DIR",
+                   help="directory of the CSV, the PNG and the resumable parts (default .)")
+    p.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                   help="Dask scheduler of a running cluster (default: a local cluster)")
+    p.add_argument("--workers", type=_positive, default=None, metavar="N",
+                   help="worker processes of the local cluster (default: all cores)")
+    p.add_argument("--chunk", type=_positive, default=16, metavar="K", help="poses per task (default 16)")
+    p.add_argument("--json", action="store_true", help="also print the summary as one JSON line")
     return ap
 
 
@@ -166,12 +233,78 @@ def _cmd_report(a: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_atlas(a: argparse.Namespace) -> int:
+    import numpy as np
+
+    from kinematics import Robot
+    from planner import Limits, Waypoint
+    from planner.executor import Executor
+    from planner.writers import atomic_write_many
+
+    from .atlas import CAUSES, AtlasSpec, PartsDir, csv_bytes, run_atlas
+    from .atlas_plot import atlas_png_bytes
+    from .query import cached_map
+
+    robot = Robot()
+    start_mode, start_pose = a.start
+    start_mode = start_mode or a.mode
+    if start_pose is None:
+        start_pose = robot.home_pose(start_mode)
+    spec = AtlasSpec(a.mode, Waypoint(start_mode, start_pose), grid=a.grid,
+                     working_mode=a.working_mode, y=a.y[0], limits=Limits(*a.limits),
+                     policy=a.policy, chunk=a.chunk, robot=robot)
+    spec.check_start()
+    out = a.out_dir
+    if out.exists() and not out.is_dir():
+        raise ValueError(f"-o: {out} is a file, not a directory")
+    out.mkdir(parents=True, exist_ok=True)
+    parts = out / f"{spec.stem}.parts"
+    try:
+        with Executor(workers=a.workers, scheduler=a.scheduler) as ex:
+            atlas = run_atlas(spec, parts, ex)
+    except KeyboardInterrupt:
+        sys.stderr.write(f"mmpr-analyze: interrupted; the finished chunks are in {parts}: run the "
+                         f"same command again to resume\n")
+        return 130
+    except RuntimeError as exc:
+        sys.stderr.write(f"mmpr-analyze: error: {exc}\n")
+        return 1
+    csv_path, png_path = out / f"{spec.stem}.csv", out / f"{spec.stem}.png"
+    amap = cached_map(spec.mode, spec.working_mode, "corrected", 400)
+    atomic_write_many([(csv_path, csv_bytes(atlas)), (png_path, atlas_png_bytes(atlas, amap))])
+    PartsDir(parts, spec.params()).remove()
+    s = atlas.summary()
+    wm = ",".join(str(x) for x in spec.working_mode)
+    print(f"atlas mode {int(spec.mode)} from {spec.start_text()} (working mode {wm}, {spec.policy} "
+          f"policy), {spec.grid[0]} x {spec.grid[1]} grid over {' x '.join(spec.axes)} at y = {spec.y:g}: "
+          f"{spec.n} poses")
+    for c, n in s["counts"].items():
+        if n:
+            print(f"  {c:<8} {n:6d}  {CAUSES[c]}")
+    if "duration_min" in s:
+        print(f"  duration of the reached poses: min {s['duration_min']:.3f} s, median "
+              f"{s['duration_median']:.3f} s, max {s['duration_max']:.3f} s; routes "
+              + ", ".join(f"{r}: {n}" for r, n in sorted(s["routes"].items())))
+        print(f"  min margin along the motions: |det A| {s['min_margin_a']:.2f} x, |det B| "
+              f"{s['min_margin_b']:.2f} x the margin")
+    rate = spec.n / atlas.wall if atlas.planned == spec.n_chunks and atlas.wall > 0 else float("nan")
+    print(f"  {atlas.planned} chunks of {spec.chunk} planned ({atlas.resumed} resumed) on "
+          f"{atlas.workers} workers in {atlas.wall:.1f} s"
+          + (f" ({rate:.1f} plans/s); planning time per pose median "
+             f"{1e3 * float(np.median(atlas.table['plan_s'])):.1f} ms" if rate == rate else ""))
+    print(f"wrote {csv_path} and {png_path}")
+    if a.json:
+        print(json.dumps(s))
+    return 0
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of `mmpr-analyze`; returns the exit status (2 for bad arguments)."""
     ap = build_parser()
     args = ap.parse_args(argv)
     handler = {"joint-space": _cmd_joint_space, "workspace": _cmd_workspace,
-               "transitions": _cmd_transitions, "report": _cmd_report}[args.command]
+               "transitions": _cmd_transitions, "report": _cmd_report,
+               "atlas": _cmd_atlas}[args.command]
     try:
         return handler(args)
     except (ValueError, OSError) as exc:

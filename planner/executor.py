@@ -1,0 +1,147 @@
+"""Run many independent tasks on Dask: a local cluster (one process per core) or a real one.
+
+`Executor` is what `mmpr-plan --jobs N` and `mmpr-analyze atlas` share. Tasks are plain
+picklable calls `fn(item)`; each returns through `imap_unordered` as it finishes, tagged with
+its item's index, so callers sort or place results themselves (results never depend on which
+worker ran them). Robustness is Dask's: a task whose worker dies (killed, out of memory) is
+rescheduled on another worker (up to `distributed.scheduler.allowed-failures` deaths, then
+it fails with `KilledWorker`); a task that raises is retried `retries` times.
+
+Workers keep their module-level caches between tasks (the planner's built NLPs,
+`planner.planning._problem`), so each worker builds a problem once per route signature. The
+`Preload` worker plugin imports the modules that hold those caches when a worker starts, also
+after a killed worker's nanny restarts it.
+"""
+
+from __future__ import annotations
+
+import importlib
+import logging
+import os
+from dataclasses import dataclass
+from typing import Any, Callable, Iterator, Sequence
+
+from distributed import WorkerPlugin
+
+PRELOAD = ("planner", "kinematics")
+"""Modules every worker imports at start (their import and first symbolic derivation)."""
+
+
+@dataclass(frozen=True)
+class Done:
+    """One finished task: `index` of its item, `value` returned, or the `error` it raised."""
+
+    index: int
+    value: Any
+    error: BaseException | None = None
+
+
+class Preload(WorkerPlugin):
+    """Dask worker plugin: import `modules` when a worker starts."""
+
+    name = "mmpr-preload"
+
+    def __init__(self, modules: Sequence[str] = PRELOAD):
+        self.modules = tuple(modules)
+
+    def setup(self, worker) -> None:  # called by distributed on each (re)started worker
+        for m in self.modules:
+            importlib.import_module(m)
+
+
+class Executor:
+    """A Dask client for the duration of a `with` block.
+
+    workers: processes of the local cluster (default: all cores); scheduler: address of an
+    existing scheduler ("tcp://host:8786") instead, whose workers must have mmpr installed;
+    retries: re-runs of a task that raised. The local cluster has one thread per worker (the
+    planner is single-threaded) and no dashboard."""
+
+    def __init__(self, workers: int | None = None, scheduler: str | None = None,
+                 retries: int = 2, preload: Sequence[str] = PRELOAD):
+        if scheduler is not None and workers is not None:
+            raise ValueError("--workers: only for the local cluster; the cluster at --scheduler "
+                             "has its own workers")
+        if workers is not None and workers < 1:
+            raise ValueError(f"workers: must be >= 1, got {workers}")
+        self.workers = workers
+        self.scheduler = scheduler
+        self.retries = retries
+        self.preload = tuple(preload)
+        self.client = None
+        self.cluster = None
+
+    def __enter__(self) -> "Executor":
+        from distributed import Client, LocalCluster
+
+        try:
+            if self.scheduler is None:
+                self.cluster = LocalCluster(
+                    n_workers=self.workers or os.cpu_count() or 1, threads_per_worker=1,
+                    processes=True, dashboard_address=None, silence_logs=logging.ERROR)
+                self.client = Client(self.cluster)
+            else:
+                self.client = Client(self.scheduler, timeout="10s")
+            if self.preload:
+                self.client.register_plugin(Preload(self.preload))
+        except OSError as exc:  # unreachable scheduler: distributed raises OSError/TimeoutError
+            self.close()
+            where = f"--scheduler {self.scheduler}" if self.scheduler else "local cluster"
+            raise OSError(f"{where}: cannot connect ({exc})") from None
+        except BaseException:
+            self.close()
+            raise
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def close(self) -> None:
+        """Cancel what is left and shut the client (and the local cluster) down."""
+        if self.client is not None:
+            try:
+                self.client.close(timeout=10)
+            finally:
+                self.client = None
+        if self.cluster is not None:
+            try:
+                self.cluster.close(timeout=10)
+            finally:
+                self.cluster = None
+
+    @property
+    def n_workers(self) -> int:
+        """Workers the scheduler knows of now."""
+        return len(self._require().scheduler_info(n_workers=-1)["workers"])
+
+    def worker_pids(self) -> dict[str, int]:
+        """{worker address: process id} of the current workers."""
+        return self._require().run(os.getpid)
+
+    def _require(self):
+        if self.client is None:
+            raise RuntimeError("Executor: use it inside a `with` block")
+        return self.client
+
+    def imap_unordered(self, fn: Callable[[Any], Any], items: Sequence[Any],
+                       key_prefix: str = "task") -> Iterator[Done]:
+        """`fn(item)` for every item, run on the workers; yields a `Done` per item as it
+        finishes (completion order). Leaving the loop early cancels the tasks not yet done."""
+        from distributed import as_completed
+
+        client = self._require()
+        token = os.urandom(4).hex()  # keys unique per call: a re-run must not reuse results
+        futures = {client.submit(fn, item, key=f"{key_prefix}-{token}-{i}", pure=False,
+                                 retries=self.retries): i for i, item in enumerate(items)}
+        try:
+            for fut in as_completed(list(futures)):
+                i = futures[fut]
+                if fut.status == "finished":
+                    yield Done(i, fut.result())
+                else:
+                    yield Done(i, None, fut.exception())
+                fut.release()
+        finally:
+            pending = [f for f in futures if f.status == "pending"]
+            if pending and self.client is not None:
+                self.client.cancel(pending)
