@@ -165,7 +165,7 @@ class AtlasSpec:
         except UnreachableError as exc:
             raise ValueError(f"--from: the start is outside the mode-{int(m)} workspace ({exc})") from None
         da, db = self.robot.margins(m, pose, rho)
-        margins = Margins()
+        margins = Margins(robot=self.robot)
         for name, val, eps in (("A", da, margins.det_a[m]), ("B", db, margins.det_b[m])):
             if float(val) < eps:
                 raise ValueError(f"--from: |det {name}| = {float(val):.4g} at the start is below the "
@@ -178,11 +178,11 @@ class AtlasSpec:
         return f"atlas_mode{int(self.mode)}_wm{wm}"
 
 
-def _min_margins(result, dt: float) -> tuple[float, float]:
+def _min_margins(result, dt: float = 1e-3) -> tuple[float, float]:
     """(min |det A| / margin, min |det B| / margin) over the verified trajectory sampled every
     dt s, each sample against its own mode's margin (>= 1: the margins were kept)."""
     traj = result.trajectory(dt)
-    margins = result.request.margins
+    margins = result.request.margins.resolve(result.robot)
     ea = np.array([margins.det_a[Mode(int(m))] for m in traj.mode])
     eb = np.array([margins.det_b[Mode(int(m))] for m in traj.mode])
     with np.errstate(divide="ignore"):
