@@ -187,5 +187,6 @@ def solve(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch_g
     x, stats = backend(problem, nlp) if backend is not None else ipopt_backend(problem, nlp, warm_start)
     if not stats["success"]:
         raise SolverError(f"{'IPOPT' if backend is None else 'the NLP solver'} failed "
-                          f"({stats['return_status']}) after {stats.get('iter_count', '?')} iterations")
+                          f"({stats['return_status']}) after {stats.get('iter_count', '?')} iterations",
+                          status=str(stats["return_status"]))
     return ChainResult(unpack(problem, x, limits), stats)

@@ -1,8 +1,23 @@
-"""Why a plan could not be made: one exception type per cause, all `PlanningError`s."""
+"""Why a plan could not be made: one exception type per cause, all `PlanningError`s.
+
+Every error carries typed fields besides its message, so that callers (the pipeline's
+refinement, the CLI, other planners) branch on data, never on the message text:
+`segment` (index or None), `check` (the verifier's property name, see planner.verification
+CHECKS, or None), `status` (the NLP solver's return status or None)."""
+
+from __future__ import annotations
 
 
 class PlanningError(Exception):
     """A valid request for which no verified motion was found."""
+
+    def __init__(self, message: str = "", *, segment: int | None = None, check: str | None = None,
+                 status: str | None = None, verification=None):
+        super().__init__(message)
+        self.segment = segment
+        self.check = check
+        self.status = status
+        self.verification = verification
 
 
 class UnreachablePoseError(PlanningError):
@@ -12,17 +27,29 @@ class UnreachablePoseError(PlanningError):
 class SingularPoseError(PlanningError):
     """A pose closer to a parallel or serial singularity than the margin (value and margin)."""
 
+    def __init__(self, message: str = "", *, value: float | None = None, margin: float | None = None,
+                 **kw):
+        super().__init__(message, **kw)
+        self.value = value
+        self.margin = margin
+
 
 class NoRouteError(PlanningError):
     """No sequence of modes and transitions joins the poses (e.g. another aspect, home policy)."""
 
 
 class SolverError(PlanningError):
-    """The optimiser failed (after refinement) on a segment: segment index and IPOPT status."""
+    """The optimiser failed (after refinement): `status` is its return status."""
+
+    @property
+    def infeasible(self) -> bool:
+        """IPOPT proved the problem locally infeasible (more knots rarely help)."""
+        return self.status == "Infeasible_Problem_Detected"
 
 
 class VerificationError(PlanningError):
-    """A solved trajectory that failed the independent dense check after every refinement."""
+    """A motion that failed the independent verification after every refinement;
+    `verification` holds the verifier's full result."""
 
 
 class ProfileError(PlanningError):
