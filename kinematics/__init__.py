@@ -1,12 +1,15 @@
 """Kinematics of the 3-PRPiR multi-mode parallel robot, derived from its geometry.
 
 Public API: `Robot`, `Mode`, `Geometry`, `WORKING_MODES`, `manifold`, `Manifold`,
-`UnreachableError`, `NotOnManifoldError`, `KinematicsError`, `wrap`.
+`UnreachableError`, `NotOnManifoldError`, `KinematicsError`, `wrap`; interval enclosures:
+`interval_function` (any SX Function), `Robot.interval`, `enclose_pose` (Krawczyk).
 """
 
 from .angles import pose_difference, wrap
 from .errors import KinematicsError, NotOnManifoldError, UnreachableError
 from .geometry import Geometry
+from .interval import interval_function
+from .krawczyk import enclose_pose
 from .modes import ALL_MODES, FULL_COORDS, SPECS, WORKING_MODES, Mode, ModeSpec, as_mode, spec
 from .robot import Robot
 from .transitions import HOME_COORDS, Manifold, manifold
@@ -14,5 +17,5 @@ from .transitions import HOME_COORDS, Manifold, manifold
 __all__ = [
     "ALL_MODES", "FULL_COORDS", "HOME_COORDS", "SPECS", "WORKING_MODES",
     "Geometry", "KinematicsError", "Manifold", "Mode", "ModeSpec", "NotOnManifoldError",
-    "Robot", "UnreachableError", "as_mode", "manifold", "pose_difference", "spec", "wrap",
+    "Robot", "UnreachableError", "as_mode", "enclose_pose", "interval_function", "manifold", "pose_difference", "spec", "wrap",
 ]

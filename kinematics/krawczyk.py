@@ -1,0 +1,103 @@
+"""Krawczyk's test: a rigorous enclosure of the pose X solving F(X, rho) = 0 for every rho in a box.
+
+For a pose box X, a point x~ in it, a box R of actuator positions and a point matrix Y
+(here inv(A(x~, rho~)) at the midpoints), the Krawczyk operator is
+
+    K = x~ - Y F(x~, R) + (I - Y A(X, R)) (X - x~),
+
+evaluated in interval arithmetic (kinematics.interval). Every solution in X of
+F(x, rho) = 0 with rho in R lies in K. If K lies strictly inside X, then for every rho in R
+there is exactly one solution in X, and every matrix of A(X, R) is nonsingular (Krawczyk,
+Moore; Neumaier, "Interval methods for systems of equations", Thm. 5.1.8). The angle
+coordinate is an ordinary real coordinate here.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import interval as iv
+from .modes import Mode
+
+
+def inv3(A: np.ndarray) -> np.ndarray:
+    """Inverse of 3x3 matrices (..., 3, 3) by the adjugate; inf/NaN where singular (no raise)."""
+    a, b, c = A[..., 0, 0], A[..., 0, 1], A[..., 0, 2]
+    d, e, f = A[..., 1, 0], A[..., 1, 1], A[..., 1, 2]
+    g, h, k = A[..., 2, 0], A[..., 2, 1], A[..., 2, 2]
+    adj = np.stack([
+        np.stack([e * k - f * h, c * h - b * k, b * f - c * e], axis=-1),
+        np.stack([f * g - d * k, a * k - c * g, c * d - a * f], axis=-1),
+        np.stack([d * h - e * g, b * g - a * h, a * e - b * d], axis=-1),
+    ], axis=-2)
+    det = a * adj[..., 0, 0] + b * adj[..., 1, 0] + c * adj[..., 2, 0]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return adj / det[..., None, None]
+
+
+def newton(robot, mode: int | Mode, x: np.ndarray, rho: np.ndarray, iterations: int = 4) -> np.ndarray:
+    """Newton's method on F(., rho) = 0 from x (n, 3) (point arithmetic; NaN where singular)."""
+    model = robot.model(mode)
+    F, jac = model.numpy["F"], model.numpy["jacobians"]
+    x = np.array(x, dtype=float)
+    with np.errstate(all="ignore"):
+        for _ in range(iterations):
+            step = np.einsum("...ij,...j->...i", inv3(jac(x, rho)[0]), F(x, rho)[0])
+            x = x - step
+    return x
+
+
+def enclose_pose(robot, mode: int | Mode, rho_lo, rho_hi, x_guess, radius,
+                 iterations: int = 3) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Prove, for each of n boxes, that F(X, rho) = 0 has exactly one solution X in the pose
+    box [x_guess - radius, x_guess + radius] for every rho in [rho_lo, rho_hi].
+
+    rho_lo, rho_hi, x_guess: (n, 3); radius: (n, 3) or broadcastable (> 0; lengths in the
+    robot's unit, the angle in rad). Krawczyk's operator is iterated (K intersected with the
+    box) to tighten the enclosure. Returns (proved (n,) bool, X_lo, X_hi (n, 3)): where proved,
+    the solution for every rho in the box lies in [X_lo, X_hi] (which is inside the box)."""
+    rho_lo = np.asarray(rho_lo, dtype=float)
+    rho_hi = np.asarray(rho_hi, dtype=float)
+    xc = np.asarray(x_guess, dtype=float)
+    n = xc.shape[0]
+    for name, arr in (("rho_lo", rho_lo), ("rho_hi", rho_hi), ("x_guess", xc)):
+        if arr.shape != (n, 3):
+            raise ValueError(f"{name}: expected shape ({n}, 3), got {arr.shape}")
+    radius = np.broadcast_to(np.asarray(radius, dtype=float), (n, 3))
+    if np.any(~(radius > 0)) or np.any(rho_lo > rho_hi):
+        raise ValueError("radius: must be positive; rho_lo <= rho_hi")
+    model = robot.model(mode)
+    F_iv = iv.model_interval(model, "F")
+    jac_iv = iv.model_interval(model, "jacobians")
+    Xl, Xh = iv.down(xc - radius), iv.up(xc + radius)
+    rho_m = 0.5 * (rho_lo + rho_hi)
+    Y = inv3(model.numpy["jacobians"](xc, rho_m)[0])
+    Y = np.where(np.isfinite(Y).all(axis=(-2, -1), keepdims=True), Y, np.nan)
+    eye = np.eye(3)
+    proved = np.zeros(n, dtype=bool)
+    empty = np.zeros(n, dtype=bool)
+    xt = xc
+    for it in range(iterations):
+        Fl, Fh = F_iv(xt, xt, rho_lo, rho_hi)[0]
+        (Al, Ah), _ = jac_iv(Xl, Xh, rho_lo, rho_hi)
+        YFl, YFh = iv.point_matvec(Y, Fl, Fh)
+        YAl, YAh = iv.point_matmat(Y, Al, Ah)
+        Ml, Mh = iv.sub(eye, eye, YAl, YAh)
+        dl, dh = iv.sub(Xl, Xh, xt, xt)
+        Dl, Dh = iv.matvec(Ml, Mh, dl, dh)
+        Kl, Kh = iv.add(*iv.sub(xt, xt, YFl, YFh), Dl, Dh)
+        with np.errstate(invalid="ignore"):
+            inside = np.all((Kl > Xl) & (Kh < Xh), axis=-1)
+        # Every solution in the box lies in K, so K n X keeps them all: a later strict
+        # inclusion proves uniqueness in the original box too.
+        proved |= inside & ~empty
+        Xl = np.where(np.isnan(Kl), Xl, np.maximum(Xl, Kl))
+        Xh = np.where(np.isnan(Kh), Xh, np.minimum(Xh, Kh))
+        empty |= np.any(Xl > Xh, axis=-1)
+        Xl = np.where(empty[:, None], xc, Xl)  # keep shapes sane; empty boxes stay unproved
+        Xh = np.where(empty[:, None], xc, Xh)
+        if it + 1 < iterations:
+            xt = 0.5 * (Xl + Xh)
+            xt = np.minimum(np.maximum(xt, Xl), Xh)
+    proved &= ~empty
+    return proved, Xl, Xh
