@@ -139,7 +139,7 @@ def _issue_from_error(err: dict[str, Any]) -> Issue:
     msg = msg[:1].lower() + msg[1:]
     if key_error:
         return path, f"invalid key: {msg}"
-    if kind not in ("value_error", "unknown_pose_key") and "input" in err:
+    if kind not in ("value_error", "unknown_pose_key", "mmpr_value") and "input" in err:
         msg += f", got {_short(err['input'])}"
     return path, msg
 
@@ -281,35 +281,137 @@ MarginTable = Annotated[dict[ModeKey, NonNegative], BeforeValidator(_margin_tabl
 """Margins per mode; a scalar in the file applies to every mode."""
 
 
+def _raise_at(title: str, errors: list[tuple[tuple[str | int, ...], str, Any]]) -> None:
+    """Raise one pydantic error per (loc inside the field, message, input)."""
+    raise ValidationError.from_exception_data(title, [
+        InitErrorDetails(type=PydanticCustomError("mmpr_value", message), loc=loc, input=value)
+        for loc, message, value in errors])
+
+
+def _pair_problem(value: Any) -> str | None:
+    """Why `value` is not a finite [min, max] with min < max (None if it is)."""
+    if not isinstance(value, (list, tuple)) or len(value) != 2:
+        return f"expected [min, max], got {_short(value)}"
+    if not all(_is_number(v) for v in value):
+        return f"min and max must be numbers, got {_short(list(value))}"
+    if not all(math.isfinite(v) for v in value):
+        return f"min and max must be finite, got {_short(list(value))}"
+    if not value[0] < value[1]:
+        return f"need [min, max] with min < max, got {list(value)}"
+    return None
+
+
+_STROKE_SHAPES = ("expected [min, max] (every actuator) or 3 pairs [[min, max], [min, max], "
+                  "[min, max]] (one per actuator)")
+
+
+def _stroke(value: Any) -> Any:
+    """limits.stroke: one [min, max] -> ((min, max),); three pairs -> a 3-tuple of pairs."""
+    if value is None:
+        return None
+    if isinstance(value, (list, tuple)) and len(value) == 2 and not any(
+            isinstance(v, (list, tuple)) for v in value):
+        problem = _pair_problem(value)
+        if problem:
+            raise ValueError(problem)
+        return ((float(value[0]), float(value[1])),)
+    if isinstance(value, (list, tuple)) and len(value) == 3 and all(isinstance(v, (list, tuple)) for v in value):
+        errors = [((i,), problem, v) for i, v in enumerate(value) if (problem := _pair_problem(v))]
+        if errors:
+            _raise_at("stroke", errors)
+        return tuple((float(lo), float(hi)) for lo, hi in value)
+    raise ValueError(f"{_STROKE_SHAPES}, got {_short(value)}")
+
+
+Stroke = Annotated[tuple[tuple[float, float], ...] | None, BeforeValidator(_stroke)]
+"""Actuator stroke: ((min, max),) for every actuator or one (min, max) per actuator."""
+
+
+def _bound(value: Any) -> Any:
+    problem = _pair_problem(value)
+    if problem:
+        raise ValueError(problem)
+    return (float(value[0]), float(value[1]))
+
+
+def _angle_bound(value: Any) -> Any:
+    lo, hi = _bound(value)
+    if lo < -math.pi or hi > math.pi:
+        raise ValueError(f"min and max must be within [-pi, pi] rad (the allowed arc runs from min up "
+                         f"to max without passing +-pi), got {[lo, hi]}")
+    return (lo, hi)
+
+
+Bound = Annotated[tuple[float, float] | None, BeforeValidator(lambda v: None if v is None else _bound(v))]
+AngleBound = Annotated[tuple[float, float] | None,
+                       BeforeValidator(lambda v: None if v is None else _angle_bound(v))]
+
+
+def _scaling(value: float) -> float:
+    if not 0 < value <= 1:
+        raise ValueError(f"must be in (0, 1] (a fraction of the limit, as MoveIt's scaling "
+                         f"factors), got {value!r}")
+    return value
+
+
+Scaling = Annotated[Number, AfterValidator(_scaling)]
+
+_UNIT = re.compile(r"[^\W\d_]{1,8}")
+"""A length unit's name: 1 to 8 letters (it is written into plot labels)."""
+
+
+def _unit(value: Any) -> Any:
+    if not isinstance(value, str) or not _UNIT.fullmatch(value):
+        raise ValueError(f"must be the name of a length unit, 1 to 8 letters (e.g. m, mm, u), "
+                         f"got {_short(value)}")
+    return value
+
+
+Unit = Annotated[str, BeforeValidator(_unit)]
+
+
 # -- models -----------------------------------------------------------------------------------
 class _Model(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
 
 class RobotSpec(_Model):
-    """Robot dimensions in its length unit (the paper's by default)."""
+    """Robot dimensions in its length unit `unit` (the paper's dimensions by default; the
+    paper names no unit, hence 'u')."""
 
     d1: Positive = 0.5
     d2: Positive = 1.0
     d3: Positive = 0.1
     d4: Positive = 0.1
     l: Positive = 1.0
+    unit: Unit = "u"
 
 
 class LimitsSpec(_Model):
-    """Actuator limits: per actuator (a scalar or 3 values); stroke [min, max] for every rho_i."""
+    """Actuator limits per actuator (a scalar or 3 values), in unit/s, unit/s^2, unit/s^3;
+    stroke [min, max] for every rho_i or one [min, max] per actuator (unit)."""
 
     max_velocity: PerActuator
     max_acceleration: PerActuator
     max_jerk: PerActuator
-    stroke: tuple[Number, Number] | None = None
+    stroke: Stroke = None
 
-    @field_validator("stroke")
-    @classmethod
-    def _ordered(cls, value: tuple[float, float] | None) -> tuple[float, float] | None:
-        if value is not None and not value[0] < value[1]:
-            raise ValueError(f"need [min, max] with min < max, got {list(value)}")
-        return value
+
+class PoseBoundsSpec(_Model):
+    """Bounds [min, max] on full-pose coordinates, kept by the whole motion in every mode.
+
+    x, y, z in the robot's unit; alpha in rad with -pi <= min < max <= pi: the allowed
+    orientations are the arc from min up to max, which never contains +-pi inside it, so a
+    bounded motion never turns through +-pi. A stop's alpha is compared modulo 2 pi (alpha =
+    -pi is inside a bound [0, pi])."""
+
+    x: Bound = None
+    y: Bound = None
+    z: Bound = None
+    alpha: AngleBound = None
+
+    def as_dict(self) -> dict[str, tuple[float, float]]:
+        return {c: b for c in ("x", "y", "z", "alpha") if (b := getattr(self, c)) is not None}
 
 
 class MarginsSpec(_Model):
@@ -399,6 +501,9 @@ class Scenario(_Model):
     start: StopSpec
     goal: StopSpec
     waypoints: tuple[StopSpec, ...] = ()
+    pose_bounds: PoseBoundsSpec = Field(default_factory=PoseBoundsSpec)
+    velocity_scaling: Scaling = 1.0
+    acceleration_scaling: Scaling = 1.0
     output: OutputSpec = Field(default_factory=OutputSpec)
 
     _source: Path | None = PrivateAttr(default=None)
@@ -443,8 +548,41 @@ class Scenario(_Model):
         return cls.from_text(text, path)
 
     def _check_domain(self, source: str | Path | None) -> None:
-        """Build the request once so every value the planner's types reject is an input error."""
+        """Build the request once so every value the planner's types reject is an input error;
+        stops outside the pose bounds are input errors too."""
+        issues = [issue for name, stop in self._named_stops() for issue in self._bound_issues(name, stop)]
+        if issues:
+            raise ScenarioError(issues, source)
         self.to_request(source)
+
+    def _named_stops(self) -> list[tuple[str, "StopSpec"]]:
+        return [("start", self.start), *((f"waypoints[{i}]", w) for i, w in enumerate(self.waypoints)),
+                ("goal", self.goal)]
+
+    def _bound_issues(self, name: str, stop: "StopSpec") -> list[Issue]:
+        out: list[Issue] = []
+        coords = spec(stop.mode).coords
+        for c, (lo, hi) in self.pose_bounds.as_dict().items():
+            if c not in coords:  # a coordinate the mode locks at 0
+                if not lo <= 0.0 <= hi:
+                    out.append((f"{name}.mode", f"mode {stop.mode} holds {c} at 0, outside "
+                                                f"pose_bounds.{c} {[lo, hi]}"))
+                continue
+            value = stop.pose[c]
+            inside = _in_arc(value, lo, hi) is not None if c == "alpha" else lo <= value <= hi
+            if not inside:
+                out.append((f"{name}.pose.{c}", f"{value!r} is outside pose_bounds.{c} {[lo, hi]}"))
+        return out
+
+    def _waypoint(self, stop: "StopSpec") -> Waypoint:
+        """The stop as a Waypoint; with an alpha bound, alpha is taken in the bound's range."""
+        bound = self.pose_bounds.alpha
+        pose = dict(stop.pose)
+        if bound is not None and "alpha" in pose:
+            inside = _in_arc(pose["alpha"], *bound)
+            if inside is not None:
+                pose["alpha"] = inside
+        return Waypoint(Mode(stop.mode), [pose[c] for c in spec(stop.mode).coords])
 
     # -- derived values ---------------------------------------------------------------------
     @property
@@ -468,8 +606,13 @@ class Scenario(_Model):
         return Robot(r.d1, r.d2, r.d3, r.d4, r.l)
 
     def to_limits(self) -> Limits:
+        """The limits the motion keeps: max_velocity x velocity_scaling, max_acceleration x
+        acceleration_scaling (MoveIt's convention), max_jerk and the stroke as given."""
         lim = self.limits
-        return Limits(lim.max_velocity, lim.max_acceleration, lim.max_jerk, lim.stroke)
+        stroke = None if lim.stroke is None else (lim.stroke[0] if len(lim.stroke) == 1 else lim.stroke)
+        return Limits([v * self.velocity_scaling for v in lim.max_velocity],
+                      [a * self.acceleration_scaling for a in lim.max_acceleration],
+                      lim.max_jerk, stroke)
 
     def to_margins(self) -> Margins:
         return Margins({Mode(k): v for k, v in self.margins.det_a.items()},
@@ -489,13 +632,21 @@ class Scenario(_Model):
             transitions = Transitions(self.transitions.policy, self.transitions.dwell)
             section = ""
             request = PlanRequest(
-                start=self.start.waypoint(), goal=self.goal.waypoint(), limits=limits,
-                waypoints=tuple(w.waypoint() for w in self.waypoints),
+                start=self._waypoint(self.start), goal=self._waypoint(self.goal), limits=limits,
+                waypoints=tuple(self._waypoint(w) for w in self.waypoints),
                 working_mode=self.working_mode, margins=margins, transitions=transitions,
-                objective=self.objective)
+                objective=self.objective, pose_bounds=self.pose_bounds.as_dict() or None)
         except ValueError as exc:
             raise ScenarioError([_issue_from_value_error(section, str(exc))], source) from None
         return robot, request
+
+
+def _in_arc(alpha: float, lo: float, hi: float) -> float | None:
+    """alpha (rad) moved by a multiple of 2 pi into [lo, hi], or None if it is not in that arc."""
+    inside = lo + math.fmod(alpha - lo, 2 * math.pi)
+    if inside < lo:
+        inside += 2 * math.pi
+    return inside if inside <= hi else None
 
 
 def _issue_from_value_error(section: str, message: str) -> Issue:

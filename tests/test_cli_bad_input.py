@@ -111,6 +111,32 @@ case("policy-unknown", mutate(("transitions", "policy"), "teleport"), "transitio
 case("objective-unknown", mutate(("objective",), "fastest"), "objective", "'time' or 'smooth'")
 case("dt-zero", mutate(("output", "dt"), 0.0), "output.dt", "greater than or equal to")
 case("dt-huge", mutate(("output", "dt"), 10.0), "output.dt", "less than or equal to 1")
+# stroke per actuator, scaling factors, pose bounds, unit
+case("stroke-actuator-reversed", mutate(("limits", "stroke"), [[-1, 1], [2, 1], [-1, 1]]), "limits.stroke[1]",
+     "min < max")
+case("stroke-actuator-string", mutate(("limits", "stroke"), [[-1, 1], [-1, 1], [-1, "x"]]), "limits.stroke[2]",
+     "numbers")
+case("stroke-two-pairs", mutate(("limits", "stroke"), [[-1, 1], [-1, 1]]), "limits.stroke", "3 pairs")
+case("stroke-four-pairs", mutate(("limits", "stroke"), [[-1, 1]] * 4), "limits.stroke", "3 pairs")
+case("stroke-actuator-inf", mutate(("limits", "stroke"), [[-1, 1], [float("-inf"), 1], [-1, 1]]),
+     "limits.stroke[1]", "finite")
+case("velocity-scaling-zero", mutate(("velocity_scaling",), 0.0), "velocity_scaling", "(0, 1]")
+case("velocity-scaling-above-one", mutate(("velocity_scaling",), 1.5), "velocity_scaling", "(0, 1]")
+case("velocity-scaling-string", mutate(("velocity_scaling",), "half"), "velocity_scaling", "valid number")
+case("acceleration-scaling-negative", mutate(("acceleration_scaling",), -0.5), "acceleration_scaling", "(0, 1]")
+case("pose-bounds-reversed", mutate(("pose_bounds",), {"x": [0.5, -0.5]}), "pose_bounds.x", "min < max")
+case("pose-bounds-scalar", mutate(("pose_bounds",), {"y": 0.5}), "pose_bounds.y", "expected [min, max]")
+case("pose-bounds-alpha-degrees", mutate(("pose_bounds",), {"alpha": [-30, 30]}), "pose_bounds.alpha",
+     "within [-pi, pi]")
+case("pose-bounds-unknown", mutate(("pose_bounds",), {"beta": [0, 1]}), "pose_bounds.beta: unknown key")
+case("pose-bounds-exclude-start", mutate(("pose_bounds",), {"x": [0.2, 0.5]}), "start.pose.x",
+     "outside pose_bounds.x")
+case("pose-bounds-exclude-locked", mutate(("pose_bounds",), {"z": [0.05, 0.5]}), "start.mode",
+     "mode 2 holds z at 0")
+case("pose-bounds-exclude-goal-alpha", mutate(("pose_bounds",), {"alpha": [0.0, 1.0]}), "goal.pose.alpha",
+     "outside pose_bounds.alpha")
+case("robot-unit-symbol", mutate(("robot", "unit"), "m$"), "robot.unit", "1 to 8 letters")
+case("robot-unit-number", mutate(("robot", "unit"), 1), "robot.unit", "1 to 8 letters")
 # files and YAML
 case("yaml-syntax", "limits: {max_velocity: 1\nstart: [\n", "YAML syntax error", "line")
 case("yaml-duplicate-key", yaml.safe_dump(BASE, sort_keys=False) + "goal: {mode: 1}\n",

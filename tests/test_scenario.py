@@ -228,3 +228,60 @@ def test_documented_margin_defaults_match_the_planners():
             f"4: {a[Mode(4)]:.3g}, det B: {b[Mode(1)]:.3g}") in doc
     assert f"{MARGIN_FRACTION_DET_A * 100:g} % of |det A|" in doc
     assert f"{MARGIN_FRACTION_DET_B * 100:g} % of |det B|" in doc
+
+
+# -- pose bounds, scaling factors, stroke per actuator, unit ----------------------------------------
+def test_new_fields_default_to_no_bounds_no_scaling_and_unit_u():
+    s = Scenario.from_text(VALID_YAML)
+    _, req = s.to_request()
+    assert req.pose_bounds is None
+    assert s.velocity_scaling == 1.0 and s.acceleration_scaling == 1.0
+    assert s.robot.unit == "u"
+
+
+def test_scaling_multiplies_velocity_and_acceleration_not_jerk():
+    text = VALID_YAML.replace(
+        "limits: {max_velocity: 1.0, max_acceleration: 5.0, max_jerk: 50.0}",
+        "limits: {max_velocity: [1, 2, 4], max_acceleration: 5, max_jerk: 50}\n"
+        "velocity_scaling: 0.25\nacceleration_scaling: 0.5")
+    _, req = Scenario.from_text(text).to_request()
+    np.testing.assert_array_equal(req.limits.max_velocity, [0.25, 0.5, 1.0])
+    np.testing.assert_array_equal(req.limits.max_acceleration, [2.5, 2.5, 2.5])
+    np.testing.assert_array_equal(req.limits.max_jerk, [50.0, 50.0, 50.0])
+
+
+def test_pose_bounds_reach_the_request():
+    s = Scenario.from_text(VALID_YAML + "pose_bounds: {x: [-0.5, 0.5], alpha: [-0.3, 0.3]}\n")
+    _, req = s.to_request()
+    assert req.pose_bounds == {"x": (-0.5, 0.5), "alpha": (-0.3, 0.3)}
+
+
+def test_stop_alpha_is_read_in_the_bounds_arc():
+    # alpha = -pi and alpha = pi are one orientation: inside [0, pi], and passed on as pi.
+    text = VALID_YAML.replace("alpha: 0.2", "alpha: -3.141592653589793")
+    s = Scenario.from_text(text + "pose_bounds: {alpha: [0.0, 3.141592653589793]}\n")
+    _, req = s.to_request()
+    assert req.start.pose[2] == pytest.approx(np.pi, abs=1e-15)
+    # without a bound, the stop keeps the value written
+    _, free = Scenario.from_text(text).to_request()
+    assert free.start.pose[2] == -np.pi
+    # an arc that excludes the orientation is an input error naming the stop's field
+    [(path, msg)] = issues(VALID_YAML + "pose_bounds: {alpha: [-0.1, 0.1]}\n")
+    assert path == "start.pose.alpha" and "0.2 is outside pose_bounds.alpha [-0.1, 0.1]" in msg
+
+
+@pytest.mark.parametrize("alpha, lo, hi, expect", [
+    (0.2, -0.3, 0.3, 0.2), (-np.pi, 0.0, np.pi, np.pi), (np.pi, -np.pi, 0.0, -np.pi),
+    (0.31, -0.3, 0.3, None), (-0.31, -0.3, 0.3, None), (-np.pi, -np.pi, np.pi, -np.pi)])
+def test_in_arc(alpha, lo, hi, expect):
+    from planner.scenario import _in_arc
+    got = _in_arc(alpha, lo, hi)
+    assert (got is None) == (expect is None)
+    if expect is not None:
+        assert got == pytest.approx(expect, abs=1e-15) and lo <= got <= hi
+
+
+def test_unit_is_a_short_name():
+    assert Scenario.from_text(VALID_YAML + "robot: {unit: mm}\n").robot.unit == "mm"
+    [(path, _)] = issues(VALID_YAML + "robot: {unit: 'm/s'}\n")
+    assert path == "robot.unit"
