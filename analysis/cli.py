@@ -254,13 +254,14 @@ def _cmd_atlas(a: argparse.Namespace) -> int:
                      working_mode=a.working_mode, y=a.y[0], limits=Limits(*a.limits),
                      policy=a.policy, chunk=a.chunk, robot=robot)
     spec.check_start()
+    executor = Executor(workers=a.workers, scheduler=a.scheduler)
     out = a.out_dir
     if out.exists() and not out.is_dir():
         raise ValueError(f"-o: {out} is a file, not a directory")
     out.mkdir(parents=True, exist_ok=True)
     parts = out / f"{spec.stem}.parts"
     try:
-        with Executor(workers=a.workers, scheduler=a.scheduler) as ex:
+        with executor as ex:
             atlas = run_atlas(spec, parts, ex)
     except KeyboardInterrupt:
         sys.stderr.write(f"mmpr-analyze: interrupted; the finished chunks are in {parts}: run the "

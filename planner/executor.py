@@ -55,7 +55,7 @@ class Executor:
     workers: processes of the local cluster (default: all cores); scheduler: address of an
     existing scheduler ("tcp://host:8786") instead, whose workers must have mmpr installed;
     retries: re-runs of a task that raised. The local cluster has one thread per worker (the
-    planner is single-threaded) and no dashboard."""
+    planner is single-threaded); its dashboard, if bokeh is installed, takes a free port."""
 
     def __init__(self, workers: int | None = None, scheduler: str | None = None,
                  retries: int = 2, preload: Sequence[str] = PRELOAD):
@@ -78,7 +78,7 @@ class Executor:
             if self.scheduler is None:
                 self.cluster = LocalCluster(
                     n_workers=self.workers or os.cpu_count() or 1, threads_per_worker=1,
-                    processes=True, dashboard_address=None, silence_logs=logging.ERROR)
+                    processes=True, dashboard_address=":0", silence_logs=logging.ERROR)
                 self.client = Client(self.cluster)
             else:
                 self.client = Client(self.scheduler, timeout="10s")

@@ -1,0 +1,170 @@
+"""Reach atlas: deterministic whatever the workers (1, 2, a worker killed mid-run), resumable,
+every reached cell's motion verified, every unreachable cause agreeing with the kinematics."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+
+import numpy as np
+import pytest
+
+from analysis.atlas import COLUMNS, COMPARED, AtlasSpec, PartsDir, ResumeError, run_atlas
+from analysis.cli import main as analyze
+from analysis.query import aspect_of
+from kinematics import Mode, Robot
+from planner import Margins, Waypoint, plan
+from planner.executor import Executor
+
+ROBOT = Robot()
+MODE = Mode.PLANAR_XY
+SPEC = AtlasSpec(MODE, Waypoint(MODE, ROBOT.home_pose(MODE)), grid=(8, 8), chunk=4, robot=ROBOT)
+
+
+def assert_same(a, b) -> None:
+    for c in COMPARED:
+        x, y = a.table[c], b.table[c]
+        same = np.array_equal(x, y, equal_nan=True) if x.dtype == float else bool((x == y).all())
+        assert same, f"column {c} differs"
+
+
+@pytest.fixture(scope="module")
+def two():
+    with Executor(workers=2) as ex:
+        yield ex
+
+
+@pytest.fixture(scope="module")
+def reference(two, tmp_path_factory):
+    return run_atlas(SPEC, tmp_path_factory.mktemp("ref") / "parts", two, progress=False)
+
+
+def test_reference_has_every_kind_of_cell(reference):
+    counts = reference.counts()
+    # the comparisons below mean something only if reached and unreachable cells both occur
+    assert counts["ok"] >= 8 and counts["outside"] >= 8 and counts["aspect"] >= 8
+    assert sum(counts.values()) == SPEC.n
+    assert list(reference.table["index"]) == list(range(SPEC.n))
+    assert reference.planned == SPEC.n_chunks and reference.resumed == 0
+
+
+def test_one_worker_gives_the_same_table(reference, tmp_path):
+    with Executor(workers=1) as ex:
+        assert ex.n_workers == 1
+        one = run_atlas(SPEC, tmp_path / "parts", ex, progress=False)
+    assert_same(one, reference)
+
+
+def test_killed_worker_loses_no_chunk(reference, tmp_path):
+    killed: list[int] = []
+    with Executor(workers=2) as ex:
+        def kill_a_busy_worker(k, rows):
+            if killed:
+                return
+            busy = [w for w, keys in ex.client.processing().items() if keys]
+            assert busy, "no chunk in flight to lose"
+            pid = ex.worker_pids()[busy[0]]
+            os.kill(pid, signal.SIGKILL)
+            killed.append(pid)
+
+        after = run_atlas(SPEC, tmp_path / "parts", ex, progress=False, on_chunk=kill_a_busy_worker)
+        assert killed and killed[0] not in ex.worker_pids().values()
+    assert after.planned == SPEC.n_chunks
+    assert_same(after, reference)
+
+
+def test_interrupted_atlas_resumes_from_its_chunks(two, reference, tmp_path):
+    parts = tmp_path / "parts"
+
+    def stop_after_three(k, rows):
+        if len(list(parts.glob("chunk-*.json"))) >= 3:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        run_atlas(SPEC, parts, two, progress=False, on_chunk=stop_after_three)
+    saved = len(list(parts.glob("chunk-*.json")))
+    assert 3 <= saved < SPEC.n_chunks
+    resumed = run_atlas(SPEC, parts, two, progress=False)
+    assert resumed.resumed == saved and resumed.planned == SPEC.n_chunks - saved
+    assert_same(resumed, reference)
+
+
+def test_resume_refuses_other_parameters(tmp_path):
+    PartsDir(tmp_path, SPEC.params()).open()
+    other = AtlasSpec(MODE, SPEC.start, grid=(8, 6), chunk=4, robot=ROBOT)
+    with pytest.raises(ResumeError, match=r"grid: \[8, 8\] there, \[8, 6\] now"):
+        PartsDir(tmp_path, other.params()).open()
+
+
+def test_causes_agree_with_the_kinematics(reference):
+    t = reference.table
+    goals = SPEC.goals()
+    margins = Margins(robot=ROBOT)
+    home = aspect_of(MODE, SPEC.start.pose, SPEC.working_mode)
+    for n, goal in enumerate(goals):
+        rho = ROBOT.ik(MODE, goal, SPEC.working_mode)
+        if not np.isfinite(rho).all():
+            expect = "outside"
+        else:
+            da, db = ROBOT.margins(MODE, goal, rho)
+            if da < margins.det_a[MODE] or db < margins.det_b[MODE]:
+                expect = "margin"
+            elif aspect_of(MODE, goal, SPEC.working_mode) != home:
+                expect = "aspect"  # the home policy cannot change the aspect within a mode
+            else:
+                expect = "ok"
+        assert t["cause"][n] == expect, f"cell {n} at {goal.tolist()}: {t['message'][n]}"
+        assert t["reachable"][n] == (expect == "ok")
+
+
+def test_reached_cells_pass_the_verifier(reference):
+    t = reference.table
+    ok = np.flatnonzero(t["reachable"] == 1)
+    assert np.isfinite(t["duration"][ok]).all() and (t["route"][ok] == "2").all()
+    assert (t["margin_a"][ok] >= 1.0).all() and (t["margin_b"][ok] >= 1.0).all()
+    assert np.isnan(t["duration"][t["reachable"] == 0]).all()
+    l = ROBOT.geometry.l
+    margins = Margins(robot=ROBOT)
+    order = ok[np.argsort(t["duration"][ok])]
+    for n in (order[0], order[len(order) // 2], order[-1]):
+        goal = SPEC.goals([n])[0]
+        result = plan(ROBOT, SPEC.request(goal))
+        assert result.duration == t["duration"][n]
+        traj = result.trajectory(1e-3)  # the verified Ruckig profile
+        pose = ROBOT.from_full(MODE, traj.pose)
+        assert np.abs(ROBOT.constraints(MODE, pose, traj.rho)).max() < 1e-8 * l ** 2
+        assert np.abs(pose[-1] - goal).max() < 1e-6 * l
+        ratio = np.abs(traj.det_a).min() / margins.det_a[MODE]
+        assert ratio >= 1.0 and np.isclose(ratio, t["margin_a"][n], rtol=1e-12)
+
+
+def test_cli_writes_table_and_map(tmp_path, capsys):
+    out = tmp_path / "atlas"
+    assert analyze(["atlas", "--mode", "4", "--grid", "5x4", "--workers", "1", "-o", str(out),
+                    "--json"]) == 0
+    stdout = capsys.readouterr().out
+    csv = (out / "atlas_mode4_wm1_1_1.csv").read_text().splitlines()
+    assert csv[0].split(",") == list(COLUMNS) and len(csv) == 1 + 20
+    assert (out / "atlas_mode4_wm1_1_1.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert not (out / "atlas_mode4_wm1_1_1.parts").exists()
+    summary = json.loads(stdout.strip().splitlines()[-1])
+    assert summary["poses"] == 20 and sum(summary["counts"].values()) == 20
+    assert "atlas mode 4 from home" in stdout
+
+
+@pytest.mark.parametrize("args, field", [
+    (["--grid", "1x5"], "--grid"),
+    (["--grid", "8x"], "--grid"),
+    (["--from", "0.9,0,0"], "--from"),
+    (["--from", "7:0,0,0"], "--from"),
+    (["--limits", "1,2"], "--limits"),
+    (["--workers", "0"], "--workers"),
+    (["--workers", "2", "--scheduler", "tcp://127.0.0.1:1"], "--workers"),
+])
+def test_cli_bad_input(tmp_path, capsys, args, field):
+    with pytest.raises(SystemExit) as exc:
+        analyze(["atlas", "--mode", "2", "-o", str(tmp_path / "o"), *args])
+    assert exc.value.code == 2
+    assert field in capsys.readouterr().err
+    assert not (tmp_path / "o").exists()
