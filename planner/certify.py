@@ -1,0 +1,460 @@
+"""Certified margins between samples: an interval-analysis proof that a segment stays safe.
+
+A segment's actuator motion is given as polynomial pieces. On piece k (tau in [0, h_k],
+h_k = t[k+1] - t[k]) it is
+
+    rho(tau) = rho_k + v_k tau + a_k tau^2 / 2 + J tau^3 / 6,  J in [j_lo_k, j_hi_k] per actuator:
+
+j_lo == j_hi is the exact cubic of a planned motion; [-j_max, j_max] is what a CSV proves
+about the motion between its samples when the jerk is only known to be bounded. For every
+piece the certificate encloses rho over the piece (exact polynomial ranges, outward rounded),
+proves with Krawczyk's test (kinematics.krawczyk) that the closure F(X, rho) = 0 has exactly
+one pose in a box for every rho of that enclosure, and evaluates the det A factors, det A,
+the B_ii and det B over the pose box in interval arithmetic (kinematics.interval). A piece
+whose bounds are too loose is bisected in time (all undecided pieces of a level in one
+batch). Consecutive boxes are chained at their common instant by a Krawczyk proof on a box
+inside both, which makes the per-box solutions one continuous DK branch through the knot
+poses. When `certified` is True, these hold for every t of the segment, assuming the rho
+polynomials (or the jerk bound) and IEEE arithmetic:
+
+- the pose is on one DK branch, the one through x_knots (no branch jump);
+- sign_f * f > 0 for every det A factor f, and sign_a * det A >= min_det_a >= eps_a;
+- sigma_i * B_ii > 0 (working mode kept) and |det B| >= min_det_b >= eps_b.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from kinematics import Mode, Robot, as_mode, wrap
+from kinematics import interval as iv
+from kinematics.krawczyk import enclose_pose, inv3, newton
+
+MAX_DEPTH = 12
+"""Bisections of a piece in time before the certificate gives up on it (2^-12 of the piece)."""
+MAX_BOXES = 200_000
+"""Boxes evaluated in all before the certificate gives up (a bound on the cost)."""
+INFLATE = 2.0
+"""Pose box radius / linearised spread of the pose over the box of rho (room for curvature)."""
+POSE_ABS = 1e-9
+"""Smallest pose box radius: x l for lengths, rad for the angle."""
+POSE_TOL = 1e-6
+"""Distance (x l; rad) within which a knot pose must lie from the certified branch."""
+STATE_TOL = 1e-9
+"""Jump (x l) allowed between a piece's end and the next piece's start (rounding of the data)."""
+_EPS = np.finfo(float).eps
+
+
+@dataclass(frozen=True)
+class Certificate:
+    """Outcome of `certify_segment`.
+
+    certified: every property was proved on every box. min_det_a: certified lower bound of
+    sign_a * det A over the segment; min_det_b: of |det B|; min_factor (k,): of sign_f * f per
+    det A factor (when not certified: over the boxes proved before the failure). failed_piece,
+    failed_time (t0, t1) in s: where the proof failed (None when certified). reason: which
+    property could not be proved, with the bounds found. boxes: pose boxes evaluated."""
+
+    certified: bool
+    min_det_a: float
+    min_det_b: float
+    min_factor: np.ndarray
+    failed_piece: int | None
+    failed_time: tuple[float, float] | None
+    reason: str
+    boxes: int
+
+
+# -- enclosures of the actuator motion ----------------------------------------------------------
+def _half(x):
+    return iv.down(0.5 * x), iv.up(0.5 * x)
+
+
+def _sixth(x):
+    return iv.down(x / 6.0), iv.up(x / 6.0)
+
+
+def _poly(r, v, a, j6l, j6h, tl, th):
+    """r + tau (v + tau (a/2 + tau J/6)) for tau in [tl, th], J/6 in [j6l, j6h] (intervals)."""
+    ql, qh = iv.mul(tl, th, j6l, j6h)
+    ql, qh = iv.add(ql, qh, *_half(a))
+    ql, qh = iv.mul(tl, th, ql, qh)
+    ql, qh = iv.add(ql, qh, v, v)
+    ql, qh = iv.mul(tl, th, ql, qh)
+    return iv.add(ql, qh, r, r)
+
+
+def _dpoly(v, a, j, tau):
+    """v + tau (a + tau j/2) at a point tau (interval result), j a point."""
+    ql, qh = iv.mul(tau, tau, *_half(j))
+    ql, qh = iv.add(ql, qh, a, a)
+    ql, qh = iv.mul(tau, tau, ql, qh)
+    return iv.add(ql, qh, v, v)
+
+
+def rho_range(r, v, a, j_lo, j_hi, s0, s1):
+    """Enclosure of rho(tau) over tau in [s0, s1] (0 <= s0 <= s1), every J in [j_lo, j_hi].
+
+    r, v, a, j_lo, j_hi: (n, 3); s0, s1: (n,). The quadratic part's exact range (endpoints and
+    vertex value r - v^2 / 2a) plus the range of J tau^3 / 6; where j_lo == j_hi != 0 it is
+    intersected with the exact cubic's range (endpoints and the values near each stationary
+    point, whose location is proved by a sign change of rho' around it)."""
+    s0 = np.asarray(s0, dtype=float)[:, None] * np.ones_like(r)
+    s1 = np.asarray(s1, dtype=float)[:, None] * np.ones_like(r)
+    zero = np.zeros_like(r)
+    lo, hi = iv.hull(*_poly(r, v, a, zero, zero, s0, s0), *_poly(r, v, a, zero, zero, s1, s1))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        tv = -v / a
+    slack = 8.0 * _EPS * (np.abs(tv) + s1)
+    # errs towards including the vertex value, which only widens the range
+    has_vertex = (a != 0) & (tv >= s0 - slack) & (tv <= s1 + slack)
+    vl, vh = iv.sub(r, r, *iv.div(*iv.sq(v, v), 2.0 * a, 2.0 * a))
+    lo = np.where(has_vertex, np.minimum(lo, vl), lo)
+    hi = np.where(has_vertex, np.maximum(hi, vh), hi)
+    t3l = iv.down(iv.down(s0 * s0) * s0)
+    t3h = iv.up(iv.up(s1 * s1) * s1)
+    j6l, j6h = iv.down(j_lo / 6.0), iv.up(j_hi / 6.0)
+    lo, hi = iv.add(lo, hi, *iv.mul(t3l, t3h, j6l, j6h))
+
+    exact = (j_lo == j_hi) & (j_lo != 0)
+    if not exact.any():
+        return lo, hi
+    j = np.where(exact, j_lo, 1.0)
+    el, eh = iv.hull(*_poly(r, v, a, j6l, j6h, s0, s0), *_poly(r, v, a, j6l, j6h, s1, s1))
+    dl, dh = iv.sub(*iv.sq(a, a), *iv.mul(2.0 * j, 2.0 * j, v, v))
+    monotone = dh < 0  # rho' has no real root
+    with np.errstate(invalid="ignore"):
+        root = np.sqrt(np.maximum(a * a - 2.0 * j * v, 0.0))
+    roots = ((-a - root) / j, (-a + root) / j)
+    delta = 1e-9 * (s1 - s0) + 16.0 * _EPS * (np.abs(roots[0]) + np.abs(roots[1]) + s1)
+    verified = np.abs(roots[1] - roots[0]) > 2.0 * delta
+    for tr in roots:
+        pl, ph = _dpoly(v, a, j, tr - delta)
+        ql, qh = _dpoly(v, a, j, tr + delta)
+        verified &= ((ph < 0) & (ql > 0)) | ((pl > 0) & (qh < 0))
+        bl = np.maximum(tr - delta, s0)
+        bh = np.minimum(tr + delta, s1)
+        meets = (bl <= bh) & ~monotone
+        xl, xh = _poly(r, v, a, j6l, j6h, np.where(meets, bl, s0), np.where(meets, bh, s0))
+        el = np.where(meets, np.minimum(el, xl), el)
+        eh = np.where(meets, np.maximum(eh, xh), eh)
+    use = exact & (monotone | verified)
+    return np.where(use, np.maximum(lo, el), lo), np.where(use, np.minimum(hi, eh), hi)
+
+
+def rho_at(r, v, a, j_lo, j_hi, s):
+    """Enclosure of rho at tau = s (n,) for every J in [j_lo, j_hi]; (n, 3) each."""
+    s = np.asarray(s, dtype=float)[:, None] * np.ones_like(r)
+    return _poly(r, v, a, iv.down(j_lo / 6.0), iv.up(j_hi / 6.0), s, s)
+
+
+def _rho_point(r, v, a, j, s):
+    s = s[:, None]
+    return r + v * s + a * s**2 / 2.0 + j * s**3 / 6.0
+
+
+# -- kinematic bounds on boxes ----------------------------------------------------------------------
+def _lower(lo, hi, sign):
+    """Lower bound of sign * x for x in [lo, hi] (sign +-1, broadcast)."""
+    return np.where(sign > 0, lo, -hi)
+
+
+def _product_lower(bounds: np.ndarray) -> np.ndarray:
+    """Lower bound of a product of positive factors from their lower bounds (..., k)."""
+    p = bounds[..., 0]
+    for q in range(1, bounds.shape[-1]):
+        p = iv.down(p * bounds[..., q])
+    return np.where(np.all(bounds > 0, axis=-1), p, -np.inf)
+
+
+def _bounds(robot: Robot, mode: Mode, Xl, Xh, Rl, Rh, sigma, sign_f) -> dict[str, np.ndarray]:
+    """Certified lower bounds over the boxes: factor (n, k), det_a (n,), b (n, 3), det_b (n,)."""
+    fl, fh = robot.interval(mode, "det_a_factors")(Xl, Xh, Rl, Rh)[0]
+    al, ah = robot.interval(mode, "det_a")(Xl, Xh, Rl, Rh)[0]
+    bl, bh = robot.interval(mode, "det_b_factors")(Xl, Xh, Rl, Rh)[0]
+    dl, dh = robot.interval(mode, "det_b")(Xl, Xh, Rl, Rh)[0]
+    factor = _lower(fl, fh, sign_f)
+    b = _lower(bl, bh, sigma)
+    # det A and det B are the products of their factors in exact arithmetic: both
+    # enclosures are valid, so the larger lower bound is one too
+    det_a = np.maximum(_lower(al, ah, np.prod(sign_f)), _product_lower(factor))
+    det_b = np.maximum(_lower(dl, dh, np.prod(sigma)), _product_lower(b))
+    return {"factor": factor, "det_a": det_a, "b": b, "det_b": det_b}
+
+
+def _failures(bnd: dict, k: int, eps_a: float, eps_b: float, proved: bool) -> list[str]:
+    """The properties that box k's bounds do not prove, with the bounds."""
+    out = []
+    if not proved:
+        out.append("pose: Krawczyk's test could not prove a unique pose in the box (no "
+                   "isolated DK branch: near det A = 0, or the box is too wide)")
+    for q, f in enumerate(bnd["factor"][k]):
+        if not f > 0:
+            out.append(f"det A factor {q + 1}: certified lower bound of sign_f*f is {f:.3g} "
+                       f"(must be > 0: aspect)")
+    if not bnd["det_a"][k] >= eps_a:
+        out.append(f"det A: certified lower bound of sign_a*det A is {bnd['det_a'][k]:.3g} "
+                   f"< eps_a = {eps_a:.3g}")
+    for i, b in enumerate(bnd["b"][k]):
+        if not b > 0:
+            out.append(f"working mode: certified lower bound of sigma_{i + 1}*B_{i + 1}{i + 1} "
+                       f"is {b:.3g} (must be > 0)")
+    if not bnd["det_b"][k] >= eps_b:
+        out.append(f"det B: certified lower bound of |det B| is {bnd['det_b'][k]:.3g} "
+                   f"< eps_b = {eps_b:.3g}")
+    return out
+
+
+def _witness(robot: Robot, mode: Mode, x, rho, sigma, sign_f, eps_a, eps_b, l):
+    """Point values at (x, rho) (n, 3) that violate a property: (mask (n,), messages)."""
+    model = robot.model(mode)
+    with np.errstate(all="ignore"):
+        F = model.numpy["F"](x, rho)[0]
+        fac = robot.det_a_factors(mode, np.nan_to_num(x), rho)
+        det_a = robot.det_a(mode, np.nan_to_num(x), rho)
+        bii = robot.det_b_factors(mode, np.nan_to_num(x), rho)
+        det_b = robot.det_b(mode, np.nan_to_num(x), rho)
+    on = np.all(np.isfinite(x), axis=-1) & (np.abs(F).max(axis=-1) <= 1e-10 * l * l)
+    sa = np.prod(sign_f)
+    msgs = []
+    bad = np.zeros(len(x), dtype=bool)
+    for n in range(len(x)):
+        if not on[n]:
+            msgs.append("")
+            continue
+        m = [f"det A factor {q + 1} = {fac[n, q]:.3g} has the wrong sign"
+             for q in range(fac.shape[1]) if not sign_f[q] * fac[n, q] > 0]
+        if not sa * det_a[n] >= eps_a:
+            m.append(f"det A = {det_a[n]:.6g}: sign_a*det A < eps_a = {eps_a:.3g}")
+        m += [f"working mode: B_{i + 1}{i + 1} = {bii[n, i]:.3g} has the wrong sign"
+              for i in range(3) if not sigma[i] * bii[n, i] > 0]
+        if not abs(det_b[n]) >= eps_b:
+            m.append(f"det B = {det_b[n]:.6g}: |det B| < eps_b = {eps_b:.3g}")
+        bad[n] = bool(m)
+        msgs.append("; ".join(m))
+    return bad, msgs
+
+
+# -- the certificate ----------------------------------------------------------------------------------
+def _validate(mode, sigma, sign_f, t, rho, v, a, j_lo, j_hi, x_knots, eps_a, eps_b, n_factors):
+    t = np.asarray(t, dtype=float)
+    if t.ndim != 1 or t.size < 2:
+        raise ValueError(f"t: expected shape (M+1,) with M >= 1, got {t.shape}")
+    M = t.size - 1
+    arrays = {}
+    for name, arr, shape in (("rho", rho, (M + 1, 3)), ("v", v, (M + 1, 3)), ("a", a, (M + 1, 3)),
+                             ("j_lo", j_lo, (M, 3)), ("j_hi", j_hi, (M, 3)),
+                             ("x_knots", x_knots, (M + 1, 3))):
+        arr = np.asarray(arr, dtype=float)
+        if arr.shape != shape:
+            raise ValueError(f"{name}: expected shape {shape}, got {arr.shape}")
+        if not np.all(np.isfinite(arr)):
+            raise ValueError(f"{name}: contains NaN or infinite values")
+        arrays[name] = arr
+    if not np.all(np.isfinite(t)) or not np.all(np.diff(t) > 0):
+        raise ValueError("t: must be finite and strictly increasing")
+    if np.any(arrays["j_lo"] > arrays["j_hi"]):
+        raise ValueError("j_lo: must be <= j_hi")
+    sigma = np.asarray(sigma, dtype=float)
+    if sigma.shape != (3,) or not np.all(np.isin(sigma, (1, -1))):
+        raise ValueError(f"sigma: must be three entries of +1/-1, got {sigma.tolist()}")
+    sign_f = np.asarray(sign_f, dtype=float).reshape(-1)
+    if sign_f.shape != (n_factors,) or not np.all(np.isin(sign_f, (1, -1))):
+        raise ValueError(f"sign_f: must be {n_factors} entries of +1/-1 (one per det A factor of "
+                         f"mode {int(mode)}), got {sign_f.tolist()}")
+    for name, eps in (("eps_a", eps_a), ("eps_b", eps_b)):
+        if not (np.isfinite(eps) and eps >= 0):
+            raise ValueError(f"{name}: must be finite and >= 0, got {eps!r}")
+    return t, arrays, sigma, sign_f
+
+
+def certify_segment(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a, j_lo, j_hi,
+                    x_knots, eps_a: float, eps_b: float, *, max_depth: int = MAX_DEPTH,
+                    max_boxes: int = MAX_BOXES) -> Certificate:
+    """Certify one segment in one mode (see the module docstring for what is proved).
+
+    sigma (3,): working mode; sign_f (k,): det A factor signs of the segment's aspect;
+    t (M+1,) knot times (s); rho, v, a (M+1, 3): the state at each knot (each piece starts
+    from its knot's state); j_lo, j_hi (M, 3): jerk bounds per piece; x_knots (M+1, 3): the
+    poses at the knots (alpha may be wrapped: it is unwrapped here); eps_a, eps_b: margins."""
+    mode = as_mode(mode)
+    model = robot.model(mode)
+    t, arr, sigma, sign_f = _validate(mode, sigma, sign_f, t, rho, v, a, j_lo, j_hi, x_knots,
+                                      eps_a, eps_b, model.n_det_a_factors)
+    rho, v, a, jl, jh, xk = (arr[k] for k in ("rho", "v", "a", "j_lo", "j_hi", "x_knots"))
+    l = robot.geometry.l
+    ai = model.spec.angle_index
+    if ai is not None:
+        xk = xk.copy()
+        xk[:, ai] = np.unwrap(xk[:, ai])
+    abs_tol = np.full(3, POSE_ABS * l)
+    pose_tol = np.full(3, POSE_TOL * l)
+    if ai is not None:
+        abs_tol[ai], pose_tol[ai] = POSE_ABS, POSE_TOL
+    h = np.diff(t)
+    M = h.size
+    piece, s0, s1 = np.arange(M), np.zeros(M), h.copy()
+    mins = {"det_a": np.inf, "det_b": np.inf, "factor": np.full(model.n_det_a_factors, np.inf)}
+    leaves = []
+    boxes = 0
+
+    def result(ok: bool, reason: str, k: int | None = None, when=None) -> Certificate:
+        return Certificate(ok, float(mins["det_a"]), float(mins["det_b"]), mins["factor"].copy(),
+                           k, when, reason, boxes)
+
+    for depth in range(max_depth + 1):
+        n = piece.size
+        boxes += n
+        r0, v0, a0, jl0, jh0 = rho[piece], v[piece], a[piece], jl[piece], jh[piece]
+        Rl, Rh = rho_range(r0, v0, a0, jl0, jh0, s0, s1)
+        sm = 0.5 * (s0 + s1)
+        frac = (sm / h[piece])[:, None]
+        guess = xk[piece] + frac * (xk[piece + 1] - xk[piece])
+        rho_m = _rho_point(r0, v0, a0, 0.5 * (jl0 + jh0), sm)
+        xt, radius = _pose_box(robot, mode, guess, rho_m, Rl, Rh, abs_tol)
+        proved, Xl, Xh = enclose_pose(robot, mode, Rl, Rh, xt, radius)
+        bnd = _bounds(robot, mode, Xl, Xh, Rl, Rh, sigma, sign_f)
+        ok = (proved & np.all(bnd["factor"] > 0, axis=1) & (bnd["det_a"] >= eps_a)
+              & np.all(bnd["b"] > 0, axis=1) & (bnd["det_b"] >= eps_b))
+        if ok.any():
+            mins["det_a"] = min(mins["det_a"], float(bnd["det_a"][ok].min()))
+            mins["det_b"] = min(mins["det_b"], float(bnd["det_b"][ok].min()))
+            mins["factor"] = np.minimum(mins["factor"], bnd["factor"][ok].min(axis=0))
+            leaves.append((piece[ok], s0[ok], s1[ok], xt[ok], radius[ok]))
+        bad = np.flatnonzero(~ok)
+        if bad.size == 0:
+            break
+        order = bad[np.argsort(t[piece[bad]] + s0[bad], kind="stable")]
+        seen, msgs = _witness(robot, mode, xt[order], rho_m[order], sigma, sign_f, eps_a, eps_b, l)
+        if seen.any():
+            q = int(np.argmax(seen))
+            k = order[q]
+            at = t[piece[k]] + sm[k]
+            return result(False, f"violated at t = {at:.6g} s (point value on the branch): "
+                          f"{msgs[q]}", int(piece[k]), (float(t[piece[k]] + s0[k]),
+                                                        float(t[piece[k]] + s1[k])))
+        if depth == max_depth or boxes + 2 * bad.size > max_boxes:
+            k = order[0]
+            why = "; ".join(_failures(bnd, k, eps_a, eps_b, bool(proved[k])))
+            limit = (f"after {max_depth} bisections" if depth == max_depth
+                     else f"after {boxes} boxes (limit {max_boxes})")
+            return result(False, f"not proved {limit}: {why}", int(piece[k]),
+                          (float(t[piece[k]] + s0[k]), float(t[piece[k]] + s1[k])))
+        piece = np.repeat(piece[bad], 2)
+        lo, mid, hi = s0[bad], sm[bad], s1[bad]
+        s0 = np.stack([lo, mid], axis=1).reshape(-1)
+        s1 = np.stack([mid, hi], axis=1).reshape(-1)
+
+    reason, where, extra = _chain(robot, mode, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l)
+    boxes += extra
+    if reason:
+        return result(False, reason, *where)
+    return result(True, "certified")
+
+
+def _pose_box(robot: Robot, mode: Mode, guess, rho_m, Rl, Rh, abs_tol):
+    """Centre (Newton's solution at rho_m from the guess) and radius of the pose boxes: INFLATE
+    x the linearised spread |A^-1 B| rad(R) plus the Newton residual, at least abs_tol."""
+    model = robot.model(mode)
+    xt = newton(robot, mode, guess, rho_m)
+    xt = np.where(np.isfinite(xt), xt, guess)
+    with np.errstate(all="ignore"):
+        A, B = model.numpy["jacobians"](xt, rho_m)
+        Y = inv3(A)
+        F = model.numpy["F"](xt, rho_m)[0]
+        spread = (np.abs(Y @ B) @ (0.5 * (Rh - Rl))[..., None])[..., 0]
+        spread += np.abs(np.einsum("nij,nj->ni", Y, F))
+    radius = INFLATE * spread + abs_tol
+    radius = np.where(np.isfinite(radius), radius, abs_tol)
+    return xt, radius
+
+
+def _chain(robot, mode, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l):
+    """Prove that consecutive boxes hold the same solution at their common instant, and that
+    the knot poses are on it. Returns (reason or "", (piece, (t0, t1)), boxes used)."""
+    piece = np.concatenate([lf[0] for lf in leaves])
+    s0 = np.concatenate([lf[1] for lf in leaves])
+    s1 = np.concatenate([lf[2] for lf in leaves])
+    xt = np.concatenate([lf[3] for lf in leaves])
+    rad = np.concatenate([lf[4] for lf in leaves])
+    order = np.lexsort((s0, piece))
+    piece, s0, s1, xt, rad = piece[order], s0[order], s1[order], xt[order], rad[order]
+    box_lo, box_hi = iv.down(xt - rad), iv.up(xt + rad)
+    n = piece.size
+    # instants: the start of every box, and the end of the last; at a knot (s0 == 0) the
+    # state is the knot's own
+    at_knot = np.append(s0 == 0.0, True)
+    p = np.append(piece, piece[-1])
+    s = np.append(s0, s1[-1])
+    Rl, Rh = rho_at(rho[p], v[p], a[p], jl[p], jh[p], s)
+    knot = np.append(piece, piece[-1] + 1)
+    Rl = np.where(at_knot[:, None], rho[knot], Rl)
+    Rh = np.where(at_knot[:, None], rho[knot], Rh)
+    # the data must be continuous: each piece's end encloses the next knot's rho
+    end_l, end_h = rho_at(rho[:-1], v[:-1], a[:-1], jl, jh, np.diff(t))
+    tol = STATE_TOL * l
+    gap = np.maximum(end_l - tol - rho[1:], rho[1:] - end_h - tol).max(axis=1)
+    if np.any(gap > 0):
+        k = int(np.argmax(gap > 0))
+        return (f"motion is not continuous at knot {k + 1} (t = {t[k + 1]:.6g} s): rho there is "
+                f"{gap[k] + tol:.3g} outside what piece {k} reaches with its jerk bounds",
+                (k, (float(t[k]), float(t[k + 1])))), 0
+    # at knot k >= 1 the box of rho also holds what piece k-1 reaches there, so the proof
+    # covers both sides of a rounding-level jump in the data
+    after = at_knot & (knot >= 1)
+    prev = np.maximum(knot - 1, 0)
+    Rl = np.where(after[:, None], np.minimum(Rl, end_l[prev]), Rl)
+    Rh = np.where(after[:, None], np.maximum(Rh, end_h[prev]), Rh)
+    guess = np.concatenate([xt, xt[-1:]])
+    rho_m = 0.5 * (Rl + Rh)
+    xj, radius = _pose_box(robot, mode, guess, rho_m, Rl, Rh, abs_tol)
+    proved, El, Eh = enclose_pose(robot, mode, Rl, Rh, xj, radius)
+    left = np.arange(n + 1) - 1
+    right = np.minimum(np.arange(n + 1), n - 1)
+    inside = np.ones(n + 1, dtype=bool)
+    for side in (left, right):
+        valid = side >= 0
+        sd = np.maximum(side, 0)
+        inside &= ~valid | np.all((El >= box_lo[sd]) & (Eh <= box_hi[sd]), axis=1)
+    dist = np.abs(xk[knot] - np.clip(xk[knot], El, Eh))
+    ai = robot.model(mode).spec.angle_index
+    if ai is not None:
+        dist[:, ai] = np.abs(wrap(dist[:, ai]))
+    on_branch = ~at_knot | np.all(dist <= pose_tol, axis=1)
+    ok = proved & inside & on_branch
+    if ok.all():
+        return "", None, n + 1
+    q = int(np.argmax(~ok))
+    tq = float(t[p[q]] + s[q]) if not (at_knot[q]) else float(t[knot[q]])
+    k = int(min(p[q], t.size - 2))
+    if not on_branch[q] and proved[q]:
+        return (f"DK branch: the knot pose at t = {tq:.6g} s is {dist[q].max():.3g} from the "
+                f"certified branch (tolerance {POSE_TOL:g} x l)", (k, (tq, tq))), n + 1
+    return (f"DK branch: not proved that the boxes before and after t = {tq:.6g} s hold the same "
+            f"solution", (k, (tq, tq))), n + 1
+
+
+def certify_samples(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a, j_max, poses,
+                    eps_a: float, eps_b: float, **options) -> Certificate:
+    """Certify the motion between the samples of a CSV: t (n,), rho, v, a, poses (n, 3), and
+    j_max (3,) the jerk bound. Between samples the true motion is taken to be any motion that
+    starts from the sample's state with |jerk| <= j_max, so each piece gets J in
+    [-j_max, j_max] (the data must be consistent with that: see `Certificate.reason`)."""
+    j_max = np.asarray(j_max, dtype=float)
+    if j_max.shape != (3,) or not np.all(np.isfinite(j_max)) or np.any(j_max < 0):
+        raise ValueError(f"j_max: must be three finite values >= 0, got {j_max.tolist()}")
+    n = np.asarray(t).shape[0] if np.ndim(t) == 1 else 0
+    j = np.broadcast_to(j_max, (max(n - 1, 0), 3))
+    return certify_segment(robot, mode, sigma, sign_f, t, rho, v, a, -j, j, poses, eps_a, eps_b,
+                           **options)
+
+
+def certify_result(robot: Robot, segment, sigma, sign_f, eps_a: float, eps_b: float,
+                   **options) -> Certificate:
+    """Certify a planned segment (anything with mode, t, rho, v, a, j, X: `SegmentResult`):
+    its exact piecewise-cubic motion, j_lo = j_hi = its jerk."""
+    j = np.asarray(segment.j, dtype=float)
+    return certify_segment(robot, segment.mode, sigma, sign_f, segment.t, segment.rho, segment.v,
+                           segment.a, j, j, segment.X, eps_a, eps_b, **options)
