@@ -179,16 +179,15 @@ class AtlasSpec:
 
 
 def _min_margins(result, dt: float = 1e-3) -> tuple[float, float]:
-    """(min |det A| / margin, min |det B| / margin) over the verified trajectory sampled every
-    dt s, each sample against its own mode's margin (>= 1: the margins were kept)."""
-    traj = result.trajectory(dt)
-    margins = result.request.margins.resolve(result.robot)
-    ea = np.array([margins.det_a[Mode(int(m))] for m in traj.mode])
-    eb = np.array([margins.det_b[Mode(int(m))] for m in traj.mode])
-    with np.errstate(divide="ignore"):
-        ra = np.where(ea > 0, np.abs(traj.det_a) / np.where(ea > 0, ea, 1.0), np.inf)
-        rb = np.where(eb > 0, np.abs(traj.det_b) / np.where(eb > 0, eb, 1.0), np.inf)
-    return float(ra.min()), float(rb.min())
+    """(min |det A| / margin, min |det B| / margin) over the verified motion (the verifier's
+    dense samples, each segment against its own mode's margin; >= 1: the margins were kept).
+    `dt` is unused: the verifier's density does not depend on an output period."""
+    margins = result.request.margins
+    ra = min(v.min_det_a / margins.det_a[Mode(v.mode)] if margins.det_a[Mode(v.mode)] > 0 else np.inf
+             for v in result.verification.segments)
+    rb = min(v.min_det_b / margins.det_b[Mode(v.mode)] if margins.det_b[Mode(v.mode)] > 0 else np.inf
+             for v in result.verification.segments)
+    return float(ra), float(rb)
 
 
 def cause_of(exc: BaseException) -> str:
@@ -211,7 +210,7 @@ def plan_pose(spec: AtlasSpec, goal: np.ndarray) -> dict:
         row.update(cause=cause_of(exc), error=type(exc).__name__, message=str(exc))
     else:
         row.update(reachable=1, cause="ok", duration=float(result.duration),
-                   route="-".join(str(int(m)) for m in result.stats["route"]),
+                   route="-".join(str(int(m)) for m in result.stats.route),
                    margin_a=margin_a, margin_b=margin_b)
     row["plan_s"] = time.perf_counter() - t0
     return row

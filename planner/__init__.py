@@ -1,20 +1,23 @@
 """mmpr planner: singularity-free, jerk-limited motions of the 3-PRPiR robot across modes.
 
-Public API: `plan(robot, request) -> Plan`, the problem statement (`PlanRequest`, `Waypoint`,
-`Limits`, `Margins`, `Transitions`), `Plan`, `Trajectory`, `SegmentProblem` (one segment as
-a library NLP), and the `PlanningError` family.
+Public API: `plan(robot, request) -> Plan` (the one pipeline, `planner.pipeline`), the problem
+statement (`PlanRequest`, `Waypoint`, `Limits`, `Margins`, `Transitions`), `Plan` (the final
+verified motion: `trajectory(dt)`, `report(dt)`), the verifier (`verify_motion`,
+`verify_trajectory`, `Verification`, `Violation`), `Trajectory`, `SegmentProblem` (one segment
+as a library NLP), and the `PlanningError` family.
 """
 
 from .errors import (NoRouteError, PlanningError, ProfileError, SingularPoseError, SolverError,
                      UnreachablePoseError, VerificationError)
-from .planning import Plan, PlannerOptions, PlanStatus, plan
-from .actuator_profile import Profile, profile
+from .pipeline import Plan, PlannerOptions, PlanStats, PlanStatus, plan
 from .problem import Limits, Margins, PlanRequest, Transitions, Waypoint
 from .segment import SegmentProblem, SegmentSolution
 from .trajectory import Trajectory
+from .verification import Tolerances, Verification, Violation, verify_motion
 
 __all__ = [
-    "Limits", "Margins", "NoRouteError", "SegmentProblem", "SegmentSolution", "Plan", "PlanRequest", "PlanStatus", "PlannerOptions",
-    "PlanningError", "Profile", "ProfileError", "profile", "SingularPoseError", "SolverError", "Trajectory",
-    "Transitions", "UnreachablePoseError", "VerificationError", "Waypoint", "plan",
+    "Limits", "Margins", "NoRouteError", "SegmentProblem", "SegmentSolution", "Plan", "PlanRequest",
+    "PlanStats", "PlanStatus", "PlannerOptions", "PlanningError", "ProfileError", "SingularPoseError",
+    "SolverError", "Tolerances", "Trajectory", "Transitions", "UnreachablePoseError", "Verification",
+    "VerificationError", "Violation", "Waypoint", "plan", "verify_motion",
 ]

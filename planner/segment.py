@@ -23,17 +23,30 @@ from kinematics import Mode, Robot, as_mode, wrap
 from .chain import SegmentResult, segment_setup, solve
 from .errors import NoRouteError
 from .nlp import Signature, build
-from .planning import OBJECTIVE_WEIGHT, PlannerOptions, _check_stop
+from .pipeline import OBJECTIVE_WEIGHT, PlannerOptions, check_stop
 from .problem import Limits, Margins, PlanRequest, Waypoint
-from .verify import SegmentCheck, check_segment
+from .verification import Context, SegmentVerdict, Violation, verify_segment
 
 
 @dataclass(frozen=True)
 class SegmentSolution(SegmentResult):
-    """A solved segment (see `SegmentResult`) with its dense check and IPOPT statistics."""
+    """A solved segment (see `SegmentResult`) with its verification (`check.ok`, its
+    `violations` and `verdict`) and the solver's statistics."""
 
-    check: SegmentCheck = None
+    check: "SegmentCheck" = None
     stats: dict = None
+
+
+@dataclass(frozen=True)
+class SegmentCheck:
+    """The verifier's findings on one segment (planner.verification)."""
+
+    violations: list[Violation]
+    verdict: SegmentVerdict
+
+    @property
+    def ok(self) -> bool:
+        return not self.violations
 
 
 class SegmentProblem:
@@ -69,9 +82,11 @@ class SegmentProblem:
         the short way round; give goal alpha +- 2 pi to go the other way. `warm_start`: start
         from this problem's previous solution (replanning a nearby request)."""
         req = PlanRequest(Waypoint(self.mode, start), Waypoint(self.mode, goal), limits,
-                          working_mode=working_mode, margins=margins, objective=objective)
+                          working_mode=working_mode, margins=margins.resolve(self.robot),
+                          objective=objective)
+        margins = req.margins
         for name, wp in (("start", req.start), ("goal", req.goal)):
-            _check_stop(self.robot, req, name, wp)
+            check_stop(self.robot, req, name, wp)
         sigma = np.asarray(req.working_mode, float)
         x0, x1 = req.start.pose, req.goal.pose.copy()
         ai = self.robot.model(self.mode).spec.angle_index
@@ -88,8 +103,7 @@ class SegmentProblem:
         res = solve(self._chain, self.robot, [x0, x1], [], [setup], limits.scaled(self.options.limit_factor),
                     sigma, OBJECTIVE_WEIGHT[objective], [(None, x0), (x1, None)], warm_start=warm_start)
         seg = res.segments[0]
-        check = check_segment(self.robot, self.mode, seg.t, seg.X, seg.rho, seg.v, seg.a, seg.j, sigma,
-                              setup.sign_a, setup.sign_f, ea, eb, limits, x0, x1,
-                              self.options.samples_per_interval)
+        found = verify_segment(Context.of(self.robot, req), seg, 0, 0.0, x0, setup.sign_f)
+        check = SegmentCheck(found[0], found[1])
         return SegmentSolution(seg.mode, seg.t, seg.X, seg.rho, seg.v, seg.a, seg.j, check=check,
                                stats=res.stats)

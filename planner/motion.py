@@ -1,0 +1,134 @@
+"""A whole motion of the robot as mmpr plans, verifies and writes it.
+
+A `Motion` is a chain of segments, one mode each, joined at nodes (stops and mode switches)
+where the robot is at rest. Each segment's actuator motion is piecewise-constant jerk on its
+own knots (`SegmentResult`): the optimiser's cubic, Ruckig's phases or the time-optimal
+shortcut all have this form, so one verifier and one sampler serve them all. Between the end
+of a segment and the start of the next the robot rests (the dwell of a mode switch, or the
+wait until the next output sample). Times in s, lengths in the robot's unit, angles in rad.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from kinematics import FULL_COORDS, Mode, Robot
+
+from . import jerk_profile
+from .chain import SegmentResult
+from .trajectory import Trajectory
+
+
+@dataclass(frozen=True)
+class Node:
+    """A point where segments meet, at rest: a stop or a mode switch. `full` (4,) pose."""
+
+    kind: str  # "stop" | "switch"
+    full: np.ndarray
+    modes: tuple[Mode | None, Mode | None]  # mode before and after (None at the ends)
+    zero: tuple[str, ...] = ()  # switch: full-pose coordinates held at 0 (the rest are free)
+
+    @property
+    def free(self) -> tuple[str, ...]:
+        return tuple(c for c in FULL_COORDS if c not in self.zero)
+
+
+def aligned_starts(durations, rests, dt: float | None) -> np.ndarray:
+    """Start time of each segment (s): segment s + 1 starts `rests[s]` after segment s ends,
+    rounded up to a multiple of dt (never earlier), so that every segment begins on a sample of
+    the output grid; dt None: no rounding. durations (S,), rests (S - 1,)."""
+    starts, t = [], 0.0
+    for s, T in enumerate(durations):
+        if s and dt is not None:
+            k = math.ceil(t / dt - 1e-9)  # the -1e-9: t = k dt up to rounding stays k dt
+            t = k * dt
+        starts.append(t)
+        t += float(T) + (float(rests[s]) if s < len(rests) else 0.0)
+    return np.array(starts)
+
+
+def sample_grid(total: float, dt: float) -> np.ndarray:
+    """0, dt, 2 dt, ... up to `total` (s), with `total` appended when it is not on the grid."""
+    n = int(math.floor(total / dt + 1e-9))
+    t = np.arange(n + 1) * dt
+    return np.append(t, total) if total - t[-1] > 1e-9 * max(dt, 1.0) else t
+
+
+@dataclass(frozen=True)
+class Motion:
+    """Segments (S) with their start times `starts` (S,) and the nodes (S + 1) between them.
+
+    `references`: per segment, dense (t (m,), poses (m, 3)) on the segment's DK branch (the
+    verifier's samples), used to pick that branch when sampling."""
+
+    segments: tuple[SegmentResult, ...]
+    nodes: tuple[Node, ...]
+    starts: np.ndarray
+    references: tuple[tuple[np.ndarray, np.ndarray], ...] | None = None
+
+    @property
+    def modes(self) -> list[Mode]:
+        return [s.mode for s in self.segments]
+
+    @property
+    def duration(self) -> float:
+        """Time from the start to the end of the last segment, s."""
+        return float(self.starts[-1] + self.segments[-1].T)
+
+    def retimed(self, dwell: float, dt: float | None) -> "Motion":
+        """The same segments with each switch's dwell (s) and every segment start on the grid."""
+        rests = [dwell if n.kind == "switch" else 0.0 for n in self.nodes[1:-1]]
+        starts = aligned_starts([s.T for s in self.segments], rests, dt)
+        return Motion(self.segments, self.nodes, starts, self.references)
+
+    def state(self, t: np.ndarray):
+        """(segment index (m,), rho, v, a, j (m, 3)) at absolute times t (m,); at rest
+        between segments and after the end."""
+        t = np.asarray(t, float)
+        seg_idx = np.clip(np.searchsorted(self.starts, t, side="right") - 1, 0, len(self.segments) - 1)
+        out = [np.empty((len(t), 3)) for _ in range(4)]
+        for s, seg in enumerate(self.segments):
+            sel = seg_idx == s
+            if not sel.any():
+                continue
+            tl = t[sel] - self.starts[s]
+            if seg.N == 0:  # a segment without motion
+                vals = (np.broadcast_to(seg.rho[0], (sel.sum(), 3)),) + (np.zeros((sel.sum(), 3)),) * 3
+            else:
+                vals = jerk_profile.evaluate(seg.t, seg.rho, seg.v, seg.a, seg.j, np.clip(tl, 0.0, seg.T))
+                rest = tl >= seg.T
+                vals = list(vals)
+                for q in (1, 2, 3):
+                    vals[q][rest] = 0.0
+                vals[0][rest] = seg.rho[-1]
+            for q in range(4):
+                out[q][sel] = vals[q]
+        return (seg_idx, *out)
+
+    def sample(self, robot: Robot, working_mode, t: np.ndarray) -> Trajectory:
+        """Samples at absolute times t (m,): rho and its derivatives exactly, the pose by the DK
+        on each segment's branch (the solution nearest to its dense reference)."""
+        seg_idx, rho, v, a, j = self.state(t)
+        poses = np.empty((len(t), 3))
+        modes = np.array([int(self.segments[s].mode) for s in seg_idx], dtype=int)
+        full = np.empty((len(t), 4))
+        det_a = np.empty(len(t))
+        det_b = np.empty(len(t))
+        for s, seg in enumerate(self.segments):
+            sel = seg_idx == s
+            if not sel.any():
+                continue
+            tl = np.clip(np.asarray(t)[sel] - self.starts[s], 0.0, seg.T)
+            if self.references is not None:
+                rt, rp = self.references[s]
+            else:
+                rt, rp = seg.t, seg.X
+            ref = np.column_stack([np.interp(tl, rt, rp[:, i]) for i in range(3)])
+            poses[sel] = robot.dk_nearest(seg.mode, rho[sel], working_mode, ref)
+            full[sel] = robot.to_full(seg.mode, poses[sel])
+            det_a[sel] = robot.det_a(seg.mode, poses[sel], rho[sel])
+            det_b[sel] = robot.det_b(seg.mode, poses[sel], rho[sel])
+        return Trajectory(np.asarray(t, float), seg_idx, modes, rho, v, a, j, full, det_a, det_b)

@@ -1,0 +1,625 @@
+"""`plan`: the one pipeline from a `PlanRequest` to a verified motion.
+
+    stops checked -> routes -> per route and turn direction:
+        switch heights minimising the legs' jerk-limited bounds
+        -> time-optimal shortcut per segment (Ruckig rest-to-rest), verified   ('time' objective)
+        -> the NLP for the chain where a shortcut fails, verified
+        -> Ruckig follows the optimised segments (or takes their shortcut), verified
+        -> the whole motion verified and certified
+        -> on failure: refine (more knots; wider margins or tighter limits, by the failed check)
+
+Every decision reads typed fields (the verifier's `Violation.check`, the solver's status),
+never message text. The result, `Plan`, holds the final verified motion: `trajectory(dt)`
+only samples it.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field, replace
+from enum import Enum
+from functools import lru_cache
+
+import numpy as np
+from scipy.optimize import minimize_scalar
+
+from kinematics import FULL_COORDS, HOME_COORDS, Mode, Robot, UnreachableError, manifold, wrap
+
+from . import ruckig_stage
+from .chain import Backend, SegmentResult, segment_setup, solve
+from .errors import (NoRouteError, PlanningError, ProfileError, SingularPoseError, SolverError,
+                     UnreachablePoseError, VerificationError)
+from .motion import Motion, Node, aligned_starts, sample_grid
+from .nlp import ChainProblem, Signature, build
+from .problem import PlanRequest, Waypoint
+from .route import Route, find_routes, label
+from .timing import lower_bound
+from .trajectory import Trajectory
+from .verification import (LIMIT_CHECKS, MARGIN_CHECKS, Context, Verification, Violation,
+                           follow_dk, verify_motion, verify_segment)
+
+OBJECTIVE_WEIGHT = {"time": 1e-3, "smooth": 1.0}
+"""Weight of the jerk term sum_k h_k |j_k / j_max|^2 / 3 (<= total time) against total time."""
+
+DEFAULT_DT = 1e-3
+"""Output (control) period, s: segments start on its grid."""
+
+
+@dataclass(frozen=True)
+class PlannerOptions:
+    """Knots per segment; refinements after a failed verification (each doubles the knots and,
+    by the failed check, inflates the margins or tightens the limits). The optimiser plans
+    within `limit_factor` x the limits and `margin_inflation` x the margins (inner knots only:
+    a stop accepted at its margin keeps it), its inner knots `bound_inset` x the range inside
+    pose bounds. `warm_start`: re-solve from the cached problem's previous solution (for
+    replanning loops). `shortcut`: 'time' objective, try Ruckig's time-optimal rest-to-rest
+    motion first. `certify`: prove the margins between samples (planner.certify).
+    `output_dt`: the grid on which every segment starts (s)."""
+
+    knots: int = 40
+    refinements: int = 2
+    limit_factor: float = 0.97
+    margin_inflation: float = 1.1
+    max_routes: int = 4
+    bound_inset: float = 2e-3
+    backend: Backend | None = None
+    warm_start: bool = False
+    shortcut: bool = True
+    certify: bool = True
+    output_dt: float = DEFAULT_DT
+
+
+class PlanStatus(Enum):
+    SHORTCUT = "shortcut"  # every segment time-optimal, no NLP solved
+    SOLVED = "solved"  # first NLP attempt verified
+    REFINED = "refined"  # verified after refinement
+
+
+@dataclass
+class PlanStats:
+    """How the plan was found: route (modes), routes and turn directions tried, NLP attempts,
+    knots, the optimiser's limit factor and margin inflation, segments that took the
+    time-optimal shortcut, solver statistics, wall times (s), failures of earlier attempts."""
+
+    route: list[int]
+    routes_tried: int = 1
+    attempts: int = 0
+    knots: int = 0
+    limit_factor: float = 1.0
+    margin_inflation: float = 1.0
+    shortcuts: list[int] = field(default_factory=list)
+    solver: dict = field(default_factory=dict)
+    jerk_caps: list[tuple[int, ...]] = field(default_factory=list)
+    t_plan: float = 0.0
+    t_nlp: float = 0.0
+    t_verify: float = 0.0
+    failures: list[str] = field(default_factory=list)
+
+
+@dataclass
+class Plan:
+    """A verified motion: `motion` (segments, nodes, start times on the `dt` grid) is the final
+    actuator profile, `verification` its verifier's result (certified when asked for),
+    `optimised` the optimiser's segment where one was solved (None: time-optimal shortcut)."""
+
+    robot: Robot
+    request: PlanRequest
+    motion: Motion
+    verification: Verification
+    status: PlanStatus
+    stats: PlanStats
+    optimised: list[SegmentResult | None]
+    dt: float = DEFAULT_DT
+
+    @property
+    def segments(self) -> tuple[SegmentResult, ...]:
+        return self.motion.segments
+
+    @property
+    def nodes(self) -> tuple[Node, ...]:
+        return self.motion.nodes
+
+    @property
+    def modes(self) -> list[Mode]:
+        return self.motion.modes
+
+    @property
+    def switch_poses(self) -> list[np.ndarray]:
+        """Full poses (4,) of the mode switches, in order."""
+        return [n.full for n in self.motion.nodes if n.kind == "switch"]
+
+    @property
+    def duration(self) -> float:
+        """Total time, s, dwells included (segments start on the `dt` grid)."""
+        return self.motion.duration
+
+    def timeline(self, dt: float | None = None) -> Motion:
+        """The motion with every segment starting on the grid of dt (default: the plan's)."""
+        dt = self.dt if dt is None else dt
+        if not (dt > 0 and np.isfinite(dt)):
+            raise ValueError(f"dt: must be positive and finite, got {dt}")
+        return self.motion.retimed(self.request.transitions.dwell, dt)
+
+    def trajectory(self, dt: float | None = None) -> Trajectory:
+        """The verified motion sampled every dt s (default: the plan's output period) and at
+        its end: t, segment, mode, rho, v, a, j, pose, det_a, det_b. Each segment starts on a
+        sample at rest, so a mode changes only on a sample at rest."""
+        dt = self.dt if dt is None else dt
+        motion = self.timeline(dt)
+        return motion.sample(self.robot, self.request.working_mode, sample_grid(motion.duration, dt))
+
+    def report(self, dt: float | None = None) -> dict:
+        """The plan as data (JSON-ready): segments and switches with their times on the dt
+        grid, duration, route, margins, verification and solver statistics."""
+        from .report import plan_report  # noqa: PLC0415
+
+        return plan_report(self, self.dt if dt is None else dt)
+
+
+@lru_cache(maxsize=128)
+def _problem(robot: Robot, sig: Signature) -> ChainProblem:
+    return build(robot, sig)
+
+
+# -- stops ------------------------------------------------------------------------------------------
+def check_stop(robot: Robot, req: PlanRequest, which: str, wp: Waypoint) -> np.ndarray:
+    """rho (3,) of a stop; raises UnreachablePoseError or SingularPoseError (with both values)."""
+    try:
+        rho = robot.ik(wp.mode, wp.pose, req.working_mode, strict=True)
+    except UnreachableError as exc:
+        raise UnreachablePoseError(f"{which}: {exc}") from None
+    da, db = robot.margins(wp.mode, wp.pose, rho)
+    ea, eb = req.margins.det_a[wp.mode], req.margins.det_b[wp.mode]
+    if da < ea:
+        raise SingularPoseError(
+            f"{which}: |det A| = {float(da):.4g} is below the mode-{int(wp.mode)} margin {ea:.4g} "
+            f"(too close to a parallel singularity)", value=float(da), margin=ea, check="det_a_margin")
+    if db < eb:
+        raise SingularPoseError(
+            f"{which}: |det B| = {float(db):.4g} is below the mode-{int(wp.mode)} margin {eb:.4g} "
+            f"(too close to a serial singularity)", value=float(db), margin=eb, check="det_b_margin")
+    full = robot.to_full(wp.mode, wp.pose)
+    ctx = Context.of(robot, req)
+    bad: list[Violation] = []
+    from .verification import check_pose_bounds  # noqa: PLC0415
+    check_pose_bounds(ctx, wp.mode, wp.pose[None], np.zeros(1), None, bad)
+    if bad:
+        c = bad[0].detail
+        raise UnreachablePoseError(f"{which}: {c.split(' in ')[0]} = {bad[0].value:.6g} is outside the "
+                                   f"pose bounds {c.split(' in ')[1]}", check="pose_bound")
+    if req.limits.stroke is not None:
+        lo, hi = req.limits.stroke_bounds()
+        if np.any(rho < lo) or np.any(rho > hi):
+            raise UnreachablePoseError(f"{which}: rho = {np.round(rho, 6).tolist()} is outside the "
+                                       f"stroke {lo.tolist()} .. {hi.tolist()}", check="stroke")
+    del full
+    return rho
+
+
+def stop_names(req: PlanRequest) -> list[str]:
+    return ["start"] + [f"waypoints[{i}]" for i in range(len(req.stops) - 2)] + ["goal"]
+
+
+# -- the pipeline -------------------------------------------------------------------------------------
+def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOptions()) -> Plan:
+    """Plan and verify a motion; raises a `PlanningError` subclass saying why when none is found."""
+    t0 = time.perf_counter()
+    req = replace(request, margins=request.margins.resolve(robot))
+    sigma = np.asarray(req.working_mode, float)
+    names = stop_names(req)
+    for name, wp in zip(names, req.stops):
+        check_stop(robot, req, name, wp)
+    legs: list[list[Route]] = []
+    for i, (a, b) in enumerate(zip(req.stops[:-1], req.stops[1:])):
+        routes = find_routes(robot, (a.mode, a.pose), (b.mode, b.pose), sigma, req.margins,
+                             req.transitions.policy, limit=options.max_routes, limits=req.limits,
+                             dwell=req.transitions.dwell)
+        if not routes:
+            raise NoRouteError(_no_route_message(robot, req, names[i], a, names[i + 1], b))
+        legs.append(routes)
+    first_error: PlanningError | None = None
+    failures: list[str] = []
+    tried = 0
+    # First pass: a local infeasibility (IPOPT) moves on to the next turn direction or route
+    # at once; only if every one fails are those refined (more knots) in a second pass.
+    infeasible: list = []
+    candidates = [(c, f) for c in _route_choices(legs, options.max_routes) for f in _alpha_flips(robot, req, c)]
+    for refine_infeasible, todo in ((False, candidates), (True, infeasible)):
+        for choice, flips in list(todo):
+            tried += 1
+            try:
+                result = _plan_route(robot, req, choice, flips, options, refine_infeasible)
+            except (SolverError, VerificationError, ProfileError) as exc:
+                first_error = first_error or exc
+                failures.append(f"route {'-'.join(str(int(m)) for r in choice for m in r.modes)}: {exc}")
+                if not refine_infeasible and isinstance(exc, SolverError) and exc.infeasible:
+                    infeasible.append((choice, flips))
+                continue
+            result.stats.routes_tried = tried
+            result.stats.failures = failures + result.stats.failures
+            result.stats.t_plan = time.perf_counter() - t0
+            return result
+    assert first_error is not None
+    if tried > 1:
+        err = type(first_error)(f"{first_error} ({tried} routes and turn directions tried)",
+                                segment=first_error.segment, check=first_error.check,
+                                status=first_error.status, verification=first_error.verification)
+        raise err
+    raise first_error
+
+
+def _no_route_message(robot, req, na, a, nb, b) -> str:
+    la, lb = label(robot, a.mode, a.pose, req.working_mode), label(robot, b.mode, b.pose, req.working_mode)
+    policy = req.transitions.policy
+    if a.mode == b.mode and la != lb:
+        return (f"{nb} is in another aspect of mode {int(b.mode)} than {na} (det A factor signs "
+                f"{list(lb)} vs {list(la)}); no change of aspect is possible with the "
+                f"'{policy}' transition policy" + (" (try policy: manifold)" if policy == "home" else ""))
+    msg = (f"no sequence of mode switches ({policy} policy) joins {na} (mode {int(a.mode)}, aspect "
+           f"{list(la)}) to {nb} (mode {int(b.mode)}, aspect {list(lb)}) with the margins kept")
+    blocked = []
+    for m in Mode:  # the home pose is where every switch of the home policy happens
+        home = robot.home_pose(m)
+        rho = robot.ik(m, home, req.working_mode)
+        da, db = robot.margins(m, home, rho)
+        if not (da >= req.margins.det_a[m] and db >= req.margins.det_b[m]):
+            blocked.append(f"mode {int(m)} (|det A| = {float(da):.3g}, |det B| = {float(db):.3g})")
+    if blocked:
+        msg += (f"; in working mode {list(req.working_mode)} the home pose is within the margins of a "
+                f"singularity in " + ", ".join(blocked))
+    return msg
+
+
+def _route_choices(legs: list[list[Route]], limit: int):
+    """Route per leg: first choices first, then one leg at a time switched to its next."""
+    yield tuple(r[0] for r in legs)
+    for i, routes in enumerate(legs):
+        for alt in routes[1:limit]:
+            yield tuple(alt if k == i else r[0] for k, r in enumerate(legs))
+
+
+def _alpha_flips(robot: Robot, req: PlanRequest, choice) -> list[tuple[int, ...]]:
+    """Turn direction per stop (0: the short way, 1: the other way round through +-pi).
+
+    All short first, then one stop at a time the other way. A stop reached directly from the
+    stop before it (same mode, no switch) whose short way's straight line leaves the aspect,
+    while the other way's does not, is tried the other way first."""
+    n = len(req.stops)
+    flips = [tuple([0] * n)]
+    for i, wp in enumerate(req.stops[1:], start=1):
+        if wp.mode != Mode.TRANSLATION:
+            f = [0] * n
+            f[i] = 1
+            flips.append(tuple(f))
+    preferred = [0] * n
+    for i, (route, prev, wp) in enumerate(zip(choice, req.stops[:-1], req.stops[1:]), start=1):
+        ai = robot.model(wp.mode).spec.angle_index
+        if ai is None or route.switches or prev.mode != wp.mode:
+            continue
+        short = wrap(wp.pose[ai] - prev.pose[ai])
+        ways = [short, short - 2 * np.pi * np.sign(short or 1.0)]
+        crosses = [_line_leaves_aspect(robot, wp.mode, prev.pose, wp.pose, ai, d, req.working_mode) for d in ways]
+        if crosses[0] and not crosses[1]:
+            preferred[i] = 1
+    if any(preferred):
+        flips.insert(0, tuple(preferred))
+        flips = list(dict.fromkeys(flips))
+    return flips
+
+
+def _line_leaves_aspect(robot: Robot, mode: Mode, a: np.ndarray, b: np.ndarray, ai: int,
+                        turn: float, sigma) -> bool:
+    """Whether the straight line from a to b (alpha turning by `turn`) changes a det A factor's
+    sign or leaves the workspace."""
+    s = np.linspace(0.0, 1.0, 101)[:, None]
+    d = b - a
+    d[ai] = turn
+    line = a + s * d
+    rho = robot.ik(mode, line, sigma)
+    if not np.isfinite(rho).all():
+        return True
+    signs = robot.aspect_signs(mode, line, rho)
+    return bool((signs != signs[0]).any())
+
+
+# -- one route ------------------------------------------------------------------------------------------
+@dataclass
+class _Chain:
+    """A route laid out: nodes, the mode of each segment, each stop's pose (alpha unwrapped)."""
+
+    nodes: list[Node]
+    modes: list[Mode]
+    stop_pose: dict[int, np.ndarray]
+
+    def pose(self, robot: Robot, k: int, mode: Mode) -> np.ndarray:
+        """Pose of node k in `mode`."""
+        n = self.nodes[k]
+        if n.kind == "stop" and k in self.stop_pose:
+            return self.stop_pose[k]
+        return robot.from_full(mode, n.full)
+
+
+def _lay_out(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips) -> _Chain:
+    nodes: list[Node] = []
+    modes: list[Mode] = []
+    stop_full = [robot.to_full(wp.mode, wp.pose) for wp in req.stops]
+    nodes.append(Node("stop", stop_full[0], (None, req.stops[0].mode)))
+    for i, route in enumerate(choice):
+        for k, m in enumerate(route.modes):
+            modes.append(m)
+            if k < len(route.switches):
+                sw = route.switches[k]
+                full = sw.full.copy()
+                full[1] = 0.5 * (stop_full[i][1] + stop_full[i + 1][1])
+                zero = HOME_COORDS if req.transitions.policy == "home" else manifold(sw.a, sw.b).zero
+                nodes.append(Node("switch", full, (sw.a, sw.b), zero))
+        nodes.append(Node("stop", stop_full[i + 1], (req.stops[i + 1].mode, None)))
+    chain = _Chain(nodes, modes, {})
+    stop_idx = [k for k, n in enumerate(nodes) if n.kind == "stop"]
+    for s_i, k in enumerate(stop_idx):
+        wp = req.stops[s_i]
+        pose = wp.pose.copy()
+        ai = robot.model(wp.mode).spec.angle_index
+        if ai is not None and k > 0:
+            prev = chain.pose(robot, k - 1, modes[k - 1])
+            d = wrap(pose[ai] - prev[ai])
+            pose[ai] = prev[ai] + d + 2 * np.pi * flips[s_i] * (-np.sign(d) or 1.0)
+        chain.stop_pose[k] = pose
+    return chain
+
+
+def _switch_heights(robot: Robot, req: PlanRequest, chain: _Chain, sigma) -> None:
+    """Move every home-policy switch along y (where every mode's margins are the same: the robot
+    is invariant under a translation along y) to the global minimiser of the sum of the
+    jerk-limited bounds of the segments on either side; nodes are updated in place."""
+    for k, n in enumerate(chain.nodes):
+        if n.kind != "switch" or n.zero != HOME_COORDS:
+            continue
+        prev_m, next_m = chain.modes[k - 1], chain.modes[k]
+        r_prev = robot.ik(prev_m, chain.pose(robot, k - 1, prev_m), sigma)
+        r_next = robot.ik(next_m, chain.pose(robot, k + 1, next_m), sigma)
+        r_home = robot.ik(prev_m, robot.home_pose(prev_m, 0.0), sigma)  # rho(y) = r_home + y
+        if not (np.isfinite(r_prev).all() and np.isfinite(r_next).all() and np.isfinite(r_home).all()):
+            continue
+
+        def cost(y: float) -> float:
+            return lower_bound(r_prev, r_home + y, req.limits) + lower_bound(r_home + y, r_next, req.limits)
+
+        ys = np.concatenate([r_prev - r_home, r_next - r_home])
+        lo, hi = float(ys.min()), float(ys.max())
+        if hi - lo < 1e-12:
+            y = lo
+        else:
+            grid = np.linspace(lo, hi, 25)
+            vals = np.array([cost(y) for y in grid])
+            best = (float(grid[int(np.argmin(vals))]), float(vals.min()))
+            # Refine every local minimum of the grid (the bound has several): exact, not gridded.
+            for i in np.nonzero((vals[1:-1] <= vals[:-2]) & (vals[1:-1] <= vals[2:]))[0] + 1:
+                res = minimize_scalar(cost, bounds=(grid[i - 1], grid[i + 1]), method="bounded",
+                                      options={"xatol": 1e-10 * max(1.0, robot.geometry.l)})
+                if res.fun < best[1]:
+                    best = (float(res.x), float(res.fun))
+            y = best[0]
+        if req.pose_bounds and "y" in req.pose_bounds:
+            blo, bhi = req.pose_bounds["y"]
+            y = min(max(y, blo), bhi)
+        full = n.full.copy()
+        full[1] = y
+        chain.nodes[k] = Node(n.kind, full, n.modes, n.zero)
+
+
+def _signs(robot: Robot, chain: _Chain, sigma) -> list[np.ndarray]:
+    """det A factor signs of each segment's aspect, at its start node."""
+    out = []
+    for s, m in enumerate(chain.modes):
+        p = chain.pose(robot, s, m)
+        out.append(np.sign(robot.det_a_factors(m, p, robot.ik(m, p, sigma))))
+    return out
+
+
+def _shortcut(robot: Robot, ctx: Context, mode: Mode, x0: np.ndarray, x1: np.ndarray, s: int,
+              sign_f: np.ndarray, certify: bool, reference: SegmentResult | None = None):
+    """The time-optimal rest-to-rest segment from pose x0 to x1 and its verification
+    (violations, verdict, dense reference), or None when Ruckig finds no motion."""
+    sigma = ctx.sigma
+    r0, r1 = robot.ik(mode, x0, sigma), robot.ik(mode, x1, sigma)
+    if not (np.isfinite(r0).all() and np.isfinite(r1).all()):
+        return None
+    if np.abs(r1 - r0).max() == 0.0:
+        seg = SegmentResult(mode, np.array([0.0]), x0[None].copy(), r0[None].copy(), np.zeros((1, 3)),
+                            np.zeros((1, 3)), np.zeros((0, 3)), time_optimal=True)
+        return seg, verify_segment(ctx, seg, s, 0.0, x0, sign_f, certify)
+    ph = ruckig_stage.rest_to_rest(mode, r0, r1, ctx.limits)
+    if ph is None:
+        return None
+    if reference is not None:
+        X, tr = reference.X, reference.t
+    else:  # no path known yet: find the DK branch along Ruckig's motion by small steps
+        tr = np.linspace(0.0, ph.T, 201)
+        X = _branch_path(robot, mode, ph.evaluate(tr)[0], sigma, x0, x1)
+        if X is None:
+            return None
+    seg = ph.as_segment(X, tr, time_optimal=True)
+    return seg, verify_segment(ctx, seg, s, 0.0, x0, sign_f, certify)
+
+
+def _branch_path(robot: Robot, mode: Mode, rho: np.ndarray, sigma, x0: np.ndarray,
+                 x1: np.ndarray) -> np.ndarray | None:
+    """Poses (m, 3) along actuator samples rho (m, 3) on the DK branch through x0 (a reference
+    for the verifier's vectorised follow): the straight pose line first, else step by step."""
+    ai = robot.model(mode).spec.angle_index
+    line = x0 + np.linspace(0.0, 1.0, len(rho))[:, None] * (x1 - x0)
+    poses, problem, _ = follow_dk(robot, mode, rho, sigma, line, x0)
+    if problem is None:
+        return poses
+    out = np.empty_like(line)
+    out[0] = x0
+    for k in range(1, len(rho)):
+        out[k] = robot.dk_nearest(mode, rho[k], sigma, out[k - 1])
+        if not np.isfinite(out[k]).all():
+            return None
+    del ai
+    return out
+
+
+def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips, options: PlannerOptions,
+                refine_infeasible: bool = True) -> Plan:
+    sigma = np.asarray(req.working_mode, float)
+    ctx = Context.of(robot, req)
+    chain = _lay_out(robot, req, choice, flips)
+    if req.transitions.policy == "home":
+        _switch_heights(robot, req, chain, sigma)
+    signs = _signs(robot, chain, sigma)
+    S = len(chain.modes)
+    stats = PlanStats(route=[int(m) for m in chain.modes])
+    t_verify = 0.0
+    # 1. The time-optimal shortcut of every segment (objective 'time').
+    final: list = [None] * S
+    if options.shortcut and req.objective == "time":
+        tv = time.perf_counter()
+        for s, m in enumerate(chain.modes):
+            found = _shortcut(robot, ctx, m, chain.pose(robot, s, m), chain.pose(robot, s + 1, m), s,
+                              signs[s], options.certify)
+            if found is not None and not found[1][0]:
+                final[s] = found
+        t_verify += time.perf_counter() - tv
+    if all(f is not None for f in final):
+        stats.shortcuts = list(range(S))
+        stats.t_verify = t_verify
+        return _assemble(robot, req, chain, final, [None] * S, signs, options, PlanStatus.SHORTCUT, stats)
+    # 2. The NLP for the chain, refined while the verifier finds fault.
+    knots = options.knots
+    inflate, lf = options.margin_inflation, options.limit_factor
+    last: PlanningError | None = None
+    for attempt in range(options.refinements + 1):
+        stats.attempts, stats.knots, stats.limit_factor, stats.margin_inflation = attempt + 1, knots, lf, inflate
+        tn = time.perf_counter()
+        try:
+            opt = _solve_chain(robot, req, chain, knots, inflate, lf, attempt, options)
+        except SolverError as exc:
+            stats.t_nlp += time.perf_counter() - tn
+            last = SolverError(f"route {' -> '.join(str(int(m)) for m in chain.modes)}: {exc}",
+                               status=exc.status)
+            if not refine_infeasible and exc.infeasible:
+                break  # try the other turn directions and routes before more knots
+            stats.failures.append(f"attempt {attempt + 1}: {exc}")
+            knots *= 2
+            continue
+        stats.t_nlp += time.perf_counter() - tn
+        stats.solver = opt.stats
+        tv = time.perf_counter()
+        final, bad = _profile(robot, ctx, req.objective, opt.segments, signs, options, stats)
+        t_verify += time.perf_counter() - tv
+        if not bad:
+            stats.t_verify = t_verify
+            try:
+                return _assemble(robot, req, chain, final, list(opt.segments), signs, options,
+                                 PlanStatus.SOLVED if attempt == 0 else PlanStatus.REFINED, stats)
+            except VerificationError as exc:
+                bad = exc.verification.violations
+                last = exc
+        else:
+            last = VerificationError(
+                f"segment {bad[0].segment} (mode {int(chain.modes[bad[0].segment or 0])}): "
+                + "; ".join(str(v) for v in bad[:3]), segment=bad[0].segment, check=bad[0].check)
+        stats.failures.append(f"attempt {attempt + 1} ({knots} knots): {last}")
+        checks = {v.check for v in bad}
+        if checks & MARGIN_CHECKS:
+            inflate *= 1.5
+        if checks & LIMIT_CHECKS:
+            lf *= options.limit_factor
+        knots *= 2
+    assert last is not None
+    raise last
+
+
+def _solve_chain(robot: Robot, req: PlanRequest, chain: _Chain, knots: int, inflate: float, lf: float,
+                 attempt: int, options: PlannerOptions):
+    sigma = np.asarray(req.working_mode, float)
+    nodes, modes = chain.nodes, chain.modes
+    switch_zero = tuple(n.zero for n in nodes if n.kind == "switch")
+    kinds = tuple(n.kind for n in nodes[1:-1])
+    sig = Signature(tuple(modes), kinds, tuple([knots] * len(modes)), switch_zero)
+    problem = _problem(robot, sig)
+    setups, node_poses = [], []
+    for s, m in enumerate(modes):
+        x0, x1 = chain.pose(robot, s, m), chain.pose(robot, s + 1, m)
+        node_poses.append((x0, x1))
+        ea, eb = req.margins.det_a[m], req.margins.det_b[m]
+        # The inflation keeps the motion between knots clear of the margin; a stop is a fixed
+        # knot, so it may sit between the margin and the inflated margin (never below it).
+        fixed = [x for k, x in ((s, x0), (s + 1, x1)) if nodes[k].kind == "stop"]
+        if fixed:
+            rho_f = robot.ik(m, np.array(fixed), sigma)
+            da, db = robot.margins(m, np.array(fixed), rho_f)
+            ea_s = max(ea, min(ea * inflate, float(da.min()) * (1 - 1e-9)))
+            eb_s = max(eb, min(eb * inflate, float(db.min()) * (1 - 1e-9)))
+        else:
+            ea_s, eb_s = ea * inflate, eb * inflate
+        setups.append(segment_setup(robot, m, x0, sigma, ea_s, eb_s))
+    guess_nodes = [(None, node_poses[0][0])] + [
+        (node_poses[s][1], node_poses[s + 1][0] if s + 1 < len(modes) else None) for s in range(len(modes))]
+    stops = [chain.stop_pose[k] for k in sorted(chain.stop_pose)]
+    switch_guess = [n.full[[FULL_COORDS.index(c) for c in n.free]] for n in nodes if n.kind == "switch"]
+    return solve(problem, robot, stops, switch_guess, setups, req.limits.scaled(lf), sigma,
+                 OBJECTIVE_WEIGHT[req.objective], guess_nodes, pose_bounds=req.pose_bounds,
+                 bound_inset=options.bound_inset * (1 + attempt), backend=options.backend,
+                 warm_start=options.warm_start and attempt == 0)
+
+
+def _profile(robot: Robot, ctx: Context, objective: str, segments, signs, options: PlannerOptions,
+             stats: PlanStats):
+    """Per optimised segment: verify it; then its time-optimal shortcut between the optimiser's
+    node poses ('time' objective) if that passes, else Ruckig following its knots, verified.
+    Returns (per segment (segment, (violations, verdict, reference)), the first violations)."""
+    final = []
+    stats.shortcuts, stats.jerk_caps = [], []
+    take = options.shortcut and objective == "time"
+    for s, seg in enumerate(segments):
+        x0 = seg.X[0]
+        found = verify_segment(ctx, seg, s, 0.0, x0, signs[s], False)
+        if found[0]:
+            return final, found[0]
+        if take:
+            short = _shortcut(robot, ctx, seg.mode, x0, seg.X[-1], s, signs[s], options.certify, reference=seg)
+            if short is not None and not short[1][0]:
+                final.append(short)
+                stats.shortcuts.append(s)
+                stats.jerk_caps.append(())
+                continue
+        try:
+            ph = ruckig_stage.follow(seg, ctx.limits, s)
+        except ProfileError as exc:
+            return final, [Violation("continuity", s, None, 0.0, 0.0, str(exc))]
+        stats.jerk_caps.append(ph.caps)
+        prof = ph.as_segment(seg.X, seg.t)
+        checked = verify_segment(ctx, prof, s, 0.0, x0, signs[s], options.certify)
+        if checked[0]:
+            return final, checked[0]
+        final.append((prof, checked))
+    return final, []
+
+
+def _assemble(robot: Robot, req: PlanRequest, chain: _Chain, final, optimised, signs,
+              options: PlannerOptions, status: PlanStatus, stats: PlanStats) -> Plan:
+    """The final motion (segments on the output grid), verified as a whole (nodes, stops,
+    switches; each segment's own check reused): raises VerificationError if it fails."""
+    segments = [f[0] for f in final]
+    nodes = [chain.nodes[0]]
+    for s, seg in enumerate(segments):
+        n = chain.nodes[s + 1]
+        end_pose = final[s][1][2][1][-1] if final[s][1][2] is not None else seg.X[-1]
+        nodes.append(Node(n.kind, robot.to_full(seg.mode, end_pose), n.modes, n.zero))
+    rests = [req.transitions.dwell if n.kind == "switch" else 0.0 for n in nodes[1:-1]]
+    starts = aligned_starts([s.T for s in segments], rests, options.output_dt)
+    refs = tuple(f[1][2] for f in final)
+    motion = Motion(tuple(segments), tuple(nodes), starts, refs)
+    tv = time.perf_counter()
+    verification = verify_motion(robot, req, motion, certify=options.certify, signs=signs,
+                                 known=[f[1] for f in final])
+    stats.t_verify += time.perf_counter() - tv
+    if not verification.ok:
+        v = verification.violations[0]
+        raise VerificationError("verification failed: " + "; ".join(verification.lines()[:3]),
+                                segment=v.segment, check=v.check, verification=verification)
+    return Plan(robot, req, motion, verification, status, stats, optimised, options.output_dt)

@@ -1,0 +1,61 @@
+"""The plan report: what a cell controller or a person needs to know about a plan, as data.
+
+`plan_report(plan, dt)` gives a JSON-ready dict whose times are those of the CSV sampled at
+dt: `segments` (one per CSV segment: index, mode, t_start, t_end = end of its motion),
+`switches` (one per mode change, in order: from_mode, to_mode, t_stop when the motion ended,
+t_resume the time of the first row of the new mode, the switch pose), the duration, route,
+minimum margins, verification and solver statistics.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict
+
+import numpy as np
+
+from kinematics import FULL_COORDS
+
+
+def _num(x) -> float | None:
+    x = float(x)
+    return x if np.isfinite(x) else None
+
+
+def plan_report(plan, dt: float) -> dict:
+    motion = plan.timeline(dt)
+    ver = plan.verification
+    segments = []
+    for s, seg in enumerate(motion.segments):
+        v = ver.segments[s]
+        cert = v.certificate
+        segments.append({
+            "index": s, "mode": int(seg.mode), "t_start": float(motion.starts[s]),
+            "t_end": float(motion.starts[s] + seg.T), "time_optimal": bool(seg.time_optimal),
+            "min_det_a": _num(v.min_det_a), "min_det_b": _num(v.min_det_b),
+            "margin_det_a": plan.request.margins.det_a[seg.mode],
+            "margin_det_b": plan.request.margins.det_b[seg.mode],
+            "certified_min_det_a": None if cert is None else _num(cert.min_det_a),
+            "certified_min_det_b": None if cert is None else _num(cert.min_det_b),
+            "max_ratio": {k: _num(r) for k, r in v.max_ratio.items()},
+        })
+    switches = []
+    for s in range(len(motion.segments) - 1):
+        a, b = motion.segments[s], motion.segments[s + 1]
+        if a.mode != b.mode:
+            node = motion.nodes[s + 1]
+            switches.append({
+                "from_mode": int(a.mode), "to_mode": int(b.mode),
+                "t_stop": float(motion.starts[s] + a.T), "t_resume": float(motion.starts[s + 1]),
+                "pose": {c: float(node.full[i]) for i, c in enumerate(FULL_COORDS)},
+            })
+    stats = asdict(plan.stats)
+    return {
+        "duration": float(motion.duration), "dt": float(dt), "route": [int(m) for m in plan.modes],
+        "working_mode": list(plan.request.working_mode), "status": plan.status.value,
+        "segments": segments, "switches": switches,
+        "verification": {"ok": ver.ok, "certified": ver.certified,
+                         "violations": [str(v) for v in ver.violations]},
+        "stats": {k: v for k, v in stats.items() if k != "solver"} | {
+            "solver": {k: (v if isinstance(v, (bool, int, float, str)) else str(v))
+                       for k, v in plan.stats.solver.items()}},
+    }

@@ -1,0 +1,212 @@
+"""The actuator profiles, computed by Ruckig: what an actuator controller plays.
+
+Two uses, one representation (`SegmentResult`: piecewise-constant jerk on common knots):
+
+- `rest_to_rest`: Ruckig's synchronised time-optimal motion from one actuator position to
+  another, at rest at both ends: the time-optimal shortcut (no motion between two poses at
+  rest can be faster). Its phases are Ruckig's own, jerks included (never re-derived).
+- `follow`: an optimised segment's knot states (rho, rho', rho'' at the knot times) handed to
+  Ruckig as a chain of state-to-state problems, interval k with the knot interval h_k as
+  `minimum_duration` and time synchronisation. Each interval is first solved with the jerk
+  capped just above the optimiser's own |jerk| there: the optimiser's constant jerk is then
+  the only motion that fits (reaching a'' = a + j h in time h with |jerk| <= |j| forces jerk
+  = j), so Ruckig reproduces it instead of switching between +-j_max. Only if Ruckig finds no
+  profile within that cap does it get more room (`JERK_CAPS`).
+
+Neither checks anything: `planner.verification` does, on the result.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from ruckig import InputParameter, Result, Ruckig, RuckigError, Synchronization
+from ruckig import Trajectory as RuckigTrajectory
+
+from kinematics import Mode
+
+from .chain import SegmentResult
+from .errors import ProfileError
+from .problem import Limits
+
+SYNCHRONIZATION = Synchronization.Time
+"""All actuators start and end every knot interval together."""
+
+JERK_CAPS = ((1e-6, 1e-9), (0.02, 1e-3))
+"""(relative slack, floor x j_max) of the jerk cap tried per interval, in order, before the
+actuators' own limit: cap = |j_opt| (1 + slack) + floor j_max."""
+
+DURATION_RTOL = 1e-9
+"""Ruckig's duration of a knot interval may exceed h by this much (relative)."""
+
+MERGE_TOL = 1e-12
+"""Phase boundaries (of any actuator) closer than this (s) are one knot."""
+
+_PHASES = 10
+"""Phases per actuator and problem: 2 brake pre-phases, Ruckig's 7 phases, and a
+constant-acceleration tail (zero length under time synchronisation)."""
+
+
+@dataclass(frozen=True)
+class SegmentPhases:
+    """Ruckig's motion of one segment: per actuator i, phases starting at t0[i] (P,) (s from
+    the segment's start, non-decreasing) of length dur[i], jerk j[i] and state p, v, a [i] at
+    their start; `T` the duration; `caps` how many intervals needed each jerk cap."""
+
+    mode: Mode
+    T: float
+    t0: np.ndarray
+    dur: np.ndarray
+    j: np.ndarray
+    p: np.ndarray
+    v: np.ndarray
+    a: np.ndarray
+    caps: tuple[int, ...] = ()
+
+    def evaluate(self, t: np.ndarray):
+        """(rho, v, a, j), each (m, 3), at times t (m,) in [0, T] from the segment start; the
+        jerk is that of the phase starting at or before t."""
+        t = np.asarray(t, float)
+        out = [np.empty((len(t), 3)) for _ in range(4)]
+        for i in range(3):
+            live = self.dur[i] > 0
+            t0 = self.t0[i][live]
+            k = np.clip(np.searchsorted(t0, t, side="right") - 1, 0, len(t0) - 1)
+            tau = t - t0[k]
+            p, v, a, j = (arr[i][live][k] for arr in (self.p, self.v, self.a, self.j))
+            out[0][:, i] = p + tau * (v + tau * (a / 2 + tau * j / 6))
+            out[1][:, i] = v + tau * (a + tau * j / 2)
+            out[2][:, i] = a + tau * j
+            out[3][:, i] = j
+        return tuple(out)
+
+    def as_segment(self, X: np.ndarray, t_ref: np.ndarray, end_rho: np.ndarray | None = None,
+                   time_optimal: bool = False) -> SegmentResult:
+        """The phases on common knots (the union of every actuator's phase boundaries): knot
+        states evaluated exactly, each piece's jerk the phases' own. X (n, 3): poses at times
+        t_ref (n,) (from the segment's start), interpolated to the knots as the DK reference."""
+        edges = np.concatenate([[0.0, self.T], (self.t0 + self.dur)[self.dur > 0], self.t0[self.dur > 0]])
+        edges = np.unique(np.clip(edges, 0.0, self.T))
+        knots = edges[np.concatenate([[True], np.diff(edges) > MERGE_TOL])]
+        knots[-1] = self.T
+        if len(knots) == 1:
+            knots = np.array([0.0, self.T]) if self.T > 0 else knots
+        rho, v, a, _ = self.evaluate(knots)
+        mid = 0.5 * (knots[:-1] + knots[1:])
+        jerk = self.evaluate(mid)[3] if len(knots) > 1 else np.zeros((0, 3))
+        v[[0, -1]] = 0.0
+        a[[0, -1]] = 0.0
+        if end_rho is not None:
+            rho[-1] = end_rho
+        scale = (t_ref[-1] / self.T) if self.T > 0 and t_ref[-1] > 0 else 1.0
+        Xk = np.column_stack([np.interp(knots * scale, t_ref, X[:, i]) for i in range(3)])
+        Xk[0], Xk[-1] = X[0], X[-1]
+        return SegmentResult(self.mode, knots, Xk, rho, v, a, jerk, time_optimal=time_optimal)
+
+
+def _input(limits: Limits) -> InputParameter:
+    inp = InputParameter(3)
+    inp.max_velocity = limits.max_velocity.tolist()
+    inp.max_acceleration = limits.max_acceleration.tolist()
+    inp.max_jerk = limits.max_jerk.tolist()
+    inp.synchronization = SYNCHRONIZATION
+    return inp
+
+
+def _append_phases(cols, traj: RuckigTrajectory, d: float) -> tuple[list, list, list]:
+    """Append one Ruckig problem's phases (per actuator) to cols; returns its end state."""
+    end_p, end_v, end_a = [0.0] * 3, [0.0] * 3, [0.0] * 3
+    for i, prof in enumerate(traj.profiles[0]):
+        br = prof.brake
+        c = cols[i]
+        if br.duration > 0:
+            for q, vals in enumerate((br.t, br.j, br.p, br.v, br.a)):
+                c[q] += vals
+        else:
+            for q, val in enumerate((0.0, 0.0, prof.p[0], prof.v[0], prof.a[0])):
+                c[q] += (val, val)
+        ts, js, ps, vs, as_ = prof.t, prof.j, prof.p, prof.v, prof.a
+        tail = max(d - br.duration - sum(ts), 0.0)  # a synchronised actuator has none
+        c[0] += ts; c[0].append(tail)
+        c[1] += js; c[1].append(0.0)
+        c[2] += ps
+        c[3] += vs
+        c[4] += as_
+        end_p[i] = ps[7] + tail * (vs[7] + tail * as_[7] / 2)
+        end_v[i] = vs[7] + tail * as_[7]
+        end_a[i] = as_[7]
+    return end_p, end_v, end_a
+
+
+def _phases(mode: Mode, cols, bases: list[float], caps: tuple[int, ...] = ()) -> SegmentPhases:
+    dur, jj, pp, vv, aa = (np.array([cols[i][q] for i in range(3)]) for q in range(5))
+    starts = np.array(bases)
+    n = len(bases) - 1
+    D = dur.reshape(3, n, _PHASES)
+    t0 = (starts[None, :-1, None] + np.cumsum(D, axis=2) - D).reshape(3, n * _PHASES)
+    return SegmentPhases(mode, float(starts[-1]), t0, dur, jj, pp, vv, aa, caps)
+
+
+def rest_to_rest(mode: Mode, rho0: np.ndarray, rho1: np.ndarray, limits: Limits) -> SegmentPhases | None:
+    """Ruckig's synchronised time-optimal rest-to-rest motion from rho0 to rho1 (3,); None if
+    Ruckig finds none (or the move is empty)."""
+    inp = _input(limits)
+    inp.current_position = np.asarray(rho0, float).tolist()
+    inp.target_position = np.asarray(rho1, float).tolist()
+    traj = RuckigTrajectory(3)
+    try:
+        if Ruckig(3).calculate(inp, traj) != Result.Working:
+            return None
+    except (RuckigError, ValueError):
+        return None
+    cols = [[[] for _ in range(5)] for _ in range(3)]
+    _append_phases(cols, traj, traj.duration)
+    return _phases(mode, cols, [0.0, traj.duration])
+
+
+def follow(seg: SegmentResult, limits: Limits, index: int = 0, otg: Ruckig | None = None) -> SegmentPhases:
+    """Ruckig's chain of state-to-state problems over an optimised segment's knots (module doc).
+
+    Raises ProfileError (segment `index`, knot) when Ruckig rejects an input or cannot reach
+    a knot within the limits in its interval."""
+    otg = otg or Ruckig(3)
+    inp = _input(limits)
+    traj = RuckigTrajectory(3)
+    cols = [[[] for _ in range(5)] for _ in range(3)]
+    bases = [0.0]
+    cur_p, cur_v, cur_a = seg.rho[0].tolist(), [0.0] * 3, [0.0] * 3  # segments start at rest
+    rho_t, v_t, a_t = seg.rho.tolist(), seg.v.tolist(), seg.a.tolist()
+    v_t[-1], a_t[-1] = [0.0] * 3, [0.0] * 3  # and end at rest
+    where = f"segment {index} (mode {int(seg.mode)})"
+    jmax = limits.max_jerk.tolist()
+    jabs = np.abs(seg.j)
+    caps = [np.minimum(jabs * (1.0 + slack) + floor * limits.max_jerk, limits.max_jerk).tolist()
+            for slack, floor in JERK_CAPS] + [[jmax] * seg.N]
+    used = [0] * len(caps)
+    h = np.diff(seg.t).tolist()
+    for k in range(seg.N):
+        inp.current_position, inp.current_velocity, inp.current_acceleration = cur_p, cur_v, cur_a
+        inp.target_position, inp.target_velocity, inp.target_acceleration = rho_t[k + 1], v_t[k + 1], a_t[k + 1]
+        inp.minimum_duration = h[k]
+        result, error = None, None
+        for c, cap in enumerate(caps):
+            inp.max_jerk = cap[k]
+            try:
+                result = otg.calculate(inp, traj)
+            except (RuckigError, ValueError) as exc:
+                error = str(exc).strip()
+                continue
+            if result in (Result.Working, Result.Finished) and traj.duration <= h[k] * (1 + DURATION_RTOL) + 1e-15:
+                used[c] += 1
+                break
+        else:
+            if result is None:
+                raise ProfileError(f"{where}, knot {k} -> {k + 1}: Ruckig rejected the input: {error}",
+                                   segment=index)
+            raise ProfileError(f"{where}, knot {k} -> {k + 1}: Ruckig needs {traj.duration:.9g} s > the "
+                               f"knot interval {h[k]:.9g} s within the actuator limits ({result})",
+                               segment=index)
+        bases.append(bases[-1] + traj.duration)
+        cur_p, cur_v, cur_a = _append_phases(cols, traj, traj.duration)
+    return _phases(seg.mode, cols, bases, tuple(used))

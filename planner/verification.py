@@ -1,0 +1,709 @@
+"""The one verifier: every motion mmpr writes, and any CSV in mmpr's format, checked on its own.
+
+Nothing here trusts the optimiser. For a planned `Motion` (each segment piecewise-constant
+jerk: the optimiser's cubic, the time-optimal shortcut and the final Ruckig profile alike) the
+actuator motion is known exactly, so
+
+- the velocity, acceleration and jerk limits and the stroke are checked exactly, on the
+  extrema of every polynomial piece;
+- the platform pose is recovered by the direct kinematics on dense samples (every knot, at
+  least `SAMPLES_PER_PIECE` per piece and one every `MAX_GAP` s: never tied to an output
+  period), following the DK branch continuously from the start in the working mode;
+- on those samples: closure |F|, the det A and det B margins, the sign of every det A factor
+  (the aspect) and of every B_ii (the working mode), the pose bounds (alpha periodic);
+- the nodes: the start, waypoints and goal where the request puts them, every switch on its
+  transition manifold with the same pose and rho on both sides, at rest;
+- with `certify=True`, `planner.certify` proves the margins between the samples too.
+
+Non-finite values fail. Tolerances scale with the robot (`Tolerances.for_robot`: lengths by
+l, F by l^2; angles absolute; limits relative). The result, `Verification`, lists every
+violated property with its time, value and bound, and the minimum margins found.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from kinematics import FULL_COORDS, Mode, Robot, manifold, pose_difference
+
+from . import jerk_profile
+from .chain import SegmentResult
+from .problem import Limits, PlanRequest
+
+SAMPLES_PER_PIECE = 4
+"""Dense samples inside every polynomial piece (besides its ends)."""
+MAX_GAP = 2e-3
+"""Largest time between two dense samples, s."""
+
+CHECKS = ("non_finite", "closure", "dk_branch", "det_a_margin", "aspect", "working_mode",
+          "det_b_margin", "velocity", "acceleration", "jerk", "stroke", "pose_bound", "start",
+          "goal", "waypoint", "switch", "continuity", "rest", "mode_change", "pose_mismatch",
+          "time", "certificate")
+"""Every property the verifier can report (`Violation.check`)."""
+
+MARGIN_CHECKS = frozenset({"det_a_margin", "aspect", "working_mode", "det_b_margin", "dk_branch",
+                           "certificate"})
+"""Failures that more margin inflation can cure (the pipeline's refinement reads this)."""
+LIMIT_CHECKS = frozenset({"velocity", "acceleration", "jerk", "stroke", "pose_bound", "continuity"})
+"""Failures that tighter internal limits or more knots can cure."""
+
+
+@dataclass(frozen=True)
+class Tolerances:
+    """How far a value may be past its bound and still pass: closure (|F|, length^2),
+    position (length), angle (rad), limit_rtol (relative, for limits and margins)."""
+
+    closure: float
+    position: float
+    angle: float = 1e-8
+    limit_rtol: float = 1e-9
+
+    @classmethod
+    def for_robot(cls, robot: Robot) -> "Tolerances":
+        l = robot.geometry.l
+        return cls(closure=1e-9 * l * l, position=1e-8 * l)
+
+    def pose(self, mode: Mode) -> np.ndarray:
+        """Per-coordinate tolerance of a mode pose (3,)."""
+        from kinematics import spec
+        return np.array([self.angle if c == "alpha" else self.position for c in spec(mode).coords])
+
+
+@dataclass(frozen=True)
+class Violation:
+    """One violated property: `check` (one of CHECKS), where (segment, time t in s from the
+    motion's start, None when not tied to one), the value found and its bound."""
+
+    check: str
+    segment: int | None
+    t: float | None
+    value: float
+    bound: float
+    detail: str = ""
+
+    def __str__(self) -> str:
+        where = []
+        if self.t is not None:
+            where.append(f"t = {self.t:.6f} s")
+        if self.segment is not None:
+            where.append(f"segment {self.segment}")
+        return (f"{self.check}" + (f" at {', '.join(where)}" if where else "") + ": "
+                + (f"{self.detail}: " if self.detail else "")
+                + f"value {self.value:.9g}, bound {self.bound:.9g}")
+
+
+@dataclass
+class SegmentVerdict:
+    """What was found on one segment: minimum of s_A det A (its aspect's sign) and of |det B|
+    over the samples, the largest |v|/vmax etc. (exact), max |F|, and the certificate (when
+    asked for)."""
+
+    mode: int
+    min_det_a: float = np.inf
+    min_det_b: float = np.inf
+    max_ratio: dict[str, float] = field(default_factory=dict)
+    max_residual: float = 0.0
+    samples: int = 0
+    certificate: object | None = None
+
+
+@dataclass
+class Verification:
+    """The verifier's result: `ok` when nothing is violated; `certified` when certification
+    was asked for and proved every segment (`segments[s].certificate`)."""
+
+    violations: list[Violation]
+    segments: list[SegmentVerdict]
+    certify: bool = False
+
+    @property
+    def ok(self) -> bool:
+        return not self.violations
+
+    @property
+    def certified(self) -> bool:
+        return self.ok and self.certify and all(
+            s.certificate is not None and s.certificate.certified for s in self.segments)
+
+    @property
+    def checks(self) -> set[str]:
+        """The names of the violated properties."""
+        return {v.check for v in self.violations}
+
+    def min_margins(self) -> tuple[float, float]:
+        """Smallest s_A det A and |det B| over the whole motion (sampled)."""
+        return (min((s.min_det_a for s in self.segments), default=np.inf),
+                min((s.min_det_b for s in self.segments), default=np.inf))
+
+    def certified_margins(self) -> list[tuple[float, float]] | None:
+        """Per segment, the certified lower bounds of s_A det A and |det B| (None: not certified)."""
+        if not self.certified:
+            return None
+        return [(s.certificate.min_det_a, s.certificate.min_det_b) for s in self.segments]
+
+    def lines(self) -> list[str]:
+        return [str(v) for v in self.violations]
+
+    def __str__(self) -> str:
+        return "; ".join(self.lines()) if self.violations else "ok"
+
+
+@dataclass(frozen=True)
+class Context:
+    """What a motion is checked against: the robot, its working mode, the request's margins
+    (resolved per mode), limits, pose bounds and tolerances."""
+
+    robot: Robot
+    sigma: np.ndarray
+    eps_a: dict
+    eps_b: dict
+    limits: Limits
+    pose_bounds: dict[str, tuple[float, float]] | None
+    tol: Tolerances
+
+    @classmethod
+    def of(cls, robot: Robot, request: PlanRequest) -> "Context":
+        margins = request.margins.resolve(robot)
+        return cls(robot, np.asarray(request.working_mode, float), margins.det_a, margins.det_b,
+                   request.limits, request.pose_bounds, Tolerances.for_robot(robot))
+
+
+# -- sampling and the DK branch ----------------------------------------------------------------------
+def dense_times(seg: SegmentResult) -> np.ndarray:
+    """Sample times of a segment (from its start): every knot, SAMPLES_PER_PIECE inside each
+    piece, one at least every MAX_GAP s and every velocity peak."""
+    t = seg.t
+    if seg.N == 0:
+        return t.copy()
+    h = np.diff(t)
+    per = np.maximum(SAMPLES_PER_PIECE, np.ceil(h / MAX_GAP).astype(int))
+    total = int(per.sum())
+    piece = np.repeat(np.arange(seg.N), per)
+    first = np.cumsum(per) - per
+    frac = (np.arange(total) - np.repeat(first, per)) / np.repeat(per, per)
+    inner = t[piece] + frac * h[piece]
+    peaks = jerk_profile.interval_extrema_times(t, seg.a, seg.j)
+    return np.unique(np.concatenate([inner, t, peaks]))
+
+
+def dk_candidates(robot: Robot, mode: Mode, rho: np.ndarray, sigma) -> np.ndarray:
+    """DK solutions (m, K, 3) with those outside working mode sigma (or non-finite) set to NaN."""
+    sols = robot.dk(mode, rho)
+    rho_b = np.broadcast_to(rho[:, None, :], sols.shape)
+    with np.errstate(invalid="ignore"):
+        signs = np.sign(robot.det_b_factors(mode, np.nan_to_num(sols), rho_b))
+    ok = np.all(signs == np.asarray(sigma), axis=-1) & np.isfinite(sols).all(axis=-1)
+    return np.where(ok[..., None], sols, np.nan)
+
+
+def _nearest(ai, cands: np.ndarray, ref: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Index (m,) of the candidate (m, K, 3) nearest to ref (m, 3) (angle modulo 2 pi), and the
+    candidate as an offset from ref (m, 3) (so alpha comes out unwrapped next to ref)."""
+    diff = pose_difference(ai, cands, ref[:, None, :])
+    dist = np.where(np.isfinite(diff).all(axis=-1), np.einsum("mki,mki->mk", diff, diff), np.inf)
+    best = np.argmin(dist, axis=-1)
+    off = np.take_along_axis(diff, best[:, None, None], axis=1)[:, 0, :]
+    off[~np.isfinite(np.take_along_axis(dist, best[:, None], axis=1)[:, 0])] = np.nan
+    return best, off
+
+
+def follow_dk(robot: Robot, mode: Mode, rho: np.ndarray, sigma, reference: np.ndarray,
+              start: np.ndarray) -> tuple[np.ndarray, str | None, int | None]:
+    """Platform poses (m, 3) for actuator samples rho (m, 3) on the DK branch through `start`.
+
+    Each sample takes the working-mode solution nearest to `reference` (m, 3) (a guess of the
+    path, used to vectorise the search); the choice must then be exactly the continuation:
+    every sample's solution is also the one nearest to its predecessor's, and the first is
+    `start`. Returns (poses with alpha unwrapped along the motion, None, None), or
+    (poses, (check, reason), sample index) when the branch is lost or ambiguous (check
+    'working_mode': no solution in sigma; 'dk_branch': the branch jumps or is not the start's)."""
+    ai = robot.model(mode).spec.angle_index
+    cands = dk_candidates(robot, mode, rho, sigma)
+    best, off = _nearest(ai, cands, np.asarray(reference, float))
+    chosen = off + reference
+    if not np.isfinite(chosen).all():
+        k = int(np.argmax(~np.isfinite(chosen).all(axis=1)))
+        return chosen, ("working_mode", f"no DK solution in working mode {np.asarray(sigma).astype(int).tolist()}"), k
+    b0, off0 = _nearest(ai, cands[:1], np.asarray(start, float)[None])
+    tol = 1e-7 * max(1.0, robot.geometry.l)
+    if not np.isfinite(off0).all() or np.abs(off0).max() > tol:
+        return chosen, ("dk_branch", "the DK at the segment's start is not its start pose"), 0
+    if b0[0] != best[0]:
+        return chosen, ("dk_branch", "the DK branch at the start is ambiguous"), 0
+    succ, _ = _nearest(ai, cands[1:], chosen[:-1])
+    bad = np.nonzero(succ != best[1:])[0]
+    if bad.size:
+        return chosen, ("dk_branch", "the DK branch is not followed continuously"), int(bad[0]) + 1
+    if ai is not None:  # alpha continuous along the motion
+        steps = pose_difference(ai, chosen[1:], chosen[:-1])[:, ai]
+        chosen[:, ai] = chosen[0, ai] + np.concatenate([[0.0], np.cumsum(steps)])
+    return chosen, None, None
+
+
+# -- checks on samples ---------------------------------------------------------------------------------
+def _add(out: list, check: str, seg, t, value, bound, detail="") -> None:
+    out.append(Violation(check, seg, None if t is None else float(t), float(value), float(bound), detail))
+
+
+def check_kinematics(ctx: Context, mode: Mode, poses: np.ndarray, rho: np.ndarray, t: np.ndarray,
+                     sign_f: np.ndarray, seg: int | None, verdict: SegmentVerdict,
+                     out: list[Violation]) -> tuple[np.ndarray, np.ndarray]:
+    """Closure, margins, aspect, working mode and pose bounds on samples (m, 3) at times t (m,);
+    returns (det A, det B), each (m,)."""
+    robot, tol = ctx.robot, ctx.tol
+    F = np.abs(robot.constraints(mode, poses, rho)).max(axis=1)
+    verdict.max_residual = max(verdict.max_residual, float(F.max()))
+    if F.max() > tol.closure:
+        k = int(np.argmax(F))
+        _add(out, "closure", seg, t[k], F[k], tol.closure, "|F|")
+    det_a = robot.det_a(mode, poses, rho)
+    det_b = robot.det_b(mode, poses, rho)
+    fac = robot.det_a_factors(mode, poses, rho) * sign_f
+    fb = robot.det_b_factors(mode, poses, rho) * ctx.sigma
+    sa = float(np.prod(sign_f))
+    ma, mb = sa * det_a, np.abs(det_b)
+    verdict.min_det_a = min(verdict.min_det_a, float(ma.min()))
+    verdict.min_det_b = min(verdict.min_det_b, float(mb.min()))
+    ea, eb = ctx.eps_a[mode], ctx.eps_b[mode]
+    if fac.min() <= 0:
+        k = int(np.argmin(fac.min(axis=1)))
+        i = int(np.argmin(fac[k]))
+        _add(out, "aspect", seg, t[k], fac[k, i], 0.0, f"det A factor {i + 1} (times its sign at the start)")
+    if ma.min() < ea * (1 - tol.limit_rtol):
+        k = int(np.argmin(ma))
+        _add(out, "det_a_margin", seg, t[k], ma[k], ea, "s_A det A")
+    if fb.min() <= 0:
+        k = int(np.argmin(fb.min(axis=1)))
+        i = int(np.argmin(fb[k]))
+        _add(out, "working_mode", seg, t[k], fb[k, i], 0.0, f"sigma_{i + 1} B_{i + 1}{i + 1}")
+    if mb.min() < eb * (1 - tol.limit_rtol):
+        k = int(np.argmin(mb))
+        _add(out, "det_b_margin", seg, t[k], mb[k], eb, "|det B|")
+    check_pose_bounds(ctx, mode, poses, t, seg, out)
+    return det_a, det_b
+
+
+def periodic_excess(alpha: np.ndarray, lo: float, hi: float) -> np.ndarray:
+    """How far angles are outside [lo, hi] read modulo 2 pi (<= 0 inside), rad: the angle is
+    taken as lo + ((alpha - lo) mod 2 pi) and compared with hi, or with lo + 2 pi going down."""
+    rel = alpha - lo
+    rel = rel - 2 * np.pi * np.floor(rel / (2 * np.pi))  # floor-based: fast, NaN stays NaN
+    return np.minimum(rel - (hi - lo), 2 * np.pi - rel)
+
+
+def check_pose_bounds(ctx: Context, mode: Mode, poses: np.ndarray, t: np.ndarray, seg,
+                      out: list[Violation]) -> None:
+    if not ctx.pose_bounds:
+        return
+    full = ctx.robot.to_full(mode, poses)
+    for c, (lo, hi) in ctx.pose_bounds.items():
+        col = full[:, FULL_COORDS.index(c)]
+        if c == "alpha" and hi - lo < 2 * np.pi:
+            excess = periodic_excess(col, lo, hi)
+            tol = ctx.tol.angle
+        else:
+            excess = np.maximum(lo - col, col - hi)
+            tol = ctx.tol.angle if c == "alpha" else ctx.tol.position
+        if excess.max() > tol:
+            k = int(np.argmax(excess))
+            _add(out, "pose_bound", seg, t[k], col[k], lo if col[k] < lo else hi, f"{c} in [{lo}, {hi}]")
+
+
+def check_limits(ctx: Context, vmax: np.ndarray, amax: np.ndarray, jmax: np.ndarray,
+                 rmin: np.ndarray, rmax: np.ndarray, times: dict, seg, verdict: SegmentVerdict,
+                 out: list[Violation]) -> None:
+    """Limits on the exact extrema per actuator (3,) each; `times[name]` (3,) says where."""
+    lim, rtol = ctx.limits, ctx.tol.limit_rtol
+    for name, top, bound in (("velocity", vmax, lim.max_velocity),
+                             ("acceleration", amax, lim.max_acceleration),
+                             ("jerk", jmax, lim.max_jerk)):
+        ratio = top / bound
+        verdict.max_ratio[name] = max(verdict.max_ratio.get(name, 0.0), float(np.max(ratio)))
+        if not np.all(ratio <= 1 + rtol):  # NaN fails
+            i = int(np.argmax(np.where(np.isfinite(ratio), ratio, np.inf)))
+            _add(out, name, seg, times[name][i], top[i], bound[i], f"|{name}| of actuator {i + 1}")
+    if lim.stroke is not None:
+        lo, hi = lim.stroke_bounds()
+        slack = ctx.tol.position
+        for i in range(3):
+            if not rmin[i] >= lo[i] - slack:
+                _add(out, "stroke", seg, times["rho_min"][i], rmin[i], lo[i], f"rho{i + 1} below its stroke")
+            if not rmax[i] <= hi[i] + slack:
+                _add(out, "stroke", seg, times["rho_max"][i], rmax[i], hi[i], f"rho{i + 1} above its stroke")
+
+
+def piece_extrema(seg: SegmentResult) -> tuple[np.ndarray, ...]:
+    """Exact extrema of a piecewise-constant-jerk segment, per actuator (3,): max |v|, |a|,
+    |j|, min and max rho; and a dict of the times (from the segment start) where they occur."""
+    t, p, v, a, j = seg.t, seg.rho, seg.v, seg.a, seg.j
+    if seg.N == 0:
+        z = np.zeros(3)
+        tz = {k: np.zeros(3) for k in ("velocity", "acceleration", "jerk", "rho_min", "rho_max")}
+        return np.abs(v[0]), np.abs(a[0]), z, p[0].copy(), p[0].copy(), tz
+    h = np.diff(t)[:, None]
+    # candidate (time, value) tables, shape (c, N, 3)
+    kt = np.broadcast_to(t[:-1, None], j.shape)
+    ke = np.broadcast_to(t[1:, None], j.shape)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        tau_v = np.where(j != 0, -a[:-1] / j, np.nan)
+    inside = (tau_v > 0) & (tau_v < h)
+    tau_v = np.where(inside, tau_v, 0.0)
+    v_pk = v[:-1] + tau_v * (a[:-1] + tau_v * j / 2)
+    v_pk = np.where(inside, v_pk, v[:-1])
+    vt = np.stack([kt, ke, kt + tau_v]); vv = np.abs(np.stack([v[:-1], v[1:], v_pk]))
+    at = np.stack([kt, ke]); av = np.abs(np.stack([a[:-1], a[1:]]))
+    # rho extrema: piece ends and the roots of v + a tau + j tau^2 / 2 inside a piece
+    qa, qb, qc = j / 2, a[:-1], v[:-1]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        disc = qb * qb - 4 * qa * qc
+        sq = np.sqrt(np.where(disc >= 0, disc, np.nan))
+        roots = [np.where(qa != 0, (-qb + sq) / (2 * qa), np.where(qb != 0, -qc / qb, np.nan)),
+                 np.where(qa != 0, (-qb - sq) / (2 * qa), np.nan)]
+    rt, rv = [kt, ke], [p[:-1], p[1:]]
+    for r in roots:
+        ok = np.isfinite(r) & (r > 0) & (r < h)
+        r = np.where(ok, r, 0.0)
+        pr = p[:-1] + r * (v[:-1] + r * (a[:-1] / 2 + r * j / 6))
+        rt.append(kt + r)
+        rv.append(np.where(ok, pr, p[:-1]))
+    rt, rv = np.stack(rt), np.stack(rv)
+
+    def arg(vals, times, fn):
+        flat = vals.reshape(-1, 3)
+        k = fn(np.where(np.isnan(flat), -np.inf if fn is np.argmax else np.inf, flat), axis=0)
+        return flat[k, np.arange(3)], times.reshape(-1, 3)[k, np.arange(3)]
+
+    vmax, tv = arg(vv, vt, np.argmax)
+    amax, ta = arg(av, at, np.argmax)
+    jabs = np.abs(j)
+    kj = np.argmax(np.where(np.isnan(jabs), np.inf, jabs), axis=0)
+    jmax, tj = jabs[kj, np.arange(3)], t[kj]
+    rmin, tmin = arg(rv, rt, np.argmin)
+    rmax, tmax = arg(rv, rt, np.argmax)
+    if not (np.isfinite(v).all() and np.isfinite(a).all() and np.isfinite(j).all()):
+        vmax = amax = jmax = np.full(3, np.nan)
+    return vmax, amax, jmax, rmin, rmax, {"velocity": tv, "acceleration": ta, "jerk": tj,
+                                          "rho_min": tmin, "rho_max": tmax}
+
+
+def check_knot_chain(ctx: Context, seg: SegmentResult, t0: float, s: int, out: list[Violation]) -> None:
+    """The knot states are what the pieces' jerks make of them (rho, v, a continuous)."""
+    if seg.N == 0:
+        return
+    p, v, a = jerk_profile.step(seg.rho[:-1], seg.v[:-1], seg.a[:-1], seg.j, np.diff(seg.t))
+    lim = ctx.limits
+    err = np.stack([np.abs(p - seg.rho[1:]) / ctx.tol.position,
+                    np.abs(v - seg.v[1:]) / (lim.max_velocity * 1e-8),
+                    np.abs(a - seg.a[1:]) / (lim.max_acceleration * 1e-8)])
+    worst = np.nan_to_num(err, nan=np.inf).max(axis=(0, 2))
+    if worst.max() > 1.0:
+        k = int(np.argmax(worst))
+        _add(out, "continuity", s, t0 + seg.t[k + 1], worst[k], 1.0,
+             f"the state at knot {k + 1} is not where the jerk of piece {k} leads (in tolerances)")
+
+
+# -- a planned motion -------------------------------------------------------------------------------
+def verify_segment(ctx: Context, seg: SegmentResult, s: int, t0: float, start_pose: np.ndarray,
+                   sign_f: np.ndarray | None = None, certify: bool = False
+                   ) -> tuple[list[Violation], SegmentVerdict, tuple[np.ndarray, np.ndarray] | None]:
+    """Check one segment (module doc) starting at absolute time t0 from `start_pose` (3,) (the
+    DK branch to follow); sign_f: the aspect's det A factor signs (default: at the start).
+    Returns (violations, verdict, (dense times from the segment start, poses) or None)."""
+    robot, mode = ctx.robot, seg.mode
+    out: list[Violation] = []
+    verdict = SegmentVerdict(int(mode))
+    arrays = (seg.t, seg.rho, seg.v, seg.a, seg.j, seg.X)
+    if not all(np.isfinite(x).all() for x in arrays):
+        bad = [n for n, x in zip(("t", "rho", "v", "a", "j", "X"), arrays) if not np.isfinite(x).all()]
+        _add(out, "non_finite", s, t0, np.nan, 0.0, f"non-finite {', '.join(bad)}")
+        return out, verdict, None
+    if seg.N and not np.all(np.diff(seg.t) >= 0):
+        _add(out, "time", s, t0, float(np.diff(seg.t).min()), 0.0, "knot times decrease")
+        return out, verdict, None
+    vmax, amax, jmax, rmin, rmax, times = piece_extrema(seg)
+    times = {k: t0 + v for k, v in times.items()}
+    check_limits(ctx, vmax, amax, jmax, rmin, rmax, times, s, verdict, out)
+    check_knot_chain(ctx, seg, t0, s, out)
+    ts = dense_times(seg)
+    verdict.samples = len(ts)
+    if seg.N:
+        rho, _, _, _ = jerk_profile.evaluate(seg.t, seg.rho, seg.v, seg.a, seg.j, ts)
+        ref = np.column_stack([np.interp(ts, seg.t, seg.X[:, i]) for i in range(3)])
+    else:
+        rho, ref = seg.rho[:1].copy(), seg.X[:1].copy()
+    poses, problem, k = follow_dk(robot, mode, rho, ctx.sigma, ref, start_pose)
+    if problem:
+        _add(out, problem[0], s, t0 + ts[k], k, 0.0, problem[1])
+        return out, verdict, None
+    if sign_f is None:
+        sign_f = np.sign(robot.det_a_factors(mode, poses[:1], rho[:1])[0])
+    check_kinematics(ctx, mode, poses, rho, t0 + ts, sign_f, s, verdict, out)
+    if certify and not out:
+        from .certify import certify_segment  # noqa: PLC0415 (the certificate is optional)
+        kidx = np.searchsorted(ts, seg.t)
+        cert = certify_segment(robot, mode, ctx.sigma, sign_f, seg.t, seg.rho, seg.v, seg.a, seg.j,
+                               seg.j, poses[kidx], ctx.eps_a[mode], ctx.eps_b[mode])
+        verdict.certificate = cert
+        if not cert.certified:
+            tt = cert.failed_time[0] if cert.failed_time is not None else 0.0
+            _add(out, "certificate", s, t0 + tt, 0.0, 0.0, f"not certified: {cert.reason}")
+    return out, verdict, (ts, poses)
+
+
+def _pose_error(ctx: Context, mode: Mode, pose: np.ndarray, wp) -> float:
+    """Distance (in units of the tolerance) of a pose in `mode` from a waypoint in its mode."""
+    full = ctx.robot.to_full(mode, pose)
+    other = ctx.robot.from_full(wp.mode, full, tol=np.inf)
+    diff = pose_difference(ctx.robot.model(wp.mode).spec.angle_index, other, wp.pose)
+    locked = np.abs(np.delete(full, list(ctx.robot.model(wp.mode).spec.index))).max(initial=0.0)
+    return float(max(np.max(np.abs(diff) / ctx.tol.pose(wp.mode)), locked / ctx.tol.position))
+
+
+def verify_motion(robot: Robot, request: PlanRequest, motion, certify: bool = False,
+                  signs: list[np.ndarray] | None = None, known: list | None = None) -> Verification:
+    """Check a planned `Motion` against its request (module doc). `signs`: the det A factor
+    signs of each segment's aspect (default: taken at each segment's start); `known`: per
+    segment, the result of `verify_segment` already computed for it (same segment, start
+    pose, signs and certification), reused instead of checking the segment again."""
+    from .motion import Motion  # noqa: F401  (type only)
+    ctx = Context.of(robot, request)
+    out: list[Violation] = []
+    verdicts: list[SegmentVerdict] = []
+    refs = []
+    stops = list(request.stops)
+    stop_nodes = [k for k, n in enumerate(motion.nodes) if n.kind == "stop"]
+    if len(stop_nodes) != len(stops):
+        _add(out, "waypoint", None, None, len(stop_nodes), len(stops), "number of stops in the motion")
+    stop_of = dict(zip(stop_nodes, stops))
+    names = {stop_nodes[0]: "start", stop_nodes[-1]: "goal"} if stop_nodes else {}
+    for s, seg in enumerate(motion.segments):
+        t0 = float(motion.starts[s])
+        node = motion.nodes[s]
+        start_pose = seg.X[0]
+        if s in stop_of:
+            wp = stop_of[s]
+            err = _pose_error(ctx, seg.mode, seg.X[0], wp) if np.isfinite(seg.X[0]).all() else np.inf
+            if err > 1.0:
+                _add(out, names.get(s, "waypoint"), s, t0, err, 1.0, "the motion does not start at its stop "
+                     "(distance in tolerances)")
+        # rest at both ends (no moving starts yet)
+        for name, q in (("start", 0), ("end", -1)):
+            vel = max(np.abs(seg.v[q]).max() / ctx.limits.max_velocity.min(),
+                      np.abs(seg.a[q]).max() / ctx.limits.max_acceleration.min())
+            if not vel <= 1e-9:
+                _add(out, "rest", s, t0 + (seg.T if q else 0.0), vel, 1e-9,
+                     f"not at rest at the segment's {name} (|v|/vmax, |a|/amax)")
+        if known is not None and known[s] is not None:
+            v_out, verdict, ref = known[s]
+        else:
+            v_out, verdict, ref = verify_segment(ctx, seg, s, t0, start_pose,
+                                                 None if signs is None else signs[s], certify)
+        out += v_out
+        verdicts.append(verdict)
+        refs.append(ref)
+        end = motion.nodes[s + 1]
+        if ref is None:
+            continue
+        pose_end = ref[1][-1]
+        if s + 1 in stop_of:
+            err = _pose_error(ctx, seg.mode, pose_end, stop_of[s + 1])
+            if err > 1.0:
+                _add(out, names.get(s + 1, "waypoint"), s, t0 + seg.T, err, 1.0,
+                     "the motion misses its stop (distance in tolerances)")
+        if s + 1 < len(motion.segments) and s + 1 < len(motion.nodes) - 1:
+            nxt = motion.segments[s + 1]
+            if motion.starts[s + 1] < t0 + seg.T - 1e-12:
+                _add(out, "time", s + 1, float(motion.starts[s + 1]), motion.starts[s + 1], t0 + seg.T,
+                     "segment starts before the previous one ends")
+            fa = robot.to_full(seg.mode, pose_end)
+            fb = robot.to_full(nxt.mode, nxt.X[0])
+            jump = max(np.abs(pose_difference(3, fa, fb)).max() / ctx.tol.position,
+                       np.abs(seg.rho[-1] - nxt.rho[0]).max() / ctx.tol.position)
+            if not jump <= 1.0:
+                _add(out, "switch" if end.kind == "switch" else "continuity", s + 1, float(motion.starts[s + 1]),
+                     jump, 1.0, "pose or rho differs across the node (distance in tolerances)")
+            if nxt.mode != seg.mode:
+                off = float(manifold(seg.mode, nxt.mode).distance(fa))
+                if not off <= ctx.tol.position:
+                    _add(out, "switch", s + 1, t0 + seg.T, off, ctx.tol.position,
+                         f"switch {int(seg.mode)} -> {int(nxt.mode)} off its transition manifold")
+    return Verification(out, verdicts, certify)
+
+
+# -- a sampled trajectory (a CSV) ------------------------------------------------------------------
+def _hermite5(t0, t1, p0, v0, a0, p1, v1, a1, tq):
+    """Quintic Hermite interpolation between two states (3,) each, at times tq (m,): the
+    smoothest guess of the motion between two samples that matches both states."""
+    h = (t1 - t0)[:, None]
+    s = ((tq - t0)[:, None] / h)
+    s2, s3 = s * s, s * s * s
+    h00 = 1 - 10 * s3 + 15 * s2 * s2 - 6 * s3 * s2
+    h10 = s - 6 * s3 + 8 * s2 * s2 - 3 * s3 * s2
+    h20 = 0.5 * s2 - 1.5 * s3 + 1.5 * s2 * s2 - 0.5 * s3 * s2
+    h01 = 10 * s3 - 15 * s2 * s2 + 6 * s3 * s2
+    h11 = -4 * s3 + 7 * s2 * s2 - 3 * s3 * s2
+    h21 = 0.5 * s3 - s2 * s2 + 0.5 * s3 * s2
+    return h00 * p0 + h10 * h * v0 + h20 * h * h * a0 + h01 * p1 + h11 * h * v1 + h21 * h * h * a1
+
+
+def verify_trajectory(robot: Robot, request: PlanRequest, traj, certify: bool = False) -> Verification:
+    """Check a sampled trajectory (a `Trajectory`, e.g. `planner.writers.read_csv`) against a
+    request, independently of how it was made:
+
+    - every cell finite, times increasing, a mode change only on a row at rest (v = a = 0)
+      on the switch's transition manifold;
+    - consecutive rows consistent with a motion whose |jerk| <= j_max (necessary conditions
+      on the change of a, v and rho over each interval: a perturbed row fails);
+    - velocity, acceleration, jerk and stroke limits on the rows;
+    - the pose column is the DK solution of rho on the branch followed from the first row;
+    - between rows, on a quintic Hermite interpolation of the rows' states at the verifier's
+      own density (never the rows' spacing): closure, margins, aspect, working mode, pose bounds;
+    - the first row at the start, the last at the goal, every waypoint passed at rest in order;
+    - with `certify`, every run of rows in one mode is certified with the jerk bound
+      (planner.certify.certify_samples)."""
+    ctx = Context.of(robot, request)
+    out: list[Violation] = []
+    verdicts: list[SegmentVerdict] = []
+    tab = traj.table()
+    cols = traj.CSV_COLUMNS
+    if len(tab) == 0:
+        _add(out, "time", None, None, 0, 1, "no rows")
+        return Verification(out, verdicts, certify)
+    bad = ~np.isfinite(tab)
+    if bad.any():
+        r, c = np.argwhere(bad)[0]
+        _add(out, "non_finite", None, traj.t[r] if np.isfinite(traj.t[r]) else None, np.nan, 0.0,
+             f"row {r}, column {cols[c]}")
+        return Verification(out, verdicts, certify)
+    t, rho, v, a, j = traj.t, traj.rho, traj.v, traj.a, traj.j
+    lim, tol = ctx.limits, ctx.tol
+    h = np.diff(t)
+    if len(t) > 1 and not np.all(h > 0):
+        k = int(np.argmin(h))
+        _add(out, "time", None, t[k + 1], h[k], 0.0, f"times do not increase at row {k + 1}")
+        return Verification(out, verdicts, certify)
+    # limits on the rows
+    for name, arr, bound in (("velocity", v, lim.max_velocity), ("acceleration", a, lim.max_acceleration),
+                             ("jerk", j, lim.max_jerk)):
+        ratio = np.abs(arr) / bound
+        if ratio.max() > 1 + tol.limit_rtol:
+            k, i = np.unravel_index(np.argmax(ratio), ratio.shape)
+            _add(out, name, int(traj.segment[k]), t[k], arr[k, i], bound[i], f"|{name}| of actuator {i + 1}")
+    if lim.stroke is not None:
+        lo, hi = lim.stroke_bounds()
+        ex = np.maximum(lo - rho, rho - hi)
+        if ex.max() > tol.position:
+            k, i = np.unravel_index(np.argmax(ex), ex.shape)
+            _add(out, "stroke", int(traj.segment[k]), t[k], rho[k, i], lo[i] if rho[k, i] < lo[i] else hi[i],
+                 f"rho{i + 1} outside its stroke")
+    # rows consistent with a jerk-bounded motion
+    if len(t) > 1:
+        J = lim.max_jerk * (1 + 1e-6)
+        hh = h[:, None]
+        da = np.abs(a[1:] - a[:-1]) - J * hh
+        dv = np.abs(v[1:] - v[:-1] - a[:-1] * hh) - J * hh ** 2 / 2
+        dp = np.abs(rho[1:] - rho[:-1] - v[:-1] * hh - a[:-1] * hh ** 2 / 2) - J * hh ** 3 / 6
+        scale = (tol.position, lim.max_velocity * 1e-9, lim.max_acceleration * 1e-9)
+        excess = np.stack([dp / scale[0], dv / scale[1], da / scale[2]]).max(axis=(0, 2))
+        if excess.max() > 1.0:
+            k = int(np.argmax(excess))
+            _add(out, "continuity", int(traj.segment[k + 1]), t[k + 1], excess[k], 1.0,
+                 f"row {k + 1} cannot follow row {k} with |jerk| <= j_max (excess in tolerances)")
+    # mode changes at rest, on the manifold
+    change = np.nonzero(traj.mode[1:] != traj.mode[:-1])[0] + 1
+    for k in change:
+        rest = max(np.abs(v[[k - 1, k]]).max() / lim.max_velocity.min(),
+                   np.abs(a[[k - 1, k]]).max() / lim.max_acceleration.min())
+        if not rest <= 1e-9:
+            _add(out, "mode_change", int(traj.segment[k]), t[k], rest, 1e-9,
+                 f"mode {int(traj.mode[k - 1])} -> {int(traj.mode[k])} while moving (|v|/vmax, |a|/amax)")
+        off = float(manifold(int(traj.mode[k - 1]), int(traj.mode[k])).distance(traj.pose[k]))
+        if not off <= tol.position:
+            _add(out, "switch", int(traj.segment[k]), t[k], off, tol.position,
+                 f"switch {int(traj.mode[k - 1])} -> {int(traj.mode[k])} off its transition manifold")
+    # runs of rows in one mode
+    bounds = np.concatenate([[0], change, [len(t)]])
+    for r0, r1 in zip(bounds[:-1], bounds[1:]):
+        mode = Mode(int(traj.mode[r0]))
+        seg = int(traj.segment[r0])
+        verdict = SegmentVerdict(int(mode))
+        verdicts.append(verdict)
+        _check_run(ctx, mode, seg, t[r0:r1], rho[r0:r1], v[r0:r1], a[r0:r1], traj.pose[r0:r1], verdict,
+                   out, certify)
+    # stops
+    model_pose = [ctx.robot.from_full(int(traj.mode[k]), traj.pose[k], tol=np.inf) for k in (0, len(t) - 1)]
+    for which, k, wp, pose in (("start", 0, request.start, model_pose[0]), ("goal", len(t) - 1, request.goal,
+                                                                           model_pose[1])):
+        err = _pose_error(ctx, Mode(int(traj.mode[k])), pose, wp)
+        if err > 1.0:
+            _add(out, which, int(traj.segment[k]), t[k], err, 1.0, f"the {which} row is not at the {which} "
+                 "(distance in tolerances)")
+    at_rest = np.nonzero((np.abs(v).max(axis=1) <= 1e-9 * lim.max_velocity.min())
+                         & (np.abs(a).max(axis=1) <= 1e-9 * lim.max_acceleration.min()))[0]
+    k_from = 0
+    for w, wp in enumerate(request.waypoints):
+        hit = [k for k in at_rest if k >= k_from and
+               _pose_error(ctx, Mode(int(traj.mode[k])),
+                           ctx.robot.from_full(int(traj.mode[k]), traj.pose[k], tol=np.inf), wp) <= 1e3]
+        if not hit:
+            _add(out, "waypoint", None, None, w, len(request.waypoints), f"waypoints[{w}] is never reached at rest")
+            break
+        k_from = hit[0]
+    return Verification(out, verdicts, certify)
+
+
+def _check_run(ctx: Context, mode: Mode, seg: int, t, rho, v, a, pose_full, verdict: SegmentVerdict,
+               out: list[Violation], certify: bool) -> None:
+    """Rows of one mode: pose column against the DK branch; margins between the rows."""
+    robot = ctx.robot
+    poses_col = robot.from_full(mode, pose_full, tol=np.inf)
+    ai = robot.model(mode).spec.angle_index
+    # the first row's pose must be a configuration, then the branch is followed row by row
+    F0 = float(np.abs(robot.constraints(mode, poses_col[0], rho[0])).max())
+    if not F0 <= ctx.tol.closure * 1e3:
+        _add(out, "pose_mismatch", seg, t[0], F0, ctx.tol.closure * 1e3,
+             "the pose of the first row does not close the chain with its rho (|F|)")
+        return
+    followed, problem, k = follow_dk(robot, mode, rho, ctx.sigma, poses_col, poses_col[0])
+    if problem is None:
+        dev = np.abs(pose_difference(ai, followed, poses_col)) / ctx.tol.pose(mode)
+        dmax = dev.max(axis=1)
+        if dmax.max() > 100.0:  # the CSV's decimals: 1e-6 l
+            k = int(np.argmax(dmax))
+            _add(out, "pose_mismatch", seg, t[k], dmax[k], 100.0,
+                 "the pose column is not the DK of rho on the followed branch (in tolerances)")
+            return
+    else:
+        _add(out, problem[0], seg, t[k], k, 0.0, problem[1])  # the pose column jumps branch
+        return
+    sign_f = np.sign(robot.det_a_factors(mode, followed[0], rho[0]))
+    if len(t) == 1:
+        check_kinematics(ctx, mode, followed, rho, t, sign_f, seg, verdict, out)
+        return
+    # dense samples between rows, independent of the rows' spacing
+    h = np.diff(t)
+    per = np.maximum(SAMPLES_PER_PIECE, np.ceil(h / MAX_GAP).astype(int))
+    piece = np.repeat(np.arange(len(h)), per)
+    first = np.cumsum(per) - per
+    frac = (np.arange(int(per.sum())) - np.repeat(first, per)) / np.repeat(per, per)
+    tq = np.concatenate([t[piece] + frac * h[piece], t[-1:]])
+    piece = np.concatenate([piece, [len(h) - 1]])
+    r = _hermite5(t[piece], t[piece + 1], rho[piece], v[piece], a[piece], rho[piece + 1], v[piece + 1],
+                  a[piece + 1], tq)
+    ref = np.column_stack([np.interp(tq, t, followed[:, i]) for i in range(3)])
+    dense, problem, k = follow_dk(robot, mode, r, ctx.sigma, ref, followed[0])
+    if problem:
+        _add(out, problem[0], seg, tq[k], k, 0.0, problem[1] + " between rows")
+        return
+    verdict.samples = len(tq)
+    check_kinematics(ctx, mode, dense, r, tq, sign_f, seg, verdict, out)
+    if certify and not out:
+        from .certify import certify_samples  # noqa: PLC0415
+        cert = certify_samples(robot, mode, ctx.sigma, sign_f, t - t[0], rho, v, a, ctx.limits.max_jerk,
+                               followed, ctx.eps_a[mode], ctx.eps_b[mode])
+        verdict.certificate = cert
+        if not cert.certified:
+            tt = t[0] + (cert.failed_time[0] if cert.failed_time is not None else 0.0)
+            _add(out, "certificate", seg, tt, 0.0, 0.0, f"not certified: {cert.reason}")
