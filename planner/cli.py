@@ -5,9 +5,10 @@
 
 Exit status: 0 every scenario planned and verified; 2 invalid input (usage, unreadable file,
 YAML syntax, schema, value out of its domain), reported before any planning; 3 a valid
-scenario with no motion (a `PlanningError`); 1 an internal error. With several scenarios the
-worst status wins (1 > 2 > 3 > 0: a crash is worse than bad input, which is worse than a
-scenario without a motion). Status lines and errors go to stderr, never data; nothing partial
+scenario with no motion (a `PlanningError`); 1 an internal error; 130 interrupted (^C or
+SIGTERM; with --jobs the workers are stopped too, and no partial or temporary file is left).
+With several scenarios the worst status wins (1 > 2 > 3 > 0: a crash is worse than bad input,
+which is worse than a scenario without a motion). Status lines and errors go to stderr, never data; nothing partial
 is ever written (see `planner.writers`).
 """
 
@@ -28,14 +29,15 @@ from typing import Iterator, Sequence, TextIO
 from planner.errors import PlanningError
 from planner.scenario import Scenario, ScenarioError
 
-__all__ = ["EXIT_INTERNAL", "EXIT_INVALID", "EXIT_NO_MOTION", "EXIT_OK", "Job", "Outcome",
+__all__ = ["EXIT_INTERNAL", "EXIT_INTERRUPTED", "EXIT_INVALID", "EXIT_NO_MOTION", "EXIT_OK", "Job", "Outcome",
            "main", "run_job"]
 
 EXIT_OK = 0
 EXIT_INTERNAL = 1
 EXIT_INVALID = 2
 EXIT_NO_MOTION = 3
-_SEVERITY = {EXIT_OK: 0, EXIT_NO_MOTION: 1, EXIT_INVALID: 2, EXIT_INTERNAL: 3}
+EXIT_INTERRUPTED = 130  # 128 + SIGINT, as shells report ^C
+_SEVERITY = {EXIT_OK: 0, EXIT_NO_MOTION: 1, EXIT_INVALID: 2, EXIT_INTERNAL: 3, EXIT_INTERRUPTED: 4}
 
 PROG = "mmpr-plan"
 
@@ -56,6 +58,7 @@ class Job:
     plot: Path | None = None
     trajectory_yaml: Path | None = None
     verbose: bool = False
+    report: Path | None = None
 
 
 @dataclass
@@ -91,8 +94,18 @@ def run_job(job: Job) -> Outcome:
         robot, request = scenario.to_request()
         result = plan(robot, request)
         traj = result.trajectory(scenario.output.dt)
+        # The same verifier as mmpr-verify, on exactly what is written (rows and between them).
+        from planner.verification import verify_trajectory
+        csv_check = verify_trajectory(robot, result.request, traj)
+        if not csv_check.ok:
+            return Outcome(job.label, EXIT_NO_MOTION, "no motion: the sampled trajectory fails "
+                           "verification: " + "; ".join(csv_check.lines()[:3]))
         t_plan = time.perf_counter() - t0
         files = [(job.csv, csv_bytes(traj))]
+        if job.report is not None:
+            import json
+            files.append((job.report, (json.dumps(result.report(scenario.output.dt), indent=2)
+                                       + "\n").encode()))
         if job.trajectory_yaml is not None:
             files.append((job.trajectory_yaml, trajectory_yaml_bytes(traj)))
         if job.plot is not None:
@@ -119,7 +132,18 @@ def run_job(job: Job) -> Outcome:
     if job.verbose:
         details.append(f"planned and sampled in {t_plan:.2f} s, written in "
                        f"{time.perf_counter() - t0 - t_plan:.2f} s")
-        details.extend(f"wrote {p}" for p in (job.csv, job.trajectory_yaml, job.plot) if p)
+        ver = result.verification
+        details.append(f"verified{' and certified' if ver.certified else ''}: route "
+                       f"{'-'.join(str(m) for m in result.stats.route)}, status {result.status.value}")
+        for s, v in enumerate(ver.segments):
+            cert = v.certificate
+            details.append(
+                f"segment {s} (mode {v.mode}): min s_A det A {v.min_det_a:.6g} "
+                f"(margin {result.request.margins.det_a[v.mode]:.4g}), min |det B| {v.min_det_b:.6g} "
+                f"(margin {result.request.margins.det_b[v.mode]:.4g})"
+                + (f"; certified >= {cert.min_det_a:.6g} and >= {cert.min_det_b:.6g}"
+                   if cert is not None and cert.certified else ""))
+        details.extend(f"wrote {p}" for p in (job.csv, job.trajectory_yaml, job.plot, job.report) if p)
     return Outcome(job.label, EXIT_OK, summary, details)
 
 
@@ -199,6 +223,15 @@ def _jobs(text: str) -> int:
     return value
 
 
+def _version() -> str:
+    """The installed distribution's version (pyproject.toml's)."""
+    from importlib.metadata import PackageNotFoundError, version
+    try:
+        return version("mmpr")
+    except PackageNotFoundError:  # run from a source tree that was never installed
+        return "unknown (not installed)"
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog=PROG,
@@ -216,8 +249,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--trajectory-yaml", metavar="FILE",
                    help="also write a ROS JointTrajectory-shaped YAML (a directory with several "
                         "scenarios)")
+    p.add_argument("--report", metavar="JSON",
+                   help="also write the plan report: segments, mode switches (when the motion "
+                        "stopped and resumed, the switch pose), margins, verification, solver "
+                        "statistics (a directory with several scenarios)")
     p.add_argument("-j", "--jobs", type=_jobs, default=1, metavar="N",
                    help="plan up to N scenarios in parallel processes (default 1)")
+    p.add_argument("--version", action="version", version=f"{PROG} {_version()}")
     g = p.add_mutually_exclusive_group()
     g.add_argument("-q", "--quiet", action="store_true", help="report failures only")
     g.add_argument("-v", "--verbose", action="store_true",
@@ -240,6 +278,10 @@ def _target(option: str, raw: str | None, stem: str, suffix: str, several: bool,
     if _is_dir_target(raw, several):
         if value.exists() and not value.is_dir():
             raise UsageError(f"{option}: {value} is a file, but several scenarios need a directory")
+        if not value.exists() and value.suffix and not raw.endswith(("/", os.sep)):
+            # A new FILE.csv would become a directory of that name: surely not what was meant.
+            raise UsageError(f"{option}: {raw} names a file, but several scenarios need a directory "
+                             f"(write {raw}/ to create a directory of that name)")
         return value / f"{stem}{suffix}"
     parent = value.parent
     if not parent.is_dir():
@@ -252,7 +294,8 @@ def _check_targets(jobs: list[Job], inputs: list[Path]) -> None:
     seen: dict[Path, str] = {}
     input_files = {p.resolve() for p in inputs if p.is_file()}
     for job in jobs:
-        for kind, path in (("csv", job.csv), ("plot", job.plot), ("trajectory yaml", job.trajectory_yaml)):
+        for kind, path in (("csv", job.csv), ("plot", job.plot), ("trajectory yaml", job.trajectory_yaml),
+                           ("report", job.report)):
             if path is None:
                 continue
             key = path.resolve()
@@ -263,7 +306,20 @@ def _check_targets(jobs: list[Job], inputs: list[Path]) -> None:
                 raise UsageError(f"the {kind} output {path} is an input scenario file")
             if path.is_dir():
                 raise UsageError(f"the {kind} output {path} is a directory")
+            if path.exists() and not _replaceable(path):
+                raise UsageError(f"the {kind} output {path} is read-only; make it writable or "
+                                 f"choose another output")
             seen[key] = job.label
+
+
+def _replaceable(path: Path) -> bool:
+    """Whether an existing output may be replaced: we may write it, and its permission bits
+    allow writing to someone (the rename would replace a read-only file, even as root)."""
+    try:
+        mode = path.stat().st_mode
+    except OSError:
+        return False
+    return os.access(path, os.W_OK) and bool(mode & 0o222)
 
 
 def _make_dirs(option: str, raw: str | None, several: bool) -> None:
@@ -277,7 +333,7 @@ def _make_dirs(option: str, raw: str | None, several: bool) -> None:
 
 
 def _check_writable(jobs: list[Job]) -> None:
-    dirs = {p.parent for job in jobs for p in (job.csv, job.plot, job.trajectory_yaml) if p}
+    dirs = {p.parent for job in jobs for p in (job.csv, job.plot, job.trajectory_yaml, job.report) if p}
     for d in sorted(dirs):
         if not os.access(d if str(d) else ".", os.W_OK | os.X_OK):
             raise UsageError(f"cannot write to directory {d}")
@@ -300,7 +356,48 @@ def _pool(workers: int) -> ProcessPoolExecutor:
     ctx = mp.get_context(method)
     if method == "forkserver":
         ctx.set_forkserver_preload(["planner.cli", "planner.writers"])
-    return ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
+    return ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_worker_init)
+
+
+def _worker_init() -> None:
+    """Workers leave ^C to the parent (a terminal sends it to the whole process group), which
+    stops them with SIGTERM (`_worker_sigterm`)."""
+    import signal
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, _worker_sigterm)
+
+
+def _worker_sigterm(signum, frame) -> None:  # pragma: no cover - runs in a worker process
+    """Stop now. While files are being written, unwind like ^C so the temporaries are removed
+    (then exit); elsewhere no temporary exists, so exit at once: unwinding through IPOPT would
+    let CasADi report it as a solver failure and the planner try the next route."""
+    from planner import writers
+    if writers.writing():
+        raise KeyboardInterrupt
+    os._exit(EXIT_INTERRUPTED)
+
+
+def _run_in_worker(job: Job) -> Outcome:
+    """`run_job` in a pool worker; stopped while writing, it removes its temporaries and exits."""
+    try:
+        return run_job(job)
+    except KeyboardInterrupt:
+        os._exit(EXIT_INTERRUPTED)
+
+
+def _stop_workers(pool: ProcessPoolExecutor, timeout: float = 10.0) -> None:
+    """Cancel what has not started, SIGTERM the workers and wait until they have cleaned up."""
+    # ProcessPoolExecutor has no public way to stop running work before Python 3.14;
+    # shutdown() forgets the processes, so they are taken first.
+    procs = list((getattr(pool, "_processes", None) or {}).values())
+    pool.shutdown(wait=False, cancel_futures=True)
+    for proc in procs:
+        with suppress(Exception):
+            proc.terminate()
+    deadline = time.monotonic() + timeout
+    for proc in procs:
+        with suppress(Exception):
+            proc.join(max(0.0, deadline - time.monotonic()))
 
 
 def _on_sigterm(signum, frame) -> None:  # pragma: no cover - exercised by a signal
@@ -336,7 +433,11 @@ def main(argv: Sequence[str] | None = None) -> int:
 
     _setup_logging(args.verbose)
     with _terminate_as_interrupt():
-        return _run(args, parser)
+        try:
+            return _run(args, parser)
+        except KeyboardInterrupt:  # while reading scenarios: nothing written yet
+            sys.stderr.write(f"{PROG}: interrupted\n")
+            return EXIT_INTERRUPTED
 
 
 def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
@@ -361,7 +462,7 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     jobs: list[Job] = []
     try:
         for option, value in (("-o", args.output), ("--plot", args.plot),
-                              ("--trajectory-yaml", args.trajectory_yaml)):
+                              ("--trajectory-yaml", args.trajectory_yaml), ("--report", args.report)):
             if several and value is not None and Path(value).exists() and not Path(value).is_dir():
                 raise UsageError(f"{option}: {value} is a file, but several scenarios need a directory")
         for path, scenario in loaded:
@@ -372,11 +473,12 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
                 plot=_target("--plot", args.plot, stem, ".png", several, None),
                 trajectory_yaml=_target("--trajectory-yaml", args.trajectory_yaml, stem, ".yaml",
                                         several, None),
-                verbose=args.verbose))
+                verbose=args.verbose,
+                report=_target("--report", args.report, stem, ".json", several, None)))
         _check_targets(jobs, paths)
         if jobs:
             for option, value in (("-o", args.output), ("--plot", args.plot),
-                                  ("--trajectory-yaml", args.trajectory_yaml)):
+                                  ("--trajectory-yaml", args.trajectory_yaml), ("--report", args.report)):
                 _make_dirs(option, value, several)
             _check_writable(jobs)
     except UsageError as exc:
@@ -390,15 +492,19 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     try:
         if args.jobs > 1 and len(jobs) > 1:
             with _pool(min(args.jobs, len(jobs))) as pool:
-                futures = {pool.submit(run_job, job): job for job in jobs}
-                for fut in as_completed(futures):
-                    try:
-                        outcome = fut.result()
-                    except Exception as exc:  # a worker died
-                        outcome = Outcome(futures[fut].label, EXIT_INTERNAL,
-                                          f"internal error: worker failed: {type(exc).__name__}: {exc}")
-                    statuses.append(outcome.status)
-                    reporter.report(outcome)
+                try:
+                    futures = {pool.submit(_run_in_worker, job): job for job in jobs}
+                    for fut in as_completed(futures):
+                        try:
+                            outcome = fut.result()
+                        except Exception as exc:  # a worker died
+                            outcome = Outcome(futures[fut].label, EXIT_INTERNAL,
+                                              f"internal error: worker failed: {type(exc).__name__}: {exc}")
+                        statuses.append(outcome.status)
+                        reporter.report(outcome)
+                except KeyboardInterrupt:
+                    _stop_workers(pool)  # before the pool's exit, which would wait for every job
+                    raise
         else:
             for job in jobs:
                 outcome = run_job(job)
@@ -407,7 +513,7 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     except KeyboardInterrupt:
         reporter.finish()
         stderr.write(f"{PROG}: interrupted\n")
-        return 130
+        return EXIT_INTERRUPTED
     reporter.finish()
     return worst(statuses)
 
