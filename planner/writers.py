@@ -250,12 +250,25 @@ def _new_file_mode(path: Path) -> int:
     return 0o666 & ~mask
 
 
+_writing = 0
+"""How many atomic_write_many calls are under way in this process (see `writing`)."""
+
+
+def writing() -> bool:
+    """Whether atomic_write_many is staging or renaming files in this process: a signal handler
+    that stops the process must then unwind (so temporaries are removed), elsewhere no
+    temporary file exists and it may exit at once."""
+    return _writing > 0
+
+
 def atomic_write_many(items: Sequence[tuple[str | Path, bytes]]) -> list[Path]:
     """Write several files all-or-nothing (as far as a file system allows): each goes to a
     temporary file in its target directory; only when all are written and synced are they
     renamed over their targets. On any failure the temporary files are removed and no target
     is touched."""
+    global _writing
     staged: list[tuple[str, Path]] = []
+    _writing += 1
     try:
         for target, data in items:
             target = Path(target)
@@ -274,6 +287,8 @@ def atomic_write_many(items: Sequence[tuple[str | Path, bytes]]) -> list[Path]:
             with suppress(OSError):
                 os.unlink(tmp)
         raise
+    finally:
+        _writing -= 1
     return [target for _, target in staged]
 
 
