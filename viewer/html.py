@@ -37,6 +37,8 @@ _PLATFORM = 8
 _OUTLINE = 9
 _CURSOR_A = 14
 _CURSOR_B = 15
+SCENE_DOMAIN = ((0.13, 0.6), (0.12, 1.0))
+"""Where the 3D scene sits in the figure (fractions of width, height); the legend is left of it."""
 ZOOM = 1.45
 """Scale of the 3D box in the scene (plotly fits an aspect ratio of 1 to the domain)."""
 MOVING = (_SLIDERS, *_LEGS, _PLATFORM, _OUTLINE, _CURSOR_A, _CURSOR_B)
@@ -169,7 +171,7 @@ def build_figure(scene: Scene, margins: Margins | None = None, title: str | None
                             flatshading=True, name="platform C1 C2 C3", showlegend=True,
                             lighting=dict(ambient=1.0, diffuse=0.0, specular=0.0, fresnel=0.0,
                                           roughness=1.0), hoverinfo="name"), row=1, col=1)
-    fig.add_trace(go.Scatter3d(**mov[5], mode="lines", line=dict(color="#5a005a", width=3),
+    fig.add_trace(go.Scatter3d(**mov[5], mode="lines", line=dict(color="#5a005a", width=1),
                                showlegend=False, hoverinfo="skip"), row=1, col=1)
     ax, ay = _margin_steps(runs, margins.det_a)
     bx, by = _margin_steps(runs, margins.det_b)
@@ -202,10 +204,10 @@ def build_figure(scene: Scene, margins: Margins | None = None, title: str | None
     fig.update_scenes(
         xaxis=dict(range=box[0].tolist(), title="x"), yaxis=dict(range=box[1].tolist(), title="y (actuators)"),
         zaxis=dict(range=box[2].tolist(), title="z"), aspectmode="manual",
-        domain=dict(x=[0.13, 0.6], y=[0.12, 1.0]),
+        domain=dict(x=list(SCENE_DOMAIN[0]), y=list(SCENE_DOMAIN[1])),
         aspectratio=dict(x=ratio[0], y=ratio[1], z=ratio[2]),
         camera=dict(projection=dict(type="orthographic"), up=dict(x=0, y=1, z=0),
-                    eye=dict(x=0.95, y=0.4, z=1.25), center=dict(x=0, y=0, z=0)))
+                    eye=dict(x=0.95, y=0.85, z=1.25), center=dict(x=0, y=0, z=0)))
     frame_ms = 1000.0 * float(np.median(np.diff(scene.t[rows]))) if len(rows) > 1 else 100.0
     kinds = (go.Scatter3d,) * 4 + (go.Mesh3d, go.Scatter3d, go.Scatter, go.Scatter)
     frames = [go.Frame(name=str(k), traces=list(MOVING), data=[

@@ -61,7 +61,7 @@ class Scene:
             off = np.abs(traj.pose[rows][:, locked]).max(axis=1)
             if off.max() > LEG_TOL * robot.geometry.l:
                 row = int(np.flatnonzero(rows)[np.argmax(off)])
-                raise ValueError(f"trajectory: row {row} (t = {traj.t[row]!r}) is in mode {int(m)} "
+                raise ValueError(f"trajectory: row {row} (t = {float(traj.t[row])!r}) is in mode {int(m)} "
                                  f"but its {'/'.join(s.locked)} is {off.max():.3g}, not 0")
             pose = traj.pose[rows][:, list(s.index)]
             B[rows], C[rows] = robot.points(int(m), pose, traj.rho[rows])
@@ -69,7 +69,7 @@ class Scene:
         err = np.abs(np.linalg.norm(B - C, axis=-1) - l).max(axis=1)
         if err.max() > LEG_TOL * l:
             row = int(np.argmax(err))
-            raise ValueError(f"trajectory: at row {row} (t = {traj.t[row]!r}) a leg is "
+            raise ValueError(f"trajectory: at row {row} (t = {float(traj.t[row])!r}) a leg is "
                              f"{err[row]:.3g} off the length l = {l:g} of {robot!r}: the CSV was "
                              f"planned for another robot (give its scenario with --scenario)")
         base = robot.geometry.base_points()
