@@ -59,13 +59,15 @@ def enclose_pose(robot, mode: int | Mode, rho_lo, rho_hi, x_guess, radius,
     rho_lo = np.asarray(rho_lo, dtype=float)
     rho_hi = np.asarray(rho_hi, dtype=float)
     xc = np.asarray(x_guess, dtype=float)
-    n = xc.shape[0]
+    n = rho_lo.shape[0] if rho_lo.ndim == 2 else -1
     for name, arr in (("rho_lo", rho_lo), ("rho_hi", rho_hi), ("x_guess", xc)):
         if arr.shape != (n, 3):
             raise ValueError(f"{name}: expected shape ({n}, 3), got {arr.shape}")
     radius = np.broadcast_to(np.asarray(radius, dtype=float), (n, 3))
-    if np.any(~(radius > 0)) or np.any(rho_lo > rho_hi):
-        raise ValueError("radius: must be positive; rho_lo <= rho_hi")
+    if np.any(~(radius > 0)):
+        raise ValueError("radius: must be positive (and finite)")
+    if np.any(~(rho_lo <= rho_hi)):
+        raise ValueError("rho_lo: must be <= rho_hi (and finite)")
     model = robot.model(mode)
     F_iv = iv.model_interval(model, "F")
     jac_iv = iv.model_interval(model, "jacobians")
