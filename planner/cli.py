@@ -59,6 +59,7 @@ class Job:
     trajectory_yaml: Path | None = None
     verbose: bool = False
     report: Path | None = None
+    view: Path | None = None
 
 
 @dataclass
@@ -111,6 +112,11 @@ def run_job(job: Job) -> Outcome:
         if job.plot is not None:
             files.append((job.plot, plot_png_bytes(traj, request.limits, request.margins,
                                                    title=scenario.display_name)))
+        if job.view is not None:
+            from viewer.html import playback_html_bytes
+            from viewer.scene import Scene
+            files.append((job.view, playback_html_bytes(Scene.from_trajectory(traj, robot),
+                                                         request.margins, scenario.display_name)))
         atomic_write_many(files)
     except PlanningError as exc:
         return Outcome(job.label, EXIT_NO_MOTION, f"no motion: {_planning_message(exc)}")
@@ -143,7 +149,8 @@ def run_job(job: Job) -> Outcome:
                 f"(margin {result.request.margins.det_b[v.mode]:.4g})"
                 + (f"; certified >= {cert.min_det_a:.6g} and >= {cert.min_det_b:.6g}"
                    if cert is not None and cert.certified else ""))
-        details.extend(f"wrote {p}" for p in (job.csv, job.trajectory_yaml, job.plot, job.report) if p)
+        details.extend(f"wrote {p}" for p in (job.csv, job.trajectory_yaml, job.plot, job.report,
+                                              job.view) if p)
     return Outcome(job.label, EXIT_OK, summary, details)
 
 
@@ -253,6 +260,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="also write the plan report: segments, mode switches (when the motion "
                         "stopped and resumed, the switch pose), margins, verification, solver "
                         "statistics (a directory with several scenarios)")
+    p.add_argument("--view", metavar="HTML",
+                   help="also write the 3D playback page of mmpr-view (a directory with several "
+                        "scenarios)")
     p.add_argument("-j", "--jobs", type=_jobs, default=1, metavar="N",
                    help="plan up to N scenarios in parallel processes (default 1)")
     p.add_argument("--version", action="version", version=f"{PROG} {_version()}")
@@ -295,7 +305,7 @@ def _check_targets(jobs: list[Job], inputs: list[Path]) -> None:
     input_files = {p.resolve() for p in inputs if p.is_file()}
     for job in jobs:
         for kind, path in (("csv", job.csv), ("plot", job.plot), ("trajectory yaml", job.trajectory_yaml),
-                           ("report", job.report)):
+                           ("report", job.report), ("view", job.view)):
             if path is None:
                 continue
             key = path.resolve()
@@ -333,7 +343,8 @@ def _make_dirs(option: str, raw: str | None, several: bool) -> None:
 
 
 def _check_writable(jobs: list[Job]) -> None:
-    dirs = {p.parent for job in jobs for p in (job.csv, job.plot, job.trajectory_yaml, job.report) if p}
+    dirs = {p.parent for job in jobs for p in (job.csv, job.plot, job.trajectory_yaml, job.report,
+                                               job.view) if p}
     for d in sorted(dirs):
         if not os.access(d if str(d) else ".", os.W_OK | os.X_OK):
             raise UsageError(f"cannot write to directory {d}")
@@ -462,7 +473,8 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     jobs: list[Job] = []
     try:
         for option, value in (("-o", args.output), ("--plot", args.plot),
-                              ("--trajectory-yaml", args.trajectory_yaml), ("--report", args.report)):
+                              ("--trajectory-yaml", args.trajectory_yaml), ("--report", args.report),
+                              ("--view", args.view)):
             if several and value is not None and Path(value).exists() and not Path(value).is_dir():
                 raise UsageError(f"{option}: {value} is a file, but several scenarios need a directory")
         for path, scenario in loaded:
@@ -474,11 +486,13 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
                 trajectory_yaml=_target("--trajectory-yaml", args.trajectory_yaml, stem, ".yaml",
                                         several, None),
                 verbose=args.verbose,
-                report=_target("--report", args.report, stem, ".json", several, None)))
+                report=_target("--report", args.report, stem, ".json", several, None),
+                view=_target("--view", args.view, stem, ".html", several, None)))
         _check_targets(jobs, paths)
         if jobs:
             for option, value in (("-o", args.output), ("--plot", args.plot),
-                                  ("--trajectory-yaml", args.trajectory_yaml), ("--report", args.report)):
+                                  ("--trajectory-yaml", args.trajectory_yaml), ("--report", args.report),
+                                  ("--view", args.view)):
                 _make_dirs(option, value, several)
             _check_writable(jobs)
     except UsageError as exc:
