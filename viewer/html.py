@@ -39,6 +39,8 @@ _CURSOR_A = 14
 _CURSOR_B = 15
 SCENE_DOMAIN = ((0.13, 0.6), (0.12, 1.0))
 """Where the 3D scene sits in the figure (fractions of width, height); the legend is left of it."""
+STATIC_POINTS = 1500
+"""Most points of the static curves (path of P, |det A|, |det B|): they only keep the file small."""
 ZOOM = 1.45
 """Scale of the 3D box in the scene (plotly fits an aspect ratio of 1 to the domain)."""
 MOVING = (_SLIDERS, *_LEGS, _PLATFORM, _OUTLINE, _CURSOR_A, _CURSOR_B)
@@ -122,6 +124,12 @@ def _margin_steps(runs, table: dict) -> tuple[list, list]:
     return x, y
 
 
+def _thin(n: int, max_points: int = STATIC_POINTS) -> np.ndarray:
+    """Row indices (first and last included) of the static curves: every k-th row."""
+    step = max(1, int(np.ceil(n / max_points)))
+    return np.unique(np.append(np.arange(0, n, step), n - 1))
+
+
 def _det_axis(values: np.ndarray, margin_values: list[float]) -> tuple[str, tuple[float, float]]:
     """Axis type and the cursor's y extent for |det| values and their margins."""
     pos = np.concatenate([np.abs(values), np.asarray(margin_values, float)])
@@ -151,7 +159,8 @@ def build_figure(scene: Scene, margins: Margins | None = None, title: str | None
         fig.add_trace(go.Scatter3d(x=[scene.guide_x[i]] * 2, y=[y0, y1], z=[scene.guide_z[i]] * 2,
                                    mode="lines", line=dict(color=GUIDE_COLORS[i], width=7),
                                    name=f"guide {i + 1}", hoverinfo="name"), row=1, col=1)
-    P = scene.C[:, 1]
+    thin = _thin(len(scene))
+    P = scene.C[thin, 1]
     fig.add_trace(go.Scatter3d(x=P[:, 0], y=P[:, 1], z=P[:, 2], mode="lines",
                                line=dict(color="#888888", width=2), name="path of P",
                                hoverinfo="skip"), row=1, col=1)
@@ -176,7 +185,8 @@ def build_figure(scene: Scene, margins: Margins | None = None, title: str | None
     ax, ay = _margin_steps(runs, margins.det_a)
     bx, by = _margin_steps(runs, margins.det_b)
     for r, values, mx, my, name in ((1, scene.det_a, ax, ay, "A"), (2, scene.det_b, bx, by, "B")):
-        fig.add_trace(go.Scatter(x=scene.t, y=np.abs(values), mode="lines", line=dict(color="black", width=1.5),
+        fig.add_trace(go.Scatter(x=scene.t[thin], y=np.abs(values[thin]), mode="lines",
+                                 line=dict(color="black", width=1.5),
                                  name=f"|det {name}|"), row=r, col=2)
         fig.add_trace(go.Scatter(x=mx, y=my, mode="lines", line=dict(color="red", dash="dash", width=1.2),
                                  name=f"det {name} margin"), row=r, col=2)
