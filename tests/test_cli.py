@@ -10,7 +10,7 @@ import planner
 from planner import cli
 from planner.errors import NoRouteError, PlanningError, SingularPoseError
 from planner.writers import csv_bytes, read_csv
-from test_cli_helpers import VALID_YAML, fake_planner, synthetic_trajectory
+from test_cli_helpers import SYNTHETIC_DWELL, VALID_YAML, fake_planner, synthetic_trajectory
 
 HEADER = "t,segment,mode,rho1,rho2,rho3,v1,v2,v3,a1,a2,a3,j1,j2,j3,x,y,z,alpha,det_a,det_b"
 
@@ -89,7 +89,7 @@ def test_same_scenario_twice_gives_identical_files(work, fake):
 def test_existing_output_is_overwritten_on_success(work, fake):
     (work / "s.csv").write_text("old")
     assert cli.main(["s.yaml"]) == 0
-    assert read_csv(work / "s.csv").duration == pytest.approx(2.0)
+    assert read_csv(work / "s.csv").duration == pytest.approx(2.0 + SYNTHETIC_DWELL)
 
 
 @pytest.mark.parametrize("error", [NoRouteError("goal is in another aspect"),

@@ -238,6 +238,9 @@ USAGE = [
     (["s.yaml", "sub/s.yaml"], "would both write"),
     (["s.yaml", "-o", "s.yaml"], "is an input scenario file"),
     (["s.yaml", "--plot", "x.csv", "-o", "x.csv"], "would both write"),
+    (["s.yaml", "t.yaml", "-o", "new.csv"], "-o: new.csv names a file, but several scenarios need a directory"),
+    (["s.yaml", "t.yaml", "--plot", "plots.png"], "--plot: plots.png names a file"),
+    (["s.yaml", "t.yaml", "--trajectory-yaml", "sub/t.yaml.d"], "--trajectory-yaml: sub/t.yaml.d names a file"),
 ]
 
 
@@ -255,6 +258,48 @@ def test_usage_errors_exit_2(tmp_path, monkeypatch, capsys, no_planning, argv, m
     err = capsys.readouterr().err
     assert message in err and "Traceback" not in err and "usage:" in err
     assert {p: p.read_bytes() for p in tmp_path.rglob("*") if p.is_file()} == before
+    assert sorted(p.name for p in tmp_path.rglob("*") if p.is_dir()) == ["sub"]  # no directory made
+
+
+def test_trailing_slash_makes_a_directory_even_with_a_suffix(tmp_path, monkeypatch, fake_plan):
+    monkeypatch.chdir(tmp_path)
+    from test_cli_helpers import VALID_YAML  # the stand-in planner's motion fits this request
+    for name in ("s.yaml", "t.yaml"):
+        (tmp_path / name).write_text(VALID_YAML)
+    assert cli.main(["s.yaml", "t.yaml", "-o", "run.v2/", "-q"]) == 0
+    assert sorted(p.name for p in (tmp_path / "run.v2").iterdir()) == ["s.csv", "t.csv"]
+
+
+@pytest.fixture
+def fake_plan(monkeypatch):
+    from test_cli_helpers import fake_planner
+    monkeypatch.setattr(planner, "plan", fake_planner(), raising=False)
+
+
+@pytest.mark.parametrize("option, name", [("-o", "o.csv"), ("--plot", "p.png"), ("--trajectory-yaml", "t.yaml")])
+def test_read_only_output_is_refused_before_planning(tmp_path, monkeypatch, capsys, no_planning, option, name):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "s.yaml").write_text(yaml.safe_dump(BASE))
+    target = tmp_path / name
+    target.write_text("keep")
+    os.chmod(target, 0o444)
+    try:
+        assert cli.main(["s.yaml", option, name]) == 2
+        err = capsys.readouterr().err
+        assert f"{name} is read-only" in err and "Traceback" not in err
+        assert target.read_text() == "keep"
+        assert sorted(p.name for p in tmp_path.iterdir()) == sorted(["s.yaml", name])
+    finally:
+        os.chmod(target, 0o644)
+
+
+def test_version_is_the_installed_distributions(capsys):
+    import tomllib
+    from importlib.metadata import version
+    assert cli.main(["--version"]) == 0
+    out = capsys.readouterr().out.strip()
+    project = tomllib.loads((Path(__file__).resolve().parents[1] / "pyproject.toml").read_text())["project"]
+    assert out == f"mmpr-plan {version('mmpr')}" and version("mmpr") == project["version"]
 
 
 # -- generated cases -------------------------------------------------------------------------------

@@ -30,58 +30,94 @@ goal:  {mode: 1, pose: {x: 0.1, y: 0.1, z: 0.05}}
 """
 
 
-def _smoothstep(s: np.ndarray) -> np.ndarray:
-    """Septic rest-to-rest blend 0 -> 1 with zero 1st to 3rd derivatives at both ends."""
-    s = np.clip(s, 0.0, 1.0)
-    return s**4 * (35 - 84 * s + 70 * s**2 - 20 * s**3)
+def _blend(tau: np.ndarray) -> tuple[np.ndarray, ...]:
+    """Septic rest-to-rest blend s(tau) 0 -> 1 and its 1st to 3rd derivatives (zero at both
+    ends up to the 3rd)."""
+    tau = np.clip(tau, 0.0, 1.0)
+    s = tau**4 * (35 - 84 * tau + 70 * tau**2 - 20 * tau**3)
+    d1 = 140 * tau**3 * (1 - tau) ** 3
+    d2 = 420 * tau**2 * (1 - tau) ** 2 * (1 - 2 * tau)
+    d3 = 840 * tau * (1 - tau) * (5 * tau**2 - 5 * tau + 1)
+    return s, d1, d2, d3
+
+
+SYNTHETIC_DWELL = 0.5
+"""Rest at the switch of `synthetic_trajectory`, s (the scenarios' default dwell)."""
 
 
 def synthetic_trajectory(robot: Robot | None = None, dt: float = 0.01, *, switch: bool = True,
-                         wm=(1, 1, 1)) -> Trajectory:
-    """Mode 2 from (0.1, 0, 0.2) to home, then (if `switch`) mode 1 from home to
-    (0.1, 0.1, 0.05); each leg 1 s, rest-to-rest. rho from IK, derivatives by finite
-    differences of the analytic pose path; shapes as `Trajectory` documents."""
+                         wm=(1, 1, 1), dwell: float = SYNTHETIC_DWELL) -> Trajectory:
+    """A valid motion of VALID_YAML's request built by hand: mode 2 from (0.1, 0, 0.2) to the
+    home pose, `dwell` s at rest there, then (if `switch`) mode 1 from home to (0.1, 0.1, 0.05);
+    each leg 1 s. The actuators follow a septic blend between the legs' IK (rho, v, a, j
+    exact), the pose is the DK solution followed from the start; shapes as `Trajectory`."""
     robot = robot or Robot()
     legs = [(Mode.PLANAR_XY, np.array([0.1, 0.0, 0.2]), np.zeros(3))]
     if switch:
         legs.append((Mode.TRANSLATION, np.zeros(3), np.array([0.1, 0.1, 0.05])))
     cols: dict[str, list] = {k: [] for k in ("t", "segment", "mode", "rho", "v", "a", "j",
                                              "pose", "det_a", "det_b")}
+    n = int(round(1.0 / dt))
+    n_dwell = int(round(dwell / dt)) if switch else 0
+    t0 = 0.0
     for s, (mode, p0, p1) in enumerate(legs):
-        n = int(round(1.0 / dt))
-        tau = np.arange(n + (1 if s == len(legs) - 1 else 0)) * dt
-        h = 1e-4
-
-        def rho_at(tt: np.ndarray) -> np.ndarray:
-            return robot.ik(mode, p0 + np.outer(_smoothstep(tt), p1 - p0), wm)
-
-        r = rho_at(tau)
-        r_p, r_m = rho_at(tau + h), rho_at(tau - h)
-        r_pp, r_mm = rho_at(tau + 2 * h), rho_at(tau - 2 * h)
-        pose = p0 + np.outer(_smoothstep(tau), p1 - p0)
-        cols["t"].append(s * 1.0 + tau)
-        cols["segment"].append(np.full(len(tau), s))
-        cols["mode"].append(np.full(len(tau), int(mode)))
-        cols["rho"].append(r)
-        cols["v"].append((r_p - r_m) / (2 * h))
-        cols["a"].append((r_p - 2 * r + r_m) / h**2)
-        cols["j"].append((r_pp - 2 * r_p + 2 * r_m - r_mm) / (2 * h**3))
-        cols["pose"].append(Robot.to_full(mode, pose))
-        cols["det_a"].append(robot.det_a(mode, pose, r))
-        cols["det_b"].append(robot.det_b(mode, pose, r))
+        last = s == len(legs) - 1
+        k = np.arange(n + 1 + (0 if last else n_dwell))  # the end, then the dwell, at rest
+        tau = np.minimum(k * dt, 1.0)
+        b, d1, d2, d3 = _blend(tau)
+        r0, r1 = robot.ik(mode, p0, wm), robot.ik(mode, p1, wm)
+        rho = r0 + np.outer(b, r1 - r0)
+        ref = p0 + np.outer(b, p1 - p0)
+        cands = robot.dk(mode, rho)                           # (m, 4, 3), NaN rows if fewer
+        dist = np.nan_to_num(np.abs(cands - ref[:, None, :]).max(axis=-1), nan=np.inf)
+        pose = cands[np.arange(len(k)), np.argmin(dist, axis=1)]
+        if last:
+            sel = slice(None)
+        else:
+            sel = slice(0, len(k) - 1) if n_dwell else slice(0, n)
+        cols["t"].append(t0 + k[sel] * dt)
+        cols["segment"].append(np.full(len(k[sel]), s))
+        cols["mode"].append(np.full(len(k[sel]), int(mode)))
+        cols["rho"].append(rho[sel])
+        cols["v"].append(np.outer(d1, r1 - r0)[sel])
+        cols["a"].append(np.outer(d2, r1 - r0)[sel])
+        cols["j"].append(np.outer(d3, r1 - r0)[sel])
+        cols["pose"].append(Robot.to_full(mode, pose[sel]))
+        cols["det_a"].append(robot.det_a(mode, pose[sel], rho[sel]))
+        cols["det_b"].append(robot.det_b(mode, pose[sel], rho[sel]))
+        t0 += 1.0 + (n_dwell * dt if not last else 0.0)
     return Trajectory(**{k: np.concatenate(v) for k, v in cols.items()})
 
 
 @dataclass
 class FakePlan:
-    """What `plan` returns, reduced to what the CLI uses."""
+    """What `plan` returns, reduced to what the CLI uses: the request, the trajectory, its
+    verification (by the real verifier), the route and the status."""
 
     traj: Trajectory
     calls: list
+    robot: Robot | None = None
+    request: PlanRequest | None = None
 
     def trajectory(self, dt: float) -> Trajectory:
         self.calls.append(("trajectory", dt))
         return self.traj
+
+    @property
+    def verification(self):
+        from planner.verification import verify_trajectory
+        return verify_trajectory(self.robot, self.request, self.traj)
+
+    @property
+    def stats(self):
+        from types import SimpleNamespace
+        modes = [int(m) for k, m in enumerate(self.traj.mode) if k == 0 or m != self.traj.mode[k - 1]]
+        return SimpleNamespace(route=modes)
+
+    @property
+    def status(self):
+        from planner import PlanStatus
+        return PlanStatus.SOLVED
 
 
 def fake_planner(traj: Trajectory | None = None, error: Exception | None = None,
@@ -94,7 +130,7 @@ def fake_planner(traj: Trajectory | None = None, error: Exception | None = None,
         calls.append(("plan", robot, request))
         if error is not None:
             raise error
-        return FakePlan(traj, calls)
+        return FakePlan(traj, calls, robot, request)
 
     plan.calls = calls  # type: ignore[attr-defined]
     return plan
