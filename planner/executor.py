@@ -37,7 +37,11 @@ class Done:
 
 
 class Preload(WorkerPlugin):
-    """Dask worker plugin: import `modules` when a worker starts."""
+    """Dask worker plugin, run when a worker starts: import `modules`, and ignore SIGINT.
+
+    A terminal sends ^C to the whole process group; a worker would die of it with a
+    traceback (and its task be rescheduled). The client process handles ^C instead and shuts
+    the cluster down."""
 
     name = "mmpr-preload"
 
@@ -45,6 +49,11 @@ class Preload(WorkerPlugin):
         self.modules = tuple(modules)
 
     def setup(self, worker) -> None:  # called by distributed on each (re)started worker
+        import signal
+        import threading
+
+        if threading.current_thread() is threading.main_thread():
+            signal.signal(signal.SIGINT, signal.SIG_IGN)
         for m in self.modules:
             importlib.import_module(m)
 
@@ -72,8 +81,30 @@ class Executor:
         self.cluster = None
 
     def __enter__(self) -> "Executor":
+        try:
+            self._start()
+        except OSError as exc:  # unreachable scheduler: distributed raises OSError/TimeoutError
+            self.close()
+            where = f"--scheduler {self.scheduler}" if self.scheduler else "local cluster"
+            raise OSError(f"{where}: cannot connect ({exc})") from None
+        except BaseException:
+            self.close()
+            raise
+        return self
+
+    def _start(self) -> None:
+        import signal
+        import threading
+
         from distributed import Client, LocalCluster
 
+        # SIGINT is ignored while the local cluster starts: the worker processes inherit
+        # SIG_IGN (a blocked mask is not inherited by multiprocessing's spawn), so a ^C to the
+        # process group cannot kill one while it imports; `Preload` keeps them ignoring it.
+        # The price: a ^C in the second or two of the start is lost.
+        block = self.scheduler is None and threading.current_thread() is threading.main_thread()
+        if block:
+            old = signal.signal(signal.SIGINT, signal.SIG_IGN)
         try:
             if self.scheduler is None:
                 self.cluster = LocalCluster(
@@ -84,14 +115,9 @@ class Executor:
                 self.client = Client(self.scheduler, timeout="10s")
             if self.preload:
                 self.client.register_plugin(Preload(self.preload))
-        except OSError as exc:  # unreachable scheduler: distributed raises OSError/TimeoutError
-            self.close()
-            where = f"--scheduler {self.scheduler}" if self.scheduler else "local cluster"
-            raise OSError(f"{where}: cannot connect ({exc})") from None
-        except BaseException:
-            self.close()
-            raise
-        return self
+        finally:
+            if block:
+                signal.signal(signal.SIGINT, old)
 
     def __exit__(self, *exc) -> None:
         self.close()

@@ -14,7 +14,8 @@ from analysis.atlas import COLUMNS, COMPARED, AtlasSpec, PartsDir, ResumeError, 
 from analysis.cli import main as analyze
 from analysis.query import aspect_of
 from kinematics import Mode, Robot
-from planner import Margins, Waypoint, plan
+from planner import Margins, Waypoint, plan, verify_motion
+from planner.verification import verify_trajectory
 from planner.executor import Executor
 
 ROBOT = Robot()
@@ -129,14 +130,18 @@ def test_reached_cells_pass_the_verifier(reference):
     order = ok[np.argsort(t["duration"][ok])]
     for n in (order[0], order[len(order) // 2], order[-1]):
         goal = SPEC.goals([n])[0]
-        result = plan(ROBOT, SPEC.request(goal))
+        request = SPEC.request(goal)
+        result = plan(ROBOT, request)
         assert result.duration == t["duration"][n]
-        traj = result.trajectory(1e-3)  # the verified Ruckig profile
+        assert verify_motion(ROBOT, request, result.motion).ok
+        traj = result.trajectory(1e-3)
+        assert verify_trajectory(ROBOT, request, traj).ok  # the 1 ms samples, on their own
         pose = ROBOT.from_full(MODE, traj.pose)
         assert np.abs(ROBOT.constraints(MODE, pose, traj.rho)).max() < 1e-8 * l ** 2
         assert np.abs(pose[-1] - goal).max() < 1e-6 * l
+        # the table's margin is the verifier's (its own dense samples): close to the 1 ms ones
         ratio = np.abs(traj.det_a).min() / margins.det_a[MODE]
-        assert ratio >= 1.0 and np.isclose(ratio, t["margin_a"][n], rtol=1e-12)
+        assert ratio >= 1.0 and np.isclose(ratio, t["margin_a"][n], rtol=1e-2)
 
 
 def test_cli_writes_table_and_map(tmp_path, capsys):
