@@ -13,6 +13,7 @@ from .errors import SolverError
 from .guess import straight_line
 from .nlp import ChainProblem
 from .problem import Limits
+from .stages import build_stages
 
 
 @dataclass(frozen=True)
@@ -78,22 +79,98 @@ class NumericNLP:
 Backend = Callable[[ChainProblem, NumericNLP], tuple[np.ndarray, dict]]
 """Solves a prepared NLP: returns (x, stats) with stats['success'] and stats['return_status']."""
 
+DEFAULT_SOLVER = "fatrop"
+"""The solver `solve` uses when given no backend: 'fatrop' (`fatrop_backend`: the stage-ordered
+problem, IPOPT when fatrop fails or cannot take the problem) or 'ipopt' (`ipopt_backend`)."""
+
+_STAT_KEYS = ("return_status", "iter_count", "success", "t_wall_total", "t_proc_total")
+
+
+def _stats(solver, name: str) -> dict:
+    raw = solver.stats()
+    stats = {k: raw[k] for k in _STAT_KEYS if k in raw}
+    stats["solver"] = name
+    return stats
+
 
 def ipopt_backend(problem: ChainProblem, nlp: NumericNLP, warm: bool = False) -> tuple[np.ndarray, dict]:
-    """IPOPT through CasADi's nlpsol (the default). With `warm` and a previous solution of
-    this problem, IPOPT starts from it (primal and dual) instead of from nlp.x0."""
+    """IPOPT through CasADi's nlpsol. With `warm` and a previous solution of this problem,
+    IPOPT starts from it (primal and dual) instead of from nlp.x0."""
+    stroke = problem.has_stroke(nlp.lbg, nlp.ubg)
+    rows = problem.rows(stroke)
     warm = warm and problem.last is not None
-    solver = problem.solver(warm=warm)
-    start = dict(x0=problem.last["x"], lam_g0=problem.last["lam_g"], lam_x0=problem.last["lam_x"]) \
+    solver = problem.solver(warm=warm, stroke=stroke)
+    start = dict(x0=problem.last["x"], lam_g0=problem.last["lam_g"][rows], lam_x0=problem.last["lam_x"]) \
         if warm else dict(x0=nlp.x0)
-    out = solver(p=nlp.p, lbx=nlp.lbx, ubx=nlp.ubx, lbg=nlp.lbg, ubg=nlp.ubg, **start)
-    stats = solver.stats()
-    keep = ("return_status", "iter_count", "success", "t_wall_total")
-    stats = {k: stats[k] for k in keep if k in stats}
+    out = solver(p=nlp.p, lbx=nlp.lbx, ubx=nlp.ubx, lbg=nlp.lbg[rows], ubg=nlp.ubg[rows], **start)
+    stats = _stats(solver, "IPOPT")
     stats["warm_start"] = warm
     if stats["success"]:
-        problem.last = {k: np.asarray(out[k]).ravel() for k in ("x", "lam_g", "lam_x")}
+        lam_g = np.zeros(len(nlp.lbg))
+        lam_g[rows] = np.asarray(out["lam_g"]).ravel()
+        problem.last = {"x": np.asarray(out["x"]).ravel(), "lam_g": lam_g,
+                        "lam_x": np.asarray(out["lam_x"]).ravel()}
     return np.asarray(out["x"]).ravel(), stats
+
+
+class FatropBackend:
+    """`Backend`: the stage-ordered problem (`planner.stages`) with CasADi's fatrop, capped at
+    `max_iter` iterations; IPOPT (`ipopt_backend`) when fatrop fails, and for problems it
+    cannot take (a user's added constraints or costs, or a structure it does not detect).
+    stats['fallback'] then holds why and fatrop's own statistics."""
+
+    def __init__(self, max_iter: int | None = None):
+        self.max_iter = max_iter
+
+    def __call__(self, problem: ChainProblem, nlp: NumericNLP) -> tuple[np.ndarray, dict]:
+        stroke = problem.has_stroke(nlp.lbg, nlp.ubg)
+        stage, reason = _stage_problem(problem, stroke)
+        if stage is None:
+            return self._fallback(problem, nlp, {"reason": reason})
+        x0 = stage.to_stage(nlp.x0)
+        lbx, ubx = stage.bounds(nlp.lbx, nlp.ubx)
+        lbg, ubg = stage.g_bounds(nlp.lbg, nlp.ubg, nlp.p)
+        solver = stage.solver(self.max_iter)
+        try:
+            out = solver(x0=np.clip(x0, lbx, ubx), p=nlp.p, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
+        except RuntimeError as exc:  # fatrop raises on some numerical failures
+            return self._fallback(problem, nlp, {"reason": f"fatrop raised: {str(exc).splitlines()[-1]}"})
+        stats = _stats(solver, "fatrop")
+        stats["warm_start"] = False
+        if not stats["success"]:
+            stats["reason"] = f"fatrop failed (return status {stats.get('return_status')})"
+            return self._fallback(problem, nlp, stats)
+        xs = np.asarray(out["x"]).ravel()
+        x = stage.to_chain(xs)
+        lam_g, lam_x = stage.duals_to_chain(np.asarray(out["lam_g"]).ravel(), np.asarray(out["lam_x"]).ravel(),
+                                            nlp.p, len(nlp.lbg), len(nlp.lbx))
+        problem.last = {"x": x, "lam_g": lam_g, "lam_x": lam_x}
+        return x, stats
+
+    @staticmethod
+    def _fallback(problem: ChainProblem, nlp: NumericNLP, why: dict) -> tuple[np.ndarray, dict]:
+        x, stats = ipopt_backend(problem, nlp)
+        stats["fallback"] = why
+        return x, stats
+
+
+fatrop_backend = FatropBackend()
+
+
+def _stage_problem(problem: ChainProblem, stroke: bool):
+    """The cached stage form of `problem` (and its solver), or None and why not."""
+    key = ("stages", stroke)
+    if key not in problem.extra:
+        if problem.customised:
+            problem.extra[key] = (None, "added constraints or costs (no stage structure)")
+        else:
+            try:
+                stage = build_stages(problem, stroke)
+                stage.solver()  # structure detection happens here
+                problem.extra[key] = (stage, None)
+            except RuntimeError as exc:
+                problem.extra[key] = (None, f"fatrop cannot take the structure: {str(exc).splitlines()[-1]}")
+    return problem.extra[key]
 
 
 def prepare(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch_guess: list[np.ndarray],
@@ -137,8 +214,10 @@ def prepare(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch
         x0[xs[key + "j"]] = np.clip(g["j"] / limits.max_jerk, -1, 1).ravel()
         x0[xs[key + "T"]] = g["T"]
         if limits.stroke is not None:
-            lbx[xs[key + "rho"]], ubx[xs[key + "rho"]] = limits.stroke
-            lbg[problem.g_slices[key + "rho_mid"]], ubg[problem.g_slices[key + "rho_mid"]] = limits.stroke
+            lo, hi = limits.stroke  # (3,) each; rho and rho_mid are stored actuator-fastest
+            for sl, lb, ub in ((xs[key + "rho"], lbx, ubx), (problem.g_slices[key + "rho_mid"], lbg, ubg)):
+                reps = (sl.stop - sl.start) // 3
+                lb[sl], ub[sl] = np.tile(lo, reps), np.tile(hi, reps)
         for name in ("v", "a", "j"):
             lbx[xs[key + name]], ubx[xs[key + name]] = -1.0, 1.0
         for name in ("v", "a"):  # at rest at both ends
@@ -180,13 +259,18 @@ def solve(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch_g
           pose_bounds: dict[str, tuple[float, float]] | None = None,
           bound_inset: float = 0.0, backend: Backend | None = None,
           warm_start: bool = False) -> ChainResult:
-    """Prepare (see `prepare`) and solve the chain with `backend` (IPOPT by default;
-    `warm_start`: from this problem's previous solution, see `ipopt_backend`)."""
+    """Prepare (see `prepare`) and solve the chain with `backend` (fatrop by default;
+    `warm_start`: from this problem's previous solution, with IPOPT, see `ipopt_backend`).
+    Without a backend, DEFAULT_SOLVER picks it."""
     nlp = prepare(problem, robot, stops, switch_guess, setups, limits, sigma, weight, node_poses,
                   warm, pose_bounds, bound_inset)
-    x, stats = backend(problem, nlp) if backend is not None else ipopt_backend(problem, nlp, warm_start)
+    if backend is None:
+        ipopt = DEFAULT_SOLVER == "ipopt" or (warm_start and problem.last is not None)
+        x, stats = ipopt_backend(problem, nlp, warm_start) if ipopt else fatrop_backend(problem, nlp)
+    else:
+        x, stats = backend(problem, nlp)
     if not stats["success"]:
-        raise SolverError(f"{'IPOPT' if backend is None else 'the NLP solver'} failed "
+        raise SolverError(f"{stats.get('solver', 'the NLP solver')} failed "
                           f"({stats['return_status']}) after {stats.get('iter_count', '?')} iterations",
                           status=str(stats["return_status"]))
     return ChainResult(unpack(problem, x, limits), stats)

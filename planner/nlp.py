@@ -26,12 +26,14 @@ from kinematics import FULL_COORDS, Mode, Robot, spec
 
 IPOPT_OPTIONS = {
     "print_time": False,
+    "record_time": True,  # t_wall_total etc. in the solver's stats, which plans report
     "ipopt.print_level": 0,
     "ipopt.sb": "yes",
     "ipopt.max_iter": 300,
     "ipopt.tol": 1e-9,
     "ipopt.constr_viol_tol": 1e-10,
     "ipopt.mu_strategy": "adaptive",
+    "ipopt.fast_step_computation": "yes",
 }
 
 
@@ -112,8 +114,10 @@ class ChainProblem:
     switch_free: list[tuple[str, ...]]
     g_slices: dict[str, slice] = field(default_factory=dict)  # named rows of g
     extra_cost: ca.SX = field(default_factory=lambda: ca.SX(0.0))
-    _solvers: dict = field(default_factory=dict)  # "cold" / "warm" -> nlpsol
+    _solvers: dict = field(default_factory=dict)  # (warm, stroke) -> nlpsol
     last: dict | None = None  # the last solution: x, lam_g, lam_x (for warm starts)
+    n_built: int = -1  # blocks of g from `build` (the rest are a user's `add_constraint`)
+    extra: dict = field(default_factory=dict)  # other solvers' data (planner.stages), reset with _solvers
 
     def add_constraint(self, expr: ca.SX, lb: float = 0.0, ub: float = np.inf) -> None:
         """lb <= expr <= ub (element-wise), expr built from this problem's symbols."""
@@ -122,22 +126,49 @@ class ChainProblem:
         self.lbg.append(np.broadcast_to(np.asarray(lb, float), (expr.numel(),)).copy())
         self.ubg.append(np.broadcast_to(np.asarray(ub, float), (expr.numel(),)).copy())
         self._solvers.clear()
+        self.extra.clear()
         self.last = None
 
     def add_cost(self, expr: ca.SX) -> None:
         """Add a scalar term to the objective."""
         self.extra_cost = self.extra_cost + expr
         self._solvers.clear()
+        self.extra.clear()
 
-    def solver(self, warm: bool = False) -> ca.Function:
-        """IPOPT for this NLP; `warm` starts from given primal and dual values (the previous
-        solution) with a small barrier parameter instead of IPOPT's cold initialisation."""
-        key = "warm" if warm else "cold"
+    @property
+    def customised(self) -> bool:
+        """Whether a user added constraints or costs to the built problem."""
+        return len(self.g) != self.n_built or not (self.extra_cost.is_constant()
+                                                   and float(self.extra_cost) == 0.0)
+
+    def rows(self, stroke: bool) -> np.ndarray:
+        """Indices of the rows of g a solver gets: without a stroke the rho_mid rows (bounds
+        -inf, inf) are dropped."""
+        n = sum(e.numel() for e in self.g)
+        keep = np.ones(n, bool)
+        if not stroke:
+            for name, sl in self.g_slices.items():
+                if name.endswith("rho_mid"):
+                    keep[sl] = False
+        return np.flatnonzero(keep)
+
+    def has_stroke(self, lbg: np.ndarray, ubg: np.ndarray) -> bool:
+        """Whether the rho_mid rows have a finite bound (a stroke) in these bounds of g."""
+        return any(np.isfinite(lbg[sl]).any() or np.isfinite(ubg[sl]).any()
+                   for name, sl in self.g_slices.items() if name.endswith("rho_mid"))
+
+    def solver(self, warm: bool = False, stroke: bool = True) -> ca.Function:
+        """IPOPT for this NLP (rows `rows(stroke)`); `warm` starts from given primal and dual
+        values (the previous solution) with a small barrier parameter instead of IPOPT's cold
+        initialisation."""
+        key = (warm, stroke)
         if key not in self._solvers:
+            g = ca.vertcat(*self.g)
             nlp = {"x": self.x.vector(), "p": self.p.vector(),
-                   "f": self.objective + self.extra_cost, "g": ca.vertcat(*self.g)}
+                   "f": self.objective + self.extra_cost, "g": g[self.rows(stroke).tolist()]}
             opts = dict(IPOPT_OPTIONS, **(WARM_START_OPTIONS if warm else {}))
-            name = f"mmpr_{'_'.join(str(int(m)) for m in self.signature.modes)}_{key}"
+            name = (f"mmpr_{'_'.join(str(int(m)) for m in self.signature.modes)}_"
+                    f"{'warm' if warm else 'cold'}{'' if stroke else '_nostroke'}")
             self._solvers[key] = ca.nlpsol(name, "ipopt", nlp, opts)
         return self._solvers[key]
 
@@ -186,9 +217,9 @@ def build(robot: Robot, sig: Signature) -> ChainProblem:
             pose = p.new(f"stop{n_stop}", 3)
             n_stop += 1
             if before is not None:
-                constrain(before.X[:, -1] - pose, 0.0, 0.0)
+                constrain(before.X[:, -1] - pose, 0.0, 0.0, f"node{n}_before")
             if after is not None:
-                constrain(after.X[:, 0] - pose, 0.0, 0.0)
+                constrain(after.X[:, 0] - pose, 0.0, 0.0, f"node{n}_after")
         else:
             zero = next(zero_iter)
             free = tuple(c for c in FULL_COORDS if c not in zero)
@@ -197,13 +228,14 @@ def build(robot: Robot, sig: Signature) -> ChainProblem:
             full = [ca.SX(0.0)] * len(FULL_COORDS)
             for i, c in enumerate(free):
                 full[FULL_COORDS.index(c)] = q[i]
-            constrain(before.X[:, -1] - _node_pose(full, before.mode), 0.0, 0.0)
-            constrain(after.X[:, 0] - _node_pose(full, after.mode), 0.0, 0.0)
+            constrain(before.X[:, -1] - _node_pose(full, before.mode), 0.0, 0.0, f"node{n}_before")
+            constrain(after.X[:, 0] - _node_pose(full, after.mode), 0.0, 0.0, f"node{n}_after")
 
     total_time = sum(s.T for s in segments)
     smooth = sum(s.T / s.N * ca.sumsqr(s.j / ca.repmat(jmax, 1, s.N)) / 3.0 for s in segments)
     objective = total_time + weight * smooth
-    return ChainProblem(robot, sig, segments, x, p, g, lbg, ubg, objective, switch_free, g_slices)
+    return ChainProblem(robot, sig, segments, x, p, g, lbg, ubg, objective, switch_free, g_slices,
+                        n_built=len(g))
 
 
 def _segment(robot: Robot, mode: Mode, N: int, key: str, x: _Packer, p: _Packer, constrain,
@@ -220,9 +252,10 @@ def _segment(robot: Robot, mode: Mode, N: int, key: str, x: _Packer, p: _Packer,
     A = as_ * ca.repmat(amax, 1, N + 1)
     J = js * ca.repmat(jmax, 1, N)
     h = T / N
-    constrain(rho[:, 1:] - (rho[:, :-1] + h * V[:, :-1] + h**2 / 2 * A[:, :-1] + h**3 / 6 * J), 0.0, 0.0)
-    constrain(V[:, 1:] - (V[:, :-1] + h * A[:, :-1] + h**2 / 2 * J), 0.0, 0.0)
-    constrain(A[:, 1:] - (A[:, :-1] + h * J), 0.0, 0.0)
+    constrain(rho[:, 1:] - (rho[:, :-1] + h * V[:, :-1] + h**2 / 2 * A[:, :-1] + h**3 / 6 * J), 0.0, 0.0,
+              key + "rho_dyn")
+    constrain(V[:, 1:] - (V[:, :-1] + h * A[:, :-1] + h**2 / 2 * J), 0.0, 0.0, key + "v_dyn")
+    constrain(A[:, 1:] - (A[:, :-1] + h * J), 0.0, 0.0, key + "a_dyn")
     # rho half-way through each interval: the stroke is imposed there too (bounds set per
     # request), since a cubic can overshoot between knots.
     rho_mid = rho[:, :-1] + h / 2 * V[:, :-1] + h**2 / 8 * A[:, :-1] + h**3 / 48 * J
@@ -232,18 +265,18 @@ def _segment(robot: Robot, mode: Mode, N: int, key: str, x: _Packer, p: _Packer,
     if ai is not None:
         # F is 2 pi-periodic in alpha: without this, alpha could jump by 2 pi between knots
         # and the chosen way round (short or long) would mean nothing.
-        constrain(X[ai, 1:] - X[ai, :-1], -MAX_ANGLE_STEP, MAX_ANGLE_STEP)
+        constrain(X[ai, 1:] - X[ai, :-1], -MAX_ANGLE_STEP, MAX_ANGLE_STEP, key + "angle_step")
     fn = model.functions
-    constrain(fn["F"].map(N + 1)(X, rho), 0.0, 0.0)
+    constrain(fn["F"].map(N + 1)(X, rho), 0.0, 0.0, key + "F")
     sign_a, sign_f = p.new(key + "sign_a", 1), p.new(key + "sign_f", k)
     eps_a, eps_b = p.new(key + "eps_a", 1), p.new(key + "eps_b", 1)
     det_a = fn["det_a"].map(N + 1)(X, rho)
     det_b = fn["det_b"].map(N + 1)(X, rho)
     fb = fn["det_b_factors"].map(N + 1)(X, rho)
-    constrain(sign_a * det_a - eps_a, 0.0, np.inf)
+    constrain(sign_a * det_a - eps_a, 0.0, np.inf, key + "det_a")
     if k > 1:
         fa = fn["det_a_factors"].map(N + 1)(X, rho)
-        constrain(ca.repmat(sign_f, 1, N + 1) * fa, 0.0, np.inf)
-    constrain(ca.repmat(sigma, 1, N + 1) * fb, 0.0, np.inf)
-    constrain(sigma[0] * sigma[1] * sigma[2] * det_b - eps_b, 0.0, np.inf)
+        constrain(ca.repmat(sign_f, 1, N + 1) * fa, 0.0, np.inf, key + "det_a_factors")
+    constrain(ca.repmat(sigma, 1, N + 1) * fb, 0.0, np.inf, key + "det_b_factors")
+    constrain(sigma[0] * sigma[1] * sigma[2] * det_b - eps_b, 0.0, np.inf, key + "det_b")
     return SegmentVars(mode, N, key, X, rho, V, A, J, T)
