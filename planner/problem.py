@@ -61,31 +61,52 @@ def _per_actuator(name: str, value) -> np.ndarray:
     return arr
 
 
+def _stroke(value) -> tuple[np.ndarray, np.ndarray]:
+    """(lo (3,), hi (3,)) from one [min, max] pair (every actuator), three pairs (3, 2), or
+    the stored form itself, (lo (3,), hi (3,)) (2, 3)."""
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"stroke: give [min, max] or 3 pairs [[min, max], ...] (one per actuator), "
+                         f"got {value!r}") from None
+    single = arr.shape == (2,)
+    if single:
+        arr = np.broadcast_to(arr, (3, 2))
+    elif arr.shape == (2, 3):
+        arr = arr.T
+    if arr.shape != (3, 2):
+        raise ValueError(f"stroke: give [min, max] or 3 pairs [[min, max], ...] (one per actuator), "
+                         f"got shape {arr.shape}")
+    for i, (lo, hi) in enumerate(arr):
+        if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
+            where = "stroke" if single else f"stroke[{i}]"
+            raise ValueError(f"{where}: need finite min < max, got {[float(lo), float(hi)]}")
+    return arr[:, 0].copy(), arr[:, 1].copy()
+
+
 @dataclass(frozen=True)
 class Limits:
-    """Actuator limits, each (3,) (a scalar is broadcast); `stroke` = (min, max) for every rho_i
-    or None."""
+    """Actuator limits, each (3,) (a scalar is broadcast), in length unit / s, / s^2, / s^3.
+
+    `stroke`: None, or the range of each rho_i (length unit), stored as (lo (3,), hi (3,));
+    give one (min, max) pair for every actuator or three pairs, one per actuator."""
 
     max_velocity: np.ndarray
     max_acceleration: np.ndarray
     max_jerk: np.ndarray
-    stroke: tuple[float, float] | None = None
+    stroke: tuple[np.ndarray, np.ndarray] | None = None
 
     def __post_init__(self) -> None:
         for name in ("max_velocity", "max_acceleration", "max_jerk"):
             object.__setattr__(self, name, _per_actuator(name, getattr(self, name)))
         if self.stroke is not None:
-            lo, hi = (float(v) for v in self.stroke)
-            if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
-                raise ValueError(f"stroke: need finite min < max, got {list(self.stroke)}")
-            object.__setattr__(self, "stroke", (lo, hi))
+            object.__setattr__(self, "stroke", _stroke(self.stroke))
 
     def stroke_bounds(self) -> tuple[np.ndarray, np.ndarray]:
-        """(lo (3,), hi (3,)) of the actuators' stroke (+-inf without one)."""
+        """(lo (3,), hi (3,)) of the actuators' stroke (+-inf without one); copies."""
         if self.stroke is None:
             return np.full(3, -np.inf), np.full(3, np.inf)
-        lo, hi = self.stroke
-        return np.broadcast_to(np.asarray(lo, float), (3,)).copy(), np.broadcast_to(np.asarray(hi, float), (3,)).copy()
+        return self.stroke[0].copy(), self.stroke[1].copy()
 
     def scaled(self, factor: float) -> "Limits":
         """The same limits times `factor` (stroke unchanged): the optimiser plans inside them."""

@@ -196,11 +196,15 @@ def plot_png_bytes(traj: Trajectory, limits: "Limits | None" = None,
             if limits is not None and limit_name is None and limits.stroke is not None:
                 lo, hi = float(values.min()), float(values.max())
                 pad = max(0.1 * (hi - lo), 0.05)
-                for k, bound in enumerate(limits.stroke):
-                    ax.axhline(bound, color="k", ls="--", lw=0.9,
-                               label=f"stroke [{limits.stroke[0]:g}, {limits.stroke[1]:g}]" if k == 0 else None)
+                s_lo, s_hi = limits.stroke_bounds()
+                same = bool(np.all(s_lo == s_lo[0]) and np.all(s_hi == s_hi[0]))
+                for i in range(1 if same else 3):
+                    for k, bound in enumerate((s_lo[i], s_hi[i])):
+                        ax.axhline(bound, color="k" if same else _ACTUATOR_COLORS[i], ls="--", lw=0.9,
+                                   label=(f"stroke [{s_lo[i]:g}, {s_hi[i]:g}]" if same else
+                                          f"stroke {i + 1} [{s_lo[i]:g}, {s_hi[i]:g}]") if k == 0 else None)
                 # the stroke is often far from the motion: keep the motion readable
-                ax.set_ylim(max(lo - pad, limits.stroke[0] - pad), min(hi + pad, limits.stroke[1] + pad))
+                ax.set_ylim(max(lo - pad, float(s_lo.min()) - pad), min(hi + pad, float(s_hi.max()) + pad))
             ax.set_ylabel(label)
             ax.legend(loc="upper right", fontsize=7, ncol=4)
 

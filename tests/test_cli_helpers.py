@@ -194,8 +194,9 @@ def verify_csv(csv: Path, scenario: Scenario) -> Trajectory:
         peak = np.max(np.abs(values), axis=0)
         assert np.all(peak <= bound * (1 + LIMIT_REL)), f"|{name}| peaks {peak} above {bound}"
     if lim.stroke is not None:
-        lo, hi = lim.stroke
-        assert tr.rho.min() >= lo - 1e-9 and tr.rho.max() <= hi + 1e-9, "stroke exceeded"
+        lo, hi = lim.stroke_bounds()  # (3,) each
+        assert np.all(tr.rho.min(axis=0) >= lo - 1e-9) and np.all(tr.rho.max(axis=0) <= hi + 1e-9), \
+            f"stroke exceeded: rho in {tr.rho.min(axis=0)} .. {tr.rho.max(axis=0)}, stroke {lo} .. {hi}"
 
     # finite differences (trapezoid rule over each step, error bounds from |j| <= j_max)
     jmax = float(np.max(lim.max_jerk))

@@ -68,7 +68,9 @@ def test_per_actuator_limits_and_stroke():
     _, req = Scenario.from_text(text).to_request()
     np.testing.assert_array_equal(req.limits.max_velocity, [1.0, 2.0, 3.0])
     np.testing.assert_array_equal(req.limits.max_acceleration, [5.0, 5.0, 5.0])
-    assert req.limits.stroke == (-3.0, 3.0)
+    lo, hi = req.limits.stroke
+    np.testing.assert_array_equal(lo, [-3.0, -3.0, -3.0])
+    np.testing.assert_array_equal(hi, [3.0, 3.0, 3.0])
 
 
 def test_full_example_of_the_issue_parses():
@@ -169,8 +171,8 @@ def test_shipped_scenario_stops_are_reachable_and_clear_of_singularities(path: P
         da, db = robot.margins(wp.mode, wp.pose, rho)
         assert da >= 1.1 * req.margins.det_a[wp.mode], f"{path.name}: |det A| = {da} at {wp}"
         assert db >= 1.1 * req.margins.det_b[wp.mode], f"{path.name}: |det B| = {db} at {wp}"
-        if req.limits.stroke:
-            assert req.limits.stroke[0] <= rho.min() and rho.max() <= req.limits.stroke[1]
+        lo, hi = req.limits.stroke_bounds()  # +-inf without a stroke
+        assert np.all(lo <= rho) and np.all(rho <= hi), f"{path.name}: rho = {rho} outside the stroke"
 
 
 def _aspect(robot, wp, wm):
@@ -279,6 +281,19 @@ def test_in_arc(alpha, lo, hi, expect):
     assert (got is None) == (expect is None)
     if expect is not None:
         assert got == pytest.approx(expect, abs=1e-15) and lo <= got <= hi
+
+
+def test_stroke_one_pair_or_one_per_actuator():
+    base = "limits: {max_velocity: 1.0, max_acceleration: 5.0, max_jerk: 50.0}"
+    one = Scenario.from_text(VALID_YAML.replace(base, base[:-1] + ", stroke: [-3, 3]}"))
+    lo, hi = one.to_limits().stroke_bounds()
+    np.testing.assert_array_equal(lo, [-3, -3, -3])
+    np.testing.assert_array_equal(hi, [3, 3, 3])
+    three = Scenario.from_text(VALID_YAML.replace(
+        base, base[:-1] + ", stroke: [[-3, 3], [-1, 2.5], [-2, 1]]}"))
+    lo, hi = three.to_limits().stroke_bounds()
+    np.testing.assert_array_equal(lo, [-3, -1, -2])
+    np.testing.assert_array_equal(hi, [3, 2.5, 1])
 
 
 def test_unit_is_a_short_name():

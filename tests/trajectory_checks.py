@@ -24,7 +24,8 @@ def check_trajectory(robot: Robot, request, traj, goal_tol: float = 1e-8) -> Non
         ratio = np.abs(arr) / bound
         assert ratio.max() <= 1 + RTOL, f"{name} limit exceeded: {ratio.max():.12f}"
     if lim.stroke is not None:
-        assert traj.rho.min() >= lim.stroke[0] - RTOL and traj.rho.max() <= lim.stroke[1] + RTOL
+        lo, hi = lim.stroke_bounds()  # (3,) each
+        assert np.all(traj.rho.min(axis=0) >= lo - RTOL) and np.all(traj.rho.max(axis=0) <= hi + RTOL)
     # rho is continuous: no step larger than the velocity limit allows.
     step = np.abs(np.diff(traj.rho, axis=0)).max(axis=0)
     assert np.all(step <= lim.max_velocity * np.diff(traj.t).max() * (1 + 1e-6) + 1e-12)
