@@ -163,11 +163,16 @@ class Robot:
     # -- direct kinematics --------------------------------------------------------------------
     def dk(self, mode: int | Mode, rho) -> np.ndarray:
         """Every real DK solution: (..., K, 3) with K = 2 (mode 1) or 4 (modes 2-4); rows
-        beyond the number of solutions are NaN. alpha in [-pi, pi)."""
+        beyond the number of solutions are NaN. alpha in [-pi, pi).
+
+        Double roots are returned twice: where two solutions merge (a tangency of the legs'
+        spheres or circles, or of the angle equation; the robot is then in a parallel
+        singularity, det A = 0), both rows hold the same pose (up to ~1e-8 l, the square root
+        of rounding), and `dk_count` counts it with multiplicity (2 for the merged pair)."""
         return _dk.solve_all(self.model(mode), _batch("rho", rho))
 
     def dk_count(self, mode: int | Mode, rho) -> np.ndarray:
-        """Number of real DK solutions (0, 2 or 4), shape (...)."""
+        """Number of real DK solutions (0, 2 or 4), shape (...), double roots counted twice."""
         return np.isfinite(self.dk(mode, rho)).all(axis=-1).sum(axis=-1)
 
     def dk_nearest(self, mode: int | Mode, rho, working_mode: Sequence[int], reference) -> np.ndarray:

@@ -240,6 +240,33 @@ def test_home_pose_is_a_parallel_singularity_exactly_in_modes_1_and_3_when_sigma
             assert singular == (mode in (1, 3) and sigma[0] != sigma[1]), (mode, sigma)
 
 
+def test_dk_returns_a_double_root_twice_and_counts_it_with_multiplicity():
+    robot = ROBOTS["paper"]
+    l = robot.geometry.l
+    # mode 1, home pose, sigma1 != sigma2: the legs' spheres are tangent (det A = 0)
+    X = robot.home_pose(1, 0.2)
+    rho = robot.ik(1, X, (1, -1, 1))
+    sols = robot.dk(1, rho)
+    assert robot.dk_count(1, rho) == 2 and np.isfinite(sols).all()
+    assert np.abs(sols[0] - sols[1]).max() < 1e-9 * l and np.abs(sols[0] - X).max() < 1e-9 * l
+    # mode 4 at its split on alpha = 0 (sigma2 != sigma3): two pairs of merged roots
+    z = 16 * np.sqrt(391) / 9 - 1564 / 45
+    X = np.array([0.2, z, 0.0])
+    rho = robot.ik(4, X, (1, 1, -1))
+    assert abs(float(robot.det_a(4, X, rho))) < 1e-12
+    sols = robot.dk(4, rho)
+    assert robot.dk_count(4, rho) == 4
+    d = np.abs(pose_difference(spec(4).angle_index, sols[:, None], sols[None])).max(axis=-1)
+    partner = np.sort(d, axis=1)[:, 1]  # distance to the nearest other row
+    assert (partner < 1e-7 * l).all(), d
+    assert (d < 1e-7 * l).sum() == 8  # each row equals itself and exactly one other
+    # away from the singularity the four solutions are distinct
+    X2 = X + [0.0, -0.05, 0.0]
+    sols2 = robot.dk(4, robot.ik(4, X2, (1, 1, -1)))
+    d2 = np.abs(pose_difference(spec(4).angle_index, sols2[:, None], sols2[None])).max(axis=-1)
+    assert (d2 + np.eye(4) > 1e-3 * l).all()
+
+
 # -- Jacobians and singularities ------------------------------------------------------------
 @robots
 @modes
