@@ -361,13 +361,11 @@ def _setup_logging(verbose: bool) -> None:
                 log.addHandler(handler)
 
 
-def _pool(workers: int) -> ProcessPoolExecutor:
-    import multiprocessing as mp
-    method = "forkserver" if "forkserver" in mp.get_all_start_methods() else "spawn"
-    ctx = mp.get_context(method)
-    if method == "forkserver":
-        ctx.set_forkserver_preload(["planner.cli", "planner.writers"])
-    return ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_worker_init)
+def _pool(workers: int):
+    """The batch's workers: a local Dask cluster (planner.executor, shared with the atlas).
+    shutdown(cancel_futures=True) interrupts the running jobs, which unwind (temporaries go)."""
+    from planner.executor import DaskPool
+    return DaskPool(workers)
 
 
 def _worker_init() -> None:

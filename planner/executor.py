@@ -19,9 +19,16 @@ import importlib
 import logging
 import os
 from dataclasses import dataclass
+import time
+from concurrent.futures import Executor as _FuturesExecutor
+from concurrent.futures import Future
 from typing import Any, Callable, Iterator, Sequence
 
 from distributed import WorkerPlugin
+
+STOP_GRACE = 10.0
+"""Seconds a stopped worker's tasks get to unwind (remove their temporaries) before it exits."""
+EXIT_STOPPED = 130
 
 PRELOAD = ("planner", "kinematics")
 """Modules every worker imports at start (their import and first symbolic derivation)."""
@@ -171,3 +178,72 @@ class Executor:
             pending = [f for f in futures if f.status == "pending"]
             if pending and self.client is not None:
                 self.client.cancel(pending)
+
+    def stop(self, timeout: float = STOP_GRACE) -> None:
+        """Stop now (^C): cancel what has not started, raise KeyboardInterrupt in every running
+        task (so it unwinds, e.g. removes its temporary files), let each worker process exit
+        once its tasks are gone, wait for them (at most `timeout` s), then close."""
+        import psutil
+
+        client = self.client
+        if client is None:
+            return
+        try:
+            client.cancel(list(client.futures.values()), force=True)
+            pids = list(self.worker_pids().values()) if self.cluster is not None else []
+            client.run(_interrupt_tasks, timeout, wait=False)
+            procs = []
+            for pid in pids:
+                try:
+                    procs.append(psutil.Process(pid))
+                except psutil.Error:
+                    pass
+            psutil.wait_procs(procs, timeout=timeout)
+        finally:
+            self.close()
+
+
+def _interrupt_tasks(grace: float) -> None:
+    """On a worker (`Client.run`, in its event loop): KeyboardInterrupt into every running
+    task's thread, then exit the process when none runs any more (at most `grace` s)."""
+    import ctypes
+    import threading
+
+    from distributed import get_worker
+
+    worker = get_worker()
+    with worker.active_threads_lock:
+        threads = list(worker.active_threads)
+    for tid in threads:
+        ctypes.pythonapi.PyThreadState_SetAsyncExc(ctypes.c_ulong(tid), ctypes.py_object(KeyboardInterrupt))
+
+    def exit_when_idle() -> None:
+        deadline = time.monotonic() + grace
+        while worker.active_threads and time.monotonic() < deadline:
+            time.sleep(0.01)
+        os._exit(EXIT_STOPPED)
+
+    threading.Thread(target=exit_when_idle, daemon=True).start()
+
+
+class DaskPool(_FuturesExecutor):
+    """`concurrent.futures.Executor` over a local Dask cluster of `workers` processes (what
+    `mmpr-plan --jobs` uses): submit returns a concurrent Future; shutdown(cancel_futures=True)
+    stops running tasks at once (`Executor.stop`), shutdown() waits for them."""
+
+    def __init__(self, workers: int, scheduler: str | None = None):
+        self._executor = Executor(workers=None if scheduler else workers, scheduler=scheduler,
+                                  retries=0)
+        self._executor.__enter__()
+        self._futures = self._executor.client.get_executor(pure=False)
+
+    def submit(self, fn, /, *args, **kwargs) -> Future:
+        return self._futures.submit(fn, *args, **kwargs)
+
+    def shutdown(self, wait: bool = True, *, cancel_futures: bool = False) -> None:
+        if cancel_futures:
+            self._executor.stop()
+        elif wait:
+            self._executor.close()
+        else:  # nothing waits, nothing is cancelled: close once the work is done
+            self._futures.shutdown(wait=False)
