@@ -8,14 +8,20 @@ reads the stages off the Jacobian's sparsity.
 
 The chain NLP (`planner.nlp`) becomes such a problem without changing its optimum:
 
-- per knot k of segment s, the state is x = (rho, v/vmax, a/amax, X, T_k) and the control
-  u = (j/jmax, dX_k) with X_{k+1} = X_k + dX_k: the duration T couples every interval, so each
-  stage carries a copy with T_{k+1} = T_k, and the alpha step X_{k+1} - X_k becomes a row on dX_k;
+- per knot k of segment s the state is x = (rho, v/vmax, a/amax, T_k, p_k) and the control
+  u = (j/jmax, X_k): the duration T couples every interval, so each stage carries a copy with
+  T_{k+1} = T_k; p_{k+1} = alpha_k carries the angle to the next stage, where the alpha step
+  alpha_{k+1} - alpha_k is a row. With the pose a control, F(X_k, rho_k) = 0 and the margins
+  are rows on the stage's controls, which the Riccati recursion eliminates cheaply (as state
+  rows they cost about twice as much per iteration);
 - the last knot of a segment that is not the last one takes the next segment's first state
-  as its control (rho as an increment, so that the first gap-closing row depends on a state),
-  and the switch node's free coordinates too, so both of the node's rows sit on that stage;
-- every row that is not a gap-closing row is the chain's own row (same SX expression), with
-  T replaced by the stage's copy, so margins, signs and stops are the same constraints.
+  as controls (rho as an increment, so that the first gap-closing row depends on a state) and
+  the switch node's free coordinates q; the next stage carries q as a state, so each of the
+  node's two rows sits on one stage;
+- every row that is not a gap-closing row is the chain's own row (the same SX expression),
+  with T replaced by the stage's copy and the previous alpha or q by their carried states, so
+  margins, signs and stops are the same constraints; the gap-closing rows for rho, v and a are
+  the chain's dynamics rows divided by 1, vmax and amax.
 
 Solutions map both ways (`to_stage`, `to_chain`), multipliers included, so that an IPOPT warm
 start can follow a fatrop solve.
@@ -48,7 +54,7 @@ class StageProblem:
     Maps: x_stage = x_chain[plus] - x_chain[minus] (minus < 0: nothing subtracted);
     x_chain = x_stage[home]; row r of g is the chain's row src[r] / (p[scale[r]] if
     scale[r] >= 0 else 1), or a new row (src[r] < 0); owner[n]: the chain variable that stage
-    variable n is (itself or a copy of T; -1 for dX, increments and the next state's copies)."""
+    variable n is (itself, or a copy of T or q; -1 for p, increments and next-state copies)."""
 
     chain: ChainProblem
     stroke: bool
@@ -133,9 +139,12 @@ class _Builder:
         self.chain, self.stroke = chain, stroke
         self.xs, self.ps = chain.x.slices, chain.p.slices
         self.xv, self.pv = chain.x.vector(), chain.p.vector()
+        self.xl = ca.vertsplit(self.xv)  # scalar symbols: list indexing is much cheaper than SX's
         self.G = ca.vertcat(*chain.g)
+        self.G_rows = ca.vertsplit(self.G)
+        self.pending: list[int] = []
         self.gs = chain.g_slices
-        self.mid_rows = np.zeros(self.G.numel(), bool)
+        self.mid_rows = np.zeros(len(self.G_rows), bool)
         for name, sl in self.gs.items():
             if name.endswith("rho_mid"):
                 self.mid_rows[sl] = True
@@ -159,7 +168,7 @@ class _Builder:
         return self.xs[name].start + 3 * k + i
 
     def sym(self, name: str, k: int = 0) -> list[ca.SX]:
-        return [self.xv[self.idx(name, k, i)] for i in range(3)]
+        return [self.xl[self.idx(name, k, i)] for i in range(3)]
 
     def var(self, sym: ca.SX, plus: int, minus: int = -1, own: bool = False, home: bool = False) -> None:
         """A stage variable equal to x_chain[plus] - x_chain[minus]; `own`: it is that chain
@@ -174,7 +183,7 @@ class _Builder:
 
     def chain_vars(self, name: str, k: int) -> list[ca.SX]:
         for i in range(3):
-            self.var(self.xv[self.idx(name, k, i)], self.idx(name, k, i), own=True, home=True)
+            self.var(self.xl[self.idx(name, k, i)], self.idx(name, k, i), own=True, home=True)
         return self.sym(name, k)
 
     # -- rows ------------------------------------------------------------------------------
@@ -184,25 +193,31 @@ class _Builder:
         self.scale.append(scale)
         self.equality.append(True)
 
-    def path(self, name: str, k: int, width: int, subs: list[tuple[ca.SX, ca.SX]]) -> None:
-        """The chain's rows of knot (or interval) k of block `name` (vec of a (width, n)
-        matrix), with the substitutions `subs` (old symbol, new expression)."""
+    def path(self, name: str, k: int, width: int) -> None:
+        """Queue the chain's rows of knot (or interval) k of block `name` (vec of a (width, n)
+        matrix) for this stage (see `flush`)."""
         if name not in self.gs:
             return
         start = self.gs[name].start + width * k
-        for r in range(start, start + width):
-            if self.mid_rows[r] and not self.stroke:
-                continue
-            expr = self.G[r]
-            for old, new in subs:
-                expr = ca.substitute(expr, old, new)
-            self.rows.append(expr)
-            self.src.append(r)
-            self.scale.append(-1)
-            # Only gap-closing rows are flagged: the flag guides the structure detection
-            # alone (fatrop reads equalities off lbg == ubg), and an equality on the last
-            # stage's controls would be taken for the start of another stage.
-            self.equality.append(False)
+        self.pending += [r for r in range(start, start + width) if self.stroke or not self.mid_rows[r]]
+
+    def flush(self, subs: list[tuple[ca.SX, ca.SX]]) -> None:
+        """Append the queued rows with the stage's substitutions (old symbol, new expression),
+        in one call: a symbol replaced here appears in no other row of the stage."""
+        if not self.pending:
+            return
+        exprs = ca.vertcat(*[self.G_rows[r] for r in self.pending])
+        if subs:
+            exprs = ca.substitute([exprs], [ca.vertcat(*[o for o, _ in subs])],
+                                  [ca.vertcat(*[n for _, n in subs])])[0]
+        self.rows += ca.vertsplit(exprs)
+        self.src += self.pending
+        self.scale += [-1] * len(self.pending)
+        # Only gap-closing rows are flagged: the flag guides the structure detection alone
+        # (fatrop reads equalities off lbg == ubg), and an equality on the last stage's
+        # controls would be taken for the start of another stage.
+        self.equality += [False] * len(self.pending)
+        self.pending = []
 
     # -- stages ----------------------------------------------------------------------------
     def segment(self, s: int) -> None:
@@ -212,7 +227,7 @@ class _Builder:
         model = chain.robot.model(seg.mode)
         ai = model.spec.angle_index
         t_idx = self.xs[key + "T"].start
-        T_chain = self.xv[t_idx]
+        T_chain = self.xl[t_idx]
         T = [T_chain] + [ca.SX.sym(f"{key}T_{k}") for k in range(1, N + 1)]
         # p_k: alpha of the knot before (a state), so that the alpha step is a row of stage k.
         p = [None] + [ca.SX.sym(f"{key}p_{k}") for k in range(1, N + 1)] if ai is not None else None
@@ -220,52 +235,57 @@ class _Builder:
         weight = self.pv[self.ps["weight"]][0]
         self.f = self.f + T_chain
         last_seg = s + 1 == len(chain.segments)
+        # The gap-closing rows of rho, v, a: the chain's dynamics rows divided by 1, vmax, amax
+        # (so that the next state has coefficient 1), with T_k; built for all k at once.
+        mat = {n: ca.reshape(self.xv[self.xs[key + n]], 3, -1) for n in ("rho", "v", "a", "j")}
+        H = ca.repmat(ca.horzcat(*T[:-1]) / N, 3, 1)
+        V = mat["v"][:, :-1] * ca.repmat(vmax, 1, N)
+        A = mat["a"][:, :-1] * ca.repmat(amax, 1, N)
+        J = mat["j"] * ca.repmat(jmax, 1, N)
+        rows = {"rho_dyn": mat["rho"][:, 1:] - (mat["rho"][:, :-1] + H * V + H**2 / 2 * A + H**3 / 6 * J),
+                "v_dyn": mat["v"][:, 1:] - (mat["v"][:, :-1] + (H * A + H**2 / 2 * J) / ca.repmat(vmax, 1, N)),
+                "a_dyn": mat["a"][:, 1:] - (mat["a"][:, :-1] + H * J / ca.repmat(amax, 1, N))}
+        dyn = {n: [ca.vertsplit(c) for c in ca.horzsplit(r)] for n, r in rows.items()}
+        self.f = self.f + weight * ca.dot(H[0, :], ca.sum1(mat["j"] ** 2)) / 3.0
         for k in range(N + 1):
             # State: rho, v, a, T_k, then p_k (k >= 1) or the switch's free coordinates (k = 0).
             rho = self.chain_vars(key + "rho", k)
-            vs = self.chain_vars(key + "v", k)
-            as_ = self.chain_vars(key + "a", k)
+            self.chain_vars(key + "v", k)
+            self.chain_vars(key + "a", k)
             self.var(T[k], t_idx, own=True, home=(k == 0))
             subs = [(T_chain, T[k])] if k > 0 else []
             if p is not None and k > 0:
                 self.var(p[k], self.idx(key + "X", k - 1, ai))
             q_subs = self.switch_state(s) if k == 0 and s > 0 else []
             # Controls: jerk (k < N), pose X_k, and at a segment's end the next one's first state.
-            js = self.chain_vars(key + "j", k) if k < N else None
+            if k < N:
+                self.chain_vars(key + "j", k)
             X = self.chain_vars(key + "X", k)
             if k < N:
-                # Gap-closing rows in the order of the next state; the chain's dynamics rows
-                # divided by 1, vmax, amax (so that the next state has coefficient 1).
-                h = T[k] / N
-                V, A = ca.vertcat(*vs) * vmax, ca.vertcat(*as_) * amax
-                J = ca.vertcat(*js) * jmax
-                nxt = {n: ca.vertcat(*self.sym(key + n, k + 1)) for n in ("rho", "v", "a")}
-                rho_row = nxt["rho"] - (ca.vertcat(*rho) + h * V + h**2 / 2 * A + h**3 / 6 * J)
-                v_row = nxt["v"] - (ca.vertcat(*vs) + (h * A + h**2 / 2 * J) / vmax)
-                a_row = nxt["a"] - (ca.vertcat(*as_) + h * J / amax)
-                for name, row, par in (("rho_dyn", rho_row, None), ("v_dyn", v_row, "vmax"),
-                                       ("a_dyn", a_row, "amax")):
+                for name, par in (("rho_dyn", None), ("v_dyn", "vmax"), ("a_dyn", "amax")):
                     start = self.gs[key + name].start + 3 * k
                     for i in range(3):
-                        self.gap(row[i], start + i, -1 if par is None else self.ps[par].start + i)
+                        self.gap(dyn[name][k][i], start + i, -1 if par is None else self.ps[par].start + i)
                 self.gap(T[k + 1] - T[k])
                 if p is not None:
                     self.gap(p[k + 1] - X[ai])
-                self.f = self.f + weight * T[k] / N * ca.sumsqr(ca.vertcat(*js)) / 3.0
             elif not last_seg:
                 self.boundary(s, rho)
             if k < N:
-                self.path(key + "rho_mid", k, 3, subs)
+                self.path(key + "rho_mid", k, 3)
             if p is not None and k > 0:
-                prev = self.xv[self.idx(key + "X", k - 1, ai)]
-                self.path(key + "angle_step", k - 1, 1, [(prev, p[k])])
+                prev = self.xl[self.idx(key + "X", k - 1, ai)]
+                self.path(key + "angle_step", k - 1, 1)
+                subs.append((prev, p[k]))
             for name, width in (("F", 3), ("det_a", 1), ("det_a_factors", model.n_det_a_factors),
                                 ("det_b_factors", 3), ("det_b", 1)):
-                self.path(key + name, k, width, subs)
+                self.path(key + name, k, width)
             if k == 0:
-                self.path(f"node{s}_after", 0, 3, q_subs)
+                self.path(f"node{s}_after", 0, 3)
+                subs += q_subs
             if k == N:
-                self.path(f"node{s + 1}_before", 0, 3, [])
+                self.path(f"node{s + 1}_before", 0, 3)
+            self.flush(subs)
 
     def boundary(self, s: int, rho: list[ca.SX]) -> None:
         """Controls and gap-closing rows from the last knot of segment s to the first of s+1:
@@ -283,16 +303,16 @@ class _Builder:
         q = []
         if s + 1 in self.q:
             for i in range(self.q[s + 1].start, self.q[s + 1].stop):
-                self.var(self.xv[i], i, own=True, home=True)
-                q.append(self.xv[i])
+                self.var(self.xl[i], i, own=True, home=True)
+                q.append(self.xl[i])
         nxt = {n: self.sym(nkey + n, 0) for n in ("rho", "v", "a")}
         for i in range(3):
             self.gap(nxt["rho"][i] - (rho[i] + u["rho"][i]))
         for n in ("v", "a"):
             for i in range(3):
                 self.gap(nxt[n][i] - u[n][i])
-        self.gap(self.xv[self.xs[nkey + "T"].start] - uT)
-        self._q_next = [(i, self.xv[i], ca.SX.sym(f"{nkey}q_{n}")) for n, i in
+        self.gap(self.xl[self.xs[nkey + "T"].start] - uT)
+        self._q_next = [(i, self.xl[i], ca.SX.sym(f"{nkey}q_{n}")) for n, i in
                         enumerate(range(self.q[s + 1].start, self.q[s + 1].stop))] if q else []
         for _, qi, copy in self._q_next:
             self.gap(copy - qi)
