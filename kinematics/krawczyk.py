@@ -48,14 +48,24 @@ def newton(robot, mode: int | Mode, x: np.ndarray, rho: np.ndarray, iterations: 
 
 
 def enclose_pose(robot, mode: int | Mode, rho_lo, rho_hi, x_guess, radius,
-                 iterations: int = 3) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                 iterations: int = 3, *, rho_mid: tuple | None = None,
+                 velocity: tuple | None = None,
+                 half_time: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Prove, for each of n boxes, that F(X, rho) = 0 has exactly one solution X in the pose
     box [x_guess - radius, x_guess + radius] for every rho in [rho_lo, rho_hi].
 
     rho_lo, rho_hi, x_guess: (n, 3); radius: (n, 3) or broadcastable (> 0; lengths in the
     robot's unit, the angle in rad). Krawczyk's operator is iterated (K intersected with the
     box) to tighten the enclosure. Returns (proved (n,) bool, X_lo, X_hi (n, 3)): where proved,
-    the solution for every rho in the box lies in [X_lo, X_hi] (which is inside the box)."""
+    the solution for every rho in the box lies in [X_lo, X_hi] (which is inside the box).
+
+    Path form: when the box of rho is the range of a motion rho(t) over a time box
+    [t_m - half_time, t_m + half_time] (n,), with rho(t_m) in rho_mid = (lo, hi) and rho'(t) in
+    velocity = (lo, hi) (each (n, 3)), the claim is made for every rho(t) of the motion, and
+    F(x~, rho(t)) is also enclosed by the mean-value form F(x~, rho_mid) + (B(x~, R) velocity)
+    [-half_time, half_time]. That form keeps the direction of motion: the box of rho alone
+    holds combinations of the actuators far off the path, which near a singularity map to
+    poses far apart (the wrapping effect), and Krawczyk's test would fail on it."""
     rho_lo = np.asarray(rho_lo, dtype=float)
     rho_hi = np.asarray(rho_hi, dtype=float)
     xc = np.asarray(x_guess, dtype=float)
@@ -79,10 +89,22 @@ def enclose_pose(robot, mode: int | Mode, rho_lo, rho_hi, x_guess, radius,
     proved = np.zeros(n, dtype=bool)
     empty = np.zeros(n, dtype=bool)
     xt = xc
+    path = rho_mid is not None
+    if path:
+        hl = -np.asarray(half_time, dtype=float)[:, None]
+        hh = -hl
     for it in range(iterations):
         Fl, Fh = F_iv(xt, xt, rho_lo, rho_hi)[0]
         (Al, Ah), _ = jac_iv(Xl, Xh, rho_lo, rho_hi)
         YFl, YFh = iv.point_matvec(Y, Fl, Fh)
+        if path:
+            Ml_, Mh_ = F_iv(xt, xt, rho_mid[0], rho_mid[1])[0]
+            _, (Bl, Bh) = jac_iv(xt, xt, rho_lo, rho_hi)
+            BVl, BVh = iv.matvec(Bl, Bh, velocity[0], velocity[1])
+            Gl, Gh = iv.mul(*iv.point_matvec(Y, BVl, BVh), hl, hh)
+            PFl, PFh = iv.add(*iv.point_matvec(Y, Ml_, Mh_), Gl, Gh)
+            # both enclose Y F(x~, rho(t)): so does their intersection
+            YFl, YFh = np.maximum(YFl, PFl), np.minimum(YFh, PFh)
         YAl, YAh = iv.point_matmat(Y, Al, Ah)
         Ml, Mh = iv.sub(eye, eye, YAl, YAh)
         dl, dh = iv.sub(Xl, Xh, xt, xt)

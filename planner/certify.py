@@ -40,8 +40,10 @@ INFLATE = 2.0
 """Pose box radius / linearised spread of the pose over the box of rho (room for curvature)."""
 POSE_ABS = 1e-9
 """Smallest pose box radius: x l for lengths, rad for the angle."""
-POSE_TOL = 1e-6
-"""Distance (x l; rad) within which a knot pose must lie from the certified branch."""
+POSE_TOL = 1e-4
+"""Distance (x l; rad) within which a knot pose must lie from the certified branch: the poses
+are the data's (an NLP's knots satisfy F = 0 only to the solver's tolerance), the branch is
+the proof's; other DK branches are much further away wherever the margins hold."""
 STATE_TOL = 1e-9
 """Jump (x l) allowed between a piece's end and the next piece's start (rounding of the data)."""
 _EPS = np.finfo(float).eps
@@ -142,6 +144,17 @@ def rho_range(r, v, a, j_lo, j_hi, s0, s1):
         eh = np.where(meets, np.maximum(eh, xh), eh)
     use = exact & (monotone | verified)
     return np.where(use, np.maximum(lo, el), lo), np.where(use, np.minimum(hi, eh), hi)
+
+
+def velocity_range(v, a, j_lo, j_hi, s0, s1):
+    """Enclosure of rho'(tau) = v + a tau + J tau^2 / 2 over tau in [s0, s1] (n,), every J in
+    [j_lo, j_hi] (natural interval extension); (n, 3) each."""
+    s0 = np.asarray(s0, dtype=float)[:, None] * np.ones_like(v)
+    s1 = np.asarray(s1, dtype=float)[:, None] * np.ones_like(v)
+    ql, qh = iv.mul(s0, s1, iv.down(0.5 * j_lo), iv.up(0.5 * j_hi))
+    ql, qh = iv.add(ql, qh, a, a)
+    ql, qh = iv.mul(s0, s1, ql, qh)
+    return iv.add(ql, qh, v, v)
 
 
 def rho_at(r, v, a, j_lo, j_hi, s):
@@ -313,8 +326,12 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a,
         frac = (sm / h[piece])[:, None]
         guess = xk[piece] + frac * (xk[piece + 1] - xk[piece])
         rho_m = _rho_point(r0, v0, a0, 0.5 * (jl0 + jh0), sm)
-        xt, radius = _pose_box(robot, mode, guess, rho_m, Rl, Rh, abs_tol)
-        proved, Xl, Xh = enclose_pose(robot, mode, Rl, Rh, xt, radius)
+        mid = rho_at(r0, v0, a0, jl0, jh0, sm)
+        vel = velocity_range(v0, a0, jl0, jh0, s0, s1)
+        half = 0.5 * (s1 - s0)
+        xt, radius = _pose_box(robot, mode, guess, rho_m, mid, abs_tol, vel, half)
+        proved, Xl, Xh = enclose_pose(robot, mode, Rl, Rh, xt, radius, rho_mid=mid,
+                                      velocity=vel, half_time=half)
         bnd = _bounds(robot, mode, Xl, Xh, Rl, Rh, sigma, sign_f)
         ok = (proved & np.all(bnd["factor"] > 0, axis=1) & (bnd["det_a"] >= eps_a)
               & np.all(bnd["b"] > 0, axis=1) & (bnd["det_b"] >= eps_b))
@@ -331,10 +348,15 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a,
         if seen.any():
             q = int(np.argmax(seen))
             k = order[q]
-            at = t[piece[k]] + sm[k]
-            return result(False, f"violated at t = {at:.6g} s (point value on the branch): "
-                          f"{msgs[q]}", int(piece[k]), (float(t[piece[k]] + s0[k]),
-                                                        float(t[piece[k]] + s1[k])))
+            if q == 0 or depth == max_depth:
+                first = order[0]
+                at = t[piece[k]] + sm[k]
+                return result(False, f"violated at t = {at:.6g} s (point value on the branch): "
+                              f"{msgs[q]}", int(piece[first]),
+                              (float(t[piece[first]] + s0[first]), float(t[piece[k]] + s1[k])))
+            # the certificate fails: only the boxes up to the first violation can still
+            # move the first failure earlier
+            bad = order[:q + 1]
         if depth == max_depth or boxes + 2 * bad.size > max_boxes:
             k = order[0]
             why = "; ".join(_failures(bnd, k, eps_a, eps_b, bool(proved[k])))
@@ -354,18 +376,27 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a,
     return result(True, "certified")
 
 
-def _pose_box(robot: Robot, mode: Mode, guess, rho_m, Rl, Rh, abs_tol):
+def _pose_box(robot: Robot, mode: Mode, guess, rho_m, mid, abs_tol, vel=None, half=None):
     """Centre (Newton's solution at rho_m from the guess) and radius of the pose boxes: INFLATE
-    x the linearised spread |A^-1 B| rad(R) plus the Newton residual, at least abs_tol."""
+    x the linearised spread of the pose, at least abs_tol. The spread is |A^-1 B rho'| over
+    the half time box (the motion's direction kept), plus |A^-1 B| times the radius of rho at
+    mid-time (mid = (lo, hi): a CSV's jerk uncertainty) and of the velocity, plus the Newton
+    residual."""
     model = robot.model(mode)
     xt = newton(robot, mode, guess, rho_m)
     xt = np.where(np.isfinite(xt), xt, guess)
     with np.errstate(all="ignore"):
         A, B = model.numpy["jacobians"](xt, rho_m)
         Y = inv3(A)
+        YB = Y @ B
         F = model.numpy["F"](xt, rho_m)[0]
-        spread = (np.abs(Y @ B) @ (0.5 * (Rh - Rl))[..., None])[..., 0]
+        spread = (np.abs(YB) @ (0.5 * (mid[1] - mid[0]))[..., None])[..., 0]
         spread += np.abs(np.einsum("nij,nj->ni", Y, F))
+        if vel is not None:
+            vm, vr = 0.5 * (vel[0] + vel[1]), 0.5 * (vel[1] - vel[0])
+            h = np.asarray(half)[:, None]
+            spread += h * np.abs(np.einsum("nij,nj->ni", YB, vm))
+            spread += h * (np.abs(YB) @ vr[..., None])[..., 0]
     radius = INFLATE * spread + abs_tol
     radius = np.where(np.isfinite(radius), radius, abs_tol)
     return xt, radius
@@ -400,7 +431,7 @@ def _chain(robot, mode, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l):
         k = int(np.argmax(gap > 0))
         return (f"motion is not continuous at knot {k + 1} (t = {t[k + 1]:.6g} s): rho there is "
                 f"{gap[k] + tol:.3g} outside what piece {k} reaches with its jerk bounds",
-                (k, (float(t[k]), float(t[k + 1])))), 0
+                (k, (float(t[k]), float(t[k + 1]))), 0)
     # at knot k >= 1 the box of rho also holds what piece k-1 reaches there, so the proof
     # covers both sides of a rounding-level jump in the data
     after = at_knot & (knot >= 1)
@@ -409,7 +440,7 @@ def _chain(robot, mode, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l):
     Rh = np.where(after[:, None], np.maximum(Rh, end_h[prev]), Rh)
     guess = np.concatenate([xt, xt[-1:]])
     rho_m = 0.5 * (Rl + Rh)
-    xj, radius = _pose_box(robot, mode, guess, rho_m, Rl, Rh, abs_tol)
+    xj, radius = _pose_box(robot, mode, guess, rho_m, (Rl, Rh), abs_tol)
     proved, El, Eh = enclose_pose(robot, mode, Rl, Rh, xj, radius)
     left = np.arange(n + 1) - 1
     right = np.minimum(np.arange(n + 1), n - 1)
@@ -431,9 +462,9 @@ def _chain(robot, mode, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l):
     k = int(min(p[q], t.size - 2))
     if not on_branch[q] and proved[q]:
         return (f"DK branch: the knot pose at t = {tq:.6g} s is {dist[q].max():.3g} from the "
-                f"certified branch (tolerance {POSE_TOL:g} x l)", (k, (tq, tq))), n + 1
+                f"certified branch (tolerance {POSE_TOL:g} x l)", (k, (tq, tq)), n + 1)
     return (f"DK branch: not proved that the boxes before and after t = {tq:.6g} s hold the same "
-            f"solution", (k, (tq, tq))), n + 1
+            f"solution", (k, (tq, tq)), n + 1)
 
 
 def certify_samples(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a, j_max, poses,
