@@ -1,0 +1,163 @@
+"""Reach atlas throughput on Dask: plans per second with 1 and 2 workers, and the cost of a task.
+
+    .venv/bin/python benchmarks/atlas_bench.py [--mode 2] [--grid 16x16] [--chunk 8] [--reps 3]
+                                               [--tasks 400] [--json]
+
+1. Plans per second. The same atlas (`analysis.atlas`, from home, chunk tasks) on a local
+   Dask cluster of 1 and of 2 worker processes, and on a plain `ProcessPoolExecutor` of 2
+   (spawn) with the same chunk function, all in this process. Each pool is started (start:
+   until its workers answer), plans the atlas once (cold: the workers build their NLPs), then
+   `--reps` times more (warm); the medians of the warm runs are compared. Scaling efficiency = rate(2 workers) / (2 x rate(1 worker)).
+   Every run's table must equal the first one's (timing column aside), else the run fails.
+2. Overhead per task: `--tasks` no-op tasks (they return their argument) through the Dask
+   executor and through the ProcessPoolExecutor, 2 workers each, median wall time per task
+   over `--reps` rounds, and their ratio.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import statistics
+import sys
+import tempfile
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from multiprocessing import get_context
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from analysis.atlas import COMPARED, AtlasSpec, plan_chunk, run_atlas  # noqa: E402
+from kinematics import Robot  # noqa: E402
+from planner import Waypoint  # noqa: E402
+from planner.executor import Executor  # noqa: E402
+
+
+def _noop(x):
+    return x
+
+
+class _PoolExecutor:
+    """The `Executor.imap_unordered` interface over a ProcessPoolExecutor (the baseline)."""
+
+    def __init__(self, workers: int):
+        self.workers = workers
+        self.pool = ProcessPoolExecutor(workers, mp_context=get_context("spawn"))
+
+    @property
+    def n_workers(self) -> int:
+        return self.workers
+
+    def imap_unordered(self, fn, items, key_prefix: str = ""):
+        from planner.executor import Done
+
+        futures = {self.pool.submit(fn, item): i for i, item in enumerate(items)}
+        for fut in as_completed(futures):
+            yield Done(futures[fut], fut.result())
+
+    def close(self) -> None:
+        self.pool.shutdown(wait=True)
+
+
+def _same(a, b) -> bool:
+    for c in COMPARED:
+        x, y = a.table[c], b.table[c]
+        if not (np.array_equal(x, y, equal_nan=True) if x.dtype == float else (x == y).all()):
+            return False
+    return True
+
+
+def _atlas_runs(ex, spec: AtlasSpec, reps: int, ref, tmp: Path) -> dict:
+    walls = []
+    for r in range(reps + 1):
+        atlas = run_atlas(spec, tmp / f"{id(ex)}-{r}", ex, progress=False)
+        if ref is not None and not _same(atlas, ref):
+            raise SystemExit("the atlas table differs between runs: results are not deterministic")
+        ref = ref or atlas
+        walls.append(atlas.wall)
+    warm = statistics.median(walls[1:])
+    return {"cold_s": walls[0], "warm_s": warm, "plans_per_s": spec.n / warm, "ref": ref}
+
+
+def _overhead(ex, tasks: int, reps: int) -> float:
+    per = []
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        n = sum(1 for _ in ex.imap_unordered(_noop, list(range(tasks))))
+        per.append((time.perf_counter() - t0) / n)
+    return statistics.median(per)
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--mode", type=int, default=2)
+    p.add_argument("--grid", default="16x16")
+    p.add_argument("--chunk", type=int, default=8)
+    p.add_argument("--reps", type=int, default=3)
+    p.add_argument("--tasks", type=int, default=400)
+    p.add_argument("--json", action="store_true")
+    a = p.parse_args(argv)
+    robot = Robot()
+    grid = tuple(int(g) for g in a.grid.split("x"))
+    spec = AtlasSpec(a.mode, Waypoint(a.mode, robot.home_pose(a.mode)), grid=grid, chunk=a.chunk,
+                     robot=robot)
+    res: dict = {"mode": a.mode, "grid": list(grid), "chunk": a.chunk, "poses": spec.n,
+                 "tasks_per_atlas": spec.n_chunks, "reps": a.reps, "cpus": os.cpu_count(),
+                 "python": platform.python_version()}
+    ref = None
+    with tempfile.TemporaryDirectory() as d:
+        tmp = Path(d)
+        for name, workers in (("dask_1", 1), ("dask_2", 2)):
+            t0 = time.perf_counter()
+            with Executor(workers=workers) as ex:
+                start = time.perf_counter() - t0
+                r = _atlas_runs(ex, spec, a.reps, ref, tmp)
+                r["start_s"] = start
+                ref = r.pop("ref")
+                res[name] = r
+                if workers == 2:
+                    res["overhead_dask_ms"] = 1e3 * _overhead(ex, a.tasks, a.reps)
+        t0 = time.perf_counter()
+        pool = _PoolExecutor(2)
+        try:
+            list(pool.imap_unordered(_noop, list(range(4))))  # spawn both workers
+            start = time.perf_counter() - t0
+            r = _atlas_runs(pool, spec, a.reps, ref, tmp)
+            r["start_s"] = start
+            r.pop("ref")
+            res["pool_2"] = r
+            res["overhead_pool_ms"] = 1e3 * _overhead(pool, a.tasks, a.reps)
+        finally:
+            pool.close()
+    res["scaling_efficiency"] = res["dask_2"]["plans_per_s"] / (2 * res["dask_1"]["plans_per_s"])
+    res["dask_vs_pool_rate"] = res["dask_2"]["plans_per_s"] / res["pool_2"]["plans_per_s"]
+    res["overhead_ratio"] = res["overhead_dask_ms"] / res["overhead_pool_ms"]
+    counts = {c: int((ref.table["cause"] == c).sum()) for c in set(ref.table["cause"])}
+    res["counts"] = counts
+    print(f"atlas mode {a.mode}, {grid[0]} x {grid[1]} = {spec.n} poses in {spec.n_chunks} chunks "
+          f"of {a.chunk}, from home ({counts}); {os.cpu_count()} CPUs; warm = median of {a.reps}")
+    print("| executor | workers | start (s) | cold atlas (s) | warm atlas (s) | plans/s (warm) |")
+    print("|---|---|---|---|---|---|")
+    for name, label, w in (("dask_1", "Dask LocalCluster", 1), ("dask_2", "Dask LocalCluster", 2),
+                           ("pool_2", "ProcessPoolExecutor", 2)):
+        r = res[name]
+        print(f"| {label} | {w} | {r['start_s']:.2f} | {r['cold_s']:.2f} | {r['warm_s']:.2f} | "
+              f"{r['plans_per_s']:.1f} |")
+    print(f"scaling efficiency (Dask, 2 vs 1 worker): {res['scaling_efficiency']:.2f}; "
+          f"Dask / ProcessPool plans/s with 2 workers: {res['dask_vs_pool_rate']:.2f}")
+    print(f"overhead per no-op task ({a.tasks} tasks, 2 workers, median of {a.reps}): Dask "
+          f"{res['overhead_dask_ms']:.2f} ms, ProcessPoolExecutor {res['overhead_pool_ms']:.2f} ms "
+          f"(ratio {res['overhead_ratio']:.1f})")
+    if a.json:
+        print(json.dumps(res))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
