@@ -1,7 +1,9 @@
 """`mmpr-analyze`: the paper's joint-space, workspace and transition analysis as commands.
 
     mmpr-analyze joint-space --mode 2 [--model corrected|paper] [--n 1000] [--out FILE.png]
+                             [--robot d1=..,d2=.. | --scenario SCN.yaml]
     mmpr-analyze workspace --mode 4 --working-mode 1,1,-1 [--model ...] [--n 1000] [--out ...]
+                           [--path TRAJ.csv] [--robot d1=..,d2=.. | --scenario SCN.yaml]
     mmpr-analyze transitions [--working-mode 1,1,1] [--n 400] [--out FILE.png]
     mmpr-analyze report [--docs docs] [--n 1000]
     mmpr-analyze atlas --mode 2 [--from home|POSE] [--grid 60x60] [--working-mode 1,1,1] [--y 0]
@@ -105,6 +107,55 @@ def _positive(text: str) -> int:
     return n
 
 
+ROBOT_KEYS = ("d1", "d2", "d3", "d4", "l")
+
+
+def _robot(text: str):
+    """`d1=0.6,d2=1.2,...` -> Robot (keys not given keep the paper's values)."""
+    from kinematics import Robot
+
+    values: dict[str, float] = {}
+    for part in (p.strip() for p in text.split(",") if p.strip()):
+        key, eq, value = part.partition("=")
+        key = key.strip()
+        if not eq:
+            raise argparse.ArgumentTypeError(f"expected KEY=VALUE pairs such as d1=0.6,l=1.1, got {part!r}")
+        if key not in ROBOT_KEYS:
+            raise argparse.ArgumentTypeError(f"unknown key {key!r} (use {', '.join(ROBOT_KEYS)})")
+        if key in values:
+            raise argparse.ArgumentTypeError(f"{key} given twice")
+        try:
+            values[key] = float(value)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{key}: must be a number, got {value.strip()!r}") from None
+    if not values:
+        raise argparse.ArgumentTypeError("give at least one of " + ", ".join(f"{k}=..." for k in ROBOT_KEYS))
+    try:
+        return Robot(**values)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def _robot_options(p: argparse.ArgumentParser) -> None:
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--robot", type=_robot, default=None, metavar="d1=..,d2=..",
+                   help="another robot: any of d1, d2, d3, d4, l (others keep the paper's values)")
+    g.add_argument("--scenario", type=Path, default=None, metavar="SCN.yaml",
+                   help="the robot of a scenario file")
+
+
+def _robot_of(a: argparse.Namespace):
+    """The robot chosen with --robot / --scenario, or None (the --model's)."""
+    robot = a.robot
+    if a.scenario is not None:
+        from planner.scenario import Scenario
+        robot = Scenario.from_yaml(a.scenario).to_request()[0]
+    if robot is not None and a.model != "corrected":
+        raise ValueError(f"--model {a.model}: the paper variant is the paper's robot; it cannot be "
+                         "combined with --robot or --scenario")
+    return robot
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="mmpr-analyze", description=__doc__.split("\n\n")[0])
     sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
@@ -119,11 +170,16 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("joint-space", help="DK solution count over (rho2, rho3) at rho1 = 0")
     p.add_argument("--mode", type=_mode, required=True, help="operation mode 1-4")
     common(p, 1000)
+    _robot_options(p)
     p = sub.add_parser("workspace", help="aspects of one working mode in the y = 0 slice")
     p.add_argument("--mode", type=_mode, required=True, help="operation mode 1-4")
-    p.add_argument("--working-mode", type=_working_mode, default=(1, 1, 1),
-                   help="sigma1,sigma2,sigma3 each +1/-1 (default 1,1,1)")
+    p.add_argument("--working-mode", type=_working_mode, default=None,
+                   help="sigma1,sigma2,sigma3 each +1/-1 (default: the path's, else 1,1,1)")
+    p.add_argument("--path", type=Path, default=None, metavar="TRAJ.csv",
+                   help="draw a planned path (mmpr-plan's CSV): each of its segments in --mode, "
+                        "in the slice at the path's own y (the same picture at every y)")
     common(p, 1000)
+    _robot_options(p)
     p = sub.add_parser("transitions", help="aspect splits on the transition lines, reachable aspects")
     p.add_argument("--working-mode", type=_working_mode, default=(1, 1, 1),
                    help="sigma1,sigma2,sigma3 each +1/-1 (default 1,1,1)")
@@ -159,11 +215,13 @@ def _cmd_joint_space(a: argparse.Namespace) -> int:
     from .joint_space import joint_space_map
     from .plotting import save_joint_space_map
 
-    j = joint_space_map(a.mode, a.n, model=a.model)
-    out = a.out or Path(f"joint_space_mode{a.mode}_{a.model}.png")
+    from .paper_claims import plural
+
+    j = joint_space_map(a.mode, a.n, model=a.model, robot=_robot_of(a))
+    out = a.out or Path(f"joint_space_mode{a.mode}_{j.model}.png")
     save_joint_space_map(j, out)
-    print(f"mode {a.mode} joint space (rho1 = 0, {a.model} model, {a.n} x {a.n}): "
-          f"{j.n_regions} regions, {j.n_holes} holes; {j.seconds:.2f} s")
+    print(f"mode {a.mode} joint space (rho1 = 0, {j.model} model, {a.n} x {a.n}): "
+          f"{plural(j.n_regions, 'region')}, {plural(j.n_holes, 'hole')}; {j.seconds:.2f} s")
     for k in range(1, j.n_regions + 1):
         print(f"  region {k}: {j.region_holes[k]} hole(s), DK solution counts {j.region_counts[k]}")
     print(f"wrote {out}")
@@ -176,18 +234,53 @@ def _cmd_workspace(a: argparse.Namespace) -> int:
     from .plotting import save_aspect_map
     from .workspace import aspect_map
 
-    m = aspect_map(a.mode, a.working_mode, a.n, model=a.model)
-    wm = ",".join(str(s) for s in a.working_mode)
-    out = a.out or Path(f"workspace_mode{a.mode}_wm{wm.replace(',', '_').replace('-', 'm')}_{a.model}.png")
-    save_aspect_map(m, out)
-    print(f"mode {a.mode} workspace (y = 0, working mode {wm}, {a.model} model, {a.n} x {a.n}): "
-          f"{m.n_aspects} aspects; {m.seconds:.2f} s")
+    from .paper_claims import plural
+    from .variants import robot_for
+
+    robot = _robot_of(a)
+    segments = _path_segments(a.path, robot or robot_for(a.mode, a.model), a.mode) if a.path else []
+    working_mode = a.working_mode
+    if segments:
+        path_wm = segments[0].working_mode
+        if working_mode is not None and tuple(working_mode) != path_wm:
+            raise ValueError(f"--working-mode {','.join(map(str, working_mode))}: the path is in "
+                             f"working mode {','.join(map(str, path_wm))}")
+        working_mode = path_wm
+    working_mode = working_mode or (1, 1, 1)
+    m = aspect_map(a.mode, working_mode, a.n, model=a.model, robot=robot)
+    wm = ",".join(str(s) for s in working_mode)
+    out = a.out or Path(f"workspace_mode{a.mode}_wm{wm.replace(',', '_').replace('-', 'm')}_{m.model}.png")
+    paths = [(s.u, s.v, f"segment {s.segment}: aspect {' -> '.join(s.aspects())}") for s in segments]
+    title = None
+    if segments:
+        title = (f"Mode {a.mode}, working mode ({wm}), {m.model} model: {plural(m.n_aspects, 'aspect')}; "
+                 f"{a.path.name}, the slice at the path's y")
+    save_aspect_map(m, out, title=title, paths=paths)
+    print(f"mode {a.mode} workspace (y = 0, working mode {wm}, {m.model} model, {a.n} x {a.n}): "
+          f"{plural(m.n_aspects, 'aspect')}; {m.seconds:.2f} s")
     for k in range(m.n_aspects):
         print(f"  aspect {k + 1}: det A factor signs {m.aspect_signs[k]}, area {m.areas[k]:.4f}")
+    for s in segments:
+        print(f"  path segment {s.segment}: det A factor signs {' -> '.join(s.aspects())}")
     print(f"wrote {out}")
     if a.json:
         print(json.dumps(m.summary()))
     return 0
+
+
+def _path_segments(path: Path, robot, mode: int):
+    """The CSV's segments in `mode`'s slice (`analysis.path_overlay`); ValueError naming the file."""
+    from planner.writers import read_csv
+
+    from .path_overlay import path_in_slice
+
+    if not path.is_file():
+        raise ValueError(f"--path: {path}: no such file")
+    try:
+        traj = read_csv(path)
+    except ValueError as exc:
+        raise ValueError(f"--path: {path}: {exc}") from None
+    return path_in_slice(robot, mode, traj.segment, traj.mode, traj.rho, traj.pose)
 
 
 def _cmd_transitions(a: argparse.Namespace) -> int:

@@ -18,6 +18,7 @@ PALETTE = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e
 AXIS_LABEL = {"x": "x (length unit)", "z": "z (length unit)", "alpha": "alpha (rad)",
               "rho2": "rho2 - rho1 (length unit)", "rho3": "rho3 - rho1 (length unit)"}
 FACTOR_STYLES = ["-", "--", ":"]
+PATH_COLOURS = ["#000000", "#e6007e", "#00a0a0", "#a05000"]
 
 
 def _cmap(n: int) -> ListedColormap:
@@ -33,12 +34,14 @@ def _extent(u: np.ndarray, v: np.ndarray) -> list[float]:
 
 def save_aspect_map(amap, path: str | Path, title: str | None = None,
                     mark: list[tuple[float, float, str]] | None = None,
-                    lines: list[tuple[str, float, str]] | None = None) -> Path:
+                    lines: list[tuple[str, float, str]] | None = None,
+                    paths: list[tuple[np.ndarray, np.ndarray, str]] | None = None) -> Path:
     """PNG of an `AspectMap`: aspects coloured, det A factor zero sets in black (one line
     style per factor), workspace boundary (serial singularities) in grey.
 
     mark: points (u, v, text) to annotate; lines: ("u"|"v", value, text) straight lines
-    (e.g. a transition manifold) drawn in magenta."""
+    (e.g. a transition manifold) drawn in magenta; paths: polylines (u (k,), v (k,), text),
+    e.g. planned segments, drawn with a start dot and an end arrow head."""
     path = Path(path)
     fig, ax = plt.subplots(figsize=(7.5, 5.6))
     n = amap.n_aspects
@@ -66,6 +69,14 @@ def save_aspect_map(amap, path: str | Path, title: str | None = None,
         else:
             ax.axhline(value, color="m", lw=1.5)
         handles.append(Line2D([], [], color="m", label=text))
+    for k, (pu, pv, text) in enumerate(paths or []):
+        colour = PATH_COLOURS[k % len(PATH_COLOURS)]
+        ax.plot(pu, pv, color="white", lw=3.6, solid_capstyle="round")
+        ax.plot(pu, pv, color=colour, lw=2.0, solid_capstyle="round")
+        ok = np.flatnonzero(np.isfinite(pu) & np.isfinite(pv))
+        ax.plot([pu[ok[0]]], [pv[ok[0]]], "o", color=colour, ms=6, mec="white")
+        ax.plot([pu[ok[-1]]], [pv[ok[-1]]], ">", color=colour, ms=7, mec="white")
+        handles.append(Line2D([], [], color=colour, lw=2.0, marker="o", label=text))
     for u0, v0, text in mark or []:
         ax.plot([u0], [v0], "k*", ms=12, mfc="yellow")
         ax.annotate(text, (u0, v0), textcoords="offset points", xytext=(6, 6), fontsize=8)

@@ -94,7 +94,8 @@ class AspectMap:
     u, v: axis samples (n0,), (n1,); axes: their names; reachable (n0, n1) bool; factors
     (n0, n1, k) det A factor values (NaN where unreachable); serial (n0, n1, 3) det B factors;
     labels (n0, n1) aspect ids 1..n_aspects (0: unreachable, singular, or sliver), ordered by
-    decreasing area; aspect_signs[i] the det A factor signs of aspect i+1; areas[i] its area
+    sign pattern (lexicographic, + before -), then by decreasing area, so that an id names the
+    same aspect at every grid resolution; aspect_signs[i] the det A factor signs of aspect i+1; areas[i] its area
     (slice units, rad for alpha); seconds: time to build the map."""
 
     mode: Mode
@@ -203,15 +204,19 @@ def aspect_map(mode: int | Mode, working_mode=(1, 1, 1), n: int | tuple[int, int
     sizes = np.bincount(labels.ravel(), minlength=n_lab + 1)[1:]
     min_cells = max(4, int(min_fraction * reachable.sum()))
     keep = np.nonzero(sizes >= min_cells)[0] + 1
-    remap = np.zeros(n_lab + 1, dtype=np.int64)
-    remap[keep] = np.arange(1, len(keep) + 1)
-    labels = remap[labels]
     area = (u[1] - u[0]) * (v[1] - v[0])
-    asp_signs, areas = [], []
-    for lab in range(1, len(keep) + 1):
+    pattern = {}
+    for lab in keep:
         i, j = np.argwhere(labels == lab)[0]
-        asp_signs.append(tuple(int(s) for s in signs[i, j]))
-        areas.append(float((labels == lab).sum() * area))
+        pattern[int(lab)] = tuple(int(s) for s in signs[i, j])
+    # ids by sign pattern (+ before -), then area: the same aspect gets the same id at every
+    # resolution (areas of equal-pattern aspects differ enough not to swap between grids)
+    order = sorted(keep.tolist(), key=lambda lab: (tuple(-s for s in pattern[lab]), -sizes[lab - 1]))
+    remap = np.zeros(n_lab + 1, dtype=np.int64)
+    remap[order] = np.arange(1, len(order) + 1)
+    labels = remap[labels]
+    asp_signs = [pattern[lab] for lab in order]
+    areas = [float(sizes[lab - 1] * area) for lab in order]
     return AspectMap(
         mode=m, working_mode=wm, model=model, axes=names, u=u, v=v, periodic=periodic,
         reachable=reachable, factors=np.where(reachable[..., None], factors, np.nan),
