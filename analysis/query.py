@@ -36,8 +36,9 @@ SINGULAR_TOL = 1e-12
 
 
 class Aspect(NamedTuple):
-    """Hashable aspect label: mode, working mode, component id on the cached grid (1 = the
-    largest aspect; 0 = on a singularity or unresolved) and the det A factor signs."""
+    """Hashable aspect label: mode, working mode, component id on the cached grid (ordered by
+    sign pattern, then area, as in `AspectMap`; 0 = on a singularity or unresolved) and the
+    det A factor signs."""
 
     mode: int
     working_mode: tuple[int, int, int]
