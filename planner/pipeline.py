@@ -590,6 +590,14 @@ def _profile(robot: Robot, ctx: Context, objective: str, segments, signs, option
         try:
             ph = ruckig_stage.follow(seg, ctx.limits, s)
         except ProfileError as exc:
+            # Knot intervals too short for Ruckig (a segment of almost no motion): its
+            # rest-to-rest motion is the profile, if it passes.
+            short = _shortcut(robot, ctx, seg.mode, x0, seg.X[-1], s, signs[s], options.certify, reference=seg)
+            if short is not None and not short[1][0]:
+                final.append(short)
+                stats.shortcuts.append(s)
+                stats.jerk_caps.append(())
+                continue
             return final, [Violation("continuity", s, None, 0.0, 0.0, str(exc))]
         stats.jerk_caps.append(ph.caps)
         prof = ph.as_segment(seg.X, seg.t)

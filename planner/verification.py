@@ -436,11 +436,22 @@ def verify_segment(ctx: Context, seg: SegmentResult, s: int, t0: float, start_po
     poses, problem, k = follow_dk(robot, mode, rho, ctx.sigma, ref, start_pose)
     if problem:
         _add(out, problem[0], s, t0 + ts[k], k, 0.0, problem[1])
+        if not np.isfinite(poses).all():
+            return out, verdict, None
+        # Branches meet at det A = 0: say what the motion crosses there, too.
+        check_kinematics(ctx, mode, poses, rho, t0 + ts,
+                         np.sign(robot.det_a_factors(mode, poses[:1], rho[:1])[0]) if sign_f is None else sign_f,
+                         s, verdict, out)
         return out, verdict, None
     if sign_f is None:
         sign_f = np.sign(robot.det_a_factors(mode, poses[:1], rho[:1])[0])
     check_kinematics(ctx, mode, poses, rho, t0 + ts, sign_f, s, verdict, out)
-    if certify and not out:
+    if certify and not out and seg.N == 0:  # no motion: the one state is the whole segment
+        from .certify import Certificate  # noqa: PLC0415
+        verdict.certificate = Certificate(True, verdict.min_det_a, verdict.min_det_b,
+                                          fac_signs_min(robot, mode, poses, rho, sign_f), None, None,
+                                          "a single state at rest, checked exactly", 0)
+    elif certify and not out:
         from .certify import certify_segment  # noqa: PLC0415 (the certificate is optional)
         kidx = np.searchsorted(ts, seg.t)
         cert = certify_segment(robot, mode, ctx.sigma, sign_f, seg.t, seg.rho, seg.v, seg.a, seg.j,
@@ -450,6 +461,11 @@ def verify_segment(ctx: Context, seg: SegmentResult, s: int, t0: float, start_po
             tt = cert.failed_time[0] if cert.failed_time is not None else 0.0
             _add(out, "certificate", s, t0 + tt, 0.0, 0.0, f"not certified: {cert.reason}")
     return out, verdict, (ts, poses)
+
+
+def fac_signs_min(robot: Robot, mode: Mode, poses, rho, sign_f) -> np.ndarray:
+    """min over samples of sign_f * f per det A factor, (k,)."""
+    return (robot.det_a_factors(mode, poses, rho) * sign_f).min(axis=0)
 
 
 def _pose_error(ctx: Context, mode: Mode, pose: np.ndarray, wp) -> float:

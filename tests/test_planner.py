@@ -47,7 +47,7 @@ def test_random_pairs_in_every_mode_are_verified_motions(mode):
         a, b = feasible_pair(mode, rng)
         req = PlanRequest(Waypoint(mode, a), Waypoint(mode, b), LIMITS)
         p = plan(ROBOT, req)
-        check_trajectory(ROBOT, req, p.sample(2e-3))
+        check_trajectory(ROBOT, req, p.trajectory(2e-3))
         assert p.modes == [Mode(mode)]
 
 
@@ -57,7 +57,7 @@ def test_every_ordered_pair_of_modes_is_planned_through_the_home_pose(a, b):
     goal = np.array(poses[b]) + 0.05 * (a == b)
     req = PlanRequest(Waypoint(a, poses[a]), Waypoint(b, goal), LIMITS)
     p = plan(ROBOT, req)
-    traj = p.sample(2e-3)
+    traj = p.trajectory(2e-3)
     check_trajectory(ROBOT, req, traj)
     if a != b:
         assert p.switch_poses, "a mode change needs a switch"
@@ -77,7 +77,7 @@ def test_straight_line_across_a_parallel_singularity_is_avoided_with_the_margin_
     assert (signs != signs[0]).any(), "the straight line must cross det A = 0 for this test"
     req = PlanRequest(Waypoint(2, a), Waypoint(2, b), LIMITS)
     p = plan(ROBOT, req)
-    check_trajectory(ROBOT, req, p.sample(1e-3))
+    check_trajectory(ROBOT, req, p.trajectory(1e-3))
 
 
 def test_goal_in_another_aspect_needs_mode_1_and_the_manifold_policy():
@@ -93,7 +93,7 @@ def test_goal_in_another_aspect_needs_mode_1_and_the_manifold_policy():
     # The aspect changes across x = -9/40: the two switches lie on either side.
     xs = sorted(q[0] for q in p.switch_poses)
     assert xs[0] < -9 / 40 < xs[1]
-    check_trajectory(ROBOT, req, p.sample(1e-3))
+    check_trajectory(ROBOT, req, p.trajectory(1e-3))
 
 
 def test_near_singular_start_is_refused_with_the_values():
@@ -119,7 +119,7 @@ def test_tour_through_all_four_modes_with_waypoints():
                       waypoints=(Waypoint(1, [0.1, 0.1, 0.1]), Waypoint(2, [0.1, 0.2, 0.3])))
     p = plan(ROBOT, req)
     assert [int(m) for m in dict.fromkeys(p.modes)] == [3, 1, 2, 4]
-    check_trajectory(ROBOT, req, p.sample(2e-3))
+    check_trajectory(ROBOT, req, p.trajectory(2e-3))
 
 
 def test_smooth_objective_trades_time_for_less_jerk():
@@ -137,7 +137,7 @@ def test_stroke_limits_are_respected():
     rho = ROBOT.ik(1, np.array([a, b]), SIGMA)
     assert rho.max() <= 1.3 and rho.min() >= -1.2
     req = PlanRequest(Waypoint(1, a), Waypoint(1, b), lim)
-    check_trajectory(ROBOT, req, plan(ROBOT, req).sample(2e-3))
+    check_trajectory(ROBOT, req, plan(ROBOT, req).trajectory(2e-3))
 
 
 def test_segment_problem_takes_a_users_obstacle_constraint():
@@ -150,26 +150,33 @@ def test_segment_problem_takes_a_users_obstacle_constraint():
     X = seg.X
     seg.add_constraint((X[0, :] - centre[0]) ** 2 + (X[1, :] - centre[1]) ** 2, lb=r**2)
     sol = seg.solve(start, goal, LIMITS)
-    assert sol.check.ok, sol.check.failures
+    assert sol.check.ok, sol.check.violations
     dist = np.hypot(sol.X[:, 0] - centre[0], sol.X[:, 1] - centre[1])
     assert dist.min() >= r - 1e-6
     assert sol.T > free.T
 
 
 def test_plan_reports_how_it_was_obtained():
-    p = plan(ROBOT, PlanRequest(Waypoint(1, [0, 0, 0]), Waypoint(4, [0.2, 0.1, 0.1]), LIMITS))
-    assert p.status in (PlanStatus.SOLVED, PlanStatus.REFINED)
-    assert p.stats["ipopt"]["success"] and p.stats["route"] == [1, 4]
-    assert p.duration == pytest.approx(sum(s.T for s in p.segments) + 0.5)
-    assert all(c.ok for c in p.checks)
+    req = PlanRequest(Waypoint(1, [0, 0, 0]), Waypoint(4, [0.2, 0.1, 0.1]), LIMITS)
+    p = plan(ROBOT, req)
+    # Both legs' time-optimal rest-to-rest motions pass the verifier: no NLP is solved.
+    assert p.status is PlanStatus.SHORTCUT and p.stats.attempts == 0 and p.stats.solver == {}
+    assert p.stats.route == [1, 4] and p.stats.shortcuts == [0, 1]
+    # the dwell is rounded up to whole output samples, never shorter than asked
+    rest = p.duration - sum(s.T for s in p.segments)
+    assert 0.5 <= rest < 0.5 + p.dt
+    assert p.verification.ok and p.verification.certified
+    nlp = plan(ROBOT, req, PlannerOptions(shortcut=False))
+    assert nlp.status is PlanStatus.SOLVED and nlp.stats.solver["success"] and nlp.stats.attempts == 1
+    assert nlp.duration > p.duration and nlp.verification.certified
 
 
 def test_pose_bounds_are_kept_where_the_free_motion_leaves_them():
     a, b = [0.1, 0.0, 0.2], [-0.1, 0.3, -0.3]
-    free = plan(ROBOT, PlanRequest(Waypoint(2, a), Waypoint(2, b), LIMITS)).sample(1e-3)
+    free = plan(ROBOT, PlanRequest(Waypoint(2, a), Waypoint(2, b), LIMITS)).trajectory(1e-3)
     assert free.pose[:, 3].min() < -0.3 - 1e-4, "the free motion overshoots alpha"
     req = PlanRequest(Waypoint(2, a), Waypoint(2, b), LIMITS, pose_bounds={"alpha": (-0.3, 0.2)})
-    traj = plan(ROBOT, req).sample(1e-3)
+    traj = plan(ROBOT, req).trajectory(1e-3)
     check_trajectory(ROBOT, req, traj)
     assert traj.pose[:, 3].min() >= -0.3 - 1e-9 and traj.pose[:, 3].max() <= 0.2 + 1e-9
 
@@ -207,14 +214,15 @@ def test_time_optimal_shortcut_reaches_the_lower_bound_and_is_verified():
     req = PlanRequest(Waypoint(1, [0.1, 0.0, 0.2]), Waypoint(1, [-0.2, 0.3, -0.1]), LIMITS)
     p = plan(ROBOT, req)
     optimised = plan(ROBOT, req, PlannerOptions(shortcut=False))
-    assert p.stats["shortcuts"] == [0] and p.segments[0].time_optimal
+    assert p.stats.shortcuts == [0] and p.segments[0].time_optimal
     rho = ROBOT.ik(1, np.array([req.start.pose, req.goal.pose]), SIGMA)
     assert p.duration == pytest.approx(lower_bound(rho[0], rho[1], LIMITS), rel=1e-9)
     assert p.duration < optimised.duration
-    for traj in (p.sample(1e-3), p.trajectory(1e-3)):
+    for traj in (p.trajectory(1e-3), p.trajectory(1e-3)):
         check_trajectory(ROBOT, req, traj)
 
 
 def test_smooth_objective_takes_no_shortcut():
     req = PlanRequest(Waypoint(1, [0.1, 0.0, 0.2]), Waypoint(1, [-0.2, 0.3, -0.1]), LIMITS, objective="smooth")
-    assert plan(ROBOT, req).stats["shortcuts"] == []
+    p = plan(ROBOT, req)
+    assert p.stats.shortcuts == [] and p.status in (PlanStatus.SOLVED, PlanStatus.REFINED)

@@ -7,8 +7,8 @@ goal) with the request's own limits and margins. Planning time is the wall time 
 request to a verified motion (verification included, for every contender).
 
 - `Mmpr(cold=False)`: `plan()` with the built problem cached (a call that builds nothing:
-  `planner.planning._problem`'s cache has no miss during it);
-- `Mmpr(cold=True)`: the first call: `planner.planning._problem.cache_clear()` first, so the
+  `planner.pipeline._problem`'s cache has no miss during it);
+- `Mmpr(cold=True)`: the first call: `planner.pipeline._problem.cache_clear()` first, so the
   NLP is built and IPOPT set up again;
 - `Slsqp`: the very same chain NLP (`ChainProblem`: knots, constraints, bounds, x0 from
   `chain.prepare`) solved by `scipy.optimize.minimize(method='SLSQP')` with exact CasADi
@@ -29,6 +29,7 @@ request's dwell at each switch, planning each mode's piece separately.
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -39,16 +40,18 @@ from ruckig import InputParameter, Result, Ruckig, Synchronization
 from ruckig import Trajectory as RuckigTrajectory
 from scipy.optimize import Bounds, minimize, minimize_scalar
 
+import kinematics
 from kinematics import Mode, Robot, spec, wrap
 from kinematics.dk import select_nearest
 from planner import PlannerOptions, PlanningError, PlanRequest, plan
-from planner import planning
+from planner import pipeline
 from planner.chain import NumericNLP, segment_setup
 from planner.nlp import ChainProblem
 from planner.route import find_routes
 from planner.scenario import Scenario
 from planner.timing import lower_bound
-from planner.verify import check_segment
+from planner.chain import SegmentResult
+from planner.verification import Context, verify_segment
 
 
 # -- problems and outcomes ---------------------------------------------------------------------
@@ -209,11 +212,11 @@ def check_piece(robot: Robot, req: PlanRequest, mode: Mode, x0: np.ndarray, x1: 
     X = follow(robot, mode, rho, sigma, x0)
     if X is None:
         return ["DK branch lost (no solution in the working mode)"]
-    setup = segment_setup(robot, mode, x0, sigma, req.margins.det_a[mode], req.margins.det_b[mode])
-    c = check_segment(robot, mode, t, X, rho, v, a, j, sigma, setup.sign_a, setup.sign_f,
-                      req.margins.det_a[mode], req.margins.det_b[mode], req.limits, x0, x1,
-                      pose_bounds=req.pose_bounds)
-    return c.failures
+    req = dataclasses.replace(req, margins=req.margins.resolve(robot))
+    seg = SegmentResult(mode, np.asarray(t), X, rho, v, a, j)
+    found = verify_segment(Context.of(robot, req), seg, 0, 0.0, x0)
+    end = np.abs(kinematics.pose_difference(robot.model(mode).spec.angle_index, X[-1], x1)).max()
+    return [str(v) for v in found[0]] + ([f"goal missed by {end:.3g}"] if end > 1e-8 else [])
 
 
 # -- contenders -------------------------------------------------------------------------------
@@ -225,15 +228,15 @@ class Mmpr:
 
     def __call__(self, pb: Problem) -> Outcome:
         if self.cold:
-            planning._problem.cache_clear()
+            pipeline._problem.cache_clear()
             return self._once(pb)
         # Warm: a call that builds no problem (lru_cache miss) is timed; the median of
         # `repeats` such calls (one only when a call takes more than 0.5 s).
         runs: list[Outcome] = []
         for _ in range(self.repeats + 2):
-            misses = planning._problem.cache_info().misses
+            misses = pipeline._problem.cache_info().misses
             out = self._once(pb)
-            if planning._problem.cache_info().misses == misses:
+            if pipeline._problem.cache_info().misses == misses:
                 runs.append(out)
             if len(runs) >= self.repeats or (runs and runs[0].t_plan > 0.5):
                 break
@@ -247,12 +250,13 @@ class Mmpr:
             p = plan(pb.robot, pb.request)
         except PlanningError as exc:
             return Outcome(False, time.perf_counter() - t0, error=f"{type(exc).__name__}: {exc}")
+        p.trajectory()  # request -> verified actuator profile, as for the contenders
         t = time.perf_counter() - t0
-        margin = min(min(c.min_det_a / pb.request.margins.det_a[s.mode],
-                         c.min_det_b / pb.request.margins.det_b[s.mode])
-                     for c, s in zip(p.checks, p.segments))
+        margin = min(min(c.min_det_a / p.request.margins.det_a[c.mode],
+                         c.min_det_b / p.request.margins.det_b[c.mode])
+                     for c in p.verification.segments)
         return Outcome(True, t, p.duration, extra={"status": p.status.value, "margin_ratio": margin,
-                                                   "route": p.stats["route"]})
+                                                   "route": p.stats.route})
 
 
 class _Timeout(Exception):
