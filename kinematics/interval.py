@@ -72,6 +72,17 @@ def mul(al, ah, bl, bh) -> Interval:
     return down(lo), up(hi)
 
 
+def scale(c: float, al, ah) -> Interval:
+    """c x for a point c (a constant known when the code is generated)."""
+    return (down(c * al), up(c * ah)) if c >= 0 else (down(c * ah), up(c * al))
+
+
+def pmul(y, al, ah) -> Interval:
+    """y x for a point array y and an interval x (broadcast)."""
+    p1, p2 = y * al, y * ah
+    return down(np.minimum(p1, p2)), up(np.maximum(p1, p2))
+
+
 def sq(al, ah) -> Interval:
     """x^2: the square rule (>= 0; the minimum is 0 when the interval contains 0)."""
     l2, h2 = al * al, ah * ah
@@ -107,14 +118,6 @@ def sqrt(al, ah) -> Interval:
     return np.where(bad, -_INF, lo), np.where(bad, _INF, hi)
 
 
-def _contains_phase(al, ah, phase: float):
-    """True where [al, ah] may contain phase + 2 pi k for an integer k (errs towards True)."""
-    ul = (al - phase) / TWO_PI
-    uh = (ah - phase) / TWO_PI
-    slack = _TRIG_SLACK * (1.0 + np.abs(ul) + np.abs(uh))
-    return np.floor(uh + slack) >= np.ceil(ul - slack)
-
-
 def _trig(al, ah, f, phase_max: float) -> Interval:
     """Exact enclosure of a 2 pi-periodic f (sin or cos) with maxima at phase_max + 2 pi k
     and minima half a period later: the endpoint values, and +-1 where an extremum is in."""
@@ -123,9 +126,17 @@ def _trig(al, ah, f, phase_max: float) -> Interval:
     fl, fh = f(al), f(ah)
     lo = down(down(np.minimum(fl, fh)))
     hi = up(up(np.maximum(fl, fh)))
+    # extrema at u = (x - phase_max) / pi integer: maxima even, minima odd
+    ul = (al - phase_max) * (1.0 / math.pi)
+    uh = (ah - phase_max) * (1.0 / math.pi)
+    slack = _TRIG_SLACK * (1.0 + np.abs(ul) + np.abs(uh))
+    first = np.ceil(ul - slack)  # the first integer that may be inside
+    last = np.floor(uh + slack)
+    count = last - first + 1.0  # errs towards more extrema inside, which only widens
+    first_even = np.mod(first, 2.0) == 0.0
     finite = np.isfinite(al) & np.isfinite(ah)
-    has_max = ~finite | _contains_phase(al, ah, phase_max)
-    has_min = ~finite | _contains_phase(al, ah, phase_max + math.pi)
+    has_max = ~finite | (count >= 2.0) | ((count >= 1.0) & first_even)
+    has_min = ~finite | (count >= 2.0) | ((count >= 1.0) & ~first_even)
     lo = np.where(has_min, -1.0, np.maximum(lo, -1.0))
     hi = np.where(has_max, 1.0, np.minimum(hi, 1.0))
     return lo, hi
@@ -157,13 +168,13 @@ def sum_axis(lo: np.ndarray, hi: np.ndarray, axis: int = -1) -> Interval:
 
 def point_matvec(Y: np.ndarray, xl: np.ndarray, xh: np.ndarray) -> Interval:
     """Y x for a point matrix Y (..., m, n) and an interval vector x (..., n) -> (..., m)."""
-    pl, ph = mul(Y, Y, xl[..., None, :], xh[..., None, :])
+    pl, ph = pmul(Y, xl[..., None, :], xh[..., None, :])
     return sum_axis(pl, ph, -1)
 
 
 def point_matmat(Y: np.ndarray, Ml: np.ndarray, Mh: np.ndarray) -> Interval:
     """Y M for a point matrix Y (..., m, n) and an interval matrix M (..., n, p) -> (..., m, p)."""
-    pl, ph = mul(Y[..., :, :, None], Y[..., :, :, None], Ml[..., None, :, :], Mh[..., None, :, :])
+    pl, ph = pmul(Y[..., :, :, None], Ml[..., None, :, :], Mh[..., None, :, :])
     return sum_axis(pl, ph, -2)
 
 
@@ -240,6 +251,12 @@ def _translate(fun: ca.Function) -> list[str]:
             raise NotImplementedError(
                 f"{fun.name()}: CasADi operation {_OP_NAMES.get(op, op)} has no interval rule")
         operands = [s for a in args for s in ref(a)]
+        if op == ca.OP_MUL and sum(a in const for a in args) == 1:
+            c, other = (args[0], args[1]) if args[0] in const else (args[1], args[0])
+            if const[c][0] == const[c][1]:  # a point constant: one product per bound
+                lines.append(f"l{r}, h{r} = scale({_literal(const[c][0])}, l{other}, h{other})")
+                const.pop(r, None)
+                continue
         if all(a in const for a in args):  # fold: the enclosure of the constant expression
             lo, hi = ns[name](*[np.float64(const[a][0] if i % 2 == 0 else const[a][1])
                                  for a in args for i in range(2)])

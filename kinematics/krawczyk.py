@@ -93,18 +93,23 @@ def enclose_pose(robot, mode: int | Mode, rho_lo, rho_hi, x_guess, radius,
     if path:
         hl = -np.asarray(half_time, dtype=float)[:, None]
         hh = -hl
+
+    def y_f(xt):
+        """Enclosure of Y F(xt, rho) for every rho of the box (or of the path)."""
+        if not path:
+            return iv.point_matvec(Y, *F_iv(xt, xt, rho_lo, rho_hi)[0])
+        # mean-value form along the path (the natural form adds nothing here: the
+        # path's enclosure is the tighter one by far)
+        Fl, Fh = F_iv(xt, xt, rho_mid[0], rho_mid[1])[0]
+        _, (Bl, Bh) = jac_iv(xt, xt, rho_lo, rho_hi)
+        BVl, BVh = iv.matvec(Bl, Bh, velocity[0], velocity[1])
+        Gl, Gh = iv.mul(*iv.point_matvec(Y, BVl, BVh), hl, hh)
+        return iv.add(*iv.point_matvec(Y, Fl, Fh), Gl, Gh)
+
+    xt = xc
+    YFl, YFh = y_f(xt)
     for it in range(iterations):
-        Fl, Fh = F_iv(xt, xt, rho_lo, rho_hi)[0]
         (Al, Ah), _ = jac_iv(Xl, Xh, rho_lo, rho_hi)
-        YFl, YFh = iv.point_matvec(Y, Fl, Fh)
-        if path:
-            Ml_, Mh_ = F_iv(xt, xt, rho_mid[0], rho_mid[1])[0]
-            _, (Bl, Bh) = jac_iv(xt, xt, rho_lo, rho_hi)
-            BVl, BVh = iv.matvec(Bl, Bh, velocity[0], velocity[1])
-            Gl, Gh = iv.mul(*iv.point_matvec(Y, BVl, BVh), hl, hh)
-            PFl, PFh = iv.add(*iv.point_matvec(Y, Ml_, Mh_), Gl, Gh)
-            # both enclose Y F(x~, rho(t)): so does their intersection
-            YFl, YFh = np.maximum(YFl, PFl), np.minimum(YFh, PFh)
         YAl, YAh = iv.point_matmat(Y, Al, Ah)
         Ml, Mh = iv.sub(eye, eye, YAl, YAh)
         dl, dh = iv.sub(Xl, Xh, xt, xt)
@@ -121,7 +126,10 @@ def enclose_pose(robot, mode: int | Mode, rho_lo, rho_hi, x_guess, radius,
         Xl = np.where(empty[:, None], xc, Xl)  # keep shapes sane; empty boxes stay unproved
         Xh = np.where(empty[:, None], xc, Xh)
         if it + 1 < iterations:
-            xt = 0.5 * (Xl + Xh)
-            xt = np.minimum(np.maximum(xt, Xl), Xh)
+            # x~ must stay in the box (the mean-value argument runs from x~ to the solution)
+            out = np.any((xt < Xl) | (xt > Xh), axis=-1)
+            if out.any():
+                xt = np.where(out[:, None], 0.5 * (Xl + Xh), xt)
+                YFl, YFh = y_f(xt)
     proved &= ~empty
     return proved, Xl, Xh

@@ -187,13 +187,12 @@ def _bounds(robot: Robot, mode: Mode, Xl, Xh, Rl, Rh, sigma, sign_f) -> dict[str
     fl, fh = robot.interval(mode, "det_a_factors")(Xl, Xh, Rl, Rh)[0]
     al, ah = robot.interval(mode, "det_a")(Xl, Xh, Rl, Rh)[0]
     bl, bh = robot.interval(mode, "det_b_factors")(Xl, Xh, Rl, Rh)[0]
-    dl, dh = robot.interval(mode, "det_b")(Xl, Xh, Rl, Rh)[0]
     factor = _lower(fl, fh, sign_f)
     b = _lower(bl, bh, sigma)
-    # det A and det B are the products of their factors in exact arithmetic: both
-    # enclosures are valid, so the larger lower bound is one too
+    # det A is the product of its factors in exact arithmetic: both enclosures are valid,
+    # so the larger lower bound is one too. B is diagonal: det B is the product of the B_ii
     det_a = np.maximum(_lower(al, ah, np.prod(sign_f)), _product_lower(factor))
-    det_b = np.maximum(_lower(dl, dh, np.prod(sigma)), _product_lower(b))
+    det_b = _product_lower(b)
     return {"factor": factor, "det_a": det_a, "b": b, "det_b": det_b}
 
 
