@@ -142,6 +142,7 @@ POSE_TOL = 1e-6       # start / goal / waypoint / switch poses
 REST_TOL = 1e-6       # |v|, |a| at rest
 LIMIT_REL = 1e-6      # relative slack on the actuator limits
 WAYPOINT_TOL = 1e-5   # a waypoint passed between two samples
+POSITION_TOL = 1e-8   # x l: how far rho may pass its stroke (the verifier's position tolerance)
 
 
 def verify_csv(csv: Path, scenario: Scenario) -> Trajectory:
@@ -195,7 +196,8 @@ def verify_csv(csv: Path, scenario: Scenario) -> Trajectory:
         assert np.all(peak <= bound * (1 + LIMIT_REL)), f"|{name}| peaks {peak} above {bound}"
     if lim.stroke is not None:
         lo, hi = lim.stroke_bounds()  # (3,) each
-        assert np.all(tr.rho.min(axis=0) >= lo - 1e-9) and np.all(tr.rho.max(axis=0) <= hi + 1e-9), \
+        tol = POSITION_TOL * robot.geometry.l
+        assert np.all(tr.rho.min(axis=0) >= lo - tol) and np.all(tr.rho.max(axis=0) <= hi + tol), \
             f"stroke exceeded: rho in {tr.rho.min(axis=0)} .. {tr.rho.max(axis=0)}, stroke {lo} .. {hi}"
 
     # finite differences (trapezoid rule over each step, error bounds from |j| <= j_max)
