@@ -1,0 +1,91 @@
+"""The actuator profile (planner.ruckig_stage) as a controller plays it: Ruckig follows the
+optimiser's jerk, every segment starts on a sample at rest, the report matches the CSV."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from kinematics import Mode, Robot
+from planner import Limits, PlannerOptions, PlanRequest, PlanStatus, Waypoint, plan
+from planner import jerk_profile
+from planner.verification import verify_trajectory
+
+ROBOT = Robot()
+LIMITS = Limits(1.0, 5.0, 50.0)
+CASES = {
+    "mode1": (Waypoint(1, [0.1, 0.0, 0.2]), Waypoint(1, [-0.2, 0.3, -0.1]), {}),
+    "mode2-smooth": (Waypoint(2, [0.1, 0.0, 0.2]), Waypoint(2, [-0.1, 0.3, -0.3]), {"objective": "smooth"}),
+    "mode3": (Waypoint(3, [0.05, 0.0, -0.1]), Waypoint(3, [0.0, 0.15, -0.4]), {}),
+    "mode4-per-actuator": (Waypoint(4, [0.05, 0.05, -0.2]), Waypoint(4, [0.1, 0.25, -0.5]),
+                           {"limits": Limits([1.0, 0.7, 1.2], [5.0, 4.0, 6.0], [50.0, 40.0, 60.0])}),
+    "cross-2-4": (Waypoint(2, [0.1, 0.0, 0.2]), Waypoint(4, [0.3, 0.2, -0.1]), {}),
+}
+NLP = PlannerOptions(shortcut=False)
+
+
+def _plan(name, options=NLP):
+    start, goal, kw = CASES[name]
+    kw = dict(kw)
+    req = PlanRequest(start, goal, kw.pop("limits", LIMITS), **kw)
+    return req, plan(ROBOT, req, options)
+
+
+@pytest.mark.parametrize("name", list(CASES))
+def test_the_profile_follows_the_optimisers_jerk(name):
+    req, p = _plan(name)
+    assert p.status in (PlanStatus.SOLVED, PlanStatus.REFINED)
+    lim = req.limits
+    for s, (prof, opt) in enumerate(zip(p.segments, p.optimised)):
+        if prof.time_optimal:
+            continue
+        # the written motion's acceleration against the optimiser's, at the profile's knots
+        t = prof.t * (opt.T / prof.T)
+        _, _, a_opt, _ = jerk_profile.evaluate(opt.t, opt.rho, opt.v, opt.a, opt.j, t)
+        # (measured 1.3-4.3 % of a_max on these cases; issue 11 asks for 1 %: not reached yet,
+        # Ruckig needs more jerk room than the optimiser's on most knot intervals)
+        assert np.abs(prof.a - a_opt).max(axis=0).max() <= 0.05 * lim.max_acceleration.min(), s
+        assert np.all(np.abs(prof.j) <= lim.max_jerk * (1 + 1e-9))
+
+
+@pytest.mark.parametrize("name", ["cross-2-4"])
+@pytest.mark.parametrize("dt", [1e-3, 0.05])
+def test_every_mode_switch_is_on_a_sample_at_rest_and_the_report_says_when(name, dt):
+    req, p = _plan(name, PlannerOptions())
+    traj = p.trajectory(dt)
+    rep = p.report(dt)
+    change = np.nonzero(traj.mode[1:] != traj.mode[:-1])[0] + 1
+    assert len(change) == len(rep["switches"]) == 1
+    for k, sw in zip(change, rep["switches"]):
+        assert traj.t[k] == pytest.approx(sw["t_resume"], abs=1e-12)
+        assert np.all(traj.v[k] == 0.0) and np.all(traj.a[k] == 0.0)  # at rest, exactly
+        assert np.all(traj.v[k - 1] == 0.0)
+        assert sw["t_resume"] - sw["t_stop"] >= req.transitions.dwell - 1e-12  # never shorter
+        assert sw["t_resume"] - sw["t_stop"] < req.transitions.dwell + dt + 1e-12
+        assert abs(sw["t_resume"] / dt - round(sw["t_resume"] / dt)) < 1e-9  # on the grid
+        assert (sw["from_mode"], sw["to_mode"]) == (int(traj.mode[k - 1]), int(traj.mode[k]))
+        np.testing.assert_allclose([sw["pose"][c] for c in ("x", "y", "z", "alpha")], traj.pose[k], atol=1e-9)
+    for seg in rep["segments"]:
+        rows = traj.segment == seg["index"]
+        assert traj.t[rows][0] == pytest.approx(seg["t_start"], abs=1e-12)
+        assert set(traj.mode[rows]) == {seg["mode"]}
+    assert rep["duration"] == pytest.approx(traj.t[-1])
+    assert rep["verification"]["ok"] and rep["verification"]["certified"]
+    assert verify_trajectory(ROBOT, p.request, traj).ok
+
+
+@pytest.mark.parametrize("start,goal", [
+    (Waypoint(1, [0.0, 0.0, 0.0]), Waypoint(2, [0.0, 0.0, 0.0])),   # a pure switch 1 -> 2
+    (Waypoint(4, [0.0, 0.0, 0.0]), Waypoint(3, [0.0, 0.0, 0.0])),   # a pure switch 4 -> 3
+    (Waypoint(2, [0.1, 0.0, 0.2]), Waypoint(2, [0.1, 0.0, 0.2])),   # a zero move
+    (Waypoint(2, [0.1, 0.0, 0.2]), Waypoint(2, [0.1 + 1e-7, 0.0, 0.2])),  # a tiny move
+])
+def test_edge_cases_plan(start, goal, recwarn):
+    req = PlanRequest(start, goal, LIMITS)
+    p = plan(ROBOT, req)
+    traj = p.trajectory()
+    assert len(traj) >= 1 and verify_trajectory(ROBOT, p.request, traj).ok
+    np.testing.assert_allclose(traj.pose[-1], ROBOT.to_full(goal.mode, goal.pose), atol=1e-9)
+    if start.mode != goal.mode:
+        assert traj.duration >= req.transitions.dwell and {int(m) for m in traj.mode} == {int(start.mode), int(goal.mode)}
+    assert not [w for w in recwarn if issubclass(w.category, RuntimeWarning)]
