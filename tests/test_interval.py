@@ -48,8 +48,9 @@ def test_interval_evaluation_encloses_point_evaluation_on_random_boxes(mode, see
     Rl, Rh = rho - w * rng.random(3), rho + w * rng.random(3)
     # corners and random interior points
     u = np.concatenate([rng.random((300, 6)), rng.integers(0, 2, (64, 6)).astype(float)])
-    P = Xl + u[:, :3] * (Xh - Xl)
-    R = Rl + u[:, 3:] * (Rh - Rl)
+    # clipped: Xl + 1 * (Xh - Xl) can round to just above Xh
+    P = np.clip(Xl + u[:, :3] * (Xh - Xl), Xl, Xh)
+    R = np.clip(Rl + u[:, 3:] * (Rh - Rl), Rl, Rh)
     for name in NAMES:
         bounds = ROBOT.interval(mode, name)(Xl, Xh, Rl, Rh)
         values = ROBOT.model(mode).numpy[name](P, R)
