@@ -118,6 +118,19 @@ def test_fragment_selects_the_nearest_frame(page):
         assert abs(traj.t[row] - np.clip(t, traj.t[0], traj.t[-1])) <= np.diff(traj.t[rows]).max() / 2 + 1e-9
 
 
+def test_a_change_of_the_fragment_moves_to_its_frame(page):
+    html, traj = page
+    # the page itself, plus a script that changes the fragment once the page has loaded
+    probe = html.with_name("probe.html")
+    probe.write_text(html.read_text().replace(
+        "</body>", "<script>window.addEventListener('load', function () {"
+                   "setTimeout(function () { location.hash = '#t=1.45'; }, 200); });</script></body>"))
+    rows = frame_rows(traj.t)
+    k = int(nearest_rows(traj.t[rows], 1.45)[0])
+    title = _title(probe, 0.25)
+    assert f" frame={k} " in title, title
+
+
 def test_robot_drawn_moves_and_platform_is_where_the_csv_says(page):
     html, traj = page
     robot = Robot()
