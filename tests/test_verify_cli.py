@@ -1,0 +1,128 @@
+"""`mmpr-verify SCENARIO TRAJ.csv`: accepts what mmpr-plan writes, rejects corrupted CSVs."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from planner import cli
+from planner.verify_cli import main as verify
+
+SCENARIOS = Path(__file__).resolve().parent.parent / "scenarios"
+bites = pytest.mark.bites
+
+
+@pytest.fixture(scope="module")
+def written(tmp_path_factory):
+    d = tmp_path_factory.mktemp("plans")
+    out = {}
+    for name in ("mode2-move", "four-segments"):
+        csv = d / f"{name}.csv"
+        assert cli.main([str(SCENARIOS / f"{name}.yaml"), "-o", str(csv), "-q"]) == 0
+        out[name] = csv
+    return out
+
+
+@pytest.mark.parametrize("name", sorted(p.stem for p in SCENARIOS.glob("*.yaml")))
+def test_every_csv_mmpr_plan_writes_is_accepted(name, tmp_path, capsys):
+    csv = tmp_path / f"{name}.csv"
+    assert cli.main([str(SCENARIOS / f"{name}.yaml"), "-o", str(csv), "-q"]) == 0
+    capsys.readouterr()
+    assert verify([str(SCENARIOS / f"{name}.yaml"), str(csv)]) == 0
+    assert capsys.readouterr().out.startswith("ok:")
+
+
+def _corrupt(src: Path, dst: Path, row: int, col: str, value) -> Path:
+    lines = src.read_text().splitlines()
+    cols = lines[0].split(",")
+    cells = lines[row + 1].split(",")
+    old = float(cells[cols.index(col)])
+    cells[cols.index(col)] = str(value(old) if callable(value) else value)
+    lines[row + 1] = ",".join(cells)
+    dst.write_text("\n".join(lines) + "\n")
+    return dst
+
+
+CORRUPTIONS = {
+    "perturbed-rho": (200, "rho1", lambda x: x + 1e-4, "continuity"),
+    "velocity-over-limit": (200, "v2", 1.5, "velocity"),
+    "pose-not-dk-of-rho": (200, "x", lambda x: x + 1e-3, "pose_mismatch"),
+    "nan-cell": (200, "a3", "nan", "non_finite"),
+}
+
+
+@bites
+@pytest.mark.parametrize("case", list(CORRUPTIONS))
+def test_a_corrupted_csv_is_rejected(case, written, tmp_path, capsys):
+    row, col, value, check = CORRUPTIONS[case]
+    bad = _corrupt(written["mode2-move"], tmp_path / "bad.csv", row, col, value)
+    assert verify([str(SCENARIOS / "mode2-move.yaml"), str(bad)]) == 1
+    out = capsys.readouterr().out
+    assert out.splitlines() and all(" at " in line or line.startswith("non_finite") for line in out.splitlines())
+    assert any(line.startswith(check) for line in out.splitlines()), out
+
+
+@bites
+def test_a_mode_change_while_moving_is_rejected(written, tmp_path, capsys):
+    from planner.verify_cli import read_trajectory
+    traj, _ = read_trajectory(written["four-segments"])
+    k = int(np.nonzero(traj.mode[1:] != traj.mode[:-1])[0][0]) + 1
+    moving = int(np.nonzero(np.abs(traj.v).max(axis=1) > 0.1)[0][0])  # a row in motion
+    lines = written["four-segments"].read_text().splitlines()
+    cols = lines[0].split(",")
+    cells = lines[moving + 1].split(",")
+    cells[cols.index("mode")] = str(int(traj.mode[k]))
+    lines[moving + 1] = ",".join(cells)
+    bad = tmp_path / "bad.csv"
+    bad.write_text("\n".join(lines) + "\n")
+    assert verify([str(SCENARIOS / "four-segments.yaml"), str(bad)]) == 1
+    assert "mode_change" in capsys.readouterr().out
+
+
+@bites
+def test_a_dip_below_the_margin_only_between_50_ms_rows_is_rejected(tmp_path, capsys):
+    from planner import plan
+    from planner.scenario import Scenario
+    from planner.writers import csv_bytes
+    sc = Scenario.from_yaml(SCENARIOS / "tight-margin.yaml")
+    robot, req = sc.to_request()
+    p = plan(robot, req)
+    fine = p.trajectory(1e-3)
+    true_min = float(np.abs(fine.det_a).min())
+    k = int(np.argmin(np.abs(fine.det_a)))
+    shift = (fine.t[k] % 0.05) - 0.025  # put the minimum midway between two 50 ms rows
+    coarse = p.trajectory(0.05)
+    rows_min = float(np.abs(coarse.det_a).min())
+    assert rows_min > true_min  # the premise: the rows miss the dip
+    mode = int(coarse.mode[0])
+    margin = 0.5 * (true_min + rows_min)
+    text = (SCENARIOS / "tight-margin.yaml").read_text()
+    scn = tmp_path / "s.yaml"
+    import yaml
+    data = yaml.safe_load(text)
+    data["margins"] = {"det_a": {mode: margin}}
+    scn.write_text(yaml.safe_dump(data))
+    csv = tmp_path / "coarse.csv"
+    csv.write_bytes(csv_bytes(coarse))
+    assert verify([str(scn), str(csv)]) == 1
+    assert "det_a_margin" in capsys.readouterr().out
+    del shift
+
+
+@pytest.mark.parametrize("args,needle", [
+    (["nope.yaml", "x.csv"], "nope.yaml"),
+    ([str(SCENARIOS / "mode2-move.yaml"), "missing.csv"], "missing.csv"),
+])
+def test_unreadable_input_is_exit_2(args, needle, tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    assert verify(args) == 2
+    assert needle in capsys.readouterr().err
+
+
+def test_a_csv_with_a_wrong_header_is_exit_2(tmp_path, capsys):
+    bad = tmp_path / "bad.csv"
+    bad.write_text("t,rho1\n0,1\n")
+    assert verify([str(SCENARIOS / "mode2-move.yaml"), str(bad)]) == 2
+    assert "header" in capsys.readouterr().err
