@@ -16,8 +16,9 @@ A scenario is a YAML mapping (see `scenarios/` and `Scenario`'s fields)::
 
 Pose keys are the mode's own coordinates (mode 1: x, y, z; modes 2, 3: x, y, alpha; mode 4:
 y, z, alpha), lengths in the robot's unit and alpha in rad (|alpha| <= pi). Margins not given
-keep their per-mode defaults, `planner.problem.DEFAULT_DET_A_MARGIN` (mode 1: 0.05, 2: 0.002,
-3: 0.004, 4: 0.02) and `DEFAULT_DET_B_MARGIN` (0.05 in every mode). Unknown keys, duplicate
+are derived from the scenario's robot (`planner.problem.default_margins`): 3 % of |det A| and
+1 % of |det B| at the mode's home pose (`MARGIN_FRACTION_DET_A`, `MARGIN_FRACTION_DET_B`); for
+the paper's robot, det A: mode 1: 0.0569, 2: 0.00214, 3: 0.00427, 4: 0.0188, det B: 0.0469. Unknown keys, duplicate
 keys, wrong types and values out of their domain are all errors: `ScenarioError`, whose
 `issues` name the field path, e.g. ``goal.pose.alpha: field required``.
 
@@ -616,7 +617,7 @@ class Scenario(_Model):
 
     def to_margins(self) -> Margins:
         return Margins({Mode(k): v for k, v in self.margins.det_a.items()},
-                       {Mode(k): v for k, v in self.margins.det_b.items()})
+                       {Mode(k): v for k, v in self.margins.det_b.items()}, robot=self.to_robot())
 
     def to_request(self, source: str | Path | None = None) -> tuple[Robot, PlanRequest]:
         """The robot and the planning problem; a value out of domain raises ScenarioError."""
