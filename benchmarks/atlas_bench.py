@@ -6,8 +6,9 @@
 1. Plans per second. The same atlas (`analysis.atlas`, from home, chunk tasks) on a local
    Dask cluster of 1 and of 2 worker processes, and on a plain `ProcessPoolExecutor` of 2
    (spawn) with the same chunk function, all in this process. Each pool is started (start:
-   until its workers answer), plans the atlas once (cold: the workers build their NLPs), then
-   `--reps` times more (warm); the medians of the warm runs are compared. Scaling efficiency = rate(2 workers) / (2 x rate(1 worker)).
+   until its workers answer) and plans the atlas once (cold: the workers build their NLPs);
+   then the three plan it `--reps` times more in turn (warm, interleaved so that other load
+   on the machine falls on each alike); the medians of the warm runs are compared. Scaling efficiency = rate(2 workers) / (2 x rate(1 worker)).
    Every run's table must equal the first one's (timing column aside), else the run fails.
 2. Overhead per task: `--tasks` no-op tasks (they return their argument) through the Dask
    executor and through the ProcessPoolExecutor, 2 workers each, median wall time per task
@@ -25,6 +26,7 @@ import sys
 import tempfile
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
+from contextlib import ExitStack
 from multiprocessing import get_context
 from pathlib import Path
 
@@ -73,16 +75,11 @@ def _same(a, b) -> bool:
     return True
 
 
-def _atlas_runs(ex, spec: AtlasSpec, reps: int, ref, tmp: Path) -> dict:
-    walls = []
-    for r in range(reps + 1):
-        atlas = run_atlas(spec, tmp / f"{id(ex)}-{r}", ex, progress=False)
-        if ref is not None and not _same(atlas, ref):
-            raise SystemExit("the atlas table differs between runs: results are not deterministic")
-        ref = ref or atlas
-        walls.append(atlas.wall)
-    warm = statistics.median(walls[1:])
-    return {"cold_s": walls[0], "warm_s": warm, "plans_per_s": spec.n / warm, "ref": ref}
+def _atlas_run(ex, spec: AtlasSpec, ref, tmp: Path, tag: str):
+    atlas = run_atlas(spec, tmp / tag, ex, progress=False)
+    if ref is not None and not _same(atlas, ref):
+        raise SystemExit("the atlas table differs between runs: results are not deterministic")
+    return atlas
 
 
 def _overhead(ex, tasks: int, reps: int) -> float:
@@ -110,38 +107,43 @@ def main(argv: list[str] | None = None) -> int:
     res: dict = {"mode": a.mode, "grid": list(grid), "chunk": a.chunk, "poses": spec.n,
                  "tasks_per_atlas": spec.n_chunks, "reps": a.reps, "cpus": os.cpu_count(),
                  "python": platform.python_version()}
-    ref = None
-    with tempfile.TemporaryDirectory() as d:
+    names = ("dask_1", "dask_2", "pool_2")
+    res["load_before"] = os.getloadavg()[0]
+    with tempfile.TemporaryDirectory() as d, ExitStack() as stack:
         tmp = Path(d)
-        for name, workers in (("dask_1", 1), ("dask_2", 2)):
+        pools, ref = {}, None
+        for name in names:  # start each pool and plan the atlas once on it (cold)
             t0 = time.perf_counter()
-            with Executor(workers=workers) as ex:
-                start = time.perf_counter() - t0
-                r = _atlas_runs(ex, spec, a.reps, ref, tmp)
-                r["start_s"] = start
-                ref = r.pop("ref")
-                res[name] = r
-                if workers == 2:
-                    res["overhead_dask_ms"] = 1e3 * _overhead(ex, a.tasks, a.reps)
-        t0 = time.perf_counter()
-        pool = _PoolExecutor(2)
-        try:
-            list(pool.imap_unordered(_noop, list(range(4))))  # spawn both workers
+            if name == "pool_2":
+                ex = _PoolExecutor(2)
+                stack.callback(ex.close)
+                list(ex.imap_unordered(_noop, list(range(4))))  # spawn both workers
+            else:
+                ex = stack.enter_context(Executor(workers=int(name[-1])))
             start = time.perf_counter() - t0
-            r = _atlas_runs(pool, spec, a.reps, ref, tmp)
-            r["start_s"] = start
-            r.pop("ref")
-            res["pool_2"] = r
-            res["overhead_pool_ms"] = 1e3 * _overhead(pool, a.tasks, a.reps)
-        finally:
-            pool.close()
+            atlas = _atlas_run(ex, spec, ref, tmp, f"{name}-cold")
+            ref = ref or atlas
+            pools[name] = ex
+            res[name] = {"start_s": start, "cold_s": atlas.wall, "warm": []}
+        # Warm runs interleaved, so that the load of other processes on the machine falls
+        # on every executor alike.
+        for r in range(a.reps):
+            for name in names:
+                res[name]["warm"].append(_atlas_run(pools[name], spec, ref, tmp, f"{name}-{r}").wall)
+        for name in names:
+            res[name]["warm_s"] = statistics.median(res[name]["warm"])
+            res[name]["plans_per_s"] = spec.n / res[name]["warm_s"]
+        res["overhead_dask_ms"] = 1e3 * _overhead(pools["dask_2"], a.tasks, a.reps)
+        res["overhead_pool_ms"] = 1e3 * _overhead(pools["pool_2"], a.tasks, a.reps)
+    res["load_after"] = os.getloadavg()[0]
     res["scaling_efficiency"] = res["dask_2"]["plans_per_s"] / (2 * res["dask_1"]["plans_per_s"])
     res["dask_vs_pool_rate"] = res["dask_2"]["plans_per_s"] / res["pool_2"]["plans_per_s"]
     res["overhead_ratio"] = res["overhead_dask_ms"] / res["overhead_pool_ms"]
     counts = {c: int((ref.table["cause"] == c).sum()) for c in set(ref.table["cause"])}
     res["counts"] = counts
     print(f"atlas mode {a.mode}, {grid[0]} x {grid[1]} = {spec.n} poses in {spec.n_chunks} chunks "
-          f"of {a.chunk}, from home ({counts}); {os.cpu_count()} CPUs; warm = median of {a.reps}")
+          f"of {a.chunk}, from home ({counts}); {os.cpu_count()} CPUs, load average "
+          f"{res['load_before']:.1f} before, {res['load_after']:.1f} after; warm = median of {a.reps}, interleaved")
     print("| executor | workers | start (s) | cold atlas (s) | warm atlas (s) | plans/s (warm) |")
     print("|---|---|---|---|---|---|")
     for name, label, w in (("dask_1", "Dask LocalCluster", 1), ("dask_2", "Dask LocalCluster", 2),
