@@ -13,11 +13,25 @@ import numpy as np
 
 from planner.problem import Margins
 
-from .html import ACTUATOR_COLORS, GUIDE_COLORS, MODE_COLORS, PLATFORM_COLOR, _mode_runs, _title
+from .html import (ACTUATOR_COLORS, CURSOR_COLOR, GUIDE_COLORS, MODE_COLORS, PLATFORM_COLOR, _mode_runs,
+                   _title)
 from .scene import Scene, frame_rows
 
 GIF_MAX_FRAMES = 120
 GIF_FPS = 15.0
+
+
+KEY_COLOURS = (PLATFORM_COLOR, "#5a005a", CURSOR_COLOR, *ACTUATOR_COLORS, *GUIDE_COLORS)
+
+
+def _swatches(width: int) -> np.ndarray:
+    """(60, width, 3) blocks of the colours that must survive quantisation exactly (small
+    objects such as the platform would otherwise lose theirs to the palette)."""
+    out = np.full((60, width, 3), 255, dtype=np.uint8)
+    w = width // len(KEY_COLOURS)
+    for k, c in enumerate(KEY_COLOURS):
+        out[:, k * w:(k + 1) * w] = [int(c[i:i + 2], 16) for i in (1, 3, 5)]
+    return out
 
 
 def playback_gif_bytes(scene: Scene, margins: Margins | None = None, title: str | None = None,
@@ -28,13 +42,14 @@ def playback_gif_bytes(scene: Scene, margins: Margins | None = None, title: str 
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
     from matplotlib.ticker import MaxNLocator
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
     from PIL import Image
 
     margins = margins or Margins()
     rows = frame_rows(scene.t, max_frames, fps)
     fig = Figure(figsize=size, dpi=dpi)
     canvas = FigureCanvasAgg(fig)
-    ax3 = fig.add_axes((-0.02, -0.02, 0.56, 0.96), projection="3d")
+    ax3 = fig.add_axes((0.0, 0.03, 0.52, 0.9), projection="3d")
     axa = fig.add_axes((0.62, 0.56, 0.36, 0.34))
     axb = fig.add_axes((0.62, 0.12, 0.36, 0.34), sharex=axa)
     box = scene.bounds()
@@ -46,7 +61,7 @@ def playback_gif_bytes(scene: Scene, margins: Margins | None = None, title: str 
     ax3.set_xlabel("x")
     ax3.set_ylabel("z")
     ax3.set_zlabel("y")
-    ax3.view_init(elev=18, azim=-55)
+    ax3.view_init(elev=28, azim=-55)
     for axis in (ax3.xaxis, ax3.yaxis, ax3.zaxis):
         axis.set_major_locator(MaxNLocator(4))
     ax3.tick_params(labelsize=7)
@@ -57,7 +72,8 @@ def playback_gif_bytes(scene: Scene, margins: Margins | None = None, title: str 
     ax3.plot(P[:, 0], P[:, 2], P[:, 1], color="0.55", lw=0.8)
     legs = [ax3.plot([], [], [], color=ACTUATOR_COLORS[i], lw=2)[0] for i in range(3)]
     sliders = [ax3.plot([], [], [], "s", color=ACTUATOR_COLORS[i], ms=6)[0] for i in range(3)]
-    platform = ax3.plot([], [], [], color=PLATFORM_COLOR, lw=3)[0]
+    platform = Poly3DCollection([np.zeros((3, 3))], facecolor=PLATFORM_COLOR, edgecolor="#5a005a", lw=1.0)
+    ax3.add_collection3d(platform)
     runs = _mode_runs(scene)
     cursors = []
     for ax, values, table, name in ((axa, scene.det_a, margins.det_a, "A"),
@@ -88,8 +104,7 @@ def playback_gif_bytes(scene: Scene, margins: Margins | None = None, title: str 
         for i in range(3):
             legs[i].set_data_3d([B[i, 0], C[i, 0]], [B[i, 2], C[i, 2]], [B[i, 1], C[i, 1]])
             sliders[i].set_data_3d([B[i, 0]], [B[i, 2]], [B[i, 1]])
-        loop = [0, 1, 2, 0]
-        platform.set_data_3d(C[loop, 0], C[loop, 2], C[loop, 1])
+        platform.set_verts([C[:, [0, 2, 1]]])
         for c in cursors:
             c.set_xdata([float(scene.t[r])] * 2)
         head.set_text((f"{title} · " if title else "") + _title(scene, int(r)))
@@ -97,7 +112,8 @@ def playback_gif_bytes(scene: Scene, margins: Margins | None = None, title: str 
         rgba = np.asarray(canvas.buffer_rgba())
         images.append(rgba[..., :3].copy())
     # one palette for all frames (from a few of them) lets Pillow store only what changed
-    sample = np.concatenate([images[k] for k in np.linspace(0, len(images) - 1, 4).astype(int)])
+    sample = np.concatenate([images[k] for k in np.linspace(0, len(images) - 1, 4).astype(int)]
+                            + [_swatches(images[0].shape[1])])
     palette = Image.fromarray(sample).quantize(colors=96, method=Image.Quantize.MEDIANCUT)
     images = [Image.fromarray(im).quantize(palette=palette, dither=Image.Dither.NONE) for im in images]
     times = scene.t[rows]
