@@ -149,3 +149,18 @@ def test_cli_bad_input_names_the_cause_and_writes_nothing(tmp_path, traj, capsys
     assert exc.value.code == 2
     assert expect in capsys.readouterr().err
     assert not out.exists() and not list(tmp_path.glob(".r.html*"))
+
+
+def test_mmpr_plan_view_writes_the_page_of_the_planned_csv(tmp_path):
+    from pathlib import Path
+
+    from planner import cli as plan_cli
+    from planner.writers import read_csv
+
+    scenario = Path(__file__).resolve().parents[1] / "scenarios" / "mode2-move.yaml"
+    csv, page = tmp_path / "m.csv", tmp_path / "m.html"
+    assert plan_cli.main([str(scenario), "-o", str(csv), "--view", str(page), "-q"]) == 0
+    traj = read_csv(csv)
+    meta = json.loads(re.search(r"var meta = (\{.*?\});", page.read_text()).group(1))
+    rows = frame_rows(traj.t)
+    assert meta["t"] == traj.t[rows].tolist() and meta["mode"] == [2] * len(rows)
