@@ -111,7 +111,7 @@ def run_job(job: Job) -> Outcome:
             files.append((job.trajectory_yaml, trajectory_yaml_bytes(traj)))
         if job.plot is not None:
             files.append((job.plot, plot_png_bytes(traj, request.limits, request.margins,
-                                                   title=scenario.display_name)))
+                                                   title=scenario.display_name, unit=scenario.robot.unit)))
         if job.view is not None:
             from viewer.html import playback_html_bytes
             from viewer.scene import Scene

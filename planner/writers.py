@@ -30,8 +30,8 @@ if TYPE_CHECKING:  # imported lazily: these pull in the kinematics / matplotlib
 
 __all__ = [
     "JOINT_NAMES", "atomic_write", "atomic_write_many", "check_trajectory", "csv_bytes",
-    "format_float", "plot_png_bytes", "read_csv", "trajectory_yaml_bytes", "write_csv",
-    "write_plot", "write_trajectory_yaml",
+    "format_float", "plot_events", "plot_figure", "plot_png_bytes", "read_csv", "segment_runs",
+    "trajectory_yaml_bytes", "write_csv", "write_plot", "write_trajectory_yaml", "writing",
 ]
 
 JOINT_NAMES: tuple[str, str, str] = ("rho1", "rho2", "rho3")
@@ -121,26 +121,55 @@ def _time_from_start(t: float) -> tuple[int, int]:
     return sec, nanosec
 
 
+def segment_runs(traj: Trajectory) -> list[tuple[int, int, int, int]]:
+    """(segment, mode, first row, end row) of each run of rows with one segment index, in
+    order (a segment's dwell rows belong to it, as in the CSV)."""
+    seg = np.asarray(traj.segment, dtype=int)
+    if len(seg) == 0:
+        return []
+    starts = np.concatenate([[0], np.flatnonzero(np.diff(seg)) + 1])
+    ends = np.concatenate([starts[1:], [len(seg)]])
+    return [(int(seg[a]), int(traj.mode[a]), int(a), int(b)) for a, b in zip(starts, ends)]
+
+
 def trajectory_yaml_bytes(traj: Trajectory, joint_names: Sequence[str] = JOINT_NAMES) -> bytes:
-    """A `trajectory_msgs/JointTrajectory`-shaped YAML document of the actuator motion:
-    header, joint_names, points with positions, velocities, accelerations, effort (empty) and
-    time_from_start {sec, nanosec}."""
+    """The motion as one `trajectory_msgs/JointTrajectory` per segment, in order::
+
+        segments:
+        - index: 0                  # the CSV's segment column
+          mode: 2                   # the operation mode to lock before playing it
+          t_start: {sec, nanosec}   # the segment's first row, from the start of the plan
+          trajectory:               # a complete JointTrajectory message
+            header: {stamp: {sec: 0, nanosec: 0}, frame_id: ""}
+            joint_names: [rho1, rho2, rho3]
+            points:                 # positions, velocities, accelerations, effort (empty),
+            - ...                   # time_from_start from the segment's first row
+
+    A controller plays each trajectory as it is, in its mode; consecutive segments of
+    different modes meet at a mode switch, at rest."""
     check_trajectory(traj)
-    out = ["header:", "  stamp: {sec: 0, nanosec: 0}", "  frame_id: ''",
-           "joint_names: [" + ", ".join(joint_names) + "]", "points:"]
-    for t, rho, v, a in zip(traj.t.tolist(), traj.rho.tolist(), traj.v.tolist(), traj.a.tolist()):
-        sec, nanosec = _time_from_start(t)
-        out.append(f"- positions: {_yaml_list(rho)}")
-        out.append(f"  velocities: {_yaml_list(v)}")
-        out.append(f"  accelerations: {_yaml_list(a)}")
-        out.append("  effort: []")
-        out.append(f"  time_from_start: {{sec: {sec}, nanosec: {nanosec}}}")
+    t_all, rho_all, v_all, a_all = traj.t.tolist(), traj.rho.tolist(), traj.v.tolist(), traj.a.tolist()
+    out = ["segments:"]
+    for seg, mode, lo, hi in segment_runs(traj):
+        t0 = t_all[lo]
+        sec, nanosec = _time_from_start(t0)
+        out += [f"- index: {seg}", f"  mode: {mode}", f"  t_start: {{sec: {sec}, nanosec: {nanosec}}}",
+                "  trajectory:", "    header:", "      stamp: {sec: 0, nanosec: 0}", "      frame_id: ''",
+                "    joint_names: [" + ", ".join(joint_names) + "]", "    points:"]
+        for k in range(lo, hi):
+            sec, nanosec = _time_from_start(t_all[k] - t0)
+            out.append(f"    - positions: {_yaml_list(rho_all[k])}")
+            out.append(f"      velocities: {_yaml_list(v_all[k])}")
+            out.append(f"      accelerations: {_yaml_list(a_all[k])}")
+            out.append("      effort: []")
+            out.append(f"      time_from_start: {{sec: {sec}, nanosec: {nanosec}}}")
     return ("\n".join(out) + "\n").encode("ascii")
 
 
 _MODE_COLORS = {1: "#1f77b4", 2: "#2ca02c", 3: "#ff7f0e", 4: "#9467bd"}
 _ACTUATOR_COLORS = ("#d62728", "#1f77b4", "#2ca02c")
 _POSE_COLORS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd")
+_SWITCH_COLOR, _WAYPOINT_COLOR, _DWELL_COLOR = "#d62728", "#444444", "#999999"
 
 
 def _mode_intervals(traj: Trajectory) -> list[tuple[int, float, float]]:
@@ -158,11 +187,65 @@ def _mode_intervals(traj: Trajectory) -> list[tuple[int, float, float]]:
     return out
 
 
-def plot_png_bytes(traj: Trajectory, limits: "Limits | None" = None,
-                   margins: "Margins | None" = None, title: str | None = None) -> bytes:
-    """PNG of stacked, time-aligned panels: rho, rho', rho'', rho''' per actuator with their
-    limits, |det A| and |det B| against their margins, the platform pose; the mode intervals
-    shaded and labelled. Rendered with matplotlib's Agg canvas (no pyplot, no global state)."""
+def _at_rest(traj: Trajectory) -> np.ndarray:
+    """(n,) rows at rest: |v| and |a| zero up to rounding (1e-12 of the motion's peaks)."""
+    v, a = np.abs(traj.v), np.abs(traj.a)
+    tol_v = 1e-12 * max(float(v.max(initial=0.0)), 1e-300)
+    tol_a = 1e-12 * max(float(a.max(initial=0.0)), 1e-300)
+    return np.all(v <= tol_v, axis=1) & np.all(a <= tol_a, axis=1)
+
+
+def _rest_around(rest: np.ndarray, k: int) -> tuple[int, int] | None:
+    """First and last row of the run of rows at rest that contains row k (None if k moves)."""
+    if not rest[k]:
+        return None
+    lo, hi = k, k
+    while lo > 0 and rest[lo - 1]:
+        lo -= 1
+    while hi + 1 < len(rest) and rest[hi + 1]:
+        hi += 1
+    return lo, hi
+
+
+def plot_events(traj: Trajectory) -> dict[str, list]:
+    """What the plot marks, from the rows alone (t in s):
+
+    - `switches`: (t, from_mode, to_mode), t the first row of the new mode;
+    - `dwells`: (t_stop, t_resume) of the rows at rest around each switch: the motion's end
+      and the last row at rest before the next segment moves;
+    - `waypoints`: t of each waypoint stop, a row at rest between two segments of one mode."""
+    out: dict[str, list] = {"switches": [], "dwells": [], "waypoints": []}
+    if len(traj) < 2:
+        return out
+    rest = _at_rest(traj)
+    t, mode, seg = traj.t, np.asarray(traj.mode, int), np.asarray(traj.segment, int)
+    for k in np.flatnonzero(np.diff(seg)) + 1:
+        if mode[k] != mode[k - 1]:
+            out["switches"].append((float(t[k]), int(mode[k - 1]), int(mode[k])))
+            run = _rest_around(rest, k - 1) or _rest_around(rest, k)
+            if run is not None:
+                out["dwells"].append((float(t[run[0]]), float(t[run[1]])))
+        else:
+            out["waypoints"].append(float(t[k - 1] if rest[k - 1] or not rest[k] else t[k]))
+    return out
+
+
+def _legend(ax, handles=None, labels=None) -> None:
+    """A legend right of the axes, outside the data."""
+    args = () if handles is None else (handles, labels)
+    ax.legend(*args, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, fontsize=7,
+              frameon=False)
+
+
+def plot_figure(traj: Trajectory, limits: "Limits | None" = None, margins: "Margins | None" = None,
+                title: str | None = None, unit: str = "u"):
+    """The figure of `plot_png_bytes`: a matplotlib Figure on an Agg canvas (no pyplot).
+
+    Stacked, time-aligned panels: rho, rho', rho'', rho''' per actuator with their limits
+    (and the stroke), |det A| and |det B| against their margins, the platform pose (x, y, z
+    left, alpha on the right axis). Every axis names its unit (`unit`: the robot's length
+    unit); the modes are shaded and named, mode switches (solid lines) and waypoint stops
+    (dotted) are marked and dwells hatched (`plot_events`); legends sit right of the panels."""
     check_trajectory(traj)
     import matplotlib
     from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -170,18 +253,21 @@ def plot_png_bytes(traj: Trajectory, limits: "Limits | None" = None,
 
     t = traj.t
     intervals = _mode_intervals(traj)
-    with matplotlib.rc_context({"svg.hashsalt": "mmpr", "path.simplify": True}):
-        fig = Figure(figsize=(10.0, 15.0), dpi=100)
+    events = plot_events(traj)
+    u = unit
+    with matplotlib.rc_context({"svg.hashsalt": "mmpr", "path.simplify": True, "hatch.linewidth": 0.6}):
+        fig = Figure(figsize=(11.0, 15.0), dpi=100)
         FigureCanvasAgg(fig)
-        # fixed margins: a layout engine would double the rendering time
+        # fixed margins (a layout engine would double the rendering time); legends on the right
         axes = fig.subplots(7, 1, sharex=True, gridspec_kw=dict(
-            left=0.085, right=0.985, top=0.95, bottom=0.04, hspace=0.12))
+            left=0.085, right=0.77, top=0.94, bottom=0.04, hspace=0.12))
         if title:
             fig.suptitle(title)
 
-        derivs = [(traj.rho, r"$\rho_i$", None), (traj.v, r"$\dot\rho_i$ (1/s)", "max_velocity"),
-                  (traj.a, r"$\ddot\rho_i$ (1/s$^2$)", "max_acceleration"),
-                  (traj.j, r"$\dddot\rho_i$ (1/s$^3$)", "max_jerk")]
+        derivs = [(traj.rho, rf"$\rho_i$ ({u})", None),
+                  (traj.v, rf"$\dot\rho_i$ ({u}/s)", "max_velocity"),
+                  (traj.a, rf"$\ddot\rho_i$ ({u}/s$^2$)", "max_acceleration"),
+                  (traj.j, rf"$\dddot\rho_i$ ({u}/s$^3$)", "max_jerk")]
         for ax, (values, label, limit_name) in zip(axes, derivs):
             for i in range(3):
                 ax.plot(t, values[:, i], color=_ACTUATOR_COLORS[i], lw=1.2, label=f"actuator {i + 1}")
@@ -192,10 +278,11 @@ def plot_png_bytes(traj: Trajectory, limits: "Limits | None" = None,
                     color = "k" if same else _ACTUATOR_COLORS[i]
                     for sgn in (1.0, -1.0):
                         ax.axhline(sgn * lim[i], color=color, ls="--", lw=0.9,
-                                   label=("limit" if same else f"limit {i + 1}") if sgn > 0 else None)
+                                   label=(f"limit \u00b1{lim[i]:g}" if same else f"limit {i + 1}: \u00b1{lim[i]:g}")
+                                   if sgn > 0 else None)
             if limits is not None and limit_name is None and limits.stroke is not None:
                 lo, hi = float(values.min()), float(values.max())
-                pad = max(0.1 * (hi - lo), 0.05)
+                pad = max(0.1 * (hi - lo), 0.05 * max(abs(lo), abs(hi), 1e-9))
                 s_lo, s_hi = limits.stroke_bounds()
                 same = bool(np.all(s_lo == s_lo[0]) and np.all(s_hi == s_hi[0]))
                 for i in range(1 if same else 3):
@@ -206,11 +293,9 @@ def plot_png_bytes(traj: Trajectory, limits: "Limits | None" = None,
                 # the stroke is often far from the motion: keep the motion readable
                 ax.set_ylim(max(lo - pad, float(s_lo.min()) - pad), min(hi + pad, float(s_hi.max()) + pad))
             ax.set_ylabel(label)
-            ax.legend(loc="upper right", fontsize=7, ncol=4)
 
-        for ax, values, name, label in ((axes[4], traj.det_a, "det_a", r"$|\det A|$"),
-                                        (axes[5], traj.det_b, "det_b", r"$|\det B|$")):
-            ax.plot(t, np.abs(values), color="k", lw=1.2, label=label)
+        for ax, values, name in ((axes[4], traj.det_a, "det_a"), (axes[5], traj.det_b, "det_b")):
+            ax.plot(t, np.abs(values), color="k", lw=1.2, label=rf"$|\det {name[-1].upper()}|$")
             if margins is not None:
                 table = getattr(margins, name)
                 for k, (m, t0, t1) in enumerate(intervals):
@@ -219,28 +304,58 @@ def plot_png_bytes(traj: Trajectory, limits: "Limits | None" = None,
             positive = np.abs(values)[np.abs(values) > 0]
             if positive.size and positive.max() / max(positive.min(), 1e-300) > 20:
                 ax.set_yscale("log")
-            ax.set_ylabel(label)
-            ax.legend(loc="upper right", fontsize=7)
+        # F is a length^2: dF/d(length) is a length, dF/d(alpha) a length^2 per rad
+        axes[4].set_ylabel(rf"$|\det A|$ ({u}$^3$ | {u}$^4$/rad)")
+        axes[5].set_ylabel(rf"$|\det B|$ ({u}$^3$)")
 
-        ax = axes[6]
-        for k, name in enumerate(("x", "y", "z", r"$\alpha$ (rad)")):
-            ax.plot(t, traj.pose[:, k], color=_POSE_COLORS[k], lw=1.2, label=name)
-        ax.set_ylabel("platform pose")
-        ax.legend(loc="upper right", fontsize=7, ncol=4)
-        ax.set_xlabel("t (s)")
-        ax.set_xlim(float(t[0]), float(t[-1]) if t[-1] > t[0] else float(t[0]) + 1.0)
+        pose_ax = axes[6]
+        for k, name in enumerate(("x", "y", "z")):
+            pose_ax.plot(t, traj.pose[:, k], color=_POSE_COLORS[k], lw=1.2, label=f"{name} ({u})")
+        pose_ax.set_ylabel(f"x, y, z ({u})")
+        twin = pose_ax.twinx()
+        twin.plot(t, traj.pose[:, 3], color=_POSE_COLORS[3], lw=1.2, ls="-.", label=r"$\alpha$ (rad, right)")
+        twin.set_ylabel(r"$\alpha$ (rad)")
+        pose_ax.set_xlabel("t (s)")
+        pose_ax.set_xlim(float(t[0]), float(t[-1]) if t[-1] > t[0] else float(t[0]) + 1.0)
 
         for ax in axes:
             ax.grid(True, lw=0.3, alpha=0.5)
             for m, t0, t1 in intervals:
-                ax.axvspan(t0, t1, color=_MODE_COLORS.get(m, "0.5"), alpha=0.10, lw=0)
+                ax.axvspan(t0, t1, color=_MODE_COLORS.get(m, "0.5"), alpha=0.08, lw=0)
+            for k, (t0, t1) in enumerate(events["dwells"]):
+                ax.axvspan(t0, t1, facecolor="none", edgecolor=_DWELL_COLOR, hatch="///", lw=0,
+                           label="dwell (at rest)" if k == 0 else None, gid="dwell")
+            for k, (ts, _, _) in enumerate(events["switches"]):
+                ax.axvline(ts, color=_SWITCH_COLOR, lw=1.0, label="mode switch" if k == 0 else None,
+                           gid="switch")
+            for k, tw in enumerate(events["waypoints"]):
+                ax.axvline(tw, color=_WAYPOINT_COLOR, lw=1.0, ls=":", label="waypoint" if k == 0 else None,
+                           gid="waypoint")
+        for ax in axes[:6]:
+            _legend(ax)
+        handles, labels = [], []
+        for a in (pose_ax, twin):
+            h, lab = a.get_legend_handles_labels()
+            handles, labels = handles + h, labels + lab
+        # right of the twin axis' tick labels
+        pose_ax.legend(handles, labels, loc="upper left", bbox_to_anchor=(1.08, 1.0), borderaxespad=0.0,
+                       fontsize=7, frameon=False)
         top = axes[0]
         for m, t0, t1 in intervals:
             top.text((t0 + t1) / 2.0, 1.02, f"mode {m}", transform=top.get_xaxis_transform(),
                      ha="center", va="bottom", fontsize=8, color=_MODE_COLORS.get(m, "0.3"))
+        for ts, a, b in events["switches"]:
+            top.text(ts, 1.13, f"{a}\u2192{b}", transform=top.get_xaxis_transform(), ha="center",
+                     va="bottom", fontsize=7, color=_SWITCH_COLOR)
+    return fig
 
-        buf = io.BytesIO()
-        fig.savefig(buf, format="png", metadata={"Software": None})
+
+def plot_png_bytes(traj: Trajectory, limits: "Limits | None" = None,
+                   margins: "Margins | None" = None, title: str | None = None, unit: str = "u") -> bytes:
+    """PNG of `plot_figure` (matplotlib's Agg renderer, no 'Software' stamp)."""
+    fig = plot_figure(traj, limits, margins, title, unit)
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", metadata={"Software": None})
     return buf.getvalue()
 
 
@@ -313,7 +428,7 @@ def write_trajectory_yaml(traj: Trajectory, path: str | Path) -> Path:
 
 
 def write_plot(traj: Trajectory, path: str | Path, limits: "Limits | None" = None,
-               margins: "Margins | None" = None, title: str | None = None) -> Path:
-    """Write the PNG plot (see `plot_png_bytes`) to `path` atomically; returns the path."""
-    return atomic_write(path, plot_png_bytes(traj, limits, margins, title))
+               margins: "Margins | None" = None, title: str | None = None, unit: str = "u") -> Path:
+    """Write the PNG plot (see `plot_figure`) to `path` atomically; returns the path."""
+    return atomic_write(path, plot_png_bytes(traj, limits, margins, title, unit))
 

@@ -56,7 +56,7 @@ def test_output_file_plot_and_trajectory_yaml(work, fake):
     assert cli.main(["s.yaml", "-o", "x.csv", "--plot", "x.png", "--trajectory-yaml", "x.yaml", "-q"]) == 0
     assert files(work) == ["s.yaml", "x.csv", "x.png", "x.yaml"]
     assert (work / "x.png").read_bytes()[:4] == b"\x89PNG"
-    assert (work / "x.yaml").read_text().startswith("header:")
+    assert (work / "x.yaml").read_text().startswith("segments:\n- index: 0\n  mode: 2\n")
 
 
 def test_output_into_existing_directory(work, fake):

@@ -58,12 +58,17 @@ def test_trajectory_yaml_matches_the_csv(planned):
     tr = read_csv(out / "csv" / f"{path.stem}.csv")
     # The C safe loader (when PyYAML has it) reads the long trajectory quickly.
     loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)((out / "traj" / f"{path.stem}.yaml").read_text())
-    doc = loader.get_single_data()
-    assert len(doc["points"]) == len(tr)
+    segs = loader.get_single_data()["segments"]
+    assert [s["index"] for s in segs] == list(range(int(tr.segment.max()) + 1))
+    assert [s["mode"] for s in segs] == [int(tr.mode[tr.segment == s["index"]][0]) for s in segs]
+    assert [s["mode"] for s in segs] == [1, 2]
+    points = [(s, p) for s in segs for p in s["trajectory"]["points"]]
+    assert len(points) == len(tr)
     for k in (0, len(tr) // 3, len(tr) - 1):
-        assert doc["points"][k]["positions"] == tr.rho[k].tolist()
-        tfs = doc["points"][k]["time_from_start"]
-        assert abs(tfs["sec"] + 1e-9 * tfs["nanosec"] - tr.t[k]) <= 1e-9
+        s, p = points[k]
+        assert p["positions"] == tr.rho[k].tolist() and tr.segment[k] == s["index"]
+        t = sum(d["sec"] + 1e-9 * d["nanosec"] for d in (s["t_start"], p["time_from_start"]))
+        assert abs(t - tr.t[k]) <= 1e-9
 
 
 def test_aspect_change_goes_through_mode_1(planned):

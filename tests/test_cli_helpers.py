@@ -46,23 +46,28 @@ SYNTHETIC_DWELL = 0.5
 
 
 def synthetic_trajectory(robot: Robot | None = None, dt: float = 0.01, *, switch: bool = True,
-                         wm=(1, 1, 1), dwell: float = SYNTHETIC_DWELL) -> Trajectory:
+                         wm=(1, 1, 1), dwell: float = SYNTHETIC_DWELL, waypoint: bool = False) -> Trajectory:
     """A valid motion of VALID_YAML's request built by hand: mode 2 from (0.1, 0, 0.2) to the
-    home pose, `dwell` s at rest there, then (if `switch`) mode 1 from home to (0.1, 0.1, 0.05);
-    each leg 1 s. The actuators follow a septic blend between the legs' IK (rho, v, a, j
-    exact), the pose is the DK solution followed from the start; shapes as `Trajectory`."""
+    home pose (through a waypoint stop at (0.05, 0, 0.1) if `waypoint`), `dwell` s at rest
+    there, then (if `switch`) mode 1 from home to (0.1, 0.1, 0.05); each leg 1 s. The
+    actuators follow a septic blend between the legs' IK (rho, v, a, j exact), the pose is the
+    DK solution followed from the start; shapes as `Trajectory`."""
     robot = robot or Robot()
-    legs = [(Mode.PLANAR_XY, np.array([0.1, 0.0, 0.2]), np.zeros(3))]
+    start, mid, home = np.array([0.1, 0.0, 0.2]), np.array([0.05, 0.0, 0.1]), np.zeros(3)
+    legs = ([(Mode.PLANAR_XY, start, mid), (Mode.PLANAR_XY, mid, home)] if waypoint
+            else [(Mode.PLANAR_XY, start, home)])
     if switch:
-        legs.append((Mode.TRANSLATION, np.zeros(3), np.array([0.1, 0.1, 0.05])))
+        legs.append((Mode.TRANSLATION, home, np.array([0.1, 0.1, 0.05])))
     cols: dict[str, list] = {k: [] for k in ("t", "segment", "mode", "rho", "v", "a", "j",
                                              "pose", "det_a", "det_b")}
     n = int(round(1.0 / dt))
-    n_dwell = int(round(dwell / dt)) if switch else 0
     t0 = 0.0
     for s, (mode, p0, p1) in enumerate(legs):
         last = s == len(legs) - 1
-        k = np.arange(n + 1 + (0 if last else n_dwell))  # the end, then the dwell, at rest
+        # rows: the motion, then the end at rest and the dwell before a mode switch (a
+        # waypoint's rest is the next segment's first row)
+        rest_rows = 1 if last else (int(round(dwell / dt)) if legs[s + 1][0] != mode else 0)
+        k = np.arange(n + rest_rows)
         tau = np.minimum(k * dt, 1.0)
         b, d1, d2, d3 = _blend(tau)
         r0, r1 = robot.ik(mode, p0, wm), robot.ik(mode, p1, wm)
@@ -71,21 +76,17 @@ def synthetic_trajectory(robot: Robot | None = None, dt: float = 0.01, *, switch
         cands = robot.dk(mode, rho)                           # (m, 4, 3), NaN rows if fewer
         dist = np.nan_to_num(np.abs(cands - ref[:, None, :]).max(axis=-1), nan=np.inf)
         pose = cands[np.arange(len(k)), np.argmin(dist, axis=1)]
-        if last:
-            sel = slice(None)
-        else:
-            sel = slice(0, len(k) - 1) if n_dwell else slice(0, n)
-        cols["t"].append(t0 + k[sel] * dt)
-        cols["segment"].append(np.full(len(k[sel]), s))
-        cols["mode"].append(np.full(len(k[sel]), int(mode)))
-        cols["rho"].append(rho[sel])
-        cols["v"].append(np.outer(d1, r1 - r0)[sel])
-        cols["a"].append(np.outer(d2, r1 - r0)[sel])
-        cols["j"].append(np.outer(d3, r1 - r0)[sel])
-        cols["pose"].append(Robot.to_full(mode, pose[sel]))
-        cols["det_a"].append(robot.det_a(mode, pose[sel], rho[sel]))
-        cols["det_b"].append(robot.det_b(mode, pose[sel], rho[sel]))
-        t0 += 1.0 + (n_dwell * dt if not last else 0.0)
+        cols["t"].append(t0 + k * dt)
+        cols["segment"].append(np.full(len(k), s))
+        cols["mode"].append(np.full(len(k), int(mode)))
+        cols["rho"].append(rho)
+        cols["v"].append(np.outer(d1, r1 - r0))
+        cols["a"].append(np.outer(d2, r1 - r0))
+        cols["j"].append(np.outer(d3, r1 - r0))
+        cols["pose"].append(Robot.to_full(mode, pose))
+        cols["det_a"].append(robot.det_a(mode, pose, rho))
+        cols["det_b"].append(robot.det_b(mode, pose, rho))
+        t0 += len(k) * dt
     return Trajectory(**{k: np.concatenate(v) for k, v in cols.items()})
 
 

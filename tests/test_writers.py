@@ -49,10 +49,9 @@ def test_csv_round_trips_exactly(traj, tmp_path: Path):
 def test_csv_integer_columns_and_float_format(traj):
     rows = [r.split(",") for r in csv_bytes(traj).decode().splitlines()[1:]]
     assert {r[1] for r in rows} == {"0", "1"} and {r[2] for r in rows} == {"1", "2"}
-    for r in rows[:50]:
-        for cell in r[3:]:
-            assert float(cell) == float(repr(float(cell)))   # shortest round-trip repr
-            assert "nan" not in cell and "inf" not in cell
+    for r, values in zip(rows, traj.table()):
+        for cell, value in zip(r[3:], values[3:]):
+            assert cell == repr(float(value))   # the shortest text that reads back exactly
 
 
 def test_csv_locked_coordinates_are_written_at_zero(traj):
@@ -69,24 +68,39 @@ def test_same_trajectory_gives_byte_identical_files(traj, tmp_path: Path):
     assert plot_png_bytes(traj, lim, mar, "x") == plot_png_bytes(synthetic_trajectory(), lim, mar, "x")
 
 
-def test_trajectory_yaml_is_a_joint_trajectory(traj, tmp_path: Path):
+def test_trajectory_yaml_is_one_joint_trajectory_per_segment(traj, tmp_path: Path):
     path = write_trajectory_yaml(traj, tmp_path / "a.yaml")
     doc = YAML_LOADER(path.read_text()).get_single_data()
-    assert doc["joint_names"] == ["rho1", "rho2", "rho3"]
-    assert doc["header"]["stamp"] == {"sec": 0, "nanosec": 0}
-    pts = doc["points"]
-    assert len(pts) == len(traj)
-    for k in (0, 1, len(traj) // 2, len(traj) - 1):
-        p = pts[k]
-        assert set(p) == {"positions", "velocities", "accelerations", "effort", "time_from_start"}
-        assert p["positions"] == traj.rho[k].tolist()
-        assert p["velocities"] == traj.v[k].tolist()
-        assert p["accelerations"] == traj.a[k].tolist()
-        tfs = p["time_from_start"]
-        assert isinstance(tfs["sec"], int) and 0 <= tfs["nanosec"] < 1_000_000_000
-        assert abs(tfs["sec"] + tfs["nanosec"] * 1e-9 - traj.t[k]) < 1e-9
+    segs = doc["segments"]
+    assert [s["index"] for s in segs] == sorted(set(traj.segment.tolist()))
+    row = 0
+    for s in segs:
+        rows = np.flatnonzero(traj.segment == s["index"])
+        assert rows[0] == row, "segments in the CSV's order, every row once"
+        row = rows[-1] + 1
+        assert {s["mode"]} == set(traj.mode[rows].tolist())
+        t0 = s["t_start"]["sec"] + 1e-9 * s["t_start"]["nanosec"]
+        assert abs(t0 - traj.t[rows[0]]) < 1e-9
+        msg = s["trajectory"]
+        assert msg["joint_names"] == ["rho1", "rho2", "rho3"]
+        assert msg["header"] == {"stamp": {"sec": 0, "nanosec": 0}, "frame_id": ""}
+        pts = msg["points"]
+        assert len(pts) == len(rows)
+        for p, k in zip(pts, rows):
+            assert set(p) == {"positions", "velocities", "accelerations", "effort", "time_from_start"}
+            assert p["positions"] == traj.rho[k].tolist()
+            assert p["velocities"] == traj.v[k].tolist()
+            assert p["accelerations"] == traj.a[k].tolist()
+            tfs = p["time_from_start"]
+            assert isinstance(tfs["sec"], int) and 0 <= tfs["nanosec"] < 1_000_000_000
+            assert abs(t0 + tfs["sec"] + tfs["nanosec"] * 1e-9 - traj.t[k]) < 1e-9
+        assert pts[0]["time_from_start"] == {"sec": 0, "nanosec": 0}
+    assert row == len(traj)
+    # a mode switch is where consecutive segments' modes differ, as in the CSV
+    modes = [s["mode"] for s in segs]
+    assert modes == [2, 1]
     # all values are numbers for a YAML 1.1 reader (PyYAML reads '1e-05' as a string)
-    assert all(isinstance(x, float) for p in pts for x in p["velocities"])
+    assert all(isinstance(x, float) for s in segs for p in s["trajectory"]["points"] for x in p["velocities"])
 
 
 @pytest.mark.parametrize("t, expect", [(0.0, (0, 0)), (1.5, (1, 500_000_000)),
@@ -111,6 +125,64 @@ def test_plot_is_a_png_without_software_stamp(traj, tmp_path: Path):
     from matplotlib.image import imread
     img = imread(path)
     assert img.shape[0] > img.shape[1] > 500      # stacked panels: taller than wide
+
+
+def _figure(traj, unit="mm"):
+    fig = writers.plot_figure(traj, Limits([1.0, 0.8, 1.0], 5.0, 50.0, [[-3, 3], [-2, 2], [-3, 3]]),
+                              Margins(), title="synthetic", unit=unit)
+    fig.canvas.draw()
+    return fig
+
+
+def test_plot_legends_lie_right_of_the_panels_inside_the_figure(traj):
+    fig = _figure(traj)
+    renderer = fig.canvas.get_renderer()
+    panels = [ax for ax in fig.axes if ax.get_legend() is not None]
+    assert len(panels) == 7
+    for ax in panels:
+        box, leg = ax.get_window_extent(renderer), ax.get_legend().get_window_extent(renderer)
+        assert leg.x0 >= box.x1, f"legend over the data of {ax.get_ylabel()}"
+        assert leg.x1 <= fig.bbox.x1 and leg.y0 >= fig.bbox.y0, "legend cut off by the figure"
+
+
+def test_plot_every_axis_names_its_unit(traj):
+    fig = _figure(traj, unit="mm")
+    labels = [ax.get_ylabel() for ax in fig.axes]
+    for unit in ("(mm)", "(mm/s)", "(mm/s$^2$)", "(mm/s$^3$)", "(mm$^3$)", "x, y, z (mm)", "(rad)"):
+        assert any(unit in lab for lab in labels), (unit, labels)
+    assert any("mm$^3$" in lab and "mm$^4$" in lab for lab in labels)  # det A: mode 1 and 2-4
+    assert all(lab.endswith(")") for lab in labels), labels
+    assert fig.axes[6].get_xlabel() == "t (s)"
+
+
+def _marks(ax, gid):
+    out = []
+    for artist in [*ax.lines, *ax.patches]:
+        if artist.get_gid() == gid:
+            xs = artist.get_xdata() if hasattr(artist, "get_xdata") else [artist.get_x(), artist.get_x() + artist.get_width()]
+            out.append((float(min(xs)), float(max(xs))))
+    return out
+
+
+def test_plot_marks_switches_dwells_and_waypoints():
+    wp = synthetic_trajectory(waypoint=True)
+    events = writers.plot_events(wp)
+    assert events == {"switches": [(2.5, 2, 1)], "dwells": [(2.0, 2.5)], "waypoints": [1.0]}
+    fig = _figure(wp)
+    for ax in fig.axes[:7]:
+        assert _marks(ax, "switch") == [(2.5, 2.5)]
+        assert _marks(ax, "waypoint") == [(1.0, 1.0)]
+        [(a, b)] = _marks(ax, "dwell")
+        assert a == pytest.approx(2.0) and b == pytest.approx(2.5)
+    texts = [t.get_text() for t in fig.axes[0].texts]
+    assert "2\u21921" in texts and "mode 2" in texts and "mode 1" in texts
+
+
+def test_plot_events_without_switch_or_waypoint():
+    assert writers.plot_events(synthetic_trajectory(switch=False)) == {
+        "switches": [], "dwells": [], "waypoints": []}
+    plain = writers.plot_events(synthetic_trajectory())
+    assert plain["switches"] == [(1.5, 2, 1)] and plain["dwells"] == [(1.0, 1.5)] and plain["waypoints"] == []
 
 
 def test_plot_without_limits_or_margins(traj):
