@@ -89,6 +89,8 @@ def test_html_is_self_contained(scene):
     assert len(meta["t"]) <= 50 and meta["name"] == "synthetic"
     assert any(meta["dwell"]) and not all(meta["dwell"])
     assert "location.hash" in html and "hashchange" in html
+    odd = playback_html_bytes(scene, Margins(), "a</script><b>&", max_frames=5).decode()
+    assert "a</script>" not in odd  # a name cannot end the page's scripts
 
 
 def test_gif_plays_in_real_time(scene):

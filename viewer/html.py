@@ -2,7 +2,7 @@
 
 Left: the robot in 3D (guides along y, sliders at rho_i, legs B_i C_i, the platform triangle
 in magenta, the path of P in grey). Right: |det A| and |det B| against their margins, with
-the modes shaded, dwells hatched grey and a cursor at the frame's time. Play/pause buttons
+the modes shaded, dwells in dark grey and a cursor at the frame's time. Play/pause buttons
 and a time slider drive the frames; the page title names the frame's time, segment and mode.
 plotly.js is embedded, so the file needs no network. The URL fragment `#t=1.25` (s) opens
 the frame nearest to that time, on load and on every change of the fragment.
@@ -256,7 +256,8 @@ def playback_html_bytes(scene: Scene, margins: Margins | None = None, title: str
     meta = dict(name=title or "mmpr-view", t=[float(v) for v in t], segment=scene.segment[rows].tolist(),
                 mode=scene.mode[rows].tolist(),
                 dwell=[any(t0 <= v <= t1 for t0, t1 in scene.dwells) for v in t])
-    script = _JS.replace("__META__", json.dumps(meta))
+    # "</" inside a script element would end it (a scenario name is user text)
+    script = _JS.replace("__META__", json.dumps(meta).replace("</", "<\\/"))
     html = fig.to_html(include_plotlyjs=True, full_html=True, auto_play=False,
                        post_script=script, div_id="mmpr-robot",
                        config=dict(displaylogo=False, responsive=True))
