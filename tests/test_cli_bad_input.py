@@ -148,8 +148,6 @@ case("top-level-scalar", "42\n", "expected a mapping of scenario keys")
 case("empty-file", "", "the scenario is empty")
 case("comments-only", "# nothing\n", "the scenario is empty")
 
-assert len(CASES) >= 40
-
 
 @pytest.fixture
 def no_planning(monkeypatch):

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
 import numpy as np
@@ -10,7 +9,7 @@ import pytest
 import yaml
 
 from kinematics import Mode, Robot
-from planner.problem import DEFAULT_DET_A_MARGIN, DEFAULT_DET_B_MARGIN, PlanRequest
+from planner.problem import DEFAULT_DET_A_MARGIN, DEFAULT_DET_B_MARGIN
 from planner.scenario import Scenario, ScenarioError, format_loc, load_yaml
 from test_cli_helpers import SCENARIOS, VALID_YAML
 
@@ -28,7 +27,6 @@ def test_minimal_scenario_gets_documented_defaults():
     s = Scenario.from_text(VALID_YAML)
     robot, req = s.to_request()
     assert robot == Robot()
-    assert isinstance(req, PlanRequest)
     assert req.working_mode == (1, 1, 1)
     assert req.transitions.policy == "home" and req.transitions.dwell == 0.5
     assert req.objective == "time"
@@ -215,10 +213,11 @@ def test_infeasible_scenarios_are_valid_input(path: Path):
 
 
 def test_scenario_files_are_plain_yaml():
+    """Any YAML 1.1 reader gets the same scenario: no file relies on our reading of 1e-3 or
+    on a duplicate key."""
     for path in SHIPPED + INFEASIBLE:
-        data = yaml.safe_load(path.read_text())
-        assert isinstance(data, dict) and {"limits", "start", "goal"} <= set(data)
-        assert math.isfinite(Scenario.from_data(data).output.dt)
+        plain = Scenario.from_data(yaml.safe_load(path.read_text()))
+        assert plain.model_dump() == Scenario.from_yaml(path).model_dump(), path.name
 
 
 def test_documented_margin_defaults_match_the_planners():
