@@ -22,6 +22,7 @@ import time
 from pathlib import Path
 from typing import Sequence
 
+from ._words import plural
 from .variants import MODELS
 
 
@@ -215,15 +216,13 @@ def _cmd_joint_space(a: argparse.Namespace) -> int:
     from .joint_space import joint_space_map
     from .plotting import save_joint_space_map
 
-    from .paper_claims import plural
-
     j = joint_space_map(a.mode, a.n, model=a.model, robot=_robot_of(a))
     out = a.out or Path(f"joint_space_mode{a.mode}_{j.model}.png")
     save_joint_space_map(j, out)
     print(f"mode {a.mode} joint space (rho1 = 0, {j.model} model, {a.n} x {a.n}): "
           f"{plural(j.n_regions, 'region')}, {plural(j.n_holes, 'hole')}; {j.seconds:.2f} s")
     for k in range(1, j.n_regions + 1):
-        print(f"  region {k}: {j.region_holes[k]} hole(s), DK solution counts {j.region_counts[k]}")
+        print(f"  region {k}: {plural(j.region_holes[k], 'hole')}, DK solution counts {j.region_counts[k]}")
     print(f"wrote {out}")
     if a.json:
         print(json.dumps(j.summary()))
@@ -232,10 +231,8 @@ def _cmd_joint_space(a: argparse.Namespace) -> int:
 
 def _cmd_workspace(a: argparse.Namespace) -> int:
     from .plotting import save_aspect_map
-    from .workspace import aspect_map
-
-    from .paper_claims import plural
     from .variants import robot_for
+    from .workspace import aspect_map
 
     robot = _robot_of(a)
     segments = _path_segments(a.path, robot or robot_for(a.mode, a.model), a.mode) if a.path else []
@@ -308,7 +305,7 @@ def _cmd_transitions(a: argparse.Namespace) -> int:
     print(f"transitions (working mode {wm_s}, {a.model} model); {time.perf_counter() - t0:.2f} s")
     print("\n".join(lines))
     for m in (1, 2, 3, 4):
-        print(f"  mode {m}: {reach['all'][m]} aspects, home in {reach['home'][m] or 'a singularity'}, "
+        print(f"  mode {m}: {plural(reach['all'][m], 'aspect')}, home in {reach['home'][m] or 'a singularity'}, "
               f"on the transition lines {reach['on_manifold'][m]}, reachable from home {reach['reachable'][m]}")
     print(f"wrote {out}")
     if a.json:

@@ -16,6 +16,10 @@ from __future__ import annotations
 import math
 from typing import Any
 
+from ._words import plural
+
+__all__ = ["PAPER", "SPLIT_TOL", "plural", "verdicts", "wm_str"]
+
 SPLIT_TOL = 1e-9
 """Two split positions are the same within this (length unit; Brent's method gives ~1e-15)."""
 
@@ -55,11 +59,6 @@ not stated) and DK solution counts per region (sorted). Workspace: number of asp
 
 def wm_str(wm) -> str:
     return "(" + ",".join(f"{int(s):+d}" for s in wm) + ")"
-
-
-def plural(n: int, word: str) -> str:
-    """'1 region', '2 regions'."""
-    return f"{n} {word}" if n == 1 else f"{n} {word}s"
 
 
 def _list(items) -> str:

@@ -13,6 +13,8 @@ from matplotlib.colors import ListedColormap  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 
+from ._words import plural  # noqa: E402
+
 PALETTE = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
            "#bcbd22", "#17becf", "#7f7f7f", "#aec7e8", "#ffbb78", "#98df8a", "#ff9896"]
 AXIS_LABEL = {"x": "x (length unit)", "z": "z (length unit)", "alpha": "alpha (rad)",
@@ -84,7 +86,7 @@ def save_aspect_map(amap, path: str | Path, title: str | None = None,
     ax.set_ylabel(AXIS_LABEL.get(amap.axes[1], amap.axes[1]))
     wm = ",".join(f"{s:+d}" for s in amap.working_mode)
     ax.set_title(title or f"Mode {int(amap.mode)} workspace (y = 0), working mode ({wm}), "
-                 f"{amap.model} model: {n} aspects", fontsize=10)
+                 f"{amap.model} model: {plural(n, 'aspect')}", fontsize=10)
     ax.legend(handles=handles, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -111,7 +113,7 @@ def save_joint_space_map(jmap, path: str | Path, title: str | None = None) -> Pa
     R2, R3 = np.meshgrid(jmap.rho2, jmap.rho3, indexing="ij")
     ax.contour(R2, R3, jmap.counts.astype(float), levels=[1.0, 3.0], colors="k", linewidths=0.8)
     handles = [Patch(color=PALETTE[(k - 1) % len(PALETTE)],
-                     label=f"region {k}: {jmap.region_holes[k]} hole(s), "
+                     label=f"region {k}: {plural(jmap.region_holes[k], 'hole')}, "
                            f"{'/'.join(str(c) for c in jmap.region_counts[k])} DK solutions")
                for k in range(1, n + 1)]
     handles += [Patch(color="k", alpha=0.35, label="darker: 4 DK solutions"),
@@ -121,7 +123,8 @@ def save_joint_space_map(jmap, path: str | Path, title: str | None = None) -> Pa
     ax.set_xlabel(AXIS_LABEL["rho2"])
     ax.set_ylabel(AXIS_LABEL["rho3"])
     ax.set_title(title or f"Mode {int(jmap.mode)} joint space, slice rho1 = 0 ({jmap.model} "
-                 f"model): {n} regions, {sum(jmap.region_holes.values())} holes", fontsize=10)
+                 f"model): {plural(n, 'region')}, {plural(sum(jmap.region_holes.values()), 'hole')}",
+                 fontsize=10)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110, bbox_inches="tight")
@@ -172,7 +175,7 @@ def save_transition_figure(maps: dict, reach: dict, splits: dict, path: str | Pa
         ax.legend(handles=handles, fontsize=6.5, loc="upper left", bbox_to_anchor=(1.01, 1.0))
         ax.set_xlabel(AXIS_LABEL.get(amap.axes[0], amap.axes[0]))
         ax.set_ylabel(AXIS_LABEL.get(amap.axes[1], amap.axes[1]))
-        ax.set_title(f"Mode {m}: {n} aspects, reachable {reach['reachable'][m]}", fontsize=9)
+        ax.set_title(f"Mode {m}: {plural(n, 'aspect')}, reachable {reach['reachable'][m]}", fontsize=9)
     fig.suptitle(title, fontsize=11)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)

@@ -4,8 +4,10 @@
 equation is derived). `paper` is, per mode, the robot whose derived equations are the ones
 the paper *prints* where those differ from the geometry (docs/errata.md):
 
-- mode 1: Eq. (c1) prints (z - 7/10)^2 for leg 3 (and the printed mode-1 parallel
-  singularity follows from it); that is the geometry with d2 = 0.9, `Robot(d2=0.9)`.
+- mode 1: Eq. (c1) prints (z - 7/10)^2 for leg 3, and the printed mode-1 parallel
+  singularity polynomial follows from it. `Robot(d2=0.9)` reproduces exactly these two
+  printed items, nothing more: it is not a robot the paper describes (its other mode-1
+  equations and every other mode are the corrected geometry's).
 - mode 4: the printed mode-4 inverse kinematics has discriminants
   sin^2 a - 100 z^2 + 10 cos a + 74 (leg 1), 99 - 100 z^2 (leg 2) and
   -400 z^2 + 640 z + 119 (leg 3). They are the constraints of legs whose guides sit at
