@@ -1,11 +1,15 @@
 """Scenario files: the YAML a user writes, validated into a `PlanRequest`.
 
-A scenario is a YAML mapping (see `scenarios/` and `Scenario`'s fields)::
+A scenario is a YAML mapping; docs/scenarios.md documents every key, its default and unit::
 
     name: mode2-to-mode4                     # optional (default: the file's stem)
-    robot: {d1: 0.5, d2: 1.0, d3: 0.1, d4: 0.1, l: 1.0}   # optional; the paper's by default
+    robot: {d1: 0.5, d2: 1.0, d3: 0.1, d4: 0.1, l: 1.0, unit: u}   # optional; the paper's
     working_mode: [1, 1, 1]                  # optional; signs of rho_i - C_i,y
     limits: {max_velocity: 1.0, max_acceleration: 5.0, max_jerk: 50.0, stroke: [-3, 3]}
+                                             # stroke also [[min, max]] x 3, one per actuator
+    velocity_scaling: 1.0                    # optional, (0, 1]: x max_velocity (MoveIt's)
+    acceleration_scaling: 1.0                # optional, (0, 1]: x max_acceleration; jerk kept
+    pose_bounds: {y: [-1, 1], alpha: [-0.3, 0.3]}   # optional; alpha an arc in [-pi, pi]
     margins: {det_a: 0.01, det_b: {1: 0.2}}  # optional; scalar = every mode, mapping = those modes
     transitions: {policy: home, dwell: 0.5}  # optional; home | manifold, dwell s at rest
     objective: time                          # optional; time | smooth

@@ -299,3 +299,30 @@ def test_unit_is_a_short_name():
     assert Scenario.from_text(VALID_YAML + "robot: {unit: mm}\n").robot.unit == "mm"
     [(path, _)] = issues(VALID_YAML + "robot: {unit: 'm/s'}\n")
     assert path == "robot.unit"
+
+
+def test_docs_state_every_default_the_schema_has():
+    """docs/scenarios.md's table of defaults against the models' own defaults."""
+    from planner.problem import default_margins
+    from planner.scenario import OutputSpec, RobotSpec, TransitionsSpec
+    doc = (Path(__file__).resolve().parents[1] / "docs" / "scenarios.md").read_text()
+    import re
+    cells = [re.split(r"(?<!\\)\|", line) for line in doc.splitlines() if line.startswith("| `")]
+    rows = {c[1].strip(): c[2].strip() for c in cells}  # a cell may hold an escaped \|
+    r = RobotSpec()
+    assert rows["`robot.d1`, `d2`, `d3`, `d4`, `l`"].startswith(
+        ", ".join(f"`{getattr(r, k)!r}`" for k in ("d1", "d2", "d3", "d4", "l")))
+    simple = {"robot.unit": r.unit, "transitions.policy": TransitionsSpec().policy,
+              "transitions.dwell": TransitionsSpec().dwell, "output.dt": OutputSpec().dt,
+              "objective": Scenario.model_fields["objective"].default,
+              "velocity_scaling": Scenario.model_fields["velocity_scaling"].default,
+              "acceleration_scaling": Scenario.model_fields["acceleration_scaling"].default}
+    for key, value in simple.items():
+        assert rows[f"`{key}`"] == f"`{value}`", key
+    assert rows["`working_mode`"] == f"`{list(Scenario.model_fields['working_mode'].default)}`"
+    a, b = default_margins()
+    assert (f"mode 1: {a[Mode(1)]:.3g}, 2: {a[Mode(2)]:.3g}, 3: {a[Mode(3)]:.3g}, 4: {a[Mode(4)]:.3g}"
+            in rows["`margins.det_a`"])
+    assert f"{b[Mode(1)]:.3g} in every mode" in rows["`margins.det_b`"] and len(set(b.values())) == 1
+    s = Scenario.from_text(VALID_YAML)
+    assert s.limits.stroke is None and s.pose_bounds.as_dict() == {} and s.waypoints == ()
