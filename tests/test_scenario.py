@@ -326,3 +326,26 @@ def test_docs_state_every_default_the_schema_has():
     assert f"{b[Mode(1)]:.3g} in every mode" in rows["`margins.det_b`"] and len(set(b.values())) == 1
     s = Scenario.from_text(VALID_YAML)
     assert s.limits.stroke is None and s.pose_bounds.as_dict() == {} and s.waypoints == ()
+
+
+def test_limits_stroke_is_per_actuator_in_every_form():
+    from planner.problem import Limits
+    one = Limits(1, 5, 50, (-1.0, 2.0))
+    np.testing.assert_array_equal(one.stroke[0], [-1, -1, -1])
+    np.testing.assert_array_equal(one.stroke[1], [2, 2, 2])
+    three = Limits(1, 5, 50, [[-1, 2], [-0.5, 1.5], [0, 3]])
+    np.testing.assert_array_equal(three.stroke[0], [-1, -0.5, 0])
+    np.testing.assert_array_equal(three.stroke[1], [2, 1.5, 3])
+    again = Limits(2, 5, 50, three.stroke)  # the stored (lo (3,), hi (3,)) form is accepted too
+    np.testing.assert_array_equal(np.array(again.stroke), np.array(three.stroke))
+    scaled = three.scaled(0.5)
+    np.testing.assert_array_equal(np.array(scaled.stroke), np.array(three.stroke))
+    np.testing.assert_array_equal(scaled.max_velocity, [0.5, 0.5, 0.5])
+    lo, hi = Limits(1, 5, 50).stroke_bounds()
+    assert np.all(lo == -np.inf) and np.all(hi == np.inf)
+    with pytest.raises(ValueError, match=r"^stroke\[1\]: need finite min < max"):
+        Limits(1, 5, 50, [[-1, 2], [2, 1], [0, 3]])
+    with pytest.raises(ValueError, match=r"^stroke: need finite min < max"):
+        Limits(1, 5, 50, (2.0, 1.0))
+    with pytest.raises(ValueError, match=r"^stroke: give \[min, max\] or 3 pairs"):
+        Limits(1, 5, 50, [[-1, 2], [0, 1]])
