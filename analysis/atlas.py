@@ -73,7 +73,7 @@ class AtlasSpec:
     """What an atlas plans: from `start` to every grid pose of `mode`'s slice at height y.
 
     grid (n0, n1) cells along the slice's two axes; limits, working mode, transition policy
-    and dwell as in a `PlanRequest`; dt (s) samples the verified trajectory for the margins;
+    and dwell as in a `PlanRequest`;
     chunk poses per task."""
 
     mode: Mode
@@ -84,7 +84,6 @@ class AtlasSpec:
     limits: Limits = field(default_factory=_default_limits)
     policy: str = "home"
     dwell: float = 0.5
-    dt: float = 1e-3
     chunk: int = 16
     robot: Robot = field(default_factory=Robot)
 
@@ -98,8 +97,8 @@ class AtlasSpec:
         object.__setattr__(self, "grid", (n0, n1))
         if not (isinstance(self.chunk, int) and self.chunk >= 1):
             raise ValueError(f"chunk: must be a positive integer, got {self.chunk!r}")
-        if not (math.isfinite(self.y) and math.isfinite(self.dt) and self.dt > 0):
-            raise ValueError(f"y, dt: need finite y and dt > 0, got y = {self.y}, dt = {self.dt}")
+        if not math.isfinite(self.y):
+            raise ValueError(f"y: must be finite, got {self.y}")
         Transitions(self.policy, self.dwell)  # validates both
 
     @property
@@ -145,7 +144,7 @@ class AtlasSpec:
                 "max_acceleration": lim.max_acceleration.tolist(),
                 "max_jerk": lim.max_jerk.tolist(),
                 "stroke": None if lim.stroke is None else list(lim.stroke),
-                "dt": float(self.dt), "chunk": self.chunk}
+                "chunk": self.chunk}
 
     def start_text(self) -> str:
         """'home' (at y if not 0) or 'mode m [pose]'."""
@@ -178,10 +177,9 @@ class AtlasSpec:
         return f"atlas_mode{int(self.mode)}_wm{wm}"
 
 
-def _min_margins(result, dt: float = 1e-3) -> tuple[float, float]:
+def _min_margins(result) -> tuple[float, float]:
     """(min |det A| / margin, min |det B| / margin) over the verified motion (the verifier's
-    dense samples, each segment against its own mode's margin; >= 1: the margins were kept).
-    `dt` is unused: the verifier's density does not depend on an output period."""
+    dense samples, each segment against its own mode's margin; >= 1: the margins were kept)."""
     margins = result.request.margins
     ra = min(v.min_det_a / margins.det_a[Mode(v.mode)] if margins.det_a[Mode(v.mode)] > 0 else np.inf
              for v in result.verification.segments)
@@ -205,7 +203,7 @@ def plan_pose(spec: AtlasSpec, goal: np.ndarray) -> dict:
            "margin_a": math.nan, "margin_b": math.nan, "message": ""}
     try:
         result = plan(spec.robot, spec.request(goal))
-        margin_a, margin_b = _min_margins(result, spec.dt)
+        margin_a, margin_b = _min_margins(result)
     except Exception as exc:  # noqa: BLE001 - every failure is a row, the atlas goes on
         row.update(cause=cause_of(exc), error=type(exc).__name__, message=str(exc))
     else:

@@ -10,6 +10,9 @@
    then the three plan it `--reps` times more in turn (warm, interleaved so that other load
    on the machine falls on each alike); the medians of the warm runs are compared. Scaling efficiency = rate(2 workers) / (2 x rate(1 worker)).
    Every run's table must equal the first one's (timing column aside), else the run fails.
+   Also per executor: busy workers (sum of the in-worker time of every pose / wall time) and
+   the median in-worker time of a reached pose; on a machine whose cores are taken by other
+   processes the second grows with the workers and the first stays below their number.
 2. Overhead per task: `--tasks` no-op tasks (they return their argument) through the Dask
    executor and through the ProcessPoolExecutor, 2 workers each, median wall time per task
    over `--reps` rounds, and their ratio.
@@ -124,13 +127,20 @@ def main(argv: list[str] | None = None) -> int:
             atlas = _atlas_run(ex, spec, ref, tmp, f"{name}-cold")
             ref = ref or atlas
             pools[name] = ex
-            res[name] = {"start_s": start, "cold_s": atlas.wall, "warm": []}
+            res[name] = {"start_s": start, "cold_s": atlas.wall, "warm": [], "busy": [], "plan_ms": []}
         # Warm runs interleaved, so that the load of other processes on the machine falls
         # on every executor alike.
         for r in range(a.reps):
             for name in names:
-                res[name]["warm"].append(_atlas_run(pools[name], spec, ref, tmp, f"{name}-{r}").wall)
+                atlas = _atlas_run(pools[name], spec, ref, tmp, f"{name}-{r}")
+                res[name]["warm"].append(atlas.wall)
+                # in-worker wall time: its sum over the run's wall is how many workers were
+                # busy on average; its growth with the workers shows CPU contention
+                res[name]["busy"].append(float(atlas.table["plan_s"].sum()) / atlas.wall)
+                res[name]["plan_ms"].append(1e3 * float(np.median(atlas.table["plan_s"][atlas.table["reachable"] == 1])))
         for name in names:
+            for k in ("busy", "plan_ms"):
+                res[name][k] = statistics.median(res[name][k])
             res[name]["warm_s"] = statistics.median(res[name]["warm"])
             res[name]["plans_per_s"] = spec.n / res[name]["warm_s"]
         res["overhead_dask_ms"] = 1e3 * _overhead(pools["dask_2"], a.tasks, a.reps)
@@ -144,13 +154,14 @@ def main(argv: list[str] | None = None) -> int:
     print(f"atlas mode {a.mode}, {grid[0]} x {grid[1]} = {spec.n} poses in {spec.n_chunks} chunks "
           f"of {a.chunk}, from home ({counts}); {os.cpu_count()} CPUs, load average "
           f"{res['load_before']:.1f} before, {res['load_after']:.1f} after; warm = median of {a.reps}, interleaved")
-    print("| executor | workers | start (s) | cold atlas (s) | warm atlas (s) | plans/s (warm) |")
-    print("|---|---|---|---|---|---|")
+    print("| executor | workers | start (s) | cold atlas (s) | warm atlas (s) | plans/s (warm) | "
+          "busy workers | in-worker ms per reached pose |")
+    print("|---|---|---|---|---|---|---|---|")
     for name, label, w in (("dask_1", "Dask LocalCluster", 1), ("dask_2", "Dask LocalCluster", 2),
                            ("pool_2", "ProcessPoolExecutor", 2)):
         r = res[name]
         print(f"| {label} | {w} | {r['start_s']:.2f} | {r['cold_s']:.2f} | {r['warm_s']:.2f} | "
-              f"{r['plans_per_s']:.1f} |")
+              f"{r['plans_per_s']:.1f} | {r['busy']:.2f} | {r['plan_ms']:.0f} |")
     print(f"scaling efficiency (Dask, 2 vs 1 worker): {res['scaling_efficiency']:.2f}; "
           f"Dask / ProcessPool plans/s with 2 workers: {res['dask_vs_pool_rate']:.2f}")
     print(f"overhead per no-op task ({a.tasks} tasks, 2 workers, median of {a.reps}): Dask "
