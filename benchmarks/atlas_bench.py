@@ -8,7 +8,9 @@
    (spawn) with the same chunk function, all in this process. Each pool is started (start:
    until its workers answer) and plans the atlas once (cold: the workers build their NLPs);
    then the three plan it `--reps` times more in turn (warm, interleaved so that other load
-   on the machine falls on each alike); the medians of the warm runs are compared. Scaling efficiency = rate(2 workers) / (2 x rate(1 worker)).
+   on the machine falls on each alike); the medians of the warm runs are compared. The pool's
+   workers get one thread each (OMP/MKL/OPENBLAS_NUM_THREADS=1), as Dask's nanny gives its
+   workers, so that the comparison is of the executors and not of thread oversubscription. Scaling efficiency = rate(2 workers) / (2 x rate(1 worker)).
    Every run's table must equal the first one's (timing column aside), else the run fails.
    Also per executor: busy workers (sum of the in-worker time of every pose / wall time) and
    the median in-worker time of a reached pose; on a machine whose cores are taken by other
@@ -44,6 +46,9 @@ from planner import Waypoint  # noqa: E402
 from planner.executor import Executor  # noqa: E402
 
 
+SINGLE_THREAD = {"OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1"}
+
+
 def _noop(x):
     return x
 
@@ -53,7 +58,19 @@ class _PoolExecutor:
 
     def __init__(self, workers: int):
         self.workers = workers
-        self.pool = ProcessPoolExecutor(workers, mp_context=get_context("spawn"))
+        # One thread per worker, as Dask's nanny sets for its workers (the children read the
+        # environment when their BLAS / OpenMP runtimes load).
+        saved = {k: os.environ.get(k) for k in SINGLE_THREAD}
+        os.environ.update(SINGLE_THREAD)
+        try:
+            self.pool = ProcessPoolExecutor(workers, mp_context=get_context("spawn"))
+            list(self.imap_unordered(_noop, list(range(2 * workers))))  # spawn them now
+        finally:
+            for k, v in saved.items():
+                if v is None:
+                    os.environ.pop(k, None)
+                else:
+                    os.environ[k] = v
 
     @property
     def n_workers(self) -> int:
@@ -120,7 +137,6 @@ def main(argv: list[str] | None = None) -> int:
             if name == "pool_2":
                 ex = _PoolExecutor(2)
                 stack.callback(ex.close)
-                list(ex.imap_unordered(_noop, list(range(4))))  # spawn both workers
             else:
                 ex = stack.enter_context(Executor(workers=int(name[-1])))
             start = time.perf_counter() - t0
