@@ -166,18 +166,27 @@ def verdicts(data: dict) -> dict[str, tuple[str, str]]:
     # T4 applies where mode 4's line splits into two aspects
     t4 = {wm: len(r["reachable"]["4"]) for wm, r in reach.items() if len(r["on_lines"]["4"]) == 2}
     yes, no = _by_wm(t4, lambda wm, v: v == PAPER["T4"]["reachable"])
-    why_yes = [wm for wm in yes if reach[wm]["home"]["1"] is None and reach[wm]["home"]["3"] is None]
+    why_yes = [wm for wm in yes if reach[wm]["home"]["1"] is None and reach[wm]["home"]["3"] is None
+               and len(reach[wm]["reachable"]["1"]) == reach[wm]["all"]["1"]]
+    # where mode 1's det A changes sign on x = 0 at the mode-4 split, the two mode-4 aspects
+    # meet different mode-1 aspects there
+    same_z = [wm for wm in no if any(abs(a - b) <= SPLIT_TOL for a in splits[f"{wm}/corrected"]["1-4"]
+                                     for b in splits[f"{wm}/corrected"]["4-1"])]
     word, _ = _partial(yes, no, t4, str)
     if no:
         word = ("agree for " + _list(yes) + "; disagree for " + _list(no)) if yes else "disagree"
     text = []
     if why_yes:
-        text.append(f"{_list(why_yes)}: the home pose is singular in modes 1 and 3; mode 1 is "
-                    "entered from mode 2 on z = 0, and on x = 0 its aspects meet both mode-4 aspects")
+        text.append(f"{_list(why_yes)}: the home pose is singular in modes 1 and 3, and every "
+                    "mode-1 aspect is reachable through the transition lines; on x = 0 they meet "
+                    "both mode-4 aspects")
     if no:
-        text.append(f"{_list(no)}: only {plural(min(t4[w] for w in no), 'aspect')} is reachable; "
-                    "mode 1's det A vanishes on x = 0 at the same z as the mode-4 split, so the "
-                    "upper one is reached only from the mode-1 aspect that the home pose is not in")
+        text.append(f"{_list(no)}: only {plural(min(t4[w] for w in no), 'aspect')} is reachable")
+    if same_z:
+        beyond = _list(f"{'/'.join(a for a in reach[wm]['on_lines']['1'] if a not in reach[wm]['reachable']['1'])}"
+                       f" for {wm}" for wm in same_z)
+        text.append(f"mode 1's det A vanishes on x = 0 at the same z as the mode-4 split, and the "
+                    f"mode-1 aspect beyond it ({beyond}) is not reachable from home")
     out["T4"] = (word, "; ".join(text))
     r = data["ranges"]
     inside = (r["1-2"][0] - SPLIT_TOL <= min(r["2-1"][0], r["3-1"][0])
