@@ -33,12 +33,30 @@ from .problem import Limits
 SYNCHRONIZATION = Synchronization.Time
 """All actuators start and end every knot interval together."""
 
-JERK_CAPS = ((1e-6, 1e-9), (0.02, 1e-3))
+JERK_CAPS = ((1e-4, 1e-6), (1e-2, 1e-4), (0.1, 1e-3))
 """(relative slack, floor x j_max) of the jerk cap tried per interval, in order, before the
 actuators' own limit: cap = |j_opt| (1 + slack) + floor j_max."""
 
-DURATION_RTOL = 1e-9
-"""Ruckig's duration of a knot interval may exceed h by this much (relative)."""
+
+def brake_jerk(v: np.ndarray, a: np.ndarray, vmax: np.ndarray, backward: bool = False) -> np.ndarray:
+    """The smallest jerk limit with which Ruckig accepts a state (v, a) at velocity limit vmax
+    (see `reached_velocity`): a^2 / (2 (vmax -+ sign(a) v)), (..., 3) each."""
+    room = np.maximum(vmax - (-1.0 if backward else 1.0) * np.sign(a) * v, 1e-12 * vmax)
+    return a * a / (2.0 * room)
+
+
+def reached_velocity(v: np.ndarray, a: np.ndarray, jerk: np.ndarray, backward: bool = False) -> np.ndarray:
+    """|velocity| reached when the acceleration a of a state is brought to 0 with |jerk| = jerk,
+    forward in time (a current state) or backward (a target state), (..., 3) each. Ruckig
+    rejects a state for which this exceeds the velocity limit ("will inevitably have reached
+    a velocity ..."), although the optimiser's constant jerk does reach it within the limits."""
+    swing = a * np.abs(a) / (2.0 * np.maximum(jerk, 1e-300))
+    return np.abs(v - swing if backward else v + swing)
+
+DURATION_RTOL = 1e-6
+"""Ruckig's duration of a knot interval may exceed h by this much (relative): its own precision
+when the jerk cap leaves it almost no room (the next knots move by as much; the verifier
+checks the result)."""
 
 MERGE_TOL = 1e-12
 """Phase boundaries (of any actuator) closer than this (s) are one knot."""
@@ -181,8 +199,22 @@ def follow(seg: SegmentResult, limits: Limits, index: int = 0, otg: Ruckig | Non
     where = f"segment {index} (mode {int(seg.mode)})"
     jmax = limits.max_jerk.tolist()
     jabs = np.abs(seg.j)
-    caps = [np.minimum(jabs * (1.0 + slack) + floor * limits.max_jerk, limits.max_jerk).tolist()
-            for slack, floor in JERK_CAPS] + [[jmax] * seg.N]
+    vmax = limits.max_velocity
+    tight = [np.minimum(jabs * (1.0 + slack) + floor * limits.max_jerk, limits.max_jerk)
+             for slack, floor in JERK_CAPS]
+    # First the velocity limit Ruckig is given per interval is raised only as far as its state
+    # checks need under the jerk cap (the verifier holds the motion to the real one); then the
+    # jerk cap is raised to what those checks need at the real velocity limit; then j_max.
+    vlim = np.broadcast_to(vmax, jabs.shape)
+    need = np.maximum(brake_jerk(seg.v[:-1], seg.a[:-1], vmax), brake_jerk(seg.v[1:], seg.a[1:], vmax, True))
+    options = [(cap, np.maximum(vmax, (1 + 1e-9) * np.maximum(reached_velocity(seg.v[:-1], seg.a[:-1], cap),
+                                                              reached_velocity(seg.v[1:], seg.a[1:], cap, True))))
+               for cap in tight]
+    options += [(np.minimum(np.maximum(cap, need * (1 + slack)), limits.max_jerk), vlim)
+                for cap, (slack, _) in zip(tight, JERK_CAPS)]
+    options.append((np.broadcast_to(limits.max_jerk, jabs.shape), vlim))
+    caps = [cap.tolist() for cap, _ in options]
+    vseen = [v.tolist() for _, v in options]
     used = [0] * len(caps)
     h = np.diff(seg.t).tolist()
     for k in range(seg.N):
@@ -192,6 +224,7 @@ def follow(seg: SegmentResult, limits: Limits, index: int = 0, otg: Ruckig | Non
         result, error = None, None
         for c, cap in enumerate(caps):
             inp.max_jerk = cap[k]
+            inp.max_velocity = vseen[c][k]
             try:
                 result = otg.calculate(inp, traj)
             except (RuckigError, ValueError) as exc:

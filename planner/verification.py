@@ -57,13 +57,13 @@ class Tolerances:
 
     closure: float
     position: float
-    angle: float = 1e-8
+    angle: float = 1e-6  # a platform arm of 0.1 l turns by 10x the actuator error
     limit_rtol: float = 1e-9
 
     @classmethod
     def for_robot(cls, robot: Robot) -> "Tolerances":
         l = robot.geometry.l
-        return cls(closure=1e-9 * l * l, position=1e-8 * l)
+        return cls(closure=1e-9 * l * l, position=1e-7 * l)  # Ruckig reaches targets to ~1e-8 l
 
     def pose(self, mode: Mode) -> np.ndarray:
         """Per-coordinate tolerance of a mode pose (3,)."""

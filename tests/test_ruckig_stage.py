@@ -31,21 +31,32 @@ def _plan(name, options=NLP):
     return req, plan(ROBOT, req, options)
 
 
+def _jumps(j: np.ndarray, jmax: np.ndarray) -> np.ndarray:
+    """Per actuator, the jerk changes of at least j_max between consecutive rows."""
+    return (np.abs(np.diff(j, axis=0)) >= jmax * (1 - 1e-9)).sum(axis=0)
+
+
 @pytest.mark.parametrize("name", list(CASES))
-def test_the_profile_follows_the_optimisers_jerk(name):
+def test_the_written_jerk_is_the_optimisers(name):
     req, p = _plan(name)
     assert p.status in (PlanStatus.SOLVED, PlanStatus.REFINED)
     lim = req.limits
+    traj, motion = p.trajectory(1e-3), p.timeline(1e-3)
+    followed = 0
     for s, (prof, opt) in enumerate(zip(p.segments, p.optimised)):
         if prof.time_optimal:
             continue
-        # the written motion's acceleration against the optimiser's, at the profile's knots
-        t = prof.t * (opt.T / prof.T)
-        _, _, a_opt, _ = jerk_profile.evaluate(opt.t, opt.rho, opt.v, opt.a, opt.j, t)
-        # (measured 1.3-4.3 % of a_max on these cases; issue 11 asks for 1 %: not reached yet,
-        # Ruckig needs more jerk room than the optimiser's on most knot intervals)
-        assert np.abs(prof.a - a_opt).max(axis=0).max() <= 0.05 * lim.max_acceleration.min(), s
-        assert np.all(np.abs(prof.j) <= lim.max_jerk * (1 + 1e-9))
+        followed += 1
+        rows = (traj.segment == s) & (traj.t <= motion.starts[s] + prof.T)
+        tau = np.clip((traj.t[rows] - motion.starts[s]) * (opt.T / prof.T), 0.0, opt.T)
+        _, _, a_opt, j_opt = jerk_profile.evaluate(opt.t, opt.rho, opt.v, opt.a, opt.j, tau)
+        # measured: <= 0.08 % of a_max on most segments, 1.5 % where Ruckig's state checks
+        # need more jerk room than the optimiser used (issue 11 asks for 1 %)
+        assert np.abs(traj.a[rows] - a_opt).max() <= 0.02 * lim.max_acceleration.min(), s
+        extra = _jumps(traj.j[rows], lim.max_jerk) - _jumps(j_opt, lim.max_jerk)
+        assert np.all(extra <= 8), (s, extra)
+        assert np.all(np.abs(traj.j[rows]) <= lim.max_jerk * (1 + 1e-9))
+    assert followed
 
 
 @pytest.mark.parametrize("name", ["cross-2-4"])

@@ -233,9 +233,9 @@ def test_a_missed_goal_and_start():
     seg = path_segment(2, line(*SAFE[2]))
     good = request(2, seg)
     assert verify_motion(ROBOT, good, _motion([seg])).ok
-    off = dataclasses.replace(good, goal=Waypoint(2, seg.X[-1] + [1e-6, 0, 0]))
+    off = dataclasses.replace(good, goal=Waypoint(2, seg.X[-1] + [1e-5, 0, 0]))
     assert verify_motion(ROBOT, off, _motion([seg])).checks == {"goal"}
-    off = dataclasses.replace(good, start=Waypoint(2, seg.X[0] + [0, 0, 1e-6]))
+    off = dataclasses.replace(good, start=Waypoint(2, seg.X[0] + [0, 0, 1e-5]))
     assert "start" in verify_motion(ROBOT, off, _motion([seg])).checks
 
 
