@@ -381,8 +381,9 @@ def _cmd_atlas(a: argparse.Namespace) -> int:
     rate = spec.n / atlas.wall if atlas.planned == spec.n_chunks and atlas.wall > 0 else float("nan")
     print(f"  {atlas.planned} chunks of {spec.chunk} planned ({atlas.resumed} resumed) on "
           f"{atlas.workers} workers in {atlas.wall:.1f} s"
-          + (f" ({rate:.1f} plans/s); planning time per pose median "
-             f"{1e3 * float(np.median(atlas.table['plan_s'])):.1f} ms" if rate == rate else ""))
+          + (f" ({rate:.1f} plans/s)" if rate == rate else "")
+          + (f"; planning time of a reached pose: median {1e3 * float(np.median(reached)):.0f} ms"
+             if len(reached := atlas.table["plan_s"][atlas.table["reachable"] == 1]) else ""))
     print(f"wrote {csv_path} and {png_path}")
     if a.json:
         print(json.dumps(s))
