@@ -50,7 +50,9 @@ def newton(robot, mode: int | Mode, x: np.ndarray, rho: np.ndarray, iterations: 
 def enclose_pose(robot, mode: int | Mode, rho_lo, rho_hi, x_guess, radius,
                  iterations: int = 3, *, rho_mid: tuple | None = None,
                  velocity: tuple | None = None,
-                 half_time: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                 half_time: np.ndarray | None = None,
+                 retries: int = 1,
+                 out_radius: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Prove, for each of n boxes, that F(X, rho) = 0 has exactly one solution X in the pose
     box [x_guess - radius, x_guess + radius] for every rho in [rho_lo, rho_hi].
 
@@ -65,7 +67,12 @@ def enclose_pose(robot, mode: int | Mode, rho_lo, rho_hi, x_guess, radius,
     F(x~, rho(t)) is also enclosed by the mean-value form F(x~, rho_mid) + (B(x~, R) velocity)
     [-half_time, half_time]. That form keeps the direction of motion: the box of rho alone
     holds combinations of the actuators far off the path, which near a singularity map to
-    poses far apart (the wrapping effect), and Krawczyk's test would fail on it."""
+    poses far apart (the wrapping effect), and Krawczyk's test would fail on it.
+
+    A box that is not proved is tried again (`retries` times) with its radius raised to twice
+    the first K's extent around x_guess (epsilon-inflation): a radius guessed from the
+    linearised spread misses second-order motion. `out_radius` (n, 3), if given, receives the
+    radius of the box in which uniqueness was proved."""
     rho_lo = np.asarray(rho_lo, dtype=float)
     rho_hi = np.asarray(rho_hi, dtype=float)
     xc = np.asarray(x_guess, dtype=float)
@@ -74,6 +81,8 @@ def enclose_pose(robot, mode: int | Mode, rho_lo, rho_hi, x_guess, radius,
         if arr.shape != (n, 3):
             raise ValueError(f"{name}: expected shape ({n}, 3), got {arr.shape}")
     radius = np.broadcast_to(np.asarray(radius, dtype=float), (n, 3))
+    if out_radius is not None:
+        out_radius[...] = radius
     if np.any(~(radius > 0)):
         raise ValueError("radius: must be positive (and finite)")
     if np.any(~(rho_lo <= rho_hi)):
@@ -108,6 +117,7 @@ def enclose_pose(robot, mode: int | Mode, rho_lo, rho_hi, x_guess, radius,
 
     xt = xc
     YFl, YFh = y_f(xt)
+    first_K = None
     for it in range(iterations):
         (Al, Ah), _ = jac_iv(Xl, Xh, rho_lo, rho_hi)
         YAl, YAh = iv.point_matmat(Y, Al, Ah)
@@ -115,6 +125,8 @@ def enclose_pose(robot, mode: int | Mode, rho_lo, rho_hi, x_guess, radius,
         dl, dh = iv.sub(Xl, Xh, xt, xt)
         Dl, Dh = iv.matvec(Ml, Mh, dl, dh)
         Kl, Kh = iv.add(*iv.sub(xt, xt, YFl, YFh), Dl, Dh)
+        if first_K is None:
+            first_K = (Kl, Kh)
         with np.errstate(invalid="ignore"):
             inside = np.all((Kl > Xl) & (Kh < Xh), axis=-1)
         # Every solution in the box lies in K, so K n X keeps them all: a later strict
@@ -132,4 +144,21 @@ def enclose_pose(robot, mode: int | Mode, rho_lo, rho_hi, x_guess, radius,
                 xt = np.where(out[:, None], 0.5 * (Xl + Xh), xt)
                 YFl, YFh = y_f(xt)
     proved &= ~empty
+    if retries > 0 and not proved.all():
+        with np.errstate(invalid="ignore"):
+            reach = np.maximum(np.abs(first_K[0] - xc), np.abs(first_K[1] - xc))
+            wider = np.maximum(radius, 2.0 * reach)
+        again = ~proved & np.all(np.isfinite(wider) & (wider > radius), axis=-1)
+        if again.any():
+            idx = np.flatnonzero(again)
+            sub = (lambda pair: None if pair is None else (pair[0][idx], pair[1][idx]))
+            r2 = np.empty((idx.size, 3))
+            p2, l2, h2 = enclose_pose(
+                robot, mode, rho_lo[idx], rho_hi[idx], xc[idx], wider[idx], iterations,
+                rho_mid=sub(rho_mid), velocity=sub(velocity),
+                half_time=None if half_time is None else np.asarray(half_time)[idx],
+                retries=retries - 1, out_radius=r2)
+            proved[idx], Xl[idx], Xh[idx] = p2, l2, h2
+            if out_radius is not None:
+                out_radius[idx] = np.where(p2[:, None], r2, out_radius[idx])
     return proved, Xl, Xh

@@ -207,15 +207,15 @@ def _failures(bnd: dict, k: int, eps_a: float, eps_b: float, proved: bool) -> li
             out.append(f"det A factor {q + 1}: certified lower bound of sign_f*f is {f:.3g} "
                        f"(must be > 0: aspect)")
     if not bnd["det_a"][k] >= eps_a:
-        out.append(f"det A: certified lower bound of sign_a*det A is {bnd['det_a'][k]:.3g} "
-                   f"< eps_a = {eps_a:.3g}")
+        out.append(f"det A: certified lower bound of sign_a*det A is {bnd['det_a'][k]:.6g} "
+                   f"< eps_a = {eps_a:.6g}")
     for i, b in enumerate(bnd["b"][k]):
         if not b > 0:
             out.append(f"working mode: certified lower bound of sigma_{i + 1}*B_{i + 1}{i + 1} "
                        f"is {b:.3g} (must be > 0)")
     if not bnd["det_b"][k] >= eps_b:
-        out.append(f"det B: certified lower bound of |det B| is {bnd['det_b'][k]:.3g} "
-                   f"< eps_b = {eps_b:.3g}")
+        out.append(f"det B: certified lower bound of |det B| is {bnd['det_b'][k]:.6g} "
+                   f"< eps_b = {eps_b:.6g}")
     return out
 
 
@@ -239,7 +239,7 @@ def _witness(robot: Robot, mode: Mode, x, rho, sigma, sign_f, eps_a, eps_b, l):
         m = [f"det A factor {q + 1} = {fac[n, q]:.3g} has the wrong sign"
              for q in range(fac.shape[1]) if not sign_f[q] * fac[n, q] > 0]
         if not sa * det_a[n] >= eps_a:
-            m.append(f"det A = {det_a[n]:.6g}: sign_a*det A < eps_a = {eps_a:.3g}")
+            m.append(f"sign_a*det A = {sa * det_a[n]:.6g} < eps_a = {eps_a:.6g}")
         m += [f"working mode: B_{i + 1}{i + 1} = {bii[n, i]:.3g} has the wrong sign"
               for i in range(3) if not sigma[i] * bii[n, i] > 0]
         if not abs(det_b[n]) >= eps_b:
@@ -329,8 +329,10 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a,
         vel = velocity_range(v0, a0, jl0, jh0, s0, s1)
         half = 0.5 * (s1 - s0)
         xt, radius = _pose_box(robot, mode, guess, rho_m, mid, abs_tol, vel, half)
+        used = np.empty_like(radius)
         proved, Xl, Xh = enclose_pose(robot, mode, Rl, Rh, xt, radius, rho_mid=mid,
-                                      velocity=vel, half_time=half)
+                                      velocity=vel, half_time=half, out_radius=used)
+        radius = used  # the box where the solution is unique (the junctions need it)
         bnd = _bounds(robot, mode, Xl, Xh, Rl, Rh, sigma, sign_f)
         ok = (proved & np.all(bnd["factor"] > 0, axis=1) & (bnd["det_a"] >= eps_a)
               & np.all(bnd["b"] > 0, axis=1) & (bnd["det_b"] >= eps_b))
@@ -350,8 +352,9 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a,
             if q == 0 or depth == max_depth:
                 first = order[0]
                 at = t[piece[k]] + sm[k]
-                return result(False, f"violated at t = {at:.6g} s (point value on the branch): "
-                              f"{msgs[q]}", int(piece[first]),
+                return result(False, f"violated at t = {at:.6g} s by the motion with jerk "
+                              f"(j_lo + j_hi) / 2 (point value on the branch): {msgs[q]}",
+                              int(piece[first]),
                               (float(t[piece[first]] + s0[first]), float(t[piece[k]] + s1[k])))
             # the certificate fails: only the boxes up to the first violation can still
             # move the first failure earlier

@@ -18,6 +18,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+import certify_motions
 from kinematics import Robot, enclose_pose, interval_function
 from kinematics import interval as iv
 from kinematics.krawczyk import inv3
@@ -206,26 +207,8 @@ def test_krawczyk_proves_a_box_around_an_ik_solution(mode, sigma):
 
 
 def _singular_pose(mode: int):
-    """A pose on det A = 0 (a factor's root on a line in pose space) and its working mode."""
-    lines = {  # lines along which a det A factor changes sign once (found by a scan)
-        1: ((1, 1, -1), [-0.127, 0.292, 0.167], [0.253, -0.209, 0.889]),
-        2: ((1, 1, 1), [-0.307, -0.085, -0.147], [0.005, 0.243, 1.145]),
-        3: ((1, 1, 1), [-0.091, 0.27, -0.611], [-0.344, -0.26, 0.985]),
-        4: ((1, -1, 1), [-0.076, -0.145, 0.665], [-0.096, 0.751, -0.755]),
-    }
-    sigma, p0, p1 = lines[mode]
-    p0, p1 = np.asarray(p0), np.asarray(p1)
-
-    def g(s):
-        p = p0 + s * (p1 - p0)
-        return ROBOT.det_a(mode, p, ROBOT.ik(mode, p, sigma))
-
-    a, b = 0.0, 1.0
-    assert g(a) * g(b) < 0
-    for _ in range(60):
-        c = 0.5 * (a + b)
-        a, b = (c, b) if g(a) * g(c) > 0 else (a, c)
-    return sigma, p0 + a * (p1 - p0)
+    """A pose on det A = 0 and its working mode (tests/certify_motions.py)."""
+    return certify_motions.singular_pose(ROBOT, mode)
 
 
 @pytest.mark.parametrize("mode", MODES)

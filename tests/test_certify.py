@@ -1,0 +1,193 @@
+"""The certificate (planner.certify): it proves planned motions and CSVs whose margins hold
+between samples, and refuses, with the property that fails, motions that cross det A = 0
+between knots, dip below eps_a only between samples, or flip a B_ii. Every mode.
+
+The certified minima are checked against dense point samples of the same motion: a lower
+bound must lie below every sample (a bug in the interval arithmetic would put it above).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import certify_motions as cm
+from kinematics import Robot
+from kinematics.krawczyk import newton
+from planner import Limits, SegmentProblem, jerk_profile
+from planner.certify import certify_result, certify_samples, certify_segment, rho_range
+
+ROBOT = Robot()
+MODES = (1, 2, 3, 4)
+modes = pytest.mark.parametrize("mode", MODES)
+LIMITS = Limits(max_velocity=1.0, max_acceleration=5.0, max_jerk=50.0)
+ENDS = {1: ([0.1, 0.0, 0.3], [-0.1, 0.2, 0.4]), 2: ([0.1, 0.0, 0.2], [-0.1, 0.3, -0.3]),
+        3: ([0.1, 0.0, 0.2], [-0.1, 0.2, -0.1]), 4: ([0.1, 0.2, 0.2], [0.3, 0.35, -0.1])}
+
+
+def _sampled_minima(mode, t, rho, X0, guess, sigma, sign_f):
+    """Dense point minima (sign_a det A, |det B|, sign_f * factors) along rho (n, 3)."""
+    x = newton(ROBOT, mode, guess, rho, 10)
+    assert np.abs(ROBOT.constraints(mode, x, rho)).max() < 1e-10
+    assert np.abs(x - guess).max() < 0.05 and np.abs(x[0] - X0).max() < 1e-4
+    assert np.abs(np.diff(x, axis=0)).max() < 0.01  # one continuous branch
+    fac = sign_f * ROBOT.det_a_factors(mode, x, rho)
+    assert np.all(sigma * ROBOT.det_b_factors(mode, x, rho) > 0)
+    return (np.prod(sign_f) * ROBOT.det_a(mode, x, rho)).min(), np.abs(ROBOT.det_b(mode, x, rho)).min(), \
+        fac.min(axis=0)
+
+
+# -- accepted -----------------------------------------------------------------------------------
+@modes
+def test_certify_accepts_a_planned_segment_and_its_minima_are_lower_bounds(mode):
+    sol = SegmentProblem(ROBOT, mode, knots=40).solve(start=ENDS[mode][0], goal=ENDS[mode][1],
+                                                      limits=LIMITS)
+    sign_f = np.sign(ROBOT.det_a_factors(mode, sol.X[0], sol.rho[0]))
+    tt = np.linspace(0.0, sol.T, 2001)
+    rho = jerk_profile.evaluate(sol.t, sol.rho, sol.v, sol.a, sol.j, tt)[0]
+    guess = np.stack([np.interp(tt, sol.t, sol.X[:, k]) for k in range(3)], axis=1)
+    da, db, fac = _sampled_minima(mode, tt, rho, sol.X[0], guess, np.ones(3), sign_f)
+    eps_a, eps_b = 0.5 * da, 0.5 * db
+    cert = certify_result(ROBOT, sol, (1, 1, 1), sign_f, eps_a, eps_b)
+    assert cert.certified, cert.reason
+    assert cert.failed_piece is None and cert.failed_time is None and cert.reason == "certified"
+    assert eps_a <= cert.min_det_a <= da and eps_b <= cert.min_det_b <= db
+    assert np.all(cert.min_factor <= fac) and np.all(cert.min_factor > 0)
+    assert cert.min_det_a >= 0.5 * da  # and the bound is not loose
+    assert cert.boxes >= len(sol.j)
+
+
+def _line_csv(mode, dt=1e-3):
+    """A rest-to-rest pose line (smooth law), as the exact spline through its IK every 20 ms,
+    sampled every dt: (motion, t, rho, v, a, X, j_max)."""
+    p0, p1 = (np.asarray(p) for p in ENDS[mode])
+
+    def path(tt):
+        s = tt / 1.0
+        law = 35 * s**4 - 84 * s**5 + 70 * s**6 - 20 * s**7
+        return p0 + law[:, None] * (p1 - p0)
+
+    m = cm.spline_motion(ROBOT, mode, (1, 1, 1), path, np.linspace(0.0, 1.0, 51))
+    t = np.linspace(0.0, 1.0, int(round(1.0 / dt)) + 1)
+    S = m.spline
+    X = newton(ROBOT, mode, path(t), S(t), 6)
+    j_max = np.abs(m.j).max(axis=0) * (1 + 1e-9)
+    return m, t, S(t), S(t, 1), S(t, 2), X, j_max
+
+
+@modes
+def test_certify_accepts_a_csv_with_its_jerk_bound_and_refuses_a_wrong_bound(mode):
+    m, t, rho, v, a, X, j_max = _line_csv(mode)
+    sign_f = m.sign_f(ROBOT)
+    da, db, fac = _sampled_minima(mode, t, rho, X[0], X, np.ones(3), sign_f)
+    cert = certify_samples(ROBOT, mode, (1, 1, 1), sign_f, t, rho, v, a, j_max, X, 0.5 * da, 0.5 * db)
+    assert cert.certified, cert.reason
+    assert 0.9 * da <= cert.min_det_a <= da and 0.9 * db <= cert.min_det_b <= db
+    assert np.all(cert.min_factor <= fac)
+    # the samples are not reachable from each other with a quarter of the true jerk
+    bad = certify_samples(ROBOT, mode, (1, 1, 1), sign_f, t, rho, v, a, 0.25 * j_max, X,
+                          0.5 * da, 0.5 * db)
+    assert not bad.certified and "not continuous" in bad.reason
+
+
+# -- refused ------------------------------------------------------------------------------------
+@modes
+def test_certify_refuses_a_crossing_of_det_a_zero_between_knots(mode):
+    m = cm.crossing(ROBOT, mode)
+    assert np.abs(m.t - 0.5).min() >= 0.049  # no knot near the crossing
+    cert = certify_segment(ROBOT, mode, m.sigma, m.sign_f(ROBOT), m.t, m.rho, m.v, m.a, m.j, m.j,
+                           m.X, 0.0, 0.0, max_depth=8)
+    assert not cert.certified
+    assert "det A factor" in cert.reason and "wrong sign" in cert.reason
+    t0, t1 = cert.failed_time
+    assert t0 <= 0.51 and t1 >= 0.49 and t1 - t0 < 0.05
+    assert cert.failed_piece == int(np.searchsorted(m.t, 0.5)) - 1
+
+
+@modes
+def test_certify_refuses_a_dip_below_eps_a_between_samples(mode):
+    m = cm.dip(ROBOT, mode)  # 5 ms spline pieces; every 10th knot is a 50 ms sample
+    sign_f = m.sign_f(ROBOT)
+    tt, rr, x = m.dense(ROBOT)
+    sa = np.prod(sign_f)
+    dense = sa * ROBOT.det_a(mode, x, rr)
+    at_samples = sa * ROBOT.det_a(mode, m.X[::10], m.rho[::10])
+    eps_a = 0.5 * (dense.min() + at_samples.min())
+    assert at_samples.min() > eps_a > dense.min()  # only between samples
+    # the CSV of the 50 ms samples, with the motion's jerk bound
+    j_max = np.abs(m.j).max(axis=0) * (1 + 1e-9)
+    csv = certify_samples(ROBOT, mode, m.sigma, sign_f, m.t[::10], m.rho[::10], m.v[::10],
+                          m.a[::10], j_max, m.X[::10], eps_a, 0.0, max_depth=6)
+    assert not csv.certified and "sign_a*det A" in csv.reason and "< eps_a" in csv.reason
+    # seen on an admissible motion (the zero-jerk one from a sample) near the dip
+    assert 0.45 <= csv.failed_time[1] <= 0.6
+    # the exact polynomial: refused at the dip, certified with a margin below the dip
+    exact = certify_segment(ROBOT, mode, m.sigma, sign_f, m.t, m.rho, m.v, m.a, m.j, m.j, m.X,
+                            eps_a, 0.0)
+    assert not exact.certified and "< eps_a" in exact.reason
+    assert 0.45 <= exact.failed_time[0] <= exact.failed_time[1] <= 0.6
+    ok = certify_segment(ROBOT, mode, m.sigma, sign_f, m.t, m.rho, m.v, m.a, m.j, m.j, m.X,
+                         0.5 * dense.min(), 0.0)
+    assert ok.certified, ok.reason
+    assert 0.5 * dense.min() <= ok.min_det_a <= dense.min()
+
+
+@modes
+def test_certify_refuses_a_working_mode_flip(mode):
+    m = cm.working_mode_flip(ROBOT, mode)
+    tt, rr, x = m.dense(ROBOT)
+    b33 = ROBOT.det_b_factors(mode, x, rr)[:, 2]
+    assert b33[0] > 0 > b33[-1] and np.abs(m.t - 0.5).min() > 0.04
+    assert np.all(m.sign_f(ROBOT) * ROBOT.det_a_factors(mode, x, rr) > 0)  # aspect kept
+    cert = certify_segment(ROBOT, mode, m.sigma, m.sign_f(ROBOT), m.t, m.rho, m.v, m.a, m.j, m.j,
+                           m.X, 0.0, 0.0, max_depth=8)
+    assert not cert.certified
+    assert "working mode" in cert.reason and "B_33" in cert.reason
+    t0, t1 = cert.failed_time
+    assert t0 <= 0.5 <= t1 and t1 - t0 <= np.diff(m.t).max() + 1e-12
+    assert cert.failed_piece == int(np.searchsorted(m.t, 0.5)) - 1
+
+
+# -- pieces and inputs ---------------------------------------------------------------------------
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.floats(-5, 5), min_size=4, max_size=4), st.floats(0.0, 0.05), st.floats(1e-4, 0.05),
+       st.floats(0.0, 5.0), st.integers(0, 2**31 - 1))
+def test_rho_range_encloses_every_motion_of_the_piece(coef, s0, width, jerk_spread, seed):
+    r, v, a, j = coef
+    s1 = s0 + width
+    tau = np.linspace(s0, s1, 401)
+    for jl, jh in ((j, j), (j - jerk_spread, j + jerk_spread)):
+        lo, hi = rho_range(*(np.full((1, 3), c) for c in (r, v, a, jl, jh)), np.array([s0]), np.array([s1]))
+        J = np.random.default_rng(seed).uniform(jl, jh, 20)[:, None]
+        p = r + v * tau + a * tau**2 / 2 + J * tau**3 / 6
+        assert np.all(lo[0, 0] <= p) and np.all(p <= hi[0, 0])
+        if jl == jh:  # the exact cubic's range, up to rounding
+            assert hi[0, 0] - lo[0, 0] <= np.ptp(p) + 1e-9 * (1 + abs(r))
+
+
+def test_certify_segment_validates_its_inputs():
+    m = cm.crossing(ROBOT, 2)
+    args = dict(t=m.t, rho=m.rho, v=m.v, a=m.a, j_lo=m.j, j_hi=m.j, x_knots=m.X)
+    sf = m.sign_f(ROBOT)
+
+    def call(**change):
+        kw = {**args, **change}
+        return certify_segment(ROBOT, 2, m.sigma, change.pop("sign_f", sf), kw["t"], kw["rho"], kw["v"],
+                               kw["a"], kw["j_lo"], kw["j_hi"], kw["x_knots"], 1e-3, 1e-3)
+
+    with pytest.raises(ValueError, match="rho: expected shape"):
+        call(rho=m.rho[:-1])
+    with pytest.raises(ValueError, match="v: contains NaN"):
+        call(v=np.where(np.eye(len(m.v), 3, dtype=bool), np.nan, m.v))
+    with pytest.raises(ValueError, match="t: must be finite and strictly increasing"):
+        call(t=m.t[::-1])
+    with pytest.raises(ValueError, match="j_lo: must be <= j_hi"):
+        call(j_lo=m.j + 1.0)
+    with pytest.raises(ValueError, match="sign_f: must be 2 entries"):
+        certify_segment(ROBOT, 2, m.sigma, [1.0], m.t, m.rho, m.v, m.a, m.j, m.j, m.X, 1e-3, 1e-3)
+    with pytest.raises(ValueError, match="eps_a"):
+        certify_segment(ROBOT, 2, m.sigma, sf, m.t, m.rho, m.v, m.a, m.j, m.j, m.X, -1.0, 1e-3)
+    with pytest.raises(ValueError, match="j_max"):
+        certify_samples(ROBOT, 2, m.sigma, sf, m.t, m.rho, m.v, m.a, [1.0, -1.0, 1.0], m.X, 0, 0)
