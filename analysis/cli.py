@@ -331,6 +331,7 @@ def _cmd_atlas(a: argparse.Namespace) -> int:
     from planner.executor import Executor
     from planner.writers import atomic_write_many
 
+    from ._words import plural
     from .atlas import CAUSES, AtlasSpec, PartsDir, csv_bytes, run_atlas
     from .atlas_plot import atlas_png_bytes
     from .query import cached_map
@@ -379,8 +380,8 @@ def _cmd_atlas(a: argparse.Namespace) -> int:
         print(f"  min margin along the motions: |det A| {s['min_margin_a']:.2f} x, |det B| "
               f"{s['min_margin_b']:.2f} x the margin")
     rate = spec.n / atlas.wall if atlas.planned == spec.n_chunks and atlas.wall > 0 else float("nan")
-    print(f"  {atlas.planned} chunks of {spec.chunk} planned ({atlas.resumed} resumed) on "
-          f"{atlas.workers} workers in {atlas.wall:.1f} s"
+    print(f"  {plural(atlas.planned, 'chunk')} of {spec.chunk} planned ({atlas.resumed} resumed) on "
+          f"{plural(atlas.workers, 'worker')} in {atlas.wall:.1f} s"
           + (f" ({rate:.1f} plans/s)" if rate == rate else "")
           + (f"; planning time of a reached pose: median {1e3 * float(np.median(reached)):.0f} ms"
              if len(reached := atlas.table["plan_s"][atlas.table["reachable"] == 1]) else ""))
