@@ -92,7 +92,7 @@ def sq(al, ah) -> Interval:
 
 def div(al, ah, bl, bh) -> Interval:
     """a / b; [-inf, inf] where b contains 0."""
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(all="ignore"):  # overflow gives inf: still an enclosure
         q1, q2, q3, q4 = al / bl, al / bh, ah / bl, ah / bh
     lo = down(np.minimum(np.minimum(q1, q2), np.minimum(q3, q4)))
     hi = up(np.maximum(np.maximum(q1, q2), np.maximum(q3, q4)))
