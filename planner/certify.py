@@ -127,9 +127,9 @@ def rho_range(r, v, a, j_lo, j_hi, s0, s1):
     el, eh = iv.hull(*_poly(r, v, a, j6l, j6h, s0, s0), *_poly(r, v, a, j6l, j6h, s1, s1))
     dl, dh = iv.sub(*iv.sq(a, a), *iv.mul(2.0 * j, 2.0 * j, v, v))
     monotone = dh < 0  # rho' has no real root
-    with np.errstate(invalid="ignore"):
+    with np.errstate(all="ignore"):  # a tiny j puts roots at +-inf: outside, not verified
         root = np.sqrt(np.maximum(a * a - 2.0 * j * v, 0.0))
-    roots = ((-a - root) / j, (-a + root) / j)
+        roots = ((-a - root) / j, (-a + root) / j)
     delta = 1e-9 * (s1 - s0) + 16.0 * _EPS * (np.abs(roots[0]) + np.abs(roots[1]) + s1)
     verified = np.abs(roots[1] - roots[0]) > 2.0 * delta
     for tr in roots:
