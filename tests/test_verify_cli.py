@@ -83,32 +83,25 @@ def test_a_mode_change_while_moving_is_rejected(written, tmp_path, capsys):
 
 @bites
 def test_a_dip_below_the_margin_only_between_50_ms_rows_is_rejected(tmp_path, capsys):
+    import yaml
     from planner import plan
     from planner.scenario import Scenario
     from planner.writers import csv_bytes
-    sc = Scenario.from_yaml(SCENARIOS / "tight-margin.yaml")
-    robot, req = sc.to_request()
+    path = SCENARIOS / "aspect-change-mode4.yaml"  # its mode-4 legs pass |det A|'s minimum mid-motion
+    robot, req = Scenario.from_yaml(path).to_request()
     p = plan(robot, req)
-    fine = p.trajectory(1e-3)
-    true_min = float(np.abs(fine.det_a).min())
-    k = int(np.argmin(np.abs(fine.det_a)))
-    shift = (fine.t[k] % 0.05) - 0.025  # put the minimum midway between two 50 ms rows
-    coarse = p.trajectory(0.05)
-    rows_min = float(np.abs(coarse.det_a).min())
-    assert rows_min > true_min  # the premise: the rows miss the dip
-    mode = int(coarse.mode[0])
-    margin = 0.5 * (true_min + rows_min)
-    text = (SCENARIOS / "tight-margin.yaml").read_text()
+    fine, coarse = p.trajectory(1e-3), p.trajectory(0.05)
+    true_min = float(np.abs(fine.det_a[fine.mode == 4]).min())
+    rows_min = float(np.abs(coarse.det_a[coarse.mode == 4]).min())
+    assert rows_min > true_min * 1.001  # the premise: the 50 ms rows miss the dip
+    data = yaml.safe_load(path.read_text())
+    data["margins"] = {"det_a": {4: 0.5 * (true_min + rows_min)}}
     scn = tmp_path / "s.yaml"
-    import yaml
-    data = yaml.safe_load(text)
-    data["margins"] = {"det_a": {mode: margin}}
     scn.write_text(yaml.safe_dump(data))
     csv = tmp_path / "coarse.csv"
     csv.write_bytes(csv_bytes(coarse))
     assert verify([str(scn), str(csv)]) == 1
     assert "det_a_margin" in capsys.readouterr().out
-    del shift
 
 
 @pytest.mark.parametrize("args,needle", [
