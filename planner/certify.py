@@ -44,6 +44,8 @@ POSE_TOL = 1e-4
 """Distance (x l; rad) within which a knot pose must lie from the certified branch: the poses
 are the data's (an NLP's knots satisfy F = 0 only to the solver's tolerance), the branch is
 the proof's; other DK branches are much further away wherever the margins hold."""
+INITIAL_TRAVEL = 0.005
+"""Actuator travel (x l) per initial box: a longer piece starts as several boxes."""
 STATE_TOL = 1e-9
 """Jump (x l) allowed between a piece's end and the next piece's start (rounding of the data)."""
 _EPS = np.finfo(float).eps
@@ -220,33 +222,34 @@ def _failures(bnd: dict, k: int, eps_a: float, eps_b: float, proved: bool) -> li
 
 
 def _witness(robot: Robot, mode: Mode, x, rho, sigma, sign_f, eps_a, eps_b, l):
-    """Point values at (x, rho) (n, 3) that violate a property: (mask (n,), messages)."""
-    model = robot.model(mode)
+    """Point values at (x, rho) (n, 3) that violate a property: (mask (n,), message(k))."""
     with np.errstate(all="ignore"):
-        F = model.numpy["F"](x, rho)[0]
-        fac = robot.det_a_factors(mode, np.nan_to_num(x), rho)
-        det_a = robot.det_a(mode, np.nan_to_num(x), rho)
-        bii = robot.det_b_factors(mode, np.nan_to_num(x), rho)
-        det_b = robot.det_b(mode, np.nan_to_num(x), rho)
+        x0 = np.nan_to_num(x)
+        F = robot.model(mode).numpy["F"](x0, rho)[0]
+        fac = robot.det_a_factors(mode, x0, rho)
+        det_a = robot.det_a(mode, x0, rho)
+        bii = robot.det_b_factors(mode, x0, rho)
+        det_b = robot.det_b(mode, x0, rho)
     on = np.all(np.isfinite(x), axis=-1) & (np.abs(F).max(axis=-1) <= 1e-10 * l * l)
     sa = np.prod(sign_f)
-    msgs = []
-    bad = np.zeros(len(x), dtype=bool)
-    for n in range(len(x)):
-        if not on[n]:
-            msgs.append("")
-            continue
+    wrong_f = ~(sign_f * fac > 0)
+    low_a = ~(sa * det_a >= eps_a)
+    wrong_b = ~(sigma * bii > 0)
+    low_b = ~(np.abs(det_b) >= eps_b)
+    bad = on & (wrong_f.any(axis=1) | low_a | wrong_b.any(axis=1) | low_b)
+
+    def message(n: int) -> str:
         m = [f"det A factor {q + 1} = {fac[n, q]:.3g} has the wrong sign"
-             for q in range(fac.shape[1]) if not sign_f[q] * fac[n, q] > 0]
-        if not sa * det_a[n] >= eps_a:
+             for q in range(fac.shape[1]) if wrong_f[n, q]]
+        if low_a[n]:
             m.append(f"sign_a*det A = {sa * det_a[n]:.6g} < eps_a = {eps_a:.6g}")
         m += [f"working mode: B_{i + 1}{i + 1} = {bii[n, i]:.3g} has the wrong sign"
-              for i in range(3) if not sigma[i] * bii[n, i] > 0]
-        if not abs(det_b[n]) >= eps_b:
-            m.append(f"det B = {det_b[n]:.6g}: |det B| < eps_b = {eps_b:.3g}")
-        bad[n] = bool(m)
-        msgs.append("; ".join(m))
-    return bad, msgs
+              for i in range(3) if wrong_b[n, i]]
+        if low_b[n]:
+            m.append(f"|det B| = {abs(det_b[n]):.6g} < eps_b = {eps_b:.6g}")
+        return "; ".join(m)
+
+    return bad, message
 
 
 # -- the certificate ----------------------------------------------------------------------------------
@@ -307,7 +310,14 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a,
         abs_tol[ai], pose_tol[ai] = POSE_ABS, POSE_TOL
     h = np.diff(t)
     M = h.size
-    piece, s0, s1 = np.arange(M), np.zeros(M), h.copy()
+    # long pieces start as several boxes, so that one batch does what bisection levels would
+    Rl, Rh = rho_range(rho[:-1], v[:-1], a[:-1], jl, jh, np.zeros(M), h)
+    parts = np.clip(np.ceil((Rh - Rl).max(axis=1) / (INITIAL_TRAVEL * l)), 1, 256).astype(int)
+    piece = np.repeat(np.arange(M), parts)
+    first = np.concatenate([[0], np.cumsum(parts)[:-1]])
+    k = np.arange(piece.size) - np.repeat(first, parts)
+    s0 = h[piece] * k / parts[piece]
+    s1 = np.where(k + 1 == parts[piece], h[piece], h[piece] * (k + 1) / parts[piece])
     mins = {"det_a": np.inf, "det_b": np.inf, "factor": np.full(model.n_det_a_factors, np.inf)}
     leaves = []
     boxes = 0
@@ -345,7 +355,8 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a,
         if bad.size == 0:
             break
         order = bad[np.argsort(t[piece[bad]] + s0[bad], kind="stable")]
-        seen, msgs = _witness(robot, mode, xt[order], rho_m[order], sigma, sign_f, eps_a, eps_b, l)
+        seen, message = _witness(robot, mode, xt[order], rho_m[order], sigma, sign_f, eps_a,
+                                 eps_b, l)
         if seen.any():
             q = int(np.argmax(seen))
             k = order[q]
@@ -353,7 +364,7 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a,
                 first = order[0]
                 at = t[piece[k]] + sm[k]
                 return result(False, f"violated at t = {at:.6g} s by the motion with jerk "
-                              f"(j_lo + j_hi) / 2 (point value on the branch): {msgs[q]}",
+                              f"(j_lo + j_hi) / 2 (point value on the branch): {message(q)}",
                               int(piece[first]),
                               (float(t[piece[first]] + s0[first]), float(t[piece[k]] + s1[k])))
             # the certificate fails: only the boxes up to the first violation can still
