@@ -337,7 +337,7 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a,
         rho_m = _rho_point(r0, v0, a0, 0.5 * (jl0 + jh0), sm)
         mid = rho_at(r0, v0, a0, jl0, jh0, sm)
         vel = velocity_range(v0, a0, jl0, jh0, s0, s1)
-        half = 0.5 * (s1 - s0)
+        half = iv.up(np.maximum(sm - s0, s1 - sm))  # |t - t_m| <= half on the whole box
         xt, radius = _pose_box(robot, mode, guess, rho_m, mid, abs_tol, vel, half)
         used = np.empty_like(radius)
         proved, Xl, Xh = enclose_pose(robot, mode, Rl, Rh, xt, radius, rho_mid=mid,
