@@ -109,9 +109,9 @@ def rho_range(r, v, a, j_lo, j_hi, s0, s1):
     s1 = np.asarray(s1, dtype=float)[:, None] * np.ones_like(r)
     zero = np.zeros_like(r)
     lo, hi = iv.hull(*_poly(r, v, a, zero, zero, s0, s0), *_poly(r, v, a, zero, zero, s1, s1))
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(all="ignore"):  # a = 0 or tiny: the vertex is at +-inf, outside
         tv = -v / a
-    slack = 8.0 * _EPS * (np.abs(tv) + s1)
+        slack = 8.0 * _EPS * (np.abs(tv) + s1)
     # errs towards including the vertex value, which only widens the range
     has_vertex = (a != 0) & (tv >= s0 - slack) & (tv <= s1 + slack)
     vl, vh = iv.sub(r, r, *iv.div(*iv.sq(v, v), 2.0 * a, 2.0 * a))
