@@ -91,6 +91,6 @@ def as_working_mode(working_mode) -> np.ndarray:
         raise ValueError(f"working_mode: entries must be +1 or -1, got booleans {arr.tolist()}")
     if arr.shape != (3,):
         raise ValueError(f"working_mode: must have 3 entries of +1/-1, got shape {arr.shape}")
-    if not np.all(np.isin(arr, (1, -1))):
+    if not np.all(np.abs(arr) == 1):  # (np.isin costs ~0.1 ms per call: this is on hot paths)
         raise ValueError(f"working_mode: entries must be +1 or -1, got {arr.tolist()}")
     return arr.astype(float)

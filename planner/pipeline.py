@@ -31,7 +31,7 @@ from .errors import (NoRouteError, PlanningError, ProfileError, SingularPoseErro
                      UnreachablePoseError, VerificationError)
 from .motion import Motion, Node, aligned_starts, sample_grid
 from .nlp import ChainProblem, Signature, build
-from .problem import PlanRequest, Waypoint
+from .problem import PlanRequest, Waypoint, start_state
 from .route import Route, find_routes, label
 from .timing import lower_bound
 from .trajectory import Trajectory
@@ -418,13 +418,27 @@ def _signs(robot: Robot, chain: _Chain, sigma) -> list[np.ndarray]:
 
 
 def _shortcut(robot: Robot, ctx: Context, mode: Mode, x0: np.ndarray, x1: np.ndarray, s: int,
-              sign_f: np.ndarray, certify: bool, reference: SegmentResult | None = None):
+              sign_f: np.ndarray, certify: bool, reference: SegmentResult | None = None,
+              state=None):
     """The time-optimal rest-to-rest segment from pose x0 to x1 and its verification
-    (violations, verdict, dense reference), or None when Ruckig finds no motion."""
+    (violations, verdict, dense reference), or None when Ruckig finds no motion. `state`:
+    (rho, v, a) (3,) each of a moving start at x0 (Ruckig's state-to-state motion to rest)."""
     sigma = ctx.sigma
     r0, r1 = robot.ik(mode, x0, sigma), robot.ik(mode, x1, sigma)
+    if state is not None:
+        r0 = state[0]
     if not (np.isfinite(r0).all() and np.isfinite(r1).all()):
         return None
+    if state is not None:
+        ph = ruckig_stage.rest_to_rest(mode, r0, r1, ctx.limits, state[1], state[2])
+        if ph is None:
+            return None
+        tr = np.linspace(0.0, ph.T, 201)
+        X = _branch_path(robot, mode, ph.evaluate(tr)[0], sigma, x0, x1)
+        if X is None:
+            return None
+        seg = ph.as_segment(X, tr, time_optimal=True, start_state=state)
+        return seg, verify_segment(ctx, seg, s, 0.0, x0, sign_f, certify)
     if np.abs(r1 - r0).max() == 0.0:
         seg = SegmentResult(mode, np.array([0.0]), x0[None].copy(), r0[None].copy(), np.zeros((1, 3)),
                             np.zeros((1, 3)), np.zeros((0, 3)), time_optimal=True)
@@ -434,13 +448,21 @@ def _shortcut(robot: Robot, ctx: Context, mode: Mode, x0: np.ndarray, x1: np.nda
         return None
     if reference is not None:
         X, tr = reference.X, reference.t
-    else:  # no path known yet: find the DK branch along Ruckig's motion by small steps
+    else:  # no path known yet: the straight pose line is the DK reference to start with
+        tr = np.array([0.0, ph.T])
+        X = np.stack([x0, x1])
+    seg = ph.as_segment(X, tr, time_optimal=True)
+    found = verify_segment(ctx, seg, s, 0.0, x0, sign_f, certify)
+    if reference is None and any(v.check == "dk_branch" for v in found[0]):
+        # The line strays too far from the branch for the vectorised follow: find the branch
+        # along Ruckig's motion by small steps, then check again.
         tr = np.linspace(0.0, ph.T, 201)
         X = _branch_path(robot, mode, ph.evaluate(tr)[0], sigma, x0, x1)
         if X is None:
             return None
-    seg = ph.as_segment(X, tr, time_optimal=True)
-    return seg, verify_segment(ctx, seg, s, 0.0, x0, sign_f, certify)
+        seg = ph.as_segment(X, tr, time_optimal=True)
+        found = verify_segment(ctx, seg, s, 0.0, x0, sign_f, certify)
+    return seg, found
 
 
 def _branch_path(robot: Robot, mode: Mode, rho: np.ndarray, sigma, x0: np.ndarray,
@@ -479,7 +501,7 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
         tv = time.perf_counter()
         for s, m in enumerate(chain.modes):
             found = _shortcut(robot, ctx, m, chain.pose(robot, s, m), chain.pose(robot, s + 1, m), s,
-                              signs[s], options.certify)
+                              signs[s], options.certify, state=None if s else start_state(req))
             if found is not None and not found[1][0]:
                 final[s] = found
         t_verify += time.perf_counter() - tv
@@ -508,7 +530,7 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
         stats.t_nlp += time.perf_counter() - tn
         stats.solver = opt.stats
         tv = time.perf_counter()
-        final, bad = _profile(robot, ctx, req.objective, opt.segments, signs, options, stats)
+        final, bad = _profile(robot, ctx, req.objective, opt.segments, signs, options, stats, start_state(req))
         t_verify += time.perf_counter() - tv
         if not bad:
             stats.t_verify = t_verify
@@ -564,11 +586,11 @@ def _solve_chain(robot: Robot, req: PlanRequest, chain: _Chain, knots: int, infl
     return solve(problem, robot, stops, switch_guess, setups, req.limits.scaled(lf), sigma,
                  OBJECTIVE_WEIGHT[req.objective], guess_nodes, pose_bounds=req.pose_bounds,
                  bound_inset=options.bound_inset * (1 + attempt), backend=options.backend,
-                 warm_start=options.warm_start and attempt == 0)
+                 warm_start=options.warm_start and attempt == 0, start_state=start_state(req))
 
 
 def _profile(robot: Robot, ctx: Context, objective: str, segments, signs, options: PlannerOptions,
-             stats: PlanStats):
+             stats: PlanStats, state=None):
     """Per optimised segment: verify it; then its time-optimal shortcut between the optimiser's
     node poses ('time' objective) if that passes, else Ruckig following its knots, verified.
     Returns (per segment (segment, (violations, verdict, reference)), the first violations)."""
@@ -577,11 +599,16 @@ def _profile(robot: Robot, ctx: Context, objective: str, segments, signs, option
     take = options.shortcut and objective == "time"
     for s, seg in enumerate(segments):
         x0 = seg.X[0]
+        st = state if s == 0 else None
+        if st is not None:  # the measured state exactly (the solver's first knot is within its tolerance)
+            seg = replace(seg, rho=np.vstack([st[0], seg.rho[1:]]), v=np.vstack([st[1], seg.v[1:]]),
+                          a=np.vstack([st[2], seg.a[1:]]))
         found = verify_segment(ctx, seg, s, 0.0, x0, signs[s], False)
         if found[0]:
             return final, found[0]
         if take:
-            short = _shortcut(robot, ctx, seg.mode, x0, seg.X[-1], s, signs[s], options.certify, reference=seg)
+            short = _shortcut(robot, ctx, seg.mode, x0, seg.X[-1], s, signs[s], options.certify, reference=seg,
+                              state=st)
             if short is not None and not short[1][0]:
                 final.append(short)
                 stats.shortcuts.append(s)
@@ -592,7 +619,8 @@ def _profile(robot: Robot, ctx: Context, objective: str, segments, signs, option
         except ProfileError as exc:
             # Knot intervals too short for Ruckig (a segment of almost no motion): its
             # rest-to-rest motion is the profile, if it passes.
-            short = _shortcut(robot, ctx, seg.mode, x0, seg.X[-1], s, signs[s], options.certify, reference=seg)
+            short = _shortcut(robot, ctx, seg.mode, x0, seg.X[-1], s, signs[s], options.certify, reference=seg,
+                              state=st)
             if short is not None and not short[1][0]:
                 final.append(short)
                 stats.shortcuts.append(s)
@@ -600,7 +628,7 @@ def _profile(robot: Robot, ctx: Context, objective: str, segments, signs, option
                 continue
             return final, [Violation("continuity", s, None, 0.0, 0.0, str(exc))]
         stats.jerk_caps.append(ph.caps)
-        prof = ph.as_segment(seg.X, seg.t)
+        prof = ph.as_segment(seg.X, seg.t, start_state=st)
         checked = verify_segment(ctx, prof, s, 0.0, x0, signs[s], options.certify)
         if checked[0]:
             return final, checked[0]

@@ -258,10 +258,12 @@ def check_kinematics(ctx: Context, mode: Mode, poses: np.ndarray, rho: np.ndarra
     if F.max() > tol.closure:
         k = int(np.argmax(F))
         _add(out, "closure", seg, t[k], F[k], tol.closure, "|F|")
-    det_a = robot.det_a(mode, poses, rho)
-    det_b = robot.det_b(mode, poses, rho)
-    fac = robot.det_a_factors(mode, poses, rho) * sign_f
-    fb = robot.det_b_factors(mode, poses, rho) * ctx.sigma
+    # det A is the product of its factors and det B of the B_ii (B is diagonal): both by
+    # construction (kinematics.symbolic), so two graph evaluations serve four quantities.
+    raw_f = robot.det_a_factors(mode, poses, rho)
+    raw_b = robot.det_b_factors(mode, poses, rho)
+    det_a, det_b = np.prod(raw_f, axis=1), np.prod(raw_b, axis=1)
+    fac, fb = raw_f * sign_f, raw_b * ctx.sigma
     sa = float(np.prod(sign_f))
     ma, mb = sa * det_a, np.abs(det_b)
     verdict.min_det_a = min(verdict.min_det_a, float(ma.min()))
@@ -504,13 +506,22 @@ def verify_motion(robot: Robot, request: PlanRequest, motion, certify: bool = Fa
             if err > 1.0:
                 _add(out, names.get(s, "waypoint"), s, t0, err, 1.0, "the motion does not start at its stop "
                      "(distance in tolerances)")
-        # rest at both ends (no moving starts yet)
+        # rest at both ends, but the first segment starts in a moving start's state
+        moving = getattr(request.start, "state", None) if s == 0 else None
         for name, q in (("start", 0), ("end", -1)):
-            vel = max(np.abs(seg.v[q]).max() / ctx.limits.max_velocity.min(),
-                      np.abs(seg.a[q]).max() / ctx.limits.max_acceleration.min())
+            v_ref, a_ref = (moving[1], moving[2]) if moving is not None and q == 0 else (0.0, 0.0)
+            vel = max(np.abs(seg.v[q] - v_ref).max() / ctx.limits.max_velocity.min(),
+                      np.abs(seg.a[q] - a_ref).max() / ctx.limits.max_acceleration.min())
             if not vel <= 1e-9:
                 _add(out, "rest", s, t0 + (seg.T if q else 0.0), vel, 1e-9,
-                     f"not at rest at the segment's {name} (|v|/vmax, |a|/amax)")
+                     f"not at rest at the segment's {name} (|v|/vmax, |a|/amax)" if moving is None or q else
+                     "the first segment does not start in the start's velocity and acceleration "
+                     "(|dv|/vmax, |da|/amax)")
+        if moving is not None:
+            off = np.abs(seg.rho[0] - moving[0]).max()
+            if not off <= ctx.tol.position:
+                _add(out, "start", s, t0, off, ctx.tol.position, "the first segment does not start at the "
+                     "start's rho")
         if known is not None and known[s] is not None:
             v_out, verdict, ref = known[s]
         else:
