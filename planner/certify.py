@@ -113,7 +113,7 @@ def rho_range(r, v, a, j_lo, j_hi, s0, s1):
         tv = -v / a
         slack = 8.0 * _EPS * (np.abs(tv) + s1)
     # errs towards including the vertex value, which only widens the range
-    has_vertex = (a != 0) & (tv >= s0 - slack) & (tv <= s1 + slack)
+    has_vertex = (a != 0) & np.isfinite(tv) & (tv >= s0 - slack) & (tv <= s1 + slack)
     vl, vh = iv.sub(r, r, *iv.div(*iv.sq(v, v), 2.0 * a, 2.0 * a))
     lo = np.where(has_vertex, np.minimum(lo, vl), lo)
     hi = np.where(has_vertex, np.maximum(hi, vh), hi)
