@@ -49,8 +49,7 @@ def newton(robot, mode: int | Mode, x: np.ndarray, rho: np.ndarray, iterations: 
 
 def enclose_pose(robot, mode: int | Mode, rho_lo, rho_hi, x_guess, radius,
                  iterations: int = 3, *, rho_mid: tuple | None = None,
-                 velocity: tuple | None = None,
-                 half_time: np.ndarray | None = None,
+                 velocity: tuple | None = None, half_time: np.ndarray | None = None,
                  retries: int = 1,
                  out_radius: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Prove, for each of n boxes, that F(X, rho) = 0 has exactly one solution X in the pose
@@ -73,6 +72,19 @@ def enclose_pose(robot, mode: int | Mode, rho_lo, rho_hi, x_guess, radius,
     the first K's extent around x_guess (epsilon-inflation): a radius guessed from the
     linearised spread misses second-order motion. `out_radius` (n, 3), if given, receives the
     radius of the box in which uniqueness was proved."""
+    with np.errstate(all="ignore"):  # inf - inf etc. give NaN bounds: never "proved"
+        return _enclose_pose(robot, mode, rho_lo, rho_hi, x_guess, radius, iterations,
+                             rho_mid=rho_mid, velocity=velocity, half_time=half_time,
+                             retries=retries, out_radius=out_radius)
+
+
+def _enclose_pose(robot, mode: int | Mode, rho_lo, rho_hi, x_guess, radius,
+                 iterations: int = 3, *, rho_mid: tuple | None = None,
+                 velocity: tuple | None = None,
+                 half_time: np.ndarray | None = None,
+                 retries: int = 1,
+                 out_radius: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The work of `enclose_pose`."""
     rho_lo = np.asarray(rho_lo, dtype=float)
     rho_hi = np.asarray(rho_hi, dtype=float)
     xc = np.asarray(x_guess, dtype=float)
@@ -153,7 +165,7 @@ def enclose_pose(robot, mode: int | Mode, rho_lo, rho_hi, x_guess, radius,
             idx = np.flatnonzero(again)
             sub = (lambda pair: None if pair is None else (pair[0][idx], pair[1][idx]))
             r2 = np.empty((idx.size, 3))
-            p2, l2, h2 = enclose_pose(
+            p2, l2, h2 = _enclose_pose(
                 robot, mode, rho_lo[idx], rho_hi[idx], xc[idx], wider[idx], iterations,
                 rho_mid=sub(rho_mid), velocity=sub(velocity),
                 half_time=None if half_time is None else np.asarray(half_time)[idx],

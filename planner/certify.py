@@ -24,6 +24,7 @@ polynomials (or the jerk bound) and IEEE arithmetic:
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -49,6 +50,16 @@ INITIAL_TRAVEL = 0.005
 STATE_TOL = 1e-9
 """Jump (x l) allowed between a piece's end and the next piece's start (rounding of the data)."""
 _EPS = np.finfo(float).eps
+
+
+def _quiet(fn):
+    """Run fn with floating-point warnings off: inf - inf and the like are NaN bounds, which
+    `interval.sanitize` and the comparisons (NaN never passes) already treat as unknown."""
+    @functools.wraps(fn)
+    def wrapper(*args, **kwargs):
+        with np.errstate(all="ignore"):
+            return fn(*args, **kwargs)
+    return wrapper
 
 
 @dataclass(frozen=True)
@@ -98,6 +109,7 @@ def _dpoly(v, a, j, tau):
     return iv.add(ql, qh, v, v)
 
 
+@_quiet
 def rho_range(r, v, a, j_lo, j_hi, s0, s1):
     """Enclosure of rho(tau) over tau in [s0, s1] (0 <= s0 <= s1), every J in [j_lo, j_hi].
 
@@ -148,6 +160,7 @@ def rho_range(r, v, a, j_lo, j_hi, s0, s1):
     return np.where(use, np.maximum(lo, el), lo), np.where(use, np.minimum(hi, eh), hi)
 
 
+@_quiet
 def velocity_range(v, a, j_lo, j_hi, s0, s1):
     """Enclosure of rho'(tau) = v + a tau + J tau^2 / 2 over tau in [s0, s1] (n,), every J in
     [j_lo, j_hi] (natural interval extension); (n, 3) each."""
@@ -159,6 +172,7 @@ def velocity_range(v, a, j_lo, j_hi, s0, s1):
     return iv.add(ql, qh, v, v)
 
 
+@_quiet
 def rho_at(r, v, a, j_lo, j_hi, s):
     """Enclosure of rho at tau = s (n,) for every J in [j_lo, j_hi]; (n, 3) each."""
     s = np.asarray(s, dtype=float)[:, None] * np.ones_like(r)
@@ -285,6 +299,7 @@ def _validate(mode, sigma, sign_f, t, rho, v, a, j_lo, j_hi, x_knots, eps_a, eps
     return t, arrays, sigma, sign_f
 
 
+@_quiet
 def certify_segment(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a, j_lo, j_hi,
                     x_knots, eps_a: float, eps_b: float, *, max_depth: int = MAX_DEPTH,
                     max_boxes: int = MAX_BOXES) -> Certificate:
