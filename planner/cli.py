@@ -20,7 +20,7 @@ import os
 import sys
 import time
 import traceback
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from contextlib import contextmanager, suppress
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -117,6 +117,7 @@ def run_job(job: Job) -> Outcome:
             from viewer.scene import Scene
             files.append((job.view, playback_html_bytes(Scene.from_trajectory(traj, robot),
                                                          request.margins, scenario.display_name)))
+        _check_interrupted()
         atomic_write_many(files)
     except PlanningError as exc:
         return Outcome(job.label, EXIT_NO_MOTION, f"no motion: {_planning_message(exc)}")
@@ -134,6 +135,9 @@ def run_job(job: Job) -> Outcome:
     summary = (f"ok: {n_seg} segment{'' if n_seg == 1 else 's'}, mode{'' if len(modes) == 1 else 's'} "
                f"{'-'.join(str(m) for m in modes)}, {traj.duration:.3f} s, {len(traj)} samples "
                f"-> {job.csv}")
+    if result.verification.certify and not result.verification.certified:
+        summary += " (verified on samples; not certified: " + "; ".join(
+            v.detail for v in result.verification.violations[:1]) + ")"
     details = []
     if job.verbose:
         details.append(f"planned and sampled in {t_plan:.2f} s, written in "
@@ -409,26 +413,67 @@ def _stop_workers(pool: ProcessPoolExecutor, timeout: float = 10.0) -> None:
             proc.join(max(0.0, deadline - time.monotonic()))
 
 
-def _on_sigterm(signum, frame) -> None:  # pragma: no cover - exercised by a signal
+def _as_completed(futures, poll: float = 0.2) -> Iterator:
+    """as_completed with timed waits: a signal that the kernel hands to another thread (the
+    executor's) reaches the main thread's handler only when it runs, not in an untimed wait."""
+    pending = set(futures)
+    while pending:
+        done, pending = wait(pending, timeout=poll, return_when=FIRST_COMPLETED)
+        yield from done
+
+
+_INTERRUPTED = False
+"""Set by ^C / SIGTERM while `main` runs, even where a library swallowed the interrupt."""
+_HANDLING = False
+"""Whether `main` handles ^C and SIGTERM itself (the caller had left both at their defaults)."""
+
+
+def _on_interrupt(signum, frame) -> None:  # pragma: no cover - exercised by a signal
+    global _INTERRUPTED
+    _INTERRUPTED = True
     raise KeyboardInterrupt
+
+
+def _reclaim_interrupts() -> None:
+    """Take ^C and SIGTERM back after the executor started: starting its cluster leaves SIGINT
+    ignored in this process."""
+    import signal
+    import threading
+    if _HANDLING and threading.current_thread() is threading.main_thread():
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            with suppress(ValueError, OSError):
+                signal.signal(sig, _on_interrupt)
+
+
+def _check_interrupted() -> None:
+    """Raise KeyboardInterrupt if an interrupt came and was swallowed: CasADi turns ^C during
+    IPOPT into a solver failure, after which the planner would try the next route and write."""
+    if _INTERRUPTED:
+        raise KeyboardInterrupt
 
 
 @contextmanager
 def _terminate_as_interrupt() -> Iterator[None]:
     """While active, SIGTERM unwinds like ^C, so temporary files are removed and no output
-    is partial; the previous handler is restored afterwards."""
+    is partial, and both are remembered (`_check_interrupted`); the previous handlers are
+    restored afterwards."""
     import signal
     import threading
-    previous = None
+    global _INTERRUPTED, _HANDLING
+    _INTERRUPTED = False
+    previous = {}
     if threading.current_thread() is threading.main_thread():
-        with suppress(ValueError, OSError):
-            if signal.getsignal(signal.SIGTERM) in (signal.SIG_DFL, None):
-                previous = signal.signal(signal.SIGTERM, _on_sigterm)
+        for sig, default in ((signal.SIGTERM, signal.SIG_DFL), (signal.SIGINT, signal.default_int_handler)):
+            with suppress(ValueError, OSError):
+                if signal.getsignal(sig) in (default, None):
+                    previous[sig] = signal.signal(sig, _on_interrupt)
+    _HANDLING = len(previous) == 2
     try:
         yield
     finally:
-        if previous is not None:
-            signal.signal(signal.SIGTERM, previous)
+        _HANDLING = False
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
 
 
 # -- main -------------------------------------------------------------------------------------------
@@ -505,8 +550,9 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
         if args.jobs > 1 and len(jobs) > 1:
             with _pool(min(args.jobs, len(jobs))) as pool:
                 try:
+                    _reclaim_interrupts()
                     futures = {pool.submit(_run_in_worker, job): job for job in jobs}
-                    for fut in as_completed(futures):
+                    for fut in _as_completed(futures):
                         try:
                             outcome = fut.result()
                         except Exception as exc:  # a worker died
@@ -520,6 +566,7 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
         else:
             for job in jobs:
                 outcome = run_job(job)
+                _check_interrupted()  # the job may have failed because an interrupt was swallowed
                 statuses.append(outcome.status)
                 reporter.report(outcome)
     except KeyboardInterrupt:

@@ -513,6 +513,7 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
     knots = options.knots
     inflate, lf = options.margin_inflation, options.limit_factor
     last: PlanningError | None = None
+    fallback: Plan | None = None
     for attempt in range(options.refinements + 1):
         stats.attempts, stats.knots, stats.limit_factor, stats.margin_inflation = attempt + 1, knots, lf, inflate
         tn = time.perf_counter()
@@ -535,8 +536,16 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
         if not bad:
             stats.t_verify = t_verify
             try:
-                return _assemble(robot, req, chain, final, list(opt.segments), signs, options,
-                                 PlanStatus.SOLVED if attempt == 0 else PlanStatus.REFINED, stats)
+                result = _assemble(robot, req, chain, final, list(opt.segments), signs, options,
+                                   PlanStatus.SOLVED if attempt == 0 else PlanStatus.REFINED, stats)
+                if result.verification.certified or not options.certify:
+                    return result
+                # Verified, but the certificate could not prove a piece: refine (wider
+                # margins) and keep this plan in case no refinement is certified either.
+                fallback = fallback or result
+                bad = result.verification.violations
+                last = VerificationError("not certified: " + "; ".join(str(v) for v in bad[:2]),
+                                         segment=bad[0].segment, check=bad[0].check)
             except VerificationError as exc:
                 bad = exc.verification.violations
                 last = exc
@@ -551,6 +560,8 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
         if checks & LIMIT_CHECKS:
             lf *= options.limit_factor
         knots *= 2
+    if fallback is not None:
+        return fallback
     assert last is not None
     raise last
 
@@ -630,8 +641,9 @@ def _profile(robot: Robot, ctx: Context, objective: str, segments, signs, option
         stats.jerk_caps.append(ph.caps)
         prof = ph.as_segment(seg.X, seg.t, start_state=st)
         checked = verify_segment(ctx, prof, s, 0.0, x0, signs[s], options.certify)
-        if checked[0]:
-            return final, checked[0]
+        found = [v for v in checked[0] if v.check != "certificate"]
+        if found:
+            return final, found
         final.append((prof, checked))
     return final, []
 

@@ -120,11 +120,13 @@ class Verification:
 
     @property
     def ok(self) -> bool:
-        return not self.violations
+        """Nothing violated on the samples, the nodes and the exact limits (a certificate that
+        could not be proved is not a violation found: see `certified`)."""
+        return all(v.check == "certificate" for v in self.violations)
 
     @property
     def certified(self) -> bool:
-        return self.ok and self.certify and all(
+        return not self.violations and self.certify and all(
             s.certificate is not None and s.certificate.certified for s in self.segments)
 
     @property

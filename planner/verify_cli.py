@@ -97,7 +97,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     margins = request.margins.resolve(robot)
     from dataclasses import replace  # noqa: PLC0415
     result = verify_trajectory(robot, replace(request, margins=margins), traj, certify=args.certify)
-    if not result.ok:
+    if not result.ok or (args.certify and not result.certified):
         for line in result.lines():
             print(line)
         return 1
