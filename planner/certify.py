@@ -302,13 +302,18 @@ def _validate(mode, sigma, sign_f, t, rho, v, a, j_lo, j_hi, x_knots, eps_a, eps
 @_quiet
 def certify_segment(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a, j_lo, j_hi,
                     x_knots, eps_a: float, eps_b: float, *, max_depth: int = MAX_DEPTH,
-                    max_boxes: int = MAX_BOXES) -> Certificate:
+                    max_boxes: int = MAX_BOXES, anchor: str = "ends") -> Certificate:
     """Certify one segment in one mode (see the module docstring for what is proved).
 
     sigma (3,): working mode; sign_f (k,): det A factor signs of the segment's aspect;
     t (M+1,) knot times (s); rho, v, a (M+1, 3): the state at each knot (each piece starts
     from its knot's state); j_lo, j_hi (M, 3): jerk bounds per piece; x_knots (M+1, 3): the
-    poses at the knots (alpha may be wrapped: it is unwrapped here); eps_a, eps_b: margins."""
+    poses at the knots (alpha may be wrapped: it is unwrapped here); eps_a, eps_b: margins.
+    anchor: "ends" (the certified branch must pass within POSE_TOL of the first and last knot
+    pose; the others only guide the search: planners may store reference poses there) or
+    "knots" (of every knot pose)."""
+    if anchor not in ("ends", "knots"):
+        raise ValueError(f"anchor: must be 'ends' or 'knots', got {anchor!r}")
     mode = as_mode(mode)
     model = robot.model(mode)
     t, arr, sigma, sign_f = _validate(mode, sigma, sign_f, t, rho, v, a, j_lo, j_hi, x_knots,
@@ -397,7 +402,8 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a,
         s0 = np.stack([lo, mid], axis=1).reshape(-1)
         s1 = np.stack([mid, hi], axis=1).reshape(-1)
 
-    reason, where, extra = _chain(robot, mode, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l)
+    reason, where, extra = _chain(robot, mode, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l,
+                                  anchor == "knots")
     boxes += extra
     if reason:
         return result(False, reason, *where)
@@ -430,7 +436,7 @@ def _pose_box(robot: Robot, mode: Mode, guess, rho_m, mid, abs_tol, vel=None, ha
     return xt, radius
 
 
-def _chain(robot, mode, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l):
+def _chain(robot, mode, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l, every_knot):
     """Prove that consecutive boxes hold the same solution at their common instant, and that
     the knot poses are on it. Returns (reason or "", (piece, (t0, t1)), boxes used)."""
     piece = np.concatenate([lf[0] for lf in leaves])
@@ -481,7 +487,8 @@ def _chain(robot, mode, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l):
     ai = robot.model(mode).spec.angle_index
     if ai is not None:
         dist[:, ai] = np.abs(wrap(dist[:, ai]))
-    on_branch = ~at_knot | np.all(dist <= pose_tol, axis=1)
+    anchored = at_knot if every_knot else at_knot & ((knot == 0) | (knot == t.size - 1))
+    on_branch = ~anchored | np.all(dist <= pose_tol, axis=1)
     ok = proved & inside & on_branch
     if ok.all():
         return "", None, n + 1

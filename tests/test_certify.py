@@ -92,6 +92,30 @@ def test_certify_accepts_a_csv_with_its_jerk_bound_and_refuses_a_wrong_bound(mod
     assert not bad.certified and "not continuous" in bad.reason
 
 
+@modes
+def test_certify_anchors_the_branch_at_the_given_poses(mode):
+    m, *_ = _line_csv(mode)
+    sign_f = m.sign_f(ROBOT)
+
+    def run(X, anchor="ends"):
+        return certify_segment(ROBOT, mode, m.sigma, sign_f, m.t, m.rho, m.v, m.a, m.j, m.j, X,
+                               1e-4, 1e-4, anchor=anchor)
+
+    assert run(m.X).certified and run(m.X, "knots").certified
+    inner = m.X.copy()
+    inner[20] += 0.01  # a reference pose, not the pose: only "knots" holds the data to it
+    assert run(inner).certified
+    bad = run(inner, "knots")
+    assert not bad.certified and "DK branch: the knot pose" in bad.reason
+    assert bad.failed_time[0] == pytest.approx(m.t[20])
+    start = m.X.copy()
+    start[0] += 0.01
+    bad = run(start)
+    assert not bad.certified and "the knot pose at t = 0 s" in bad.reason
+    with pytest.raises(ValueError, match="anchor"):
+        run(m.X, "middle")
+
+
 # -- refused ------------------------------------------------------------------------------------
 @modes
 def test_certify_refuses_a_crossing_of_det_a_zero_between_knots(mode):
