@@ -349,10 +349,10 @@ def _cmd_atlas(a: argparse.Namespace) -> int:
     out = a.out_dir
     if out.exists() and not out.is_dir():
         raise ValueError(f"-o: {out} is a file, not a directory")
-    out.mkdir(parents=True, exist_ok=True)
     parts = out / f"{spec.stem}.parts"
     try:
-        with executor as ex:
+        with executor as ex:  # connected: only now is anything created
+            out.mkdir(parents=True, exist_ok=True)
             atlas = run_atlas(spec, parts, ex)
     except KeyboardInterrupt:
         sys.stderr.write(f"mmpr-analyze: interrupted; the finished chunks are in {parts}: run the "

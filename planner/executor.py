@@ -69,12 +69,12 @@ class Executor:
     """A Dask client for the duration of a `with` block.
 
     workers: processes of the local cluster (default: all cores); scheduler: address of an
-    existing scheduler ("tcp://host:8786") instead, whose workers must have mmpr installed;
-    retries: re-runs of a task that raised. The local cluster has one thread per worker (the
+    existing scheduler ("tcp://host:8786") instead, whose workers must have mmpr installed
+    (connect_timeout s to reach it); retries: re-runs of a task that raised. The local cluster has one thread per worker (the
     planner is single-threaded); its dashboard, if bokeh is installed, takes a free port."""
 
     def __init__(self, workers: int | None = None, scheduler: str | None = None,
-                 retries: int = 2, preload: Sequence[str] = PRELOAD):
+                 retries: int = 2, preload: Sequence[str] = PRELOAD, connect_timeout: float = 10.0):
         if scheduler is not None and workers is not None:
             raise ValueError("--workers: only for the local cluster; the cluster at --scheduler "
                              "has its own workers")
@@ -84,6 +84,7 @@ class Executor:
         self.scheduler = scheduler
         self.retries = retries
         self.preload = tuple(preload)
+        self.connect_timeout = connect_timeout
         self.client = None
         self.cluster = None
 
@@ -119,7 +120,7 @@ class Executor:
                     processes=True, dashboard_address=":0", silence_logs=logging.ERROR)
                 self.client = Client(self.cluster)
             else:
-                self.client = Client(self.scheduler, timeout="10s")
+                self.client = Client(self.scheduler, timeout=self.connect_timeout)
             if self.preload:
                 self.client.register_plugin(Preload(self.preload))
         finally:

@@ -173,3 +173,9 @@ def test_cli_bad_input(tmp_path, capsys, args, field):
     assert exc.value.code == 2
     assert field in capsys.readouterr().err
     assert not (tmp_path / "o").exists()
+
+
+def test_unreachable_scheduler_is_named():
+    with pytest.raises(OSError, match="--scheduler tcp://127.0.0.1:1: cannot connect"):
+        with Executor(scheduler="tcp://127.0.0.1:1", connect_timeout=0.5):
+            pass
