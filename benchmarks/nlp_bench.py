@@ -56,9 +56,9 @@ def segment_table(n_pairs: int, repeats: int, N: int = 40) -> list[str]:
     from test_planner import feasible_pair  # the tests' generator of feasible pairs
 
     rows = ["| mode | pairs | fatrop call median (ms) | fatrop p90 (ms) | fatrop solver median (ms) | "
-            "IPOPT call median (ms) | IPOPT/fatrop (median of ratios) | iterations fatrop / IPOPT | "
-            "max abs(dT)/T | fallbacks |",
-            "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+            "IPOPT call median (ms) | IPOPT/fatrop (median of ratios) | CPU median fatrop / IPOPT (ms) | "
+            "iterations fatrop / IPOPT | max abs(dT)/T | fallbacks |",
+            "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     every = {name: [] for name in SOLVERS}
     for mode in (1, 2, 3, 4):
         rng = np.random.default_rng(10 + mode)
@@ -66,6 +66,7 @@ def segment_table(n_pairs: int, repeats: int, N: int = 40) -> list[str]:
         seg = SegmentProblem(ROBOT, mode, N)
         t_idx = seg._chain.x.slices["s0_T"].start
         calls = {name: [] for name in SOLVERS}
+        cpu = {name: [] for name in SOLVERS}
         solver_t = {name: [] for name in SOLVERS}
         iters = {name: [] for name in SOLVERS}
         ratios, dT, fallbacks = [], [], 0
@@ -74,12 +75,14 @@ def segment_table(n_pairs: int, repeats: int, N: int = 40) -> list[str]:
             for backend in SOLVERS.values():
                 backend(seg._chain, nlp)  # build (first pair) and settle
             per = {name: [] for name in SOLVERS}
+            per_cpu = {name: [] for name in SOLVERS}
             T = {}
             for r in range(repeats):
                 for name in (SOLVERS if r % 2 == 0 else reversed(list(SOLVERS))):
-                    t0 = time.perf_counter()
+                    t0, c0 = time.perf_counter(), time.process_time()
                     x, st = SOLVERS[name](seg._chain, nlp)
                     per[name].append(time.perf_counter() - t0)
+                    per_cpu[name].append(time.process_time() - c0)
                     if not st["success"]:
                         raise SystemExit(f"mode {mode}: {name} failed on {a} -> {b}: {st}")
                     T[name] = float(x[t_idx])
@@ -88,6 +91,7 @@ def segment_table(n_pairs: int, repeats: int, N: int = 40) -> list[str]:
                     fallbacks += name == "fatrop" and "fallback" in st
             for name in SOLVERS:
                 calls[name].append(float(np.median(per[name])))
+                cpu[name].append(float(np.median(per_cpu[name])))
             ratios.append(calls["IPOPT"][-1] / calls["fatrop"][-1])
             dT.append(abs(T["fatrop"] - T["IPOPT"]) / T["IPOPT"])
         for name in SOLVERS:
@@ -96,11 +100,12 @@ def segment_table(n_pairs: int, repeats: int, N: int = 40) -> list[str]:
             f"| {mode} | {n_pairs} | {np.median(calls['fatrop']) * 1e3:.1f} | "
             f"{np.percentile(calls['fatrop'], 90) * 1e3:.1f} | {np.median(solver_t['fatrop']) * 1e3:.1f} | "
             f"{np.median(calls['IPOPT']) * 1e3:.1f} | {np.median(ratios):.2f}x | "
+            f"{np.median(cpu['fatrop']) * 1e3:.1f} / {np.median(cpu['IPOPT']) * 1e3:.1f} | "
             f"{np.median(iters['fatrop']):.0f} / {np.median(iters['IPOPT']):.0f} | {max(dT):.1e} | "
             f"{fallbacks} |")
     rows.append(f"| all | {4 * n_pairs} | {np.median(every['fatrop']) * 1e3:.1f} | "
                 f"{np.percentile(every['fatrop'], 90) * 1e3:.1f} | | {np.median(every['IPOPT']) * 1e3:.1f} | "
-                f"{np.median(every['IPOPT']) / np.median(every['fatrop']):.2f}x (of medians) | | | |")
+                f"{np.median(every['IPOPT']) / np.median(every['fatrop']):.2f}x (of medians) | | | | |")
     return rows
 
 
@@ -121,9 +126,9 @@ def needs_nlp(paths: list[Path]) -> list[tuple[str, Robot, object]]:
 
 def problem_table(problems, repeats: int) -> list[str]:
     res = {name: {"plan": [], "nlp": [], "duration": [], "fallback": 0, "failed": []} for name in SOLVERS}
-    rel = []
+    rel, flips = [], []
     for stem, robot, req in problems:
-        dur = {}
+        dur, knots, why = {}, {}, {}
         for name, backend in SOLVERS.items():
             opts = PlannerOptions(backend=backend)
             try:
@@ -140,9 +145,16 @@ def problem_table(problems, repeats: int) -> list[str]:
             res[name]["plan"].append(float(np.median(walls)))
             res[name]["nlp"].append(float(np.median(nlps)))
             res[name]["fallback"] += "fallback" in p.stats.solver
-            dur[name] = p.duration
-        if len(dur) == 2:
+            dur[name], knots[name] = p.duration, p.stats.knots
+            why[name] = p.stats.failures[0] if p.stats.failures else ""
+        if len(dur) < 2:
+            continue
+        if knots["fatrop"] == knots["IPOPT"]:
             rel.append(abs(dur["fatrop"] - dur["IPOPT"]) / dur["IPOPT"])
+        else:  # one solver's first attempt was refined (more knots), the other's was not
+            first = max(why.values(), key=len)
+            flips.append(f"{stem} (knots fatrop {knots['fatrop']}, IPOPT {knots['IPOPT']}; "
+                         f"duration fatrop/IPOPT - 1 = {dur['fatrop'] / dur['IPOPT'] - 1:+.1e}; {first[:110]})")
     rows = ["| solver | problems | plan() median (ms) | plan() max (ms) | NLP median (ms) | NLP max (ms) | "
             "fallbacks to IPOPT | failed |",
             "|---|---:|---:|---:|---:|---:|---:|---:|"]
@@ -154,7 +166,13 @@ def problem_table(problems, repeats: int) -> list[str]:
     if len(f) == len(i) and len(f):
         rows.append("")
         rows.append(f"IPOPT/fatrop NLP time: median of per-problem ratios {np.median(i / f):.2f}x; "
-                    f"plan duration, max abs(fatrop - IPOPT)/IPOPT: {max(rel):.1e} over {len(rel)} problems.")
+                    f"plan duration, max abs(fatrop - IPOPT)/IPOPT: {max(rel):.1e} over the {len(rel)} "
+                    f"problems planned with the same knots by both.")
+    if flips:
+        rows.append("")
+        rows.append(f"Planned with different knots ({len(flips)}): the verification of the first attempt "
+                    f"passed with one solver's optimum and not with the other's:")
+        rows += [f"- {f}" for f in flips]
     for name, r in res.items():
         if r["failed"]:
             rows.append(f"{name} failed on: " + ", ".join(r["failed"]))
