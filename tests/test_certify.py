@@ -116,6 +116,25 @@ def test_certify_anchors_the_branch_at_the_given_poses(mode):
         run(m.X, "middle")
 
 
+@pytest.mark.parametrize("mode", (1, 2))
+def test_certify_scales_with_the_robot(mode):
+    """The same motion of the robot in millimetres certifies with the same relative bounds."""
+    m, *_ = _line_csv(mode)
+    sign_f = m.sign_f(ROBOT)
+    g = ROBOT.geometry
+    mm = Robot(d1=1000 * g.d1, d2=1000 * g.d2, d3=1000 * g.d3, d4=1000 * g.d4, l=1000 * g.l)
+    lengths = np.array([c != "alpha" for c in mm.model(mode).spec.coords], float)
+    scale = np.where(lengths > 0, 1000.0, 1.0)
+    ratio_a = mm.det_a(mode, m.X[0] * scale, 1000 * m.rho[0]) / ROBOT.det_a(mode, m.X[0], m.rho[0])
+    ratio_b = mm.det_b(mode, m.X[0] * scale, 1000 * m.rho[0]) / ROBOT.det_b(mode, m.X[0], m.rho[0])
+    one = certify_segment(ROBOT, mode, m.sigma, sign_f, m.t, m.rho, m.v, m.a, m.j, m.j, m.X, 1e-3, 1e-3)
+    big = certify_segment(mm, mode, m.sigma, sign_f, m.t, 1000 * m.rho, 1000 * m.v, 1000 * m.a,
+                          1000 * m.j, 1000 * m.j, m.X * scale, 1e-3 * ratio_a, 1e-3 * ratio_b)
+    assert one.certified and big.certified, (one.reason, big.reason)
+    assert big.min_det_a / ratio_a == pytest.approx(one.min_det_a, rel=0.05)
+    assert big.min_det_b / ratio_b == pytest.approx(one.min_det_b, rel=0.05)
+
+
 # -- refused ------------------------------------------------------------------------------------
 @modes
 def test_certify_refuses_a_crossing_of_det_a_zero_between_knots(mode):
