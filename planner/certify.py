@@ -6,7 +6,10 @@ h_k = t[k+1] - t[k]) it is
     rho(tau) = rho_k + v_k tau + a_k tau^2 / 2 + J tau^3 / 6,  J in [j_lo_k, j_hi_k] per actuator:
 
 j_lo == j_hi is the exact cubic of a planned motion; [-j_max, j_max] is what a CSV proves
-about the motion between its samples when the jerk is only known to be bounded. For every
+about the motion between its samples when the jerk is only known to be bounded. With an
+interval, J may vary in time (any jerk signal with values in it): the kernels of the double
+and triple integrals of the jerk are >= 0, so its contribution to rho' and rho lies in
+[j_lo, j_hi] tau^2 / 2 and [j_lo, j_hi] tau^3 / 6, which is what the enclosures use. For every
 piece the certificate encloses rho over the piece (exact polynomial ranges, outward rounded),
 proves with Krawczyk's test (kinematics.krawczyk) that the closure F(X, rho) = 0 has exactly
 one pose in a box for every rho of that enclosure, and evaluates the det A factors, det A,
