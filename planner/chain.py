@@ -177,7 +177,7 @@ def prepare(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch
             setups: list[SegmentSetup], limits: Limits, sigma, weight: float,
             node_poses: list[tuple], warm: list[dict] | None = None,
             pose_bounds: dict[str, tuple[float, float]] | None = None,
-            bound_inset: float = 0.0) -> NumericNLP:
+            bound_inset: float = 0.0, start_state=None) -> NumericNLP:
     """The numbers of the chain NLP for one request.
 
     stops: pose (3,) of every stop node (in the mode of its segments, alpha unwrapped);
@@ -185,7 +185,9 @@ def prepare(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch
     in the mode of the segment ending there and of the one starting there (None at the ends),
     for the straight-line guesses; warm: previous segment solutions (same knots) to start from;
     pose_bounds: bounds on full-pose coordinates, kept by every knot, the inner knots
-    `bound_inset` x (max - min) inside; the stroke holds at knots and mid-interval."""
+    `bound_inset` x (max - min) inside; the stroke holds at knots and mid-interval;
+    start_state: (rho, v, a) (3,) each that the first knot is fixed to (a moving start; None:
+    at rest)."""
     xs, ps = problem.x.slices, problem.p.slices
     lbg, ubg = (b.copy() for b in problem.bounds_g)
     x0 = np.zeros(problem.x.size)
@@ -246,6 +248,12 @@ def unpack(problem: ChainProblem, x: np.ndarray, limits: Limits) -> list[Segment
         key, N = seg.key, seg.N
         T = float(x[xs[key + "T"]][0])
         part = {name: x[xs[key + name]].reshape(-1, 3) for name in ("X", "rho", "v", "a", "j")}
+    if start_state is not None:  # the first knot is the measured state, not rest
+        key = problem.segments[0].key
+        for name, value, scale in zip(("rho", "v", "a"), start_state,
+                                      (1.0, limits.max_velocity, limits.max_acceleration)):
+            first = xs[key + name].start
+            lbx[first:first + 3] = ubx[first:first + 3] = np.asarray(value, float) / scale
         segments.append(SegmentResult(
             mode=seg.mode, t=np.linspace(0.0, T, N + 1), X=part["X"], rho=part["rho"],
             v=part["v"] * limits.max_velocity, a=part["a"] * limits.max_acceleration,
@@ -258,12 +266,12 @@ def solve(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch_g
           node_poses: list[tuple], warm: list[dict] | None = None,
           pose_bounds: dict[str, tuple[float, float]] | None = None,
           bound_inset: float = 0.0, backend: Backend | None = None,
-          warm_start: bool = False) -> ChainResult:
+          warm_start: bool = False, start_state=None) -> ChainResult:
     """Prepare (see `prepare`) and solve the chain with `backend` (fatrop by default;
     `warm_start`: from this problem's previous solution, with IPOPT, see `ipopt_backend`).
     Without a backend, DEFAULT_SOLVER picks it."""
     nlp = prepare(problem, robot, stops, switch_guess, setups, limits, sigma, weight, node_poses,
-                  warm, pose_bounds, bound_inset)
+                  warm, pose_bounds, bound_inset, start_state)
     if backend is None:
         ipopt = DEFAULT_SOLVER == "ipopt" or (warm_start and problem.last is not None)
         x, stats = ipopt_backend(problem, nlp, warm_start) if ipopt else fatrop_backend(problem, nlp)

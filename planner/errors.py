@@ -54,3 +54,8 @@ class VerificationError(PlanningError):
 
 class ProfileError(PlanningError):
     """Ruckig could not time a segment within the actuator limits (segment and knot)."""
+
+
+class StartStateError(PlanningError):
+    """A moving start (velocity, acceleration) that no verified motion brings to rest: a state
+    beyond the limits, or one whose fastest stop crosses a margin or a limit."""

@@ -28,7 +28,7 @@ from kinematics import FULL_COORDS, HOME_COORDS, Mode, Robot, UnreachableError, 
 from . import ruckig_stage
 from .chain import Backend, SegmentResult, segment_setup, solve
 from .errors import (NoRouteError, PlanningError, ProfileError, SingularPoseError, SolverError,
-                     UnreachablePoseError, VerificationError)
+                     StartStateError, UnreachablePoseError, VerificationError)
 from .motion import Motion, Node, aligned_starts, sample_grid
 from .nlp import ChainProblem, Signature, build
 from .problem import PlanRequest, Waypoint, start_state
@@ -209,6 +209,11 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
     names = stop_names(req)
     for name, wp in zip(names, req.stops):
         check_stop(robot, req, name, wp)
+    if start_state(req) is not None:
+        from .moving import state_problem  # noqa: PLC0415
+        why = state_problem(req)
+        if why:
+            raise StartStateError(f"the start's state cannot begin a motion within the limits: {why}")
     legs: list[list[Route]] = []
     for i, (a, b) in enumerate(zip(req.stops[:-1], req.stops[1:])):
         routes = find_routes(robot, (a.mode, a.pose), (b.mode, b.pose), sigma, req.margins,
@@ -240,6 +245,14 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
             result.stats.t_plan = time.perf_counter() - t0
             return result
     assert first_error is not None
+    if start_state(req) is not None and req.start.moving:
+        from .moving import unstoppable  # noqa: PLC0415
+        why = unstoppable(robot, req)
+        if why:
+            raise StartStateError(f"the start's state (velocity {np.round(req.start.velocity, 6).tolist()}, "
+                                  f"acceleration {np.round(req.start.acceleration, 6).tolist()}) cannot be "
+                                  f"brought to rest inside the margins and limits: its fastest stop fails "
+                                  f"({why}), and no planned motion from it passed ({first_error})")
     if tried > 1:
         err = type(first_error)(f"{first_error} ({tried} routes and turn directions tried)",
                                 segment=first_error.segment, check=first_error.check,
@@ -439,7 +452,7 @@ def _shortcut(robot: Robot, ctx: Context, mode: Mode, x0: np.ndarray, x1: np.nda
             return None
         seg = ph.as_segment(X, tr, time_optimal=True, start_state=state)
         return seg, verify_segment(ctx, seg, s, 0.0, x0, sign_f, certify)
-    if np.abs(r1 - r0).max() == 0.0:
+    if np.abs(r1 - r0).max() <= 1e-12 * robot.geometry.l:  # a stop reached by a motion is 1e-16 off
         seg = SegmentResult(mode, np.array([0.0]), x0[None].copy(), r0[None].copy(), np.zeros((1, 3)),
                             np.zeros((1, 3)), np.zeros((0, 3)), time_optimal=True)
         return seg, verify_segment(ctx, seg, s, 0.0, x0, sign_f, certify)

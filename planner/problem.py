@@ -167,6 +167,85 @@ class Waypoint:
 
 
 @dataclass(frozen=True)
+class ActuatorStart(Waypoint):
+    """A start given by the actuators' state: `rho`, `velocity`, `acceleration` (3,) each (length
+    unit, / s, / s^2). `pose` (3,) is its DK solution on the working-mode branch (`from_rho`
+    finds it); the first segment starts exactly in this state."""
+
+    rho: np.ndarray = None
+    velocity: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    acceleration: np.ndarray = field(default_factory=lambda: np.zeros(3))
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        for name in ("rho", "velocity", "acceleration"):
+            arr = np.asarray(getattr(self, name), dtype=float)
+            if arr.shape != (3,) or not np.all(np.isfinite(arr)):
+                raise ValueError(f"start.{name}: expected 3 finite numbers (one per actuator), "
+                                 f"got {np.asarray(getattr(self, name)).tolist()}")
+            object.__setattr__(self, name, arr)
+
+    @property
+    def moving(self) -> bool:
+        return bool(np.any(self.velocity != 0) or np.any(self.acceleration != 0))
+
+    @property
+    def state(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        return self.rho, self.velocity, self.acceleration
+
+    @classmethod
+    def from_rho(cls, robot: Robot, mode, rho, working_mode=(1, 1, 1), velocity=(0.0, 0.0, 0.0),
+                 acceleration=(0.0, 0.0, 0.0), hint=None, name: str = "start") -> "ActuatorStart":
+        """The start whose pose is the DK solution of rho (3,) in `working_mode`. With several
+        such solutions `hint` (a pose (3,)) picks the nearest (alpha modulo 2 pi); without a
+        hint that is an AmbiguousStartError listing the candidates. No solution: ValueError."""
+        from kinematics import pose_difference  # noqa: PLC0415
+
+        mode = as_mode(mode)
+        rho = np.asarray(rho, dtype=float)
+        if rho.shape != (3,) or not np.all(np.isfinite(rho)):
+            raise ValueError(f"{name}.rho: expected 3 finite numbers, got {np.asarray(rho).tolist()}")
+        sols = robot.dk(mode, rho)
+        sols = sols[np.isfinite(sols).all(axis=1)]
+        sigma = np.asarray(as_working_mode(working_mode), float)
+        if len(sols):
+            signs = np.sign(robot.det_b_factors(mode, sols, np.broadcast_to(rho, sols.shape)))
+            sols = sols[np.all(signs == sigma, axis=1)]
+        if not len(sols):
+            raise ValueError(f"{name}.rho: no direct-kinematics solution of rho = {rho.tolist()} in mode "
+                             f"{int(mode)} and working mode {sigma.astype(int).tolist()}")
+        if hint is None and len(sols) > 1:
+            raise AmbiguousStartError(name, mode, sols)
+        if hint is None:
+            pose = sols[0]
+        else:
+            hint = np.asarray(hint, dtype=float)
+            d = pose_difference(robot.model(mode).spec.angle_index, sols, hint[None])
+            pose = sols[int(np.argmin(np.einsum("ki,ki->k", d, d)))]
+        return cls(mode, pose, rho, velocity, acceleration)
+
+
+class AmbiguousStartError(ValueError):
+    """rho has several DK solutions in the working mode and no pose hint picks one."""
+
+    def __init__(self, name: str, mode: Mode, candidates: np.ndarray):
+        from kinematics import spec  # noqa: PLC0415
+
+        coords = spec(mode).coords
+        listed = "; ".join("{" + ", ".join(f"{c}: {v:.6g}" for c, v in zip(coords, p)) + "}" for p in candidates)
+        super().__init__(f"{name}.pose: rho has {len(candidates)} direct-kinematics solutions in the working "
+                         f"mode ({listed}); give {name}.pose as a hint (the nearest is used)")
+        self.candidates = candidates
+
+
+def start_state(request: "PlanRequest") -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """(rho, v, a) (3,) each of a moving start, which the first segment starts in exactly, or None
+    (at rest at the start pose)."""
+    start = request.start
+    return start.state if isinstance(start, ActuatorStart) and start.moving else None
+
+
+@dataclass(frozen=True)
 class Transitions:
     """How modes are switched: `policy` 'home' (through x = z = alpha = 0) or 'manifold' (any
     pose of the transition manifold); `dwell` s at rest at each switch."""

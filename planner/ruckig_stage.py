@@ -21,7 +21,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from ruckig import InputParameter, Result, Ruckig, RuckigError, Synchronization
+from ruckig import ControlInterface, InputParameter, Result, Ruckig, RuckigError, Synchronization
 from ruckig import Trajectory as RuckigTrajectory
 
 from kinematics import Mode
@@ -100,10 +100,11 @@ class SegmentPhases:
         return tuple(out)
 
     def as_segment(self, X: np.ndarray, t_ref: np.ndarray, end_rho: np.ndarray | None = None,
-                   time_optimal: bool = False) -> SegmentResult:
+                   time_optimal: bool = False, start_state=None) -> SegmentResult:
         """The phases on common knots (the union of every actuator's phase boundaries): knot
         states evaluated exactly, each piece's jerk the phases' own. X (n, 3): poses at times
-        t_ref (n,) (from the segment's start), interpolated to the knots as the DK reference."""
+        t_ref (n,) (from the segment's start), interpolated to the knots as the DK reference.
+        `start_state`: (rho, v, a) (3,) each of a moving start, kept exactly (else at rest)."""
         edges = np.concatenate([[0.0, self.T], (self.t0 + self.dur)[self.dur > 0], self.t0[self.dur > 0]])
         edges = np.unique(np.clip(edges, 0.0, self.T))
         knots = edges[np.concatenate([[True], np.diff(edges) > MERGE_TOL])]
@@ -115,6 +116,8 @@ class SegmentPhases:
         jerk = self.evaluate(mid)[3] if len(knots) > 1 else np.zeros((0, 3))
         v[[0, -1]] = 0.0
         a[[0, -1]] = 0.0
+        if start_state is not None:
+            rho[0], v[0], a[0] = (np.asarray(x, float) for x in start_state)
         if end_rho is not None:
             rho[-1] = end_rho
         scale = (t_ref[-1] / self.T) if self.T > 0 and t_ref[-1] > 0 else 1.0
@@ -166,11 +169,17 @@ def _phases(mode: Mode, cols, bases: list[float], caps: tuple[int, ...] = ()) ->
     return SegmentPhases(mode, float(starts[-1]), t0, dur, jj, pp, vv, aa, caps)
 
 
-def rest_to_rest(mode: Mode, rho0: np.ndarray, rho1: np.ndarray, limits: Limits) -> SegmentPhases | None:
+def rest_to_rest(mode: Mode, rho0: np.ndarray, rho1: np.ndarray, limits: Limits,
+                 v0: np.ndarray | None = None, a0: np.ndarray | None = None) -> SegmentPhases | None:
     """Ruckig's synchronised time-optimal rest-to-rest motion from rho0 to rho1 (3,); None if
-    Ruckig finds none (or the move is empty)."""
+    Ruckig finds none (or the move is empty). v0, a0 (3,): a moving start's velocity and
+    acceleration (Ruckig's state-to-state motion, to rest at rho1)."""
     inp = _input(limits)
     inp.current_position = np.asarray(rho0, float).tolist()
+    if v0 is not None:
+        inp.current_velocity = np.asarray(v0, float).tolist()
+    if a0 is not None:
+        inp.current_acceleration = np.asarray(a0, float).tolist()
     inp.target_position = np.asarray(rho1, float).tolist()
     traj = RuckigTrajectory(3)
     try:
@@ -193,7 +202,7 @@ def follow(seg: SegmentResult, limits: Limits, index: int = 0, otg: Ruckig | Non
     traj = RuckigTrajectory(3)
     cols = [[[] for _ in range(5)] for _ in range(3)]
     bases = [0.0]
-    cur_p, cur_v, cur_a = seg.rho[0].tolist(), [0.0] * 3, [0.0] * 3  # segments start at rest
+    cur_p, cur_v, cur_a = seg.rho[0].tolist(), seg.v[0].tolist(), seg.a[0].tolist()  # rest, or a moving start
     rho_t, v_t, a_t = seg.rho.tolist(), seg.v.tolist(), seg.a.tolist()
     v_t[-1], a_t[-1] = [0.0] * 3, [0.0] * 3  # and end at rest
     where = f"segment {index} (mode {int(seg.mode)})"
@@ -243,3 +252,26 @@ def follow(seg: SegmentResult, limits: Limits, index: int = 0, otg: Ruckig | Non
         bases.append(bases[-1] + traj.duration)
         cur_p, cur_v, cur_a = _append_phases(cols, traj, traj.duration)
     return _phases(seg.mode, cols, bases, tuple(used))
+
+
+def brake(mode: Mode, rho0: np.ndarray, v0: np.ndarray, a0: np.ndarray, limits: Limits) -> SegmentPhases | None:
+    """Ruckig's fastest jerk-limited stop from the state (rho0, v0, a0) (3,) each: velocity
+    control to v = a = 0, each actuator as fast as it can (no synchronisation: the shortest
+    stopping distance of each); None if Ruckig finds none."""
+    inp = _input(limits)
+    inp.control_interface = ControlInterface.Velocity
+    inp.synchronization = Synchronization.No
+    inp.current_position = np.asarray(rho0, float).tolist()
+    inp.current_velocity = np.asarray(v0, float).tolist()
+    inp.current_acceleration = np.asarray(a0, float).tolist()
+    inp.target_velocity = [0.0] * 3
+    inp.target_acceleration = [0.0] * 3
+    traj = RuckigTrajectory(3)
+    try:
+        if Ruckig(3).calculate(inp, traj) != Result.Working:
+            return None
+    except (RuckigError, ValueError):
+        return None
+    cols = [[[] for _ in range(5)] for _ in range(3)]
+    _append_phases(cols, traj, traj.duration)
+    return _phases(mode, cols, [0.0, traj.duration])

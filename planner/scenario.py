@@ -40,11 +40,11 @@ from typing import Annotated, Any, ClassVar, Literal, Sequence, get_args
 
 import yaml
 from pydantic import (AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field,
-                      PrivateAttr, ValidationError, ValidationInfo, field_validator)
+                      PrivateAttr, ValidationError, ValidationInfo, field_validator, model_validator)
 from pydantic_core import InitErrorDetails, PydanticCustomError
 
 from kinematics import Mode, Robot, spec
-from planner.problem import Limits, Margins, PlanRequest, Transitions, Waypoint
+from planner.problem import ActuatorStart, Limits, Margins, PlanRequest, Transitions, Waypoint
 
 __all__ = ["Issue", "Scenario", "ScenarioError", "load_yaml", "format_loc"]
 
@@ -493,6 +493,28 @@ class StopSpec(_Model):
         return Waypoint(Mode(self.mode), self.values())
 
 
+class StartSpec(StopSpec):
+    """The start: a pose at rest, or the actuators' state `rho` (with `velocity` and
+    `acceleration`, per actuator, default 0), whose pose is its DK solution in the working mode;
+    `pose` is then a hint that picks one of several solutions (the nearest)."""
+
+    pose: dict[str, Number] | None = None
+    rho: tuple[Number, Number, Number] | None = None
+    velocity: tuple[Number, Number, Number] = (0.0, 0.0, 0.0)
+    acceleration: tuple[Number, Number, Number] = (0.0, 0.0, 0.0)
+
+    @model_validator(mode="after")
+    def _pose_or_rho(self) -> "StartSpec":
+        if self.pose is None and self.rho is None:
+            raise ValidationError.from_exception_data("pose", [InitErrorDetails(
+                type=PydanticCustomError("missing", "field required (or give rho, the actuators' positions)"),
+                loc=("pose",), input=None)])
+        given = self.model_fields_set
+        if self.rho is None and ({"velocity", "acceleration"} & given):
+            raise ValueError("velocity and acceleration need rho (the actuators' positions)")
+        return self
+
+
 class Scenario(_Model):
     """A validated scenario file. Build with `from_yaml`, `from_text` or `from_data`."""
 
@@ -503,7 +525,7 @@ class Scenario(_Model):
     margins: MarginsSpec = Field(default_factory=MarginsSpec)
     transitions: TransitionsSpec = Field(default_factory=TransitionsSpec)
     objective: Literal["time", "smooth"] = "time"
-    start: StopSpec
+    start: StartSpec
     goal: StopSpec
     waypoints: tuple[StopSpec, ...] = ()
     pose_bounds: PoseBoundsSpec = Field(default_factory=PoseBoundsSpec)
@@ -568,6 +590,8 @@ class Scenario(_Model):
         out: list[Issue] = []
         coords = spec(stop.mode).coords
         for c, (lo, hi) in self.pose_bounds.as_dict().items():
+            if stop.pose is None:  # a start given by rho: the planner checks its DK pose
+                break
             if c not in coords:  # a coordinate the mode locks at 0
                 if not lo <= 0.0 <= hi:
                     out.append((f"{name}.mode", f"mode {stop.mode} holds {c} at 0, outside "
@@ -588,6 +612,15 @@ class Scenario(_Model):
             if inside is not None:
                 pose["alpha"] = inside
         return Waypoint(Mode(stop.mode), [pose[c] for c in spec(stop.mode).coords])
+
+    def _start(self, robot: Robot) -> Waypoint:
+        """The start: a Waypoint, or an ActuatorStart when rho is given (pose: the hint)."""
+        st = self.start
+        if st.rho is None:
+            return self._waypoint(st)
+        hint = None if st.pose is None else self._waypoint(st).pose
+        return ActuatorStart.from_rho(robot, Mode(st.mode), st.rho, self.working_mode, st.velocity,
+                                      st.acceleration, hint=hint, name="start")
 
     # -- derived values ---------------------------------------------------------------------
     @property
@@ -637,7 +670,7 @@ class Scenario(_Model):
             transitions = Transitions(self.transitions.policy, self.transitions.dwell)
             section = ""
             request = PlanRequest(
-                start=self._waypoint(self.start), goal=self._waypoint(self.goal), limits=limits,
+                start=self._start(robot), goal=self._waypoint(self.goal), limits=limits,
                 waypoints=tuple(self._waypoint(w) for w in self.waypoints),
                 working_mode=self.working_mode, margins=margins, transitions=transitions,
                 objective=self.objective, pose_bounds=self.pose_bounds.as_dict() or None)

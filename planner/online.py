@@ -1,0 +1,206 @@
+"""Online use of a plan: its state at any time, replanning from that state, stopping safely.
+
+- `state_at(plan, t)`: the actuator state (rho, v, a) of a plan's motion at time t (s from its
+  start) and its pose on the motion's DK branch, as an `ActuatorStart`.
+- `replan(plan, t, goal)`: a new verified plan that starts exactly in that state (its time 0
+  is the old plan's t) and ends at rest at `goal`, in the same or another mode. Warm-started
+  from the cached problems by default. The old plan's remaining waypoints are dropped.
+- `stop(plan, t)`: the fastest jerk-limited stop from that state inside the margins and limits:
+  Ruckig's brake where the verifier passes it, else a planned stop at a pose further along the
+  old motion (verified), else the old motion itself to the end of its segment (at rest there).
+- `splice(plan, t, new)`: the old motion up to t followed by the new one, as one verified plan
+  (what `mmpr-plan --stop-at` writes).
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from kinematics import Mode, Robot
+
+from .chain import SegmentResult
+from .errors import PlanningError, VerificationError
+from .jerk_profile import evaluate
+from .motion import Motion, Node
+from .pipeline import Plan, PlannerOptions, PlanStats, PlanStatus, plan
+from .problem import ActuatorStart, PlanRequest, Waypoint
+from .moving import brake_segment
+from .verification import Context, verify_motion
+
+REPLAN_OPTIONS = PlannerOptions(warm_start=True)
+"""Replanning loops warm-start from the previous solve of the same route signature."""
+
+STOP_STRETCH = (1.5, 2.0, 3.0, 5.0)
+"""Planned stops (when Ruckig's brake fails the verifier) aim at the old motion's pose this many
+brake durations ahead, in order."""
+
+
+def state_at(result: Plan, t: float) -> ActuatorStart:
+    """The state of `result`'s motion at time t (s, clipped to [0, duration]): mode of the
+    segment in force, pose (3,) on its DK branch, rho, v, a (3,) each."""
+    motion = result.motion
+    t = float(np.clip(t, 0.0, motion.duration))
+    seg_idx, rho, v, a, _ = motion.state(np.array([t]))
+    mode = motion.segments[int(seg_idx[0])].mode
+    traj = motion.sample(result.robot, result.request.working_mode, np.array([t]))
+    pose = result.robot.from_full(mode, traj.pose[0], tol=np.inf)
+    return ActuatorStart(mode, pose, rho[0], v[0], a[0])
+
+
+def replan(result: Plan, t: float, goal: Waypoint, options: PlannerOptions = REPLAN_OPTIONS) -> Plan:
+    """A verified plan from the state of `result` at time t (s) to rest at `goal` (module doc);
+    its time 0 is t. Raises a PlanningError saying why when none is found."""
+    start = state_at(result, t)
+    req = replace(result.request, start=start, goal=goal, waypoints=())
+    return plan(result.robot, req, options)
+
+
+# -- segments cut and joined ---------------------------------------------------------------------
+def _reference(motion: Motion, s: int) -> tuple[np.ndarray, np.ndarray]:
+    seg = motion.segments[s]
+    return motion.references[s] if motion.references is not None else (seg.t, seg.X)
+
+
+def _cut(robot: Robot, sigma, seg: SegmentResult, ref, lo: float, hi: float) -> tuple[SegmentResult, tuple]:
+    """The piece [lo, hi] (s from the segment's start) of a segment, re-timed from 0, and its
+    DK reference (times, poses) cut alike; the poses at the cuts are the DK's exactly (the
+    verifier follows the branch from the first)."""
+    inner = seg.t[(seg.t > lo) & (seg.t < hi)]
+    knots = np.concatenate([[lo], inner, [hi]]) if hi > lo else np.array([lo])
+    if seg.N:
+        rho, v, a, _ = evaluate(seg.t, seg.rho, seg.v, seg.a, seg.j, knots)
+        mid = 0.5 * (knots[:-1] + knots[1:])
+        j = evaluate(seg.t, seg.rho, seg.v, seg.a, seg.j, mid)[3] if len(knots) > 1 else np.zeros((0, 3))
+    else:
+        rho, v, a, j = seg.rho[:1].copy(), seg.v[:1].copy(), seg.a[:1].copy(), np.zeros((0, 3))
+    rt, rp = ref
+    X = np.column_stack([np.interp(knots, rt, rp[:, i]) for i in range(3)])
+    X[[0, -1]] = robot.dk_nearest(seg.mode, rho[[0, -1]], sigma, X[[0, -1]])
+    keep = (rt > lo) & (rt < hi)
+    ref_t = np.concatenate([[lo], rt[keep], [hi]]) - lo
+    ref_p = np.vstack([X[:1], rp[keep], X[-1:]])
+    return SegmentResult(seg.mode, knots - lo, X, rho, v, a, j), (ref_t, ref_p)
+
+
+def _join(a: SegmentResult, ra, b: SegmentResult, rb) -> tuple[SegmentResult, tuple]:
+    """Segment b appended to segment a (same mode; b starts in a's end state)."""
+    T = a.T
+    seg = SegmentResult(a.mode, np.concatenate([a.t, b.t[1:] + T]), np.vstack([a.X, b.X[1:]]),
+                        np.vstack([a.rho, b.rho[1:]]), np.vstack([a.v[:-1], b.v]),
+                        np.vstack([a.a[:-1], b.a]), np.vstack([a.j, b.j]))
+    return seg, (np.concatenate([ra[0], rb[0][1:] + T]), np.vstack([ra[1], rb[1][1:]]))
+
+
+def splice(result: Plan, t: float, new: Plan, certify: bool | None = None) -> Plan:
+    """`result`'s motion up to time t followed by `new` (which starts in its state at t, e.g. from
+    `replan` or `stop`), as one plan verified as a whole against start -> the waypoints passed
+    before t -> new's stops. Raises VerificationError if the joined motion fails."""
+    old, nxt = result.motion, new.motion
+    t = float(np.clip(t, 0.0, old.duration))
+    k = int(np.clip(np.searchsorted(old.starts, t, side="right") - 1, 0, len(old.segments) - 1))
+    tau = t - float(old.starts[k])
+    first = nxt.segments[0]
+    if first.mode != old.segments[k].mode:
+        raise ValueError(f"splice: the new plan starts in mode {int(first.mode)}, the old one is in mode "
+                         f"{int(old.segments[k].mode)} at t = {t}")
+    extra: tuple[Waypoint, ...] = ()
+    if tau >= old.segments[k].T:
+        # At rest after segment k (a dwell or the end): the new motion starts from that node,
+        # which becomes a stop of the joined motion (its segments start on the grid after it).
+        end = old.nodes[k + 1]
+        segments = list(old.segments[:k + 1]) + list(nxt.segments)
+        refs = [_reference(old, s) for s in range(k + 1)] + [_reference(nxt, s) for s in range(len(nxt.segments))]
+        nodes = list(old.nodes[:k + 1]) + [Node("stop", end.full, (old.segments[k].mode, first.mode))] \
+            + list(nxt.nodes[1:])
+        starts = np.concatenate([old.starts[:k + 1], t + nxt.starts])
+        extra = (Waypoint(first.mode, new.request.start.pose),)
+    else:
+        sigma = np.asarray(result.request.working_mode, float)
+        head, rhead = _cut(result.robot, sigma, old.segments[k], _reference(old, k), 0.0, tau)
+        joined, rjoined = _join(head, rhead, first, _reference(nxt, 0))
+        segments = list(old.segments[:k]) + [joined] + list(nxt.segments[1:])
+        refs = [_reference(old, s) for s in range(k)] + [rjoined] + [_reference(nxt, s) for s in range(1, len(nxt.segments))]
+        nodes = list(old.nodes[:k + 1]) + list(nxt.nodes[1:])
+        starts = np.concatenate([old.starts[:k + 1], t + nxt.starts[1:]])
+    motion = Motion(tuple(segments), tuple(nodes), starts, tuple(refs)).retimed(
+        result.request.transitions.dwell, result.dt)
+    passed = sum(1 for n in old.nodes[1:k + 1] if n.kind == "stop")
+    req = replace(new.request, start=result.request.start,
+                  waypoints=tuple(result.request.waypoints[:passed]) + extra + tuple(new.request.waypoints))
+    certify = result.verification.certify if certify is None else certify
+    verification = verify_motion(result.robot, req, motion, certify=certify)
+    if not verification.ok:
+        v = verification.violations[0]
+        raise VerificationError("the joined motion fails verification: " + "; ".join(verification.lines()[:3]),
+                                segment=v.segment, check=v.check, verification=verification)
+    stats = replace(new.stats, route=[int(s.mode) for s in segments])
+    optimised = list(result.optimised[:len(segments) - len(nxt.segments[1:])]) + list(new.optimised[1:])
+    return Plan(result.robot, req, motion, verification, new.status, stats, optimised, result.dt)
+
+
+# -- stopping --------------------------------------------------------------------------------------
+def brake_plan(robot: Robot, request: PlanRequest, start: ActuatorStart, sign_f: np.ndarray,
+               certify: bool, dt: float) -> tuple[Plan | None, list]:
+    """Ruckig's brake from `start` as a verified one-segment plan, or (None, the violations)."""
+    seg, found, why = brake_segment(robot, Context.of(robot, request), start, sign_f, certify)
+    if seg is None:
+        return None, why
+    end = found[2][1][-1]
+    req = replace(request, start=start, goal=Waypoint(start.mode, end), waypoints=())
+    nodes = (Node("stop", robot.to_full(start.mode, start.pose), (None, start.mode)),
+             Node("stop", robot.to_full(start.mode, end), (start.mode, None)))
+    motion = Motion((seg,), nodes, np.zeros(1), (found[2],))
+    verification = verify_motion(robot, req, motion, certify=certify, signs=[sign_f], known=[found])
+    if not verification.ok:
+        return None, verification.violations
+    stats = PlanStats(route=[int(start.mode)], shortcuts=[0])
+    return Plan(robot, req, motion, verification, PlanStatus.SHORTCUT, stats, [None], dt), []
+
+
+def stop(result: Plan, t: float, options: PlannerOptions | None = None) -> Plan:
+    """The fastest verified jerk-limited stop from the state of `result` at time t (module doc),
+    as a plan whose time 0 is t; `splice(result, t, stop(result, t))` is the stopped motion."""
+    options = options or replace(REPLAN_OPTIONS, certify=result.verification.certify)
+    robot, req = result.robot, result.request
+    start = state_at(result, t)
+    k = int(np.clip(np.searchsorted(result.motion.starts, t, side="right") - 1, 0, len(result.segments) - 1))
+    sign_f = np.sign(robot.det_a_factors(start.mode, start.pose, start.rho))
+    done, why = brake_plan(robot, req, start, sign_f, options.certify, result.dt)
+    if done is not None:
+        return done
+    # The old motion is verified: its poses further along are inside the margins, so they make
+    # stop targets that a planned motion from the state can reach (the old one does).
+    seg_end = float(result.motion.starts[k] + result.segments[k].T)
+    brake_T = max(float(np.max(np.abs(start.velocity) / req.limits.max_acceleration)), result.dt)
+    for stretch in STOP_STRETCH:
+        tt = min(t + stretch * brake_T, seg_end)
+        target = state_at(result, tt)
+        try:
+            return plan(robot, replace(req, start=start, goal=Waypoint(target.mode, target.pose), waypoints=()),
+                        options)
+        except PlanningError:
+            if tt >= seg_end:
+                break
+    return _tail(result, t, k, start)
+
+
+def _tail(result: Plan, t: float, k: int, start: ActuatorStart) -> Plan:
+    """The old motion from t to the end of its segment k (at rest there): a stop that is always
+    verified, because it is part of the verified motion."""
+    motion = result.motion
+    tau = max(t - float(motion.starts[k]), 0.0)
+    sigma = np.asarray(result.request.working_mode, float)
+    seg, ref = _cut(result.robot, sigma, motion.segments[k], _reference(motion, k), tau, motion.segments[k].T)
+    end = ref[1][-1]
+    req = replace(result.request, start=start, goal=Waypoint(seg.mode, end), waypoints=())
+    nodes = (Node("stop", result.robot.to_full(seg.mode, start.pose), (None, seg.mode)),
+             Node("stop", result.robot.to_full(seg.mode, end), (seg.mode, None)))
+    m = Motion((seg,), nodes, np.zeros(1), (ref,))
+    verification = verify_motion(result.robot, req, m, certify=result.verification.certify)
+    if not verification.ok:
+        raise VerificationError("stop: the rest of the segment fails verification: "
+                                + "; ".join(verification.lines()[:3]), verification=verification)
+    return Plan(result.robot, req, m, verification, PlanStatus.SOLVED, PlanStats(route=[int(seg.mode)]),
+                [None], result.dt)
