@@ -400,10 +400,10 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a,
                      else f"after {boxes} boxes (limit {max_boxes})")
             return result(False, f"not proved {limit}: {why}", int(piece[k]),
                           (float(t[piece[k]] + s0[k]), float(t[piece[k]] + s1[k])))
-        piece = np.repeat(piece[bad], 2)
-        lo, mid, hi = s0[bad], sm[bad], s1[bad]
-        s0 = np.stack([lo, mid], axis=1).reshape(-1)
-        s1 = np.stack([mid, hi], axis=1).reshape(-1)
+        piece = np.repeat(piece[bad], 2)  # each undecided box becomes its two halves
+        left, centre, right = s0[bad], sm[bad], s1[bad]
+        s0 = np.stack([left, centre], axis=1).reshape(-1)
+        s1 = np.stack([centre, right], axis=1).reshape(-1)
 
     reason, where, extra = _chain(robot, mode, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l,
                                   anchor == "knots")
