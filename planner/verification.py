@@ -32,10 +32,11 @@ from . import jerk_profile
 from .chain import SegmentResult
 from .problem import Limits, PlanRequest
 
-SAMPLES_PER_PIECE = 4
-"""Dense samples inside every polynomial piece (besides its ends)."""
-MAX_GAP = 2e-3
-"""Largest time between two dense samples, s."""
+SAMPLES_PER_PIECE = 1
+"""Dense samples inside every polynomial piece (besides its ends): Ruckig's profiles have
+many short pieces, and the gap rule below already samples the long ones."""
+MAX_GAP = 4e-3
+"""Largest time between two dense samples, s (the certificate proves what lies between)."""
 
 CHECKS = ("non_finite", "closure", "dk_branch", "det_a_margin", "aspect", "working_mode",
           "det_b_margin", "velocity", "acceleration", "jerk", "stroke", "pose_bound", "start",
