@@ -509,9 +509,12 @@ def certify_samples(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a,
                     eps_a: float, eps_b: float, **options) -> Certificate:
     """Certify the motion between the samples of a CSV: t (n,), rho, v, a, poses (n, 3), and
     j_max (3,) the jerk bound. Between samples the true motion is taken to be any motion that
-    starts from the sample's state with |jerk| <= j_max, so each piece gets J in
+    starts from the sample's state with |jerk| <= j_max (a scalar: the same for all three),
+    so each piece gets J in
     [-j_max, j_max] (the data must be consistent with that: see `Certificate.reason`)."""
     j_max = np.asarray(j_max, dtype=float)
+    if j_max.ndim == 0:
+        j_max = np.full(3, float(j_max))
     if j_max.shape != (3,) or not np.all(np.isfinite(j_max)) or np.any(j_max < 0):
         raise ValueError(f"j_max: must be three finite values >= 0, got {j_max.tolist()}")
     n = np.asarray(t).shape[0] if np.ndim(t) == 1 else 0
