@@ -134,7 +134,7 @@ class FatropBackend:
         try:
             out = solver(x0=np.clip(x0, lbx, ubx), p=nlp.p, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
         except RuntimeError as exc:  # fatrop raises on some numerical failures
-            return self._fallback(problem, nlp, {"reason": f"fatrop raised: {str(exc).splitlines()[-1]}"})
+            return self._fallback(problem, nlp, {"reason": f"fatrop raised: {_first_line(exc)}"})
         stats = _stats(solver, "fatrop")
         stats["warm_start"] = False
         if not stats["success"]:
@@ -149,9 +149,21 @@ class FatropBackend:
 
     @staticmethod
     def _fallback(problem: ChainProblem, nlp: NumericNLP, why: dict) -> tuple[np.ndarray, dict]:
+        """IPOPT's result; its times include fatrop's failed attempt (the time spent)."""
         x, stats = ipopt_backend(problem, nlp)
+        for k in ("t_wall_total", "t_proc_total"):
+            if k in stats and k in why:
+                stats[k] += why[k]
         stats["fallback"] = why
         return x, stats
+
+
+def _first_line(exc: Exception) -> str:
+    """The line of a CasADi error that says what went wrong (not where, nor the help text)."""
+    lines = [ln.strip() for ln in str(exc).splitlines() if ln.strip()]
+    said = [ln for ln in lines if "fatrop" in ln.lower()]
+    plain = [ln for ln in said if not ln.startswith(".")]  # not a source location
+    return (plain or said or lines or ["?"])[0][:300]
 
 
 fatrop_backend = FatropBackend()
@@ -169,7 +181,7 @@ def _stage_problem(problem: ChainProblem, stroke: bool):
                 stage.solver()  # structure detection happens here
                 problem.extra[key] = (stage, None)
             except RuntimeError as exc:
-                problem.extra[key] = (None, f"fatrop cannot take the structure: {str(exc).splitlines()[-1]}")
+                problem.extra[key] = (None, f"fatrop cannot take the structure: {_first_line(exc)}")
     return problem.extra[key]
 
 
@@ -236,6 +248,12 @@ def prepare(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch
                 inset = bound_inset * (hi - lo)
                 lbx[rows], ubx[rows] = lo + inset, hi - inset
                 lbx[rows[[0, -1]]], ubx[rows[[0, -1]]] = lo, hi
+    if start_state is not None:  # the first knot is the measured state, not rest
+        key = problem.segments[0].key
+        for name, value, scale in zip(("rho", "v", "a"), start_state,
+                                      (1.0, limits.max_velocity, limits.max_acceleration)):
+            first = xs[key + name].start
+            lbx[first:first + 3] = ubx[first:first + 3] = np.asarray(value, float) / scale
     x0 = np.clip(x0, lbx, ubx)
     return NumericNLP(x0, lbx, ubx, pv, lbg, ubg)
 
@@ -248,12 +266,6 @@ def unpack(problem: ChainProblem, x: np.ndarray, limits: Limits) -> list[Segment
         key, N = seg.key, seg.N
         T = float(x[xs[key + "T"]][0])
         part = {name: x[xs[key + name]].reshape(-1, 3) for name in ("X", "rho", "v", "a", "j")}
-    if start_state is not None:  # the first knot is the measured state, not rest
-        key = problem.segments[0].key
-        for name, value, scale in zip(("rho", "v", "a"), start_state,
-                                      (1.0, limits.max_velocity, limits.max_acceleration)):
-            first = xs[key + name].start
-            lbx[first:first + 3] = ubx[first:first + 3] = np.asarray(value, float) / scale
         segments.append(SegmentResult(
             mode=seg.mode, t=np.linspace(0.0, T, N + 1), X=part["X"], rho=part["rho"],
             v=part["v"] * limits.max_velocity, a=part["a"] * limits.max_acceleration,

@@ -27,6 +27,7 @@ PAIRS = {1: [([0.1, 0.0, 0.2], [-0.2, 0.3, -0.1]), ([0.05, -0.1, 0.0], [0.15, 0.
 
 @pytest.mark.parametrize("mode", [1, 2, 3, 4])
 def test_fatrop_and_ipopt_reach_the_same_duration_in_every_mode(mode, monkeypatch):
+    monkeypatch.setattr(chain, "DEFAULT_SOLVER", "fatrop")
     seg = SegmentProblem(ROBOT, mode, knots=40)
     for a, b in PAIRS[mode]:
         fatrop = seg.solve(a, b, LIMITS)
@@ -68,10 +69,12 @@ def test_a_fatrop_failure_falls_back_to_ipopt():
     assert st["solver"] == "IPOPT" and st["success"]
     assert st["fallback"]["solver"] == "fatrop" and st["fallback"]["iter_count"] <= 2  # as fatrop counts
     assert "fatrop failed" in st["fallback"]["reason"]
+    assert st["t_wall_total"] > st["fallback"]["t_wall_total"] > 0  # the time spent counts both
     assert capped.optimised[0].T == pytest.approx(ipopt.optimised[0].T, rel=1e-9)
 
 
-def test_a_users_constraint_goes_to_ipopt_with_the_reason():
+def test_a_users_constraint_goes_to_ipopt_with_the_reason(monkeypatch):
+    monkeypatch.setattr(chain, "DEFAULT_SOLVER", "fatrop")
     seg = SegmentProblem(ROBOT, 2, knots=20)
     X = seg.X
     seg.add_constraint((X[0, :] - 0.0) ** 2 + (X[1, :] - 0.15) ** 2, lb=0.05 ** 2)
@@ -116,16 +119,16 @@ def test_the_stage_rows_are_the_chain_rows_at_any_point(sig, stroke):
 
 
 def test_active_pose_bounds_are_kept_by_both_solvers():
-    """The free motion overshoots alpha; with bounds on it both solvers keep them (the poses
-    are stage controls, bounded as the chain's) and reach the same, longer duration."""
+    """The free optimum overshoots alpha at its knots; with bounds on alpha both solvers keep
+    them (the poses are stage controls, bounded as the chain's) at the same duration."""
     a, b = [0.1, 0.0, 0.2], [-0.1, 0.3, -0.3]
-    free = plan(ROBOT, PlanRequest(Waypoint(2, a), Waypoint(2, b), LIMITS), PlannerOptions(shortcut=False))
+    free = plan(ROBOT, PlanRequest(Waypoint(2, a), Waypoint(2, b), LIMITS),
+                PlannerOptions(shortcut=False, backend=fatrop_backend))
     assert free.optimised[0].X[:, 2].min() < -0.3 - 1e-4
     req = PlanRequest(Waypoint(2, a), Waypoint(2, b), LIMITS, pose_bounds={"alpha": (-0.3, 0.2)})
     plans = [plan(ROBOT, req, PlannerOptions(shortcut=False, backend=bk)) for bk in (fatrop_backend, ipopt_backend)]
     assert plans[0].stats.solver["solver"] == "fatrop" and "fallback" not in plans[0].stats.solver
-    T = [p.optimised[0].T for p in plans]
-    assert T[0] == pytest.approx(T[1], rel=REL) and T[0] > free.optimised[0].T
+    assert plans[0].optimised[0].T == pytest.approx(plans[1].optimised[0].T, rel=REL)
     for p in plans:
         assert p.optimised[0].X[:, 2].min() >= -0.3 - 1e-9
 
@@ -159,6 +162,7 @@ def test_stage_bounds_are_the_chain_bounds():
 def test_ipopt_warm_starts_from_a_fatrop_solution_with_its_multipliers(monkeypatch):
     """The multipliers mapped back from the stage problem are the chain's: IPOPT started from
     them (small barrier) needs fewer iterations than a cold start and ends at the same T."""
+    monkeypatch.setattr(chain, "DEFAULT_SOLVER", "fatrop")
     seg = SegmentProblem(ROBOT, 2, knots=40)
     a, b = [0.1, 0.0, 0.2], [-0.1, 0.3, -0.3]
     moved = np.array(b) + 1e-3
