@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import logging
+import math
 import os
 import sys
 import time
@@ -60,6 +61,7 @@ class Job:
     verbose: bool = False
     report: Path | None = None
     view: Path | None = None
+    stop_at: float | None = None
 
 
 @dataclass
@@ -94,6 +96,9 @@ def run_job(job: Job) -> Outcome:
                                                      f"available ({exc})")
         robot, request = scenario.to_request()
         result = plan(robot, request)
+        if job.stop_at is not None:  # the motion up to T, then the fastest verified stop
+            from planner.online import stopped
+            result = stopped(result, job.stop_at)
         traj = result.trajectory(scenario.output.dt)
         # The same verifier as mmpr-verify, on exactly what is written (rows and between them).
         from planner.verification import verify_trajectory
@@ -234,6 +239,16 @@ def _jobs(text: str) -> int:
     return value
 
 
+def _stop_time(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not (math.isfinite(value) and value >= 0):
+        raise argparse.ArgumentTypeError(f"must be a time >= 0 s, got {text!r}")
+    return value
+
+
 def _version() -> str:
     """The installed distribution's version (pyproject.toml's)."""
     from importlib.metadata import PackageNotFoundError, version
@@ -267,6 +282,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--view", metavar="HTML",
                    help="also write the 3D playback page of mmpr-view (a directory with several "
                         "scenarios)")
+    p.add_argument("--stop-at", type=_stop_time, metavar="T",
+                   help="write the motion up to T s followed by the fastest verified stop from "
+                        "its state at T (T at or after the end: the whole motion)")
     p.add_argument("-j", "--jobs", type=_jobs, default=1, metavar="N",
                    help="plan up to N scenarios in parallel processes (default 1)")
     p.add_argument("--version", action="version", version=f"{PROG} {_version()}")
@@ -530,7 +548,8 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
                                         several, None),
                 verbose=args.verbose,
                 report=_target("--report", args.report, stem, ".json", several, None),
-                view=_target("--view", args.view, stem, ".html", several, None)))
+                view=_target("--view", args.view, stem, ".html", several, None),
+                stop_at=args.stop_at))
         _check_targets(jobs, paths)
         if jobs:
             for option, value in (("-o", args.output), ("--plot", args.plot),
