@@ -204,3 +204,13 @@ def _tail(result: Plan, t: float, k: int, start: ActuatorStart) -> Plan:
                                 + "; ".join(verification.lines()[:3]), verification=verification)
     return Plan(result.robot, req, m, verification, PlanStatus.SOLVED, PlanStats(route=[int(seg.mode)]),
                 [None], result.dt)
+
+
+def stopped(result: Plan, t: float) -> Plan:
+    """`result` stopped at time t (s): its motion up to t, then the fastest verified stop
+    (`stop`), as one verified plan; t at or after the end: `result` itself (already at rest)."""
+    if not np.isfinite(t) or t < 0:
+        raise ValueError(f"stop-at: must be a time >= 0 s, got {t}")
+    if t >= result.duration:
+        return result
+    return splice(result, t, stop(result, t))
