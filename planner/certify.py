@@ -335,7 +335,8 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a,
     M = h.size
     # long pieces start as several boxes, so that one batch does what bisection levels would
     Rl, Rh = rho_range(rho[:-1], v[:-1], a[:-1], jl, jh, np.zeros(M), h)
-    parts = np.clip(np.ceil((Rh - Rl).max(axis=1) / (INITIAL_TRAVEL * l)), 1, 256).astype(int)
+    travel = np.nan_to_num((Rh - Rl).max(axis=1), nan=np.inf)
+    parts = np.clip(np.ceil(travel / (INITIAL_TRAVEL * l)), 1, 256).astype(int)
     piece = np.repeat(np.arange(M), parts)
     first = np.concatenate([[0], np.cumsum(parts)[:-1]])
     k = np.arange(piece.size) - np.repeat(first, parts)
