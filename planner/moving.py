@@ -42,6 +42,21 @@ def _branch_reference(robot: Robot, mode: Mode, sigma, x0: np.ndarray, rho0: np.
     return out
 
 
+def state_to_rest_segment(robot: Robot, ctx: Context, start: ActuatorStart, goal: np.ndarray, sign_f: np.ndarray,
+                          certify: bool) -> tuple[SegmentResult | None, tuple | None, list]:
+    """Ruckig's time-optimal motion from `start`'s state to rest at pose `goal` (3,), in the
+    start's mode, as a segment and its verification, or (None, None, why)."""
+    rho1 = robot.ik(start.mode, goal, ctx.sigma)
+    if not np.isfinite(rho1).all():
+        return None, None, ["the target is out of reach"]
+    ph = ruckig_stage.rest_to_rest(start.mode, start.rho, rho1, ctx.limits, start.velocity, start.acceleration)
+    if ph is None or ph.T <= 0:
+        return None, None, ["Ruckig finds no motion to the target"]
+    seg = ph.as_segment(np.zeros((2, 3)), np.array([0.0, ph.T]), time_optimal=True, start_state=start.state,
+                        end_rho=rho1)
+    return _verified(robot, ctx, start, seg, sign_f, certify)
+
+
 def brake_segment(robot: Robot, ctx: Context, start: ActuatorStart, sign_f: np.ndarray, certify: bool
                   ) -> tuple[SegmentResult | None, tuple | None, list]:
     """Ruckig's brake (`ruckig_stage.brake`) from `start` as a segment and its verification
@@ -55,6 +70,13 @@ def brake_segment(robot: Robot, ctx: Context, start: ActuatorStart, sign_f: np.n
         if ph is None:
             return None, None, ["Ruckig finds no brake profile"]
         seg = ph.as_segment(np.zeros((2, 3)), np.array([0.0, ph.T]), time_optimal=True, start_state=start.state)
+    return _verified(robot, ctx, start, seg, sign_f, certify)
+
+
+def _verified(robot: Robot, ctx: Context, start: ActuatorStart, seg: SegmentResult, sign_f: np.ndarray,
+              certify: bool) -> tuple[SegmentResult | None, tuple | None, list]:
+    """The segment from `start` with its DK reference and verification, or (None, None, why)."""
+    if seg.N:
         seg = replace(seg, X=_linear_reference(robot, start.mode, start.pose, start.rho, seg.rho))
     found = verify_segment(ctx, seg, 0, 0.0, start.pose, sign_f, certify)
     if {v.check for v in found[0]} & {"dk_branch", "working_mode"} and seg.N:
@@ -90,3 +112,27 @@ def unstoppable(robot: Robot, request: PlanRequest) -> str | None:
     sign_f = np.sign(robot.det_a_factors(start.mode, start.pose, start.rho))
     seg, _, why = brake_segment(robot, Context.of(robot, request), start, sign_f, False)
     return None if seg is not None else "; ".join(str(w) for w in why[:2])
+
+
+def brake_leaves_stroke(robot: Robot, request: PlanRequest) -> str | None:
+    """Why the moving start cannot stop inside the stroke, or None. Ruckig's brake (each actuator
+    decelerating as hard as the limits allow) has the shortest stopping distance of every
+    actuator, so if it leaves the stroke, every motion from the state does."""
+    lim = request.limits
+    if lim.stroke is None:
+        return None
+    start = request.start
+    ph = ruckig_stage.brake(start.mode, start.rho, start.velocity, start.acceleration, lim)
+    if ph is None:
+        return None
+    seg = ph.as_segment(np.zeros((2, 3)), np.array([0.0, ph.T]), start_state=start.state)
+    from .verification import piece_extrema  # noqa: PLC0415
+    _, _, _, rmin, rmax, _ = piece_extrema(seg)
+    lo, hi = lim.stroke_bounds()
+    tol = 1e-7 * robot.geometry.l
+    for i in range(3):
+        if rmin[i] < lo[i] - tol:
+            return f"rho{i + 1} reaches {rmin[i]:.6g} below its stroke {lo[i]:.6g} even at the hardest braking"
+        if rmax[i] > hi[i] + tol:
+            return f"rho{i + 1} reaches {rmax[i]:.6g} above its stroke {hi[i]:.6g} even at the hardest braking"
+    return None

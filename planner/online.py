@@ -6,8 +6,10 @@
   is the old plan's t) and ends at rest at `goal`, in the same or another mode. Warm-started
   from the cached problems by default. The old plan's remaining waypoints are dropped.
 - `stop(plan, t)`: the fastest jerk-limited stop from that state inside the margins and limits:
-  Ruckig's brake where the verifier passes it, else a planned stop at a pose further along the
-  old motion (verified), else the old motion itself to the end of its segment (at rest there).
+  Ruckig's brake where the verifier passes it; else the fastest verified of Ruckig's
+  time-optimal motions from the state to rest at poses further along the old motion's segment
+  (`STOP_TARGETS`) and the old motion itself to the end of its segment (at rest there, and
+  verified as part of the old motion, so a stop always exists).
 - `splice(plan, t, new)`: the old motion up to t followed by the new one, as one verified plan
   (what `mmpr-plan --stop-at` writes).
 """
@@ -21,20 +23,20 @@ import numpy as np
 from kinematics import Mode, Robot
 
 from .chain import SegmentResult
-from .errors import PlanningError, VerificationError
+from .errors import VerificationError
 from .jerk_profile import evaluate
 from .motion import Motion, Node
 from .pipeline import Plan, PlannerOptions, PlanStats, PlanStatus, plan
 from .problem import ActuatorStart, PlanRequest, Waypoint
-from .moving import brake_segment
+from .moving import brake_segment, state_to_rest_segment
 from .verification import Context, verify_motion
 
 REPLAN_OPTIONS = PlannerOptions(warm_start=True)
 """Replanning loops warm-start from the previous solve of the same route signature."""
 
-STOP_STRETCH = (1.5, 2.0, 3.0, 5.0)
-"""Planned stops (when Ruckig's brake fails the verifier) aim at the old motion's pose this many
-brake durations ahead, in order."""
+STOP_TARGETS = (0.25, 0.5, 0.75)
+"""When Ruckig's brake fails the verifier, the stop comes to rest at one of the old motion's poses
+this far (fraction of the time left in the current segment) ahead, or at the segment's end."""
 
 
 def state_at(result: Plan, t: float) -> ActuatorStart:
@@ -147,6 +149,14 @@ def brake_plan(robot: Robot, request: PlanRequest, start: ActuatorStart, sign_f:
     seg, found, why = brake_segment(robot, Context.of(robot, request), start, sign_f, certify)
     if seg is None:
         return None, why
+    done = _one_segment_plan(robot, request, start, seg, found, sign_f, certify, dt, "brake")
+    return (done, []) if done is not None else (None, ["the stop fails the motion's checks"])
+
+
+def _one_segment_plan(robot: Robot, request: PlanRequest, start: ActuatorStart, seg: SegmentResult, found,
+                      sign_f: np.ndarray, certify: bool, dt: float, kind: str) -> Plan | None:
+    """A verified segment from `start` to rest as a plan (its nodes checked too), or None;
+    `kind` ('brake', 'to_rest', 'tail') is recorded as stats.solver['stop']."""
     end = found[2][1][-1]
     req = replace(request, start=start, goal=Waypoint(start.mode, end), waypoints=())
     nodes = (Node("stop", robot.to_full(start.mode, start.pose), (None, start.mode)),
@@ -154,9 +164,9 @@ def brake_plan(robot: Robot, request: PlanRequest, start: ActuatorStart, sign_f:
     motion = Motion((seg,), nodes, np.zeros(1), (found[2],))
     verification = verify_motion(robot, req, motion, certify=certify, signs=[sign_f], known=[found])
     if not verification.ok:
-        return None, verification.violations
-    stats = PlanStats(route=[int(start.mode)], shortcuts=[0])
-    return Plan(robot, req, motion, verification, PlanStatus.SHORTCUT, stats, [None], dt), []
+        return None
+    stats = PlanStats(route=[int(start.mode)], shortcuts=[0], solver={"stop": kind})
+    return Plan(robot, req, motion, verification, PlanStatus.SHORTCUT, stats, [None], dt)
 
 
 def stop(result: Plan, t: float, options: PlannerOptions | None = None) -> Plan:
@@ -170,20 +180,21 @@ def stop(result: Plan, t: float, options: PlannerOptions | None = None) -> Plan:
     done, why = brake_plan(robot, req, start, sign_f, options.certify, result.dt)
     if done is not None:
         return done
-    # The old motion is verified: its poses further along are inside the margins, so they make
-    # stop targets that a planned motion from the state can reach (the old one does).
+    # The old motion is verified: its poses further along its segment are inside the margins,
+    # so they make stop targets; the fastest verified motion to rest at one of them is the stop,
+    # and the old motion itself to the end of its segment (at rest there) always is one.
+    best = _tail(result, t, k, start)
     seg_end = float(result.motion.starts[k] + result.segments[k].T)
-    brake_T = max(float(np.max(np.abs(start.velocity) / req.limits.max_acceleration)), result.dt)
-    for stretch in STOP_STRETCH:
-        tt = min(t + stretch * brake_T, seg_end)
-        target = state_at(result, tt)
-        try:
-            return plan(robot, replace(req, start=start, goal=Waypoint(target.mode, target.pose), waypoints=()),
-                        options)
-        except PlanningError:
-            if tt >= seg_end:
-                break
-    return _tail(result, t, k, start)
+    ctx = Context.of(robot, req)
+    for f in STOP_TARGETS:
+        target = state_at(result, t + f * (seg_end - t))
+        seg, found, _ = state_to_rest_segment(robot, ctx, start, target.pose, sign_f, options.certify)
+        if seg is not None and seg.T < best.duration:
+            candidate = _one_segment_plan(robot, req, start, seg, found, sign_f, options.certify, result.dt,
+                                          "to_rest")
+            if candidate is not None:
+                best = candidate
+    return best
 
 
 def _tail(result: Plan, t: float, k: int, start: ActuatorStart) -> Plan:
@@ -202,8 +213,8 @@ def _tail(result: Plan, t: float, k: int, start: ActuatorStart) -> Plan:
     if not verification.ok:
         raise VerificationError("stop: the rest of the segment fails verification: "
                                 + "; ".join(verification.lines()[:3]), verification=verification)
-    return Plan(result.robot, req, m, verification, PlanStatus.SOLVED, PlanStats(route=[int(seg.mode)]),
-                [None], result.dt)
+    return Plan(result.robot, req, m, verification, PlanStatus.SOLVED,
+                PlanStats(route=[int(seg.mode)], solver={"stop": "tail"}), [None], result.dt)
 
 
 def stopped(result: Plan, t: float) -> Plan:

@@ -210,10 +210,14 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
     for name, wp in zip(names, req.stops):
         check_stop(robot, req, name, wp)
     if start_state(req) is not None:
-        from .moving import state_problem  # noqa: PLC0415
+        from .moving import brake_leaves_stroke, state_problem  # noqa: PLC0415
         why = state_problem(req)
         if why:
             raise StartStateError(f"the start's state cannot begin a motion within the limits: {why}")
+        why = brake_leaves_stroke(robot, req)
+        if why:
+            raise StartStateError(f"the start's state cannot be brought to rest inside the margins and "
+                                  f"limits: {why}", check="stroke")
     legs: list[list[Route]] = []
     for i, (a, b) in enumerate(zip(req.stops[:-1], req.stops[1:])):
         routes = find_routes(robot, (a.mode, a.pose), (b.mode, b.pose), sigma, req.margins,
