@@ -383,11 +383,32 @@ def _setup_logging(verbose: bool) -> None:
                 log.addHandler(handler)
 
 
-def _pool(workers: int):
-    """The batch's workers: a local Dask cluster (planner.executor, shared with the atlas).
-    shutdown(cancel_futures=True) interrupts the running jobs, which unwind (temporaries go)."""
-    from planner.executor import DaskPool
-    return DaskPool(workers)
+def _pool(workers: int) -> ProcessPoolExecutor:
+    """The batch's workers: processes forked from a forkserver that preloads the planner.
+
+    Not planner.executor's Dask cluster: its start ignores ^C for seconds (about 5 s here)
+    and its stop() could not interrupt running jobs (Client.run with wait=False needs a
+    coroutine; get_worker() fails inside Client.run), so ^C left the jobs running and
+    writing; tests/test_cli_interrupt.py shows it. Here ^C reaches `_stop_workers`."""
+    import multiprocessing as mp
+    import signal
+    import threading
+    method = "forkserver" if "forkserver" in mp.get_all_start_methods() else "spawn"
+    ctx = mp.get_context(method)
+    if method == "forkserver":
+        ctx.set_forkserver_preload(["planner.cli", "planner.writers"])
+        # The forkserver inherits an ignored SIGINT across its exec, so a ^C to the process
+        # group while it imports the planner cannot print its traceback; only the spawn
+        # itself (milliseconds) runs with ^C ignored here.
+        main = threading.current_thread() is threading.main_thread()
+        old = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
+        try:
+            from multiprocessing import forkserver
+            forkserver.ensure_running()
+        finally:
+            if main:
+                signal.signal(signal.SIGINT, old)
+    return ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_worker_init)
 
 
 def _worker_init() -> None:
@@ -419,9 +440,9 @@ def _run_in_worker(job: Job) -> Outcome:
 def _stop_workers(pool: ProcessPoolExecutor, timeout: float = 10.0) -> None:
     """Cancel what has not started, SIGTERM the workers and wait until they have cleaned up."""
     # ProcessPoolExecutor has no public way to stop running work before Python 3.14;
-    # shutdown() forgets the processes, so they are taken first.
+    # shutdown() forgets the processes, so they are taken first. They are stopped before the
+    # shutdown, which removes the queues a worker still starting up would read.
     procs = list((getattr(pool, "_processes", None) or {}).values())
-    pool.shutdown(wait=False, cancel_futures=True)
     for proc in procs:
         with suppress(Exception):
             proc.terminate()
@@ -429,6 +450,7 @@ def _stop_workers(pool: ProcessPoolExecutor, timeout: float = 10.0) -> None:
     for proc in procs:
         with suppress(Exception):
             proc.join(max(0.0, deadline - time.monotonic()))
+    pool.shutdown(wait=False, cancel_futures=True)
 
 
 def _as_completed(futures, poll: float = 0.2) -> Iterator:
@@ -446,21 +468,38 @@ _HANDLING = False
 """Whether `main` handles ^C and SIGTERM itself (the caller had left both at their defaults)."""
 
 
+_DEFER = False
+"""While set, ^C / SIGTERM are only recorded (`_deferred_interrupts`)."""
+
+
 def _on_interrupt(signum, frame) -> None:  # pragma: no cover - exercised by a signal
     global _INTERRUPTED
     _INTERRUPTED = True
-    raise KeyboardInterrupt
+    if not _DEFER:
+        raise KeyboardInterrupt
 
 
-def _reclaim_interrupts() -> None:
-    """Take ^C and SIGTERM back after the executor started: starting its cluster leaves SIGINT
-    ignored in this process."""
+@contextmanager
+def _deferred_interrupts() -> Iterator[None]:
+    """Record ^C instead of raising it inside the block, then raise it: starting the workers
+    must not be cut in the middle (a half-launched worker prints a traceback)."""
+    global _DEFER
+    _DEFER = True
+    try:
+        yield
+    finally:
+        _DEFER = False
+    _check_interrupted()
+
+
+def _ignore_interrupts() -> None:
+    """Ignore further ^C and SIGTERM (until `main` returns and restores the handlers)."""
     import signal
     import threading
     if _HANDLING and threading.current_thread() is threading.main_thread():
         for sig in (signal.SIGINT, signal.SIGTERM):
             with suppress(ValueError, OSError):
-                signal.signal(sig, _on_interrupt)
+                signal.signal(sig, signal.SIG_IGN)
 
 
 def _check_interrupted() -> None:
@@ -567,10 +606,12 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     reporter.start()
     try:
         if args.jobs > 1 and len(jobs) > 1:
-            with _pool(min(args.jobs, len(jobs))) as pool:
+            with _deferred_interrupts():
+                pool = _pool(min(args.jobs, len(jobs)))
+            with pool:
                 try:
-                    _reclaim_interrupts()
-                    futures = {pool.submit(_run_in_worker, job): job for job in jobs}
+                    with _deferred_interrupts():  # submit starts the worker processes
+                        futures = {pool.submit(_run_in_worker, job): job for job in jobs}
                     for fut in _as_completed(futures):
                         try:
                             outcome = fut.result()
@@ -580,6 +621,7 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
                         statuses.append(outcome.status)
                         reporter.report(outcome)
                 except KeyboardInterrupt:
+                    _ignore_interrupts()  # a second ^C must not cut the clean-up short
                     _stop_workers(pool)  # before the pool's exit, which would wait for every job
                     raise
         else:

@@ -214,3 +214,43 @@ def test_planner_not_importable_is_an_internal_error(work, monkeypatch, capsys):
 def test_help_exits_0(capsys):
     assert cli.main(["--help"]) == 0
     assert "mmpr-plan" in capsys.readouterr().out
+
+
+def test_interrupt_swallowed_by_the_planner_still_exits_130_and_writes_nothing(work, monkeypatch, capsys):
+    # CasADi catches ^C during IPOPT and reports a solver failure; the planner then goes on.
+    import os
+    import signal
+    good = fake_planner()
+
+    def swallowing(robot, request):
+        try:
+            os.kill(os.getpid(), signal.SIGINT)
+            for _ in range(1000):  # the handler runs between bytecodes
+                pass
+        except KeyboardInterrupt:
+            pass
+        return good(robot, request)
+
+    monkeypatch.setattr(planner, "plan", swallowing, raising=False)
+    (work / "t.yaml").write_text(VALID_YAML)
+    assert cli.main(["s.yaml", "t.yaml", "-o", "out", "--plot", "out"]) == 130
+    err = capsys.readouterr().err
+    assert "mmpr-plan: interrupted" in err and "Traceback" not in err
+    assert files(work / "out") == []
+    assert [c[0] for c in good.calls].count("plan") == 1, "the second scenario was planned after the interrupt"
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # restored
+
+
+def test_plot_gets_the_scenarios_length_unit(work, fake, monkeypatch):
+    import planner.writers as writers
+    seen = {}
+    real = writers.plot_png_bytes
+
+    def recording(*args, **kwargs):
+        seen.update(kwargs)
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(writers, "plot_png_bytes", recording)
+    (work / "s.yaml").write_text(VALID_YAML + "robot: {unit: mm}\n")
+    assert cli.main(["s.yaml", "--plot", "s.png", "-q"]) == 0
+    assert seen["unit"] == "mm"
