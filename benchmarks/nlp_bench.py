@@ -144,7 +144,9 @@ def problem_table(problems, repeats: int) -> list[str]:
                 continue
             res[name]["plan"].append(float(np.median(walls)))
             res[name]["nlp"].append(float(np.median(nlps)))
-            res[name]["fallback"] += "fallback" in p.stats.solver
+            if "fallback" in p.stats.solver:
+                res[name]["fallback"] += 1
+                flips.append(f"{stem}: fatrop fell back to IPOPT ({p.stats.solver['fallback'].get('reason')})")
             dur[name], knots[name] = p.duration, p.stats.knots
             why[name] = p.stats.failures[0] if p.stats.failures else ""
         if len(dur) < 2:
@@ -170,8 +172,8 @@ def problem_table(problems, repeats: int) -> list[str]:
                     f"problems planned with the same knots by both.")
     if flips:
         rows.append("")
-        rows.append(f"Planned with different knots ({len(flips)}): the verification of the first attempt "
-                    f"passed with one solver's optimum and not with the other's:")
+        rows.append("Fallbacks, and problems planned with different knots (the verification of an attempt "
+                    "passed with one solver's optimum and not with the other's):")
         rows += [f"- {f}" for f in flips]
     for name, r in res.items():
         if r["failed"]:

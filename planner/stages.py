@@ -41,10 +41,12 @@ FATROP_OPTIONS = {
     "record_time": True,
     "structure_detection": "auto",
     "expand": True,
-    "fatrop": {"print_level": 0, "mu_init": 1e-3, "max_iter": 150, "tol": 1e-9,
+    "fatrop": {"print_level": 0, "mu_init": 1e-3, "max_iter": 75, "tol": 1e-9,
                "constr_viol_tol": 1e-10},
 }
-"""nlpsol options; fatrop's own under 'fatrop' (an iteration cap, IPOPT is the fallback)."""
+"""nlpsol options; fatrop's own under 'fatrop'. The iteration cap is about twice what fatrop
+needs where it converges (15-40 iterations at 40-80 knots); where it stagnates (one benchmark
+problem at 160 knots, not converged after 500), IPOPT takes over after that many."""
 
 
 @dataclass
