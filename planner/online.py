@@ -45,10 +45,14 @@ def state_at(result: Plan, t: float) -> ActuatorStart:
     motion = result.motion
     t = float(np.clip(t, 0.0, motion.duration))
     seg_idx, rho, v, a, _ = motion.state(np.array([t]))
-    mode = motion.segments[int(seg_idx[0])].mode
-    traj = motion.sample(result.robot, result.request.working_mode, np.array([t]))
-    pose = result.robot.from_full(mode, traj.pose[0], tol=np.inf)
-    return ActuatorStart(mode, pose, rho[0], v[0], a[0])
+    s = int(seg_idx[0])
+    seg = motion.segments[s]
+    # the DK solution nearest the segment's dense reference there: its branch (as Motion.sample)
+    rt, rp = _reference(motion, s)
+    tl = min(max(t - float(motion.starts[s]), 0.0), seg.T)
+    ref = np.array([np.interp(tl, rt, rp[:, i]) for i in range(3)])
+    pose = result.robot.dk_nearest(seg.mode, rho[0], result.request.working_mode, ref)
+    return ActuatorStart(seg.mode, pose, rho[0], v[0], a[0])
 
 
 def replan(result: Plan, t: float, goal: Waypoint, options: PlannerOptions = REPLAN_OPTIONS) -> Plan:
