@@ -14,6 +14,7 @@ A scenario is a YAML mapping; docs/scenarios.md documents every key, its default
     transitions: {policy: home, dwell: 0.5}  # optional; home | manifold, dwell s at rest
     objective: time                          # optional; time | smooth
     start: {mode: 2, pose: {x: 0.1, y: 0.0, alpha: 0.2}}
+                                             # or {mode, rho, velocity, acceleration, pose (a hint)}
     goal:  {mode: 4, pose: {y: 0.3, z: 0.2, alpha: -0.1}}
     waypoints: []                            # optional ordered list of {mode, pose}
     output: {dt: 0.001}                      # optional; CSV sample period, s
