@@ -8,7 +8,7 @@ rescheduled on another worker (up to `distributed.scheduler.allowed-failures` de
 it fails with `KilledWorker`); a task that raises is retried `retries` times.
 
 Workers keep their module-level caches between tasks (the planner's built NLPs,
-`planner.planning._problem`), so each worker builds a problem once per route signature. The
+`planner.pipeline._problem`), so each worker builds a problem once per route signature. The
 `Preload` worker plugin imports the modules that hold those caches when a worker starts, also
 after a killed worker's nanny restarts it.
 """
@@ -18,10 +18,10 @@ from __future__ import annotations
 import importlib
 import logging
 import os
-from dataclasses import dataclass
 import time
 from concurrent.futures import Executor as _FuturesExecutor
 from concurrent.futures import Future
+from dataclasses import dataclass
 from typing import Any, Callable, Iterator, Sequence
 
 from distributed import WorkerPlugin
@@ -183,7 +183,8 @@ class Executor:
     def stop(self, timeout: float = STOP_GRACE) -> None:
         """Stop now (^C): cancel what has not started, raise KeyboardInterrupt in every running
         task (so it unwinds, e.g. removes its temporary files), let each worker process exit
-        once its tasks are gone, wait for them (at most `timeout` s), then close."""
+        once its tasks are gone, wait for them (at most `timeout` s), then close. The workers
+        of a cluster at --scheduler are not ours to stop: there only the tasks are cancelled."""
         import psutil
 
         client = self.client
@@ -191,7 +192,9 @@ class Executor:
             return
         try:
             client.cancel(list(client.futures.values()), force=True)
-            pids = list(self.worker_pids().values()) if self.cluster is not None else []
+            if self.cluster is None:
+                return
+            pids = list(self.worker_pids().values())
             client.run(_interrupt_tasks, timeout, wait=False)
             procs = []
             for pid in pids:
