@@ -479,7 +479,16 @@ def _shortcut(robot: Robot, ctx: Context, mode: Mode, x0: np.ndarray, x1: np.nda
             return None
         seg = ph.as_segment(X, tr, time_optimal=True)
         found = verify_segment(ctx, seg, s, 0.0, x0, sign_f, certify)
-    return seg, found
+    return _on_branch(seg, found), found
+
+
+def _on_branch(seg: SegmentResult, found) -> SegmentResult:
+    """The segment with its knot poses X replaced by the verifier's DK poses (the interpolated
+    reference it was built with is only a guess of the path)."""
+    if found[2] is None:
+        return seg
+    ts, poses = found[2]
+    return replace(seg, X=poses[np.clip(np.searchsorted(ts, seg.t), 0, len(ts) - 1)])
 
 
 def _branch_path(robot: Robot, mode: Mode, rho: np.ndarray, sigma, x0: np.ndarray,
@@ -661,7 +670,7 @@ def _profile(robot: Robot, ctx: Context, objective: str, segments, signs, option
         found = [v for v in checked[0] if v.check != "certificate"]
         if found:
             return final, found
-        final.append((prof, checked))
+        final.append((_on_branch(prof, checked), checked))
     return final, []
 
 
