@@ -58,7 +58,8 @@ class PlannerOptions:
 
     knots: int = 40
     refinements: int = 2
-    limit_factor: float = 0.97
+    limit_factor: float = 0.995  # the NLP bounds v at the knots only: room for the cubic between
+    limit_refinement: float = 0.97  # factor on limit_factor after a limit failure
     margin_inflation: float = 1.1
     max_routes: int = 4
     bound_inset: float = 2e-3
@@ -584,7 +585,7 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
         if checks & MARGIN_CHECKS:
             inflate *= 1.5
         if checks & LIMIT_CHECKS:
-            lf *= options.limit_factor
+            lf *= options.limit_refinement
         knots *= 2
     if fallback is not None:
         return fallback

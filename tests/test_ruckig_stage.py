@@ -50,9 +50,8 @@ def test_the_written_jerk_is_the_optimisers(name):
         rows = (traj.segment == s) & (traj.t <= motion.starts[s] + prof.T)
         tau = np.clip((traj.t[rows] - motion.starts[s]) * (opt.T / prof.T), 0.0, opt.T)
         _, _, a_opt, j_opt = jerk_profile.evaluate(opt.t, opt.rho, opt.v, opt.a, opt.j, tau)
-        # measured: <= 0.08 % of a_max on most segments, 1.5 % where Ruckig's state checks
-        # need more jerk room than the optimiser used (issue 11 asks for 1 %)
-        assert np.abs(traj.a[rows] - a_opt).max() <= 0.02 * lim.max_acceleration.min(), s
+        # measured 0.01-0.37 % of a_max (issue 11: at most 1 %)
+        assert np.abs(traj.a[rows] - a_opt).max() <= 0.01 * lim.max_acceleration.min(), s
         extra = _jumps(traj.j[rows], lim.max_jerk) - _jumps(j_opt, lim.max_jerk)
         assert np.all(extra <= 8), (s, extra)
         assert np.all(np.abs(traj.j[rows]) <= lim.max_jerk * (1 + 1e-9))
