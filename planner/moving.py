@@ -43,9 +43,9 @@ def _branch_reference(robot: Robot, mode: Mode, sigma, x0: np.ndarray, rho0: np.
 
 
 def state_to_rest_segment(robot: Robot, ctx: Context, start: ActuatorStart, goal: np.ndarray, sign_f: np.ndarray,
-                          certify: bool) -> tuple[SegmentResult | None, tuple | None, list]:
+                          certify: bool, index: int = 0) -> tuple[SegmentResult | None, tuple | None, list]:
     """Ruckig's time-optimal motion from `start`'s state to rest at pose `goal` (3,), in the
-    start's mode, as a segment and its verification, or (None, None, why)."""
+    start's mode, as segment `index` and its verification, or (None, None, why)."""
     rho1 = robot.ik(start.mode, goal, ctx.sigma)
     if not np.isfinite(rho1).all():
         return None, None, ["the target is out of reach"]
@@ -54,7 +54,7 @@ def state_to_rest_segment(robot: Robot, ctx: Context, start: ActuatorStart, goal
         return None, None, ["Ruckig finds no motion to the target"]
     seg = ph.as_segment(np.zeros((2, 3)), np.array([0.0, ph.T]), time_optimal=True, start_state=start.state,
                         end_rho=rho1)
-    return _verified(robot, ctx, start, seg, sign_f, certify)
+    return _verified(robot, ctx, start, seg, sign_f, certify, index)
 
 
 def brake_segment(robot: Robot, ctx: Context, start: ActuatorStart, sign_f: np.ndarray, certify: bool
@@ -74,11 +74,12 @@ def brake_segment(robot: Robot, ctx: Context, start: ActuatorStart, sign_f: np.n
 
 
 def _verified(robot: Robot, ctx: Context, start: ActuatorStart, seg: SegmentResult, sign_f: np.ndarray,
-              certify: bool) -> tuple[SegmentResult | None, tuple | None, list]:
-    """The segment from `start` with its DK reference and verification, or (None, None, why)."""
+              certify: bool, index: int = 0) -> tuple[SegmentResult | None, tuple | None, list]:
+    """The segment from `start` with its verification (segment `index`), its knot poses the
+    DK's on the followed branch; or (None, None, why)."""
     if seg.N:
         seg = replace(seg, X=_linear_reference(robot, start.mode, start.pose, start.rho, seg.rho))
-    found = verify_segment(ctx, seg, 0, 0.0, start.pose, sign_f, certify)
+    found = verify_segment(ctx, seg, index, 0.0, start.pose, sign_f, certify)
     if {v.check for v in found[0]} & {"dk_branch", "working_mode"} and seg.N:
         # The first-order reference may pick another branch far from the start: follow the
         # DK knot by knot instead, and check again.
@@ -87,10 +88,11 @@ def _verified(robot: Robot, ctx: Context, start: ActuatorStart, seg: SegmentResu
             return None, None, ["the brake leaves the workspace (no DK solution in the working mode on "
                                 "the start's branch)"]
         seg = replace(seg, X=X)
-        found = verify_segment(ctx, seg, 0, 0.0, start.pose, sign_f, certify)
+        found = verify_segment(ctx, seg, index, 0.0, start.pose, sign_f, certify)
     if found[0]:
         return None, None, found[0]
-    return seg, found, []
+    ts, poses = found[2]
+    return replace(seg, X=poses[np.searchsorted(ts, seg.t)]), found, []
 
 
 def state_problem(request: PlanRequest) -> str | None:

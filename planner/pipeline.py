@@ -31,7 +31,7 @@ from .errors import (NoRouteError, PlanningError, ProfileError, SingularPoseErro
                      StartStateError, UnreachablePoseError, VerificationError)
 from .motion import Motion, Node, aligned_starts, sample_grid
 from .nlp import ChainProblem, Signature, build
-from .problem import PlanRequest, Waypoint, start_state
+from .problem import ActuatorStart, PlanRequest, Waypoint, start_state
 from .route import Route, find_routes, label
 from .timing import lower_bound
 from .trajectory import Trajectory
@@ -448,15 +448,10 @@ def _shortcut(robot: Robot, ctx: Context, mode: Mode, x0: np.ndarray, x1: np.nda
     if not (np.isfinite(r0).all() and np.isfinite(r1).all()):
         return None
     if state is not None:
-        ph = ruckig_stage.rest_to_rest(mode, r0, r1, ctx.limits, state[1], state[2])
-        if ph is None:
-            return None
-        tr = np.linspace(0.0, ph.T, 201)
-        X = _branch_path(robot, mode, ph.evaluate(tr)[0], sigma, x0, x1)
-        if X is None:
-            return None
-        seg = ph.as_segment(X, tr, time_optimal=True, start_state=state)
-        return seg, verify_segment(ctx, seg, s, 0.0, x0, sign_f, certify)
+        from .moving import state_to_rest_segment  # noqa: PLC0415
+        seg, found, _ = state_to_rest_segment(robot, ctx, ActuatorStart(mode, x0, *state), x1, sign_f, certify,
+                                              index=s)
+        return None if seg is None else (seg, found)
     if np.abs(r1 - r0).max() <= 1e-12 * robot.geometry.l:  # a stop reached by a motion is 1e-16 off
         seg = SegmentResult(mode, np.array([0.0]), x0[None].copy(), r0[None].copy(), np.zeros((1, 3)),
                             np.zeros((1, 3)), np.zeros((0, 3)), time_optimal=True)
