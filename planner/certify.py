@@ -374,7 +374,7 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a,
             mins["det_a"] = min(mins["det_a"], float(bnd["det_a"][ok].min()))
             mins["det_b"] = min(mins["det_b"], float(bnd["det_b"][ok].min()))
             mins["factor"] = np.minimum(mins["factor"], bnd["factor"][ok].min(axis=0))
-            leaves.append((piece[ok], s0[ok], s1[ok], xt[ok], radius[ok]))
+            leaves.append((piece[ok], s0[ok], s1[ok], xt[ok], radius[ok], Xl[ok], Xh[ok]))
         bad = np.flatnonzero(~ok)
         if bad.size == 0:
             break
@@ -448,8 +448,11 @@ def _chain(robot, mode, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l, 
     s1 = np.concatenate([lf[2] for lf in leaves])
     xt = np.concatenate([lf[3] for lf in leaves])
     rad = np.concatenate([lf[4] for lf in leaves])
+    enc_lo = np.concatenate([lf[5] for lf in leaves])
+    enc_hi = np.concatenate([lf[6] for lf in leaves])
     order = np.lexsort((s0, piece))
     piece, s0, s1, xt, rad = piece[order], s0[order], s1[order], xt[order], rad[order]
+    enc_lo, enc_hi = enc_lo[order], enc_hi[order]
     box_lo, box_hi = iv.down(xt - rad), iv.up(xt + rad)
     n = piece.size
     # instants: the start of every box, and the end of the last; at a knot (s0 == 0) the
@@ -479,14 +482,21 @@ def _chain(robot, mode, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l, 
     guess = np.concatenate([xt, xt[-1:]])
     rho_m = 0.5 * (Rl + Rh)
     xj, radius = _pose_box(robot, mode, guess, rho_m, (Rl, Rh), abs_tol)
-    proved, El, Eh = enclose_pose(robot, mode, Rl, Rh, xj, radius)
+    used = np.empty_like(radius)
+    proved, El, Eh = enclose_pose(robot, mode, Rl, Rh, xj, radius, out_radius=used)
+    jlo, jhi = iv.down(xj - used), iv.up(xj + used)  # where the junction's solution is unique
     left = np.arange(n + 1) - 1
     right = np.minimum(np.arange(n + 1), n - 1)
     inside = np.ones(n + 1, dtype=bool)
     for side in (left, right):
         valid = side >= 0
         sd = np.maximum(side, 0)
-        inside &= ~valid | np.all((El >= box_lo[sd]) & (Eh <= box_hi[sd]), axis=1)
+        # The same solution on both: the junction's inside the box's unique region, or the
+        # box's enclosure inside the junction's unique region (a tiny box, e.g. the last
+        # fraction of a sample period, is narrower than the junction's rho uncertainty).
+        same = (np.all((El >= box_lo[sd]) & (Eh <= box_hi[sd]), axis=1)
+                | np.all((enc_lo[sd] >= jlo) & (enc_hi[sd] <= jhi), axis=1))
+        inside &= ~valid | same
     dist = np.abs(xk[knot] - np.clip(xk[knot], El, Eh))
     ai = robot.model(mode).spec.angle_index
     if ai is not None:

@@ -30,8 +30,9 @@ def test_every_csv_mmpr_plan_writes_is_accepted(name, tmp_path, capsys):
     csv = tmp_path / f"{name}.csv"
     assert cli.main([str(SCENARIOS / f"{name}.yaml"), "-o", str(csv), "-q"]) == 0
     capsys.readouterr()
-    assert verify([str(SCENARIOS / f"{name}.yaml"), str(csv)]) == 0
-    assert capsys.readouterr().out.startswith("ok:")
+    assert verify([str(SCENARIOS / f"{name}.yaml"), str(csv), "--certify"]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("ok:") and "certified" in out
 
 
 def _corrupt(src: Path, dst: Path, row: int, col: str, value) -> Path:
