@@ -3,8 +3,8 @@
 Public API: `plan(robot, request) -> Plan` (the one pipeline, `planner.pipeline`), the problem
 statement (`PlanRequest`, `Waypoint`, `Limits`, `Margins`, `Transitions`), `Plan` (the final
 verified motion: `trajectory(dt)`, `report(dt)`), `ActuatorStart` (a start given by the
-actuators' state; `planner.online` replans from and stops any plan's state), the verifier (`verify_motion`,
-`verify_trajectory`, `Verification`, `Violation`), `Trajectory`, `SegmentProblem` (one segment
+actuators' state; `planner.online` replans from and stops any plan's state), the verifier
+(`verify_motion`, `verify_trajectory`, `Verification`, `Violation`), `Trajectory`, `SegmentProblem` (one segment
 as a library NLP), and the `PlanningError` family.
 """
 
