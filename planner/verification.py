@@ -709,8 +709,14 @@ def _check_run(ctx: Context, mode: Mode, seg: int, t, rho, v, a, pose_full, verd
         _add(out, problem[0], seg, t[k], k, 0.0, problem[1])  # the pose column jumps branch
         return
     sign_f = np.sign(robot.det_a_factors(mode, followed[0], rho[0]))
-    if len(t) == 1:
+    if len(t) == 1:  # one row: no motion in this mode to prove anything about
+        n_out = len(out)
         check_kinematics(ctx, mode, followed, rho, t, sign_f, seg, verdict, out)
+        if certify and len(out) == n_out:
+            from .certify import Certificate  # noqa: PLC0415
+            verdict.certificate = Certificate(True, verdict.min_det_a, verdict.min_det_b,
+                                              fac_signs_min(robot, mode, followed, rho, sign_f), None,
+                                              None, "a single row, checked exactly", 0)
         return
     # dense samples between rows, independent of the rows' spacing
     h = np.diff(t)

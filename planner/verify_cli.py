@@ -100,6 +100,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     if not result.ok or (args.certify and not result.certified):
         for line in result.lines():
             print(line)
+        if result.ok:  # nothing violated, yet not every run of rows was proved
+            print("certificate: not every run of rows could be certified")
         return 1
     lo_a, lo_b = result.min_margins()
     msg = f"ok: {len(traj)} rows, {traj.duration:.6g} s; min s_A det A {lo_a:.6g}, min |det B| {lo_b:.6g}"

@@ -99,3 +99,22 @@ def test_edge_cases_plan(start, goal, recwarn):
     if start.mode != goal.mode:
         assert traj.duration >= req.transitions.dwell and {int(m) for m in traj.mode} == {int(start.mode), int(goal.mode)}
     assert not [w for w in recwarn if issubclass(w.category, RuntimeWarning)]
+
+
+@pytest.mark.parametrize("start,goal", [
+    ("{mode: 1, pose: {x: 0, y: 0, z: 0}}", "{mode: 2, pose: {x: 0, y: 0, alpha: 0}}"),
+    ("{mode: 4, pose: {y: 0, z: 0, alpha: 0}}", "{mode: 3, pose: {x: 0, y: 0, alpha: 0}}"),
+    ("{mode: 2, pose: {x: 0.1, y: 0, alpha: 0.2}}", "{mode: 2, pose: {x: 0.1, y: 0, alpha: 0.2}}"),
+    ("{mode: 2, pose: {x: 0.1, y: 0, alpha: 0.2}}", "{mode: 2, pose: {x: 0.1000001, y: 0, alpha: 0.2}}"),
+])
+def test_edge_cases_exit_0_with_valid_csvs(start, goal, tmp_path, capsys):
+    from planner import cli
+    from planner.verify_cli import main as verify
+    scn = tmp_path / "s.yaml"
+    scn.write_text(f"limits: {{max_velocity: 1.0, max_acceleration: 5.0, max_jerk: 50.0}}\n"
+                   f"start: {start}\ngoal: {goal}\n")
+    csv = tmp_path / "s.csv"
+    assert cli.main([str(scn), "-o", str(csv)]) == 0
+    err = capsys.readouterr().err
+    assert "Warning" not in err and "not certified" not in err
+    assert verify([str(scn), str(csv), "--certify"]) == 0

@@ -28,8 +28,9 @@ def written(tmp_path_factory):
 @pytest.mark.parametrize("name", sorted(p.stem for p in SCENARIOS.glob("*.yaml")))
 def test_every_csv_mmpr_plan_writes_is_accepted(name, tmp_path, capsys):
     csv = tmp_path / f"{name}.csv"
-    assert cli.main([str(SCENARIOS / f"{name}.yaml"), "-o", str(csv), "-q"]) == 0
-    capsys.readouterr()
+    assert cli.main([str(SCENARIOS / f"{name}.yaml"), "-o", str(csv), "-v"]) == 0
+    err = capsys.readouterr().err
+    assert "verified and certified" in err and "not certified" not in err  # the plan is certified
     assert verify([str(SCENARIOS / f"{name}.yaml"), str(csv), "--certify"]) == 0
     out = capsys.readouterr().out
     assert out.startswith("ok:") and "certified" in out
