@@ -670,6 +670,17 @@ def verify_trajectory(robot: Robot, request: PlanRequest, traj, certify: bool = 
         if err > 1.0:
             _add(out, which, int(traj.segment[k]), t[k], err, 1.0, f"the {which} row is not at the {which} "
                  "(distance in tolerances)")
+    start_state = getattr(request.start, "state", None)  # a start given by the actuators' state
+    if start_state is not None:
+        dva = max(np.abs(v[0] - start_state[1]).max() / lim.max_velocity.min(),
+                  np.abs(a[0] - start_state[2]).max() / lim.max_acceleration.min())
+        if not dva <= 1e-9:
+            _add(out, "rest", int(traj.segment[0]), t[0], dva, 1e-9, "the first row is not in the start's "
+                 "velocity and acceleration (|dv|/vmax, |da|/amax)")
+        off = np.abs(rho[0] - start_state[0]).max()
+        if not off <= tol.position:
+            _add(out, "start", int(traj.segment[0]), t[0], off, tol.position, "the first row is not at the "
+                 "start's rho")
     at_rest = np.nonzero((np.abs(v).max(axis=1) <= 1e-9 * lim.max_velocity.min())
                          & (np.abs(a).max(axis=1) <= 1e-9 * lim.max_acceleration.min()))[0]
     k_from = 0
