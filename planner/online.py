@@ -142,7 +142,10 @@ def splice(result: Plan, t: float, new: Plan, certify: bool | None = None) -> Pl
         raise VerificationError("the joined motion fails verification: " + "; ".join(verification.lines()[:3]),
                                 segment=v.segment, check=v.check, verification=verification)
     stats = replace(new.stats, route=[int(s.mode) for s in segments])
-    optimised = list(result.optimised[:len(segments) - len(nxt.segments[1:])]) + list(new.optimised[1:])
+    if extra:  # joined at a node: every old segment up to it, then every new one
+        optimised = list(result.optimised[:k + 1]) + list(new.optimised)
+    else:  # the joined segment is neither the old optimiser's nor the new one's
+        optimised = list(result.optimised[:k]) + [None] + list(new.optimised[1:])
     return Plan(result.robot, req, motion, verification, new.status, stats, optimised, result.dt)
 
 

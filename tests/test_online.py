@@ -46,6 +46,9 @@ def test_moving_start_is_the_first_row_exactly(mode, shortcut):
     assert np.abs(traj.v[-1]).max() == 0.0 and np.abs(traj.a[-1]).max() == 0.0
     # what is written passes the CSV verifier too (rows consistent with |jerk| <= j_max from row 0)
     assert verify_trajectory(ROBOT, result.request, traj).ok
+    # ... which also holds the first row to the start's state
+    at_rest = replace(result.request, start=replace(start, velocity=np.zeros(3), acceleration=np.zeros(3)))
+    assert "rest" in verify_trajectory(ROBOT, at_rest, traj).checks
     if not shortcut:
         assert result.optimised[0] is not None  # the NLP's segment, followed by Ruckig from the state
 
@@ -152,6 +155,7 @@ def test_replans_at_random_times_are_continuous_at_the_junction(plans):
                     np.testing.assert_allclose(x, y, rtol=0, atol=1e-9)
                 joined = splice(old, t, new)
                 assert joined.verification.ok
+                assert len(joined.optimised) == len(joined.segments)
                 tr = joined.trajectory()
                 assert verify_trajectory(ROBOT, joined.request, tr).ok  # no jump a 1 ms row could see
                 assert int(tr.mode[-1]) == int(goal.mode)
