@@ -79,6 +79,17 @@ def test_a_state_beyond_the_limits_or_that_cannot_stop_is_a_planning_error():
         plan(ROBOT, PlanRequest(rushing, Waypoint(2, MOVES[2][1]), lim))
 
 
+def test_an_unstoppable_start_exits_3_saying_why(tmp_path, capsys):
+    path = tmp_path / "fast.yaml"
+    path.write_text(BASE + f"start: {{mode: 2, rho: {TWO_SOLUTIONS}, velocity: [1.5, 0, 0], "
+                           f"pose: {{x: 0.05, y: 0.0, alpha: 0.1}}}}\n")
+    out = tmp_path / "fast.csv"
+    assert main([str(path), "-o", str(out)]) == 3
+    err = capsys.readouterr().err
+    assert "StartStateError" in err and "start.velocity[0] = 1.5 is beyond its limit 1" in err
+    assert not out.exists()
+
+
 # -- starts given by rho ----------------------------------------------------------------------------
 BASE = ("limits: {max_velocity: 1.0, max_acceleration: 5.0, max_jerk: 50.0}\n"
         "goal: {mode: 2, pose: {x: -0.1, y: 0.2, alpha: 0.3}}\n")
