@@ -21,7 +21,6 @@ from enum import Enum
 from functools import lru_cache
 
 import numpy as np
-from scipy.optimize import minimize_scalar
 
 from kinematics import FULL_COORDS, HOME_COORDS, Mode, Robot, UnreachableError, manifold, wrap
 
@@ -413,10 +412,9 @@ def _switch_heights(robot: Robot, req: PlanRequest, chain: _Chain, sigma) -> Non
             best = (float(grid[int(np.argmin(vals))]), float(vals.min()))
             # Refine every local minimum of the grid (the bound has several): exact, not gridded.
             for i in np.nonzero((vals[1:-1] <= vals[:-2]) & (vals[1:-1] <= vals[2:]))[0] + 1:
-                res = minimize_scalar(cost, bounds=(grid[i - 1], grid[i + 1]), method="bounded",
-                                      options={"xatol": 1e-10 * max(1.0, robot.geometry.l)})
-                if res.fun < best[1]:
-                    best = (float(res.x), float(res.fun))
+                x, fx = _golden(cost, grid[i - 1], grid[i + 1], 1e-10 * robot.geometry.l)
+                if fx < best[1]:
+                    best = (x, fx)
             y = best[0]
         if req.pose_bounds and "y" in req.pose_bounds:
             blo, bhi = req.pose_bounds["y"]
@@ -424,6 +422,24 @@ def _switch_heights(robot: Robot, req: PlanRequest, chain: _Chain, sigma) -> Non
         full = n.full.copy()
         full[1] = y
         chain.nodes[k] = Node(n.kind, full, n.modes, n.zero)
+
+
+def _golden(f, a: float, b: float, tol: float) -> tuple[float, float]:
+    """Golden-section search for a minimum of f on [a, b] to tol: (x, f(x)). (scipy.optimize
+    would do, but importing it costs 0.6 s of every CLI start.)"""
+    g = (np.sqrt(5.0) - 1.0) / 2.0
+    c, d = b - g * (b - a), a + g * (b - a)
+    fc, fd = f(c), f(d)
+    while b - a > tol:
+        if fc <= fd:
+            b, d, fd = d, c, fc
+            c = b - g * (b - a)
+            fc = f(c)
+        else:
+            a, c, fc = c, d, fd
+            d = a + g * (b - a)
+            fd = f(d)
+    return (c, fc) if fc <= fd else (d, fd)
 
 
 def _signs(robot: Robot, chain: _Chain, sigma) -> list[np.ndarray]:

@@ -76,13 +76,13 @@ class SegmentProblem:
         self._chain.add_cost(expr)
 
     def solve(self, start, goal, limits: Limits, working_mode=(1, 1, 1),
-              margins: Margins = Margins(), objective: str = "time",
+              margins: Margins | None = None, objective: str = "time",
               warm_start: bool = False) -> SegmentSolution:
         """Solve from `start` to `goal` (mode poses (3,), at rest). The goal's alpha is reached
         the short way round; give goal alpha +- 2 pi to go the other way. `warm_start`: start
         from this problem's previous solution (replanning a nearby request)."""
         req = PlanRequest(Waypoint(self.mode, start), Waypoint(self.mode, goal), limits,
-                          working_mode=working_mode, margins=margins.resolve(self.robot),
+                          working_mode=working_mode, margins=(margins or Margins(robot=self.robot)).resolve(self.robot),
                           objective=objective)
         margins = req.margins
         for name, wp in (("start", req.start), ("goal", req.goal)):

@@ -685,10 +685,11 @@ def verify_trajectory(robot: Robot, request: PlanRequest, traj, certify: bool = 
                          & (np.abs(a).max(axis=1) <= 1e-9 * lim.max_acceleration.min()))[0]
     k_from = 0
     for w, wp in enumerate(request.waypoints):
-        hit = [k for k in at_rest if k >= k_from and
-               _pose_error(ctx, Mode(int(traj.mode[k])),
-                           ctx.robot.from_full(int(traj.mode[k]), traj.pose[k], tol=np.inf), wp) <= 1e3]
-        if not hit:
+        rows = at_rest[(at_rest >= k_from) & (traj.mode[at_rest] == int(wp.mode))]
+        diff = np.abs(pose_difference(3, traj.pose[rows], ctx.robot.to_full(wp.mode, wp.pose)))
+        scale = np.array([tol.position] * 3 + [tol.angle])
+        hit = rows[(diff / scale).max(axis=1, initial=0.0) <= 1e3] if rows.size else rows
+        if not hit.size:
             _add(out, "waypoint", None, None, w, len(request.waypoints), f"waypoints[{w}] is never reached at rest")
             break
         k_from = hit[0]
