@@ -1,4 +1,5 @@
-"""The trajectory-optimisation NLP (CasADi SX + IPOPT) for a chain of segments.
+"""The trajectory-optimisation NLP (CasADi SX) for a chain of segments: IPOPT solves it as built,
+fatrop its stage-ordered form (planner.stages).
 
 Problem statement, once per (robot, route signature, knots): each segment s moves the robot
 in one mode from rest to rest on N_s intervals of piecewise-constant jerk with free duration
