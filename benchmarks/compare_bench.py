@@ -9,7 +9,7 @@ Install OMPL for its contender with `pip install -e ".[bench]"`; without it that
 left out (and the report says so).
 
 Contenders (benchmarks/compare/contenders.py): mmpr warm (problem cached) and cold (first
-call: `planner.planning._problem.cache_clear()` first), the same NLP with scipy SLSQP (exact
+call: `planner.pipeline._problem.cache_clear()` first), the same NLP with scipy SLSQP (exact
 CasADi derivatives, through `PlannerOptions(backend=...)`), the straight line in joint space
 timed by Ruckig, and OMPL RRTConnect in pose space + shortcut + Ruckig. A success passes
 mmpr's dense verification. Problems: benchmarks/problems/*.yaml (benchmarks/compare/generator.py),

@@ -22,7 +22,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
 from kinematics import Robot  # noqa: E402
 from planner import Limits, PlanRequest, SegmentProblem, Waypoint, plan  # noqa: E402
-from planner import planning  # noqa: E402
+from planner import PlannerOptions, pipeline  # noqa: E402
 
 ROBOT = Robot()
 LIMITS = Limits(1.0, 5.0, 50.0)
@@ -96,18 +96,19 @@ def plan_table(repeats: int) -> list[str]:
     rows = ["| plan | segments | cold (ms) | warm median (ms) | ratio cold/warm | IPOPT iterations | duration (s) |",
             "|---|---:|---:|---:|---:|---:|---:|"]
     for name, req in cases.items():
-        planning._problem.cache_clear()
+        pipeline._problem.cache_clear()
+        opts = PlannerOptions(shortcut=False, certify=False)  # the NLP path, timed on its own
         t0 = time.perf_counter()
-        p = plan(ROBOT, req)
+        p = plan(ROBOT, req, opts)
         cold = time.perf_counter() - t0
         times = []
         for _ in range(repeats):
             t = time.perf_counter()
-            p = plan(ROBOT, req)
+            p = plan(ROBOT, req, opts)
             times.append(time.perf_counter() - t)
         med = float(np.median(times))
         rows.append(f"| {name} | {len(p.segments)} | {cold * 1e3:.0f} | {med * 1e3:.0f} | {cold / med:.1f}x | "
-                    f"{p.stats['ipopt']['iter_count']} | {p.duration:.3f} |")
+                    f"{p.stats.solver.get('iter_count', '-')} | {p.duration:.3f} |")
     return rows
 
 

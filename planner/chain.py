@@ -28,7 +28,7 @@ class SegmentResult:
     v: np.ndarray
     a: np.ndarray
     j: np.ndarray
-    time_optimal: bool = False  # Ruckig's rest-to-rest motion (planner.shortcut), not the NLP's
+    time_optimal: bool = False  # Ruckig's rest-to-rest motion (ruckig_stage.rest_to_rest), not the NLP's
 
     @property
     def T(self) -> float:

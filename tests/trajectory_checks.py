@@ -1,7 +1,7 @@
 """Independent checks of a sampled motion, used by the planner tests.
 
 They use only the kinematics API and the samples: nothing from the optimiser or from
-planner.verify, so that a bug there cannot hide itself.
+planner.verification, so that a bug there cannot hide itself.
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """The contenders of the comparison, each a callable Problem -> Outcome.
 
-A success is a motion that passes mmpr's dense verification (`planner.verify.check_segment`:
+A success is a motion that passes mmpr's dense verification (`planner.verification.verify_segment`:
 DK followed continuously along the actuator trajectory, |F|, the sign-consistent det A / det B
 margins and the aspect, the working mode, the velocity / acceleration / jerk limits, the
 goal) with the request's own limits and margins. Planning time is the wall time from the
