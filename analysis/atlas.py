@@ -363,6 +363,8 @@ def run_atlas(spec: AtlasSpec, parts: Path, executor, progress: bool | None = No
         if d.error is not None:
             raise RuntimeError(f"atlas chunk {k} failed: {type(d.error).__name__}: {d.error} "
                                f"({len(done)} of {spec.n_chunks} chunks are saved in {parts})")
+        if [r["index"] for r in d.value] != chunk_indices(spec, k).tolist():
+            raise RuntimeError(f"atlas chunk {k}: the worker returned rows of other poses")
         store.write(k, d.value)
         done[k] = d.value
         if progress:

@@ -170,10 +170,14 @@ class Executor:
         try:
             for fut in as_completed(list(futures)):
                 i = futures[fut]
-                if fut.status == "finished":
-                    yield Done(i, fut.result())
+                # Not `fut.status`: a result held by a worker that has just died is "lost"
+                # until the scheduler recomputes it, and result() waits for that.
+                try:
+                    value = fut.result()
+                except Exception as exc:  # the task's own error, after its retries
+                    yield Done(i, None, exc)
                 else:
-                    yield Done(i, None, fut.exception())
+                    yield Done(i, value)
                 fut.release()
         finally:
             pending = [f for f in futures if f.status == "pending"]

@@ -57,20 +57,20 @@ def test_one_worker_gives_the_same_table(reference, tmp_path):
     assert_same(one, reference)
 
 
-def test_killed_worker_loses_no_chunk(reference, tmp_path):
+def test_killed_worker_loses_no_chunk(two, reference, tmp_path):
     killed: list[int] = []
-    with Executor(workers=2) as ex:
-        def kill_a_busy_worker(k, rows):
-            if killed:
-                return
-            busy = [w for w, keys in ex.client.processing().items() if keys]
-            assert busy, "no chunk in flight to lose"
-            pid = ex.worker_pids()[busy[0]]
-            os.kill(pid, signal.SIGKILL)
-            killed.append(pid)
 
-        after = run_atlas(SPEC, tmp_path / "parts", ex, progress=False, on_chunk=kill_a_busy_worker)
-        assert killed and killed[0] not in ex.worker_pids().values()
+    def kill_a_busy_worker(k, rows):
+        if killed:
+            return
+        busy = [w for w, keys in two.client.processing().items() if keys]
+        assert busy, "no chunk in flight to lose"
+        pid = two.worker_pids()[busy[0]]
+        os.kill(pid, signal.SIGKILL)
+        killed.append(pid)
+
+    after = run_atlas(SPEC, tmp_path / "parts", two, progress=False, on_chunk=kill_a_busy_worker)
+    assert killed and killed[0] not in two.worker_pids().values()  # its nanny restarted it
     assert after.planned == SPEC.n_chunks
     assert_same(after, reference)
 
