@@ -6,6 +6,10 @@ from __future__ import annotations
 import json
 import os
 import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -179,3 +183,34 @@ def test_unreachable_scheduler_is_named():
     with pytest.raises(OSError, match="--scheduler tcp://127.0.0.1:1: cannot connect"):
         with Executor(scheduler="tcp://127.0.0.1:1", connect_timeout=0.5):
             pass
+
+
+def test_cli_interrupted_exits_130_and_the_rerun_resumes(tmp_path):
+    root = Path(__file__).resolve().parents[1]
+    cmd = [sys.executable, "-m", "analysis.cli", "atlas", "--mode", "2", "--grid", "6x6", "--chunk", "2",
+           "--workers", "1", "-o", str(tmp_path), "--json"]
+    parts = tmp_path / "atlas_mode2_wm1_1_1.parts"
+    proc = subprocess.Popen(cmd, cwd=root, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)
+    try:
+        deadline = time.monotonic() + 60
+        while len(list(parts.glob("chunk-*.json"))) < 2 and proc.poll() is None \
+                and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert proc.poll() is None, proc.communicate()
+        os.killpg(proc.pid, signal.SIGINT)  # what a terminal's ^C does
+        _, err = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+    assert proc.returncode == 130, err
+    assert "Traceback" not in err and "run the same command again to resume" in err
+    saved = len(list(parts.glob("chunk-*.json")))
+    assert 2 <= saved < 18 and not (tmp_path / "atlas_mode2_wm1_1_1.csv").exists()
+    again = subprocess.run(cmd, cwd=root, capture_output=True, text=True, timeout=120)
+    assert again.returncode == 0, again.stderr
+    summary = json.loads(again.stdout.strip().splitlines()[-1])
+    assert summary["chunks_resumed"] == saved and summary["chunks_planned"] == 18 - saved
+    assert len((tmp_path / "atlas_mode2_wm1_1_1.csv").read_text().splitlines()) == 1 + 36
+    assert not parts.exists()
