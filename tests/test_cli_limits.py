@@ -50,8 +50,10 @@ def test_active_stroke_of_one_actuator_is_kept(tmp_path: Path):
     lo = float(dip + 0.2 * (ends - dip))
     text = MODE2_TO_4.replace("max_jerk: 50.0}", f"max_jerk: 50.0, stroke: [[-3, 3], [-3, 3], [{lo!r}, 3]]}}")
     tr = planned(tmp_path, "stroke", text)
+    assert free.rho[:, 2].min() < lo - 1e-3 * L  # active: the free motion would leave it
     assert tr.rho[:, 2].min() >= lo - KEPT
-    assert tr.rho[:, 2].min() <= lo + CLOSE, "the stroke is not active: the test shows nothing"
+    # (the planner keeps it by another switch height rather than by running along it: the
+    # switch height minimises the legs' jerk-limited bound among the heights that keep it)
     # actuator 2, whose stroke is far away, still dips below its end positions
     assert tr.rho[:, 1].min() < tr.rho[[0, -1], 1].min() - 1e-3 * L
 
