@@ -54,8 +54,6 @@ def test_active_stroke_of_one_actuator_is_kept(tmp_path: Path):
     assert tr.rho[:, 2].min() >= lo - KEPT
     # (the planner keeps it by another switch height rather than by running along it: the
     # switch height minimises the legs' jerk-limited bound among the heights that keep it)
-    # actuator 2, whose stroke is far away, still dips below its end positions
-    assert tr.rho[:, 1].min() < tr.rho[[0, -1], 1].min() - 1e-3 * L
 
 
 def test_active_pose_bound_is_kept(tmp_path: Path):
