@@ -172,9 +172,18 @@ class AtlasSpec:
 
     @property
     def stem(self) -> str:
-        """File name stem of the outputs: atlas_mode2_wm1_1_m1."""
+        """File name stem of the outputs: atlas_mode2_wm1_1_m1 from home at y = 0 with the home
+        policy; other starts, heights and policies are appended (_from1_0.1_0_0.2, _y0.3,
+        _manifold), so that atlases of one mode do not overwrite each other in a directory."""
         wm = "_".join(str(s) for s in self.working_mode).replace("-", "m")
-        return f"atlas_mode{int(self.mode)}_wm{wm}"
+        stem = f"atlas_mode{int(self.mode)}_wm{wm}"
+        if self.start_text() != "home":
+            stem += f"_from{int(self.start.mode)}_" + "_".join(f"{x:g}" for x in self.start.pose)
+        if self.y:
+            stem += f"_y{self.y:g}"
+        if self.policy != "home":
+            stem += f"_{self.policy}"
+        return stem
 
 
 def _min_margins(result) -> tuple[float, float]:
