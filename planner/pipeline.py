@@ -37,6 +37,10 @@ from .trajectory import Trajectory
 from .verification import (LIMIT_CHECKS, MARGIN_CHECKS, Context, Verification, Violation,
                            follow_dk, verify_motion, verify_segment)
 
+SAME_KNOTS = frozenset({"det_a_margin", "det_b_margin", "aspect", "velocity", "acceleration", "jerk"})
+"""Failures whose first refinement keeps the knots (wider margins or tighter limits suffice;
+leaving the workspace between knots, "working_mode", needs more knots)."""
+
 OBJECTIVE_WEIGHT = {"time": 1e-3, "smooth": 1.0}
 """Weight of the jerk term sum_k h_k |j_k / j_max|^2 / 3 (<= total time) against total time."""
 
@@ -597,7 +601,11 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
             inflate *= 1.5
         if checks & LIMIT_CHECKS:
             lf *= options.limit_refinement
-        knots *= 2
+        # The first refinement of a margin or limit failure keeps the knots (a wider margin or
+        # a tighter limit at the same knots is a quarter of the cost of twice the knots);
+        # after that, and for anything else, the knots double.
+        if attempt >= 1 or not checks <= SAME_KNOTS:
+            knots *= 2
     if fallback is not None:
         return fallback
     assert last is not None
