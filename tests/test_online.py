@@ -194,6 +194,22 @@ def test_stops_from_random_states_never_cross_a_margin(plans):
     assert "brake" in kinds  # Ruckig's brake passed somewhere
 
 
+def test_replan_and_stop_during_a_switch_dwell(plans):
+    old = plans[0]  # 2 -> 4 through the home pose, 0.5 s at rest there
+    t = 0.5 * (old.motion.starts[0] + old.segments[0].T + old.motion.starts[1])
+    here = state_at(old, t)
+    assert not here.moving and int(here.mode) == 2
+    halt = stop(old, t)
+    assert halt.stats.solver["stop"] == "brake" and halt.duration == 0.0
+    joined = splice(old, t, halt)
+    assert joined.verification.ok and joined.duration <= old.motion.starts[1]
+    new = splice(old, t, replan(old, t, Waypoint(4, [0.2, 0.1, 0.1])))
+    assert new.verification.ok and new.modes == [2, 2, 4]
+    tr = new.trajectory()
+    switch = int(np.argmax(tr.mode == 4))  # the mode changes on a row at rest, after the dwell
+    assert np.abs(tr.v[switch]).max() == 0.0 and tr.t[switch] - old.segments[0].T >= 0.5 - 1e-9
+
+
 def test_stop_falls_back_when_the_brake_leaves_the_workspace():
     # mid-way through this mode-2 move the per-actuator brake takes the legs out of reach
     old = plan(ROBOT, PlanRequest(Waypoint(2, [0.1, 0.0, 0.2]), Waypoint(2, [-0.1, 0.2, 0.3]), LIMITS))
