@@ -13,7 +13,7 @@ from kinematics import Mode, Robot
 from . import ruckig_stage
 from .chain import SegmentResult
 from .problem import ActuatorStart, PlanRequest
-from .verification import Context, follow_dk, verify_segment
+from .verification import Context, branch_poses, verify_segment
 
 
 def _linear_reference(robot: Robot, mode: Mode, x0: np.ndarray, rho0: np.ndarray, rho: np.ndarray) -> np.ndarray:
@@ -27,19 +27,9 @@ def _linear_reference(robot: Robot, mode: Mode, x0: np.ndarray, rho0: np.ndarray
 
 def _branch_reference(robot: Robot, mode: Mode, sigma, x0: np.ndarray, rho0: np.ndarray,
                       rho: np.ndarray) -> np.ndarray | None:
-    """Poses (m, 3) at actuator samples rho (m, 3) on the DK branch through x0: the first-order
-    guess if the branch following accepts it, else the DK followed sample by sample."""
-    guess = _linear_reference(robot, mode, x0, rho0, rho)
-    poses, problem, _ = follow_dk(robot, mode, rho, sigma, guess, x0)
-    if problem is None:
-        return poses
-    out = np.empty_like(guess)
-    out[0] = x0
-    for i in range(1, len(rho)):
-        out[i] = robot.dk_nearest(mode, rho[i], sigma, out[i - 1])
-        if not np.isfinite(out[i]).all():
-            return None
-    return out
+    """Poses (m, 3) at actuator samples rho (m, 3) on the DK branch through x0, the first-order
+    guess first (`verification.branch_poses`)."""
+    return branch_poses(robot, mode, rho, sigma, x0, _linear_reference(robot, mode, x0, rho0, rho))
 
 
 def state_to_rest_segment(robot: Robot, ctx: Context, start: ActuatorStart, goal: np.ndarray, sign_f: np.ndarray,

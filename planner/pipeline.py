@@ -35,7 +35,7 @@ from .route import Route, find_routes, label
 from .timing import lower_bound
 from .trajectory import Trajectory
 from .verification import (LIMIT_CHECKS, MARGIN_CHECKS, Context, Verification, Violation,
-                           follow_dk, verify_motion, verify_segment)
+                           branch_poses, verify_motion, verify_segment)
 
 SAME_KNOTS = frozenset({"det_a_margin", "det_b_margin", "aspect", "velocity", "acceleration", "jerk"})
 """Failures whose first refinement keeps the knots (wider margins or tighter limits suffice;
@@ -509,21 +509,10 @@ def _on_branch(seg: SegmentResult, found) -> SegmentResult:
 
 def _branch_path(robot: Robot, mode: Mode, rho: np.ndarray, sigma, x0: np.ndarray,
                  x1: np.ndarray) -> np.ndarray | None:
-    """Poses (m, 3) along actuator samples rho (m, 3) on the DK branch through x0 (a reference
-    for the verifier's vectorised follow): the straight pose line first, else step by step."""
-    ai = robot.model(mode).spec.angle_index
+    """Poses (m, 3) along actuator samples rho (m, 3) on the DK branch through x0, the straight
+    pose line to x1 as the first guess (`verification.branch_poses`)."""
     line = x0 + np.linspace(0.0, 1.0, len(rho))[:, None] * (x1 - x0)
-    poses, problem, _ = follow_dk(robot, mode, rho, sigma, line, x0)
-    if problem is None:
-        return poses
-    out = np.empty_like(line)
-    out[0] = x0
-    for k in range(1, len(rho)):
-        out[k] = robot.dk_nearest(mode, rho[k], sigma, out[k - 1])
-        if not np.isfinite(out[k]).all():
-            return None
-    del ai
-    return out
+    return branch_poses(robot, mode, rho, sigma, x0, line)
 
 
 def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips, options: PlannerOptions,
@@ -663,25 +652,25 @@ def _profile(robot: Robot, ctx: Context, objective: str, segments, signs, option
         found = verify_segment(ctx, seg, s, 0.0, x0, signs[s], False)
         if found[0]:
             return final, found[0]
-        if take:
-            short = _shortcut(robot, ctx, seg.mode, x0, seg.X[-1], s, signs[s], options.certify, reference=seg,
-                              state=st)
-            if short is not None and not short[1][0]:
-                final.append(short)
-                stats.shortcuts.append(s)
-                stats.jerk_caps.append(())
-                continue
+
+        def take_shortcut() -> bool:
+            short = _shortcut(robot, ctx, seg.mode, x0, seg.X[-1], s, signs[s], options.certify,
+                              reference=seg, state=st)
+            if short is None or short[1][0]:
+                return False
+            final.append(short)
+            stats.shortcuts.append(s)
+            stats.jerk_caps.append(())
+            return True
+
+        if take and take_shortcut():
+            continue
         try:
             ph = ruckig_stage.follow(seg, ctx.limits, s)
         except ProfileError as exc:
             # Knot intervals too short for Ruckig (a segment of almost no motion): its
             # rest-to-rest motion is the profile, if it passes.
-            short = _shortcut(robot, ctx, seg.mode, x0, seg.X[-1], s, signs[s], options.certify, reference=seg,
-                              state=st)
-            if short is not None and not short[1][0]:
-                final.append(short)
-                stats.shortcuts.append(s)
-                stats.jerk_caps.append(())
+            if take_shortcut():
                 continue
             return final, [Violation("continuity", s, None, 0.0, 0.0, str(exc))]
         stats.jerk_caps.append(ph.caps)

@@ -169,6 +169,19 @@ def _phases(mode: Mode, cols, bases: list[float], caps: tuple[int, ...] = ()) ->
     return SegmentPhases(mode, float(starts[-1]), t0, dur, jj, pp, vv, aa, caps)
 
 
+def _one_problem(mode: Mode, inp: InputParameter) -> SegmentPhases | None:
+    """One Ruckig problem end to end as a segment's phases; None if Ruckig finds no motion."""
+    traj = RuckigTrajectory(3)
+    try:
+        if Ruckig(3).calculate(inp, traj) != Result.Working:
+            return None
+    except (RuckigError, ValueError):
+        return None
+    cols = [[[] for _ in range(5)] for _ in range(3)]
+    _append_phases(cols, traj, traj.duration)
+    return _phases(mode, cols, [0.0, traj.duration])
+
+
 def rest_to_rest(mode: Mode, rho0: np.ndarray, rho1: np.ndarray, limits: Limits,
                  v0: np.ndarray | None = None, a0: np.ndarray | None = None) -> SegmentPhases | None:
     """Ruckig's synchronised time-optimal rest-to-rest motion from rho0 to rho1 (3,); None if
@@ -181,15 +194,7 @@ def rest_to_rest(mode: Mode, rho0: np.ndarray, rho1: np.ndarray, limits: Limits,
     if a0 is not None:
         inp.current_acceleration = np.asarray(a0, float).tolist()
     inp.target_position = np.asarray(rho1, float).tolist()
-    traj = RuckigTrajectory(3)
-    try:
-        if Ruckig(3).calculate(inp, traj) != Result.Working:
-            return None
-    except (RuckigError, ValueError):
-        return None
-    cols = [[[] for _ in range(5)] for _ in range(3)]
-    _append_phases(cols, traj, traj.duration)
-    return _phases(mode, cols, [0.0, traj.duration])
+    return _one_problem(mode, inp)
 
 
 def follow(seg: SegmentResult, limits: Limits, index: int = 0, otg: Ruckig | None = None) -> SegmentPhases:
@@ -266,12 +271,4 @@ def brake(mode: Mode, rho0: np.ndarray, v0: np.ndarray, a0: np.ndarray, limits: 
     inp.current_acceleration = np.asarray(a0, float).tolist()
     inp.target_velocity = [0.0] * 3
     inp.target_acceleration = [0.0] * 3
-    traj = RuckigTrajectory(3)
-    try:
-        if Ruckig(3).calculate(inp, traj) != Result.Working:
-            return None
-    except (RuckigError, ValueError):
-        return None
-    cols = [[[] for _ in range(5)] for _ in range(3)]
-    _append_phases(cols, traj, traj.duration)
-    return _phases(mode, cols, [0.0, traj.duration])
+    return _one_problem(mode, inp)

@@ -245,6 +245,24 @@ def follow_dk(robot: Robot, mode: Mode, rho: np.ndarray, sigma, reference: np.nd
     return chosen, None, None
 
 
+def branch_poses(robot: Robot, mode: Mode, rho: np.ndarray, sigma, start: np.ndarray,
+                 reference: np.ndarray) -> np.ndarray | None:
+    """Poses (m, 3) at actuator samples rho (m, 3) on the DK branch through `start`: the
+    vectorised `follow_dk` with `reference` (a guess of the path) if it accepts it, else the
+    solution nearest to the previous one, sample by sample (slow, for guesses that stray).
+    None when the working mode has no solution somewhere."""
+    poses, problem, _ = follow_dk(robot, mode, rho, sigma, reference, start)
+    if problem is None:
+        return poses
+    out = np.empty_like(np.asarray(reference, float))
+    out[0] = start
+    for k in range(1, len(rho)):
+        out[k] = robot.dk_nearest(mode, rho[k], sigma, out[k - 1])
+        if not np.isfinite(out[k]).all():
+            return None
+    return out
+
+
 # -- checks on samples ---------------------------------------------------------------------------------
 def _add(out: list, check: str, seg, t, value, bound, detail="") -> None:
     out.append(Violation(check, seg, None if t is None else float(t), float(value), float(bound), detail))
