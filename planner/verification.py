@@ -276,7 +276,7 @@ def check_kinematics(ctx: Context, mode: Mode, poses: np.ndarray, rho: np.ndarra
     robot, tol = ctx.robot, ctx.tol
     F = np.abs(robot.constraints(mode, poses, rho)).max(axis=1)
     verdict.max_residual = max(verdict.max_residual, float(F.max()))
-    if F.max() > tol.closure:
+    if not F.max() <= tol.closure:  # NaN fails
         k = int(np.argmax(F))
         _add(out, "closure", seg, t[k], F[k], tol.closure, "|F|")
     # det A is the product of its factors and det B of the B_ii (B is diagonal): both by
@@ -290,18 +290,18 @@ def check_kinematics(ctx: Context, mode: Mode, poses: np.ndarray, rho: np.ndarra
     verdict.min_det_a = min(verdict.min_det_a, float(ma.min()))
     verdict.min_det_b = min(verdict.min_det_b, float(mb.min()))
     ea, eb = ctx.eps_a[mode], ctx.eps_b[mode]
-    if fac.min() <= 0:
+    if not fac.min() > 0:
         k = int(np.argmin(fac.min(axis=1)))
         i = int(np.argmin(fac[k]))
         _add(out, "aspect", seg, t[k], fac[k, i], 0.0, f"det A factor {i + 1} (times its sign at the start)")
-    if ma.min() < ea * (1 - tol.limit_rtol):
+    if not ma.min() >= ea * (1 - tol.limit_rtol):
         k = int(np.argmin(ma))
         _add(out, "det_a_margin", seg, t[k], ma[k], ea, "s_A det A")
-    if fb.min() <= 0:
+    if not fb.min() > 0:
         k = int(np.argmin(fb.min(axis=1)))
         i = int(np.argmin(fb[k]))
         _add(out, "working_mode", seg, t[k], fb[k, i], 0.0, f"sigma_{i + 1} B_{i + 1}{i + 1}")
-    if mb.min() < eb * (1 - tol.limit_rtol):
+    if not mb.min() >= eb * (1 - tol.limit_rtol):
         k = int(np.argmin(mb))
         _add(out, "det_b_margin", seg, t[k], mb[k], eb, "|det B|")
     check_pose_bounds(ctx, mode, poses, t, seg, out)
@@ -329,7 +329,7 @@ def check_pose_bounds(ctx: Context, mode: Mode, poses: np.ndarray, t: np.ndarray
         else:
             excess = np.maximum(lo - col, col - hi)
             tol = ctx.tol.angle if c == "alpha" else ctx.tol.position
-        if excess.max() > tol:
+        if not excess.max() <= tol:
             k = int(np.argmax(excess))
             _add(out, "pose_bound", seg, t[k], col[k], lo if col[k] < lo else hi, f"{c} in [{lo}, {hi}]")
 
