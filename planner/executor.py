@@ -1,6 +1,6 @@
 """Run many independent tasks on Dask: a local cluster (one process per core) or a real one.
 
-`Executor` is what `mmpr-plan --jobs N` and `mmpr-analyze atlas` share. Tasks are plain
+`Executor` runs `mmpr-analyze atlas`. Tasks are plain
 picklable calls `fn(item)`; each returns through `imap_unordered` as it finishes, tagged with
 its item's index, so callers sort or place results themselves (results never depend on which
 worker ran them). Robustness is Dask's: a task whose worker dies (killed, out of memory) is
@@ -19,15 +19,13 @@ import importlib
 import logging
 import os
 import time
-from concurrent.futures import Executor as _FuturesExecutor
-from concurrent.futures import Future
 from dataclasses import dataclass
 from typing import Any, Callable, Iterator, Sequence
 
 from distributed import WorkerPlugin
 
 STOP_GRACE = 10.0
-"""Seconds a stopped worker's tasks get to unwind (remove their temporaries) before it exits."""
+"""Seconds `Executor.stop` waits for the worker processes to end."""
 EXIT_STOPPED = 130
 
 PRELOAD = ("planner", "kinematics")
@@ -127,8 +125,11 @@ class Executor:
             if block:
                 signal.signal(signal.SIGINT, old)
 
-    def __exit__(self, *exc) -> None:
-        self.close()
+    def __exit__(self, kind, value, tb) -> None:
+        if kind is KeyboardInterrupt:  # ^C: interrupt the running tasks, do not wait for them
+            self.stop()
+        else:
+            self.close()
 
     def close(self) -> None:
         """Cancel what is left and shut the client (and the local cluster) down."""
@@ -185,10 +186,10 @@ class Executor:
                 self.client.cancel(pending)
 
     def stop(self, timeout: float = STOP_GRACE) -> None:
-        """Stop now (^C): cancel what has not started, raise KeyboardInterrupt in every running
-        task (so it unwinds, e.g. removes its temporary files), let each worker process exit
-        once its tasks are gone, wait for them (at most `timeout` s), then close. The workers
-        of a cluster at --scheduler are not ours to stop: there only the tasks are cancelled."""
+        """Stop now (^C): cancel every task, end the local cluster's worker processes at once
+        (running tasks are not waited for: their results would be thrown away), wait until
+        they are gone (at most `timeout` s), then close. The workers of a cluster at
+        --scheduler are not ours to end: there the tasks are only cancelled."""
         import psutil
 
         client = self.client
@@ -198,60 +199,18 @@ class Executor:
             client.cancel(list(client.futures.values()), force=True)
             if self.cluster is None:
                 return
-            pids = list(self.worker_pids().values())
-            client.run(_interrupt_tasks, timeout, wait=False)
             procs = []
-            for pid in pids:
+            for pid in self.worker_pids().values():
                 try:
                     procs.append(psutil.Process(pid))
                 except psutil.Error:
                     pass
+            client.run(_exit_now, wait=False)
             psutil.wait_procs(procs, timeout=timeout)
         finally:
             self.close()
 
-
-def _interrupt_tasks(grace: float) -> None:
-    """On a worker (`Client.run`, in its event loop): KeyboardInterrupt into every running
-    task's thread, then exit the process when none runs any more (at most `grace` s)."""
-    import ctypes
-    import threading
-
-    from distributed import get_worker
-
-    worker = get_worker()
-    with worker.active_threads_lock:
-        threads = list(worker.active_threads)
-    for tid in threads:
-        ctypes.pythonapi.PyThreadState_SetAsyncExc(ctypes.c_ulong(tid), ctypes.py_object(KeyboardInterrupt))
-
-    def exit_when_idle() -> None:
-        deadline = time.monotonic() + grace
-        while worker.active_threads and time.monotonic() < deadline:
-            time.sleep(0.01)
-        os._exit(EXIT_STOPPED)
-
-    threading.Thread(target=exit_when_idle, daemon=True).start()
-
-
-class DaskPool(_FuturesExecutor):
-    """`concurrent.futures.Executor` over a local Dask cluster of `workers` processes (what
-    `mmpr-plan --jobs` uses): submit returns a concurrent Future; shutdown(cancel_futures=True)
-    stops running tasks at once (`Executor.stop`), shutdown() waits for them."""
-
-    def __init__(self, workers: int, scheduler: str | None = None):
-        self._executor = Executor(workers=None if scheduler else workers, scheduler=scheduler,
-                                  retries=0)
-        self._executor.__enter__()
-        self._futures = self._executor.client.get_executor(pure=False)
-
-    def submit(self, fn, /, *args, **kwargs) -> Future:
-        return self._futures.submit(fn, *args, **kwargs)
-
-    def shutdown(self, wait: bool = True, *, cancel_futures: bool = False) -> None:
-        if cancel_futures:
-            self._executor.stop()
-        elif wait:
-            self._executor.close()
-        else:  # nothing waits, nothing is cancelled: close once the work is done
-            self._futures.shutdown(wait=False)
+async def _exit_now(dask_worker=None) -> None:
+    """On a worker (`Client.run`; a coroutine, so that the client need not wait): end the
+    process at once, running tasks and all."""
+    os._exit(EXIT_STOPPED)

@@ -214,3 +214,26 @@ def test_cli_interrupted_exits_130_and_the_rerun_resumes(tmp_path):
     assert summary["chunks_resumed"] == saved and summary["chunks_planned"] == 18 - saved
     assert len((tmp_path / "atlas_mode2_wm1_1_1.csv").read_text().splitlines()) == 1 + 36
     assert not parts.exists()
+
+
+def test_stop_ends_the_workers_without_waiting_for_their_tasks(tmp_path):
+    def sleeper(path: str) -> str:  # marks its start, then takes a minute
+        Path(path).touch()
+        time.sleep(60)
+        return "finished"
+
+    import psutil
+
+    paths = [str(tmp_path / f"task{i}.started") for i in range(2)]
+    with Executor(workers=2) as ex:
+        futures = [ex.client.submit(sleeper, p, pure=False) for p in paths]
+        deadline = time.monotonic() + 30
+        while not all(Path(p).exists() for p in paths) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert all(f.status == "pending" for f in futures)  # both running
+        procs = [psutil.Process(pid) for pid in ex.worker_pids().values()]
+        t0 = time.monotonic()
+        ex.stop()
+        took = time.monotonic() - t0
+    assert took < 10.0  # not the tasks' 60 s
+    assert not any(p.is_running() and p.status() != psutil.STATUS_ZOMBIE for p in procs)
