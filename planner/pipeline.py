@@ -31,7 +31,7 @@ from .errors import (NoRouteError, PlanningError, ProfileError, SingularPoseErro
 from .motion import Motion, Node, aligned_starts, sample_grid
 from .nlp import ChainProblem, Signature, build
 from .problem import ActuatorStart, PlanRequest, Waypoint, start_state
-from .route import Route, find_routes, label
+from .route import Route, find_routes, ik_point, label
 from .timing import lower_bound
 from .trajectory import Trajectory
 from .verification import (LIMIT_CHECKS, MARGIN_CHECKS, Context, Verification, Violation,
@@ -397,9 +397,9 @@ def _switch_heights(robot: Robot, req: PlanRequest, chain: _Chain, sigma) -> Non
         if n.kind != "switch" or n.zero != HOME_COORDS:
             continue
         prev_m, next_m = chain.modes[k - 1], chain.modes[k]
-        r_prev = robot.ik(prev_m, chain.pose(robot, k - 1, prev_m), sigma)
-        r_next = robot.ik(next_m, chain.pose(robot, k + 1, next_m), sigma)
-        r_home = robot.ik(prev_m, robot.home_pose(prev_m, 0.0), sigma)  # rho(y) = r_home + y
+        r_prev = ik_point(robot, prev_m, chain.pose(robot, k - 1, prev_m), sigma)
+        r_next = ik_point(robot, next_m, chain.pose(robot, k + 1, next_m), sigma)
+        r_home = ik_point(robot, prev_m, robot.home_pose(prev_m, 0.0), sigma)  # rho(y) = r_home + y
         if not (np.isfinite(r_prev).all() and np.isfinite(r_next).all() and np.isfinite(r_home).all()):
             continue
 
@@ -451,7 +451,7 @@ def _signs(robot: Robot, chain: _Chain, sigma) -> list[np.ndarray]:
     out = []
     for s, m in enumerate(chain.modes):
         p = chain.pose(robot, s, m)
-        out.append(np.sign(robot.det_a_factors(m, p, robot.ik(m, p, sigma))))
+        out.append(np.sign(robot.det_a_factors(m, p, ik_point(robot, m, p, sigma))))
     return out
 
 
@@ -462,7 +462,7 @@ def _shortcut(robot: Robot, ctx: Context, mode: Mode, x0: np.ndarray, x1: np.nda
     (violations, verdict, dense reference), or None when Ruckig finds no motion. `state`:
     (rho, v, a) (3,) each of a moving start at x0 (Ruckig's state-to-state motion to rest)."""
     sigma = ctx.sigma
-    r0, r1 = robot.ik(mode, x0, sigma), robot.ik(mode, x1, sigma)
+    r0, r1 = ik_point(robot, mode, x0, sigma), ik_point(robot, mode, x1, sigma)
     if state is not None:
         r0 = state[0]
     if not (np.isfinite(r0).all() and np.isfinite(r1).all()):

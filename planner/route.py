@@ -47,8 +47,20 @@ class Route:
     switches: tuple[SwitchCandidate, ...]
 
 
+@lru_cache(maxsize=8192)
+def _ik_point(robot: Robot, mode: Mode, pose: tuple[float, ...], sigma: tuple[int, ...]) -> np.ndarray:
+    return robot.ik(mode, np.array(pose), sigma)
+
+
+def ik_point(robot: Robot, mode: Mode, pose, sigma) -> np.ndarray:
+    """rho (3,) of one pose (3,), cached: a plan asks for the IK of the same stops and switch
+    poses many times (routes, labels, bounds, signs, the shortcut)."""
+    return _ik_point(robot, Mode(int(mode)), tuple(float(x) for x in np.asarray(pose, float)),
+                     tuple(int(x) for x in np.asarray(sigma))).copy()
+
+
 def label(robot: Robot, mode: Mode, pose: np.ndarray, sigma) -> tuple[int, ...]:
-    rho = robot.ik(mode, pose, sigma)
+    rho = ik_point(robot, mode, pose, sigma)
     return tuple(int(s) for s in robot.aspect_signs(mode, pose, rho))
 
 
@@ -132,12 +144,12 @@ def _pick(options: list[SwitchCandidate], middle: np.ndarray) -> SwitchCandidate
 def _estimate(robot: Robot, route: Route, start, goal, sigma, limits: Limits, dwell: float) -> float:
     """Sum of the jerk-limited bounds between consecutive nodes, plus the dwells (s)."""
     y = 0.5 * (robot.to_full(*start)[1] + robot.to_full(*goal)[1])
-    rhos = [robot.ik(start[0], start[1], sigma)]
+    rhos = [ik_point(robot, start[0], start[1], sigma)]
     for sw in route.switches:
         full = sw.full.copy()
         full[1] = y
-        rhos.append(robot.ik(sw.a, robot.from_full(sw.a, full), sigma))
-    rhos.append(robot.ik(goal[0], goal[1], sigma))
+        rhos.append(ik_point(robot, sw.a, robot.from_full(sw.a, full), sigma))
+    rhos.append(ik_point(robot, goal[0], goal[1], sigma))
     return sum(lower_bound(a, b, limits) for a, b in zip(rhos[:-1], rhos[1:])) + dwell * len(route.switches)
 
 
