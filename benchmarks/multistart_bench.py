@@ -45,6 +45,9 @@ class Perturbed:
             amp = self.rng.uniform(-1, 1, 3) * np.array([0.05 * self.l, 0.05 * self.l, 0.3])
             X += np.sin(np.pi * s) * amp
             x0[xs[key + "X"]] = X.ravel()
+        for name, sl in xs.items():  # the switch poses' free coordinates (y at home)
+            if name.startswith("switch"):
+                x0[sl] += self.rng.uniform(-0.15, 0.15, sl.stop - sl.start) * self.l
         return fatrop_backend(problem, NumericNLP(np.clip(x0, nlp.lbx, nlp.ubx), nlp.lbx, nlp.ubx, nlp.p,
                                                   nlp.lbg, nlp.ubg))
 
@@ -54,19 +57,26 @@ def main() -> None:
     ap.add_argument("--starts", type=int, default=10)
     ap.add_argument("--limit", type=int, default=0)
     args = ap.parse_args()
-    files = sorted((ROOT / "problems_hard").glob("*.yaml")) + sorted((ROOT / "problems").glob("cross-*.yaml"))
+    files = sorted((ROOT / "problems_hard").glob("*.yaml")) + sorted((ROOT / "problems").glob("x*.yaml"))
     files = files[: args.limit] if args.limit else files
     rows = []
     for f in files:
         robot, req = Scenario.from_yaml(f).to_request()
         base = plan(robot, req, PlannerOptions(certify=False))
-        if base.status.value == "shortcut" and not f.name.startswith("cross"):
+        if f.name.startswith("x"):  # against the NLP's own default start
+            nlp = plan(robot, req, PlannerOptions(certify=False, shortcut=False))
+            print(f"{f.name}: shortcut plan {base.duration:.4f} s, NLP from its default start "
+                  f"{nlp.duration:.4f} s", flush=True)
+            base = nlp
+        if base.status.value == "shortcut" and not f.name.startswith("x"):
             continue
         rng = np.random.default_rng(abs(hash(f.name)) % 2**32)
         durations, failed = [base.duration], 0
         for _ in range(args.starts):
             try:
-                p = plan(robot, req, PlannerOptions(certify=False, shortcut=base.status.value == "shortcut",
+                # cross-mode problems the shortcut solves are timed through the NLP here: the
+                # question is whether the NLP's switch height can sit in a worse basin
+                p = plan(robot, req, PlannerOptions(certify=False, shortcut=False,
                                                     backend=Perturbed(rng, robot.geometry.l)))
                 durations.append(p.duration)
             except PlanningError:
