@@ -160,7 +160,8 @@ class FatropBackend:
 
 def _first_line(exc: Exception) -> str:
     """The line of a CasADi error that says what went wrong (not where, nor the help text)."""
-    lines = [ln.strip() for ln in str(exc).splitlines() if ln.strip()]
+    text = str(exc)  # for the report only: nothing branches on it
+    lines = [ln.strip() for ln in text.splitlines() if ln.strip()]
     said = [ln for ln in lines if "fatrop" in ln.lower()]
     plain = [ln for ln in said if not ln.startswith(".")]  # not a source location
     return (plain or said or lines or ["?"])[0][:300]
