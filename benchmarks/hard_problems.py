@@ -51,10 +51,9 @@ def candidate(rng: np.random.Generator, k: int):
         return None
     if kind == "stroke":  # one actuator's travel capped just beyond the ends
         i = int(np.argmax(np.abs(rho[1] - rho[0])))
-        lo_s, hi_s = [[-3.0, 3.0] for _ in range(3)], None
-        lo_s[i] = [float(rho[:, i].min() - 0.01), float(rho[:, i].max() + 0.01)]
-        data["limits"]["stroke"] = lo_s
-        del hi_s
+        stroke = [[-3.0, 3.0] for _ in range(3)]
+        stroke[i] = [float(rho[:, i].min() - 0.01), float(rho[:, i].max() + 0.01)]
+        data["limits"]["stroke"] = stroke
     if kind == "pose_bounds":  # a box just around the two stops in x / alpha
         full = robot.to_full(mode, np.stack([a, b]))
         c = "alpha" if mode != 1 else "x"

@@ -35,7 +35,7 @@ from .route import Route, find_routes, ik_point, label
 from .timing import lower_bound
 from .trajectory import Trajectory
 from .verification import (LIMIT_CHECKS, MARGIN_CHECKS, Context, Verification, Violation,
-                           branch_poses, verify_motion, verify_segment)
+                           branch_poses, pose_bound_excess, verify_motion, verify_segment)
 
 SAME_KNOTS = frozenset({"det_a_margin", "det_b_margin", "aspect", "velocity", "acceleration", "jerk"})
 """Failures whose first refinement keeps the knots (wider margins or tighter limits suffice;
@@ -182,21 +182,15 @@ def check_stop(robot: Robot, req: PlanRequest, which: str, wp: Waypoint) -> np.n
         raise SingularPoseError(
             f"{which}: |det B| = {float(db):.4g} is below the mode-{int(wp.mode)} margin {eb:.4g} "
             f"(too close to a serial singularity)", value=float(db), margin=eb, check="det_b_margin")
-    full = robot.to_full(wp.mode, wp.pose)
-    ctx = Context.of(robot, req)
-    bad: list[Violation] = []
-    from .verification import check_pose_bounds  # noqa: PLC0415
-    check_pose_bounds(ctx, wp.mode, wp.pose[None], np.zeros(1), None, bad)
-    if bad:
-        c = bad[0].detail
-        raise UnreachablePoseError(f"{which}: {c.split(' in ')[0]} = {bad[0].value:.6g} is outside the "
-                                   f"pose bounds {c.split(' in ')[1]}", check="pose_bound")
+    for c, col, excess, tol in pose_bound_excess(Context.of(robot, req), wp.mode, wp.pose[None]):
+        if not excess[0] <= tol:
+            raise UnreachablePoseError(f"{which}: {c} = {col[0]:.6g} is outside the pose bounds "
+                                       f"{list(req.pose_bounds[c])}", check="pose_bound")
     if req.limits.stroke is not None:
         lo, hi = req.limits.stroke_bounds()
         if np.any(rho < lo) or np.any(rho > hi):
             raise UnreachablePoseError(f"{which}: rho = {np.round(rho, 6).tolist()} is outside the "
                                        f"stroke {lo.tolist()} .. {hi.tolist()}", check="stroke")
-    del full
     return rho
 
 

@@ -316,21 +316,25 @@ def periodic_excess(alpha: np.ndarray, lo: float, hi: float) -> np.ndarray:
     return np.minimum(rel - (hi - lo), 2 * np.pi - rel)
 
 
-def check_pose_bounds(ctx: Context, mode: Mode, poses: np.ndarray, t: np.ndarray, seg,
-                      out: list[Violation]) -> None:
-    if not ctx.pose_bounds:
-        return
+def pose_bound_excess(ctx: Context, mode: Mode, poses: np.ndarray):
+    """Per bounded full-pose coordinate c: (c, its values (m,), how far each is outside its
+    bounds (<= 0 inside; alpha read modulo 2 pi), the tolerance)."""
     full = ctx.robot.to_full(mode, poses)
-    for c, (lo, hi) in ctx.pose_bounds.items():
+    for c, (lo, hi) in (ctx.pose_bounds or {}).items():
         col = full[:, FULL_COORDS.index(c)]
         if c == "alpha" and hi - lo < 2 * np.pi:
             excess = periodic_excess(col, lo, hi)
-            tol = ctx.tol.angle
         else:
             excess = np.maximum(lo - col, col - hi)
-            tol = ctx.tol.angle if c == "alpha" else ctx.tol.position
+        yield c, col, excess, ctx.tol.angle if c == "alpha" else ctx.tol.position
+
+
+def check_pose_bounds(ctx: Context, mode: Mode, poses: np.ndarray, t: np.ndarray, seg,
+                      out: list[Violation]) -> None:
+    for c, col, excess, tol in pose_bound_excess(ctx, mode, poses):
         if not excess.max() <= tol:
             k = int(np.argmax(excess))
+            lo, hi = ctx.pose_bounds[c]
             _add(out, "pose_bound", seg, t[k], col[k], lo if col[k] < lo else hi, f"{c} in [{lo}, {hi}]")
 
 
