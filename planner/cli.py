@@ -72,6 +72,7 @@ class Outcome:
     status: int
     summary: str
     details: list[str] = field(default_factory=list)
+    files: list = field(default_factory=list)  # (path, bytes) still to write (remote jobs)
 
 
 def _planning_message(exc: PlanningError) -> str:
@@ -82,8 +83,10 @@ def _planning_message(exc: PlanningError) -> str:
     return f"{type(exc).__name__}: {text}"
 
 
-def run_job(job: Job) -> Outcome:
-    """Plan one scenario and write its outputs atomically. Never raises (except on ^C)."""
+def run_job(job: Job, write: bool = True) -> Outcome:
+    """Plan one scenario and write its outputs atomically (`write=False`: return them in
+    `Outcome.files` instead, for a remote worker whose disk is not ours). Never raises
+    (except on ^C)."""
     from planner.writers import atomic_write_many, csv_bytes, plot_png_bytes, trajectory_yaml_bytes
 
     scenario = job.scenario
@@ -115,15 +118,16 @@ def run_job(job: Job) -> Outcome:
         if job.trajectory_yaml is not None:
             files.append((job.trajectory_yaml, trajectory_yaml_bytes(traj)))
         if job.plot is not None:
-            files.append((job.plot, plot_png_bytes(traj, request.limits, request.margins,
+            files.append((job.plot, plot_png_bytes(traj, request.limits, result.request.margins,
                                                    title=scenario.display_name, unit=scenario.robot.unit)))
         if job.view is not None:
             from viewer.html import playback_html_bytes
             from viewer.scene import Scene
             files.append((job.view, playback_html_bytes(Scene.from_trajectory(traj, robot),
-                                                         request.margins, scenario.display_name)))
+                                                         result.request.margins, scenario.display_name)))
         _check_interrupted()
-        atomic_write_many(files)
+        if write:
+            atomic_write_many(files)
     except PlanningError as exc:
         return Outcome(job.label, EXIT_NO_MOTION, f"no motion: {_planning_message(exc)}")
     except ScenarioError as exc:  # to_request re-validates; cannot normally happen here
@@ -160,7 +164,35 @@ def run_job(job: Job) -> Outcome:
                    if cert is not None and cert.certified else ""))
         details.extend(f"wrote {p}" for p in (job.csv, job.trajectory_yaml, job.plot, job.report,
                                               job.view) if p)
-    return Outcome(job.label, EXIT_OK, summary, details)
+    return Outcome(job.label, EXIT_OK, summary, details, [] if write else files)
+
+
+def _remote_job(job: Job) -> Outcome:
+    """`run_job` on a Dask worker: the outputs come back as bytes (planner.executor)."""
+    return run_job(job, write=False)
+
+
+def _run_on_cluster(address: str, jobs: list[Job], reporter) -> list[int]:
+    """Every job on the Dask cluster at `address` (planner.executor: a killed worker's job is
+    rescheduled); each job's files are written here as it finishes. ^C cancels the jobs."""
+    from planner.executor import Executor
+    from planner.writers import atomic_write_many
+
+    statuses = []
+    try:
+        with Executor(scheduler=address) as ex:
+            for done in ex.imap_unordered(_remote_job, jobs, key_prefix="mmpr-plan"):
+                outcome = done.value if done.error is None else Outcome(
+                    jobs[done.index].label, EXIT_INTERNAL,
+                    f"internal error: worker failed: {type(done.error).__name__}: {done.error}")
+                if outcome.files:
+                    atomic_write_many(outcome.files)
+                statuses.append(outcome.status)
+                reporter.report(outcome)
+    except OSError as exc:  # the scheduler cannot be reached
+        reporter.error(str(exc))
+        statuses.append(EXIT_INVALID)
+    return statuses
 
 
 def _mode_sequence(mode) -> list[int]:
@@ -285,6 +317,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--stop-at", type=_stop_time, metavar="T",
                    help="write the motion up to T s followed by the fastest verified stop from "
                         "its state at T (T at or after the end: the whole motion)")
+    p.add_argument("--scheduler", metavar="ADDRESS",
+                   help="plan on the Dask cluster at ADDRESS (tcp://host:8786; its workers need mmpr "
+                        "installed); the outputs come back and are written here")
     p.add_argument("-j", "--jobs", type=_jobs, default=1, metavar="N",
                    help="plan up to N scenarios in parallel processes (default 1)")
     p.add_argument("--version", action="version", version=f"{PROG} {_version()}")
@@ -605,7 +640,9 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     # 3. Plan: in this process, or in a pool of worker processes.
     reporter.start()
     try:
-        if args.jobs > 1 and len(jobs) > 1:
+        if args.scheduler is not None:
+            statuses += _run_on_cluster(args.scheduler, jobs, reporter)
+        elif args.jobs > 1 and len(jobs) > 1:
             with _deferred_interrupts():
                 pool = _pool(min(args.jobs, len(jobs)))
             with pool:
