@@ -247,7 +247,9 @@ class Mmpr:
     def _once(self, pb: Problem) -> Outcome:
         t0 = time.perf_counter()
         try:
-            p = plan(pb.robot, pb.request)
+            # verified like every contender (dense check); the certificate is timed in
+            # pipeline_bench.py
+            p = plan(pb.robot, pb.request, PlannerOptions(certify=False))
         except PlanningError as exc:
             return Outcome(False, time.perf_counter() - t0, error=f"{type(exc).__name__}: {exc}")
         p.trajectory()  # request -> verified actuator profile, as for the contenders
