@@ -11,7 +11,7 @@ import io
 
 import numpy as np
 
-from .plotting import AXIS_LABEL, FACTOR_STYLES, plt
+from .plotting import AXIS_LABEL, plt, singularity_curves
 from .workspace import PLANE
 
 HATCH = {"outside": ("#f2f2f2", ""), "margin": ("#ffe0b3", "xxx"),
@@ -53,16 +53,7 @@ def atlas_png_bytes(atlas, amap=None, dpi: int = 110) -> bytes:
         handles.append(Patch(facecolor=face, edgecolor="0.3", hatch=hatch,
                              label=f"{CAUSES[c]}: {counts[c]}"))
     if amap is not None:
-        A, B = np.meshgrid(amap.u, amap.v, indexing="ij")
-        for k in range(amap.factors.shape[-1]):
-            f = amap.factors[..., k]
-            if np.nanmin(f) < 0 < np.nanmax(f):
-                ax.contour(A, B, f, levels=[0.0], colors="k", linewidths=1.1,
-                           linestyles=FACTOR_STYLES[k % 3])
-                handles.append(Line2D([], [], color="k", ls=FACTOR_STYLES[k % 3],
-                                      label=f"parallel sing. (det A factor {k + 1} = 0)"))
-        ax.contour(A, B, amap.reachable.astype(float), levels=[0.5], colors="0.35", linewidths=1.0)
-        handles.append(Line2D([], [], color="0.35", label="serial sing. (workspace boundary)"))
+        handles += singularity_curves(ax, amap, width=1.1, boundary="0.35", drawn_only=True)
     if spec.start.mode == spec.mode:
         iu, iv = PLANE[spec.mode][1]
         ax.plot([spec.start.pose[iu]], [spec.start.pose[iv]], "k*", ms=13, mfc="yellow")

@@ -34,6 +34,28 @@ def _extent(u: np.ndarray, v: np.ndarray) -> list[float]:
     return [u[0] - du / 2, u[-1] + du / 2, v[0] - dv / 2, v[-1] + dv / 2]
 
 
+def singularity_curves(ax, amap, width: float = 1.2, boundary: str = "0.4",
+                       drawn_only: bool = False, boundary_width: float = 1.0) -> list:
+    """Draw the zero curves of every det A factor and the workspace boundary (serial
+    singularity) of an aspect map on `ax`; returns their legend handles (`drawn_only`: only
+    for the factors whose zero curve crosses the map)."""
+    U, V = np.meshgrid(amap.u, amap.v, indexing="ij")
+    handles = []
+    for k in range(amap.factors.shape[-1]):
+        f = amap.factors[..., k]
+        crosses = np.nanmin(f) < 0 < np.nanmax(f)
+        if crosses:
+            ax.contour(U, V, f, levels=[0.0], colors="k", linewidths=width,
+                       linestyles=FACTOR_STYLES[k % 3])
+        if crosses or not drawn_only:
+            handles.append(Line2D([], [], color="k", ls=FACTOR_STYLES[k % 3],
+                                  label=f"parallel sing. (det A factor {k + 1} = 0)"))
+    ax.contour(U, V, amap.reachable.astype(float), levels=[0.5], colors=boundary,
+               linewidths=boundary_width, linestyles="-")
+    handles.append(Line2D([], [], color=boundary, label="serial sing. (workspace boundary)"))
+    return handles
+
+
 def save_aspect_map(amap, path: str | Path, title: str | None = None,
                     mark: list[tuple[float, float, str]] | None = None,
                     lines: list[tuple[str, float, str]] | None = None,
@@ -49,18 +71,7 @@ def save_aspect_map(amap, path: str | Path, title: str | None = None,
     n = amap.n_aspects
     ax.imshow(amap.labels.T, origin="lower", extent=_extent(amap.u, amap.v), aspect="auto",
               cmap=_cmap(n), vmin=0, vmax=max(n, 1), interpolation="nearest")
-    U, V = np.meshgrid(amap.u, amap.v, indexing="ij")
-    handles = []
-    for k in range(amap.factors.shape[-1]):
-        f = amap.factors[..., k]
-        if np.nanmin(f) < 0 < np.nanmax(f):
-            ax.contour(U, V, f, levels=[0.0], colors="k", linewidths=1.2,
-                       linestyles=FACTOR_STYLES[k % 3])
-        handles.append(Line2D([], [], color="k", ls=FACTOR_STYLES[k % 3],
-                              label=f"parallel sing. (det A factor {k + 1} = 0)"))
-    ax.contour(U, V, amap.reachable.astype(float), levels=[0.5], colors="0.4", linewidths=1.0,
-               linestyles="-")
-    handles.append(Line2D([], [], color="0.4", label="serial sing. (workspace boundary)"))
+    handles = singularity_curves(ax, amap)
     for lab in range(1, n + 1):
         s = "".join("+" if x > 0 else "-" for x in amap.aspect_signs[lab - 1])
         handles.append(Patch(color=PALETTE[(lab - 1) % len(PALETTE)],
