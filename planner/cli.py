@@ -1,15 +1,17 @@
 """`mmpr-plan`: YAML scenarios in, verified CSV trajectories out.
 
-    mmpr-plan SCENARIO.yaml [more.yaml ...] [-o OUT] [--plot PNG] [--trajectory-yaml FILE]
-              [--jobs N] [-q | -v]
+    mmpr-plan SCENARIO.yaml [more.yaml ...] [-o OUT|-] [--plot PNG] [--trajectory-yaml FILE]
+              [--allow-uncertified] [--jobs N] [-q | -v]
 
 Exit status: 0 every scenario planned and verified; 2 invalid input (usage, unreadable file,
 YAML syntax, schema, value out of its domain), reported before any planning; 3 a valid
-scenario with no motion (a `PlanningError`); 1 an internal error; 130 interrupted (^C or
+scenario with no motion (a `PlanningError`, or a plan whose certificate could not be proved,
+unless --allow-uncertified); 1 an internal error; 130 interrupted (^C or
 SIGTERM; with --jobs the workers are stopped too, and no partial or temporary file is left).
 With several scenarios the worst status wins (1 > 2 > 3 > 0: a crash is worse than bad input,
-which is worse than a scenario without a motion). Status lines and errors go to stderr, never data; nothing partial
-is ever written (see `planner.writers`).
+which is worse than a scenario without a motion). Status lines and errors go to stderr, never data
+(`-o -` puts the one scenario's CSV, and only it, on stdout); nothing partial is ever written
+(see `planner.writers`).
 """
 
 from __future__ import annotations
@@ -51,28 +53,32 @@ def worst(statuses: Sequence[int]) -> int:
 # -- jobs -----------------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class Job:
-    """One scenario to plan and where its outputs go (None: not wanted)."""
+    """One scenario to plan and where its outputs go (None: not wanted; for `csv`: stdout).
+    `allow_uncertified`: write a plan whose certificate could not be proved (with a warning)."""
 
     scenario: Scenario
     label: str
-    csv: Path
+    csv: Path | None
     plot: Path | None = None
     trajectory_yaml: Path | None = None
     verbose: bool = False
     report: Path | None = None
     view: Path | None = None
     stop_at: float | None = None
+    allow_uncertified: bool = False
 
 
 @dataclass
 class Outcome:
-    """What happened to one job: exit status, a one-line summary, and extra detail lines."""
+    """What happened to one job: exit status, a one-line summary, extra detail lines, and
+    warnings (printed even with -q)."""
 
     label: str
     status: int
     summary: str
     details: list[str] = field(default_factory=list)
-    files: list = field(default_factory=list)  # (path, bytes) still to write (remote jobs)
+    files: list = field(default_factory=list)  # (path or None for stdout, bytes) still to write (remote jobs)
+    warnings: list[str] = field(default_factory=list)
 
 
 def _planning_message(exc: PlanningError) -> str:
@@ -83,11 +89,56 @@ def _planning_message(exc: PlanningError) -> str:
     return f"{type(exc).__name__}: {text}"
 
 
+def _uncertified(ver) -> str | None:
+    """What could not be proved of a plan that asked for a certificate, as "segment S at
+    t = T s: certificate: <property>" (None: certified, or no certificate asked for)."""
+    if not ver.certify or ver.certified:
+        return None
+    v = next((v for v in ver.violations if v.check == "certificate"), None)
+    if v is not None:
+        at = "" if v.t is None else f" at t = {v.t:.6f} s"
+        return f"segment {v.segment}{at}: certificate: {v.detail or 'not certified'}"
+    for s, verdict in enumerate(ver.segments):
+        cert = verdict.certificate
+        if cert is None:
+            return f"segment {s}: certificate: none was computed"
+        if not cert.certified:
+            at = ("" if cert.failed_time is None else
+                  f" between {cert.failed_time[0]:.6f} and {cert.failed_time[1]:.6f} s into the segment")
+            return f"segment {s}{at}: certificate: not certified: {cert.reason}"
+    return "certificate: " + "; ".join(ver.lines()[:1])  # certified segments, other violations
+
+
+def _verify_written(robot, request, traj):
+    """The one check of the trajectory as written (rows and between them): the verifier of
+    mmpr-verify, `planner.verification.verify_trajectory`."""
+    from planner.verification import verify_trajectory
+    return verify_trajectory(robot, request, traj)
+
+
+def _write_outputs(files: list) -> None:
+    """Write a job's outputs: the files all-or-nothing (`planner.writers.atomic_write_many`),
+    then the CSV whose target is None (`-o -`) to stdout, in one write."""
+    from planner.writers import atomic_write_many
+    atomic_write_many([(p, data) for p, data in files if p is not None])
+    for p, data in files:
+        if p is None:
+            sys.stdout.flush()
+            buffer = getattr(sys.stdout, "buffer", None)
+            if buffer is None:
+                sys.stdout.write(data.decode())
+            else:
+                buffer.write(data)
+                buffer.flush()
+            sys.stdout.flush()
+
+
 def run_job(job: Job, write: bool = True) -> Outcome:
     """Plan one scenario and write its outputs atomically (`write=False`: return them in
-    `Outcome.files` instead, for a remote worker whose disk is not ours). Never raises
-    (except on ^C)."""
-    from planner.writers import atomic_write_many, csv_bytes, plot_png_bytes, trajectory_yaml_bytes
+    `Outcome.files` instead, for a remote worker whose disk is not ours). A plan whose
+    certificate could not be proved is no motion (exit 3, nothing written) unless
+    `job.allow_uncertified`. Never raises (except on ^C)."""
+    from planner.writers import csv_bytes, plot_png_bytes, trajectory_yaml_bytes
 
     scenario = job.scenario
     t0 = time.perf_counter()
@@ -102,10 +153,12 @@ def run_job(job: Job, write: bool = True) -> Outcome:
         if job.stop_at is not None:  # the motion up to T, then the fastest verified stop
             from planner.online import stopped
             result = stopped(result, job.stop_at)
+        unproved = _uncertified(result.verification)
+        if unproved is not None and not job.allow_uncertified:
+            return Outcome(job.label, EXIT_NO_MOTION, f"no motion: the plan is not certified: {unproved}; "
+                           "nothing written (--allow-uncertified writes it anyway)")
         traj = result.trajectory(scenario.output.dt)
-        # The same verifier as mmpr-verify, on exactly what is written (rows and between them).
-        from planner.verification import verify_trajectory
-        csv_check = verify_trajectory(robot, result.request, traj)
+        csv_check = _verify_written(robot, result.request, traj)
         if not csv_check.ok:
             return Outcome(job.label, EXIT_NO_MOTION, "no motion: the sampled trajectory fails "
                            "verification: " + "; ".join(csv_check.lines()[:3]))
@@ -127,7 +180,7 @@ def run_job(job: Job, write: bool = True) -> Outcome:
                                                          result.request.margins, scenario.display_name)))
         _check_interrupted()
         if write:
-            atomic_write_many(files)
+            _write_outputs(files)
     except PlanningError as exc:
         return Outcome(job.label, EXIT_NO_MOTION, f"no motion: {_planning_message(exc)}")
     except ScenarioError as exc:  # to_request re-validates; cannot normally happen here
@@ -143,10 +196,9 @@ def run_job(job: Job, write: bool = True) -> Outcome:
     n_seg = int(traj.segment.max()) + 1 if len(traj) else 0
     summary = (f"ok: {n_seg} segment{'' if n_seg == 1 else 's'}, mode{'' if len(modes) == 1 else 's'} "
                f"{'-'.join(str(m) for m in modes)}, {traj.duration:.3f} s, {len(traj)} samples "
-               f"-> {job.csv}")
-    if result.verification.certify and not result.verification.certified:
-        summary += " (verified on samples; not certified: " + "; ".join(
-            v.detail for v in result.verification.violations[:1]) + ")"
+               f"-> {'stdout' if job.csv is None else job.csv}")
+    warnings = [] if unproved is None else [
+        f"not certified: {unproved}; written anyway (--allow-uncertified)"]
     details = []
     if job.verbose:
         details.append(f"planned and sampled in {t_plan:.2f} s, written in "
@@ -164,7 +216,7 @@ def run_job(job: Job, write: bool = True) -> Outcome:
                    if cert is not None and cert.certified else ""))
         details.extend(f"wrote {p}" for p in (job.csv, job.trajectory_yaml, job.plot, job.report,
                                               job.view) if p)
-    return Outcome(job.label, EXIT_OK, summary, details, [] if write else files)
+    return Outcome(job.label, EXIT_OK, summary, details, [] if write else files, warnings)
 
 
 def _remote_job(job: Job) -> Outcome:
@@ -176,7 +228,6 @@ def _run_on_cluster(address: str, jobs: list[Job], reporter) -> list[int]:
     """Every job on the Dask cluster at `address` (planner.executor: a killed worker's job is
     rescheduled); each job's files are written here as it finishes. ^C cancels the jobs."""
     from planner.executor import Executor
-    from planner.writers import atomic_write_many
 
     statuses = []
     try:
@@ -186,7 +237,7 @@ def _run_on_cluster(address: str, jobs: list[Job], reporter) -> list[int]:
                     jobs[done.index].label, EXIT_INTERNAL,
                     f"internal error: worker failed: {type(done.error).__name__}: {done.error}")
                 if outcome.files:
-                    atomic_write_many(outcome.files)
+                    _write_outputs(outcome.files)
                 statuses.append(outcome.status)
                 reporter.report(outcome)
     except OSError as exc:  # the scheduler cannot be reached
@@ -205,7 +256,8 @@ def _mode_sequence(mode) -> list[int]:
 
 # -- reporting ------------------------------------------------------------------------------------
 class Reporter:
-    """Status lines on stderr (one per scenario) and, on a terminal, a progress bar."""
+    """Status lines on stderr (one per scenario, and its warnings even when quiet) and, on a
+    terminal, a progress bar."""
 
     def __init__(self, stream: TextIO, total: int, quiet: bool, verbose: bool):
         self.stream = stream
@@ -241,6 +293,10 @@ class Reporter:
             if self.verbose or outcome.status != EXIT_OK:
                 for line in outcome.details:
                     self.stream.write(f"    {line}\n")
+        if outcome.warnings:
+            self._clear()
+            for line in outcome.warnings:
+                self.stream.write(f"{outcome.label}: warning: {line}\n")
         self._draw()
         self.stream.flush()
 
@@ -296,17 +352,18 @@ def build_parser() -> argparse.ArgumentParser:
         description="Plan verified, jerk-limited actuator trajectories of the 3-PRPiR robot "
                     "from YAML scenario files, written as CSV.",
         epilog="Exit status: 0 planned and verified; 2 invalid input; 3 no motion for a valid "
-               "scenario; 1 internal error. With several scenarios, the worst.")
+               "scenario (or no certificate, unless --allow-uncertified); 1 internal error. With "
+               "several scenarios, the worst.")
     p.add_argument("scenarios", nargs="+", metavar="SCENARIO.yaml", type=Path,
                    help="scenario file(s)")
     p.add_argument("-o", "--output", metavar="OUT",
-                   help="CSV file (one scenario) or directory (default: <scenario stem>.csv in "
-                        "the current directory)")
+                   help="CSV file (one scenario), '-' for stdout (one scenario), or directory "
+                        "(default: <scenario stem>.csv in the current directory)")
     p.add_argument("--plot", metavar="PNG",
                    help="also write a PNG plot (a directory with several scenarios)")
     p.add_argument("--trajectory-yaml", metavar="FILE",
-                   help="also write a ROS JointTrajectory-shaped YAML (a directory with several "
-                        "scenarios)")
+                   help="also write a ROS JointTrajectory-shaped YAML (in a directory: "
+                        "<stem>.trajectory.yaml); never replaces a file that is not one of these")
     p.add_argument("--report", metavar="JSON",
                    help="also write the plan report: segments, mode switches (when the motion "
                         "stopped and resumed, the switch pose), margins, verification, solver "
@@ -314,6 +371,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--view", metavar="HTML",
                    help="also write the 3D playback page of mmpr-view (a directory with several "
                         "scenarios)")
+    p.add_argument("--allow-uncertified", action="store_true",
+                   help="write a plan whose certificate could not be proved (exit 0, with a "
+                        "warning even with -q; the report says certified: false) instead of "
+                        "exiting 3 with nothing written")
     p.add_argument("--stop-at", type=_stop_time, metavar="T",
                    help="write the motion up to T s followed by the fastest verified stop from "
                         "its state at T (T at or after the end: the whole motion)")
@@ -376,7 +437,25 @@ def _check_targets(jobs: list[Job], inputs: list[Path]) -> None:
             if path.exists() and not _replaceable(path):
                 raise UsageError(f"the {kind} output {path} is read-only; make it writable or "
                                  f"choose another output")
+            if kind == "trajectory yaml" and path.exists() and not _is_trajectory_yaml(path):
+                raise UsageError(f"--trajectory-yaml: {path} exists and is not a trajectory YAML "
+                                 f"written by {PROG} (its first line is not 'segments:'); not "
+                                 f"replacing it: move it or choose another path")
             seen[key] = job.label
+
+
+_TRAJECTORY_YAML_HEAD = b"segments:\n"
+"""How a trajectory YAML of ours begins (`planner.writers.trajectory_yaml_bytes`)."""
+
+
+def _is_trajectory_yaml(path: Path) -> bool:
+    """Whether an existing file is a trajectory YAML written by mmpr-plan, by its first line
+    (only those bytes are read); unreadable: no."""
+    try:
+        with open(path, "rb") as f:
+            return f.read(len(_TRAJECTORY_YAML_HEAD)) == _TRAJECTORY_YAML_HEAD
+    except OSError:
+        return False
 
 
 def _replaceable(path: Path) -> bool:
@@ -606,8 +685,13 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
 
     # 2. Decide where every output goes; bad places are usage errors, before any planning.
     jobs: list[Job] = []
+    to_stdout = args.output == "-"
+    output = None if to_stdout else args.output
     try:
-        for option, value in (("-o", args.output), ("--plot", args.plot),
+        if to_stdout and several:
+            raise UsageError("-o -: the CSV goes to stdout for one scenario only; give a "
+                             "directory for several")
+        for option, value in (("-o", output), ("--plot", args.plot),
                               ("--trajectory-yaml", args.trajectory_yaml), ("--report", args.report),
                               ("--view", args.view)):
             if several and value is not None and Path(value).exists() and not Path(value).is_dir():
@@ -616,17 +700,17 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
             stem = scenario.stem
             jobs.append(Job(
                 scenario=scenario, label=str(path),
-                csv=_target("-o", args.output, stem, ".csv", several, Path(".")),  # type: ignore[arg-type]
+                csv=None if to_stdout else _target("-o", output, stem, ".csv", several, Path(".")),
                 plot=_target("--plot", args.plot, stem, ".png", several, None),
-                trajectory_yaml=_target("--trajectory-yaml", args.trajectory_yaml, stem, ".yaml",
-                                        several, None),
+                trajectory_yaml=_target("--trajectory-yaml", args.trajectory_yaml, stem,
+                                        ".trajectory.yaml", several, None),
                 verbose=args.verbose,
                 report=_target("--report", args.report, stem, ".json", several, None),
                 view=_target("--view", args.view, stem, ".html", several, None),
-                stop_at=args.stop_at))
+                stop_at=args.stop_at, allow_uncertified=args.allow_uncertified))
         _check_targets(jobs, paths)
         if jobs:
-            for option, value in (("-o", args.output), ("--plot", args.plot),
+            for option, value in (("-o", output), ("--plot", args.plot),
                                   ("--trajectory-yaml", args.trajectory_yaml), ("--report", args.report),
                                   ("--view", args.view)):
                 _make_dirs(option, value, several)

@@ -4,7 +4,8 @@
 dt: `segments` (one per CSV segment: index, mode, t_start, t_end = end of its motion),
 `switches` (one per mode change, in order: from_mode, to_mode, t_stop when the motion ended,
 t_resume the time of the first row of the new mode, the switch pose), the duration, route,
-minimum margins, verification and solver statistics.
+minimum margins, verification and solver statistics; `certified` (top level) is true only
+when the certificate proved every segment.
 """
 
 from __future__ import annotations
@@ -52,6 +53,7 @@ def plan_report(plan, dt: float) -> dict:
     return {
         "duration": float(motion.duration), "dt": float(dt), "route": [int(m) for m in plan.modes],
         "working_mode": list(plan.request.working_mode), "status": plan.status.value,
+        "certified": bool(ver.certified),
         "segments": segments, "switches": switches,
         "verification": {"ok": ver.ok, "certified": ver.certified,
                          "violations": [str(v) for v in ver.violations]},

@@ -74,7 +74,7 @@ def test_several_scenarios_into_a_directory(work, fake, capsys):
     (work / "t.yaml").write_text(VALID_YAML)
     assert cli.main(["s.yaml", "t.yaml", "-o", "out", "--trajectory-yaml", "ty"]) == 0
     assert files(work / "out") == ["s.csv", "t.csv"]
-    assert files(work / "ty") == ["s.yaml", "t.yaml"]
+    assert files(work / "ty") == ["s.trajectory.yaml", "t.trajectory.yaml"]
     err = capsys.readouterr().err
     assert err.count(": ok:") == 2
 

@@ -57,7 +57,7 @@ def test_trajectory_yaml_matches_the_csv(planned):
     path = next(p for p in SHIPPED if p.stem == "mode1-to-mode2")
     tr = read_csv(out / "csv" / f"{path.stem}.csv")
     # The C safe loader (when PyYAML has it) reads the long trajectory quickly.
-    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)((out / "traj" / f"{path.stem}.yaml").read_text())
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)((out / "traj" / f"{path.stem}.trajectory.yaml").read_text())
     segs = loader.get_single_data()["segments"]
     assert [s["index"] for s in segs] == list(range(int(tr.segment.max()) + 1))
     assert [s["mode"] for s in segs] == [int(tr.mode[tr.segment == s["index"]][0]) for s in segs]
