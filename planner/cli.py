@@ -111,7 +111,8 @@ def _uncertified(ver) -> str | None:
 
 def _verify_written(robot, request, traj):
     """The one check of the trajectory as written (rows and between them): the verifier of
-    mmpr-verify, `planner.verification.verify_trajectory`."""
+    mmpr-verify, `planner.verification.verify_trajectory`. Should it certify, an unproved
+    certificate here is refused like the plan's (`run_job`)."""
     from planner.verification import verify_trajectory
     return verify_trajectory(robot, request, traj)
 
@@ -131,6 +132,12 @@ def _write_outputs(files: list) -> None:
                 buffer.write(data)
                 buffer.flush()
             sys.stdout.flush()
+
+
+def _not_certified(job: Job, unproved: str) -> Outcome:
+    """The outcome of a plan whose certificate could not be proved (`_uncertified`)."""
+    return Outcome(job.label, EXIT_NO_MOTION, f"no motion: the plan is not certified: {unproved}; "
+                   "nothing written (--allow-uncertified writes it anyway)")
 
 
 def run_job(job: Job, write: bool = True) -> Outcome:
@@ -155,13 +162,15 @@ def run_job(job: Job, write: bool = True) -> Outcome:
             result = stopped(result, job.stop_at)
         unproved = _uncertified(result.verification)
         if unproved is not None and not job.allow_uncertified:
-            return Outcome(job.label, EXIT_NO_MOTION, f"no motion: the plan is not certified: {unproved}; "
-                           "nothing written (--allow-uncertified writes it anyway)")
+            return _not_certified(job, unproved)
         traj = result.trajectory(scenario.output.dt)
         csv_check = _verify_written(robot, result.request, traj)
         if not csv_check.ok:
             return Outcome(job.label, EXIT_NO_MOTION, "no motion: the sampled trajectory fails "
                            "verification: " + "; ".join(csv_check.lines()[:3]))
+        unproved = unproved or _uncertified(csv_check)
+        if unproved is not None and not job.allow_uncertified:
+            return _not_certified(job, unproved)
         t_plan = time.perf_counter() - t0
         files = [(job.csv, csv_bytes(traj))]
         if job.report is not None:

@@ -17,7 +17,7 @@ import planner.certify
 from planner import cli
 from planner.certify import Certificate
 from planner.scenario import Scenario
-from planner.verification import SegmentVerdict, Verification
+from planner.verification import SegmentVerdict, Verification, Violation
 from planner.writers import csv_bytes
 from test_cli_helpers import SCENARIOS, VALID_YAML, fake_planner, synthetic_trajectory, verify_csv
 
@@ -110,6 +110,24 @@ def test_the_real_certificate_passes_the_same_scenario(work, plans, capsys):
     assert plans[-1].verification.certified
     assert capsys.readouterr().err == ""
     assert json.loads((work / "r.json").read_text())["certified"] is True
+
+
+def test_an_unproved_certificate_of_the_written_rows_is_refused_too(work, fake, monkeypatch, capsys):
+    # The written trajectory's check (one place, `_verify_written`) may certify: if its
+    # certificate fails, nothing is written either.
+    real = cli._verify_written
+
+    def certifying(robot, request, traj):
+        found = real(robot, request, traj)
+        assert not found.certify and found.ok  # today: on the rows, no certificate
+        bad = Violation("certificate", 1, 1.25, 0.0, 0.0, f"not certified: {REASON}")
+        return Verification([bad], found.segments, True)
+
+    monkeypatch.setattr(cli, "_verify_written", certifying)
+    assert cli.main(["s.yaml", "--report", "r.json"]) == cli.EXIT_NO_MOTION
+    err = capsys.readouterr().err
+    assert "no motion: the plan is not certified: segment 1 at t = 1.250000 s: certificate" in err
+    assert REASON in err and files(work) == ["s.yaml"]
 
 
 def test_uncertified_without_a_violation_names_the_segments_certificate():
