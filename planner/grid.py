@@ -1,0 +1,232 @@
+"""The motion on the output grid: piecewise-constant jerk whose pieces are the grid's intervals.
+
+A controller plays a CSV row by row: on the interval that starts at row k it holds the row's
+jerk j_k, so row k + 1 is exactly where that cubic leads. A planned segment's jerk switches
+at Ruckig's or the optimiser's knots, which are not on the grid, so its samples are not such a
+chain. `on_grid` builds one that is: per actuator, the jerk of each grid interval is the mean
+jerk of the planned motion over it (exact wherever the plan's jerk is constant on the
+interval: then the states agree at the grid points), corrected on the intervals around the
+plan's jerk switches by the smallest L1 change (a linear programme, HiGHS) that
+
+- starts in the segment's start state and ends in its end state at the end of a grid interval;
+- keeps |j| <= j_max on every interval, |a| <= a_max and |v| <= v_max at every grid point and
+  at each interval's midpoint, and rho in the stroke at the grid points;
+
+and the result is checked on the exact extrema of every piece (a violation between the checked
+points tightens that point and solves again). Where no such correction exists around the
+switches, more intervals are freed, then the segment is lengthened by one interval. The grid
+motion is then what is verified, certified and written: its limits hold exactly, and its
+margins are proved on its own pieces.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import jerk_profile
+from .chain import SegmentResult
+
+FREE_AROUND = (2, 6, 20)
+"""Grid intervals freed on each side of an interval with a jerk switch, tried in turn."""
+EXTRA_INTERVALS = 3
+"""Grid intervals a segment may be lengthened by when no correction exists at its own length."""
+_TIGHTEN = 3
+"""Re-solves allowed after a velocity or stroke peak between the checked points."""
+
+
+class GridError(ValueError):
+    """No jerk-limited motion on the output grid was found for a segment (`segment`, `dt`)."""
+
+    def __init__(self, message: str, segment: int | None = None, dt: float | None = None):
+        super().__init__(message)
+        self.segment = segment
+        self.dt = dt
+
+
+@dataclass(frozen=True)
+class GridLimits:
+    """Per-actuator bounds (3,) each: |v| <= v, |a| <= a, |j| <= j; stroke lo <= rho <= hi
+    (+-inf where unbounded)."""
+
+    v: np.ndarray
+    a: np.ndarray
+    j: np.ndarray
+    lo: np.ndarray
+    hi: np.ndarray
+
+    @classmethod
+    def of(cls, limits) -> "GridLimits":
+        """From a `planner.problem.Limits`."""
+        if limits.stroke is None:
+            lo, hi = np.full(3, -np.inf), np.full(3, np.inf)
+        else:
+            lo, hi = (np.asarray(b, float) for b in limits.stroke_bounds())
+        return cls(np.asarray(limits.max_velocity, float), np.asarray(limits.max_acceleration, float),
+                   np.asarray(limits.max_jerk, float), lo, hi)
+
+
+def _switch_intervals(seg: SegmentResult, i: int, dt: float, n: int) -> np.ndarray:
+    """(n,) bool: grid intervals inside which actuator i's planned jerk changes (its end T
+    included, where the jerk drops to the rest's 0)."""
+    t, j = seg.t, seg.j[:, i]
+    jerks = np.concatenate([[j[0]], j, [0.0]])
+    change = t[jerks[:-1] != jerks[1:]]  # knot m separates jerks[m] and jerks[m + 1]
+    k = change / dt
+    on_grid = np.abs(k - np.round(k)) <= 1e-9
+    inside = np.floor(k[~on_grid]).astype(int)
+    out = np.zeros(n, dtype=bool)
+    out[inside[(inside >= 0) & (inside < n)]] = True
+    return out
+
+
+def _dilate(mask: np.ndarray, w: int) -> np.ndarray:
+    return np.convolve(mask.astype(float), np.ones(2 * w + 1), mode="same") > 0.5
+
+
+def _solve_actuator(a_ref: np.ndarray, p0: float, v0: float, a0: float, p1: float, free: np.ndarray,
+                    h: float, V: float, A: float, J: float, lo: float, hi: float,
+                    extra: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray | None:
+    """Jerks (n,) of one actuator on the grid (module doc), or None when infeasible.
+
+    a_ref (n + 1,): the plan's acceleration at the grid points; the jerk is its mean slope
+    except on the `free` intervals (n,). The velocity is bounded at the grid points, at each
+    interval's midpoint and at the `extra` points (interval indices, times into them)."""
+    from scipy.optimize import linprog  # noqa: PLC0415 (0.2 s import, only when writing)
+
+    n = a_ref.size - 1
+    base = np.clip(np.diff(a_ref) / h, -J, J)
+    f = np.flatnonzero(free)
+    p, v, a = (x[:, 0] for x in jerk_profile.integrate(np.array([p0, 0, 0]), np.array([v0, 0, 0]),
+                                                     np.array([a0, 0, 0]), np.repeat(base[:, None], 3, 1),
+                                                     np.full(n, h)))
+    if f.size == 0:
+        return base if (abs(p[-1] - p1) <= 1e-12 * max(1.0, abs(p1)) and abs(v[-1]) <= 1e-12 * V
+                        and abs(a[-1]) <= 1e-12 * A) else None
+    # response of the grid states to a unit jerk change on free interval f (columns)
+    k = np.arange(n + 1)[:, None]
+    m = (k - f[None, :] - 1) * h  # time since the end of the changed interval
+    after = m >= 0
+    Ra = np.where(after, h, 0.0)
+    Rv = np.where(after, h * h / 2 + h * m, 0.0)
+    Rp = np.where(after, h ** 3 / 6 + h * h / 2 * m + h * m * m / 2, 0.0)
+    # velocity inside interval q at time tau: v_q + a_q tau + j_q tau^2 / 2
+    q = np.arange(n)
+    tau = np.full(n, h / 2)
+    if extra is not None:
+        q, tau = np.concatenate([q, extra[0]]), np.concatenate([tau, extra[1]])
+    Rm = Rv[q] + Ra[q] * tau[:, None] + np.where(q[:, None] == f[None, :], tau[:, None] ** 2 / 2, 0.0)
+    vm = v[q] + a[q] * tau + base[q] * tau * tau / 2
+    blocks_ub, rhs_ub = [], []
+    for R, val, cap in ((Ra, a, A), (Rv, v, V), (Rm, vm, V)):
+        blocks_ub += [R * J, -R * J]
+        rhs_ub += [cap - val, cap + val]
+    # variables x = d / J (F), and |d| split as x = xp - xm; LP in (xp, xm) >= 0
+    F = f.size
+    if np.isfinite(lo) or np.isfinite(hi):
+        blocks_ub += [Rp * J, -Rp * J]
+        rhs_ub += [hi - p, p - lo]
+    G = np.vstack(blocks_ub)
+    g = np.concatenate(rhs_ub)
+    keep = np.isfinite(g) & np.any(G != 0, axis=1)
+    G, g = G[keep], g[keep]
+    # scale rows: each by its largest coefficient, so HiGHS' tolerances are relative
+    s = np.abs(G).max(axis=1)
+    G, g = G / s[:, None], g / s
+    E = np.vstack([Rp[-1], Rv[-1], Ra[-1]]) * J
+    e = np.array([p1 - p[-1], -v[-1], -a[-1]])
+    se = np.abs(E).max(axis=1)
+    E, e = E / se[:, None], e / se
+    # |base + d| <= J on the free intervals: d / J in [-1 - base/J, 1 - base/J]
+    Gj = np.vstack([np.hstack([np.eye(F), -np.eye(F)]), np.hstack([-np.eye(F), np.eye(F)])])
+    gj = np.concatenate([1 - base[f] / J, 1 + base[f] / J])
+    # Only rows near their bound can become active (the change is small): solve with those,
+    # add any other row the solution violates, solve again (a cutting-plane loop).
+    GG = np.hstack([G, -G])
+    near = g <= np.quantile(g, min(1.0, 64 / max(g.size, 1))) if g.size else np.zeros(0, bool)
+    for _ in range(8):
+        res = linprog(np.ones(2 * F), A_ub=np.vstack([GG[near], Gj]), b_ub=np.concatenate([g[near], gj]),
+                      A_eq=np.hstack([E, -E]), b_eq=e, bounds=(0.0, None), method="highs",
+                      options=dict(primal_feasibility_tolerance=1e-10, dual_feasibility_tolerance=1e-10))
+        if res.status != 0:
+            return None
+        worse = (GG @ res.x > g + 1e-10) & ~near
+        if not worse.any():
+            break
+        near |= worse
+    else:
+        return None
+    x = res.x[:F] - res.x[F:]
+    out = base.copy()
+    out[f] = np.clip(base[f] + J * x, -J, J)
+    return out
+
+
+def _peaks(v, a, j, h, V):
+    """Intervals (indices, times into them) where |v| peaks above V between grid points."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        tau = np.where(j != 0, -a[:-1] / j, np.nan)
+    inside = (tau > 0) & (tau < h)
+    tau = np.where(inside, tau, 0.0)
+    peak = np.where(inside, np.abs(v[:-1] + a[:-1] * tau + j * tau * tau / 2), 0.0)
+    bad = np.flatnonzero(peak > V * (1 + 1e-12))
+    return bad, tau[bad]
+
+
+def segment_on_grid(seg: SegmentResult, dt: float, limits: GridLimits,
+                    index: int | None = None) -> SegmentResult:
+    """The segment as grid-aligned piecewise-constant jerk (module doc): knots k dt from the
+    segment's start, N = ceil(T / dt) (or a few more) intervals, the same start and end
+    states. X: the plan's poses interpolated at the knots (a reference for the DK branch)."""
+    if seg.N == 0 or seg.T == 0.0:
+        return SegmentResult(seg.mode, np.zeros(1), seg.X[:1].copy(), seg.rho[:1].copy(), seg.v[:1].copy(),
+                             seg.a[:1].copy(), np.zeros((0, 3)))
+    n0 = max(1, math.ceil(seg.T / dt - 1e-9))
+    for n in range(n0, n0 + EXTRA_INTERVALS + 1):
+        tg = np.arange(n + 1) * dt
+        rho_r, v_r, a_r, _ = jerk_profile.evaluate(seg.t, seg.rho, seg.v, seg.a, seg.j, np.minimum(tg, seg.T))
+        a_r[tg >= seg.T] = 0.0
+        jerks = np.empty((n, 3))
+        for i in range(3):
+            sw = _switch_intervals(seg, i, dt, n)
+            sol = None
+            for w in FREE_AROUND:
+                free = _dilate(sw, w)
+                extra = None
+                for _ in range(_TIGHTEN + 1):
+                    sol = _solve_actuator(a_r[:, i], seg.rho[0, i], seg.v[0, i], seg.a[0, i], seg.rho[-1, i],
+                                          free, dt, limits.v[i], limits.a[i], limits.j[i], limits.lo[i],
+                                          limits.hi[i], extra)
+                    if sol is None:
+                        break
+                    p, v, a = (x[:, 0] for x in jerk_profile.integrate(
+                        np.array([seg.rho[0, i], 0, 0]), np.array([seg.v[0, i], 0, 0]),
+                        np.array([seg.a[0, i], 0, 0]), np.repeat(sol[:, None], 3, 1), np.full(n, dt)))
+                    bad, at = _peaks(v, a, sol, dt, limits.v[i])
+                    if not bad.size:
+                        break
+                    extra = (bad, at) if extra is None else (np.concatenate([extra[0], bad]),
+                                                             np.concatenate([extra[1], at]))
+                    sol = None
+                if sol is not None:
+                    break
+            if sol is None:
+                break
+            jerks[:, i] = sol
+        else:
+            return _assemble(seg, tg, jerks)
+    raise GridError(f"segment {index}: no jerk-limited motion on the output grid of dt = {dt:g} s "
+                    f"within {EXTRA_INTERVALS} intervals of the planned duration {seg.T:.6g} s",
+                    segment=index, dt=dt)
+
+
+def _assemble(seg: SegmentResult, tg: np.ndarray, jerks: np.ndarray) -> SegmentResult:
+    """Knot states by exact integration of the grid jerks; the last knot is the segment's end
+    state itself (the integration reaches it to rounding)."""
+    n = tg.size - 1
+    p, v, a = jerk_profile.integrate(seg.rho[0], seg.v[0], seg.a[0], jerks, np.full(n, tg[1] - tg[0]))
+    p[-1], v[-1], a[-1] = seg.rho[-1], seg.v[-1], seg.a[-1]
+    X = np.column_stack([np.interp(np.minimum(tg, seg.T), seg.t, seg.X[:, q]) for q in range(3)])
+    return SegmentResult(seg.mode, tg, X, p, v, a, jerks, seg.time_optimal)
