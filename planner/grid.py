@@ -230,3 +230,27 @@ def _assemble(seg: SegmentResult, tg: np.ndarray, jerks: np.ndarray) -> SegmentR
     p[-1], v[-1], a[-1] = seg.rho[-1], seg.v[-1], seg.a[-1]
     X = np.column_stack([np.interp(np.minimum(tg, seg.T), seg.t, seg.X[:, q]) for q in range(3)])
     return SegmentResult(seg.mode, tg, X, p, v, a, jerks, seg.time_optimal)
+
+
+def motion_on_grid(motion, robot, working_mode, limits, dwell: float, dt: float):
+    """The `Motion` on the output grid of dt (s): every segment as `segment_on_grid` (at least
+    one interval: a segment without motion rests for one), each starting on the grid after the
+    previous one's end plus the switch's dwell rounded up to whole intervals, the knot poses
+    by the DK on each segment's branch (its dense reference)."""
+    from .motion import Motion, aligned_starts  # noqa: PLC0415 (motion imports this module's users)
+
+    lim = GridLimits.of(limits)
+    segs = []
+    for s, seg in enumerate(motion.segments):
+        g = segment_on_grid(seg, dt, lim, s)
+        if g.N == 0:  # hold the state for one interval, so that the segment owns a row
+            g = SegmentResult(g.mode, np.array([0.0, dt]), np.repeat(g.X, 2, 0), np.repeat(g.rho, 2, 0),
+                              np.zeros((2, 3)), np.zeros((2, 3)), np.zeros((1, 3)), g.time_optimal)
+        rt, rp = motion.references[s] if motion.references is not None else (seg.t, seg.X)
+        tl = np.minimum(g.t, seg.T)
+        ref = np.column_stack([np.interp(tl, rt, rp[:, q]) for q in range(3)])
+        X = robot.dk_nearest(seg.mode, g.rho, working_mode, ref)
+        segs.append(SegmentResult(g.mode, g.t, X, g.rho, g.v, g.a, g.j, g.time_optimal))
+    rests = [dwell if n.kind == "switch" else 0.0 for n in motion.nodes[1:-1]]
+    starts = aligned_starts([g.T for g in segs], rests, dt)
+    return Motion(tuple(segs), motion.nodes, starts, None)

@@ -132,3 +132,52 @@ class Motion:
             det_a[sel] = robot.det_a(seg.mode, poses[sel], rho[sel])
             det_b[sel] = robot.det_b(seg.mode, poses[sel], rho[sel])
         return Trajectory(np.asarray(t, float), seg_idx, modes, rho, v, a, j, full, det_a, det_b)
+
+    def rows(self, robot: Robot) -> Trajectory:
+        """The rows a controller plays, for a motion on the output grid (`planner.grid`): each
+        segment's knots but its last, a switch's dwell as rows at rest at the switch pose in
+        the new mode with lock_change = 1 (from the arrival to the segment's first knot, where
+        it may move), and the last segment's end. j on a row is the jerk of the interval that
+        starts there (0 on the last row and wherever the next row is the same rest)."""
+        dt = float(self.segments[0].t[1] - self.segments[0].t[0])
+        cols: dict[str, list] = {k: [] for k in ("t", "segment", "mode", "lock", "rho", "v", "a", "j", "X")}
+
+        def add(s: int, mode: Mode, t, lock, rho, v, a, j, X) -> None:
+            n = len(t)
+            for key, val in (("t", t), ("rho", rho), ("v", v), ("a", a), ("j", j), ("X", X)):
+                cols[key].append(np.asarray(val, float).reshape(n, -1) if key != "t" else np.asarray(t, float))
+            cols["segment"].append(np.full(n, s))
+            cols["mode"].append(np.full(n, int(mode)))
+            cols["lock"].append(np.asarray(lock, int))
+
+        S = len(self.segments)
+        for s, seg in enumerate(self.segments):
+            t0 = float(self.starts[s])
+            switch = s > 0 and self.nodes[s].kind == "switch"
+            if s > 0:  # rest rows between the previous end and this start (a dwell)
+                end = float(self.starts[s - 1] + self.segments[s - 1].T)
+                gap = int(round((t0 - end) / dt))
+                if gap > 0:
+                    tg = end + dt * np.arange(gap)
+                    z = np.zeros((gap, 3))
+                    add(s, seg.mode, tg, np.full(gap, int(switch)), np.repeat(seg.rho[:1], gap, 0), z, z, z,
+                        np.repeat(seg.X[:1], gap, 0))
+            last = s == S - 1
+            k = slice(None) if last else slice(0, seg.N)
+            n = seg.N + 1 if last else seg.N
+            lock = np.zeros(n, int)
+            lock[0] = int(switch)
+            j = np.vstack([seg.j, np.zeros((1, 3))])[k]
+            add(s, seg.mode, t0 + seg.t[k], lock, seg.rho[k], seg.v[k], seg.a[k], j, seg.X[k])
+        cat = {key: np.concatenate(val) for key, val in cols.items()}
+        modes, poses, rho = cat["mode"], cat["X"], cat["rho"]
+        full = np.empty((len(modes), 4))
+        det_a = np.empty(len(modes))
+        det_b = np.empty(len(modes))
+        for m in np.unique(modes):
+            sel = modes == m
+            full[sel] = robot.to_full(int(m), poses[sel])
+            det_a[sel] = robot.det_a(int(m), poses[sel], rho[sel])
+            det_b[sel] = robot.det_b(int(m), poses[sel], rho[sel])
+        return Trajectory(cat["t"], cat["segment"], modes, rho, cat["v"], cat["a"], cat["j"], full, det_a, det_b,
+                          cat["lock"])

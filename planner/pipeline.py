@@ -144,13 +144,25 @@ class Plan:
             raise ValueError(f"dt: must be positive and finite, got {dt}")
         return self.motion.retimed(self.request.transitions.dwell, dt)
 
-    def trajectory(self, dt: float | None = None) -> Trajectory:
-        """The verified motion sampled every dt s (default: the plan's output period) and at
-        its end: t, segment, mode, rho, v, a, j, pose, det_a, det_b. Each segment starts on a
-        sample at rest, so a mode changes only on a sample at rest."""
+    def output(self, dt: float | None = None) -> Motion:
+        """The motion on the output grid of dt (default: the plan's output period): the one
+        that is written, verified and certified on its own pieces (`planner.grid`)."""
         dt = self.dt if dt is None else dt
-        motion = self.timeline(dt)
-        return motion.sample(self.robot, self.request.working_mode, sample_grid(motion.duration, dt))
+        if not (dt > 0 and np.isfinite(dt)):
+            raise ValueError(f"dt: must be positive and finite, got {dt}")
+        cache = self.__dict__.setdefault("_outputs", {})
+        if dt not in cache:
+            from .grid import motion_on_grid  # noqa: PLC0415 (scipy's LP, only when writing)
+
+            cache[dt] = motion_on_grid(self.motion, self.robot, self.request.working_mode,
+                                       self.request.limits, self.request.transitions.dwell, dt)
+        return cache[dt]
+
+    def trajectory(self, dt: float | None = None) -> Trajectory:
+        """The rows a controller plays, every dt s (default: the plan's output period): the
+        motion on the output grid (`output`), with t, segment, mode, lock_change, rho, v, a,
+        j (the jerk of the interval from the row on), pose, det_a, det_b (`Motion.rows`)."""
+        return self.output(dt).rows(self.robot)
 
     def report(self, dt: float | None = None) -> dict:
         """The plan as data (JSON-ready): segments and switches with their times on the dt

@@ -7,9 +7,11 @@ untouched. Output is deterministic: floats are written with `repr` (shortest rou
 form), the PNG by matplotlib's Agg renderer without a 'Software' or date stamp, so the same
 trajectory always gives byte-identical files.
 
-CSV columns (`Trajectory.CSV_COLUMNS`): t (s), segment, mode, rho1-3 (length unit), v1-3,
-a1-3, j1-3 (their 1st to 3rd time derivatives), x, y, z (length unit), alpha (rad) of the
-full platform pose (a mode's locked coordinates at their locked value 0), det_a, det_b.
+CSV columns (`Trajectory.CSV_COLUMNS`): t (s), segment, mode, lock_change, rho1-3 (length
+unit), v1-3, a1-3 (their 1st and 2nd time derivatives), j1-3 (the jerk held from the row to
+the next), x, y, z (length unit), alpha (rad) of the full platform pose (a mode's locked
+coordinates at their locked value 0), det_a, det_b. The controller contract is in
+docs/scenarios.md.
 """
 
 from __future__ import annotations
@@ -37,7 +39,7 @@ __all__ = [
 JOINT_NAMES: tuple[str, str, str] = ("rho1", "rho2", "rho3")
 """Joint names of the actuated prismatic joints in the trajectory YAML."""
 
-_INT_COLUMNS = frozenset({"segment", "mode"})
+_INT_COLUMNS = frozenset({"segment", "mode", "lock_change"})
 
 
 # -- validation ---------------------------------------------------------------------------------
@@ -53,7 +55,7 @@ def check_trajectory(traj: Trajectory) -> None:
                          f"(t = {traj.t[row]!r})")
     if np.any(np.diff(traj.t) < 0):
         raise ValueError("trajectory: t decreases")
-    for name in ("segment", "mode"):
+    for name in ("segment", "mode", "lock_change"):
         col = np.asarray(getattr(traj, name), dtype=float)
         if np.any(col != np.round(col)):
             raise ValueError(f"trajectory: {name} column is not integral")
@@ -99,7 +101,7 @@ def read_csv(path: str | Path) -> Trajectory:
         mode=data[:, c["mode"]].astype(int), rho=cols("rho1", "rho2", "rho3"),
         v=cols("v1", "v2", "v3"), a=cols("a1", "a2", "a3"), j=cols("j1", "j2", "j3"),
         pose=cols("x", "y", "z", "alpha"), det_a=data[:, c["det_a"]].copy(),
-        det_b=data[:, c["det_b"]].copy())
+        det_b=data[:, c["det_b"]].copy(), lock_change=data[:, c["lock_change"]].astype(int))
 
 
 def _yaml_float(value: float) -> str:
