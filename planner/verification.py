@@ -22,7 +22,7 @@ violated property with its time, value and bound, and the minimum margins found.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -41,7 +41,7 @@ MAX_GAP = 4e-3
 CHECKS = ("non_finite", "closure", "dk_branch", "det_a_margin", "aspect", "working_mode",
           "det_b_margin", "velocity", "acceleration", "jerk", "stroke", "pose_bound", "start",
           "goal", "waypoint", "switch", "continuity", "rest", "mode_change", "pose_mismatch",
-          "time", "certificate")
+          "time", "certificate", "column", "grid", "locked_coordinate", "lock_change", "dwell", "stop_at")
 """Every property the verifier can report (`Violation.check`)."""
 
 MARGIN_CHECKS = frozenset({"det_a_margin", "aspect", "working_mode", "det_b_margin", "dk_branch",
@@ -165,12 +165,14 @@ class Context:
     limits: Limits
     pose_bounds: dict[str, tuple[float, float]] | None
     tol: Tolerances
+    dwell: float = 0.0  # s, the least rest of a switch (transitions.dwell)
 
     @classmethod
     def of(cls, robot: Robot, request: PlanRequest) -> "Context":
         margins = request.margins.resolve(robot)
         return cls(robot, np.asarray(request.working_mode, float), margins.det_a, margins.det_b,
-                   request.limits, request.pose_bounds, Tolerances.for_robot(robot))
+                   request.limits, request.pose_bounds, Tolerances.for_robot(robot),
+                   float(request.transitions.dwell))
 
 
 # -- sampling and the DK branch ----------------------------------------------------------------------
@@ -519,7 +521,7 @@ def verify_motion(robot: Robot, request: PlanRequest, motion, certify: bool = Fa
     stop_nodes = [k for k, n in enumerate(motion.nodes) if n.kind == "stop"]
     if len(stop_nodes) != len(stops):
         _add(out, "waypoint", None, None, len(stop_nodes), len(stops), "number of stops in the motion")
-    stop_of = dict(zip(stop_nodes, stops))
+    stop_of = {k: w for k, w in zip(stop_nodes, stops) if w is not None}  # None: no stop asked there
     names = {stop_nodes[0]: "start", stop_nodes[-1]: "goal"} if stop_nodes else {}
     for s, seg in enumerate(motion.segments):
         t0 = float(motion.starts[s])
@@ -548,7 +550,8 @@ def verify_motion(robot: Robot, request: PlanRequest, motion, certify: bool = Fa
                 _add(out, "start", s, t0, off, ctx.tol.position, "the first segment does not start at the "
                      "start's rho")
         if known is not None and known[s] is not None:
-            v_out, verdict, ref = known[s]
+            v_out, verdict, ref = known[s]  # checked from time 0: its times move to the segment's start
+            v_out = [v if v.t is None else replace(v, t=v.t + t0) for v in v_out]
         else:
             v_out, verdict, ref = verify_segment(ctx, seg, s, t0, start_pose,
                                                  None if signs is None else signs[s], certify)
@@ -584,196 +587,220 @@ def verify_motion(robot: Robot, request: PlanRequest, motion, certify: bool = Fa
     return Verification(out, verdicts, certify)
 
 
-# -- a sampled trajectory (a CSV) ------------------------------------------------------------------
-def _hermite5(t0, t1, p0, v0, a0, p1, v1, a1, tq):
-    """Quintic Hermite interpolation between two states (3,) each, at times tq (m,): the
-    smoothest guess of the motion between two samples that matches both states."""
-    h = (t1 - t0)[:, None]
-    s = ((tq - t0)[:, None] / h)
-    s2, s3 = s * s, s * s * s
-    h00 = 1 - 10 * s3 + 15 * s2 * s2 - 6 * s3 * s2
-    h10 = s - 6 * s3 + 8 * s2 * s2 - 3 * s3 * s2
-    h20 = 0.5 * s2 - 1.5 * s3 + 1.5 * s2 * s2 - 0.5 * s3 * s2
-    h01 = 10 * s3 - 15 * s2 * s2 + 6 * s3 * s2
-    h11 = -4 * s3 + 7 * s2 * s2 - 3 * s3 * s2
-    h21 = 0.5 * s3 - s2 * s2 + 0.5 * s3 * s2
-    return h00 * p0 + h10 * h * v0 + h20 * h * h * a0 + h01 * p1 + h11 * h * v1 + h21 * h * h * a1
+# -- a trajectory's rows (a CSV) --------------------------------------------------------------------
+def _rows_at_rest(ctx: Context, v: np.ndarray, a: np.ndarray) -> np.ndarray:
+    """(n,) rows at rest: |v| <= 1e-9 v_max and |a| <= 1e-9 a_max."""
+    lim = ctx.limits
+    return np.all(np.abs(v) <= 1e-9 * lim.max_velocity, axis=1) & np.all(np.abs(a) <= 1e-9 * lim.max_acceleration,
+                                                                        axis=1)
 
 
-def verify_trajectory(robot: Robot, request: PlanRequest, traj, certify: bool = False) -> Verification:
-    """Check a sampled trajectory (a `Trajectory`, e.g. `planner.writers.read_csv`) against a
-    request, independently of how it was made:
+def _check_columns(ctx: Context, traj, dt: float | None, out: list[Violation]) -> bool:
+    """Integer columns, the time grid, the segment column's steps and the locked coordinates;
+    False when the rows cannot be read as a motion (time or integer columns broken)."""
+    t = traj.t
+    for name, allowed in (("segment", None), ("mode", (1, 2, 3, 4)), ("lock_change", (0, 1))):
+        col = np.asarray(getattr(traj, name), dtype=float)
+        bad = (col != np.round(col)) | (~np.isin(col, allowed) if allowed else col < 0)
+        if bad.any():
+            k = int(np.argmax(bad))
+            _add(out, "column", None, t[k], col[k], 0.0, f"{name} on row {k} must be "
+                 + (f"one of {list(allowed)}" if allowed else "an integer >= 0"))
+            return False
+    steps = np.diff(np.asarray(traj.segment, int))
+    if traj.segment[0] != 0 or np.any((steps != 0) & (steps != 1)):
+        k = 0 if traj.segment[0] != 0 else int(np.argmax((steps != 0) & (steps != 1))) + 1
+        _add(out, "column", None, t[k], traj.segment[k], 0.0, f"segment on row {k}: the segment column must "
+             "start at 0 and step by 0 or 1")
+        return False
+    if dt is not None:
+        k = t / dt
+        off = np.abs(k - np.round(k)) * dt
+        idx = np.round(k).astype(np.int64)
+        bad = (off > 1e-9 * dt) | (np.arange(len(t)) != idx)
+        if bad.any():
+            q = int(np.argmax(bad))
+            _add(out, "grid", None, t[q], t[q], q * dt, f"row {q} is not on the output grid of dt = {dt:g} s "
+                 "(the rows are t = 0, dt, 2 dt, ...)")
+    for m in np.unique(traj.mode):
+        sel = np.flatnonzero(traj.mode == m)
+        spec = ctx.robot.model(int(m)).spec
+        locked = [q for q, c in enumerate(FULL_COORDS) if c not in spec.coords]
+        vals = np.abs(traj.pose[np.ix_(sel, locked)])
+        tol = np.array([ctx.tol.angle if FULL_COORDS[q] == "alpha" else ctx.tol.position for q in locked])
+        if vals.size and not np.all(vals <= tol):
+            r, c = np.unravel_index(int(np.argmax(vals / tol)), vals.shape)
+            _add(out, "locked_coordinate", int(traj.segment[sel[r]]), t[sel[r]], traj.pose[sel[r], locked[c]], 0.0,
+                 f"{FULL_COORDS[locked[c]]} is locked at 0 in mode {int(m)}")
+    return True
 
-    - every cell finite, times increasing, a mode change only on a row at rest (v = a = 0)
-      on the switch's transition manifold;
-    - consecutive rows consistent with a motion whose |jerk| <= j_max (necessary conditions
-      on the change of a, v and rho over each interval: a perturbed row fails);
-    - velocity, acceleration, jerk and stroke limits on the rows;
-    - the pose column is the DK solution of rho on the branch followed from the first row;
-    - between rows, on a quintic Hermite interpolation of the rows' states at the verifier's
-      own density (never the rows' spacing): closure, margins, aspect, working mode, pose bounds;
-    - the first row at the start, the last at the goal, every waypoint passed at rest in order;
-    - with `certify`, every run of rows in one mode is certified with the jerk bound
-      (planner.certify.certify_samples)."""
+
+def _check_determinants(ctx: Context, traj, poses: np.ndarray, out: list[Violation]) -> None:
+    """The det_a and det_b columns are the robot's at the row's pose, rho and mode."""
+    for m in np.unique(traj.mode):
+        sel = np.flatnonzero(traj.mode == m)
+        for name, fn, col in (("det_a", ctx.robot.det_a, traj.det_a), ("det_b", ctx.robot.det_b, traj.det_b)):
+            ref = fn(int(m), poses[sel], traj.rho[sel])
+            scale = max(float(np.abs(ref).max()), ctx.eps_a[int(m)] if name == "det_a" else ctx.eps_b[int(m)])
+            err = np.abs(col[sel] - ref)
+            if not np.all(err <= 1e-9 * scale + 1e-9 * np.abs(ref)):
+                k = int(np.argmax(err))
+                _add(out, "column", int(traj.segment[sel[k]]), traj.t[sel[k]], col[sel[k]], ref[k],
+                     f"{name} is not the robot's at the row's pose and rho")
+
+
+def rows_to_motion(ctx: Context, traj, out: list[Violation]):
+    """The motion the rows describe (see docs/scenarios.md, the controller contract): each
+    segment from its last lock_change row (or first row) to the next segment's first row,
+    piecewise-constant jerk with the rows' j; a switch's lock_change rows are a rest in the new
+    mode. Violations of the row structure go to `out`; returns (Motion, poses (n, 3) of each
+    row in its mode) or None when the rows do not form a motion."""
+    from .motion import Motion, Node  # noqa: PLC0415 (motion imports this module's users)
+
+    t, v, a, j, rho = traj.t, traj.v, traj.a, traj.j, traj.rho
+    robot, lim, tol = ctx.robot, ctx.limits, ctx.tol
+    n = len(t)
+    rest = _rows_at_rest(ctx, v, a)
+    poses = np.empty((n, 3))
+    for m in np.unique(traj.mode):
+        sel = traj.mode == m
+        poses[sel] = robot.from_full(int(m), traj.pose[sel], tol=np.inf)
+    seg = np.asarray(traj.segment, int)
+    lock = np.asarray(traj.lock_change, int)
+    first = np.concatenate([[0], np.flatnonzero(np.diff(seg)) + 1])  # first row of each segment
+    bad_mode = np.flatnonzero((np.diff(traj.mode) != 0) & (np.diff(seg) == 0)) + 1
+    if bad_mode.size:
+        k = int(bad_mode[0])
+        _add(out, "mode_change", int(seg[k]), t[k], traj.mode[k], traj.mode[k - 1],
+             f"mode {int(traj.mode[k - 1])} -> {int(traj.mode[k])} inside a segment (a mode changes only on the "
+             "first row of a segment, a lock_change row)")
+        return None
+    if lock[0]:
+        _add(out, "lock_change", 0, t[0], 1, 0, "the first row cannot be a lock change (no mode before it)")
+        return None
+    segments, nodes, starts = [], [], []
+    for s, r0 in enumerate(first):
+        r_end = first[s + 1] if s + 1 < len(first) else n - 1  # the row where this segment's motion ends
+        mode = Mode(int(traj.mode[r0]))
+        run = r0
+        while run + 1 < r_end and lock[run + 1]:
+            run += 1
+        locks = lock[r0:r_end] if s + 1 < len(first) else lock[r0:]
+        switch = s > 0 and traj.mode[r0] != traj.mode[r0 - 1]
+        if s > 0:
+            if not rest[r0]:
+                _add(out, "rest", s, t[r0], float(np.abs(v[r0]).max()), 0.0, "a segment must begin at rest")
+            if switch != bool(lock[r0]):
+                _add(out, "lock_change", s, t[r0], lock[r0], int(switch),
+                     f"mode {int(traj.mode[r0 - 1])} -> {int(traj.mode[r0])} without lock_change rows" if switch
+                     else "lock_change rows without a change of mode")
+        if np.any(locks[run - r0 + 1:]):
+            k = r0 + int(np.argmax(locks[run - r0 + 1:])) + run - r0 + 1
+            _add(out, "lock_change", s, t[k], 1, 0, "lock_change rows must be the first rows of a segment")
+        if switch:  # the dwell: rows at rest at one state, in the new mode
+            dwell_rows = np.arange(r0, run + 1)
+            still = (np.abs(rho[dwell_rows] - rho[r0]).max(initial=0.0) <= tol.position
+                     and np.abs(pose_difference(3, traj.pose[dwell_rows], traj.pose[r0])).max(initial=0.0)
+                     <= tol.position)
+            if not (np.all(rest[dwell_rows]) and still):
+                k = int(dwell_rows[np.argmax(~rest[dwell_rows])]) if not np.all(rest[dwell_rows]) else r0
+                _add(out, "lock_change", s, t[k], float(np.abs(v[k]).max()), 0.0,
+                     "the robot must rest at one state on the lock_change rows")
+            jz = np.abs(j[dwell_rows[:-1]]).max(initial=0.0)
+            if not jz <= 1e-9 * lim.max_jerk.min():
+                _add(out, "jerk", s, t[r0], jz, 0.0, "j must be 0 on a lock_change row before the last one")
+            dwell = float(t[run] - t[r0])
+            need = ctx.dwell
+            if not dwell >= need * (1 - 1e-9) - 1e-12:
+                _add(out, "dwell", s, t[r0], dwell, need, f"the switch {int(traj.mode[r0 - 1])} -> {int(mode)} "
+                     "rests for less than transitions.dwell")
+            off = float(manifold(int(traj.mode[r0 - 1]), int(mode)).distance(traj.pose[r0]))
+            if not off <= tol.position:
+                _add(out, "switch", s, t[r0], off, tol.position,
+                     f"switch {int(traj.mode[r0 - 1])} -> {int(mode)} off its transition manifold")
+        kind = "stop" if s == 0 or not switch else "switch"
+        nodes.append(Node(kind, traj.pose[r0].copy(), (Mode(int(traj.mode[r0 - 1])) if s else None, mode)))
+        rows = np.arange(run, r_end + 1)
+        X = robot.from_full(mode, traj.pose[rows], tol=np.inf)
+        if len(rows) < 2:  # the last row alone: no interval
+            segments.append(SegmentResult(mode, np.zeros(1), X, rho[rows], v[rows], a[rows], np.zeros((0, 3))))
+        else:
+            segments.append(SegmentResult(mode, t[rows] - t[run], X, rho[rows], v[rows], a[rows], j[rows[:-1]]))
+        starts.append(t[run])
+    nodes.append(Node("stop", traj.pose[-1].copy(), (Mode(int(traj.mode[-1])), None)))
+    return Motion(tuple(segments), tuple(nodes), np.array(starts)), poses
+
+
+def verify_trajectory(robot: Robot, request: PlanRequest, traj, certify: bool = False, *,
+                      dt: float | None = None, stop_at: float | None = None) -> Verification:
+    """Check a controller's rows (a `Trajectory`, e.g. a CSV read by `planner.writers.read_csv`)
+    against a request, independently of how they were made. The rows are the motion they
+    describe (the controller contract, docs/scenarios.md): on the interval from a row to the
+    next the jerk is the row's j, so the next row must be where that cubic leads; a switch is
+    a run of lock_change rows at rest in the new mode. Checked:
+
+    - every cell finite, times increasing, on the grid of dt when given; the integer columns;
+      the locked coordinates 0; det_a and det_b the robot's at the row;
+    - the row structure: a mode changes only on the first row of a segment, which starts a run
+      of lock_change rows at rest at one state on the transition manifold, lasting at least
+      transitions.dwell; every segment begins and ends at rest, the first row in the start's
+      state, the last row at rest with j = 0;
+    - the motion itself, exactly as a planned one (`verify_motion`): limits on every piece's
+      extrema (between rows too), the rows chained by their jerk, the pose column on the DK
+      branch, margins, aspect, working mode and pose bounds on dense samples, the stops (the
+      goal and later waypoints not with stop_at: the rows then end at rest at or after
+      stop_at), and with `certify` the certificate on every segment's pieces."""
     ctx = Context.of(robot, request)
     out: list[Violation] = []
-    verdicts: list[SegmentVerdict] = []
     tab = traj.table()
     cols = traj.CSV_COLUMNS
     if len(tab) == 0:
         _add(out, "time", None, None, 0, 1, "no rows")
-        return Verification(out, verdicts, certify)
+        return Verification(out, [], certify)
     bad = ~np.isfinite(tab)
     if bad.any():
         r, c = np.argwhere(bad)[0]
         _add(out, "non_finite", None, traj.t[r] if np.isfinite(traj.t[r]) else None, np.nan, 0.0,
              f"row {r}, column {cols[c]}")
-        return Verification(out, verdicts, certify)
-    t, rho, v, a, j = traj.t, traj.rho, traj.v, traj.a, traj.j
-    lim, tol = ctx.limits, ctx.tol
-    h = np.diff(t)
-    if len(t) > 1 and not np.all(h > 0):
+        return Verification(out, [], certify)
+    h = np.diff(traj.t)
+    if len(h) and not np.all(h > 0):
         k = int(np.argmin(h))
-        _add(out, "time", None, t[k + 1], h[k], 0.0, f"times do not increase at row {k + 1}")
-        return Verification(out, verdicts, certify)
-    # limits on the rows
-    for name, arr, bound in (("velocity", v, lim.max_velocity), ("acceleration", a, lim.max_acceleration),
-                             ("jerk", j, lim.max_jerk)):
-        ratio = np.abs(arr) / bound
-        if ratio.max() > 1 + tol.limit_rtol:
-            k, i = np.unravel_index(np.argmax(ratio), ratio.shape)
-            _add(out, name, int(traj.segment[k]), t[k], arr[k, i], bound[i], f"|{name}| of actuator {i + 1}")
-    if lim.stroke is not None:
-        lo, hi = lim.stroke_bounds()
-        ex = np.maximum(lo - rho, rho - hi)
-        if ex.max() > tol.position:
-            k, i = np.unravel_index(np.argmax(ex), ex.shape)
-            _add(out, "stroke", int(traj.segment[k]), t[k], rho[k, i], lo[i] if rho[k, i] < lo[i] else hi[i],
-                 f"rho{i + 1} outside its stroke")
-    # rows consistent with a jerk-bounded motion
-    if len(t) > 1:
-        J = lim.max_jerk * (1 + 1e-6)
-        hh = h[:, None]
-        da = np.abs(a[1:] - a[:-1]) - J * hh
-        dv = np.abs(v[1:] - v[:-1] - a[:-1] * hh) - J * hh ** 2 / 2
-        dp = np.abs(rho[1:] - rho[:-1] - v[:-1] * hh - a[:-1] * hh ** 2 / 2) - J * hh ** 3 / 6
-        scale = (tol.position, lim.max_velocity * 1e-9, lim.max_acceleration * 1e-9)
-        excess = np.stack([dp / scale[0], dv / scale[1], da / scale[2]]).max(axis=(0, 2))
-        if excess.max() > 1.0:
-            k = int(np.argmax(excess))
-            _add(out, "continuity", int(traj.segment[k + 1]), t[k + 1], excess[k], 1.0,
-                 f"row {k + 1} cannot follow row {k} with |jerk| <= j_max (excess in tolerances)")
-    # mode changes at rest, on the manifold
-    change = np.nonzero(traj.mode[1:] != traj.mode[:-1])[0] + 1
-    for k in change:
-        rest = max(np.abs(v[[k - 1, k]]).max() / lim.max_velocity.min(),
-                   np.abs(a[[k - 1, k]]).max() / lim.max_acceleration.min())
-        if not rest <= 1e-9:
-            _add(out, "mode_change", int(traj.segment[k]), t[k], rest, 1e-9,
-                 f"mode {int(traj.mode[k - 1])} -> {int(traj.mode[k])} while moving (|v|/vmax, |a|/amax)")
-        off = float(manifold(int(traj.mode[k - 1]), int(traj.mode[k])).distance(traj.pose[k]))
-        if not off <= tol.position:
-            _add(out, "switch", int(traj.segment[k]), t[k], off, tol.position,
-                 f"switch {int(traj.mode[k - 1])} -> {int(traj.mode[k])} off its transition manifold")
-    # runs of rows in one mode
-    bounds = np.concatenate([[0], change, [len(t)]])
-    for r0, r1 in zip(bounds[:-1], bounds[1:]):
-        mode = Mode(int(traj.mode[r0]))
-        seg = int(traj.segment[r0])
-        verdict = SegmentVerdict(int(mode))
-        verdicts.append(verdict)
-        _check_run(ctx, mode, seg, t[r0:r1], rho[r0:r1], v[r0:r1], a[r0:r1], traj.pose[r0:r1], verdict,
-                   out, certify)
-    # stops
-    model_pose = [ctx.robot.from_full(int(traj.mode[k]), traj.pose[k], tol=np.inf) for k in (0, len(t) - 1)]
-    for which, k, wp, pose in (("start", 0, request.start, model_pose[0]), ("goal", len(t) - 1, request.goal,
-                                                                           model_pose[1])):
-        err = _pose_error(ctx, Mode(int(traj.mode[k])), pose, wp)
-        if err > 1.0:
-            _add(out, which, int(traj.segment[k]), t[k], err, 1.0, f"the {which} row is not at the {which} "
-                 "(distance in tolerances)")
-    start_state = getattr(request.start, "state", None)  # a start given by the actuators' state
-    if start_state is not None:
-        dva = max(np.abs(v[0] - start_state[1]).max() / lim.max_velocity.min(),
-                  np.abs(a[0] - start_state[2]).max() / lim.max_acceleration.min())
-        if not dva <= 1e-9:
-            _add(out, "rest", int(traj.segment[0]), t[0], dva, 1e-9, "the first row is not in the start's "
-                 "velocity and acceleration (|dv|/vmax, |da|/amax)")
-        off = np.abs(rho[0] - start_state[0]).max()
-        if not off <= tol.position:
-            _add(out, "start", int(traj.segment[0]), t[0], off, tol.position, "the first row is not at the "
-                 "start's rho")
-    at_rest = np.nonzero((np.abs(v).max(axis=1) <= 1e-9 * lim.max_velocity.min())
-                         & (np.abs(a).max(axis=1) <= 1e-9 * lim.max_acceleration.min()))[0]
-    k_from = 0
-    for w, wp in enumerate(request.waypoints):
-        rows = at_rest[(at_rest >= k_from) & (traj.mode[at_rest] == int(wp.mode))]
-        diff = np.abs(pose_difference(3, traj.pose[rows], ctx.robot.to_full(wp.mode, wp.pose)))
-        scale = np.array([tol.position] * 3 + [tol.angle])
-        hit = rows[(diff / scale).max(axis=1, initial=0.0) <= 1e3] if rows.size else rows
-        if not hit.size:
-            _add(out, "waypoint", None, None, w, len(request.waypoints), f"waypoints[{w}] is never reached at rest")
-            break
-        k_from = hit[0]
-    return Verification(out, verdicts, certify)
+        _add(out, "time", None, traj.t[k + 1], h[k], 0.0, f"times do not increase at row {k + 1}")
+        return Verification(out, [], certify)
+    if not _check_columns(ctx, traj, dt, out):
+        return Verification(out, [], certify)
+    built = rows_to_motion(ctx, traj, out)
+    if built is None:
+        return Verification(out, [], certify)
+    motion, poses = built
+    _check_determinants(ctx, traj, poses, out)
+    jl = float(np.abs(traj.j[-1]).max())
+    if not jl <= 1e-9 * ctx.limits.max_jerk.min():
+        _add(out, "jerk", int(traj.segment[-1]), traj.t[-1], jl, 0.0, "j must be 0 on the last row (no interval "
+             "follows it)")
+    if stop_at is not None and not traj.t[-1] >= stop_at - 1e-9:
+        _add(out, "stop_at", int(traj.segment[-1]), traj.t[-1], traj.t[-1], stop_at,
+             "the rows end before the stop time")
+    req = request
+    if stop_at is not None:  # the stops reached before the end: start and waypoints, no goal
+        reached = sum(1 for nd in motion.nodes[1:-1] if nd.kind == "stop")
+        req = replace(request, goal=None, waypoints=tuple(request.waypoints[:reached]))
+    result = verify_motion(robot, req, motion, certify=certify)
+    out += result.violations
+    _check_pose_column(ctx, traj, motion, out)
+    return Verification(out, result.segments, certify)
 
 
-def _check_run(ctx: Context, mode: Mode, seg: int, t, rho, v, a, pose_full, verdict: SegmentVerdict,
-               out: list[Violation], certify: bool) -> None:
-    """Rows of one mode: pose column against the DK branch; margins between the rows."""
-    robot = ctx.robot
-    poses_col = robot.from_full(mode, pose_full, tol=np.inf)
-    ai = robot.model(mode).spec.angle_index
-    # the first row's pose must be a configuration, then the branch is followed row by row
-    F0 = float(np.abs(robot.constraints(mode, poses_col[0], rho[0])).max())
-    if not F0 <= ctx.tol.closure * 1e3:
-        _add(out, "pose_mismatch", seg, t[0], F0, ctx.tol.closure * 1e3,
-             "the pose of the first row does not close the chain with its rho (|F|)")
-        return
-    followed, problem, k = follow_dk(robot, mode, rho, ctx.sigma, poses_col, poses_col[0])
-    if problem is None:
-        dev = np.abs(pose_difference(ai, followed, poses_col)) / ctx.tol.pose(mode)
-        dmax = dev.max(axis=1)
-        if dmax.max() > 100.0:  # the CSV's decimals: 1e-6 l
-            k = int(np.argmax(dmax))
-            _add(out, "pose_mismatch", seg, t[k], dmax[k], 100.0,
+def _check_pose_column(ctx: Context, traj, motion, out: list[Violation]) -> None:
+    """Each segment's pose column is the DK of its rho on the branch followed from its start."""
+    for s, seg in enumerate(motion.segments):
+        followed, problem, k = follow_dk(ctx.robot, seg.mode, seg.rho, ctx.sigma, seg.X, seg.X[0])
+        if problem is not None:
+            continue  # verify_motion reports the branch on its dense samples
+        ai = ctx.robot.model(seg.mode).spec.angle_index
+        dev = (np.abs(pose_difference(ai, followed, seg.X)) / ctx.tol.pose(seg.mode)).max(axis=1)
+        if dev.max() > 100.0:
+            q = int(np.argmax(dev))
+            _add(out, "pose_mismatch", s, float(motion.starts[s] + seg.t[q]), dev[q], 100.0,
                  "the pose column is not the DK of rho on the followed branch (in tolerances)")
-            return
-    else:
-        _add(out, problem[0], seg, t[k], k, 0.0, problem[1])  # the pose column jumps branch
-        return
-    sign_f = np.sign(robot.det_a_factors(mode, followed[0], rho[0]))
-    if len(t) == 1:  # one row: no motion in this mode to prove anything about
-        n_out = len(out)
-        check_kinematics(ctx, mode, followed, rho, t, sign_f, seg, verdict, out)
-        if certify and len(out) == n_out:
-            from .certify import Certificate  # noqa: PLC0415
-            verdict.certificate = Certificate(True, verdict.min_det_a, verdict.min_det_b,
-                                              fac_signs_min(robot, mode, followed, rho, sign_f), None,
-                                              None, "a single row, checked exactly", 0)
-        return
-    # dense samples between rows, independent of the rows' spacing
-    h = np.diff(t)
-    per = np.maximum(SAMPLES_PER_PIECE, np.ceil(h / MAX_GAP).astype(int))
-    piece = np.repeat(np.arange(len(h)), per)
-    first = np.cumsum(per) - per
-    frac = (np.arange(int(per.sum())) - np.repeat(first, per)) / np.repeat(per, per)
-    tq = np.concatenate([t[piece] + frac * h[piece], t[-1:]])
-    piece = np.concatenate([piece, [len(h) - 1]])
-    r = _hermite5(t[piece], t[piece + 1], rho[piece], v[piece], a[piece], rho[piece + 1], v[piece + 1],
-                  a[piece + 1], tq)
-    ref = np.column_stack([np.interp(tq, t, followed[:, i]) for i in range(3)])
-    dense, problem, k = follow_dk(robot, mode, r, ctx.sigma, ref, followed[0])
-    if problem:
-        _add(out, problem[0], seg, tq[k], k, 0.0, problem[1] + " between rows")
-        return
-    verdict.samples = len(tq)
-    check_kinematics(ctx, mode, dense, r, tq, sign_f, seg, verdict, out)
-    if certify and not out:
-        from .certify import certify_samples  # noqa: PLC0415
-        cert = certify_samples(robot, mode, ctx.sigma, sign_f, t - t[0], rho, v, a, ctx.limits.max_jerk,
-                               followed, ctx.eps_a[mode], ctx.eps_b[mode])
-        verdict.certificate = cert
-        if not cert.certified:
-            tt = t[0] + (cert.failed_time[0] if cert.failed_time is not None else 0.0)
-            _add(out, "certificate", seg, tt, 0.0, 0.0, f"not certified: {cert.reason}")

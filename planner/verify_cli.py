@@ -1,6 +1,6 @@
 """`mmpr-verify`: check any trajectory CSV in mmpr's format against a scenario.
 
-    mmpr-verify SCENARIO.yaml TRAJ.csv [--certify]
+    mmpr-verify SCENARIO.yaml TRAJ.csv [--certify] [--stop-at T]
 
 Exit status: 0 valid (and certified, with --certify); 1 invalid, one line per violated
 property on stdout (check, time, value, bound); 2 unreadable input (usage, file, YAML, schema,
@@ -28,7 +28,8 @@ class CsvError(ValueError):
 
 
 def read_trajectory(path: Path) -> tuple[Trajectory, list[str]]:
-    """The CSV as a Trajectory, and the non-finite cells found ('row r, column c')."""
+    """The CSV as a Trajectory, and the cells that cannot be a motion's, one violation line each
+    (non-finite cells; fractional segment, mode or lock_change cells)."""
     try:
         text = path.read_text(encoding="ascii")
     except (OSError, UnicodeDecodeError) as exc:
@@ -49,10 +50,19 @@ def read_trajectory(path: Path) -> tuple[Trajectory, list[str]]:
         except ValueError as exc:
             raise CsvError(f"{path}: line {r}: {exc}") from None
     data = np.array(rows, dtype=float).reshape(-1, len(header))
-    bad = [f"line {r + 2}, column {header[c]}" for r, c in np.argwhere(~np.isfinite(data))]
+    nonfinite = [f"line {r + 2}, column {header[c]}" for r, c in np.argwhere(~np.isfinite(data))]
+    bad = [f"non_finite: {nonfinite[0]}" + (f" (and {len(nonfinite) - 1} more)" if len(nonfinite) > 1 else "")
+           ] if nonfinite else []
     col = {n: k for k, n in enumerate(header)}
+    for name in ("segment", "mode", "lock_change"):
+        c = data[:, col[name]]
+        frac = np.isfinite(c) & (c != np.round(c))
+        if frac.any():
+            r = int(np.argmax(frac))
+            bad.append(f"column at t = {data[r, col['t']]:.6f} s: line {r + 2}: {name} must be an integer: "
+                       f"value {c[r]!r}")
     clean = np.nan_to_num(data, nan=0.0, posinf=0.0, neginf=0.0)
-    mode = clean[:, col["mode"]]
+    mode = np.round(clean[:, col["mode"]])
     if len(mode) and not np.all(np.isin(mode, (1, 2, 3, 4))):
         r = int(np.argmax(~np.isin(mode, (1, 2, 3, 4))))
         raise CsvError(f"{path}: line {r + 2}: mode must be 1, 2, 3 or 4, got {data[r, col['mode']]}")
@@ -60,10 +70,13 @@ def read_trajectory(path: Path) -> tuple[Trajectory, list[str]]:
     def cols(*names: str) -> np.ndarray:
         return data[:, [col[n] for n in names]]
 
-    traj = Trajectory(t=data[:, col["t"]].copy(), segment=clean[:, col["segment"]].astype(int),
-                      mode=mode.astype(int), rho=cols("rho1", "rho2", "rho3"), v=cols("v1", "v2", "v3"),
-                      a=cols("a1", "a2", "a3"), j=cols("j1", "j2", "j3"), pose=cols("x", "y", "z", "alpha"),
-                      det_a=data[:, col["det_a"]].copy(), det_b=data[:, col["det_b"]].copy())
+    def ints(name: str) -> np.ndarray:  # fractional cells are reported above
+        return np.round(clean[:, col[name]]).astype(int)
+
+    traj = Trajectory(t=data[:, col["t"]].copy(), segment=ints("segment"), mode=mode.astype(int),
+                      rho=cols("rho1", "rho2", "rho3"), v=cols("v1", "v2", "v3"), a=cols("a1", "a2", "a3"),
+                      j=cols("j1", "j2", "j3"), pose=cols("x", "y", "z", "alpha"), det_a=data[:, col["det_a"]].copy(),
+                      det_b=data[:, col["det_b"]].copy(), lock_change=ints("lock_change"))
     return traj, bad
 
 
@@ -73,7 +86,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("scenario", type=Path, metavar="SCENARIO.yaml")
     p.add_argument("trajectory", type=Path, metavar="TRAJ.csv")
     p.add_argument("--certify", action="store_true",
-                   help="also prove the margins between the rows (interval analysis, |jerk| <= j_max)")
+                   help="also prove the margins between the rows (interval analysis on the rows' cubics)")
+    p.add_argument("--stop-at", type=float, default=None, metavar="T",
+                   help="the rows are `mmpr-plan --stop-at T` output: they end at rest at or after T, "
+                        "not at the goal")
     try:
         args = p.parse_args(None if argv is None else list(argv))
     except SystemExit as exc:
@@ -92,11 +108,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     from planner.verification import verify_trajectory  # noqa: PLC0415 (after the cheap checks)
 
     if bad:
-        print(f"non_finite: {bad[0]}" + (f" (and {len(bad) - 1} more)" if len(bad) > 1 else ""))
+        for line in bad:
+            print(line)
         return 1
     margins = request.margins.resolve(robot)
     from dataclasses import replace  # noqa: PLC0415
-    result = verify_trajectory(robot, replace(request, margins=margins), traj, certify=args.certify)
+    if args.stop_at is not None and not (np.isfinite(args.stop_at) and args.stop_at >= 0):
+        sys.stderr.write(f"{PROG}: --stop-at: must be a time >= 0 s, got {args.stop_at}\n")
+        return 2
+    result = verify_trajectory(robot, replace(request, margins=margins), traj, certify=args.certify,
+                               dt=scenario.output.dt, stop_at=args.stop_at)
     if not result.ok or (args.certify and not result.certified):
         for line in result.lines():
             print(line)
