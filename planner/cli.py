@@ -109,12 +109,13 @@ def _uncertified(ver) -> str | None:
     return "certificate: " + "; ".join(ver.lines()[:1])  # certified segments, other violations
 
 
-def _verify_written(robot, request, traj):
+def _verify_written(robot, request, traj, certify: bool, dt: float):
     """The one check of the trajectory as written (rows and between them): the verifier of
-    mmpr-verify, `planner.verification.verify_trajectory`. Should it certify, an unproved
-    certificate here is refused like the plan's (`run_job`)."""
+    mmpr-verify, `planner.verification.verify_trajectory`, certifying the rows' own cubics
+    when the plan was certified; an unproved certificate here is refused like the plan's
+    (`run_job`)."""
     from planner.verification import verify_trajectory
-    return verify_trajectory(robot, request, traj)
+    return verify_trajectory(robot, request, traj, certify=certify, dt=dt)
 
 
 def _write_outputs(files: list) -> None:
@@ -164,7 +165,8 @@ def run_job(job: Job, write: bool = True) -> Outcome:
         if unproved is not None and not job.allow_uncertified:
             return _not_certified(job, unproved)
         traj = result.trajectory(scenario.output.dt)
-        csv_check = _verify_written(robot, result.request, traj)
+        csv_check = _verify_written(robot, result.request, traj, result.verification.certify,
+                                    scenario.output.dt)
         if not csv_check.ok:
             return Outcome(job.label, EXIT_NO_MOTION, "no motion: the sampled trajectory fails "
                            "verification: " + "; ".join(csv_check.lines()[:3]))

@@ -59,3 +59,11 @@ class ProfileError(PlanningError):
 class StartStateError(PlanningError):
     """A moving start (velocity, acceleration) that no verified motion brings to rest: a state
     beyond the limits, or one whose fastest stop crosses a margin or a limit."""
+
+
+class GridError(PlanningError):
+    """No jerk-limited motion on the output grid was found for a segment (`segment`; `dt`, s)."""
+
+    def __init__(self, message: str = "", *, dt: float | None = None, **kw):
+        super().__init__(message, **kw)
+        self.dt = dt

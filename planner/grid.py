@@ -28,6 +28,7 @@ import numpy as np
 
 from . import jerk_profile
 from .chain import SegmentResult
+from .errors import GridError
 
 FREE_AROUND = (2, 6, 20)
 """Grid intervals freed on each side of an interval with a jerk switch, tried in turn."""
@@ -35,15 +36,6 @@ EXTRA_INTERVALS = 3
 """Grid intervals a segment may be lengthened by when no correction exists at its own length."""
 _TIGHTEN = 3
 """Re-solves allowed after a velocity or stroke peak between the checked points."""
-
-
-class GridError(ValueError):
-    """No jerk-limited motion on the output grid was found for a segment (`segment`, `dt`)."""
-
-    def __init__(self, message: str, segment: int | None = None, dt: float | None = None):
-        super().__init__(message)
-        self.segment = segment
-        self.dt = dt
 
 
 @dataclass(frozen=True)
@@ -219,7 +211,7 @@ def segment_on_grid(seg: SegmentResult, dt: float, limits: GridLimits,
             return _assemble(seg, tg, jerks)
     raise GridError(f"segment {index}: no jerk-limited motion on the output grid of dt = {dt:g} s "
                     f"within {EXTRA_INTERVALS} intervals of the planned duration {seg.T:.6g} s",
-                    segment=index, dt=dt)
+                    segment=index, check="grid", dt=dt)
 
 
 def _assemble(seg: SegmentResult, tg: np.ndarray, jerks: np.ndarray) -> SegmentResult:
