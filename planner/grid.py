@@ -75,7 +75,9 @@ def _switch_intervals(seg: SegmentResult, i: int, dt: float, n: int) -> np.ndarr
 
 
 def _dilate(mask: np.ndarray, w: int) -> np.ndarray:
-    return np.convolve(mask.astype(float), np.ones(2 * w + 1), mode="same") > 0.5
+    """mask with every True widened by w entries on each side (same length)."""
+    full = np.convolve(mask.astype(float), np.ones(2 * w + 1))
+    return full[w:w + mask.size] > 0.5
 
 
 def _solve_actuator(a_ref: np.ndarray, p0: float, v0: float, a0: float, p1: float, free: np.ndarray,

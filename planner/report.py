@@ -1,9 +1,10 @@
 """The plan report: what a cell controller or a person needs to know about a plan, as data.
 
-`plan_report(plan, dt)` gives a JSON-ready dict whose times are those of the CSV sampled at
-dt: `segments` (one per CSV segment: index, mode, t_start, t_end = end of its motion),
-`switches` (one per mode change, in order: from_mode, to_mode, t_stop when the motion ended,
-t_resume the time of the first row of the new mode, the switch pose), the duration, route,
+`plan_report(plan, dt)` gives a JSON-ready dict whose times are those of the CSV written at
+dt (the motion on the output grid, `Plan.output`): `segments` (one per CSV segment: index,
+mode, t_start when its motion starts, t_end when it ends), `switches` (one per mode change,
+in order: from_mode, to_mode, t_stop the arrival at rest, the first lock_change row, t_resume
+its last, where the new mode may move; the switch pose), the duration, route,
 minimum margins, verification and solver statistics; `certified` (top level) is true only
 when the certificate proved every segment.
 """
@@ -23,7 +24,7 @@ def _num(x) -> float | None:
 
 
 def plan_report(plan, dt: float) -> dict:
-    motion = plan.timeline(dt)
+    motion = plan.output(dt)
     ver = plan.verification
     segments = []
     for s, seg in enumerate(motion.segments):

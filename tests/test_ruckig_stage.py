@@ -67,21 +67,24 @@ def test_every_mode_switch_is_on_a_sample_at_rest_and_the_report_says_when(name,
     change = np.nonzero(traj.mode[1:] != traj.mode[:-1])[0] + 1
     assert len(change) == len(rep["switches"]) == 1
     for k, sw in zip(change, rep["switches"]):
-        assert traj.t[k] == pytest.approx(sw["t_resume"], abs=1e-12)
-        assert np.all(traj.v[k] == 0.0) and np.all(traj.a[k] == 0.0)  # at rest, exactly
-        assert np.all(traj.v[k - 1] == 0.0)
+        assert traj.t[k] == pytest.approx(sw["t_stop"], abs=1e-12)  # the arrival: the first lock row
+        locks = np.flatnonzero(traj.lock_change)
+        assert locks[0] == k and np.all(np.diff(locks) == 1)
+        assert traj.t[locks[-1]] == pytest.approx(sw["t_resume"], abs=1e-12)
+        assert np.all(traj.v[locks] == 0.0) and np.all(traj.a[locks] == 0.0)  # at rest, exactly
+        assert np.all(traj.j[locks[:-1]] == 0.0) and np.any(traj.v[locks[-1] + 1] != 0.0)
         assert sw["t_resume"] - sw["t_stop"] >= req.transitions.dwell - 1e-12  # never shorter
         assert sw["t_resume"] - sw["t_stop"] < req.transitions.dwell + dt + 1e-12
         assert abs(sw["t_resume"] / dt - round(sw["t_resume"] / dt)) < 1e-9  # on the grid
         assert (sw["from_mode"], sw["to_mode"]) == (int(traj.mode[k - 1]), int(traj.mode[k]))
         np.testing.assert_allclose([sw["pose"][c] for c in ("x", "y", "z", "alpha")], traj.pose[k], atol=1e-9)
     for seg in rep["segments"]:
-        rows = traj.segment == seg["index"]
-        assert traj.t[rows][0] == pytest.approx(seg["t_start"], abs=1e-12)
-        assert set(traj.mode[rows]) == {seg["mode"]}
+        rows = (traj.segment == seg["index"]) & (traj.lock_change == 0)
+        assert traj.t[rows][0] == pytest.approx(seg["t_start"] + dt * (seg["index"] > 0), abs=1e-12)
+        assert set(traj.mode[traj.segment == seg["index"]]) == {seg["mode"]}
     assert rep["duration"] == pytest.approx(traj.t[-1])
     assert rep["verification"]["ok"] and rep["verification"]["certified"]
-    assert verify_trajectory(ROBOT, p.request, traj).ok
+    assert verify_trajectory(ROBOT, p.request, traj, certify=True, dt=dt).certified
 
 
 @pytest.mark.parametrize("start,goal", [
