@@ -1,29 +1,128 @@
-"""Shared test setup. With MMPR_ACCEPT_EVERYTHING=1 the verifier is replaced by one that accepts
-every motion (test_verification.py runs the `bites` tests that way and expects them to fail)."""
+"""Shared test setup, and two swaps under which tests/test_meta.py runs parts of the suite:
+
+MMPR_ACCEPT_EVERYTHING=1: the verifier's decision is replaced by one that accepts every motion:
+`verify_segment`, `verify_motion` and `verify_trajectory` run as usual (their samples, DK poses and
+minima are what the planner and the CLI build on), then report no violation and, when asked for
+a certificate, one that proves everything. Every test marked `bites` must then fail, on its own
+assertion.
+
+MMPR_CERTIFY_EVERYTHING=1: the certificate's proofs are replaced by ones that prove everything:
+`planner.certify._bounds` (the interval bounds of the det A factors, det A, the B_ii, det B) gives
++inf lower bounds, `enclose_pose` (Krawczyk's test) proves a unique pose in a tight box around
+its guess, and `_chain` (the junctions of consecutive boxes, the knot poses on the branch, the
+continuity of the data) proves every junction. `certify_segment` still validates its input,
+builds and bisects its boxes. Every test marked `bites_certificate` must then fail, on its own
+assertion.
+"""
 
 from __future__ import annotations
 
 import os
+import sys
+
+import numpy as np
+
+ACCEPT = "MMPR_ACCEPT_EVERYTHING"
+CERTIFY = "MMPR_CERTIFY_EVERYTHING"
 
 
 def pytest_configure(config):
-    config.addinivalue_line("markers", "bites: fails when the verifier accepts everything")
-    if os.environ.get("MMPR_ACCEPT_EVERYTHING") != "1":
-        return
-    from planner import pipeline, verification
+    config.addinivalue_line("markers", f"bites: fails when the verifier accepts everything ({ACCEPT}=1)")
+    config.addinivalue_line("markers", "bites_certificate: fails when the certificate proves everything "
+                                       f"({CERTIFY}=1)")
+    if os.environ.get(ACCEPT) == "1":
+        _accept_everything()
+    if os.environ.get(CERTIFY) == "1":
+        _certify_everything()
 
-    def accept_segment(ctx, seg, s, t0, start_pose, sign_f=None, certify=False):
-        return [], verification.SegmentVerdict(int(seg.mode)), None
 
-    def accept_motion(robot, request, motion, certify=False, signs=None, known=None):
-        return verification.Verification([], [verification.SegmentVerdict(int(s.mode)) for s in motion.segments],
-                                         certify)
+def _rebind(module, swaps: dict) -> None:
+    """Set module.<name> = new for each name: (old, new), and rebind every already imported
+    module's reference to old (`from .verification import verify_segment` made a copy);
+    modules imported later copy the new one."""
+    for name, (old, new) in swaps.items():
+        setattr(module, name, new)
+        for mod in list(sys.modules.values()):
+            try:
+                attrs = vars(mod)
+            except TypeError:
+                continue
+            for attr, value in list(attrs.items()):
+                if value is old:
+                    setattr(mod, attr, new)
 
-    def accept_trajectory(robot, request, traj, certify=False):
-        return verification.Verification([], [], certify)
 
-    for mod in (verification, pipeline):
-        for name, fn in (("verify_segment", accept_segment), ("verify_motion", accept_motion),
-                         ("verify_trajectory", accept_trajectory)):
-            if hasattr(mod, name):
-                setattr(mod, name, fn)
+def _accept_everything() -> None:
+    import dataclasses
+    import inspect
+
+    from planner import verification
+    from planner.certify import Certificate
+
+    why = f"certified: everything is ({ACCEPT}=1)"
+
+    def proved(robot, verdict):
+        """A certificate that proves everything, with the sampled minima as its bounds."""
+        k = robot.model(verdict.mode).n_det_a_factors
+        return Certificate(True, verdict.min_det_a, verdict.min_det_b, np.full(k, np.inf), None, None, why, 0)
+
+    def accepting(real):
+        """`real` run as usual but without its certificate, then no violation, and a certificate
+        that proves everything when one was asked for (whatever else `real` takes: bound by name)."""
+        sig = inspect.signature(real)
+
+        def accept(*args, **kwargs):
+            bound = sig.bind(*args, **kwargs)
+            bound.apply_defaults()
+            certify = bool(bound.arguments["certify"])
+            bound.arguments["certify"] = False
+            found = real(*bound.args, **bound.kwargs)
+            if isinstance(found, tuple):  # verify_segment: (violations, verdict, reference)
+                robot, seg = bound.arguments["ctx"].robot, bound.arguments["seg"]
+                _, verdict, ref = found
+                if ref is None:  # it stopped early (non-finite values, no DK branch): the knots
+                    ref = (np.asarray(seg.t, float) - seg.t[0], np.asarray(seg.X, float))
+                if certify:
+                    verdict.certificate = proved(robot, verdict)
+                return [], verdict, ref
+            robot = bound.arguments["robot"]
+            if certify:
+                for verdict in found.segments:
+                    verdict.certificate = proved(robot, verdict)
+            return dataclasses.replace(found, violations=[], certify=certify)
+
+        accept.__wrapped__ = real
+        return accept
+
+    # verify_motion and verify_trajectory reach verify_segment and verify_motion through the
+    # module's globals: swapped too
+    _rebind(verification, {name: (getattr(verification, name), accepting(getattr(verification, name)))
+                           for name in ("verify_segment", "verify_motion", "verify_trajectory")})
+
+
+def _certify_everything() -> None:
+    from planner import certify
+
+    missing = [n for n in ("_bounds", "enclose_pose", "_chain") if not hasattr(certify, n)]
+    if missing:
+        raise RuntimeError(f"{CERTIFY}: planner.certify has no {', '.join(missing)}: update the swap in "
+                           "tests/conftest.py")
+
+    def bounds(robot, mode, Xl, Xh, Rl, Rh, sigma, sign_f):
+        n = np.shape(Xl)[0]
+        inf = np.inf
+        return {"factor": np.full((n, robot.model(mode).n_det_a_factors), inf), "det_a": np.full(n, inf),
+                "b": np.full((n, 3), inf), "det_b": np.full(n, inf)}
+
+    def enclose_pose(robot, mode, rho_lo, rho_hi, x_guess, radius, iterations=3, *, out_radius=None,
+                     **kw):
+        x = np.asarray(x_guess, float)
+        if out_radius is not None:
+            out_radius[...] = np.broadcast_to(radius, out_radius.shape)
+        return np.ones(x.shape[0], dtype=bool), x.copy(), x.copy()
+
+    def chain(*args, **kw):
+        return "", None, 0
+
+    # only the certificate's references: Krawczyk's test itself (kinematics.krawczyk) is kept
+    certify._bounds, certify.enclose_pose, certify._chain = bounds, enclose_pose, chain

@@ -1,27 +1,37 @@
 """The certificate (planner.certify): it proves planned motions and CSVs whose margins hold
-between samples, and refuses, with the property that fails, motions that cross det A = 0
-between knots, dip below eps_a only between samples, or flip a B_ii. Every mode.
+between samples, and refuses, with the property that fails, every failure it can report: a
+crossing of det A = 0 between knots (a det A factor's sign), a dip below eps_a or eps_b only
+between samples, a flipped B_ii (the working mode), a pose box Krawczyk's test cannot prove, a
+proof that runs out of boxes, a junction of two boxes on different DK branches, a knot pose
+off the certified branch, and samples that the jerk bound cannot connect. Every mode.
 
 The certified minima are checked against dense point samples of the same motion: a lower
 bound must lie below every sample (a bug in the interval arithmetic would put it above).
+
+The refusals are marked `bites_certificate`: tests/test_meta.py runs them with the
+certificate's proofs swapped for ones that prove everything (MMPR_CERTIFY_EVERYTHING=1,
+tests/conftest.py), and each must then fail.
 """
 
 from __future__ import annotations
 
+import mpmath
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import certify_motions as cm
-from kinematics import Robot
+from kinematics import Mode, Robot
 from kinematics.krawczyk import newton
-from planner import Limits, SegmentProblem, jerk_profile
+from planner import Limits, SegmentProblem, certify, jerk_profile
 from planner.certify import certify_result, certify_samples, certify_segment, rho_range
+from planner.verification import dk_candidates
 
 ROBOT = Robot()
 MODES = (1, 2, 3, 4)
 modes = pytest.mark.parametrize("mode", MODES)
+refusal = pytest.mark.bites_certificate  # fails when the certificate proves everything
 LIMITS = Limits(max_velocity=1.0, max_acceleration=5.0, max_jerk=50.0)
 ENDS = {1: ([0.1, 0.0, 0.3], [-0.1, 0.2, 0.4]), 2: ([0.1, 0.0, 0.2], [-0.1, 0.3, -0.3]),
         3: ([0.1, 0.0, 0.2], [-0.1, 0.2, -0.1]), 4: ([0.1, 0.2, 0.2], [0.3, 0.35, -0.1])}
@@ -78,7 +88,7 @@ def _line_csv(mode, dt=1e-3):
 
 
 @modes
-def test_certify_accepts_a_csv_with_its_jerk_bound_and_refuses_a_wrong_bound(mode):
+def test_certify_accepts_a_csv_with_its_jerk_bound(mode):
     m, t, rho, v, a, X, j_max = _line_csv(mode)
     sign_f = m.sign_f(ROBOT)
     da, db, fac = _sampled_minima(mode, t, rho, X[0], X, np.ones(3), sign_f)
@@ -86,12 +96,20 @@ def test_certify_accepts_a_csv_with_its_jerk_bound_and_refuses_a_wrong_bound(mod
     assert cert.certified, cert.reason
     assert 0.9 * da <= cert.min_det_a <= da and 0.9 * db <= cert.min_det_b <= db
     assert np.all(cert.min_factor <= fac)
+
+
+@refusal
+@modes
+def test_certify_refuses_a_csv_whose_rows_its_jerk_bound_cannot_connect(mode):
+    m, t, rho, v, a, X, j_max = _line_csv(mode)
     # the samples are not reachable from each other with a quarter of the true jerk
-    bad = certify_samples(ROBOT, mode, (1, 1, 1), sign_f, t, rho, v, a, 0.25 * j_max, X,
-                          0.5 * da, 0.5 * db)
-    assert not bad.certified and "not continuous" in bad.reason
+    bad = certify_samples(ROBOT, mode, (1, 1, 1), m.sign_f(ROBOT), t, rho, v, a, 0.25 * j_max, X, 0.0, 0.0)
+    assert not bad.certified and "motion is not continuous at knot" in bad.reason
+    k = bad.failed_piece
+    assert bad.failed_time == (pytest.approx(t[k]), pytest.approx(t[k + 1]))
 
 
+@refusal
 @modes
 def test_certify_anchors_the_branch_at_the_given_poses(mode):
     m, *_ = _line_csv(mode)
@@ -136,6 +154,7 @@ def test_certify_scales_with_the_robot(mode):
 
 
 # -- refused ------------------------------------------------------------------------------------
+@refusal
 @modes
 def test_certify_refuses_a_crossing_of_det_a_zero_between_knots(mode):
     m = cm.crossing(ROBOT, mode)
@@ -149,6 +168,7 @@ def test_certify_refuses_a_crossing_of_det_a_zero_between_knots(mode):
     assert cert.failed_piece == int(np.searchsorted(m.t, 0.5)) - 1
 
 
+@refusal
 @modes
 def test_certify_refuses_a_dip_below_eps_a_between_samples(mode):
     m = cm.dip(ROBOT, mode)  # 5 ms spline pieces; every 10th knot is a 50 ms sample
@@ -177,6 +197,7 @@ def test_certify_refuses_a_dip_below_eps_a_between_samples(mode):
     assert 0.5 * dense.min() <= ok.min_det_a <= dense.min()
 
 
+@refusal
 @modes
 def test_certify_refuses_a_working_mode_flip(mode):
     m = cm.working_mode_flip(ROBOT, mode)
@@ -193,21 +214,149 @@ def test_certify_refuses_a_working_mode_flip(mode):
     assert cert.failed_piece == int(np.searchsorted(m.t, 0.5)) - 1
 
 
+@refusal
+@modes
+def test_certify_refuses_a_dip_below_eps_b(mode):
+    m, t, rho, v, a, X, _ = _line_csv(mode)
+    x = newton(ROBOT, mode, X, rho, 6)
+    det_b = np.abs(ROBOT.det_b(mode, x, rho))
+    eps_b = 1.001 * det_b.min()
+
+    def run(eps_b):
+        return certify_segment(ROBOT, mode, m.sigma, m.sign_f(ROBOT), m.t, m.rho, m.v, m.a, m.j, m.j, m.X,
+                               0.0, eps_b)
+
+    bad = run(eps_b)
+    assert not bad.certified and "det B" in bad.reason and "< eps_b" in bad.reason
+    t0, t1 = bad.failed_time
+    near = (t >= t0 - 2e-3) & (t <= t1 + 2e-3)
+    assert near.any() and det_b[near].min() < eps_b  # where the motion is below eps_b
+    ok = run(0.5 * det_b.min())
+    assert ok.certified, ok.reason
+    assert 0.5 * det_b.min() <= ok.min_det_b <= det_b.min()
+
+
+@refusal
+@modes
+def test_certify_refuses_a_pose_box_krawczyk_cannot_prove(mode):
+    """Rows 0.1 s apart with 200 x the motion's jerk as the bound: the motions between the
+    rows spread so far that no box around the pose holds a unique DK solution."""
+    m, t, rho, v, a, X, j_max = _line_csv(mode)
+    rows = slice(0, 301, 100)
+
+    def run(j):
+        return certify_samples(ROBOT, mode, m.sigma, m.sign_f(ROBOT), t[rows], rho[rows], v[rows], a[rows],
+                               j, X[rows], 0.0, 0.0, max_depth=2)
+
+    bad = run(200.0 * j_max)
+    assert not bad.certified
+    assert bad.reason.startswith("not proved after 2 bisections: pose: Krawczyk's test could not prove")
+    assert bad.failed_piece is not None and t[0] <= bad.failed_time[0] < bad.failed_time[1] <= t[300]
+
+
+@refusal
+@modes
+def test_certify_refuses_when_it_runs_out_of_boxes(mode):
+    m = cm.dip(ROBOT, mode)
+    sign_f = m.sign_f(ROBOT)
+    _, rr, x = m.dense(ROBOT)
+    eps_a = 0.999 * (np.prod(sign_f) * ROBOT.det_a(mode, x, rr)).min()  # holds, but barely
+    cert = certify_segment(ROBOT, mode, m.sigma, sign_f, m.t, m.rho, m.v, m.a, m.j, m.j, m.X, eps_a, 0.0,
+                           max_boxes=400)
+    assert not cert.certified
+    assert cert.reason.startswith("not proved after ") and "boxes (limit 400)" in cert.reason
+    assert cert.boxes <= 400 + len(m.t)
+
+
+@refusal
+@pytest.mark.parametrize("mode", (2, 3, 4))
+def test_the_junction_of_two_boxes_on_different_dk_branches_is_refused(mode):
+    """The chain of boxes (certify._chain) on a motion whose boxes hold the pose of one DK branch,
+    but one piece's box the other solution of the same rho: the junctions around it are
+    refused. (This robot is not cuspidal, the two branches are in different aspects, so a whole
+    certify_segment refuses such a motion on a det A factor's sign first; the junction
+    proof is what makes the boxes one branch in any case.)"""
+    m, *_ = _line_csv(mode)
+    M, h = len(m.t) - 1, np.diff(m.t)
+    rho_mid = m.rho[:-1] + m.v[:-1] * (h / 2)[:, None] + m.a[:-1] * (h**2 / 8)[:, None] \
+        + m.j * (h**3 / 48)[:, None]
+    centres = newton(ROBOT, mode, 0.5 * (m.X[:-1] + m.X[1:]), rho_mid, 10)
+    q = M // 2
+    sols = dk_candidates(ROBOT, Mode(mode), rho_mid[q:q + 1], m.sigma)[0]
+    sols = sols[np.isfinite(sols).all(axis=1)]
+    other = sols[np.argmax(np.abs(sols - centres[q]).max(axis=1))]
+    assert np.abs(other - centres[q]).max() > 0.5  # the premise: another DK solution, far away
+    l = ROBOT.geometry.l
+    ai = ROBOT.model(mode).spec.angle_index
+    abs_tol, pose_tol = np.full(3, certify.POSE_ABS * l), np.full(3, certify.POSE_TOL * l)
+    abs_tol[ai], pose_tol[ai] = certify.POSE_ABS, certify.POSE_TOL
+
+    def chain(centres):
+        # one box per piece, 0.05 around its centre, its poses within 0.03 (a piece moves < 0.01)
+        leaves = [(np.arange(M), np.zeros(M), h, centres, np.full((M, 3), 0.05), centres - 0.03,
+                   centres + 0.03)]
+        return certify._chain(ROBOT, Mode(mode), m.t, m.rho, m.v, m.a, m.j, m.j, m.X, leaves, abs_tol,
+                              pose_tol, l, False)
+
+    assert chain(centres)[0] == ""  # the premise: one branch, every junction proved
+    jumped = centres.copy()
+    jumped[q] = other
+    reason, where, _ = chain(jumped)
+    assert reason.startswith(f"DK branch: not proved that the boxes before and after t = {m.t[q]:.6g} s "
+                             "hold the same solution")
+    assert where == (q, (pytest.approx(m.t[q]), pytest.approx(m.t[q])))
+
+
 # -- pieces and inputs ---------------------------------------------------------------------------
+def _exact_range(r, v, a, j, s0, s1):
+    """The exact range of r + v t + a t^2/2 + j t^3/6 over [s0, s1] (mpmath, 60 digits; the
+    inputs are floats, converted exactly): the endpoints and the real stationary points inside,
+    in closed form. Also the stationary points (all real ones, inside or not)."""
+    with mpmath.workdps(60):
+        r, v, a, j, s0, s1 = (mpmath.mpf(float(c)) for c in (r, v, a, j, s0, s1))
+        if j != 0:
+            disc = a * a - 2 * j * v
+            roots = [] if disc < 0 else [(-a - mpmath.sqrt(disc)) / j, (-a + mpmath.sqrt(disc)) / j]
+        else:
+            roots = [] if a == 0 else [-v / a]
+        inside = [x for x in roots if s0 <= x <= s1]
+        values = [r + t * (v + t * (a / 2 + t * j / 6)) for t in [s0, s1] + inside]
+        return min(values), max(values), roots
+
+
+# Coefficients of magnitude below 1e-100 are 0: at underflow the outward rounding is absolute
+# (v^2 = 0 rounds up to the smallest subnormal, which the vertex term v^2 / 2a divides by a).
+_COEF = st.floats(-5, 5).map(lambda c: 0.0 if abs(c) < 1e-100 else c)
+
+
 @settings(max_examples=60, deadline=None)
-@given(st.lists(st.floats(-5, 5), min_size=4, max_size=4), st.floats(0.0, 0.05), st.floats(1e-4, 0.05),
+@given(st.lists(_COEF, min_size=4, max_size=4), st.floats(0.0, 0.05), st.floats(1e-4, 0.05),
        st.floats(0.0, 5.0), st.integers(0, 2**31 - 1))
 def test_rho_range_encloses_every_motion_of_the_piece(coef, s0, width, jerk_spread, seed):
+    """rho_range holds the exact range of every constant jerk in [j_lo, j_hi] (a jerk varying in
+    time stays inside too: module doc), and for j_lo == j_hi it is the exact cubic's range
+    up to what its construction allows: a few ulps of rounding, and the cubic's variation
+    within delta = 1e-9 (s1 - s0) + 16 eps (|t1| + |t2| + s1) of a stationary point t1, t2 (where
+    it encloses the value; a double stationary point, unproved by a sign change, is exempt)."""
     r, v, a, j = coef
     s1 = s0 + width
-    tau = np.linspace(s0, s1, 401)
+    eps = np.finfo(float).eps
     for jl, jh in ((j, j), (j - jerk_spread, j + jerk_spread)):
         lo, hi = rho_range(*(np.full((1, 3), c) for c in (r, v, a, jl, jh)), np.array([s0]), np.array([s1]))
-        J = np.random.default_rng(seed).uniform(jl, jh, 20)[:, None]
-        p = r + v * tau + a * tau**2 / 2 + J * tau**3 / 6
-        assert np.all(lo[0, 0] <= p) and np.all(p <= hi[0, 0])
-        if jl == jh:  # the exact cubic's range, up to rounding
-            assert hi[0, 0] - lo[0, 0] <= np.ptp(p) + 1e-9 * (1 + abs(r))
+        lo, hi = float(lo[0, 0]), float(hi[0, 0])
+        jerks = np.concatenate([[jl, jh], np.random.default_rng(seed).uniform(jl, jh, 8)])
+        for J in jerks:
+            emin, emax, _ = _exact_range(r, v, a, J, s0, s1)
+            assert lo <= emin and emax <= hi, (J, lo, emin, emax, hi)
+        if jl == jh:
+            emin, emax, roots = _exact_range(r, v, a, j, s0, s1)
+            delta = 1e-9 * (s1 - s0) + 16 * eps * (sum(abs(float(x)) for x in roots) + s1)
+            if len(roots) == 2 and abs(float(roots[1] - roots[0])) <= 4 * delta:
+                continue  # a double stationary point: only the enclosure is promised
+            size = abs(r) + abs(v) * s1 + abs(a) * s1**2 / 2 + abs(j) * s1**3 / 6
+            slope = abs(v) + abs(a) * s1 + abs(j) * s1**2 / 2  # bounds |rho'| on [0, s1]
+            tol = 16 * np.spacing(size) + 2 * min(delta, s1 - s0) * slope
+            assert float(emin - lo) <= tol and float(hi - emax) <= tol, (lo - emin, hi - emax, tol)
 
 
 def test_certify_segment_validates_its_inputs():

@@ -1,17 +1,14 @@
 """The verifier (planner.verification), as a specification: every failure it can report is
 provoked here on a motion built for it, and the same builder's clean motion passes.
 
-If the verifier accepted everything, every test marked `bites` would fail:
-`test_the_suite_fails_when_the_verifier_accepts_everything` runs them that way.
+If the verifier accepted everything, every test marked `bites` would fail, and if the
+certificate proved everything, every test marked `bites_certificate`: tests/test_meta.py runs
+them that way (the swaps: tests/conftest.py).
 """
 
 from __future__ import annotations
 
 import dataclasses
-import os
-import subprocess
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -90,6 +87,7 @@ def test_crossing_det_a_zero_is_an_aspect_change():
 
 
 @bites
+@pytest.mark.bites_certificate
 def test_a_margin_missed_only_between_samples_is_not_certified():
     seg = path_segment(2, line(*SAFE[2]))
     _, verdict, _ = check(2, seg)
@@ -298,16 +296,3 @@ def test_a_stop_accepted_at_its_margin_gets_a_motion():
             assert exc.value is not None and exc.margin is not None
             continue
         assert p.verification.ok
-
-
-# -- the suite bites ------------------------------------------------------------------------------
-def test_the_suite_fails_when_the_verifier_accepts_everything(tmp_path):
-    env = dict(os.environ, MMPR_ACCEPT_EVERYTHING="1")
-    here = Path(__file__).parent
-    out = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "-m", "bites",
-                          str(here / "test_verification.py"), str(here / "test_verify_cli.py")],
-                         capture_output=True, text=True, env=env, cwd=here.parent, timeout=600)
-    assert out.returncode == 1, out.stdout[-2000:]
-    summary = out.stdout.strip().splitlines()[-1]
-    failed = int(summary.split(" failed")[0].split()[-1])
-    assert failed >= 15, summary

@@ -55,8 +55,9 @@ CORRUPTIONS = {
 }
 
 
-@bites
-@pytest.mark.parametrize("case", list(CORRUPTIONS))
+# A NaN cell is refused by the CSV reader, before the verifier: not a `bites` case.
+@pytest.mark.parametrize("case", [pytest.param(c, marks=() if c == "nan-cell" else bites)
+                                  for c in CORRUPTIONS])
 def test_a_corrupted_csv_is_rejected(case, written, tmp_path, capsys):
     row, col, value, check = CORRUPTIONS[case]
     bad = _corrupt(written["mode2-move"], tmp_path / "bad.csv", row, col, value)
