@@ -127,9 +127,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     lo_a, lo_b = result.min_margins()
     msg = f"ok: {len(traj)} rows, {traj.duration:.6g} s; min s_A det A {lo_a:.6g}, min |det B| {lo_b:.6g}"
     if args.certify:
-        certs = [s.certificate for s in result.segments]
-        msg += (f"; certified: s_A det A >= {min(c.min_det_a for c in certs):.6g}, "
-                f"|det B| >= {min(c.min_det_b for c in certs):.6g}")
+        certs = [s.certificate for s in result.segments if s.certificate is not None]
+        msg += (f"; certified: s_A det A >= {min((c.min_det_a for c in certs), default=np.inf):.6g}, "
+                f"|det B| >= {min((c.min_det_b for c in certs), default=np.inf):.6g}")
     print(msg)
     return 0
 

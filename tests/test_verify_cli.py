@@ -93,8 +93,12 @@ def test_a_dip_below_the_margin_only_between_50_ms_rows_is_rejected(tmp_path, ca
     path = SCENARIOS / "aspect-change-mode4.yaml"  # its mode-4 legs pass |det A|'s minimum mid-motion
     robot, req = Scenario.from_yaml(path).to_request()
     p = plan(robot, req)
-    fine, coarse = p.trajectory(1e-3), p.trajectory(0.05)
-    true_min = float(np.abs(fine.det_a[fine.mode == 4]).min())
+    coarse = p.trajectory(0.05)
+    from dataclasses import replace
+    from planner.verification import verify_trajectory
+    # the motion between the rows is the rows' cubics: its minimum over the verifier's dense samples
+    ver = verify_trajectory(robot, replace(req, margins=req.margins.resolve(robot)), coarse)
+    true_min = min(v.min_det_a for v in ver.segments if v.mode == 4)
     rows_min = float(np.abs(coarse.det_a[coarse.mode == 4]).min())
     assert rows_min > true_min * 1.001  # the premise: the 50 ms rows miss the dip
     data = yaml.safe_load(path.read_text())
