@@ -215,9 +215,28 @@ def _bounds(robot: Robot, mode: Mode, Xl, Xh, Rl, Rh, sigma, sign_f) -> dict[str
     return {"factor": factor, "det_a": det_a, "b": b, "det_b": det_b}
 
 
+def _inside_bounds(Xl, Xh, pose_bounds, ai) -> np.ndarray:
+    """(n,) pose boxes [Xl, Xh] (n, 3) inside every bound {coordinate: (lo, hi)}; the angle
+    (coordinate ai) read modulo 2 pi when its bounds are an arc shorter than 2 pi."""
+    ok = np.ones(len(Xl), dtype=bool)
+    for q, (lo, hi) in (pose_bounds or {}).items():
+        xl, xh = Xl[:, q], Xh[:, q]
+        if q == ai and hi - lo < 2 * np.pi:
+            turns = np.floor((xl - lo) / (2 * np.pi))  # move the box's low end into [lo, lo + 2 pi)
+            xl, xh = xl - 2 * np.pi * turns, xh - 2 * np.pi * turns
+            # the shift is rounded: widen by its rounding before the comparison
+            slack = 4 * _EPS * (np.abs(xl) + np.abs(2 * np.pi * turns) + 1.0)
+            ok &= (xl - slack >= lo) & (xh + slack <= hi)
+        else:
+            ok &= (xl >= lo) & (xh <= hi)
+    return ok
+
+
 def _failures(bnd: dict, k: int, eps_a: float, eps_b: float, proved: bool) -> list[str]:
     """The properties that box k's bounds do not prove, with the bounds."""
     out = []
+    if "pose" in bnd and not bnd["pose"][k]:
+        out.append("pose bounds: the pose box is not inside pose_bounds")
     if not proved:
         out.append("pose: Krawczyk's test could not prove a unique pose in the box (no "
                    "isolated DK branch: near det A = 0, or the box is too wide)")
@@ -305,7 +324,8 @@ def _validate(mode, sigma, sign_f, t, rho, v, a, j_lo, j_hi, x_knots, eps_a, eps
 @_quiet
 def certify_segment(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a, j_lo, j_hi,
                     x_knots, eps_a: float, eps_b: float, *, max_depth: int = MAX_DEPTH,
-                    max_boxes: int = MAX_BOXES, anchor: str = "ends") -> Certificate:
+                    max_boxes: int = MAX_BOXES, anchor: str = "ends",
+                    pose_bounds: dict[int, tuple[float, float]] | None = None) -> Certificate:
     """Certify one segment in one mode (see the module docstring for what is proved).
 
     sigma (3,): working mode; sign_f (k,): det A factor signs of the segment's aspect;
@@ -314,7 +334,8 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a,
     poses at the knots (alpha may be wrapped: it is unwrapped here); eps_a, eps_b: margins.
     anchor: "ends" (the certified branch must pass within POSE_TOL of the first and last knot
     pose; the others only guide the search: planners may store reference poses there) or
-    "knots" (of every knot pose)."""
+    "knots" (of every knot pose). pose_bounds: {index of a coordinate of the mode's pose:
+    (lo, hi)}, proved on every pose box too (the angle modulo 2 pi when hi - lo < 2 pi)."""
     if anchor not in ("ends", "knots"):
         raise ValueError(f"anchor: must be 'ends' or 'knots', got {anchor!r}")
     mode = as_mode(mode)
@@ -368,8 +389,9 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a,
                                       velocity=vel, half_time=half, out_radius=used)
         radius = used  # the box where the solution is unique (the junctions need it)
         bnd = _bounds(robot, mode, Xl, Xh, Rl, Rh, sigma, sign_f)
+        bnd["pose"] = _inside_bounds(Xl, Xh, pose_bounds, ai)
         ok = (proved & np.all(bnd["factor"] > 0, axis=1) & (bnd["det_a"] >= eps_a)
-              & np.all(bnd["b"] > 0, axis=1) & (bnd["det_b"] >= eps_b))
+              & np.all(bnd["b"] > 0, axis=1) & (bnd["det_b"] >= eps_b) & bnd["pose"])
         if ok.any():
             mins["det_a"] = min(mins["det_a"], float(bnd["det_a"][ok].min()))
             mins["det_b"] = min(mins["det_b"], float(bnd["det_b"][ok].min()))

@@ -484,12 +484,21 @@ def verify_segment(ctx: Context, seg: SegmentResult, s: int, t0: float, start_po
         from .certify import certify_segment  # noqa: PLC0415 (the certificate is optional)
         kidx = np.searchsorted(ts, seg.t)
         cert = certify_segment(robot, mode, ctx.sigma, sign_f, seg.t, seg.rho, seg.v, seg.a, seg.j,
-                               seg.j, poses[kidx], ctx.eps_a[mode], ctx.eps_b[mode])
+                               seg.j, poses[kidx], ctx.eps_a[mode], ctx.eps_b[mode],
+                               pose_bounds=_mode_pose_bounds(ctx, mode))
         verdict.certificate = cert
         if not cert.certified:
             tt = cert.failed_time[0] if cert.failed_time is not None else 0.0
             _add(out, "certificate", s, t0 + tt, 0.0, 0.0, f"not certified: {cert.reason}")
     return out, verdict, (ts, poses)
+
+
+def _mode_pose_bounds(ctx: Context, mode: Mode) -> dict[int, tuple[float, float]]:
+    """The pose bounds on the mode's own coordinates, by index, widened by the tolerances the
+    sampled check allows (a locked coordinate is 0: the stops' check covers it)."""
+    coords = ctx.robot.model(mode).spec.coords
+    return {coords.index(c): (lo - tol, hi + tol) for c, (lo, hi) in (ctx.pose_bounds or {}).items()
+            if c in coords for tol in [ctx.tol.angle if c == "alpha" else ctx.tol.position]}
 
 
 def fac_signs_min(robot: Robot, mode: Mode, poses, rho, sign_f) -> np.ndarray:

@@ -383,3 +383,37 @@ def test_certify_segment_validates_its_inputs():
         certify_segment(ROBOT, 2, m.sigma, sf, m.t, m.rho, m.v, m.a, m.j, m.j, m.X, -1.0, 1e-3)
     with pytest.raises(ValueError, match="j_max"):
         certify_samples(ROBOT, 2, m.sigma, sf, m.t, m.rho, m.v, m.a, [1.0, -1.0, 1.0], m.X, 0, 0)
+
+
+# -- pose bounds ----------------------------------------------------------------------------------
+def _pose_range(mode):
+    """A planned segment and the range of each pose coordinate over 4001 dense samples."""
+    sol = SegmentProblem(ROBOT, mode, knots=20).solve(start=ENDS[mode][0], goal=ENDS[mode][1], limits=LIMITS)
+    tt = np.linspace(0.0, sol.T, 4001)
+    rho = jerk_profile.evaluate(sol.t, sol.rho, sol.v, sol.a, sol.j, tt)[0]
+    guess = np.stack([np.interp(tt, sol.t, sol.X[:, k]) for k in range(3)], axis=1)
+    x = newton(ROBOT, mode, guess, rho, 12)
+    return sol, x.min(axis=0), x.max(axis=0)
+
+
+@modes
+def test_certify_proves_pose_bounds_that_hold_with_room(mode):
+    sol, lo, hi = _pose_range(mode)
+    sign_f = np.sign(ROBOT.det_a_factors(mode, sol.X[0], sol.rho[0]))
+    pad = 1e-3 + 0.01 * (hi - lo)
+    bounds = {q: (lo[q] - pad[q], hi[q] + pad[q]) for q in range(3)}
+    cert = certify_result(ROBOT, sol, (1, 1, 1), sign_f, 1e-6, 1e-6, pose_bounds=bounds)
+    assert cert.certified, cert.reason
+
+
+@refusal
+@modes
+def test_certify_refuses_a_pose_bound_the_motion_crosses_between_knots(mode):
+    sol, lo, hi = _pose_range(mode)
+    sign_f = np.sign(ROBOT.det_a_factors(mode, sol.X[0], sol.rho[0]))
+    q = int(np.argmax(hi - lo))
+    inner = np.abs(sol.X[1:-1, q] - hi[q]).min()  # the knots stay clear of the bound below
+    bound = hi[q] - 0.25 * min(inner, 0.1 * (hi[q] - lo[q]))
+    assert sol.X[:, q].max() < bound or np.isclose(sol.X[:, q].max(), hi[q])
+    cert = certify_result(ROBOT, sol, (1, 1, 1), sign_f, 1e-6, 1e-6, pose_bounds={q: (lo[q] - 1.0, bound)})
+    assert not cert.certified and "pose bounds" in cert.reason
