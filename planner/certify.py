@@ -52,6 +52,8 @@ INITIAL_TRAVEL = 0.005
 """Actuator travel (x l) per initial box: a longer piece starts as several boxes."""
 STATE_TOL = 1e-9
 """Jump (x l) allowed between a piece's end and the next piece's start (rounding of the data)."""
+JUNCTION_ROUNDS = 6
+"""Times the boxes on either side of a junction that could not be proved are halved again."""
 _EPS = np.finfo(float).eps
 
 
@@ -371,69 +373,90 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a,
         return Certificate(ok, float(mins["det_a"]), float(mins["det_b"]), mins["factor"].copy(),
                            k, when, reason, boxes)
 
-    for depth in range(max_depth + 1):
-        n = piece.size
-        boxes += n
-        r0, v0, a0, jl0, jh0 = rho[piece], v[piece], a[piece], jl[piece], jh[piece]
-        Rl, Rh = rho_range(r0, v0, a0, jl0, jh0, s0, s1)
-        sm = 0.5 * (s0 + s1)
-        frac = (sm / h[piece])[:, None]
-        guess = xk[piece] + frac * (xk[piece + 1] - xk[piece])
-        rho_m = _rho_point(r0, v0, a0, 0.5 * (jl0 + jh0), sm)
-        mid = rho_at(r0, v0, a0, jl0, jh0, sm)
-        vel = velocity_range(v0, a0, jl0, jh0, s0, s1)
-        half = iv.up(np.maximum(sm - s0, s1 - sm))  # |t - t_m| <= half on the whole box
-        xt, radius = _pose_box(robot, mode, guess, rho_m, mid, abs_tol, vel, half)
-        used = np.empty_like(radius)
-        proved, Xl, Xh = enclose_pose(robot, mode, Rl, Rh, xt, radius, rho_mid=mid,
-                                      velocity=vel, half_time=half, out_radius=used)
-        radius = used  # the box where the solution is unique (the junctions need it)
-        bnd = _bounds(robot, mode, Xl, Xh, Rl, Rh, sigma, sign_f)
-        bnd["pose"] = _inside_bounds(Xl, Xh, pose_bounds, ai)
-        ok = (proved & np.all(bnd["factor"] > 0, axis=1) & (bnd["det_a"] >= eps_a)
-              & np.all(bnd["b"] > 0, axis=1) & (bnd["det_b"] >= eps_b) & bnd["pose"])
-        if ok.any():
-            mins["det_a"] = min(mins["det_a"], float(bnd["det_a"][ok].min()))
-            mins["det_b"] = min(mins["det_b"], float(bnd["det_b"][ok].min()))
-            mins["factor"] = np.minimum(mins["factor"], bnd["factor"][ok].min(axis=0))
-            leaves.append((piece[ok], s0[ok], s1[ok], xt[ok], radius[ok], Xl[ok], Xh[ok]))
-        bad = np.flatnonzero(~ok)
-        if bad.size == 0:
-            break
-        order = bad[np.argsort(t[piece[bad]] + s0[bad], kind="stable")]
-        seen, message = _witness(robot, mode, xt[order], rho_m[order], sigma, sign_f, eps_a,
-                                 eps_b, l)
-        if seen.any():
-            q = int(np.argmax(seen))
-            k = order[q]
-            if q == 0 or depth == max_depth:
-                first = order[0]
-                at = t[piece[k]] + sm[k]
-                return result(False, f"violated at t = {at:.6g} s by the motion with jerk "
-                              f"(j_lo + j_hi) / 2 (point value on the branch): {message(q)}",
-                              int(piece[first]),
-                              (float(t[piece[first]] + s0[first]), float(t[piece[k]] + s1[k])))
-            # the certificate fails: only the boxes up to the first violation can still
-            # move the first failure earlier
-            bad = order[:q + 1]
-        if depth == max_depth or boxes + 2 * bad.size > max_boxes:
-            k = order[0]
-            why = "; ".join(_failures(bnd, k, eps_a, eps_b, bool(proved[k])))
-            limit = (f"after {max_depth} bisections" if depth == max_depth
-                     else f"after {boxes} boxes (limit {max_boxes})")
-            return result(False, f"not proved {limit}: {why}", int(piece[k]),
-                          (float(t[piece[k]] + s0[k]), float(t[piece[k]] + s1[k])))
-        piece = np.repeat(piece[bad], 2)  # each undecided box becomes its two halves
-        left, centre, right = s0[bad], sm[bad], s1[bad]
-        s0 = np.stack([left, centre], axis=1).reshape(-1)
-        s1 = np.stack([centre, right], axis=1).reshape(-1)
+    for junction_round in range(JUNCTION_ROUNDS + 1):
+        for depth in range(max_depth + 1):
+            n = piece.size
+            boxes += n
+            r0, v0, a0, jl0, jh0 = rho[piece], v[piece], a[piece], jl[piece], jh[piece]
+            Rl, Rh = rho_range(r0, v0, a0, jl0, jh0, s0, s1)
+            sm = 0.5 * (s0 + s1)
+            frac = (sm / h[piece])[:, None]
+            guess = xk[piece] + frac * (xk[piece + 1] - xk[piece])
+            rho_m = _rho_point(r0, v0, a0, 0.5 * (jl0 + jh0), sm)
+            mid = rho_at(r0, v0, a0, jl0, jh0, sm)
+            vel = velocity_range(v0, a0, jl0, jh0, s0, s1)
+            half = iv.up(np.maximum(sm - s0, s1 - sm))  # |t - t_m| <= half on the whole box
+            xt, radius = _pose_box(robot, mode, guess, rho_m, mid, abs_tol, vel, half)
+            used = np.empty_like(radius)
+            proved, Xl, Xh = enclose_pose(robot, mode, Rl, Rh, xt, radius, rho_mid=mid,
+                                          velocity=vel, half_time=half, out_radius=used)
+            radius = used  # the box where the solution is unique (the junctions need it)
+            bnd = _bounds(robot, mode, Xl, Xh, Rl, Rh, sigma, sign_f)
+            bnd["pose"] = _inside_bounds(Xl, Xh, pose_bounds, ai)
+            ok = (proved & np.all(bnd["factor"] > 0, axis=1) & (bnd["det_a"] >= eps_a)
+                  & np.all(bnd["b"] > 0, axis=1) & (bnd["det_b"] >= eps_b) & bnd["pose"])
+            if ok.any():
+                mins["det_a"] = min(mins["det_a"], float(bnd["det_a"][ok].min()))
+                mins["det_b"] = min(mins["det_b"], float(bnd["det_b"][ok].min()))
+                mins["factor"] = np.minimum(mins["factor"], bnd["factor"][ok].min(axis=0))
+                leaves.append((piece[ok], s0[ok], s1[ok], xt[ok], radius[ok], Xl[ok], Xh[ok]))
+            bad = np.flatnonzero(~ok)
+            if bad.size == 0:
+                break
+            order = bad[np.argsort(t[piece[bad]] + s0[bad], kind="stable")]
+            seen, message = _witness(robot, mode, xt[order], rho_m[order], sigma, sign_f, eps_a,
+                                     eps_b, l)
+            if seen.any():
+                q = int(np.argmax(seen))
+                k = order[q]
+                if q == 0 or depth == max_depth:
+                    first = order[0]
+                    at = t[piece[k]] + sm[k]
+                    return result(False, f"violated {at:.6g} s into the segment by the motion with jerk "
+                                  f"(j_lo + j_hi) / 2 (point value on the branch): {message(q)}",
+                                  int(piece[first]),
+                                  (float(t[piece[first]] + s0[first]), float(t[piece[k]] + s1[k])))
+                # the certificate fails: only the boxes up to the first violation can still
+                # move the first failure earlier
+                bad = order[:q + 1]
+            if depth == max_depth or boxes + 2 * bad.size > max_boxes:
+                k = order[0]
+                why = "; ".join(_failures(bnd, k, eps_a, eps_b, bool(proved[k])))
+                limit = (f"after {max_depth} bisections" if depth == max_depth
+                         else f"after {boxes} boxes (limit {max_boxes})")
+                return result(False, f"not proved {limit}: {why}", int(piece[k]),
+                              (float(t[piece[k]] + s0[k]), float(t[piece[k]] + s1[k])))
+            piece = np.repeat(piece[bad], 2)  # each undecided box becomes its two halves
+            left, centre, right = s0[bad], sm[bad], s1[bad]
+            s0 = np.stack([left, centre], axis=1).reshape(-1)
+            s1 = np.stack([centre, right], axis=1).reshape(-1)
 
-    reason, where, extra = _chain(robot, mode, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l,
-                                  anchor == "knots")
-    boxes += extra
-    if reason:
-        return result(False, reason, *where)
-    return result(True, "certified")
+        reason, where, extra, split = _chain(robot, mode, t, rho, v, a, jl, jh, xk, leaves, abs_tol,
+                                             pose_tol, l, anchor == "knots")
+        boxes += extra
+        if not reason:
+            return result(True, "certified")
+        if split is None or junction_round == JUNCTION_ROUNDS or boxes + 4 * len(split[0]) > max_boxes:
+            return result(False, reason, *where)
+        # a junction not proved: the boxes on both sides are halved, proved again, then chained
+        leaves = _without(leaves, split)
+        piece = np.repeat(split[0], 2)
+        centre = 0.5 * (split[1] + split[2])
+        s0 = np.stack([split[1], centre], axis=1).reshape(-1)
+        s1 = np.stack([centre, split[2]], axis=1).reshape(-1)
+    raise AssertionError("unreachable: the last junction round returns")
+
+
+def _without(leaves: list, drop: tuple) -> list:
+    """The proved boxes (`leaves`: tuples of arrays whose first two are piece and s0) less
+    those whose (piece, s0) are in `drop` = (pieces, s0s, ...)."""
+    gone = set(zip(drop[0].tolist(), drop[1].tolist()))
+    out = []
+    for lf in leaves:
+        keep = np.array([(pc, a) not in gone for pc, a in zip(lf[0].tolist(), lf[1].tolist())], dtype=bool)
+        if keep.any():
+            out.append(tuple(x[keep] for x in lf))
+    return out
 
 
 def _pose_box(robot: Robot, mode: Mode, guess, rho_m, mid, abs_tol, vel=None, half=None):
@@ -464,7 +487,8 @@ def _pose_box(robot: Robot, mode: Mode, guess, rho_m, mid, abs_tol, vel=None, ha
 
 def _chain(robot, mode, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l, every_knot):
     """Prove that consecutive boxes hold the same solution at their common instant, and that
-    the knot poses are on it. Returns (reason or "", (piece, (t0, t1)), boxes used)."""
+    the knot poses are on it. Returns (reason or "", (piece, (t0, t1)), boxes used, the boxes
+    (pieces, s0, s1) on either side of the junctions not proved, or None)."""
     piece = np.concatenate([lf[0] for lf in leaves])
     s0 = np.concatenate([lf[1] for lf in leaves])
     s1 = np.concatenate([lf[2] for lf in leaves])
@@ -492,9 +516,9 @@ def _chain(robot, mode, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l, 
     gap = np.maximum(end_l - tol - rho[1:], rho[1:] - end_h - tol).max(axis=1)
     if np.any(gap > 0):
         k = int(np.argmax(gap > 0))
-        return (f"motion is not continuous at knot {k + 1} (t = {t[k + 1]:.6g} s): rho there is "
+        return (f"motion is not continuous at knot {k + 1} ({t[k + 1]:.6g} s into the segment): rho there is "
                 f"{gap[k] + tol:.3g} outside what piece {k} reaches with its jerk bounds",
-                (k, (float(t[k]), float(t[k + 1]))), 0)
+                (k, (float(t[k]), float(t[k + 1]))), 0, None)
     # at knot k >= 1 the box of rho also holds what piece k-1 reaches there, so the proof
     # covers both sides of a rounding-level jump in the data
     after = at_knot & (knot >= 1)
@@ -527,15 +551,19 @@ def _chain(robot, mode, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l, 
     on_branch = ~anchored | np.all(dist <= pose_tol, axis=1)
     ok = proved & inside & on_branch
     if ok.all():
-        return "", None, n + 1
+        return "", None, n + 1, None
     q = int(np.argmax(~ok))
     tq = float(t[p[q]] + s[q]) if not (at_knot[q]) else float(t[knot[q]])
     k = int(min(p[q], t.size - 2))
     if not on_branch[q] and proved[q]:
-        return (f"DK branch: the knot pose at t = {tq:.6g} s is {dist[q].max():.3g} from the "
-                f"certified branch (tolerance {POSE_TOL:g} x l)", (k, (tq, tq)), n + 1)
-    return (f"DK branch: not proved that the boxes before and after t = {tq:.6g} s hold the same "
-            f"solution", (k, (tq, tq)), n + 1)
+        return (f"DK branch: the knot pose {tq:.6g} s into the segment is {dist[q].max():.3g} from the "
+                f"certified branch (tolerance {POSE_TOL:g} x l)", (k, (tq, tq)), n + 1, None)
+    # the boxes next to every junction not proved, to be halved (junction i lies between
+    # boxes i - 1 and i)
+    fail = np.flatnonzero(~(proved & inside))
+    sides = np.unique(np.clip(np.concatenate([fail - 1, fail]), 0, n - 1))
+    return (f"DK branch: not proved that the boxes before and after {tq:.6g} s into the segment hold the same "
+            f"solution", (k, (tq, tq)), n + 1, (piece[sides], s0[sides], s1[sides]))
 
 
 def certify_samples(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a, j_max, poses,

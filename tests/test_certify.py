@@ -129,7 +129,7 @@ def test_certify_anchors_the_branch_at_the_given_poses(mode):
     start = m.X.copy()
     start[0] += 0.01
     bad = run(start)
-    assert not bad.certified and "the knot pose at t = 0 s" in bad.reason
+    assert not bad.certified and "the knot pose 0 s into the segment" in bad.reason
     with pytest.raises(ValueError, match="anchor"):
         run(m.X, "middle")
 
@@ -301,10 +301,11 @@ def test_the_junction_of_two_boxes_on_different_dk_branches_is_refused(mode):
     assert chain(centres)[0] == ""  # the premise: one branch, every junction proved
     jumped = centres.copy()
     jumped[q] = other
-    reason, where, _ = chain(jumped)
-    assert reason.startswith(f"DK branch: not proved that the boxes before and after t = {m.t[q]:.6g} s "
-                             "hold the same solution")
+    reason, where, _, split = chain(jumped)
+    assert reason.startswith(f"DK branch: not proved that the boxes before and after {m.t[q]:.6g} s into the "
+                             "segment hold the same solution")
     assert where == (q, (pytest.approx(m.t[q]), pytest.approx(m.t[q])))
+    assert {q - 1, q} <= set(split[0].tolist())  # the boxes on both sides are to be halved
 
 
 # -- pieces and inputs ---------------------------------------------------------------------------
