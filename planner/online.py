@@ -226,9 +226,18 @@ def _tail(result: Plan, t: float, k: int, start: ActuatorStart) -> Plan:
 
 def stopped(result: Plan, t: float) -> Plan:
     """`result` stopped at time t (s): its motion up to t, then the fastest verified stop
-    (`stop`), as one verified plan; t at or after the end: `result` itself (already at rest)."""
+    (`stop`), as one verified plan; t inside a switch's dwell: the dwell completes and the plan
+    ends at rest in the new mode; t at or after the end: `result` itself (already at rest)."""
     if not np.isfinite(t) or t < 0:
         raise ValueError(f"stop-at: must be a time >= 0 s, got {t}")
     if t >= result.duration:
         return result
+    motion = result.motion
+    k = int(np.clip(np.searchsorted(motion.starts, t, side="right") - 1, 0, len(result.segments) - 1))
+    if (k + 1 < len(result.segments) and t >= motion.starts[k] + result.segments[k].T
+            and motion.nodes[k + 1].kind == "switch"):
+        # inside a switch's dwell the robot rests while its locks change: the stop lets the
+        # change complete (at rest in the new mode at the dwell's end) rather than leave the
+        # locks half-changed
+        t = float(motion.starts[k + 1])
     return splice(result, t, stop(result, t))

@@ -126,3 +126,43 @@ def test_a_csv_with_a_wrong_header_is_exit_2(tmp_path, capsys):
     bad.write_text("t,rho1\n0,1\n")
     assert verify([str(SCENARIOS / "mode2-move.yaml"), str(bad)]) == 2
     assert "header" in capsys.readouterr().err
+
+
+@bites
+@pytest.mark.parametrize("T", [0.1, 0.45])  # inside the mode-2 segment; inside the 2 -> 4 switch's dwell
+def test_stop_at_output_is_accepted_with_stop_at_and_a_corrupted_copy_is_not(T, tmp_path, capsys):
+    from planner.cli import main as plan_main
+    scn = SCENARIOS / "mode2-to-mode4.yaml"
+    csv = tmp_path / "cut.csv"
+    assert plan_main([str(scn), "-o", str(csv), "-q", "--stop-at", str(T)]) == 0
+    capsys.readouterr()
+    assert verify([str(scn), str(csv), "--stop-at", str(T), "--certify"]) == 0
+    assert "certified" in capsys.readouterr().out
+    assert verify([str(scn), str(csv)]) == 1  # not at the goal: only a stop-at output
+    assert "goal" in capsys.readouterr().out
+    lines = csv.read_text().splitlines()
+    k = len(lines) // 3
+    cells = lines[k].split(",")
+    cells[4] = repr(float(cells[4]) + 1e-4)  # rho1 of one row
+    lines[k] = ",".join(cells)
+    bad = tmp_path / "bad.csv"
+    bad.write_text("\n".join(lines) + "\n")
+    assert verify([str(scn), str(bad), "--stop-at", str(T), "--certify"]) == 1
+    assert "continuity" in capsys.readouterr().out
+
+
+def test_a_switch_with_dwell_0_plans_and_its_csv_is_certified(tmp_path, capsys):
+    import yaml
+    from planner.cli import main as plan_main
+    data = yaml.safe_load((SCENARIOS / "mode2-to-mode4.yaml").read_text())
+    data["transitions"] = {"policy": "home", "dwell": 0}
+    scn = tmp_path / "d0.yaml"
+    scn.write_text(yaml.safe_dump(data))
+    csv = tmp_path / "d0.csv"
+    assert plan_main([str(scn), "-o", str(csv), "-q"]) == 0
+    assert verify([str(scn), str(csv), "--certify"]) == 0
+    rows = np.loadtxt(csv, delimiter=",", skiprows=1)
+    locks = np.flatnonzero(rows[:, 3])
+    assert len(locks) == 1  # the switch is one row: the arrival, where the new mode moves on
+    k = int(locks[0])
+    assert rows[k - 1, 2] == 2 and rows[k, 2] == 4 and np.all(rows[k, 7:13] == 0.0)
