@@ -124,14 +124,23 @@ def _time_from_start(t: float) -> tuple[int, int]:
 
 
 def segment_runs(traj: Trajectory) -> list[tuple[int, int, int, int]]:
-    """(segment, mode, first row, end row) of each run of rows with one segment index, in
-    order (a segment's dwell rows belong to it, as in the CSV)."""
+    """(segment, mode, first row, end row) of each segment's motion, in order: from the row
+    where it may move (its last lock_change row, or its first row) to the next segment's first
+    row, included (at rest: the stop or the arrival at a switch), so that every run begins and
+    ends at rest; end row exclusive."""
     seg = np.asarray(traj.segment, dtype=int)
     if len(seg) == 0:
         return []
+    lock = np.asarray(traj.lock_change, dtype=int)
     starts = np.concatenate([[0], np.flatnonzero(np.diff(seg)) + 1])
-    ends = np.concatenate([starts[1:], [len(seg)]])
-    return [(int(seg[a]), int(traj.mode[a]), int(a), int(b)) for a, b in zip(starts, ends)]
+    out = []
+    for q, a in enumerate(starts):
+        nxt = starts[q + 1] if q + 1 < len(starts) else len(seg) - 1
+        b = a
+        while b + 1 < nxt and lock[b + 1]:
+            b += 1
+        out.append((int(seg[a]), int(traj.mode[a]), int(b), int(nxt) + 1))
+    return out
 
 
 def trajectory_yaml_bytes(traj: Trajectory, joint_names: Sequence[str] = JOINT_NAMES) -> bytes:
@@ -140,15 +149,16 @@ def trajectory_yaml_bytes(traj: Trajectory, joint_names: Sequence[str] = JOINT_N
         segments:
         - index: 0                  # the CSV's segment column
           mode: 2                   # the operation mode to lock before playing it
-          t_start: {sec, nanosec}   # the segment's first row, from the start of the plan
+          t_start: {sec, nanosec}   # where it may move (after a switch's dwell), from the start
           trajectory:               # a complete JointTrajectory message
             header: {stamp: {sec: 0, nanosec: 0}, frame_id: ""}
             joint_names: [rho1, rho2, rho3]
             points:                 # positions, velocities, accelerations, effort (empty),
             - ...                   # time_from_start from the segment's first row
 
-    A controller plays each trajectory as it is, in its mode; consecutive segments of
-    different modes meet at a mode switch, at rest."""
+    A controller plays each trajectory as it is, in its mode: each begins and ends at rest
+    (its last point is the next one's first, or a switch's arrival, where the locks change for
+    the dwell until the next trajectory's t_start)."""
     check_trajectory(traj)
     t_all, rho_all, v_all, a_all = traj.t.tolist(), traj.rho.tolist(), traj.v.tolist(), traj.a.tolist()
     out = ["segments:"]
