@@ -30,7 +30,7 @@ from . import jerk_profile
 from .chain import SegmentResult
 from .errors import GridError
 
-FREE_AROUND = (2, 6, 20)
+FREE_AROUND = (0, 2, 6, 20)
 """Grid intervals freed on each side of an interval with a jerk switch, tried in turn."""
 EXTRA_INTERVALS = 3
 """Grid intervals a segment may be lengthened by when no correction exists at its own length."""
@@ -138,15 +138,15 @@ def _solve_actuator(a_ref: np.ndarray, p0: float, v0: float, a0: float, p1: floa
     gj = np.concatenate([1 - base[f] / J, 1 + base[f] / J])
     # Only rows near their bound can become active (the change is small): solve with those,
     # add any other row the solution violates, solve again (a cutting-plane loop).
-    GG = np.hstack([G, -G])
     near = g <= np.quantile(g, min(1.0, 64 / max(g.size, 1))) if g.size else np.zeros(0, bool)
     for _ in range(8):
-        res = linprog(np.ones(2 * F), A_ub=np.vstack([GG[near], Gj]), b_ub=np.concatenate([g[near], gj]),
+        Gn = G[near]
+        res = linprog(np.ones(2 * F), A_ub=np.vstack([np.hstack([Gn, -Gn]), Gj]), b_ub=np.concatenate([g[near], gj]),
                       A_eq=np.hstack([E, -E]), b_eq=e, bounds=(0.0, None), method="highs",
                       options=dict(primal_feasibility_tolerance=1e-10, dual_feasibility_tolerance=1e-10))
         if res.status != 0:
             return None
-        worse = (GG @ res.x > g + 1e-10) & ~near
+        worse = (G @ (res.x[:F] - res.x[F:]) > g + 1e-10) & ~near
         if not worse.any():
             break
         near |= worse

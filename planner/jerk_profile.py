@@ -12,12 +12,20 @@ import numpy as np
 def integrate(p0: np.ndarray, v0: np.ndarray, a0: np.ndarray, jerk: np.ndarray, h: np.ndarray):
     """Knot states from an initial state (3,) and jerks (N, 3) held for durations h (N,).
 
-    Returns (p, v, a), each (N + 1, 3)."""
-    n = len(h)
-    p = np.empty((n + 1, 3)); v = np.empty((n + 1, 3)); a = np.empty((n + 1, 3))
-    p[0], v[0], a[0] = p0, v0, a0
-    for k in range(n):
-        p[k + 1], v[k + 1], a[k + 1] = step(p[k], v[k], a[k], jerk[k], h[k])
+    Returns (p, v, a), each (N + 1, 3). Each step adds the exact increments of its cubic to the
+    running sums (np.cumsum), so the states agree with `step` from the previous knot to
+    rounding (a few ulps times N)."""
+    jerk = np.asarray(jerk, dtype=float)
+    hh = np.asarray(h, dtype=float)[:, None]
+    da = jerk * hh
+    a = np.concatenate([np.asarray(a0, float)[None] * np.ones((1, jerk.shape[1])),
+                        np.asarray(a0, float) + np.cumsum(da, axis=0)])
+    dv = a[:-1] * hh + jerk * hh**2 / 2.0
+    v = np.concatenate([np.asarray(v0, float)[None] * np.ones((1, jerk.shape[1])),
+                        np.asarray(v0, float) + np.cumsum(dv, axis=0)])
+    dp = v[:-1] * hh + a[:-1] * hh**2 / 2.0 + jerk * hh**3 / 6.0
+    p = np.concatenate([np.asarray(p0, float)[None] * np.ones((1, jerk.shape[1])),
+                        np.asarray(p0, float) + np.cumsum(dp, axis=0)])
     return p, v, a
 
 
