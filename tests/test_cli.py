@@ -12,7 +12,7 @@ from planner.errors import NoRouteError, PlanningError, SingularPoseError
 from planner.writers import csv_bytes, read_csv
 from test_cli_helpers import SYNTHETIC_DWELL, VALID_YAML, fake_planner, synthetic_trajectory
 
-HEADER = "t,segment,mode,rho1,rho2,rho3,v1,v2,v3,a1,a2,a3,j1,j2,j3,x,y,z,alpha,det_a,det_b"
+HEADER = "t,segment,mode,lock_change,rho1,rho2,rho3,v1,v2,v3,a1,a2,a3,j1,j2,j3,x,y,z,alpha,det_a,det_b"
 
 
 @pytest.fixture
@@ -39,7 +39,7 @@ def test_default_output_is_stem_csv_in_current_directory(work, fake, capsys):
     assert out == ""                                       # data never on stdout/stderr
     assert "s.yaml: ok:" in err and HEADER not in err
     assert (work / "s.csv").read_text().splitlines()[0] == HEADER
-    assert (work / "s.csv").read_bytes() == csv_bytes(synthetic_trajectory())
+    assert (work / "s.csv").read_bytes() == csv_bytes(synthetic_trajectory(dt=1e-3))  # the default dt
     assert files(work) == ["s.csv", "s.yaml"]
 
 

@@ -8,6 +8,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
@@ -62,13 +63,26 @@ def test_trajectory_yaml_matches_the_csv(planned):
     assert [s["index"] for s in segs] == list(range(int(tr.segment.max()) + 1))
     assert [s["mode"] for s in segs] == [int(tr.mode[tr.segment == s["index"]][0]) for s in segs]
     assert [s["mode"] for s in segs] == [1, 2]
-    points = [(s, p) for s in segs for p in s["trajectory"]["points"]]
-    assert len(points) == len(tr)
-    for k in (0, len(tr) // 3, len(tr) - 1):
-        s, p = points[k]
-        assert p["positions"] == tr.rho[k].tolist() and tr.segment[k] == s["index"]
-        t = sum(d["sec"] + 1e-9 * d["nanosec"] for d in (s["t_start"], p["time_from_start"]))
-        assert abs(t - tr.t[k]) <= 1e-9
+    # Each segment's points: from the row where it may move (a switch's last lock_change row,
+    # else its first row) to the next segment's first row (the arrival at the switch), or the
+    # last row; both ends at rest, the dwell's other rows in no trajectory.
+    for s in segs:
+        own = np.flatnonzero(tr.segment == s["index"])
+        moving = own[tr.lock_change[own] == 0]
+        first = moving[0] - 1 if moving[0] != own[0] else own[0]
+        last = min(own[-1] + 1, len(tr) - 1)
+        rows = np.arange(first, last + 1)
+        points = s["trajectory"]["points"]
+        assert len(points) == len(rows), (s["index"], len(points), len(rows))
+        assert np.all(tr.v[[first, last]] == 0.0) and np.all(tr.a[[first, last]] == 0.0)
+        for q in (0, len(rows) // 3, len(rows) - 1):
+            k, p = rows[q], points[q]
+            assert p["positions"] == tr.rho[k].tolist() and p["velocities"] == tr.v[k].tolist()
+            t = sum(d["sec"] + 1e-9 * d["nanosec"] for d in (s["t_start"], p["time_from_start"]))
+            assert abs(t - tr.t[k]) <= 1e-9
+    switch = segs[1]["t_start"]["sec"] + 1e-9 * segs[1]["t_start"]["nanosec"]
+    arrival = tr.t[np.flatnonzero(tr.lock_change)[0]]
+    assert switch - arrival >= Scenario.from_yaml(path).transitions.dwell - 1e-9  # it waits for the dwell
 
 
 def test_aspect_change_goes_through_mode_1(planned):

@@ -117,9 +117,9 @@ def test_an_unproved_certificate_of_the_written_rows_is_refused_too(work, fake, 
     # certificate fails, nothing is written either.
     real = cli._verify_written
 
-    def certifying(robot, request, traj):
-        found = real(robot, request, traj)
-        assert not found.certify and found.ok  # today: on the rows, no certificate
+    def certifying(robot, request, traj, certify, dt):
+        found = real(robot, request, traj, certify, dt)
+        assert not found.certify and found.ok  # the stand-in plan is not certified: neither are its rows
         bad = Violation("certificate", 1, 1.25, 0.0, 0.0, f"not certified: {REASON}")
         return Verification([bad], found.segments, True)
 
@@ -146,7 +146,7 @@ def test_uncertified_without_a_violation_names_the_segments_certificate():
 def test_dash_output_writes_only_the_csv_to_stdout(work, fake, capsysbinary):
     assert cli.main(["s.yaml", "-o", "-", "-v"]) == 0
     out, err = capsysbinary.readouterr()
-    assert out == csv_bytes(synthetic_trajectory())
+    assert out == csv_bytes(synthetic_trajectory(dt=1e-3))  # the scenario's default dt
     assert b"s.yaml: ok:" in err and b"-> stdout" in err and b"t,segment" not in err
     assert files(work) == ["s.yaml"]  # no file named '-'
 
@@ -154,7 +154,7 @@ def test_dash_output_writes_only_the_csv_to_stdout(work, fake, capsysbinary):
 def test_dash_output_with_other_outputs_and_jobs(work, fake, capsysbinary):
     assert cli.main(["s.yaml", "-o", "-", "--jobs", "2", "--trajectory-yaml", "t.yaml", "-q"]) == 0
     out, err = capsysbinary.readouterr()
-    assert out == csv_bytes(synthetic_trajectory()) and err == b""
+    assert out == csv_bytes(synthetic_trajectory(dt=1e-3)) and err == b""
     assert files(work) == ["s.yaml", "t.yaml"]
 
 
