@@ -13,12 +13,17 @@ import yaml
 
 from planner import writers
 from planner.problem import Limits, Margins
+from planner.scenario import Scenario
 from planner.trajectory import Trajectory
+from planner.verification import verify_trajectory
 from planner.writers import (atomic_write_many, csv_bytes, plot_png_bytes, read_csv,
                              trajectory_yaml_bytes, write_csv, write_plot, write_trajectory_yaml)
-from test_cli_helpers import synthetic_trajectory
+from synthetic_trajectory import SYNTHETIC_YAML
+from synthetic_trajectory import synthetic_trajectory as viewer_trajectory
+from test_cli_helpers import VALID_YAML, synthetic_trajectory
+from trajectory_checks import check_trajectory
 
-HEADER = "t,segment,mode,rho1,rho2,rho3,v1,v2,v3,a1,a2,a3,j1,j2,j3,x,y,z,alpha,det_a,det_b"
+HEADER = "t,segment,mode,lock_change,rho1,rho2,rho3,v1,v2,v3,a1,a2,a3,j1,j2,j3,x,y,z,alpha,det_a,det_b"
 
 try:
     YAML_LOADER = yaml.CSafeLoader
@@ -31,12 +36,36 @@ def traj() -> Trajectory:
     return synthetic_trajectory()
 
 
+WAYPOINT_YAML = VALID_YAML + "waypoints:\n  - {mode: 2, pose: {x: 0.05, y: 0.0, alpha: 0.1}}\n"
+NO_SWITCH_YAML = VALID_YAML.replace("goal:  {mode: 1, pose: {x: 0.1, y: 0.1, z: 0.05}}",
+                                    "goal:  {mode: 2, pose: {x: 0.0, y: 0.0, alpha: 0.0}}")
+
+
+@pytest.mark.parametrize("make, yaml_text, dt", [
+    (lambda: synthetic_trajectory(), VALID_YAML, 0.01),
+    (lambda: synthetic_trajectory(dt=1e-3), VALID_YAML, 1e-3),
+    (lambda: synthetic_trajectory(dt=0.003), VALID_YAML, 0.003),   # T/4 rounded up to the grid
+    (lambda: synthetic_trajectory(waypoint=True), WAYPOINT_YAML, 0.01),
+    (lambda: synthetic_trajectory(switch=False), NO_SWITCH_YAML, 0.01),
+    (lambda: viewer_trajectory(), SYNTHETIC_YAML, 1e-3),
+], ids=["default", "dt1ms", "dt3ms", "waypoint", "no-switch", "viewer"])
+def test_the_hand_built_motions_are_valid_csvs(make, yaml_text, dt):
+    """The fixtures are what mmpr writes: the verifier of the controller contract finds nothing,
+    the certificate proves their margins, and the planner tests' independent checker agrees."""
+    robot, request = Scenario.from_text(yaml_text).to_request()
+    traj = make()
+    result = verify_trajectory(robot, request, traj, certify=True, dt=dt)
+    assert result.ok and not result.violations and result.certified, result
+    check_trajectory(robot, request, traj)
+    assert traj.t[-1] == pytest.approx((len(traj) - 1) * dt) and np.all(traj.j[-1] == 0.0)
+
+
 def test_csv_header_and_one_row_per_sample(traj, tmp_path: Path):
     path = write_csv(traj, tmp_path / "a.csv")
     lines = path.read_text().splitlines()
     assert lines[0] == HEADER
     assert len(lines) == len(traj) + 1
-    assert all(len(line.split(",")) == 21 for line in lines)
+    assert all(len(line.split(",")) == 22 for line in lines)
     assert path.read_bytes().endswith(b"\n") and b"\r" not in path.read_bytes()
 
 
@@ -49,16 +78,17 @@ def test_csv_round_trips_exactly(traj, tmp_path: Path):
 def test_csv_integer_columns_and_float_format(traj):
     rows = [r.split(",") for r in csv_bytes(traj).decode().splitlines()[1:]]
     assert {r[1] for r in rows} == {"0", "1"} and {r[2] for r in rows} == {"1", "2"}
+    assert {r[3] for r in rows} == {"0", "1"}   # lock_change: the switch's dwell rows
     for r, values in zip(rows, traj.table()):
-        for cell, value in zip(r[3:], values[3:]):
+        for cell, value in zip(r[4:], values[4:]):
             assert cell == repr(float(value))   # the shortest text that reads back exactly
 
 
 def test_csv_locked_coordinates_are_written_at_zero(traj):
     back = np.array([r.split(",") for r in csv_bytes(traj).decode().splitlines()[1:]], dtype=float)
     mode = back[:, 2]
-    assert np.all(back[mode == 2, 17] == 0.0)   # z locked in mode 2
-    assert np.all(back[mode == 1, 18] == 0.0)   # alpha locked in mode 1
+    assert np.all(back[mode == 2, 18] == 0.0)   # z locked in mode 2
+    assert np.all(back[mode == 1, 19] == 0.0)   # alpha locked in mode 1
 
 
 def test_same_trajectory_gives_byte_identical_files(traj, tmp_path: Path):
@@ -167,10 +197,11 @@ def _marks(ax, gid):
 def test_plot_marks_switches_dwells_and_waypoints():
     wp = synthetic_trajectory(waypoint=True)
     events = writers.plot_events(wp)
-    assert events == {"switches": [(2.5, 2, 1)], "dwells": [(2.0, 2.5)], "waypoints": [1.0]}
+    # the switch is the first row in the new mode: the arrival, where the dwell begins
+    assert events == {"switches": [(2.0, 2, 1)], "dwells": [(2.0, 2.5)], "waypoints": [1.0]}
     fig = _figure(wp)
     for ax in fig.axes[:7]:
-        assert _marks(ax, "switch") == [(2.5, 2.5)]
+        assert _marks(ax, "switch") == [(2.0, 2.0)]
         assert _marks(ax, "waypoint") == [(1.0, 1.0)]
         [(a, b)] = _marks(ax, "dwell")
         assert a == pytest.approx(2.0) and b == pytest.approx(2.5)
@@ -182,7 +213,7 @@ def test_plot_events_without_switch_or_waypoint():
     assert writers.plot_events(synthetic_trajectory(switch=False)) == {
         "switches": [], "dwells": [], "waypoints": []}
     plain = writers.plot_events(synthetic_trajectory())
-    assert plain["switches"] == [(1.5, 2, 1)] and plain["dwells"] == [(1.0, 1.5)] and plain["waypoints"] == []
+    assert plain["switches"] == [(1.0, 2, 1)] and plain["dwells"] == [(1.0, 1.5)] and plain["waypoints"] == []
 
 
 def test_plot_without_limits_or_margins(traj):
