@@ -103,12 +103,17 @@ def test_trajectory_yaml_is_one_joint_trajectory_per_segment(traj, tmp_path: Pat
     doc = YAML_LOADER(path.read_text()).get_single_data()
     segs = doc["segments"]
     assert [s["index"] for s in segs] == sorted(set(traj.segment.tolist()))
-    row = 0
     for s in segs:
-        rows = np.flatnonzero(traj.segment == s["index"])
-        assert rows[0] == row, "segments in the CSV's order, every row once"
-        row = rows[-1] + 1
-        assert {s["mode"]} == set(traj.mode[rows].tolist())
+        own = np.flatnonzero(traj.segment == s["index"])
+        moving = own[traj.lock_change[own] == 0]
+        # from where it may move (the last lock_change row of a switch) to the next segment's
+        # first row (its stop, or the arrival at the next switch): at rest at both ends
+        first = own[0] if moving[0] == own[0] else moving[0] - 1
+        last = min(own[-1] + 1, len(traj) - 1)
+        rows = np.arange(first, last + 1)
+        assert traj.lock_change[first] == int(s["index"] > 0 and traj.mode[own[0]] != traj.mode[own[0] - 1])
+        assert np.all(traj.v[[first, last]] == 0.0) and np.all(traj.a[[first, last]] == 0.0)
+        assert {s["mode"]} == set(traj.mode[own].tolist())
         t0 = s["t_start"]["sec"] + 1e-9 * s["t_start"]["nanosec"]
         assert abs(t0 - traj.t[rows[0]]) < 1e-9
         msg = s["trajectory"]
@@ -125,7 +130,7 @@ def test_trajectory_yaml_is_one_joint_trajectory_per_segment(traj, tmp_path: Pat
             assert isinstance(tfs["sec"], int) and 0 <= tfs["nanosec"] < 1_000_000_000
             assert abs(t0 + tfs["sec"] + tfs["nanosec"] * 1e-9 - traj.t[k]) < 1e-9
         assert pts[0]["time_from_start"] == {"sec": 0, "nanosec": 0}
-    assert row == len(traj)
+    assert last == len(traj) - 1
     # a mode switch is where consecutive segments' modes differ, as in the CSV
     modes = [s["mode"] for s in segs]
     assert modes == [2, 1]
