@@ -244,6 +244,11 @@ def motion_on_grid(motion, robot, working_mode, limits, dwell: float, dt: float)
         tl = np.minimum(g.t, seg.T)
         ref = np.column_stack([np.interp(tl, rt, rp[:, q]) for q in range(3)])
         X = robot.dk_nearest(seg.mode, g.rho, working_mode, ref)
+        if not np.isfinite(X).all():
+            k = int(np.argmax(~np.isfinite(X).all(axis=1)))
+            raise GridError(f"segment {s}: on the output grid of dt = {dt:g} s the motion leaves the working "
+                            f"mode's workspace at {g.t[k]:.6g} s into the segment (a shorter output.dt "
+                            f"follows the plan more closely)", segment=s, check="grid", dt=dt)
         segs.append(SegmentResult(g.mode, g.t, X, g.rho, g.v, g.a, g.j, g.time_optimal))
     rests = [dwell if n.kind == "switch" else 0.0 for n in motion.nodes[1:-1]]
     starts = aligned_starts([g.T for g in segs], rests, dt)

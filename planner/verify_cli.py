@@ -60,7 +60,7 @@ def read_trajectory(path: Path) -> tuple[Trajectory, list[str]]:
         if frac.any():
             r = int(np.argmax(frac))
             bad.append(f"column at t = {data[r, col['t']]:.6f} s: line {r + 2}: {name} must be an integer: "
-                       f"value {c[r]!r}")
+                       f"value {float(c[r])!r}, bound {float(np.round(c[r]))!r}")
     clean = np.nan_to_num(data, nan=0.0, posinf=0.0, neginf=0.0)
     mode = np.round(clean[:, col["mode"]])
     if len(mode) and not np.all(np.isin(mode, (1, 2, 3, 4))):

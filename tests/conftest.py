@@ -121,8 +121,8 @@ def _certify_everything() -> None:
             out_radius[...] = np.broadcast_to(radius, out_radius.shape)
         return np.ones(x.shape[0], dtype=bool), x.copy(), x.copy()
 
-    def chain(*args, **kw):
-        return "", None, 0
+    def chain(*args, **kw):  # as certify._chain: (reason, where, boxes, boxes to halve)
+        return "", None, 0, None
 
     # only the certificate's references: Krawczyk's test itself (kinematics.krawczyk) is kept
     certify._bounds, certify.enclose_pose, certify._chain = bounds, enclose_pose, chain
