@@ -10,7 +10,8 @@ MMPR_CERTIFY_EVERYTHING=1: the certificate's proofs are replaced by ones that pr
 `planner.certify._bounds` (the interval bounds of the det A factors, det A, the B_ii, det B) gives
 +inf lower bounds, `enclose_pose` (Krawczyk's test) proves a unique pose in a tight box around
 its guess, and `_chain` (the junctions of consecutive boxes, the knot poses on the branch, the
-continuity of the data) proves every junction. `certify_segment` still validates its input,
+continuity of the data) proves every junction, and `_inside_bounds` puts every pose box inside
+the pose bounds. `certify_segment` still validates its input,
 builds and bisects its boxes. Every test marked `bites_certificate` must then fail, on its own
 assertion.
 """
@@ -103,7 +104,7 @@ def _accept_everything() -> None:
 def _certify_everything() -> None:
     from planner import certify
 
-    missing = [n for n in ("_bounds", "enclose_pose", "_chain") if not hasattr(certify, n)]
+    missing = [n for n in ("_bounds", "enclose_pose", "_chain", "_inside_bounds") if not hasattr(certify, n)]
     if missing:
         raise RuntimeError(f"{CERTIFY}: planner.certify has no {', '.join(missing)}: update the swap in "
                            "tests/conftest.py")
@@ -124,5 +125,9 @@ def _certify_everything() -> None:
     def chain(*args, **kw):  # as certify._chain: (reason, where, boxes, boxes to halve)
         return "", None, 0, None
 
+    def inside_bounds(Xl, Xh, pose_bounds, ai):
+        return np.ones(np.shape(Xl)[0], dtype=bool)
+
     # only the certificate's references: Krawczyk's test itself (kinematics.krawczyk) is kept
     certify._bounds, certify.enclose_pose, certify._chain = bounds, enclose_pose, chain
+    certify._inside_bounds = inside_bounds

@@ -334,7 +334,6 @@ def test_a_fractional_segment_cell(planned, tmp_path, capsys):
         assert code == 1 and any(line.startswith("column at t = 0.200000 s") for line in out.splitlines()), out
 
 
-@bites
 def test_a_fractional_segment_cell_is_reported_with_time_value_and_bound(planned, tmp_path, capsys):
     found = rejected(shipped("mode2-move"), fractional_segment(planned), tmp_path, capsys, "column")
     assert ("column", 0.2, 0.7) in [f[:3] for f in found], found
