@@ -3,7 +3,7 @@
 A controller plays a CSV row by row: on the interval that starts at row k it holds the row's
 jerk j_k, so row k + 1 is exactly where that cubic leads. A planned segment's jerk switches
 at Ruckig's or the optimiser's knots, which are not on the grid, so its samples are not such a
-chain. `on_grid` builds one that is: per actuator, the jerk of each grid interval is the mean
+chain. `segment_on_grid` builds one that is: per actuator, the jerk of each grid interval is the mean
 jerk of the planned motion over it (exact wherever the plan's jerk is constant on the
 interval: then the states agree at the grid points), corrected on the intervals around the
 plan's jerk switches by the smallest L1 change (a linear programme, HiGHS) that
@@ -12,9 +12,11 @@ plan's jerk switches by the smallest L1 change (a linear programme, HiGHS) that
 - keeps |j| <= j_max on every interval, |a| <= a_max and |v| <= v_max at every grid point and
   at each interval's midpoint, and rho in the stroke at the grid points;
 
-and the result is checked on the exact extrema of every piece (a violation between the checked
-points tightens that point and solves again). Where no such correction exists around the
-switches, more intervals are freed, then the segment is lengthened by one interval. The grid
+and the result is checked on the exact velocity peak of every piece (a peak above v_max
+between the checked points becomes a checked point and the LP is solved again). Where no
+such correction exists around the switches, more intervals are freed, then the segment is
+lengthened by one interval at a time (up to EXTRA_INTERVALS). `motion_on_grid` does this for
+every segment of a motion. The grid
 motion is then what is verified, certified and written: its limits hold exactly, and its
 margins are proved on its own pieces.
 """
@@ -35,7 +37,7 @@ FREE_AROUND = (0, 2, 6, 20)
 EXTRA_INTERVALS = 3
 """Grid intervals a segment may be lengthened by when no correction exists at its own length."""
 _TIGHTEN = 3
-"""Re-solves allowed after a velocity or stroke peak between the checked points."""
+"""Re-solves allowed after a velocity peak between the checked points."""
 
 
 @dataclass(frozen=True)
@@ -180,7 +182,7 @@ def segment_on_grid(seg: SegmentResult, dt: float, limits: GridLimits,
     n0 = max(1, math.ceil(seg.T / dt - 1e-9))
     for n in range(n0, n0 + EXTRA_INTERVALS + 1):
         tg = np.arange(n + 1) * dt
-        rho_r, v_r, a_r, _ = jerk_profile.evaluate(seg.t, seg.rho, seg.v, seg.a, seg.j, np.minimum(tg, seg.T))
+        a_r = jerk_profile.evaluate(seg.t, seg.rho, seg.v, seg.a, seg.j, np.minimum(tg, seg.T))[2]
         a_r[tg >= seg.T] = 0.0
         jerks = np.empty((n, 3))
         for i in range(3):
