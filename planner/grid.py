@@ -233,7 +233,7 @@ def motion_on_grid(motion, robot, working_mode, limits, dwell: float, dt: float)
     one interval: a segment without motion rests for one), each starting on the grid after the
     previous one's end plus the switch's dwell rounded up to whole intervals, the knot poses
     by the DK on each segment's branch (its dense reference)."""
-    from .motion import Motion, aligned_starts  # noqa: PLC0415 (motion imports this module's users)
+    from .motion import Motion, aligned_starts, node_rests  # noqa: PLC0415 (motion imports this module's users)
 
     lim = GridLimits.of(limits)
     segs = []
@@ -252,6 +252,5 @@ def motion_on_grid(motion, robot, working_mode, limits, dwell: float, dt: float)
                             f"mode's workspace at {g.t[k]:.6g} s into the segment (a shorter output.dt "
                             f"follows the plan more closely)", segment=s, check="grid", dt=dt)
         segs.append(SegmentResult(g.mode, g.t, X, g.rho, g.v, g.a, g.j, g.time_optimal))
-    rests = [dwell if n.kind == "switch" else 0.0 for n in motion.nodes[1:-1]]
-    starts = aligned_starts([g.T for g in segs], rests, dt)
+    starts = aligned_starts([g.T for g in segs], node_rests(motion.nodes, dwell), dt)
     return Motion(tuple(segs), motion.nodes, starts, None)

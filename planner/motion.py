@@ -30,10 +30,16 @@ class Node:
     full: np.ndarray
     modes: tuple[Mode | None, Mode | None]  # mode before and after (None at the ends)
     zero: tuple[str, ...] = ()  # switch: full-pose coordinates held at 0 (the rest are free)
+    wait: float = 0.0  # s at rest here besides a switch's dwell (a motion spliced on later)
 
     @property
     def free(self) -> tuple[str, ...]:
         return tuple(c for c in FULL_COORDS if c not in self.zero)
+
+
+def node_rests(nodes, dwell: float) -> list[float]:
+    """The least rest (s) at each inner node: a switch's dwell, plus the node's own wait."""
+    return [(dwell if n.kind == "switch" else 0.0) + n.wait for n in nodes[1:-1]]
 
 
 def aligned_starts(durations, rests, dt: float | None) -> np.ndarray:
@@ -80,7 +86,7 @@ class Motion:
 
     def retimed(self, dwell: float, dt: float | None) -> "Motion":
         """The same segments with each switch's dwell (s) and every segment start on the grid."""
-        rests = [dwell if n.kind == "switch" else 0.0 for n in self.nodes[1:-1]]
+        rests = node_rests(self.nodes, dwell)
         starts = aligned_starts([s.T for s in self.segments], rests, dt)
         return Motion(self.segments, self.nodes, starts, self.references)
 

@@ -118,7 +118,10 @@ def splice(result: Plan, t: float, new: Plan, certify: bool | None = None) -> Pl
         end = old.nodes[k + 1]
         segments = list(old.segments[:k + 1]) + list(nxt.segments)
         refs = [_reference(old, s) for s in range(k + 1)] + [_reference(nxt, s) for s in range(len(nxt.segments))]
-        nodes = list(old.nodes[:k + 1]) + [Node("stop", end.full, (old.segments[k].mode, first.mode))] \
+        # the robot rests there until t (in a switch's dwell too: the new motion starts from the
+        # old mode, so the switch is not made), then the new motion starts
+        wait = t - float(old.starts[k] + old.segments[k].T)
+        nodes = list(old.nodes[:k + 1]) + [Node("stop", end.full, (old.segments[k].mode, first.mode), wait=wait)] \
             + list(nxt.nodes[1:])
         starts = np.concatenate([old.starts[:k + 1], t + nxt.starts])
         extra = (Waypoint(first.mode, new.request.start.pose),)

@@ -28,7 +28,7 @@ from . import ruckig_stage
 from .chain import Backend, SegmentResult, segment_setup, solve
 from .errors import (NoRouteError, PlanningError, ProfileError, SingularPoseError, SolverError,
                      StartStateError, UnreachablePoseError, VerificationError)
-from .motion import Motion, Node, aligned_starts, sample_grid
+from .motion import Motion, Node, aligned_starts, node_rests, sample_grid
 from .nlp import ChainProblem, Signature, build
 from .problem import ActuatorStart, PlanRequest, Waypoint, start_state
 from .route import Route, find_routes, ik_point, label
@@ -699,8 +699,7 @@ def _assemble(robot: Robot, req: PlanRequest, chain: _Chain, final, optimised, s
         n = chain.nodes[s + 1]
         end_pose = final[s][1][2][1][-1] if final[s][1][2] is not None else seg.X[-1]
         nodes.append(Node(n.kind, robot.to_full(seg.mode, end_pose), n.modes, n.zero))
-    rests = [req.transitions.dwell if n.kind == "switch" else 0.0 for n in nodes[1:-1]]
-    starts = aligned_starts([s.T for s in segments], rests, options.output_dt)
+    starts = aligned_starts([s.T for s in segments], node_rests(nodes, req.transitions.dwell), options.output_dt)
     refs = tuple(f[1][2] for f in final)
     motion = Motion(tuple(segments), tuple(nodes), starts, refs)
     tv = time.perf_counter()
