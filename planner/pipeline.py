@@ -28,7 +28,7 @@ from . import ruckig_stage
 from .chain import Backend, SegmentResult, segment_setup, solve
 from .errors import (NoRouteError, PlanningError, ProfileError, SingularPoseError, SolverError,
                      StartStateError, UnreachablePoseError, VerificationError)
-from .motion import Motion, Node, aligned_starts, node_rests, sample_grid
+from .motion import Motion, Node, aligned_starts, node_rests
 from .nlp import ChainProblem, Signature, build
 from .problem import ActuatorStart, PlanRequest, Waypoint, start_state
 from .route import Route, find_routes, ik_point, label

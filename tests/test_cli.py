@@ -10,23 +10,12 @@ import planner
 from planner import cli
 from planner.errors import NoRouteError, PlanningError, SingularPoseError
 from planner.writers import csv_bytes, read_csv
+from test_cli_helpers import fake, work  # noqa: F401 (fixtures)
 from test_cli_helpers import SYNTHETIC_DWELL, VALID_YAML, fake_planner, synthetic_trajectory
 
 HEADER = "t,segment,mode,lock_change,rho1,rho2,rho3,v1,v2,v3,a1,a2,a3,j1,j2,j3,x,y,z,alpha,det_a,det_b"
 
 
-@pytest.fixture
-def work(tmp_path: Path, monkeypatch) -> Path:
-    monkeypatch.chdir(tmp_path)
-    (tmp_path / "s.yaml").write_text(VALID_YAML)
-    return tmp_path
-
-
-@pytest.fixture
-def fake(monkeypatch):
-    plan = fake_planner()
-    monkeypatch.setattr(planner, "plan", plan, raising=False)
-    return plan
 
 
 def files(d: Path) -> list[str]:

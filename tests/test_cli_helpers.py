@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from kinematics import Mode, Robot
 from planner.problem import PlanRequest
@@ -137,3 +138,20 @@ def verify_csv(csv: Path, scenario: Scenario) -> Trajectory:
             assert np.max(np.abs(tr.pose[k][[0, 2, 3]])) <= tol, \
                 f"home policy: switch {tr.mode[k - 1]}->{tr.mode[k]} at {tr.pose[k]}, not at the home pose"
     return tr
+
+
+@pytest.fixture
+def work(tmp_path: Path, monkeypatch) -> Path:
+    """A temporary working directory holding VALID_YAML as s.yaml."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "s.yaml").write_text(VALID_YAML)
+    return tmp_path
+
+
+@pytest.fixture
+def fake(monkeypatch):
+    """`planner.plan` replaced by `fake_planner()` (returned: its calls are recorded)."""
+    import planner
+    plan = fake_planner()
+    monkeypatch.setattr(planner, "plan", plan, raising=False)
+    return plan

@@ -19,21 +19,12 @@ from planner.certify import Certificate
 from planner.scenario import Scenario
 from planner.verification import SegmentVerdict, Verification, Violation
 from planner.writers import csv_bytes
+from test_cli_helpers import fake, work  # noqa: F401 (fixtures)
 from test_cli_helpers import SCENARIOS, VALID_YAML, fake_planner, synthetic_trajectory, verify_csv
 
 REASON = "det B: lower bound -0.5 below the margin 0.01 (stand-in)"
 
 
-@pytest.fixture
-def work(tmp_path: Path, monkeypatch) -> Path:
-    monkeypatch.chdir(tmp_path)
-    (tmp_path / "s.yaml").write_text(VALID_YAML)
-    return tmp_path
-
-
-@pytest.fixture
-def fake(monkeypatch):
-    monkeypatch.setattr(planner, "plan", fake_planner(), raising=False)
 
 
 def files(d: Path) -> list[str]:
