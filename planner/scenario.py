@@ -28,14 +28,24 @@ keys, wrong types and values out of their domain are all errors: `ScenarioError`
 `issues` name the field path, e.g. ``goal.pose.alpha: field required``.
 
 The file is read with PyYAML's safe loader (a `yaml.SafeLoader` subclass that also rejects
-duplicate keys and reads YAML-1.2 style exponents such as ``1e-3`` as numbers).
+duplicate keys, reads YAML-1.2 style exponents such as ``1e-3`` as numbers and reports a value
+its tag cannot construct, such as ``!!int 1.5``, as an input error naming the field).
+
+Bounds (docs/scenarios.md, "Size limits"), each an input error: the file at most
+MAX_FILE_BYTES (1 MiB), nested at most MAX_YAML_DEPTH levels, at most MAX_YAML_NODES values
+with every alias counted as what it stands for (an alias bomb stops at once);
+transitions.dwell <= MAX_DWELL s; each limit <= MAX_LIMIT; and, known only once the motion is
+planned, at most MAX_ROWS rows at output.dt (`check_rows`, `Scenario.check_rows`: an
+OutputTooLongError naming output.dt, raised before any row is sampled).
 """
 
 from __future__ import annotations
 
 import difflib
 import math
+import os
 import re
+import stat
 from pathlib import Path
 from typing import Annotated, Any, ClassVar, Literal, Sequence, get_args
 
@@ -47,12 +57,30 @@ from pydantic_core import InitErrorDetails, PydanticCustomError
 from kinematics import Mode, Robot, spec
 from planner.problem import ActuatorStart, Limits, Margins, PlanRequest, Transitions, Waypoint
 
-__all__ = ["Issue", "Scenario", "ScenarioError", "load_yaml", "format_loc"]
+__all__ = ["Issue", "MAX_ROWS", "OutputTooLongError", "Scenario", "ScenarioError", "check_rows",
+           "format_loc", "load_yaml"]
 
 MIN_DT = 1e-6
 """Smallest accepted sample period, s (smaller would make gigantic files)."""
 MAX_DT = 1.0
 """Largest accepted sample period, s."""
+MAX_DWELL = 3600.0
+"""Largest accepted `transitions.dwell`, s (an hour at rest per switch)."""
+MAX_LIMIT = 1e9
+"""Largest accepted velocity, acceleration or jerk limit, in the robot's unit per s, s^2, s^3:
+far beyond a real actuator's in any unit down to micrometres, and small enough that the
+timing's closed forms (cubes of the limits) cannot overflow."""
+MAX_ROWS = 2_000_000
+"""Most rows a written trajectory may have (its duration / output.dt + 1): about 650 MB of
+CSV, sampled, verified and written in about a minute, in a few GiB of memory. Beyond it
+`check_rows` raises OutputTooLongError, naming output.dt."""
+MAX_FILE_BYTES = 1 << 20
+"""Largest accepted scenario file (or text), bytes: 1 MiB (a scenario is a few hundred bytes)."""
+MAX_YAML_DEPTH = 32
+"""Deepest accepted nesting of YAML collections (a scenario needs 5: limits.stroke's pairs)."""
+MAX_YAML_NODES = 10_000
+"""Most values (nodes: keys, scalars, lists, mappings) a scenario document may hold, every
+alias counted as the nodes it stands for (a scenario has about 50; a waypoint adds 11)."""
 
 
 # -- errors ---------------------------------------------------------------------------------
@@ -79,6 +107,49 @@ class ScenarioError(ValueError):
         return "\n".join(prefix + line for line in self.lines())
 
 
+class OutputTooLongError(ScenarioError):
+    """A motion whose trajectory at output.dt would have more than MAX_ROWS rows; the issue
+    names `output.dt`. `duration` (s), `dt` (s) and `rows` (estimated; inf if it overflows)."""
+
+    def __init__(self, duration: float, dt: float, rows: float, source: str | Path | None = None):
+        self.duration, self.dt, self.rows = duration, dt, rows
+        if not math.isfinite(duration):
+            msg = f"the motion's duration is {duration} s, so no trajectory can be written"
+        else:
+            count = f"{rows:,.0f}" if math.isfinite(rows) and rows < 1e15 else f"{rows:.3g}"
+            need = duration / (MAX_ROWS - 1)
+            fix = (f"make output.dt at least {_round_up(need)} s or the motion shorter" if need <= MAX_DT
+                   else f"even output.dt = {MAX_DT:g} s (its largest) is too fine: make the motion shorter")
+            msg = (f"the motion lasts {duration:.6g} s: sampled every {dt:g} s that is {count} rows, more "
+                   f"than the limit of {MAX_ROWS:,} (docs/scenarios.md); {fix}")
+        super().__init__([("output.dt", msg)], source)
+
+
+def _round_up(x: float) -> str:
+    """x rounded up to 2 significant digits (a dt that surely fits)."""
+    if not (math.isfinite(x) and x > 0):
+        return f"{x:g}"
+    scale = 10.0 ** (math.floor(math.log10(x)) - 1)
+    return f"{math.ceil(x / scale * (1 - 1e-12)) * scale:.2g}"
+
+
+def check_rows(duration: float, dt: float, source: str | Path | None = None) -> int:
+    """The number of rows of a trajectory of `duration` s sampled every `dt` s (duration / dt
+    rounded up, + 1; the output grid may add a few); raises OutputTooLongError (naming
+    output.dt, with the duration, dt and the count) above MAX_ROWS or for a duration that is
+    not finite. Call it before sampling: the rows would take minutes and gigabytes."""
+    duration, dt = float(duration), float(dt)
+    if not (dt > 0 and math.isfinite(dt)):
+        raise ValueError(f"dt: must be positive and finite, got {dt}")
+    ratio = duration / dt if math.isfinite(duration) else math.inf
+    if not math.isfinite(ratio):
+        raise OutputTooLongError(duration, dt, math.inf, source)
+    rows = max(math.ceil(ratio - 1e-9), 0) + 1
+    if rows > MAX_ROWS:
+        raise OutputTooLongError(duration, dt, rows, source)
+    return rows
+
+
 def format_loc(loc: Sequence[str | int]) -> str:
     """A pydantic loc tuple as a field path: ('waypoints', 0, 'pose', 'x') -> 'waypoints[0].pose.x'."""
     out = ""
@@ -91,7 +162,10 @@ def format_loc(loc: Sequence[str | int]) -> str:
 
 
 def _short(value: Any, limit: int = 60) -> str:
-    text = repr(value)
+    try:
+        text = repr(value)
+    except ValueError:  # an int of more digits than Python converts (sys.int_info)
+        text = f"<an integer of about {int(value.bit_length() * 0.30103)} digits>"
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
@@ -164,39 +238,155 @@ _EXPONENT_FLOAT = re.compile(r"^[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?[eE][-+]?[0-9
 """Numbers like 1e-3 (no dot), which YAML 1.1 resolvers leave as strings."""
 
 
-def _check_and_fix(node: yaml.Node, value: Any) -> Any:
-    """Walk the composed node tree beside the loaded value: reject duplicate mapping keys
-    (PyYAML keeps the last one silently) and read unquoted 1e-3 as the number it means."""
-    if isinstance(node, yaml.MappingNode) and isinstance(value, dict):
-        keys = [k.value if isinstance(k, yaml.ScalarNode) else id(k) for k, _ in node.value]
-        for i, key in enumerate(keys):
-            if key in keys[:i]:
-                mark = node.value[i][0].start_mark
-                raise yaml.constructor.ConstructorError(None, None, f"duplicate key {key!r}", mark)
-        for (_, v_node), k in zip(node.value, list(value)):
-            value[k] = _check_and_fix(v_node, value[k])
-        return value
-    if isinstance(node, yaml.SequenceNode) and isinstance(value, list):
-        return [_check_and_fix(n, v) for n, v in zip(node.value, value)]
-    if (isinstance(node, yaml.ScalarNode) and node.style is None and isinstance(value, str)
-            and _EXPONENT_FLOAT.match(value)):
-        return float(value.replace("_", ""))
-    return value
+class _LoadError(yaml.YAMLError):
+    """A document beyond the loader's bounds, or a value its tag cannot construct: the field
+    path (keys and indices from the root) where it was found, a message and the position."""
+
+    def __init__(self, path: Sequence[str | int], message: str, mark: Any = None):
+        super().__init__(message)
+        self.path = tuple(path)
+        self.message = message
+        self.mark = mark
+
+
+def _path_part(index: Any) -> str | int:
+    """A path component from PyYAML's compose_node `index`: a mapping key's node or a sequence index."""
+    if isinstance(index, int):
+        return index
+    if isinstance(index, yaml.ScalarNode):
+        return index.value
+    return "?"  # a key (or a complex key's value)
+
+
+def _field_of(path: Sequence[str | int]) -> str:
+    """A field to name for a path: down to its last key among the first 4 components (a path
+    that nests deeply in lists names the field that holds the lists)."""
+    head = list(path[:4])
+    while head and not isinstance(head[-1], str):
+        head.pop()
+    return format_loc(head)
+
+
+class _Loader(yaml.SafeLoader):
+    """PyYAML's safe loader, bounded and stricter: the document may nest at most
+    MAX_YAML_DEPTH levels and hold at most MAX_YAML_NODES nodes, counting every alias as the
+    nodes it stands for (so that an alias bomb stops at once); an alias inside its own anchor
+    (a recursive structure) and duplicate mapping keys (PyYAML keeps the last one silently)
+    are errors; unquoted numbers like 1e-3 are floats (YAML 1.2); a value its tag cannot
+    construct (``!!int 1.5``) is an error naming its field. Otherwise yaml.safe_load's."""
+
+    def __init__(self, stream: str):
+        super().__init__(stream)
+        self._path: list[str | int] = []  # from the root to the node being composed
+        self._nodes = 0  # composed so far, aliases counted as their expansion
+        self._deepest = 0  # the deepest level reached in the node being composed (aliases expanded)
+        self._anchored: dict[str, tuple[int, int]] = {}  # anchor -> (nodes, height) of its node
+        self._open: set[str] = set()  # anchors of the collections being composed
+        self._where: dict[int, tuple[str | int, ...]] = {}  # id(node) -> its path, for errors
+
+    def _reach(self, nodes: int, depth: int, mark: Any) -> None:
+        self._nodes += nodes
+        if depth > MAX_YAML_DEPTH:
+            raise _LoadError(self._path, f"nested more than {MAX_YAML_DEPTH} levels deep (a scenario "
+                                         f"needs 5)", mark)
+        if self._nodes > MAX_YAML_NODES:
+            raise _LoadError(self._path, f"the document has more than {MAX_YAML_NODES} values, aliases "
+                                         f"expanded (a scenario has about 50)", mark)
+        self._deepest = max(self._deepest, depth)
+
+    def compose_node(self, parent: Any, index: Any) -> Any:
+        if parent is not None:
+            self._path.append(_path_part(index))
+        try:
+            return self._compose_counted(parent, index)
+        finally:
+            if parent is not None:
+                self._path.pop()
+
+    def _compose_counted(self, parent: Any, index: Any) -> Any:
+        depth = len(self._path) + 1
+        event = self.peek_event()
+        if isinstance(event, yaml.AliasEvent):
+            if event.anchor in self._open:
+                raise _LoadError(self._path, f"the alias *{event.anchor} is inside its own anchor "
+                                             f"(a recursive structure)", event.start_mark)
+            nodes, height = self._anchored.get(event.anchor, (1, 1))  # undefined: PyYAML's error
+            self._reach(nodes, depth + height - 1, event.start_mark)
+            return super().compose_node(parent, index)
+        before, outer = self._nodes, self._deepest
+        self._deepest = 0
+        self._reach(1, depth, event.start_mark)
+        anchor = event.anchor
+        if anchor is not None:
+            self._open.add(anchor)
+        node = super().compose_node(parent, index)
+        self._open.discard(anchor)  # type: ignore[arg-type]
+        if anchor is not None:
+            self._anchored[anchor] = (self._nodes - before, self._deepest - depth + 1)
+        self._deepest = max(outer, self._deepest)
+        self._where.setdefault(id(node), tuple(self._path))
+        return node
+
+    def compose_mapping_node(self, anchor: Any) -> Any:
+        node = super().compose_mapping_node(anchor)
+        seen: set[str] = set()
+        for key, _ in node.value:
+            if isinstance(key, yaml.ScalarNode):
+                if key.value in seen:
+                    raise yaml.constructor.ConstructorError(None, None, f"duplicate key {key.value!r}",
+                                                            key.start_mark)
+                seen.add(key.value)
+        return node
+
+    def construct_object(self, node: Any, deep: bool = False) -> Any:
+        try:
+            return super().construct_object(node, deep)
+        except (ValueError, KeyError, TypeError, OverflowError) as exc:
+            tag = node.tag.replace("tag:yaml.org,2002:", "!!")
+            what = _short(node.value) if isinstance(node, yaml.ScalarNode) else f"this {node.id}"
+            raise _LoadError(self._where.get(id(node), ()), f"cannot read {what} as {tag}",
+                             node.start_mark) from exc
+
+
+_Loader.add_implicit_resolver("tag:yaml.org,2002:float", _EXPONENT_FLOAT, list("-+0123456789"))
+
+
+def _at(mark: Any) -> str:
+    return f"line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
 
 
 def load_yaml(text: str, source: str | Path | None = None) -> Any:
-    """Parse YAML text safely; syntax errors become a ScenarioError with line and column."""
+    """Parse YAML text safely (`_Loader`: yaml.safe_load's semantics, within the documented
+    bounds: MAX_FILE_BYTES, MAX_YAML_DEPTH, MAX_YAML_NODES); every problem is a ScenarioError,
+    with the line and column, naming the field where one is known."""
+    size = len(text) if len(text) > MAX_FILE_BYTES else len(text.encode("utf-8", "surrogatepass"))
+    if size > MAX_FILE_BYTES:
+        raise ScenarioError([("", _too_large(size))], source)
+    loader = _Loader(text)
     try:
-        data = yaml.safe_load(text)
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
-        return _check_and_fix(node, data) if node is not None else data
+        node = loader.get_single_node()
+        return None if node is None else loader.construct_document(node)
+    except _LoadError as exc:
+        where = f" ({_at(exc.mark)})" if exc.mark is not None else ""
+        raise ScenarioError([(_field_of(exc.path), exc.message + where)], source) from None
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
-        where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark else ""
+        where = f"{_at(mark)}: " if mark else ""
         what = " ".join(str(p) for p in (exc.context, exc.problem) if p)
         raise ScenarioError([("", f"YAML syntax error: {where}{what}")], source) from None
     except yaml.YAMLError as exc:
         raise ScenarioError([("", f"YAML syntax error: {exc}")], source) from None
+    except (ValueError, KeyError, TypeError, OverflowError, RecursionError) as exc:  # a last guard
+        raise ScenarioError([("", f"cannot read the YAML: {type(exc).__name__}: {_short(str(exc))}")],
+                            source) from None
+    finally:
+        loader.dispose()
+
+
+def _too_large(size: int | None) -> str:
+    got = f"{size} bytes, more" if size is not None else "more"
+    return (f"the file is too large: {got} than the limit of {MAX_FILE_BYTES} bytes ({MAX_FILE_BYTES >> 20} "
+            f"MiB; a scenario is a few hundred bytes)")
 
 
 # -- field types -------------------------------------------------------------------------------
@@ -248,19 +438,32 @@ def _sign(value: Any) -> int:
 Sign = Annotated[int, BeforeValidator(_sign)]
 
 
-def _check_scalar(value: float, minimum: float, strict: bool) -> float:
-    """A finite number > minimum (strict) or >= minimum, else one ValueError (rather than
-    one error per actuator or mode after broadcasting)."""
-    if not math.isfinite(value):
-        raise ValueError(f"must be finite, got {value!r}")
+def _is_finite(value: float) -> bool:
+    """math.isfinite, False for an int too large for a float (rather than OverflowError)."""
+    try:
+        return math.isfinite(value)
+    except OverflowError:
+        return False
+
+
+def _check_scalar(value: float, minimum: float, strict: bool, maximum: float | None = None) -> float:
+    """A finite number > minimum (strict) or >= minimum, and <= maximum if given, else one
+    ValueError (rather than one error per actuator or mode after broadcasting)."""
+    if not _is_finite(value):
+        if isinstance(value, int):  # an int beyond the floats' range (about 1.8e308)
+            bound = f"<= {maximum:g}" if maximum is not None else "a number in the floats' range"
+            raise ValueError(f"must be {bound}, got {_short(value)}")
+        raise ValueError(f"must be finite, got {_short(value)}")
     if (value <= minimum) if strict else (value < minimum):
         raise ValueError(f"must be {'>' if strict else '>='} {minimum:g}, got {value!r}")
+    if maximum is not None and value > maximum:
+        raise ValueError(f"must be <= {maximum:g}, got {_short(value)}")
     return float(value)
 
 
 def _per_actuator(value: Any) -> Any:
     if _is_number(value):
-        _check_scalar(value, 0.0, True)
+        _check_scalar(value, 0.0, True, MAX_LIMIT)
         return (value, value, value)
     if isinstance(value, (list, tuple)):
         if len(value) != 3:
@@ -270,8 +473,9 @@ def _per_actuator(value: Any) -> Any:
     raise ValueError(f"expected a number or a list of 3 numbers (one per actuator), got {_short(value)}")
 
 
-PerActuator = Annotated[tuple[Positive, Positive, Positive], BeforeValidator(_per_actuator)]
-"""A positive limit per actuator (3,); a scalar applies to all three."""
+Limit = Annotated[float, _finite(gt=0, le=MAX_LIMIT)]
+PerActuator = Annotated[tuple[Limit, Limit, Limit], BeforeValidator(_per_actuator)]
+"""A positive limit (<= MAX_LIMIT) per actuator (3,); a scalar applies to all three."""
 
 
 def _margin_table(value: Any) -> Any:
@@ -300,7 +504,7 @@ def _pair_problem(value: Any) -> str | None:
         return f"expected [min, max], got {_short(value)}"
     if not all(_is_number(v) for v in value):
         return f"min and max must be numbers, got {_short(list(value))}"
-    if not all(math.isfinite(v) for v in value):
+    if not all(_is_finite(v) for v in value):
         return f"min and max must be finite, got {_short(list(value))}"
     if not value[0] < value[1]:
         return f"need [min, max] with min < max, got {list(value)}"
@@ -431,7 +635,7 @@ class TransitionsSpec(_Model):
     """Mode switches: through the home pose or anywhere on the transition manifold."""
 
     policy: Literal["home", "manifold"] = "home"
-    dwell: NonNegative = 0.5
+    dwell: Annotated[float, _finite(ge=0, le=MAX_DWELL)] = 0.5
 
 
 class OutputSpec(_Model):
@@ -566,9 +770,15 @@ class Scenario(_Model):
         """Read, parse and validate a scenario file; raises ScenarioError (never OSError)."""
         path = Path(path)
         try:
-            raw = path.read_bytes()
+            with path.open("rb") as f:
+                info = os.fstat(f.fileno())
+                if stat.S_ISREG(info.st_mode) and info.st_size > MAX_FILE_BYTES:
+                    raise ScenarioError([("", _too_large(info.st_size))], path)
+                raw = f.read(MAX_FILE_BYTES + 1)  # bounded: a device or a pipe may never end
         except OSError as exc:
             raise ScenarioError([("", f"cannot read the file: {exc.strerror or exc}")], path) from None
+        if len(raw) > MAX_FILE_BYTES:
+            raise ScenarioError([("", _too_large(None))], path)
         try:
             text = raw.decode("utf-8")
         except UnicodeDecodeError as exc:
@@ -624,6 +834,11 @@ class Scenario(_Model):
                                       st.acceleration, hint=hint, name="start")
 
     # -- derived values ---------------------------------------------------------------------
+    def check_rows(self, duration: float) -> int:
+        """The rows of this scenario's trajectory for a motion of `duration` s (Plan.duration)
+        at output.dt; raises OutputTooLongError naming output.dt above MAX_ROWS (`check_rows`)."""
+        return check_rows(duration, self.output.dt, self._source)
+
     @property
     def source(self) -> Path | None:
         """The file the scenario was read from, if any."""
@@ -677,6 +892,12 @@ class Scenario(_Model):
                 objective=self.objective, pose_bounds=self.pose_bounds.as_dict() or None)
         except ValueError as exc:
             raise ScenarioError([_issue_from_value_error(section, str(exc))], source) from None
+        except (ArithmeticError, NotImplementedError) as exc:
+            # The kinematics models of the robot are first built for the default margins: an
+            # overflow (robot.l: 1e308) or a degenerate geometry there is the robot's dimensions'.
+            field = "robot" if section in ("robot", "margins") else section
+            raise ScenarioError([(field, f"no kinematics model for these values ({type(exc).__name__}: "
+                                         f"{str(exc)[:100]})")], source) from None
         return robot, request
 
 

@@ -6,8 +6,10 @@ from __future__ import annotations
 
 import copy
 import os
+import re
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -149,6 +151,43 @@ case("empty-file", "", "the scenario is empty")
 case("comments-only", "# nothing\n", "the scenario is empty")
 
 
+def with_raw(path: tuple, raw: str) -> str:
+    """BASE's YAML with the value at `path` written as the raw YAML text `raw`."""
+    return yaml.safe_dump(mutate(path, "@@"), sort_keys=False).replace("'@@'", raw)
+
+
+BIG_INT = int("9" * 400)
+# fuzzing findings: tracebacks before (RecursionError, OverflowError, ValueError / KeyError from
+# a YAML tag), or values so large that the planner overflowed or ran for minutes
+case("yaml-nested-500-in-a-list", with_raw(("waypoints",), "[" * 500 + "]" * 500), "waypoints: nested more than 32",
+     "line")
+case("yaml-nested-500-in-a-pose", with_raw(("goal", "pose", "y"), "[" * 500 + "0.3" + "]" * 500),
+     "goal.pose.y: nested more than 32")
+case("yaml-nested-mappings", with_raw(("robot",), "{a: " * 100 + "1" + "}" * 100), "robot.a.a.a: nested more than")
+case("yaml-recursive-alias", with_raw(("waypoints",), "&w [*w]"), "waypoints: the alias *w is inside its own anchor")
+case("yaml-int-tag-on-a-float", with_raw(("goal", "pose", "y"), "!!int 1.5"), "goal.pose.y: cannot read '1.5' as !!int",
+     "line")
+case("yaml-bool-tag-on-a-number", with_raw(("goal", "pose", "y"), "!!bool 1"), "goal.pose.y: cannot read '1' as !!bool")
+case("yaml-float-tag-on-a-word", with_raw(("start", "pose", "x"), "!!float abc"), "start.pose.x: cannot read 'abc'")
+case("yaml-int-of-5000-digits", with_raw(("limits", "max_jerk"), "9" * 5000), "limits.max_jerk: cannot read")
+case("yaml-timestamp-tag", with_raw(("name",), "!!timestamp 2020-13-45"), "name: cannot read")
+case("dwell-a-million", mutate(("transitions", "dwell"), 1000000), "transitions.dwell", "less than or equal to 3600")
+case("dwell-1e308", mutate(("transitions", "dwell"), 1e308), "transitions.dwell", "less than or equal to 3600")
+case("dwell-400-digits", mutate(("transitions", "dwell"), BIG_INT), "transitions.dwell", "")
+case("velocity-1e308", mutate(("limits", "max_velocity"), 1e308), "limits.max_velocity", "must be <= 1e+09")
+case("jerk-1e308", mutate(("limits", "max_jerk"), 1e308), "limits.max_jerk", "must be <= 1e+09")
+case("acceleration-per-actuator-1e308", mutate(("limits", "max_acceleration"), [5, 1e308, 5]),
+     "limits.max_acceleration[1]", "less than or equal to 1000000000")
+case("velocity-400-digits", mutate(("limits", "max_velocity"), BIG_INT), "limits.max_velocity", "must be <= 1e+09")
+case("margin-400-digits", mutate(("margins", "det_a"), BIG_INT), "margins.det_a", "in the floats' range")
+case("margin-mode-400-digits", mutate(("margins", "det_a"), {2: BIG_INT}), "margins.det_a[2]", "")
+case("stroke-400-digits", mutate(("limits", "stroke"), [-3, BIG_INT]), "limits.stroke", "finite")
+case("stroke-actuator-400-digits", mutate(("limits", "stroke"), [[-3, 3], [-BIG_INT, 3], [-3, 3]]),
+     "limits.stroke[1]", "finite")
+case("robot-l-1e308", mutate(("robot", "l"), 1e308), "robot: no kinematics model", "OverflowError")
+case("pose-400-digits", mutate(("goal", "pose", "z"), BIG_INT), "goal.pose.z", "")
+
+
 @pytest.fixture
 def no_planning(monkeypatch):
     """Any call of the planner fails the test: exit 2 must happen before planning."""
@@ -270,7 +309,9 @@ def test_trailing_slash_makes_a_directory_even_with_a_suffix(tmp_path, monkeypat
 
 @pytest.fixture
 def fake_plan(monkeypatch):
-    from test_cli_helpers import fake_planner
+    from test_cli_helpers import FakePlan, fake_planner
+    if not hasattr(FakePlan, "duration"):  # the CLI checks the row count on Plan.duration
+        monkeypatch.setattr(FakePlan, "duration", property(lambda self: float(self._own.t[-1])), raising=False)
     monkeypatch.setattr(planner, "plan", fake_planner(), raising=False)
 
 
@@ -374,6 +415,88 @@ def test_generated_garbage_never_crashes(tmp_path, capsys, no_planning, text):
     run_bad(tmp_path, text, capsys)
 
 
+# -- hostile files: a prompt exit 2 -----------------------------------------------------------------
+HANG_GUARD = 20.0
+"""s: a generous bound that only catches a hang (each case takes well under a second here; before
+the loader's bounds they ran for minutes or ended in a RecursionError)."""
+
+
+def _alias_bomb(levels: int = 9) -> str:
+    """'Billion laughs': each anchor a list of 9 aliases of the previous one (9**levels strings)."""
+    lines = ["lol0: &l0 [lol, lol, lol, lol, lol, lol, lol, lol, lol]"]
+    for i in range(1, levels):
+        lines.append(f"lol{i}: &l{i} [" + ", ".join([f"*l{i - 1}"] * 9) + "]")
+    return "\n".join(lines) + "\n"
+
+
+def _pose_list(n: int) -> str:
+    return with_raw(("goal", "pose", "y"), "[" + ", ".join(["0.3"] * n) + "]")
+
+
+HOSTILE = [
+    # (id, the file's text (built lazily), what the message must say)
+    ("a-pose-of-a-million-numbers", lambda: _pose_list(10**6), "case.yaml: invalid: the file is too large"),
+    ("a-pose-of-100k-numbers-under-1-MiB", lambda: _pose_list(10**5),
+     "goal.pose.y: the document has more than 10000 values"),
+    ("alias-bomb-nine-levels", lambda: _alias_bomb() + yaml.safe_dump(BASE, sort_keys=False), "aliases expanded"),
+    ("alias-bomb-used-in-a-field", lambda: _alias_bomb() + with_raw(("waypoints",), "*l8"), "aliases expanded"),
+    ("nested-500-deep", lambda: with_raw(("waypoints",), "[" * 500 + "]" * 500), "waypoints: nested more than 32"),
+    ("nested-100k-deep", lambda: with_raw(("goal", "pose", "y"), "[" * 10**5 + "]" * 10**5),
+     "goal.pose.y: nested more than 32"),
+    ("a-long-chain-of-aliases", lambda: "".join(f"c{i}: &c{i} [{'*c' + str(i - 1) if i else 0}]\n" for i in range(2000))
+     + yaml.safe_dump(BASE, sort_keys=False), "nested more than 32"),
+    ("two-MiB-of-comments", lambda: yaml.safe_dump(BASE) + ("#" * 99 + "\n") * 21000, "the file is too large"),
+]
+
+
+@pytest.mark.parametrize("name, make, message", HOSTILE, ids=[h[0] for h in HOSTILE])
+def test_hostile_files_exit_2_promptly(tmp_path, capsys, no_planning, name, make, message):
+    t0 = time.monotonic()
+    err = run_bad(tmp_path, make(), capsys)
+    assert time.monotonic() - t0 < HANG_GUARD
+    assert message in err and "case.yaml" in err
+
+
+SWITCH_DWELL_3600 = """\
+limits: {max_velocity: 1.0, max_acceleration: 5.0, max_jerk: 50.0}
+transitions: {dwell: 3600}
+start: {mode: 2, pose: {x: 0.1, y: 0.0, alpha: 0.2}}
+goal: {mode: 4, pose: {y: 0.3, z: 0.2, alpha: -0.1}}
+"""
+
+
+def test_a_motion_of_too_many_rows_exits_2_naming_output_dt_before_sampling(tmp_path, capsys, monkeypatch):
+    """An hour's dwell at the switch at output.dt = 1 ms: 3.6e6 rows, more than MAX_ROWS. Found
+    once the plan knows its duration, before a row is sampled (sampling would fail the test)."""
+    from planner.pipeline import Plan
+
+    def no_sampling(self, dt=None):  # pragma: no cover - called only on a bug
+        raise AssertionError("sampled a trajectory beyond the row limit")
+    monkeypatch.setattr(Plan, "trajectory", no_sampling)
+    monkeypatch.setattr(Plan, "output", no_sampling)
+    t0 = time.monotonic()
+    err = run_bad(tmp_path, SWITCH_DWELL_3600, capsys)
+    assert time.monotonic() - t0 < HANG_GUARD
+    assert re.search(r"case\.yaml: invalid: output\.dt: the motion lasts 36\d\d\.\d+ s: sampled every 0\.001 s "
+                     r"that is 3,6\d\d,\d{3} rows, more than the limit of 2,000,000", err), err
+    assert "make output.dt at least 0.0019 s" in err
+
+
+def test_the_row_limit_applies_to_the_stopped_motion(tmp_path, capsys):
+    """--stop-at before the switch: the motion written is the short stopped one, within the limit."""
+    scen = tmp_path / "s.yaml"
+    scen.write_text(SWITCH_DWELL_3600)
+    out = tmp_path / "s.csv"
+    assert cli.main([str(scen), "-o", str(out), "-q", "--stop-at", "0.2"]) == 0, capsys.readouterr().err
+    assert 100 < len(out.read_text().splitlines()) < 2000
+
+
+@pytest.mark.parametrize("value", ["-1", "-0.001", "inf", "-inf", "nan", "1e400", "soon"])
+def test_stop_at_outside_the_times_exits_2_naming_it(tmp_path, capsys, no_planning, value):
+    err = run_bad(tmp_path, yaml.safe_dump(BASE), capsys, [f"--stop-at={value}"])
+    assert "--stop-at" in err and "must be a time >= 0 s" in err and "usage:" in err
+
+
 # -- a few real subprocesses of the console script -----------------------------------------------------
 SCRIPT = Path(sys.executable).with_name("mmpr-plan")
 
@@ -382,7 +505,8 @@ def _subprocess(args, cwd):
     return subprocess.run([str(SCRIPT), *args], cwd=cwd, capture_output=True, text=True, timeout=60)
 
 
-@pytest.mark.parametrize("name", ["missing-goal-alpha", "yaml-syntax", "alpha-degrees"])
+@pytest.mark.parametrize("name", ["missing-goal-alpha", "yaml-syntax", "alpha-degrees", "yaml-nested-500-in-a-list",
+                                  "yaml-int-tag-on-a-float", "jerk-1e308"])
 def test_console_script_exits_2(tmp_path, name):
     text, field = next((c[1], c[2]) for c in CASES if c[0] == name)
     (tmp_path / "s.yaml").write_text(text)

@@ -349,3 +349,119 @@ def test_limits_stroke_is_per_actuator_in_every_form():
         Limits(1, 5, 50, (2.0, 1.0))
     with pytest.raises(ValueError, match=r"^stroke: give \[min, max\] or 3 pairs"):
         Limits(1, 5, 50, [[-1, 2], [0, 1]])
+
+
+# -- the loader's bounds and the row limit -----------------------------------------------------------
+def test_loader_keeps_safe_load_semantics_for_anchors_merges_and_tags():
+    text = ("base: &b {x: 1, y: 2}\nmerged: {<<: *b, x: 3}\nagain: *b\nlist: &l [1, 2.5, 1e-3, '1e-3', true, null]\n"
+            "copy: *l\ntagged: [!!str 1, !!float 2, !!int '3']\nwhen: 2020-01-02\n")
+    expected = yaml.safe_load(text)
+    expected["list"][2] = expected["copy"][2] = 0.001  # YAML 1.2's exponent (1.1 reads a string)
+    assert load_yaml(text) == expected
+    assert load_yaml("") is None and load_yaml("# only a comment\n") is None
+    with pytest.raises(ScenarioError, match="expected a single document"):
+        load_yaml("a: 1\n---\nb: 2\n")
+
+
+def test_loader_bounds_depth_nodes_and_aliases():
+    from planner.scenario import MAX_YAML_DEPTH, MAX_YAML_NODES
+
+    def only(text):
+        with pytest.raises(ScenarioError) as info:
+            load_yaml(text, "x.yaml")
+        [issue] = info.value.issues
+        return issue
+    # depth: the root mapping, then lists down to a scalar: MAX_YAML_DEPTH levels pass, one more fails
+    ok = "a: " + "[" * (MAX_YAML_DEPTH - 2) + "1" + "]" * (MAX_YAML_DEPTH - 2)
+    assert load_yaml(ok)["a"] is not None
+    field, msg = only("a: " + "[" * (MAX_YAML_DEPTH - 1) + "1" + "]" * (MAX_YAML_DEPTH - 1))
+    assert field == "a" and msg.startswith(f"nested more than {MAX_YAML_DEPTH} levels deep") and "line 1" in msg
+    # nodes: the mapping, its key and the list are 3 of them
+    assert len(load_yaml("a: [" + ", ".join(["0"] * (MAX_YAML_NODES - 3)) + "]")["a"]) == MAX_YAML_NODES - 3
+    field, msg = only("a: [" + ", ".join(["0"] * (MAX_YAML_NODES - 2)) + "]")
+    assert field == "a" and f"more than {MAX_YAML_NODES} values" in msg
+    # an alias counts as what it stands for, so a bomb stops after a few anchors
+    bomb = "x: &a [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n" + "".join(
+        f"{k}: &{k} [{', '.join(['*' + p] * 10)}]\n" for p, k in zip("abcdefgh", "bcdefghi"))
+    field, msg = only(bomb)
+    assert field == "d" and "aliases expanded" in msg  # d stands for 11111 values
+    # ... and as deep as what it stands for
+    field, msg = only("a: &a " + "[" * 20 + "]" * 20 + "\nb: " + "[" * 15 + "*a" + "]" * 15)
+    assert field == "b" and "nested more than" in msg
+    field, msg = only("a: &a {b: [1, *a]}")
+    assert field == "a.b" and "inside its own anchor" in msg
+
+
+def test_values_their_tag_cannot_construct_name_the_field():
+    for raw, shown in (("!!int 1.5", "'1.5' as !!int"), ("!!bool 1", "'1' as !!bool"), ("!!float x", "'x' as !!float"),
+                       ("9" * 5000, "as !!int")):
+        [(field, msg)] = issues(VALID_YAML + f"output: {{dt: {raw}}}\n")
+        assert field == "output.dt" and shown in msg and "line 5" in msg, (field, msg)
+
+
+def test_file_size_is_bounded(tmp_path: Path):
+    from planner.scenario import MAX_FILE_BYTES
+    big = tmp_path / "big.yaml"
+    big.write_text(VALID_YAML + "#" * MAX_FILE_BYTES)
+    with pytest.raises(ScenarioError, match=r"too large: \d+ bytes, more than the limit of 1048576 bytes \(1 MiB"):
+        Scenario.from_yaml(big)
+    with pytest.raises(ScenarioError, match="too large"):
+        Scenario.from_text(VALID_YAML + "#" * MAX_FILE_BYTES)
+    edge = tmp_path / "edge.yaml"
+    edge.write_text(VALID_YAML + "#" * (MAX_FILE_BYTES - len(VALID_YAML) - 1) + "\n")
+    assert edge.stat().st_size == MAX_FILE_BYTES and Scenario.from_yaml(edge).stem == "edge"
+    if Path("/dev/zero").exists():  # a file that never ends is read only up to the limit
+        with pytest.raises(ScenarioError, match="too large"):
+            Scenario.from_yaml("/dev/zero")
+
+
+def test_numbers_beyond_the_floats_or_the_limits_name_the_field():
+    big = "9" * 400
+    for extra, field, fragment in (
+            ("limits: {max_velocity: 1e308, max_acceleration: 5.0, max_jerk: 50.0}", "limits.max_velocity", "<= 1e+09"),
+            (f"limits: {{max_velocity: 1.0, max_acceleration: 5.0, max_jerk: {big}}}", "limits.max_jerk", "<= 1e+09"),
+            (f"limits: {{max_velocity: 1.0, max_acceleration: 5.0, max_jerk: 50.0, stroke: [-{big}, 1]}}",
+             "limits.stroke", "finite"),
+            (f"margins: {{det_a: {big}}}", "margins.det_a", "floats' range"),
+            ("transitions: {dwell: 1000000}", "transitions.dwell", "3600"),
+            ("robot: {l: 1e308}", "robot", "no kinematics model")):
+        text = VALID_YAML.replace("limits: {max_velocity: 1.0, max_acceleration: 5.0, max_jerk: 50.0}\n", "") \
+            if extra.startswith("limits") else VALID_YAML
+        got = issues(text + extra + "\n")
+        assert [f for f, _ in got] == [field] and fragment in got[0][1], got
+    s = Scenario.from_text(VALID_YAML.replace("max_velocity: 1.0", "max_velocity: 1e9")
+                           + "transitions: {dwell: 3600}\n")
+    assert s.limits.max_velocity == (1e9,) * 3 and s.transitions.dwell == 3600
+
+
+def test_check_rows_names_output_dt_with_the_duration_dt_and_count():
+    from planner.scenario import MAX_ROWS, OutputTooLongError, check_rows
+    assert check_rows(0.0, 1e-3) == 1 and check_rows(1.0, 1e-3) == 1001 and check_rows(0.5676, 1e-6) == 567601
+    assert check_rows((MAX_ROWS - 1) * 1e-3, 1e-3) == MAX_ROWS
+    with pytest.raises(OutputTooLongError) as info:
+        check_rows(MAX_ROWS * 1e-3, 1e-3, "s.yaml")
+    err = info.value
+    assert isinstance(err, ScenarioError) and err.rows == MAX_ROWS + 1 and err.dt == 1e-3
+    [(field, msg)] = err.issues
+    assert field == "output.dt" and str(err).startswith(
+        "s.yaml: output.dt: the motion lasts 2000 s: sampled every 0.001 s that is 2,000,001 rows, more than the "
+        "limit of 2,000,000")
+    assert "output.dt at least 0.0011 s" in msg
+    assert "make the motion shorter" in str(pytest.raises(OutputTooLongError, check_rows, 1e8, 1e-3).value)
+    for bad in (float("inf"), float("nan"), 1e308):
+        with pytest.raises(OutputTooLongError, match="output.dt"):
+            check_rows(bad, 1e-6)
+    s = Scenario.from_text(VALID_YAML + "output: {dt: 0.01}\n")
+    assert s.check_rows(100.0) == 10001
+    with pytest.raises(OutputTooLongError, match=r"sampled every 0.01 s that is 100,000,001 rows"):
+        s.check_rows(1e6)
+
+
+def test_docs_state_the_size_limits():
+    from planner import scenario as sc
+    doc = (Path(__file__).resolve().parents[1] / "docs" / "scenarios.md").read_text()
+    section = doc.split("## Size limits", 1)[1].split("\n## ", 1)[0]
+    for text in (f"{sc.MAX_FILE_BYTES >> 20} MiB", f"{sc.MAX_YAML_DEPTH} levels",
+                 f"{sc.MAX_YAML_NODES:,}".replace(",", " "), f"{sc.MAX_DWELL:g} s",
+                 f"{sc.MAX_LIMIT:g}".replace("+0", ""), f"{sc.MAX_ROWS:,}".replace(",", " ")):
+        assert text in section, text
