@@ -12,6 +12,12 @@
   verified as part of the old motion, so a stop always exists).
 - `splice(plan, t, new)`: the old motion up to t followed by the new one, as one verified plan
   (what `mmpr-plan --stop-at` writes).
+
+`replan`, `stop` and `splice` take a time t in [0, plan.duration] (s from the plan's start;
+`Plan.duration`, dwells included) and raise ValueError naming `t` and that range for any other
+value (negative, beyond the end, inf, nan). t = plan.duration is the end of the motion, at rest
+at its goal: `stop` there is a stop of zero duration and `replan` plans from the goal. (The
+written trajectory's last row may lie a fraction of output.dt after plan.duration, on the grid.)
 """
 
 from __future__ import annotations
@@ -39,6 +45,19 @@ STOP_TARGETS = (0.25, 0.5, 0.75)
 this far (fraction of the time left in the current segment) ahead, or at the segment's end."""
 
 
+def check_time(result: Plan, t: float) -> float:
+    """t (s) as a float if it is a time of `result`'s motion, 0 <= t <= result.duration; else a
+    ValueError naming `t` and that range (module doc)."""
+    duration = result.duration
+    try:
+        value = float(t)
+    except (TypeError, ValueError):
+        raise ValueError(f"t: must be a time in [0, {duration!r}] s (the plan's duration), got {t!r}") from None
+    if not 0.0 <= value <= duration:  # nan fails too
+        raise ValueError(f"t: must be a time in [0, {duration!r}] s (the plan's duration), got {t!r}")
+    return value
+
+
 def state_at(result: Plan, t: float) -> ActuatorStart:
     """The state of `result`'s motion at time t (s, clipped to [0, duration]): mode of the
     segment in force, pose (3,) on its DK branch, rho, v, a (3,) each."""
@@ -56,8 +75,10 @@ def state_at(result: Plan, t: float) -> ActuatorStart:
 
 
 def replan(result: Plan, t: float, goal: Waypoint, options: PlannerOptions = REPLAN_OPTIONS) -> Plan:
-    """A verified plan from the state of `result` at time t (s) to rest at `goal` (module doc);
-    its time 0 is t. Raises a PlanningError saying why when none is found."""
+    """A verified plan from the state of `result` at time t (s, in [0, result.duration]; else a
+    ValueError naming t) to rest at `goal` (module doc); its time 0 is t; t = result.duration
+    plans from the goal, at rest. Raises a PlanningError saying why when none is found."""
+    t = check_time(result, t)
     start = state_at(result, t)
     req = replace(result.request, start=start, goal=goal, waypoints=())
     return plan(result.robot, req, options)
@@ -102,9 +123,10 @@ def _join(a: SegmentResult, ra, b: SegmentResult, rb) -> tuple[SegmentResult, tu
 def splice(result: Plan, t: float, new: Plan, certify: bool | None = None) -> Plan:
     """`result`'s motion up to time t followed by `new` (which starts in its state at t, e.g. from
     `replan` or `stop`), as one plan verified as a whole against start -> the waypoints passed
-    before t -> new's stops. Raises VerificationError if the joined motion fails."""
+    before t -> new's stops. t in [0, result.duration], else a ValueError naming t. Raises
+    VerificationError if the joined motion fails."""
     old, nxt = result.motion, new.motion
-    t = float(np.clip(t, 0.0, old.duration))
+    t = check_time(result, t)
     k = int(np.clip(np.searchsorted(old.starts, t, side="right") - 1, 0, len(old.segments) - 1))
     tau = t - float(old.starts[k])
     first = nxt.segments[0]
@@ -180,8 +202,11 @@ def _one_segment_plan(robot: Robot, request: PlanRequest, start: ActuatorStart, 
 
 
 def stop(result: Plan, t: float, options: PlannerOptions | None = None) -> Plan:
-    """The fastest verified jerk-limited stop from the state of `result` at time t (module doc),
-    as a plan whose time 0 is t; `splice(result, t, stop(result, t))` is the stopped motion."""
+    """The fastest verified jerk-limited stop from the state of `result` at time t (s, in
+    [0, result.duration]; else a ValueError naming t) (module doc), as a plan whose time 0 is t;
+    `splice(result, t, stop(result, t))` is the stopped motion. At t = result.duration (at rest
+    at the goal) the stop lasts 0 s."""
+    t = check_time(result, t)
     options = options or replace(REPLAN_OPTIONS, certify=result.verification.certify)
     robot, req = result.robot, result.request
     start = state_at(result, t)

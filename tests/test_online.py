@@ -247,3 +247,42 @@ def test_stop_at_on_the_command_line(tmp_path):
 def test_replan_reports_why_it_cannot(plans):
     with pytest.raises(PlanningError, match="goal"):
         replan(plans[1], 0.1, Waypoint(3, [3.0, 0.1, 0.0]))  # x = 3 l: no leg reaches it
+
+
+def test_replan_stop_and_splice_take_a_time_of_the_motion(plans):
+    old = plans[1]
+    goal = Waypoint(3, [0.0, 0.1, 0.1])
+    valid = rf"^t: must be a time in \[0, {old.duration!r}\] s \(the plan's duration\), got "
+    for bad in (-1, -1e-12, old.duration + 1e-9, 1e9, float("inf"), float("-inf"), float("nan")):
+        with pytest.raises(ValueError, match=valid):
+            stop(old, bad)
+        with pytest.raises(ValueError, match=valid):
+            replan(old, bad, goal)
+    halt = stop(old, 0.1)
+    with pytest.raises(ValueError, match=valid):
+        splice(old, old.duration * 2, halt)
+    with pytest.raises(ValueError, match=valid + "'soon'"):
+        stop(old, "soon")
+    # t = duration: the end of the motion, at rest at the goal
+    end = stop(old, old.duration)
+    assert end.duration == 0.0 and end.verification.ok
+    np.testing.assert_allclose(end.request.start.pose, old.request.goal.pose, atol=1e-9)
+    again = replan(old, old.duration, goal)
+    assert again.verification.ok
+    assert splice(old, old.duration, again).verification.ok
+    assert stop(old, 0) is not None  # t = 0, the start, is a time of the motion too
+
+
+def test_stop_at_beyond_the_end_writes_the_whole_motion(tmp_path, capsys):
+    """--stop-at T is a time >= 0 s (else exit 2 naming --stop-at, tests/test_cli_bad_input.py);
+    T at or after the end writes the whole motion, as documented."""
+    path = tmp_path / "s.yaml"
+    path.write_text("limits: {max_velocity: 1.0, max_acceleration: 5.0, max_jerk: 50.0}\n"
+                    "start: {mode: 2, pose: {x: 0.1, y: 0.0, alpha: 0.2}}\n"
+                    "goal: {mode: 2, pose: {x: -0.1, y: 0.2, alpha: -0.1}}\n")
+    full, late = tmp_path / "full.csv", tmp_path / "late.csv"
+    assert main([str(path), "-o", str(full), "-q"]) == 0
+    assert main([str(path), "-o", str(late), "-q", "--stop-at", "1e9"]) == 0
+    assert late.read_bytes() == full.read_bytes()
+    assert main([str(path), "-o", str(tmp_path / "never.csv"), "--stop-at=-1"]) == 2
+    assert "--stop-at" in capsys.readouterr().err and not (tmp_path / "never.csv").exists()
