@@ -161,6 +161,7 @@ def run_job(job: Job, write: bool = True) -> Outcome:
         if job.stop_at is not None:  # the motion up to T, then the fastest verified stop
             from planner.online import stopped
             result = stopped(result, job.stop_at)
+        scenario.check_rows(result.duration)  # too many rows at output.dt: exit 2, before sampling
         unproved = _uncertified(result.verification)
         if unproved is not None and not job.allow_uncertified:
             return _not_certified(job, unproved)
@@ -194,7 +195,7 @@ def run_job(job: Job, write: bool = True) -> Outcome:
             _write_outputs(files)
     except PlanningError as exc:
         return Outcome(job.label, EXIT_NO_MOTION, f"no motion: {_planning_message(exc)}")
-    except ScenarioError as exc:  # to_request re-validates; cannot normally happen here
+    except ScenarioError as exc:  # to_request re-validates; the row limit of output.dt
         return Outcome(job.label, EXIT_INVALID, "invalid: " + "; ".join(exc.lines()))
     except KeyboardInterrupt:
         raise

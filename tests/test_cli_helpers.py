@@ -71,6 +71,11 @@ class FakePlan:
         return self.traj if self.traj is not None else synthetic_trajectory(dt=dt)
 
     @property
+    def duration(self) -> float:
+        """Total time, s (what the CLI's row limit reads before sampling)."""
+        return float(self._own.t[-1])
+
+    @property
     def _own(self) -> Trajectory:
         return self.traj if self.traj is not None else synthetic_trajectory()
 
