@@ -309,9 +309,7 @@ def test_trailing_slash_makes_a_directory_even_with_a_suffix(tmp_path, monkeypat
 
 @pytest.fixture
 def fake_plan(monkeypatch):
-    from test_cli_helpers import FakePlan, fake_planner
-    if not hasattr(FakePlan, "duration"):  # the CLI checks the row count on Plan.duration
-        monkeypatch.setattr(FakePlan, "duration", property(lambda self: float(self._own.t[-1])), raising=False)
+    from test_cli_helpers import fake_planner
     monkeypatch.setattr(planner, "plan", fake_planner(), raising=False)
 
 
