@@ -84,12 +84,15 @@ def _dilate(mask: np.ndarray, w: int) -> np.ndarray:
 
 def _solve_actuator(a_ref: np.ndarray, p0: float, v0: float, a0: float, p1: float, free: np.ndarray,
                     h: float, V: float, A: float, J: float, lo: float, hi: float,
-                    extra: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray | None:
+                    extra: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None) -> np.ndarray | None:
     """Jerks (n,) of one actuator on the grid (module doc), or None when infeasible.
 
     a_ref (n + 1,): the plan's acceleration at the grid points; the jerk is its mean slope
-    except on the `free` intervals (n,). The velocity is bounded at the grid points, at each
-    interval's midpoint and at the `extra` points (interval indices, times into them)."""
+    except on the `free` intervals (n,). The velocity is bounded at the grid points and at each
+    interval's midpoint; `extra` (intervals q, times tau into them, signs of the velocity there)
+    are peaks found between those points: a peak near an end of its interval moves to that end
+    (the acceleration there may not turn the velocity back: sign * a >= 0 at the interval's end,
+    <= 0 at its start), one inside is bounded at its time."""
     from scipy.optimize import linprog  # noqa: PLC0415 (0.2 s import, only when writing)
 
     n = a_ref.size - 1
@@ -111,14 +114,22 @@ def _solve_actuator(a_ref: np.ndarray, p0: float, v0: float, a0: float, p1: floa
     # velocity inside interval q at time tau: v_q + a_q tau + j_q tau^2 / 2
     q = np.arange(n)
     tau = np.full(n, h / 2)
+    turns = []
     if extra is not None:
-        q, tau = np.concatenate([q, extra[0]]), np.concatenate([tau, extra[1]])
+        eq, et, es = extra
+        inner = (et > h / 4) & (et < 3 * h / 4)
+        q, tau = np.concatenate([q, eq[inner]]), np.concatenate([tau, et[inner]])
+        for k, side in ((eq[et >= 3 * h / 4] + 1, -es[et >= 3 * h / 4]), (eq[et <= h / 4], es[et <= h / 4])):
+            turns.append((side[:, None] * Ra[k], -side * a[k]))  # side * a_k <= 0
     Rm = Rv[q] + Ra[q] * tau[:, None] + np.where(q[:, None] == f[None, :], tau[:, None] ** 2 / 2, 0.0)
     vm = v[q] + a[q] * tau + base[q] * tau * tau / 2
     blocks_ub, rhs_ub = [], []
     for R, val, cap in ((Ra, a, A), (Rv, v, V), (Rm, vm, V)):
         blocks_ub += [R * J, -R * J]
         rhs_ub += [cap - val, cap + val]
+    for R, rhs in turns:
+        blocks_ub.append(R * J)
+        rhs_ub.append(rhs)
     # variables x = d / J (F), and |d| split as x = xp - xm; LP in (xp, xm) >= 0
     F = f.size
     if np.isfinite(lo) or np.isfinite(hi):
@@ -160,15 +171,22 @@ def _solve_actuator(a_ref: np.ndarray, p0: float, v0: float, a0: float, p1: floa
     return out
 
 
+PEAK_RTOL = 1e-10
+"""A velocity peak between grid points may pass v_max by this much (relative): ten times
+below the verifier's tolerance, far above the LP's rounding (a peak at the end of an interval
+would otherwise chase its own rounding)."""
+
+
 def _peaks(v, a, j, h, V):
-    """Intervals (indices, times into them) where |v| peaks above V between grid points."""
+    """Intervals (indices, times into them, signs of v) where |v| peaks above V (1 + PEAK_RTOL)
+    between grid points."""
     with np.errstate(divide="ignore", invalid="ignore"):
         tau = np.where(j != 0, -a[:-1] / j, np.nan)
     inside = (tau > 0) & (tau < h)
     tau = np.where(inside, tau, 0.0)
-    peak = np.where(inside, np.abs(v[:-1] + a[:-1] * tau + j * tau * tau / 2), 0.0)
-    bad = np.flatnonzero(peak > V * (1 + 1e-12))
-    return bad, tau[bad]
+    value = np.where(inside, v[:-1] + a[:-1] * tau + j * tau * tau / 2, 0.0)
+    bad = np.flatnonzero(np.abs(value) > V * (1 + PEAK_RTOL))
+    return bad, tau[bad], np.sign(value[bad])
 
 
 def segment_on_grid(seg: SegmentResult, dt: float, limits: GridLimits,
@@ -200,11 +218,11 @@ def segment_on_grid(seg: SegmentResult, dt: float, limits: GridLimits,
                     p, v, a = (x[:, 0] for x in jerk_profile.integrate(
                         np.array([seg.rho[0, i], 0, 0]), np.array([seg.v[0, i], 0, 0]),
                         np.array([seg.a[0, i], 0, 0]), np.repeat(sol[:, None], 3, 1), np.full(n, dt)))
-                    bad, at = _peaks(v, a, sol, dt, limits.v[i])
+                    bad, at, sign = _peaks(v, a, sol, dt, limits.v[i])
                     if not bad.size:
                         break
-                    extra = (bad, at) if extra is None else (np.concatenate([extra[0], bad]),
-                                                             np.concatenate([extra[1], at]))
+                    extra = (bad, at, sign) if extra is None else tuple(
+                        np.concatenate([e, b]) for e, b in zip(extra, (bad, at, sign)))
                     sol = None
                 if sol is not None:
                     break
