@@ -24,7 +24,7 @@ margins are proved on its own pieces.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -168,6 +168,16 @@ def _solve_actuator(a_ref: np.ndarray, p0: float, v0: float, a0: float, p1: floa
     x = res.x[:F] - res.x[F:]
     out = base.copy()
     out[f] = np.clip(base[f] + J * x, -J, J)
+    # The LP meets the end state to its tolerance (1e-9 l or so): the smallest further change
+    # of the free jerks meets it to rounding, so that the last row follows from the one before.
+    room = np.abs(out[f]) < J * (1 - 1e-6)  # saturated jerks stay as they are
+    E0 = np.vstack([Rp[-1], Rv[-1], Ra[-1]])[:, room]
+    for _ in range(2 if room.any() else 0):
+        pe, ve, ae = (x_[-1, 0] for x_ in jerk_profile.integrate(np.array([p0, 0, 0]), np.array([v0, 0, 0]),
+                                                               np.array([a0, 0, 0]), np.repeat(out[:, None], 3, 1),
+                                                               np.full(n, h)))
+        miss = np.array([p1 - pe, -ve, -ae])
+        out[f[room]] += np.linalg.lstsq(E0, miss, rcond=None)[0]
     return out
 
 
@@ -256,6 +266,12 @@ def motion_on_grid(motion, robot, working_mode, limits, dwell: float, dt: float)
     lim = GridLimits.of(limits)
     segs = []
     for s, seg in enumerate(motion.segments):
+        if segs and not np.array_equal(segs[-1].rho[-1], seg.rho[0]):
+            # the node's row is both the previous end and this start: one state (the verified
+            # motion's differ by rounding only), so that every row follows from the one before
+            rho = seg.rho.copy()
+            rho[0] = segs[-1].rho[-1]
+            seg = replace(seg, rho=rho)
         g = segment_on_grid(seg, dt, lim, s)
         if g.N == 0:  # hold the state for one interval, so that the segment owns a row
             g = SegmentResult(g.mode, np.array([0.0, dt]), np.repeat(g.X, 2, 0), np.repeat(g.rho, 2, 0),
