@@ -27,6 +27,8 @@ import numpy as np
 from kinematics import FULL_COORDS, Robot, manifold, spec, wrap
 
 RTOL = 1e-9
+BRANCH_STEPS = 16
+"""Steps per row interval when the DK branch is followed from one row to the next."""
 """Relative slack on the limits and margins."""
 CHAIN_RTOL = 1e-10
 """How far row k + 1 may be from where row k's cubic leads: v by CHAIN_RTOL v_max, a by
@@ -169,8 +171,13 @@ def check_trajectory(robot: Robot, request, traj, goal_tol: float = 1e-8) -> Non
         pose = robot.from_full(m, traj.pose[rows])
         signs = robot.aspect_signs(m, pose, traj.rho[rows])
         assert np.all(signs == signs[0]), f"segment {s} leaves its aspect"
-        if len(rows) > 1:  # the DK branch, followed from row to row
-            follow = robot.dk_nearest(m, traj.rho[rows[1:]], sigma, pose[:-1])
+        if len(rows) > 1:  # the DK branch, followed from each row to the next along its cubic
+            r0, v0, a0, j0 = (x[rows[:-1]] for x in (traj.rho, traj.v, traj.a, traj.j))
+            h = np.diff(t[rows])[:, None]
+            follow = pose[:-1]
+            for q in range(1, BRANCH_STEPS + 1):  # small steps: two branches near a fold stay apart
+                tau = h * q / BRANCH_STEPS
+                follow = robot.dk_nearest(m, r0 + v0 * tau + a0 * tau**2 / 2 + j0 * tau**3 / 6, sigma, follow)
             err = np.abs(follow - pose[1:]).max(axis=1)
             k = int(np.argmax(np.nan_to_num(err, nan=np.inf)))
             assert np.nan_to_num(err, nan=np.inf).max() <= 1e-8 * l, \
