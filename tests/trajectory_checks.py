@@ -117,9 +117,12 @@ def check_trajectory(robot: Robot, request, traj, goal_tol: float = 1e-8) -> Non
         assert np.all(rho_lo >= lo - RTOL) and np.all(rho_hi <= hi + RTOL), \
             f"stroke exceeded: rho in {rho_lo} .. {rho_hi}, stroke {lo} .. {hi}"
 
-    # -- mode changes: only on the first row of a lock_change run, at rest on the manifold
-    starts = np.flatnonzero(np.diff(np.concatenate([[0], lock])) == 1)  # first row of each run
-    ends = np.flatnonzero(np.diff(np.concatenate([lock, [0]])) == -1)   # last row of each run
+    # -- mode changes: only on the first row of a lock_change run (a run of lock_change rows in
+    # one mode: two switches in a row meet without a row between), at rest on the manifold
+    new_run = (lock == 1) & np.concatenate([[True], (lock[:-1] == 0) | (np.diff(mode) != 0)])
+    last = (lock == 1) & np.concatenate([(lock[1:] == 0) | (np.diff(mode) != 0), [True]])
+    starts = np.flatnonzero(new_run)  # first row of each run
+    ends = np.flatnonzero(last)       # last row of each run
     change = np.flatnonzero(np.diff(mode) != 0) + 1
     assert lock[0] == 0, "the first row cannot be a lock change"
     assert set(change.tolist()) == set(starts.tolist()), (
