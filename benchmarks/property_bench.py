@@ -1,11 +1,11 @@
 """The seeded property cases of tests/property_cases.py, many of them.
 
-    .venv/bin/python benchmarks/property_bench.py [--cases 10000] [--seed 20240000] [--jobs 2]
+    .venv/bin/python benchmarks/property_bench.py [--cases 10000] [--seed 20240000] [--jobs 2] [--online-every 1]
 
 Draws `cases` problems from the seeds seed, seed + 1, ... and runs every check of
 `run_case` on each (plan, its rows verified, certified and checked independently, stops and
-replans from about 3 states spliced, certified, continuous and their rows verified), on a
-process pool of `jobs` workers. Prints (stdout only, writes nothing else) a progress line every
+replans from about 3 states spliced, certified, continuous and their rows verified: on every
+case, or on every `online-every`-th seed), on a process pool of `jobs` workers. Prints (stdout only, writes nothing else) a progress line every
 500 cases, then the counts: cases, motions, no motion (by error), uncertified plans, failures
 (with seeds and their problem lines, and by kind), stops and replans checked, no stop / no
 replan found, mode pairs and working modes, time. A failing seed replays with
@@ -21,6 +21,7 @@ import sys
 import time
 from collections import Counter
 from concurrent.futures import ProcessPoolExecutor
+from functools import partial
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -28,9 +29,10 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tests"))
 
 SHOW_FAILURES = 20
+BATCH = 500
 
 
-def run_seed(seed: int) -> dict:
+def run_seed(seed: int, online_every: int = 1) -> dict:
     from property_cases import case_for_seed, run_case  # noqa: PLC0415 (in the worker)
 
     t0 = time.perf_counter()
@@ -39,7 +41,7 @@ def run_seed(seed: int) -> dict:
     except Exception as exc:  # noqa: BLE001
         return {"seed": seed, "problems": [f"draw_case: {type(exc).__name__}: {exc}"], "motion": False,
                 "no_motion": "", "pair": None, "sigma": None, "time": time.perf_counter() - t0}
-    out = run_case(case)
+    out = run_case(case, online=seed % online_every == 0)
     return {"seed": seed, "problems": list(out), "motion": out.motion, "uncertified": out.uncertified,
             "no_motion": out.no_motion.split(":")[0] if out.no_motion else "",
             "stops": out.stops, "replans": out.replans, "no_stop": out.no_stop, "no_replan": out.no_replan,
@@ -61,6 +63,7 @@ def main(argv=None) -> int:
     ap.add_argument("--cases", type=int, default=10_000)
     ap.add_argument("--seed", type=int, default=20_240_000)
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--online-every", type=int, default=1, help="stops and replans on every k-th seed only")
     args = ap.parse_args(argv)
     seeds = range(args.seed, args.seed + args.cases)
     t0 = time.perf_counter()
@@ -69,33 +72,40 @@ def main(argv=None) -> int:
     failures: list[tuple[int, list[str]]] = []
     uncertified, no_stop_seeds = [], []
     slowest = (0.0, None)
-    with ProcessPoolExecutor(max_workers=args.jobs) as pool:
-        for r in pool.map(run_seed, seeds, chunksize=4):
-            c["cases"] += 1
-            c["motions"] += r["motion"]
-            for k in ("stops", "replans", "no_stop", "no_replan", "dwell_states", "moving"):
-                c[k] += r.get(k, 0)
-            if r.get("uncertified"):
-                uncertified.append(r["seed"])
-            if r.get("no_stop"):
-                no_stop_seeds.append(r["seed"])
-            if r["no_motion"]:
-                no_motion[r["no_motion"]] += 1
-            if r["pair"] is not None:
-                pairs[r["pair"]] += 1
-                motion_pairs[r["pair"]] += r["motion"]
-                sigmas[r["sigma"]] += 1
-            if r["problems"]:
-                failures.append((r["seed"], r["problems"]))
-                for line in set(kind(p) for p in r["problems"]):
-                    kinds[line] += 1
-            slowest = max(slowest, (r["time"], r["seed"]))
-            if c["cases"] % 500 == 0:
-                print(f"[{time.perf_counter() - t0:.0f} s] {c['cases']} cases, {c['motions']} motions, "
-                      f"{len(failures)} failing", flush=True)
+    # a fresh pool every BATCH cases: every random robot geometry builds and caches its own
+    # kinematic models and NLPs, which would otherwise grow the workers by gigabytes
+    # (ProcessPoolExecutor's max_tasks_per_child hangs when a worker retires on Python 3.11)
+    for b0 in range(0, len(seeds), BATCH):
+        batch = seeds[b0:b0 + BATCH]
+        with ProcessPoolExecutor(max_workers=args.jobs) as pool:
+            for r in pool.map(partial(run_seed, online_every=args.online_every), batch, chunksize=4):
+                c["cases"] += 1
+                c["motions"] += r["motion"]
+                for k in ("stops", "replans", "no_stop", "no_replan", "dwell_states", "moving"):
+                    c[k] += r.get(k, 0)
+                if r.get("uncertified"):
+                    uncertified.append(r["seed"])
+                if r.get("no_stop"):
+                    no_stop_seeds.append(r["seed"])
+                if r["no_motion"]:
+                    no_motion[r["no_motion"]] += 1
+                if r["pair"] is not None:
+                    pairs[r["pair"]] += 1
+                    motion_pairs[r["pair"]] += r["motion"]
+                    sigmas[r["sigma"]] += 1
+                if r["problems"]:
+                    print(f"  failing seed {r['seed']}: {r['problems'][0][:400]}", flush=True)
+                    failures.append((r["seed"], r["problems"]))
+                    for line in set(kind(p) for p in r["problems"]):
+                        kinds[line] += 1
+                slowest = max(slowest, (r["time"], r["seed"]))
+                if c["cases"] % 500 == 0:
+                    print(f"[{time.perf_counter() - t0:.0f} s] {c['cases']} cases, {c['motions']} motions, "
+                          f"{len(failures)} failing", flush=True)
     wall = time.perf_counter() - t0
     n = c["cases"]
-    print(f"\nproperty cases: {n} from seed {args.seed}, {args.jobs} workers, {wall:.0f} s "
+    print(f"\nproperty cases: {n} from seed {args.seed}, {args.jobs} workers, stops and replans on every "
+          f"{args.online_every}. seed, {wall:.0f} s "
           f"({wall / max(n, 1) * args.jobs:.2f} s per case per worker; slowest {slowest[0]:.1f} s, seed {slowest[1]})")
     print(f"motions: {c['motions']} ({100 * c['motions'] / max(n, 1):.1f} %), of which {c['moving']} cases had a "
           f"moving start drawn; uncertified plans: {len(uncertified)} {uncertified[:20]}")

@@ -34,6 +34,8 @@ from .errors import GridError
 
 FREE_AROUND = (0, 2, 6, 20)
 """Grid intervals freed on each side of an interval with a jerk switch, tried in turn."""
+ALL_FREE = 1500
+"""Segments of at most this many intervals may, as a last resort, change every interval's jerk."""
 EXTRA_INTERVALS = 3
 """Grid intervals a segment may be lengthened by when no correction exists at its own length."""
 _TIGHTEN = 3
@@ -208,15 +210,21 @@ def segment_on_grid(seg: SegmentResult, dt: float, limits: GridLimits,
         return SegmentResult(seg.mode, np.zeros(1), seg.X[:1].copy(), seg.rho[:1].copy(), seg.v[:1].copy(),
                              seg.a[:1].copy(), np.zeros((0, 3)))
     n0 = max(1, math.ceil(seg.T / dt - 1e-9))
+    at_rest = not (np.any(seg.v[0]) or np.any(seg.a[0]))
     for n in range(n0, n0 + EXTRA_INTERVALS + 1):
         tg = np.arange(n + 1) * dt
-        a_r = jerk_profile.evaluate(seg.t, seg.rho, seg.v, seg.a, seg.j, np.minimum(tg, seg.T))[2]
-        a_r[tg >= seg.T] = 0.0
+        # a longer grid motion follows the plan slowed down to its length (from rest: every
+        # limit then has room, and a jerk-saturated plan can be corrected), else the plan
+        # followed by rest
+        s = seg.T / (n * dt) if at_rest and n > n0 else 1.0
+        a_r = jerk_profile.evaluate(seg.t, seg.rho, seg.v, seg.a, seg.j, np.minimum(s * tg, seg.T))[2] * s * s
+        a_r[s * tg >= seg.T] = 0.0
         jerks = np.empty((n, 3))
         for i in range(3):
-            sw = _switch_intervals(seg, i, dt, n)
+            sw = _switch_intervals(seg, i, dt * s, n)  # the plan's knot t is at t / s on the grid
             sol = None
-            for w in FREE_AROUND:
+            widths = FREE_AROUND + ((n,) if n <= ALL_FREE else ())
+            for w in widths:
                 free = _dilate(sw, w)
                 extra = None
                 for _ in range(_TIGHTEN + 1):

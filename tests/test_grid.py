@@ -82,14 +82,18 @@ def test_no_grid_motion_within_the_limits_is_a_grid_error():
     assert "segment 4" in str(err.value) and "dt = 0.001" in str(err.value)
 
 
-def test_a_grid_too_coarse_for_the_workspace_is_a_grid_error_of_the_plan():
+def test_a_grid_motion_out_of_reach_is_a_grid_error_of_the_plan(monkeypatch):
+    from kinematics import Robot
     from planner import plan
     from planner.scenario import Scenario
     from test_cli_helpers import SCENARIOS
 
     robot, req = Scenario.from_yaml(SCENARIOS / "aspect-change-mode2.yaml").to_request()
     p = plan(robot, req)
+    assert len(p.trajectory(0.01)) > 0
+    # the grid motion's rho where the working mode has no pose (as a coarse grid far from the
+    # plan near the workspace's edge would give): the knot poses are NaN
+    monkeypatch.setattr(Robot, "dk_nearest", lambda self, mode, rho, sigma, ref: np.full(np.shape(ref), np.nan))
     with pytest.raises(GridError, match="leaves the working mode's workspace") as err:
-        p.trajectory(0.1)
-    assert err.value.segment is not None and err.value.dt == 0.1
-    assert len(p.trajectory(0.01)) > 0  # a finer grid follows the plan
+        p.trajectory(0.004)
+    assert err.value.segment == 0 and err.value.dt == 0.004
