@@ -43,6 +43,7 @@ def run_seed(seed: int, online_every: int = 1) -> dict:
                 "no_motion": "", "pair": None, "sigma": None, "time": time.perf_counter() - t0}
     out = run_case(case, online=seed % online_every == 0)
     return {"seed": seed, "problems": list(out), "motion": out.motion, "uncertified": out.uncertified,
+            "refused": out.grid_rejected[:1],
             "no_motion": out.no_motion.split(":")[0] if out.no_motion else "",
             "stops": out.stops, "replans": out.replans, "no_stop": out.no_stop, "no_replan": out.no_replan,
             "dwell_states": out.dwell_states, "moving": bool(case.note),
@@ -70,7 +71,7 @@ def main(argv=None) -> int:
     c: Counter = Counter()
     no_motion, kinds, pairs, motion_pairs, sigmas = Counter(), Counter(), Counter(), Counter(), Counter()
     failures: list[tuple[int, list[str]]] = []
-    uncertified, no_stop_seeds = [], []
+    uncertified, no_stop_seeds, refused = [], [], []
     slowest = (0.0, None)
     # a fresh pool every BATCH cases: every random robot geometry builds and caches its own
     # kinematic models and NLPs, which would otherwise grow the workers by gigabytes
@@ -85,6 +86,8 @@ def main(argv=None) -> int:
                     c[k] += r.get(k, 0)
                 if r.get("uncertified"):
                     uncertified.append(r["seed"])
+                if r.get("refused"):
+                    refused.append((r["seed"], r["refused"][0]))
                 if r.get("no_stop"):
                     no_stop_seeds.append(r["seed"])
                 if r["no_motion"]:
@@ -110,6 +113,10 @@ def main(argv=None) -> int:
     print(f"motions: {c['motions']} ({100 * c['motions'] / max(n, 1):.1f} %), of which {c['moving']} cases had a "
           f"moving start drawn; uncertified plans: {len(uncertified)} {uncertified[:20]}")
     print(f"no motion (PlanningError from plan): {sum(no_motion.values())} {dict(no_motion)}")
+    print(f"rows mmpr-plan refuses (exit 3, nothing written: the motion on the grid crosses a margin or bound, "
+          f"or leaves the workspace): {len(refused)} cases")
+    for seed, line in refused[:SHOW_FAILURES]:
+        print(f"  seed {seed}: {line[:300]}")
     print(f"stops checked: {c['stops']}, no stop found: {c['no_stop']} (seeds {no_stop_seeds[:20]}); "
           f"replans checked: {c['replans']}, no replan found: {c['no_replan']}; states in a dwell: "
           f"{c['dwell_states']}")

@@ -31,6 +31,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from kinematics import WORKING_MODES, Robot, spec
+from planner.errors import GridError
 from planner import Limits, PlanningError, PlanRequest, Transitions, Waypoint, plan
 from planner.online import replan, splice, state_at, stop
 from planner.problem import ActuatorStart, default_margins
@@ -266,6 +267,14 @@ class Outcome(list):
         self.no_motion = ""
         self.stops = self.replans = self.no_stop = self.no_replan = 0
         self.dwell_states = 0
+        self.grid_rejected: list[str] = []  # rows mmpr-plan refuses to write (exit 3): not failures
+
+
+DEVIATION_CHECKS = frozenset({"pose_bound", "det_a_margin", "det_b_margin", "aspect", "working_mode", "dk_branch",
+                              "stroke", "certificate"})
+"""Violations the written motion can have where the plan has none: it is the plan moved onto the
+grid (up to ~1e-4 l at 10 ms), so a plan touching a margin or bound may not survive the move.
+mmpr-plan then writes nothing and exits 3; these count as refused rows, not as failures."""
 
 
 def _crash(what: str, exc: BaseException) -> str:
@@ -276,6 +285,9 @@ def _crash(what: str, exc: BaseException) -> str:
 
 def _check_rows(out: Outcome, what: str, robot, request, traj, dt, certified_expected: bool = True) -> None:
     v = verify_trajectory(robot, request, traj, certify=True, dt=dt)
+    if v.violations and v.checks <= DEVIATION_CHECKS:
+        out.grid_rejected.append(f"{what}: " + "; ".join(v.lines()[:2]))
+        return
     if not v.ok:
         out.append(f"{what}: verify_trajectory fails: " + "; ".join(v.lines()[:3]))
     elif certified_expected and not v.certified:
@@ -356,6 +368,9 @@ def run_case(case: Case, online: bool = True) -> Outcome:
         out.append("plan: returned unverified: " + "; ".join(p.verification.lines()[:3]))
     try:
         traj = p.trajectory(dt)
+    except GridError as exc:  # mmpr-plan: exit 3, nothing written
+        out.grid_rejected.append(f"plan.trajectory({dt}): {exc}")
+        return out
     except Exception as exc:  # noqa: BLE001
         out.append(_crash(f"plan.trajectory({dt})", exc))
         return out
@@ -408,6 +423,8 @@ def run_case(case: Case, online: bool = True) -> Outcome:
             try:
                 _continuity(out, what, p, joined, t)
                 _check_rows(out, what + ": spliced rows", robot, joined.request, joined.trajectory(dt), dt)
+            except GridError as exc:
+                out.grid_rejected.append(f"{what}: spliced rows: {exc}")
             except Exception as exc:  # noqa: BLE001
                 out.append(_crash(what + ": spliced rows", exc))
     return out

@@ -21,6 +21,8 @@ from property_cases import MODE_PAIRS, case_for_seed, run_case
 
 BASE_SEED = 20_240_000
 CASES = 64  # about 70 s on the 2-core machine under load (0.75 s CPU a case): 4 of each of the 16 mode pairs
+MAX_REFUSED = 0.05
+"""Share of motions whose written rows mmpr-plan may refuse (exit 3, nothing written)."""
 MIN_MOTION = 0.6
 MIN_WORKING_MODES = 4
 
@@ -48,18 +50,21 @@ def test_random_cases_keep_every_property():
         motion_pairs[pair] += out.motion
         for k in ("uncertified", "stops", "replans", "no_stop", "no_replan"):
             counts[k] += getattr(out, k)
+        counts["refused"] += bool(out.grid_rejected)
         if out:
             failures.append(f"seed {seed}:\n" + "\n".join(f"  - {line}" for line in out)
                             + f"\n  replay: MMPR_PROPERTY_SEED={seed} MMPR_PROPERTY_CASES=1 pytest tests/test_properties.py"
                             + "\n  " + str(case).replace("\n", "\n  "))
     summary = (f"{n} cases from seed {base} in {time.perf_counter() - t0:.0f} s: {counts['motion']} motions "
-               f"({counts['uncertified']} uncertified), {n - counts['motion']} no motion, {len(failures)} failing; "
+               f"({counts['uncertified']} uncertified), {n - counts['motion']} no motion, {len(failures)} failing, "
+               f"{counts['refused']} with rows mmpr-plan refuses (the motion on the grid crosses a margin or bound); "
                f"{counts['stops']} stops and {counts['replans']} replans checked, {counts['no_stop']} no stop found, "
                f"{counts['no_replan']} no replan found; working modes {dict(sigmas)}; "
                f"motions per mode pair {dict(motion_pairs)}")
     assert not failures, f"{len(failures)} of {n} cases fail ({summary}):\n\n" + "\n\n".join(failures)
     if n >= len(MODE_PAIRS):  # the generator does not degenerate (not for a replay of one case)
         assert counts["motion"] >= MIN_MOTION * n, f"too few motions: {summary}"
+        assert counts["refused"] <= MAX_REFUSED * counts["motion"], f"too many refused rows: {summary}"
         assert set(pairs) == set(MODE_PAIRS), f"mode pairs missing: {set(MODE_PAIRS) - set(pairs)}; {summary}"
         assert len(sigmas) >= MIN_WORKING_MODES, f"too few working modes: {summary}"
 

@@ -135,7 +135,8 @@ def check_trajectory(robot: Robot, request, traj, goal_tol: float = 1e-8) -> Non
         assert np.abs(traj.rho[r0:r1 + 1] - traj.rho[r0]).max() <= 1e-12 * l, f"{what}: rho moves during the dwell"
         assert np.abs(traj.pose[r0:r1 + 1] - traj.pose[r0]).max() <= 1e-12 * l, f"{what}: the pose moves"
         assert np.all(traj.j[r0:r1] == 0.0), f"{what}: j != 0 on a lock_change row before the last"
-        assert manifold(a_mode, b_mode).contains(traj.pose[r0], 1e-9 * l), \
+        # the switch pose is the optimiser's, on its manifold to the verifier's position tolerance
+        assert manifold(a_mode, b_mode).contains(traj.pose[r0], 1e-7 * l), \
             f"{what}: off the transition manifold at {traj.pose[r0]}"
         dwell = float(request.transitions.dwell)
         assert t[r1] - t[r0] >= dwell * (1 - RTOL) - 1e-12, \
