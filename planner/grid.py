@@ -14,9 +14,11 @@ plan's jerk switches by the smallest L1 change (a linear programme, HiGHS) that
 
 and the result is checked on the exact velocity peak of every piece (a peak above v_max
 between the checked points becomes a checked point and the LP is solved again). Where no
-such correction exists around the switches, more intervals are freed, then the segment is
-lengthened by one interval at a time (up to EXTRA_INTERVALS). `motion_on_grid` does this for
-every segment of a motion. The grid
+such correction exists around the switches, more intervals are freed (every one, in a segment
+of at most ALL_FREE intervals), then the segment is lengthened by one interval at a time (up
+to EXTRA_INTERVALS; from rest it then follows the plan slowed down to its new length, which
+gives every limit room). Last, the free jerks are polished by least squares so that the end
+state is met to rounding. `motion_on_grid` does this for every segment of a motion. The grid
 motion is then what is verified, certified and written: its limits hold exactly, and its
 margins are proved on its own pieces.
 """
