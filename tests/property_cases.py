@@ -378,6 +378,8 @@ def run_case(case: Case, online: bool = True) -> Outcome:
         _check_rows(out, "plan rows", robot, p.request, traj, dt, certified_expected=not out.uncertified)
     except Exception as exc:  # noqa: BLE001
         out.append(_crash("verify_trajectory(plan rows)", exc))
+    if out.grid_rejected:  # mmpr-plan writes nothing of these rows: nothing more to check on them
+        return out
     try:
         check_trajectory(robot, p.request, traj)
     except AssertionError as exc:
