@@ -65,16 +65,23 @@ def test_killed_worker_loses_no_chunk(two, reference, tmp_path):
     killed: list[int] = []
 
     def kill_a_busy_worker(k, rows):
+        # the scheduler may hold the next chunk for a moment between two chunks, so a busy
+        # worker is looked for over a short while, and again at the next finished chunk
         if killed:
             return
-        busy = [w for w, keys in two.client.processing().items() if keys]
-        assert busy, "no chunk in flight to lose"
-        pid = two.worker_pids()[busy[0]]
-        os.kill(pid, signal.SIGKILL)
-        killed.append(pid)
+        deadline = time.monotonic() + 1.0
+        while time.monotonic() < deadline:
+            busy = [w for w, keys in two.client.processing().items() if keys]
+            if busy:
+                pid = two.worker_pids()[busy[0]]
+                os.kill(pid, signal.SIGKILL)
+                killed.append(pid)
+                return
+            time.sleep(0.005)
 
     after = run_atlas(SPEC, tmp_path / "parts", two, progress=False, on_chunk=kill_a_busy_worker)
-    assert killed and killed[0] not in two.worker_pids().values()  # its nanny restarted it
+    assert killed, "no chunk was ever in flight to lose"
+    assert killed[0] not in two.worker_pids().values()  # its nanny restarted it
     assert after.planned == SPEC.n_chunks
     assert_same(after, reference)
 
