@@ -30,6 +30,8 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from kinematics import manifold
+
 from . import jerk_profile
 from .chain import SegmentResult
 from .errors import GridError
@@ -266,6 +268,32 @@ def _assemble(seg: SegmentResult, tg: np.ndarray, jerks: np.ndarray) -> SegmentR
     return SegmentResult(seg.mode, tg, X, p, v, a, jerks, seg.time_optimal)
 
 
+def _node_states(motion, robot, working_mode) -> list[np.ndarray]:
+    """The joint positions (3,) of every node of `motion`, one state per node.
+
+    A node's row is both the previous segment's end and the next one's start, so that every row
+    follows from the one before; the verified motion's two differ by rounding only. Inside a mode
+    the earlier is kept. At a switch the one whose pose is nearer the transition manifold in both
+    modes is taken: near a singularity of one mode, a rounding of its joints can move that mode's
+    pose far more than the other's."""
+    segs = motion.segments
+    out = [segs[0].rho[0]]
+    for s in range(1, len(segs)):
+        before, after = segs[s - 1], segs[s]
+        if before.mode == after.mode or np.array_equal(before.rho[-1], after.rho[0]):
+            out.append(before.rho[-1])
+            continue
+        m = manifold(before.mode, after.mode)
+
+        def off(rho, before=before, after=after, m=m) -> float:
+            return max(float(m.distance(robot.to_full(g.mode, robot.dk_nearest(g.mode, rho[None], working_mode,
+                                                                                ref[None]))[0]))
+                       for g, ref in ((before, before.X[-1]), (after, after.X[0])))
+        out.append(min((before.rho[-1], after.rho[0]), key=off))
+    out.append(segs[-1].rho[-1])
+    return out
+
+
 def motion_on_grid(motion, robot, working_mode, limits, dwell: float, dt: float):
     """The `Motion` on the output grid of dt (s): every segment as `segment_on_grid` (at least
     one interval: a segment without motion rests for one), each starting on the grid after the
@@ -274,15 +302,13 @@ def motion_on_grid(motion, robot, working_mode, limits, dwell: float, dt: float)
     from .motion import Motion, aligned_starts, node_rests  # noqa: PLC0415 (motion imports this module's users)
 
     lim = GridLimits.of(limits)
+    joints = _node_states(motion, robot, working_mode)
     segs = []
     for s, seg in enumerate(motion.segments):
-        if segs and not np.array_equal(segs[-1].rho[-1], seg.rho[0]):
-            # the node's row is both the previous end and this start: one state (the verified
-            # motion's differ by rounding only), so that every row follows from the one before
-            rho = seg.rho.copy()
-            rho[0] = segs[-1].rho[-1]
-            seg = replace(seg, rho=rho)
-        g = segment_on_grid(seg, dt, lim, s)
+        rho = seg.rho.copy()
+        rho[0] = joints[s]
+        rho[-1] = joints[s + 1]
+        g = segment_on_grid(replace(seg, rho=rho), dt, lim, s)
         if g.N == 0:  # hold the state for one interval, so that the segment owns a row
             g = SegmentResult(g.mode, np.array([0.0, dt]), np.repeat(g.X, 2, 0), np.repeat(g.rho, 2, 0),
                               np.zeros((2, 3)), np.zeros((2, 3)), np.zeros((1, 3)), g.time_optimal)

@@ -15,6 +15,7 @@ import time
 from collections import Counter
 
 import numpy as np
+import pytest
 
 from planner.scenario import Scenario
 from property_cases import MODE_PAIRS, case_for_seed, run_case
@@ -23,6 +24,11 @@ BASE_SEED = 20_240_000
 CASES = 64  # about 70 s on the 2-core machine under load (0.75 s CPU a case): 4 of each of the 16 mode pairs
 MAX_REFUSED = 0.05
 """Share of motions whose written rows mmpr-plan may refuse (exit 3, nothing written)."""
+REGRESSIONS = {
+    20_248_888: "a 1 -> 2 switch next to a mode-2 singularity: the grid's node state, the mode-1 "
+                "end, was 1e-10 from the mode-2 start in rho and 1.1e-7 rad off the manifold in alpha",
+}
+"""Seeds that once failed in benchmarks/property_bench.py, and why."""
 MIN_MOTION = 0.6
 MIN_WORKING_MODES = 4
 
@@ -67,6 +73,12 @@ def test_random_cases_keep_every_property():
         assert counts["refused"] <= MAX_REFUSED * counts["motion"], f"too many refused rows: {summary}"
         assert set(pairs) == set(MODE_PAIRS), f"mode pairs missing: {set(MODE_PAIRS) - set(pairs)}; {summary}"
         assert len(sigmas) >= MIN_WORKING_MODES, f"too few working modes: {summary}"
+
+
+@pytest.mark.parametrize("seed", sorted(REGRESSIONS))
+def test_seeds_that_once_failed_keep_every_property(seed):
+    out = run_case(case_for_seed(seed))
+    assert out.motion and not out, f"seed {seed} ({REGRESSIONS[seed]}):\n" + "\n".join(out)
 
 
 def test_the_replay_text_is_the_case():
