@@ -286,9 +286,13 @@ def _node_states(motion, robot, working_mode) -> list[np.ndarray]:
         m = manifold(before.mode, after.mode)
 
         def off(rho, before=before, after=after, m=m) -> float:
-            return max(float(m.distance(robot.to_full(g.mode, robot.dk_nearest(g.mode, rho[None], working_mode,
-                                                                                ref[None]))[0]))
-                       for g, ref in ((before, before.X[-1]), (after, after.X[0])))
+            worst = 0.0
+            for g, ref in ((before, before.X[-1]), (after, after.X[0])):
+                X = robot.dk_nearest(g.mode, rho[None], working_mode, ref[None])
+                if not np.isfinite(X).all():  # no pose there: motion_on_grid says so
+                    return math.inf
+                worst = max(worst, float(m.distance(robot.to_full(g.mode, X)[0])))
+            return worst
         out.append(min((before.rho[-1], after.rho[0]), key=off))
     out.append(segs[-1].rho[-1])
     return out
