@@ -259,7 +259,7 @@ class PartsDir:
 
     def open(self) -> dict[int, list[dict]]:
         """Create the directory, or check its parameters; returns the chunks already there."""
-        from planner.writers import atomic_write
+        from planner.edge.writers import atomic_write
 
         pfile = self.path / "params.json"
         if pfile.exists():
@@ -282,7 +282,7 @@ class PartsDir:
         return done
 
     def write(self, k: int, rows: list[dict]) -> None:
-        from planner.writers import atomic_write
+        from planner.edge.writers import atomic_write
 
         atomic_write(self.path / f"chunk-{k:05d}.json", json.dumps([_encode(r) for r in rows]).encode())
 
@@ -351,7 +351,7 @@ def _table(rows: list[dict]) -> dict[str, np.ndarray]:
 
 def run_atlas(spec: AtlasSpec, parts: Path, executor, progress: bool | None = None,
               on_chunk: Callable[[int, list[dict]], None] | None = None) -> Atlas:
-    """Plan the atlas on `executor` (a `planner.executor.Executor`), keeping finished chunks
+    """Plan the atlas on `executor` (a `planner.edge.executor.Executor`), keeping finished chunks
     in the directory `parts` (resumed from, removed by the caller once the outputs exist).
 
     progress=None shows a bar on stderr iff it is a terminal. on_chunk(k, rows) is called in

@@ -43,7 +43,7 @@ sys.path.insert(0, str(ROOT))
 from analysis.atlas import COMPARED, AtlasSpec, plan_chunk, run_atlas  # noqa: E402
 from kinematics import Robot  # noqa: E402
 from planner import Waypoint  # noqa: E402
-from planner.executor import Executor  # noqa: E402
+from planner.edge.executor import Executor  # noqa: E402
 
 
 SINGLE_THREAD = {"OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1"}
@@ -77,7 +77,7 @@ class _PoolExecutor:
         return self.workers
 
     def imap_unordered(self, fn, items, key_prefix: str = ""):
-        from planner.executor import Done
+        from planner.edge.executor import Done
 
         futures = {self.pool.submit(fn, item): i for i, item in enumerate(items)}
         for fut in as_completed(futures):

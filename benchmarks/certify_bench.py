@@ -1,4 +1,4 @@
-"""Cost of the certificate (planner.certify) per second of motion, per operation mode.
+"""Cost of the certificate (planner.checks.certify) per second of motion, per operation mode.
 
     .venv/bin/python benchmarks/certify_bench.py [--runs 7]
 
@@ -32,8 +32,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from kinematics import Robot  # noqa: E402
 from kinematics.krawczyk import newton  # noqa: E402
-from planner import Limits, PlanRequest, SegmentProblem, Waypoint, jerk_profile, plan  # noqa: E402
-from planner.certify import certify_result, certify_samples  # noqa: E402
+from planner import Limits, PlanRequest, SegmentProblem, Waypoint, plan  # noqa: E402
+from planner.model import jerk_profile
+from planner.checks.certify import certify_result, certify_samples  # noqa: E402
 
 TARGET_MS = 50.0
 LIMITS = Limits(max_velocity=1.0, max_acceleration=5.0, max_jerk=50.0)

@@ -4,7 +4,7 @@
 
 Each run is a fresh process of the console script (interpreter start, imports, validation,
 planning, sampling at the scenario's dt, CSV written atomically). Also reported: the import
-time of `planner.cli` alone (a fresh process each), so the planning share is visible.
+time of `mmpr.plan` alone (a fresh process each), so the planning share is visible.
 Target: median <= 1.5 s. With --check the exit status is 1 when the median misses it.
 """
 
@@ -49,7 +49,7 @@ def main(argv: list[str] | None = None) -> int:
             cmd += ["--plot", "out.png"]
         _time(cmd, cwd)  # warm the OS file cache (still a cold Python process each run)
         walls = [_time(cmd, cwd) for _ in range(args.runs)]
-        imports = [_time([sys.executable, "-c", "import planner.cli"], cwd) for _ in range(args.runs)]
+        imports = [_time([sys.executable, "-c", "import mmpr.plan"], cwd) for _ in range(args.runs)]
         rows = (Path(tmp) / "out.csv").read_text().count("\n") - 1
 
     med = statistics.median(walls)
@@ -58,7 +58,7 @@ def main(argv: list[str] | None = None) -> int:
     print(f"  machine: {platform.machine()}, Python {platform.python_version()}")
     print(f"  wall: min {min(walls):.3f} s, median {med:.3f} s, max {max(walls):.3f} s "
           f"(target <= {TARGET_S} s: {'met' if med <= TARGET_S else 'MISSED'})")
-    print(f"  of which 'import planner.cli' (fresh process): median {statistics.median(imports):.3f} s")
+    print(f"  of which 'import mmpr.plan' (fresh process): median {statistics.median(imports):.3f} s")
     return 1 if args.check and med > TARGET_S else 0
 
 

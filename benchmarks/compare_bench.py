@@ -13,7 +13,7 @@ call: `planner.pipeline._problem.cache_clear()` first), the same NLP with scipy 
 CasADi derivatives, through `PlannerOptions(backend=...)`), the straight line in joint space
 timed by Ruckig, and OMPL RRTConnect in pose space + shortcut + Ruckig. A success passes
 mmpr's dense verification. Problems: benchmarks/problems/*.yaml (benchmarks/compare/generator.py),
-each loadable by `planner.scenario.Scenario.from_yaml` and plannable with `mmpr-plan`.
+each loadable by `planner.edge.scenario.Scenario.from_yaml` and plannable with `mmpr-plan`.
 BLAS is single-threaded for every contender (OPENBLAS_NUM_THREADS=1 unless set): on a shared
 2-core machine a multi-threaded BLAS made SLSQP's dense subproblems twice as slow.
 """

@@ -21,7 +21,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from kinematics import Mode, Robot, spec  # noqa: E402
 from planner import Limits, PlannerOptions, PlanningError, PlanRequest, PlanStatus, Waypoint, plan  # noqa: E402
-from planner.route import label  # noqa: E402
+from planner.search.route import label  # noqa: E402
 
 OUT = Path(__file__).resolve().parent / "problems_hard"
 SIGMA = (1, 1, 1)
@@ -63,7 +63,7 @@ def candidate(rng: np.random.Generator, k: int):
 
 
 def _request(data: dict):
-    from planner.scenario import Scenario
+    from planner.edge.scenario import Scenario
     return Scenario.from_data(data).to_request()
 
 

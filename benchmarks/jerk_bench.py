@@ -27,7 +27,7 @@ import json, sys, glob
 import numpy as np
 sys.path.insert(0, sys.argv[1])
 from planner import plan, PlannerOptions
-from planner.scenario import Scenario
+from planner.edge.scenario import Scenario
 out = {}
 for f in json.loads(sys.argv[2]):
     try:
@@ -68,7 +68,7 @@ def main() -> None:
             subprocess.run(["git", "worktree", "remove", "--force", str(base_root)], cwd=ROOT, capture_output=True)
     sys.path.insert(0, str(ROOT))
     from planner import PlannerOptions, plan
-    from planner.scenario import Scenario
+    from planner.edge.scenario import Scenario
     print("| scenario | optimiser's RMS jerk (NLP) | written, this code (NLP) | written, baseline (NLP) | "
           "jumps >= j_max, this code / baseline (NLP) | written, default plan: this code / baseline |")
     print("|---|---:|---:|---:|---:|---:|")

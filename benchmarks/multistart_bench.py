@@ -22,8 +22,8 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from planner import PlannerOptions, PlanningError, plan  # noqa: E402
-from planner.chain import NumericNLP, fatrop_backend  # noqa: E402
-from planner.scenario import Scenario  # noqa: E402
+from planner.optimiser.solve import NumericNLP, fatrop_backend  # noqa: E402
+from planner.edge.scenario import Scenario  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent
 

@@ -31,10 +31,10 @@ sys.path.insert(0, str(ROOT / "tests"))
 
 from kinematics import Robot  # noqa: E402
 from planner import Limits, PlannerOptions, PlanningError, PlanStatus, SegmentProblem, plan  # noqa: E402
-from planner.chain import fatrop_backend, ipopt_backend, prepare, segment_setup  # noqa: E402
+from planner.optimiser.solve import fatrop_backend, ipopt_backend, prepare, segment_setup  # noqa: E402
 from planner.pipeline import OBJECTIVE_WEIGHT  # noqa: E402
-from planner.problem import Margins  # noqa: E402
-from planner.scenario import Scenario  # noqa: E402
+from planner.model.problem import Margins  # noqa: E402
+from planner.edge.scenario import Scenario  # noqa: E402
 
 ROBOT = Robot()
 LIMITS = Limits(1.0, 5.0, 50.0)

@@ -3,7 +3,7 @@
     .venv/bin/python benchmarks/output_bench.py [--repeats 5] [--dt 0.001 0.004 0.01]
 
 For every scenario in scenarios/ (not scenarios/infeasible/), planned once: the median time of
-`Plan.output(dt)` (the motion moved onto the grid, `planner.grid`: one LP per actuator and
+`Plan.output(dt)` (the motion moved onto the grid, `planner.profile.grid`: one LP per actuator and
 segment), of its rows (`Motion.rows`), and of `verify_trajectory(..., certify=True, dt=dt)` on
 those rows (what mmpr-plan runs before it writes), against a baseline in the same process:
 sampling the planned motion at the grid times (`Motion.sample`, what `Plan.trajectory` did
@@ -24,10 +24,11 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from planner import jerk_profile, plan  # noqa: E402
-from planner.motion import sample_grid  # noqa: E402
-from planner.scenario import Scenario  # noqa: E402
-from planner.verification import verify_trajectory  # noqa: E402
+from planner.model import jerk_profile  # noqa: E402
+from planner import plan
+from planner.model.motion import sample_grid  # noqa: E402
+from planner.edge.scenario import Scenario  # noqa: E402
+from planner.checks.verification import verify_trajectory  # noqa: E402
 
 
 def med(fn, repeats: int) -> float:

@@ -32,7 +32,7 @@ import json, sys, time, glob
 import numpy as np
 sys.path.insert(0, sys.argv[1])
 from planner import plan
-from planner.scenario import Scenario, ScenarioError
+from planner.edge.scenario import Scenario, ScenarioError
 opts = None
 if sys.argv[4] != "default":
     from planner import PlannerOptions
@@ -70,8 +70,8 @@ def run(code_root: Path, files: list[str], repeats: int, mode: str) -> dict:
 def bound(f: str) -> float | None:
     """Jerk-limited lower bound (s) of a single-mode problem (None across modes)."""
     sys.path.insert(0, str(ROOT))
-    from planner.scenario import Scenario
-    from planner.timing import lower_bound
+    from planner.edge.scenario import Scenario
+    from planner.search.timing import lower_bound
     robot, req = Scenario.from_yaml(f).to_request()
     if req.start.mode != req.goal.mode:
         return None

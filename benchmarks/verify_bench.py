@@ -23,9 +23,9 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from planner import PlannerOptions, plan  # noqa: E402
-from planner import jerk_profile  # noqa: E402
-from planner.scenario import Scenario  # noqa: E402
-from planner.verification import Context, dense_times, verify_segment  # noqa: E402
+from planner.model import jerk_profile  # noqa: E402
+from planner.edge.scenario import Scenario  # noqa: E402
+from planner.checks.verification import Context, dense_times, verify_segment  # noqa: E402
 
 
 def med(fn, repeats: int) -> float:

@@ -2,7 +2,7 @@
 
 Every error carries typed fields besides its message, so that callers (the pipeline's
 refinement, the CLI, other planners) branch on data, never on the message text:
-`segment` (index or None), `check` (the verifier's property name, see planner.verification
+`segment` (index or None), `check` (the verifier's property name, see planner.checks.verification
 CHECKS, or None), `status` (the NLP solver's return status or None)."""
 
 from __future__ import annotations

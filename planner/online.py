@@ -28,14 +28,14 @@ import numpy as np
 
 from kinematics import Mode, Robot
 
-from .chain import SegmentResult
+from planner.model.segment import SegmentResult
 from .errors import VerificationError
-from .jerk_profile import evaluate
-from .motion import Motion, Node
+from planner.model.jerk_profile import evaluate
+from planner.model.motion import Motion, Node
 from .pipeline import Plan, PlannerOptions, PlanStats, PlanStatus, plan
-from .problem import ActuatorStart, PlanRequest, Waypoint
-from .moving import brake_segment, state_to_rest_segment
-from .verification import Context, verify_motion
+from planner.model.problem import ActuatorStart, PlanRequest, Waypoint
+from planner.profile.moving_start import brake_segment, state_to_rest_segment
+from planner.checks.verification import Context, verify_motion
 
 REPLAN_OPTIONS = PlannerOptions(warm_start=True)
 """Replanning loops warm-start from the previous solve of the same route signature."""

@@ -24,18 +24,19 @@ import numpy as np
 
 from kinematics import FULL_COORDS, HOME_COORDS, Mode, Robot, UnreachableError, manifold, wrap
 
-from . import ruckig_stage
-from .chain import Backend, SegmentResult, segment_setup, solve
+from planner.profile import ruckig_stage
+from planner.optimiser.solve import Backend, segment_setup, solve
+from planner.model.segment import SegmentResult
 from .errors import (NoRouteError, PlanningError, ProfileError, SingularPoseError, SolverError,
                      StartStateError, UnreachablePoseError, VerificationError)
-from .motion import Motion, Node, aligned_starts, node_rests
-from .nlp import ChainProblem, Signature, build
-from .problem import ActuatorStart, PlanRequest, Waypoint, start_state
-from .route import Route, find_routes, ik_point, label
-from .timing import lower_bound
-from .trajectory import Trajectory
-from .verification import (LIMIT_CHECKS, MARGIN_CHECKS, Context, Verification, Violation,
-                           branch_poses, pose_bound_excess, verify_motion, verify_segment)
+from planner.model.motion import Motion, Node, aligned_starts, node_rests
+from planner.optimiser.nlp import ChainProblem, Signature, build
+from planner.model.problem import ActuatorStart, PlanRequest, Waypoint, start_state
+from planner.search.route import Route, find_routes, ik_point, label
+from planner.search.timing import lower_bound
+from planner.model.trajectory import Trajectory
+from planner.checks.verification import (LIMIT_CHECKS, MARGIN_CHECKS, Context, Verification, Violation,
+    branch_poses, pose_bound_excess, verify_motion, verify_segment)
 
 SAME_KNOTS = frozenset({"det_a_margin", "det_b_margin", "aspect", "velocity", "acceleration", "jerk"})
 """Failures whose first refinement keeps the knots (wider margins or tighter limits suffice;
@@ -56,7 +57,7 @@ class PlannerOptions:
     a stop accepted at its margin keeps it), its inner knots `bound_inset` x the range inside
     pose bounds. `warm_start`: re-solve from the cached problem's previous solution (for
     replanning loops). `shortcut`: 'time' objective, try Ruckig's time-optimal rest-to-rest
-    motion first. `certify`: prove the margins between samples (planner.certify).
+    motion first. `certify`: prove the margins between samples (planner.checks.certify).
     `output_dt`: the grid on which every segment starts (s)."""
 
     knots: int = 40
@@ -146,13 +147,13 @@ class Plan:
 
     def output(self, dt: float | None = None) -> Motion:
         """The motion on the output grid of dt (default: the plan's output period): the one
-        that is written, verified and certified on its own pieces (`planner.grid`)."""
+        that is written, verified and certified on its own pieces (`planner.profile.grid`)."""
         dt = self.dt if dt is None else dt
         if not (dt > 0 and np.isfinite(dt)):
             raise ValueError(f"dt: must be positive and finite, got {dt}")
         cache = self.__dict__.setdefault("_outputs", {})
         if dt not in cache:
-            from .grid import motion_on_grid  # noqa: PLC0415 (scipy's LP, only when writing)
+            from planner.profile.grid import motion_on_grid  # noqa: PLC0415 (scipy's LP, only when writing)
 
             cache[dt] = motion_on_grid(self.motion, self.robot, self.request.working_mode,
                                        self.request.limits, self.request.transitions.dwell, dt)
@@ -220,7 +221,7 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
     for name, wp in zip(names, req.stops):
         check_stop(robot, req, name, wp)
     if start_state(req) is not None:
-        from .moving import brake_leaves_stroke, state_problem  # noqa: PLC0415
+        from planner.profile.moving_start import brake_leaves_stroke, state_problem  # noqa: PLC0415
         why = state_problem(req)
         if why:
             raise StartStateError(f"the start's state cannot begin a motion within the limits: {why}")
@@ -260,7 +261,7 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
             return result
     assert first_error is not None
     if start_state(req) is not None and req.start.moving:
-        from .moving import unstoppable  # noqa: PLC0415
+        from planner.profile.moving_start import unstoppable  # noqa: PLC0415
         why = unstoppable(robot, req)
         if why:
             raise StartStateError(f"the start's state (velocity {np.round(req.start.velocity, 6).tolist()}, "
@@ -474,7 +475,7 @@ def _shortcut(robot: Robot, ctx: Context, mode: Mode, x0: np.ndarray, x1: np.nda
     if not (np.isfinite(r0).all() and np.isfinite(r1).all()):
         return None
     if state is not None:
-        from .moving import state_to_rest_segment  # noqa: PLC0415
+        from planner.profile.moving_start import state_to_rest_segment  # noqa: PLC0415
         seg, found, _ = state_to_rest_segment(robot, ctx, ActuatorStart(mode, x0, *state), x1, sign_f, certify,
                                               index=s)
         return None if seg is None else (seg, found)

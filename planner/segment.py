@@ -20,12 +20,13 @@ import numpy as np
 
 from kinematics import Mode, Robot, as_mode, wrap
 
-from .chain import SegmentResult, segment_setup, solve
+from planner.model.segment import SegmentResult
+from planner.optimiser.solve import segment_setup, solve
 from .errors import NoRouteError
-from .nlp import Signature, build
+from planner.optimiser.nlp import Signature, build
 from .pipeline import OBJECTIVE_WEIGHT, PlannerOptions, check_stop
-from .problem import Limits, Margins, PlanRequest, Waypoint
-from .verification import Context, SegmentVerdict, Violation, verify_segment
+from planner.model.problem import Limits, Margins, PlanRequest, Waypoint
+from planner.checks.verification import Context, SegmentVerdict, Violation, verify_segment
 
 
 @dataclass(frozen=True)
@@ -39,7 +40,7 @@ class SegmentSolution(SegmentResult):
 
 @dataclass(frozen=True)
 class SegmentCheck:
-    """The verifier's findings on one segment (planner.verification)."""
+    """The verifier's findings on one segment (planner.checks.verification)."""
 
     violations: list[Violation]
     verdict: SegmentVerdict

@@ -7,7 +7,7 @@ a certificate, one that proves everything. Every test marked `bites` must then f
 assertion.
 
 MMPR_CERTIFY_EVERYTHING=1: the certificate's proofs are replaced by ones that prove everything:
-`planner.certify._bounds` (the interval bounds of the det A factors, det A, the B_ii, det B) gives
+`planner.checks.certify._bounds` (the interval bounds of the det A factors, det A, the B_ii, det B) gives
 +inf lower bounds, `enclose_pose` (Krawczyk's test) proves a unique pose in a tight box around
 its guess, and `_chain` (the junctions of consecutive boxes, the knot poses on the branch, the
 continuity of the data) proves every junction, and `_inside_bounds` puts every pose box inside
@@ -57,8 +57,8 @@ def _accept_everything() -> None:
     import dataclasses
     import inspect
 
-    from planner import verification
-    from planner.certify import Certificate
+    from planner.checks import verification
+    from planner.checks.certify import Certificate
 
     why = f"certified: everything is ({ACCEPT}=1)"
 
@@ -102,11 +102,11 @@ def _accept_everything() -> None:
 
 
 def _certify_everything() -> None:
-    from planner import certify
+    from planner.checks import certify
 
     missing = [n for n in ("_bounds", "enclose_pose", "_chain", "_inside_bounds") if not hasattr(certify, n)]
     if missing:
-        raise RuntimeError(f"{CERTIFY}: planner.certify has no {', '.join(missing)}: update the swap in "
+        raise RuntimeError(f"{CERTIFY}: planner.checks.certify has no {', '.join(missing)}: update the swap in "
                            "tests/conftest.py")
 
     def bounds(robot, mode, Xl, Xh, Rl, Rh, sigma, sign_f):

@@ -34,8 +34,8 @@ from kinematics import WORKING_MODES, Robot, spec
 from planner.errors import GridError
 from planner import Limits, PlanningError, PlanRequest, Transitions, Waypoint, plan
 from planner.online import replan, splice, state_at, stop
-from planner.problem import ActuatorStart, default_margins
-from planner.verification import verify_trajectory
+from planner.model.problem import ActuatorStart, default_margins
+from planner.checks.verification import verify_trajectory
 from trajectory_checks import check_trajectory
 
 PAPER = {"d1": 0.5, "d2": 1.0, "d3": 0.1, "d4": 0.1, "l": 1.0}

@@ -6,7 +6,7 @@ rest-to-rest joint-space move r0 -> r1 (r = the IK of the leg's end poses) with 
 each actuator travels D = 2 J (T/4)^3, so J = D / (2 (T/4)^3)), every quarter a whole number of
 grid intervals; the knot states by exact integration, the poses by the DK on the branch (the
 solution nearest to the IK path), the legs joined by stops or by mode switches with their
-dwell (`planner.motion.Motion`), and the rows taken by `Motion.rows`, the project's own
+dwell (`planner.model.motion.Motion`), and the rows taken by `Motion.rows`, the project's own
 writer of rows. The result is a valid CSV of the controller contract (docs/scenarios.md).
 
 `synthetic_trajectory` (the viewer's and the analysis' fixture): segment 0 in mode 1 from
@@ -23,10 +23,10 @@ from collections.abc import Sequence
 import numpy as np
 
 from kinematics import FULL_COORDS, Mode, Robot, spec
-from planner import jerk_profile
-from planner.chain import SegmentResult
-from planner.motion import Motion, Node, aligned_starts
-from planner.trajectory import Trajectory
+from planner.model import jerk_profile
+from planner.model.segment import SegmentResult
+from planner.model.motion import Motion, Node, aligned_starts
+from planner.model.trajectory import Trajectory
 
 DWELL = 0.3
 

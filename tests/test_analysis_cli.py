@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from analysis._progress import chunked
-from analysis.cli import main
+from mmpr.analyze import main
 
 
 def test_backend_is_agg() -> None:
@@ -64,7 +64,7 @@ def test_bad_arguments_exit_2(argv, name, capsys) -> None:
 
 
 def test_console_script_no_traceback() -> None:
-    p = subprocess.run([sys.executable, "-m", "analysis.cli", "workspace", "--mode", "9"],
+    p = subprocess.run([sys.executable, "-m", "mmpr.analyze", "workspace", "--mode", "9"],
                        capture_output=True, text=True)
     assert p.returncode == 2 and "--mode" in p.stderr and "Traceback" not in p.stderr
 

@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 
 from analysis import aspect_map
-from analysis.cli import main
+from mmpr.analyze import main
 from analysis.path_overlay import path_in_slice
 from kinematics import Robot
-from planner.writers import csv_bytes
+from planner.edge.writers import csv_bytes
 from synthetic_trajectory import synthetic_trajectory
 
 SCENARIOS = __import__("pathlib").Path(__file__).resolve().parents[1] / "scenarios"

@@ -15,12 +15,12 @@ import numpy as np
 import pytest
 
 from analysis.atlas import COLUMNS, COMPARED, AtlasSpec, PartsDir, ResumeError, run_atlas
-from analysis.cli import main as analyze
+from mmpr.analyze import main as analyze
 from analysis.query import aspect_of
 from kinematics import Mode, Robot
 from planner import Margins, Waypoint, plan, verify_motion
-from planner.verification import verify_trajectory
-from planner.executor import Executor
+from planner.checks.verification import verify_trajectory
+from planner.edge.executor import Executor
 
 ROBOT = Robot()
 MODE = Mode.PLANAR_XY
@@ -194,7 +194,7 @@ def test_unreachable_scheduler_is_named():
 
 def test_cli_interrupted_exits_130_and_the_rerun_resumes(tmp_path):
     root = Path(__file__).resolve().parents[1]
-    cmd = [sys.executable, "-m", "analysis.cli", "atlas", "--mode", "2", "--grid", "6x6", "--chunk", "2",
+    cmd = [sys.executable, "-m", "mmpr.analyze", "atlas", "--mode", "2", "--grid", "6x6", "--chunk", "2",
            "--workers", "1", "-o", str(tmp_path), "--json"]
     parts = tmp_path / "atlas_mode2_wm1_1_1.parts"
     proc = subprocess.Popen(cmd, cwd=root, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,

@@ -1,4 +1,4 @@
-"""The certificate (planner.certify): it proves planned motions and CSVs whose margins hold
+"""The certificate (planner.checks.certify): it proves planned motions and CSVs whose margins hold
 between samples, and refuses, with the property that fails, every failure it can report: a
 crossing of det A = 0 between knots (a det A factor's sign), a dip below eps_a or eps_b only
 between samples, a flipped B_ii (the working mode), a pose box Krawczyk's test cannot prove, a
@@ -24,9 +24,11 @@ from hypothesis import strategies as st
 import certify_motions as cm
 from kinematics import Mode, Robot
 from kinematics.krawczyk import newton
-from planner import Limits, SegmentProblem, certify, jerk_profile
-from planner.certify import certify_result, certify_samples, certify_segment, rho_range
-from planner.verification import dk_candidates
+from planner import Limits, SegmentProblem
+from planner.checks import certify
+from planner.model import jerk_profile
+from planner.checks.certify import certify_result, certify_samples, certify_segment, rho_range
+from planner.checks.verification import dk_candidates
 
 ROBOT = Robot()
 MODES = (1, 2, 3, 4)

@@ -7,9 +7,9 @@ from pathlib import Path
 import pytest
 
 import planner
-from planner import cli
+from mmpr import plan as cli
 from planner.errors import NoRouteError, PlanningError, SingularPoseError
-from planner.writers import csv_bytes, read_csv
+from planner.edge.writers import csv_bytes, read_csv
 from test_cli_helpers import fake, work  # noqa: F401 (fixtures)
 from test_cli_helpers import SYNTHETIC_DWELL, VALID_YAML, fake_planner, synthetic_trajectory
 
@@ -36,7 +36,7 @@ def test_plan_receives_the_scenarios_request_and_dt(work, fake):
     (work / "s.yaml").write_text(VALID_YAML + "output: {dt: 0.004}\n")
     assert cli.main(["s.yaml"]) == 0
     (_, robot, request), (_, dt) = fake.calls
-    assert robot == planner.scenario.Scenario.from_text(VALID_YAML).to_robot()
+    assert robot == planner.edge.scenario.Scenario.from_text(VALID_YAML).to_robot()
     assert int(request.start.mode) == 2 and int(request.goal.mode) == 1
     assert dt == 0.004
 
@@ -179,7 +179,7 @@ def test_progress_bar_only_on_a_terminal(work, fake, capsys):
 
 
 def test_run_job_is_a_library_call(work, fake):
-    from planner.scenario import Scenario
+    from planner.edge.scenario import Scenario
     job = cli.Job(Scenario.from_yaml(work / "s.yaml"), "s", csv=work / "j.csv")
     outcome = cli.run_job(job)
     assert outcome.status == 0 and (work / "j.csv").exists()
@@ -231,7 +231,7 @@ def test_interrupt_swallowed_by_the_planner_still_exits_130_and_writes_nothing(w
 
 
 def test_plot_gets_the_scenarios_length_unit(work, fake, monkeypatch):
-    import planner.writers as writers
+    import planner.edge.writers as writers
     seen = {}
     real = writers.plot_png_bytes
 

@@ -18,7 +18,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import planner
-from planner import cli
+from mmpr import plan as cli
 
 BASE: dict = {
     "name": "bad-input",
@@ -375,7 +375,7 @@ bad_values = st.one_of(
 
 
 def cli_format(path) -> str:
-    from planner.scenario import format_loc
+    from planner.edge.scenario import format_loc
     return format_loc(path)
 
 

@@ -1,4 +1,4 @@
-"""`mmpr-plan --scheduler ADDRESS`: the batch runs on a Dask cluster (planner.executor), the
+"""`mmpr-plan --scheduler ADDRESS`: the batch runs on a Dask cluster (planner.edge.executor), the
 outputs come back as bytes and are written here, the same bytes as a run in this process."""
 
 from __future__ import annotations
@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from planner import cli
+from mmpr import plan as cli
 
 SCENARIOS = Path(__file__).resolve().parent.parent / "scenarios"
 

@@ -12,9 +12,9 @@ import numpy as np
 import pytest
 import yaml
 
-from planner import cli
-from planner.scenario import Scenario
-from planner.writers import read_csv
+from mmpr import plan as cli
+from planner.edge.scenario import Scenario
+from planner.edge.writers import read_csv
 from test_cli_helpers import SCENARIOS, verify_csv
 
 SCRIPT = Path(sys.executable).with_name("mmpr-plan")

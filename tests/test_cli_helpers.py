@@ -16,10 +16,10 @@ import numpy as np
 import pytest
 
 from kinematics import Mode, Robot
-from planner.problem import PlanRequest
-from planner.scenario import Scenario
-from planner.trajectory import Trajectory
-from planner.writers import read_csv
+from planner.model.problem import PlanRequest
+from planner.edge.scenario import Scenario
+from planner.model.trajectory import Trajectory
+from planner.edge.writers import read_csv
 from synthetic_trajectory import build_trajectory
 from trajectory_checks import check_trajectory
 
@@ -81,7 +81,7 @@ class FakePlan:
 
     @property
     def verification(self):
-        from planner.verification import verify_trajectory
+        from planner.checks.verification import verify_trajectory
         return verify_trajectory(self.robot, self.request, self._own)
 
     @property

@@ -9,10 +9,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from planner import cli
-from planner.scenario import Scenario
-from planner.trajectory import Trajectory
-from planner.writers import read_csv
+from mmpr import plan as cli
+from planner.edge.scenario import Scenario
+from planner.model.trajectory import Trajectory
+from planner.edge.writers import read_csv
 from test_cli_helpers import verify_csv
 
 L = 1.0  # the paper's leg length: length tolerances below are fractions of it

@@ -13,12 +13,12 @@ import numpy as np
 import pytest
 
 import planner
-import planner.certify
-from planner import cli
-from planner.certify import Certificate
-from planner.scenario import Scenario
-from planner.verification import SegmentVerdict, Verification, Violation
-from planner.writers import csv_bytes
+import planner.checks.certify
+from mmpr import plan as cli
+from planner.checks.certify import Certificate
+from planner.edge.scenario import Scenario
+from planner.checks.verification import SegmentVerdict, Verification, Violation
+from planner.edge.writers import csv_bytes
 from test_cli_helpers import fake, work  # noqa: F401 (fixtures)
 from test_cli_helpers import SCENARIOS, VALID_YAML, fake_planner, synthetic_trajectory, verify_csv
 
@@ -47,14 +47,14 @@ def plans(monkeypatch) -> list:
 
 @pytest.fixture
 def failing_certificate(monkeypatch, plans) -> list:
-    """planner.certify.certify_segment (what the verifier of plan() calls) proves nothing."""
+    """planner.checks.certify.certify_segment (what the verifier of plan() calls) proves nothing."""
     calls = []
 
     def certify_segment(robot, mode, *args, **kwargs):
         calls.append(int(mode))
         return Certificate(False, np.nan, np.nan, np.zeros(1), 0, (0.25, 0.5), REASON, 1)
 
-    monkeypatch.setattr(planner.certify, "certify_segment", certify_segment)
+    monkeypatch.setattr(planner.checks.certify, "certify_segment", certify_segment)
     return calls
 
 

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from planner.scenario import Scenario
+from planner.edge.scenario import Scenario
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "benchmarks" / "compare_bench.py"

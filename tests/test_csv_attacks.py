@@ -3,7 +3,7 @@
 --certify: exit 1 and a line naming the violated property with its time, value and bound.
 
 Each attack starts from the rows `planner.plan` + `Plan.trajectory(dt)` give (exactly the bytes
-`planner.writers.csv_bytes` writes: checked below) and edits them as a table. The motion
+`planner.edge.writers.csv_bytes` writes: checked below) and edits them as a table. The motion
 between two rows is the cubic of the first row's jerk (the controller contract,
 docs/scenarios.md); where an attack needs a violation that exists only between rows, the test
 finds it on those cubics itself (dense evaluation, the robot's DK), not with the verifier.
@@ -20,11 +20,11 @@ import pytest
 import yaml
 
 from planner import plan
-from planner.scenario import Scenario
-from planner.trajectory import Trajectory
-from planner.verification import verify_trajectory
-from planner.verify_cli import main as verify
-from planner.writers import csv_bytes
+from planner.edge.scenario import Scenario
+from planner.model.trajectory import Trajectory
+from planner.checks.verification import verify_trajectory
+from mmpr.verify import main as verify
+from planner.edge.writers import csv_bytes
 
 SCENARIOS = Path(__file__).resolve().parent.parent / "scenarios"
 SHIPPED = sorted(p.stem for p in SCENARIOS.glob("*.yaml"))  # not scenarios/infeasible/

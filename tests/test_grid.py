@@ -1,4 +1,4 @@
-"""The motion on the output grid (planner/grid.py): what a controller plays is an exact chain of
+"""The motion on the output grid (planner/profile/grid.py): what a controller plays is an exact chain of
 cubics on the grid, keeps every limit exactly, starts and ends where the plan does, and stays
 close to the plan. Seeded random segments; a failure prints the seed."""
 
@@ -10,11 +10,11 @@ import numpy as np
 import pytest
 
 from kinematics import Mode
-from planner import jerk_profile
-from planner.chain import SegmentResult
+from planner.model import jerk_profile
+from planner.model.segment import SegmentResult
 from planner.errors import GridError
-from planner.grid import GridLimits, segment_on_grid
-from planner.verification import piece_extrema
+from planner.profile.grid import GridLimits, segment_on_grid
+from planner.checks.verification import piece_extrema
 
 
 def random_segment(rng: np.random.Generator) -> tuple[SegmentResult, GridLimits]:
@@ -85,7 +85,7 @@ def test_no_grid_motion_within_the_limits_is_a_grid_error():
 def test_a_grid_motion_out_of_reach_is_a_grid_error_of_the_plan(monkeypatch):
     from kinematics import Robot
     from planner import plan
-    from planner.scenario import Scenario
+    from planner.edge.scenario import Scenario
     from test_cli_helpers import SCENARIOS
 
     robot, req = Scenario.from_yaml(SCENARIOS / "aspect-change-mode2.yaml").to_request()

@@ -146,8 +146,8 @@ def test_a_marked_test_counts_only_when_it_fails_on_its_own_check():
               "teardown": {"outcome": "passed"}}
     skipped = {"setup": {"outcome": "skipped"}}
     other = {**ok, "call": {**ok["call"], "type": "TypeError", "check": False, "own": False,
-                            "at": "planner/motion.py:126"}}
-    planner_assert = {**ok, "call": {**ok["call"], "own": False, "at": "planner/chain.py:10"}}
+                            "at": "planner/model/motion.py:126"}}
+    planner_assert = {**ok, "call": {**ok["call"], "own": False, "at": "planner/optimiser/solve.py:10"}}
     tests = {"ok": ok, "fixture": fixture, "passed": passed, "skipped": skipped, "other": other,
              "planner_assert": planner_assert}
     assert set(_improper(tests)) == set(tests) - {"ok"}

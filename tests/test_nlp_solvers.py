@@ -1,4 +1,4 @@
-"""The stage-ordered NLP (planner.stages) solved by fatrop is the chain NLP solved by IPOPT:
+"""The stage-ordered NLP (planner.optimiser.stages) solved by fatrop is the chain NLP solved by IPOPT:
 the same rows, the same optimum, and IPOPT takes over when fatrop fails."""
 
 from __future__ import annotations
@@ -9,10 +9,10 @@ import pytest
 
 from kinematics import Mode, Robot
 from planner import Limits, PlannerOptions, PlanRequest, SegmentProblem, Transitions, Waypoint, plan
-from planner import chain
-from planner.chain import FatropBackend, fatrop_backend, ipopt_backend
-from planner.nlp import Signature, build
-from planner.stages import build_stages
+from planner.optimiser import solve as chain
+from planner.optimiser.solve import FatropBackend, fatrop_backend, ipopt_backend
+from planner.optimiser.nlp import Signature, build
+from planner.optimiser.stages import build_stages
 
 ROBOT = Robot()
 LIMITS = Limits(1.0, 5.0, 50.0)

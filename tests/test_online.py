@@ -9,12 +9,12 @@ import pytest
 
 from kinematics import Robot
 from planner import Limits, PlannerOptions, PlanningError, PlanRequest, Waypoint, plan
-from planner.cli import main
+from mmpr.plan import main
 from planner.errors import StartStateError
 from planner.online import replan, splice, state_at, stop, stopped
-from planner.problem import ActuatorStart, AmbiguousStartError
-from planner.scenario import Scenario, ScenarioError
-from planner.verification import dk_candidates, verify_motion, verify_trajectory
+from planner.model.problem import ActuatorStart, AmbiguousStartError
+from planner.edge.scenario import Scenario, ScenarioError
+from planner.checks.verification import dk_candidates, verify_motion, verify_trajectory
 
 ROBOT = Robot()
 LIMITS = Limits(1.0, 5.0, 50.0)

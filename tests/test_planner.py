@@ -10,8 +10,8 @@ import pytest
 from kinematics import Mode, Robot, wrap
 from planner import (Limits, Margins, NoRouteError, PlannerOptions, PlanRequest, PlanStatus, SegmentProblem,
                      SingularPoseError, Transitions, UnreachablePoseError, Waypoint, plan)
-from planner.route import label
-from planner.timing import lower_bound
+from planner.search.route import label
+from planner.search.timing import lower_bound
 from trajectory_checks import check_trajectory
 
 ROBOT = Robot()

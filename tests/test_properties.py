@@ -17,7 +17,7 @@ from collections import Counter
 import numpy as np
 import pytest
 
-from planner.scenario import Scenario
+from planner.edge.scenario import Scenario
 from property_cases import MODE_PAIRS, case_for_seed, run_case
 
 BASE_SEED = 20_240_000

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from kinematics import Robot
-from planner.verification import verify_trajectory
+from planner.checks.verification import verify_trajectory
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "replan_circle.py"
 

@@ -1,4 +1,4 @@
-"""The actuator profile (planner.ruckig_stage) as a controller plays it: Ruckig follows the
+"""The actuator profile (planner.profile.ruckig_stage) as a controller plays it: Ruckig follows the
 optimiser's jerk, every segment starts on a sample at rest, the report matches the CSV."""
 
 from __future__ import annotations
@@ -8,8 +8,8 @@ import pytest
 
 from kinematics import Mode, Robot
 from planner import Limits, PlannerOptions, PlanRequest, PlanStatus, Waypoint, plan
-from planner import jerk_profile
-from planner.verification import verify_trajectory
+from planner.model import jerk_profile
+from planner.checks.verification import verify_trajectory
 
 ROBOT = Robot()
 LIMITS = Limits(1.0, 5.0, 50.0)
@@ -111,8 +111,8 @@ def test_edge_cases_plan(start, goal, recwarn):
     ("{mode: 2, pose: {x: 0.1, y: 0, alpha: 0.2}}", "{mode: 2, pose: {x: 0.1000001, y: 0, alpha: 0.2}}"),
 ])
 def test_edge_cases_exit_0_with_valid_csvs(start, goal, tmp_path, capsys):
-    from planner import cli
-    from planner.verify_cli import main as verify
+    from mmpr import plan as cli
+    from mmpr.verify import main as verify
     scn = tmp_path / "s.yaml"
     scn.write_text(f"limits: {{max_velocity: 1.0, max_acceleration: 5.0, max_jerk: 50.0}}\n"
                    f"start: {start}\ngoal: {goal}\n")

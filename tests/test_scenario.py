@@ -9,8 +9,8 @@ import pytest
 import yaml
 
 from kinematics import Mode, Robot
-from planner.problem import DEFAULT_DET_A_MARGIN, DEFAULT_DET_B_MARGIN
-from planner.scenario import Scenario, ScenarioError, format_loc, load_yaml
+from planner.model.problem import DEFAULT_DET_A_MARGIN, DEFAULT_DET_B_MARGIN
+from planner.edge.scenario import Scenario, ScenarioError, format_loc, load_yaml
 from test_cli_helpers import SCENARIOS, VALID_YAML
 
 SHIPPED = sorted(SCENARIOS.glob("*.yaml"))
@@ -221,8 +221,8 @@ def test_scenario_files_are_plain_yaml():
 
 
 def test_documented_margin_defaults_match_the_planners():
-    import planner.scenario as mod
-    from planner.problem import MARGIN_FRACTION_DET_A, MARGIN_FRACTION_DET_B
+    import planner.edge.scenario as mod
+    from planner.model.problem import MARGIN_FRACTION_DET_A, MARGIN_FRACTION_DET_B
     doc = " ".join(mod.__doc__.split())
     a, b = DEFAULT_DET_A_MARGIN, DEFAULT_DET_B_MARGIN
     assert (f"det A: mode 1: {a[Mode(1)]:.3g}, 2: {a[Mode(2)]:.3g}, 3: {a[Mode(3)]:.3g}, "
@@ -275,7 +275,7 @@ def test_stop_alpha_is_read_in_the_bounds_arc():
     (0.2, -0.3, 0.3, 0.2), (-np.pi, 0.0, np.pi, np.pi), (np.pi, -np.pi, 0.0, -np.pi),
     (0.31, -0.3, 0.3, None), (-0.31, -0.3, 0.3, None), (-np.pi, -np.pi, np.pi, -np.pi)])
 def test_in_arc(alpha, lo, hi, expect):
-    from planner.scenario import _in_arc
+    from planner.edge.scenario import _in_arc
     got = _in_arc(alpha, lo, hi)
     assert (got is None) == (expect is None)
     if expect is not None:
@@ -303,8 +303,8 @@ def test_unit_is_a_short_name():
 
 def test_docs_state_every_default_the_schema_has():
     """docs/scenarios.md's table of defaults against the models' own defaults."""
-    from planner.problem import default_margins
-    from planner.scenario import OutputSpec, RobotSpec, TransitionsSpec
+    from planner.model.problem import default_margins
+    from planner.edge.scenario import OutputSpec, RobotSpec, TransitionsSpec
     doc = (Path(__file__).resolve().parents[1] / "docs" / "scenarios.md").read_text()
     import re
     cells = [re.split(r"(?<!\\)\|", line) for line in doc.splitlines() if line.startswith("| `")]
@@ -329,7 +329,7 @@ def test_docs_state_every_default_the_schema_has():
 
 
 def test_limits_stroke_is_per_actuator_in_every_form():
-    from planner.problem import Limits
+    from planner.model.problem import Limits
     one = Limits(1, 5, 50, (-1.0, 2.0))
     np.testing.assert_array_equal(one.stroke[0], [-1, -1, -1])
     np.testing.assert_array_equal(one.stroke[1], [2, 2, 2])
@@ -364,7 +364,7 @@ def test_loader_keeps_safe_load_semantics_for_anchors_merges_and_tags():
 
 
 def test_loader_bounds_depth_nodes_and_aliases():
-    from planner.scenario import MAX_YAML_DEPTH, MAX_YAML_NODES
+    from planner.edge.scenario import MAX_YAML_DEPTH, MAX_YAML_NODES
 
     def only(text):
         with pytest.raises(ScenarioError) as info:
@@ -400,7 +400,7 @@ def test_values_their_tag_cannot_construct_name_the_field():
 
 
 def test_file_size_is_bounded(tmp_path: Path):
-    from planner.scenario import MAX_FILE_BYTES
+    from planner.edge.scenario import MAX_FILE_BYTES
     big = tmp_path / "big.yaml"
     big.write_text(VALID_YAML + "#" * MAX_FILE_BYTES)
     with pytest.raises(ScenarioError, match=r"too large: \d+ bytes, more than the limit of 1048576 bytes \(1 MiB"):
@@ -435,7 +435,7 @@ def test_numbers_beyond_the_floats_or_the_limits_name_the_field():
 
 
 def test_check_rows_names_output_dt_with_the_duration_dt_and_count():
-    from planner.scenario import MAX_ROWS, OutputTooLongError, check_rows
+    from planner.edge.scenario import MAX_ROWS, OutputTooLongError, check_rows
     assert check_rows(0.0, 1e-3) == 1 and check_rows(1.0, 1e-3) == 1001 and check_rows(0.5676, 1e-6) == 567601
     assert check_rows((MAX_ROWS - 1) * 1e-3, 1e-3) == MAX_ROWS
     with pytest.raises(OutputTooLongError) as info:
@@ -458,7 +458,7 @@ def test_check_rows_names_output_dt_with_the_duration_dt_and_count():
 
 
 def test_docs_state_the_size_limits():
-    from planner import scenario as sc
+    from planner.edge import scenario as sc
     doc = (Path(__file__).resolve().parents[1] / "docs" / "scenarios.md").read_text()
     section = doc.split("## Size limits", 1)[1].split("\n## ", 1)[0]
     for text in (f"{sc.MAX_FILE_BYTES >> 20} MiB", f"{sc.MAX_YAML_DEPTH} levels",

@@ -7,7 +7,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from ruckig import InputParameter, Result, Ruckig, RuckigError, Trajectory
 
-from planner.timing import one_dof_time
+from planner.search.timing import one_dof_time
 
 
 def ruckig_time(d: float, v: float, a: float, j: float) -> float | None:

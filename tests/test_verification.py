@@ -1,4 +1,4 @@
-"""The verifier (planner.verification), as a specification: every failure it can report is
+"""The verifier (planner.checks.verification), as a specification: every failure it can report is
 provoked here on a motion built for it, and the same builder's clean motion passes.
 
 If the verifier accepted everything, every test marked `bites` would fail, and if the
@@ -15,12 +15,12 @@ import pytest
 
 from kinematics import Mode, Robot
 from planner import Limits, Margins, PlanRequest, Waypoint, plan
-from planner.chain import SegmentResult
-from planner.guess import smooth_step
-from planner.motion import Motion, Node
-from planner.route import label
-from planner import ruckig_stage
-from planner.verification import Context, verify_motion, verify_segment, verify_trajectory
+from planner.model.segment import SegmentResult
+from planner.search.guess import smooth_step
+from planner.model.motion import Motion, Node
+from planner.search.route import label
+from planner.profile import ruckig_stage
+from planner.checks.verification import Context, verify_motion, verify_segment, verify_trajectory
 
 ROBOT = Robot()
 SIGMA = (1, 1, 1)
@@ -206,7 +206,7 @@ def test_a_jump_to_the_other_dk_branch_is_caught():
     # references that jump there mid-way must not be followed.
     X = seg.X.copy()
     k = len(X) // 2
-    from planner.verification import dk_candidates
+    from planner.checks.verification import dk_candidates
     sols = dk_candidates(ROBOT, Mode(2), seg.rho[k:k + 1], SIGMA)[0]
     sols = sols[np.isfinite(sols).all(axis=1)]
     assert len(sols) == 2  # the premise: two branches in the working mode

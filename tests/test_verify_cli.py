@@ -7,8 +7,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from planner import cli
-from planner.verify_cli import main as verify
+from mmpr import plan as cli
+from mmpr.verify import main as verify
 
 SCENARIOS = Path(__file__).resolve().parent.parent / "scenarios"
 bites = pytest.mark.bites
@@ -69,7 +69,7 @@ def test_a_corrupted_csv_is_rejected(case, written, tmp_path, capsys):
 
 @bites
 def test_a_mode_change_while_moving_is_rejected(written, tmp_path, capsys):
-    from planner.verify_cli import read_trajectory
+    from mmpr.verify import read_trajectory
     traj, _ = read_trajectory(written["four-segments"])
     k = int(np.nonzero(traj.mode[1:] != traj.mode[:-1])[0][0]) + 1
     moving = int(np.nonzero(np.abs(traj.v).max(axis=1) > 0.1)[0][0])  # a row in motion
@@ -88,14 +88,14 @@ def test_a_mode_change_while_moving_is_rejected(written, tmp_path, capsys):
 def test_a_dip_below_the_margin_only_between_50_ms_rows_is_rejected(tmp_path, capsys):
     import yaml
     from planner import plan
-    from planner.scenario import Scenario
-    from planner.writers import csv_bytes
+    from planner.edge.scenario import Scenario
+    from planner.edge.writers import csv_bytes
     path = SCENARIOS / "aspect-change-mode4.yaml"  # its mode-4 legs pass |det A|'s minimum mid-motion
     robot, req = Scenario.from_yaml(path).to_request()
     p = plan(robot, req)
     coarse = p.trajectory(0.05)
     from dataclasses import replace
-    from planner.verification import verify_trajectory
+    from planner.checks.verification import verify_trajectory
     # the motion between the rows is the rows' cubics: its minimum over the verifier's dense samples
     ver = verify_trajectory(robot, replace(req, margins=req.margins.resolve(robot)), coarse)
     true_min = min(v.min_det_a for v in ver.segments if v.mode == 4)
@@ -131,7 +131,7 @@ def test_a_csv_with_a_wrong_header_is_exit_2(tmp_path, capsys):
 @bites
 @pytest.mark.parametrize("T", [0.1, 0.45])  # inside the mode-2 segment; inside the 2 -> 4 switch's dwell
 def test_stop_at_output_is_accepted_with_stop_at_and_a_corrupted_copy_is_not(T, tmp_path, capsys):
-    from planner.cli import main as plan_main
+    from mmpr.plan import main as plan_main
     scn = SCENARIOS / "mode2-to-mode4.yaml"
     csv = tmp_path / "cut.csv"
     assert plan_main([str(scn), "-o", str(csv), "-q", "--stop-at", str(T)]) == 0
@@ -153,7 +153,7 @@ def test_stop_at_output_is_accepted_with_stop_at_and_a_corrupted_copy_is_not(T, 
 
 def test_a_switch_with_dwell_0_plans_and_its_csv_is_certified(tmp_path, capsys):
     import yaml
-    from planner.cli import main as plan_main
+    from mmpr.plan import main as plan_main
     data = yaml.safe_load((SCENARIOS / "mode2-to-mode4.yaml").read_text())
     data["transitions"] = {"policy": "home", "dwell": 0}
     scn = tmp_path / "d0.yaml"

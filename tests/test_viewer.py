@@ -12,10 +12,10 @@ import numpy as np
 import pytest
 
 from kinematics import Robot
-from planner.problem import Margins
-from planner.writers import csv_bytes
+from planner.model.problem import Margins
+from planner.edge.writers import csv_bytes
 from synthetic_trajectory import DWELL, synthetic_trajectory
-from viewer import cli
+from mmpr import view as cli
 from viewer.html import MOVING, _PLATFORM, build_figure, playback_html_bytes
 from viewer.scene import Scene, dwell_intervals, frame_rows, nearest_rows
 
@@ -156,8 +156,8 @@ def test_cli_bad_input_names_the_cause_and_writes_nothing(tmp_path, traj, capsys
 def test_mmpr_plan_view_writes_the_page_of_the_planned_csv(tmp_path):
     from pathlib import Path
 
-    from planner import cli as plan_cli
-    from planner.writers import read_csv
+    from mmpr import plan as plan_cli
+    from planner.edge.writers import read_csv
 
     scenario = Path(__file__).resolve().parents[1] / "scenarios" / "mode2-move.yaml"
     csv, page = tmp_path / "m.csv", tmp_path / "m.html"

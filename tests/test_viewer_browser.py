@@ -19,9 +19,9 @@ import numpy as np
 import pytest
 
 from kinematics import Robot
-from planner.writers import csv_bytes
+from planner.edge.writers import csv_bytes
 from synthetic_trajectory import synthetic_trajectory
-from viewer import cli
+from mmpr import view as cli
 from viewer.html import GUIDE_COLORS, PLATFORM_COLOR, SCENE_DOMAIN
 from viewer.scene import Scene, frame_rows, nearest_rows
 

@@ -11,13 +11,13 @@ import numpy as np
 import pytest
 import yaml
 
-from planner import writers
-from planner.problem import Limits, Margins
-from planner.scenario import Scenario
-from planner.trajectory import Trajectory
-from planner.verification import verify_trajectory
-from planner.writers import (atomic_write_many, csv_bytes, plot_png_bytes, read_csv,
-                             trajectory_yaml_bytes, write_csv, write_plot, write_trajectory_yaml)
+from planner.edge import writers
+from planner.model.problem import Limits, Margins
+from planner.edge.scenario import Scenario
+from planner.model.trajectory import Trajectory
+from planner.checks.verification import verify_trajectory
+from planner.edge.writers import (atomic_write_many, csv_bytes, plot_png_bytes, read_csv,
+    trajectory_yaml_bytes, write_csv, write_plot, write_trajectory_yaml)
 from synthetic_trajectory import SYNTHETIC_YAML
 from synthetic_trajectory import synthetic_trajectory as viewer_trajectory
 from test_cli_helpers import VALID_YAML, synthetic_trajectory

@@ -2,7 +2,7 @@
 by the planner tests.
 
 They use only the kinematics API, the request and the rows: nothing from the optimiser or from
-planner.verification, so that a bug there cannot hide itself. The contract, as checked here:
+planner.checks.verification, so that a bug there cannot hide itself. The contract, as checked here:
 
 - the rows are on a uniform grid t_k = k dt from 0; `segment` starts at 0 and steps by 0 or 1;
   `mode` in 1-4; `lock_change` 0 or 1;

@@ -11,7 +11,7 @@ import io
 
 import numpy as np
 
-from planner.problem import Margins
+from planner.model.problem import Margins
 
 from .html import (ACTUATOR_COLORS, CURSOR_COLOR, GUIDE_COLORS, MODE_COLORS, PLATFORM_COLOR, _mode_runs,
                    _title)

@@ -14,7 +14,7 @@ import json
 
 import numpy as np
 
-from planner.problem import Margins
+from planner.model.problem import Margins
 
 from .scene import Scene, frame_rows
 

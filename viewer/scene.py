@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from kinematics import Robot, spec
-from planner.trajectory import Trajectory
+from planner.model.trajectory import Trajectory
 
 LEG_TOL = 1e-6
 """Largest accepted | |B_i C_i| - l | / l: a CSV of another robot fails this by far."""

@@ -1,6 +1,6 @@
 """The contenders of the comparison, each a callable Problem -> Outcome.
 
-A success is a motion that passes mmpr's dense verification (`planner.verification.verify_segment`:
+A success is a motion that passes mmpr's dense verification (`planner.checks.verification.verify_segment`:
 DK followed continuously along the actuator trajectory, |F|, the sign-consistent det A / det B
 margins and the aspect, the working mode, the velocity / acceleration / jerk limits, the
 goal) with the request's own limits and margins. Planning time is the wall time from the
@@ -23,7 +23,7 @@ request to a verified motion (verification included, for every contender).
   actuators by IK and timed by Ruckig rest to rest, checked densely (a piece that fails is
   split at its pose-space midpoint, up to `max_splits` times).
 Cross-mode problems: the baselines go through the home-pose switches of mmpr's route
-(`planner.route.find_routes`, home policy) at the mean height of start and goal, with the
+(`planner.search.route.find_routes`, home policy) at the mean height of start and goal, with the
 request's dwell at each switch, planning each mode's piece separately.
 """
 
@@ -45,13 +45,13 @@ from kinematics import Mode, Robot, spec, wrap
 from kinematics.dk import select_nearest
 from planner import PlannerOptions, PlanningError, PlanRequest, plan
 from planner import pipeline
-from planner.chain import NumericNLP, segment_setup
-from planner.nlp import ChainProblem
-from planner.route import find_routes
-from planner.scenario import Scenario
-from planner.timing import lower_bound
-from planner.chain import SegmentResult
-from planner.verification import Context, verify_segment
+from planner.optimiser.solve import NumericNLP, segment_setup
+from planner.optimiser.nlp import ChainProblem
+from planner.search.route import find_routes
+from planner.edge.scenario import Scenario
+from planner.search.timing import lower_bound
+from planner.model.segment import SegmentResult
+from planner.checks.verification import Context, verify_segment
 
 
 # -- problems and outcomes ---------------------------------------------------------------------

@@ -4,8 +4,8 @@
 
 Every problem is feasible in the sense of issue 7: start and goal are reachable in working
 mode (1, 1, 1) and clear of the default margins three times over (|det A| >= 3 eps_A,
-|det B| >= 3 eps_B); a single-mode pair has the same aspect label (`planner.route.label`); a
-cross-mode pair has a route through the home pose (`planner.route.find_routes`, home policy).
+|det B| >= 3 eps_B); a single-mode pair has the same aspect label (`planner.search.route.label`); a
+cross-mode pair has a route through the home pose (`planner.search.route.find_routes`, home policy).
 Limits: max_velocity 1, max_acceleration 5, max_jerk 50 (the issue's defaults), no stroke.
 
 Per mode (1-4), 50 pairs in three families:
@@ -33,7 +33,7 @@ import numpy as np
 
 from kinematics import Mode, Robot, spec, wrap
 from planner import Margins
-from planner.route import find_routes, label
+from planner.search.route import find_routes, label
 
 ROBOT = Robot()
 SIGMA = (1, 1, 1)

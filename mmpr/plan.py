@@ -11,7 +11,7 @@ SIGTERM; with --jobs the workers are stopped too, and no partial or temporary fi
 With several scenarios the worst status wins (1 > 2 > 3 > 0: a crash is worse than bad input,
 which is worse than a scenario without a motion). Status lines and errors go to stderr, never data
 (`-o -` puts the one scenario's CSV, and only it, on stdout); nothing partial is ever written
-(see `planner.writers`).
+(see `planner.edge.writers`).
 """
 
 from __future__ import annotations
@@ -30,7 +30,7 @@ from pathlib import Path
 from typing import Iterator, Sequence, TextIO
 
 from planner.errors import PlanningError
-from planner.scenario import Scenario, ScenarioError
+from planner.edge.scenario import Scenario, ScenarioError
 
 __all__ = ["EXIT_INTERNAL", "EXIT_INTERRUPTED", "EXIT_INVALID", "EXIT_NO_MOTION", "EXIT_OK", "Job", "Outcome",
            "main", "run_job"]
@@ -111,17 +111,17 @@ def _uncertified(ver) -> str | None:
 
 def _verify_written(robot, request, traj, certify: bool, dt: float):
     """The one check of the trajectory as written (rows and between them): the verifier of
-    mmpr-verify, `planner.verification.verify_trajectory`, certifying the rows' own cubics
+    mmpr-verify, `planner.checks.verification.verify_trajectory`, certifying the rows' own cubics
     when the plan was certified; an unproved certificate here is refused like the plan's
     (`run_job`)."""
-    from planner.verification import verify_trajectory
+    from planner.checks.verification import verify_trajectory
     return verify_trajectory(robot, request, traj, certify=certify, dt=dt)
 
 
 def _write_outputs(files: list) -> None:
-    """Write a job's outputs: the files all-or-nothing (`planner.writers.atomic_write_many`),
+    """Write a job's outputs: the files all-or-nothing (`planner.edge.writers.atomic_write_many`),
     then the CSV whose target is None (`-o -`) to stdout, in one write."""
-    from planner.writers import atomic_write_many
+    from planner.edge.writers import atomic_write_many
     atomic_write_many([(p, data) for p, data in files if p is not None])
     for p, data in files:
         if p is None:
@@ -146,7 +146,7 @@ def run_job(job: Job, write: bool = True) -> Outcome:
     `Outcome.files` instead, for a remote worker whose disk is not ours). A plan whose
     certificate could not be proved is no motion (exit 3, nothing written) unless
     `job.allow_uncertified`. Never raises (except on ^C)."""
-    from planner.writers import csv_bytes, plot_png_bytes, trajectory_yaml_bytes
+    from planner.edge.writers import csv_bytes, plot_png_bytes, trajectory_yaml_bytes
 
     scenario = job.scenario
     t0 = time.perf_counter()
@@ -232,14 +232,14 @@ def run_job(job: Job, write: bool = True) -> Outcome:
 
 
 def _remote_job(job: Job) -> Outcome:
-    """`run_job` on a Dask worker: the outputs come back as bytes (planner.executor)."""
+    """`run_job` on a Dask worker: the outputs come back as bytes (planner.edge.executor)."""
     return run_job(job, write=False)
 
 
 def _run_on_cluster(address: str, jobs: list[Job], reporter) -> list[int]:
-    """Every job on the Dask cluster at `address` (planner.executor: a killed worker's job is
+    """Every job on the Dask cluster at `address` (planner.edge.executor: a killed worker's job is
     rescheduled); each job's files are written here as it finishes. ^C cancels the jobs."""
-    from planner.executor import Executor
+    from planner.edge.executor import Executor
 
     statuses = []
     try:
@@ -457,7 +457,7 @@ def _check_targets(jobs: list[Job], inputs: list[Path]) -> None:
 
 
 _TRAJECTORY_YAML_HEAD = b"segments:\n"
-"""How a trajectory YAML of ours begins (`planner.writers.trajectory_yaml_bytes`)."""
+"""How a trajectory YAML of ours begins (`planner.edge.writers.trajectory_yaml_bytes`)."""
 
 
 def _is_trajectory_yaml(path: Path) -> bool:
@@ -512,7 +512,7 @@ def _setup_logging(verbose: bool) -> None:
 def _pool(workers: int) -> ProcessPoolExecutor:
     """The batch's workers: processes forked from a forkserver that preloads the planner.
 
-    Not planner.executor's Dask cluster: its start ignores ^C for seconds (about 5 s here)
+    Not planner.edge.executor's Dask cluster: its start ignores ^C for seconds (about 5 s here)
     and its stop() could not interrupt running jobs (Client.run with wait=False needs a
     coroutine; get_worker() fails inside Client.run), so ^C left the jobs running and
     writing; tests/test_cli_interrupt.py shows it. Here ^C reaches `_stop_workers`."""
@@ -522,7 +522,7 @@ def _pool(workers: int) -> ProcessPoolExecutor:
     method = "forkserver" if "forkserver" in mp.get_all_start_methods() else "spawn"
     ctx = mp.get_context(method)
     if method == "forkserver":
-        ctx.set_forkserver_preload(["planner.cli", "planner.writers"])
+        ctx.set_forkserver_preload(["mmpr.plan", "planner.edge.writers"])
         # The forkserver inherits an ignored SIGINT across its exec, so a ^C to the process
         # group while it imports the planner cannot print its traceback; only the spawn
         # itself (milliseconds) runs with ^C ignored here.
@@ -549,7 +549,7 @@ def _worker_sigterm(signum, frame) -> None:  # pragma: no cover - runs in a work
     """Stop now. While files are being written, unwind like ^C so the temporaries are removed
     (then exit); elsewhere no temporary exists, so exit at once: unwinding through IPOPT would
     let CasADi report it as a solver failure and the planner try the next route."""
-    from planner import writers
+    from planner.edge import writers
     if writers.writing():
         raise KeyboardInterrupt
     os._exit(EXIT_INTERRUPTED)

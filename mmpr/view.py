@@ -3,7 +3,7 @@
     mmpr-view TRAJ.csv [--scenario SCN.yaml] [-o robot.html] [--gif robot.gif] [--max-frames N]
 
 The scenario gives the robot's dimensions and the margins drawn beside |det A| and |det B|
-(default: the paper's robot and `planner.problem.Margins()`). Open `robot.html#t=1.25` to
+(default: the paper's robot and `planner.model.problem.Margins()`). Open `robot.html#t=1.25` to
 show the instant t = 1.25 s. Exit status 0 on success, 2 on bad input (the message names the
 argument or the CSV row); nothing is written unless every output could be made.
 """
@@ -53,14 +53,14 @@ def build_parser() -> argparse.ArgumentParser:
 def load_inputs(trajectory: Path, scenario: Path | None):
     """(Scene, Margins, title) of a CSV and an optional scenario; ValueError saying what is wrong."""
     from kinematics import Robot
-    from planner.problem import Margins
-    from planner.writers import check_trajectory, read_csv
+    from planner.model.problem import Margins
+    from planner.edge.writers import check_trajectory, read_csv
 
-    from .scene import Scene
+    from viewer.scene import Scene
 
     robot, margins, title = Robot(), Margins(), trajectory.stem
     if scenario is not None:
-        from planner.scenario import Scenario
+        from planner.edge.scenario import Scenario
         sc = Scenario.from_yaml(scenario)
         robot, request = sc.to_request()
         margins, title = request.margins, sc.display_name
@@ -83,10 +83,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     for opt, p in (("-o", args.output), ("--gif", args.gif)):
         if p is not None and not (p.parent if str(p.parent) else Path(".")).is_dir():
             ap.error(f"{opt}: directory {p.parent} does not exist")
-    from planner.writers import atomic_write_many
+    from planner.edge.writers import atomic_write_many
 
-    from .gif import playback_gif_bytes
-    from .html import playback_html_bytes
+    from viewer.gif import playback_gif_bytes
+    from viewer.html import playback_html_bytes
     try:
         scene, margins, title = load_inputs(args.trajectory, args.scenario)
         files = []

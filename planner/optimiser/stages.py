@@ -6,7 +6,7 @@ then the stage's own rows, which depend on x_k and u_k only. Its linear algebra 
 Riccati recursion, linear in the number of stages. `nlpsol('fatrop', structure_detection='auto')`
 reads the stages off the Jacobian's sparsity.
 
-The chain NLP (`planner.nlp`) becomes such a problem without changing its optimum:
+The chain NLP (`planner.optimiser.nlp`) becomes such a problem without changing its optimum:
 
 - per knot k of segment s the state is x = (rho, v/vmax, a/amax, T_k, p_k) and the control
   u = (j/jmax, X_k): the duration T couples every interval, so each stage carries a copy with
@@ -34,7 +34,7 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
-from .nlp import ChainProblem
+from planner.optimiser.nlp import ChainProblem
 
 FATROP_OPTIONS = {
     "print_time": False,

@@ -1,5 +1,5 @@
 """The trajectory-optimisation NLP (CasADi SX) for a chain of segments: IPOPT solves it as built,
-fatrop its stage-ordered form (planner.stages).
+fatrop its stage-ordered form (planner.optimiser.stages).
 
 Problem statement, once per (robot, route signature, knots): each segment s moves the robot
 in one mode from rest to rest on N_s intervals of piecewise-constant jerk with free duration
@@ -118,7 +118,7 @@ class ChainProblem:
     _solvers: dict = field(default_factory=dict)  # (warm, stroke) -> nlpsol
     last: dict | None = None  # the last solution: x, lam_g, lam_x (for warm starts)
     n_built: int = -1  # blocks of g from `build` (the rest are a user's `add_constraint`)
-    extra: dict = field(default_factory=dict)  # other solvers' data (planner.stages), reset with _solvers
+    extra: dict = field(default_factory=dict)  # other solvers' data (planner.optimiser.stages), reset with _solvers
 
     def add_constraint(self, expr: ca.SX, lb: float = 0.0, ub: float = np.inf) -> None:
         """lb <= expr <= ub (element-wise), expr built from this problem's symbols."""

@@ -13,7 +13,7 @@ Two uses, one representation (`SegmentResult`: piecewise-constant jerk on common
   = j), so Ruckig reproduces it instead of switching between +-j_max. Only if Ruckig finds no
   profile within that cap does it get more room (`JERK_CAPS`).
 
-Neither checks anything: `planner.verification` does, on the result.
+Neither checks anything: `planner.checks.verification` does, on the result.
 """
 
 from __future__ import annotations
@@ -26,9 +26,9 @@ from ruckig import Trajectory as RuckigTrajectory
 
 from kinematics import Mode
 
-from .chain import SegmentResult
-from .errors import ProfileError
-from .problem import Limits
+from planner.model.segment import SegmentResult
+from planner.errors import ProfileError
+from planner.model.problem import Limits
 
 SYNCHRONIZATION = Synchronization.Time
 """All actuators start and end every knot interval together."""

@@ -4,7 +4,7 @@
 
 Exit status: 0 valid (and certified, with --certify); 1 invalid, one line per violated
 property on stdout (check, time, value, bound); 2 unreadable input (usage, file, YAML, schema,
-CSV header or cell). The check is `planner.verification.verify_trajectory`, the one that
+CSV header or cell). The check is `planner.checks.verification.verify_trajectory`, the one that
 `mmpr-plan` runs before it writes.
 """
 
@@ -17,8 +17,8 @@ from typing import Sequence
 
 import numpy as np
 
-from planner.scenario import Scenario, ScenarioError
-from planner.trajectory import Trajectory
+from planner.edge.scenario import Scenario, ScenarioError
+from planner.model.trajectory import Trajectory
 
 PROG = "mmpr-verify"
 
@@ -105,7 +105,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except CsvError as exc:
         sys.stderr.write(f"{PROG}: {exc}\n")
         return 2
-    from planner.verification import verify_trajectory  # noqa: PLC0415 (after the cheap checks)
+    from planner.checks.verification import verify_trajectory  # noqa: PLC0415 (after the cheap checks)
 
     if bad:
         for line in bad:

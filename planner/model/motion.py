@@ -17,9 +17,9 @@ import numpy as np
 
 from kinematics import FULL_COORDS, Mode, Robot
 
-from . import jerk_profile
-from .chain import SegmentResult
-from .trajectory import Trajectory
+from planner.model import jerk_profile
+from planner.model.segment import SegmentResult
+from planner.model.trajectory import Trajectory
 
 
 @dataclass(frozen=True)
@@ -140,7 +140,7 @@ class Motion:
         return Trajectory(np.asarray(t, float), seg_idx, modes, rho, v, a, j, full, det_a, det_b)
 
     def rows(self, robot: Robot) -> Trajectory:
-        """The rows a controller plays, for a motion on the output grid (`planner.grid`): each
+        """The rows a controller plays, for a motion on the output grid (`planner.profile.grid`): each
         segment's knots but its last, a switch's dwell as rows at rest at the switch pose in
         the new mode with lock_change = 1 (from the arrival to the segment's first knot, where
         it may move), and the last segment's end. j on a row is the jerk of the interval that

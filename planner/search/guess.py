@@ -7,8 +7,8 @@ import numpy as np
 
 from kinematics import Mode, Robot
 
-from .problem import Limits
-from .timing import rest_to_rest_time
+from planner.model.problem import Limits
+from planner.search.timing import rest_to_rest_time
 
 
 def smooth_step(tau: np.ndarray) -> np.ndarray:

@@ -9,34 +9,12 @@ import numpy as np
 
 from kinematics import Mode, Robot, spec
 
-from .errors import SolverError
-from .guess import straight_line
-from .nlp import ChainProblem
-from .problem import Limits
-from .stages import build_stages
-
-
-@dataclass(frozen=True)
-class SegmentResult:
-    """One solved segment: knot times t (N+1,) from the segment's start (s), poses X, rho, v,
-    a (N+1, 3), jerk (N, 3) (piecewise constant), duration T (s)."""
-
-    mode: Mode
-    t: np.ndarray
-    X: np.ndarray
-    rho: np.ndarray
-    v: np.ndarray
-    a: np.ndarray
-    j: np.ndarray
-    time_optimal: bool = False  # Ruckig's rest-to-rest motion (ruckig_stage.rest_to_rest), not the NLP's
-
-    @property
-    def T(self) -> float:
-        return float(self.t[-1])
-
-    @property
-    def N(self) -> int:
-        return len(self.j)
+from planner.errors import SolverError
+from planner.model.segment import SegmentResult
+from planner.search.guess import straight_line
+from planner.optimiser.nlp import ChainProblem
+from planner.model.problem import Limits
+from planner.optimiser.stages import build_stages
 
 
 @dataclass(frozen=True)
@@ -114,7 +92,7 @@ def ipopt_backend(problem: ChainProblem, nlp: NumericNLP, warm: bool = False) ->
 
 
 class FatropBackend:
-    """`Backend`: the stage-ordered problem (`planner.stages`) with CasADi's fatrop, capped at
+    """`Backend`: the stage-ordered problem (`planner.optimiser.stages`) with CasADi's fatrop, capped at
     `max_iter` iterations; IPOPT (`ipopt_backend`) when fatrop fails, and for problems it
     cannot take (a user's added constraints or costs, or a structure it does not detect).
     stats['fallback'] then holds why and fatrop's own statistics."""

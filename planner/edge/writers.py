@@ -25,10 +25,10 @@ from typing import TYPE_CHECKING, Iterable, Sequence
 
 import numpy as np
 
-from planner.trajectory import Trajectory
+from planner.model.trajectory import Trajectory
 
 if TYPE_CHECKING:  # imported lazily: these pull in the kinematics / matplotlib
-    from planner.problem import Limits, Margins
+    from planner.model.problem import Limits, Margins
 
 __all__ = [
     "JOINT_NAMES", "atomic_write", "atomic_write_many", "check_trajectory", "csv_bytes",

@@ -32,9 +32,9 @@ import numpy as np
 
 from kinematics import manifold
 
-from . import jerk_profile
-from .chain import SegmentResult
-from .errors import GridError
+from planner.model import jerk_profile
+from planner.model.segment import SegmentResult
+from planner.errors import GridError
 
 FREE_AROUND = (0, 2, 6, 20)
 """Grid intervals freed on each side of an interval with a jerk switch, tried in turn."""
@@ -59,7 +59,7 @@ class GridLimits:
 
     @classmethod
     def of(cls, limits) -> "GridLimits":
-        """From a `planner.problem.Limits`."""
+        """From a `planner.model.problem.Limits`."""
         if limits.stroke is None:
             lo, hi = np.full(3, -np.inf), np.full(3, np.inf)
         else:
@@ -303,7 +303,7 @@ def motion_on_grid(motion, robot, working_mode, limits, dwell: float, dt: float)
     one interval: a segment without motion rests for one), each starting on the grid after the
     previous one's end plus the switch's dwell rounded up to whole intervals, the knot poses
     by the DK on each segment's branch (its dense reference)."""
-    from .motion import Motion, aligned_starts, node_rests  # noqa: PLC0415 (motion imports this module's users)
+    from planner.model.motion import (Motion, aligned_starts, node_rests)  # noqa: PLC0415 (motion imports this module's users)
 
     lim = GridLimits.of(limits)
     joints = _node_states(motion, robot, working_mode)

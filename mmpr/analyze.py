@@ -22,8 +22,8 @@ import time
 from pathlib import Path
 from typing import Sequence
 
-from ._words import plural
-from .variants import MODELS
+from analysis._words import plural
+from analysis.variants import MODELS
 
 
 def _mode(text: str) -> int:
@@ -149,7 +149,7 @@ def _robot_of(a: argparse.Namespace):
     """The robot chosen with --robot / --scenario, or None (the --model's)."""
     robot = a.robot
     if a.scenario is not None:
-        from planner.scenario import Scenario
+        from planner.edge.scenario import Scenario
         robot = Scenario.from_yaml(a.scenario).to_request()[0]
     if robot is not None and a.model != "corrected":
         raise ValueError(f"--model {a.model}: the paper variant is the paper's robot; it cannot be "
@@ -213,8 +213,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _cmd_joint_space(a: argparse.Namespace) -> int:
-    from .joint_space import joint_space_map
-    from .plotting import save_joint_space_map
+    from analysis.joint_space import joint_space_map
+    from analysis.plotting import save_joint_space_map
 
     j = joint_space_map(a.mode, a.n, model=a.model, robot=_robot_of(a))
     out = a.out or Path(f"joint_space_mode{a.mode}_{j.model}.png")
@@ -230,9 +230,9 @@ def _cmd_joint_space(a: argparse.Namespace) -> int:
 
 
 def _cmd_workspace(a: argparse.Namespace) -> int:
-    from .plotting import save_aspect_map
-    from .variants import robot_for
-    from .workspace import aspect_map
+    from analysis.plotting import save_aspect_map
+    from analysis.variants import robot_for
+    from analysis.workspace import aspect_map
 
     robot = _robot_of(a)
     segments = _path_segments(a.path, robot or robot_for(a.mode, a.model), a.mode) if a.path else []
@@ -267,9 +267,9 @@ def _cmd_workspace(a: argparse.Namespace) -> int:
 
 def _path_segments(path: Path, robot, mode: int):
     """The CSV's segments in `mode`'s slice (`analysis.path_overlay`); ValueError naming the file."""
-    from planner.writers import read_csv
+    from planner.edge.writers import read_csv
 
-    from .path_overlay import path_in_slice
+    from analysis.path_overlay import path_in_slice
 
     if not path.is_file():
         raise ValueError(f"--path: {path}: no such file")
@@ -281,11 +281,11 @@ def _path_segments(path: Path, robot, mode: int):
 
 
 def _cmd_transitions(a: argparse.Namespace) -> int:
-    from .plotting import save_transition_figure
-    from .query import cached_map
+    from analysis.plotting import save_transition_figure
+    from analysis.query import cached_map
     from kinematics import as_mode
 
-    from .transitions import TRANSITION_LINES, all_splits, reachable_aspects, split_markers
+    from analysis.transitions import TRANSITION_LINES, all_splits, reachable_aspects, split_markers
 
     wm = a.working_mode
     t0 = time.perf_counter()
@@ -316,7 +316,7 @@ def _cmd_transitions(a: argparse.Namespace) -> int:
 
 
 def _cmd_report(a: argparse.Namespace) -> int:
-    from .report import write_report
+    from analysis.report import write_report
 
     path = write_report(a.docs, n=a.n)
     print(f"wrote {path} and its figures in {Path(a.docs) / 'figures'}")
@@ -328,13 +328,13 @@ def _cmd_atlas(a: argparse.Namespace) -> int:
 
     from kinematics import Robot
     from planner import Limits, Waypoint
-    from planner.executor import Executor
-    from planner.writers import atomic_write_many
+    from planner.edge.executor import Executor
+    from planner.edge.writers import atomic_write_many
 
-    from ._words import plural
-    from .atlas import CAUSES, AtlasSpec, PartsDir, csv_bytes, run_atlas
-    from .atlas_plot import atlas_png_bytes
-    from .query import cached_map
+    from analysis._words import plural
+    from analysis.atlas import CAUSES, AtlasSpec, PartsDir, csv_bytes, run_atlas
+    from analysis.atlas_plot import atlas_png_bytes
+    from analysis.query import cached_map
 
     robot = Robot()
     start_mode, start_pose = a.start

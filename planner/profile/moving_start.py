@@ -10,10 +10,10 @@ import numpy as np
 
 from kinematics import Mode, Robot
 
-from . import ruckig_stage
-from .chain import SegmentResult
-from .problem import ActuatorStart, PlanRequest
-from .verification import Context, branch_poses, verify_segment
+from planner.profile import ruckig_stage
+from planner.model.segment import SegmentResult
+from planner.model.problem import ActuatorStart, PlanRequest
+from planner.checks.verification import Context, branch_poses, verify_segment
 
 
 def _linear_reference(robot: Robot, mode: Mode, x0: np.ndarray, rho0: np.ndarray, rho: np.ndarray) -> np.ndarray:
@@ -118,7 +118,7 @@ def brake_leaves_stroke(robot: Robot, request: PlanRequest) -> str | None:
     if ph is None:
         return None
     seg = ph.as_segment(np.zeros((2, 3)), np.array([0.0, ph.T]), start_state=start.state)
-    from .verification import piece_extrema  # noqa: PLC0415
+    from planner.checks.verification import piece_extrema  # noqa: PLC0415
     _, _, _, rmin, rmax, _ = piece_extrema(seg)
     lo, hi = lim.stroke_bounds()
     tol = 1e-7 * robot.geometry.l

@@ -20,8 +20,8 @@ import numpy as np
 
 from kinematics import FULL_COORDS, Mode, Robot, manifold
 
-from .problem import Limits, Margins
-from .timing import lower_bound
+from planner.model.problem import Limits, Margins
+from planner.search.timing import lower_bound
 
 SAMPLES_PER_MANIFOLD = 161
 MAX_SWITCHES = 3

@@ -21,7 +21,7 @@ A scenario is a YAML mapping; docs/scenarios.md documents every key, its default
 
 Pose keys are the mode's own coordinates (mode 1: x, y, z; modes 2, 3: x, y, alpha; mode 4:
 y, z, alpha), lengths in the robot's unit and alpha in rad (|alpha| <= pi). Margins not given
-are derived from the scenario's robot (`planner.problem.default_margins`): 3 % of |det A| and
+are derived from the scenario's robot (`planner.model.problem.default_margins`): 3 % of |det A| and
 1 % of |det B| at the mode's home pose (`MARGIN_FRACTION_DET_A`, `MARGIN_FRACTION_DET_B`); for
 the paper's robot, det A: mode 1: 0.0569, 2: 0.00214, 3: 0.00427, 4: 0.0188, det B: 0.0469. Unknown keys, duplicate
 keys, wrong types and values out of their domain are all errors: `ScenarioError`, whose
@@ -55,7 +55,7 @@ from pydantic import (AfterValidator, BaseModel, BeforeValidator, ConfigDict, Fi
 from pydantic_core import InitErrorDetails, PydanticCustomError
 
 from kinematics import Mode, Robot, spec
-from planner.problem import ActuatorStart, Limits, Margins, PlanRequest, Transitions, Waypoint
+from planner.model.problem import ActuatorStart, Limits, Margins, PlanRequest, Transitions, Waypoint
 
 __all__ = ["Issue", "MAX_ROWS", "OutputTooLongError", "Scenario", "ScenarioError", "check_rows",
            "format_loc", "load_yaml"]

@@ -13,7 +13,7 @@ actuator motion is known exactly, so
   (the aspect) and of every B_ii (the working mode), the pose bounds (alpha periodic);
 - the nodes: the start, waypoints and goal where the request puts them, every switch on its
   transition manifold with the same pose and rho on both sides, at rest;
-- with `certify=True`, `planner.certify` proves the margins between the samples too.
+- with `certify=True`, `planner.checks.certify` proves the margins between the samples too.
 
 Non-finite values fail. Tolerances scale with the robot (`Tolerances.for_robot`: lengths by
 l, F by l^2; angles absolute; limits relative). The result, `Verification`, lists every
@@ -28,9 +28,9 @@ import numpy as np
 
 from kinematics import FULL_COORDS, Mode, Robot, manifold, pose_difference
 
-from . import jerk_profile
-from .chain import SegmentResult
-from .problem import Limits, PlanRequest
+from planner.model import jerk_profile
+from planner.model.segment import SegmentResult
+from planner.model.problem import Limits, PlanRequest
 
 SAMPLES_PER_PIECE = 1
 """Dense samples inside every polynomial piece (besides its ends): Ruckig's profiles have
@@ -476,12 +476,12 @@ def verify_segment(ctx: Context, seg: SegmentResult, s: int, t0: float, start_po
         sign_f = np.sign(robot.det_a_factors(mode, poses[:1], rho[:1])[0])
     check_kinematics(ctx, mode, poses, rho, t0 + ts, sign_f, s, verdict, out)
     if certify and not out and seg.N == 0:  # no motion: the one state is the whole segment
-        from .certify import Certificate  # noqa: PLC0415
+        from planner.checks.certify import Certificate  # noqa: PLC0415
         verdict.certificate = Certificate(True, verdict.min_det_a, verdict.min_det_b,
                                           fac_signs_min(robot, mode, poses, rho, sign_f), None, None,
                                           "a single state at rest, checked exactly", 0)
     elif certify and not out:
-        from .certify import certify_segment  # noqa: PLC0415 (the certificate is optional)
+        from planner.checks.certify import certify_segment  # noqa: PLC0415 (the certificate is optional)
         kidx = np.searchsorted(ts, seg.t)
         cert = certify_segment(robot, mode, ctx.sigma, sign_f, seg.t, seg.rho, seg.v, seg.a, seg.j,
                                seg.j, poses[kidx], ctx.eps_a[mode], ctx.eps_b[mode],
@@ -521,7 +521,7 @@ def verify_motion(robot: Robot, request: PlanRequest, motion, certify: bool = Fa
     signs of each segment's aspect (default: taken at each segment's start); `known`: per
     segment, the result of `verify_segment` already computed for it (same segment, start
     pose, signs and certification), reused instead of checking the segment again."""
-    from .motion import Motion  # noqa: F401  (type only)
+    from planner.model.motion import Motion  # noqa: F401  (type only)
     ctx = Context.of(robot, request)
     out: list[Violation] = []
     verdicts: list[SegmentVerdict] = []
@@ -664,7 +664,7 @@ def rows_to_motion(ctx: Context, traj, out: list[Violation]):
     piecewise-constant jerk with the rows' j; a switch's lock_change rows are a rest in the new
     mode. Violations of the row structure go to `out`; returns (Motion, poses (n, 3) of each
     row in its mode) or None when the rows do not form a motion."""
-    from .motion import Motion, Node  # noqa: PLC0415 (motion imports this module's users)
+    from planner.model.motion import Motion, Node  # noqa: PLC0415 (motion imports this module's users)
 
     t, v, a, j, rho = traj.t, traj.v, traj.a, traj.j, traj.rho
     robot, lim, tol = ctx.robot, ctx.limits, ctx.tol
@@ -742,7 +742,7 @@ def rows_to_motion(ctx: Context, traj, out: list[Violation]):
 
 def verify_trajectory(robot: Robot, request: PlanRequest, traj, certify: bool = False, *,
                       dt: float | None = None, stop_at: float | None = None) -> Verification:
-    """Check a controller's rows (a `Trajectory`, e.g. a CSV read by `planner.writers.read_csv`)
+    """Check a controller's rows (a `Trajectory`, e.g. a CSV read by `planner.edge.writers.read_csv`)
     against a request, independently of how they were made. The rows are the motion they
     describe (the controller contract, docs/scenarios.md): on the interval from a row to the
     next the jerk is the row's j, so the next row must be where that cubic leads; a switch is

@@ -1,0 +1,1 @@
+"""The checks: the verifier (sampled and exact per piece) and its interval certificate."""

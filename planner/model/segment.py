@@ -1,0 +1,32 @@
+"""The piecewise-jerk segment: the unit every room of the planner passes on."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from kinematics import Mode
+
+
+@dataclass(frozen=True)
+class SegmentResult:
+    """One solved segment: knot times t (N+1,) from the segment's start (s), poses X, rho, v,
+    a (N+1, 3), jerk (N, 3) (piecewise constant), duration T (s)."""
+
+    mode: Mode
+    t: np.ndarray
+    X: np.ndarray
+    rho: np.ndarray
+    v: np.ndarray
+    a: np.ndarray
+    j: np.ndarray
+    time_optimal: bool = False  # Ruckig's rest-to-rest motion (ruckig_stage.rest_to_rest), not the NLP's
+
+    @property
+    def T(self) -> float:
+        return float(self.t[-1])
+
+    @property
+    def N(self) -> int:
+        return len(self.j)

@@ -1,0 +1,154 @@
+"""The house: packages and the planner's rooms in layers, no import cycle (imports inside
+functions counted), the viewer and the data model free of the optimiser and Ruckig, and the
+public API of `planner` loaded lazily."""
+
+from __future__ import annotations
+
+import ast
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+PACKAGES = ("kinematics", "planner", "analysis", "viewer", "mmpr")
+LINT = shutil.which("lint-imports", path=str(Path(sys.executable).parent))
+
+
+def _module_name(path: Path) -> str:
+    parts = list(path.relative_to(ROOT).with_suffix("").parts)
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def import_graph() -> dict[str, set[str]]:
+    """Module -> the modules of ours it imports anywhere in its text (inside functions too)."""
+    files = {_module_name(p): p for pkg in PACKAGES for p in (ROOT / pkg).rglob("*.py")}
+    graph = {}
+    for name, path in files.items():
+        package = name.split(".") if path.name == "__init__.py" else name.split(".")[:-1]
+        found = set()
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Import):
+                found |= {a.name for a in node.names}
+            elif isinstance(node, ast.ImportFrom):
+                base = package[:len(package) - node.level + 1] if node.level else []
+                module = ".".join(base + ([node.module] if node.module else []))
+                found.add(module)
+                found |= {f"{module}.{a.name}" for a in node.names if f"{module}.{a.name}" in files}
+        graph[name] = {m for m in found if m in files and m != name}
+    return graph
+
+
+def _cycle(edges: dict[str, set[str]]) -> list[str] | None:
+    """One cycle of the directed graph, or None."""
+    state: dict[str, int] = {}
+    stack: list[str] = []
+
+    def visit(n: str) -> list[str] | None:
+        state[n] = 1
+        stack.append(n)
+        for m in sorted(edges.get(n, ())):
+            if state.get(m) == 1:
+                return stack[stack.index(m):] + [m]
+            if m not in state and (found := visit(m)):
+                return found
+        state[n] = 2
+        stack.pop()
+        return None
+
+    for n in sorted(edges):
+        if n not in state and (found := visit(n)):
+            return found
+    return None
+
+
+def _collapse(graph: dict[str, set[str]], depth: int, prefix: str = "") -> dict[str, set[str]]:
+    def unit(m: str) -> str:
+        return ".".join(m.split(".")[:depth])
+
+    out: dict[str, set[str]] = {}
+    for a, bs in graph.items():
+        if a.startswith(prefix):
+            out.setdefault(unit(a), set()).update(unit(b) for b in bs if b.startswith(prefix) and unit(b) != unit(a))
+    return out
+
+
+def test_the_cycle_finder_finds_a_cycle():
+    assert _cycle({"a": {"b"}, "b": {"c"}, "c": {"a"}}) == ["a", "b", "c", "a"]
+    assert _cycle({"a": {"b"}, "b": {"c"}, "c": set()}) is None
+
+
+def test_no_import_cycle_between_the_packages():
+    graph = import_graph()
+    assert {"planner.pipeline", "viewer.scene", "mmpr.plan"} <= set(graph)
+    assert "viewer.scene" in graph["mmpr.plan"]  # the graph sees imports inside functions
+    assert _cycle(_collapse(graph, 1)) is None
+
+
+def test_no_import_cycle_between_the_planners_rooms():
+    rooms = _collapse(graph := import_graph(), 2, "planner.")
+    assert {"planner.model", "planner.checks", "planner.pipeline"} <= set(rooms)
+    assert _cycle(rooms) is None, graph
+
+
+def test_the_planner_is_a_hall_of_rooms():
+    top = sorted(p.name for p in (ROOT / "planner").glob("*.py"))
+    rooms = sorted(p.parent.name for p in (ROOT / "planner").glob("*/__init__.py"))
+    assert len(top) <= 12, top
+    assert len(rooms) >= 3, rooms
+
+
+@pytest.mark.skipif(LINT is None, reason="import-linter is not installed (pip install -e '.[test]')")
+def test_the_import_contracts_hold():
+    run = subprocess.run([LINT], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert "0 broken" in run.stdout
+
+
+@pytest.mark.skipif(LINT is None, reason="import-linter is not installed (pip install -e '.[test]')")
+def test_the_import_linter_sees_a_broken_contract(tmp_path):
+    config = tmp_path / "broken.toml"
+    config.write_text('[tool.importlinter]\nroot_packages = ["planner"]\n\n'
+                      '[[tool.importlinter.contracts]]\nname = "pipeline without the data model"\n'
+                      'type = "forbidden"\nsource_modules = ["planner.pipeline"]\n'
+                      'forbidden_modules = ["planner.model"]\n')
+    run = subprocess.run([LINT, str(config)], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert run.returncode != 0 and "BROKEN" in run.stdout, run.stdout + run.stderr
+
+
+def _loaded_after(code: str) -> set[str]:
+    probe = code + "\nimport sys\nprint('\\n'.join(sorted(sys.modules)))"
+    run = subprocess.run([sys.executable, "-c", probe], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stderr
+    return set(run.stdout.split())
+
+
+HEAVY = {"ruckig", "planner.optimiser.nlp", "planner.pipeline", "scipy"}
+
+
+def test_the_viewer_loads_neither_ruckig_nor_the_nlp():
+    modules = sorted(_module_name(p) for p in (ROOT / "viewer").rglob("*.py"))
+    loaded = _loaded_after("\n".join(f"import {m}" for m in modules))
+    assert set(modules) <= loaded
+    assert not loaded & HEAVY, loaded & HEAVY
+
+
+def test_the_data_model_loads_neither_ruckig_nor_the_nlp():
+    modules = sorted(_module_name(p) for p in (ROOT / "planner" / "model").rglob("*.py"))
+    loaded = _loaded_after("\n".join(f"import {m}" for m in modules))
+    assert not loaded & HEAVY, loaded & HEAVY
+
+
+def test_the_public_api_loads_on_first_use():
+    import planner
+
+    assert not _loaded_after("import planner") & HEAVY
+    loaded = _loaded_after("import planner\nplanner.plan")
+    assert {"planner.pipeline", "ruckig"} <= loaded
+    for name in planner.__all__:
+        assert getattr(planner, name).__name__ == name
+    assert set(planner.__all__) <= set(dir(planner))
+    with pytest.raises(AttributeError, match="no attribute 'nope'"):
+        planner.nope  # noqa: B018
