@@ -11,7 +11,7 @@ request to a verified motion (verification included, for every contender).
 - `Mmpr(cold=True)`: the first call: `planner.pipeline._problem.cache_clear()` first, so the
   NLP is built and IPOPT set up again;
 - `Slsqp`: the very same chain NLP (`ChainProblem`: knots, constraints, bounds, x0 from
-  `chain.prepare`) solved by `scipy.optimize.minimize(method='SLSQP')` with exact CasADi
+  `planner.optimiser.solve.prepare`) solved by `scipy.optimize.minimize(method='SLSQP')` with exact CasADi
   derivatives (f and grad f, g and its Jacobian as CasADi Functions built once per route
   signature), through `PlannerOptions(backend=...)`, so that the route, the verification and
   the refinement are mmpr's; bounded by `maxiter` and a per-problem time cap (a failure);

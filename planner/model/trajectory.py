@@ -1,6 +1,7 @@
 """`Trajectory`: a sampled motion of the robot, the one source of truth for every writer.
 
-Both the optimiser's plan (`Plan.sample(dt)`) and the Ruckig profile produce one. All
+A plan's rows (`Plan.trajectory(dt)`, from `Motion.rows`), a motion sampled at given times
+(`Motion.sample`) and a CSV read back (`planner.edge.writers.read_csv`) are one. All
 arrays share the first dimension n (samples); times in s, lengths in the robot's unit, rad.
 """
 

@@ -101,7 +101,7 @@ class SegmentVars:
 
 @dataclass
 class ChainProblem:
-    """A built NLP for one `Signature` (see module docstring); solved by `chain.solve`."""
+    """A built NLP for one `Signature` (see module docstring); solved by `planner.optimiser.solve.solve`."""
 
     robot: Robot
     signature: Signature
@@ -183,7 +183,7 @@ def _node_pose(full: list, mode: Mode) -> ca.SX:
 
 
 def build(robot: Robot, sig: Signature) -> ChainProblem:
-    """Build the NLP of a route signature (not solved; see `chain.solve`)."""
+    """Build the NLP of a route signature (not solved; see `planner.optimiser.solve.solve`)."""
     x, p = _Packer("x_"), _Packer("p_")
     g: list[ca.SX] = []
     lbg: list[np.ndarray] = []
