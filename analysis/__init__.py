@@ -1,8 +1,8 @@
 """Workspace, joint-space and transition analysis of the 3-PRPiR robot (the paper's Sec. 3.2
 and 5), built only on `kinematics`.
 
-Public API: `joint_space_map`, `aspect_map`, `aspect_of`, `Aspect`, `split_values`,
-`reachable_aspects`, `robot_for`, `MODELS`.
+Public API: `joint_space_map`, `aspect_map`, `robot_for`, `MODELS`; `aspect_of`, `Aspect`
+(`analysis.query`), `find_splits`, `reachable_aspects` (`analysis.transitions`).
 """
 
 from .joint_space import JointSpaceMap, joint_space_map
