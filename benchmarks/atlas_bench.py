@@ -44,6 +44,7 @@ from analysis.atlas import COMPARED, AtlasSpec, plan_chunk, run_atlas  # noqa: E
 from kinematics import Robot  # noqa: E402
 from planner import Waypoint  # noqa: E402
 from planner.edge.executor import Executor  # noqa: E402
+import _results  # noqa: E402  (benchmarks/_results.py: the --results flag)
 
 
 SINGLE_THREAD = {"OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1"}
@@ -119,71 +120,73 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--reps", type=int, default=3)
     p.add_argument("--tasks", type=int, default=400)
     p.add_argument("--json", action="store_true")
+    _results.add_argument(p)
     a = p.parse_args(argv)
-    robot = Robot()
-    grid = tuple(int(g) for g in a.grid.split("x"))
-    spec = AtlasSpec(a.mode, Waypoint(a.mode, robot.home_pose(a.mode)), grid=grid, chunk=a.chunk,
-                     robot=robot)
-    res: dict = {"mode": a.mode, "grid": list(grid), "chunk": a.chunk, "poses": spec.n,
-                 "tasks_per_atlas": spec.n_chunks, "reps": a.reps, "cpus": os.cpu_count(),
-                 "python": platform.python_version()}
-    names = ("dask_1", "dask_2", "pool_2")
-    res["load_before"] = os.getloadavg()[0]
-    with tempfile.TemporaryDirectory() as d, ExitStack() as stack:
-        tmp = Path(d)
-        pools, ref = {}, None
-        for name in names:  # start each pool and plan the atlas once on it (cold)
-            t0 = time.perf_counter()
-            if name == "pool_2":
-                ex = _PoolExecutor(2)
-                stack.callback(ex.close)
-            else:
-                ex = stack.enter_context(Executor(workers=int(name[-1])))
-            start = time.perf_counter() - t0
-            atlas = _atlas_run(ex, spec, ref, tmp, f"{name}-cold")
-            ref = ref or atlas
-            pools[name] = ex
-            res[name] = {"start_s": start, "cold_s": atlas.wall, "warm": [], "busy": [], "plan_ms": []}
-        # Warm runs interleaved, so that the load of other processes on the machine falls
-        # on every executor alike.
-        for r in range(a.reps):
+    with _results.recorded(a.results, "atlas_bench", 'Reach atlas on Dask', doc=__doc__):
+        robot = Robot()
+        grid = tuple(int(g) for g in a.grid.split("x"))
+        spec = AtlasSpec(a.mode, Waypoint(a.mode, robot.home_pose(a.mode)), grid=grid, chunk=a.chunk,
+                         robot=robot)
+        res: dict = {"mode": a.mode, "grid": list(grid), "chunk": a.chunk, "poses": spec.n,
+                     "tasks_per_atlas": spec.n_chunks, "reps": a.reps, "cpus": os.cpu_count(),
+                     "python": platform.python_version()}
+        names = ("dask_1", "dask_2", "pool_2")
+        res["load_before"] = os.getloadavg()[0]
+        with tempfile.TemporaryDirectory() as d, ExitStack() as stack:
+            tmp = Path(d)
+            pools, ref = {}, None
+            for name in names:  # start each pool and plan the atlas once on it (cold)
+                t0 = time.perf_counter()
+                if name == "pool_2":
+                    ex = _PoolExecutor(2)
+                    stack.callback(ex.close)
+                else:
+                    ex = stack.enter_context(Executor(workers=int(name[-1])))
+                start = time.perf_counter() - t0
+                atlas = _atlas_run(ex, spec, ref, tmp, f"{name}-cold")
+                ref = ref or atlas
+                pools[name] = ex
+                res[name] = {"start_s": start, "cold_s": atlas.wall, "warm": [], "busy": [], "plan_ms": []}
+            # Warm runs interleaved, so that the load of other processes on the machine falls
+            # on every executor alike.
+            for r in range(a.reps):
+                for name in names:
+                    atlas = _atlas_run(pools[name], spec, ref, tmp, f"{name}-{r}")
+                    res[name]["warm"].append(atlas.wall)
+                    # in-worker wall time: its sum over the run's wall is how many workers were
+                    # busy on average; its growth with the workers shows CPU contention
+                    res[name]["busy"].append(float(atlas.table["plan_s"].sum()) / atlas.wall)
+                    res[name]["plan_ms"].append(1e3 * float(np.median(atlas.table["plan_s"][atlas.table["reachable"] == 1])))
             for name in names:
-                atlas = _atlas_run(pools[name], spec, ref, tmp, f"{name}-{r}")
-                res[name]["warm"].append(atlas.wall)
-                # in-worker wall time: its sum over the run's wall is how many workers were
-                # busy on average; its growth with the workers shows CPU contention
-                res[name]["busy"].append(float(atlas.table["plan_s"].sum()) / atlas.wall)
-                res[name]["plan_ms"].append(1e3 * float(np.median(atlas.table["plan_s"][atlas.table["reachable"] == 1])))
-        for name in names:
-            for k in ("busy", "plan_ms"):
-                res[name][k] = statistics.median(res[name][k])
-            res[name]["warm_s"] = statistics.median(res[name]["warm"])
-            res[name]["plans_per_s"] = spec.n / res[name]["warm_s"]
-        res["overhead_dask_ms"] = 1e3 * _overhead(pools["dask_2"], a.tasks, a.reps)
-        res["overhead_pool_ms"] = 1e3 * _overhead(pools["pool_2"], a.tasks, a.reps)
-    res["load_after"] = os.getloadavg()[0]
-    res["scaling_efficiency"] = res["dask_2"]["plans_per_s"] / (2 * res["dask_1"]["plans_per_s"])
-    res["dask_vs_pool_rate"] = res["dask_2"]["plans_per_s"] / res["pool_2"]["plans_per_s"]
-    res["overhead_ratio"] = res["overhead_dask_ms"] / res["overhead_pool_ms"]
-    counts = {c: int((ref.table["cause"] == c).sum()) for c in set(ref.table["cause"])}
-    res["counts"] = counts
-    print(f"atlas mode {a.mode}, {grid[0]} x {grid[1]} = {spec.n} poses in {spec.n_chunks} chunks "
-          f"of {a.chunk}, from home ({counts}); {os.cpu_count()} CPUs, load average "
-          f"{res['load_before']:.1f} before, {res['load_after']:.1f} after; warm = median of {a.reps}, interleaved")
-    print("| executor | workers | start (s) | cold atlas (s) | warm atlas (s) | plans/s (warm) | "
-          "busy workers | in-worker ms per reached pose |")
-    print("|---|---|---|---|---|---|---|---|")
-    for name, label, w in (("dask_1", "Dask LocalCluster", 1), ("dask_2", "Dask LocalCluster", 2),
-                           ("pool_2", "ProcessPoolExecutor", 2)):
-        r = res[name]
-        print(f"| {label} | {w} | {r['start_s']:.2f} | {r['cold_s']:.2f} | {r['warm_s']:.2f} | "
-              f"{r['plans_per_s']:.1f} | {r['busy']:.2f} | {r['plan_ms']:.0f} |")
-    print(f"scaling efficiency (Dask, 2 vs 1 worker): {res['scaling_efficiency']:.2f}; "
-          f"Dask / ProcessPool plans/s with 2 workers: {res['dask_vs_pool_rate']:.2f}")
-    print(f"overhead per no-op task ({a.tasks} tasks, 2 workers, median of {a.reps}): Dask "
-          f"{res['overhead_dask_ms']:.2f} ms, ProcessPoolExecutor {res['overhead_pool_ms']:.2f} ms "
-          f"(ratio {res['overhead_ratio']:.1f})")
-    if a.json:
+                for k in ("busy", "plan_ms"):
+                    res[name][k] = statistics.median(res[name][k])
+                res[name]["warm_s"] = statistics.median(res[name]["warm"])
+                res[name]["plans_per_s"] = spec.n / res[name]["warm_s"]
+            res["overhead_dask_ms"] = 1e3 * _overhead(pools["dask_2"], a.tasks, a.reps)
+            res["overhead_pool_ms"] = 1e3 * _overhead(pools["pool_2"], a.tasks, a.reps)
+        res["load_after"] = os.getloadavg()[0]
+        res["scaling_efficiency"] = res["dask_2"]["plans_per_s"] / (2 * res["dask_1"]["plans_per_s"])
+        res["dask_vs_pool_rate"] = res["dask_2"]["plans_per_s"] / res["pool_2"]["plans_per_s"]
+        res["overhead_ratio"] = res["overhead_dask_ms"] / res["overhead_pool_ms"]
+        counts = {c: int((ref.table["cause"] == c).sum()) for c in set(ref.table["cause"])}
+        res["counts"] = counts
+        print(f"atlas mode {a.mode}, {grid[0]} x {grid[1]} = {spec.n} poses in {spec.n_chunks} chunks "
+              f"of {a.chunk}, from home ({counts}); {os.cpu_count()} CPUs, load average "
+              f"{res['load_before']:.1f} before, {res['load_after']:.1f} after; warm = median of {a.reps}, interleaved")
+        print("| executor | workers | start (s) | cold atlas (s) | warm atlas (s) | plans/s (warm) | "
+              "busy workers | in-worker ms per reached pose |")
+        print("|---|---|---|---|---|---|---|---|")
+        for name, label, w in (("dask_1", "Dask LocalCluster", 1), ("dask_2", "Dask LocalCluster", 2),
+                               ("pool_2", "ProcessPoolExecutor", 2)):
+            r = res[name]
+            print(f"| {label} | {w} | {r['start_s']:.2f} | {r['cold_s']:.2f} | {r['warm_s']:.2f} | "
+                  f"{r['plans_per_s']:.1f} | {r['busy']:.2f} | {r['plan_ms']:.0f} |")
+        print(f"scaling efficiency (Dask, 2 vs 1 worker): {res['scaling_efficiency']:.2f}; "
+              f"Dask / ProcessPool plans/s with 2 workers: {res['dask_vs_pool_rate']:.2f}")
+        print(f"overhead per no-op task ({a.tasks} tasks, 2 workers, median of {a.reps}): Dask "
+              f"{res['overhead_dask_ms']:.2f} ms, ProcessPoolExecutor {res['overhead_pool_ms']:.2f} ms "
+              f"(ratio {res['overhead_ratio']:.1f})")
+    if a.json:  # not part of the section of RESULTS.md
         print(json.dumps(res))
     return 0
 

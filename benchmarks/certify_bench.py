@@ -35,6 +35,7 @@ from kinematics.krawczyk import newton  # noqa: E402
 from planner import Limits, PlanRequest, SegmentProblem, Waypoint, plan  # noqa: E402
 from planner.model import jerk_profile
 from planner.checks.certify import certify_result, certify_samples  # noqa: E402
+import _results  # noqa: E402  (benchmarks/_results.py: the --results flag)
 
 TARGET_MS = 50.0
 LIMITS = Limits(max_velocity=1.0, max_acceleration=5.0, max_jerk=50.0)
@@ -92,44 +93,46 @@ def row(robot, mode, case, pieces, duration, certify, baseline, runs, da_sampled
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=7)
+    _results.add_argument(ap)
     args = ap.parse_args(argv)
-    robot = Robot()
-    print(f"certify_bench: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
-          f"numpy {np.__version__}, median of {args.runs} runs\n")
-    print("| mode | motion | pieces | duration s | boxes | certify ms | ms per 1 s | "
-          "baseline ms | ratio | certified | min det A / sampled |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
-    worst = 0.0
-    for mode in (1, 2, 3, 4):
-        t, rho, v, a, X, j_max = csv_motion(robot, mode)
-        sign_f, eps_a, eps_b, da = margins(robot, mode, X, rho)
-        line, per = row(robot, mode, "csv 1 ms", len(t) - 1, t[-1] - t[0],
-                        lambda: certify_samples(robot, mode, (1, 1, 1), sign_f, t, rho, v, a, j_max, X,
-                                                eps_a, eps_b),
-                        lambda: (robot.det_a(mode, X, rho), robot.det_b(mode, X, rho)), args.runs, da)
-        print(line)
-        worst = max(worst, per)
-        segs = [("nlp", SegmentProblem(robot, mode, knots=40).solve(
-            start=ENDS[mode][0], goal=ENDS[mode][1], limits=LIMITS))]
-        try:
-            result = plan(robot, PlanRequest(start=Waypoint(mode, ENDS[mode][0]),
-                                             goal=Waypoint(mode, ENDS[mode][1]), limits=LIMITS))
-            segs += [("ruckig" if getattr(s, "time_optimal", False) else "plan", s)
-                     for s in result.segments]
-        except Exception as exc:  # noqa: BLE001 - the planner is not what is measured here
-            print(f"| {mode} | plan | - | - | - | - | - | - | - | plan failed: {type(exc).__name__} | - |")
-        for case, seg in segs:
-            Xs, rs = segment_samples(robot, seg)
-            sign_f, eps_a, eps_b, da = margins(robot, mode, Xs, rs)
-            line, per = row(robot, mode, case, len(seg.j), seg.T,
-                            lambda: certify_result(robot, seg, (1, 1, 1), sign_f, eps_a, eps_b),
-                            lambda: (robot.det_a(mode, Xs, rs), robot.det_b(mode, Xs, rs)),
-                            args.runs, da)
+    with _results.recorded(args.results, "certify_bench", 'Certificate', doc=__doc__):
+        robot = Robot()
+        print(f"certify_bench: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
+              f"numpy {np.__version__}, median of {args.runs} runs\n")
+        print("| mode | motion | pieces | duration s | boxes | certify ms | ms per 1 s | "
+              "baseline ms | ratio | certified | min det A / sampled |")
+        print("|---|---|---|---|---|---|---|---|---|---|---|")
+        worst = 0.0
+        for mode in (1, 2, 3, 4):
+            t, rho, v, a, X, j_max = csv_motion(robot, mode)
+            sign_f, eps_a, eps_b, da = margins(robot, mode, X, rho)
+            line, per = row(robot, mode, "csv 1 ms", len(t) - 1, t[-1] - t[0],
+                            lambda: certify_samples(robot, mode, (1, 1, 1), sign_f, t, rho, v, a, j_max, X,
+                                                    eps_a, eps_b),
+                            lambda: (robot.det_a(mode, X, rho), robot.det_b(mode, X, rho)), args.runs, da)
             print(line)
             worst = max(worst, per)
-    print(f"\nworst: {worst:.1f} ms per 1 s of motion (target <= {TARGET_MS:.0f} ms): "
-          f"{'met' if worst <= TARGET_MS else 'NOT met'}")
-    return 0
+            segs = [("nlp", SegmentProblem(robot, mode, knots=40).solve(
+                start=ENDS[mode][0], goal=ENDS[mode][1], limits=LIMITS))]
+            try:
+                result = plan(robot, PlanRequest(start=Waypoint(mode, ENDS[mode][0]),
+                                                 goal=Waypoint(mode, ENDS[mode][1]), limits=LIMITS))
+                segs += [("ruckig" if getattr(s, "time_optimal", False) else "plan", s)
+                         for s in result.segments]
+            except Exception as exc:  # noqa: BLE001 - the planner is not what is measured here
+                print(f"| {mode} | plan | - | - | - | - | - | - | - | plan failed: {type(exc).__name__} | - |")
+            for case, seg in segs:
+                Xs, rs = segment_samples(robot, seg)
+                sign_f, eps_a, eps_b, da = margins(robot, mode, Xs, rs)
+                line, per = row(robot, mode, case, len(seg.j), seg.T,
+                                lambda: certify_result(robot, seg, (1, 1, 1), sign_f, eps_a, eps_b),
+                                lambda: (robot.det_a(mode, Xs, rs), robot.det_b(mode, Xs, rs)),
+                                args.runs, da)
+                print(line)
+                worst = max(worst, per)
+        print(f"\nworst: {worst:.1f} ms per 1 s of motion (target <= {TARGET_MS:.0f} ms): "
+              f"{'met' if worst <= TARGET_MS else 'NOT met'}")
+        return 0
 
 
 if __name__ == "__main__":

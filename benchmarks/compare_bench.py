@@ -1,7 +1,7 @@
 """mmpr against the alternatives, side by side in one process, on the same problems (issue 7).
 
-    .venv/bin/python benchmarks/compare_bench.py              # full run (~16 min on 2 cores), prints Markdown
-    .venv/bin/python benchmarks/compare_bench.py --write      # ... and updates benchmarks/RESULTS.md
+    .venv/bin/python benchmarks/compare_bench.py              # full run (a few minutes on 2 cores), prints Markdown
+    .venv/bin/python benchmarks/compare_bench.py --results    # ... and rewrites its section of benchmarks/RESULTS.md
     .venv/bin/python benchmarks/compare_bench.py --quick      # a few problems, < 1 min (CI; no timing asserts)
     .venv/bin/python benchmarks/compare_bench.py --generate   # rewrite benchmarks/problems/ (seeded)
 
@@ -31,13 +31,15 @@ from pathlib import Path  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
+import _results  # noqa: E402  (benchmarks/_results.py: the --results flag)
 from compare import generator, runner  # noqa: E402
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="a few problems and short caps (proves the benchmark works)")
-    ap.add_argument("--write", action="store_true", help="update the section of benchmarks/RESULTS.md")
+    _results.add_argument(ap)
+    ap.add_argument("--write", action="store_true", dest="results", help=argparse.SUPPRESS)  # the old name
     ap.add_argument("--out", type=Path, help="also write the Markdown report to this file")
     ap.add_argument("--raw", type=Path, help="write every outcome as JSON to this file")
     ap.add_argument("--generate", action="store_true", help="regenerate benchmarks/problems/ and exit")
@@ -48,25 +50,23 @@ def main(argv: list[str] | None = None) -> int:
         paths = generator.write(generator.generate(args.seed), seed=args.seed)
         print(f"wrote {len(paths)} problems to {generator.PROBLEMS_DIR}")
         return 0
-    cfg = runner.Config(args.quick)
-    problems = runner.load_problems()
-    if args.quick:
-        problems = runner.quick_problems(problems)
-    log = lambda msg: print(msg, file=sys.stderr, flush=True)  # noqa: E731
-    out = runner.run(problems, cfg, log)
-    kin = cli = None
-    if not args.no_extras:
-        kin = runner.kinematics_throughput(cfg)
-        cli = runner.cli_cold_wall(cfg)
-    command = ".venv/bin/python benchmarks/compare_bench.py" + (" --quick" if args.quick else "")
-    text = runner.report(out, kin, cli, command)
-    print(text)
+    with _results.recorded(args.results, "compare_bench", "Comparison with alternatives", doc=__doc__):
+        cfg = runner.Config(args.quick)
+        problems = runner.load_problems()
+        if args.quick:
+            problems = runner.quick_problems(problems)
+        log = lambda msg: print(msg, file=sys.stderr, flush=True)  # noqa: E731
+        out = runner.run(problems, cfg, log)
+        kin = cli = None
+        if not args.no_extras:
+            kin = runner.kinematics_throughput(cfg)
+            cli = runner.cli_cold_wall(cfg)
+        text = runner.report(out, kin, cli, _results.command(None if argv is None else [sys.argv[0], *argv]))
+        print(text)
     if args.out:
         args.out.write_text(text + "\n")
     if args.raw:
         runner.dump_raw(out, args.raw)
-    if args.write:
-        runner.write_results(text)
     sys.stdout.flush()
     sys.stderr.flush()
     # OMPL's nanobind module reports (harmless) reference leaks at interpreter exit.

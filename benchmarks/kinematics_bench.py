@@ -28,6 +28,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from kinematics import WORKING_MODES, Robot, spec  # noqa: E402
+import _results  # noqa: E402  (benchmarks/_results.py: the --results flag)
 
 IK_TARGET = 1e7
 DK_TARGET = 1e6
@@ -89,27 +90,29 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--runs", type=int, default=5)
     parser.add_argument("--modes", type=int, nargs="+", default=[1, 2, 3, 4])
     parser.add_argument("--seed", type=int, default=0)
+    _results.add_argument(parser)
     args = parser.parse_args(argv)
-    robot = Robot()
-    rng = np.random.default_rng(args.seed)
-    rows = [bench(robot, m, n, args.runs, rng) for m in args.modes for n in args.sizes]
+    with _results.recorded(args.results, "kinematics_bench", 'Kinematics', doc=__doc__):
+        robot = Robot()
+        rng = np.random.default_rng(args.seed)
+        rows = [bench(robot, m, n, args.runs, rng) for m in args.modes for n in args.sizes]
 
-    print(f"Kinematics throughput, median of {args.runs} runs; {platform.processor() or platform.machine()}, "
-          f"{os.cpu_count()} CPUs, numpy {np.__version__}, casadi {ca.__version__}, "
-          f"python {platform.python_version()}.")
-    print()
-    print("| mode | n | IK poses/s | CasADi map IK | ratio | DK rho/s (all solutions) | CasADi map DK | ratio | mean #solutions |")
-    print("|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
-    for r in rows:
-        print(f"| {r['mode']} | {r['n']:.0e} | {r['ik']:.3g} | {r['ik_ca']:.3g} | {r['ik'] / r['ik_ca']:.1f}x "
-              f"| {r['dk']:.3g} | {r['dk_ca']:.3g} | {r['dk'] / r['dk_ca']:.1f}x | {r['solutions']:.2f} |")
-    ik_ok = all(r["ik"] >= IK_TARGET for r in rows)
-    dk_ok = all(r["dk"] >= DK_TARGET for r in rows)
-    print()
-    print(f"Targets: IK >= {IK_TARGET:.0e} poses/s: {'met' if ik_ok else 'MISSED'}; "
-          f"DK >= {DK_TARGET:.0e} rho/s: {'met' if dk_ok else 'MISSED'} "
-          f"(slowest IK {min(r['ik'] for r in rows):.3g}, slowest DK {min(r['dk'] for r in rows):.3g}).")
-    return 0
+        print(f"Kinematics throughput, median of {args.runs} runs; {platform.processor() or platform.machine()}, "
+              f"{os.cpu_count()} CPUs, numpy {np.__version__}, casadi {ca.__version__}, "
+              f"python {platform.python_version()}.")
+        print()
+        print("| mode | n | IK poses/s | CasADi map IK | ratio | DK rho/s (all solutions) | CasADi map DK | ratio | mean #solutions |")
+        print("|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+        for r in rows:
+            print(f"| {r['mode']} | {r['n']:.0e} | {r['ik']:.3g} | {r['ik_ca']:.3g} | {r['ik'] / r['ik_ca']:.1f}x "
+                  f"| {r['dk']:.3g} | {r['dk_ca']:.3g} | {r['dk'] / r['dk_ca']:.1f}x | {r['solutions']:.2f} |")
+        ik_ok = all(r["ik"] >= IK_TARGET for r in rows)
+        dk_ok = all(r["dk"] >= DK_TARGET for r in rows)
+        print()
+        print(f"Targets: IK >= {IK_TARGET:.0e} poses/s: {'met' if ik_ok else 'MISSED'}; "
+              f"DK >= {DK_TARGET:.0e} rho/s: {'met' if dk_ok else 'MISSED'} "
+              f"(slowest IK {min(r['ik'] for r in rows):.3g}, slowest DK {min(r['dk'] for r in rows):.3g}).")
+        return 0
 
 
 if __name__ == "__main__":

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import zlib
 from pathlib import Path
 
 import numpy as np
@@ -24,6 +25,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 from planner import PlannerOptions, PlanningError, plan  # noqa: E402
 from planner.optimiser.solve import NumericNLP, fatrop_backend  # noqa: E402
 from planner.edge.scenario import Scenario  # noqa: E402
+import _results  # noqa: E402  (benchmarks/_results.py: the --results flag)
 
 ROOT = Path(__file__).resolve().parent
 
@@ -56,39 +58,44 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--starts", type=int, default=10)
     ap.add_argument("--limit", type=int, default=0)
+    _results.add_argument(ap)
     args = ap.parse_args()
-    files = sorted((ROOT / "problems_hard").glob("*.yaml")) + sorted((ROOT / "problems").glob("x*.yaml"))
-    files = files[: args.limit] if args.limit else files
-    rows = []
-    for f in files:
-        robot, req = Scenario.from_yaml(f).to_request()
-        base = plan(robot, req, PlannerOptions(certify=False))
-        if f.name.startswith("x"):  # against the NLP's own default start
-            nlp = plan(robot, req, PlannerOptions(certify=False, shortcut=False))
-            print(f"{f.name}: shortcut plan {base.duration:.4f} s, NLP from its default start "
-                  f"{nlp.duration:.4f} s", flush=True)
-            base = nlp
-        if base.status.value == "shortcut" and not f.name.startswith("x"):
-            continue
-        rng = np.random.default_rng(abs(hash(f.name)) % 2**32)
-        durations, failed = [base.duration], 0
-        for _ in range(args.starts):
-            try:
-                # cross-mode problems the shortcut solves are timed through the NLP here: the
-                # question is whether the NLP's switch height can sit in a worse basin
-                p = plan(robot, req, PlannerOptions(certify=False, shortcut=False,
-                                                    backend=Perturbed(rng, robot.geometry.l)))
-                durations.append(p.duration)
-            except PlanningError:
-                failed += 1
-        rows.append((f.name, base.duration / min(durations), failed))
-        print(f"{f.name}: default {base.duration:.4f} s, best {min(durations):.4f} s, "
-              f"ratio {rows[-1][1]:.4f}, {failed} of {args.starts} starts failed", flush=True)
-    r = np.array([x[1] for x in rows])
-    worst = rows[int(np.argmax(r))]
-    print(f"\n{len(rows)} problems: duration / best of {args.starts} multistarts (and the default): "
-          f"median {np.median(r):.4f}, worst {r.max():.4f} ({worst[0]}); "
-          f"{sum(x[2] for x in rows)} of {len(rows) * args.starts} perturbed starts failed")
+    with _results.recorded(args.results, "multistart_bench", 'Multistarts: the plan against the best of random starts', doc=__doc__):
+        files = sorted((ROOT / "problems_hard").glob("*.yaml")) + sorted((ROOT / "problems").glob("x*.yaml"))
+        files = files[: args.limit] if args.limit else files
+        rows = []
+        for f in files:
+            robot, req = Scenario.from_yaml(f).to_request()
+            base = plan(robot, req, PlannerOptions(certify=False))
+            if f.name.startswith("x"):  # against the NLP's own default start
+                nlp = plan(robot, req, PlannerOptions(certify=False, shortcut=False))
+                print(f"{f.name}: shortcut plan {base.duration:.4f} s, NLP from its default start "
+                      f"{nlp.duration:.4f} s", file=sys.stderr, flush=True)
+                base = nlp
+            if base.status.value == "shortcut" and not f.name.startswith("x"):
+                continue
+            rng = np.random.default_rng(zlib.crc32(f.name.encode()))  # the same starts in every run
+            durations, failed = [base.duration], 0
+            for _ in range(args.starts):
+                try:
+                    # cross-mode problems the shortcut solves are timed through the NLP here: the
+                    # question is whether the NLP's switch height can sit in a worse basin
+                    p = plan(robot, req, PlannerOptions(certify=False, shortcut=False,
+                                                        backend=Perturbed(rng, robot.geometry.l)))
+                    durations.append(p.duration)
+                except PlanningError:
+                    failed += 1
+            rows.append((f.name, base.duration / min(durations), failed))
+            print(f"{f.name}: default {base.duration:.4f} s, best {min(durations):.4f} s, "
+                  f"ratio {rows[-1][1]:.4f}, {failed} of {args.starts} starts failed", file=sys.stderr, flush=True)
+        r = np.array([x[1] for x in rows])
+        worst = rows[int(np.argmax(r))]
+        print(f"\n{len(rows)} problems: duration / best of {args.starts} multistarts (and the default): "
+              f"median {np.median(r):.4f}, worst {r.max():.4f} ({worst[0]}); "
+              f"{sum(x[2] for x in rows)} of {len(rows) * args.starts} perturbed starts failed")
+        worse = [f"{name} {q:.4f}" for name, q, _ in rows if q > 1.001]
+        print(f"\nProblems whose default plan is more than 0.1 % longer than the best start: {len(worse)}"
+              + (f" ({', '.join(worse)})" if worse else "") + ".")
 
 
 if __name__ == "__main__":

@@ -35,6 +35,7 @@ from planner.optimiser.solve import fatrop_backend, ipopt_backend, prepare, segm
 from planner.pipeline import OBJECTIVE_WEIGHT  # noqa: E402
 from planner.model.problem import Margins  # noqa: E402
 from planner.edge.scenario import Scenario  # noqa: E402
+import _results  # noqa: E402  (benchmarks/_results.py: the --results flag)
 
 ROBOT = Robot()
 LIMITS = Limits(1.0, 5.0, 50.0)
@@ -186,18 +187,20 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true", help="3 pairs per mode, 1 repeat, 30 problems")
     ap.add_argument("--pairs", type=int, default=10)
     ap.add_argument("--repeats", type=int, default=3)
+    _results.add_argument(ap)
     args = ap.parse_args()
-    pairs, repeats = (3, 1) if args.quick else (args.pairs, args.repeats)
-    paths = sorted((ROOT / "benchmarks" / "problems").glob("*.yaml"))
-    if args.quick:
-        paths = paths[::8]
-    print(f"NLP solvers; {platform.machine()}, {platform.python_version()}, casadi {casadi.__version__}, "
-          f"numpy {np.__version__}\n")
-    print("\n".join(segment_table(pairs, repeats)))
-    t0 = time.perf_counter()
-    problems = needs_nlp(paths)
-    print(f"\n{len(problems)} of {len(paths)} problems need the NLP (found in {time.perf_counter() - t0:.1f} s)\n")
-    print("\n".join(problem_table(problems, repeats)))
+    with _results.recorded(args.results, "nlp_bench", 'NLP solver: fatrop on the stage-ordered problem vs IPOPT', doc=__doc__):
+        pairs, repeats = (3, 1) if args.quick else (args.pairs, args.repeats)
+        paths = sorted((ROOT / "benchmarks" / "problems").glob("*.yaml"))
+        if args.quick:
+            paths = paths[::8]
+        print(f"NLP solvers; {platform.machine()}, {platform.python_version()}, casadi {casadi.__version__}, "
+              f"numpy {np.__version__}\n")
+        print("\n".join(segment_table(pairs, repeats)))
+        t0 = time.perf_counter()
+        problems = needs_nlp(paths)
+        print(f"\n{len(problems)} of {len(paths)} problems need the NLP (found in {time.perf_counter() - t0:.1f} s)\n")
+        print("\n".join(problem_table(problems, repeats)))
 
 
 if __name__ == "__main__":

@@ -24,6 +24,8 @@ from pathlib import Path
 
 import numpy as np
 
+import _results  # benchmarks/_results.py: the --results flag
+
 ROOT = Path(__file__).resolve().parent.parent
 FAMILIES = {"problems": ROOT / "benchmarks" / "problems", "hard": ROOT / "benchmarks" / "problems_hard"}
 
@@ -32,7 +34,10 @@ import json, sys, time, glob
 import numpy as np
 sys.path.insert(0, sys.argv[1])
 from planner import plan
-from planner.edge.scenario import Scenario, ScenarioError
+try:
+    from planner.edge.scenario import Scenario, ScenarioError
+except ImportError:  # a baseline before the planner's rooms (5dd3dc8)
+    from planner.scenario import Scenario, ScenarioError
 opts = None
 if sys.argv[4] != "default":
     from planner import PlannerOptions
@@ -89,54 +94,56 @@ def main() -> None:
     ap.add_argument("--baseline", default="c9d0646")
     ap.add_argument("--limit", type=int, default=0, help="first N problems per family (0: all)")
     ap.add_argument("--repeats", type=int, default=3)
+    _results.add_argument(ap)
     args = ap.parse_args()
-    files = {k: sorted(str(p) for p in d.glob("*.yaml")) for k, d in FAMILIES.items()}
-    if args.limit:
-        files = {k: v[: args.limit] for k, v in files.items()}
-    every = [f for v in files.values() for f in v]
-    t0 = time.time()
-    ours = run(ROOT, every, args.repeats, "verified")
-    cert = run(ROOT, every, args.repeats, "certify")
-    with tempfile.TemporaryDirectory() as tmp:
-        base_root = Path(tmp) / "base"
-        subprocess.run(["git", "worktree", "add", "--detach", str(base_root), args.baseline], cwd=ROOT,
-                       check=True, capture_output=True)
-        try:
-            base = run(base_root, every, args.repeats, "default")
-        finally:
-            subprocess.run(["git", "worktree", "remove", "--force", str(base_root)], cwd=ROOT, capture_output=True)
-    lines = [f"Measured {time.strftime('%Y-%m-%d')} in one run ({time.time() - t0:.0f} s), "
-             f"{args.repeats} warm calls per problem (median), plan() + trajectory(1e-3).", "",
-             "| family | code | solved | median (ms) | p90 (ms) | max (ms) | duration / bound (median, single-mode) |",
-             "|---|---|---:|---:|---:|---:|---:|"]
-    bounds = {f: bound(f) for f in every}
-    for fam, fl in files.items():
-        for name, res in (("this code (verified)", ours), ("this code (verified + certified)", cert),
-                          (f"baseline {args.baseline}", base)):
-            ok = [f for f in fl if res[f]["ok"]]
-            ratio = [res[f]["duration"] / bounds[f] for f in ok if bounds[f]]
-            lines.append(f"| {fam} | {name} | {len(ok)}/{len(fl)} | {stats([res[f]['t'] for f in ok])} | "
-                         f"{np.median(ratio):.4f} |" if ratio else f"| {fam} | {name} | {len(ok)}/{len(fl)} | "
-                         f"{stats([res[f]['t'] for f in ok])} | - |")
-    both = [f for f in every if ours[f]["ok"] and base[f]["ok"]]
-    speed = [base[f]["t"] / ours[f]["t"] for f in both]
-    nlp = [f for f in every if ours[f]["ok"] and ours[f]["status"] != "shortcut"]
-    lines += ["", f"- Speed-up against {args.baseline} on the {len(both)} problems both solve: median "
-              f"{np.median(speed):.1f}x (p10 {np.percentile(speed, 10):.1f}x); total time "
-              f"{sum(base[f]['t'] for f in both) / sum(ours[f]['t'] for f in both):.1f}x.",
-              f"- Problems that needed the NLP ({len(nlp)}): {stats([ours[f]['t'] for f in nlp])} ms "
-              f"(median | p90 | max).",
-              f"- Durations, this code / baseline, on the problems both solve: median "
-              f"{np.median([ours[f]['duration'] / base[f]['duration'] for f in both]):.4f}, max "
-              f"{max(ours[f]['duration'] / base[f]['duration'] for f in both):.4f}."]
-    fails = [(f, r) for res in (ours, cert) for f, r in res.items() if not r["ok"]]
-    if fails:
-        lines.append(f"- Failures (this code): " + "; ".join(f"{Path(f).name}: {r['error']}" for f, r in fails[:8]))
-    bfails = [(f, r) for f, r in base.items() if not r["ok"]]
-    if bfails:
-        lines.append(f"- Baseline failures: {len(bfails)} (" + "; ".join(
-            f"{Path(f).name}: {r['error'][:50]}" for f, r in bfails[:4]) + ")")
-    print("\n".join(lines))
+    with _results.recorded(args.results, "pipeline_bench", 'Request to verified actuator profile (the pipeline)', doc=__doc__):
+        files = {k: sorted(str(p) for p in d.glob("*.yaml")) for k, d in FAMILIES.items()}
+        if args.limit:
+            files = {k: v[: args.limit] for k, v in files.items()}
+        every = [f for v in files.values() for f in v]
+        t0 = time.time()
+        ours = run(ROOT, every, args.repeats, "verified")
+        cert = run(ROOT, every, args.repeats, "certify")
+        with tempfile.TemporaryDirectory() as tmp:
+            base_root = Path(tmp) / "base"
+            subprocess.run(["git", "worktree", "add", "--detach", str(base_root), args.baseline], cwd=ROOT,
+                           check=True, capture_output=True)
+            try:
+                base = run(base_root, every, args.repeats, "default")
+            finally:
+                subprocess.run(["git", "worktree", "remove", "--force", str(base_root)], cwd=ROOT, capture_output=True)
+        lines = [f"One run ({time.time() - t0:.0f} s), "
+                 f"{args.repeats} warm calls per problem (median), plan() + trajectory(1e-3).", "",
+                 "| family | code | solved | median (ms) | p90 (ms) | max (ms) | duration / bound (median, single-mode) |",
+                 "|---|---|---:|---:|---:|---:|---:|"]
+        bounds = {f: bound(f) for f in every}
+        for fam, fl in files.items():
+            for name, res in (("this code (verified)", ours), ("this code (verified + certified)", cert),
+                              (f"baseline {args.baseline}", base)):
+                ok = [f for f in fl if res[f]["ok"]]
+                ratio = [res[f]["duration"] / bounds[f] for f in ok if bounds[f]]
+                lines.append(f"| {fam} | {name} | {len(ok)}/{len(fl)} | {stats([res[f]['t'] for f in ok])} | "
+                             f"{np.median(ratio):.4f} |" if ratio else f"| {fam} | {name} | {len(ok)}/{len(fl)} | "
+                             f"{stats([res[f]['t'] for f in ok])} | - |")
+        both = [f for f in every if ours[f]["ok"] and base[f]["ok"]]
+        speed = [base[f]["t"] / ours[f]["t"] for f in both]
+        nlp = [f for f in every if ours[f]["ok"] and ours[f]["status"] != "shortcut"]
+        lines += ["", f"- Speed-up against {args.baseline} on the {len(both)} problems both solve: median "
+                  f"{np.median(speed):.1f}x (p10 {np.percentile(speed, 10):.1f}x); total time "
+                  f"{sum(base[f]['t'] for f in both) / sum(ours[f]['t'] for f in both):.1f}x.",
+                  f"- Problems that needed the NLP ({len(nlp)}): {stats([ours[f]['t'] for f in nlp])} ms "
+                  f"(median | p90 | max).",
+                  f"- Durations, this code / baseline, on the problems both solve: median "
+                  f"{np.median([ours[f]['duration'] / base[f]['duration'] for f in both]):.4f}, max "
+                  f"{max(ours[f]['duration'] / base[f]['duration'] for f in both):.4f}."]
+        fails = [(f, r) for res in (ours, cert) for f, r in res.items() if not r["ok"]]
+        if fails:
+            lines.append(f"- Failures (this code): " + "; ".join(f"{Path(f).name}: {r['error']}" for f, r in fails[:8]))
+        bfails = [(f, r) for f, r in base.items() if not r["ok"]]
+        if bfails:
+            lines.append(f"- Baseline failures: {len(bfails)} (" + "; ".join(
+                f"{Path(f).name}: {r['error'][:50]}" for f, r in bfails[:4]) + ")")
+        print("\n".join(lines))
 
 
 if __name__ == "__main__":

@@ -23,6 +23,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 from kinematics import Robot  # noqa: E402
 from planner import Limits, PlanRequest, SegmentProblem, Waypoint, plan  # noqa: E402
 from planner import PlannerOptions, pipeline  # noqa: E402
+import _results  # noqa: E402  (benchmarks/_results.py: the --results flag)
 
 ROBOT = Robot()
 LIMITS = Limits(1.0, 5.0, 50.0)
@@ -116,17 +117,19 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="a few problems only (proves the script works)")
     ap.add_argument("--pairs", type=int, default=12, help="start/goal pairs per mode")
+    _results.add_argument(ap)
     args = ap.parse_args(argv)
-    n_pairs = 2 if args.quick else args.pairs
-    knots = (40,) if args.quick else (40, 60)
-    print(f"Planner speed; {platform.machine()}, {platform.python_version()}, casadi {casadi.__version__}, "
-          f"numpy {np.__version__}; {n_pairs} pairs per mode\n")
-    print("\n".join(segment_table(n_pairs, knots)))
-    print()
-    print("\n".join(replan_table(n_pairs)))
-    print()
-    print("\n".join(plan_table(2 if args.quick else 7)))
-    return 0
+    with _results.recorded(args.results, "planner_bench", 'Planner speed: warm segments and whole plans', doc=__doc__):
+        n_pairs = 2 if args.quick else args.pairs
+        knots = (40,) if args.quick else (40, 60)
+        print(f"Planner speed; {platform.machine()}, {platform.python_version()}, casadi {casadi.__version__}, "
+              f"numpy {np.__version__}; {n_pairs} pairs per mode\n")
+        print("\n".join(segment_table(n_pairs, knots)))
+        print()
+        print("\n".join(replan_table(n_pairs)))
+        print()
+        print("\n".join(plan_table(2 if args.quick else 7)))
+        return 0
 
 
 if __name__ == "__main__":

@@ -34,6 +34,7 @@ sys.path.insert(0, str(ROOT))
 from kinematics import Robot, spec  # noqa: E402
 from planner import Limits, PlannerOptions, PlanningError, PlanRequest, Waypoint, plan  # noqa: E402
 from planner.online import replan, state_at, stop  # noqa: E402
+import _results  # noqa: E402  (benchmarks/_results.py: the --results flag)
 
 LIMITS = Limits(1.0, 5.0, 50.0)
 BASES = {
@@ -65,69 +66,72 @@ def main(argv=None) -> int:
     ap.add_argument("--samples", type=int, default=24)
     ap.add_argument("--seed", type=int, default=3)
     ap.add_argument("--markdown", action="store_true")
+    _results.add_argument(ap)
     args = ap.parse_args(argv)
-    rng = np.random.default_rng(args.seed)
-    robot = Robot()
-    warm = PlannerOptions(warm_start=True)
-    warm_nc = PlannerOptions(warm_start=True, certify=False)
-    cold = PlannerOptions()
-    rep = {(d, c): [] for d in MOVES for c in (True, False)}
-    base_t = {d: [] for d in MOVES}
-    failed = {d: 0 for d in MOVES}
-    stops = {}
-    for name, (a, b) in BASES.items():
-        old = plan(robot, PlanRequest(a, b, LIMITS), warm)
-        for t in rng.uniform(0.0, old.duration, args.samples):
-            for d in MOVES:
-                goal = moved(b, d, rng)
-                for certify, opts in ((True, warm), (False, warm_nc)):
+    args.markdown = args.markdown or args.results
+    with _results.recorded(args.results, "replan_bench", 'Online use: replanning and stopping', doc=__doc__):
+        rng = np.random.default_rng(args.seed)
+        robot = Robot()
+        warm = PlannerOptions(warm_start=True)
+        warm_nc = PlannerOptions(warm_start=True, certify=False)
+        cold = PlannerOptions()
+        rep = {(d, c): [] for d in MOVES for c in (True, False)}
+        base_t = {d: [] for d in MOVES}
+        failed = {d: 0 for d in MOVES}
+        stops = {}
+        for name, (a, b) in BASES.items():
+            old = plan(robot, PlanRequest(a, b, LIMITS), warm)
+            for t in rng.uniform(0.0, old.duration, args.samples):
+                for d in MOVES:
+                    goal = moved(b, d, rng)
+                    for certify, opts in ((True, warm), (False, warm_nc)):
+                        try:
+                            replan(old, t, b, opts)  # the loop's previous cycle: caches and warm start
+                            t0 = time.perf_counter()
+                            replan(old, t, goal, opts)
+                            rep[(d, certify)].append(time.perf_counter() - t0)
+                        except PlanningError:
+                            failed[d] += 1
+                            continue
+                    here = state_at(old, t)
+                    t0 = time.perf_counter()
                     try:
-                        replan(old, t, b, opts)  # the loop's previous cycle: caches and warm start
-                        t0 = time.perf_counter()
-                        replan(old, t, goal, opts)
-                        rep[(d, certify)].append(time.perf_counter() - t0)
+                        plan(robot, PlanRequest(Waypoint(here.mode, here.pose), goal, LIMITS), cold)
+                        base_t[d].append(time.perf_counter() - t0)
                     except PlanningError:
-                        failed[d] += 1
-                        continue
-                here = state_at(old, t)
-                t0 = time.perf_counter()
-                try:
-                    plan(robot, PlanRequest(Waypoint(here.mode, here.pose), goal, LIMITS), cold)
-                    base_t[d].append(time.perf_counter() - t0)
-                except PlanningError:
-                    pass
+                        pass
+                for certify in (True, False):
+                    t0 = time.perf_counter()
+                    halt = stop(old, t, replace(warm, certify=certify))
+                    stops.setdefault((halt.stats.solver["stop"], certify), []).append(time.perf_counter() - t0)
+        rows = []
+        for d in MOVES:
             for certify in (True, False):
-                t0 = time.perf_counter()
-                halt = stop(old, t, replace(warm, certify=certify))
-                stops.setdefault((halt.stats.solver["stop"], certify), []).append(time.perf_counter() - t0)
-    rows = []
-    for d in MOVES:
-        for certify in (True, False):
-            med, p90, n = _ms(rep[(d, certify)])
-            bmed = _ms(base_t[d])[0]
-            rows.append((f"replan, goal moved {d * 1e3:g} mm", "certified" if certify else "sampled only",
-                         med, p90, n, f"{bmed / med:.1f}x" if certify else ""))
-        if failed[d]:
-            rows.append((f"replan, goal moved {d * 1e3:g} mm", "no motion found", np.nan, np.nan, failed[d], ""))
-    for d in MOVES:
-        med, p90, n = _ms(base_t[d])
-        rows.append((f"baseline: cold plan() from rest, goal moved {d * 1e3:g} mm", "certified", med, p90, n, ""))
-    for (kind, certify), xs in sorted(stops.items()):
-        med, p90, n = _ms(xs)
-        rows.append((f"stop ({kind})", "certified" if certify else "sampled only", med, p90, n, ""))
-    head = f"{platform.processor() or platform.machine()}, Python {platform.python_version()}, " \
-           f"{len(BASES)} base plans x {args.samples} states, seed {args.seed}"
-    if args.markdown:
-        print(head + "\n")
-        print("| what | verification | median (ms) | p90 (ms) | n | baseline / replan |")
-        print("|---|---|---:|---:|---:|---:|")
-        for r in rows:
-            print(f"| {r[0]} | {r[1]} | {r[2]:.2f} | {r[3]:.2f} | {r[4]} | {r[5]} |")
-    else:
-        print(head)
-        for r in rows:
-            print(f"{r[0]:<52} {r[1]:<15} median {r[2]:8.2f} ms  p90 {r[3]:8.2f} ms  n {r[4]:4d}  {r[5]}")
-    return 0
+                med, p90, n = _ms(rep[(d, certify)])
+                bmed = _ms(base_t[d])[0]
+                rows.append((f"replan, goal moved {d * 1e3:g} mm", "certified" if certify else "sampled only",
+                             med, p90, n, f"{bmed / med:.1f}x" if certify else ""))
+            if failed[d]:
+                rows.append((f"replan, goal moved {d * 1e3:g} mm", "no motion found", np.nan, np.nan, failed[d], ""))
+        for d in MOVES:
+            med, p90, n = _ms(base_t[d])
+            rows.append((f"baseline: cold plan() from rest, goal moved {d * 1e3:g} mm", "certified", med, p90, n, ""))
+        for (kind, certify), xs in sorted(stops.items()):
+            med, p90, n = _ms(xs)
+            rows.append((f"stop ({kind})", "certified" if certify else "sampled only", med, p90, n, ""))
+        head = f"{platform.processor() or platform.machine()}, Python {platform.python_version()}, " \
+               f"{len(BASES)} base plans x {args.samples} states, seed {args.seed}"
+        if args.markdown:
+            print(head + "\n")
+            print("| what | verification | median (ms) | p90 (ms) | n | baseline / replan |")
+            print("|---|---|---:|---:|---:|---:|")
+            for r in rows:
+                print(f"| {r[0]} | {r[1]} | {r[2]:.2f} | {r[3]:.2f} | {r[4]} | {r[5]} |")
+        else:
+            print(head)
+            for r in rows:
+                print(f"{r[0]:<52} {r[1]:<15} median {r[2]:8.2f} ms  p90 {r[3]:8.2f} ms  n {r[4]:4d}  {r[5]}")
+        return 0
 
 
 if __name__ == "__main__":

@@ -20,9 +20,6 @@ from .generator import PROBLEMS_DIR
 
 BENCH_DIR = Path(__file__).resolve().parents[1]
 ROOT = BENCH_DIR.parent
-RESULTS = BENCH_DIR / "RESULTS.md"
-SECTION = "## Comparison with alternatives"
-BEGIN, END = "<!-- compare_bench: begin (generated) -->", "<!-- compare_bench: end -->"
 
 FAMILIES = ("random", "singular", "boundary", "cross")
 MMPR, COLD, SLSQP, LINE, OMPL = "mmpr", "mmpr cold", "SLSQP", "straight line + Ruckig", "OMPL RRTConnect + Ruckig"
@@ -77,18 +74,10 @@ def quick_problems(problems: list[Problem]) -> list[Problem]:
 
 # -- running ----------------------------------------------------------------------------------
 def git_state() -> str:
-    """HEAD and the uncommitted changes under planner/ and kinematics/ (what was measured)."""
-    import subprocess  # noqa: PLC0415
+    """HEAD, and the uncommitted changes to tracked .py files (what was measured)."""
+    import _results  # noqa: PLC0415 (benchmarks/_results.py, on the path of compare_bench.py)
 
-    try:
-        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True,
-                              text=True, timeout=10).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--", "planner", "kinematics"], cwd=ROOT,
-                               capture_output=True, text=True, timeout=10).stdout.split("\n")
-    except (OSError, subprocess.SubprocessError):
-        return "unknown"
-    files = [ln[3:] for ln in dirty if ln.strip()]
-    return f"{head}" + (f" with uncommitted changes in {', '.join(files)}" if files else "")
+    return _results.commit()
 
 
 def run(problems: list[Problem], cfg: Config, log=print) -> dict:
@@ -329,24 +318,6 @@ def _kind(err: str | None) -> str:
         if pat in e:
             return kind
     return e[:80]
-
-
-def write_results(text: str, path: Path = RESULTS) -> None:
-    """Replace the generated block of the '## Comparison with alternatives' section (the rest of
-    the file, and any hand-written text after the block, are kept)."""
-    doc = path.read_text()
-    block = f"{BEGIN}\n{text}\n{END}"
-    if SECTION not in doc:
-        doc = doc.rstrip("\n") + f"\n\n{SECTION}\n\n{block}\n"
-    else:
-        head, rest = doc.split(SECTION, 1)
-        if BEGIN in rest and END in rest:
-            a, b = rest.index(BEGIN), rest.index(END) + len(END)
-            rest = rest[:a] + block + rest[b:]
-        else:
-            rest = f"\n\n{block}\n" + rest
-        doc = head + SECTION + rest
-    path.write_text(doc)
 
 
 def dump_raw(out: dict, path: Path) -> None:
