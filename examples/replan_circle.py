@@ -23,7 +23,7 @@ import numpy as np
 from kinematics import Robot
 from planner import Limits, PlannerOptions, PlanRequest, Waypoint, plan
 from planner.online import replan
-from planner.trajectory import Trajectory
+from planner.model.trajectory import Trajectory
 
 LIMITS = Limits(1.0, 5.0, 50.0)
 CENTRE = np.array([0.0, 0.1])  # x, y of the circle, robot length unit

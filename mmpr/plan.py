@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterator, Sequence, TextIO
 
+from planner.checks.properties import Check
 from planner.errors import PlanningError
 from planner.edge.scenario import Scenario, ScenarioError
 
@@ -94,7 +95,7 @@ def _uncertified(ver) -> str | None:
     t = T s: certificate: <property>" (None: certified, or no certificate asked for)."""
     if not ver.certify or ver.certified:
         return None
-    v = next((v for v in ver.violations if v.check == "certificate"), None)
+    v = next((v for v in ver.violations if v.check is Check.CERTIFICATE), None)
     if v is not None:
         at = "" if v.t is None else f" at t = {v.t:.6f} s"
         return f"segment {v.segment}{at}: certificate: {v.detail or 'not certified'}"

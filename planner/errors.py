@@ -7,6 +7,9 @@ CHECKS, or None), `status` (the NLP solver's return status or None)."""
 
 from __future__ import annotations
 
+import copy
+from enum import Enum
+
 
 class PlanningError(Exception):
     """A valid request for which no verified motion was found."""
@@ -19,9 +22,22 @@ class PlanningError(Exception):
         self.status = status
         self.verification = verification
 
+    def reworded(self, message: str):
+        """The same error (type and every field) with another message."""
+        new = copy.copy(self)
+        new.args = (message,)
+        return new
+
 
 class UnreachablePoseError(PlanningError):
-    """A start, goal, waypoint or switch pose that a leg cannot reach."""
+    """A start, goal, waypoint or switch pose that a leg cannot reach: `leg` (1..3) and its IK
+    `discriminant` (< 0) when a leg is the cause (None for a pose outside bounds or stroke)."""
+
+    def __init__(self, message: str = "", *, leg: int | None = None, discriminant: float | None = None,
+                 **kwargs):
+        super().__init__(message, **kwargs)
+        self.leg = leg
+        self.discriminant = discriminant
 
 
 class SingularPoseError(PlanningError):
@@ -38,13 +54,27 @@ class NoRouteError(PlanningError):
     """No sequence of modes and transitions joins the poses (e.g. another aspect, home policy)."""
 
 
+class SolverOutcome(Enum):
+    """How an NLP solve ended, in the backends' common terms (`status` keeps the solver's own)."""
+
+    SOLVED = "solved"
+    INFEASIBLE = "locally infeasible"  # proved by the solver: more knots rarely help
+    LIMIT = "iteration or time limit reached"
+    FAILED = "failed otherwise"
+
+
 class SolverError(PlanningError):
-    """The optimiser failed (after refinement): `status` is its return status."""
+    """The optimiser failed (after refinement): `status` is its return status (the solver's
+    text), `outcome` what that means (`SolverOutcome`)."""
+
+    def __init__(self, message: str = "", *, outcome: SolverOutcome = SolverOutcome.FAILED, **kwargs):
+        super().__init__(message, **kwargs)
+        self.outcome = outcome
 
     @property
     def infeasible(self) -> bool:
-        """IPOPT proved the problem locally infeasible (more knots rarely help)."""
-        return self.status == "Infeasible_Problem_Detected"
+        """The solver proved the problem locally infeasible (more knots rarely help)."""
+        return self.outcome is SolverOutcome.INFEASIBLE
 
 
 class VerificationError(PlanningError):

@@ -31,11 +31,11 @@ from kinematics import Mode, Robot
 from planner.model.segment import SegmentResult
 from .errors import VerificationError
 from planner.model.jerk_profile import evaluate
-from planner.model.motion import Motion, Node
+from planner.model.motion import Motion, Node, NodeKind
 from .pipeline import Plan, PlannerOptions, PlanStats, PlanStatus, plan
 from planner.model.problem import ActuatorStart, PlanRequest, Waypoint
 from planner.profile.moving_start import brake_segment, state_to_rest_segment
-from planner.checks.verification import Context, verify_motion
+from planner.checks.verification import CheckedSegment, Context, verify_motion
 
 REPLAN_OPTIONS = PlannerOptions(warm_start=True)
 """Replanning loops warm-start from the previous solve of the same route signature."""
@@ -143,7 +143,7 @@ def splice(result: Plan, t: float, new: Plan, certify: bool | None = None) -> Pl
         # the robot rests there until t (in a switch's dwell too: the new motion starts from the
         # old mode, so the switch is not made), then the new motion starts
         wait = t - float(old.starts[k] + old.segments[k].T)
-        nodes = list(old.nodes[:k + 1]) + [Node("stop", end.full, (old.segments[k].mode, first.mode), wait=wait)] \
+        nodes = list(old.nodes[:k + 1]) + [Node(NodeKind.STOP, end.full, (old.segments[k].mode, first.mode), wait=wait)] \
             + list(nxt.nodes[1:])
         starts = np.concatenate([old.starts[:k + 1], t + nxt.starts])
         extra = (Waypoint(first.mode, new.request.start.pose),)
@@ -157,7 +157,7 @@ def splice(result: Plan, t: float, new: Plan, certify: bool | None = None) -> Pl
         starts = np.concatenate([old.starts[:k + 1], t + nxt.starts[1:]])
     motion = Motion(tuple(segments), tuple(nodes), starts, tuple(refs)).retimed(
         result.request.transitions.dwell, result.dt)
-    passed = sum(1 for n in old.nodes[1:k + 1] if n.kind == "stop")
+    passed = sum(1 for n in old.nodes[1:k + 1] if n.kind is NodeKind.STOP)
     req = replace(new.request, start=result.request.start,
                   waypoints=tuple(result.request.waypoints[:passed]) + extra + tuple(new.request.waypoints))
     certify = result.verification.certify if certify is None else certify
@@ -178,22 +178,23 @@ def splice(result: Plan, t: float, new: Plan, certify: bool | None = None) -> Pl
 def brake_plan(robot: Robot, request: PlanRequest, start: ActuatorStart, sign_f: np.ndarray,
                certify: bool, dt: float) -> tuple[Plan | None, list]:
     """Ruckig's brake from `start` as a verified one-segment plan, or (None, the violations)."""
-    seg, found, why = brake_segment(robot, Context.of(robot, request), start, sign_f, certify)
-    if seg is None:
-        return None, why
-    done = _one_segment_plan(robot, request, start, seg, found, sign_f, certify, dt, "brake")
+    brake = brake_segment(robot, Context.of(robot, request), start, sign_f=sign_f, certify=certify)
+    if brake.segment is None:
+        return None, list(brake.why)
+    done = _one_segment_plan(robot, request, start, brake, sign_f=sign_f, certify=certify, dt=dt, kind="brake")
     return (done, []) if done is not None else (None, ["the stop fails the motion's checks"])
 
 
-def _one_segment_plan(robot: Robot, request: PlanRequest, start: ActuatorStart, seg: SegmentResult, found,
+def _one_segment_plan(robot: Robot, request: PlanRequest, start: ActuatorStart, checked: CheckedSegment, *,
                       sign_f: np.ndarray, certify: bool, dt: float, kind: str) -> Plan | None:
     """A verified segment from `start` to rest as a plan (its nodes checked too), or None;
     `kind` ('brake', 'to_rest', 'tail') is recorded as stats.solver['stop']."""
-    end = found[2][1][-1]
+    seg, found = checked.segment, checked.findings
+    end = found.dense.poses[-1]
     req = replace(request, start=start, goal=Waypoint(start.mode, end), waypoints=())
-    nodes = (Node("stop", robot.to_full(start.mode, start.pose), (None, start.mode)),
-             Node("stop", robot.to_full(start.mode, end), (start.mode, None)))
-    motion = Motion((seg,), nodes, np.zeros(1), (found[2],))
+    nodes = (Node(NodeKind.STOP, robot.to_full(start.mode, start.pose), (None, start.mode)),
+             Node(NodeKind.STOP, robot.to_full(start.mode, end), (start.mode, None)))
+    motion = Motion((seg,), nodes, np.zeros(1), (found.dense,))
     verification = verify_motion(robot, req, motion, certify=certify, signs=[sign_f], known=[found])
     if not verification.ok:
         return None
@@ -223,10 +224,10 @@ def stop(result: Plan, t: float, options: PlannerOptions | None = None) -> Plan:
     ctx = Context.of(robot, req)
     for f in STOP_TARGETS:
         target = state_at(result, t + f * (seg_end - t))
-        seg, found, _ = state_to_rest_segment(robot, ctx, start, target.pose, sign_f, options.certify)
-        if seg is not None and seg.T < best.duration:
-            candidate = _one_segment_plan(robot, req, start, seg, found, sign_f, options.certify, result.dt,
-                                          "to_rest")
+        checked = state_to_rest_segment(robot, ctx, start, target.pose, sign_f=sign_f, certify=options.certify)
+        if checked.segment is not None and checked.segment.T < best.duration:
+            candidate = _one_segment_plan(robot, req, start, checked, sign_f=sign_f, certify=options.certify,
+                                          dt=result.dt, kind="to_rest")
             if candidate is not None:
                 best = candidate
     return best
@@ -241,8 +242,8 @@ def _tail(result: Plan, t: float, k: int, start: ActuatorStart) -> Plan:
     seg, ref = _cut(result.robot, sigma, motion.segments[k], _reference(motion, k), tau, motion.segments[k].T)
     end = ref[1][-1]
     req = replace(result.request, start=start, goal=Waypoint(seg.mode, end), waypoints=())
-    nodes = (Node("stop", result.robot.to_full(seg.mode, start.pose), (None, seg.mode)),
-             Node("stop", result.robot.to_full(seg.mode, end), (seg.mode, None)))
+    nodes = (Node(NodeKind.STOP, result.robot.to_full(seg.mode, start.pose), (None, seg.mode)),
+             Node(NodeKind.STOP, result.robot.to_full(seg.mode, end), (seg.mode, None)))
     m = Motion((seg,), nodes, np.zeros(1), (ref,))
     verification = verify_motion(result.robot, req, m, certify=result.verification.certify)
     if not verification.ok:
@@ -263,7 +264,7 @@ def stopped(result: Plan, t: float) -> Plan:
     motion = result.motion
     k = int(np.clip(np.searchsorted(motion.starts, t, side="right") - 1, 0, len(result.segments) - 1))
     if (k + 1 < len(result.segments) and t >= motion.starts[k] + result.segments[k].T
-            and motion.nodes[k + 1].kind == "switch"):
+            and motion.nodes[k + 1].kind is NodeKind.SWITCH):
         # inside a switch's dwell the robot rests while its locks change: the stop lets the
         # change complete (at rest in the new mode at the dwell's end) rather than leave the
         # locks half-changed

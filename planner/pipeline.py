@@ -29,16 +29,18 @@ from planner.optimiser.solve import Backend, segment_setup, solve
 from planner.model.segment import SegmentResult
 from .errors import (NoRouteError, PlanningError, ProfileError, SingularPoseError, SolverError,
                      StartStateError, UnreachablePoseError, VerificationError)
-from planner.model.motion import Motion, Node, aligned_starts, node_rests
+from planner.model.motion import Motion, Node, NodeKind, aligned_starts, node_rests
 from planner.optimiser.nlp import ChainProblem, Signature, build
 from planner.model.problem import ActuatorStart, PlanRequest, Waypoint, start_state
 from planner.search.route import Route, find_routes, ik_point, label
 from planner.search.timing import lower_bound
 from planner.model.trajectory import Trajectory
-from planner.checks.verification import (LIMIT_CHECKS, MARGIN_CHECKS, Context, Verification, Violation,
-    branch_poses, pose_bound_excess, verify_motion, verify_segment)
+from planner.checks.properties import LIMIT_CHECKS, MARGIN_CHECKS, Check
+from planner.checks.verification import (CheckedSegment, Context, SegmentFindings, Verification, Violation,
+                                         branch_poses, pose_bound_excess, verify_motion, verify_segment)
 
-SAME_KNOTS = frozenset({"det_a_margin", "det_b_margin", "aspect", "velocity", "acceleration", "jerk"})
+SAME_KNOTS = frozenset({Check.DET_A_MARGIN, Check.DET_B_MARGIN, Check.ASPECT, Check.VELOCITY, Check.ACCELERATION,
+                        Check.JERK})
 """Failures whose first refinement keeps the knots (wider margins or tighter limits suffice;
 leaving the workspace between knots, "working_mode", needs more knots)."""
 
@@ -131,7 +133,7 @@ class Plan:
     @property
     def switch_poses(self) -> list[np.ndarray]:
         """Full poses (4,) of the mode switches, in order."""
-        return [n.full for n in self.motion.nodes if n.kind == "switch"]
+        return [n.full for n in self.motion.nodes if n.kind is NodeKind.SWITCH]
 
     @property
     def duration(self) -> float:
@@ -184,26 +186,26 @@ def check_stop(robot: Robot, req: PlanRequest, which: str, wp: Waypoint) -> np.n
     try:
         rho = robot.ik(wp.mode, wp.pose, req.working_mode, strict=True)
     except UnreachableError as exc:
-        raise UnreachablePoseError(f"{which}: {exc}") from None
+        raise UnreachablePoseError(f"{which}: {exc}", leg=exc.leg, discriminant=exc.discriminant) from exc
     da, db = robot.margins(wp.mode, wp.pose, rho)
     ea, eb = req.margins.det_a[wp.mode], req.margins.det_b[wp.mode]
     if da < ea:
         raise SingularPoseError(
             f"{which}: |det A| = {float(da):.4g} is below the mode-{int(wp.mode)} margin {ea:.4g} "
-            f"(too close to a parallel singularity)", value=float(da), margin=ea, check="det_a_margin")
+            f"(too close to a parallel singularity)", value=float(da), margin=ea, check=Check.DET_A_MARGIN)
     if db < eb:
         raise SingularPoseError(
             f"{which}: |det B| = {float(db):.4g} is below the mode-{int(wp.mode)} margin {eb:.4g} "
-            f"(too close to a serial singularity)", value=float(db), margin=eb, check="det_b_margin")
+            f"(too close to a serial singularity)", value=float(db), margin=eb, check=Check.DET_B_MARGIN)
     for c, col, excess, tol in pose_bound_excess(Context.of(robot, req), wp.mode, wp.pose[None]):
         if not excess[0] <= tol:
             raise UnreachablePoseError(f"{which}: {c} = {col[0]:.6g} is outside the pose bounds "
-                                       f"{list(req.pose_bounds[c])}", check="pose_bound")
+                                       f"{list(req.pose_bounds[c])}", check=Check.POSE_BOUND)
     if req.limits.stroke is not None:
         lo, hi = req.limits.stroke_bounds()
         if np.any(rho < lo) or np.any(rho > hi):
             raise UnreachablePoseError(f"{which}: rho = {np.round(rho, 6).tolist()} is outside the "
-                                       f"stroke {lo.tolist()} .. {hi.tolist()}", check="stroke")
+                                       f"stroke {lo.tolist()} .. {hi.tolist()}", check=Check.STROKE)
     return rho
 
 
@@ -228,7 +230,7 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
         why = brake_leaves_stroke(robot, req)
         if why:
             raise StartStateError(f"the start's state cannot be brought to rest inside the margins and "
-                                  f"limits: {why}", check="stroke")
+                                  f"limits: {why}", check=Check.STROKE)
     legs: list[list[Route]] = []
     for i, (a, b) in enumerate(zip(req.stops[:-1], req.stops[1:])):
         routes = find_routes(robot, (a.mode, a.pose), (b.mode, b.pose), sigma, req.margins,
@@ -269,10 +271,7 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
                                   f"brought to rest inside the margins and limits: its fastest stop fails "
                                   f"({why}), and no planned motion from it passed ({first_error})")
     if tried > 1:
-        err = type(first_error)(f"{first_error} ({tried} routes and turn directions tried)",
-                                segment=first_error.segment, check=first_error.check,
-                                status=first_error.status, verification=first_error.verification)
-        raise err
+        raise first_error.reworded(f"{first_error} ({tried} routes and turn directions tried)")
     raise first_error
 
 
@@ -362,7 +361,7 @@ class _Chain:
     def pose(self, robot: Robot, k: int, mode: Mode) -> np.ndarray:
         """Pose of node k in `mode`."""
         n = self.nodes[k]
-        if n.kind == "stop" and k in self.stop_pose:
+        if n.kind is NodeKind.STOP and k in self.stop_pose:
             return self.stop_pose[k]
         return robot.from_full(mode, n.full)
 
@@ -371,7 +370,7 @@ def _lay_out(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips) -
     nodes: list[Node] = []
     modes: list[Mode] = []
     stop_full = [robot.to_full(wp.mode, wp.pose) for wp in req.stops]
-    nodes.append(Node("stop", stop_full[0], (None, req.stops[0].mode)))
+    nodes.append(Node(NodeKind.STOP, stop_full[0], (None, req.stops[0].mode)))
     for i, route in enumerate(choice):
         for k, m in enumerate(route.modes):
             modes.append(m)
@@ -380,10 +379,10 @@ def _lay_out(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips) -
                 full = sw.full.copy()
                 full[1] = 0.5 * (stop_full[i][1] + stop_full[i + 1][1])
                 zero = HOME_COORDS if req.transitions.policy == "home" else manifold(sw.a, sw.b).zero
-                nodes.append(Node("switch", full, (sw.a, sw.b), zero))
-        nodes.append(Node("stop", stop_full[i + 1], (req.stops[i + 1].mode, None)))
+                nodes.append(Node(NodeKind.SWITCH, full, (sw.a, sw.b), zero))
+        nodes.append(Node(NodeKind.STOP, stop_full[i + 1], (req.stops[i + 1].mode, None)))
     chain = _Chain(nodes, modes, {})
-    stop_idx = [k for k, n in enumerate(nodes) if n.kind == "stop"]
+    stop_idx = [k for k, n in enumerate(nodes) if n.kind is NodeKind.STOP]
     for s_i, k in enumerate(stop_idx):
         wp = req.stops[s_i]
         pose = wp.pose.copy()
@@ -401,7 +400,7 @@ def _switch_heights(robot: Robot, req: PlanRequest, chain: _Chain, sigma) -> Non
     is invariant under a translation along y) to the global minimiser of the sum of the
     jerk-limited bounds of the segments on either side; nodes are updated in place."""
     for k, n in enumerate(chain.nodes):
-        if n.kind != "switch" or n.zero != HOME_COORDS:
+        if n.kind is not NodeKind.SWITCH or n.zero != HOME_COORDS:
             continue
         prev_m, next_m = chain.modes[k - 1], chain.modes[k]
         r_prev = ik_point(robot, prev_m, chain.pose(robot, k - 1, prev_m), sigma)
@@ -462,11 +461,11 @@ def _signs(robot: Robot, chain: _Chain, sigma) -> list[np.ndarray]:
     return out
 
 
-def _shortcut(robot: Robot, ctx: Context, mode: Mode, x0: np.ndarray, x1: np.ndarray, s: int,
+def _shortcut(robot: Robot, ctx: Context, mode: Mode, x0: np.ndarray, x1: np.ndarray, *, index: int,
               sign_f: np.ndarray, certify: bool, reference: SegmentResult | None = None,
-              state=None):
-    """The time-optimal rest-to-rest segment from pose x0 to x1 and its verification
-    (violations, verdict, dense reference), or None when Ruckig finds no motion. `state`:
+              state=None) -> CheckedSegment | None:
+    """The time-optimal rest-to-rest segment `index` from pose x0 to x1 with its verification,
+    or None when Ruckig finds no motion. `state`:
     (rho, v, a) (3,) each of a moving start at x0 (Ruckig's state-to-state motion to rest)."""
     sigma = ctx.sigma
     r0, r1 = ik_point(robot, mode, x0, sigma), ik_point(robot, mode, x1, sigma)
@@ -476,13 +475,13 @@ def _shortcut(robot: Robot, ctx: Context, mode: Mode, x0: np.ndarray, x1: np.nda
         return None
     if state is not None:
         from planner.profile.moving_start import state_to_rest_segment  # noqa: PLC0415
-        seg, found, _ = state_to_rest_segment(robot, ctx, ActuatorStart(mode, x0, *state), x1, sign_f, certify,
-                                              index=s)
-        return None if seg is None else (seg, found)
+        checked = state_to_rest_segment(robot, ctx, ActuatorStart(mode, x0, *state), x1, sign_f=sign_f,
+                                        certify=certify, index=index)
+        return None if checked.segment is None else checked
     if np.abs(r1 - r0).max() <= 1e-12 * robot.geometry.l:  # a stop reached by a motion is 1e-16 off
         seg = SegmentResult(mode, np.array([0.0]), x0[None].copy(), r0[None].copy(), np.zeros((1, 3)),
                             np.zeros((1, 3)), np.zeros((0, 3)), time_optimal=True)
-        return seg, verify_segment(ctx, seg, s, 0.0, x0, sign_f, certify)
+        return CheckedSegment(seg, verify_segment(ctx, seg, x0, index=index, sign_f=sign_f, certify=certify))
     ph = ruckig_stage.rest_to_rest(mode, r0, r1, ctx.limits)
     if ph is None:
         return None
@@ -492,8 +491,8 @@ def _shortcut(robot: Robot, ctx: Context, mode: Mode, x0: np.ndarray, x1: np.nda
         tr = np.array([0.0, ph.T])
         X = np.stack([x0, x1])
     seg = ph.as_segment(X, tr, time_optimal=True)
-    found = verify_segment(ctx, seg, s, 0.0, x0, sign_f, certify)
-    if reference is None and any(v.check == "dk_branch" for v in found[0]):
+    found = verify_segment(ctx, seg, x0, index=index, sign_f=sign_f, certify=certify)
+    if reference is None and any(v.check is Check.DK_BRANCH for v in found.violations):
         # The line strays too far from the branch for the vectorised follow: find the branch
         # along Ruckig's motion by small steps, then check again.
         tr = np.linspace(0.0, ph.T, 201)
@@ -501,16 +500,16 @@ def _shortcut(robot: Robot, ctx: Context, mode: Mode, x0: np.ndarray, x1: np.nda
         if X is None:
             return None
         seg = ph.as_segment(X, tr, time_optimal=True)
-        found = verify_segment(ctx, seg, s, 0.0, x0, sign_f, certify)
-    return _on_branch(seg, found), found
+        found = verify_segment(ctx, seg, x0, index=index, sign_f=sign_f, certify=certify)
+    return CheckedSegment(_on_branch(seg, found), found)
 
 
-def _on_branch(seg: SegmentResult, found) -> SegmentResult:
+def _on_branch(seg: SegmentResult, found: SegmentFindings) -> SegmentResult:
     """The segment with its knot poses X replaced by the verifier's DK poses (the interpolated
     reference it was built with is only a guess of the path)."""
-    if found[2] is None:
+    if found.dense is None:
         return seg
-    ts, poses = found[2]
+    ts, poses = found.dense
     return replace(seg, X=poses[np.clip(np.searchsorted(ts, seg.t), 0, len(ts) - 1)])
 
 
@@ -538,9 +537,9 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
     if options.shortcut and req.objective == "time":
         tv = time.perf_counter()
         for s, m in enumerate(chain.modes):
-            found = _shortcut(robot, ctx, m, chain.pose(robot, s, m), chain.pose(robot, s + 1, m), s,
-                              signs[s], options.certify, state=None if s else start_state(req))
-            if found is not None and not found[1][0]:
+            found = _shortcut(robot, ctx, m, chain.pose(robot, s, m), chain.pose(robot, s + 1, m), index=s,
+                              sign_f=signs[s], certify=options.certify, state=None if s else start_state(req))
+            if found is not None and found.findings.ok:
                 final[s] = found
         t_verify += time.perf_counter() - tv
     if all(f is not None for f in final):
@@ -559,8 +558,7 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
             opt = _solve_chain(robot, req, chain, knots, inflate, lf, attempt, options)
         except SolverError as exc:
             stats.t_nlp += time.perf_counter() - tn
-            last = SolverError(f"route {' -> '.join(str(int(m)) for m in chain.modes)}: {exc}",
-                               status=exc.status)
+            last = exc.reworded(f"route {' -> '.join(str(int(m)) for m in chain.modes)}: {exc}")
             if not refine_infeasible and exc.infeasible:
                 break  # try the other turn directions and routes before more knots
             stats.failures.append(f"attempt {attempt + 1}: {exc}")
@@ -612,7 +610,7 @@ def _solve_chain(robot: Robot, req: PlanRequest, chain: _Chain, knots: int, infl
                  attempt: int, options: PlannerOptions):
     sigma = np.asarray(req.working_mode, float)
     nodes, modes = chain.nodes, chain.modes
-    switch_zero = tuple(n.zero for n in nodes if n.kind == "switch")
+    switch_zero = tuple(n.zero for n in nodes if n.kind is NodeKind.SWITCH)
     kinds = tuple(n.kind for n in nodes[1:-1])
     sig = Signature(tuple(modes), kinds, tuple([knots] * len(modes)), switch_zero)
     problem = _problem(robot, sig)
@@ -623,7 +621,7 @@ def _solve_chain(robot: Robot, req: PlanRequest, chain: _Chain, knots: int, infl
         ea, eb = req.margins.det_a[m], req.margins.det_b[m]
         # The inflation keeps the motion between knots clear of the margin; a stop is a fixed
         # knot, so it may sit between the margin and the inflated margin (never below it).
-        fixed = [x for k, x in ((s, x0), (s + 1, x1)) if nodes[k].kind == "stop"]
+        fixed = [x for k, x in ((s, x0), (s + 1, x1)) if nodes[k].kind is NodeKind.STOP]
         if fixed:
             rho_f = robot.ik(m, np.array(fixed), sigma)
             da, db = robot.margins(m, np.array(fixed), rho_f)
@@ -635,7 +633,7 @@ def _solve_chain(robot: Robot, req: PlanRequest, chain: _Chain, knots: int, infl
     guess_nodes = [(None, node_poses[0][0])] + [
         (node_poses[s][1], node_poses[s + 1][0] if s + 1 < len(modes) else None) for s in range(len(modes))]
     stops = [chain.stop_pose[k] for k in sorted(chain.stop_pose)]
-    switch_guess = [n.full[[FULL_COORDS.index(c) for c in n.free]] for n in nodes if n.kind == "switch"]
+    switch_guess = [n.full[[FULL_COORDS.index(c) for c in n.free]] for n in nodes if n.kind is NodeKind.SWITCH]
     return solve(problem, robot, stops, switch_guess, setups, req.limits.scaled(lf), sigma,
                  OBJECTIVE_WEIGHT[req.objective], guess_nodes, pose_bounds=req.pose_bounds,
                  bound_inset=options.bound_inset * (1 + attempt), backend=options.backend,
@@ -646,7 +644,7 @@ def _profile(robot: Robot, ctx: Context, objective: str, segments, signs, option
              stats: PlanStats, state=None):
     """Per optimised segment: verify it; then its time-optimal shortcut between the optimiser's
     node poses ('time' objective) if that passes, else Ruckig following its knots, verified.
-    Returns (per segment (segment, (violations, verdict, reference)), the first violations)."""
+    Returns (per segment its `CheckedSegment`, the first violations)."""
     final = []
     stats.shortcuts, stats.jerk_caps = [], []
     take = options.shortcut and objective == "time"
@@ -656,14 +654,14 @@ def _profile(robot: Robot, ctx: Context, objective: str, segments, signs, option
         if st is not None:  # the measured state exactly (the solver's first knot is within its tolerance)
             seg = replace(seg, rho=np.vstack([st[0], seg.rho[1:]]), v=np.vstack([st[1], seg.v[1:]]),
                           a=np.vstack([st[2], seg.a[1:]]))
-        found = verify_segment(ctx, seg, s, 0.0, x0, signs[s], False)
-        if found[0]:
-            return final, found[0]
+        found = verify_segment(ctx, seg, x0, index=s, sign_f=signs[s])
+        if found.violations:
+            return final, found.violations
 
         def take_shortcut() -> bool:
-            short = _shortcut(robot, ctx, seg.mode, x0, seg.X[-1], s, signs[s], options.certify,
-                              reference=seg, state=st)
-            if short is None or short[1][0]:
+            short = _shortcut(robot, ctx, seg.mode, x0, seg.X[-1], index=s, sign_f=signs[s],
+                              certify=options.certify, reference=seg, state=st)
+            if short is None or not short.findings.ok:
                 return False
             final.append(short)
             stats.shortcuts.append(s)
@@ -679,14 +677,14 @@ def _profile(robot: Robot, ctx: Context, objective: str, segments, signs, option
             # rest-to-rest motion is the profile, if it passes.
             if take_shortcut():
                 continue
-            return final, [Violation("continuity", s, None, 0.0, 0.0, str(exc))]
+            return final, [Violation(Check.CONTINUITY, s, None, 0.0, 0.0, str(exc))]
         stats.jerk_caps.append(ph.caps)
         prof = ph.as_segment(seg.X, seg.t, start_state=st)
-        checked = verify_segment(ctx, prof, s, 0.0, x0, signs[s], options.certify)
-        found = [v for v in checked[0] if v.check != "certificate"]
+        checked = verify_segment(ctx, prof, x0, index=s, sign_f=signs[s], certify=options.certify)
+        found = [v for v in checked.violations if v.check is not Check.CERTIFICATE]
         if found:
             return final, found
-        final.append((_on_branch(prof, checked), checked))
+        final.append(CheckedSegment(_on_branch(prof, checked), checked))
     return final, []
 
 
@@ -694,18 +692,19 @@ def _assemble(robot: Robot, req: PlanRequest, chain: _Chain, final, optimised, s
               options: PlannerOptions, status: PlanStatus, stats: PlanStats) -> Plan:
     """The final motion (segments on the output grid), verified as a whole (nodes, stops,
     switches; each segment's own check reused): raises VerificationError if it fails."""
-    segments = [f[0] for f in final]
+    segments = [f.segment for f in final]
     nodes = [chain.nodes[0]]
     for s, seg in enumerate(segments):
         n = chain.nodes[s + 1]
-        end_pose = final[s][1][2][1][-1] if final[s][1][2] is not None else seg.X[-1]
+        dense = final[s].findings.dense
+        end_pose = dense.poses[-1] if dense is not None else seg.X[-1]
         nodes.append(Node(n.kind, robot.to_full(seg.mode, end_pose), n.modes, n.zero))
     starts = aligned_starts([s.T for s in segments], node_rests(nodes, req.transitions.dwell), options.output_dt)
-    refs = tuple(f[1][2] for f in final)
+    refs = tuple(f.findings.dense for f in final)
     motion = Motion(tuple(segments), tuple(nodes), starts, refs)
     tv = time.perf_counter()
     verification = verify_motion(robot, req, motion, certify=options.certify, signs=signs,
-                                 known=[f[1] for f in final])
+                                 known=[f.findings for f in final])
     stats.t_verify += time.perf_counter() - tv
     if not verification.ok:
         v = verification.violations[0]

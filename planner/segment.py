@@ -104,7 +104,7 @@ class SegmentProblem:
         res = solve(self._chain, self.robot, [x0, x1], [], [setup], limits.scaled(self.options.limit_factor),
                     sigma, OBJECTIVE_WEIGHT[objective], [(None, x0), (x1, None)], warm_start=warm_start)
         seg = res.segments[0]
-        found = verify_segment(Context.of(self.robot, req), seg, 0, 0.0, x0, setup.sign_f)
-        check = SegmentCheck(found[0], found[1])
+        found = verify_segment(Context.of(self.robot, req), seg, x0, sign_f=setup.sign_f)
+        check = SegmentCheck(found.violations, found.verdict)
         return SegmentSolution(seg.mode, seg.t, seg.X, seg.rho, seg.v, seg.a, seg.j, check=check,
                                stats=res.stats)

@@ -78,14 +78,14 @@ def _accept_everything() -> None:
             certify = bool(bound.arguments["certify"])
             bound.arguments["certify"] = False
             found = real(*bound.args, **bound.kwargs)
-            if isinstance(found, tuple):  # verify_segment: (violations, verdict, reference)
+            if isinstance(found, verification.SegmentFindings):  # verify_segment
                 robot, seg = bound.arguments["ctx"].robot, bound.arguments["seg"]
-                _, verdict, ref = found
+                verdict, ref = found.verdict, found.dense
                 if ref is None:  # it stopped early (non-finite values, no DK branch): the knots
-                    ref = (np.asarray(seg.t, float) - seg.t[0], np.asarray(seg.X, float))
+                    ref = verification.DensePoses(np.asarray(seg.t, float) - seg.t[0], np.asarray(seg.X, float))
                 if certify:
                     verdict.certificate = proved(robot, verdict)
-                return [], verdict, ref
+                return verification.SegmentFindings([], verdict, ref)
             robot = bound.arguments["robot"]
             if certify:
                 for verdict in found.segments:

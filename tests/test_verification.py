@@ -53,11 +53,11 @@ def request(mode: int, seg: SegmentResult, **kw) -> PlanRequest:
 
 def check(mode: int, seg: SegmentResult, certify: bool = False, **kw):
     req = request(mode, seg, **kw)
-    return verify_segment(Context.of(ROBOT, req), seg, 0, 0.0, seg.X[0], certify=certify)
+    return verify_segment(Context.of(ROBOT, req), seg, seg.X[0], certify=certify)
 
 
 def checks_of(found) -> set[str]:
-    return {v.check for v in found[0]}
+    return {v.check for v in found.violations}
 
 
 SAFE = {2: ([0.05, 0.0, 0.1], [0.12, 0.1, 0.35]), 1: ([0.0, 0.0, 0.05], [0.1, 0.1, 0.15]),
@@ -67,8 +67,9 @@ SAFE = {2: ([0.05, 0.0, 0.1], [0.12, 0.1, 0.35]), 1: ([0.0, 0.0, 0.05], [0.1, 0.
 @pytest.mark.parametrize("mode", [1, 2, 3, 4])
 def test_a_clean_motion_passes_and_is_certified(mode):
     seg = path_segment(mode, line(*SAFE[mode]))
-    violations, verdict, ref = check(mode, seg, certify=True)
-    assert violations == []
+    found = check(mode, seg, certify=True)
+    verdict = found.verdict
+    assert found.violations == [] and found.ok
     assert verdict.certificate.certified
     assert 0 < verdict.certificate.min_det_a <= verdict.min_det_a
     assert 0 < verdict.certificate.min_det_b <= verdict.min_det_b
@@ -90,7 +91,7 @@ def test_crossing_det_a_zero_is_an_aspect_change():
 @pytest.mark.bites_certificate
 def test_a_margin_missed_only_between_samples_is_not_certified():
     seg = path_segment(2, line(*SAFE[2]))
-    _, verdict, _ = check(2, seg)
+    verdict = check(2, seg).verdict
     eps = verdict.min_det_a  # the samples keep it; nothing proves the motion between them does
     found = check(2, seg, certify=True, margins=Margins(det_a={2: eps}))
     assert checks_of(found) == {"certificate"}
@@ -99,7 +100,7 @@ def test_a_margin_missed_only_between_samples_is_not_certified():
 @bites
 def test_the_det_a_and_det_b_margins():
     seg = path_segment(2, line(*SAFE[2]))
-    _, verdict, _ = check(2, seg)
+    verdict = check(2, seg).verdict
     assert "det_a_margin" in checks_of(check(2, seg, margins=Margins(det_a={2: verdict.min_det_a * 1.01})))
     assert "det_b_margin" in checks_of(check(2, seg, margins=Margins(det_b={2: verdict.min_det_b * 1.01})))
 
@@ -137,7 +138,7 @@ def test_a_pose_bound_left():
     seg = path_segment(2, line(*SAFE[2]))
     assert "pose_bound" in checks_of(check(2, seg, pose_bounds={"x": (-1.0, 0.1)}))
     assert "pose_bound" in checks_of(check(2, seg, pose_bounds={"alpha": (-0.2, 0.3)}))
-    assert check(2, seg, pose_bounds={"x": (-1.0, 0.2), "alpha": (-0.2, 0.4)})[0] == []
+    assert check(2, seg, pose_bounds={"x": (-1.0, 0.2), "alpha": (-0.2, 0.4)}).violations == []
 
 
 def _y_translation(v0: float, a0: float, j: float, T: float = 1.0) -> SegmentResult:
@@ -156,10 +157,10 @@ def _y_translation(v0: float, a0: float, j: float, T: float = 1.0) -> SegmentRes
 @bites
 def test_a_velocity_limit_broken_between_samples():
     seg = _y_translation(0.5, 1.0, -2.0)  # v = 0.5 at both knots, 0.75 at t = 0.5
-    assert check(2, seg, limits=Limits(0.76, 5, 50))[0] == []
+    assert check(2, seg, limits=Limits(0.76, 5, 50)).violations == []
     found = check(2, seg, limits=Limits(0.7, 5, 50))
     assert checks_of(found) == {"velocity"}
-    v = found[0][0]
+    v = found.violations[0]
     assert v.t == pytest.approx(0.5) and v.value == pytest.approx(0.75) and v.bound == 0.7
 
 
@@ -167,7 +168,7 @@ def test_a_velocity_limit_broken_between_samples():
 def test_the_stroke_is_exact_between_samples():
     seg = _y_translation(0.5, -1.0, 0.0)  # rho peaks (+0.125) at t = 0.5, back to +0.0 at t = 1
     top = float(seg.rho[0].max()) + 0.125
-    assert check(2, seg, limits=Limits(1, 5, 50, stroke=(-3.0, top + 1e-6)))[0] == []
+    assert check(2, seg, limits=Limits(1, 5, 50, stroke=(-3.0, top + 1e-6))).violations == []
     found = check(2, seg, limits=Limits(1, 5, 50, stroke=(-3.0, top - 1e-4)))
     assert checks_of(found) == {"stroke"}
 
@@ -214,7 +215,7 @@ def test_a_jump_to_the_other_dk_branch_is_caught():
     X[k - 2:k + 3] = other
     found = check(2, dataclasses.replace(seg, X=X))
     assert "dk_branch" in checks_of(found)
-    assert check(2, seg)[0] == []
+    assert check(2, seg).violations == []
 
 
 def _motion(segs, kinds=()):

@@ -214,9 +214,9 @@ def check_piece(robot: Robot, req: PlanRequest, mode: Mode, x0: np.ndarray, x1: 
         return ["DK branch lost (no solution in the working mode)"]
     req = dataclasses.replace(req, margins=req.margins.resolve(robot))
     seg = SegmentResult(mode, np.asarray(t), X, rho, v, a, j)
-    found = verify_segment(Context.of(robot, req), seg, 0, 0.0, x0)
+    found = verify_segment(Context.of(robot, req), seg, x0)
     end = np.abs(kinematics.pose_difference(robot.model(mode).spec.angle_index, X[-1], x1)).max()
-    return [str(v) for v in found[0]] + ([f"goal missed by {end:.3g}"] if end > 1e-8 else [])
+    return [str(v) for v in found.violations] + ([f"goal missed by {end:.3g}"] if end > 1e-8 else [])
 
 
 # -- contenders -------------------------------------------------------------------------------

@@ -23,33 +23,23 @@ violated property with its time, value and bound, and the minimum margins found.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from typing import NamedTuple
 
 import numpy as np
 
 from kinematics import FULL_COORDS, Mode, Robot, manifold, pose_difference
 
 from planner.model import jerk_profile
+from planner.model.motion import Motion, Node, NodeKind
 from planner.model.segment import SegmentResult
 from planner.model.problem import Limits, PlanRequest
+from planner.checks.properties import LIMIT_CHECKS, MARGIN_CHECKS, Check
 
 SAMPLES_PER_PIECE = 1
 """Dense samples inside every polynomial piece (besides its ends): Ruckig's profiles have
 many short pieces, and the gap rule below already samples the long ones."""
 MAX_GAP = 4e-3
 """Largest time between two dense samples, s (the certificate proves what lies between)."""
-
-CHECKS = ("non_finite", "closure", "dk_branch", "det_a_margin", "aspect", "working_mode",
-          "det_b_margin", "velocity", "acceleration", "jerk", "stroke", "pose_bound", "start",
-          "goal", "waypoint", "switch", "continuity", "rest", "mode_change", "pose_mismatch",
-          "time", "certificate", "column", "grid", "locked_coordinate", "lock_change", "dwell", "stop_at")
-"""Every property the verifier can report (`Violation.check`)."""
-
-MARGIN_CHECKS = frozenset({"det_a_margin", "aspect", "working_mode", "det_b_margin", "dk_branch",
-                           "certificate"})
-"""Failures that more margin inflation can cure (the pipeline's refinement reads this)."""
-LIMIT_CHECKS = frozenset({"velocity", "acceleration", "jerk", "stroke", "pose_bound", "continuity"})
-"""Failures that tighter internal limits or more knots can cure."""
-
 
 @dataclass(frozen=True)
 class Tolerances:
@@ -74,10 +64,10 @@ class Tolerances:
 
 @dataclass(frozen=True)
 class Violation:
-    """One violated property: `check` (one of CHECKS), where (segment, time t in s from the
+    """One violated property: `check` (a `Check`), where (segment, time t in s from the
     motion's start, None when not tied to one), the value found and its bound."""
 
-    check: str
+    check: Check
     segment: int | None
     t: float | None
     value: float
@@ -123,7 +113,7 @@ class Verification:
     def ok(self) -> bool:
         """Nothing violated on the samples, the nodes and the exact limits (a certificate that
         could not be proved is not a violation found: see `certified`)."""
-        return all(v.check == "certificate" for v in self.violations)
+        return all(v.check is Check.CERTIFICATE for v in self.violations)
 
     @property
     def certified(self) -> bool:
@@ -230,17 +220,17 @@ def follow_dk(robot: Robot, mode: Mode, rho: np.ndarray, sigma, reference: np.nd
     chosen = off + reference
     if not np.isfinite(chosen).all():
         k = int(np.argmax(~np.isfinite(chosen).all(axis=1)))
-        return chosen, ("working_mode", f"no DK solution in working mode {np.asarray(sigma).astype(int).tolist()}"), k
+        return chosen, (Check.WORKING_MODE, f"no DK solution in working mode {np.asarray(sigma).astype(int).tolist()}"), k
     b0, off0 = _nearest(ai, cands[:1], np.asarray(start, float)[None])
     tol = 1e-7 * max(1.0, robot.geometry.l)
     if not np.isfinite(off0).all() or np.abs(off0).max() > tol:
-        return chosen, ("dk_branch", "the DK at the segment's start is not its start pose"), 0
+        return chosen, (Check.DK_BRANCH, "the DK at the segment's start is not its start pose"), 0
     if b0[0] != best[0]:
-        return chosen, ("dk_branch", "the DK branch at the start is ambiguous"), 0
+        return chosen, (Check.DK_BRANCH, "the DK branch at the start is ambiguous"), 0
     succ, _ = _nearest(ai, cands[1:], chosen[:-1])
     bad = np.nonzero(succ != best[1:])[0]
     if bad.size:
-        return chosen, ("dk_branch", "the DK branch is not followed continuously"), int(bad[0]) + 1
+        return chosen, (Check.DK_BRANCH, "the DK branch is not followed continuously"), int(bad[0]) + 1
     if ai is not None:  # alpha continuous along the motion
         steps = pose_difference(ai, chosen[1:], chosen[:-1])[:, ai]
         chosen[:, ai] = chosen[0, ai] + np.concatenate([[0.0], np.cumsum(steps)])
@@ -266,8 +256,8 @@ def branch_poses(robot: Robot, mode: Mode, rho: np.ndarray, sigma, start: np.nda
 
 
 # -- checks on samples ---------------------------------------------------------------------------------
-def _add(out: list, check: str, seg, t, value, bound, detail="") -> None:
-    out.append(Violation(check, seg, None if t is None else float(t), float(value), float(bound), detail))
+def _add(out: list, check: Check, seg, t, value, bound, detail="") -> None:
+    out.append(Violation(Check(check), seg, None if t is None else float(t), float(value), float(bound), detail))
 
 
 def check_kinematics(ctx: Context, mode: Mode, poses: np.ndarray, rho: np.ndarray, t: np.ndarray,
@@ -280,7 +270,7 @@ def check_kinematics(ctx: Context, mode: Mode, poses: np.ndarray, rho: np.ndarra
     verdict.max_residual = max(verdict.max_residual, float(F.max()))
     if not F.max() <= tol.closure:  # NaN fails
         k = int(np.argmax(F))
-        _add(out, "closure", seg, t[k], F[k], tol.closure, "|F|")
+        _add(out, Check.CLOSURE, seg, t[k], F[k], tol.closure, "|F|")
     # det A is the product of its factors and det B of the B_ii (B is diagonal): both by
     # construction (kinematics.symbolic), so two graph evaluations serve four quantities.
     raw_f = robot.det_a_factors(mode, poses, rho)
@@ -295,17 +285,17 @@ def check_kinematics(ctx: Context, mode: Mode, poses: np.ndarray, rho: np.ndarra
     if not fac.min() > 0:
         k = int(np.argmin(fac.min(axis=1)))
         i = int(np.argmin(fac[k]))
-        _add(out, "aspect", seg, t[k], fac[k, i], 0.0, f"det A factor {i + 1} (times its sign at the start)")
+        _add(out, Check.ASPECT, seg, t[k], fac[k, i], 0.0, f"det A factor {i + 1} (times its sign at the start)")
     if not ma.min() >= ea * (1 - tol.limit_rtol):
         k = int(np.argmin(ma))
-        _add(out, "det_a_margin", seg, t[k], ma[k], ea, "s_A det A")
+        _add(out, Check.DET_A_MARGIN, seg, t[k], ma[k], ea, "s_A det A")
     if not fb.min() > 0:
         k = int(np.argmin(fb.min(axis=1)))
         i = int(np.argmin(fb[k]))
-        _add(out, "working_mode", seg, t[k], fb[k, i], 0.0, f"sigma_{i + 1} B_{i + 1}{i + 1}")
+        _add(out, Check.WORKING_MODE, seg, t[k], fb[k, i], 0.0, f"sigma_{i + 1} B_{i + 1}{i + 1}")
     if not mb.min() >= eb * (1 - tol.limit_rtol):
         k = int(np.argmin(mb))
-        _add(out, "det_b_margin", seg, t[k], mb[k], eb, "|det B|")
+        _add(out, Check.DET_B_MARGIN, seg, t[k], mb[k], eb, "|det B|")
     check_pose_bounds(ctx, mode, poses, t, seg, out)
     return det_a, det_b
 
@@ -337,7 +327,7 @@ def check_pose_bounds(ctx: Context, mode: Mode, poses: np.ndarray, t: np.ndarray
         if not excess.max() <= tol:
             k = int(np.argmax(excess))
             lo, hi = ctx.pose_bounds[c]
-            _add(out, "pose_bound", seg, t[k], col[k], lo if col[k] < lo else hi, f"{c} in [{lo}, {hi}]")
+            _add(out, Check.POSE_BOUND, seg, t[k], col[k], lo if col[k] < lo else hi, f"{c} in [{lo}, {hi}]")
 
 
 def check_limits(ctx: Context, vmax: np.ndarray, amax: np.ndarray, jmax: np.ndarray,
@@ -358,9 +348,9 @@ def check_limits(ctx: Context, vmax: np.ndarray, amax: np.ndarray, jmax: np.ndar
         slack = ctx.tol.position
         for i in range(3):
             if not rmin[i] >= lo[i] - slack:
-                _add(out, "stroke", seg, times["rho_min"][i], rmin[i], lo[i], f"rho{i + 1} below its stroke")
+                _add(out, Check.STROKE, seg, times["rho_min"][i], rmin[i], lo[i], f"rho{i + 1} below its stroke")
             if not rmax[i] <= hi[i] + slack:
-                _add(out, "stroke", seg, times["rho_max"][i], rmax[i], hi[i], f"rho{i + 1} above its stroke")
+                _add(out, Check.STROKE, seg, times["rho_max"][i], rmax[i], hi[i], f"rho{i + 1} above its stroke")
 
 
 def piece_extrema(seg: SegmentResult) -> tuple[np.ndarray, ...]:
@@ -429,28 +419,61 @@ def check_knot_chain(ctx: Context, seg: SegmentResult, t0: float, s: int, out: l
     worst = np.nan_to_num(err, nan=np.inf).max(axis=(0, 2))
     if worst.max() > 1.0:
         k = int(np.argmax(worst))
-        _add(out, "continuity", s, t0 + seg.t[k + 1], worst[k], 1.0,
+        _add(out, Check.CONTINUITY, s, t0 + seg.t[k + 1], worst[k], 1.0,
              f"the state at knot {k + 1} is not where the jerk of piece {k} leads (in tolerances)")
 
 
 # -- a planned motion -------------------------------------------------------------------------------
-def verify_segment(ctx: Context, seg: SegmentResult, s: int, t0: float, start_pose: np.ndarray,
-                   sign_f: np.ndarray | None = None, certify: bool = False
-                   ) -> tuple[list[Violation], SegmentVerdict, tuple[np.ndarray, np.ndarray] | None]:
-    """Check one segment (module doc) starting at absolute time t0 from `start_pose` (3,) (the
-    DK branch to follow); sign_f: the aspect's det A factor signs (default: at the start).
-    Returns (violations, verdict, (dense times from the segment start, poses) or None)."""
+class DensePoses(NamedTuple):
+    """The verifier's dense samples of a segment: times t (m,) from the segment's start (s) and
+    the DK poses there (m, 3), on the branch it followed."""
+
+    t: np.ndarray
+    poses: np.ndarray
+
+
+@dataclass(frozen=True)
+class SegmentFindings:
+    """What `verify_segment` found on one segment: the violations, the verdict (minima, ratios,
+    certificate), and the dense poses (None when the check stopped before the DK: non-finite
+    values, times that decrease, or no DK branch)."""
+
+    violations: list[Violation]
+    verdict: SegmentVerdict
+    dense: DensePoses | None
+
+    @property
+    def ok(self) -> bool:
+        return not self.violations
+
+
+@dataclass(frozen=True)
+class CheckedSegment:
+    """A segment and what `verify_segment` found on it; `segment` None: no segment was made or
+    it was refused, `why` says why (violations or reasons)."""
+
+    segment: SegmentResult | None
+    findings: SegmentFindings | None = None
+    why: tuple = ()
+
+
+def verify_segment(ctx: Context, seg: SegmentResult, start_pose: np.ndarray, *, index: int = 0,
+                   t0: float = 0.0, sign_f: np.ndarray | None = None, certify: bool = False) -> SegmentFindings:
+    """Check one segment (module doc), segment number `index` of its motion, starting at absolute
+    time t0 (s) from `start_pose` (3,) (the DK branch to follow); sign_f: the aspect's det A
+    factor signs (default: at the start); certify: prove it between the samples, too."""
+    s = index
     robot, mode = ctx.robot, seg.mode
     out: list[Violation] = []
     verdict = SegmentVerdict(int(mode))
     arrays = (seg.t, seg.rho, seg.v, seg.a, seg.j, seg.X)
     if not all(np.isfinite(x).all() for x in arrays):
         bad = [n for n, x in zip(("t", "rho", "v", "a", "j", "X"), arrays) if not np.isfinite(x).all()]
-        _add(out, "non_finite", s, t0, np.nan, 0.0, f"non-finite {', '.join(bad)}")
-        return out, verdict, None
+        _add(out, Check.NON_FINITE, s, t0, np.nan, 0.0, f"non-finite {', '.join(bad)}")
+        return SegmentFindings(out, verdict, None)
     if seg.N and not np.all(np.diff(seg.t) >= 0):
-        _add(out, "time", s, t0, float(np.diff(seg.t).min()), 0.0, "knot times decrease")
-        return out, verdict, None
+        _add(out, Check.TIME, s, t0, float(np.diff(seg.t).min()), 0.0, "knot times decrease")
+        return SegmentFindings(out, verdict, None)
     vmax, amax, jmax, rmin, rmax, times = piece_extrema(seg)
     times = {k: t0 + v for k, v in times.items()}
     check_limits(ctx, vmax, amax, jmax, rmin, rmax, times, s, verdict, out)
@@ -466,12 +489,12 @@ def verify_segment(ctx: Context, seg: SegmentResult, s: int, t0: float, start_po
     if problem:
         _add(out, problem[0], s, t0 + ts[k], k, 0.0, problem[1])
         if not np.isfinite(poses).all():
-            return out, verdict, None
+            return SegmentFindings(out, verdict, None)
         # Branches meet at det A = 0: say what the motion crosses there, too.
         check_kinematics(ctx, mode, poses, rho, t0 + ts,
                          np.sign(robot.det_a_factors(mode, poses[:1], rho[:1])[0]) if sign_f is None else sign_f,
                          s, verdict, out)
-        return out, verdict, None
+        return SegmentFindings(out, verdict, None)
     if sign_f is None:
         sign_f = np.sign(robot.det_a_factors(mode, poses[:1], rho[:1])[0])
     check_kinematics(ctx, mode, poses, rho, t0 + ts, sign_f, s, verdict, out)
@@ -489,8 +512,8 @@ def verify_segment(ctx: Context, seg: SegmentResult, s: int, t0: float, start_po
         verdict.certificate = cert
         if not cert.certified:
             tt = cert.failed_time[0] if cert.failed_time is not None else 0.0
-            _add(out, "certificate", s, t0 + tt, 0.0, 0.0, f"not certified: {cert.reason}")
-    return out, verdict, (ts, poses)
+            _add(out, Check.CERTIFICATE, s, t0 + tt, 0.0, 0.0, f"not certified: {cert.reason}")
+    return SegmentFindings(out, verdict, DensePoses(ts, poses))
 
 
 def _mode_pose_bounds(ctx: Context, mode: Mode) -> dict[int, tuple[float, float]]:
@@ -516,20 +539,19 @@ def _pose_error(ctx: Context, mode: Mode, pose: np.ndarray, wp) -> float:
 
 
 def verify_motion(robot: Robot, request: PlanRequest, motion, certify: bool = False,
-                  signs: list[np.ndarray] | None = None, known: list | None = None) -> Verification:
+                  *, signs: list[np.ndarray] | None = None, known: list | None = None) -> Verification:
     """Check a planned `Motion` against its request (module doc). `signs`: the det A factor
     signs of each segment's aspect (default: taken at each segment's start); `known`: per
     segment, the result of `verify_segment` already computed for it (same segment, start
     pose, signs and certification), reused instead of checking the segment again."""
-    from planner.model.motion import Motion  # noqa: F401  (type only)
     ctx = Context.of(robot, request)
     out: list[Violation] = []
     verdicts: list[SegmentVerdict] = []
     refs = []
     stops = list(request.stops)
-    stop_nodes = [k for k, n in enumerate(motion.nodes) if n.kind == "stop"]
+    stop_nodes = [k for k, n in enumerate(motion.nodes) if n.kind is NodeKind.STOP]
     if len(stop_nodes) != len(stops):
-        _add(out, "waypoint", None, None, len(stop_nodes), len(stops), "number of stops in the motion")
+        _add(out, Check.WAYPOINT, None, None, len(stop_nodes), len(stops), "number of stops in the motion")
     stop_of = {k: w for k, w in zip(stop_nodes, stops) if w is not None}  # None: no stop asked there
     names = {stop_nodes[0]: "start", stop_nodes[-1]: "goal"} if stop_nodes else {}
     for s, seg in enumerate(motion.segments):
@@ -549,21 +571,23 @@ def verify_motion(robot: Robot, request: PlanRequest, motion, certify: bool = Fa
             vel = max(np.abs(seg.v[q] - v_ref).max() / ctx.limits.max_velocity.min(),
                       np.abs(seg.a[q] - a_ref).max() / ctx.limits.max_acceleration.min())
             if not vel <= 1e-9:
-                _add(out, "rest", s, t0 + (seg.T if q else 0.0), vel, 1e-9,
+                _add(out, Check.REST, s, t0 + (seg.T if q else 0.0), vel, 1e-9,
                      f"not at rest at the segment's {name} (|v|/vmax, |a|/amax)" if moving is None or q else
                      "the first segment does not start in the start's velocity and acceleration "
                      "(|dv|/vmax, |da|/amax)")
         if moving is not None:
             off = np.abs(seg.rho[0] - moving[0]).max()
             if not off <= ctx.tol.position:
-                _add(out, "start", s, t0, off, ctx.tol.position, "the first segment does not start at the "
+                _add(out, Check.START, s, t0, off, ctx.tol.position, "the first segment does not start at the "
                      "start's rho")
         if known is not None and known[s] is not None:
-            v_out, verdict, ref = known[s]  # checked from time 0: its times move to the segment's start
-            v_out = [v if v.t is None else replace(v, t=v.t + t0) for v in v_out]
+            found = known[s]  # checked from time 0: its times move to the segment's start
+            v_out = [v if v.t is None else replace(v, t=v.t + t0) for v in found.violations]
         else:
-            v_out, verdict, ref = verify_segment(ctx, seg, s, t0, start_pose,
-                                                 None if signs is None else signs[s], certify)
+            found = verify_segment(ctx, seg, start_pose, index=s, t0=t0,
+                                   sign_f=None if signs is None else signs[s], certify=certify)
+            v_out = found.violations
+        verdict, ref = found.verdict, found.dense
         out += v_out
         verdicts.append(verdict)
         refs.append(ref)
@@ -579,19 +603,19 @@ def verify_motion(robot: Robot, request: PlanRequest, motion, certify: bool = Fa
         if s + 1 < len(motion.segments) and s + 1 < len(motion.nodes) - 1:
             nxt = motion.segments[s + 1]
             if motion.starts[s + 1] < t0 + seg.T - 1e-12:
-                _add(out, "time", s + 1, float(motion.starts[s + 1]), motion.starts[s + 1], t0 + seg.T,
+                _add(out, Check.TIME, s + 1, float(motion.starts[s + 1]), motion.starts[s + 1], t0 + seg.T,
                      "segment starts before the previous one ends")
             fa = robot.to_full(seg.mode, pose_end)
             fb = robot.to_full(nxt.mode, nxt.X[0])
             jump = max(np.abs(pose_difference(3, fa, fb)).max() / ctx.tol.position,
                        np.abs(seg.rho[-1] - nxt.rho[0]).max() / ctx.tol.position)
             if not jump <= 1.0:
-                _add(out, "switch" if end.kind == "switch" else "continuity", s + 1, float(motion.starts[s + 1]),
+                _add(out, Check.SWITCH if end.kind is NodeKind.SWITCH else Check.CONTINUITY, s + 1, float(motion.starts[s + 1]),
                      jump, 1.0, "pose or rho differs across the node (distance in tolerances)")
             if nxt.mode != seg.mode:
                 off = float(manifold(seg.mode, nxt.mode).distance(fa))
                 if not off <= ctx.tol.position:
-                    _add(out, "switch", s + 1, t0 + seg.T, off, ctx.tol.position,
+                    _add(out, Check.SWITCH, s + 1, t0 + seg.T, off, ctx.tol.position,
                          f"switch {int(seg.mode)} -> {int(nxt.mode)} off its transition manifold")
     return Verification(out, verdicts, certify)
 
@@ -613,13 +637,13 @@ def _check_columns(ctx: Context, traj, dt: float | None, out: list[Violation]) -
         bad = (col != np.round(col)) | (~np.isin(col, allowed) if allowed else col < 0)
         if bad.any():
             k = int(np.argmax(bad))
-            _add(out, "column", None, t[k], col[k], 0.0, f"{name} on row {k} must be "
+            _add(out, Check.COLUMN, None, t[k], col[k], 0.0, f"{name} on row {k} must be "
                  + (f"one of {list(allowed)}" if allowed else "an integer >= 0"))
             return False
     steps = np.diff(np.asarray(traj.segment, int))
     if traj.segment[0] != 0 or np.any((steps != 0) & (steps != 1)):
         k = 0 if traj.segment[0] != 0 else int(np.argmax((steps != 0) & (steps != 1))) + 1
-        _add(out, "column", None, t[k], traj.segment[k], 0.0, f"segment on row {k}: the segment column must "
+        _add(out, Check.COLUMN, None, t[k], traj.segment[k], 0.0, f"segment on row {k}: the segment column must "
              "start at 0 and step by 0 or 1")
         return False
     if dt is not None:
@@ -629,7 +653,7 @@ def _check_columns(ctx: Context, traj, dt: float | None, out: list[Violation]) -
         bad = (off > 1e-9 * dt) | (np.arange(len(t)) != idx)
         if bad.any():
             q = int(np.argmax(bad))
-            _add(out, "grid", None, t[q], t[q], q * dt, f"row {q} is not on the output grid of dt = {dt:g} s "
+            _add(out, Check.GRID, None, t[q], t[q], q * dt, f"row {q} is not on the output grid of dt = {dt:g} s "
                  "(the rows are t = 0, dt, 2 dt, ...)")
     for m in np.unique(traj.mode):
         sel = np.flatnonzero(traj.mode == m)
@@ -639,7 +663,7 @@ def _check_columns(ctx: Context, traj, dt: float | None, out: list[Violation]) -
         tol = np.array([ctx.tol.angle if FULL_COORDS[q] == "alpha" else ctx.tol.position for q in locked])
         if vals.size and not np.all(vals <= tol):
             r, c = np.unravel_index(int(np.argmax(vals / tol)), vals.shape)
-            _add(out, "locked_coordinate", int(traj.segment[sel[r]]), t[sel[r]], traj.pose[sel[r], locked[c]], 0.0,
+            _add(out, Check.LOCKED_COORDINATE, int(traj.segment[sel[r]]), t[sel[r]], traj.pose[sel[r], locked[c]], 0.0,
                  f"{FULL_COORDS[locked[c]]} is locked at 0 in mode {int(m)}")
     return True
 
@@ -654,7 +678,7 @@ def _check_determinants(ctx: Context, traj, poses: np.ndarray, out: list[Violati
             err = np.abs(col[sel] - ref)
             if not np.all(err <= 1e-9 * scale + 1e-9 * np.abs(ref)):
                 k = int(np.argmax(err))
-                _add(out, "column", int(traj.segment[sel[k]]), traj.t[sel[k]], col[sel[k]], ref[k],
+                _add(out, Check.COLUMN, int(traj.segment[sel[k]]), traj.t[sel[k]], col[sel[k]], ref[k],
                      f"{name} is not the robot's at the row's pose and rho")
 
 
@@ -664,7 +688,6 @@ def rows_to_motion(ctx: Context, traj, out: list[Violation]):
     piecewise-constant jerk with the rows' j; a switch's lock_change rows are a rest in the new
     mode. Violations of the row structure go to `out`; returns (Motion, poses (n, 3) of each
     row in its mode) or None when the rows do not form a motion."""
-    from planner.model.motion import Motion, Node  # noqa: PLC0415 (motion imports this module's users)
 
     t, v, a, j, rho = traj.t, traj.v, traj.a, traj.j, traj.rho
     robot, lim, tol = ctx.robot, ctx.limits, ctx.tol
@@ -680,12 +703,12 @@ def rows_to_motion(ctx: Context, traj, out: list[Violation]):
     bad_mode = np.flatnonzero((np.diff(traj.mode) != 0) & (np.diff(seg) == 0)) + 1
     if bad_mode.size:
         k = int(bad_mode[0])
-        _add(out, "mode_change", int(seg[k]), t[k], traj.mode[k], traj.mode[k - 1],
+        _add(out, Check.MODE_CHANGE, int(seg[k]), t[k], traj.mode[k], traj.mode[k - 1],
              f"mode {int(traj.mode[k - 1])} -> {int(traj.mode[k])} inside a segment (a mode changes only on the "
              "first row of a segment, a lock_change row)")
         return None
     if lock[0]:
-        _add(out, "lock_change", 0, t[0], 1, 0, "the first row cannot be a lock change (no mode before it)")
+        _add(out, Check.LOCK_CHANGE, 0, t[0], 1, 0, "the first row cannot be a lock change (no mode before it)")
         return None
     segments, nodes, starts = [], [], []
     for s, r0 in enumerate(first):
@@ -698,14 +721,14 @@ def rows_to_motion(ctx: Context, traj, out: list[Violation]):
         switch = s > 0 and traj.mode[r0] != traj.mode[r0 - 1]
         if s > 0:
             if not rest[r0]:
-                _add(out, "rest", s, t[r0], float(np.abs(v[r0]).max()), 0.0, "a segment must begin at rest")
+                _add(out, Check.REST, s, t[r0], float(np.abs(v[r0]).max()), 0.0, "a segment must begin at rest")
             if switch != bool(lock[r0]):
-                _add(out, "lock_change", s, t[r0], lock[r0], int(switch),
+                _add(out, Check.LOCK_CHANGE, s, t[r0], lock[r0], int(switch),
                      f"mode {int(traj.mode[r0 - 1])} -> {int(traj.mode[r0])} without lock_change rows" if switch
                      else "lock_change rows without a change of mode")
         if np.any(locks[run - r0 + 1:]):
             k = r0 + int(np.argmax(locks[run - r0 + 1:])) + run - r0 + 1
-            _add(out, "lock_change", s, t[k], 1, 0, "lock_change rows must be the first rows of a segment")
+            _add(out, Check.LOCK_CHANGE, s, t[k], 1, 0, "lock_change rows must be the first rows of a segment")
         if switch:  # the dwell: rows at rest at one state, in the new mode
             dwell_rows = np.arange(r0, run + 1)
             still = (np.abs(rho[dwell_rows] - rho[r0]).max(initial=0.0) <= tol.position
@@ -713,21 +736,21 @@ def rows_to_motion(ctx: Context, traj, out: list[Violation]):
                      <= tol.position)
             if not (np.all(rest[dwell_rows]) and still):
                 k = int(dwell_rows[np.argmax(~rest[dwell_rows])]) if not np.all(rest[dwell_rows]) else r0
-                _add(out, "lock_change", s, t[k], float(np.abs(v[k]).max()), 0.0,
+                _add(out, Check.LOCK_CHANGE, s, t[k], float(np.abs(v[k]).max()), 0.0,
                      "the robot must rest at one state on the lock_change rows")
             jz = np.abs(j[dwell_rows[:-1]]).max(initial=0.0)
             if not jz <= 1e-9 * lim.max_jerk.min():
-                _add(out, "jerk", s, t[r0], jz, 0.0, "j must be 0 on a lock_change row before the last one")
+                _add(out, Check.JERK, s, t[r0], jz, 0.0, "j must be 0 on a lock_change row before the last one")
             dwell = float(t[run] - t[r0])
             need = ctx.dwell
             if not dwell >= need * (1 - 1e-9) - 1e-12:
-                _add(out, "dwell", s, t[r0], dwell, need, f"the switch {int(traj.mode[r0 - 1])} -> {int(mode)} "
+                _add(out, Check.DWELL, s, t[r0], dwell, need, f"the switch {int(traj.mode[r0 - 1])} -> {int(mode)} "
                      "rests for less than transitions.dwell")
             off = float(manifold(int(traj.mode[r0 - 1]), int(mode)).distance(traj.pose[r0]))
             if not off <= tol.position:
-                _add(out, "switch", s, t[r0], off, tol.position,
+                _add(out, Check.SWITCH, s, t[r0], off, tol.position,
                      f"switch {int(traj.mode[r0 - 1])} -> {int(mode)} off its transition manifold")
-        kind = "stop" if s == 0 or not switch else "switch"
+        kind = NodeKind.STOP if s == 0 or not switch else NodeKind.SWITCH
         nodes.append(Node(kind, traj.pose[r0].copy(), (Mode(int(traj.mode[r0 - 1])) if s else None, mode)))
         rows = np.arange(run, r_end + 1)
         X = robot.from_full(mode, traj.pose[rows], tol=np.inf)
@@ -736,7 +759,7 @@ def rows_to_motion(ctx: Context, traj, out: list[Violation]):
         else:
             segments.append(SegmentResult(mode, t[rows] - t[run], X, rho[rows], v[rows], a[rows], j[rows[:-1]]))
         starts.append(t[run])
-    nodes.append(Node("stop", traj.pose[-1].copy(), (Mode(int(traj.mode[-1])), None)))
+    nodes.append(Node(NodeKind.STOP, traj.pose[-1].copy(), (Mode(int(traj.mode[-1])), None)))
     return Motion(tuple(segments), tuple(nodes), np.array(starts)), poses
 
 
@@ -764,18 +787,18 @@ def verify_trajectory(robot: Robot, request: PlanRequest, traj, certify: bool = 
     tab = traj.table()
     cols = traj.CSV_COLUMNS
     if len(tab) == 0:
-        _add(out, "time", None, None, 0, 1, "no rows")
+        _add(out, Check.TIME, None, None, 0, 1, "no rows")
         return Verification(out, [], certify)
     bad = ~np.isfinite(tab)
     if bad.any():
         r, c = np.argwhere(bad)[0]
-        _add(out, "non_finite", None, traj.t[r] if np.isfinite(traj.t[r]) else None, np.nan, 0.0,
+        _add(out, Check.NON_FINITE, None, traj.t[r] if np.isfinite(traj.t[r]) else None, np.nan, 0.0,
              f"row {r}, column {cols[c]}")
         return Verification(out, [], certify)
     h = np.diff(traj.t)
     if len(h) and not np.all(h > 0):
         k = int(np.argmin(h))
-        _add(out, "time", None, traj.t[k + 1], h[k], 0.0, f"times do not increase at row {k + 1}")
+        _add(out, Check.TIME, None, traj.t[k + 1], h[k], 0.0, f"times do not increase at row {k + 1}")
         return Verification(out, [], certify)
     if not _check_columns(ctx, traj, dt, out):
         return Verification(out, [], certify)
@@ -786,14 +809,14 @@ def verify_trajectory(robot: Robot, request: PlanRequest, traj, certify: bool = 
     _check_determinants(ctx, traj, poses, out)
     jl = float(np.abs(traj.j[-1]).max())
     if not jl <= 1e-9 * ctx.limits.max_jerk.min():
-        _add(out, "jerk", int(traj.segment[-1]), traj.t[-1], jl, 0.0, "j must be 0 on the last row (no interval "
+        _add(out, Check.JERK, int(traj.segment[-1]), traj.t[-1], jl, 0.0, "j must be 0 on the last row (no interval "
              "follows it)")
     if stop_at is not None and not traj.t[-1] >= stop_at - 1e-9:
-        _add(out, "stop_at", int(traj.segment[-1]), traj.t[-1], traj.t[-1], stop_at,
+        _add(out, Check.STOP_AT, int(traj.segment[-1]), traj.t[-1], traj.t[-1], stop_at,
              "the rows end before the stop time")
     req = request
     if stop_at is not None:  # the stops reached before the end: start and waypoints, no goal
-        reached = sum(1 for nd in motion.nodes[1:-1] if nd.kind == "stop")
+        reached = sum(1 for nd in motion.nodes[1:-1] if nd.kind is NodeKind.STOP)
         req = replace(request, goal=None, waypoints=tuple(request.waypoints[:reached]))
     result = verify_motion(robot, req, motion, certify=certify)
     out += result.violations
@@ -811,5 +834,5 @@ def _check_pose_column(ctx: Context, traj, motion, out: list[Violation]) -> None
         dev = (np.abs(pose_difference(ai, followed, seg.X)) / ctx.tol.pose(seg.mode)).max(axis=1)
         if dev.max() > 100.0:
             q = int(np.argmax(dev))
-            _add(out, "pose_mismatch", s, float(motion.starts[s] + seg.t[q]), dev[q], 100.0,
+            _add(out, Check.POSE_MISMATCH, s, float(motion.starts[s] + seg.t[q]), dev[q], 100.0,
                  "the pose column is not the DK of rho on the followed branch (in tolerances)")

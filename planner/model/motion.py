@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from enum import StrEnum
 
 import numpy as np
 
@@ -22,15 +23,25 @@ from planner.model.segment import SegmentResult
 from planner.model.trajectory import Trajectory
 
 
+class NodeKind(StrEnum):
+    """What a node is: a stop (a waypoint, the start or the goal) or a mode switch."""
+
+    STOP = "stop"
+    SWITCH = "switch"
+
+
 @dataclass(frozen=True)
 class Node:
     """A point where segments meet, at rest: a stop or a mode switch. `full` (4,) pose."""
 
-    kind: str  # "stop" | "switch"
+    kind: NodeKind
     full: np.ndarray
     modes: tuple[Mode | None, Mode | None]  # mode before and after (None at the ends)
     zero: tuple[str, ...] = ()  # switch: full-pose coordinates held at 0 (the rest are free)
     wait: float = 0.0  # s at rest here besides a switch's dwell (a motion spliced on later)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "kind", NodeKind(self.kind))  # a misspelt kind fails here
 
     @property
     def free(self) -> tuple[str, ...]:
@@ -39,7 +50,7 @@ class Node:
 
 def node_rests(nodes, dwell: float) -> list[float]:
     """The least rest (s) at each inner node: a switch's dwell, plus the node's own wait."""
-    return [(dwell if n.kind == "switch" else 0.0) + n.wait for n in nodes[1:-1]]
+    return [(dwell if n.kind is NodeKind.SWITCH else 0.0) + n.wait for n in nodes[1:-1]]
 
 
 def aligned_starts(durations, rests, dt: float | None) -> np.ndarray:
@@ -159,7 +170,7 @@ class Motion:
         S = len(self.segments)
         for s, seg in enumerate(self.segments):
             t0 = float(self.starts[s])
-            switch = s > 0 and self.nodes[s].kind == "switch"
+            switch = s > 0 and self.nodes[s].kind is NodeKind.SWITCH
             if s > 0:  # rest rows between the previous end and this start (a dwell)
                 end = float(self.starts[s - 1] + self.segments[s - 1].T)
                 gap = int(round((t0 - end) / dt))

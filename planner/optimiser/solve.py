@@ -9,7 +9,7 @@ import numpy as np
 
 from kinematics import Mode, Robot, spec
 
-from planner.errors import SolverError
+from planner.errors import SolverError, SolverOutcome
 from planner.model.segment import SegmentResult
 from planner.search.guess import straight_line
 from planner.optimiser.nlp import ChainProblem
@@ -62,6 +62,23 @@ DEFAULT_SOLVER = "fatrop"
 problem, IPOPT when fatrop fails or cannot take the problem) or 'ipopt' (`ipopt_backend`)."""
 
 _STAT_KEYS = ("return_status", "iter_count", "success", "t_wall_total", "t_proc_total")
+
+
+IPOPT_OUTCOMES = {
+    "Solve_Succeeded": SolverOutcome.SOLVED, "Solved_To_Acceptable_Level": SolverOutcome.SOLVED,
+    "Infeasible_Problem_Detected": SolverOutcome.INFEASIBLE,
+    "Maximum_Iterations_Exceeded": SolverOutcome.LIMIT, "Maximum_CpuTime_Exceeded": SolverOutcome.LIMIT,
+    "Maximum_WallTime_Exceeded": SolverOutcome.LIMIT,
+}
+"""IPOPT's return statuses in common terms (fatrop reports numbers: failed otherwise)."""
+
+
+def outcome_of(stats: dict) -> SolverOutcome:
+    """What a backend's stats (`return_status`, `success`) mean."""
+    if stats.get("success"):
+        return SolverOutcome.SOLVED
+    found = IPOPT_OUTCOMES.get(str(stats.get("return_status")), SolverOutcome.FAILED)
+    return SolverOutcome.FAILED if found is SolverOutcome.SOLVED else found
 
 
 def _stats(solver, name: str) -> dict:
@@ -271,5 +288,5 @@ def solve(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch_g
     if not stats["success"]:
         raise SolverError(f"{stats.get('solver', 'the NLP solver')} failed "
                           f"({stats['return_status']}) after {stats.get('iter_count', '?')} iterations",
-                          status=str(stats["return_status"]))
+                          status=str(stats["return_status"]), outcome=outcome_of(stats))
     return ChainResult(unpack(problem, x, limits), stats)

@@ -34,6 +34,7 @@ from kinematics import manifold
 
 from planner.model import jerk_profile
 from planner.model.segment import SegmentResult
+from planner.checks.properties import Check
 from planner.errors import GridError
 
 FREE_AROUND = (0, 2, 6, 20)
@@ -255,7 +256,7 @@ def segment_on_grid(seg: SegmentResult, dt: float, limits: GridLimits,
             return _assemble(seg, tg, jerks)
     raise GridError(f"segment {index}: no jerk-limited motion on the output grid of dt = {dt:g} s "
                     f"within {EXTRA_INTERVALS} intervals of the planned duration {seg.T:.6g} s",
-                    segment=index, check="grid", dt=dt)
+                    segment=index, check=Check.GRID, dt=dt)
 
 
 def _assemble(seg: SegmentResult, tg: np.ndarray, jerks: np.ndarray) -> SegmentResult:
@@ -324,7 +325,7 @@ def motion_on_grid(motion, robot, working_mode, limits, dwell: float, dt: float)
             k = int(np.argmax(~np.isfinite(X).all(axis=1)))
             raise GridError(f"segment {s}: on the output grid of dt = {dt:g} s the motion leaves the working "
                             f"mode's workspace at {g.t[k]:.6g} s into the segment (a shorter output.dt "
-                            f"follows the plan more closely)", segment=s, check="grid", dt=dt)
+                            f"follows the plan more closely)", segment=s, check=Check.GRID, dt=dt)
         segs.append(SegmentResult(g.mode, g.t, X, g.rho, g.v, g.a, g.j, g.time_optimal))
     starts = aligned_starts([g.T for g in segs], node_rests(motion.nodes, dwell), dt)
     return Motion(tuple(segs), motion.nodes, starts, None)

@@ -13,7 +13,8 @@ from kinematics import Mode, Robot
 from planner.profile import ruckig_stage
 from planner.model.segment import SegmentResult
 from planner.model.problem import ActuatorStart, PlanRequest
-from planner.checks.verification import Context, branch_poses, verify_segment
+from planner.checks.properties import Check
+from planner.checks.verification import CheckedSegment, Context, branch_poses, verify_segment
 
 
 def _linear_reference(robot: Robot, mode: Mode, x0: np.ndarray, rho0: np.ndarray, rho: np.ndarray) -> np.ndarray:
@@ -32,25 +33,25 @@ def _branch_reference(robot: Robot, mode: Mode, sigma, x0: np.ndarray, rho0: np.
     return branch_poses(robot, mode, rho, sigma, x0, _linear_reference(robot, mode, x0, rho0, rho))
 
 
-def state_to_rest_segment(robot: Robot, ctx: Context, start: ActuatorStart, goal: np.ndarray, sign_f: np.ndarray,
-                          certify: bool, index: int = 0) -> tuple[SegmentResult | None, tuple | None, list]:
+def state_to_rest_segment(robot: Robot, ctx: Context, start: ActuatorStart, goal: np.ndarray, *,
+                          sign_f: np.ndarray, certify: bool, index: int = 0) -> CheckedSegment:
     """Ruckig's time-optimal motion from `start`'s state to rest at pose `goal` (3,), in the
-    start's mode, as segment `index` and its verification, or (None, None, why)."""
+    start's mode, as segment `index` with its verification (or why there is none)."""
     rho1 = robot.ik(start.mode, goal, ctx.sigma)
     if not np.isfinite(rho1).all():
-        return None, None, ["the target is out of reach"]
+        return CheckedSegment(None, why=("the target is out of reach",))
     ph = ruckig_stage.rest_to_rest(start.mode, start.rho, rho1, ctx.limits, start.velocity, start.acceleration)
     if ph is None or ph.T <= 0:
-        return None, None, ["Ruckig finds no motion to the target"]
+        return CheckedSegment(None, why=("Ruckig finds no motion to the target",))
     seg = ph.as_segment(np.zeros((2, 3)), np.array([0.0, ph.T]), time_optimal=True, start_state=start.state,
                         end_rho=rho1)
-    return _verified(robot, ctx, start, seg, sign_f, certify, index)
+    return _verified(robot, ctx, start, seg, sign_f=sign_f, certify=certify, index=index)
 
 
-def brake_segment(robot: Robot, ctx: Context, start: ActuatorStart, sign_f: np.ndarray, certify: bool
-                  ) -> tuple[SegmentResult | None, tuple | None, list]:
-    """Ruckig's brake (`ruckig_stage.brake`) from `start` as a segment and its verification
-    (`verify_segment`'s triple), or (None, None, why: violations or reasons)."""
+def brake_segment(robot: Robot, ctx: Context, start: ActuatorStart, *, sign_f: np.ndarray,
+                  certify: bool) -> CheckedSegment:
+    """Ruckig's brake (`ruckig_stage.brake`) from `start` as a segment with its verification
+    (or why there is none)."""
     if not start.moving:  # already at rest: the stop is this one state
         z = np.zeros((1, 3))
         seg = SegmentResult(start.mode, np.zeros(1), start.pose[None].copy(), start.rho[None].copy(), z, z,
@@ -58,31 +59,30 @@ def brake_segment(robot: Robot, ctx: Context, start: ActuatorStart, sign_f: np.n
     else:
         ph = ruckig_stage.brake(start.mode, start.rho, start.velocity, start.acceleration, ctx.limits)
         if ph is None:
-            return None, None, ["Ruckig finds no brake profile"]
+            return CheckedSegment(None, why=("Ruckig finds no brake profile",))
         seg = ph.as_segment(np.zeros((2, 3)), np.array([0.0, ph.T]), time_optimal=True, start_state=start.state)
-    return _verified(robot, ctx, start, seg, sign_f, certify)
+    return _verified(robot, ctx, start, seg, sign_f=sign_f, certify=certify)
 
 
-def _verified(robot: Robot, ctx: Context, start: ActuatorStart, seg: SegmentResult, sign_f: np.ndarray,
-              certify: bool, index: int = 0) -> tuple[SegmentResult | None, tuple | None, list]:
+def _verified(robot: Robot, ctx: Context, start: ActuatorStart, seg: SegmentResult, *, sign_f: np.ndarray,
+              certify: bool, index: int = 0) -> CheckedSegment:
     """The segment from `start` with its verification (segment `index`), its knot poses the
-    DK's on the followed branch; or (None, None, why)."""
+    DK's on the followed branch; or why it fails."""
     if seg.N:
         seg = replace(seg, X=_linear_reference(robot, start.mode, start.pose, start.rho, seg.rho))
-    found = verify_segment(ctx, seg, index, 0.0, start.pose, sign_f, certify)
-    if {v.check for v in found[0]} & {"dk_branch", "working_mode"} and seg.N:
+    found = verify_segment(ctx, seg, start.pose, index=index, sign_f=sign_f, certify=certify)
+    if {v.check for v in found.violations} & {Check.DK_BRANCH, Check.WORKING_MODE} and seg.N:
         # The first-order reference may pick another branch far from the start: follow the
         # DK knot by knot instead, and check again.
         X = _branch_reference(robot, start.mode, ctx.sigma, start.pose, start.rho, seg.rho)
         if X is None:
-            return None, None, ["the brake leaves the workspace (no DK solution in the working mode on "
-                                "the start's branch)"]
+            return CheckedSegment(None, why=("the brake leaves the workspace (no DK solution in the working "
+                                             "mode on the start's branch)",))
         seg = replace(seg, X=X)
-        found = verify_segment(ctx, seg, index, 0.0, start.pose, sign_f, certify)
-    if found[0]:
-        return None, None, found[0]
-    ts, poses = found[2]
-    return replace(seg, X=poses[np.searchsorted(ts, seg.t)]), found, []
+        found = verify_segment(ctx, seg, start.pose, index=index, sign_f=sign_f, certify=certify)
+    if found.violations:
+        return CheckedSegment(None, found, tuple(found.violations))
+    return CheckedSegment(replace(seg, X=found.dense.poses[np.searchsorted(found.dense.t, seg.t)]), found)
 
 
 def state_problem(request: PlanRequest) -> str | None:
@@ -102,8 +102,8 @@ def unstoppable(robot: Robot, request: PlanRequest) -> str | None:
     """Why the moving start's fastest stop (Ruckig's brake) is not a verified motion, or None."""
     start = request.start
     sign_f = np.sign(robot.det_a_factors(start.mode, start.pose, start.rho))
-    seg, _, why = brake_segment(robot, Context.of(robot, request), start, sign_f, False)
-    return None if seg is not None else "; ".join(str(w) for w in why[:2])
+    brake = brake_segment(robot, Context.of(robot, request), start, sign_f=sign_f, certify=False)
+    return None if brake.segment is not None else "; ".join(str(w) for w in brake.why[:2])
 
 
 def brake_leaves_stroke(robot: Robot, request: PlanRequest) -> str | None:
