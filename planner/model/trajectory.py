@@ -1,7 +1,7 @@
 """`Trajectory`: a sampled motion of the robot, the one source of truth for every writer.
 
 A plan's rows (`Plan.trajectory(dt)`, from `Motion.rows`), a motion sampled at given times
-(`Motion.sample`) and a CSV read back (`planner.edge.writers.read_csv`) are one. All
+(`Motion.sample`) and a CSV read back (`read_csv`, in `planner.edge`) are one. All
 arrays share the first dimension n (samples); times in s, lengths in the robot's unit, rad.
 """
 
