@@ -10,12 +10,12 @@ from .errors import KinematicsError, NotOnManifoldError, UnreachableError
 from .geometry import Geometry
 from .interval import interval_function
 from .krawczyk import enclose_pose
-from .modes import ALL_MODES, FULL_COORDS, SPECS, WORKING_MODES, Mode, ModeSpec, as_mode, spec
+from .modes import ALL_MODES, FULL_COORDS, MODE_NUMBERS, SPECS, WORKING_MODES, Mode, ModeSpec, as_mode, spec
 from .robot import Robot
 from .transitions import HOME_COORDS, Manifold, manifold
 
 __all__ = [
-    "ALL_MODES", "FULL_COORDS", "HOME_COORDS", "SPECS", "WORKING_MODES",
+    "ALL_MODES", "FULL_COORDS", "MODE_NUMBERS", "HOME_COORDS", "SPECS", "WORKING_MODES",
     "Geometry", "KinematicsError", "Manifold", "Mode", "ModeSpec", "NotOnManifoldError",
     "Robot", "UnreachableError", "as_mode", "enclose_pose", "interval_function", "manifold", "pose_difference", "spec", "wrap",
 ]

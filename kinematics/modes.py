@@ -58,6 +58,8 @@ SPECS: dict[Mode, ModeSpec] = {
 }
 
 ALL_MODES: tuple[Mode, ...] = tuple(Mode)
+MODE_NUMBERS: tuple[int, ...] = tuple(int(m) for m in Mode)
+"""The operation modes as the numbers files and command lines use."""
 
 
 def as_mode(mode: int | Mode) -> Mode:

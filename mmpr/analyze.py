@@ -24,15 +24,18 @@ from typing import Sequence
 
 from analysis._words import plural
 from analysis.variants import MODELS
+from kinematics import MODE_NUMBERS
+
+MODE_LIST = ", ".join(map(str, MODE_NUMBERS))
 
 
 def _mode(text: str) -> int:
     try:
         m = int(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"must be one of 1, 2, 3, 4, got {text!r}") from None
-    if m not in (1, 2, 3, 4):
-        raise argparse.ArgumentTypeError(f"must be one of 1, 2, 3, 4, got {text!r}")
+        raise argparse.ArgumentTypeError(f"must be one of {MODE_LIST}, got {text!r}") from None
+    if m not in MODE_NUMBERS:
+        raise argparse.ArgumentTypeError(f"must be one of {MODE_LIST}, got {text!r}")
     return m
 
 
@@ -297,14 +300,14 @@ def _cmd_transitions(a: argparse.Namespace) -> int:
         sp = [s for s in sp_all if (s.mode, s.other) == (m, o)]
         vals = ", ".join(f"{s.coordinate} = {s.value:.12f} (factor {s.factor + 1})" for s in sp) or "none"
         lines.append(f"  mode {m} line {held} = 0 (to mode {o}): splits {vals}")
-    maps = {m: cached_map(as_mode(m), wm, a.model, a.n) for m in (1, 2, 3, 4)}
+    maps = {m: cached_map(as_mode(m), wm, a.model, a.n) for m in MODE_NUMBERS}
     wm_s = ",".join(str(s) for s in wm)
     out = a.out or Path(f"transitions_wm{wm_s.replace(',', '_').replace('-', 'm')}_{a.model}.png")
     save_transition_figure(maps, reach, splits, out,
                            f"Transitions from the home pose, working mode ({wm_s}), {a.model} model")
     print(f"transitions (working mode {wm_s}, {a.model} model); {time.perf_counter() - t0:.2f} s")
     print("\n".join(lines))
-    for m in (1, 2, 3, 4):
+    for m in MODE_NUMBERS:
         print(f"  mode {m}: {plural(reach['all'][m], 'aspect')}, home in {reach['home'][m] or 'a singularity'}, "
               f"on the transition lines {reach['on_manifold'][m]}, reachable from home {reach['reachable'][m]}")
     print(f"wrote {out}")

@@ -17,67 +17,10 @@ from typing import Sequence
 
 import numpy as np
 
+from planner.edge.csv_file import CsvError, read_csv_file
 from planner.edge.scenario import Scenario, ScenarioError
-from planner.model.trajectory import Trajectory
 
 PROG = "mmpr-verify"
-
-
-class CsvError(ValueError):
-    """An unreadable trajectory CSV (the message names the row or column)."""
-
-
-def read_trajectory(path: Path) -> tuple[Trajectory, list[str]]:
-    """The CSV as a Trajectory, and the cells that cannot be a motion's, one violation line each
-    (non-finite cells; fractional segment, mode or lock_change cells)."""
-    try:
-        text = path.read_text(encoding="ascii")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise CsvError(f"{path}: cannot read: {exc}") from None
-    lines = text.splitlines()
-    if not lines:
-        raise CsvError(f"{path}: empty file")
-    header = tuple(lines[0].split(","))
-    if header != Trajectory.CSV_COLUMNS:
-        raise CsvError(f"{path}: header must be {','.join(Trajectory.CSV_COLUMNS)}")
-    rows = []
-    for r, line in enumerate(lines[1:], start=2):
-        cells = line.split(",")
-        if len(cells) != len(header):
-            raise CsvError(f"{path}: line {r}: {len(cells)} cells, expected {len(header)}")
-        try:
-            rows.append([float(c) for c in cells])
-        except ValueError as exc:
-            raise CsvError(f"{path}: line {r}: {exc}") from None
-    data = np.array(rows, dtype=float).reshape(-1, len(header))
-    nonfinite = [f"line {r + 2}, column {header[c]}" for r, c in np.argwhere(~np.isfinite(data))]
-    bad = [f"non_finite: {nonfinite[0]}" + (f" (and {len(nonfinite) - 1} more)" if len(nonfinite) > 1 else "")
-           ] if nonfinite else []
-    col = {n: k for k, n in enumerate(header)}
-    for name in ("segment", "mode", "lock_change"):
-        c = data[:, col[name]]
-        frac = np.isfinite(c) & (c != np.round(c))
-        if frac.any():
-            r = int(np.argmax(frac))
-            bad.append(f"column at t = {data[r, col['t']]:.6f} s: line {r + 2}: {name} must be an integer: "
-                       f"value {float(c[r])!r}, bound {float(np.round(c[r]))!r}")
-    clean = np.nan_to_num(data, nan=0.0, posinf=0.0, neginf=0.0)
-    mode = np.round(clean[:, col["mode"]])
-    if len(mode) and not np.all(np.isin(mode, (1, 2, 3, 4))):
-        r = int(np.argmax(~np.isin(mode, (1, 2, 3, 4))))
-        raise CsvError(f"{path}: line {r + 2}: mode must be 1, 2, 3 or 4, got {data[r, col['mode']]}")
-
-    def cols(*names: str) -> np.ndarray:
-        return data[:, [col[n] for n in names]]
-
-    def ints(name: str) -> np.ndarray:  # fractional cells are reported above
-        return np.round(clean[:, col[name]]).astype(int)
-
-    traj = Trajectory(t=data[:, col["t"]].copy(), segment=ints("segment"), mode=mode.astype(int),
-                      rho=cols("rho1", "rho2", "rho3"), v=cols("v1", "v2", "v3"), a=cols("a1", "a2", "a3"),
-                      j=cols("j1", "j2", "j3"), pose=cols("x", "y", "z", "alpha"), det_a=data[:, col["det_a"]].copy(),
-                      det_b=data[:, col["det_b"]].copy(), lock_change=ints("lock_change"))
-    return traj, bad
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -97,7 +40,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         scenario = Scenario.from_yaml(args.scenario)
         robot, request = scenario.to_request()
-        traj, bad = read_trajectory(args.trajectory)
+        found = read_csv_file(args.trajectory)
+        traj, bad = found.trajectory, list(found.problems)
     except ScenarioError as exc:
         for line in exc.lines():
             sys.stderr.write(f"{PROG}: {args.scenario}: {line}\n")

@@ -69,8 +69,8 @@ def test_a_corrupted_csv_is_rejected(case, written, tmp_path, capsys):
 
 @bites
 def test_a_mode_change_while_moving_is_rejected(written, tmp_path, capsys):
-    from mmpr.verify import read_trajectory
-    traj, _ = read_trajectory(written["four-segments"])
+    from planner.edge.csv_file import read_csv_file
+    traj = read_csv_file(written["four-segments"]).trajectory
     k = int(np.nonzero(traj.mode[1:] != traj.mode[:-1])[0][0]) + 1
     moving = int(np.nonzero(np.abs(traj.v).max(axis=1) > 0.1)[0][0])  # a row in motion
     lines = written["four-segments"].read_text().splitlines()

@@ -126,7 +126,7 @@ def test_cli_bad_input_names_the_cause_and_writes_nothing(tmp_path, traj, capsys
     out = tmp_path / "r.html"
     args = [str(csv), "-o", str(out)]
     expect = {"no-output": "-o HTML", "suffix": ".html", "missing": "no such file",
-              "header": "unexpected header", "robot": "another robot", "scenario": "robot.l"}[case]
+              "header": "header must be t,segment,mode", "robot": "another robot", "scenario": "robot.l"}[case]
     if case == "no-output":
         args = [str(csv)]
     elif case == "suffix":

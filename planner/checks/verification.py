@@ -27,7 +27,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from kinematics import FULL_COORDS, Mode, Robot, manifold, pose_difference
+from kinematics import FULL_COORDS, MODE_NUMBERS, Mode, Robot, manifold, pose_difference
 
 from planner.model import jerk_profile
 from planner.model.motion import Motion, Node, NodeKind
@@ -73,6 +73,9 @@ class Violation:
     value: float
     bound: float
     detail: str = ""
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "check", Check(self.check))  # a misspelt name fails here
 
     def __str__(self) -> str:
         where = []
@@ -257,7 +260,7 @@ def branch_poses(robot: Robot, mode: Mode, rho: np.ndarray, sigma, start: np.nda
 
 # -- checks on samples ---------------------------------------------------------------------------------
 def _add(out: list, check: Check, seg, t, value, bound, detail="") -> None:
-    out.append(Violation(Check(check), seg, None if t is None else float(t), float(value), float(bound), detail))
+    out.append(Violation(check, seg, None if t is None else float(t), float(value), float(bound), detail))
 
 
 def check_kinematics(ctx: Context, mode: Mode, poses: np.ndarray, rho: np.ndarray, t: np.ndarray,
@@ -632,7 +635,7 @@ def _check_columns(ctx: Context, traj, dt: float | None, out: list[Violation]) -
     """Integer columns, the time grid, the segment column's steps and the locked coordinates;
     False when the rows cannot be read as a motion (time or integer columns broken)."""
     t = traj.t
-    for name, allowed in (("segment", None), ("mode", (1, 2, 3, 4)), ("lock_change", (0, 1))):
+    for name, allowed in (("segment", None), ("mode", MODE_NUMBERS), ("lock_change", (0, 1))):
         col = np.asarray(getattr(traj, name), dtype=float)
         bad = (col != np.round(col)) | (~np.isin(col, allowed) if allowed else col < 0)
         if bad.any():

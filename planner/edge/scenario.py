@@ -54,7 +54,7 @@ from pydantic import (AfterValidator, BaseModel, BeforeValidator, ConfigDict, Fi
                       PrivateAttr, ValidationError, ValidationInfo, field_validator, model_validator)
 from pydantic_core import InitErrorDetails, PydanticCustomError
 
-from kinematics import Mode, Robot, spec
+from kinematics import MODE_NUMBERS, Mode, Robot, spec
 from planner.model.problem import ActuatorStart, Limits, Margins, PlanRequest, Transitions, Waypoint
 
 __all__ = ["Issue", "MAX_ROWS", "OutputTooLongError", "Scenario", "ScenarioError", "check_rows",
@@ -414,8 +414,8 @@ def _is_number(value: Any) -> bool:
 
 
 def _mode_number(value: Any) -> int:
-    if isinstance(value, bool) or not isinstance(value, int) or value not in (1, 2, 3, 4):
-        raise ValueError(f"must be one of 1, 2, 3, 4, got {_short(value)}")
+    if isinstance(value, bool) or not isinstance(value, int) or value not in MODE_NUMBERS:
+        raise ValueError(f"must be one of {', '.join(map(str, MODE_NUMBERS))}, got {_short(value)}")
     return value
 
 

@@ -7,11 +7,8 @@ untouched. Output is deterministic: floats are written with `repr` (shortest rou
 form), the PNG by matplotlib's Agg renderer without a 'Software' or date stamp, so the same
 trajectory always gives byte-identical files.
 
-CSV columns (`Trajectory.CSV_COLUMNS`): t (s), segment, mode, lock_change, rho1-3 (length
-unit), v1-3, a1-3 (their 1st and 2nd time derivatives), j1-3 (the jerk held from the row to
-the next), x, y, z (length unit), alpha (rad) of the full platform pose (a mode's locked
-coordinates at their locked value 0), det_a, det_b. The controller contract is in
-docs/scenarios.md.
+The CSV itself (columns, reading it back) is `planner.edge.csv_file`; its writer and reader
+are re-exported here. The controller contract is in docs/scenarios.md.
 """
 
 from __future__ import annotations
@@ -25,6 +22,7 @@ from typing import TYPE_CHECKING, Iterable, Sequence
 
 import numpy as np
 
+from planner.edge.csv_file import check_trajectory, csv_bytes, format_float, read_csv
 from planner.model.trajectory import Trajectory
 
 if TYPE_CHECKING:  # imported lazily: these pull in the kinematics / matplotlib
@@ -38,70 +36,6 @@ __all__ = [
 
 JOINT_NAMES: tuple[str, str, str] = ("rho1", "rho2", "rho3")
 """Joint names of the actuated prismatic joints in the trajectory YAML."""
-
-_INT_COLUMNS = frozenset({"segment", "mode", "lock_change"})
-
-
-# -- validation ---------------------------------------------------------------------------------
-def check_trajectory(traj: Trajectory) -> None:
-    """Refuse to write what a controller must not play: no samples, NaN/inf, time going back."""
-    if len(traj) == 0:
-        raise ValueError("trajectory: no samples")
-    table = traj.table()
-    bad = ~np.isfinite(table)
-    if bad.any():
-        row, col = (int(i) for i in np.argwhere(bad)[0])
-        raise ValueError(f"trajectory: non-finite {Trajectory.CSV_COLUMNS[col]} at sample {row} "
-                         f"(t = {traj.t[row]!r})")
-    if np.any(np.diff(traj.t) < 0):
-        raise ValueError("trajectory: t decreases")
-    for name in ("segment", "mode", "lock_change"):
-        col = np.asarray(getattr(traj, name), dtype=float)
-        if np.any(col != np.round(col)):
-            raise ValueError(f"trajectory: {name} column is not integral")
-
-
-# -- formats ------------------------------------------------------------------------------------
-def format_float(value: float) -> str:
-    """Shortest text that reads back to exactly `value` (Python's float repr)."""
-    return repr(float(value))
-
-
-def csv_bytes(traj: Trajectory) -> bytes:
-    """The CSV file: header `Trajectory.CSV_COLUMNS`, one row per sample, '\\n' line ends."""
-    check_trajectory(traj)
-    cols = Trajectory.CSV_COLUMNS
-    int_idx = [k for k, c in enumerate(cols) if c in _INT_COLUMNS]
-    rows = traj.table().tolist()
-    lines = [",".join(cols)]
-    for row in rows:
-        for k in int_idx:
-            row[k] = int(row[k])
-        lines.append(",".join(map(repr, row)))
-    return ("\n".join(lines) + "\n").encode("ascii")
-
-
-def read_csv(path: str | Path) -> Trajectory:
-    """Read a CSV written by `write_csv` back into a Trajectory (exact floats)."""
-    path = Path(path)
-    with path.open("r", encoding="ascii") as f:
-        header = f.readline().rstrip("\n").split(",")
-        if tuple(header) != Trajectory.CSV_COLUMNS:
-            raise ValueError(f"{path}: unexpected header {header}")
-        data = np.loadtxt(f, delimiter=",", dtype=float, ndmin=2)
-    if data.shape[0] == 0:
-        data = np.zeros((0, len(header)))
-    c = {name: k for k, name in enumerate(header)}
-
-    def cols(*names: str) -> np.ndarray:
-        return data[:, [c[n] for n in names]]
-
-    return Trajectory(
-        t=data[:, c["t"]].copy(), segment=data[:, c["segment"]].astype(int),
-        mode=data[:, c["mode"]].astype(int), rho=cols("rho1", "rho2", "rho3"),
-        v=cols("v1", "v2", "v3"), a=cols("a1", "a2", "a3"), j=cols("j1", "j2", "j3"),
-        pose=cols("x", "y", "z", "alpha"), det_a=data[:, c["det_a"]].copy(),
-        det_b=data[:, c["det_b"]].copy(), lock_change=data[:, c["lock_change"]].astype(int))
 
 
 def _yaml_float(value: float) -> str:
