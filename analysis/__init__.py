@@ -1,5 +1,5 @@
 """Workspace, joint-space and transition analysis of the 3-PRPiR robot (the paper's Sec. 3.2
-and 5), built only on `kinematics`.
+and 5), built on `kinematics`; the reach atlas (`analysis.atlas`) plans with `planner`.
 
 Public API: `joint_space_map`, `aspect_map`, `robot_for`, `MODELS`; `aspect_of`, `Aspect`
 (`analysis.query`), `find_splits`, `reachable_aspects` (`analysis.transitions`).

@@ -53,8 +53,9 @@ DEFAULT_DT = 1e-3
 
 @dataclass(frozen=True)
 class PlannerOptions:
-    """Knots per segment; refinements after a failed verification (each doubles the knots and,
-    by the failed check, inflates the margins or tightens the limits). The optimiser plans
+    """Knots per segment; refinements after a failed verification (by the failed check: inflate
+    the margins or tighten the limits, at the same knots first when every failed check is in
+    SAME_KNOTS, then with the knots doubled). The optimiser plans
     within `limit_factor` x the limits and `margin_inflation` x the margins (inner knots only:
     a stop accepted at its margin keeps it), its inner knots `bound_inset` x the range inside
     pose bounds. `warm_start`: re-solve from the cached problem's previous solution (for

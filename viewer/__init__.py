@@ -1,6 +1,7 @@
 """Playback of planned trajectories: the robot in 3D (HTML, plotly) and as a GIF.
 
-Reads only the CSV format (`planner.edge.writers.read_csv`) and `kinematics`; nothing here plans.
+Reads a `Trajectory` and `Margins` (the data model, `planner.model`) and `kinematics` only;
+`mmpr-view` (`mmpr.view`) reads the CSV for it. Nothing here plans.
 """
 
 from .scene import Scene, dwell_intervals, frame_rows, nearest_rows

@@ -36,8 +36,8 @@ from planner.model.problem import Limits, PlanRequest
 from planner.checks.properties import LIMIT_CHECKS, MARGIN_CHECKS, Check
 
 SAMPLES_PER_PIECE = 1
-"""Dense samples inside every polynomial piece (besides its ends): Ruckig's profiles have
-many short pieces, and the gap rule below already samples the long ones."""
+"""Dense samples per polynomial piece counting its start (1: its ends only, nothing inside):
+Ruckig's profiles have many short pieces, and the gap rule below already samples the long ones."""
 MAX_GAP = 4e-3
 """Largest time between two dense samples, s (the certificate proves what lies between)."""
 

@@ -1,6 +1,6 @@
 """Run many independent tasks on Dask: a local cluster (one process per core) or a real one.
 
-`Executor` runs `mmpr-analyze atlas`. Tasks are plain
+`Executor` runs `mmpr-analyze atlas` and `mmpr-plan --scheduler`. Tasks are plain
 picklable calls `fn(item)`; each returns through `imap_unordered` as it finishes, tagged with
 its item's index, so callers sort or place results themselves (results never depend on which
 worker ran them). Robustness is Dask's: a task whose worker dies (killed, out of memory) is
