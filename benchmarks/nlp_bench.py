@@ -49,8 +49,8 @@ def segment_nlp(seg: SegmentProblem, a: np.ndarray, b: np.ndarray, options=Plann
     ea, eb = margins.det_a[seg.mode], margins.det_b[seg.mode]
     inflate = options.margin_inflation
     setup = segment_setup(ROBOT, seg.mode, a, sigma, ea * inflate, eb * inflate)
-    return prepare(seg._chain, ROBOT, [a, b], [], [setup], LIMITS.scaled(options.limit_factor), sigma,
-                   OBJECTIVE_WEIGHT["time"], [(None, a), (b, None)])
+    return prepare(seg._chain, ROBOT, [a, b], [], [setup], LIMITS.scaled(options.limit_factor), sigma=sigma,
+                   weight=OBJECTIVE_WEIGHT["time"], node_poses=[(None, a), (b, None)])
 
 
 def segment_table(n_pairs: int, repeats: int, N: int = 40) -> list[str]:
@@ -81,7 +81,7 @@ def segment_table(n_pairs: int, repeats: int, N: int = 40) -> list[str]:
             for r in range(repeats):
                 for name in (SOLVERS if r % 2 == 0 else reversed(list(SOLVERS))):
                     t0, c0 = time.perf_counter(), time.process_time()
-                    x, st = SOLVERS[name](seg._chain, nlp)
+                    x, st = SOLVERS[name](seg._chain, nlp)[:2]
                     per[name].append(time.perf_counter() - t0)
                     per_cpu[name].append(time.process_time() - c0)
                     if not st["success"]:

@@ -4,7 +4,7 @@
   start) and its pose on the motion's DK branch, as an `ActuatorStart`.
 - `replan(plan, t, goal)`: a new verified plan that starts exactly in that state (its time 0
   is the old plan's t) and ends at rest at `goal`, in the same or another mode. Warm-started
-  from the cached problems by default. The old plan's remaining waypoints are dropped.
+  from the old plan's NLP solutions (`Plan.warm_starts`) by default. The old plan's remaining waypoints are dropped.
 - `stop(plan, t)`: the fastest jerk-limited stop from that state inside the margins and limits:
   Ruckig's brake where the verifier passes it; else the fastest verified of Ruckig's
   time-optimal motions from the state to rest at poses further along the old motion's segment
@@ -38,7 +38,8 @@ from planner.profile.moving_start import brake_segment, state_to_rest_segment
 from planner.checks.verification import CheckedSegment, Context, verify_motion
 
 REPLAN_OPTIONS = PlannerOptions(warm_start=True)
-"""Replanning loops warm-start from the previous solve of the same route signature."""
+"""Replanning loops warm-start from the old plan's solutions of the same route signature
+(`Plan.warm_starts`)."""
 
 STOP_TARGETS = (0.25, 0.5, 0.75)
 """When Ruckig's brake fails the verifier, the stop comes to rest at one of the old motion's poses
@@ -81,7 +82,7 @@ def replan(result: Plan, t: float, goal: Waypoint, options: PlannerOptions = REP
     t = check_time(result, t)
     start = state_at(result, t)
     req = replace(result.request, start=start, goal=goal, waypoints=())
-    return plan(result.robot, req, options)
+    return plan(result.robot, req, options, warm_starts=result.warm_starts)
 
 
 # -- segments cut and joined ---------------------------------------------------------------------

@@ -15,10 +15,13 @@ only samples it.
 
 from __future__ import annotations
 
+import threading
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from enum import Enum
 from functools import lru_cache
+from types import MappingProxyType
 
 import numpy as np
 
@@ -30,7 +33,7 @@ from planner.model.segment import SegmentResult
 from .errors import (NoRouteError, PlanningError, ProfileError, SingularPoseError, SolverError,
                      StartStateError, UnreachablePoseError, VerificationError)
 from planner.model.motion import Motion, Node, NodeKind, aligned_starts, node_rests
-from planner.optimiser.nlp import ChainProblem, Signature, build
+from planner.optimiser.nlp import ChainProblem, Signature, WarmStart, build
 from planner.model.problem import ActuatorStart, PlanRequest, Waypoint, start_state
 from planner.search.route import Route, find_routes, ik_point, label
 from planner.search.timing import lower_bound
@@ -58,8 +61,9 @@ class PlannerOptions:
     SAME_KNOTS, then with the knots doubled). The optimiser plans
     within `limit_factor` x the limits and `margin_inflation` x the margins (inner knots only:
     a stop accepted at its margin keeps it), its inner knots `bound_inset` x the range inside
-    pose bounds. `warm_start`: re-solve from the cached problem's previous solution (for
-    replanning loops). `shortcut`: 'time' objective, try Ruckig's time-optimal rest-to-rest
+    pose bounds. `warm_start`: start each route's first NLP from a solution of the same route
+    signature, the caller's (`plan`'s `warm_starts`, e.g. the previous plan's in a replanning
+    loop) or one this call found before; never from what the process planned before. `shortcut`: 'time' objective, try Ruckig's time-optimal rest-to-rest
     motion first. `certify`: prove the margins between samples (planner.checks.certify).
     `output_dt`: the grid on which every segment starts (s)."""
 
@@ -118,6 +122,10 @@ class Plan:
     stats: PlanStats
     optimised: list[SegmentResult | None]
     dt: float = DEFAULT_DT
+    warm_starts: Mapping[Signature, WarmStart] = field(default_factory=dict, repr=False, compare=False)
+    """The NLP solutions known when the plan was made, by route signature: `plan`'s
+    `warm_starts` and those its solves found (read-only). Pass them to the next `plan` call to
+    warm-start it (`PlannerOptions.warm_start`), as `planner.online.replan` does."""
 
     @property
     def segments(self) -> tuple[SegmentResult, ...]:
@@ -177,8 +185,27 @@ class Plan:
 
 
 @lru_cache(maxsize=128)
-def _problem(robot: Robot, sig: Signature) -> ChainProblem:
+def _built(robot: Robot, sig: Signature) -> ChainProblem:
     return build(robot, sig)
+
+
+_BUILD_GUARD = threading.Lock()
+_BUILD_LOCKS: dict[tuple[Robot, Signature], threading.Lock] = {}
+
+
+def _problem(robot: Robot, sig: Signature) -> ChainProblem:
+    """The built problem of a signature (an LRU cache: `_problem.cache_clear()`, `cache_info()`),
+    shared by every plan and thread: immutable (it keeps no solution; warm starts are the
+    caller's, `Plan.warm_starts`). Built under a lock per signature, so that threads asking
+    for one at once build it once."""
+    with _BUILD_GUARD:
+        lock = _BUILD_LOCKS.setdefault((robot, sig), threading.Lock())
+    with lock:
+        return _built(robot, sig)
+
+
+_problem.cache_clear = _built.cache_clear  # type: ignore[attr-defined]
+_problem.cache_info = _built.cache_info  # type: ignore[attr-defined]
 
 
 # -- stops ------------------------------------------------------------------------------------------
@@ -215,9 +242,14 @@ def stop_names(req: PlanRequest) -> list[str]:
 
 
 # -- the pipeline -------------------------------------------------------------------------------------
-def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOptions()) -> Plan:
-    """Plan and verify a motion; raises a `PlanningError` subclass saying why when none is found."""
+def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOptions(), *,
+         warm_starts: Mapping[Signature, WarmStart] | None = None) -> Plan:
+    """Plan and verify a motion; raises a `PlanningError` subclass saying why when none is found.
+    `warm_starts`: NLP solutions to start from (`Plan.warm_starts` of an earlier plan) where
+    `options.warm_start` is set. The result depends on the arguments only: no state is kept
+    between calls, and calls from several threads at once are safe."""
     t0 = time.perf_counter()
+    warm: dict[Signature, WarmStart] = dict(warm_starts or {})  # this call's own
     req = replace(request, margins=request.margins.resolve(robot))
     sigma = np.asarray(req.working_mode, float)
     names = stop_names(req)
@@ -251,7 +283,7 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
         for choice, flips in list(todo):
             tried += 1
             try:
-                result = _plan_route(robot, req, choice, flips, options, refine_infeasible)
+                result = _plan_route(robot, req, choice, flips, options, refine_infeasible, warm=warm)
             except (SolverError, VerificationError, ProfileError) as exc:
                 first_error = first_error or exc
                 failures.append(f"route {'-'.join(str(int(m)) for r in choice for m in r.modes)}: {exc}")
@@ -261,6 +293,7 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
             result.stats.routes_tried = tried
             result.stats.failures = failures + result.stats.failures
             result.stats.t_plan = time.perf_counter() - t0
+            result.warm_starts = MappingProxyType(dict(warm))
             return result
     assert first_error is not None
     if start_state(req) is not None and req.start.moving:
@@ -523,7 +556,9 @@ def _branch_path(robot: Robot, mode: Mode, rho: np.ndarray, sigma, x0: np.ndarra
 
 
 def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips, options: PlannerOptions,
-                refine_infeasible: bool = True) -> Plan:
+                refine_infeasible: bool = True, *, warm: dict[Signature, WarmStart]) -> Plan:
+    """A verified plan along one route choice; `warm`: the plan call's NLP solutions by
+    signature (read for warm starts, extended by every solve)."""
     sigma = np.asarray(req.working_mode, float)
     ctx = Context.of(robot, req)
     chain = _lay_out(robot, req, choice, flips)
@@ -556,7 +591,7 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
         stats.attempts, stats.knots, stats.limit_factor, stats.margin_inflation = attempt + 1, knots, lf, inflate
         tn = time.perf_counter()
         try:
-            opt = _solve_chain(robot, req, chain, knots, inflate, lf, attempt, options)
+            opt = _solve_chain(robot, req, chain, knots, inflate, lf, attempt, options, warm)
         except SolverError as exc:
             stats.t_nlp += time.perf_counter() - tn
             last = exc.reworded(f"route {' -> '.join(str(int(m)) for m in chain.modes)}: {exc}")
@@ -608,7 +643,7 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
 
 
 def _solve_chain(robot: Robot, req: PlanRequest, chain: _Chain, knots: int, inflate: float, lf: float,
-                 attempt: int, options: PlannerOptions):
+                 attempt: int, options: PlannerOptions, warm: dict[Signature, WarmStart]):
     sigma = np.asarray(req.working_mode, float)
     nodes, modes = chain.nodes, chain.modes
     switch_zero = tuple(n.zero for n in nodes if n.kind is NodeKind.SWITCH)
@@ -635,10 +670,14 @@ def _solve_chain(robot: Robot, req: PlanRequest, chain: _Chain, knots: int, infl
         (node_poses[s][1], node_poses[s + 1][0] if s + 1 < len(modes) else None) for s in range(len(modes))]
     stops = [chain.stop_pose[k] for k in sorted(chain.stop_pose)]
     switch_guess = [n.full[[FULL_COORDS.index(c) for c in n.free]] for n in nodes if n.kind is NodeKind.SWITCH]
-    return solve(problem, robot, stops, switch_guess, setups, req.limits.scaled(lf), sigma,
-                 OBJECTIVE_WEIGHT[req.objective], guess_nodes, pose_bounds=req.pose_bounds,
-                 bound_inset=options.bound_inset * (1 + attempt), backend=options.backend,
-                 warm_start=options.warm_start and attempt == 0, start_state=start_state(req))
+    result = solve(problem, robot, stops, switch_guess, setups, req.limits.scaled(lf), sigma=sigma,
+                   weight=OBJECTIVE_WEIGHT[req.objective], node_poses=guess_nodes, pose_bounds=req.pose_bounds,
+                   bound_inset=options.bound_inset * (1 + attempt), backend=options.backend,
+                   warm_start=warm.get(sig) if options.warm_start and attempt == 0 else None,
+                   start_state=start_state(req))
+    if result.warm is not None:
+        warm[sig] = result.warm
+    return result
 
 
 def _profile(robot: Robot, ctx: Context, objective: str, segments, signs, options: PlannerOptions,

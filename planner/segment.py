@@ -60,7 +60,8 @@ class SegmentProblem:
         self.robot = robot
         self.mode = as_mode(mode)
         self.options = options
-        self._chain = build(robot, Signature((self.mode,), (), (int(knots),)))
+        self._chain = build(robot, Signature((self.mode,), (), (int(knots),)))  # this object's own
+        self._warm = None  # the last solution (a WarmStart), for `solve(warm_start=True)`
         seg = self._chain.segments[0]
         self.X, self.rho, self.v, self.a, self.j, self.T = seg.X, seg.rho, seg.v, seg.a, seg.j, seg.T
 
@@ -69,15 +70,17 @@ class SegmentProblem:
         return self._chain.segments[0].N
 
     def add_constraint(self, expr: ca.SX, lb=0.0, ub=np.inf) -> None:
-        """Impose lb <= expr <= ub element-wise; expr is built from X, rho, v, a, j, T."""
-        self._chain.add_constraint(expr, lb, ub)
+        """Impose lb <= expr <= ub element-wise; expr is built from X, rho, v, a, j, T. (The
+        last solution no longer warm-starts: it has no multipliers for the new rows.)"""
+        self._chain = self._chain.with_constraint(expr, lb, ub)
+        self._warm = None
 
     def add_cost(self, expr: ca.SX) -> None:
         """Add a scalar cost (built from this problem's symbols) to the objective."""
-        self._chain.add_cost(expr)
+        self._chain = self._chain.with_cost(expr)
 
     def solve(self, start, goal, limits: Limits, working_mode=(1, 1, 1),
-              margins: Margins | None = None, objective: str = "time",
+              margins: Margins | None = None, objective: str = "time", *,
               warm_start: bool = False) -> SegmentSolution:
         """Solve from `start` to `goal` (mode poses (3,), at rest). The goal's alpha is reached
         the short way round; give goal alpha +- 2 pi to go the other way. `warm_start`: start
@@ -102,7 +105,10 @@ class SegmentProblem:
                 f"goal is in another aspect (det A factor signs {end.sign_f.astype(int).tolist()} vs "
                 f"{setup.sign_f.astype(int).tolist()}): no motion inside mode {int(self.mode)} joins them")
         res = solve(self._chain, self.robot, [x0, x1], [], [setup], limits.scaled(self.options.limit_factor),
-                    sigma, OBJECTIVE_WEIGHT[objective], [(None, x0), (x1, None)], warm_start=warm_start)
+                    sigma=sigma, weight=OBJECTIVE_WEIGHT[objective], node_poses=[(None, x0), (x1, None)],
+                    warm_start=self._warm if warm_start else None)
+        if res.warm is not None:
+            self._warm = res.warm
         seg = res.segments[0]
         found = verify_segment(Context.of(self.robot, req), seg, x0, sign_f=setup.sign_f)
         check = SegmentCheck(found.violations, found.verdict)

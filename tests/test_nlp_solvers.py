@@ -94,7 +94,7 @@ def test_the_stage_rows_are_the_chain_rows_at_any_point(sig, stroke):
     times its scale is the chain's row, every new row (copies of T, alpha, q; the next
     segment's state) is zero, and the map back is exact."""
     problem = build(ROBOT, sig)
-    stage = build_stages(problem, stroke)
+    stage = build_stages(problem, stroke=stroke)
     rng = np.random.default_rng(3)
     x = rng.uniform(-1.0, 1.0, problem.x.size)
     p = rng.uniform(0.5, 2.0, problem.p.size)
@@ -115,7 +115,7 @@ def test_the_stage_rows_are_the_chain_rows_at_any_point(sig, stroke):
         mid[sl] = mid[sl] | name.endswith("rho_mid")
     expected = np.flatnonzero(~mid) if not stroke else np.arange(len(gc))
     assert np.array_equal(np.sort(stage.src[mapped]), expected)
-    assert np.array_equal(problem.rows(stroke), expected)
+    assert np.array_equal(problem.rows(stroke=stroke), expected)
 
 
 def test_active_pose_bounds_are_kept_by_both_solvers():
@@ -141,10 +141,10 @@ def test_stage_bounds_are_the_chain_bounds():
     lim = Limits(1.0, 5.0, 50.0, stroke=[[0.1, 1.5], [0.2, 1.6], [0.3, 1.7]])
     a, b = np.array([0.1, 0.0, 0.2]), np.array([-0.1, 0.3, -0.3])
     setup = chain.segment_setup(ROBOT, Mode(2), a, np.ones(3), 0.002, 0.05)
-    nlp = chain.prepare(problem, ROBOT, [a, b], [], [setup], lim, np.ones(3), 1e-3, [(None, a), (b, None)],
-                        pose_bounds={"alpha": (-0.4, 0.3)}, bound_inset=0.01)
+    nlp = chain.prepare(problem, ROBOT, [a, b], [], [setup], lim, sigma=np.ones(3), weight=1e-3,
+                        node_poses=[(None, a), (b, None)], pose_bounds={"alpha": (-0.4, 0.3)}, bound_inset=0.01)
     assert problem.has_stroke(nlp.lbg, nlp.ubg)
-    stage = build_stages(problem, True)
+    stage = build_stages(problem, stroke=True)
     lo, hi = stage.bounds(nlp.lbx, nlp.ubx)
     assert np.array_equal(lo[stage.home], nlp.lbx) and np.array_equal(hi[stage.home], nlp.ubx)
     copies = stage.owner == problem.x.slices["s0_T"].start

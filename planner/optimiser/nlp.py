@@ -11,14 +11,18 @@ where s_A, s_f are the signs at the segment's start (its aspect) and sigma the w
 Segments are joined at nodes: stops (fixed poses, parameters) or switch poses on a transition
 manifold whose free coordinates are decision variables, shared by the two segments.
 Everything that changes between requests (stops, limits, margins, signs, weights) is a
-parameter or a variable bound, so a problem is built once, cached, and warm-started.
+parameter or a variable bound, so a problem is built once and cached. A built problem is
+immutable: it keeps no solution (a warm start is the caller's `WarmStart`, passed in and
+returned), `with_constraint` / `with_cost` return a new problem, and the solvers it builds
+lazily are built once under a lock and called under one (see `ChainProblem.call`).
 Velocity, acceleration and jerk are variables scaled by their limits, so the limits are
 simple bounds (-1, 1) that IPOPT handles without constraint rows.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import threading
+from dataclasses import dataclass, field, replace
 
 import casadi as ca
 import numpy as np
@@ -48,6 +52,11 @@ WARM_START_OPTIONS = {
     "ipopt.warm_start_mult_bound_push": 1e-9,
 }
 """IPOPT options for re-solving from the previous solution (replanning a nearby request)."""
+
+IPOPT_LOCK = threading.Lock()
+"""Held around every IPOPT solve in the process: its linear solver MUMPS is not thread-safe,
+not even across solver instances (coin-or/Ipopt#733; casadi/casadi#3456: IPOPT nlpsol in
+CasADi's thread map crashes in MUMPS)."""
 
 MAX_ANGLE_STEP = np.pi / 4
 """Largest change of alpha between two knots, rad."""
@@ -99,42 +108,81 @@ class SegmentVars:
     T: ca.SX
 
 
-@dataclass
+@dataclass(frozen=True)
+class WarmStart:
+    """A solution of a `ChainProblem` to re-solve from: primal x and the multipliers of every
+    row of g (lam_g) and of the bounds (lam_x), read-only arrays. It belongs to whoever solved
+    (the problem keeps none), so that a result never depends on what was solved before."""
+
+    x: np.ndarray
+    lam_g: np.ndarray
+    lam_x: np.ndarray
+
+    def __post_init__(self):
+        for name in ("x", "lam_g", "lam_x"):
+            a = np.array(getattr(self, name), float).ravel()  # a copy: the caller's array stays the caller's
+            a.setflags(write=False)
+            object.__setattr__(self, name, a)
+
+
+class LazyCache:
+    """CasADi objects derived from an immutable problem, each built once on first use under a
+    lock (two threads asking at once get the same object), with a lock of its own for calls."""
+
+    def __init__(self):
+        self._lock = threading.RLock()
+        self._items: dict = {}
+
+    def get(self, key, make):
+        with self._lock:
+            if key not in self._items:
+                self._items[key] = make()
+            return self._items[key]
+
+
+def locked_call(function: ca.Function, lock, **args) -> tuple[dict, dict]:
+    """(outputs, stats) of one call of an nlpsol Function, both under `lock`: CasADi evaluates
+    a Function from several threads in separate memory objects, but `stats()` reads memory 0,
+    whichever call that was, and a solver's own state need not be thread-safe (one fatrop
+    instance from several threads gives inconsistent results, meco-group/fatrop#21)."""
+    with lock:
+        out = function(**args)
+        return out, function.stats()
+
+
+@dataclass(frozen=True, eq=False)
 class ChainProblem:
-    """A built NLP for one `Signature` (see module docstring); solved by `planner.optimiser.solve.solve`."""
+    """A built NLP for one `Signature` (see module docstring); solved by `planner.optimiser.solve`.
+    Immutable (module docstring): cached problems are shared by every plan and thread."""
 
     robot: Robot
     signature: Signature
-    segments: list[SegmentVars]
+    segments: tuple[SegmentVars, ...]
     x: _Packer
     p: _Packer
-    g: list[ca.SX]
-    lbg: list[np.ndarray]
-    ubg: list[np.ndarray]
+    g: tuple[ca.SX, ...]
+    lbg: tuple[np.ndarray, ...]
+    ubg: tuple[np.ndarray, ...]
     objective: ca.SX
-    switch_free: list[tuple[str, ...]]
+    switch_free: tuple[tuple[str, ...], ...]
     g_slices: dict[str, slice] = field(default_factory=dict)  # named rows of g
     extra_cost: ca.SX = field(default_factory=lambda: ca.SX(0.0))
-    _solvers: dict = field(default_factory=dict)  # (warm, stroke) -> nlpsol
-    last: dict | None = None  # the last solution: x, lam_g, lam_x (for warm starts)
-    n_built: int = -1  # blocks of g from `build` (the rest are a user's `add_constraint`)
-    extra: dict = field(default_factory=dict)  # other solvers' data (planner.optimiser.stages), reset with _solvers
+    n_built: int = -1  # blocks of g from `build` (the rest are a user's `with_constraint`)
+    # Solvers and other solvers' data (planner.optimiser.stages), built lazily; a new problem
+    # (`with_constraint`, `with_cost`) starts with an empty one.
+    cache: LazyCache = field(default_factory=LazyCache, init=False, repr=False, compare=False)
 
-    def add_constraint(self, expr: ca.SX, lb: float = 0.0, ub: float = np.inf) -> None:
-        """lb <= expr <= ub (element-wise), expr built from this problem's symbols."""
+    def with_constraint(self, expr: ca.SX, lb: float = 0.0, ub: float = np.inf) -> ChainProblem:
+        """A new problem with lb <= expr <= ub (element-wise) added, expr built from this
+        problem's symbols (this one is unchanged)."""
         expr = ca.vec(ca.SX(expr))
-        self.g.append(expr)
-        self.lbg.append(np.broadcast_to(np.asarray(lb, float), (expr.numel(),)).copy())
-        self.ubg.append(np.broadcast_to(np.asarray(ub, float), (expr.numel(),)).copy())
-        self._solvers.clear()
-        self.extra.clear()
-        self.last = None
+        lo = np.broadcast_to(np.asarray(lb, float), (expr.numel(),)).copy()
+        hi = np.broadcast_to(np.asarray(ub, float), (expr.numel(),)).copy()
+        return replace(self, g=(*self.g, expr), lbg=(*self.lbg, lo), ubg=(*self.ubg, hi))
 
-    def add_cost(self, expr: ca.SX) -> None:
-        """Add a scalar term to the objective."""
-        self.extra_cost = self.extra_cost + expr
-        self._solvers.clear()
-        self.extra.clear()
+    def with_cost(self, expr: ca.SX) -> ChainProblem:
+        """A new problem with a scalar term added to the objective (this one is unchanged)."""
+        return replace(self, extra_cost=self.extra_cost + expr)
 
     @property
     def customised(self) -> bool:
@@ -142,7 +190,7 @@ class ChainProblem:
         return len(self.g) != self.n_built or not (self.extra_cost.is_constant()
                                                    and float(self.extra_cost) == 0.0)
 
-    def rows(self, stroke: bool) -> np.ndarray:
+    def rows(self, *, stroke: bool) -> np.ndarray:
         """Indices of the rows of g a solver gets: without a stroke the rho_mid rows (bounds
         -inf, inf) are dropped."""
         n = sum(e.numel() for e in self.g)
@@ -158,20 +206,25 @@ class ChainProblem:
         return any(np.isfinite(lbg[sl]).any() or np.isfinite(ubg[sl]).any()
                    for name, sl in self.g_slices.items() if name.endswith("rho_mid"))
 
-    def solver(self, warm: bool = False, stroke: bool = True) -> ca.Function:
-        """IPOPT for this NLP (rows `rows(stroke)`); `warm` starts from given primal and dual
+    def solver(self, *, warm: bool = False, stroke: bool = True) -> ca.Function:
+        """IPOPT for this NLP (rows `rows(stroke=stroke)`); `warm` starts from given primal and dual
         values (the previous solution) with a small barrier parameter instead of IPOPT's cold
-        initialisation."""
-        key = (warm, stroke)
-        if key not in self._solvers:
+        initialisation. Built once per (warm, stroke); call it through `call`."""
+        def make():
             g = ca.vertcat(*self.g)
             nlp = {"x": self.x.vector(), "p": self.p.vector(),
-                   "f": self.objective + self.extra_cost, "g": g[self.rows(stroke).tolist()]}
+                   "f": self.objective + self.extra_cost, "g": g[self.rows(stroke=stroke).tolist()]}
             opts = dict(IPOPT_OPTIONS, **(WARM_START_OPTIONS if warm else {}))
             name = (f"mmpr_{'_'.join(str(int(m)) for m in self.signature.modes)}_"
                     f"{'warm' if warm else 'cold'}{'' if stroke else '_nostroke'}")
-            self._solvers[key] = ca.nlpsol(name, "ipopt", nlp, opts)
-        return self._solvers[key]
+            return ca.nlpsol(name, "ipopt", nlp, opts)
+
+        return self.cache.get(("ipopt", warm, stroke), make)
+
+    def call(self, *, warm: bool, stroke: bool, **args) -> tuple[dict, dict]:
+        """(outputs, stats) of IPOPT (`solver(warm=warm, stroke=stroke)`) on the nlpsol inputs `args`,
+        under `IPOPT_LOCK` (see there and `locked_call`)."""
+        return locked_call(self.solver(warm=warm, stroke=stroke), IPOPT_LOCK, **args)
 
     @property
     def bounds_g(self) -> tuple[np.ndarray, np.ndarray]:
@@ -235,8 +288,8 @@ def build(robot: Robot, sig: Signature) -> ChainProblem:
     total_time = sum(s.T for s in segments)
     smooth = sum(s.T / s.N * ca.sumsqr(s.j / ca.repmat(jmax, 1, s.N)) / 3.0 for s in segments)
     objective = total_time + weight * smooth
-    return ChainProblem(robot, sig, segments, x, p, g, lbg, ubg, objective, switch_free, g_slices,
-                        n_built=len(g))
+    return ChainProblem(robot, sig, tuple(segments), x, p, tuple(g), tuple(lbg), tuple(ubg), objective,
+                        tuple(switch_free), g_slices, n_built=len(g))
 
 
 def _segment(robot: Robot, mode: Mode, N: int, key: str, x: _Packer, p: _Packer, constrain,

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable
+from typing import Callable, NamedTuple
 
 import numpy as np
 
@@ -12,7 +12,7 @@ from kinematics import Mode, Robot, spec
 from planner.errors import SolverError, SolverOutcome
 from planner.model.segment import SegmentResult
 from planner.search.guess import straight_line
-from planner.optimiser.nlp import ChainProblem
+from planner.optimiser.nlp import ChainProblem, WarmStart
 from planner.model.problem import Limits
 from planner.optimiser.stages import build_stages
 
@@ -37,8 +37,12 @@ def segment_setup(robot: Robot, mode: Mode, start_pose: np.ndarray, sigma, eps_a
 
 @dataclass(frozen=True)
 class ChainResult:
+    """The solved chain: its segments, the solver's statistics, and the solution to warm-start
+    a re-solve of the same problem from (`solve`'s `warm_start`; None if the backend gave none)."""
+
     segments: list[SegmentResult]
     stats: dict
+    warm: WarmStart | None = None
 
 
 @dataclass(frozen=True)
@@ -54,8 +58,18 @@ class NumericNLP:
     ubg: np.ndarray
 
 
-Backend = Callable[[ChainProblem, NumericNLP], tuple[np.ndarray, dict]]
-"""Solves a prepared NLP: returns (x, stats) with stats['success'] and stats['return_status']."""
+class Solved(NamedTuple):
+    """What a backend returns: the solution x, stats (with 'success' and 'return_status'), and
+    the solution with its multipliers to warm-start from (None: the backend has none)."""
+
+    x: np.ndarray
+    stats: dict
+    warm: WarmStart | None = None
+
+
+Backend = Callable[[ChainProblem, NumericNLP], "Solved | tuple[np.ndarray, dict]"]
+"""Solves a prepared NLP: returns `Solved` (or a plain (x, stats), stats with 'success' and
+'return_status'). A backend keeps no state between calls that its results depend on."""
 
 DEFAULT_SOLVER = "fatrop"
 """The solver `solve` uses when given no backend: 'fatrop' (`fatrop_backend`: the stage-ordered
@@ -81,31 +95,32 @@ def outcome_of(stats: dict) -> SolverOutcome:
     return SolverOutcome.FAILED if found is SolverOutcome.SOLVED else found
 
 
-def _stats(solver, name: str) -> dict:
-    raw = solver.stats()
+def _stats(raw: dict, name: str) -> dict:
     stats = {k: raw[k] for k in _STAT_KEYS if k in raw}
     stats["solver"] = name
     return stats
 
 
-def ipopt_backend(problem: ChainProblem, nlp: NumericNLP, warm: bool = False) -> tuple[np.ndarray, dict]:
-    """IPOPT through CasADi's nlpsol. With `warm` and a previous solution of this problem,
-    IPOPT starts from it (primal and dual) instead of from nlp.x0."""
+def ipopt_backend(problem: ChainProblem, nlp: NumericNLP, *, warm: WarmStart | None = None) -> Solved:
+    """IPOPT through CasADi's nlpsol. With `warm` (a solution of this problem), IPOPT starts
+    from it (primal and dual) instead of from nlp.x0. The result's `warm` is its solution (None
+    when IPOPT failed)."""
+    if isinstance(warm, bool):
+        raise TypeError("warm: the WarmStart to start from (or None), not a bool")
     stroke = problem.has_stroke(nlp.lbg, nlp.ubg)
-    rows = problem.rows(stroke)
-    warm = warm and problem.last is not None
-    solver = problem.solver(warm=warm, stroke=stroke)
-    start = dict(x0=problem.last["x"], lam_g0=problem.last["lam_g"][rows], lam_x0=problem.last["lam_x"]) \
-        if warm else dict(x0=nlp.x0)
-    out = solver(p=nlp.p, lbx=nlp.lbx, ubx=nlp.ubx, lbg=nlp.lbg[rows], ubg=nlp.ubg[rows], **start)
-    stats = _stats(solver, "IPOPT")
-    stats["warm_start"] = warm
+    rows = problem.rows(stroke=stroke)
+    start = dict(x0=warm.x, lam_g0=warm.lam_g[rows], lam_x0=warm.lam_x) if warm is not None else dict(x0=nlp.x0)
+    out, raw = problem.call(warm=warm is not None, stroke=stroke, p=nlp.p, lbx=nlp.lbx, ubx=nlp.ubx,
+                            lbg=nlp.lbg[rows], ubg=nlp.ubg[rows], **start)
+    stats = _stats(raw, "IPOPT")
+    stats["warm_start"] = warm is not None
+    x = np.asarray(out["x"]).ravel()
+    solution = None
     if stats["success"]:
         lam_g = np.zeros(len(nlp.lbg))
         lam_g[rows] = np.asarray(out["lam_g"]).ravel()
-        problem.last = {"x": np.asarray(out["x"]).ravel(), "lam_g": lam_g,
-                        "lam_x": np.asarray(out["lam_x"]).ravel()}
-    return np.asarray(out["x"]).ravel(), stats
+        solution = WarmStart(x, lam_g, np.asarray(out["lam_x"]).ravel())
+    return Solved(x, stats, solution)
 
 
 class FatropBackend:
@@ -117,20 +132,20 @@ class FatropBackend:
     def __init__(self, max_iter: int | None = None):
         self.max_iter = max_iter
 
-    def __call__(self, problem: ChainProblem, nlp: NumericNLP) -> tuple[np.ndarray, dict]:
+    def __call__(self, problem: ChainProblem, nlp: NumericNLP) -> Solved:
         stroke = problem.has_stroke(nlp.lbg, nlp.ubg)
-        stage, reason = _stage_problem(problem, stroke)
+        stage, reason = _stage_problem(problem, stroke=stroke)
         if stage is None:
             return self._fallback(problem, nlp, {"reason": reason})
         x0 = stage.to_stage(nlp.x0)
         lbx, ubx = stage.bounds(nlp.lbx, nlp.ubx)
         lbg, ubg = stage.g_bounds(nlp.lbg, nlp.ubg, nlp.p)
-        solver = stage.solver(self.max_iter)
         try:
-            out = solver(x0=np.clip(x0, lbx, ubx), p=nlp.p, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
+            out, raw = stage.call(self.max_iter, x0=np.clip(x0, lbx, ubx), p=nlp.p, lbx=lbx, ubx=ubx,
+                                  lbg=lbg, ubg=ubg)
         except RuntimeError as exc:  # fatrop raises on some numerical failures
             return self._fallback(problem, nlp, {"reason": f"fatrop raised: {_first_line(exc)}"})
-        stats = _stats(solver, "fatrop")
+        stats = _stats(raw, "fatrop")
         stats["warm_start"] = False
         if not stats["success"]:
             stats["reason"] = f"fatrop failed (return status {stats.get('return_status')})"
@@ -139,18 +154,18 @@ class FatropBackend:
         x = stage.to_chain(xs)
         lam_g, lam_x = stage.duals_to_chain(np.asarray(out["lam_g"]).ravel(), np.asarray(out["lam_x"]).ravel(),
                                             nlp.p, len(nlp.lbg), len(nlp.lbx))
-        problem.last = {"x": x, "lam_g": lam_g, "lam_x": lam_x}
-        return x, stats
+        return Solved(x, stats, WarmStart(x, lam_g, lam_x))
 
     @staticmethod
-    def _fallback(problem: ChainProblem, nlp: NumericNLP, why: dict) -> tuple[np.ndarray, dict]:
+    def _fallback(problem: ChainProblem, nlp: NumericNLP, why: dict) -> Solved:
         """IPOPT's result; its times include fatrop's failed attempt (the time spent)."""
-        x, stats = ipopt_backend(problem, nlp)
+        solved = ipopt_backend(problem, nlp)
+        stats = solved.stats
         for k in ("t_wall_total", "t_proc_total"):
             if k in stats and k in why:
                 stats[k] += why[k]
         stats["fallback"] = why
-        return x, stats
+        return solved
 
 
 def _first_line(exc: Exception) -> str:
@@ -165,25 +180,24 @@ def _first_line(exc: Exception) -> str:
 fatrop_backend = FatropBackend()
 
 
-def _stage_problem(problem: ChainProblem, stroke: bool):
-    """The cached stage form of `problem` (and its solver), or None and why not."""
-    key = ("stages", stroke)
-    if key not in problem.extra:
+def _stage_problem(problem: ChainProblem, *, stroke: bool):
+    """The stage form of `problem` (and its solver), built once per problem, or None and why not."""
+    def make():
         if problem.customised:
-            problem.extra[key] = (None, "added constraints or costs (no stage structure)")
-        else:
-            try:
-                stage = build_stages(problem, stroke)
-                stage.solver()  # structure detection happens here
-                problem.extra[key] = (stage, None)
-            except RuntimeError as exc:
-                problem.extra[key] = (None, f"fatrop cannot take the structure: {_first_line(exc)}")
-    return problem.extra[key]
+            return None, "added constraints or costs (no stage structure)"
+        try:
+            stage = build_stages(problem, stroke=stroke)
+            stage.solver()  # structure detection happens here
+            return stage, None
+        except RuntimeError as exc:
+            return None, f"fatrop cannot take the structure: {_first_line(exc)}"
+
+    return problem.cache.get(("stages", stroke), make)
 
 
 def prepare(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch_guess: list[np.ndarray],
-            setups: list[SegmentSetup], limits: Limits, sigma, weight: float,
-            node_poses: list[tuple], warm: list[dict] | None = None,
+            setups: list[SegmentSetup], limits: Limits, *, sigma, weight: float,
+            node_poses: list[tuple], guesses: list[dict] | None = None,
             pose_bounds: dict[str, tuple[float, float]] | None = None,
             bound_inset: float = 0.0, start_state=None) -> NumericNLP:
     """The numbers of the chain NLP for one request.
@@ -191,7 +205,8 @@ def prepare(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch
     stops: pose (3,) of every stop node (in the mode of its segments, alpha unwrapped);
     switch_guess: free-coordinate guess of every switch node; node_poses: per node, its pose
     in the mode of the segment ending there and of the one starting there (None at the ends),
-    for the straight-line guesses; warm: previous segment solutions (same knots) to start from;
+    for the straight-line guesses; guesses: per segment, a solution (same knots: a dict of X,
+    rho, v, a, j, T) to start from instead of the straight line;
     pose_bounds: bounds on full-pose coordinates, kept by every knot, the inner knots
     `bound_inset` x (max - min) inside; the stroke holds at knots and mid-interval;
     start_state: (rho, v, a) (3,) each that the first knot is fixed to (a moving start; None:
@@ -215,7 +230,7 @@ def prepare(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch
         pv[ps[key + "sign_f"]] = setup.sign_f
         pv[ps[key + "eps_a"]] = setup.eps_a
         pv[ps[key + "eps_b"]] = setup.eps_b
-        g = warm[s] if warm is not None else straight_line(
+        g = guesses[s] if guesses is not None else straight_line(
             robot, seg.mode, node_poses[s][1], node_poses[s + 1][0], sigma, seg.N, limits)
         x0[xs[key + "X"]] = g["X"].ravel()
         x0[xs[key + "rho"]] = g["rho"].ravel()
@@ -270,23 +285,28 @@ def unpack(problem: ChainProblem, x: np.ndarray, limits: Limits) -> list[Segment
 
 
 def solve(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch_guess: list[np.ndarray],
-          setups: list[SegmentSetup], limits: Limits, sigma, weight: float,
-          node_poses: list[tuple], warm: list[dict] | None = None,
+          setups: list[SegmentSetup], limits: Limits, *, sigma, weight: float,
+          node_poses: list[tuple], guesses: list[dict] | None = None,
           pose_bounds: dict[str, tuple[float, float]] | None = None,
           bound_inset: float = 0.0, backend: Backend | None = None,
-          warm_start: bool = False, start_state=None) -> ChainResult:
+          warm_start: WarmStart | None = None, start_state=None) -> ChainResult:
     """Prepare (see `prepare`) and solve the chain with `backend` (fatrop by default;
-    `warm_start`: from this problem's previous solution, with IPOPT, see `ipopt_backend`).
-    Without a backend, DEFAULT_SOLVER picks it."""
-    nlp = prepare(problem, robot, stops, switch_guess, setups, limits, sigma, weight, node_poses,
-                  warm, pose_bounds, bound_inset, start_state)
+    `warm_start`: a solution of this problem, a `ChainResult.warm`, to start from with IPOPT,
+    see `ipopt_backend`). Without a backend, DEFAULT_SOLVER picks it. The result's `warm` is the
+    solution to warm-start the next solve from: the problem itself keeps nothing."""
+    if isinstance(warm_start, bool):
+        raise TypeError("warm_start: the WarmStart to start from (a ChainResult.warm) or None, not a bool")
+    nlp = prepare(problem, robot, stops, switch_guess, setups, limits, sigma=sigma, weight=weight,
+                  node_poses=node_poses, guesses=guesses, pose_bounds=pose_bounds, bound_inset=bound_inset,
+                  start_state=start_state)
     if backend is None:
-        ipopt = DEFAULT_SOLVER == "ipopt" or (warm_start and problem.last is not None)
-        x, stats = ipopt_backend(problem, nlp, warm_start) if ipopt else fatrop_backend(problem, nlp)
+        ipopt = DEFAULT_SOLVER == "ipopt" or warm_start is not None
+        solved = ipopt_backend(problem, nlp, warm=warm_start) if ipopt else fatrop_backend(problem, nlp)
     else:
-        x, stats = backend(problem, nlp)
+        solved = Solved(*backend(problem, nlp))
+    x, stats = solved.x, solved.stats
     if not stats["success"]:
         raise SolverError(f"{stats.get('solver', 'the NLP solver')} failed "
                           f"({stats['return_status']}) after {stats.get('iter_count', '?')} iterations",
                           status=str(stats["return_status"]), outcome=outcome_of(stats))
-    return ChainResult(unpack(problem, x, limits), stats)
+    return ChainResult(unpack(problem, x, limits), stats, solved.warm)

@@ -29,12 +29,13 @@ start can follow a fatrop solve.
 
 from __future__ import annotations
 
+import threading
 from dataclasses import dataclass, field
 
 import casadi as ca
 import numpy as np
 
-from planner.optimiser.nlp import ChainProblem
+from planner.optimiser.nlp import ChainProblem, LazyCache, locked_call
 
 FATROP_OPTIONS = {
     "print_time": False,
@@ -49,7 +50,7 @@ needs where it converges (15-40 iterations at 40-80 knots); where it stagnates (
 problem at 160 knots, not converged after 500), IPOPT takes over after that many."""
 
 
-@dataclass
+@dataclass(frozen=True, eq=False)
 class StageProblem:
     """A `ChainProblem` in stage order (module docstring), one variant per stroke / no stroke.
 
@@ -71,18 +72,31 @@ class StageProblem:
     bounded: np.ndarray  # stage variables that take the chain variable's bounds
     src: np.ndarray
     scale: np.ndarray
-    _solvers: dict = field(default_factory=dict)  # iteration cap -> nlpsol
+    # iteration cap -> (nlpsol, the lock of its calls), built lazily (immutable otherwise)
+    cache: LazyCache = field(default_factory=LazyCache, init=False, repr=False, compare=False)
 
-    def solver(self, max_iter: int | None = None) -> ca.Function:
-        """fatrop for this problem (FATROP_OPTIONS; `max_iter` replaces their iteration cap)."""
-        if max_iter not in self._solvers:
+    def _entry(self, max_iter: int | None) -> tuple[ca.Function, threading.Lock]:
+        def make():
             opts = dict(FATROP_OPTIONS, equality=self.equality)
             if max_iter is not None:
                 opts["fatrop"] = dict(opts["fatrop"], max_iter=int(max_iter))
             nlp = {"x": self.x, "p": self.chain.p.vector(), "f": self.f, "g": self.g}
             name = f"mmpr_fatrop_{'_'.join(str(int(m)) for m in self.chain.signature.modes)}"
-            self._solvers[max_iter] = ca.nlpsol(name, "fatrop", nlp, opts)
-        return self._solvers[max_iter]
+            return ca.nlpsol(name, "fatrop", nlp, opts), threading.Lock()
+
+        return self.cache.get(max_iter, make)
+
+    def solver(self, max_iter: int | None = None) -> ca.Function:
+        """fatrop for this problem (FATROP_OPTIONS; `max_iter` replaces their iteration cap),
+        built once per cap; call it through `call`."""
+        return self._entry(max_iter)[0]
+
+    def call(self, max_iter: int | None = None, **args) -> tuple[dict, dict]:
+        """(outputs, stats) of fatrop (`solver(max_iter)`) on the nlpsol inputs `args`, under
+        that solver's lock (`planner.optimiser.nlp.locked_call`): one fatrop instance is not
+        safe from several threads at once; different instances are."""
+        function, lock = self._entry(max_iter)
+        return locked_call(function, lock, **args)
 
     def to_stage(self, x_chain: np.ndarray) -> np.ndarray:
         x = x_chain[self.plus]
@@ -123,7 +137,7 @@ class StageProblem:
         return out_g, out_x
 
 
-def build_stages(chain: ChainProblem, stroke: bool) -> StageProblem:
+def build_stages(chain: ChainProblem, *, stroke: bool) -> StageProblem:
     """The stage-ordered form of a built chain problem (without user constraints or costs);
     `stroke`: keep the rho_mid rows (else they are dropped, as their bounds are infinite)."""
     if chain.customised:
