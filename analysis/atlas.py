@@ -31,6 +31,7 @@ from kinematics.modes import as_working_mode
 from planner import (Limits, NoRouteError, PlanningError, PlanRequest, ProfileError,
                      SingularPoseError, SolverError, Transitions, UnreachablePoseError,
                      VerificationError, Waypoint, plan)
+from planner.model.problem import Policy
 
 from ._progress import _bar
 from .workspace import PLANE, Y_INDEX, axis_samples, plane_pose, translation_bounds
@@ -181,7 +182,7 @@ class AtlasSpec:
             stem += f"_from{int(self.start.mode)}_" + "_".join(f"{x:g}" for x in self.start.pose)
         if self.y:
             stem += f"_y{self.y:g}"
-        if self.policy != "home":
+        if Policy(self.policy) is not Policy.HOME:
             stem += f"_{self.policy}"
         return stem
 

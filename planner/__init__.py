@@ -28,7 +28,8 @@ _WHERE = {
     "planner.errors": ("NoRouteError", "PlanningError", "ProfileError", "SingularPoseError", "SolverError",
                        "StartStateError", "UnreachablePoseError", "VerificationError"),
     "planner.pipeline": ("Plan", "PlannerOptions", "PlanStats", "PlanStatus", "plan"),
-    "planner.model.problem": ("ActuatorStart", "Limits", "Margins", "PlanRequest", "Transitions", "Waypoint"),
+    "planner.model.problem": ("ActuatorStart", "Limits", "Margins", "Objective", "PlanRequest", "Policy",
+                              "Transitions", "Waypoint"),
     "planner.segment": ("SegmentProblem", "SegmentSolution"),
     "planner.model.trajectory": ("Trajectory",),
     "planner.checks.verification": ("Tolerances", "Verification", "Violation", "verify_motion",
@@ -56,7 +57,8 @@ if TYPE_CHECKING:  # for type checkers and IDEs: the same names, eagerly
     from planner.checks.verification import Tolerances, Verification, Violation, verify_motion, verify_trajectory
     from planner.errors import (NoRouteError, PlanningError, ProfileError, SingularPoseError, SolverError,
                                 StartStateError, UnreachablePoseError, VerificationError)
-    from planner.model.problem import ActuatorStart, Limits, Margins, PlanRequest, Transitions, Waypoint
+    from planner.model.problem import (ActuatorStart, Limits, Margins, Objective, PlanRequest, Policy, Transitions,
+                                       Waypoint)
     from planner.model.trajectory import Trajectory
     from planner.pipeline import Plan, PlannerOptions, PlanStats, PlanStatus, plan
     from planner.segment import SegmentProblem, SegmentSolution

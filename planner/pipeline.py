@@ -34,7 +34,7 @@ from .errors import (NoRouteError, PlanningError, ProfileError, SingularPoseErro
                      StartStateError, UnreachablePoseError, VerificationError)
 from planner.model.motion import Motion, Node, NodeKind, aligned_starts, node_rests
 from planner.optimiser.nlp import ChainProblem, Signature, WarmStart, build
-from planner.model.problem import ActuatorStart, PlanRequest, Waypoint, start_state
+from planner.model.problem import ActuatorStart, Objective, PlanRequest, Policy, Waypoint, start_state
 from planner.search.route import Route, find_routes, ik_point, label
 from planner.search.timing import lower_bound
 from planner.model.trajectory import Trajectory
@@ -47,7 +47,7 @@ SAME_KNOTS = frozenset({Check.DET_A_MARGIN, Check.DET_B_MARGIN, Check.ASPECT, Ch
 """Failures whose first refinement keeps the knots (wider margins or tighter limits suffice;
 leaving the workspace between knots, "working_mode", needs more knots)."""
 
-OBJECTIVE_WEIGHT = {"time": 1e-3, "smooth": 1.0}
+OBJECTIVE_WEIGHT = {Objective.TIME: 1e-3, Objective.SMOOTH: 1.0}
 """Weight of the jerk term sum_k h_k |j_k / j_max|^2 / 3 (<= total time) against total time."""
 
 DEFAULT_DT = 1e-3
@@ -315,7 +315,7 @@ def _no_route_message(robot, req, na, a, nb, b) -> str:
     if a.mode == b.mode and la != lb:
         return (f"{nb} is in another aspect of mode {int(b.mode)} than {na} (det A factor signs "
                 f"{list(lb)} vs {list(la)}); no change of aspect is possible with the "
-                f"'{policy}' transition policy" + (" (try policy: manifold)" if policy == "home" else ""))
+                f"'{policy}' transition policy" + (" (try policy: manifold)" if policy is Policy.HOME else ""))
     msg = (f"no sequence of mode switches ({policy} policy) joins {na} (mode {int(a.mode)}, aspect "
            f"{list(la)}) to {nb} (mode {int(b.mode)}, aspect {list(lb)}) with the margins kept")
     blocked = []
@@ -412,7 +412,7 @@ def _lay_out(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips) -
                 sw = route.switches[k]
                 full = sw.full.copy()
                 full[1] = 0.5 * (stop_full[i][1] + stop_full[i + 1][1])
-                zero = HOME_COORDS if req.transitions.policy == "home" else manifold(sw.a, sw.b).zero
+                zero = HOME_COORDS if req.transitions.policy is Policy.HOME else manifold(sw.a, sw.b).zero
                 nodes.append(Node(NodeKind.SWITCH, full, (sw.a, sw.b), zero))
         nodes.append(Node(NodeKind.STOP, stop_full[i + 1], (req.stops[i + 1].mode, None)))
     chain = _Chain(nodes, modes, {})
@@ -562,7 +562,7 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
     sigma = np.asarray(req.working_mode, float)
     ctx = Context.of(robot, req)
     chain = _lay_out(robot, req, choice, flips)
-    if req.transitions.policy == "home":
+    if req.transitions.policy is Policy.HOME:
         _switch_heights(robot, req, chain, sigma)
     signs = _signs(robot, chain, sigma)
     S = len(chain.modes)
@@ -570,7 +570,7 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
     t_verify = 0.0
     # 1. The time-optimal shortcut of every segment (objective 'time').
     final: list = [None] * S
-    if options.shortcut and req.objective == "time":
+    if options.shortcut and req.objective is Objective.TIME:
         tv = time.perf_counter()
         for s, m in enumerate(chain.modes):
             found = _shortcut(robot, ctx, m, chain.pose(robot, s, m), chain.pose(robot, s + 1, m), index=s,
@@ -687,7 +687,7 @@ def _profile(robot: Robot, ctx: Context, objective: str, segments, signs, option
     Returns (per segment its `CheckedSegment`, the first violations)."""
     final = []
     stats.shortcuts, stats.jerk_caps = [], []
-    take = options.shortcut and objective == "time"
+    take = options.shortcut and objective is Objective.TIME
     for s, seg in enumerate(segments):
         x0 = seg.X[0]
         st = state if s == 0 else None

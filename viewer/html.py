@@ -14,18 +14,17 @@ import json
 
 import numpy as np
 
+from planner.model.palette import ACTUATOR_COLORS, MODE_COLORS
 from planner.model.problem import Margins
 
 from .scene import Scene, frame_rows
 
-ACTUATOR_COLORS = ("#d62728", "#1f77b4", "#2ca02c")
 GUIDE_COLORS = ("#7a0000", "#00306a", "#005000")
 """Guide i is a darker shade of its leg's colour; no other trace uses these (the browser test
 locates the guides by them)."""
 PLATFORM_COLOR = "#ff00ff"
 """Unlit, so its pixels are exactly this colour: the browser test finds the platform by it."""
 CURSOR_COLOR = "#17becf"
-MODE_COLORS = {1: "#1f77b4", 2: "#2ca02c", 3: "#ff7f0e", 4: "#9467bd"}
 MODE_NAMES = {1: "x, y, z", 2: "x, y, α about z", 3: "x, y, α about −x", 4: "y, z, α about z"}
 
 # Trace order: frames update the moving ones by index.

@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING, Iterable, Sequence
 import numpy as np
 
 from planner.edge.csv_file import check_trajectory, csv_bytes, format_float, read_csv
+from planner.model.palette import ACTUATOR_COLORS, MODE_COLORS, POSE_COLORS
 from planner.model.trajectory import Trajectory
 
 if TYPE_CHECKING:  # imported lazily: these pull in the kinematics / matplotlib
@@ -112,9 +113,6 @@ def trajectory_yaml_bytes(traj: Trajectory, joint_names: Sequence[str] = JOINT_N
     return ("\n".join(out) + "\n").encode("ascii")
 
 
-_MODE_COLORS = {1: "#1f77b4", 2: "#2ca02c", 3: "#ff7f0e", 4: "#9467bd"}
-_ACTUATOR_COLORS = ("#d62728", "#1f77b4", "#2ca02c")
-_POSE_COLORS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd")
 _SWITCH_COLOR, _WAYPOINT_COLOR, _DWELL_COLOR = "#d62728", "#444444", "#999999"
 
 
@@ -216,12 +214,12 @@ def plot_figure(traj: Trajectory, limits: "Limits | None" = None, margins: "Marg
                   (traj.j, rf"$\dddot\rho_i$ ({u}/s$^3$)", "max_jerk")]
         for ax, (values, label, limit_name) in zip(axes, derivs):
             for i in range(3):
-                ax.plot(t, values[:, i], color=_ACTUATOR_COLORS[i], lw=1.2, label=f"actuator {i + 1}")
+                ax.plot(t, values[:, i], color=ACTUATOR_COLORS[i], lw=1.2, label=f"actuator {i + 1}")
             if limits is not None and limit_name is not None:
                 lim = np.asarray(getattr(limits, limit_name), dtype=float)
                 same = bool(np.all(lim == lim[0]))
                 for i in range(1 if same else 3):
-                    color = "k" if same else _ACTUATOR_COLORS[i]
+                    color = "k" if same else ACTUATOR_COLORS[i]
                     for sgn in (1.0, -1.0):
                         ax.axhline(sgn * lim[i], color=color, ls="--", lw=0.9,
                                    label=(f"limit \u00b1{lim[i]:g}" if same else f"limit {i + 1}: \u00b1{lim[i]:g}")
@@ -233,7 +231,7 @@ def plot_figure(traj: Trajectory, limits: "Limits | None" = None, margins: "Marg
                 same = bool(np.all(s_lo == s_lo[0]) and np.all(s_hi == s_hi[0]))
                 for i in range(1 if same else 3):
                     for k, bound in enumerate((s_lo[i], s_hi[i])):
-                        ax.axhline(bound, color="k" if same else _ACTUATOR_COLORS[i], ls="--", lw=0.9,
+                        ax.axhline(bound, color="k" if same else ACTUATOR_COLORS[i], ls="--", lw=0.9,
                                    label=(f"stroke [{s_lo[i]:g}, {s_hi[i]:g}]" if same else
                                           f"stroke {i + 1} [{s_lo[i]:g}, {s_hi[i]:g}]") if k == 0 else None)
                 # the stroke is often far from the motion: keep the motion readable
@@ -256,10 +254,10 @@ def plot_figure(traj: Trajectory, limits: "Limits | None" = None, margins: "Marg
 
         pose_ax = axes[6]
         for k, name in enumerate(("x", "y", "z")):
-            pose_ax.plot(t, traj.pose[:, k], color=_POSE_COLORS[k], lw=1.2, label=f"{name} ({u})")
+            pose_ax.plot(t, traj.pose[:, k], color=POSE_COLORS[k], lw=1.2, label=f"{name} ({u})")
         pose_ax.set_ylabel(f"x, y, z ({u})")
         twin = pose_ax.twinx()
-        twin.plot(t, traj.pose[:, 3], color=_POSE_COLORS[3], lw=1.2, ls="-.", label=r"$\alpha$ (rad, right)")
+        twin.plot(t, traj.pose[:, 3], color=POSE_COLORS[3], lw=1.2, ls="-.", label=r"$\alpha$ (rad, right)")
         twin.set_ylabel(r"$\alpha$ (rad)")
         pose_ax.set_xlabel("t (s)")
         pose_ax.set_xlim(float(t[0]), float(t[-1]) if t[-1] > t[0] else float(t[0]) + 1.0)
@@ -267,7 +265,7 @@ def plot_figure(traj: Trajectory, limits: "Limits | None" = None, margins: "Marg
         for ax in axes:
             ax.grid(True, lw=0.3, alpha=0.5)
             for m, t0, t1 in intervals:
-                ax.axvspan(t0, t1, color=_MODE_COLORS.get(m, "0.5"), alpha=0.08, lw=0)
+                ax.axvspan(t0, t1, color=MODE_COLORS.get(m, "0.5"), alpha=0.08, lw=0)
             for k, (t0, t1) in enumerate(events["dwells"]):
                 ax.axvspan(t0, t1, facecolor="none", edgecolor=_DWELL_COLOR, hatch="///", lw=0,
                            label="dwell (at rest)" if k == 0 else None, gid="dwell")
@@ -289,7 +287,7 @@ def plot_figure(traj: Trajectory, limits: "Limits | None" = None, margins: "Marg
         top = axes[0]
         for m, t0, t1 in intervals:
             top.text((t0 + t1) / 2.0, 1.02, f"mode {m}", transform=top.get_xaxis_transform(),
-                     ha="center", va="bottom", fontsize=8, color=_MODE_COLORS.get(m, "0.3"))
+                     ha="center", va="bottom", fontsize=8, color=MODE_COLORS.get(m, "0.3"))
         for ts, a, b in events["switches"]:
             top.text(ts, 1.13, f"{a}\u2192{b}", transform=top.get_xaxis_transform(), ha="center",
                      va="bottom", fontsize=7, color=_SWITCH_COLOR)

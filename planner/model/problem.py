@@ -6,8 +6,8 @@ Units: lengths in the robot's unit, time in s, angles in rad.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from enum import StrEnum
 from functools import lru_cache
-from typing import Literal
 
 import numpy as np
 
@@ -245,17 +245,40 @@ def start_state(request: "PlanRequest") -> tuple[np.ndarray, np.ndarray, np.ndar
     return start.state if isinstance(start, ActuatorStart) and start.moving else None
 
 
+class Policy(StrEnum):
+    """Where modes are switched: HOME through x = z = alpha = 0, MANIFOLD anywhere on the
+    transition manifold."""
+
+    HOME = "home"
+    MANIFOLD = "manifold"
+
+
+class Objective(StrEnum):
+    """What the optimiser minimises: TIME (the duration) or SMOOTH (the jerk)."""
+
+    TIME = "time"
+    SMOOTH = "smooth"
+
+
+def _member(enum: type[StrEnum], value, field_name: str):
+    """`value` as a member of `enum`, or a ValueError naming the field and the choices."""
+    try:
+        return enum(value)
+    except ValueError:
+        choices = " or ".join(f"'{m.value}'" for m in enum)
+        raise ValueError(f"{field_name}: must be {choices}, got {value!r}") from None
+
+
 @dataclass(frozen=True)
 class Transitions:
-    """How modes are switched: `policy` 'home' (through x = z = alpha = 0) or 'manifold' (any
-    pose of the transition manifold); `dwell` s at rest at each switch."""
+    """How modes are switched: `policy` (a `Policy`, or its name) and `dwell` s at rest at each
+    switch."""
 
-    policy: Literal["home", "manifold"] = "home"
+    policy: Policy = Policy.HOME
     dwell: float = 0.5
 
     def __post_init__(self) -> None:
-        if self.policy not in ("home", "manifold"):
-            raise ValueError(f"transitions.policy: must be 'home' or 'manifold', got {self.policy!r}")
+        object.__setattr__(self, "policy", _member(Policy, self.policy, "transitions.policy"))
         if not np.isfinite(self.dwell) or self.dwell < 0:
             raise ValueError(f"transitions.dwell: must be >= 0, got {self.dwell}")
 
@@ -271,7 +294,7 @@ class PlanRequest:
     working_mode: tuple[int, int, int] = (1, 1, 1)
     margins: Margins = field(default_factory=Margins)
     transitions: Transitions = field(default_factory=Transitions)
-    objective: Literal["time", "smooth"] = "time"
+    objective: Objective = Objective.TIME
     pose_bounds: dict[str, tuple[float, float]] | None = None
     """Optional bounds on full-pose coordinates ('x', 'y', 'z', 'alpha'), kept in every mode."""
 
@@ -288,8 +311,7 @@ class PlanRequest:
                 bounds[c] = (lo, hi)
             object.__setattr__(self, "pose_bounds", bounds)
         object.__setattr__(self, "waypoints", tuple(self.waypoints))
-        if self.objective not in ("time", "smooth"):
-            raise ValueError(f"objective: must be 'time' or 'smooth', got {self.objective!r}")
+        object.__setattr__(self, "objective", _member(Objective, self.objective, "objective"))
 
     @property
     def stops(self) -> tuple[Waypoint, ...]:

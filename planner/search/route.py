@@ -20,7 +20,7 @@ import numpy as np
 
 from kinematics import FULL_COORDS, Mode, Robot, manifold
 
-from planner.model.problem import Limits, Margins
+from planner.model.problem import Limits, Margins, Policy
 from planner.search.timing import lower_bound
 
 SAMPLES_PER_MANIFOLD = 161
@@ -64,13 +64,13 @@ def label(robot: Robot, mode: Mode, pose: np.ndarray, sigma) -> tuple[int, ...]:
     return tuple(int(s) for s in robot.aspect_signs(mode, pose, rho))
 
 
-def switch_candidates(robot: Robot, a: Mode, b: Mode, sigma, margins: Margins, policy: str,
+def switch_candidates(robot: Robot, a: Mode, b: Mode, sigma, margins: Margins, policy: Policy,
                       inflate: float = 1.0) -> list[SwitchCandidate]:
     """Poses of the a<->b manifold that are reachable and clear of singularities in both
     modes by the margins (times `inflate`): the home pose only, or a sampled manifold."""
     m = manifold(a, b)
     free = [c for c in m.free if c != "y"]
-    if policy == "home" or not free:
+    if Policy(policy) is Policy.HOME or not free:
         fulls = np.zeros((1, 4))
     else:
         if len(free) != 1:
@@ -97,7 +97,7 @@ def switch_candidates(robot: Robot, a: Mode, b: Mode, sigma, margins: Margins, p
 
 
 def find_routes(robot: Robot, start: tuple[Mode, np.ndarray], goal: tuple[Mode, np.ndarray], sigma,
-                margins: Margins, policy: str, limit: int = 6, limits: Limits | None = None,
+                margins: Margins, policy: Policy, limit: int = 6, limits: Limits | None = None,
                 dwell: float = 0.0) -> list[Route]:
     """Routes from start to goal (mode, pose): fewest mode switches first, then (with `limits`)
     the shortest estimated duration; at most `limit` of them.
@@ -108,7 +108,7 @@ def find_routes(robot: Robot, start: tuple[Mode, np.ndarray], goal: tuple[Mode, 
     (ma, pa), (mb, pb) = start, goal
     la, lb = label(robot, ma, pa, sigma), label(robot, mb, pb, sigma)
     middle = 0.5 * (robot.to_full(ma, pa) + robot.to_full(mb, pb))
-    cands = _candidates(robot, tuple(int(s) for s in sigma), _margins_key(margins), policy)
+    cands = _candidates(robot, tuple(int(s) for s in sigma), _margins_key(margins), Policy(policy))
     found: list[Route] = []
     queue: deque = deque([((ma,), la, ())])
     while queue and len(found) < 3 * limit:
@@ -159,7 +159,7 @@ def _margins_key(margins: Margins) -> tuple:
 
 
 @lru_cache(maxsize=64)
-def _candidates(robot: Robot, sigma: tuple[int, ...], margins_key: tuple, policy: str
+def _candidates(robot: Robot, sigma: tuple[int, ...], margins_key: tuple, policy: Policy
                 ) -> dict[tuple[Mode, Mode], list[SwitchCandidate]]:
     margins = Margins(dict(margins_key[0]), dict(margins_key[1]))
     return {(a, b): switch_candidates(robot, a, b, sigma, margins, policy, inflate=1.2)
