@@ -32,7 +32,7 @@ from planner.model.segment import SegmentResult
 from .errors import VerificationError
 from planner.model.jerk_profile import evaluate
 from planner.model.motion import Motion, Node, NodeKind
-from .pipeline import Plan, PlannerOptions, PlanStats, PlanStatus, plan
+from .pipeline import Plan, PlannerOptions, PlanStats, PlanStatus, StopKind, plan
 from planner.model.problem import ActuatorStart, PlanRequest, Waypoint
 from planner.profile.moving_start import brake_segment, state_to_rest_segment
 from planner.checks.verification import CheckedSegment, Context, verify_motion
@@ -182,14 +182,14 @@ def brake_plan(robot: Robot, request: PlanRequest, start: ActuatorStart, sign_f:
     brake = brake_segment(robot, Context.of(robot, request), start, sign_f=sign_f, certify=certify)
     if brake.segment is None:
         return None, list(brake.why)
-    done = _one_segment_plan(robot, request, start, brake, sign_f=sign_f, certify=certify, dt=dt, kind="brake")
+    done = _one_segment_plan(robot, request, start, brake, sign_f=sign_f, certify=certify, dt=dt, kind=StopKind.BRAKE)
     return (done, []) if done is not None else (None, ["the stop fails the motion's checks"])
 
 
 def _one_segment_plan(robot: Robot, request: PlanRequest, start: ActuatorStart, checked: CheckedSegment, *,
-                      sign_f: np.ndarray, certify: bool, dt: float, kind: str) -> Plan | None:
+                      sign_f: np.ndarray, certify: bool, dt: float, kind: StopKind) -> Plan | None:
     """A verified segment from `start` to rest as a plan (its nodes checked too), or None;
-    `kind` ('brake', 'to_rest', 'tail') is recorded as stats.solver['stop']."""
+    `kind` is recorded as stats.stop."""
     seg, found = checked.segment, checked.findings
     end = found.dense.poses[-1]
     req = replace(request, start=start, goal=Waypoint(start.mode, end), waypoints=())
@@ -199,7 +199,7 @@ def _one_segment_plan(robot: Robot, request: PlanRequest, start: ActuatorStart, 
     verification = verify_motion(robot, req, motion, certify=certify, signs=[sign_f], known=[found])
     if not verification.ok:
         return None
-    stats = PlanStats(route=[int(start.mode)], shortcuts=[0], solver={"stop": kind})
+    stats = PlanStats(route=[int(start.mode)], shortcuts=[0], stop=StopKind(kind))
     return Plan(robot, req, motion, verification, PlanStatus.SHORTCUT, stats, [None], dt)
 
 
@@ -228,7 +228,7 @@ def stop(result: Plan, t: float, options: PlannerOptions | None = None) -> Plan:
         checked = state_to_rest_segment(robot, ctx, start, target.pose, sign_f=sign_f, certify=options.certify)
         if checked.segment is not None and checked.segment.T < best.duration:
             candidate = _one_segment_plan(robot, req, start, checked, sign_f=sign_f, certify=options.certify,
-                                          dt=result.dt, kind="to_rest")
+                                          dt=result.dt, kind=StopKind.TO_REST)
             if candidate is not None:
                 best = candidate
     return best
@@ -251,7 +251,7 @@ def _tail(result: Plan, t: float, k: int, start: ActuatorStart) -> Plan:
         raise VerificationError("stop: the rest of the segment fails verification: "
                                 + "; ".join(verification.lines()[:3]), verification=verification)
     return Plan(result.robot, req, m, verification, PlanStatus.SOLVED,
-                PlanStats(route=[int(seg.mode)], solver={"stop": "tail"}), [None], result.dt)
+                PlanStats(route=[int(seg.mode)], stop=StopKind.TAIL), [None], result.dt)
 
 
 def stopped(result: Plan, t: float) -> Plan:

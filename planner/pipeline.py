@@ -19,7 +19,7 @@ import threading
 import time
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
-from enum import Enum
+from enum import Enum, StrEnum
 from functools import lru_cache
 from types import MappingProxyType
 
@@ -87,11 +87,21 @@ class PlanStatus(Enum):
     REFINED = "refined"  # verified after refinement
 
 
+class StopKind(StrEnum):
+    """Which motion a stop (`planner.online.stop`) is: Ruckig's brake, the fastest verified
+    motion to rest at a pose further along, or the old motion to the end of its segment."""
+
+    BRAKE = "brake"
+    TO_REST = "to_rest"
+    TAIL = "tail"
+
+
 @dataclass
 class PlanStats:
     """How the plan was found: route (modes), routes and turn directions tried, NLP attempts,
     knots, the optimiser's limit factor and margin inflation, segments that took the
-    time-optimal shortcut, solver statistics, wall times (s), failures of earlier attempts."""
+    time-optimal shortcut, the NLP solver's statistics, wall times (s), failures of earlier
+    attempts; `stop`: for a stop, which motion it is (None for a plan)."""
 
     route: list[int]
     routes_tried: int = 1
@@ -106,6 +116,7 @@ class PlanStats:
     t_nlp: float = 0.0
     t_verify: float = 0.0
     failures: list[str] = field(default_factory=list)
+    stop: StopKind | None = None
 
 
 @dataclass

@@ -12,6 +12,7 @@ from planner import Limits, PlannerOptions, PlanningError, PlanRequest, Waypoint
 from mmpr.plan import main
 from planner.errors import StartStateError
 from planner.online import replan, splice, state_at, stop, stopped
+from planner.pipeline import StopKind
 from planner.model.problem import ActuatorStart, AmbiguousStartError
 from planner.edge.scenario import Scenario, ScenarioError
 from planner.checks.verification import dk_candidates, verify_motion, verify_trajectory
@@ -179,7 +180,7 @@ def test_stops_from_random_states_never_cross_a_margin(plans):
         eps_a, eps_b = old.request.margins.det_a, old.request.margins.det_b
         for t in rng.uniform(0.0, old.duration, 3):
             halt = stop(old, t)
-            kinds.add(halt.stats.solver["stop"])
+            kinds.add(halt.stats.stop)
             here = state_at(old, t)
             first = halt.motion.state(np.array([0.0]))
             np.testing.assert_array_equal(first[1][0], here.rho)
@@ -200,7 +201,7 @@ def test_replan_and_stop_during_a_switch_dwell(plans):
     here = state_at(old, t)
     assert not here.moving and int(here.mode) == 2
     halt = stop(old, t)
-    assert halt.stats.solver["stop"] == "brake" and halt.duration == 0.0
+    assert halt.stats.stop is StopKind.BRAKE and halt.duration == 0.0
     joined = splice(old, t, halt)
     assert joined.verification.ok and joined.duration <= old.motion.starts[1]
     new = splice(old, t, replan(old, t, Waypoint(4, [0.2, 0.1, 0.1])))
@@ -216,7 +217,7 @@ def test_stop_falls_back_when_the_brake_leaves_the_workspace():
     # mid-way through this mode-2 move the per-actuator brake takes the legs out of reach
     old = plan(ROBOT, PlanRequest(Waypoint(2, [0.1, 0.0, 0.2]), Waypoint(2, [-0.1, 0.2, 0.3]), LIMITS))
     halt = stop(old, 0.2)
-    assert halt.stats.solver["stop"] in ("to_rest", "tail") and halt.verification.ok
+    assert halt.stats.stop in (StopKind.TO_REST, StopKind.TAIL) and halt.verification.ok
     # never slower than going on to the end of the segment, which is at rest
     assert halt.duration <= old.duration - 0.2 + 1e-9
     assert splice(old, 0.2, halt).verification.ok
