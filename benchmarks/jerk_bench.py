@@ -28,6 +28,9 @@ BASE = r'''
 import json, sys, glob
 import numpy as np
 sys.path.insert(0, sys.argv[1])
+# only the code under sys.argv[1]: an editable install's finder would otherwise serve the
+# modules a baseline lacks (planner.edge.scenario) from the installed tree
+sys.meta_path[:] = [f for f in sys.meta_path if not getattr(f, '__module__', '').startswith('__editable__')]
 from planner import plan, PlannerOptions
 try:
     from planner.edge.scenario import Scenario
