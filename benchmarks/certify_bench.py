@@ -107,8 +107,8 @@ def main(argv=None) -> int:
             t, rho, v, a, X, j_max = csv_motion(robot, mode)
             sign_f, eps_a, eps_b, da = margins(robot, mode, X, rho)
             line, per = row(robot, mode, "csv 1 ms", len(t) - 1, t[-1] - t[0],
-                            lambda: certify_samples(robot, mode, (1, 1, 1), sign_f, t, rho, v, a, j_max, X,
-                                                    eps_a, eps_b),
+                            lambda: certify_samples(robot, mode, (1, 1, 1), sign_f=sign_f, t=t, rho=rho, v=v,
+                                                    a=a, j_max=j_max, poses=X, eps_a=eps_a, eps_b=eps_b),
                             lambda: (robot.det_a(mode, X, rho), robot.det_b(mode, X, rho)), args.runs, da)
             print(line)
             worst = max(worst, per)
@@ -125,7 +125,8 @@ def main(argv=None) -> int:
                 Xs, rs = segment_samples(robot, seg)
                 sign_f, eps_a, eps_b, da = margins(robot, mode, Xs, rs)
                 line, per = row(robot, mode, case, len(seg.j), seg.T,
-                                lambda: certify_result(robot, seg, (1, 1, 1), sign_f, eps_a, eps_b),
+                                lambda: certify_result(robot, seg, sigma=(1, 1, 1), sign_f=sign_f,
+                                                       eps_a=eps_a, eps_b=eps_b),
                                 lambda: (robot.det_a(mode, Xs, rs), robot.det_b(mode, Xs, rs)),
                                 args.runs, da)
                 print(line)

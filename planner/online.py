@@ -176,7 +176,7 @@ def splice(result: Plan, t: float, new: Plan, certify: bool | None = None) -> Pl
 
 
 # -- stopping --------------------------------------------------------------------------------------
-def brake_plan(robot: Robot, request: PlanRequest, start: ActuatorStart, sign_f: np.ndarray,
+def brake_plan(robot: Robot, request: PlanRequest, start: ActuatorStart, *, sign_f: np.ndarray,
                certify: bool, dt: float) -> tuple[Plan | None, list]:
     """Ruckig's brake from `start` as a verified one-segment plan, or (None, the violations)."""
     brake = brake_segment(robot, Context.of(robot, request), start, sign_f=sign_f, certify=certify)
@@ -214,7 +214,7 @@ def stop(result: Plan, t: float, options: PlannerOptions | None = None) -> Plan:
     start = state_at(result, t)
     k = int(np.clip(np.searchsorted(result.motion.starts, t, side="right") - 1, 0, len(result.segments) - 1))
     sign_f = np.sign(robot.det_a_factors(start.mode, start.pose, start.rho))
-    done, why = brake_plan(robot, req, start, sign_f, options.certify, result.dt)
+    done, why = brake_plan(robot, req, start, sign_f=sign_f, certify=options.certify, dt=result.dt)
     if done is not None:
         return done
     # The old motion is verified: its poses further along its segment are inside the margins,

@@ -177,8 +177,8 @@ class Plan:
         if dt not in cache:
             from planner.profile.grid import motion_on_grid  # noqa: PLC0415 (scipy's LP, only when writing)
 
-            cache[dt] = motion_on_grid(self.motion, self.robot, self.request.working_mode,
-                                       self.request.limits, self.request.transitions.dwell, dt)
+            cache[dt] = motion_on_grid(self.motion, self.robot, working_mode=self.request.working_mode,
+                                       limits=self.request.limits, dwell=self.request.transitions.dwell, dt=dt)
         return cache[dt]
 
     def trajectory(self, dt: float | None = None) -> Trajectory:
@@ -277,8 +277,8 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
                                   f"limits: {why}", check=Check.STROKE)
     legs: list[list[Route]] = []
     for i, (a, b) in enumerate(zip(req.stops[:-1], req.stops[1:])):
-        routes = find_routes(robot, (a.mode, a.pose), (b.mode, b.pose), sigma, req.margins,
-                             req.transitions.policy, limit=options.max_routes, limits=req.limits,
+        routes = find_routes(robot, (a.mode, a.pose), goal=(b.mode, b.pose), sigma=sigma, margins=req.margins,
+                             policy=req.transitions.policy, limit=options.max_routes, limits=req.limits,
                              dwell=req.transitions.dwell)
         if not routes:
             raise NoRouteError(_no_route_message(robot, req, names[i], a, names[i + 1], b))
@@ -294,7 +294,8 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
         for choice, flips in list(todo):
             tried += 1
             try:
-                result = _plan_route(robot, req, choice, flips, options, refine_infeasible, warm=warm)
+                result = _plan_route(robot, req, choice=choice, flips=flips, options=options,
+                                     refine_infeasible=refine_infeasible, warm=warm)
             except (SolverError, VerificationError, ProfileError) as exc:
                 first_error = first_error or exc
                 failures.append(f"route {'-'.join(str(int(m)) for r in choice for m in r.modes)}: {exc}")
@@ -563,11 +564,11 @@ def _branch_path(robot: Robot, mode: Mode, rho: np.ndarray, sigma, x0: np.ndarra
     """Poses (m, 3) along actuator samples rho (m, 3) on the DK branch through x0, the straight
     pose line to x1 as the first guess (`verification.branch_poses`)."""
     line = x0 + np.linspace(0.0, 1.0, len(rho))[:, None] * (x1 - x0)
-    return branch_poses(robot, mode, rho, sigma, x0, line)
+    return branch_poses(robot, mode, rho, sigma=sigma, start=x0, reference=line)
 
 
-def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips, options: PlannerOptions,
-                refine_infeasible: bool = True, *, warm: dict[Signature, WarmStart]) -> Plan:
+def _plan_route(robot: Robot, req: PlanRequest, *, choice: tuple[Route, ...], flips, options: PlannerOptions,
+                refine_infeasible: bool = True, warm: dict[Signature, WarmStart]) -> Plan:
     """A verified plan along one route choice; `warm`: the plan call's NLP solutions by
     signature (read for warm starts, extended by every solve)."""
     sigma = np.asarray(req.working_mode, float)
@@ -592,7 +593,8 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
     if all(f is not None for f in final):
         stats.shortcuts = list(range(S))
         stats.t_verify = t_verify
-        return _assemble(robot, req, chain, final, [None] * S, signs, options, PlanStatus.SHORTCUT, stats)
+        return _assemble(robot, req, chain=chain, final=final, optimised=[None] * S, signs=signs,
+                         options=options, status=PlanStatus.SHORTCUT, stats=stats)
     # 2. The NLP for the chain, refined while the verifier finds fault.
     knots = options.knots
     inflate, lf = options.margin_inflation, options.limit_factor
@@ -602,7 +604,8 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
         stats.attempts, stats.knots, stats.limit_factor, stats.margin_inflation = attempt + 1, knots, lf, inflate
         tn = time.perf_counter()
         try:
-            opt = _solve_chain(robot, req, chain, knots, inflate, lf, attempt, options, warm)
+            opt = _solve_chain(robot, req, chain=chain, knots=knots, inflate=inflate, lf=lf, attempt=attempt,
+                               options=options, warm=warm)
         except SolverError as exc:
             stats.t_nlp += time.perf_counter() - tn
             last = exc.reworded(f"route {' -> '.join(str(int(m)) for m in chain.modes)}: {exc}")
@@ -614,13 +617,16 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
         stats.t_nlp += time.perf_counter() - tn
         stats.solver = opt.stats
         tv = time.perf_counter()
-        final, bad = _profile(robot, ctx, req.objective, opt.segments, signs, options, stats, start_state(req))
+        final, bad = _profile(robot, ctx, objective=req.objective, segments=opt.segments, signs=signs,
+                              options=options, stats=stats, state=start_state(req))
         t_verify += time.perf_counter() - tv
         if not bad:
             stats.t_verify = t_verify
             try:
-                result = _assemble(robot, req, chain, final, list(opt.segments), signs, options,
-                                   PlanStatus.SOLVED if attempt == 0 else PlanStatus.REFINED, stats)
+                result = _assemble(robot, req, chain=chain, final=final, optimised=list(opt.segments),
+                                   signs=signs, options=options,
+                                   status=PlanStatus.SOLVED if attempt == 0 else PlanStatus.REFINED,
+                                   stats=stats)
                 if result.verification.certified or not options.certify:
                     return result
                 # Verified, but the certificate could not prove a piece: refine (wider
@@ -653,7 +659,7 @@ def _plan_route(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips
     raise last
 
 
-def _solve_chain(robot: Robot, req: PlanRequest, chain: _Chain, knots: int, inflate: float, lf: float,
+def _solve_chain(robot: Robot, req: PlanRequest, *, chain: _Chain, knots: int, inflate: float, lf: float,
                  attempt: int, options: PlannerOptions, warm: dict[Signature, WarmStart]):
     sigma = np.asarray(req.working_mode, float)
     nodes, modes = chain.nodes, chain.modes
@@ -691,7 +697,7 @@ def _solve_chain(robot: Robot, req: PlanRequest, chain: _Chain, knots: int, infl
     return result
 
 
-def _profile(robot: Robot, ctx: Context, objective: str, segments, signs, options: PlannerOptions,
+def _profile(robot: Robot, ctx: Context, *, objective: str, segments, signs, options: PlannerOptions,
              stats: PlanStats, state=None):
     """Per optimised segment: verify it; then its time-optimal shortcut between the optimiser's
     node poses ('time' objective) if that passes, else Ruckig following its knots, verified.
@@ -739,7 +745,7 @@ def _profile(robot: Robot, ctx: Context, objective: str, segments, signs, option
     return final, []
 
 
-def _assemble(robot: Robot, req: PlanRequest, chain: _Chain, final, optimised, signs,
+def _assemble(robot: Robot, req: PlanRequest, *, chain: _Chain, final, optimised, signs,
               options: PlannerOptions, status: PlanStatus, stats: PlanStats) -> Plan:
     """The final motion (segments on the output grid), verified as a whole (nodes, stops,
     switches; each segment's own check reused): raises VerificationError if it fails."""

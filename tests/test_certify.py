@@ -62,7 +62,7 @@ def test_certify_accepts_a_planned_segment_and_its_minima_are_lower_bounds(mode)
     guess = np.stack([np.interp(tt, sol.t, sol.X[:, k]) for k in range(3)], axis=1)
     da, db, fac = _sampled_minima(mode, tt, rho, sol.X[0], guess, np.ones(3), sign_f)
     eps_a, eps_b = 0.5 * da, 0.5 * db
-    cert = certify_result(ROBOT, sol, (1, 1, 1), sign_f, eps_a, eps_b)
+    cert = certify_result(ROBOT, sol, sigma=(1, 1, 1), sign_f=sign_f, eps_a=eps_a, eps_b=eps_b)
     assert cert.certified, cert.reason
     assert cert.failed_piece is None and cert.failed_time is None and cert.reason == "certified"
     assert eps_a <= cert.min_det_a <= da and eps_b <= cert.min_det_b <= db
@@ -94,7 +94,8 @@ def test_certify_accepts_a_csv_with_its_jerk_bound(mode):
     m, t, rho, v, a, X, j_max = _line_csv(mode)
     sign_f = m.sign_f(ROBOT)
     da, db, fac = _sampled_minima(mode, t, rho, X[0], X, np.ones(3), sign_f)
-    cert = certify_samples(ROBOT, mode, (1, 1, 1), sign_f, t, rho, v, a, j_max, X, 0.5 * da, 0.5 * db)
+    cert = certify_samples(ROBOT, mode, (1, 1, 1), sign_f=sign_f, t=t, rho=rho, v=v, a=a, j_max=j_max,
+                           poses=X, eps_a=0.5 * da, eps_b=0.5 * db)
     assert cert.certified, cert.reason
     assert 0.9 * da <= cert.min_det_a <= da and 0.9 * db <= cert.min_det_b <= db
     assert np.all(cert.min_factor <= fac)
@@ -105,7 +106,8 @@ def test_certify_accepts_a_csv_with_its_jerk_bound(mode):
 def test_certify_refuses_a_csv_whose_rows_its_jerk_bound_cannot_connect(mode):
     m, t, rho, v, a, X, j_max = _line_csv(mode)
     # the samples are not reachable from each other with a quarter of the true jerk
-    bad = certify_samples(ROBOT, mode, (1, 1, 1), m.sign_f(ROBOT), t, rho, v, a, 0.25 * j_max, X, 0.0, 0.0)
+    bad = certify_samples(ROBOT, mode, (1, 1, 1), sign_f=m.sign_f(ROBOT), t=t, rho=rho, v=v, a=a,
+                          j_max=0.25 * j_max, poses=X, eps_a=0.0, eps_b=0.0)
     assert not bad.certified and "motion is not continuous at knot" in bad.reason
     k = bad.failed_piece
     assert bad.failed_time == (pytest.approx(t[k]), pytest.approx(t[k + 1]))
@@ -118,8 +120,8 @@ def test_certify_anchors_the_branch_at_the_given_poses(mode):
     sign_f = m.sign_f(ROBOT)
 
     def run(X, anchor="ends"):
-        return certify_segment(ROBOT, mode, m.sigma, sign_f, m.t, m.rho, m.v, m.a, m.j, m.j, X,
-                               1e-4, 1e-4, anchor=anchor)
+        return certify_segment(ROBOT, mode, m.sigma, sign_f=sign_f, t=m.t, rho=m.rho, v=m.v, a=m.a, j_lo=m.j,
+                               j_hi=m.j, x_knots=X, eps_a=1e-4, eps_b=1e-4, anchor=anchor)
 
     assert run(m.X).certified and run(m.X, "knots").certified
     inner = m.X.copy()
@@ -147,9 +149,11 @@ def test_certify_scales_with_the_robot(mode):
     scale = np.where(lengths > 0, 1000.0, 1.0)
     ratio_a = mm.det_a(mode, m.X[0] * scale, 1000 * m.rho[0]) / ROBOT.det_a(mode, m.X[0], m.rho[0])
     ratio_b = mm.det_b(mode, m.X[0] * scale, 1000 * m.rho[0]) / ROBOT.det_b(mode, m.X[0], m.rho[0])
-    one = certify_segment(ROBOT, mode, m.sigma, sign_f, m.t, m.rho, m.v, m.a, m.j, m.j, m.X, 1e-3, 1e-3)
-    big = certify_segment(mm, mode, m.sigma, sign_f, m.t, 1000 * m.rho, 1000 * m.v, 1000 * m.a,
-                          1000 * m.j, 1000 * m.j, m.X * scale, 1e-3 * ratio_a, 1e-3 * ratio_b)
+    one = certify_segment(ROBOT, mode, m.sigma, sign_f=sign_f, t=m.t, rho=m.rho, v=m.v, a=m.a, j_lo=m.j,
+                          j_hi=m.j, x_knots=m.X, eps_a=1e-3, eps_b=1e-3)
+    big = certify_segment(mm, mode, m.sigma, sign_f=sign_f, t=m.t, rho=1000 * m.rho, v=1000 * m.v,
+                          a=1000 * m.a, j_lo=1000 * m.j, j_hi=1000 * m.j, x_knots=m.X * scale,
+                          eps_a=1e-3 * ratio_a, eps_b=1e-3 * ratio_b)
     assert one.certified and big.certified, (one.reason, big.reason)
     assert big.min_det_a / ratio_a == pytest.approx(one.min_det_a, rel=0.05)
     assert big.min_det_b / ratio_b == pytest.approx(one.min_det_b, rel=0.05)
@@ -161,8 +165,8 @@ def test_certify_scales_with_the_robot(mode):
 def test_certify_refuses_a_crossing_of_det_a_zero_between_knots(mode):
     m = cm.crossing(ROBOT, mode)
     assert np.abs(m.t - 0.5).min() >= 0.049  # no knot near the crossing
-    cert = certify_segment(ROBOT, mode, m.sigma, m.sign_f(ROBOT), m.t, m.rho, m.v, m.a, m.j, m.j,
-                           m.X, 0.0, 0.0, max_depth=8)
+    cert = certify_segment(ROBOT, mode, m.sigma, sign_f=m.sign_f(ROBOT), t=m.t, rho=m.rho, v=m.v, a=m.a,
+                           j_lo=m.j, j_hi=m.j, x_knots=m.X, eps_a=0.0, eps_b=0.0, max_depth=8)
     assert not cert.certified
     assert "det A factor" in cert.reason and "wrong sign" in cert.reason
     t0, t1 = cert.failed_time
@@ -183,18 +187,18 @@ def test_certify_refuses_a_dip_below_eps_a_between_samples(mode):
     assert at_samples.min() > eps_a > dense.min()  # only between samples
     # the CSV of the 50 ms samples, with the motion's jerk bound
     j_max = np.abs(m.j).max(axis=0) * (1 + 1e-9)
-    csv = certify_samples(ROBOT, mode, m.sigma, sign_f, m.t[::10], m.rho[::10], m.v[::10],
-                          m.a[::10], j_max, m.X[::10], eps_a, 0.0, max_depth=6)
+    csv = certify_samples(ROBOT, mode, m.sigma, sign_f=sign_f, t=m.t[::10], rho=m.rho[::10], v=m.v[::10],
+                          a=m.a[::10], j_max=j_max, poses=m.X[::10], eps_a=eps_a, eps_b=0.0, max_depth=6)
     assert not csv.certified and "sign_a*det A" in csv.reason and "< eps_a" in csv.reason
     # seen on an admissible motion (the zero-jerk one from a sample) near the dip
     assert 0.45 <= csv.failed_time[1] <= 0.6
     # the exact polynomial: refused at the dip, certified with a margin below the dip
-    exact = certify_segment(ROBOT, mode, m.sigma, sign_f, m.t, m.rho, m.v, m.a, m.j, m.j, m.X,
-                            eps_a, 0.0)
+    exact = certify_segment(ROBOT, mode, m.sigma, sign_f=sign_f, t=m.t, rho=m.rho, v=m.v, a=m.a, j_lo=m.j,
+                            j_hi=m.j, x_knots=m.X, eps_a=eps_a, eps_b=0.0)
     assert not exact.certified and "< eps_a" in exact.reason
     assert 0.45 <= exact.failed_time[0] <= exact.failed_time[1] <= 0.6
-    ok = certify_segment(ROBOT, mode, m.sigma, sign_f, m.t, m.rho, m.v, m.a, m.j, m.j, m.X,
-                         0.5 * dense.min(), 0.0)
+    ok = certify_segment(ROBOT, mode, m.sigma, sign_f=sign_f, t=m.t, rho=m.rho, v=m.v, a=m.a, j_lo=m.j,
+                         j_hi=m.j, x_knots=m.X, eps_a=0.5 * dense.min(), eps_b=0.0)
     assert ok.certified, ok.reason
     assert 0.5 * dense.min() <= ok.min_det_a <= dense.min()
 
@@ -207,8 +211,8 @@ def test_certify_refuses_a_working_mode_flip(mode):
     b33 = ROBOT.det_b_factors(mode, x, rr)[:, 2]
     assert b33[0] > 0 > b33[-1] and np.abs(m.t - 0.5).min() > 0.04
     assert np.all(m.sign_f(ROBOT) * ROBOT.det_a_factors(mode, x, rr) > 0)  # aspect kept
-    cert = certify_segment(ROBOT, mode, m.sigma, m.sign_f(ROBOT), m.t, m.rho, m.v, m.a, m.j, m.j,
-                           m.X, 0.0, 0.0, max_depth=8)
+    cert = certify_segment(ROBOT, mode, m.sigma, sign_f=m.sign_f(ROBOT), t=m.t, rho=m.rho, v=m.v, a=m.a,
+                           j_lo=m.j, j_hi=m.j, x_knots=m.X, eps_a=0.0, eps_b=0.0, max_depth=8)
     assert not cert.certified
     assert "working mode" in cert.reason and "B_33" in cert.reason
     t0, t1 = cert.failed_time
@@ -225,8 +229,8 @@ def test_certify_refuses_a_dip_below_eps_b(mode):
     eps_b = 1.001 * det_b.min()
 
     def run(eps_b):
-        return certify_segment(ROBOT, mode, m.sigma, m.sign_f(ROBOT), m.t, m.rho, m.v, m.a, m.j, m.j, m.X,
-                               0.0, eps_b)
+        return certify_segment(ROBOT, mode, m.sigma, sign_f=m.sign_f(ROBOT), t=m.t, rho=m.rho, v=m.v, a=m.a,
+                               j_lo=m.j, j_hi=m.j, x_knots=m.X, eps_a=0.0, eps_b=eps_b)
 
     bad = run(eps_b)
     assert not bad.certified and "det B" in bad.reason and "< eps_b" in bad.reason
@@ -247,8 +251,8 @@ def test_certify_refuses_a_pose_box_krawczyk_cannot_prove(mode):
     rows = slice(0, 301, 100)
 
     def run(j):
-        return certify_samples(ROBOT, mode, m.sigma, m.sign_f(ROBOT), t[rows], rho[rows], v[rows], a[rows],
-                               j, X[rows], 0.0, 0.0, max_depth=2)
+        return certify_samples(ROBOT, mode, m.sigma, sign_f=m.sign_f(ROBOT), t=t[rows], rho=rho[rows],
+                               v=v[rows], a=a[rows], j_max=j, poses=X[rows], eps_a=0.0, eps_b=0.0, max_depth=2)
 
     bad = run(200.0 * j_max)
     assert not bad.certified
@@ -263,8 +267,8 @@ def test_certify_refuses_when_it_runs_out_of_boxes(mode):
     sign_f = m.sign_f(ROBOT)
     _, rr, x = m.dense(ROBOT)
     eps_a = 0.999 * (np.prod(sign_f) * ROBOT.det_a(mode, x, rr)).min()  # holds, but barely
-    cert = certify_segment(ROBOT, mode, m.sigma, sign_f, m.t, m.rho, m.v, m.a, m.j, m.j, m.X, eps_a, 0.0,
-                           max_boxes=400)
+    cert = certify_segment(ROBOT, mode, m.sigma, sign_f=sign_f, t=m.t, rho=m.rho, v=m.v, a=m.a, j_lo=m.j,
+                           j_hi=m.j, x_knots=m.X, eps_a=eps_a, eps_b=0.0, max_boxes=400)
     assert not cert.certified
     assert cert.reason.startswith("not proved after ") and "boxes (limit 400)" in cert.reason
     assert cert.boxes <= 400 + len(m.t)
@@ -297,8 +301,8 @@ def test_the_junction_of_two_boxes_on_different_dk_branches_is_refused(mode):
         # one box per piece, 0.05 around its centre, its poses within 0.03 (a piece moves < 0.01)
         leaves = [(np.arange(M), np.zeros(M), h, centres, np.full((M, 3), 0.05), centres - 0.03,
                    centres + 0.03)]
-        return certify._chain(ROBOT, Mode(mode), m.t, m.rho, m.v, m.a, m.j, m.j, m.X, leaves, abs_tol,
-                              pose_tol, l, False)
+        return certify._chain(ROBOT, Mode(mode), t=m.t, rho=m.rho, v=m.v, a=m.a, jl=m.j, jh=m.j, xk=m.X,
+                              leaves=leaves, abs_tol=abs_tol, pose_tol=pose_tol, l=l, every_knot=False)
 
     assert chain(centres)[0] == ""  # the premise: one branch, every junction proved
     jumped = centres.copy()
@@ -369,8 +373,9 @@ def test_certify_segment_validates_its_inputs():
 
     def call(**change):
         kw = {**args, **change}
-        return certify_segment(ROBOT, 2, m.sigma, change.pop("sign_f", sf), kw["t"], kw["rho"], kw["v"],
-                               kw["a"], kw["j_lo"], kw["j_hi"], kw["x_knots"], 1e-3, 1e-3)
+        return certify_segment(ROBOT, 2, m.sigma, sign_f=change.pop("sign_f", sf), t=kw["t"], rho=kw["rho"],
+                               v=kw["v"], a=kw["a"], j_lo=kw["j_lo"], j_hi=kw["j_hi"], x_knots=kw["x_knots"],
+                               eps_a=1e-3, eps_b=1e-3)
 
     with pytest.raises(ValueError, match="rho: expected shape"):
         call(rho=m.rho[:-1])
@@ -381,11 +386,14 @@ def test_certify_segment_validates_its_inputs():
     with pytest.raises(ValueError, match="j_lo: must be <= j_hi"):
         call(j_lo=m.j + 1.0)
     with pytest.raises(ValueError, match="sign_f: must be 2 entries"):
-        certify_segment(ROBOT, 2, m.sigma, [1.0], m.t, m.rho, m.v, m.a, m.j, m.j, m.X, 1e-3, 1e-3)
+        certify_segment(ROBOT, 2, m.sigma, sign_f=[1.0], t=m.t, rho=m.rho, v=m.v, a=m.a, j_lo=m.j, j_hi=m.j,
+                        x_knots=m.X, eps_a=1e-3, eps_b=1e-3)
     with pytest.raises(ValueError, match="eps_a"):
-        certify_segment(ROBOT, 2, m.sigma, sf, m.t, m.rho, m.v, m.a, m.j, m.j, m.X, -1.0, 1e-3)
+        certify_segment(ROBOT, 2, m.sigma, sign_f=sf, t=m.t, rho=m.rho, v=m.v, a=m.a, j_lo=m.j, j_hi=m.j,
+                        x_knots=m.X, eps_a=-1.0, eps_b=1e-3)
     with pytest.raises(ValueError, match="j_max"):
-        certify_samples(ROBOT, 2, m.sigma, sf, m.t, m.rho, m.v, m.a, [1.0, -1.0, 1.0], m.X, 0, 0)
+        certify_samples(ROBOT, 2, m.sigma, sign_f=sf, t=m.t, rho=m.rho, v=m.v, a=m.a, j_max=[1.0, -1.0, 1.0],
+                        poses=m.X, eps_a=0, eps_b=0)
 
 
 # -- pose bounds ----------------------------------------------------------------------------------
@@ -405,7 +413,8 @@ def test_certify_proves_pose_bounds_that_hold_with_room(mode):
     sign_f = np.sign(ROBOT.det_a_factors(mode, sol.X[0], sol.rho[0]))
     pad = 1e-3 + 0.01 * (hi - lo)
     bounds = {q: (lo[q] - pad[q], hi[q] + pad[q]) for q in range(3)}
-    cert = certify_result(ROBOT, sol, (1, 1, 1), sign_f, 1e-6, 1e-6, pose_bounds=bounds)
+    cert = certify_result(ROBOT, sol, sigma=(1, 1, 1), sign_f=sign_f, eps_a=1e-6, eps_b=1e-6,
+                          pose_bounds=bounds)
     assert cert.certified, cert.reason
 
 
@@ -418,5 +427,6 @@ def test_certify_refuses_a_pose_bound_the_motion_crosses_between_knots(mode):
     inner = np.abs(sol.X[1:-1, q] - hi[q]).min()  # the knots stay clear of the bound below
     bound = hi[q] - 0.25 * min(inner, 0.1 * (hi[q] - lo[q]))
     assert sol.X[:, q].max() < bound or np.isclose(sol.X[:, q].max(), hi[q])
-    cert = certify_result(ROBOT, sol, (1, 1, 1), sign_f, 1e-6, 1e-6, pose_bounds={q: (lo[q] - 1.0, bound)})
+    cert = certify_result(ROBOT, sol, sigma=(1, 1, 1), sign_f=sign_f, eps_a=1e-6, eps_b=1e-6,
+                          pose_bounds={q: (lo[q] - 1.0, bound)})
     assert not cert.certified and "pose bounds" in cert.reason

@@ -152,8 +152,8 @@ def test_yaml_floats_read_back_as_floats_by_yaml_11():
 
 
 def test_plot_is_a_png_without_software_stamp(traj, tmp_path: Path):
-    path = write_plot(traj, tmp_path / "a.png", Limits([1.0, 0.8, 1.0], 5.0, 50.0, (-3.0, 3.0)),
-                      Margins(), title="synthetic")
+    path = write_plot(traj, tmp_path / "a.png", limits=Limits([1.0, 0.8, 1.0], 5.0, 50.0, (-3.0, 3.0)),
+                      margins=Margins(), title="synthetic")
     data = path.read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n"
     assert b"Software" not in data and b"matplotlib" not in data.lower()

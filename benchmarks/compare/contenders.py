@@ -88,8 +88,8 @@ class Outcome:
 # -- geometry of a request: pieces through the home pose, the lower bound -----------------------
 def route_modes(robot: Robot, req: PlanRequest) -> tuple[Mode, ...]:
     sigma = np.asarray(req.working_mode, float)
-    routes = find_routes(robot, (req.start.mode, req.start.pose), (req.goal.mode, req.goal.pose), sigma,
-                         req.margins, req.transitions.policy, limit=1)
+    routes = find_routes(robot, (req.start.mode, req.start.pose), goal=(req.goal.mode, req.goal.pose),
+                         sigma=sigma, margins=req.margins, policy=req.transitions.policy, limit=1)
     if not routes:
         raise PlanningError("no route")
     return routes[0].modes

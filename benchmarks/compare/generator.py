@@ -180,7 +180,8 @@ def cross_mode(rng: np.random.Generator) -> list[Problem]:
         while got < CROSS_PER_PAIR:
             pa = pools[a][rng.integers(len(pools[a]))]
             pb = pools[b][rng.integers(len(pools[b]))]
-            if not find_routes(ROBOT, (Mode(a), pa), (Mode(b), pb), SIGMA, MARGINS, "home", limit=1):
+            if not find_routes(ROBOT, (Mode(a), pa), goal=(Mode(b), pb), sigma=SIGMA, margins=MARGINS,
+                               policy="home", limit=1):
                 continue
             out.append(Problem(f"x{a}{b}-{got:02d}", "cross", (a, pa), (b, pb),
                                f"mode {a} -> mode {b} through the home pose"))

@@ -203,7 +203,7 @@ def _product_lower(bounds: np.ndarray) -> np.ndarray:
     return np.where(np.all(bounds > 0, axis=-1), p, -np.inf)
 
 
-def _bounds(robot: Robot, mode: Mode, Xl, Xh, Rl, Rh, sigma, sign_f) -> dict[str, np.ndarray]:
+def _bounds(robot: Robot, mode: Mode, *, Xl, Xh, Rl, Rh, sigma, sign_f) -> dict[str, np.ndarray]:
     """Certified lower bounds over the boxes: factor (n, k), det_a (n,), b (n, 3), det_b (n,)."""
     fl, fh = robot.interval(mode, "det_a_factors")(Xl, Xh, Rl, Rh)[0]
     al, ah = robot.interval(mode, "det_a")(Xl, Xh, Rl, Rh)[0]
@@ -259,7 +259,7 @@ def _failures(bnd: dict, k: int, eps_a: float, eps_b: float, proved: bool) -> li
     return out
 
 
-def _witness(robot: Robot, mode: Mode, x, rho, sigma, sign_f, eps_a, eps_b, l):
+def _witness(robot: Robot, mode: Mode, *, x, rho, sigma, sign_f, eps_a, eps_b, l):
     """Point values at (x, rho) (n, 3) that violate a property: (mask (n,), message(k))."""
     with np.errstate(all="ignore"):
         x0 = np.nan_to_num(x)
@@ -291,7 +291,7 @@ def _witness(robot: Robot, mode: Mode, x, rho, sigma, sign_f, eps_a, eps_b, l):
 
 
 # -- the certificate ----------------------------------------------------------------------------------
-def _validate(mode, sigma, sign_f, t, rho, v, a, j_lo, j_hi, x_knots, eps_a, eps_b, n_factors):
+def _validate(mode, *, sigma, sign_f, t, rho, v, a, j_lo, j_hi, x_knots, eps_a, eps_b, n_factors):
     t = np.asarray(t, dtype=float)
     if t.ndim != 1 or t.size < 2:
         raise ValueError(f"t: expected shape (M+1,) with M >= 1, got {t.shape}")
@@ -324,8 +324,8 @@ def _validate(mode, sigma, sign_f, t, rho, v, a, j_lo, j_hi, x_knots, eps_a, eps
 
 
 @_quiet
-def certify_segment(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a, j_lo, j_hi,
-                    x_knots, eps_a: float, eps_b: float, *, max_depth: int = MAX_DEPTH,
+def certify_segment(robot: Robot, mode: int | Mode, sigma, *, sign_f, t, rho, v, a, j_lo, j_hi,
+                    x_knots, eps_a: float, eps_b: float, max_depth: int = MAX_DEPTH,
                     max_boxes: int = MAX_BOXES, anchor: str = "ends",
                     pose_bounds: dict[int, tuple[float, float]] | None = None) -> Certificate:
     """Certify one segment in one mode (see the module docstring for what is proved).
@@ -342,8 +342,9 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a,
         raise ValueError(f"anchor: must be 'ends' or 'knots', got {anchor!r}")
     mode = as_mode(mode)
     model = robot.model(mode)
-    t, arr, sigma, sign_f = _validate(mode, sigma, sign_f, t, rho, v, a, j_lo, j_hi, x_knots,
-                                      eps_a, eps_b, model.n_det_a_factors)
+    t, arr, sigma, sign_f = _validate(mode, sigma=sigma, sign_f=sign_f, t=t, rho=rho, v=v, a=a, j_lo=j_lo,
+                                      j_hi=j_hi, x_knots=x_knots, eps_a=eps_a, eps_b=eps_b,
+                                      n_factors=model.n_det_a_factors)
     rho, v, a, jl, jh, xk = (arr[k] for k in ("rho", "v", "a", "j_lo", "j_hi", "x_knots"))
     l = robot.geometry.l
     ai = model.spec.angle_index
@@ -386,12 +387,13 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a,
             mid = rho_at(r0, v0, a0, jl0, jh0, sm)
             vel = velocity_range(v0, a0, jl0, jh0, s0, s1)
             half = iv.up(np.maximum(sm - s0, s1 - sm))  # |t - t_m| <= half on the whole box
-            xt, radius = _pose_box(robot, mode, guess, rho_m, mid, abs_tol, vel, half)
+            xt, radius = _pose_box(robot, mode, guess=guess, rho_m=rho_m, mid=mid, abs_tol=abs_tol, vel=vel,
+                                   half=half)
             used = np.empty_like(radius)
             proved, Xl, Xh = enclose_pose(robot, mode, Rl, Rh, xt, radius, rho_mid=mid,
                                           velocity=vel, half_time=half, out_radius=used)
             radius = used  # the box where the solution is unique (the junctions need it)
-            bnd = _bounds(robot, mode, Xl, Xh, Rl, Rh, sigma, sign_f)
+            bnd = _bounds(robot, mode, Xl=Xl, Xh=Xh, Rl=Rl, Rh=Rh, sigma=sigma, sign_f=sign_f)
             bnd["pose"] = _inside_bounds(Xl, Xh, pose_bounds, ai)
             ok = (proved & np.all(bnd["factor"] > 0, axis=1) & (bnd["det_a"] >= eps_a)
                   & np.all(bnd["b"] > 0, axis=1) & (bnd["det_b"] >= eps_b) & bnd["pose"])
@@ -404,8 +406,8 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a,
             if bad.size == 0:
                 break
             order = bad[np.argsort(t[piece[bad]] + s0[bad], kind="stable")]
-            seen, message = _witness(robot, mode, xt[order], rho_m[order], sigma, sign_f, eps_a,
-                                     eps_b, l)
+            seen, message = _witness(robot, mode, x=xt[order], rho=rho_m[order], sigma=sigma, sign_f=sign_f,
+                                     eps_a=eps_a, eps_b=eps_b, l=l)
             if seen.any():
                 q = int(np.argmax(seen))
                 k = order[q]
@@ -431,8 +433,9 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a,
             s0 = np.stack([left, centre], axis=1).reshape(-1)
             s1 = np.stack([centre, right], axis=1).reshape(-1)
 
-        reason, where, extra, split = _chain(robot, mode, t, rho, v, a, jl, jh, xk, leaves, abs_tol,
-                                             pose_tol, l, anchor == "knots")
+        reason, where, extra, split = _chain(robot, mode, t=t, rho=rho, v=v, a=a, jl=jl, jh=jh, xk=xk,
+                                             leaves=leaves, abs_tol=abs_tol, pose_tol=pose_tol, l=l,
+                                             every_knot=anchor == "knots")
         boxes += extra
         if not reason:
             return result(True, "certified")
@@ -459,7 +462,7 @@ def _without(leaves: list, drop: tuple) -> list:
     return out
 
 
-def _pose_box(robot: Robot, mode: Mode, guess, rho_m, mid, abs_tol, vel=None, half=None):
+def _pose_box(robot: Robot, mode: Mode, *, guess, rho_m, mid, abs_tol, vel=None, half=None):
     """Centre (Newton's solution at rho_m from the guess) and radius of the pose boxes: INFLATE
     x the linearised spread of the pose, at least abs_tol. The spread is |A^-1 B rho'| over
     the half time box (the motion's direction kept), plus |A^-1 B| times the radius of rho at
@@ -485,7 +488,7 @@ def _pose_box(robot: Robot, mode: Mode, guess, rho_m, mid, abs_tol, vel=None, ha
     return xt, radius
 
 
-def _chain(robot, mode, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l, every_knot):
+def _chain(robot, mode, *, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l, every_knot):
     """Prove that consecutive boxes hold the same solution at their common instant, and that
     the knot poses are on it. Returns (reason or "", (piece, (t0, t1)), boxes used, the boxes
     (pieces, s0, s1) on either side of the junctions not proved, or None)."""
@@ -527,7 +530,7 @@ def _chain(robot, mode, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l, 
     Rh = np.where(after[:, None], np.maximum(Rh, end_h[prev]), Rh)
     guess = np.concatenate([xt, xt[-1:]])
     rho_m = 0.5 * (Rl + Rh)
-    xj, radius = _pose_box(robot, mode, guess, rho_m, (Rl, Rh), abs_tol)
+    xj, radius = _pose_box(robot, mode, guess=guess, rho_m=rho_m, mid=(Rl, Rh), abs_tol=abs_tol)
     used = np.empty_like(radius)
     proved, El, Eh = enclose_pose(robot, mode, Rl, Rh, xj, radius, out_radius=used)
     jlo, jhi = iv.down(xj - used), iv.up(xj + used)  # where the junction's solution is unique
@@ -566,7 +569,7 @@ def _chain(robot, mode, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l, 
             f"solution", (k, (tq, tq)), n + 1, (piece[sides], s0[sides], s1[sides]))
 
 
-def certify_samples(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a, j_max, poses,
+def certify_samples(robot: Robot, mode: int | Mode, sigma, *, sign_f, t, rho, v, a, j_max, poses,
                     eps_a: float, eps_b: float, **options) -> Certificate:
     """Certify the motion between the samples of a CSV: t (n,), rho, v, a, poses (n, 3), and
     j_max (3,) the jerk bound. Between samples the true motion is taken to be any motion that
@@ -580,14 +583,15 @@ def certify_samples(robot: Robot, mode: int | Mode, sigma, sign_f, t, rho, v, a,
         raise ValueError(f"j_max: must be three finite values >= 0, got {j_max.tolist()}")
     n = np.asarray(t).shape[0] if np.ndim(t) == 1 else 0
     j = np.broadcast_to(j_max, (max(n - 1, 0), 3))
-    return certify_segment(robot, mode, sigma, sign_f, t, rho, v, a, -j, j, poses, eps_a, eps_b,
-                           **options)
+    return certify_segment(robot, mode, sigma, sign_f=sign_f, t=t, rho=rho, v=v, a=a, j_lo=-j, j_hi=j,
+                           x_knots=poses, eps_a=eps_a, eps_b=eps_b, **options)
 
 
-def certify_result(robot: Robot, segment, sigma, sign_f, eps_a: float, eps_b: float,
+def certify_result(robot: Robot, segment, *, sigma, sign_f, eps_a: float, eps_b: float,
                    **options) -> Certificate:
     """Certify a planned segment (anything with mode, t, rho, v, a, j, X: `SegmentResult`):
     its exact piecewise-cubic motion, j_lo = j_hi = its jerk."""
     j = np.asarray(segment.j, dtype=float)
-    return certify_segment(robot, segment.mode, sigma, sign_f, segment.t, segment.rho, segment.v,
-                           segment.a, j, j, segment.X, eps_a, eps_b, **options)
+    return certify_segment(robot, segment.mode, sigma, sign_f=sign_f, t=segment.t, rho=segment.rho,
+                           v=segment.v, a=segment.a, j_lo=j, j_hi=j, x_knots=segment.X, eps_a=eps_a,
+                           eps_b=eps_b, **options)

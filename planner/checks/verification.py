@@ -207,7 +207,7 @@ def _nearest(ai, cands: np.ndarray, ref: np.ndarray) -> tuple[np.ndarray, np.nda
     return best, off
 
 
-def follow_dk(robot: Robot, mode: Mode, rho: np.ndarray, sigma, reference: np.ndarray,
+def follow_dk(robot: Robot, mode: Mode, rho: np.ndarray, *, sigma, reference: np.ndarray,
               start: np.ndarray) -> tuple[np.ndarray, str | None, int | None]:
     """Platform poses (m, 3) for actuator samples rho (m, 3) on the DK branch through `start`.
 
@@ -240,13 +240,13 @@ def follow_dk(robot: Robot, mode: Mode, rho: np.ndarray, sigma, reference: np.nd
     return chosen, None, None
 
 
-def branch_poses(robot: Robot, mode: Mode, rho: np.ndarray, sigma, start: np.ndarray,
+def branch_poses(robot: Robot, mode: Mode, rho: np.ndarray, *, sigma, start: np.ndarray,
                  reference: np.ndarray) -> np.ndarray | None:
     """Poses (m, 3) at actuator samples rho (m, 3) on the DK branch through `start`: the
     vectorised `follow_dk` with `reference` (a guess of the path) if it accepts it, else the
     solution nearest to the previous one, sample by sample (slow, for guesses that stray).
     None when the working mode has no solution somewhere."""
-    poses, problem, _ = follow_dk(robot, mode, rho, sigma, reference, start)
+    poses, problem, _ = follow_dk(robot, mode, rho, sigma=sigma, reference=reference, start=start)
     if problem is None:
         return poses
     out = np.empty_like(np.asarray(reference, float))
@@ -263,7 +263,7 @@ def _add(out: list, check: Check, seg, t, value, bound, detail="") -> None:
     out.append(Violation(check, seg, None if t is None else float(t), float(value), float(bound), detail))
 
 
-def check_kinematics(ctx: Context, mode: Mode, poses: np.ndarray, rho: np.ndarray, t: np.ndarray,
+def check_kinematics(ctx: Context, mode: Mode, *, poses: np.ndarray, rho: np.ndarray, t: np.ndarray,
                      sign_f: np.ndarray, seg: int | None, verdict: SegmentVerdict,
                      out: list[Violation]) -> tuple[np.ndarray, np.ndarray]:
     """Closure, margins, aspect, working mode and pose bounds on samples (m, 3) at times t (m,);
@@ -299,7 +299,7 @@ def check_kinematics(ctx: Context, mode: Mode, poses: np.ndarray, rho: np.ndarra
     if not mb.min() >= eb * (1 - tol.limit_rtol):
         k = int(np.argmin(mb))
         _add(out, Check.DET_B_MARGIN, seg, t[k], mb[k], eb, "|det B|")
-    check_pose_bounds(ctx, mode, poses, t, seg, out)
+    check_pose_bounds(ctx, mode, poses=poses, t=t, seg=seg, out=out)
     return det_a, det_b
 
 
@@ -324,7 +324,7 @@ def pose_bound_excess(ctx: Context, mode: Mode, poses: np.ndarray):
         yield c, col, excess, ctx.tol.angle if c == "alpha" else ctx.tol.position
 
 
-def check_pose_bounds(ctx: Context, mode: Mode, poses: np.ndarray, t: np.ndarray, seg,
+def check_pose_bounds(ctx: Context, mode: Mode, *, poses: np.ndarray, t: np.ndarray, seg,
                       out: list[Violation]) -> None:
     for c, col, excess, tol in pose_bound_excess(ctx, mode, poses):
         if not excess.max() <= tol:
@@ -333,7 +333,7 @@ def check_pose_bounds(ctx: Context, mode: Mode, poses: np.ndarray, t: np.ndarray
             _add(out, Check.POSE_BOUND, seg, t[k], col[k], lo if col[k] < lo else hi, f"{c} in [{lo}, {hi}]")
 
 
-def check_limits(ctx: Context, vmax: np.ndarray, amax: np.ndarray, jmax: np.ndarray,
+def check_limits(ctx: Context, *, vmax: np.ndarray, amax: np.ndarray, jmax: np.ndarray,
                  rmin: np.ndarray, rmax: np.ndarray, times: dict, seg, verdict: SegmentVerdict,
                  out: list[Violation]) -> None:
     """Limits on the exact extrema per actuator (3,) each; `times[name]` (3,) says where."""
@@ -479,7 +479,8 @@ def verify_segment(ctx: Context, seg: SegmentResult, start_pose: np.ndarray, *, 
         return SegmentFindings(out, verdict, None)
     vmax, amax, jmax, rmin, rmax, times = piece_extrema(seg)
     times = {k: t0 + v for k, v in times.items()}
-    check_limits(ctx, vmax, amax, jmax, rmin, rmax, times, s, verdict, out)
+    check_limits(ctx, vmax=vmax, amax=amax, jmax=jmax, rmin=rmin, rmax=rmax, times=times, seg=s,
+                 verdict=verdict, out=out)
     check_knot_chain(ctx, seg, t0, s, out)
     ts = dense_times(seg)
     verdict.samples = len(ts)
@@ -488,19 +489,20 @@ def verify_segment(ctx: Context, seg: SegmentResult, start_pose: np.ndarray, *, 
         ref = np.column_stack([np.interp(ts, seg.t, seg.X[:, i]) for i in range(3)])
     else:
         rho, ref = seg.rho[:1].copy(), seg.X[:1].copy()
-    poses, problem, k = follow_dk(robot, mode, rho, ctx.sigma, ref, start_pose)
+    poses, problem, k = follow_dk(robot, mode, rho, sigma=ctx.sigma, reference=ref, start=start_pose)
     if problem:
         _add(out, problem[0], s, t0 + ts[k], k, 0.0, problem[1])
         if not np.isfinite(poses).all():
             return SegmentFindings(out, verdict, None)
         # Branches meet at det A = 0: say what the motion crosses there, too.
-        check_kinematics(ctx, mode, poses, rho, t0 + ts,
-                         np.sign(robot.det_a_factors(mode, poses[:1], rho[:1])[0]) if sign_f is None else sign_f,
-                         s, verdict, out)
+        check_kinematics(ctx, mode, poses=poses, rho=rho, t=t0 + ts,
+                         sign_f=np.sign(robot.det_a_factors(mode, poses[:1], rho[:1])[0]) if sign_f is None else sign_f,
+                         seg=s, verdict=verdict, out=out)
         return SegmentFindings(out, verdict, None)
     if sign_f is None:
         sign_f = np.sign(robot.det_a_factors(mode, poses[:1], rho[:1])[0])
-    check_kinematics(ctx, mode, poses, rho, t0 + ts, sign_f, s, verdict, out)
+    check_kinematics(ctx, mode, poses=poses, rho=rho, t=t0 + ts, sign_f=sign_f, seg=s, verdict=verdict,
+                     out=out)
     if certify and not out and seg.N == 0:  # no motion: the one state is the whole segment
         from planner.checks.certify import Certificate  # noqa: PLC0415
         verdict.certificate = Certificate(True, verdict.min_det_a, verdict.min_det_b,
@@ -509,9 +511,9 @@ def verify_segment(ctx: Context, seg: SegmentResult, start_pose: np.ndarray, *, 
     elif certify and not out:
         from planner.checks.certify import certify_segment  # noqa: PLC0415 (the certificate is optional)
         kidx = np.searchsorted(ts, seg.t)
-        cert = certify_segment(robot, mode, ctx.sigma, sign_f, seg.t, seg.rho, seg.v, seg.a, seg.j,
-                               seg.j, poses[kidx], ctx.eps_a[mode], ctx.eps_b[mode],
-                               pose_bounds=_mode_pose_bounds(ctx, mode))
+        cert = certify_segment(robot, mode, ctx.sigma, sign_f=sign_f, t=seg.t, rho=seg.rho, v=seg.v, a=seg.a,
+                               j_lo=seg.j, j_hi=seg.j, x_knots=poses[kidx], eps_a=ctx.eps_a[mode],
+                               eps_b=ctx.eps_b[mode], pose_bounds=_mode_pose_bounds(ctx, mode))
         verdict.certificate = cert
         if not cert.certified:
             tt = cert.failed_time[0] if cert.failed_time is not None else 0.0
@@ -830,7 +832,8 @@ def verify_trajectory(robot: Robot, request: PlanRequest, traj, certify: bool = 
 def _check_pose_column(ctx: Context, traj, motion, out: list[Violation]) -> None:
     """Each segment's pose column is the DK of its rho on the branch followed from its start."""
     for s, seg in enumerate(motion.segments):
-        followed, problem, k = follow_dk(ctx.robot, seg.mode, seg.rho, ctx.sigma, seg.X, seg.X[0])
+        followed, problem, k = follow_dk(ctx.robot, seg.mode, seg.rho, sigma=ctx.sigma, reference=seg.X,
+                                         start=seg.X[0])
         if problem is not None:
             continue  # verify_motion reports the branch on its dense samples
         ai = ctx.robot.model(seg.mode).spec.angle_index

@@ -371,7 +371,7 @@ def write_trajectory_yaml(traj: Trajectory, path: str | Path) -> Path:
     return atomic_write(path, trajectory_yaml_bytes(traj))
 
 
-def write_plot(traj: Trajectory, path: str | Path, limits: "Limits | None" = None,
+def write_plot(traj: Trajectory, path: str | Path, *, limits: "Limits | None" = None,
                margins: "Margins | None" = None, title: str | None = None, unit: str = "u") -> Path:
     """Write the PNG plot (see `plot_figure`) to `path` atomically; returns the path."""
     return atomic_write(path, plot_png_bytes(traj, limits, margins, title, unit))

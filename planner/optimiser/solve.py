@@ -230,8 +230,9 @@ def prepare(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch
         pv[ps[key + "sign_f"]] = setup.sign_f
         pv[ps[key + "eps_a"]] = setup.eps_a
         pv[ps[key + "eps_b"]] = setup.eps_b
-        g = guesses[s] if guesses is not None else straight_line(
-            robot, seg.mode, node_poses[s][1], node_poses[s + 1][0], sigma, seg.N, limits)
+        g = guesses[s] if guesses is not None else straight_line(robot, seg.mode, x0=node_poses[s][1],
+                                                                 x1=node_poses[s + 1][0], sigma=sigma, N=seg.N,
+                                                                 limits=limits)
         x0[xs[key + "X"]] = g["X"].ravel()
         x0[xs[key + "rho"]] = g["rho"].ravel()
         x0[xs[key + "v"]] = np.clip(g["v"] / limits.max_velocity, -1, 1).ravel()

@@ -89,7 +89,7 @@ def _dilate(mask: np.ndarray, w: int) -> np.ndarray:
     return full[w:w + mask.size] > 0.5
 
 
-def _solve_actuator(a_ref: np.ndarray, p0: float, v0: float, a0: float, p1: float, free: np.ndarray,
+def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: float, free: np.ndarray,
                     h: float, V: float, A: float, J: float, lo: float, hi: float,
                     extra: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None) -> np.ndarray | None:
     """Jerks (n,) of one actuator on the grid (module doc), or None when infeasible.
@@ -233,9 +233,9 @@ def segment_on_grid(seg: SegmentResult, dt: float, limits: GridLimits,
                 free = _dilate(sw, w)
                 extra = None
                 for _ in range(_TIGHTEN + 1):
-                    sol = _solve_actuator(a_r[:, i], seg.rho[0, i], seg.v[0, i], seg.a[0, i], seg.rho[-1, i],
-                                          free, dt, limits.v[i], limits.a[i], limits.j[i], limits.lo[i],
-                                          limits.hi[i], extra)
+                    sol = _solve_actuator(a_r[:, i], p0=seg.rho[0, i], v0=seg.v[0, i], a0=seg.a[0, i],
+                                          p1=seg.rho[-1, i], free=free, h=dt, V=limits.v[i], A=limits.a[i],
+                                          J=limits.j[i], lo=limits.lo[i], hi=limits.hi[i], extra=extra)
                     if sol is None:
                         break
                     p, v, a = (x[:, 0] for x in jerk_profile.integrate(
@@ -299,7 +299,7 @@ def _node_states(motion, robot, working_mode) -> list[np.ndarray]:
     return out
 
 
-def motion_on_grid(motion, robot, working_mode, limits, dwell: float, dt: float):
+def motion_on_grid(motion, robot, *, working_mode, limits, dwell: float, dt: float):
     """The `Motion` on the output grid of dt (s): every segment as `segment_on_grid` (at least
     one interval: a segment without motion rests for one), each starting on the grid after the
     previous one's end plus the switch's dwell rounded up to whole intervals, the knot poses

@@ -30,7 +30,8 @@ def _branch_reference(robot: Robot, mode: Mode, sigma, x0: np.ndarray, rho0: np.
                       rho: np.ndarray) -> np.ndarray | None:
     """Poses (m, 3) at actuator samples rho (m, 3) on the DK branch through x0, the first-order
     guess first (`verification.branch_poses`)."""
-    return branch_poses(robot, mode, rho, sigma, x0, _linear_reference(robot, mode, x0, rho0, rho))
+    return branch_poses(robot, mode, rho, sigma=sigma, start=x0,
+                        reference=_linear_reference(robot, mode, x0, rho0, rho))
 
 
 def state_to_rest_segment(robot: Robot, ctx: Context, start: ActuatorStart, goal: np.ndarray, *,
@@ -40,7 +41,8 @@ def state_to_rest_segment(robot: Robot, ctx: Context, start: ActuatorStart, goal
     rho1 = robot.ik(start.mode, goal, ctx.sigma)
     if not np.isfinite(rho1).all():
         return CheckedSegment(None, why=("the target is out of reach",))
-    ph = ruckig_stage.rest_to_rest(start.mode, start.rho, rho1, ctx.limits, start.velocity, start.acceleration)
+    ph = ruckig_stage.rest_to_rest(start.mode, start.rho, rho1, ctx.limits, v0=start.velocity,
+                                   a0=start.acceleration)
     if ph is None or ph.T <= 0:
         return CheckedSegment(None, why=("Ruckig finds no motion to the target",))
     seg = ph.as_segment(np.zeros((2, 3)), np.array([0.0, ph.T]), time_optimal=True, start_state=start.state,

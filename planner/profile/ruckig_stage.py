@@ -183,7 +183,7 @@ def _one_problem(mode: Mode, inp: InputParameter) -> SegmentPhases | None:
 
 
 def rest_to_rest(mode: Mode, rho0: np.ndarray, rho1: np.ndarray, limits: Limits,
-                 v0: np.ndarray | None = None, a0: np.ndarray | None = None) -> SegmentPhases | None:
+                 *, v0: np.ndarray | None = None, a0: np.ndarray | None = None) -> SegmentPhases | None:
     """Ruckig's synchronised time-optimal rest-to-rest motion from rho0 to rho1 (3,); None if
     Ruckig finds none (or the move is empty). v0, a0 (3,): a moving start's velocity and
     acceleration (Ruckig's state-to-state motion, to rest at rho1)."""

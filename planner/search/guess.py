@@ -16,7 +16,7 @@ def smooth_step(tau: np.ndarray) -> np.ndarray:
     return tau**4 * (35.0 - 84.0 * tau + 70.0 * tau**2 - 20.0 * tau**3)
 
 
-def straight_line(robot: Robot, mode: Mode, x0: np.ndarray, x1: np.ndarray, sigma, N: int,
+def straight_line(robot: Robot, mode: Mode, *, x0: np.ndarray, x1: np.ndarray, sigma, N: int,
                   limits: Limits) -> dict[str, np.ndarray | float]:
     """Guess for one segment: knots X, rho, v, a (N+1, 3), jerk (N, 3), duration T (s).
 

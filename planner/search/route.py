@@ -64,7 +64,7 @@ def label(robot: Robot, mode: Mode, pose: np.ndarray, sigma) -> tuple[int, ...]:
     return tuple(int(s) for s in robot.aspect_signs(mode, pose, rho))
 
 
-def switch_candidates(robot: Robot, a: Mode, b: Mode, sigma, margins: Margins, policy: Policy,
+def switch_candidates(robot: Robot, a: Mode, b: Mode, *, sigma, margins: Margins, policy: Policy,
                       inflate: float = 1.0) -> list[SwitchCandidate]:
     """Poses of the a<->b manifold that are reachable and clear of singularities in both
     modes by the margins (times `inflate`): the home pose only, or a sampled manifold."""
@@ -96,7 +96,7 @@ def switch_candidates(robot: Robot, a: Mode, b: Mode, sigma, margins: Margins, p
     return out
 
 
-def find_routes(robot: Robot, start: tuple[Mode, np.ndarray], goal: tuple[Mode, np.ndarray], sigma,
+def find_routes(robot: Robot, start: tuple[Mode, np.ndarray], *, goal: tuple[Mode, np.ndarray], sigma,
                 margins: Margins, policy: Policy, limit: int = 6, limits: Limits | None = None,
                 dwell: float = 0.0) -> list[Route]:
     """Routes from start to goal (mode, pose): fewest mode switches first, then (with `limits`)
@@ -131,7 +131,8 @@ def find_routes(robot: Robot, start: tuple[Mode, np.ndarray], goal: tuple[Mode, 
                     continue  # going straight back where we came from
                 queue.append((modes + (nxt,), lab_b, switches + (_pick(options, middle),)))
     if limits is not None:
-        found.sort(key=lambda r: (len(r.switches), _estimate(robot, r, start, goal, sigma, limits, dwell)))
+        found.sort(key=lambda r: (len(r.switches), _estimate(robot, r, start=start, goal=goal, sigma=sigma,
+                                                             limits=limits, dwell=dwell)))
     return found[:limit]
 
 
@@ -141,7 +142,7 @@ def _pick(options: list[SwitchCandidate], middle: np.ndarray) -> SwitchCandidate
     return min(good, key=lambda c: float(np.abs(np.delete(c.full - middle, 1)).sum()))
 
 
-def _estimate(robot: Robot, route: Route, start, goal, sigma, limits: Limits, dwell: float) -> float:
+def _estimate(robot: Robot, route: Route, *, start, goal, sigma, limits: Limits, dwell: float) -> float:
     """Sum of the jerk-limited bounds between consecutive nodes, plus the dwells (s)."""
     y = 0.5 * (robot.to_full(*start)[1] + robot.to_full(*goal)[1])
     rhos = [ik_point(robot, start[0], start[1], sigma)]
@@ -162,7 +163,7 @@ def _margins_key(margins: Margins) -> tuple:
 def _candidates(robot: Robot, sigma: tuple[int, ...], margins_key: tuple, policy: Policy
                 ) -> dict[tuple[Mode, Mode], list[SwitchCandidate]]:
     margins = Margins(dict(margins_key[0]), dict(margins_key[1]))
-    return {(a, b): switch_candidates(robot, a, b, sigma, margins, policy, inflate=1.2)
+    return {(a, b): switch_candidates(robot, a, b, sigma=sigma, margins=margins, policy=policy, inflate=1.2)
             for a in Mode for b in Mode if a != b}
 
 
