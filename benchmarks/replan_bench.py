@@ -103,7 +103,7 @@ def main(argv=None) -> int:
                 for certify in (True, False):
                     t0 = time.perf_counter()
                     halt = stop(old, t, replace(warm, certify=certify))
-                    stops.setdefault((halt.stats.solver["stop"], certify), []).append(time.perf_counter() - t0)
+                    stops.setdefault((halt.stats.stop, certify), []).append(time.perf_counter() - t0)
         rows = []
         for d in MOVES:
             for certify in (True, False):

@@ -38,7 +38,7 @@ from planner.model.problem import ActuatorStart, Objective, PlanRequest, Policy,
 from planner.search.route import Route, find_routes, ik_point, label
 from planner.search.timing import lower_bound
 from planner.model.trajectory import Trajectory
-from planner.checks.properties import LIMIT_CHECKS, MARGIN_CHECKS, Check
+from planner.model.properties import LIMIT_CHECKS, MARGIN_CHECKS, Check
 from planner.checks.verification import (CheckedSegment, Context, SegmentFindings, Verification, Violation,
                                          branch_poses, pose_bound_excess, verify_motion, verify_segment)
 

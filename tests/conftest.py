@@ -110,10 +110,12 @@ def _certify_everything() -> None:
                            "tests/conftest.py")
 
     def bounds(robot, mode, Xl, Xh, Rl, Rh, sigma, sign_f):
+        from planner.model.properties import KINEMATIC_BOUNDS, Sign
+
         n = np.shape(Xl)[0]
-        inf = np.inf
-        return {"factor": np.full((n, robot.model(mode).n_det_a_factors), inf), "det_a": np.full(n, inf),
-                "b": np.full((n, 3), inf), "det_b": np.full(n, inf)}
+        factors = {Sign.ASPECT: robot.model(mode).n_det_a_factors, Sign.WORKING_MODE: 3}
+        return {row.check: np.full((n, factors[row.sign]) if row.per_factor else n, np.inf)
+                for row in KINEMATIC_BOUNDS}
 
     def enclose_pose(robot, mode, rho_lo, rho_hi, x_guess, radius, iterations=3, *, out_radius=None,
                      **kw):

@@ -36,6 +36,8 @@ from kinematics import Mode, Robot, as_mode, wrap
 from kinematics import interval as iv
 from kinematics.krawczyk import enclose_pose, inv3, newton
 
+from planner.model.properties import KINEMATIC_BOUNDS, Bound, Check, Sign, kinematic_bound_name, kinematic_values
+
 MAX_DEPTH = 12
 """Bisections of a piece in time before the certificate gives up on it (2^-12 of the piece)."""
 MAX_BOXES = 200_000
@@ -203,18 +205,35 @@ def _product_lower(bounds: np.ndarray) -> np.ndarray:
     return np.where(np.all(bounds > 0, axis=-1), p, -np.inf)
 
 
-def _bounds(robot: Robot, mode: Mode, *, Xl, Xh, Rl, Rh, sigma, sign_f) -> dict[str, np.ndarray]:
-    """Certified lower bounds over the boxes: factor (n, k), det_a (n,), b (n, 3), det_b (n,)."""
-    fl, fh = robot.interval(mode, "det_a_factors")(Xl, Xh, Rl, Rh)[0]
-    al, ah = robot.interval(mode, "det_a")(Xl, Xh, Rl, Rh)[0]
-    bl, bh = robot.interval(mode, "det_b_factors")(Xl, Xh, Rl, Rh)[0]
-    factor = _lower(fl, fh, sign_f)
-    b = _lower(bl, bh, sigma)
-    # det A is the product of its factors in exact arithmetic: both enclosures are valid,
-    # so the larger lower bound is one too. B is diagonal: det B is the product of the B_ii
-    det_a = np.maximum(_lower(al, ah, np.prod(sign_f)), _product_lower(factor))
-    det_b = _product_lower(b)
-    return {"factor": factor, "det_a": det_a, "b": b, "det_b": det_b}
+MINIMA = (("det_a", Check.DET_A_MARGIN), ("det_b", Check.DET_B_MARGIN), ("factor", Check.ASPECT))
+"""The certificate's lower bounds (min_det_a, min_det_b, min_factor) and the rows they are of."""
+
+
+def _bounds(robot: Robot, mode: Mode, *, Xl, Xh, Rl, Rh, sigma, sign_f) -> dict[Check, np.ndarray]:
+    """Certified lower bounds over the boxes of sign * quantity, per row of `KINEMATIC_BOUNDS`:
+    (n, k) for a per-factor row, (n,) for a product. A product of positive factors is bounded
+    below by the product of their bounds; where the row encloses the quantity itself too, the
+    larger of the two lower bounds holds (both are valid)."""
+    signs = {Sign.ASPECT: np.asarray(sign_f, float), Sign.WORKING_MODE: np.asarray(sigma, float)}
+    out: dict[Check, np.ndarray] = {}
+    for row in sorted(KINEMATIC_BOUNDS, key=lambda r: not r.per_factor):  # factors first
+        sign = signs[row.sign] if row.per_factor else np.prod(signs[row.sign])
+        lower = _product_lower(out[row.factors]) if row.factors is not None else None
+        if row.direct or lower is None:
+            lo, hi = robot.interval(mode, row.quantity)(Xl, Xh, Rl, Rh)[0]
+            direct = _lower(lo, hi, sign)
+            lower = direct if lower is None else np.maximum(direct, lower)
+        out[row.check] = lower
+    return out
+
+
+def _proved(bnd: dict, margin: dict) -> np.ndarray:
+    """(n,) boxes on which every row of `KINEMATIC_BOUNDS` holds (bnd from `_bounds`)."""
+    ok = np.ones(len(bnd[KINEMATIC_BOUNDS[0].check]), dtype=bool)
+    for row in KINEMATIC_BOUNDS:
+        low = bnd[row.check]
+        ok &= np.all(low > 0, axis=1) if row.per_factor else low >= margin[row.bound]
+    return ok
 
 
 def _inside_bounds(Xl, Xh, pose_bounds, ai) -> np.ndarray:
@@ -242,20 +261,15 @@ def _failures(bnd: dict, k: int, eps_a: float, eps_b: float, proved: bool) -> li
     if not proved:
         out.append("pose: Krawczyk's test could not prove a unique pose in the box (no "
                    "isolated DK branch: near det A = 0, or the box is too wide)")
-    for q, f in enumerate(bnd["factor"][k]):
-        if not f > 0:
-            out.append(f"det A factor {q + 1}: certified lower bound of sign_f*f is {f:.3g} "
-                       f"(must be > 0: aspect)")
-    if not bnd["det_a"][k] >= eps_a:
-        out.append(f"det A: certified lower bound of sign_a*det A is {bnd['det_a'][k]:.6g} "
-                   f"< eps_a = {eps_a:.6g}")
-    for i, b in enumerate(bnd["b"][k]):
-        if not b > 0:
-            out.append(f"working mode: certified lower bound of sigma_{i + 1}*B_{i + 1}{i + 1} "
-                       f"is {b:.3g} (must be > 0)")
-    if not bnd["det_b"][k] >= eps_b:
-        out.append(f"det B: certified lower bound of |det B| is {bnd['det_b'][k]:.6g} "
-                   f"< eps_b = {eps_b:.6g}")
+    margin = {Bound.POSITIVE: 0.0, Bound.DET_A: eps_a, Bound.DET_B: eps_b}
+    for row in KINEMATIC_BOUNDS:
+        low = bnd[row.check][k]
+        if row.per_factor:
+            out += [f"{row.check}: certified lower bound of {kinematic_bound_name(row, q + 1)} is {f:.3g} "
+                    "(must be > 0)" for q, f in enumerate(low) if not f > 0]
+        elif not low >= margin[row.bound]:
+            out.append(f"{row.check}: certified lower bound of {kinematic_bound_name(row)} is {low:.6g} "
+                       f"< {row.bound.value} = {margin[row.bound]:.6g}")
     return out
 
 
@@ -264,27 +278,22 @@ def _witness(robot: Robot, mode: Mode, *, x, rho, sigma, sign_f, eps_a, eps_b, l
     with np.errstate(all="ignore"):
         x0 = np.nan_to_num(x)
         F = robot.model(mode).numpy["F"](x0, rho)[0]
-        fac = robot.det_a_factors(mode, x0, rho)
-        det_a = robot.det_a(mode, x0, rho)
-        bii = robot.det_b_factors(mode, x0, rho)
-        det_b = robot.det_b(mode, x0, rho)
+        values = kinematic_values(robot, mode, x0, rho, sign_f=sign_f, sigma=sigma)
     on = np.all(np.isfinite(x), axis=-1) & (np.abs(F).max(axis=-1) <= 1e-10 * l * l)
-    sa = np.prod(sign_f)
-    wrong_f = ~(sign_f * fac > 0)
-    low_a = ~(sa * det_a >= eps_a)
-    wrong_b = ~(sigma * bii > 0)
-    low_b = ~(np.abs(det_b) >= eps_b)
-    bad = on & (wrong_f.any(axis=1) | low_a | wrong_b.any(axis=1) | low_b)
+    margin = {Bound.POSITIVE: 0.0, Bound.DET_A: eps_a, Bound.DET_B: eps_b}
+    wrong = {row.check: ~(values[row.check] > 0) if row.per_factor else ~(values[row.check] >= margin[row.bound])
+             for row in KINEMATIC_BOUNDS}
+    bad = on.copy()
+    bad &= np.any([w.any(axis=1) if w.ndim == 2 else w for w in wrong.values()], axis=0)
 
     def message(n: int) -> str:
-        m = [f"det A factor {q + 1} = {fac[n, q]:.3g} has the wrong sign"
-             for q in range(fac.shape[1]) if wrong_f[n, q]]
-        if low_a[n]:
-            m.append(f"sign_a*det A = {sa * det_a[n]:.6g} < eps_a = {eps_a:.6g}")
-        m += [f"working mode: B_{i + 1}{i + 1} = {bii[n, i]:.3g} has the wrong sign"
-              for i in range(3) if wrong_b[n, i]]
-        if low_b[n]:
-            m.append(f"|det B| = {abs(det_b[n]):.6g} < eps_b = {eps_b:.6g}")
+        m = []
+        for row in KINEMATIC_BOUNDS:
+            v, w = values[row.check][n], wrong[row.check][n]
+            if row.per_factor:
+                m += [f"{kinematic_bound_name(row, q + 1)} = {v[q]:.3g} has the wrong sign" for q in range(len(v)) if w[q]]
+            elif w:
+                m.append(f"{kinematic_bound_name(row)} = {v:.6g} < {row.bound.value} = {margin[row.bound]:.6g}")
         return "; ".join(m)
 
     return bad, message
@@ -395,12 +404,11 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, *, sign_f, t, rho, v,
             radius = used  # the box where the solution is unique (the junctions need it)
             bnd = _bounds(robot, mode, Xl=Xl, Xh=Xh, Rl=Rl, Rh=Rh, sigma=sigma, sign_f=sign_f)
             bnd["pose"] = _inside_bounds(Xl, Xh, pose_bounds, ai)
-            ok = (proved & np.all(bnd["factor"] > 0, axis=1) & (bnd["det_a"] >= eps_a)
-                  & np.all(bnd["b"] > 0, axis=1) & (bnd["det_b"] >= eps_b) & bnd["pose"])
+            ok = proved & _proved(bnd, {Bound.POSITIVE: 0.0, Bound.DET_A: eps_a, Bound.DET_B: eps_b}) & bnd["pose"]
             if ok.any():
-                mins["det_a"] = min(mins["det_a"], float(bnd["det_a"][ok].min()))
-                mins["det_b"] = min(mins["det_b"], float(bnd["det_b"][ok].min()))
-                mins["factor"] = np.minimum(mins["factor"], bnd["factor"][ok].min(axis=0))
+                for name, check in MINIMA:  # a row left out of the table proves nothing
+                    if check in bnd:
+                        mins[name] = np.minimum(mins[name], bnd[check][ok].min(axis=0))
                 leaves.append((piece[ok], s0[ok], s1[ok], xt[ok], radius[ok], Xl[ok], Xh[ok]))
             bad = np.flatnonzero(~ok)
             if bad.size == 0:

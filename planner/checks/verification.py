@@ -33,7 +33,8 @@ from planner.model import jerk_profile
 from planner.model.motion import Motion, Node, NodeKind
 from planner.model.segment import SegmentResult
 from planner.model.problem import Limits, PlanRequest
-from planner.checks.properties import LIMIT_CHECKS, MARGIN_CHECKS, Check
+from planner.model.properties import (KINEMATIC_BOUNDS, LIMIT_CHECKS, MARGIN_CHECKS, Bound, Check,
+                                      kinematic_bound_name, kinematic_values)
 
 SAMPLES_PER_PIECE = 1
 """Dense samples per polynomial piece counting its start (1: its ends only, nothing inside):
@@ -265,42 +266,30 @@ def _add(out: list, check: Check, seg, t, value, bound, detail="") -> None:
 
 def check_kinematics(ctx: Context, mode: Mode, *, poses: np.ndarray, rho: np.ndarray, t: np.ndarray,
                      sign_f: np.ndarray, seg: int | None, verdict: SegmentVerdict,
-                     out: list[Violation]) -> tuple[np.ndarray, np.ndarray]:
-    """Closure, margins, aspect, working mode and pose bounds on samples (m, 3) at times t (m,);
-    returns (det A, det B), each (m,)."""
+                     out: list[Violation]) -> None:
+    """Closure, the kinematic bounds (`KINEMATIC_BOUNDS`: margins, aspect, working mode) and the
+    pose bounds on samples (m, 3) at times t (m,)."""
     robot, tol = ctx.robot, ctx.tol
     F = np.abs(robot.constraints(mode, poses, rho)).max(axis=1)
     verdict.max_residual = max(verdict.max_residual, float(F.max()))
     if not F.max() <= tol.closure:  # NaN fails
         k = int(np.argmax(F))
         _add(out, Check.CLOSURE, seg, t[k], F[k], tol.closure, "|F|")
-    # det A is the product of its factors and det B of the B_ii (B is diagonal): both by
-    # construction (kinematics.symbolic), so two graph evaluations serve four quantities.
-    raw_f = robot.det_a_factors(mode, poses, rho)
-    raw_b = robot.det_b_factors(mode, poses, rho)
-    det_a, det_b = np.prod(raw_f, axis=1), np.prod(raw_b, axis=1)
-    fac, fb = raw_f * sign_f, raw_b * ctx.sigma
-    sa = float(np.prod(sign_f))
-    ma, mb = sa * det_a, np.abs(det_b)
-    verdict.min_det_a = min(verdict.min_det_a, float(ma.min()))
-    verdict.min_det_b = min(verdict.min_det_b, float(mb.min()))
-    ea, eb = ctx.eps_a[mode], ctx.eps_b[mode]
-    if not fac.min() > 0:
-        k = int(np.argmin(fac.min(axis=1)))
-        i = int(np.argmin(fac[k]))
-        _add(out, Check.ASPECT, seg, t[k], fac[k, i], 0.0, f"det A factor {i + 1} (times its sign at the start)")
-    if not ma.min() >= ea * (1 - tol.limit_rtol):
-        k = int(np.argmin(ma))
-        _add(out, Check.DET_A_MARGIN, seg, t[k], ma[k], ea, "s_A det A")
-    if not fb.min() > 0:
-        k = int(np.argmin(fb.min(axis=1)))
-        i = int(np.argmin(fb[k]))
-        _add(out, Check.WORKING_MODE, seg, t[k], fb[k, i], 0.0, f"sigma_{i + 1} B_{i + 1}{i + 1}")
-    if not mb.min() >= eb * (1 - tol.limit_rtol):
-        k = int(np.argmin(mb))
-        _add(out, Check.DET_B_MARGIN, seg, t[k], mb[k], eb, "|det B|")
+    values = kinematic_values(robot, mode, poses, rho, sign_f=sign_f, sigma=ctx.sigma)
+    none = np.full(1, np.inf)  # a row left out of the table: nothing found
+    verdict.min_det_a = min(verdict.min_det_a, float(values.get(Check.DET_A_MARGIN, none).min()))
+    verdict.min_det_b = min(verdict.min_det_b, float(values.get(Check.DET_B_MARGIN, none).min()))
+    margin = {Bound.POSITIVE: 0.0, Bound.DET_A: ctx.eps_a[mode], Bound.DET_B: ctx.eps_b[mode]}
+    for row in KINEMATIC_BOUNDS:
+        value, eps = values[row.check], margin[row.bound]
+        if row.per_factor and not value.min() > 0:
+            k = int(np.argmin(value.min(axis=1)))
+            i = int(np.argmin(value[k]))
+            _add(out, row.check, seg, t[k], value[k, i], 0.0, kinematic_bound_name(row, i + 1))
+        elif not row.per_factor and not value.min() >= eps * (1 - tol.limit_rtol):
+            k = int(np.argmin(value))
+            _add(out, row.check, seg, t[k], value[k], eps, kinematic_bound_name(row))
     check_pose_bounds(ctx, mode, poses=poses, t=t, seg=seg, out=out)
-    return det_a, det_b
 
 
 def periodic_excess(alpha: np.ndarray, lo: float, hi: float) -> np.ndarray:

@@ -29,6 +29,8 @@ import numpy as np
 
 from kinematics import FULL_COORDS, Mode, Robot, spec
 
+from planner.model.properties import KINEMATIC_BOUNDS, Bound, Sign
+
 IPOPT_OPTIONS = {
     "print_time": False,
     "record_time": True,  # t_wall_total etc. in the solver's stats, which plans report
@@ -324,13 +326,22 @@ def _segment(robot: Robot, mode: Mode, N: int, key: str, x: _Packer, p: _Packer,
     constrain(fn["F"].map(N + 1)(X, rho), 0.0, 0.0, key + "F")
     sign_a, sign_f = p.new(key + "sign_a", 1), p.new(key + "sign_f", k)
     eps_a, eps_b = p.new(key + "eps_a", 1), p.new(key + "eps_b", 1)
-    det_a = fn["det_a"].map(N + 1)(X, rho)
-    det_b = fn["det_b"].map(N + 1)(X, rho)
-    fb = fn["det_b_factors"].map(N + 1)(X, rho)
-    constrain(sign_a * det_a - eps_a, 0.0, np.inf, key + "det_a")
-    if k > 1:
-        fa = fn["det_a_factors"].map(N + 1)(X, rho)
-        constrain(ca.repmat(sign_f, 1, N + 1) * fa, 0.0, np.inf, key + "det_a_factors")
-    constrain(ca.repmat(sigma, 1, N + 1) * fb, 0.0, np.inf, key + "det_b_factors")
-    constrain(sigma[0] * sigma[1] * sigma[2] * det_b - eps_b, 0.0, np.inf, key + "det_b")
+    _kinematic_rows(fn, N, key, X, rho, constrain, signs={Sign.ASPECT: (sign_f, sign_a), Sign.WORKING_MODE: (
+        sigma, sigma[0] * sigma[1] * sigma[2])}, margins={Bound.DET_A: eps_a, Bound.DET_B: eps_b}, n_factors={
+        Sign.ASPECT: k, Sign.WORKING_MODE: 3})
     return SegmentVars(mode, N, key, X, rho, V, A, J, T)
+
+
+def _kinematic_rows(fn: dict, N: int, key: str, X, rho, constrain, *, signs: dict, margins: dict,
+                    n_factors: dict) -> None:
+    """The rows of `KINEMATIC_BOUNDS` on the N + 1 knots: sign * quantity (- margin) >= 0, named
+    key + quantity. signs: per `Sign`, (the per-factor signs (n,), their product)."""
+    for row in KINEMATIC_BOUNDS:
+        if row.per_factor and n_factors[row.sign] == 1 and any(b.factors is row.check for b in KINEMATIC_BOUNDS):
+            continue  # one factor: the product's row holds it
+        value = fn[row.quantity].map(N + 1)(X, rho)
+        per, product = signs[row.sign]
+        expr = (ca.repmat(per, 1, N + 1) if row.per_factor else product) * value
+        if row.bound is not Bound.POSITIVE:
+            expr = expr - margins[row.bound]
+        constrain(expr, 0.0, np.inf, key + row.quantity)

@@ -34,7 +34,7 @@ from kinematics import manifold
 
 from planner.model import jerk_profile
 from planner.model.segment import SegmentResult
-from planner.checks.properties import Check
+from planner.model.properties import Check
 from planner.errors import GridError
 
 FREE_AROUND = (0, 2, 6, 20)

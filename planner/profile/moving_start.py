@@ -13,7 +13,7 @@ from kinematics import Mode, Robot
 from planner.profile import ruckig_stage
 from planner.model.segment import SegmentResult
 from planner.model.problem import ActuatorStart, PlanRequest
-from planner.checks.properties import Check
+from planner.model.properties import Check
 from planner.checks.verification import CheckedSegment, Context, branch_poses, verify_segment
 
 

@@ -1,10 +1,18 @@
 """Every property the verifier can report, as one table: its name (`Check`), what it says and
-what the pipeline's refinement can do about a failure of it (`Cure`)."""
+what the pipeline's refinement can do about a failure of it (`Cure`); and the kinematic bounds
+(`KINEMATIC_BOUNDS`: the margins, the aspect, the working mode) as data that the three rooms
+which impose or prove them read: the NLP's constraint rows (`planner.optimiser.nlp`), the
+sampled check (`planner.checks.verification`) and the interval certificate
+(`planner.checks.certify`). A new bound is one row here."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 from enum import Enum, StrEnum
+
+import numpy as np
+
+from kinematics import Mode, Robot
 
 
 class Check(StrEnum):
@@ -93,3 +101,80 @@ LIMIT_CHECKS = frozenset(p.check for p in PROPERTIES if p.cure is Cure.LIMITS)
 """Failures that tighter internal limits or more knots can cure."""
 
 assert tuple(p.check for p in PROPERTIES) == tuple(Check), "one row per Check, in order"
+
+
+class Sign(Enum):
+    """The signs a kinematic quantity is held to, per factor: the aspect's (sign_f, one per det A
+    factor, taken at the segment's start) or the working mode's (sigma, one per B_ii)."""
+
+    ASPECT = "sign_f"
+    WORKING_MODE = "sigma"
+
+
+class Bound(Enum):
+    """What a signed kinematic quantity must stay above: 0 (strictly), or a margin of the request."""
+
+    POSITIVE = "0"
+    DET_A = "eps_a"
+    DET_B = "eps_b"
+
+
+@dataclass(frozen=True)
+class KinematicBound:
+    """sign * quantity(pose, rho) > 0 or >= margin at every instant of a segment.
+
+    quantity: a function of `kinematics` (`Robot.<quantity>`, `model.functions[quantity]`,
+    `Robot.interval(mode, quantity)`); per_factor: it is a vector held factor by factor to the
+    signs, else a product held to the product of the signs; factors: the per-factor row whose
+    product this quantity is (a second enclosure for the certificate, and its value for the
+    sampled check); direct: the certificate encloses the quantity itself too (the larger lower
+    bound wins); name: how messages name it, `{n}` the factor's number."""
+
+    check: Check
+    quantity: str
+    sign: Sign
+    per_factor: bool
+    bound: Bound
+    name: str
+    factors: Check | None = None
+    direct: bool = True
+
+
+KINEMATIC_BOUNDS = (
+    KinematicBound(Check.DET_A_MARGIN, "det_a", Sign.ASPECT, False, Bound.DET_A, "sign_a*det A",
+                   factors=Check.ASPECT),
+    KinematicBound(Check.ASPECT, "det_a_factors", Sign.ASPECT, True, Bound.POSITIVE, "det A factor {n} (times its sign)"),
+    KinematicBound(Check.WORKING_MODE, "det_b_factors", Sign.WORKING_MODE, True, Bound.POSITIVE,
+                   "working mode: sigma_{n} B_{n}{n}"),
+    # B is diagonal: det B is the product of the B_ii exactly, and that product of their
+    # bounds is tighter than an enclosure of det B itself
+    KinematicBound(Check.DET_B_MARGIN, "det_b", Sign.WORKING_MODE, False, Bound.DET_B, "sigma_1 sigma_2 sigma_3 det B",
+                   factors=Check.WORKING_MODE, direct=False),
+)
+"""The kinematic bounds, in the NLP's row order. A per-factor row whose product row exists is
+left out of the NLP when there is one factor (the product's margin holds it)."""
+BOUND_OF = {b.check: b for b in KINEMATIC_BOUNDS}
+
+
+def kinematic_bound_name(bound: KinematicBound, n: int | None = None) -> str:
+    """The row's name for messages, factor n (1-based) for a per-factor row."""
+    return bound.name.format(n=n) if bound.per_factor else bound.name
+
+
+def kinematic_values(robot: Robot, mode: Mode, poses: np.ndarray, rho: np.ndarray, *, sign_f: np.ndarray,
+                     sigma: np.ndarray) -> dict:
+    """Per row of `KINEMATIC_BOUNDS` (by its `Check`), sign * quantity at the samples (m,) or
+    (m, k); and by quantity name ("det_a", "det_b", ...) the quantity itself. A product row with `factors` is the product of those factors'
+    values (by construction in kinematics.symbolic), so two graph evaluations serve four rows."""
+    signs = {Sign.ASPECT: np.asarray(sign_f, float), Sign.WORKING_MODE: np.asarray(sigma, float)}
+    raw: dict[str, np.ndarray] = {}
+    for row in sorted(KINEMATIC_BOUNDS, key=lambda r: not r.per_factor):  # factors first
+        if row.factors is not None:
+            raw[row.quantity] = np.prod(raw[BOUND_OF[row.factors].quantity], axis=1)
+        else:
+            raw[row.quantity] = getattr(robot, row.quantity)(mode, poses, rho)
+    out: dict = dict(raw)
+    for row in KINEMATIC_BOUNDS:
+        sign = signs[row.sign]
+        out[row.check] = raw[row.quantity] * (sign if row.per_factor else float(np.prod(sign)))
+    return out
