@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterator, Sequence, TextIO
 
-from planner.checks.properties import Check
+from planner.model.properties import Check
 from planner.errors import PlanningError
 from planner.edge.scenario import Scenario, ScenarioError
 
