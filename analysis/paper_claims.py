@@ -16,6 +16,8 @@ from __future__ import annotations
 import math
 from typing import Any
 
+from kinematics import MODE_NUMBERS
+
 from ._words import plural
 
 __all__ = ["PAPER", "SPLIT_TOL", "plural", "verdicts", "wm_str"]
@@ -108,7 +110,7 @@ def verdicts(data: dict) -> dict[str, tuple[str, str]]:
                         f"{plural(ours['regions'], 'region')} with holes {sorted(ours['holes'])}")
         else:
             out[cid] = ("not reproduced", "")
-    bad = [m for m in (1, 2, 3, 4) if (js[f"{m}/corrected"]["regions"] > 1) != (m != 1)]
+    bad = [m for m in MODE_NUMBERS if (js[f"{m}/corrected"]["regions"] > 1) != (m != 1)]
     explained = [m for m in bad if f"{m}/paper" in js and (js[f"{m}/paper"]["regions"] > 1) == (m != 1)]
     if not bad:
         out["J5"] = ("agree", "")

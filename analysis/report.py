@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from kinematics import WORKING_MODES, Mode
+from kinematics import MODE_NUMBERS, WORKING_MODES, Mode
 
 from .joint_space import joint_space_map
 from .paper_claims import PAPER, plural, verdicts, wm_str
@@ -64,7 +64,7 @@ def compute(n: int = 1000, ws_res: tuple[int, int] = (400, 800), reach_res: int 
     js: dict[str, dict] = {}
     js_stable = True
     for model in ("corrected", "paper"):
-        for m in (1, 2, 3, 4):
+        for m in MODE_NUMBERS:
             if model == "paper" and m in (2, 3):
                 continue  # the variant is the corrected model there
             half, full = joint_space_map(m, n // 2, model=model), joint_space_map(m, n, model=model)

@@ -397,7 +397,7 @@ def _line_leaves_aspect(robot: Robot, mode: Mode, a: np.ndarray, b: np.ndarray, 
 
 # -- one route ------------------------------------------------------------------------------------------
 @dataclass
-class _Chain:
+class _Layout:
     """A route laid out: nodes, the mode of each segment, each stop's pose (alpha unwrapped)."""
 
     nodes: list[Node]
@@ -412,7 +412,7 @@ class _Chain:
         return robot.from_full(mode, n.full)
 
 
-def _lay_out(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips) -> _Chain:
+def _lay_out(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips) -> _Layout:
     nodes: list[Node] = []
     modes: list[Mode] = []
     stop_full = [robot.to_full(wp.mode, wp.pose) for wp in req.stops]
@@ -427,7 +427,7 @@ def _lay_out(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips) -
                 zero = HOME_COORDS if req.transitions.policy is Policy.HOME else manifold(sw.a, sw.b).zero
                 nodes.append(Node(NodeKind.SWITCH, full, (sw.a, sw.b), zero))
         nodes.append(Node(NodeKind.STOP, stop_full[i + 1], (req.stops[i + 1].mode, None)))
-    chain = _Chain(nodes, modes, {})
+    chain = _Layout(nodes, modes, {})
     stop_idx = [k for k, n in enumerate(nodes) if n.kind is NodeKind.STOP]
     for s_i, k in enumerate(stop_idx):
         wp = req.stops[s_i]
@@ -441,7 +441,7 @@ def _lay_out(robot: Robot, req: PlanRequest, choice: tuple[Route, ...], flips) -
     return chain
 
 
-def _switch_heights(robot: Robot, req: PlanRequest, chain: _Chain, sigma) -> None:
+def _switch_heights(robot: Robot, req: PlanRequest, chain: _Layout, sigma) -> None:
     """Move every home-policy switch along y (where every mode's margins are the same: the robot
     is invariant under a translation along y) to the global minimiser of the sum of the
     jerk-limited bounds of the segments on either side; nodes are updated in place."""
@@ -498,7 +498,7 @@ def _golden(f, a: float, b: float, tol: float) -> tuple[float, float]:
     return (c, fc) if fc <= fd else (d, fd)
 
 
-def _signs(robot: Robot, chain: _Chain, sigma) -> list[np.ndarray]:
+def _signs(robot: Robot, chain: _Layout, sigma) -> list[np.ndarray]:
     """det A factor signs of each segment's aspect, at its start node."""
     out = []
     for s, m in enumerate(chain.modes):
@@ -659,7 +659,7 @@ def _plan_route(robot: Robot, req: PlanRequest, *, choice: tuple[Route, ...], fl
     raise last
 
 
-def _solve_chain(robot: Robot, req: PlanRequest, *, chain: _Chain, knots: int, inflate: float, lf: float,
+def _solve_chain(robot: Robot, req: PlanRequest, *, chain: _Layout, knots: int, inflate: float, lf: float,
                  attempt: int, options: PlannerOptions, warm: dict[Signature, WarmStart]):
     sigma = np.asarray(req.working_mode, float)
     nodes, modes = chain.nodes, chain.modes
@@ -745,7 +745,7 @@ def _profile(robot: Robot, ctx: Context, *, objective: str, segments, signs, opt
     return final, []
 
 
-def _assemble(robot: Robot, req: PlanRequest, *, chain: _Chain, final, optimised, signs,
+def _assemble(robot: Robot, req: PlanRequest, *, chain: _Layout, final, optimised, signs,
               options: PlannerOptions, status: PlanStatus, stats: PlanStats) -> Plan:
     """The final motion (segments on the output grid), verified as a whole (nodes, stops,
     switches; each segment's own check reused): raises VerificationError if it fails."""

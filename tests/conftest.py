@@ -9,7 +9,7 @@ assertion.
 MMPR_CERTIFY_EVERYTHING=1: the certificate's proofs are replaced by ones that prove everything:
 `planner.checks.certify._bounds` (the interval bounds of the det A factors, det A, the B_ii, det B) gives
 +inf lower bounds, `enclose_pose` (Krawczyk's test) proves a unique pose in a tight box around
-its guess, and `_chain` (the junctions of consecutive boxes, the knot poses on the branch, the
+its guess, and `_junctions` (the junctions of consecutive boxes, the knot poses on the branch, the
 continuity of the data) proves every junction, and `_inside_bounds` puts every pose box inside
 the pose bounds. `certify_segment` still validates its input,
 builds and bisects its boxes. Every test marked `bites_certificate` must then fail, on its own
@@ -104,7 +104,7 @@ def _accept_everything() -> None:
 def _certify_everything() -> None:
     from planner.checks import certify
 
-    missing = [n for n in ("_bounds", "enclose_pose", "_chain", "_inside_bounds") if not hasattr(certify, n)]
+    missing = [n for n in ("_bounds", "enclose_pose", "_junctions", "_inside_bounds") if not hasattr(certify, n)]
     if missing:
         raise RuntimeError(f"{CERTIFY}: planner.checks.certify has no {', '.join(missing)}: update the swap in "
                            "tests/conftest.py")
@@ -124,12 +124,12 @@ def _certify_everything() -> None:
             out_radius[...] = np.broadcast_to(radius, out_radius.shape)
         return np.ones(x.shape[0], dtype=bool), x.copy(), x.copy()
 
-    def chain(*args, **kw):  # as certify._chain: (reason, where, boxes, boxes to halve)
+    def junctions(*args, **kw):  # as certify._junctions: (reason, where, boxes, boxes to halve)
         return "", None, 0, None
 
     def inside_bounds(Xl, Xh, pose_bounds, ai):
         return np.ones(np.shape(Xl)[0], dtype=bool)
 
     # only the certificate's references: Krawczyk's test itself (kinematics.krawczyk) is kept
-    certify._bounds, certify.enclose_pose, certify._chain = bounds, enclose_pose, chain
+    certify._bounds, certify.enclose_pose, certify._junctions = bounds, enclose_pose, junctions
     certify._inside_bounds = inside_bounds

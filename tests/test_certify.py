@@ -277,7 +277,7 @@ def test_certify_refuses_when_it_runs_out_of_boxes(mode):
 @refusal
 @pytest.mark.parametrize("mode", (2, 3, 4))
 def test_the_junction_of_two_boxes_on_different_dk_branches_is_refused(mode):
-    """The chain of boxes (certify._chain) on a motion whose boxes hold the pose of one DK branch,
+    """The chain of boxes (certify._junctions) on a motion whose boxes hold the pose of one DK branch,
     but one piece's box the other solution of the same rho: the junctions around it are
     refused. (This robot is not cuspidal, the two branches are in different aspects, so a whole
     certify_segment refuses such a motion on a det A factor's sign first; the junction
@@ -301,7 +301,7 @@ def test_the_junction_of_two_boxes_on_different_dk_branches_is_refused(mode):
         # one box per piece, 0.05 around its centre, its poses within 0.03 (a piece moves < 0.01)
         leaves = [(np.arange(M), np.zeros(M), h, centres, np.full((M, 3), 0.05), centres - 0.03,
                    centres + 0.03)]
-        return certify._chain(ROBOT, Mode(mode), t=m.t, rho=m.rho, v=m.v, a=m.a, jl=m.j, jh=m.j, xk=m.X,
+        return certify._junctions(ROBOT, Mode(mode), t=m.t, rho=m.rho, v=m.v, a=m.a, jl=m.j, jh=m.j, xk=m.X,
                               leaves=leaves, abs_tol=abs_tol, pose_tol=pose_tol, l=l, every_knot=False)
 
     assert chain(centres)[0] == ""  # the premise: one branch, every junction proved

@@ -441,7 +441,7 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, *, sign_f, t, rho, v,
             s0 = np.stack([left, centre], axis=1).reshape(-1)
             s1 = np.stack([centre, right], axis=1).reshape(-1)
 
-        reason, where, extra, split = _chain(robot, mode, t=t, rho=rho, v=v, a=a, jl=jl, jh=jh, xk=xk,
+        reason, where, extra, split = _junctions(robot, mode, t=t, rho=rho, v=v, a=a, jl=jl, jh=jh, xk=xk,
                                              leaves=leaves, abs_tol=abs_tol, pose_tol=pose_tol, l=l,
                                              every_knot=anchor == "knots")
         boxes += extra
@@ -496,7 +496,7 @@ def _pose_box(robot: Robot, mode: Mode, *, guess, rho_m, mid, abs_tol, vel=None,
     return xt, radius
 
 
-def _chain(robot, mode, *, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l, every_knot):
+def _junctions(robot, mode, *, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l, every_knot):
     """Prove that consecutive boxes hold the same solution at their common instant, and that
     the knot poses are on it. Returns (reason or "", (piece, (t0, t1)), boxes used, the boxes
     (pieces, s0, s1) on either side of the junctions not proved, or None)."""

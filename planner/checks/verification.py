@@ -399,7 +399,7 @@ def piece_extrema(seg: SegmentResult) -> tuple[np.ndarray, ...]:
                                           "rho_min": tmin, "rho_max": tmax}
 
 
-def check_knot_chain(ctx: Context, seg: SegmentResult, t0: float, s: int, out: list[Violation]) -> None:
+def check_knot_continuity(ctx: Context, seg: SegmentResult, t0: float, s: int, out: list[Violation]) -> None:
     """The knot states are what the pieces' jerks make of them (rho, v, a continuous)."""
     if seg.N == 0:
         return
@@ -470,7 +470,7 @@ def verify_segment(ctx: Context, seg: SegmentResult, start_pose: np.ndarray, *, 
     times = {k: t0 + v for k, v in times.items()}
     check_limits(ctx, vmax=vmax, amax=amax, jmax=jmax, rmin=rmin, rmax=rmax, times=times, seg=s,
                  verdict=verdict, out=out)
-    check_knot_chain(ctx, seg, t0, s, out)
+    check_knot_continuity(ctx, seg, t0, s, out)
     ts = dense_times(seg)
     verdict.samples = len(ts)
     if seg.N:
