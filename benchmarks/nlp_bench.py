@@ -27,7 +27,7 @@ import casadi
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests"))
+sys.path.insert(0, str(ROOT / "tests" / "support"))
 
 from kinematics import Robot  # noqa: E402
 from planner import Limits, PlannerOptions, PlanningError, PlanStatus, SegmentProblem, plan  # noqa: E402
@@ -54,7 +54,7 @@ def segment_nlp(seg: SegmentProblem, a: np.ndarray, b: np.ndarray, options=Plann
 
 
 def segment_table(n_pairs: int, repeats: int, N: int = 40) -> list[str]:
-    from test_planner import feasible_pair  # the tests' generator of feasible pairs
+    from feasible_pairs import feasible_pair  # the tests' generator of feasible pairs
 
     rows = ["| mode | pairs | fatrop call median (ms) | fatrop p90 (ms) | fatrop solver median (ms) | "
             "IPOPT call median (ms) | IPOPT/fatrop (median of ratios) | CPU median fatrop / IPOPT (ms) | "

@@ -18,7 +18,7 @@ from pathlib import Path
 import casadi
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "support"))
 
 from kinematics import Robot  # noqa: E402
 from planner import Limits, PlanRequest, SegmentProblem, Waypoint, plan  # noqa: E402
@@ -30,7 +30,7 @@ LIMITS = Limits(1.0, 5.0, 50.0)
 
 
 def pairs(mode: int, n: int, seed: int) -> list[tuple[np.ndarray, np.ndarray]]:
-    from test_planner import feasible_pair  # the tests' generator of feasible pairs
+    from feasible_pairs import feasible_pair  # the tests' generator of feasible pairs
 
     rng = np.random.default_rng(seed)
     return [feasible_pair(mode, rng) for _ in range(n)]

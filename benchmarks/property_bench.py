@@ -1,4 +1,4 @@
-"""The seeded property cases of tests/property_cases.py, many of them.
+"""The seeded property cases of tests/support/property_cases.py, many of them.
 
     .venv/bin/python benchmarks/property_bench.py [--cases 10000] [--seed 20240000] [--jobs 2] [--online-every 1]
 
@@ -11,7 +11,7 @@ progress line every 500 cases and each failing seed as it comes (stderr), then t
 their problem lines, and by kind), stops and replans checked, no stop / no replan found, mode
 pairs and working modes, time. Writes nothing else (but its section of RESULTS.md with
 `--results`). A failing seed replays with
-`MMPR_PROPERTY_SEED=<seed> MMPR_PROPERTY_CASES=1 pytest tests/test_properties.py`.
+`MMPR_PROPERTY_SEED=<seed> MMPR_PROPERTY_CASES=1 pytest tests/planner/pipeline/test_properties.py`.
 """
 
 from __future__ import annotations
@@ -29,7 +29,7 @@ import _results  # noqa: E402  (benchmarks/_results.py: the --results flag)
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(ROOT / "tests"))
+sys.path.insert(0, str(ROOT / "tests" / "support"))
 
 SHOW_FAILURES = 20
 BATCH = 500

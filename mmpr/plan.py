@@ -516,7 +516,7 @@ def _pool(workers: int) -> ProcessPoolExecutor:
     Not planner.edge.executor's Dask cluster: its start ignores ^C for seconds (about 5 s here)
     and its stop() could not interrupt running jobs (Client.run with wait=False needs a
     coroutine; get_worker() fails inside Client.run), so ^C left the jobs running and
-    writing; tests/test_cli_interrupt.py shows it. Here ^C reaches `_stop_workers`."""
+    writing; tests/commands/test_cli_interrupt.py shows it. Here ^C reaches `_stop_workers`."""
     import multiprocessing as mp
     import signal
     import threading

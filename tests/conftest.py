@@ -1,4 +1,4 @@
-"""Shared test setup, and two swaps under which tests/test_meta.py runs parts of the suite:
+"""Shared test setup, and two swaps under which tests/house/test_meta.py runs parts of the suite:
 
 MMPR_ACCEPT_EVERYTHING=1: the verifier's decision is replaced by one that accepts every motion:
 `verify_segment`, `verify_motion` and `verify_trajectory` run as usual (their samples, DK poses and
@@ -27,10 +27,7 @@ ACCEPT = "MMPR_ACCEPT_EVERYTHING"
 CERTIFY = "MMPR_CERTIFY_EVERYTHING"
 
 
-def pytest_configure(config):
-    config.addinivalue_line("markers", f"bites: fails when the verifier accepts everything ({ACCEPT}=1)")
-    config.addinivalue_line("markers", "bites_certificate: fails when the certificate proves everything "
-                                       f"({CERTIFY}=1)")
+def pytest_configure(config):  # the markers `bites` and `bites_certificate`: pyproject.toml
     if os.environ.get(ACCEPT) == "1":
         _accept_everything()
     if os.environ.get(CERTIFY) == "1":

@@ -9,7 +9,7 @@ cross-mode pair has a route through the home pose (`planner.search.route.find_ro
 Limits: max_velocity 1, max_acceleration 5, max_jerk 50 (the issue's defaults), no stroke.
 
 Per mode (1-4), 50 pairs in three families:
-- `random` (24): both poses uniform in the box the planner tests use (tests/test_planner.py);
+- `random` (24): both poses uniform in the box the planner tests use (tests/support/feasible_pairs.py);
 - `singular` (14): the straight line in pose space between them (alpha the short way round,
   as the planner's initial guess) crosses det A = 0 (a det A factor changes sign on it) or
   grazes it (|det A| drops below the margin eps_A on it); such lines are rare, they are
@@ -46,7 +46,7 @@ COUNTS = {"random": 24, "singular": 14, "boundary": 12}
 CROSS_PER_PAIR = 2
 PROBLEMS_DIR = Path(__file__).resolve().parents[1] / "problems"
 
-# The planner tests' boxes (tests/test_planner.py BOX), in each mode's coordinate order.
+# The planner tests' boxes (tests/support/feasible_pairs.py BOX), in each mode's coordinate order.
 BOX = {1: ([-0.25, -0.3, -0.25], [0.25, 0.3, 0.25]),
        2: ([-0.2, -0.3, -1.0], [0.3, 0.3, 1.0]),
        3: ([-0.2, -0.3, -0.6], [0.2, 0.3, 0.6]),

@@ -6,7 +6,7 @@ a_max reachable before v_max (v_max j_max >= a_max^2) it cruises at v_max when t
 allows (d >= v_max (v_max / a_max + a_max / j_max)), else holds a_max for a while
 (d >= 2 a_max^3 / j_max^2), else only ramps the jerk; otherwise it cruises at v_max
 (d >= 2 v_max sqrt(v_max / j_max)) or only ramps the jerk. This is the duration Ruckig's
-time-optimal profile has (`tests/test_timing.py` checks them against each other); the closed
+time-optimal profile has (`tests/planner/search/test_timing.py` checks them against each other); the closed
 form costs a few microseconds where a Ruckig call costs twenty, and the switch height search
 evaluates it hundreds of times per plan.
 """

@@ -15,7 +15,7 @@ from kinematics import Robot
 from planner.edge.writers import csv_bytes
 from synthetic_trajectory import synthetic_trajectory
 
-SCENARIOS = __import__("pathlib").Path(__file__).resolve().parents[1] / "scenarios"
+SCENARIOS = __import__("pathlib").Path(__file__).resolve().parents[2] / "scenarios"
 
 
 @pytest.fixture(scope="module")

@@ -22,6 +22,8 @@ from planner import Margins, Waypoint, plan, verify_motion
 from planner.checks.verification import verify_trajectory
 from planner.edge.executor import Executor
 
+pytestmark = [pytest.mark.dask]
+
 ROBOT = Robot()
 MODE = Mode.PLANAR_XY
 SPEC = AtlasSpec(MODE, Waypoint(MODE, ROBOT.home_pose(MODE)), grid=(8, 8), chunk=4, robot=ROBOT)
@@ -192,8 +194,9 @@ def test_unreachable_scheduler_is_named():
             pass
 
 
+@pytest.mark.subprocess
 def test_cli_interrupted_exits_130_and_the_rerun_resumes(tmp_path):
-    root = Path(__file__).resolve().parents[1]
+    root = Path(__file__).resolve().parents[2]
     cmd = [sys.executable, "-m", "mmpr.analyze", "atlas", "--mode", "2", "--grid", "6x6", "--chunk", "2",
            "--workers", "1", "-o", str(tmp_path), "--json"]
     parts = tmp_path / "atlas_mode2_wm1_1_1.parts"

@@ -12,7 +12,7 @@ import pytest
 from analysis.paper_claims import PAPER, plural, verdicts
 from analysis.report import RESOLUTION_FREE, compute, data_json, render
 
-DOCS = Path(__file__).resolve().parents[1] / "docs"
+DOCS = Path(__file__).resolve().parents[2] / "docs"
 
 
 @pytest.fixture(scope="module")

@@ -13,7 +13,7 @@ import pytest
 
 from planner.edge.scenario import Scenario
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 SCRIPT = ROOT / "benchmarks" / "compare_bench.py"
 PROBLEMS = ROOT / "benchmarks" / "problems"
 CONTENDERS = ["mmpr", "mmpr cold", "SLSQP", "straight line + Ruckig"]
@@ -52,6 +52,7 @@ def check_row(rows: dict[str, list[str]], name: str) -> None:
     assert m and int(m.group(2)) == int(n) and int(m.group(1)) <= int(n), success
 
 
+@pytest.mark.subprocess
 def test_quick_table_has_every_contender(report):
     rows = table_rows(report)
     for name in CONTENDERS:
@@ -62,6 +63,7 @@ def test_quick_table_has_every_contender(report):
     assert "python " in report and "casadi " in report  # machine and versions
 
 
+@pytest.mark.subprocess
 def test_quick_table_has_ompl(report):
     pytest.importorskip("ompl")
     check_row(table_rows(report), OMPL)

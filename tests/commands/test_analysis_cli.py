@@ -63,6 +63,7 @@ def test_bad_arguments_exit_2(argv, name, capsys) -> None:
     assert name in err and "Traceback" not in err
 
 
+@pytest.mark.subprocess
 def test_console_script_no_traceback() -> None:
     p = subprocess.run([sys.executable, "-m", "mmpr.analyze", "workspace", "--mode", "9"],
                        capture_output=True, text=True)

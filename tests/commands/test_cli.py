@@ -10,8 +10,8 @@ import planner
 from mmpr import plan as cli
 from planner.errors import NoRouteError, PlanningError, SingularPoseError
 from planner.edge.writers import csv_bytes, read_csv
-from test_cli_helpers import fake, work  # noqa: F401 (fixtures)
-from test_cli_helpers import SYNTHETIC_DWELL, VALID_YAML, fake_planner, synthetic_trajectory
+from cli_helpers import fake, work  # noqa: F401 (fixtures)
+from cli_helpers import SYNTHETIC_DWELL, VALID_YAML, fake_planner, synthetic_trajectory
 
 HEADER = "t,segment,mode,lock_change,rho1,rho2,rho3,v1,v2,v3,a1,a2,a3,j1,j2,j3,x,y,z,alpha,det_a,det_b"
 

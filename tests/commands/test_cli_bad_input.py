@@ -300,7 +300,7 @@ def test_usage_errors_exit_2(tmp_path, monkeypatch, capsys, no_planning, argv, m
 
 def test_trailing_slash_makes_a_directory_even_with_a_suffix(tmp_path, monkeypatch, fake_plan):
     monkeypatch.chdir(tmp_path)
-    from test_cli_helpers import VALID_YAML  # the stand-in planner's motion fits this request
+    from cli_helpers import VALID_YAML  # the stand-in planner's motion fits this request
     for name in ("s.yaml", "t.yaml"):
         (tmp_path / name).write_text(VALID_YAML)
     assert cli.main(["s.yaml", "t.yaml", "-o", "run.v2/", "-q"]) == 0
@@ -309,7 +309,7 @@ def test_trailing_slash_makes_a_directory_even_with_a_suffix(tmp_path, monkeypat
 
 @pytest.fixture
 def fake_plan(monkeypatch):
-    from test_cli_helpers import fake_planner
+    from cli_helpers import fake_planner
     monkeypatch.setattr(planner, "plan", fake_planner(), raising=False)
 
 
@@ -335,7 +335,7 @@ def test_version_is_the_installed_distributions(capsys):
     from importlib.metadata import version
     assert cli.main(["--version"]) == 0
     out = capsys.readouterr().out.strip()
-    project = tomllib.loads((Path(__file__).resolve().parents[1] / "pyproject.toml").read_text())["project"]
+    project = tomllib.loads((Path(__file__).resolve().parents[2] / "pyproject.toml").read_text())["project"]
     assert out == f"mmpr-plan {version('mmpr')}" and version("mmpr") == project["version"]
 
 
@@ -503,6 +503,7 @@ def _subprocess(args, cwd):
     return subprocess.run([str(SCRIPT), *args], cwd=cwd, capture_output=True, text=True, timeout=60)
 
 
+@pytest.mark.subprocess
 @pytest.mark.parametrize("name", ["missing-goal-alpha", "yaml-syntax", "alpha-degrees", "yaml-nested-500-in-a-list",
                                   "yaml-int-tag-on-a-float", "jerk-1e308"])
 def test_console_script_exits_2(tmp_path, name):
@@ -516,6 +517,7 @@ def test_console_script_exits_2(tmp_path, name):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["s.csv", "s.yaml"]
 
 
+@pytest.mark.subprocess
 def test_console_script_usage_error(tmp_path):
     proc = _subprocess(["--jobs", "0", "x.yaml"], tmp_path)
     assert proc.returncode == 2 and "usage:" in proc.stderr and "Traceback" not in proc.stderr

@@ -9,7 +9,9 @@ import pytest
 
 from mmpr import plan as cli
 
-SCENARIOS = Path(__file__).resolve().parent.parent / "scenarios"
+pytestmark = [pytest.mark.dask]
+
+SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios"
 
 
 @pytest.fixture(scope="module")

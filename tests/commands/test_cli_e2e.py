@@ -15,7 +15,7 @@ import yaml
 from mmpr import plan as cli
 from planner.edge.scenario import Scenario
 from planner.edge.writers import read_csv
-from test_cli_helpers import SCENARIOS, verify_csv
+from cli_helpers import SCENARIOS, verify_csv
 
 SCRIPT = Path(sys.executable).with_name("mmpr-plan")
 SHIPPED = sorted(SCENARIOS.glob("*.yaml"))
@@ -35,6 +35,7 @@ def planned(tmp_path_factory) -> tuple[Path, subprocess.CompletedProcess]:
     return out, proc
 
 
+@pytest.mark.subprocess
 def test_every_shipped_scenario_plans(planned):
     out, proc = planned
     assert proc.stdout == ""
@@ -45,6 +46,7 @@ def test_every_shipped_scenario_plans(planned):
     assert sorted(p.name for p in (out / "csv").iterdir()) == sorted(f"{p.stem}.csv" for p in SHIPPED)
 
 
+@pytest.mark.subprocess
 @pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.stem)
 def test_csv_reverifies_from_the_file_alone(planned, path: Path):
     out, _ = planned
@@ -53,6 +55,7 @@ def test_csv_reverifies_from_the_file_alone(planned, path: Path):
     verify_csv(csv, Scenario.from_yaml(path))
 
 
+@pytest.mark.subprocess
 def test_trajectory_yaml_matches_the_csv(planned):
     out, _ = planned
     path = next(p for p in SHIPPED if p.stem == "mode1-to-mode2")
@@ -85,6 +88,7 @@ def test_trajectory_yaml_matches_the_csv(planned):
     assert switch - arrival >= Scenario.from_yaml(path).transitions.dwell - 1e-9  # it waits for the dwell
 
 
+@pytest.mark.subprocess
 def test_aspect_change_goes_through_mode_1(planned):
     out, _ = planned
     for name in ("aspect-change-mode2", "aspect-change-mode4"):
@@ -92,6 +96,7 @@ def test_aspect_change_goes_through_mode_1(planned):
         assert 1 in set(tr.mode.tolist())
 
 
+@pytest.mark.subprocess
 def test_infeasible_scenarios_exit_3_and_write_nothing(tmp_path: Path):
     (tmp_path / "out").mkdir()
     keep = tmp_path / "out" / f"{INFEASIBLE[0].stem}.csv"
@@ -115,6 +120,7 @@ def test_same_scenario_twice_is_byte_identical(tmp_path: Path, monkeypatch):
         assert (tmp_path / f"a.{ext}").read_bytes() == (tmp_path / f"b.{ext}").read_bytes()
 
 
+@pytest.mark.subprocess
 def test_single_scenario_cold_subprocess(tmp_path: Path):
     proc = run([str(SCENARIOS / "mode2-move.yaml"), "--plot", "m.png"], tmp_path, timeout=120)
     assert proc.returncode == 0, proc.stderr

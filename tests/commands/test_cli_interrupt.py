@@ -16,7 +16,9 @@ from pathlib import Path
 
 import pytest
 
-from test_cli_helpers import SCENARIOS
+from cli_helpers import SCENARIOS
+
+pytestmark = [pytest.mark.subprocess]
 
 SCRIPT = Path(sys.executable).with_name("mmpr-plan")
 SLOW = ["four-segments", "mode2-to-mode4", "tour-all-modes"]

@@ -13,7 +13,7 @@ from mmpr import plan as cli
 from planner.edge.scenario import Scenario
 from planner.model.trajectory import Trajectory
 from planner.edge.writers import read_csv
-from test_cli_helpers import verify_csv
+from cli_helpers import verify_csv
 
 L = 1.0  # the paper's leg length: length tolerances below are fractions of it
 CLOSE = 1e-3 * L  # an active bound is reached to within this

@@ -19,8 +19,8 @@ from planner.checks.certify import Certificate
 from planner.edge.scenario import Scenario
 from planner.checks.verification import SegmentVerdict, Verification, Violation
 from planner.edge.writers import csv_bytes
-from test_cli_helpers import fake, work  # noqa: F401 (fixtures)
-from test_cli_helpers import SCENARIOS, VALID_YAML, fake_planner, synthetic_trajectory, verify_csv
+from cli_helpers import fake, work  # noqa: F401 (fixtures)
+from cli_helpers import SCENARIOS, VALID_YAML, fake_planner, synthetic_trajectory, verify_csv
 
 REASON = "det B: lower bound -0.5 below the margin 0.01 (stand-in)"
 
@@ -157,6 +157,7 @@ def test_dash_output_with_several_scenarios_is_refused(work, fake, capsys):
     assert files(work) == ["s.yaml", "t.yaml"]
 
 
+@pytest.mark.subprocess
 def test_dash_output_real_planner_subprocess(tmp_path):
     # Nothing else on stdout, not even from the solvers' C code.
     scen = SCENARIOS / "mode2-move.yaml"

@@ -26,7 +26,7 @@ from planner.checks.verification import verify_trajectory
 from mmpr.verify import main as verify
 from planner.edge.writers import csv_bytes
 
-SCENARIOS = Path(__file__).resolve().parent.parent / "scenarios"
+SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios"
 SHIPPED = sorted(p.stem for p in SCENARIOS.glob("*.yaml"))  # not scenarios/infeasible/
 DT = 0.001  # s, the shipped scenarios' output.dt
 COARSE = 0.1  # s: rows far enough apart for a violation between them within the other limits

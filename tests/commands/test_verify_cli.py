@@ -10,7 +10,7 @@ import pytest
 from mmpr import plan as cli
 from mmpr.verify import main as verify
 
-SCENARIOS = Path(__file__).resolve().parent.parent / "scenarios"
+SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios"
 bites = pytest.mark.bites
 
 

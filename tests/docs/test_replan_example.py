@@ -8,13 +8,15 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from kinematics import Robot
 from planner.checks.verification import verify_trajectory
 
-EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "replan_circle.py"
+EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "replan_circle.py"
 
 
+@pytest.mark.subprocess
 def test_the_example_runs_and_writes_its_plot(tmp_path):
     png = tmp_path / "loop.png"
     done = subprocess.run([sys.executable, str(EXAMPLE), "--replans", "4", "--plot", str(png)],

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 PACKAGES = ("kinematics", "planner", "analysis", "viewer", "mmpr")
 LINT = shutil.which("lint-imports", path=str(Path(sys.executable).parent))
 
@@ -100,6 +100,7 @@ def test_the_planner_is_a_hall_of_rooms():
     assert len(rooms) >= 3, rooms
 
 
+@pytest.mark.subprocess
 @pytest.mark.skipif(LINT is None, reason="import-linter is not installed (pip install -e '.[test]')")
 def test_the_import_contracts_hold():
     run = subprocess.run([LINT], cwd=ROOT, capture_output=True, text=True, timeout=300)
@@ -107,6 +108,7 @@ def test_the_import_contracts_hold():
     assert "0 broken" in run.stdout
 
 
+@pytest.mark.subprocess
 @pytest.mark.skipif(LINT is None, reason="import-linter is not installed (pip install -e '.[test]')")
 def test_the_import_linter_sees_a_broken_contract(tmp_path):
     config = tmp_path / "broken.toml"
@@ -128,6 +130,7 @@ def _loaded_after(code: str) -> set[str]:
 HEAVY = {"ruckig", "planner.optimiser.nlp", "planner.pipeline", "scipy"}
 
 
+@pytest.mark.subprocess
 def test_the_viewer_loads_neither_ruckig_nor_the_nlp():
     modules = sorted(_module_name(p) for p in (ROOT / "viewer").rglob("*.py"))
     loaded = _loaded_after("\n".join(f"import {m}" for m in modules))
@@ -135,12 +138,14 @@ def test_the_viewer_loads_neither_ruckig_nor_the_nlp():
     assert not loaded & HEAVY, loaded & HEAVY
 
 
+@pytest.mark.subprocess
 def test_the_data_model_loads_neither_ruckig_nor_the_nlp():
     modules = sorted(_module_name(p) for p in (ROOT / "planner" / "model").rglob("*.py"))
     loaded = _loaded_after("\n".join(f"import {m}" for m in modules))
     assert not loaded & HEAVY, loaded & HEAVY
 
 
+@pytest.mark.subprocess
 def test_the_public_api_loads_on_first_use():
     import planner
 
@@ -152,3 +157,20 @@ def test_the_public_api_loads_on_first_use():
     assert set(planner.__all__) <= set(dir(planner))
     with pytest.raises(AttributeError, match="no attribute 'nope'"):
         planner.nope  # noqa: B018
+
+
+def test_the_test_folders_named_after_the_packages_do_not_shadow_them():
+    """tests/kinematics, tests/planner, ... are namespace portions on sys.path (the folder of
+    tests/conftest.py is): the packages imported are the regular ones of the project."""
+    import importlib
+
+    for pkg in PACKAGES:
+        assert Path(importlib.import_module(pkg).__file__).resolve() == ROOT / pkg / "__init__.py", pkg
+
+
+def test_every_test_module_has_a_name_of_its_own():
+    """The test folders have no __init__.py: pytest imports each test module by its bare name,
+    so two with one name would clash; the helpers of tests/support are imported by bare name too."""
+    names = [p.name for p in (ROOT / "tests").rglob("*.py") if ".venv" not in p.parts]
+    assert sorted(n for n in set(names) if names.count(n) > 1) == []
+    assert not list((ROOT / "tests").rglob("__init__.py"))

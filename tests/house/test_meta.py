@@ -22,11 +22,11 @@ import pytest
 
 ACCEPT, CERTIFY = "MMPR_ACCEPT_EVERYTHING", "MMPR_CERTIFY_EVERYTHING"  # the swaps of conftest.py
 
-TESTS = Path(__file__).resolve().parent
+TESTS = Path(__file__).resolve().parents[1]
 ROOT = TESTS.parent
 
 PLUGIN = '''
-"""Records each test's outcome per phase, and for a failure what raised it (tests/test_meta.py)."""
+"""Records each test's outcome per phase, and for a failure what raised it (tests/house/test_meta.py)."""
 import json
 import os
 from pathlib import Path
@@ -123,6 +123,8 @@ def _improper(tests: dict) -> dict[str, str]:
     return bad
 
 
+@pytest.mark.slow
+@pytest.mark.subprocess
 @pytest.mark.parametrize("marker,swap,at_least", [
     ("bites", ACCEPT, 19),
     ("bites_certificate", CERTIFY, 36),

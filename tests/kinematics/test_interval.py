@@ -207,7 +207,7 @@ def test_krawczyk_proves_a_box_around_an_ik_solution(mode, sigma):
 
 
 def _singular_pose(mode: int):
-    """A pose on det A = 0 and its working mode (tests/certify_motions.py)."""
+    """A pose on det A = 0 and its working mode (tests/support/certify_motions.py)."""
     return certify_motions.singular_pose(ROBOT, mode)
 
 

@@ -1,4 +1,4 @@
-"""Motions with known defects for the certificate's tests (tests/test_certify.py).
+"""Motions with known defects for the certificate's tests (tests/planner/checks/test_certify.py).
 
 Each is an exact piecewise-cubic actuator motion (a C2 cubic spline through the IK of a pose
 path, so each piece has a constant jerk) plus the poses at its knots. The defect is measured

@@ -23,7 +23,7 @@ from planner.edge.writers import read_csv
 from synthetic_trajectory import build_trajectory
 from trajectory_checks import check_trajectory
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 SCENARIOS = ROOT / "scenarios"
 
 VALID_YAML = """\

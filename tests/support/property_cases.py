@@ -1,5 +1,5 @@
 """Random planning problems from a seed, and every property a plan and its online use promise
-(in the style of Ruckig's randomised tests). No tests here: tests/test_properties.py and
+(in the style of Ruckig's randomised tests). No tests here: tests/planner/pipeline/test_properties.py and
 benchmarks/property_bench.py run them.
 
 - `case_for_seed(seed)` / `draw_case(rng, seed)`: a random but valid problem (`Case`): the
@@ -100,7 +100,7 @@ def dump(case: Case) -> str:
     g, req, lim = case.robot.geometry, case.request, case.request.limits
     lines = [f"# property case seed {case.seed}"
              + (f": replay with MMPR_PROPERTY_SEED={case.seed} MMPR_PROPERTY_CASES=1 "
-                "pytest tests/test_properties.py" if case.seed is not None else "")]
+                "pytest tests/planner/pipeline/test_properties.py" if case.seed is not None else "")]
     if case.note:
         lines.append(f"# {case.note}")
     lines += [f"name: property-{case.seed}",

@@ -159,7 +159,7 @@ def test_mmpr_plan_view_writes_the_page_of_the_planned_csv(tmp_path):
     from mmpr import plan as plan_cli
     from planner.edge.writers import read_csv
 
-    scenario = Path(__file__).resolve().parents[1] / "scenarios" / "mode2-move.yaml"
+    scenario = Path(__file__).resolve().parents[2] / "scenarios" / "mode2-move.yaml"
     csv, page = tmp_path / "m.csv", tmp_path / "m.html"
     assert plan_cli.main([str(scenario), "-o", str(csv), "--view", str(page), "-q"]) == 0
     traj = read_csv(csv)

@@ -8,7 +8,7 @@ off the certified branch, and samples that the jerk bound cannot connect. Every 
 The certified minima are checked against dense point samples of the same motion: a lower
 bound must lie below every sample (a bug in the interval arithmetic would put it above).
 
-The refusals are marked `bites_certificate`: tests/test_meta.py runs them with the
+The refusals are marked `bites_certificate`: tests/house/test_meta.py runs them with the
 certificate's proofs swapped for ones that prove everything (MMPR_CERTIFY_EVERYTHING=1,
 tests/conftest.py), and each must then fail.
 """

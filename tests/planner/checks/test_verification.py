@@ -2,7 +2,7 @@
 provoked here on a motion built for it, and the same builder's clean motion passes.
 
 If the verifier accepted everything, every test marked `bites` would fail, and if the
-certificate proved everything, every test marked `bites_certificate`: tests/test_meta.py runs
+certificate proved everything, every test marked `bites_certificate`: tests/house/test_meta.py runs
 them that way (the swaps: tests/conftest.py).
 """
 

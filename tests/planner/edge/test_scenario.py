@@ -11,7 +11,7 @@ import yaml
 from kinematics import Mode, Robot
 from planner.model.problem import DEFAULT_DET_A_MARGIN, DEFAULT_DET_B_MARGIN
 from planner.edge.scenario import Scenario, ScenarioError, format_loc, load_yaml
-from test_cli_helpers import SCENARIOS, VALID_YAML
+from cli_helpers import SCENARIOS, VALID_YAML
 
 SHIPPED = sorted(SCENARIOS.glob("*.yaml"))
 INFEASIBLE = sorted((SCENARIOS / "infeasible").glob("*.yaml"))
@@ -305,7 +305,7 @@ def test_docs_state_every_default_the_schema_has():
     """docs/scenarios.md's table of defaults against the models' own defaults."""
     from planner.model.problem import default_margins
     from planner.edge.scenario import OutputSpec, RobotSpec, TransitionsSpec
-    doc = (Path(__file__).resolve().parents[1] / "docs" / "scenarios.md").read_text()
+    doc = (Path(__file__).resolve().parents[3] / "docs" / "scenarios.md").read_text()
     import re
     cells = [re.split(r"(?<!\\)\|", line) for line in doc.splitlines() if line.startswith("| `")]
     rows = {c[1].strip(): c[2].strip() for c in cells}  # a cell may hold an escaped \|
@@ -459,7 +459,7 @@ def test_check_rows_names_output_dt_with_the_duration_dt_and_count():
 
 def test_docs_state_the_size_limits():
     from planner.edge import scenario as sc
-    doc = (Path(__file__).resolve().parents[1] / "docs" / "scenarios.md").read_text()
+    doc = (Path(__file__).resolve().parents[3] / "docs" / "scenarios.md").read_text()
     section = doc.split("## Size limits", 1)[1].split("\n## ", 1)[0]
     for text in (f"{sc.MAX_FILE_BYTES >> 20} MiB", f"{sc.MAX_YAML_DEPTH} levels",
                  f"{sc.MAX_YAML_NODES:,}".replace(",", " "), f"{sc.MAX_DWELL:g} s",

@@ -20,7 +20,7 @@ from planner.edge.writers import (atomic_write_many, csv_bytes, plot_png_bytes, 
     trajectory_yaml_bytes, write_csv, write_plot, write_trajectory_yaml)
 from synthetic_trajectory import SYNTHETIC_YAML
 from synthetic_trajectory import synthetic_trajectory as viewer_trajectory
-from test_cli_helpers import VALID_YAML, synthetic_trajectory
+from cli_helpers import VALID_YAML, synthetic_trajectory
 from trajectory_checks import check_trajectory
 
 HEADER = "t,segment,mode,lock_change,rho1,rho2,rho3,v1,v2,v3,a1,a2,a3,j1,j2,j3,x,y,z,alpha,det_a,det_b"

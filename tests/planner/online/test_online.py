@@ -275,7 +275,7 @@ def test_replan_stop_and_splice_take_a_time_of_the_motion(plans):
 
 
 def test_stop_at_beyond_the_end_writes_the_whole_motion(tmp_path, capsys):
-    """--stop-at T is a time >= 0 s (else exit 2 naming --stop-at, tests/test_cli_bad_input.py);
+    """--stop-at T is a time >= 0 s (else exit 2 naming --stop-at, tests/commands/test_cli_bad_input.py);
     T at or after the end writes the whole motion, as documented."""
     path = tmp_path / "s.yaml"
     path.write_text("limits: {max_velocity: 1.0, max_acceleration: 5.0, max_jerk: 50.0}\n"

@@ -8,36 +8,16 @@ import numpy as np
 import pytest
 
 from kinematics import Mode, Robot, wrap
-from planner import (Limits, Margins, NoRouteError, PlannerOptions, PlanRequest, PlanStatus, SegmentProblem,
+from planner import (Limits, NoRouteError, PlannerOptions, PlanRequest, PlanStatus, SegmentProblem,
                      SingularPoseError, Transitions, UnreachablePoseError, Waypoint, plan)
 from planner.search.route import label
 from planner.search.timing import lower_bound
+from feasible_pairs import feasible_pair
 from trajectory_checks import check_trajectory
 
 ROBOT = Robot()
 LIMITS = Limits(1.0, 5.0, 50.0)
 SIGMA = (1, 1, 1)
-BOX = {1: ([-0.25, -0.3, -0.25], [0.25, 0.3, 0.25]),
-       2: ([-0.2, -0.3, -1.0], [0.3, 0.3, 1.0]),
-       3: ([-0.2, -0.3, -0.6], [0.2, 0.3, 0.6]),
-       4: ([-0.3, -0.2, -0.8], [0.3, 0.3, 0.8])}
-
-
-def feasible_pair(mode: int, rng: np.random.Generator):
-    """A random start/goal pair of one mode, clear of singularities, in the same aspect."""
-    margins = Margins()
-    while True:
-        a, b = (rng.uniform(*BOX[mode]) for _ in range(2))
-        ok = True
-        for p in (a, b):
-            rho = ROBOT.ik(mode, p, SIGMA)
-            if not np.isfinite(rho).all():
-                ok = False
-                break
-            da, db = ROBOT.margins(mode, p, rho)
-            ok &= bool(da > 3 * margins.det_a[mode] and db > 3 * margins.det_b[mode])
-        if ok and label(ROBOT, Mode(mode), a, SIGMA) == label(ROBOT, Mode(mode), b, SIGMA):
-            return a, b
 
 
 @pytest.mark.parametrize("mode", [1, 2, 3, 4])

@@ -1,11 +1,11 @@
-"""Seeded random problems (tests/property_cases.py), in the style of Ruckig's randomised tests:
+"""Seeded random problems (tests/support/property_cases.py), in the style of Ruckig's randomised tests:
 every plan's rows verified, certified and independently checked, and its stops and replans
 from about 3 of its states spliced, certified and continuous.
 
 MMPR_PROPERTY_CASES (default CASES) cases are drawn from the seeds MMPR_PROPERTY_SEED (default
 BASE_SEED), +1, ...; a failure lists every failing case with its seed and replay text (a
 scenario YAML), and `MMPR_PROPERTY_SEED=<seed> MMPR_PROPERTY_CASES=1 pytest
-tests/test_properties.py` replays one. benchmarks/property_bench.py runs 10,000.
+tests/planner/pipeline/test_properties.py` replays one. benchmarks/property_bench.py runs 10,000.
 """
 
 from __future__ import annotations
@@ -37,6 +37,7 @@ def _settings() -> tuple[int, int]:
     return int(os.environ.get("MMPR_PROPERTY_SEED", BASE_SEED)), int(os.environ.get("MMPR_PROPERTY_CASES", CASES))
 
 
+@pytest.mark.slow
 def test_random_cases_keep_every_property():
     base, n = _settings()
     failures, pairs, sigmas, motion_pairs = [], Counter(), Counter(), Counter()
@@ -59,7 +60,7 @@ def test_random_cases_keep_every_property():
         counts["refused"] += bool(out.grid_rejected)
         if out:
             failures.append(f"seed {seed}:\n" + "\n".join(f"  - {line}" for line in out)
-                            + f"\n  replay: MMPR_PROPERTY_SEED={seed} MMPR_PROPERTY_CASES=1 pytest tests/test_properties.py"
+                            + f"\n  replay: MMPR_PROPERTY_SEED={seed} MMPR_PROPERTY_CASES=1 pytest tests/planner/pipeline/test_properties.py"
                             + "\n  " + str(case).replace("\n", "\n  "))
     summary = (f"{n} cases from seed {base} in {time.perf_counter() - t0:.0f} s: {counts['motion']} motions "
                f"({counts['uncertified']} uncertified), {n - counts['motion']} no motion, {len(failures)} failing, "
@@ -75,6 +76,7 @@ def test_random_cases_keep_every_property():
         assert len(sigmas) >= MIN_WORKING_MODES, f"too few working modes: {summary}"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("seed", sorted(REGRESSIONS))
 def test_seeds_that_once_failed_keep_every_property(seed):
     out = run_case(case_for_seed(seed))

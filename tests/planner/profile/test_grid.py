@@ -86,7 +86,7 @@ def test_a_grid_motion_out_of_reach_is_a_grid_error_of_the_plan(monkeypatch):
     from kinematics import Robot
     from planner import plan
     from planner.edge.scenario import Scenario
-    from test_cli_helpers import SCENARIOS
+    from cli_helpers import SCENARIOS
 
     robot, req = Scenario.from_yaml(SCENARIOS / "aspect-change-mode2.yaml").to_request()
     p = plan(robot, req)
