@@ -18,7 +18,7 @@ from planner import pipeline
 from planner.pipeline import PlannerOptions, plan
 from planner.model.trajectory import Trajectory
 
-SCENARIOS = Path(__file__).resolve().parents[1] / "scenarios"
+SCENARIOS = Path(__file__).resolve().parents[3] / "scenarios"
 NLP = PlannerOptions(shortcut=False)
 
 
