@@ -194,6 +194,7 @@ def test_unreachable_scheduler_is_named():
             pass
 
 
+@pytest.mark.slow
 @pytest.mark.subprocess
 def test_cli_interrupted_exits_130_and_the_rerun_resumes(tmp_path):
     root = Path(__file__).resolve().parents[2]
@@ -226,6 +227,7 @@ def test_cli_interrupted_exits_130_and_the_rerun_resumes(tmp_path):
     assert not parts.exists()
 
 
+@pytest.mark.slow
 def test_stop_ends_the_workers_without_waiting_for_their_tasks(tmp_path):
     def sleeper(path: str) -> str:  # marks its start, then takes a minute
         Path(path).touch()

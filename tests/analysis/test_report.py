@@ -42,6 +42,7 @@ def test_committed_page_is_rendered_from_the_committed_data(committed):
         assert (DOCS / rel).is_file(), rel
 
 
+@pytest.mark.slow
 def test_committed_numbers_are_regenerated_on_a_coarse_grid(committed):
     coarse = json.loads(data_json(compute(200, ws_res=(200, 300), reach_res=200)))
     for key in RESOLUTION_FREE:

@@ -52,6 +52,7 @@ def check_row(rows: dict[str, list[str]], name: str) -> None:
     assert m and int(m.group(2)) == int(n) and int(m.group(1)) <= int(n), success
 
 
+@pytest.mark.slow
 @pytest.mark.subprocess
 def test_quick_table_has_every_contender(report):
     rows = table_rows(report)
@@ -63,6 +64,7 @@ def test_quick_table_has_every_contender(report):
     assert "python " in report and "casadi " in report  # machine and versions
 
 
+@pytest.mark.slow
 @pytest.mark.subprocess
 def test_quick_table_has_ompl(report):
     pytest.importorskip("ompl")

@@ -33,6 +33,7 @@ def test_a_batch_on_a_cluster_writes_what_a_local_run_writes(cluster, tmp_path, 
         assert (tmp_path / "remote" / f"{n}.json").stat().st_size > 0
 
 
+@pytest.mark.slow
 def test_an_unreachable_scheduler_is_an_error_and_writes_nothing(tmp_path, capsys):
     out = tmp_path
     status = cli.main([str(SCENARIOS / "mode1-move.yaml"), "-o", str(out / "x.csv"),

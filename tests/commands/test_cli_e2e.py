@@ -35,6 +35,7 @@ def planned(tmp_path_factory) -> tuple[Path, subprocess.CompletedProcess]:
     return out, proc
 
 
+@pytest.mark.slow
 @pytest.mark.subprocess
 def test_every_shipped_scenario_plans(planned):
     out, proc = planned
@@ -46,6 +47,7 @@ def test_every_shipped_scenario_plans(planned):
     assert sorted(p.name for p in (out / "csv").iterdir()) == sorted(f"{p.stem}.csv" for p in SHIPPED)
 
 
+@pytest.mark.slow
 @pytest.mark.subprocess
 @pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.stem)
 def test_csv_reverifies_from_the_file_alone(planned, path: Path):
@@ -55,6 +57,7 @@ def test_csv_reverifies_from_the_file_alone(planned, path: Path):
     verify_csv(csv, Scenario.from_yaml(path))
 
 
+@pytest.mark.slow
 @pytest.mark.subprocess
 def test_trajectory_yaml_matches_the_csv(planned):
     out, _ = planned
@@ -88,6 +91,7 @@ def test_trajectory_yaml_matches_the_csv(planned):
     assert switch - arrival >= Scenario.from_yaml(path).transitions.dwell - 1e-9  # it waits for the dwell
 
 
+@pytest.mark.slow
 @pytest.mark.subprocess
 def test_aspect_change_goes_through_mode_1(planned):
     out, _ = planned

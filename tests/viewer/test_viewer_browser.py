@@ -26,7 +26,7 @@ from viewer.html import GUIDE_COLORS, PLATFORM_COLOR, SCENE_DOMAIN
 from viewer.scene import Scene, frame_rows, nearest_rows
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
-pytestmark = [pytest.mark.browser, pytest.mark.subprocess, pytest.mark.skipif(
+pytestmark = [pytest.mark.browser, pytest.mark.subprocess, pytest.mark.slow, pytest.mark.skipif(
     CHROMIUM is None, reason="headless Chromium is not installed (Debian: apt-get install chromium; "
                              ".ci/run installs it)")]
 WIDTH, HEIGHT = 2000, 1125
