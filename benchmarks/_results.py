@@ -73,7 +73,8 @@ def command(argv: list[str] | None = None) -> str:
     return shlex.join([rel(sys.executable), rel(argv[0]), *argv[1:]])
 
 
-def _cpu() -> str:
+def cpu_name() -> str:
+    """The CPU's model name (from /proc/cpuinfo where there is one)."""
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
             if line.startswith("model name"):
@@ -86,7 +87,7 @@ def _cpu() -> str:
 def machine() -> str:
     nproc = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     nice = os.nice(0) if hasattr(os, "nice") else 0
-    return (f"nproc {nproc} ({platform.machine()}, {_cpu()}), {platform.system()} {platform.release()}, "
+    return (f"nproc {nproc} ({platform.machine()}, {cpu_name()}), {platform.system()} {platform.release()}, "
             f"Python {platform.python_version()}" + (f", niceness {nice}" if nice else ""))
 
 

@@ -12,6 +12,8 @@ import time
 from dataclasses import asdict
 from pathlib import Path
 
+from _results import cpu_name  # benchmarks/ is on the path of compare_bench.py, the only user
+
 import numpy as np
 
 from .contenders import (Mmpr, OmplRrt, Outcome, Problem, Slsqp, StraightLine, ompl_available,
@@ -146,16 +148,6 @@ def _versions() -> str:
     return ", ".join(v)
 
 
-def _cpu() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or platform.machine()
-
-
 def _ms(x: float) -> str:
     if not np.isfinite(x):
         return "-"
@@ -184,7 +176,7 @@ def report(out: dict, kin: list[dict] | None, cli: dict | None, command: str) ->
     mm = res[MMPR]
     L = []
     fam_count = {f: sum(p.family == f for p in problems) for f in FAMILIES}
-    L.append(f"Run of {datetime.date.today().isoformat()}: {platform.machine()} ({_cpu()}), {os.cpu_count()} CPUs, "
+    L.append(f"Run of {datetime.date.today().isoformat()}: {platform.machine()} ({cpu_name()}), {os.cpu_count()} CPUs, "
              f"{platform.system()} {platform.release()}; {_versions()}; BLAS threads "
              f"{os.environ.get('OPENBLAS_NUM_THREADS', 'default')} (set for every contender). "
              f"Code measured: {out.get('git', 'unknown')}. "
