@@ -29,6 +29,7 @@ import numpy as np
 
 from kinematics import FULL_COORDS, Mode, Robot, spec
 
+from planner.model.motion import NodeKind
 from planner.model.properties import KINEMATIC_BOUNDS, Bound, Sign
 
 IPOPT_OPTIONS = {
@@ -67,12 +68,15 @@ MAX_ANGLE_STEP = np.pi / 4
 @dataclass(frozen=True)
 class Signature:
     """What a built problem depends on: modes of the segments, the kind of each inner node
-    ('stop' or 'switch'), knots per segment, and the zero coordinates of each switch node."""
+    (`NodeKind`), knots per segment, and the zero coordinates of each switch node."""
 
     modes: tuple[Mode, ...]
-    nodes: tuple[str, ...]  # inner nodes, len = len(modes) - 1
+    nodes: tuple[NodeKind, ...]  # inner nodes, len = len(modes) - 1
     knots: tuple[int, ...]
     switch_zero: tuple[tuple[str, ...], ...] = ()
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "nodes", tuple(NodeKind(k) for k in self.nodes))  # a misspelt kind fails
 
 
 class _Packer:
@@ -263,13 +267,13 @@ def build(robot: Robot, sig: Signature) -> ChainProblem:
         segments.append(_segment(robot, mode, N, f"s{s}_", x, p, constrain, vmax, amax, jmax, sigma))
 
     switch_free: list[tuple[str, ...]] = []
-    kinds = ("stop", *sig.nodes, "stop")
+    kinds = (NodeKind.STOP, *sig.nodes, NodeKind.STOP)
     zero_iter = iter(sig.switch_zero)
     n_stop = 0
     for n, kind in enumerate(kinds):
         before = segments[n - 1] if n > 0 else None
         after = segments[n] if n < len(segments) else None
-        if kind == "stop":
+        if kind is NodeKind.STOP:
             pose = p.new(f"stop{n_stop}", 3)
             n_stop += 1
             if before is not None:

@@ -35,6 +35,7 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
+from planner.model.motion import NodeKind
 from planner.optimiser.nlp import ChainProblem, LazyCache, locked_call
 
 FATROP_OPTIONS = {
@@ -355,7 +356,7 @@ def _switch_slices(chain: ChainProblem) -> dict[int, slice]:
     """Chain slices of the switch nodes' free coordinates, by node index (1 .. segments - 1)."""
     out, n_switch = {}, 0
     for n, kind in enumerate(chain.signature.nodes, start=1):
-        if kind == "switch":
+        if kind is NodeKind.SWITCH:
             out[n] = chain.x.slices[f"switch{n_switch}"]
             n_switch += 1
     return out
