@@ -3,8 +3,11 @@
     .venv/bin/python benchmarks/planner_bench.py [--quick] [--pairs 12]
 
 Baseline, in the same process: the first (cold) solve of the same problem, which includes
-building the NLP and IPOPT's set-up; "ratio" is cold / warm median. CPU time (process time)
-is given beside wall time because it varies less when the machine is shared.
+building the NLP and its solver; "ratio" is cold / warm median. CPU time (process time)
+is given beside wall time because it varies less when the machine is shared. Iterations are
+the NLP solver's own (`iter_count`), with the solver that made them in brackets: the default
+solver (`planner.optimiser.solve.DEFAULT_SOLVER`, fatrop; IPOPT where fatrop fell back) for a
+solve from the straight-line guess, IPOPT for a warm start (which always runs IPOPT).
 """
 
 from __future__ import annotations
@@ -13,6 +16,7 @@ import argparse
 import platform
 import sys
 import time
+from collections import Counter
 from pathlib import Path
 
 import casadi
@@ -36,8 +40,14 @@ def pairs(mode: int, n: int, seed: int) -> list[tuple[np.ndarray, np.ndarray]]:
     return [feasible_pair(mode, rng) for _ in range(n)]
 
 
+def by_solver(stats: list[dict]) -> str:
+    """Which solver made the iterations: 'fatrop', or 'fatrop 11, IPOPT 1' when they differ."""
+    names = Counter(str(s.get("solver", "?")) for s in stats)
+    return next(iter(names)) if len(names) == 1 else ", ".join(f"{k} {n}" for k, n in names.most_common())
+
+
 def segment_table(n_pairs: int, knots: tuple[int, ...]) -> list[str]:
-    rows = ["| mode | N | cold (ms) | warm median (ms) | warm p90 (ms) | warm median CPU (ms) | median IPOPT iterations | ratio cold/warm | solved |",
+    rows = ["| mode | N | cold (ms) | warm median (ms) | warm p90 (ms) | warm median CPU (ms) | median iterations (solver) | ratio cold/warm | solved |",
             "|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for mode in (1, 2, 3, 4):
         prs = pairs(mode, n_pairs, 10 + mode)
@@ -46,32 +56,33 @@ def segment_table(n_pairs: int, knots: tuple[int, ...]) -> list[str]:
             seg = SegmentProblem(ROBOT, mode, N)
             seg.solve(*prs[0], LIMITS)
             cold = time.perf_counter() - t0
-            times, cpu, iters, ok = [], [], [], 0
+            times, cpu, iters, stats, ok = [], [], [], [], 0
             for a, b in prs:
                 t, c = time.perf_counter(), time.process_time()
                 sol = seg.solve(a, b, LIMITS)
                 times.append(time.perf_counter() - t)
                 cpu.append(time.process_time() - c)
                 iters.append(sol.stats["iter_count"])
+                stats.append(sol.stats)
                 ok += sol.check.ok
             med = float(np.median(times))
             rows.append(f"| {mode} | {N} | {cold * 1e3:.1f} | {med * 1e3:.1f} | "
-                        f"{np.percentile(times, 90) * 1e3:.1f} | {np.median(cpu) * 1e3:.1f} | {np.median(iters):.0f} | {cold / med:.1f}x | {ok}/{len(prs)} |")
+                        f"{np.percentile(times, 90) * 1e3:.1f} | {np.median(cpu) * 1e3:.1f} | {np.median(iters):.0f} ({by_solver(stats)}) | {cold / med:.1f}x | {ok}/{len(prs)} |")
     return rows
 
 
 def replan_table(n_pairs: int, N: int = 40) -> list[str]:
     """Replanning: the goal moves by delta (in every coordinate) after a solve; re-solved cold
     (straight-line guess) and warm (from the previous solution, `warm_start=True`)."""
-    rows = ["| mode | goal moved by | cold median (ms) | cold iterations | warm median (ms) | warm iterations | ratio cold/warm |",
+    rows = ["| mode | goal moved by | cold median (ms) | cold iterations (solver) | warm median (ms) | warm iterations (solver) | ratio cold/warm |",
             "|---:|---:|---:|---:|---:|---:|---:|"]
     for mode in (1, 2, 3, 4):
         prs = pairs(mode, n_pairs, 10 + mode)
         seg = SegmentProblem(ROBOT, mode, N)
         seg.solve(*prs[0], LIMITS)
-        seg.solve(*prs[0], LIMITS, warm_start=True)  # both IPOPT instances built before timing
+        seg.solve(*prs[0], LIMITS, warm_start=True)  # both solvers (default, warm IPOPT) built before timing
         for delta in (1e-3, 1e-2):
-            res = {True: ([], []), False: ([], [])}
+            res = {True: ([], [], []), False: ([], [], [])}
             for a, b in prs:
                 moved = b + delta
                 for warm in (False, True):
@@ -80,9 +91,10 @@ def replan_table(n_pairs: int, N: int = 40) -> list[str]:
                     sol = seg.solve(a, moved, LIMITS, warm_start=warm)
                     res[warm][0].append(time.perf_counter() - t)
                     res[warm][1].append(sol.stats["iter_count"])
+                    res[warm][2].append(sol.stats)
             cold, warm = (float(np.median(res[w][0])) for w in (False, True))
-            rows.append(f"| {mode} | {delta:g} | {cold * 1e3:.1f} | {np.median(res[False][1]):.0f} | "
-                        f"{warm * 1e3:.1f} | {np.median(res[True][1]):.0f} | {cold / warm:.1f}x |")
+            rows.append(f"| {mode} | {delta:g} | {cold * 1e3:.1f} | {np.median(res[False][1]):.0f} ({by_solver(res[False][2])}) | "
+                        f"{warm * 1e3:.1f} | {np.median(res[True][1]):.0f} ({by_solver(res[True][2])}) | {cold / warm:.1f}x |")
     return rows
 
 
@@ -94,7 +106,7 @@ def plan_table(repeats: int) -> list[str]:
             Waypoint(1, [0.05, 0.0, 0.08]), Waypoint(3, [0.05, -0.05, -0.2]), LIMITS,
             waypoints=(Waypoint(2, [0.08, 0.05, 0.3]),)),
     }
-    rows = ["| plan | segments | cold (ms) | warm median (ms) | ratio cold/warm | IPOPT iterations | duration (s) |",
+    rows = ["| plan | segments | cold (ms) | warm median (ms) | ratio cold/warm | iterations (solver) | duration (s) |",
             "|---|---:|---:|---:|---:|---:|---:|"]
     for name, req in cases.items():
         pipeline._problem.cache_clear()
@@ -109,7 +121,7 @@ def plan_table(repeats: int) -> list[str]:
             times.append(time.perf_counter() - t)
         med = float(np.median(times))
         rows.append(f"| {name} | {len(p.segments)} | {cold * 1e3:.0f} | {med * 1e3:.0f} | {cold / med:.1f}x | "
-                    f"{p.stats.solver.get('iter_count', '-')} | {p.duration:.3f} |")
+                    f"{p.stats.solver.get('iter_count', '-')} ({p.stats.solver.get('solver', '-')}) | {p.duration:.3f} |")
     return rows
 
 
