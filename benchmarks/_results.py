@@ -22,11 +22,23 @@ import os
 import platform
 import re
 import shlex
+import statistics
 import subprocess
 import sys
 import time
 from contextlib import contextmanager
 from pathlib import Path
+
+
+def median_seconds(fn, repeats: int, clock=time.perf_counter) -> float:
+    """Median time of `repeats` calls of fn() (s), on `clock` (wall by default; pass
+    time.process_time for CPU time where other work shares the cores)."""
+    times = []
+    for _ in range(repeats):
+        t0 = clock()
+        fn()
+        times.append(clock() - t0)
+    return float(statistics.median(times))
 
 BENCH_DIR = Path(__file__).resolve().parent
 ROOT = BENCH_DIR.parent

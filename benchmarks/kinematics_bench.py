@@ -17,7 +17,6 @@ from __future__ import annotations
 import argparse
 import os
 import platform
-import statistics
 import sys
 import time
 from pathlib import Path
@@ -47,15 +46,6 @@ def reachable_poses(robot: Robot, mode: int, n: int, rng: np.random.Generator) -
     return np.concatenate(out)[:n]
 
 
-def median_time(fn, runs: int) -> float:
-    times = []
-    for _ in range(runs):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times)
-
-
 def bench(robot: Robot, mode: int, n: int, runs: int, rng: np.random.Generator) -> dict:
     X = reachable_poses(robot, mode, n, rng)
     sigma = (1, 1, 1)
@@ -68,10 +58,10 @@ def bench(robot: Robot, mode: int, n: int, runs: int, rng: np.random.Generator) 
     sigma_dm = ca.repmat(ca.DM(sigma), 1, n)
 
     robot.ik(mode, X[:10], sigma), robot.dk(mode, rho[:10])  # warm-up (derivation, caches)
-    t_ik = median_time(lambda: robot.ik(mode, X, sigma), runs)
-    t_dk = median_time(lambda: robot.dk(mode, rho), runs)
-    t_ik_ca = median_time(lambda: ik_map(X_dm, sigma_dm), runs)
-    t_dk_ca = median_time(lambda: dk_map(rho_dm), runs)
+    t_ik = _results.median_seconds(lambda: robot.ik(mode, X, sigma), runs)
+    t_dk = _results.median_seconds(lambda: robot.dk(mode, rho), runs)
+    t_ik_ca = _results.median_seconds(lambda: ik_map(X_dm, sigma_dm), runs)
+    t_dk_ca = _results.median_seconds(lambda: dk_map(rho_dm), runs)
     # sanity: same results as the baseline
     ik_ref = np.array(ik_map(X_dm, sigma_dm)).T
     assert np.allclose(robot.ik(mode, X, sigma), ik_ref, atol=1e-12, equal_nan=True)

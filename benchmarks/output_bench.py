@@ -32,15 +32,6 @@ from planner.checks.verification import verify_trajectory  # noqa: E402
 import _results  # noqa: E402  (benchmarks/_results.py: the --results flag)
 
 
-def med(fn, repeats: int) -> float:
-    ts = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        ts.append(time.perf_counter() - t0)
-    return float(np.median(ts))
-
-
 def deviation(p, grid) -> float:
     """Largest |rho_written - rho_planned| over the grid knots, x l."""
     worst = 0.0
@@ -68,17 +59,17 @@ def main() -> None:
             for dt in args.dt:
                 motion = p.timeline(dt)
                 grid_t = sample_grid(motion.duration, dt)
-                base = med(lambda: motion.sample(robot, req.working_mode, grid_t), args.repeats)
+                base = _results.median_seconds(lambda: motion.sample(robot, req.working_mode, grid_t), args.repeats)
 
                 def grid():
                     p.__dict__.pop("_outputs", None)
                     return p.output(dt)
 
-                t_grid = med(grid, args.repeats)
+                t_grid = _results.median_seconds(grid, args.repeats)
                 out = p.output(dt)
-                t_rows = med(lambda: out.rows(robot), args.repeats)
+                t_rows = _results.median_seconds(lambda: out.rows(robot), args.repeats)
                 traj = out.rows(robot)
-                t_cert = med(lambda: verify_trajectory(robot, resolved, traj, certify=True, dt=dt), args.repeats)
+                t_cert = _results.median_seconds(lambda: verify_trajectory(robot, resolved, traj, certify=True, dt=dt), args.repeats)
                 ok = verify_trajectory(robot, resolved, traj, certify=True, dt=dt).certified
                 rows.append((path.stem, dt, base, t_grid, t_rows, t_cert, deviation(p, out),
                              out.duration / motion.duration, ok))

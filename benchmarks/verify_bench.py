@@ -13,7 +13,6 @@ second of motion for the sampled check.
 from __future__ import annotations
 
 import argparse
-import inspect
 import sys
 import time
 from pathlib import Path
@@ -31,19 +30,8 @@ import _results  # noqa: E402  (benchmarks/_results.py: the --results flag)
 
 
 def verify(ctx, seg, certify: bool = False):
-    """`verify_segment` from the segment's first pose, in the signature of either revision."""
-    if "index" in inspect.signature(verify_segment).parameters:  # (ctx, seg, start_pose, *, index, t0, ...)
-        return verify_segment(ctx, seg, seg.X[0], certify=certify)
-    return verify_segment(ctx, seg, 0, 0.0, seg.X[0], certify=certify)  # (ctx, seg, s, t0, start_pose, ...)
-
-
-def med(fn, repeats: int) -> float:
-    ts = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        ts.append(time.perf_counter() - t0)
-    return float(np.median(ts))
+    """`verify_segment` from the segment's first pose."""
+    return verify_segment(ctx, seg, seg.X[0], certify=certify)
 
 
 def main() -> None:
@@ -66,9 +54,9 @@ def main() -> None:
                     continue
                 ts = dense_times(seg)
                 rho = jerk_profile.evaluate(seg.t, seg.rho, seg.v, seg.a, seg.j, ts)[0]
-                base = med(lambda: robot.dk(seg.mode, rho), args.repeats)
-                ver = med(lambda: verify(ctx, seg), args.repeats)
-                cert = med(lambda: verify(ctx, seg, certify=True), max(1, args.repeats // 2))
+                base = _results.median_seconds(lambda: robot.dk(seg.mode, rho), args.repeats)
+                ver = _results.median_seconds(lambda: verify(ctx, seg), args.repeats)
+                cert = _results.median_seconds(lambda: verify(ctx, seg, certify=True), max(1, args.repeats // 2))
                 rows["time-optimal" if seg.time_optimal else "followed"].append(
                     (ver / seg.T, cert / seg.T, ver / base, seg.N, len(ts)))
         print("| segments | count | pieces (median) | samples (median) | verify, ms per s of motion (median / p90) "
