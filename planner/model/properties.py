@@ -141,15 +141,17 @@ class KinematicBound:
 
 
 KINEMATIC_BOUNDS = (
-    KinematicBound(Check.DET_A_MARGIN, "det_a", Sign.ASPECT, False, Bound.DET_A, "sign_a*det A",
-                   factors=Check.ASPECT),
-    KinematicBound(Check.ASPECT, "det_a_factors", Sign.ASPECT, True, Bound.POSITIVE, "det A factor {n} (times its sign)"),
-    KinematicBound(Check.WORKING_MODE, "det_b_factors", Sign.WORKING_MODE, True, Bound.POSITIVE,
-                   "working mode: sigma_{n} B_{n}{n}"),
+    KinematicBound(check=Check.DET_A_MARGIN, quantity="det_a", sign=Sign.ASPECT, per_factor=False,
+                   bound=Bound.DET_A, name="sign_a*det A", factors=Check.ASPECT),
+    KinematicBound(check=Check.ASPECT, quantity="det_a_factors", sign=Sign.ASPECT, per_factor=True,
+                   bound=Bound.POSITIVE, name="det A factor {n} (times its sign)"),
+    KinematicBound(check=Check.WORKING_MODE, quantity="det_b_factors", sign=Sign.WORKING_MODE, per_factor=True,
+                   bound=Bound.POSITIVE, name="working mode: sigma_{n} B_{n}{n}"),
     # B is diagonal: det B is the product of the B_ii exactly, and that product of their
     # bounds is tighter than an enclosure of det B itself
-    KinematicBound(Check.DET_B_MARGIN, "det_b", Sign.WORKING_MODE, False, Bound.DET_B, "sigma_1 sigma_2 sigma_3 det B",
-                   factors=Check.WORKING_MODE, direct=False),
+    KinematicBound(check=Check.DET_B_MARGIN, quantity="det_b", sign=Sign.WORKING_MODE, per_factor=False,
+                   bound=Bound.DET_B, name="sigma_1 sigma_2 sigma_3 det B", factors=Check.WORKING_MODE,
+                   direct=False),
 )
 """The kinematic bounds, in the NLP's row order. A per-factor row whose product row exists is
 left out of the NLP when there is one factor (the product's margin holds it)."""
