@@ -44,13 +44,18 @@ def _jobs():
     return [(name, *_request(name), options) for name, options in jobs]
 
 
+def _untimed(stats: dict) -> dict:
+    """Solver statistics without the wall and CPU times (also those of a fallback's attempt)."""
+    return {k: _untimed(v) if isinstance(v, dict) else v for k, v in stats.items() if not k.startswith("t_")}
+
+
 def _fingerprint(p):
     """Everything a plan's user reads: the rows, the verdict, the route and statistics that do
     not measure time."""
     traj = p.trajectory(0.01)
     rows = {f.name: np.asarray(getattr(traj, f.name)) for f in fields(Trajectory)}
     ver = p.verification
-    solver = {k: v for k, v in p.stats.solver.items() if not k.startswith("t_")}
+    solver = _untimed(p.stats.solver)
     return rows, (ver.ok, ver.certified, ver.lines(), ver.min_margins()), \
         (p.status, p.stats.route, p.stats.attempts, p.stats.knots, p.duration, solver)
 
@@ -133,3 +138,43 @@ def test_warm_starts_are_the_callers():
     assert hot.duration == pytest.approx(cold.duration, rel=1e-6)
     unused = plan(robot, b, NLP, warm_starts=first.warm_starts)  # warm_start off: ignored
     assert _same(_fingerprint(unused), _fingerprint(plan(robot, b, NLP)))
+
+
+@pytest.mark.slow
+def test_smooth_plans_on_four_threads_ten_rounds_are_the_sequential_plans():
+    """The NLP on every plan ('smooth': no time-optimal shortcut), both solvers, four threads,
+    ten rounds: no crash, and every plan is its sequential self. (Requests of one route
+    signature on fatrop are kept apart: see `test_fatrop_keeps_state_between_solves`.)"""
+    from planner.model.problem import Objective
+
+    jobs = []
+    for name, options in (("mode3-move", PlannerOptions()), ("mode1-move", PlannerOptions()),
+                          ("mode4-move", PlannerOptions()), ("mode2-to-mode4", replace(NLP, backend=ipopt_backend)),
+                          ("mode2-to-mode3", replace(NLP, backend=ipopt_backend))):
+        robot, req = _request(name)
+        jobs.append((name, robot, replace(req, objective=Objective.SMOOTH), options))
+    sequential = [_fingerprint(plan(robot, req, opts)) for _, robot, req, opts in jobs]
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        for round_ in range(10):
+            futures = [pool.submit(plan, robot, req, opts) for _, robot, req, opts in jobs]
+            for (name, *_), s, f in zip(jobs, sequential, futures):
+                assert _same(s, _fingerprint(f.result())), (round_, name)
+
+
+@pytest.mark.slow
+def test_stops_and_replans_on_four_threads_are_the_sequential_ones():
+    """`stop` and `replan` from states of one plan, on four threads at once: each is its
+    sequential self."""
+    from planner.online import replan, stop
+
+    robot, req = _request("mode2-move")
+    base = plan(robot, req)
+    goal = Waypoint(req.goal.mode, req.goal.pose + np.array([0.01, -0.01, 0.02]))
+    times = np.linspace(0.0, base.duration, 6)[1:-1]
+    calls = [(stop, base, float(t)) for t in times] + [(replan, base, float(t), goal) for t in times]
+    sequential = [_fingerprint(fn(*args)) for fn, *args in calls]
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        for round_ in range(3):
+            futures = [pool.submit(fn, *args) for fn, *args in calls]
+            for k, (s, f) in enumerate(zip(sequential, futures)):
+                assert _same(s, _fingerprint(f.result())), (round_, calls[k][0].__name__, calls[k][2])
