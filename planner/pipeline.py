@@ -37,7 +37,7 @@ from planner.optimiser.nlp import ChainProblem, Signature, WarmStart, build
 from planner.model.problem import ActuatorStart, Objective, PlanRequest, Policy, Waypoint, start_state
 from planner.search.route import Route, find_routes, ik_point, label
 from planner.search.timing import lower_bound
-from planner.model.trajectory import Trajectory
+from planner.model.trajectory import MAX_ROWS, Trajectory
 from planner.model.properties import LIMIT_CHECKS, MARGIN_CHECKS, Check
 from planner.checks.verification import (CheckedSegment, Context, SegmentFindings, Verification, Violation,
                                          branch_poses, pose_bound_excess, verify_motion, verify_segment)
@@ -173,6 +173,11 @@ class Plan:
         dt = self.dt if dt is None else dt
         if not (dt > 0 and np.isfinite(dt)):
             raise ValueError(f"dt: must be positive and finite, got {dt}")
+        rows = self.duration / dt + 1
+        if not rows <= MAX_ROWS:  # before any work: the grid would take minutes and gigabytes
+            raise ValueError(f"dt: {dt:g} s gives {rows:.3g} rows over the plan's {self.duration:.6g} s, more "
+                             f"than MAX_ROWS = {MAX_ROWS:,} (planner.model.trajectory); use dt >= "
+                             f"{self.duration / (MAX_ROWS - 1):.3g} s")
         cache = self.__dict__.setdefault("_outputs", {})
         if dt not in cache:
             from planner.profile.grid import motion_on_grid  # noqa: PLC0415 (scipy's LP, only when writing)

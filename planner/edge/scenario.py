@@ -55,6 +55,7 @@ from pydantic import (AfterValidator, BaseModel, BeforeValidator, ConfigDict, Fi
 from pydantic_core import InitErrorDetails, PydanticCustomError
 
 from kinematics import MODE_NUMBERS, Mode, Robot, spec
+from planner.model.trajectory import MAX_ROWS
 from planner.model.problem import ActuatorStart, Limits, Margins, PlanRequest, Transitions, Waypoint
 
 __all__ = ["Issue", "MAX_ROWS", "OutputTooLongError", "Scenario", "ScenarioError", "check_rows",
@@ -70,10 +71,7 @@ MAX_LIMIT = 1e9
 """Largest accepted velocity, acceleration or jerk limit, in the robot's unit per s, s^2, s^3:
 far beyond a real actuator's in any unit down to micrometres, and small enough that the
 timing's closed forms (cubes of the limits) cannot overflow."""
-MAX_ROWS = 2_000_000
-"""Most rows a written trajectory may have (its duration / output.dt + 1): about 650 MB of
-CSV, sampled, verified and written in about a minute, in a few GiB of memory. Beyond it
-`check_rows` raises OutputTooLongError, naming output.dt."""
+# MAX_ROWS (planner.model.trajectory): beyond it `check_rows` raises OutputTooLongError, naming output.dt
 MAX_FILE_BYTES = 1 << 20
 """Largest accepted scenario file (or text), bytes: 1 MiB (a scenario is a few hundred bytes)."""
 MAX_YAML_DEPTH = 32

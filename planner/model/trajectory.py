@@ -12,6 +12,13 @@ from dataclasses import dataclass
 import numpy as np
 
 
+MAX_ROWS = 2_000_000
+"""Most rows a trajectory may have (its duration / dt + 1): about 650 MB of CSV, sampled,
+verified and written in about a minute, in a few GiB of memory. `Plan.output` and
+`Plan.trajectory` refuse a finer dt (ValueError naming dt), the scenario layer before planning
+is over (`planner.edge.scenario.check_rows`, naming output.dt)."""
+
+
 @dataclass(frozen=True)
 class Trajectory:
     """Samples of a motion.

@@ -97,3 +97,18 @@ def test_a_grid_motion_out_of_reach_is_a_grid_error_of_the_plan(monkeypatch):
     with pytest.raises(GridError, match="leaves the working mode's workspace") as err:
         p.trajectory(0.004)
     assert err.value.segment == 0 and err.value.dt == 0.004
+
+
+def test_a_dt_finer_than_max_rows_allows_is_refused_before_any_work():
+    from planner import plan
+    from planner.edge.scenario import Scenario
+    from planner.model.trajectory import MAX_ROWS
+    from cli_helpers import SCENARIOS
+
+    robot, req = Scenario.from_yaml(SCENARIOS / "mode1-move.yaml").to_request()
+    p = plan(robot, req)
+    fine = p.duration / (MAX_ROWS + 10)
+    with pytest.raises(ValueError, match=r"dt: .* more than MAX_ROWS"):
+        p.trajectory(fine)
+    assert "_outputs" not in p.__dict__ or fine not in p.__dict__["_outputs"]
+    assert len(p.trajectory(p.duration / (MAX_ROWS // 1000))) <= MAX_ROWS
