@@ -158,6 +158,9 @@ def run_job(job: Job, write: bool = True) -> Outcome:
             return Outcome(job.label, EXIT_INTERNAL, f"internal error: the planner is not "
                                                      f"available ({exc})")
         robot, request = scenario.to_request()
+        if job.stop_at is None:  # too many rows even for the fastest motion: exit 2 before planning
+            from planner.pipeline import least_duration
+            scenario.check_rows(least_duration(robot, request))
         result = plan(robot, request)
         if job.stop_at is not None:  # the motion up to T, then the fastest verified stop
             from planner.online import stopped

@@ -224,6 +224,26 @@ _problem.cache_clear = _built.cache_clear  # type: ignore[attr-defined]
 _problem.cache_info = _built.cache_info  # type: ignore[attr-defined]
 
 
+def least_duration(robot: Robot, request: PlanRequest) -> float:
+    """A lower bound (s) on the duration of any motion that `plan(robot, request)` returns,
+    found without planning: per leg between consecutive stops the jerk-limited rest-to-rest
+    time of the actuators (a path through switch poses is no faster: that time is subadditive
+    in the distance), plus the dwell of each change of mode; 0 for a leg from a moving start
+    or to a stop out of reach (plan() says why)."""
+    stops = request.stops
+    rho = [np.asarray(wp.rho, float) if isinstance(wp, ActuatorStart)
+           else robot.ik(wp.mode, wp.pose, request.working_mode) for wp in stops]
+    total = 0.0
+    for k in range(len(stops) - 1):
+        if k == 0 and start_state(request) is not None:
+            continue
+        if np.isfinite(rho[k]).all() and np.isfinite(rho[k + 1]).all():
+            total += lower_bound(rho[k], rho[k + 1], request.limits)
+        if stops[k].mode != stops[k + 1].mode:
+            total += request.transitions.dwell
+    return total
+
+
 # -- stops ------------------------------------------------------------------------------------------
 def check_stop(robot: Robot, req: PlanRequest, which: str, wp: Waypoint) -> np.ndarray:
     """rho (3,) of a stop; raises UnreachablePoseError or SingularPoseError (with both values)."""

@@ -79,3 +79,22 @@ def test_scaling_factors_scale_velocity_and_acceleration_peaks_not_jerk(tmp_path
     # MoveIt's convention leaves the jerk limit alone: the slow motion still uses it
     assert 0.5 * jmax < np.abs(slow.j).max() <= jmax * (1 + 1e-9)
     assert slow.duration > free.duration
+
+
+def test_too_many_rows_even_for_the_fastest_motion_is_refused_before_planning(tmp_path, monkeypatch, capsys):
+    """output.dt so fine that the least duration the stops allow already exceeds MAX_ROWS: exit 2
+    naming output.dt, and plan() is never called."""
+    import planner
+
+    from cli_helpers import SCENARIOS
+
+    text = (SCENARIOS / "tour-all-modes.yaml").read_text()
+    assert "output:" not in text
+    scn = tmp_path / "fine.yaml"
+    scn.write_text(text + "\noutput: {dt: 1.0e-6}\n")
+    calls = []
+    monkeypatch.setattr(planner, "plan", lambda *a, **k: calls.append(a))
+    code = cli.main([str(scn), "-o", str(tmp_path / "fine.csv")])
+    err = capsys.readouterr().err
+    assert code == 2 and "output.dt" in err and not calls, err
+    assert not (tmp_path / "fine.csv").exists()

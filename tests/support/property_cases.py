@@ -34,6 +34,7 @@ from kinematics import WORKING_MODES, Robot, spec
 from planner.errors import GridError
 from planner import Limits, PlanningError, PlanRequest, Transitions, Waypoint, plan
 from planner.online import replan, splice, state_at, stop
+from planner.pipeline import least_duration
 from planner.model.problem import ActuatorStart, default_margins
 from planner.checks.verification import verify_trajectory
 from trajectory_checks import check_trajectory
@@ -364,6 +365,9 @@ def run_case(case: Case, online: bool = True) -> Outcome:
         return out
     out.motion = True
     out.uncertified = not p.verification.certified
+    least = least_duration(robot, case.request)  # the bound mmpr-plan checks output.dt against
+    if not least <= p.duration * (1 + 1e-9):
+        out.append(f"least_duration {least!r} s exceeds the plan's duration {p.duration!r} s")
     if not p.verification.ok:
         out.append("plan: returned unverified: " + "; ".join(p.verification.lines()[:3]))
     try:
