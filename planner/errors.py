@@ -65,11 +65,14 @@ class SolverOutcome(Enum):
 
 class SolverError(PlanningError):
     """The optimiser failed (after refinement): `status` is its return status (the solver's
-    text), `outcome` what that means (`SolverOutcome`)."""
+    text), `outcome` what that means (`SolverOutcome`); `time_budget`: the wall-time budget (s)
+    that the solve used up (outcome LIMIT; None: it did not), which ends the plan at once."""
 
-    def __init__(self, message: str = "", *, outcome: SolverOutcome = SolverOutcome.FAILED, **kwargs):
+    def __init__(self, message: str = "", *, outcome: SolverOutcome = SolverOutcome.FAILED,
+                 time_budget: float | None = None, **kwargs):
         super().__init__(message, **kwargs)
         self.outcome = outcome
+        self.time_budget = time_budget
 
     @property
     def infeasible(self) -> bool:

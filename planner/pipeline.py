@@ -65,7 +65,16 @@ class PlannerOptions:
     signature, the caller's (`plan`'s `warm_starts`, e.g. the previous plan's in a replanning
     loop) or one this call found before; never from what the process planned before. `shortcut`: 'time' objective, try Ruckig's time-optimal rest-to-rest
     motion first. `certify`: prove the margins between samples (planner.checks.certify).
-    `output_dt`: the grid on which every segment starts (s)."""
+    `output_dt`: the grid on which every segment starts (s).
+
+    Every NLP solve is bounded (with the default `backend`; a given one keeps its own limits):
+    `max_iterations` caps each solver run's iterations (IPOPT's max_iter; fatrop keeps its own
+    cap of 75 when that is lower, then hands over to IPOPT); `solve_time_budget` (s; None: no
+    limit) bounds each solve's wall time (IPOPT's max_wall_time; fatrop, which has no time limit,
+    is checked when it returns). An iteration cap reached is a failed attempt like any other
+    (the next refinement or route is tried); a used-up time budget ends the plan at once with a
+    `SolverError` (outcome LIMIT, `time_budget` set) whose message names the budget. The
+    defaults are far above what any shipped scenario needs (seconds), so they change no plan."""
 
     knots: int = 40
     refinements: int = 2
@@ -79,6 +88,8 @@ class PlannerOptions:
     shortcut: bool = True
     certify: bool = True
     output_dt: float = DEFAULT_DT
+    max_iterations: int = 300
+    solve_time_budget: float | None = 60.0
 
 
 class PlanStatus(Enum):
@@ -297,6 +308,8 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
                 result = _plan_route(robot, req, choice=choice, flips=flips, options=options,
                                      refine_infeasible=refine_infeasible, warm=warm)
             except (SolverError, VerificationError, ProfileError) as exc:
+                if isinstance(exc, SolverError) and exc.time_budget is not None:
+                    raise  # a used-up budget ends the plan: no other route nor refinement
                 first_error = first_error or exc
                 failures.append(f"route {'-'.join(str(int(m)) for r in choice for m in r.modes)}: {exc}")
                 if not refine_infeasible and isinstance(exc, SolverError) and exc.infeasible:
@@ -609,6 +622,8 @@ def _plan_route(robot: Robot, req: PlanRequest, *, choice: tuple[Route, ...], fl
         except SolverError as exc:
             stats.t_nlp += time.perf_counter() - tn
             last = exc.reworded(f"route {' -> '.join(str(int(m)) for m in chain.modes)}: {exc}")
+            if exc.time_budget is not None:
+                raise last from None
             if not refine_infeasible and exc.infeasible:
                 break  # try the other turn directions and routes before more knots
             stats.failures.append(f"attempt {attempt + 1}: {exc}")
@@ -691,7 +706,8 @@ def _solve_chain(robot: Robot, req: PlanRequest, *, chain: _Layout, knots: int, 
                    weight=OBJECTIVE_WEIGHT[req.objective], node_poses=guess_nodes, pose_bounds=req.pose_bounds,
                    bound_inset=options.bound_inset * (1 + attempt), backend=options.backend,
                    warm_start=warm.get(sig) if options.warm_start and attempt == 0 else None,
-                   start_state=start_state(req))
+                   start_state=start_state(req), max_iterations=options.max_iterations,
+                   time_budget=options.solve_time_budget)
     if result.warm is not None:
         warm[sig] = result.warm
     return result

@@ -212,25 +212,38 @@ class ChainProblem:
         return any(np.isfinite(lbg[sl]).any() or np.isfinite(ubg[sl]).any()
                    for name, sl in self.g_slices.items() if name.endswith("rho_mid"))
 
-    def solver(self, *, warm: bool = False, stroke: bool = True) -> ca.Function:
+    def solver(self, *, warm: bool = False, stroke: bool = True, max_iter: int | None = None,
+               max_wall_time: float | None = None) -> ca.Function:
         """IPOPT for this NLP (rows `rows(stroke=stroke)`); `warm` starts from given primal and dual
         values (the previous solution) with a small barrier parameter instead of IPOPT's cold
-        initialisation. Built once per (warm, stroke); call it through `call`."""
+        initialisation; `max_iter` replaces IPOPT_OPTIONS' iteration cap, `max_wall_time` (s)
+        bounds a solve's wall time (None: no bound). Built once per (warm, stroke, max_iter,
+        max_wall_time); call it through `call`."""
+        cap = None if max_iter is None or int(max_iter) == IPOPT_OPTIONS["ipopt.max_iter"] else int(max_iter)
+        wall = None if max_wall_time is None else float(max_wall_time)
+
         def make():
             g = ca.vertcat(*self.g)
             nlp = {"x": self.x.vector(), "p": self.p.vector(),
                    "f": self.objective + self.extra_cost, "g": g[self.rows(stroke=stroke).tolist()]}
             opts = dict(IPOPT_OPTIONS, **(WARM_START_OPTIONS if warm else {}))
+            if cap is not None:
+                opts["ipopt.max_iter"] = cap
+            if wall is not None:
+                opts["ipopt.max_wall_time"] = wall
             name = (f"mmpr_{'_'.join(str(int(m)) for m in self.signature.modes)}_"
                     f"{'warm' if warm else 'cold'}{'' if stroke else '_nostroke'}")
             return ca.nlpsol(name, "ipopt", nlp, opts)
 
-        return self.cache.get(("ipopt", warm, stroke), make)
+        return self.cache.get(("ipopt", warm, stroke) + (() if cap is None and wall is None else (cap, wall)),
+                              make)
 
-    def call(self, *, warm: bool, stroke: bool, **args) -> tuple[dict, dict]:
-        """(outputs, stats) of IPOPT (`solver(warm=warm, stroke=stroke)`) on the nlpsol inputs `args`,
-        under `IPOPT_LOCK` (see there and `locked_call`)."""
-        return locked_call(self.solver(warm=warm, stroke=stroke), IPOPT_LOCK, **args)
+    def call(self, *, warm: bool, stroke: bool, max_iter: int | None = None, max_wall_time: float | None = None,
+             **args) -> tuple[dict, dict]:
+        """(outputs, stats) of IPOPT (`solver(warm=..., stroke=..., max_iter=..., max_wall_time=...)`)
+        on the nlpsol inputs `args`, under `IPOPT_LOCK` (see there and `locked_call`)."""
+        return locked_call(self.solver(warm=warm, stroke=stroke, max_iter=max_iter, max_wall_time=max_wall_time),
+                           IPOPT_LOCK, **args)
 
     @property
     def bounds_g(self) -> tuple[np.ndarray, np.ndarray]:

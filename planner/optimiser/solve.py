@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 from typing import Callable, NamedTuple
 
@@ -14,7 +15,7 @@ from planner.model.segment import SegmentResult
 from planner.search.guess import straight_line
 from planner.optimiser.nlp import ChainProblem, WarmStart
 from planner.model.problem import Limits
-from planner.optimiser.stages import build_stages
+from planner.optimiser.stages import FATROP_OPTIONS, build_stages
 
 
 @dataclass(frozen=True)
@@ -101,19 +102,28 @@ def _stats(raw: dict, name: str) -> dict:
     return stats
 
 
-def ipopt_backend(problem: ChainProblem, nlp: NumericNLP, *, warm: WarmStart | None = None) -> Solved:
+WALL_TIME_STATUS = "Maximum_WallTime_Exceeded"
+"""The return status of a solve stopped by its wall-time budget (IPOPT's own status; the
+fatrop backend reports it too when fatrop alone used the budget up)."""
+
+
+def ipopt_backend(problem: ChainProblem, nlp: NumericNLP, *, warm: WarmStart | None = None,
+                  max_iter: int | None = None, time_budget: float | None = None) -> Solved:
     """IPOPT through CasADi's nlpsol. With `warm` (a solution of this problem), IPOPT starts
-    from it (primal and dual) instead of from nlp.x0. The result's `warm` is its solution (None
-    when IPOPT failed)."""
+    from it (primal and dual) instead of from nlp.x0. `max_iter`: its iteration cap (None:
+    IPOPT_OPTIONS'); `time_budget`: its wall-time limit in s (IPOPT's max_wall_time; None: none),
+    kept in stats['time_budget']. The result's `warm` is its solution (None when IPOPT failed)."""
     if isinstance(warm, bool):
         raise TypeError("warm: the WarmStart to start from (or None), not a bool")
     stroke = problem.has_stroke(nlp.lbg, nlp.ubg)
     rows = problem.rows(stroke=stroke)
     start = dict(x0=warm.x, lam_g0=warm.lam_g[rows], lam_x0=warm.lam_x) if warm is not None else dict(x0=nlp.x0)
-    out, raw = problem.call(warm=warm is not None, stroke=stroke, p=nlp.p, lbx=nlp.lbx, ubx=nlp.ubx,
-                            lbg=nlp.lbg[rows], ubg=nlp.ubg[rows], **start)
+    out, raw = problem.call(warm=warm is not None, stroke=stroke, max_iter=max_iter, max_wall_time=time_budget,
+                            p=nlp.p, lbx=nlp.lbx, ubx=nlp.ubx, lbg=nlp.lbg[rows], ubg=nlp.ubg[rows], **start)
     stats = _stats(raw, "IPOPT")
     stats["warm_start"] = warm is not None
+    if time_budget is not None:
+        stats["time_budget"] = float(time_budget)
     x = np.asarray(out["x"]).ravel()
     solution = None
     if stats["success"]:
@@ -125,12 +135,21 @@ def ipopt_backend(problem: ChainProblem, nlp: NumericNLP, *, warm: WarmStart | N
 
 class FatropBackend:
     """`Backend`: the stage-ordered problem (`planner.optimiser.stages`) with CasADi's fatrop, capped at
-    `max_iter` iterations; IPOPT (`ipopt_backend`) when fatrop fails, and for problems it
-    cannot take (a user's added constraints or costs, or a structure it does not detect).
-    stats['fallback'] then holds why and fatrop's own statistics."""
+    `max_iter` iterations (None: FATROP_OPTIONS' cap); IPOPT (`ipopt_backend`, capped at
+    `ipopt_max_iter`) when fatrop fails, and for problems it cannot take (a user's added
+    constraints or costs, or a structure it does not detect). stats['fallback'] then holds why
+    and fatrop's own statistics.
 
-    def __init__(self, max_iter: int | None = None):
+    `time_budget` (s, None: none): the wall time of one solve. fatrop has no time limit of its
+    own (only its iteration cap), so the budget is checked when it returns: a failed fatrop run
+    that used the budget up ends the solve (status WALL_TIME_STATUS) instead of falling back;
+    the fallback IPOPT runs with the budget as its max_wall_time."""
+
+    def __init__(self, max_iter: int | None = None, *, ipopt_max_iter: int | None = None,
+                 time_budget: float | None = None):
         self.max_iter = max_iter
+        self.ipopt_max_iter = ipopt_max_iter
+        self.time_budget = time_budget
 
     def __call__(self, problem: ChainProblem, nlp: NumericNLP) -> Solved:
         stroke = problem.has_stroke(nlp.lbg, nlp.ubg)
@@ -140,15 +159,21 @@ class FatropBackend:
         x0 = stage.to_stage(nlp.x0)
         lbx, ubx = stage.bounds(nlp.lbx, nlp.ubx)
         lbg, ubg = stage.g_bounds(nlp.lbg, nlp.ubg, nlp.p)
+        t0 = time.perf_counter()
         try:
             out, raw = stage.call(self.max_iter, x0=np.clip(x0, lbx, ubx), p=nlp.p, lbx=lbx, ubx=ubx,
                                   lbg=lbg, ubg=ubg)
         except RuntimeError as exc:  # fatrop raises on some numerical failures
             return self._fallback(problem, nlp, {"reason": f"fatrop raised: {_first_line(exc)}"})
+        elapsed = time.perf_counter() - t0
         stats = _stats(raw, "fatrop")
         stats["warm_start"] = False
         if not stats["success"]:
             stats["reason"] = f"fatrop failed (return status {stats.get('return_status')})"
+            if self.time_budget is not None and elapsed >= self.time_budget:
+                stats.update(return_status=WALL_TIME_STATUS, fatrop_status=raw.get("return_status"),
+                             time_budget=float(self.time_budget))
+                return Solved(np.asarray(out["x"]).ravel(), stats, None)
             return self._fallback(problem, nlp, stats)
         xs = np.asarray(out["x"]).ravel()
         x = stage.to_chain(xs)
@@ -156,16 +181,28 @@ class FatropBackend:
                                             nlp.p, len(nlp.lbg), len(nlp.lbx))
         return Solved(x, stats, WarmStart(x, lam_g, lam_x))
 
-    @staticmethod
-    def _fallback(problem: ChainProblem, nlp: NumericNLP, why: dict) -> Solved:
+    def _fallback(self, problem: ChainProblem, nlp: NumericNLP, why: dict) -> Solved:
         """IPOPT's result; its times include fatrop's failed attempt (the time spent)."""
-        solved = ipopt_backend(problem, nlp)
+        solved = ipopt_backend(problem, nlp, max_iter=self.ipopt_max_iter, time_budget=self.time_budget)
         stats = solved.stats
         for k in ("t_wall_total", "t_proc_total"):
             if k in stats and k in why:
                 stats[k] += why[k]
         stats["fallback"] = why
         return solved
+
+
+def budget_message(stats: dict) -> str | None:
+    """What a failed solve's stats say about an exhausted limit, naming it (None: no limit
+    was reached)."""
+    status, iters = str(stats.get("return_status")), stats.get("iter_count", "?")
+    if status == WALL_TIME_STATUS and stats.get("time_budget") is not None:
+        return (f"{stats.get('solver', 'the NLP solver')} used up the solve time budget of "
+                f"{stats['time_budget']:g} s (PlannerOptions.solve_time_budget) after {iters} iterations")
+    if status == "Maximum_Iterations_Exceeded":
+        return (f"{stats.get('solver', 'the NLP solver')} reached its iteration cap after {iters} iterations "
+                f"(PlannerOptions.max_iterations)")
+    return None
 
 
 def _first_line(exc: Exception) -> str:
@@ -290,11 +327,17 @@ def solve(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch_g
           node_poses: list[tuple], guesses: list[dict] | None = None,
           pose_bounds: dict[str, tuple[float, float]] | None = None,
           bound_inset: float = 0.0, backend: Backend | None = None,
-          warm_start: WarmStart | None = None, start_state=None) -> ChainResult:
+          warm_start: WarmStart | None = None, start_state=None, max_iterations: int | None = None,
+          time_budget: float | None = None) -> ChainResult:
     """Prepare (see `prepare`) and solve the chain with `backend` (fatrop by default;
     `warm_start`: a solution of this problem, a `ChainResult.warm`, to start from with IPOPT,
     see `ipopt_backend`). Without a backend, DEFAULT_SOLVER picks it. The result's `warm` is the
-    solution to warm-start the next solve from: the problem itself keeps nothing."""
+    solution to warm-start the next solve from: the problem itself keeps nothing.
+    `max_iterations` (None: the solvers' own caps, 300 for IPOPT, 75 for fatrop) caps each
+    solver run's iterations (fatrop's at most its 75); `time_budget` (s, None: none) bounds the
+    solve's wall time (see `FatropBackend`); both apply to the default backends only, a given
+    `backend` keeps its own. A solve that exhausts the time budget raises a SolverError with
+    `time_budget` set and outcome LIMIT."""
     if isinstance(warm_start, bool):
         raise TypeError("warm_start: the WarmStart to start from (a ChainResult.warm) or None, not a bool")
     nlp = prepare(problem, robot, stops, switch_guess, setups, limits, sigma=sigma, weight=weight,
@@ -302,12 +345,22 @@ def solve(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch_g
                   start_state=start_state)
     if backend is None:
         ipopt = DEFAULT_SOLVER == "ipopt" or warm_start is not None
-        solved = ipopt_backend(problem, nlp, warm=warm_start) if ipopt else fatrop_backend(problem, nlp)
+        if ipopt:
+            solved = ipopt_backend(problem, nlp, warm=warm_start, max_iter=max_iterations, time_budget=time_budget)
+        elif max_iterations is None and time_budget is None:
+            solved = fatrop_backend(problem, nlp)
+        else:
+            fatrop_cap = FATROP_OPTIONS["fatrop"]["max_iter"]
+            solved = FatropBackend(None if max_iterations is None or max_iterations >= fatrop_cap else max_iterations,
+                                   ipopt_max_iter=max_iterations, time_budget=time_budget)(problem, nlp)
     else:
         solved = Solved(*backend(problem, nlp))
     x, stats = solved.x, solved.stats
     if not stats["success"]:
-        raise SolverError(f"{stats.get('solver', 'the NLP solver')} failed "
-                          f"({stats['return_status']}) after {stats.get('iter_count', '?')} iterations",
-                          status=str(stats["return_status"]), outcome=outcome_of(stats))
+        limit = budget_message(stats)
+        exhausted = stats.get("time_budget") if str(stats.get("return_status")) == WALL_TIME_STATUS else None
+        text = limit or (f"{stats.get('solver', 'the NLP solver')} failed ({stats['return_status']}) after "
+                         f"{stats.get('iter_count', '?')} iterations")
+        raise SolverError(text, status=str(stats["return_status"]), outcome=outcome_of(stats),
+                          time_budget=exhausted)
     return ChainResult(unpack(problem, x, limits), stats, solved.warm)
