@@ -28,9 +28,9 @@ import numpy as np
 from kinematics import FULL_COORDS, HOME_COORDS, Mode, Robot, UnreachableError, manifold, wrap
 
 from planner.profile import ruckig_stage
-from planner.optimiser.solve import Backend, segment_setup, solve
+from planner.optimiser.solve import WALL_TIME_STATUS, Backend, segment_setup, solve
 from planner.model.segment import SegmentResult
-from .errors import (NoRouteError, PlanningError, ProfileError, SingularPoseError, SolverError,
+from .errors import (NoRouteError, PlanningError, ProfileError, SingularPoseError, SolverError, SolverOutcome,
                      StartStateError, UnreachablePoseError, VerificationError)
 from planner.model.motion import Motion, Node, NodeKind, aligned_starts, node_rests
 from planner.optimiser.nlp import ChainProblem, Signature, WarmStart, build
@@ -73,8 +73,11 @@ class PlannerOptions:
     limit) bounds each solve's wall time (IPOPT's max_wall_time; fatrop, which has no time limit,
     is checked when it returns). An iteration cap reached is a failed attempt like any other
     (the next refinement or route is tried); a used-up time budget ends the plan at once with a
-    `SolverError` (outcome LIMIT, `time_budget` set) whose message names the budget. The
-    defaults are far above what any shipped scenario needs (seconds), so they change no plan."""
+    `SolverError` (outcome LIMIT, `time_budget` set) whose message names the budget.
+    `plan_time_budget` (s; None: none) bounds the solves of one `plan` call together: no NLP
+    solve starts once that much time has passed since the call began, so a plan's solving
+    ends within about plan_time_budget + solve_time_budget. The defaults are far above what
+    any shipped scenario needs (seconds), so they change no plan."""
 
     knots: int = 40
     refinements: int = 2
@@ -89,7 +92,8 @@ class PlannerOptions:
     certify: bool = True
     output_dt: float = DEFAULT_DT
     max_iterations: int = 300
-    solve_time_budget: float | None = 60.0
+    solve_time_budget: float | None = 45.0
+    plan_time_budget: float | None = 60.0
 
 
 class PlanStatus(Enum):
@@ -271,6 +275,7 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
     `options.warm_start` is set. The result depends on the arguments only: no state is kept
     between calls, and calls from several threads at once are safe."""
     t0 = time.perf_counter()
+    deadline = None if options.plan_time_budget is None else t0 + options.plan_time_budget
     warm: dict[Signature, WarmStart] = dict(warm_starts or {})  # this call's own
     req = replace(request, margins=request.margins.resolve(robot))
     sigma = np.asarray(req.working_mode, float)
@@ -306,7 +311,7 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
             tried += 1
             try:
                 result = _plan_route(robot, req, choice=choice, flips=flips, options=options,
-                                     refine_infeasible=refine_infeasible, warm=warm)
+                                     refine_infeasible=refine_infeasible, warm=warm, deadline=deadline)
             except (SolverError, VerificationError, ProfileError) as exc:
                 if isinstance(exc, SolverError) and exc.time_budget is not None:
                     raise  # a used-up budget ends the plan: no other route nor refinement
@@ -581,9 +586,11 @@ def _branch_path(robot: Robot, mode: Mode, rho: np.ndarray, sigma, x0: np.ndarra
 
 
 def _plan_route(robot: Robot, req: PlanRequest, *, choice: tuple[Route, ...], flips, options: PlannerOptions,
-                refine_infeasible: bool = True, warm: dict[Signature, WarmStart]) -> Plan:
+                refine_infeasible: bool = True, warm: dict[Signature, WarmStart],
+                deadline: float | None = None) -> Plan:
     """A verified plan along one route choice; `warm`: the plan call's NLP solutions by
-    signature (read for warm starts, extended by every solve)."""
+    signature (read for warm starts, extended by every solve); `deadline` (time.perf_counter):
+    no solve starts after it (`PlannerOptions.plan_time_budget`)."""
     sigma = np.asarray(req.working_mode, float)
     ctx = Context.of(robot, req)
     chain = _lay_out(robot, req, choice, flips)
@@ -616,6 +623,11 @@ def _plan_route(robot: Robot, req: PlanRequest, *, choice: tuple[Route, ...], fl
     for attempt in range(options.refinements + 1):
         stats.attempts, stats.knots, stats.limit_factor, stats.margin_inflation = attempt + 1, knots, lf, inflate
         tn = time.perf_counter()
+        if deadline is not None and tn >= deadline:
+            raise SolverError(f"route {' -> '.join(str(int(m)) for m in chain.modes)}: the plan time budget of "
+                              f"{options.plan_time_budget:g} s (PlannerOptions.plan_time_budget) is used up; "
+                              f"no further NLP solve started", status=WALL_TIME_STATUS,
+                              outcome=SolverOutcome.LIMIT, time_budget=options.plan_time_budget)
         try:
             opt = _solve_chain(robot, req, chain=chain, knots=knots, inflate=inflate, lf=lf, attempt=attempt,
                                options=options, warm=warm)

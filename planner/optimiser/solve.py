@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass
 from typing import Callable, NamedTuple
@@ -174,17 +175,24 @@ class FatropBackend:
                 stats.update(return_status=WALL_TIME_STATUS, fatrop_status=raw.get("return_status"),
                              time_budget=float(self.time_budget))
                 return Solved(np.asarray(out["x"]).ravel(), stats, None)
-            return self._fallback(problem, nlp, stats)
+            return self._fallback(problem, nlp, stats, elapsed)
         xs = np.asarray(out["x"]).ravel()
         x = stage.to_chain(xs)
         lam_g, lam_x = stage.duals_to_chain(np.asarray(out["lam_g"]).ravel(), np.asarray(out["lam_x"]).ravel(),
                                             nlp.p, len(nlp.lbg), len(nlp.lbx))
         return Solved(x, stats, WarmStart(x, lam_g, lam_x))
 
-    def _fallback(self, problem: ChainProblem, nlp: NumericNLP, why: dict) -> Solved:
-        """IPOPT's result; its times include fatrop's failed attempt (the time spent)."""
-        solved = ipopt_backend(problem, nlp, max_iter=self.ipopt_max_iter, time_budget=self.time_budget)
+    def _fallback(self, problem: ChainProblem, nlp: NumericNLP, why: dict, spent: float = 0.0) -> Solved:
+        """IPOPT's result; its times include fatrop's failed attempt (the time spent, `spent` s,
+        which IPOPT's budget leaves out: rounded up to whole seconds, so that a fast fatrop
+        failure reuses the one IPOPT solver built with the whole budget)."""
+        budget = self.time_budget
+        if budget is not None and spent > 0:
+            budget = max(1.0, min(budget, float(math.ceil(budget - spent))))
+        solved = ipopt_backend(problem, nlp, max_iter=self.ipopt_max_iter, time_budget=budget)
         stats = solved.stats
+        if budget is not None:
+            stats["time_budget"] = float(self.time_budget)  # the solve's, fatrop's part included
         for k in ("t_wall_total", "t_proc_total"):
             if k in stats and k in why:
                 stats[k] += why[k]

@@ -19,7 +19,7 @@ REQ = PlanRequest(Waypoint(2, [0.1, 0.0, 0.2]), Waypoint(2, [-0.1, 0.3, -0.3]), 
 
 def test_the_defaults_are_far_above_what_a_plan_needs():
     opts = PlannerOptions()
-    assert opts.max_iterations == 300 and opts.solve_time_budget == 60.0
+    assert opts.max_iterations == 300 and opts.solve_time_budget == 45.0 and opts.plan_time_budget == 60.0
     result = plan(ROBOT, REQ, PlannerOptions(shortcut=False))
     assert result.stats.solver["success"] and "fallback" not in result.stats.solver
 
@@ -55,3 +55,21 @@ def test_a_used_up_time_budget_ends_the_plan_and_is_named(solver, monkeypatch):
     assert "solve time budget of 1e-09 s" in str(err) and "PlannerOptions.solve_time_budget" in str(err)
     assert calls == [1e-9], "no refinement nor other route after the budget is used up"
     assert time.perf_counter() - t0 < 30
+
+
+def test_a_used_up_plan_budget_starts_no_further_solve(monkeypatch):
+    """The plan's budget is checked before each solve: after one slow solve, none more."""
+    real = chain.solve
+    calls = []
+
+    def slow(*args, **kwargs):
+        calls.append(1)
+        time.sleep(0.3)
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr("planner.pipeline.solve", slow)
+    with pytest.raises(SolverError) as info:  # capped: every attempt fails, refinements follow
+        plan(ROBOT, REQ, PlannerOptions(shortcut=False, max_iterations=2, plan_time_budget=0.2))
+    err = info.value
+    assert calls == [1] and err.outcome is SolverOutcome.LIMIT and err.time_budget == 0.2
+    assert "plan time budget of 0.2 s (PlannerOptions.plan_time_budget)" in str(err)
