@@ -6,8 +6,10 @@
 Exit status: 0 every scenario planned and verified; 2 invalid input (usage, unreadable file,
 YAML syntax, schema, value out of its domain), reported before any planning; 3 a valid
 scenario with no motion (a `PlanningError`, or a plan whose certificate could not be proved,
-unless --allow-uncertified); 1 an internal error; 130 interrupted (^C or
-SIGTERM; with --jobs the workers are stopped too, and no partial or temporary file is left).
+unless --allow-uncertified; also a solve that used up its time budget, the message naming it);
+1 an internal error; 130 interrupted by ^C, 143 by SIGTERM (within a second even during a
+solve, which runs in a thread for that; with --jobs the workers are stopped too, and no
+partial or temporary file is left; --jobs workers also die with mmpr-plan if it is killed).
 With several scenarios the worst status wins (1 > 2 > 3 > 0: a crash is worse than bad input,
 which is worse than a scenario without a motion). Status lines and errors go to stderr, never data
 (`-o -` puts the one scenario's CSV, and only it, on stdout); nothing partial is ever written
@@ -33,7 +35,8 @@ from planner.model.properties import Check
 from planner.errors import PlanningError
 from planner.edge.scenario import Scenario, ScenarioError
 
-__all__ = ["EXIT_INTERNAL", "EXIT_INTERRUPTED", "EXIT_INVALID", "EXIT_NO_MOTION", "EXIT_OK", "Job", "Outcome",
+__all__ = ["EXIT_INTERNAL", "EXIT_INTERRUPTED", "EXIT_INVALID", "EXIT_NO_MOTION", "EXIT_OK", "EXIT_TERMINATED",
+           "Job", "Outcome",
            "main", "run_job"]
 
 EXIT_OK = 0
@@ -41,7 +44,9 @@ EXIT_INTERNAL = 1
 EXIT_INVALID = 2
 EXIT_NO_MOTION = 3
 EXIT_INTERRUPTED = 130  # 128 + SIGINT, as shells report ^C
-_SEVERITY = {EXIT_OK: 0, EXIT_NO_MOTION: 1, EXIT_INVALID: 2, EXIT_INTERNAL: 3, EXIT_INTERRUPTED: 4}
+EXIT_TERMINATED = 143  # 128 + SIGTERM
+_SEVERITY = {EXIT_OK: 0, EXIT_NO_MOTION: 1, EXIT_INVALID: 2, EXIT_INTERNAL: 3, EXIT_INTERRUPTED: 4,
+             EXIT_TERMINATED: 4}
 
 PROG = "mmpr-plan"
 
@@ -158,10 +163,10 @@ def run_job(job: Job, write: bool = True) -> Outcome:
             return Outcome(job.label, EXIT_INTERNAL, f"internal error: the planner is not "
                                                      f"available ({exc})")
         robot, request = scenario.to_request()
-        result = plan(robot, request)
+        result = _interruptible(plan, robot, request)
         if job.stop_at is not None:  # the motion up to T, then the fastest verified stop
             from planner.online import stopped
-            result = stopped(result, job.stop_at)
+            result = _interruptible(stopped, result, job.stop_at)
         scenario.check_rows(result.duration)  # too many rows at output.dt: exit 2, before sampling
         unproved = _uncertified(result.verification)
         if unproved is not None and not job.allow_uncertified:
@@ -230,6 +235,46 @@ def run_job(job: Job, write: bool = True) -> Outcome:
         details.extend(f"wrote {p}" for p in (job.csv, job.trajectory_yaml, job.plot, job.report,
                                               job.view) if p)
     return Outcome(job.label, EXIT_OK, summary, details, [] if write else files, warnings)
+
+
+_SOLVERS: list = []
+"""Threads of `_interruptible` calls that an interrupt left running (see `main`)."""
+
+
+def _interruptible(fn, *args):
+    """fn(*args) in a worker thread while this (the main) thread waits for it in short slices.
+
+    CasADi's solvers run in C for seconds, and Python runs a signal handler only in the main
+    thread between bytecodes: a plan in the main thread would take ^C or SIGTERM only when its
+    solve returned. Here the handler runs within a slice (0.05 s); the KeyboardInterrupt it
+    raises leaves the thread running (daemonic, kept in _SOLVERS), and the CLI then ends the
+    process without waiting for it (`main`). Outside the main thread fn runs directly."""
+    import threading
+    if threading.current_thread() is not threading.main_thread():
+        return fn(*args)
+    box: dict = {}
+
+    def target():
+        try:
+            box["value"] = fn(*args)
+        except BaseException as exc:  # handed to the caller
+            box["error"] = exc
+
+    thread = threading.Thread(target=target, name=f"{PROG}-solve", daemon=True)
+    thread.start()
+    try:
+        while thread.is_alive():
+            thread.join(0.05)
+    except BaseException:
+        _SOLVERS.append(thread)
+        raise
+    if "error" in box:
+        error = box.pop("error")
+        try:
+            raise error
+        finally:
+            del error
+    return box["value"]
 
 
 def _remote_job(job: Job) -> Outcome:
@@ -523,7 +568,8 @@ def _pool(workers: int) -> ProcessPoolExecutor:
     method = "forkserver" if "forkserver" in mp.get_all_start_methods() else "spawn"
     ctx = mp.get_context(method)
     if method == "forkserver":
-        ctx.set_forkserver_preload(["mmpr.plan", "planner.edge.writers"])
+        # mmpr._forkserver first: the forkserver dies with this process (`die_with_parent`).
+        ctx.set_forkserver_preload(["mmpr._forkserver", "mmpr.plan", "planner.edge.writers"])
         # The forkserver inherits an ignored SIGINT across its exec, so a ^C to the process
         # group while it imports the planner cannot print its traceback; only the spawn
         # itself (milliseconds) runs with ^C ignored here.
@@ -535,13 +581,37 @@ def _pool(workers: int) -> ProcessPoolExecutor:
         finally:
             if main:
                 signal.signal(signal.SIGINT, old)
-    return ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_worker_init)
+    return ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_worker_init,
+                               initargs=(os.getpid(),))
 
 
-def _worker_init() -> None:
-    """Workers leave ^C to the parent (a terminal sends it to the whole process group), which
-    stops them with SIGTERM (`_worker_sigterm`)."""
+def die_with_parent(parent: int | None = None) -> None:
+    """Have the kernel SIGKILL this process when its parent dies (Linux PR_SET_PDEATHSIG; a
+    no-op elsewhere), so that `--jobs` workers and their forkserver never outlive mmpr-plan,
+    even when it is SIGKILLed and cannot stop them. `parent`: a pid that must still be alive
+    (else this process exits at once: it died before the request took effect)."""
     import signal
+    if not sys.platform.startswith("linux"):
+        return
+    with suppress(Exception):
+        import ctypes
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, int(signal.SIGKILL), 0, 0, 0)  # PR_SET_PDEATHSIG = 1
+    if parent is not None:
+        try:
+            os.kill(parent, 0)
+        except ProcessLookupError:
+            os._exit(EXIT_INTERRUPTED)
+        except OSError:
+            pass
+
+
+def _worker_init(parent: int | None = None) -> None:
+    """Workers die with their parent (the forkserver, which dies with mmpr-plan, pid `parent`:
+    `die_with_parent`) and leave ^C to the parent (a terminal sends it to the whole process
+    group), which stops them with SIGTERM (`_worker_sigterm`)."""
+    import signal
+    die_with_parent(parent)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, _worker_sigterm)
 
@@ -599,9 +669,14 @@ _DEFER = False
 """While set, ^C / SIGTERM are only recorded (`_deferred_interrupts`)."""
 
 
+_SIGNAL: int | None = None
+"""The signal (SIGINT or SIGTERM) that interrupted `main` last, for its exit status."""
+
+
 def _on_interrupt(signum, frame) -> None:  # pragma: no cover - exercised by a signal
-    global _INTERRUPTED
+    global _INTERRUPTED, _SIGNAL
     _INTERRUPTED = True
+    _SIGNAL = signum
     if not _DEFER:
         raise KeyboardInterrupt
 
@@ -643,8 +718,9 @@ def _terminate_as_interrupt() -> Iterator[None]:
     restored afterwards."""
     import signal
     import threading
-    global _INTERRUPTED, _HANDLING
+    global _INTERRUPTED, _HANDLING, _SIGNAL
     _INTERRUPTED = False
+    _SIGNAL = None
     previous = {}
     if threading.current_thread() is threading.main_thread():
         for sig, default in ((signal.SIGTERM, signal.SIG_DFL), (signal.SIGINT, signal.default_int_handler)):
@@ -672,10 +748,26 @@ def main(argv: Sequence[str] | None = None) -> int:
     _setup_logging(args.verbose)
     with _terminate_as_interrupt():
         try:
-            return _run(args, parser)
+            status = _run(args, parser)
         except KeyboardInterrupt:  # while reading scenarios: nothing written yet
             sys.stderr.write(f"{PROG}: interrupted\n")
-            return EXIT_INTERRUPTED
+            status = _interrupted_status()
+    if any(t.is_alive() for t in _SOLVERS):
+        # A solve that an interrupt left running (`_interruptible`): nothing of it is written
+        # and the clean-up is done; waiting for it, or letting the interpreter's shutdown run
+        # beside it in CasADi's C code, is neither prompt nor safe, so the process ends here.
+        with suppress(Exception):
+            sys.stdout.flush()
+        with suppress(Exception):
+            sys.stderr.flush()
+        os._exit(status)
+    return status
+
+
+def _interrupted_status() -> int:
+    """130 for ^C (SIGINT or a KeyboardInterrupt), 143 for SIGTERM."""
+    import signal
+    return EXIT_TERMINATED if _SIGNAL == signal.SIGTERM else EXIT_INTERRUPTED
 
 
 def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
@@ -767,7 +859,7 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     except KeyboardInterrupt:
         reporter.finish()
         stderr.write(f"{PROG}: interrupted\n")
-        return EXIT_INTERRUPTED
+        return _interrupted_status()
     reporter.finish()
     return worst(statuses)
 

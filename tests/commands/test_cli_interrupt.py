@@ -7,6 +7,7 @@ leave their CSVs behind.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import signal
 import subprocess
@@ -80,3 +81,93 @@ def test_interrupt_with_jobs_exits_130_and_leaves_no_files(tmp_path: Path, targe
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted(names + ["out"])
     time.sleep(0.2)
     assert _children(proc.pid) == [], "worker processes outlived mmpr-plan"
+
+
+# -- signals during a solve, the solve budget, and workers of a killed parent -----------------------
+def _hopeless(tmp_path: Path, name: str = "hopeless") -> str:
+    """four-segments with max_velocity 1e-6: every NLP solve fails slowly (route after route,
+    knots doubling), for minutes without the plan's time budget."""
+    text = (SCENARIOS / "four-segments.yaml").read_text()
+    text = text.replace("max_velocity: 1.0,", "max_velocity: 1.0e-6,")
+    assert "1.0e-6" in text
+    (tmp_path / f"{name}.yaml").write_text(text.replace("name: four-segments", f"name: {name}"))
+    return f"{name}.yaml"
+
+
+def _alive(pid: int) -> bool:
+    """Whether pid is a live process (a zombie is not)."""
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except (OSError, IndexError):
+        return False
+    return state not in ("Z", "X")
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs Linux /proc")
+@pytest.mark.parametrize("sig, status", [(signal.SIGINT, 130), (signal.SIGTERM, 143)], ids=["SIGINT", "SIGTERM"])
+def test_a_signal_during_the_nlp_ends_mmpr_plan_within_two_seconds(tmp_path: Path, sig, status):
+    """CasADi's solve runs in a thread: the main thread takes the signal at once."""
+    name = _hopeless(tmp_path)
+    proc = subprocess.Popen([str(SCRIPT), name, "-o", "out.csv"], cwd=tmp_path, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    try:
+        time.sleep(6.0)  # imports (~2 s), then the solves of the first route
+        assert proc.poll() is None, proc.communicate()
+        sent = time.monotonic()
+        proc.send_signal(sig)
+        stdout, stderr = proc.communicate(timeout=30)
+        took = time.monotonic() - sent
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert proc.returncode == status, stderr
+    assert took < 2.0, f"exited {took:.2f} s after the signal"
+    assert "Traceback" not in stderr and "KeyboardInterrupt" not in stderr, stderr
+    assert "mmpr-plan: interrupted" in stderr and stdout == ""
+    assert sorted(p.name for p in tmp_path.iterdir()) == [name], "an output or temporary file was left"
+
+
+@pytest.mark.slow
+def test_a_hopeless_scenario_ends_within_two_minutes_naming_the_budget(tmp_path: Path):
+    name = _hopeless(tmp_path)
+    t0 = time.monotonic()
+    proc = subprocess.run([str(SCRIPT), name, "-o", "out.csv"], cwd=tmp_path, capture_output=True, text=True,
+                          timeout=150)
+    took = time.monotonic() - t0
+    assert proc.returncode == 3, proc.stderr
+    assert "time budget" in proc.stderr and "PlannerOptions.plan_time_budget" in proc.stderr, proc.stderr
+    assert took < 120, f"took {took:.0f} s"
+    assert not (tmp_path / "out.csv").exists()
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs Linux /proc")
+def test_jobs_workers_die_with_a_sigkilled_parent(tmp_path: Path):
+    """PR_SET_PDEATHSIG in the forkserver and the workers: a SIGKILLed mmpr-plan, which can stop
+    nothing, leaves no process behind."""
+    names = [_hopeless(tmp_path, "hopeless-a"), _hopeless(tmp_path, "hopeless-b")]
+    proc = subprocess.Popen([str(SCRIPT), *names, "-o", "out/", "--jobs", "2"], cwd=tmp_path,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    kids: list[int] = []
+    try:
+        deadline = time.monotonic() + 60
+        while len(kids) < 3 and proc.poll() is None and time.monotonic() < deadline:
+            kids = _children(proc.pid)
+            time.sleep(0.05)
+        assert proc.poll() is None and len(kids) >= 3, proc.communicate()
+        time.sleep(1.5)  # the workers are in their solves
+        kids = _children(proc.pid)
+        proc.kill()
+        proc.wait()
+        deadline = time.monotonic() + 5
+        while any(_alive(k) for k in kids) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        left = [k for k in kids if _alive(k)]
+    finally:
+        for k in kids:  # never leave them running, even when the test fails
+            with contextlib.suppress(OSError):
+                os.kill(k, signal.SIGKILL)
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert left == [], f"processes outlived their SIGKILLed parent: {left}"
