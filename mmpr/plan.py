@@ -752,6 +752,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         except KeyboardInterrupt:  # while reading scenarios: nothing written yet
             sys.stderr.write(f"{PROG}: interrupted\n")
             status = _interrupted_status()
+    deadline = time.monotonic() + 0.3  # a solve about to return is let finish
+    for thread in _SOLVERS:
+        thread.join(max(0.0, deadline - time.monotonic()))
     if any(t.is_alive() for t in _SOLVERS):
         # A solve that an interrupt left running (`_interruptible`): nothing of it is written
         # and the clean-up is done; waiting for it, or letting the interpreter's shutdown run
