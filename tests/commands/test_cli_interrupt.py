@@ -2,7 +2,9 @@
 
 The scenarios sample every 10 us, so each job spends seconds rendering its CSV: the interrupt
 lands while every worker is busy, and waiting for the jobs instead of stopping them would
-leave their CSVs behind.
+leave their CSVs behind. The later tests interrupt a hopeless scenario's NLP solves (a signal
+is taken within a slice of the solve's thread, `mmpr.plan._interruptible`), let its time budget
+end it, and SIGKILL a --jobs parent, whose workers must die with it (PR_SET_PDEATHSIG).
 """
 
 from __future__ import annotations
@@ -171,3 +173,31 @@ def test_jobs_workers_die_with_a_sigkilled_parent(tmp_path: Path):
             proc.kill()
             proc.wait()
     assert left == [], f"processes outlived their SIGKILLed parent: {left}"
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs Linux /proc")
+def test_interrupt_with_jobs_during_the_nlp_exits_130_within_two_seconds(tmp_path: Path):
+    names = [_hopeless(tmp_path, "hopeless-a"), _hopeless(tmp_path, "hopeless-b")]
+    proc = subprocess.Popen([str(SCRIPT), *names, "-o", "out/", "--jobs", "2"], cwd=tmp_path,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    try:
+        deadline = time.monotonic() + 60
+        while len(_children(proc.pid)) < 3 and proc.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.05)
+        time.sleep(3.0)  # both workers in their solves
+        assert proc.poll() is None, proc.communicate()
+        kids = _children(proc.pid)
+        sent = time.monotonic()
+        os.killpg(proc.pid, signal.SIGINT)
+        stdout, stderr = proc.communicate(timeout=30)
+        took = time.monotonic() - sent
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+    assert proc.returncode == 130, stderr
+    assert took < 2.0, f"exited {took:.2f} s after ^C"
+    assert "Traceback" not in stderr and "mmpr-plan: interrupted" in stderr and stdout == ""
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(names + ["out"])
+    assert list((tmp_path / "out").iterdir()) == []
+    assert [k for k in kids if _alive(k)] == [], "worker processes outlived mmpr-plan"
