@@ -165,7 +165,8 @@ class FatropBackend:
             out, raw = stage.call(self.max_iter, x0=np.clip(x0, lbx, ubx), p=nlp.p, lbx=lbx, ubx=ubx,
                                   lbg=lbg, ubg=ubg)
         except RuntimeError as exc:  # fatrop raises on some numerical failures
-            return self._fallback(problem, nlp, {"reason": f"fatrop raised: {_first_line(exc)}"})
+            return self._fallback(problem, nlp, {"reason": f"fatrop raised: {_first_line(exc)}"},
+                                  time.perf_counter() - t0)
         elapsed = time.perf_counter() - t0
         stats = _stats(raw, "fatrop")
         stats["warm_start"] = False
@@ -188,7 +189,7 @@ class FatropBackend:
         failure reuses the one IPOPT solver built with the whole budget)."""
         budget = self.time_budget
         if budget is not None and spent > 0:
-            budget = max(1.0, min(budget, float(math.ceil(budget - spent))))
+            budget = min(budget, max(1.0, float(math.ceil(budget - spent))))
         solved = ipopt_backend(problem, nlp, max_iter=self.ipopt_max_iter, time_budget=budget)
         stats = solved.stats
         if budget is not None:

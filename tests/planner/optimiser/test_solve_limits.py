@@ -73,3 +73,18 @@ def test_a_used_up_plan_budget_starts_no_further_solve(monkeypatch):
     err = info.value
     assert calls == [1] and err.outcome is SolverOutcome.LIMIT and err.time_budget == 0.2
     assert "plan time budget of 0.2 s (PlannerOptions.plan_time_budget)" in str(err)
+
+
+@pytest.mark.parametrize("budget, spent, given", [(45.0, 0.3, 45.0), (45.0, 1.5, 44.0), (45.0, 44.9, 1.0),
+                                                  (0.5, 0.1, 0.5)])
+def test_the_fallback_ipopt_gets_what_fatrop_left_of_the_budget(budget, spent, given, monkeypatch):
+    seen = {}
+
+    def fake_ipopt(problem, nlp, *, max_iter=None, time_budget=None):
+        seen["budget"] = time_budget
+        return chain.Solved(None, {"success": True, "t_wall_total": 1.0})
+
+    monkeypatch.setattr(chain, "ipopt_backend", fake_ipopt)
+    solved = chain.FatropBackend(time_budget=budget)._fallback(None, None, {"t_wall_total": spent}, spent)
+    assert seen["budget"] == given
+    assert solved.stats["time_budget"] == budget and solved.stats["t_wall_total"] == 1.0 + spent
