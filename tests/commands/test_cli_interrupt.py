@@ -200,4 +200,7 @@ def test_interrupt_with_jobs_during_the_nlp_exits_130_within_two_seconds(tmp_pat
     assert "Traceback" not in stderr and "mmpr-plan: interrupted" in stderr and stdout == ""
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted(names + ["out"])
     assert list((tmp_path / "out").iterdir()) == []
+    deadline = time.monotonic() + 3  # the forkserver ends on its own once mmpr-plan has gone
+    while any(_alive(k) for k in kids) and time.monotonic() < deadline:
+        time.sleep(0.05)
     assert [k for k in kids if _alive(k)] == [], "worker processes outlived mmpr-plan"
