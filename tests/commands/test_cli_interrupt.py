@@ -88,10 +88,13 @@ def test_interrupt_with_jobs_exits_130_and_leaves_no_files(tmp_path: Path, targe
 # -- signals during a solve, the solve budget, and workers of a killed parent -----------------------
 def _hopeless(tmp_path: Path, name: str = "hopeless") -> str:
     """four-segments with max_velocity 1e-6: every NLP solve fails slowly (route after route,
-    knots doubling), for minutes without the plan's time budget."""
+    knots doubling), for minutes without the plan's time budget. At the default output.dt its
+    least duration (about 3 days) has too many rows, exit 2 before planning; at output.dt 1 s
+    it is planned."""
     text = (SCENARIOS / "four-segments.yaml").read_text()
     text = text.replace("max_velocity: 1.0,", "max_velocity: 1.0e-6,")
-    assert "1.0e-6" in text
+    assert "1.0e-6" in text and "output:" not in text
+    text += "\noutput: {dt: 1.0}\n"
     (tmp_path / f"{name}.yaml").write_text(text.replace("name: four-segments", f"name: {name}"))
     return f"{name}.yaml"
 
