@@ -28,7 +28,7 @@ keys, wrong types and values out of their domain are all errors: `ScenarioError`
 `issues` name the field path, e.g. ``goal.pose.alpha: field required``.
 
 The file is read with PyYAML's safe loader (a `yaml.SafeLoader` subclass that also rejects
-duplicate keys, reads YAML-1.2 style exponents such as ``1e-3`` as numbers and reports a value
+duplicate keys (also keys equal as values, 2 and 0x2) and merge keys (``<<``), reads YAML-1.2 style exponents such as ``1e-3`` as numbers and reports a value
 its tag cannot construct, such as ``!!int 1.5``, as an input error naming the field).
 
 Bounds (docs/scenarios.md, "Size limits"), each an input error: the file at most
@@ -41,6 +41,7 @@ OutputTooLongError naming output.dt, raised before any row is sampled).
 
 from __future__ import annotations
 
+from contextlib import suppress
 import difflib
 import math
 import os
@@ -271,8 +272,9 @@ class _Loader(yaml.SafeLoader):
     """PyYAML's safe loader, bounded and stricter: the document may nest at most
     MAX_YAML_DEPTH levels and hold at most MAX_YAML_NODES nodes, counting every alias as the
     nodes it stands for (so that an alias bomb stops at once); an alias inside its own anchor
-    (a recursive structure) and duplicate mapping keys (PyYAML keeps the last one silently)
-    are errors; unquoted numbers like 1e-3 are floats (YAML 1.2); a value its tag cannot
+    (a recursive structure), duplicate mapping keys (PyYAML keeps the last one silently),
+    also keys written differently that are equal as values (2, 0x2, 2.0, +2, true and 1), and
+    merge keys (``<<: *anchor``) are errors; unquoted numbers like 1e-3 are floats (YAML 1.2); a value its tag cannot
     construct (``!!int 1.5``) is an error naming its field. Otherwise yaml.safe_load's."""
 
     def __init__(self, stream: str):
@@ -329,13 +331,23 @@ class _Loader(yaml.SafeLoader):
 
     def compose_mapping_node(self, anchor: Any) -> Any:
         node = super().compose_mapping_node(anchor)
-        seen: set[str] = set()
+        written: set[str] = set()  # the keys as written
+        values: dict[Any, str] = {}  # the values of the keys that are not strings, and how written
         for key, _ in node.value:
+            if key.tag == "tag:yaml.org,2002:merge":  # `<<: *anchor`
+                raise _LoadError(self._path, "merge keys (<<) are not supported: write the keys out",
+                                 key.start_mark)
             if isinstance(key, yaml.ScalarNode):
-                if key.value in seen:
-                    raise yaml.constructor.ConstructorError(None, None, f"duplicate key {key.value!r}",
-                                                            key.start_mark)
-                seen.add(key.value)
+                if key.value in written:
+                    raise _LoadError(self._path, f"duplicate key {key.value!r}", key.start_mark)
+                written.add(key.value)
+                value = self.construct_object(key)
+                if type(value) is not str:
+                    with suppress(TypeError):  # unhashable: PyYAML's own error follows
+                        if value in values:
+                            raise _LoadError(self._path, f"duplicate key {key.value!r}: the same as the "
+                                                         f"key {values[value]!r}", key.start_mark)
+                        values[value] = key.value
         return node
 
     def construct_object(self, node: Any, deep: bool = False) -> Any:

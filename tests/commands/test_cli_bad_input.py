@@ -186,6 +186,25 @@ case("stroke-actuator-400-digits", mutate(("limits", "stroke"), [[-3, 3], [-BIG_
      "limits.stroke[1]", "finite")
 case("robot-l-1e308", mutate(("robot", "l"), 1e308), "robot: no kinematics model", "OverflowError")
 case("pose-400-digits", mutate(("goal", "pose", "z"), BIG_INT), "goal.pose.z", "")
+# keys equal as values are one key (PyYAML kept the last silently: det_a[2] was 0.5); merge keys
+case("yaml-duplicate-key-0x2", with_raw(("margins", "det_a"), "{2: 0.001, 0x2: 0.5}"),
+     "margins.det_a: duplicate key '0x2': the same as the key '2'", "line")
+case("yaml-duplicate-key-2.0", with_raw(("margins", "det_a"), "{2: 0.001, 2.0: 0.5}"),
+     "margins.det_a: duplicate key '2.0': the same as the key '2'")
+case("yaml-duplicate-key-plus-2", with_raw(("margins", "det_b"), "{+2: 0.001, 2: 0.5}"),
+     "margins.det_b: duplicate key '2': the same as the key '+2'")
+case("yaml-duplicate-key-true-and-1", with_raw(("margins", "det_a"), "{1: 0.001, true: 0.5}"),
+     "margins.det_a: duplicate key 'true': the same as the key '1'")
+case("yaml-duplicate-key-quoted", with_raw(("margins", "det_a"), "{'2': 0.001, 2: 0.5}"),
+     "margins.det_a: duplicate key '2'")
+case("yaml-duplicate-pose-key-quoted", with_raw(("goal", "pose"), "{y: 0.3, z: 0.2, alpha: -0.1, \"y\": 1}"),
+     "goal.pose: duplicate key 'y'")
+case("yaml-merge-key", with_raw(("goal",), "{<<: {mode: 4}, pose: {y: 0.3, z: 0.2, alpha: -0.1}}"),
+     "goal: merge keys (<<) are not supported", "line")
+case("yaml-merge-key-of-an-alias", "base: &b {mode: 4}\n" + with_raw(("goal",), "{<<: *b, pose: {y: 0.3, z: 0.2, alpha: -0.1}}"),
+     "goal: merge keys (<<) are not supported")
+case("yaml-merge-key-at-the-top", "<<: {objective: smooth}\n" + yaml.safe_dump(BASE, sort_keys=False),
+     "case.yaml: invalid: merge keys (<<) are not supported")
 
 
 @pytest.fixture

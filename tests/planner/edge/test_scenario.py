@@ -352,15 +352,43 @@ def test_limits_stroke_is_per_actuator_in_every_form():
 
 
 # -- the loader's bounds and the row limit -----------------------------------------------------------
-def test_loader_keeps_safe_load_semantics_for_anchors_merges_and_tags():
-    text = ("base: &b {x: 1, y: 2}\nmerged: {<<: *b, x: 3}\nagain: *b\nlist: &l [1, 2.5, 1e-3, '1e-3', true, null]\n"
-            "copy: *l\ntagged: [!!str 1, !!float 2, !!int '3']\nwhen: 2020-01-02\n")
+def test_loader_keeps_safe_load_semantics_for_anchors_and_tags():
+    text = ("base: &b {x: 1, y: 2}\nagain: *b\nlist: &l [1, 2.5, 1e-3, '1e-3', true, null]\n"
+            "copy: *l\ntagged: [!!str 1, !!float 2, !!int '3']\nwhen: 2020-01-02\n'<<': a plain key\n")
     expected = yaml.safe_load(text)
     expected["list"][2] = expected["copy"][2] = 0.001  # YAML 1.2's exponent (1.1 reads a string)
     assert load_yaml(text) == expected
     assert load_yaml("") is None and load_yaml("# only a comment\n") is None
     with pytest.raises(ScenarioError, match="expected a single document"):
         load_yaml("a: 1\n---\nb: 2\n")
+
+
+@pytest.mark.parametrize("text, field", [
+    ("base: &b {x: 1, y: 2}\nmerged: {<<: *b, x: 3}\n", "merged"),
+    ("a: {b: [{<<: [{x: 1}, {y: 2}]}]}\n", "a.b"),
+    ("<<: {x: 1}\n", ""),
+])
+def test_loader_refuses_merge_keys(text, field):
+    """`<<` merge keys are refused (PyYAML would merge, letting the mapping's own keys win
+    silently), naming the mapping that holds one; a quoted '<<' is a plain key."""
+    with pytest.raises(ScenarioError) as info:
+        load_yaml(text, "x.yaml")
+    [(where, msg)] = info.value.issues
+    assert where == field and msg.startswith("merge keys (<<) are not supported") and "line" in msg
+
+
+@pytest.mark.parametrize("mapping, again, first", [
+    ("{2: a, 0x2: b}", "0x2", "2"), ("{2: a, 2.0: b}", "2.0", "2"), ("{010: a, 8: b}", "8", "010"),
+    ("{1: a, true: b}", "true", "1"), ("{null: a, ~: b}", "~", "null"), ("{1_000: a, 1000: b}", "1000", "1_000"),
+    ("{.5: a, 0.50: b}", "0.50", ".5"),
+])
+def test_loader_refuses_keys_equal_as_values(mapping, again, first):
+    """Keys written differently but equal as values are one key: PyYAML kept the last one."""
+    assert yaml.safe_load(f"m: {mapping}")["m"] == {yaml.safe_load(first): "b"}  # what it did
+    with pytest.raises(ScenarioError) as info:
+        load_yaml(f"m: {mapping}\n", "x.yaml")
+    [(where, msg)] = info.value.issues
+    assert where == "m" and msg.startswith(f"duplicate key {again!r}: the same as the key {first!r}")
 
 
 def test_loader_bounds_depth_nodes_and_aliases():
