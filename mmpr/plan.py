@@ -253,7 +253,7 @@ def _run_on_cluster(address: str, jobs: list[Job], reporter) -> list[int]:
                     _write_outputs(outcome.files)
                 statuses.append(outcome.status)
                 reporter.report(outcome)
-    except OSError as exc:  # the scheduler cannot be reached
+    except (OSError, ValueError) as exc:  # the scheduler cannot be reached, or a bad address
         reporter.error(str(exc))
         statuses.append(EXIT_INVALID)
     return statuses
@@ -340,6 +340,16 @@ def _jobs(text: str) -> int:
     return value
 
 
+def _scheduler(text: str) -> str:
+    """--scheduler: a tcp:// address (`planner.edge.addresses.scheduler_address`), checked
+    before any scenario is read or any connection tried."""
+    from planner.edge.addresses import scheduler_address
+    try:
+        return scheduler_address(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
 def _stop_time(text: str) -> float:
     try:
         value = float(text)
@@ -391,9 +401,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--stop-at", type=_stop_time, metavar="T",
                    help="write the motion up to T s followed by the fastest verified stop from "
                         "its state at T (T at or after the end: the whole motion)")
-    p.add_argument("--scheduler", metavar="ADDRESS",
-                   help="plan on the Dask cluster at ADDRESS (tcp://host:8786; its workers need mmpr "
-                        "installed); the outputs come back and are written here")
+    p.add_argument("--scheduler", metavar="ADDRESS", type=_scheduler,
+                   help="plan on the Dask cluster at ADDRESS (tcp://HOST:PORT, e.g. tcp://host:8786; "
+                        "its workers need mmpr installed); the outputs come back and are written here")
     p.add_argument("-j", "--jobs", type=_jobs, default=1, metavar="N",
                    help="plan up to N scenarios in parallel processes (default 1)")
     p.add_argument("--version", action="version", version=f"{PROG} {_version()}")

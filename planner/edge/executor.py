@@ -76,6 +76,9 @@ class Executor:
         if scheduler is not None and workers is not None:
             raise ValueError("--workers: only for the local cluster; the cluster at --scheduler "
                              "has its own workers")
+        if scheduler is not None:
+            from planner.edge.addresses import scheduler_address
+            scheduler_address(scheduler)  # ValueError: '', http://, inproc:// of no scheduler here, ...
         if workers is not None and workers < 1:
             raise ValueError(f"workers: must be >= 1, got {workers}")
         self.workers = workers

@@ -297,6 +297,15 @@ USAGE = [
     (["s.yaml", "t.yaml", "-o", "new.csv"], "-o: new.csv names a file, but several scenarios need a directory"),
     (["s.yaml", "t.yaml", "--plot", "plots.png"], "--plot: plots.png names a file"),
     (["s.yaml", "t.yaml", "--trajectory-yaml", "sub/t.yaml.d"], "--trajectory-yaml: sub/t.yaml.d names a file"),
+    # --scheduler is checked before anything connects (an empty one started a local cluster)
+    (["s.yaml", "--scheduler", "foo"], "argument --scheduler: 'foo': no port; expected tcp://HOST:PORT"),
+    (["s.yaml", "--scheduler", ""], "argument --scheduler: the address is empty"),
+    (["s.yaml", "--scheduler", "http://x"], "argument --scheduler: 'http://x': unsupported protocol 'http://'"),
+    (["s.yaml", "--scheduler", "inproc://x"], "'inproc://x': an inproc:// address names a scheduler inside one process"),
+    (["s.yaml", "--scheduler", "tls://x"], "'tls://x': tls:// needs TLS certificates"),
+    (["s.yaml", "--scheduler", "tcp://x:99999"], "the port '99999' is not a number from 1 to 65535"),
+    (["s.yaml", "--scheduler", "tcp://:8786"], "'tcp://:8786': no host"),
+    (["s.yaml", "--scheduler", "tcp://a b:8786"], "contains spaces"),
 ]
 
 
