@@ -147,7 +147,7 @@ def run_job(job: Job, write: bool = True) -> Outcome:
     `Outcome.files` instead, for a remote worker whose disk is not ours). A plan whose
     certificate could not be proved is no motion (exit 3, nothing written) unless
     `job.allow_uncertified`. Never raises (except on ^C)."""
-    from planner.edge.writers import csv_bytes, plot_png_bytes, trajectory_yaml_bytes
+    from planner.edge.writers import OutputTargetError, csv_bytes, plot_png_bytes, trajectory_yaml_bytes
 
     scenario = job.scenario
     t0 = time.perf_counter()
@@ -198,6 +198,8 @@ def run_job(job: Job, write: bool = True) -> Outcome:
         return Outcome(job.label, EXIT_NO_MOTION, f"no motion: {_planning_message(exc)}")
     except ScenarioError as exc:  # to_request re-validates; the row limit of output.dt
         return Outcome(job.label, EXIT_INVALID, "invalid: " + "; ".join(exc.lines()))
+    except OutputTargetError as exc:  # became a FIFO or a device since the check before planning
+        return Outcome(job.label, EXIT_INVALID, f"invalid output: {exc}; nothing written")
     except KeyboardInterrupt:
         raise
     except Exception as exc:  # the CLI edge: report, do not crash the other scenarios
@@ -250,7 +252,11 @@ def _run_on_cluster(address: str, jobs: list[Job], reporter) -> list[int]:
                     jobs[done.index].label, EXIT_INTERNAL,
                     f"internal error: worker failed: {type(done.error).__name__}: {done.error}")
                 if outcome.files:
-                    _write_outputs(outcome.files)
+                    from planner.edge.writers import OutputTargetError
+                    try:
+                        _write_outputs(outcome.files)
+                    except OutputTargetError as exc:
+                        outcome = Outcome(outcome.label, EXIT_INVALID, f"invalid output: {exc}; nothing written")
                 statuses.append(outcome.status)
                 reporter.report(outcome)
     except (OSError, ValueError) as exc:  # the scheduler cannot be reached, or a bad address
@@ -442,6 +448,7 @@ def _target(option: str, raw: str | None, stem: str, suffix: str, several: bool,
 
 def _check_targets(jobs: list[Job], inputs: list[Path]) -> None:
     """No two outputs on one file, none on an input scenario, directories writable."""
+    from planner.edge.writers import target_problem
     seen: dict[Path, str] = {}
     input_files = {p.resolve() for p in inputs if p.is_file()}
     for job in jobs:
@@ -457,6 +464,9 @@ def _check_targets(jobs: list[Job], inputs: list[Path]) -> None:
                 raise UsageError(f"the {kind} output {path} is an input scenario file")
             if path.is_dir():
                 raise UsageError(f"the {kind} output {path} is a directory")
+            problem = target_problem(path)  # a FIFO, /dev/null: before anything opens it
+            if problem is not None:
+                raise UsageError(f"the {kind} output {path} {problem}")
             if path.exists() and not _replaceable(path):
                 raise UsageError(f"the {kind} output {path} is read-only; make it writable or "
                                  f"choose another output")

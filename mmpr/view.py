@@ -83,7 +83,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     for opt, p in (("-o", args.output), ("--gif", args.gif)):
         if p is not None and not (p.parent if str(p.parent) else Path(".")).is_dir():
             ap.error(f"{opt}: directory {p.parent} does not exist")
-    from planner.edge.writers import atomic_write_many
+    from planner.edge.writers import atomic_write_many, target_problem
+    for opt, p in (("-o", args.output), ("--gif", args.gif)):
+        problem = None if p is None else target_problem(p)  # a FIFO, /dev/null: never replaced
+        if problem is not None:
+            ap.error(f"{opt}: {p} {problem}")
 
     from viewer.gif import playback_gif_bytes
     from viewer.html import playback_html_bytes

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import io
 import os
+import stat
 import tempfile
 from contextlib import suppress
 from pathlib import Path
@@ -30,9 +31,10 @@ if TYPE_CHECKING:  # imported lazily: these pull in the kinematics / matplotlib
     from planner.model.problem import Limits, Margins
 
 __all__ = [
-    "JOINT_NAMES", "atomic_write", "atomic_write_many", "check_trajectory", "csv_bytes",
+    "JOINT_NAMES", "OutputTargetError", "atomic_write", "atomic_write_many", "check_trajectory", "csv_bytes",
     "format_float", "plot_events", "plot_figure", "plot_png_bytes", "read_csv", "segment_runs",
-    "trajectory_yaml_bytes", "write_csv", "write_plot", "write_trajectory_yaml", "writing",
+    "target_problem", "trajectory_yaml_bytes", "write_csv", "write_plot", "write_trajectory_yaml",
+    "writing",
 ]
 
 JOINT_NAMES: tuple[str, str, str] = ("rho1", "rho2", "rho3")
@@ -313,6 +315,37 @@ def _new_file_mode(path: Path) -> int:
     return 0o666 & ~mask
 
 
+class OutputTargetError(ValueError):
+    """An output target that is neither absent nor a regular file (a FIFO, a device such as
+    /dev/null, a socket, a directory): the rename of the atomic write would replace it with a
+    regular file, so it is refused and left alone (`target_problem`). `path`, `problem`."""
+
+    def __init__(self, path: str | Path, problem: str):
+        self.path, self.problem = Path(path), problem
+        super().__init__(f"{path}: {problem}")
+
+
+def target_problem(path: str | Path) -> str | None:
+    """Why `path` may not be the target of an atomic write, or None if it may: it must be
+    absent or a regular file (a symlink is followed). Only examined, never opened: opening a
+    FIFO would block. The one check of every command's outputs (`atomic_write_many` makes it
+    too, and mmpr-plan before it plans)."""
+    try:
+        info = os.stat(path)
+    except FileNotFoundError:
+        return None
+    except OSError as exc:
+        return f"cannot be examined ({exc.strerror or exc})"
+    mode = info.st_mode
+    if stat.S_ISREG(mode):
+        return None
+    what = ("a directory" if stat.S_ISDIR(mode) else "a FIFO (named pipe)" if stat.S_ISFIFO(mode)
+            else "a character device" if stat.S_ISCHR(mode) else "a block device" if stat.S_ISBLK(mode)
+            else "a socket" if stat.S_ISSOCK(mode) else "not a file")
+    return (f"is {what}, not a regular file: outputs are written to a temporary file renamed over "
+            f"the target, which would replace it; give a regular file or a new name (`-o -` for stdout)")
+
+
 _writing = 0
 """How many atomic_write_many calls are under way in this process (see `writing`)."""
 
@@ -328,8 +361,13 @@ def atomic_write_many(items: Sequence[tuple[str | Path, bytes]]) -> list[Path]:
     """Write several files all-or-nothing (as far as a file system allows): each goes to a
     temporary file in its target directory; only when all are written and synced are they
     renamed over their targets. On any failure the temporary files are removed and no target
-    is touched."""
+    is touched. A target that exists and is not a regular file (a FIFO, a device such as
+    /dev/null) raises OutputTargetError before anything is written (`target_problem`)."""
     global _writing
+    for target, _ in items:
+        problem = target_problem(target)
+        if problem is not None:
+            raise OutputTargetError(target, problem)
     staged: list[tuple[str, Path]] = []
     _writing += 1
     try:

@@ -7,6 +7,7 @@ from __future__ import annotations
 import copy
 import os
 import re
+import stat
 import subprocess
 import sys
 import time
@@ -356,6 +357,54 @@ def test_read_only_output_is_refused_before_planning(tmp_path, monkeypatch, caps
         assert sorted(p.name for p in tmp_path.iterdir()) == sorted(["s.yaml", name])
     finally:
         os.chmod(target, 0o644)
+
+
+OUTPUT_OPTIONS = [("-o", "o.csv"), ("--report", "r.json"), ("--plot", "p.png"), ("--trajectory-yaml", "t.yaml"),
+                  ("--view", "v.html")]
+
+
+@pytest.mark.parametrize("option, name", OUTPUT_OPTIONS)
+def test_a_fifo_as_output_is_refused_and_left_alone(tmp_path, monkeypatch, capsys, no_planning, option, name):
+    """The atomic rename would replace a FIFO (or, as root, /dev/null) with a regular file."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "s.yaml").write_text(yaml.safe_dump(BASE))
+    os.mkfifo(tmp_path / name)
+    assert cli.main(["s.yaml", option, name]) == 2
+    err = capsys.readouterr().err
+    assert f"{name} is a FIFO (named pipe), not a regular file" in err and "Traceback" not in err
+    assert stat.S_ISFIFO(os.stat(tmp_path / name).st_mode)
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(["s.yaml", name])
+
+
+@pytest.mark.parametrize("option, suffix", [("-o", ".csv"), ("--report", ".json"), ("--view", ".html")])
+def test_a_fifo_in_an_output_directory_is_refused(tmp_path, monkeypatch, capsys, no_planning, option, suffix):
+    monkeypatch.chdir(tmp_path)
+    for n in ("s", "t"):
+        (tmp_path / f"{n}.yaml").write_text(yaml.safe_dump(BASE))
+    (tmp_path / "out").mkdir()
+    os.mkfifo(tmp_path / "out" / f"t{suffix}")
+    assert cli.main(["s.yaml", "t.yaml", option, "out"]) == 2
+    assert f"t{suffix} is a FIFO" in capsys.readouterr().err
+    assert [p.name for p in (tmp_path / "out").iterdir()] == [f"t{suffix}"]
+    assert stat.S_ISFIFO(os.stat(tmp_path / "out" / f"t{suffix}").st_mode)
+
+
+def test_a_fifo_appearing_after_the_check_is_not_replaced(tmp_path, monkeypatch, capsys, fake_plan):
+    """The writer checks again: a target made a FIFO while planning is refused (exit 2)."""
+    monkeypatch.chdir(tmp_path)
+    from cli_helpers import VALID_YAML
+    (tmp_path / "s.yaml").write_text(VALID_YAML)
+    real = cli._check_targets
+
+    def then_a_fifo(jobs, inputs):
+        real(jobs, inputs)
+        os.mkfifo(tmp_path / "o.csv")
+    monkeypatch.setattr(cli, "_check_targets", then_a_fifo)
+    assert cli.main(["s.yaml", "-o", "o.csv", "--trajectory-yaml", "t.yaml"]) == 2
+    err = capsys.readouterr().err
+    assert "invalid output" in err and "o.csv: is a FIFO" in err and "Traceback" not in err
+    assert stat.S_ISFIFO(os.stat(tmp_path / "o.csv").st_mode)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["o.csv", "s.yaml"]
 
 
 def test_version_is_the_installed_distributions(capsys):

@@ -153,6 +153,22 @@ def test_cli_bad_input_names_the_cause_and_writes_nothing(tmp_path, traj, capsys
     assert not out.exists() and not list(tmp_path.glob(".r.html*"))
 
 
+@pytest.mark.parametrize("option, name", [("-o", "r.html"), ("--gif", "r.gif")])
+def test_cli_refuses_a_fifo_as_output_and_leaves_it(tmp_path, traj, capsys, option, name):
+    import os
+    import stat
+    csv = tmp_path / "t.csv"
+    csv.write_bytes(csv_bytes(traj))
+    os.mkfifo(tmp_path / name)
+    with pytest.raises(SystemExit) as exc:
+        cli.main([str(csv), option, str(tmp_path / name)])
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert f"{option}: {tmp_path / name} is a FIFO (named pipe), not a regular file" in err and "Traceback" not in err
+    assert stat.S_ISFIFO(os.stat(tmp_path / name).st_mode)
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(["t.csv", name])
+
+
 def test_mmpr_plan_view_writes_the_page_of_the_planned_csv(tmp_path):
     from pathlib import Path
 

@@ -321,6 +321,31 @@ def test_missing_directory_raises_and_writes_nothing(traj, tmp_path: Path):
     assert list(tmp_path.iterdir()) == []
 
 
+def test_a_fifo_target_is_refused_before_anything_is_written(tmp_path: Path):
+    """The rename would make a FIFO (or a device node such as /dev/null, as root) a regular file."""
+    a, fifo = tmp_path / "a.csv", tmp_path / "pipe.csv"
+    a.write_bytes(b"old a")
+    os.mkfifo(fifo)
+    with pytest.raises(writers.OutputTargetError, match=r"pipe\.csv: is a FIFO \(named pipe\), not a regular file"):
+        atomic_write_many([(a, b"new a"), (fifo, b"new")])
+    assert stat.S_ISFIFO(os.stat(fifo).st_mode) and a.read_bytes() == b"old a"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.csv", "pipe.csv"]
+    link = tmp_path / "link.csv"
+    link.symlink_to(fifo)  # followed
+    assert "FIFO" in writers.target_problem(link)
+
+
+def test_target_problem_of_a_device_a_directory_and_regular_files(tmp_path: Path):
+    """/dev/null is only examined (stat), never written."""
+    if Path("/dev/null").exists():
+        assert writers.target_problem(Path("/dev/null")).startswith("is a character device, not a regular file")
+    assert writers.target_problem(tmp_path).startswith("is a directory")
+    (tmp_path / "f").write_text("x")
+    assert writers.target_problem(tmp_path / "f") is None and writers.target_problem(tmp_path / "new") is None
+    (tmp_path / "dangling").symlink_to(tmp_path / "nowhere")
+    assert writers.target_problem(tmp_path / "dangling") is None
+
+
 def test_write_many_writes_all(tmp_path: Path):
     out = atomic_write_many([(tmp_path / "1", b"one"), (tmp_path / "2", b"two")])
     assert [p.read_bytes() for p in out] == [b"one", b"two"]
