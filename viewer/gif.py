@@ -97,7 +97,7 @@ def playback_gif_bytes(scene: Scene, margins: Margins | None = None, title: str 
         axa.text((t0 + t1) / 2, 1.02, f"mode {m}", transform=axa.get_xaxis_transform(),
                  ha="center", va="bottom", fontsize=7, color=MODE_COLORS[m])
     axa.text(0.0, 1.12, "grey: dwell at rest", transform=axa.transAxes, fontsize=7, color="0.3")
-    head = fig.text(0.01, 0.96, "", fontsize=10)
+    head = fig.text(0.01, 0.96, "", fontsize=10, parse_math=False)  # the title is user text ("$$")
     images: list = []
     for r in rows:
         B, C = scene.B[r], scene.C[r]

@@ -255,14 +255,26 @@ def playback_html_bytes(scene: Scene, margins: Margins | None = None, title: str
     meta = dict(name=title or "mmpr-view", t=[float(v) for v in t], segment=scene.segment[rows].tolist(),
                 mode=scene.mode[rows].tolist(),
                 dwell=[any(t0 <= v <= t1 for t0, t1 in scene.dwells) for v in t])
-    # "</" inside a script element would end it (a scenario name is user text)
-    script = _JS.replace("__META__", json.dumps(meta).replace("</", "<\\/"))
+    script = _JS.replace("__META__", script_json(meta))
     html = fig.to_html(include_plotlyjs=True, full_html=True, auto_play=False,
                        post_script=script, div_id="mmpr-robot",
                        config=dict(displaylogo=False, responsive=True))
     if title:
         html = html.replace("<head>", f"<head><title>{_escape(title)} - mmpr-view</title>", 1)
     return html.encode("utf-8")
+
+
+def script_json(value) -> str:
+    """`value` as JSON to embed in a script element: a scenario name is user text, and inside a
+    script "</script" would end the element and "<!--" with "<script" would keep it from
+    ending (the HTML parser's script data escape states), so no "<", ">" or "&" is left in
+    the text (JSON's \\u003c for them, as plotly does; the JavaScript value is the same);
+    non-ASCII characters, U+2028 and U+2029 included, are \\u escapes too; and "{plot_id}",
+    which plotly's to_html replaces in a post_script, is written \\u007bplot_id}."""
+    text = json.dumps(value, ensure_ascii=True, allow_nan=False)
+    for char, escaped in (("<", "\\u003c"), (">", "\\u003e"), ("&", "\\u0026"), ("{plot_id}", "\\u007bplot_id}")):
+        text = text.replace(char, escaped)
+    return text
 
 
 def _escape(text: str) -> str:

@@ -207,8 +207,8 @@ def plot_figure(traj: Trajectory, limits: "Limits | None" = None, margins: "Marg
         # fixed margins (a layout engine would double the rendering time); legends on the right
         axes = fig.subplots(7, 1, sharex=True, gridspec_kw=dict(
             left=0.085, right=0.77, top=0.94, bottom=0.04, hspace=0.12))
-        if title:
-            fig.suptitle(title)
+        if title:  # user text: "$" is no mathtext delimiter here (a name "$$" failed to plot)
+            fig.suptitle(title, parse_math=False)
 
         derivs = [(traj.rho, rf"$\rho_i$ ({u})", None),
                   (traj.v, rf"$\dot\rho_i$ ({u}/s)", "max_velocity"),

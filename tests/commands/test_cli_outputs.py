@@ -192,3 +192,44 @@ def test_trajectory_yaml_refuses_to_replace_a_file_not_ours(work, fake, capsys, 
            f" exists and is not a trajectory YAML" in err
     assert victim.read_text() == "name: someone else's scenario\nsegments:\n"
     assert files(work) == sorted(["d", "s.yaml", str(victim.relative_to(work))])  # no CSV either
+
+
+# -- the scenario's name is text everywhere ------------------------------------------------------------
+def _named(work: Path, name: str) -> None:
+    import yaml
+    (work / "s.yaml").write_text(VALID_YAML.replace("name: helper", "name: " + yaml.safe_dump(name).split("\n")[0]))
+    assert Scenario.from_yaml(work / "s.yaml").name == name
+
+
+@pytest.mark.parametrize("name", ["$$", "$x", r"cost \$5 $\frac{", "50% $_{"])
+def test_a_name_with_dollars_is_plotted_as_text(work, fake, capsys, name):
+    """matplotlib read "$...$" in the title as mathtext: "$$" failed to render (exit 1)."""
+    _named(work, name)
+    assert cli.main(["s.yaml", "-o", "s.csv", "--plot", "p.png", "-q"]) == 0, capsys.readouterr().err
+    assert (work / "p.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def _script_with_meta(page: str) -> str:
+    """The text of the script element that holds the page's `var meta = ...` (up to the first
+    "</script" after its opening tag, which is where an HTML parser ends it)."""
+    at = page.index("var meta = ")
+    start = page.rindex("<script", 0, at)
+    start = page.index(">", start) + 1
+    return page[start:page.lower().index("</script", start)]
+
+
+@pytest.mark.parametrize("name", ["<!--<script>", "</script><script>alert(1)</script>", "a</SCRIPT>b",
+                                  "<!-- x", "&amp; {plot_id} \u2028 é"])
+def test_a_name_with_html_in_it_leaves_the_page_whole(work, fake, capsys, name):
+    """In a script element "<!--<script>" keeps "</script>" from closing it (the parser's
+    double-escaped state) and "</script" closes it early: the page did not render."""
+    _named(work, name)
+    assert cli.main(["s.yaml", "-o", "s.csv", "--view", "v.html", "-q"]) == 0, capsys.readouterr().err
+    page = (work / "v.html").read_text()
+    script = _script_with_meta(page)
+    assert "var meta = " in script and "fromHash();\n})();" in script  # our script whole, inside the element
+    for bad in ("<!--", "<script", "</script"):
+        assert bad not in script.lower()
+    meta = json.loads(script[script.index("var meta = ") + len("var meta = "):].split(";\n", 1)[0])
+    assert meta["name"] == name
+    assert f"<title>{name.replace('&', '&amp;').replace('<', '&lt;').replace('>', '&gt;')} - mmpr-view</title>" in page

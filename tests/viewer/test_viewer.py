@@ -111,6 +111,12 @@ def test_gif_plays_in_real_time(scene):
     assert np.abs(frames[0] - frames[len(frames) // 2]).sum() > 0
 
 
+def test_a_gif_titled_with_dollars_renders_them_as_text(scene):
+    """matplotlib would read "$$" in the frame title as mathtext and fail."""
+    from viewer.gif import playback_gif_bytes
+    assert playback_gif_bytes(scene, Margins(), "$$", max_frames=2, size=(3.0, 2.0), dpi=30)[:6] == b"GIF89a"
+
+
 def test_cli_writes_html_and_gif(tmp_path, traj):
     (tmp_path / "t.csv").write_bytes(csv_bytes(traj))
     assert cli.main([str(tmp_path / "t.csv"), "-o", str(tmp_path / "r.html"), "--gif",
