@@ -7,7 +7,9 @@ Exit status: 0 every scenario planned and verified; 2 invalid input (usage, unre
 YAML syntax, schema, value out of its domain), reported before any planning; 3 a valid
 scenario with no motion (a `PlanningError`, or a plan whose certificate could not be proved,
 unless --allow-uncertified); 1 an internal error; 130 interrupted (^C or
-SIGTERM; with --jobs the workers are stopped too, and no partial or temporary file is left).
+SIGTERM; with --jobs the workers are stopped too, and no partial or temporary file is left);
+143 SIGTERM while the console script still loads its modules, before anything is read
+(`mmpr._entry`: there ^C is 130 too, without a traceback).
 With several scenarios the worst status wins (1 > 2 > 3 > 0: a crash is worse than bad input,
 which is worse than a scenario without a motion). Status lines and errors go to stderr, never data
 (`-o -` puts the one scenario's CSV, and only it, on stdout); nothing partial is ever written
@@ -663,13 +665,16 @@ def _terminate_as_interrupt() -> Iterator[None]:
     restored afterwards."""
     import signal
     import threading
+
+    from mmpr._entry import is_early
     global _INTERRUPTED, _HANDLING
     _INTERRUPTED = False
     previous = {}
     if threading.current_thread() is threading.main_thread():
         for sig, default in ((signal.SIGTERM, signal.SIG_DFL), (signal.SIGINT, signal.default_int_handler)):
             with suppress(ValueError, OSError):
-                if signal.getsignal(sig) in (default, None):
+                current = signal.getsignal(sig)
+                if current in (default, None) or is_early(current):  # the console script's (mmpr._entry)
                     previous[sig] = signal.signal(sig, _on_interrupt)
     _HANDLING = len(previous) == 2
     try:

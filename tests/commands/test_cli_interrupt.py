@@ -80,3 +80,71 @@ def test_interrupt_with_jobs_exits_130_and_leaves_no_files(tmp_path: Path, targe
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted(names + ["out"])
     time.sleep(0.2)
     assert _children(proc.pid) == [], "worker processes outlived mmpr-plan"
+
+
+# -- a signal while the console script still imports its modules -----------------------------------
+EARLY = [("mmpr-plan", signal.SIGINT, 0.1, 130), ("mmpr-plan", signal.SIGINT, 0.2, 130),
+         ("mmpr-plan", signal.SIGTERM, 0.15, 143), ("mmpr-plan", signal.SIGTERM, 0.3, 143),
+         ("mmpr-verify", signal.SIGINT, 0.2, 130), ("mmpr-verify", signal.SIGTERM, 0.2, 143)]
+
+
+def _catches_sigterm(pid: int) -> bool:
+    """Whether the process has a handler for SIGTERM (Linux /proc: the SigCgt mask)."""
+    try:
+        for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+            if line.startswith("SigCgt:"):
+                return bool(int(line.split()[1], 16) >> (signal.SIGTERM - 1) & 1)
+    except OSError:
+        pass
+    return False
+
+
+@pytest.mark.skipif(not Path("/proc/self/status").exists(), reason="needs Linux /proc")
+@pytest.mark.parametrize("script, sig, delay, status", EARLY,
+                         ids=[f"{s}-{g.name}-{d}s" for s, g, d, _ in EARLY])
+def test_a_signal_while_importing_exits_promptly_without_a_traceback(tmp_path: Path, script, sig, delay, status):
+    """^C (or SIGTERM) 0.1 to 0.3 s after the start, while the modules load (mmpr._entry's
+    handlers): exit 130 (143) at once, "interrupted", no KeyboardInterrupt traceback, nothing
+    written. Before, ^C there printed a traceback of the import and SIGTERM killed the
+    process (-2, -15). The modules but the few before the handlers are compiled from source
+    (a bytecode cache holding only those): the import then takes about a second here, so the
+    signal lands inside it; on a slow start the signal waits (up to 0.5 s) for the handlers."""
+    (tmp_path / "s.yaml").write_text((SCENARIOS / "mode1-move.yaml").read_text())
+    args = ["s.yaml", "-o", "out.csv"] if script == "mmpr-plan" else ["s.yaml", "t.csv"]
+    cache = tmp_path.parent / f"{tmp_path.name}-pycache"
+    subprocess.run([sys.executable, "-c", "import re, mmpr._entry"], check=True,
+                   env=dict(os.environ, PYTHONPYCACHEPREFIX=str(cache)))
+    env = dict(os.environ, PYTHONPYCACHEPREFIX=str(cache), PYTHONDONTWRITEBYTECODE="1")
+    t0 = time.monotonic()
+    proc = subprocess.Popen([str(SCRIPT.with_name(script)), *args], cwd=tmp_path, env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        time.sleep(delay)
+        deadline = time.monotonic() + 0.5  # still importing then (without the handlers too)
+        while not _catches_sigterm(proc.pid) and proc.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.005)
+        proc.send_signal(sig)
+        stdout, stderr = proc.communicate(timeout=30)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert proc.returncode == status, stderr
+    assert time.monotonic() - t0 < 5.0
+    assert "Traceback" not in stderr and "KeyboardInterrupt" not in stderr, stderr
+    assert f"{script}: interrupted" in stderr and stdout == ""
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["s.yaml"]
+
+
+def test_the_entry_module_imports_only_the_standard_library():
+    """mmpr._entry installs the handlers before anything slow is imported."""
+    code = ("import sys; before = set(sys.modules); import mmpr._entry; "
+            "print(sorted(m for m in set(sys.modules) - before if not m.startswith('mmpr')))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert set(eval(out)) <= {"signal", "_signal", "enum"}, out  # os and sys are loaded at startup
+
+
+def test_the_console_scripts_are_the_entry_modules():
+    import tomllib
+    scripts = tomllib.loads((Path(__file__).resolve().parents[2] / "pyproject.toml").read_text())["project"]["scripts"]
+    assert scripts == {f"mmpr-{c}": f"mmpr._entry:{c}" for c in ("plan", "verify", "analyze", "view")}

@@ -1,0 +1,94 @@
+"""The console scripts' entry points (pyproject.toml [project.scripts]): ^C and SIGTERM are
+handled from the first instant, before a command's module and what it imports (numpy,
+CasADi, pydantic, matplotlib: a few tenths of a second to seconds) are loaded.
+
+While the module loads, nothing has been read or written yet, so ^C ends the command at once
+with exit status 130 and SIGTERM with 143 (128 + the signal, as a shell reports them), with
+the line "<prog>: interrupted" on stderr and no KeyboardInterrupt traceback. Then the command
+runs its `main` and handles them itself: mmpr-plan replaces these handlers with its own
+(`mmpr.plan._terminate_as_interrupt`: SIGTERM then unwinds like ^C, 130, so that no partial
+file is left); the other commands get Python's defaults back (^C is a KeyboardInterrupt,
+reported here as 130 without a traceback; SIGTERM ends the process). A signal the caller
+ignores (SIG_IGN: nohup, a background job of a non-interactive shell) stays ignored.
+
+This module imports only the standard library's signal, os and sys.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import sys
+
+__all__ = ["EXIT_SIGINT", "EXIT_SIGTERM", "analyze", "is_early", "plan", "verify", "view"]
+
+EXIT_SIGINT = 130  # 128 + SIGINT
+EXIT_SIGTERM = 143  # 128 + SIGTERM
+
+_prog = "mmpr"
+
+
+def _early(signum, frame) -> None:  # pragma: no cover - runs on a signal while importing
+    """End now: nothing is open or written while the command's modules load."""
+    try:
+        os.write(2, f"{_prog}: interrupted\n".encode())
+    except OSError:
+        pass
+    os._exit(EXIT_SIGINT if signum == signal.SIGINT else EXIT_SIGTERM)
+
+
+def is_early(handler) -> bool:
+    """Whether `handler` is this module's (a command may replace it as it would a default)."""
+    return handler is _early
+
+
+def _install() -> None:
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        if signal.getsignal(sig) in (signal.default_int_handler, signal.SIG_DFL):
+            signal.signal(sig, _early)
+
+
+def _restore() -> None:
+    """Python's defaults back where ours are: ^C a KeyboardInterrupt, SIGTERM the end."""
+    for sig, default in ((signal.SIGINT, signal.default_int_handler), (signal.SIGTERM, signal.SIG_DFL)):
+        if signal.getsignal(sig) is _early:
+            signal.signal(sig, default)
+
+
+def _run(prog: str, module: str, keep: bool = False) -> None:
+    """Import `module` with the early handlers, then exit with its `main()`'s status; `keep`:
+    leave the handlers to the command's main (it replaces them; mmpr-plan)."""
+    global _prog
+    _prog = prog
+    _install()
+    try:
+        import importlib
+        main = importlib.import_module(module).main
+        if not keep:
+            _restore()
+        status = main()
+    except KeyboardInterrupt:
+        _restore()
+        sys.stderr.write(f"{prog}: interrupted\n")
+        status = EXIT_SIGINT
+    sys.exit(status)
+
+
+def plan() -> None:
+    """`mmpr-plan` (mmpr.plan.main)."""
+    _run("mmpr-plan", "mmpr.plan", keep=True)
+
+
+def verify() -> None:
+    """`mmpr-verify` (mmpr.verify.main)."""
+    _run("mmpr-verify", "mmpr.verify")
+
+
+def analyze() -> None:
+    """`mmpr-analyze` (mmpr.analyze.main)."""
+    _run("mmpr-analyze", "mmpr.analyze")
+
+
+def view() -> None:
+    """`mmpr-view` (mmpr.view.main)."""
+    _run("mmpr-view", "mmpr.view")
