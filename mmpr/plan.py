@@ -1,7 +1,7 @@
 """`mmpr-plan`: YAML scenarios in, verified CSV trajectories out.
 
     mmpr-plan SCENARIO.yaml [more.yaml ...] [-o OUT|-] [--plot PNG] [--trajectory-yaml FILE]
-              [--allow-uncertified] [--jobs N] [-q | -v]
+              [--report JSON [--no-timings]] [--allow-uncertified] [--jobs N] [-q | -v]
 
 Exit status: 0 every scenario planned and verified; 2 invalid input (usage, unreadable file,
 YAML syntax, schema, value out of its domain), reported before any planning; 3 a valid
@@ -69,6 +69,7 @@ class Job:
     view: Path | None = None
     stop_at: float | None = None
     allow_uncertified: bool = False
+    timings: bool = True  # False (--no-timings): the report without its wall and CPU times
 
 
 @dataclass
@@ -181,8 +182,10 @@ def run_job(job: Job, write: bool = True) -> Outcome:
         files = [(job.csv, csv_bytes(traj))]
         if job.report is not None:
             import json
-            files.append((job.report, (json.dumps(result.report(scenario.output.dt), indent=2)
-                                       + "\n").encode()))
+            report = result.report(scenario.output.dt)
+            if not job.timings:
+                report = _without_timings(report, result.stats)
+            files.append((job.report, (json.dumps(report, indent=2) + "\n").encode()))
         if job.trajectory_yaml is not None:
             files.append((job.trajectory_yaml, trajectory_yaml_bytes(traj)))
         if job.plot is not None:
@@ -234,6 +237,25 @@ def run_job(job: Job, write: bool = True) -> Outcome:
         details.extend(f"wrote {p}" for p in (job.csv, job.trajectory_yaml, job.plot, job.report,
                                               job.view) if p)
     return Outcome(job.label, EXIT_OK, summary, details, [] if write else files, warnings)
+
+
+def _drop_times(value):
+    """A mapping (nested) without its keys named t_*: times in s (wall clock or CPU)."""
+    if isinstance(value, dict):
+        return {k: _drop_times(v) for k, v in value.items() if not (isinstance(k, str) and k.startswith("t_"))}
+    return value
+
+
+def _without_timings(report: dict, stats) -> dict:
+    """The plan report without the fields that differ between identical runs (--no-timings):
+    every `t_*` of `stats` (t_plan, t_nlp, t_verify) and of `stats.solver` (t_wall_total,
+    t_proc_total, also inside a fallback solver's statistics, `stats.solver.fallback`); the
+    solver's values are written as `planner.report.plan_report` writes them."""
+    out = dict(report)
+    out["stats"] = {k: v for k, v in report["stats"].items() if not k.startswith("t_")}
+    out["stats"]["solver"] = {k: (v if isinstance(v, (bool, int, float, str)) else str(v))
+                              for k, v in _drop_times(dict(stats.solver)).items()}
+    return out
 
 
 def _remote_job(job: Job) -> Outcome:
@@ -402,6 +424,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--view", metavar="HTML",
                    help="also write the 3D playback page of mmpr-view (a directory with several "
                         "scenarios)")
+    p.add_argument("--no-timings", action="store_true",
+                   help="leave the wall and CPU times (stats.t_plan, t_nlp, t_verify, the solver's "
+                        "t_wall_total, t_proc_total) out of --report, so that identical runs write "
+                        "byte-identical reports")
     p.add_argument("--allow-uncertified", action="store_true",
                    help="write a plan whose certificate could not be proved (exit 0, with a "
                         "warning even with -q; the report says certified: false) instead of "
@@ -745,7 +771,8 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
                 verbose=args.verbose,
                 report=_target("--report", args.report, stem, ".json", several, None),
                 view=_target("--view", args.view, stem, ".html", several, None),
-                stop_at=args.stop_at, allow_uncertified=args.allow_uncertified))
+                stop_at=args.stop_at, allow_uncertified=args.allow_uncertified,
+                timings=not args.no_timings))
         _check_targets(jobs, paths)
         if jobs:
             for option, value in (("-o", output), ("--plot", args.plot),

@@ -233,3 +233,37 @@ def test_a_name_with_html_in_it_leaves_the_page_whole(work, fake, capsys, name):
     meta = json.loads(script[script.index("var meta = ") + len("var meta = "):].split(";\n", 1)[0])
     assert meta["name"] == name
     assert f"<title>{name.replace('&', '&amp;').replace('<', '&lt;').replace('>', '&gt;')} - mmpr-view</title>" in page
+
+
+# -- the report's timings -----------------------------------------------------------------------------
+TIMING_FIELDS = {"stats.t_plan", "stats.t_nlp", "stats.t_verify", "stats.solver.t_wall_total",
+                 "stats.solver.t_proc_total"}
+"""The report's fields that differ between identical runs (docs/scenarios.md), wall and CPU s."""
+
+
+def _leaves(value, path=""):
+    if isinstance(value, dict):
+        for k, v in value.items():
+            yield from _leaves(v, f"{path}.{k}" if path else k)
+    elif isinstance(value, list):
+        for i, v in enumerate(value):
+            yield from _leaves(v, f"{path}[{i}]")
+    else:
+        yield path, value
+
+
+def test_identical_runs_differ_in_the_reports_timings_only_and_not_at_all_without_them(tmp_path, capsys):
+    """bounds-and-scaling solves an NLP, so the solver's times are in the report too."""
+    scen = SCENARIOS / "bounds-and-scaling.yaml"
+    reports = {}
+    for run, extra in (("a", []), ("b", []), ("c", ["--no-timings"]), ("d", ["--no-timings"])):
+        assert cli.main([str(scen), "-o", str(tmp_path / f"{run}.csv"), "--report", str(tmp_path / f"{run}.json"),
+                         "-q", *extra]) == 0, capsys.readouterr().err
+        reports[run] = (tmp_path / f"{run}.json").read_bytes()
+    a, b = (dict(_leaves(json.loads(reports[r]))) for r in "ab")
+    assert a.keys() == b.keys() and TIMING_FIELDS <= a.keys()
+    assert {k for k in a if a[k] != b[k]} <= TIMING_FIELDS
+    assert reports["c"] == reports["d"]  # byte-identical
+    c = dict(_leaves(json.loads(reports["c"])))
+    assert c.keys() == a.keys() - TIMING_FIELDS and all(c[k] == a[k] for k in c)
+    assert (tmp_path / "a.csv").read_bytes() == (tmp_path / "c.csv").read_bytes()
