@@ -34,7 +34,8 @@ its tag cannot construct, such as ``!!int 1.5``, as an input error naming the fi
 Bounds (docs/scenarios.md, "Size limits"), each an input error: the file at most
 MAX_FILE_BYTES (1 MiB), nested at most MAX_YAML_DEPTH levels, at most MAX_YAML_NODES values
 with every alias counted as what it stands for (an alias bomb stops at once);
-transitions.dwell <= MAX_DWELL s; each limit <= MAX_LIMIT; and, known only once the motion is
+transitions.dwell <= MAX_DWELL s; each limit <= MAX_LIMIT; each pose coordinate at most
+MAX_REACH_FACTOR x the robot's largest dimension; and, known only once the motion is
 planned, at most MAX_ROWS rows at output.dt (`check_rows`, `Scenario.check_rows`: an
 OutputTooLongError naming output.dt, raised before any row is sampled).
 """
@@ -58,7 +59,7 @@ from pydantic_core import InitErrorDetails, PydanticCustomError
 from kinematics import MODE_NUMBERS, Mode, Robot, spec
 from planner.model.problem import ActuatorStart, Limits, Margins, PlanRequest, Transitions, Waypoint
 
-__all__ = ["Issue", "MAX_ROWS", "OutputTooLongError", "Scenario", "ScenarioError", "check_rows",
+__all__ = ["Issue", "MAX_REACH_FACTOR", "MAX_ROWS", "OutputTooLongError", "Scenario", "ScenarioError", "check_rows",
            "format_loc", "load_yaml"]
 
 MIN_DT = 1e-6
@@ -71,6 +72,10 @@ MAX_LIMIT = 1e9
 """Largest accepted velocity, acceleration or jerk limit, in the robot's unit per s, s^2, s^3:
 far beyond a real actuator's in any unit down to micrometres, and small enough that the
 timing's closed forms (cubes of the limits) cannot overflow."""
+MAX_REACH_FACTOR = 1e6
+"""A pose coordinate (x, y, z of a start, waypoint or goal) is at most this many times the
+robot's largest dimension in magnitude: far beyond its reach (about d2 + l), and small enough
+that the kinematics' squares cannot overflow (a pose of 1e308 did, reported as [inf, ...])."""
 MAX_ROWS = 2_000_000
 """Most rows a written trajectory may have (its duration / output.dt + 1): about 650 MB of
 CSV, sampled, verified and written in about a minute, in a few GiB of memory. Beyond it
@@ -799,7 +804,11 @@ class Scenario(_Model):
 
     def _check_domain(self, source: str | Path | None) -> None:
         """Build the request once so every value the planner's types reject is an input error;
-        stops outside the pose bounds are input errors too."""
+        stops outside the pose bounds, or beyond MAX_REACH_FACTOR x the robot's largest
+        dimension (1e308 overflowed in the kinematics), are input errors too."""
+        issues = [issue for name, stop in self._named_stops() for issue in self._reach_issues(name, stop)]
+        if issues:
+            raise ScenarioError(issues, source)
         issues = [issue for name, stop in self._named_stops() for issue in self._bound_issues(name, stop)]
         if issues:
             raise ScenarioError(issues, source)
@@ -808,6 +817,15 @@ class Scenario(_Model):
     def _named_stops(self) -> list[tuple[str, "StopSpec"]]:
         return [("start", self.start), *((f"waypoints[{i}]", w) for i, w in enumerate(self.waypoints)),
                 ("goal", self.goal)]
+
+    def _reach_issues(self, name: str, stop: "StopSpec") -> list[Issue]:
+        if stop.pose is None:
+            return []
+        r = self.robot
+        reach = MAX_REACH_FACTOR * max(r.d1, r.d2, r.d3, r.d4, r.l)
+        return [(f"{name}.pose.{c}", f"{v!r} is beyond any reach of this robot: at most {reach:g} {r.unit} "
+                                     f"({MAX_REACH_FACTOR:g} x its largest dimension)")
+                for c, v in stop.pose.items() if c != "alpha" and abs(v) > reach]
 
     def _bound_issues(self, name: str, stop: "StopSpec") -> list[Issue]:
         out: list[Issue] = []

@@ -187,6 +187,11 @@ case("stroke-actuator-400-digits", mutate(("limits", "stroke"), [[-3, 3], [-BIG_
      "limits.stroke[1]", "finite")
 case("robot-l-1e308", mutate(("robot", "l"), 1e308), "robot: no kinematics model", "OverflowError")
 case("pose-400-digits", mutate(("goal", "pose", "z"), BIG_INT), "goal.pose.z", "")
+# a pose far beyond any reach overflowed in the kinematics (exit 3, "pose [inf, 0.0, 0.2]" and a RuntimeWarning)
+case("start-x-1e308", mutate(("start", "pose", "x"), 1e308), "start.pose.x: 1e+308 is beyond any reach of this robot",
+     "at most 1e+06 u")
+case("goal-z-minus-1e308", mutate(("goal", "pose", "z"), -1e308), "goal.pose.z: -1e+308 is beyond any reach")
+case("waypoint-x-1e300", mutate(("waypoints", 0, "pose", "x"), 1e300), "waypoints[0].pose.x: 1e+300 is beyond any reach")
 # keys equal as values are one key (PyYAML kept the last silently: det_a[2] was 0.5); merge keys
 case("yaml-duplicate-key-0x2", with_raw(("margins", "det_a"), "{2: 0.001, 0x2: 0.5}"),
      "margins.det_a: duplicate key '0x2': the same as the key '2'", "line")
