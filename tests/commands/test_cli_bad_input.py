@@ -187,6 +187,9 @@ case("stroke-actuator-400-digits", mutate(("limits", "stroke"), [[-3, 3], [-BIG_
      "limits.stroke[1]", "finite")
 case("robot-l-1e308", mutate(("robot", "l"), 1e308), "robot: no kinematics model", "OverflowError")
 case("pose-400-digits", mutate(("goal", "pose", "z"), BIG_INT), "goal.pose.z", "")
+case("stroke-a-400-digit-scalar", mutate(("limits", "stroke"), BIG_INT), "limits.stroke", "expected [min, max]")
+case("yaml-int-tag-on-a-float-in-a-limit", with_raw(("limits", "max_velocity"), "!!int 1.5"),
+     "limits.max_velocity: cannot read '1.5' as !!int")
 # a pose far beyond any reach overflowed in the kinematics (exit 3, "pose [inf, 0.0, 0.2]" and a RuntimeWarning)
 case("start-x-1e308", mutate(("start", "pose", "x"), 1e308), "start.pose.x: 1e+308 is beyond any reach of this robot",
      "at most 1e+06 u")
@@ -499,6 +502,16 @@ def test_generated_garbage_never_crashes(tmp_path, capsys, no_planning, text):
 HANG_GUARD = 20.0
 """s: a generous bound that only catches a hang (each case takes well under a second here; before
 the loader's bounds they ran for minutes or ended in a RecursionError)."""
+
+
+def test_an_alias_bomb_is_refused_at_once():
+    """Nine levels of nine aliases (9**9 strings expanded): refused after a few thousand values."""
+    from planner.edge.scenario import Scenario, ScenarioError
+    text = _alias_bomb() + yaml.safe_dump(BASE, sort_keys=False)
+    t0 = time.perf_counter()
+    with pytest.raises(ScenarioError, match="lol4: the document has more than 10000 values, aliases expanded"):
+        Scenario.from_text(text, "case.yaml")
+    assert time.perf_counter() - t0 < 1.0  # about 5 ms here
 
 
 def _alias_bomb(levels: int = 9) -> str:
