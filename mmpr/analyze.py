@@ -73,6 +73,10 @@ def _png(text: str) -> Path:
     p = Path(text)
     if p.suffix.lower() != ".png":
         raise argparse.ArgumentTypeError(f"must be a .png file name, got {text!r}")
+    from planner.edge.writers import target_problem
+    problem = target_problem(p)  # a FIFO, /dev/null: refused, never written into or replaced
+    if problem is not None:
+        raise argparse.ArgumentTypeError(f"{text} {problem}")
     return p
 
 

@@ -494,7 +494,8 @@ def _check_targets(jobs: list[Job], inputs: list[Path]) -> None:
                 raise UsageError(f"the {kind} output {path} is a directory")
             problem = target_problem(path)  # a FIFO, /dev/null: before anything opens it
             if problem is not None:
-                raise UsageError(f"the {kind} output {path} {problem}")
+                hint = " (`-o -` writes the CSV to stdout)" if kind == "csv" else ""
+                raise UsageError(f"the {kind} output {path} {problem}{hint}")
             if path.exists() and not _replaceable(path):
                 raise UsageError(f"the {kind} output {path} is read-only; make it writable or "
                                  f"choose another output")

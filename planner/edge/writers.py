@@ -343,7 +343,7 @@ def target_problem(path: str | Path) -> str | None:
             else "a character device" if stat.S_ISCHR(mode) else "a block device" if stat.S_ISBLK(mode)
             else "a socket" if stat.S_ISSOCK(mode) else "not a file")
     return (f"is {what}, not a regular file: outputs are written to a temporary file renamed over "
-            f"the target, which would replace it; give a regular file or a new name (`-o -` for stdout)")
+            f"the target, which would replace it; give a regular file or a new name")
 
 
 _writing = 0

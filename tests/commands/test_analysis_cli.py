@@ -63,6 +63,20 @@ def test_bad_arguments_exit_2(argv, name, capsys) -> None:
     assert name in err and "Traceback" not in err
 
 
+def test_a_fifo_as_out_is_refused_before_computing(tmp_path, capsys) -> None:
+    """matplotlib wrote into it ("File or stream is not seekable") after the whole computation."""
+    import os
+    import stat
+    fifo = tmp_path / "f.png"
+    os.mkfifo(fifo)
+    with pytest.raises(SystemExit) as exc:
+        main(["joint-space", "--mode", "2", "--n", "50", "--out", str(fifo)])
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert "argument --out" in err and "is a FIFO (named pipe), not a regular file" in err and "Traceback" not in err
+    assert stat.S_ISFIFO(os.stat(fifo).st_mode) and [p.name for p in tmp_path.iterdir()] == ["f.png"]
+
+
 @pytest.mark.subprocess
 def test_console_script_no_traceback() -> None:
     p = subprocess.run([sys.executable, "-m", "mmpr.analyze", "workspace", "--mode", "9"],
