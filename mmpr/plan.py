@@ -1,7 +1,7 @@
 """`mmpr-plan`: YAML scenarios in, verified CSV trajectories out.
 
     mmpr-plan SCENARIO.yaml [more.yaml ...] [-o OUT|-] [--plot PNG] [--trajectory-yaml FILE]
-              [--allow-uncertified] [--jobs N] [-q | -v]
+              [--report JSON [--no-timings]] [--allow-uncertified] [--jobs N] [-q | -v]
 
 Exit status: 0 every scenario planned and verified; 2 invalid input (usage, unreadable file,
 YAML syntax, schema, value out of its domain), reported before any planning; 3 a valid
@@ -9,7 +9,9 @@ scenario with no motion (a `PlanningError`, or a plan whose certificate could no
 unless --allow-uncertified; also a solve that used up its time budget, the message naming it);
 1 an internal error; 130 interrupted by ^C, 143 by SIGTERM (within a second even during a
 solve, which runs in a thread for that; with --jobs the workers are stopped too, and no
-partial or temporary file is left; --jobs workers also die with mmpr-plan if it is killed).
+partial or temporary file is left; --jobs workers also die with mmpr-plan if it is killed);
+while the console script still loads its modules, before anything is read, the same
+(`mmpr._entry`: 130 / 143 without a traceback).
 With several scenarios the worst status wins (1 > 2 > 3 > 0: a crash is worse than bad input,
 which is worse than a scenario without a motion). Status lines and errors go to stderr, never data
 (`-o -` puts the one scenario's CSV, and only it, on stdout); nothing partial is ever written
@@ -72,6 +74,7 @@ class Job:
     view: Path | None = None
     stop_at: float | None = None
     allow_uncertified: bool = False
+    timings: bool = True  # False (--no-timings): the report without its wall and CPU times
 
 
 @dataclass
@@ -152,7 +155,7 @@ def run_job(job: Job, write: bool = True) -> Outcome:
     `Outcome.files` instead, for a remote worker whose disk is not ours). A plan whose
     certificate could not be proved is no motion (exit 3, nothing written) unless
     `job.allow_uncertified`. Never raises (except on ^C)."""
-    from planner.edge.writers import csv_bytes, plot_png_bytes, trajectory_yaml_bytes
+    from planner.edge.writers import OutputTargetError, csv_bytes, plot_png_bytes, trajectory_yaml_bytes
 
     scenario = job.scenario
     t0 = time.perf_counter()
@@ -187,8 +190,10 @@ def run_job(job: Job, write: bool = True) -> Outcome:
         files = [(job.csv, csv_bytes(traj))]
         if job.report is not None:
             import json
-            files.append((job.report, (json.dumps(result.report(scenario.output.dt), indent=2)
-                                       + "\n").encode()))
+            report = result.report(scenario.output.dt)
+            if not job.timings:
+                report = _without_timings(report, result.stats)
+            files.append((job.report, (json.dumps(report, indent=2) + "\n").encode()))
         if job.trajectory_yaml is not None:
             files.append((job.trajectory_yaml, trajectory_yaml_bytes(traj)))
         if job.plot is not None:
@@ -206,6 +211,8 @@ def run_job(job: Job, write: bool = True) -> Outcome:
         return Outcome(job.label, EXIT_NO_MOTION, f"no motion: {_planning_message(exc)}")
     except ScenarioError as exc:  # to_request re-validates; the row limit of output.dt
         return Outcome(job.label, EXIT_INVALID, "invalid: " + "; ".join(exc.lines()))
+    except OutputTargetError as exc:  # became a FIFO or a device since the check before planning
+        return Outcome(job.label, EXIT_INVALID, f"invalid output: {exc}; nothing written")
     except KeyboardInterrupt:
         raise
     except Exception as exc:  # the CLI edge: report, do not crash the other scenarios
@@ -280,6 +287,25 @@ def _interruptible(fn, *args):
     return box["value"]
 
 
+def _drop_times(value):
+    """A mapping (nested) without its keys named t_*: times in s (wall clock or CPU)."""
+    if isinstance(value, dict):
+        return {k: _drop_times(v) for k, v in value.items() if not (isinstance(k, str) and k.startswith("t_"))}
+    return value
+
+
+def _without_timings(report: dict, stats) -> dict:
+    """The plan report without the fields that differ between identical runs (--no-timings):
+    every `t_*` of `stats` (t_plan, t_nlp, t_verify) and of `stats.solver` (t_wall_total,
+    t_proc_total, also inside a fallback solver's statistics, `stats.solver.fallback`); the
+    solver's values are written as `planner.report.plan_report` writes them."""
+    out = dict(report)
+    out["stats"] = {k: v for k, v in report["stats"].items() if not k.startswith("t_")}
+    out["stats"]["solver"] = {k: (v if isinstance(v, (bool, int, float, str)) else str(v))
+                              for k, v in _drop_times(dict(stats.solver)).items()}
+    return out
+
+
 def _remote_job(job: Job) -> Outcome:
     """`run_job` on a Dask worker: the outputs come back as bytes (planner.edge.executor)."""
     return run_job(job, write=False)
@@ -298,10 +324,14 @@ def _run_on_cluster(address: str, jobs: list[Job], reporter) -> list[int]:
                     jobs[done.index].label, EXIT_INTERNAL,
                     f"internal error: worker failed: {type(done.error).__name__}: {done.error}")
                 if outcome.files:
-                    _write_outputs(outcome.files)
+                    from planner.edge.writers import OutputTargetError
+                    try:
+                        _write_outputs(outcome.files)
+                    except OutputTargetError as exc:
+                        outcome = Outcome(outcome.label, EXIT_INVALID, f"invalid output: {exc}; nothing written")
                 statuses.append(outcome.status)
                 reporter.report(outcome)
-    except OSError as exc:  # the scheduler cannot be reached
+    except (OSError, ValueError) as exc:  # the scheduler cannot be reached, or a bad address
         reporter.error(str(exc))
         statuses.append(EXIT_INVALID)
     return statuses
@@ -388,6 +418,16 @@ def _jobs(text: str) -> int:
     return value
 
 
+def _scheduler(text: str) -> str:
+    """--scheduler: a tcp:// address (`planner.edge.addresses.scheduler_address`), checked
+    before any scenario is read or any connection tried."""
+    from planner.edge.addresses import scheduler_address
+    try:
+        return scheduler_address(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
 def _stop_time(text: str) -> float:
     try:
         value = float(text)
@@ -432,6 +472,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--view", metavar="HTML",
                    help="also write the 3D playback page of mmpr-view (a directory with several "
                         "scenarios)")
+    p.add_argument("--no-timings", action="store_true",
+                   help="leave the wall and CPU times (stats.t_plan, t_nlp, t_verify, the solver's "
+                        "t_wall_total, t_proc_total) out of --report, so that identical runs write "
+                        "byte-identical reports")
     p.add_argument("--allow-uncertified", action="store_true",
                    help="write a plan whose certificate could not be proved (exit 0, with a "
                         "warning even with -q; the report says certified: false) instead of "
@@ -439,9 +483,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--stop-at", type=_stop_time, metavar="T",
                    help="write the motion up to T s followed by the fastest verified stop from "
                         "its state at T (T at or after the end: the whole motion)")
-    p.add_argument("--scheduler", metavar="ADDRESS",
-                   help="plan on the Dask cluster at ADDRESS (tcp://host:8786; its workers need mmpr "
-                        "installed); the outputs come back and are written here")
+    p.add_argument("--scheduler", metavar="ADDRESS", type=_scheduler,
+                   help="plan on the Dask cluster at ADDRESS (tcp://HOST:PORT, e.g. tcp://host:8786; "
+                        "its workers need mmpr installed); the outputs come back and are written here")
     p.add_argument("-j", "--jobs", type=_jobs, default=1, metavar="N",
                    help="plan up to N scenarios in parallel processes (default 1)")
     p.add_argument("--version", action="version", version=f"{PROG} {_version()}")
@@ -480,6 +524,7 @@ def _target(option: str, raw: str | None, stem: str, suffix: str, several: bool,
 
 def _check_targets(jobs: list[Job], inputs: list[Path]) -> None:
     """No two outputs on one file, none on an input scenario, directories writable."""
+    from planner.edge.writers import target_problem
     seen: dict[Path, str] = {}
     input_files = {p.resolve() for p in inputs if p.is_file()}
     for job in jobs:
@@ -495,6 +540,10 @@ def _check_targets(jobs: list[Job], inputs: list[Path]) -> None:
                 raise UsageError(f"the {kind} output {path} is an input scenario file")
             if path.is_dir():
                 raise UsageError(f"the {kind} output {path} is a directory")
+            problem = target_problem(path)  # a FIFO, /dev/null: before anything opens it
+            if problem is not None:
+                hint = " (`-o -` writes the CSV to stdout)" if kind == "csv" else ""
+                raise UsageError(f"the {kind} output {path} {problem}{hint}")
             if path.exists() and not _replaceable(path):
                 raise UsageError(f"the {kind} output {path} is read-only; make it writable or "
                                  f"choose another output")
@@ -721,6 +770,8 @@ def _terminate_as_interrupt() -> Iterator[None]:
     restored afterwards."""
     import signal
     import threading
+
+    from mmpr._entry import is_early
     global _INTERRUPTED, _HANDLING, _SIGNAL
     _INTERRUPTED = False
     _SIGNAL = None
@@ -728,7 +779,8 @@ def _terminate_as_interrupt() -> Iterator[None]:
     if threading.current_thread() is threading.main_thread():
         for sig, default in ((signal.SIGTERM, signal.SIG_DFL), (signal.SIGINT, signal.default_int_handler)):
             with suppress(ValueError, OSError):
-                if signal.getsignal(sig) in (default, None):
+                current = signal.getsignal(sig)
+                if current in (default, None) or is_early(current):  # the console script's (mmpr._entry)
                     previous[sig] = signal.signal(sig, _on_interrupt)
     _HANDLING = len(previous) == 2
     try:
@@ -818,7 +870,8 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
                 verbose=args.verbose,
                 report=_target("--report", args.report, stem, ".json", several, None),
                 view=_target("--view", args.view, stem, ".html", several, None),
-                stop_at=args.stop_at, allow_uncertified=args.allow_uncertified))
+                stop_at=args.stop_at, allow_uncertified=args.allow_uncertified,
+                timings=not args.no_timings))
         _check_targets(jobs, paths)
         if jobs:
             for option, value in (("-o", output), ("--plot", args.plot),

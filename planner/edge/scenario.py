@@ -28,19 +28,21 @@ keys, wrong types and values out of their domain are all errors: `ScenarioError`
 `issues` name the field path, e.g. ``goal.pose.alpha: field required``.
 
 The file is read with PyYAML's safe loader (a `yaml.SafeLoader` subclass that also rejects
-duplicate keys, reads YAML-1.2 style exponents such as ``1e-3`` as numbers and reports a value
+duplicate keys (also keys equal as values, 2 and 0x2) and merge keys (``<<``), reads YAML-1.2 style exponents such as ``1e-3`` as numbers and reports a value
 its tag cannot construct, such as ``!!int 1.5``, as an input error naming the field).
 
 Bounds (docs/scenarios.md, "Size limits"), each an input error: the file at most
 MAX_FILE_BYTES (1 MiB), nested at most MAX_YAML_DEPTH levels, at most MAX_YAML_NODES values
 with every alias counted as what it stands for (an alias bomb stops at once);
-transitions.dwell <= MAX_DWELL s; each limit <= MAX_LIMIT; and, known only once the motion is
+transitions.dwell <= MAX_DWELL s; each limit <= MAX_LIMIT; each pose coordinate at most
+MAX_REACH_FACTOR x the robot's largest dimension; and, known only once the motion is
 planned, at most MAX_ROWS rows at output.dt (`check_rows`, `Scenario.check_rows`: an
 OutputTooLongError naming output.dt, raised before any row is sampled).
 """
 
 from __future__ import annotations
 
+from contextlib import suppress
 import difflib
 import math
 import os
@@ -58,7 +60,7 @@ from kinematics import MODE_NUMBERS, Mode, Robot, spec
 from planner.model.trajectory import MAX_ROWS
 from planner.model.problem import ActuatorStart, Limits, Margins, PlanRequest, Transitions, Waypoint
 
-__all__ = ["Issue", "MAX_ROWS", "OutputTooLongError", "Scenario", "ScenarioError", "check_rows",
+__all__ = ["Issue", "MAX_REACH_FACTOR", "MAX_ROWS", "OutputTooLongError", "Scenario", "ScenarioError", "check_rows",
            "format_loc", "load_yaml"]
 
 MIN_DT = 1e-6
@@ -71,6 +73,10 @@ MAX_LIMIT = 1e9
 """Largest accepted velocity, acceleration or jerk limit, in the robot's unit per s, s^2, s^3:
 far beyond a real actuator's in any unit down to micrometres, and small enough that the
 timing's closed forms (cubes of the limits) cannot overflow."""
+MAX_REACH_FACTOR = 1e6
+"""A pose coordinate (x, y, z of a start, waypoint or goal) is at most this many times the
+robot's largest dimension in magnitude: far beyond its reach (about d2 + l), and small enough
+that the kinematics' squares cannot overflow (a pose of 1e308 did, reported as [inf, ...])."""
 # MAX_ROWS (planner.model.trajectory): beyond it `check_rows` raises OutputTooLongError, naming output.dt
 MAX_FILE_BYTES = 1 << 20
 """Largest accepted scenario file (or text), bytes: 1 MiB (a scenario is a few hundred bytes)."""
@@ -269,8 +275,9 @@ class _Loader(yaml.SafeLoader):
     """PyYAML's safe loader, bounded and stricter: the document may nest at most
     MAX_YAML_DEPTH levels and hold at most MAX_YAML_NODES nodes, counting every alias as the
     nodes it stands for (so that an alias bomb stops at once); an alias inside its own anchor
-    (a recursive structure) and duplicate mapping keys (PyYAML keeps the last one silently)
-    are errors; unquoted numbers like 1e-3 are floats (YAML 1.2); a value its tag cannot
+    (a recursive structure), duplicate mapping keys (PyYAML keeps the last one silently),
+    also keys written differently that are equal as values (2, 0x2, 2.0, +2, true and 1), and
+    merge keys (``<<: *anchor``) are errors; unquoted numbers like 1e-3 are floats (YAML 1.2); a value its tag cannot
     construct (``!!int 1.5``) is an error naming its field. Otherwise yaml.safe_load's."""
 
     def __init__(self, stream: str):
@@ -327,13 +334,23 @@ class _Loader(yaml.SafeLoader):
 
     def compose_mapping_node(self, anchor: Any) -> Any:
         node = super().compose_mapping_node(anchor)
-        seen: set[str] = set()
+        written: set[str] = set()  # the keys as written
+        values: dict[Any, str] = {}  # the values of the keys that are not strings, and how written
         for key, _ in node.value:
+            if key.tag == "tag:yaml.org,2002:merge":  # `<<: *anchor`
+                raise _LoadError(self._path, "merge keys (<<) are not supported: write the keys out",
+                                 key.start_mark)
             if isinstance(key, yaml.ScalarNode):
-                if key.value in seen:
-                    raise yaml.constructor.ConstructorError(None, None, f"duplicate key {key.value!r}",
-                                                            key.start_mark)
-                seen.add(key.value)
+                if key.value in written:
+                    raise _LoadError(self._path, f"duplicate key {key.value!r}", key.start_mark)
+                written.add(key.value)
+                value = self.construct_object(key)
+                if type(value) is not str:
+                    with suppress(TypeError):  # unhashable: PyYAML's own error follows
+                        if value in values:
+                            raise _LoadError(self._path, f"duplicate key {key.value!r}: the same as the "
+                                                         f"key {values[value]!r}", key.start_mark)
+                        values[value] = key.value
         return node
 
     def construct_object(self, node: Any, deep: bool = False) -> Any:
@@ -785,7 +802,11 @@ class Scenario(_Model):
 
     def _check_domain(self, source: str | Path | None) -> None:
         """Build the request once so every value the planner's types reject is an input error;
-        stops outside the pose bounds are input errors too."""
+        stops outside the pose bounds, or beyond MAX_REACH_FACTOR x the robot's largest
+        dimension (1e308 overflowed in the kinematics), are input errors too."""
+        issues = [issue for name, stop in self._named_stops() for issue in self._reach_issues(name, stop)]
+        if issues:
+            raise ScenarioError(issues, source)
         issues = [issue for name, stop in self._named_stops() for issue in self._bound_issues(name, stop)]
         if issues:
             raise ScenarioError(issues, source)
@@ -794,6 +815,15 @@ class Scenario(_Model):
     def _named_stops(self) -> list[tuple[str, "StopSpec"]]:
         return [("start", self.start), *((f"waypoints[{i}]", w) for i, w in enumerate(self.waypoints)),
                 ("goal", self.goal)]
+
+    def _reach_issues(self, name: str, stop: "StopSpec") -> list[Issue]:
+        if stop.pose is None:
+            return []
+        r = self.robot
+        reach = MAX_REACH_FACTOR * max(r.d1, r.d2, r.d3, r.d4, r.l)
+        return [(f"{name}.pose.{c}", f"{v!r} is beyond any reach of this robot: at most {reach:g} {r.unit} "
+                                     f"({MAX_REACH_FACTOR:g} x its largest dimension)")
+                for c, v in stop.pose.items() if c != "alpha" and abs(v) > reach]
 
     def _bound_issues(self, name: str, stop: "StopSpec") -> list[Issue]:
         out: list[Issue] = []

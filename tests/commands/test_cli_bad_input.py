@@ -7,6 +7,7 @@ from __future__ import annotations
 import copy
 import os
 import re
+import stat
 import subprocess
 import sys
 import time
@@ -186,6 +187,33 @@ case("stroke-actuator-400-digits", mutate(("limits", "stroke"), [[-3, 3], [-BIG_
      "limits.stroke[1]", "finite")
 case("robot-l-1e308", mutate(("robot", "l"), 1e308), "robot: no kinematics model", "OverflowError")
 case("pose-400-digits", mutate(("goal", "pose", "z"), BIG_INT), "goal.pose.z", "")
+case("stroke-a-400-digit-scalar", mutate(("limits", "stroke"), BIG_INT), "limits.stroke", "expected [min, max]")
+case("yaml-int-tag-on-a-float-in-a-limit", with_raw(("limits", "max_velocity"), "!!int 1.5"),
+     "limits.max_velocity: cannot read '1.5' as !!int")
+# a pose far beyond any reach overflowed in the kinematics (exit 3, "pose [inf, 0.0, 0.2]" and a RuntimeWarning)
+case("start-x-1e308", mutate(("start", "pose", "x"), 1e308), "start.pose.x: 1e+308 is beyond any reach of this robot",
+     "at most 1e+06 u")
+case("goal-z-minus-1e308", mutate(("goal", "pose", "z"), -1e308), "goal.pose.z: -1e+308 is beyond any reach")
+case("waypoint-x-1e300", mutate(("waypoints", 0, "pose", "x"), 1e300), "waypoints[0].pose.x: 1e+300 is beyond any reach")
+# keys equal as values are one key (PyYAML kept the last silently: det_a[2] was 0.5); merge keys
+case("yaml-duplicate-key-0x2", with_raw(("margins", "det_a"), "{2: 0.001, 0x2: 0.5}"),
+     "margins.det_a: duplicate key '0x2': the same as the key '2'", "line")
+case("yaml-duplicate-key-2.0", with_raw(("margins", "det_a"), "{2: 0.001, 2.0: 0.5}"),
+     "margins.det_a: duplicate key '2.0': the same as the key '2'")
+case("yaml-duplicate-key-plus-2", with_raw(("margins", "det_b"), "{+2: 0.001, 2: 0.5}"),
+     "margins.det_b: duplicate key '2': the same as the key '+2'")
+case("yaml-duplicate-key-true-and-1", with_raw(("margins", "det_a"), "{1: 0.001, true: 0.5}"),
+     "margins.det_a: duplicate key 'true': the same as the key '1'")
+case("yaml-duplicate-key-quoted", with_raw(("margins", "det_a"), "{'2': 0.001, 2: 0.5}"),
+     "margins.det_a: duplicate key '2'")
+case("yaml-duplicate-pose-key-quoted", with_raw(("goal", "pose"), "{y: 0.3, z: 0.2, alpha: -0.1, \"y\": 1}"),
+     "goal.pose: duplicate key 'y'")
+case("yaml-merge-key", with_raw(("goal",), "{<<: {mode: 4}, pose: {y: 0.3, z: 0.2, alpha: -0.1}}"),
+     "goal: merge keys (<<) are not supported", "line")
+case("yaml-merge-key-of-an-alias", "base: &b {mode: 4}\n" + with_raw(("goal",), "{<<: *b, pose: {y: 0.3, z: 0.2, alpha: -0.1}}"),
+     "goal: merge keys (<<) are not supported")
+case("yaml-merge-key-at-the-top", "<<: {objective: smooth}\n" + yaml.safe_dump(BASE, sort_keys=False),
+     "case.yaml: invalid: merge keys (<<) are not supported")
 
 
 @pytest.fixture
@@ -278,6 +306,15 @@ USAGE = [
     (["s.yaml", "t.yaml", "-o", "new.csv"], "-o: new.csv names a file, but several scenarios need a directory"),
     (["s.yaml", "t.yaml", "--plot", "plots.png"], "--plot: plots.png names a file"),
     (["s.yaml", "t.yaml", "--trajectory-yaml", "sub/t.yaml.d"], "--trajectory-yaml: sub/t.yaml.d names a file"),
+    # --scheduler is checked before anything connects (an empty one started a local cluster)
+    (["s.yaml", "--scheduler", "foo"], "argument --scheduler: 'foo': no port; expected tcp://HOST:PORT"),
+    (["s.yaml", "--scheduler", ""], "argument --scheduler: the address is empty"),
+    (["s.yaml", "--scheduler", "http://x"], "argument --scheduler: 'http://x': unsupported protocol 'http://'"),
+    (["s.yaml", "--scheduler", "inproc://x"], "'inproc://x': an inproc:// address names a scheduler inside one process"),
+    (["s.yaml", "--scheduler", "tls://x"], "'tls://x': tls:// needs TLS certificates"),
+    (["s.yaml", "--scheduler", "tcp://x:99999"], "the port '99999' is not a number from 1 to 65535"),
+    (["s.yaml", "--scheduler", "tcp://:8786"], "'tcp://:8786': no host"),
+    (["s.yaml", "--scheduler", "tcp://a b:8786"], "contains spaces"),
 ]
 
 
@@ -328,6 +365,54 @@ def test_read_only_output_is_refused_before_planning(tmp_path, monkeypatch, caps
         assert sorted(p.name for p in tmp_path.iterdir()) == sorted(["s.yaml", name])
     finally:
         os.chmod(target, 0o644)
+
+
+OUTPUT_OPTIONS = [("-o", "o.csv"), ("--report", "r.json"), ("--plot", "p.png"), ("--trajectory-yaml", "t.yaml"),
+                  ("--view", "v.html")]
+
+
+@pytest.mark.parametrize("option, name", OUTPUT_OPTIONS)
+def test_a_fifo_as_output_is_refused_and_left_alone(tmp_path, monkeypatch, capsys, no_planning, option, name):
+    """The atomic rename would replace a FIFO (or, as root, /dev/null) with a regular file."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "s.yaml").write_text(yaml.safe_dump(BASE))
+    os.mkfifo(tmp_path / name)
+    assert cli.main(["s.yaml", option, name]) == 2
+    err = capsys.readouterr().err
+    assert f"{name} is a FIFO (named pipe), not a regular file" in err and "Traceback" not in err
+    assert stat.S_ISFIFO(os.stat(tmp_path / name).st_mode)
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(["s.yaml", name])
+
+
+@pytest.mark.parametrize("option, suffix", [("-o", ".csv"), ("--report", ".json"), ("--view", ".html")])
+def test_a_fifo_in_an_output_directory_is_refused(tmp_path, monkeypatch, capsys, no_planning, option, suffix):
+    monkeypatch.chdir(tmp_path)
+    for n in ("s", "t"):
+        (tmp_path / f"{n}.yaml").write_text(yaml.safe_dump(BASE))
+    (tmp_path / "out").mkdir()
+    os.mkfifo(tmp_path / "out" / f"t{suffix}")
+    assert cli.main(["s.yaml", "t.yaml", option, "out"]) == 2
+    assert f"t{suffix} is a FIFO" in capsys.readouterr().err
+    assert [p.name for p in (tmp_path / "out").iterdir()] == [f"t{suffix}"]
+    assert stat.S_ISFIFO(os.stat(tmp_path / "out" / f"t{suffix}").st_mode)
+
+
+def test_a_fifo_appearing_after_the_check_is_not_replaced(tmp_path, monkeypatch, capsys, fake_plan):
+    """The writer checks again: a target made a FIFO while planning is refused (exit 2)."""
+    monkeypatch.chdir(tmp_path)
+    from cli_helpers import VALID_YAML
+    (tmp_path / "s.yaml").write_text(VALID_YAML)
+    real = cli._check_targets
+
+    def then_a_fifo(jobs, inputs):
+        real(jobs, inputs)
+        os.mkfifo(tmp_path / "o.csv")
+    monkeypatch.setattr(cli, "_check_targets", then_a_fifo)
+    assert cli.main(["s.yaml", "-o", "o.csv", "--trajectory-yaml", "t.yaml"]) == 2
+    err = capsys.readouterr().err
+    assert "invalid output" in err and "o.csv: is a FIFO" in err and "Traceback" not in err
+    assert stat.S_ISFIFO(os.stat(tmp_path / "o.csv").st_mode)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["o.csv", "s.yaml"]
 
 
 def test_version_is_the_installed_distributions(capsys):
@@ -417,6 +502,16 @@ def test_generated_garbage_never_crashes(tmp_path, capsys, no_planning, text):
 HANG_GUARD = 20.0
 """s: a generous bound that only catches a hang (each case takes well under a second here; before
 the loader's bounds they ran for minutes or ended in a RecursionError)."""
+
+
+def test_an_alias_bomb_is_refused_at_once():
+    """Nine levels of nine aliases (9**9 strings expanded): refused after a few thousand values."""
+    from planner.edge.scenario import Scenario, ScenarioError
+    text = _alias_bomb() + yaml.safe_dump(BASE, sort_keys=False)
+    t0 = time.perf_counter()
+    with pytest.raises(ScenarioError, match="lol4: the document has more than 10000 values, aliases expanded"):
+        Scenario.from_text(text, "case.yaml")
+    assert time.perf_counter() - t0 < 1.0  # about 5 ms here
 
 
 def _alias_bomb(levels: int = 9) -> str:

@@ -111,6 +111,12 @@ def test_gif_plays_in_real_time(scene):
     assert np.abs(frames[0] - frames[len(frames) // 2]).sum() > 0
 
 
+def test_a_gif_titled_with_dollars_renders_them_as_text(scene):
+    """matplotlib would read "$$" in the frame title as mathtext and fail."""
+    from viewer.gif import playback_gif_bytes
+    assert playback_gif_bytes(scene, Margins(), "$$", max_frames=2, size=(3.0, 2.0), dpi=30)[:6] == b"GIF89a"
+
+
 def test_cli_writes_html_and_gif(tmp_path, traj):
     (tmp_path / "t.csv").write_bytes(csv_bytes(traj))
     assert cli.main([str(tmp_path / "t.csv"), "-o", str(tmp_path / "r.html"), "--gif",
@@ -151,6 +157,22 @@ def test_cli_bad_input_names_the_cause_and_writes_nothing(tmp_path, traj, capsys
     assert exc.value.code == 2
     assert expect in capsys.readouterr().err
     assert not out.exists() and not list(tmp_path.glob(".r.html*"))
+
+
+@pytest.mark.parametrize("option, name", [("-o", "r.html"), ("--gif", "r.gif")])
+def test_cli_refuses_a_fifo_as_output_and_leaves_it(tmp_path, traj, capsys, option, name):
+    import os
+    import stat
+    csv = tmp_path / "t.csv"
+    csv.write_bytes(csv_bytes(traj))
+    os.mkfifo(tmp_path / name)
+    with pytest.raises(SystemExit) as exc:
+        cli.main([str(csv), option, str(tmp_path / name)])
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert f"{option}: {tmp_path / name} is a FIFO (named pipe), not a regular file" in err and "Traceback" not in err
+    assert stat.S_ISFIFO(os.stat(tmp_path / name).st_mode)
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(["t.csv", name])
 
 
 def test_mmpr_plan_view_writes_the_page_of_the_planned_csv(tmp_path):
