@@ -88,7 +88,12 @@ WORKING_MODES: tuple[tuple[int, int, int], ...] = tuple(
 
 def as_working_mode(working_mode) -> np.ndarray:
     """Validate a working mode: three entries, each +1 or -1; returns float array (3,)."""
-    arr = np.asarray(working_mode)
+    try:
+        arr = np.asarray(working_mode) if not isinstance(working_mode, (str, bytes, dict)) else None
+    except (TypeError, ValueError, OverflowError):
+        arr = None
+    if arr is None or arr.dtype.kind not in "biuf":
+        raise ValueError(f"working_mode: must have 3 entries of +1/-1, got {working_mode!r:.60}")
     if arr.dtype == bool:
         raise ValueError(f"working_mode: entries must be +1 or -1, got booleans {arr.tolist()}")
     if arr.shape != (3,):

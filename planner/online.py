@@ -33,7 +33,7 @@ from .errors import VerificationError
 from planner.model.jerk_profile import evaluate
 from planner.model.motion import Motion, Node, NodeKind
 from .pipeline import Plan, PlannerOptions, PlanStats, PlanStatus, StopKind, plan
-from planner.model.problem import ActuatorStart, PlanRequest, Waypoint
+from planner.model.problem import ActuatorStart, PlanRequest, Waypoint, check_flag, check_instance, check_number
 from planner.profile.moving_start import brake_segment, state_to_rest_segment
 from planner.checks.verification import CheckedSegment, Context, verify_motion
 
@@ -48,22 +48,34 @@ this far (fraction of the time left in the current segment) ahead, or at the seg
 
 def check_time(result: Plan, t: float) -> float:
     """t (s) as a float if it is a time of `result`'s motion, 0 <= t <= result.duration; else a
-    ValueError naming `t` and that range (module doc)."""
+    ValueError naming `t` and that range (module doc); `result` must be a `Plan` (else a
+    ValueError naming it)."""
+    check_instance("result", result, Plan, "a Plan")
     duration = result.duration
     try:
-        value = float(t)
-    except (TypeError, ValueError):
-        raise ValueError(f"t: must be a time in [0, {duration!r}] s (the plan's duration), got {t!r}") from None
-    if not 0.0 <= value <= duration:  # nan fails too
+        value = check_number("t", t)
+    except ValueError:
+        raise ValueError(f"t: must be a time in [0, {duration!r}] s (the plan's duration), got {t!r:.60}") from None
+    if not 0.0 <= value <= duration:
         raise ValueError(f"t: must be a time in [0, {duration!r}] s (the plan's duration), got {t!r}")
     return value
 
 
+def _is_time(t) -> bool:
+    try:
+        check_number("t", t)
+    except ValueError:
+        return False
+    return True
+
+
 def state_at(result: Plan, t: float) -> ActuatorStart:
     """The state of `result`'s motion at time t (s, clipped to [0, duration]): mode of the
-    segment in force, pose (3,) on its DK branch, rho, v, a (3,) each."""
+    segment in force, pose (3,) on its DK branch, rho, v, a (3,) each. `result` a `Plan`, t a
+    finite number; else a ValueError naming the argument."""
+    check_instance("result", result, Plan, "a Plan")
     motion = result.motion
-    t = float(np.clip(t, 0.0, motion.duration))
+    t = float(np.clip(check_number("t", t), 0.0, motion.duration))
     seg_idx, rho, v, a, _ = motion.state(np.array([t]))
     s = int(seg_idx[0])
     seg = motion.segments[s]
@@ -72,14 +84,19 @@ def state_at(result: Plan, t: float) -> ActuatorStart:
     tl = min(max(t - float(motion.starts[s]), 0.0), seg.T)
     ref = np.array([np.interp(tl, rt, rp[:, i]) for i in range(3)])
     pose = result.robot.dk_nearest(seg.mode, rho[0], result.request.working_mode, ref)
-    return ActuatorStart(seg.mode, pose, rho[0], v[0], a[0])
+    return ActuatorStart(seg.mode, pose, rho[0], v[0], a[0], unwrapped=True)
 
 
 def replan(result: Plan, t: float, goal: Waypoint, options: PlannerOptions = REPLAN_OPTIONS) -> Plan:
     """A verified plan from the state of `result` at time t (s, in [0, result.duration]; else a
     ValueError naming t) to rest at `goal` (module doc); its time 0 is t; t = result.duration
-    plans from the goal, at rest. Raises a PlanningError saying why when none is found."""
+    plans from the goal, at rest. Raises a PlanningError saying why when none is found.
+    `result` a `Plan`, `goal` a `Waypoint`, `options` a `PlannerOptions` (None: REPLAN_OPTIONS);
+    else a ValueError naming the argument."""
     t = check_time(result, t)
+    check_instance("goal", goal, Waypoint, "a Waypoint")
+    options = REPLAN_OPTIONS if options is None else check_instance(
+        "options", options, PlannerOptions, "a PlannerOptions or None")
     start = state_at(result, t)
     req = replace(result.request, start=start, goal=goal, waypoints=())
     return plan(result.robot, req, options, warm_starts=result.warm_starts)
@@ -125,9 +142,13 @@ def splice(result: Plan, t: float, new: Plan, certify: bool | None = None) -> Pl
     """`result`'s motion up to time t followed by `new` (which starts in its state at t, e.g. from
     `replan` or `stop`), as one plan verified as a whole against start -> the waypoints passed
     before t -> new's stops. t in [0, result.duration], else a ValueError naming t. Raises
-    VerificationError if the joined motion fails."""
-    old, nxt = result.motion, new.motion
+    VerificationError if the joined motion fails. `result` and `new` `Plan`s, `certify` None
+    (as `result`) or True / False; else a ValueError naming the argument."""
     t = check_time(result, t)
+    check_instance("new", new, Plan, "a Plan")
+    if certify is not None:
+        certify = check_flag("certify", certify)
+    old, nxt = result.motion, new.motion
     k = int(np.clip(np.searchsorted(old.starts, t, side="right") - 1, 0, len(old.segments) - 1))
     tau = t - float(old.starts[k])
     first = nxt.segments[0]
@@ -147,7 +168,7 @@ def splice(result: Plan, t: float, new: Plan, certify: bool | None = None) -> Pl
         nodes = list(old.nodes[:k + 1]) + [Node(NodeKind.STOP, end.full, (old.segments[k].mode, first.mode), wait=wait)] \
             + list(nxt.nodes[1:])
         starts = np.concatenate([old.starts[:k + 1], t + nxt.starts])
-        extra = (Waypoint(first.mode, new.request.start.pose),)
+        extra = (Waypoint(first.mode, new.request.start.pose, unwrapped=True),)
     else:
         sigma = np.asarray(result.request.working_mode, float)
         head, rhead = _cut(result.robot, sigma, old.segments[k], _reference(old, k), 0.0, tau)
@@ -192,7 +213,7 @@ def _one_segment_plan(robot: Robot, request: PlanRequest, start: ActuatorStart, 
     `kind` is recorded as stats.stop."""
     seg, found = checked.segment, checked.findings
     end = found.dense.poses[-1]
-    req = replace(request, start=start, goal=Waypoint(start.mode, end), waypoints=())
+    req = replace(request, start=start, goal=Waypoint(start.mode, end, unwrapped=True), waypoints=())
     nodes = (Node(NodeKind.STOP, robot.to_full(start.mode, start.pose), (None, start.mode)),
              Node(NodeKind.STOP, robot.to_full(start.mode, end), (start.mode, None)))
     motion = Motion((seg,), nodes, np.zeros(1), (found.dense,))
@@ -207,8 +228,11 @@ def stop(result: Plan, t: float, options: PlannerOptions | None = None) -> Plan:
     """The fastest verified jerk-limited stop from the state of `result` at time t (s, in
     [0, result.duration]; else a ValueError naming t) (module doc), as a plan whose time 0 is t;
     `splice(result, t, stop(result, t))` is the stopped motion. At t = result.duration (at rest
-    at the goal) the stop lasts 0 s."""
+    at the goal) the stop lasts 0 s. `result` a `Plan`, `options` a `PlannerOptions` or None
+    (REPLAN_OPTIONS, certifying as `result` was); else a ValueError naming the argument."""
     t = check_time(result, t)
+    if options is not None:
+        check_instance("options", options, PlannerOptions, "a PlannerOptions or None")
     options = options or replace(REPLAN_OPTIONS, certify=result.verification.certify)
     robot, req = result.robot, result.request
     start = state_at(result, t)
@@ -242,7 +266,7 @@ def _tail(result: Plan, t: float, k: int, start: ActuatorStart) -> Plan:
     sigma = np.asarray(result.request.working_mode, float)
     seg, ref = _cut(result.robot, sigma, motion.segments[k], _reference(motion, k), tau, motion.segments[k].T)
     end = ref[1][-1]
-    req = replace(result.request, start=start, goal=Waypoint(seg.mode, end), waypoints=())
+    req = replace(result.request, start=start, goal=Waypoint(seg.mode, end, unwrapped=True), waypoints=())
     nodes = (Node(NodeKind.STOP, result.robot.to_full(seg.mode, start.pose), (None, seg.mode)),
              Node(NodeKind.STOP, result.robot.to_full(seg.mode, end), (seg.mode, None)))
     m = Motion((seg,), nodes, np.zeros(1), (ref,))
@@ -257,9 +281,11 @@ def _tail(result: Plan, t: float, k: int, start: ActuatorStart) -> Plan:
 def stopped(result: Plan, t: float) -> Plan:
     """`result` stopped at time t (s): its motion up to t, then the fastest verified stop
     (`stop`), as one verified plan; t inside a switch's dwell: the dwell completes and the plan
-    ends at rest in the new mode; t at or after the end: `result` itself (already at rest)."""
-    if not np.isfinite(t) or t < 0:
-        raise ValueError(f"stop-at: must be a time >= 0 s, got {t}")
+    ends at rest in the new mode; t at or after the end: `result` itself (already at rest).
+    `result` a `Plan`; else a ValueError naming the argument."""
+    check_instance("result", result, Plan, "a Plan")
+    if not (_is_time(t) and t >= 0):
+        raise ValueError(f"stop-at: must be a time >= 0 s, got {t!r:.60}")
     if t >= result.duration:
         return result
     motion = result.motion

@@ -34,7 +34,8 @@ from .errors import (NoRouteError, PlanningError, ProfileError, SingularPoseErro
                      StartStateError, UnreachablePoseError, VerificationError)
 from planner.model.motion import Motion, Node, NodeKind, aligned_starts, node_rests
 from planner.optimiser.nlp import ChainProblem, Signature, WarmStart, build
-from planner.model.problem import ActuatorStart, Objective, PlanRequest, Policy, Waypoint, start_state
+from planner.model.problem import (MAX_DT, MIN_DT, ActuatorStart, Objective, PlanRequest, Policy, Waypoint, check_flag,
+                                   check_instance, check_int, check_number, start_state)
 from planner.search.route import Route, find_routes, ik_point, label
 from planner.search.timing import lower_bound
 from planner.model.trajectory import Trajectory
@@ -52,6 +53,11 @@ OBJECTIVE_WEIGHT = {Objective.TIME: 1e-3, Objective.SMOOTH: 1.0}
 
 DEFAULT_DT = 1e-3
 """Output (control) period, s: segments start on its grid."""
+MAX_KNOTS = 10_000
+"""Most knots per segment `PlannerOptions.knots` and `SegmentProblem` accept (40 is the default;
+the NLP's size grows with them, and each refinement may double them)."""
+MAX_REFINEMENTS = 10
+"""Most refinements `PlannerOptions.refinements` accepts (each may double the knots)."""
 
 
 @dataclass(frozen=True)
@@ -65,7 +71,14 @@ class PlannerOptions:
     signature, the caller's (`plan`'s `warm_starts`, e.g. the previous plan's in a replanning
     loop) or one this call found before; never from what the process planned before. `shortcut`: 'time' objective, try Ruckig's time-optimal rest-to-rest
     motion first. `certify`: prove the margins between samples (planner.checks.certify).
-    `output_dt`: the grid on which every segment starts (s)."""
+    `output_dt`: the grid on which every segment starts (s).
+
+    The rules (each a ValueError naming the argument): `knots` an integer in [2, MAX_KNOTS];
+    `refinements` an integer in [0, MAX_REFINEMENTS]; `limit_factor` and `limit_refinement`
+    in (0, 1]; `margin_inflation` finite and >= 1; `max_routes` an integer >= 1;
+    `bound_inset` in [0, 0.5); `backend` None or a callable (`Backend`); `warm_start`,
+    `shortcut`, `certify` True or False; `output_dt` in [MIN_DT, MAX_DT] s (the scenario
+    layer's output.dt rule). Bools and strings are not numbers."""
 
     knots: int = 40
     refinements: int = 2
@@ -79,6 +92,21 @@ class PlannerOptions:
     shortcut: bool = True
     certify: bool = True
     output_dt: float = DEFAULT_DT
+
+    def __post_init__(self) -> None:
+        put = lambda name, value: object.__setattr__(self, name, value)  # noqa: E731 (frozen)
+        put("knots", check_int("knots", self.knots, ge=2, le=MAX_KNOTS))
+        put("refinements", check_int("refinements", self.refinements, ge=0, le=MAX_REFINEMENTS))
+        put("limit_factor", check_number("limit_factor", self.limit_factor, gt=0, le=1))
+        put("limit_refinement", check_number("limit_refinement", self.limit_refinement, gt=0, le=1))
+        put("margin_inflation", check_number("margin_inflation", self.margin_inflation, ge=1))
+        put("max_routes", check_int("max_routes", self.max_routes, ge=1))
+        put("bound_inset", check_number("bound_inset", self.bound_inset, ge=0, lt=0.5))
+        if self.backend is not None and not callable(self.backend):
+            raise ValueError(f"backend: must be None or a callable (a Backend), got {self.backend!r:.60}")
+        for name in ("warm_start", "shortcut", "certify"):
+            put(name, check_flag(name, getattr(self, name)))
+        put("output_dt", check_number("output_dt", self.output_dt, ge=MIN_DT, le=MAX_DT))
 
 
 class PlanStatus(Enum):
@@ -123,7 +151,9 @@ class PlanStats:
 class Plan:
     """A verified motion: `motion` (segments, nodes, start times on the `dt` grid) is the final
     actuator profile, `verification` its verifier's result (certified when asked for),
-    `optimised` the optimiser's segment where one was solved (None: time-optimal shortcut)."""
+    `optimised` the optimiser's segment where one was solved (None: time-optimal shortcut).
+    The `dt` of `timeline`, `output`, `trajectory` and `report`: None (the plan's) or a number
+    in [MIN_DT, MAX_DT] s (the scenario layer's output.dt rule), else a ValueError naming dt."""
 
     robot: Robot
     request: PlanRequest
@@ -162,17 +192,13 @@ class Plan:
 
     def timeline(self, dt: float | None = None) -> Motion:
         """The motion with every segment starting on the grid of dt (default: the plan's)."""
-        dt = self.dt if dt is None else dt
-        if not (dt > 0 and np.isfinite(dt)):
-            raise ValueError(f"dt: must be positive and finite, got {dt}")
+        dt = self.dt if dt is None else check_number("dt", dt, ge=MIN_DT, le=MAX_DT)
         return self.motion.retimed(self.request.transitions.dwell, dt)
 
     def output(self, dt: float | None = None) -> Motion:
         """The motion on the output grid of dt (default: the plan's output period): the one
         that is written, verified and certified on its own pieces (`planner.profile.grid`)."""
-        dt = self.dt if dt is None else dt
-        if not (dt > 0 and np.isfinite(dt)):
-            raise ValueError(f"dt: must be positive and finite, got {dt}")
+        dt = self.dt if dt is None else check_number("dt", dt, ge=MIN_DT, le=MAX_DT)
         cache = self.__dict__.setdefault("_outputs", {})
         if dt not in cache:
             from planner.profile.grid import motion_on_grid  # noqa: PLC0415 (scipy's LP, only when writing)
@@ -192,7 +218,7 @@ class Plan:
         grid, duration, route, margins, verification and solver statistics."""
         from .report import plan_report  # noqa: PLC0415
 
-        return plan_report(self, self.dt if dt is None else dt)
+        return plan_report(self, self.dt if dt is None else check_number("dt", dt, ge=MIN_DT, le=MAX_DT))
 
 
 @lru_cache(maxsize=128)
@@ -258,8 +284,17 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
     """Plan and verify a motion; raises a `PlanningError` subclass saying why when none is found.
     `warm_starts`: NLP solutions to start from (`Plan.warm_starts` of an earlier plan) where
     `options.warm_start` is set. The result depends on the arguments only: no state is kept
-    between calls, and calls from several threads at once are safe."""
+    between calls, and calls from several threads at once are safe. `robot` a `Robot`,
+    `request` a `PlanRequest`, `options` a `PlannerOptions` (None: the defaults), `warm_starts`
+    None or a mapping; else a ValueError naming the argument."""
     t0 = time.perf_counter()
+    check_instance("robot", robot, Robot, "a Robot")
+    check_instance("request", request, PlanRequest, "a PlanRequest")
+    check_instance("request.goal", request.goal, Waypoint, "a Waypoint")
+    options = PlannerOptions() if options is None else check_instance(
+        "options", options, PlannerOptions, "a PlannerOptions or None")
+    if warm_starts is not None and not isinstance(warm_starts, Mapping):
+        raise ValueError(f"warm_starts: must be None or a mapping (Plan.warm_starts), got {warm_starts!r:.60}")
     warm: dict[Signature, WarmStart] = dict(warm_starts or {})  # this call's own
     req = replace(request, margins=request.margins.resolve(robot))
     sigma = np.asarray(req.working_mode, float)
@@ -521,7 +556,7 @@ def _shortcut(robot: Robot, ctx: Context, mode: Mode, x0: np.ndarray, x1: np.nda
         return None
     if state is not None:
         from planner.profile.moving_start import state_to_rest_segment  # noqa: PLC0415
-        checked = state_to_rest_segment(robot, ctx, ActuatorStart(mode, x0, *state), x1, sign_f=sign_f,
+        checked = state_to_rest_segment(robot, ctx, ActuatorStart(mode, x0, *state, unwrapped=True), x1, sign_f=sign_f,
                                         certify=certify, index=index)
         return None if checked.segment is None else checked
     if np.abs(r1 - r0).max() <= 1e-12 * robot.geometry.l:  # a stop reached by a motion is 1e-16 off

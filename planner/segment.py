@@ -24,8 +24,9 @@ from planner.model.segment import SegmentResult
 from planner.optimiser.solve import segment_setup, solve
 from .errors import NoRouteError
 from planner.optimiser.nlp import Signature, build
-from .pipeline import OBJECTIVE_WEIGHT, PlannerOptions, check_stop
-from planner.model.problem import Limits, Margins, PlanRequest, Waypoint
+from .pipeline import MAX_KNOTS, OBJECTIVE_WEIGHT, PlannerOptions, check_stop
+from planner.model.problem import (Limits, Margins, PlanRequest, Waypoint, check_flag, check_instance, check_int,
+                                   check_vector)
 from planner.checks.verification import Context, SegmentVerdict, Violation, verify_segment
 
 
@@ -51,15 +52,19 @@ class SegmentCheck:
 
 
 class SegmentProblem:
-    """Rest-to-rest motion in one mode and working mode on `knots` intervals."""
+    """Rest-to-rest motion in one mode and working mode on `knots` intervals.
+
+    `robot` a `Robot`; `mode` 1-4; `knots` an integer in [2, MAX_KNOTS]; `options` a
+    `PlannerOptions` (None: the defaults); else a ValueError naming the argument."""
 
     def __init__(self, robot: Robot, mode: int | Mode, knots: int = 40,
                  options: PlannerOptions = PlannerOptions()):
-        if int(knots) < 2:
-            raise ValueError(f"knots: need at least 2, got {knots}")
+        check_instance("robot", robot, Robot, "a Robot")
+        knots = check_int("knots", knots, ge=2, le=MAX_KNOTS)
         self.robot = robot
         self.mode = as_mode(mode)
-        self.options = options
+        self.options = PlannerOptions() if options is None else check_instance(
+            "options", options, PlannerOptions, "a PlannerOptions or None")
         self._chain = build(robot, Signature((self.mode,), (), (int(knots),)))  # this object's own
         self._warm = None  # the last solution (a WarmStart), for `solve(warm_start=True)`
         seg = self._chain.segments[0]
@@ -84,8 +89,21 @@ class SegmentProblem:
               warm_start: bool = False) -> SegmentSolution:
         """Solve from `start` to `goal` (mode poses (3,), at rest). The goal's alpha is reached
         the short way round; give goal alpha +- 2 pi to go the other way. `warm_start`: start
-        from this problem's previous solution (replanning a nearby request)."""
-        req = PlanRequest(Waypoint(self.mode, start), Waypoint(self.mode, goal), limits,
+        from this problem's previous solution (replanning a nearby request).
+
+        `start` a pose (3,) (|alpha| <= pi), `goal` a pose (3,) (|alpha| <= 3 pi: the long way
+        round), `limits` a `Limits`, `margins` a `Margins` or None (the robot's defaults),
+        `objective` 'time' or 'smooth', `warm_start` True or False; else a ValueError naming the
+        argument (`PlanRequest`'s rules)."""
+        warm_start = check_flag("warm_start", warm_start)
+        goal = check_vector("goal", goal)
+        ai = self.robot.model(self.mode).spec.angle_index
+        if ai is not None and abs(goal[ai]) > 3 * np.pi:
+            raise ValueError(f"goal.alpha: must be within [-3 pi, 3 pi] rad (a pose, or the long way round), "
+                             f"got {goal[ai]!r}")
+        if margins is not None:
+            check_instance("margins", margins, Margins, "a Margins or None")
+        req = PlanRequest(Waypoint(self.mode, start), Waypoint(self.mode, goal, unwrapped=True), limits,
                           working_mode=working_mode, margins=(margins or Margins(robot=self.robot)).resolve(self.robot),
                           objective=objective)
         margins = req.margins
@@ -93,7 +111,6 @@ class SegmentProblem:
             check_stop(self.robot, req, name, wp)
         sigma = np.asarray(req.working_mode, float)
         x0, x1 = req.start.pose, req.goal.pose.copy()
-        ai = self.robot.model(self.mode).spec.angle_index
         if ai is not None and abs(x1[ai] - x0[ai]) <= np.pi:
             x1[ai] = x0[ai] + wrap(x1[ai] - x0[ai])
         inflate = self.options.margin_inflation
@@ -105,7 +122,7 @@ class SegmentProblem:
                 f"goal is in another aspect (det A factor signs {end.sign_f.astype(int).tolist()} vs "
                 f"{setup.sign_f.astype(int).tolist()}): no motion inside mode {int(self.mode)} joins them")
         res = solve(self._chain, self.robot, [x0, x1], [], [setup], limits.scaled(self.options.limit_factor),
-                    sigma=sigma, weight=OBJECTIVE_WEIGHT[objective], node_poses=[(None, x0), (x1, None)],
+                    sigma=sigma, weight=OBJECTIVE_WEIGHT[req.objective], node_poses=[(None, x0), (x1, None)],
                     warm_start=self._warm if warm_start else None)
         if res.warm is not None:
             self._warm = res.warm

@@ -55,21 +55,15 @@ from pydantic import (AfterValidator, BaseModel, BeforeValidator, ConfigDict, Fi
 from pydantic_core import InitErrorDetails, PydanticCustomError
 
 from kinematics import MODE_NUMBERS, Mode, Robot, spec
-from planner.model.problem import ActuatorStart, Limits, Margins, PlanRequest, Transitions, Waypoint
+from planner.model.problem import (MAX_DT, MAX_DWELL, MAX_LIMIT, MIN_DT, ActuatorStart, Limits, Margins, PlanRequest,
+                                   Transitions, Waypoint, check_angle, check_angle_bound)
 
 __all__ = ["Issue", "MAX_ROWS", "OutputTooLongError", "Scenario", "ScenarioError", "check_rows",
            "format_loc", "load_yaml"]
 
-MIN_DT = 1e-6
-"""Smallest accepted sample period, s (smaller would make gigantic files)."""
-MAX_DT = 1.0
-"""Largest accepted sample period, s."""
-MAX_DWELL = 3600.0
-"""Largest accepted `transitions.dwell`, s (an hour at rest per switch)."""
-MAX_LIMIT = 1e9
-"""Largest accepted velocity, acceleration or jerk limit, in the robot's unit per s, s^2, s^3:
-far beyond a real actuator's in any unit down to micrometres, and small enough that the
-timing's closed forms (cubes of the limits) cannot overflow."""
+# MIN_DT, MAX_DT (output.dt), MAX_DWELL (transitions.dwell) and MAX_LIMIT (each limit) are the
+# library's (planner.model.problem), as are the alpha rules (check_angle, check_angle_bound):
+# a scenario file and a library call accept the same values.
 MAX_ROWS = 2_000_000
 """Most rows a written trajectory may have (its duration / output.dt + 1): about 650 MB of
 CSV, sampled, verified and written in about a minute, in a few GiB of memory. Beyond it
@@ -401,9 +395,7 @@ NonNegative = Annotated[float, _finite(ge=0)]
 
 
 def _check_angle(value: float) -> float:
-    if abs(value) > math.pi:
-        raise ValueError(f"must be within [-pi, pi] rad, got {value!r} (alpha is in radians)")
-    return value
+    return check_angle(None, value)  # the library's rule
 
 
 Angle = Annotated[Number, AfterValidator(_check_angle)]
@@ -545,11 +537,7 @@ def _bound(value: Any) -> Any:
 
 
 def _angle_bound(value: Any) -> Any:
-    lo, hi = _bound(value)
-    if lo < -math.pi or hi > math.pi:
-        raise ValueError(f"min and max must be within [-pi, pi] rad (the allowed arc runs from min up "
-                         f"to max without passing +-pi), got {[lo, hi]}")
-    return (lo, hi)
+    return check_angle_bound(None, *_bound(value))  # the library's rule
 
 
 Bound = Annotated[tuple[float, float] | None, BeforeValidator(lambda v: None if v is None else _bound(v))]

@@ -5,6 +5,9 @@ Units: lengths in the robot's unit, time in s, angles in rad.
 
 from __future__ import annotations
 
+import math
+import numbers
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from enum import StrEnum
 from functools import lru_cache
@@ -51,13 +54,134 @@ def __getattr__(name: str):
     raise AttributeError(name)
 
 
+MAX_LIMIT = 1e9
+"""Largest accepted velocity, acceleration or jerk limit, in the robot's unit per s, s^2, s^3:
+far beyond a real actuator's in any unit down to micrometres, and small enough that the
+timing's closed forms (cubes of the limits) cannot overflow."""
+MAX_DWELL = 3600.0
+"""Largest accepted `Transitions.dwell`, s (an hour at rest per switch)."""
+MIN_DT = 1e-6
+"""Smallest accepted sample (output) period, s (smaller would make gigantic files)."""
+MAX_DT = 1.0
+"""Largest accepted sample (output) period, s."""
+# These rules are the scenario layer's too (planner.edge.scenario imports them and
+# `check_angle` / `check_angle_bound`), so that a library call and a scenario file accept the
+# same values.
+
+
+# -- argument checks: each raises ValueError naming the argument ------------------------------------
+def _shown(value, limit: int = 60) -> str:
+    try:
+        text = repr(value)
+    except ValueError:  # an int of more digits than Python converts
+        text = "<a huge integer>"
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def _is_real(value) -> bool:
+    """A real number (int, float, numpy's), not a bool (nor numpy's), not a string."""
+    return isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))
+
+
+def check_number(name: str, value, *, gt: float | None = None, ge: float | None = None,
+                 le: float | None = None, lt: float | None = None) -> float:
+    """`value` as a finite float within the given bounds, else a ValueError naming `name`. Bools,
+    strings, None and complex numbers are not numbers (as in a scenario file)."""
+    if isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "iuf":
+        value = value[()]
+    if not _is_real(value):
+        raise ValueError(f"{name}: must be a number, got {_shown(value)}")
+    try:
+        x = float(value)
+    except OverflowError:
+        x = math.inf
+    if not math.isfinite(x):
+        raise ValueError(f"{name}: must be finite, got {_shown(value)}")
+    for bound, ok, word in ((gt, lambda b: x > b, ">"), (ge, lambda b: x >= b, ">="),
+                            (le, lambda b: x <= b, "<="), (lt, lambda b: x < b, "<")):
+        if bound is not None and not ok(bound):
+            raise ValueError(f"{name}: must be {word} {bound:g}, got {_shown(value)}")
+    return x
+
+
+def check_int(name: str, value, *, ge: int, le: int | None = None) -> int:
+    """`value` as an int (an integral type: not a bool, not a float) within [ge, le]."""
+    if not isinstance(value, numbers.Integral) or isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name}: must be an integer, got {_shown(value)}")
+    n = int(value)
+    if n < ge or (le is not None and n > le):
+        within = f">= {ge}" if le is None else f"in [{ge}, {le}]"
+        raise ValueError(f"{name}: must be {within}, got {_shown(value)}")
+    return n
+
+
+def check_flag(name: str, value) -> bool:
+    """`value` as a bool (True or False, numpy's too; not 0, 1 or a string)."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name}: must be True or False, got {_shown(value)}")
+    return bool(value)
+
+
+def check_vector(name: str, value, what: str = "3 finite numbers") -> np.ndarray:
+    """`value` as a float array (3,) of finite numbers (not bools or strings)."""
+    try:
+        arr = np.asarray(value) if not isinstance(value, (str, bytes, Mapping, set)) else None
+    except (TypeError, ValueError, OverflowError):
+        arr = None
+    if arr is None or arr.dtype.kind not in "iuf" or arr.shape != (3,):
+        raise ValueError(f"{name}: expected {what}, got {_shown(value)}")
+    arr = arr.astype(float)
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name}: expected {what}, got {arr.tolist()}")
+    return arr
+
+
+def check_instance(name: str, value, kind: type, what: str):
+    """`value` if it is a `kind`, else a ValueError naming `name` and what it must be."""
+    if not isinstance(value, kind):
+        raise ValueError(f"{name}: must be {what}, got {type(value).__name__} {_shown(value)}")
+    return value
+
+
+def _named(name: str | None, text: str) -> str:
+    return text if name is None else f"{name}: {text}"
+
+
+def check_angle(name: str | None, value: float) -> float:
+    """A stop's orientation alpha (rad): |alpha| <= pi, else a ValueError (naming `name`, if
+    given). The scenario layer's rule for every pose's alpha."""
+    if abs(value) > math.pi:
+        raise ValueError(_named(name, f"must be within [-pi, pi] rad, got {value!r} (alpha is in radians)"))
+    return value
+
+
+def check_angle_bound(name: str | None, lo: float, hi: float) -> tuple[float, float]:
+    """An alpha bound (rad): -pi <= lo, hi <= pi (the allowed arc runs from lo up to hi without
+    passing +-pi), else a ValueError. The scenario layer's rule for pose_bounds.alpha."""
+    if lo < -math.pi or hi > math.pi:
+        raise ValueError(_named(name, f"min and max must be within [-pi, pi] rad (the allowed arc runs from min "
+                                      f"up to max without passing +-pi), got {[lo, hi]}"))
+    return lo, hi
+
+
+def check_alpha(name: str, mode, pose: np.ndarray) -> None:
+    """`check_angle` on the alpha of a pose (3,) of `mode` (if the mode has one)."""
+    from kinematics import spec  # noqa: PLC0415
+
+    ai = spec(mode).angle_index
+    if ai is not None:
+        check_angle(f"{name}.alpha", float(pose[ai]))
+
+
 def _per_actuator(name: str, value) -> np.ndarray:
-    arr = np.broadcast_to(np.asarray(value, dtype=float), (3,)).copy() if np.ndim(value) == 0 \
-        else np.asarray(value, dtype=float)
-    if arr.shape != (3,):
-        raise ValueError(f"{name}: give a scalar or 3 values (one per actuator), got shape {arr.shape}")
-    if not np.all(np.isfinite(arr)) or np.any(arr <= 0):
-        raise ValueError(f"{name}: must be positive and finite, got {arr.tolist()}")
+    if isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "iuf":
+        value = value[()]
+    if _is_real(value):
+        arr = np.full(3, check_number(name, value, gt=0, le=MAX_LIMIT))
+    else:
+        arr = check_vector(name, value, "a number or 3 numbers (one per actuator)")
+    for i, x in enumerate(arr):
+        check_number(f"{name}[{i}]", x, gt=0, le=MAX_LIMIT)
     return arr
 
 
@@ -65,10 +189,13 @@ def _stroke(value) -> tuple[np.ndarray, np.ndarray]:
     """(lo (3,), hi (3,)) from one [min, max] pair (every actuator), three pairs (3, 2), or
     the stored form itself, (lo (3,), hi (3,)) (2, 3)."""
     try:
-        arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
+        arr = None if isinstance(value, (str, bytes, Mapping, set)) else np.asarray(value)
+    except (TypeError, ValueError, OverflowError):
+        arr = None
+    if arr is None or arr.dtype.kind not in "iuf":
         raise ValueError(f"stroke: give [min, max] or 3 pairs [[min, max], ...] (one per actuator), "
-                         f"got {value!r}") from None
+                         f"got {_shown(value)}")
+    arr = arr.astype(float)
     single = arr.shape == (2,)
     if single:
         arr = np.broadcast_to(arr, (3, 2))
@@ -88,8 +215,11 @@ def _stroke(value) -> tuple[np.ndarray, np.ndarray]:
 class Limits:
     """Actuator limits, each (3,) (a scalar is broadcast), in length unit / s, / s^2, / s^3.
 
+    Each limit: a number or 3 numbers (one per actuator), each finite, > 0 and <= MAX_LIMIT
+    (the scenario layer's rule); bools and strings are not numbers.
     `stroke`: None, or the range of each rho_i (length unit), stored as (lo (3,), hi (3,));
-    give one (min, max) pair for every actuator or three pairs, one per actuator."""
+    give one (min, max) pair for every actuator or three pairs, one per actuator, each with
+    finite min < max. A value out of these rules is a ValueError naming the argument."""
 
     max_velocity: np.ndarray
     max_acceleration: np.ndarray
@@ -109,7 +239,9 @@ class Limits:
         return self.stroke[0].copy(), self.stroke[1].copy()
 
     def scaled(self, factor: float) -> "Limits":
-        """The same limits times `factor` (stroke unchanged): the optimiser plans inside them."""
+        """The same limits times `factor` (a number > 0; stroke unchanged): the optimiser plans
+        inside them."""
+        factor = check_number("factor", factor, gt=0)
         return Limits(self.max_velocity * factor, self.max_acceleration * factor,
                       self.max_jerk * factor, self.stroke)
 
@@ -118,9 +250,12 @@ class Limits:
 class Margins:
     """Singularity margins per mode: |det A| >= det_a[mode] and |det B| >= det_b[mode].
 
-    Modes not given take the defaults of `robot` (`default_margins`; None: the paper's robot);
-    `plan()` re-derives them for the robot it plans for (`resolve`), so a request written without
-    margins is right for any geometry. `given_a` / `given_b`: the modes given explicitly."""
+    `det_a`, `det_b`: None (every mode's default), a number (every mode) or a mapping
+    {mode (1-4 or a `Mode`): margin}; each margin a finite number >= 0 (the scenario layer's
+    rule). Modes not given take the defaults of `robot` (`default_margins`; None: the paper's
+    robot; else a `Robot`); `plan()` re-derives them for the robot it plans for (`resolve`), so
+    a request written without margins is right for any geometry. `given_a` / `given_b`: the
+    modes given explicitly. A value out of these rules is a ValueError naming the argument."""
 
     det_a: dict[Mode, float] = field(default_factory=dict)
     det_b: dict[Mode, float] = field(default_factory=dict)
@@ -129,9 +264,26 @@ class Margins:
     given_b: frozenset = field(init=False, default=frozenset())
 
     def __post_init__(self) -> None:
+        if self.robot is not None:
+            check_instance("margins.robot", self.robot, Robot, "a Robot or None")
         defaults = default_margins(self.robot)
         for name, default in (("det_a", defaults[0]), ("det_b", defaults[1])):
-            table = {as_mode(k): float(v) for k, v in (getattr(self, name) or {}).items()}
+            given = getattr(self, name)
+            if given is None:
+                given = {}
+            elif _is_real(given):
+                given = {m: given for m in Mode}
+            elif not isinstance(given, Mapping):
+                raise ValueError(f"margins.{name}: must be a number (every mode) or a mapping "
+                                 f"{{mode: margin}}, got {_shown(given)}")
+            table = {}
+            for k, v in given.items():
+                try:
+                    m = as_mode(k)
+                except ValueError:
+                    raise ValueError(f"margins.{name}: invalid key {_shown(k)}: a mode must be one of "
+                                     f"1, 2, 3, 4") from None
+                table[m] = check_number(f"margins.{name}[{int(m)}]", v, ge=0)
             object.__setattr__(self, "given_" + name[-1], frozenset(table))
             for m in Mode:
                 table.setdefault(m, default[m])
@@ -153,24 +305,31 @@ class Margins:
 
 @dataclass(frozen=True)
 class Waypoint:
-    """A pose at rest in a mode: `pose` (3,) in the mode's coordinate order."""
+    """A pose at rest in a mode: `pose` (3,) in the mode's coordinate order.
+
+    `mode`: 1-4 (or a `Mode`); `pose`: 3 finite numbers (lengths in the robot's unit, alpha in
+    rad with |alpha| <= pi, the scenario layer's rule). `unwrapped`: alpha may lie beyond +-pi
+    (a pose on a motion that has turned through +-pi, as the planner's own states are). A value
+    out of these rules is a ValueError naming the argument."""
 
     mode: Mode
     pose: np.ndarray
+    unwrapped: bool = field(default=False, kw_only=True, compare=False, repr=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "mode", as_mode(self.mode))
-        pose = np.asarray(self.pose, dtype=float)
-        if pose.shape != (3,) or not np.all(np.isfinite(pose)):
-            raise ValueError(f"pose: expected 3 finite numbers, got {np.asarray(self.pose).tolist()}")
+        pose = check_vector("pose", self.pose)
+        object.__setattr__(self, "unwrapped", check_flag("unwrapped", self.unwrapped))
+        if not self.unwrapped:
+            check_alpha("pose", self.mode, pose)
         object.__setattr__(self, "pose", pose)
 
 
 @dataclass(frozen=True)
 class ActuatorStart(Waypoint):
     """A start given by the actuators' state: `rho`, `velocity`, `acceleration` (3,) each (length
-    unit, / s, / s^2). `pose` (3,) is its DK solution on the working-mode branch (`from_rho`
-    finds it); the first segment starts exactly in this state."""
+    unit, / s, / s^2), 3 finite numbers each. `pose` (3,) is its DK solution on the working-mode
+    branch (`from_rho` finds it); the first segment starts exactly in this state."""
 
     rho: np.ndarray = None
     velocity: np.ndarray = field(default_factory=lambda: np.zeros(3))
@@ -179,10 +338,7 @@ class ActuatorStart(Waypoint):
     def __post_init__(self) -> None:
         super().__post_init__()
         for name in ("rho", "velocity", "acceleration"):
-            arr = np.asarray(getattr(self, name), dtype=float)
-            if arr.shape != (3,) or not np.all(np.isfinite(arr)):
-                raise ValueError(f"start.{name}: expected 3 finite numbers (one per actuator), "
-                                 f"got {np.asarray(getattr(self, name)).tolist()}")
+            arr = check_vector(f"start.{name}", getattr(self, name), "3 finite numbers (one per actuator)")
             object.__setattr__(self, name, arr)
 
     @property
@@ -198,13 +354,22 @@ class ActuatorStart(Waypoint):
                  acceleration=(0.0, 0.0, 0.0), hint=None, name: str = "start") -> "ActuatorStart":
         """The start whose pose is the DK solution of rho (3,) in `working_mode`. With several
         such solutions `hint` (a pose (3,)) picks the nearest (alpha modulo 2 pi); without a
-        hint that is an AmbiguousStartError listing the candidates. No solution: ValueError."""
+        hint that is an AmbiguousStartError listing the candidates. No solution: ValueError.
+        `robot` a `Robot`; `rho`, `velocity`, `acceleration` 3 finite numbers each; `hint` None or
+        a pose (3,) with |alpha| <= pi; `name` (a str) names the start in the errors. A value out
+        of these rules is a ValueError naming the argument."""
         from kinematics import pose_difference  # noqa: PLC0415
 
+        name = check_instance("name", name, str, "a str")
+        check_instance("robot", robot, Robot, "a Robot")
         mode = as_mode(mode)
-        rho = np.asarray(rho, dtype=float)
-        if rho.shape != (3,) or not np.all(np.isfinite(rho)):
-            raise ValueError(f"{name}.rho: expected 3 finite numbers, got {np.asarray(rho).tolist()}")
+        rho = check_vector(f"{name}.rho", rho)
+        working_mode = as_working_mode(working_mode)
+        velocity = check_vector(f"{name}.velocity", velocity, "3 finite numbers (one per actuator)")
+        acceleration = check_vector(f"{name}.acceleration", acceleration, "3 finite numbers (one per actuator)")
+        if hint is not None:
+            hint = check_vector(f"{name}.pose", hint)
+            check_alpha(f"{name}.pose", mode, hint)
         sols = robot.dk(mode, rho)
         sols = sols[np.isfinite(sols).all(axis=1)]
         sigma = np.asarray(as_working_mode(working_mode), float)
@@ -219,7 +384,6 @@ class ActuatorStart(Waypoint):
         if hint is None:
             pose = sols[0]
         else:
-            hint = np.asarray(hint, dtype=float)
             d = pose_difference(robot.model(mode).spec.angle_index, sols, hint[None])
             pose = sols[int(np.argmin(np.einsum("ki,ki->k", d, d)))]
         return cls(mode, pose, rho, velocity, acceleration)
@@ -264,28 +428,36 @@ def _member(enum: type[StrEnum], value, field_name: str):
     """`value` as a member of `enum`, or a ValueError naming the field and the choices."""
     try:
         return enum(value)
-    except ValueError:
+    except (ValueError, TypeError):
         choices = " or ".join(f"'{m.value}'" for m in enum)
         raise ValueError(f"{field_name}: must be {choices}, got {value!r}") from None
 
 
 @dataclass(frozen=True)
 class Transitions:
-    """How modes are switched: `policy` (a `Policy`, or its name) and `dwell` s at rest at each
-    switch."""
+    """How modes are switched: `policy` (a `Policy`, or its name: 'home' or 'manifold') and
+    `dwell` s at rest at each switch, a finite number in [0, MAX_DWELL] (the scenario layer's
+    rule). A value out of these rules is a ValueError naming the argument."""
 
     policy: Policy = Policy.HOME
     dwell: float = 0.5
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "policy", _member(Policy, self.policy, "transitions.policy"))
-        if not np.isfinite(self.dwell) or self.dwell < 0:
-            raise ValueError(f"transitions.dwell: must be >= 0, got {self.dwell}")
+        object.__setattr__(self, "dwell", check_number("transitions.dwell", self.dwell, ge=0, le=MAX_DWELL))
 
 
 @dataclass(frozen=True)
 class PlanRequest:
-    """A whole planning problem: start, ordered waypoints, goal, all in one working mode."""
+    """A whole planning problem: start, ordered waypoints, goal, all in one working mode.
+
+    `start` a `Waypoint` or an `ActuatorStart`; `goal` a `Waypoint` (None only to verify a
+    motion stopped before its goal: `plan` needs one); `limits` a `Limits`;
+    `waypoints` a sequence of `Waypoint`s; `working_mode` 3 signs +-1; `margins` a `Margins`
+    and `transitions` a `Transitions` (None: the defaults); `objective` an `Objective` or its
+    name ('time' or 'smooth'); `pose_bounds` None or a mapping {coordinate: (min, max)} of
+    finite numbers min < max, the alpha bound within [-pi, pi] (the scenario layer's rule). A
+    value out of these rules is a ValueError naming the argument."""
 
     start: Waypoint
     goal: Waypoint
@@ -299,18 +471,41 @@ class PlanRequest:
     """Optional bounds on full-pose coordinates ('x', 'y', 'z', 'alpha'), kept in every mode."""
 
     def __post_init__(self) -> None:
+        check_instance("start", self.start, Waypoint, "a Waypoint or an ActuatorStart")
+        if self.goal is not None:  # None: a motion verified up to a stop time (verify_trajectory's stop_at)
+            check_instance("goal", self.goal, Waypoint, "a Waypoint")
+        check_instance("limits", self.limits, Limits, "a Limits")
+        if self.margins is None:
+            object.__setattr__(self, "margins", Margins())
+        check_instance("margins", self.margins, Margins, "a Margins or None")
+        if self.transitions is None:
+            object.__setattr__(self, "transitions", Transitions())
+        check_instance("transitions", self.transitions, Transitions, "a Transitions or None")
         object.__setattr__(self, "working_mode", tuple(int(s) for s in as_working_mode(self.working_mode)))
         if self.pose_bounds is not None:
+            if not isinstance(self.pose_bounds, Mapping):
+                raise ValueError(f"pose_bounds: must be a mapping {{coordinate: (min, max)}} or None, "
+                                 f"got {_shown(self.pose_bounds)}")
             bounds = {}
             for c, b in self.pose_bounds.items():
                 if c not in FULL_COORDS:
-                    raise ValueError(f"pose_bounds: unknown coordinate {c!r} (use x, y, z, alpha)")
-                lo, hi = (float(v) for v in b)
-                if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
+                    raise ValueError(f"pose_bounds: unknown coordinate {_shown(c)} (use x, y, z, alpha)")
+                if isinstance(b, (str, bytes, Mapping)) or not hasattr(b, "__len__") or len(b) != 2:
+                    raise ValueError(f"pose_bounds.{c}: expected (min, max), got {_shown(b)}")
+                lo, hi = (check_number(f"pose_bounds.{c}", v) for v in b)
+                if not lo < hi:
                     raise ValueError(f"pose_bounds.{c}: need finite min < max, got {list(b)}")
+                if c == "alpha":
+                    check_angle_bound("pose_bounds.alpha", lo, hi)
                 bounds[c] = (lo, hi)
             object.__setattr__(self, "pose_bounds", bounds)
-        object.__setattr__(self, "waypoints", tuple(self.waypoints))
+        waypoints = self.waypoints
+        if isinstance(waypoints, (str, bytes, Mapping, Waypoint)) or not hasattr(waypoints, "__iter__"):
+            raise ValueError(f"waypoints: must be a sequence of Waypoints, got {_shown(waypoints)}")
+        waypoints = tuple(waypoints)
+        for i, wp in enumerate(waypoints):
+            check_instance(f"waypoints[{i}]", wp, Waypoint, "a Waypoint")
+        object.__setattr__(self, "waypoints", waypoints)
         object.__setattr__(self, "objective", _member(Objective, self.objective, "objective"))
 
     @property

@@ -90,8 +90,10 @@ def test_unreachable_goal_names_the_leg():
 def test_alpha_and_alpha_plus_two_pi_are_one_pose():
     start = Waypoint(2, [0.05, 0.0, 0.1])
     d1 = plan(ROBOT, PlanRequest(start, Waypoint(2, [0.1, 0.1, 0.4]), LIMITS)).duration
-    d2 = plan(ROBOT, PlanRequest(start, Waypoint(2, [0.1, 0.1, 0.4 + 2 * np.pi]), LIMITS)).duration
+    d2 = plan(ROBOT, PlanRequest(start, Waypoint(2, [0.1, 0.1, 0.4 + 2 * np.pi], unwrapped=True), LIMITS)).duration
     assert d1 == pytest.approx(d2, rel=1e-6)
+    with pytest.raises(ValueError, match="pose.alpha"):  # the scenario layer's rule, |alpha| <= pi, by default
+        Waypoint(2, [0.1, 0.1, 0.4 + 2 * np.pi])
 
 
 def test_tour_through_all_four_modes_with_waypoints():
