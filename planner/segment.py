@@ -30,6 +30,19 @@ from planner.model.problem import (Limits, Margins, PlanRequest, Waypoint, check
 from planner.checks.verification import Context, SegmentVerdict, Violation, verify_segment
 
 
+def _bound_values(name: str, value, n: int) -> np.ndarray:
+    """A constraint bound: a number or an array of n numbers (+-inf allowed, NaN not), as (n,)."""
+    try:
+        arr = None if isinstance(value, (str, bytes, dict, set)) else np.asarray(value)
+    except (TypeError, ValueError, OverflowError):
+        arr = None
+    if arr is None or arr.dtype.kind not in "iuf" or np.isnan(arr.astype(float)).any() \
+            or arr.size not in (1, n):
+        raise ValueError(f"{name}: must be a number or {n} numbers (the expression's size; +-inf allowed, "
+                         f"NaN not), got {value!r:.60}")
+    return np.broadcast_to(arr.astype(float).reshape(-1), (n,))
+
+
 @dataclass(frozen=True)
 class SegmentSolution(SegmentResult):
     """A solved segment (see `SegmentResult`) with its verification (`check.ok`, its
@@ -76,12 +89,23 @@ class SegmentProblem:
 
     def add_constraint(self, expr: ca.SX, lb=0.0, ub=np.inf) -> None:
         """Impose lb <= expr <= ub element-wise; expr is built from X, rho, v, a, j, T. (The
-        last solution no longer warm-starts: it has no multipliers for the new rows.)"""
+        last solution no longer warm-starts: it has no multipliers for the new rows.) `expr` a
+        CasADi SX; `lb`, `ub` numbers or arrays of expr's size (+-inf allowed, NaN not), lb <= ub;
+        else a ValueError naming the argument."""
+        check_instance("expr", expr, ca.SX, "a CasADi SX expression (built from this problem's symbols)")
+        n = expr.numel()
+        lo, hi = (_bound_values(name, v, n) for name, v in (("lb", lb), ("ub", ub)))
+        if np.any(lo > hi):
+            raise ValueError(f"lb, ub: need lb <= ub element-wise, got lb = {lb!r:.60}, ub = {ub!r:.60}")
         self._chain = self._chain.with_constraint(expr, lb, ub)
         self._warm = None
 
     def add_cost(self, expr: ca.SX) -> None:
-        """Add a scalar cost (built from this problem's symbols) to the objective."""
+        """Add a scalar cost (built from this problem's symbols) to the objective; `expr` a
+        scalar CasADi SX, else a ValueError naming it."""
+        check_instance("expr", expr, ca.SX, "a CasADi SX expression (built from this problem's symbols)")
+        if expr.numel() != 1:
+            raise ValueError(f"expr: a cost must be a scalar, got shape {expr.shape}")
         self._chain = self._chain.with_cost(expr)
 
     def solve(self, start, goal, limits: Limits, working_mode=(1, 1, 1),

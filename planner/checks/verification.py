@@ -32,7 +32,9 @@ from kinematics import FULL_COORDS, MODE_NUMBERS, Mode, Robot, manifold, pose_di
 from planner.model import jerk_profile
 from planner.model.motion import Motion, Node, NodeKind
 from planner.model.segment import SegmentResult
-from planner.model.problem import Limits, PlanRequest
+from planner.model.problem import (MAX_DT, MIN_DT, Limits, PlanRequest, check_flag, check_instance,
+                                   check_number)
+from planner.model.trajectory import Trajectory
 from planner.model.properties import (KINEMATIC_BOUNDS, LIMIT_CHECKS, MARGIN_CHECKS, Bound, Check,
                                       kinematic_bound_name, kinematic_values)
 
@@ -532,12 +534,22 @@ def _pose_error(ctx: Context, mode: Mode, pose: np.ndarray, wp) -> float:
     return float(max(np.max(np.abs(diff) / ctx.tol.pose(wp.mode)), locked / ctx.tol.position))
 
 
+def _check_arguments(robot, request, certify) -> None:
+    check_instance("robot", robot, Robot, "a Robot")
+    check_instance("request", request, PlanRequest, "a PlanRequest")
+    check_flag("certify", certify)
+
+
 def verify_motion(robot: Robot, request: PlanRequest, motion, certify: bool = False,
                   *, signs: list[np.ndarray] | None = None, known: list | None = None) -> Verification:
     """Check a planned `Motion` against its request (module doc). `signs`: the det A factor
     signs of each segment's aspect (default: taken at each segment's start); `known`: per
     segment, the result of `verify_segment` already computed for it (same segment, start
-    pose, signs and certification), reused instead of checking the segment again."""
+    pose, signs and certification), reused instead of checking the segment again. `robot` a
+    `Robot`, `request` a `PlanRequest`, `motion` a `Motion`, `certify` True or False; else a
+    ValueError naming the argument."""
+    _check_arguments(robot, request, certify)
+    check_instance("motion", motion, Motion, "a Motion")
     ctx = Context.of(robot, request)
     out: list[Violation] = []
     verdicts: list[SegmentVerdict] = []
@@ -775,7 +787,16 @@ def verify_trajectory(robot: Robot, request: PlanRequest, traj, certify: bool = 
       extrema (between rows too), the rows chained by their jerk, the pose column on the DK
       branch, margins, aspect, working mode and pose bounds on dense samples, the stops (the
       goal and later waypoints not with stop_at: the rows then end at rest at or after
-      stop_at), and with `certify` the certificate on every segment's pieces."""
+      stop_at), and with `certify` the certificate on every segment's pieces.
+    `robot` a `Robot`, `request` a `PlanRequest`, `traj` a `Trajectory`, `certify` True or
+    False, `dt` None or in [MIN_DT, MAX_DT] s, `stop_at` None or a time >= 0 s; else a
+    ValueError naming the argument."""
+    _check_arguments(robot, request, certify)
+    check_instance("traj", traj, Trajectory, "a Trajectory")
+    if dt is not None:
+        dt = check_number("dt", dt, ge=MIN_DT, le=MAX_DT)
+    if stop_at is not None:
+        stop_at = check_number("stop_at", stop_at, ge=0)
     ctx = Context.of(robot, request)
     out: list[Violation] = []
     tab = traj.table()

@@ -14,7 +14,7 @@ import pytest
 from argument_fuzz import Target, fuzz
 from kinematics import Robot
 from planner import (ActuatorStart, Limits, Margins, PlannerOptions, PlanRequest, SegmentProblem,
-                     Transitions, Waypoint, plan)
+                     Transitions, Waypoint, plan, verify_motion, verify_trajectory)
 from planner.online import replan, splice, state_at, stop, stopped
 
 ROBOT = Robot()
@@ -94,6 +94,20 @@ def _targets(first, t, braked) -> list[Target]:
         Target("Plan.timeline", first.timeline, {"dt": 2e-3}, accepts={"dt": {"None"}}),
         Target("SegmentProblem", SegmentProblem, {"robot": ROBOT, "mode": 2, "knots": 4, "options": FAST},
                accepts={"options": {"None"}}, extra_invalid={"knots": [1, 4.5]}),
+        Target("SegmentProblem.add_constraint", SegmentProblem(ROBOT, 2, knots=4).add_constraint,
+               {"expr": segment.T, "lb": 0.0, "ub": 10.0}, lenient={"lb", "ub"},
+               extra_invalid={"lb": [None, "x", math.nan, [0.0, 0.0], True, 11.0], "ub": [None, math.nan, -1.0],
+                              "expr": [1.0, "T"]}),
+        Target("SegmentProblem.add_cost", SegmentProblem(ROBOT, 2, knots=4).add_cost, {"expr": segment.T},
+               extra_invalid={"expr": [segment.X]}),
+        Target("verify_motion", verify_motion,
+               {"robot": ROBOT, "request": first.request, "motion": first.motion, "certify": False},
+               accepts={"certify": {"true", "false"}}),
+        Target("verify_trajectory", verify_trajectory,
+               {"robot": ROBOT, "request": first.request, "traj": first.trajectory(), "certify": False, "dt": None,
+                "stop_at": None},
+               accepts={"certify": {"true", "false"}, "dt": {"None"}, "stop_at": {"None", "zero", "zero float", "huge"}},
+               extra_invalid={"dt": [1e-7, 2.0], "stop_at": [-1.0]}),
         Target("SegmentProblem.solve", segment.solve,
                {"start": POSE, "goal": GOAL, "limits": LIMITS, "working_mode": (1, 1, 1), "margins": None,
                 "objective": "time", "warm_start": False},
