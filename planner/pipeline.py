@@ -34,7 +34,8 @@ from .errors import (NoRouteError, PlanningError, ProfileError, SingularPoseErro
                      StartStateError, UnreachablePoseError, VerificationError)
 from planner.model.motion import Motion, Node, NodeKind, aligned_starts, node_rests
 from planner.optimiser.nlp import ChainProblem, Signature, WarmStart, build
-from planner.model.problem import ActuatorStart, Objective, PlanRequest, Policy, Waypoint, start_state
+from planner.model.problem import (MAX_DT, MIN_DT, ActuatorStart, Objective, PlanRequest, Policy, Waypoint, check_flag,
+                                   check_instance, check_int, check_number, start_state)
 from planner.search.route import Route, find_routes, ik_point, label
 from planner.search.timing import lower_bound
 from planner.model.trajectory import MAX_ROWS, Trajectory
@@ -52,6 +53,11 @@ OBJECTIVE_WEIGHT = {Objective.TIME: 1e-3, Objective.SMOOTH: 1.0}
 
 DEFAULT_DT = 1e-3
 """Output (control) period, s: segments start on its grid."""
+MAX_KNOTS = 10_000
+"""Most knots per segment `PlannerOptions.knots` and `SegmentProblem` accept (40 is the default;
+the NLP's size grows with them, and each refinement may double them)."""
+MAX_REFINEMENTS = 10
+"""Most refinements `PlannerOptions.refinements` accepts (each may double the knots)."""
 
 
 @dataclass(frozen=True)
@@ -77,7 +83,15 @@ class PlannerOptions:
     `plan_time_budget` (s; None: none) bounds the solves of one `plan` call together: no NLP
     solve starts once that much time has passed since the call began, so a plan's solving
     ends within about plan_time_budget + solve_time_budget. The defaults are far above what
-    any shipped scenario needs (seconds), so they change no plan."""
+    any shipped scenario needs (seconds), so they change no plan.
+
+    The rules (each a ValueError naming the argument): `knots` an integer in [2, MAX_KNOTS];
+    `refinements` an integer in [0, MAX_REFINEMENTS]; `limit_factor` and `limit_refinement`
+    in (0, 1]; `margin_inflation` finite and >= 1; `max_routes` an integer >= 1;
+    `bound_inset` in [0, 0.5); `backend` None or a callable (`Backend`); `warm_start`,
+    `shortcut`, `certify` True or False; `output_dt` in [MIN_DT, MAX_DT] s (the scenario
+    layer's output.dt rule); `max_iterations` an integer >= 1; `solve_time_budget` and
+    `plan_time_budget` None or finite and > 0. Bools and strings are not numbers."""
 
     knots: int = 40
     refinements: int = 2
@@ -94,6 +108,25 @@ class PlannerOptions:
     max_iterations: int = 300
     solve_time_budget: float | None = 45.0
     plan_time_budget: float | None = 60.0
+
+    def __post_init__(self) -> None:
+        put = lambda name, value: object.__setattr__(self, name, value)  # noqa: E731 (frozen)
+        put("knots", check_int("knots", self.knots, ge=2, le=MAX_KNOTS))
+        put("refinements", check_int("refinements", self.refinements, ge=0, le=MAX_REFINEMENTS))
+        put("limit_factor", check_number("limit_factor", self.limit_factor, gt=0, le=1))
+        put("limit_refinement", check_number("limit_refinement", self.limit_refinement, gt=0, le=1))
+        put("margin_inflation", check_number("margin_inflation", self.margin_inflation, ge=1))
+        put("max_routes", check_int("max_routes", self.max_routes, ge=1))
+        put("bound_inset", check_number("bound_inset", self.bound_inset, ge=0, lt=0.5))
+        if self.backend is not None and not callable(self.backend):
+            raise ValueError(f"backend: must be None or a callable (a Backend), got {self.backend!r:.60}")
+        for name in ("warm_start", "shortcut", "certify"):
+            put(name, check_flag(name, getattr(self, name)))
+        put("output_dt", check_number("output_dt", self.output_dt, ge=MIN_DT, le=MAX_DT))
+        put("max_iterations", check_int("max_iterations", self.max_iterations, ge=1))
+        for name in ("solve_time_budget", "plan_time_budget"):
+            if getattr(self, name) is not None:
+                put(name, check_number(name, getattr(self, name), gt=0))
 
 
 class PlanStatus(Enum):
@@ -138,7 +171,9 @@ class PlanStats:
 class Plan:
     """A verified motion: `motion` (segments, nodes, start times on the `dt` grid) is the final
     actuator profile, `verification` its verifier's result (certified when asked for),
-    `optimised` the optimiser's segment where one was solved (None: time-optimal shortcut)."""
+    `optimised` the optimiser's segment where one was solved (None: time-optimal shortcut).
+    The `dt` of `timeline`, `output`, `trajectory` and `report`: None (the plan's) or a number
+    in [MIN_DT, MAX_DT] s (the scenario layer's output.dt rule), else a ValueError naming dt."""
 
     robot: Robot
     request: PlanRequest
@@ -177,17 +212,13 @@ class Plan:
 
     def timeline(self, dt: float | None = None) -> Motion:
         """The motion with every segment starting on the grid of dt (default: the plan's)."""
-        dt = self.dt if dt is None else dt
-        if not (dt > 0 and np.isfinite(dt)):
-            raise ValueError(f"dt: must be positive and finite, got {dt}")
+        dt = self.dt if dt is None else check_number("dt", dt, ge=MIN_DT, le=MAX_DT)
         return self.motion.retimed(self.request.transitions.dwell, dt)
 
     def output(self, dt: float | None = None) -> Motion:
         """The motion on the output grid of dt (default: the plan's output period): the one
         that is written, verified and certified on its own pieces (`planner.profile.grid`)."""
-        dt = self.dt if dt is None else dt
-        if not (dt > 0 and np.isfinite(dt)):
-            raise ValueError(f"dt: must be positive and finite, got {dt}")
+        dt = self.dt if dt is None else check_number("dt", dt, ge=MIN_DT, le=MAX_DT)
         rows = self.duration / dt + 1
         if not rows <= MAX_ROWS:  # before any work: the grid would take minutes and gigabytes
             raise ValueError(f"dt: {dt:g} s gives {rows:.3g} rows over the plan's {self.duration:.6g} s, more "
@@ -212,7 +243,7 @@ class Plan:
         grid, duration, route, margins, verification and solver statistics."""
         from .report import plan_report  # noqa: PLC0415
 
-        return plan_report(self, self.dt if dt is None else dt)
+        return plan_report(self, self.dt if dt is None else check_number("dt", dt, ge=MIN_DT, le=MAX_DT))
 
 
 @lru_cache(maxsize=128)
@@ -298,8 +329,17 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
     """Plan and verify a motion; raises a `PlanningError` subclass saying why when none is found.
     `warm_starts`: NLP solutions to start from (`Plan.warm_starts` of an earlier plan) where
     `options.warm_start` is set. The result depends on the arguments only: no state is kept
-    between calls, and calls from several threads at once are safe."""
+    between calls, and calls from several threads at once are safe. `robot` a `Robot`,
+    `request` a `PlanRequest`, `options` a `PlannerOptions` (None: the defaults), `warm_starts`
+    None or a mapping; else a ValueError naming the argument."""
     t0 = time.perf_counter()
+    check_instance("robot", robot, Robot, "a Robot")
+    check_instance("request", request, PlanRequest, "a PlanRequest")
+    check_instance("request.goal", request.goal, Waypoint, "a Waypoint")
+    options = PlannerOptions() if options is None else check_instance(
+        "options", options, PlannerOptions, "a PlannerOptions or None")
+    if warm_starts is not None and not isinstance(warm_starts, Mapping):
+        raise ValueError(f"warm_starts: must be None or a mapping (Plan.warm_starts), got {warm_starts!r:.60}")
     deadline = None if options.plan_time_budget is None else t0 + options.plan_time_budget
     warm: dict[Signature, WarmStart] = dict(warm_starts or {})  # this call's own
     req = replace(request, margins=request.margins.resolve(robot))
@@ -564,7 +604,7 @@ def _shortcut(robot: Robot, ctx: Context, mode: Mode, x0: np.ndarray, x1: np.nda
         return None
     if state is not None:
         from planner.profile.moving_start import state_to_rest_segment  # noqa: PLC0415
-        checked = state_to_rest_segment(robot, ctx, ActuatorStart(mode, x0, *state), x1, sign_f=sign_f,
+        checked = state_to_rest_segment(robot, ctx, ActuatorStart(mode, x0, *state, unwrapped=True), x1, sign_f=sign_f,
                                         certify=certify, index=index)
         return None if checked.segment is None else checked
     if np.abs(r1 - r0).max() <= 1e-12 * robot.geometry.l:  # a stop reached by a motion is 1e-16 off
