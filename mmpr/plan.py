@@ -810,10 +810,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     deadline = time.monotonic() + 0.3  # a solve about to return is let finish
     for thread in _SOLVERS:
         thread.join(max(0.0, deadline - time.monotonic()))
-    if any(t.is_alive() for t in _SOLVERS):
+    if _SOLVERS:
         # A solve that an interrupt left running (`_interruptible`): nothing of it is written
         # and the clean-up is done; waiting for it, or letting the interpreter's shutdown run
         # beside it in CasADi's C code, is neither prompt nor safe, so the process ends here.
+        # Also when it did return meanwhile: the libraries' exit handlers (OpenBLAS's) may still
+        # print to stdout about memory its interrupted solve held.
         with suppress(Exception):
             sys.stdout.flush()
         with suppress(Exception):

@@ -99,6 +99,13 @@ def _hopeless(tmp_path: Path, name: str = "hopeless") -> str:
     return f"{name}.yaml"
 
 
+def _without_blas_noise(stdout: str) -> str:
+    """stdout without OpenBLAS's own warnings ("BLAS : Bad memory unallocation! ..."), which it
+    prints to stdout when the process ends beside a solve that a signal interrupted in BLAS:
+    not output of mmpr's, and nothing a controller reads (nothing is written on an interrupt)."""
+    return "\n".join(ln for ln in stdout.splitlines() if not ln.startswith("BLAS : "))
+
+
 def _alive(pid: int) -> bool:
     """Whether pid is a live process (a zombie is not)."""
     try:
@@ -129,7 +136,7 @@ def test_a_signal_during_the_nlp_ends_mmpr_plan_within_two_seconds(tmp_path: Pat
     assert proc.returncode == status, stderr
     assert took < 2.0, f"exited {took:.2f} s after the signal"
     assert "Traceback" not in stderr and "KeyboardInterrupt" not in stderr, stderr
-    assert "mmpr-plan: interrupted" in stderr and stdout == ""
+    assert "mmpr-plan: interrupted" in stderr and _without_blas_noise(stdout) == ""
     assert sorted(p.name for p in tmp_path.iterdir()) == [name], "an output or temporary file was left"
 
 
@@ -200,7 +207,7 @@ def test_interrupt_with_jobs_during_the_nlp_exits_130_within_two_seconds(tmp_pat
             proc.wait()
     assert proc.returncode == 130, stderr
     assert took < 2.0, f"exited {took:.2f} s after ^C"
-    assert "Traceback" not in stderr and "mmpr-plan: interrupted" in stderr and stdout == ""
+    assert "Traceback" not in stderr and "mmpr-plan: interrupted" in stderr and _without_blas_noise(stdout) == ""
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted(names + ["out"])
     assert list((tmp_path / "out").iterdir()) == []
     deadline = time.monotonic() + 3  # the forkserver ends on its own once mmpr-plan has gone

@@ -178,3 +178,22 @@ def test_stops_and_replans_on_four_threads_are_the_sequential_ones():
             futures = [pool.submit(fn, *args) for fn, *args in calls]
             for k, (s, f) in enumerate(zip(sequential, futures)):
                 assert _same(s, _fingerprint(f.result())), (round_, calls[k][0].__name__, calls[k][2])
+
+
+def test_one_segment_problem_solved_on_four_threads_gives_the_sequential_solutions():
+    """`SegmentProblem.solve` (without warm_start, which reads the instance's last solution)
+    from several threads on one instance: each solution is its sequential self."""
+    from kinematics import Mode, Robot
+    from planner import Limits
+    from planner.segment import SegmentProblem
+
+    robot = Robot()
+    problem = SegmentProblem(robot, Mode(2), knots=12)
+    x0 = robot.home_pose(Mode(2))
+    goals = [x0 + np.array([0.02 * k, 0.01 * (k % 3), 0.05 * (k - 2)]) for k in range(1, 7)]
+    limits = Limits(1.0, 5.0, 50.0)
+    sequential = [problem.solve(x0, g, limits) for g in goals]
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        threaded = [f.result() for f in [pool.submit(problem.solve, x0, g, limits) for g in goals]]
+    for k, (s, t) in enumerate(zip(sequential, threaded)):
+        assert s.check.ok and np.array_equal(s.rho, t.rho) and np.array_equal(s.j, t.j) and s.T == t.T, k

@@ -101,14 +101,13 @@ def test_a_grid_motion_out_of_reach_is_a_grid_error_of_the_plan(monkeypatch):
 
 def test_a_dt_finer_than_max_rows_allows_is_refused_before_any_work():
     from planner import plan
-    from planner.edge.scenario import Scenario
+    from planner.edge.scenario import MIN_DT, Scenario
     from planner.model.trajectory import MAX_ROWS
     from cli_helpers import SCENARIOS
 
-    robot, req = Scenario.from_yaml(SCENARIOS / "mode1-move.yaml").to_request()
+    robot, req = Scenario.from_yaml(SCENARIOS / "tour-all-modes.yaml").to_request()
     p = plan(robot, req)
-    fine = p.duration / (MAX_ROWS + 10)
+    assert p.duration / MIN_DT + 1 > MAX_ROWS  # the premise: MIN_DT is too fine for this motion
     with pytest.raises(ValueError, match=r"dt: .* more than MAX_ROWS"):
-        p.trajectory(fine)
-    assert "_outputs" not in p.__dict__ or fine not in p.__dict__["_outputs"]
-    assert len(p.trajectory(p.duration / (MAX_ROWS // 1000))) <= MAX_ROWS
+        p.trajectory(MIN_DT)
+    assert MIN_DT not in p.__dict__.get("_outputs", {})
