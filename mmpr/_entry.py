@@ -6,8 +6,8 @@ While the module loads, nothing has been read or written yet, so ^C ends the com
 with exit status 130 and SIGTERM with 143 (128 + the signal, as a shell reports them), with
 the line "<prog>: interrupted" on stderr and no KeyboardInterrupt traceback. Then the command
 runs its `main` and handles them itself: mmpr-plan replaces these handlers with its own
-(`mmpr.plan._terminate_as_interrupt`: SIGTERM then unwinds like ^C, 130, so that no partial
-file is left); the other commands get Python's defaults back (^C is a KeyboardInterrupt,
+(`mmpr.plan._terminate_as_interrupt`: SIGTERM then unwinds like ^C, so that no partial file
+is left, and ends with 143); the other commands get Python's defaults back (^C is a KeyboardInterrupt,
 reported here as 130 without a traceback; SIGTERM ends the process). A signal the caller
 ignores (SIG_IGN: nohup, a background job of a non-interactive shell) stays ignored.
 
