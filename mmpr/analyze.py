@@ -25,17 +25,9 @@ from typing import Sequence
 from analysis._words import plural
 from analysis.variants import MODELS
 from kinematics import MODE_NUMBERS
+from planner.edge.addresses import scheduler_argument
 
 MODE_LIST = ", ".join(map(str, MODE_NUMBERS))
-
-
-def _scheduler(text: str) -> str:
-    """--scheduler: a tcp:// address (`planner.edge.addresses.scheduler_address`)."""
-    from planner.edge.addresses import scheduler_address
-    try:
-        return scheduler_address(text)
-    except ValueError as exc:
-        raise argparse.ArgumentTypeError(str(exc)) from None
 
 
 def _mode(text: str) -> int:
@@ -219,7 +211,7 @@ def build_parser() -> argparse.ArgumentParser:
                    metavar="V,A,J", help="max velocity, acceleration, jerk of every actuator (default 1,5,50)")
     p.add_argument("-o", "--out-dir", type=Path, default=Path("."), metavar="DIR",
                    help="directory of the CSV, the PNG and the resumable parts (default .)")
-    p.add_argument("--scheduler", default=None, metavar="ADDRESS", type=_scheduler,
+    p.add_argument("--scheduler", default=None, metavar="ADDRESS", type=scheduler_argument,
                    help="Dask scheduler of a running cluster (default: a local cluster)")
     p.add_argument("--workers", type=_positive, default=None, metavar="N",
                    help="worker processes of the local cluster (default: all cores)")

@@ -35,6 +35,7 @@ from typing import Iterator, Sequence, TextIO
 
 from planner.model.properties import Check
 from planner.errors import PlanningError
+from planner.edge.addresses import scheduler_argument
 from planner.edge.scenario import Scenario, ScenarioError
 
 __all__ = ["EXIT_INTERNAL", "EXIT_INTERRUPTED", "EXIT_INVALID", "EXIT_NO_MOTION", "EXIT_OK", "EXIT_TERMINATED",
@@ -418,16 +419,6 @@ def _jobs(text: str) -> int:
     return value
 
 
-def _scheduler(text: str) -> str:
-    """--scheduler: a tcp:// address (`planner.edge.addresses.scheduler_address`), checked
-    before any scenario is read or any connection tried."""
-    from planner.edge.addresses import scheduler_address
-    try:
-        return scheduler_address(text)
-    except ValueError as exc:
-        raise argparse.ArgumentTypeError(str(exc)) from None
-
-
 def _stop_time(text: str) -> float:
     try:
         value = float(text)
@@ -453,8 +444,9 @@ def build_parser() -> argparse.ArgumentParser:
         description="Plan verified, jerk-limited actuator trajectories of the 3-PRPiR robot "
                     "from YAML scenario files, written as CSV.",
         epilog="Exit status: 0 planned and verified; 2 invalid input; 3 no motion for a valid "
-               "scenario (or no certificate, unless --allow-uncertified); 1 internal error. With "
-               "several scenarios, the worst.")
+               "scenario (or no certificate, unless --allow-uncertified, or a used-up time budget); "
+               "1 internal error; 130 interrupted by ^C, 143 by SIGTERM. With several scenarios, "
+               "the worst.")
     p.add_argument("scenarios", nargs="+", metavar="SCENARIO.yaml", type=Path,
                    help="scenario file(s)")
     p.add_argument("-o", "--output", metavar="OUT",
@@ -483,7 +475,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--stop-at", type=_stop_time, metavar="T",
                    help="write the motion up to T s followed by the fastest verified stop from "
                         "its state at T (T at or after the end: the whole motion)")
-    p.add_argument("--scheduler", metavar="ADDRESS", type=_scheduler,
+    p.add_argument("--scheduler", metavar="ADDRESS", type=scheduler_argument,
                    help="plan on the Dask cluster at ADDRESS (tcp://HOST:PORT, e.g. tcp://host:8786; "
                         "its workers need mmpr installed); the outputs come back and are written here")
     p.add_argument("-j", "--jobs", type=_jobs, default=1, metavar="N",

@@ -36,7 +36,8 @@ from kinematics import Mode, Robot, as_mode, wrap
 from kinematics import interval as iv
 from kinematics.krawczyk import enclose_pose, inv3, newton
 
-from planner.model.properties import KINEMATIC_BOUNDS, Bound, Check, Sign, kinematic_bound_name, kinematic_values
+from planner.model.properties import (KINEMATIC_BOUNDS, Check, Sign, bound_values, kinematic_bound_name,
+                                      kinematic_values)
 
 MAX_DEPTH = 12
 """Bisections of a piece in time before the certificate gives up on it (2^-12 of the piece)."""
@@ -261,7 +262,7 @@ def _failures(bnd: dict, k: int, eps_a: float, eps_b: float, proved: bool) -> li
     if not proved:
         out.append("pose: Krawczyk's test could not prove a unique pose in the box (no "
                    "isolated DK branch: near det A = 0, or the box is too wide)")
-    margin = {Bound.POSITIVE: 0.0, Bound.DET_A: eps_a, Bound.DET_B: eps_b}
+    margin = bound_values(eps_a, eps_b)
     for row in KINEMATIC_BOUNDS:
         low = bnd[row.check][k]
         if row.per_factor:
@@ -280,7 +281,7 @@ def _witness(robot: Robot, mode: Mode, *, x, rho, sigma, sign_f, eps_a, eps_b, l
         F = robot.model(mode).numpy["F"](x0, rho)[0]
         values = kinematic_values(robot, mode, x0, rho, sign_f=sign_f, sigma=sigma)
     on = np.all(np.isfinite(x), axis=-1) & (np.abs(F).max(axis=-1) <= 1e-10 * l * l)
-    margin = {Bound.POSITIVE: 0.0, Bound.DET_A: eps_a, Bound.DET_B: eps_b}
+    margin = bound_values(eps_a, eps_b)
     wrong = {row.check: ~(values[row.check] > 0) if row.per_factor else ~(values[row.check] >= margin[row.bound])
              for row in KINEMATIC_BOUNDS}
     bad = on.copy()
@@ -404,7 +405,7 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, *, sign_f, t, rho, v,
             radius = used  # the box where the solution is unique (the junctions need it)
             bnd = _bounds(robot, mode, Xl=Xl, Xh=Xh, Rl=Rl, Rh=Rh, sigma=sigma, sign_f=sign_f)
             bnd["pose"] = _inside_bounds(Xl, Xh, pose_bounds, ai)
-            ok = proved & _proved(bnd, {Bound.POSITIVE: 0.0, Bound.DET_A: eps_a, Bound.DET_B: eps_b}) & bnd["pose"]
+            ok = proved & _proved(bnd, bound_values(eps_a, eps_b)) & bnd["pose"]
             if ok.any():
                 for name, check in MINIMA:  # a row left out of the table proves nothing
                     if check in bnd:

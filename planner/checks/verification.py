@@ -35,8 +35,8 @@ from planner.model.segment import SegmentResult
 from planner.model.problem import (MAX_DT, MIN_DT, Limits, PlanRequest, check_flag, check_instance,
                                    check_number)
 from planner.model.trajectory import Trajectory
-from planner.model.properties import (KINEMATIC_BOUNDS, LIMIT_CHECKS, MARGIN_CHECKS, Bound, Check,
-                                      kinematic_bound_name, kinematic_values)
+from planner.model.properties import (KINEMATIC_BOUNDS, Check, bound_values, kinematic_bound_name,
+                                      kinematic_values)
 
 SAMPLES_PER_PIECE = 1
 """Dense samples per polynomial piece counting its start (1: its ends only, nothing inside):
@@ -281,7 +281,7 @@ def check_kinematics(ctx: Context, mode: Mode, *, poses: np.ndarray, rho: np.nda
     none = np.full(1, np.inf)  # a row left out of the table: nothing found
     verdict.min_det_a = min(verdict.min_det_a, float(values.get(Check.DET_A_MARGIN, none).min()))
     verdict.min_det_b = min(verdict.min_det_b, float(values.get(Check.DET_B_MARGIN, none).min()))
-    margin = {Bound.POSITIVE: 0.0, Bound.DET_A: ctx.eps_a[mode], Bound.DET_B: ctx.eps_b[mode]}
+    margin = bound_values(ctx.eps_a[mode], ctx.eps_b[mode])
     for row in KINEMATIC_BOUNDS:
         value, eps = values[row.check], margin[row.bound]
         if row.per_factor and not value.min() > 0:
@@ -562,7 +562,6 @@ def verify_motion(robot: Robot, request: PlanRequest, motion, certify: bool = Fa
     names = {stop_nodes[0]: "start", stop_nodes[-1]: "goal"} if stop_nodes else {}
     for s, seg in enumerate(motion.segments):
         t0 = float(motion.starts[s])
-        node = motion.nodes[s]
         start_pose = seg.X[0]
         if s in stop_of:
             wp = stop_of[s]

@@ -12,10 +12,11 @@ address means nothing to another process.
 
 from __future__ import annotations
 
+import argparse
 import re
 import sys
 
-__all__ = ["scheduler_address"]
+__all__ = ["scheduler_address", "scheduler_argument"]
 
 _HOST = re.compile(r"(?:[A-Za-z0-9](?:[A-Za-z0-9-]{0,61}[A-Za-z0-9])?)(?:\.[A-Za-z0-9](?:[A-Za-z0-9-]{0,61}"
                    r"[A-Za-z0-9])?)*\.?")
@@ -74,3 +75,13 @@ def scheduler_address(text: str) -> str:
     if not (port.isascii() and port.isdigit() and 1 <= int(port) <= 65535):
         raise ValueError(f"{text!r}: the port {port!r} is not a number from 1 to 65535; expected {_EXAMPLE}")
     return text
+
+
+def scheduler_argument(text: str) -> str:
+    """`scheduler_address` as an argparse type (`--scheduler` of mmpr-plan and mmpr-analyze):
+    the address, or argparse.ArgumentTypeError saying why, checked before any scenario is read
+    or any connection tried."""
+    try:
+        return scheduler_address(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None

@@ -158,6 +158,11 @@ left out of the NLP when there is one factor (the product's margin holds it)."""
 BOUND_OF = {b.check: b for b in KINEMATIC_BOUNDS}
 
 
+def bound_values(eps_a: float, eps_b: float) -> dict:
+    """What each `Bound` stands for with the margins eps_a, eps_b: 0 for POSITIVE."""
+    return {Bound.POSITIVE: 0.0, Bound.DET_A: float(eps_a), Bound.DET_B: float(eps_b)}
+
+
 def kinematic_bound_name(bound: KinematicBound, n: int | None = None) -> str:
     """The row's name for messages, factor n (1-based) for a per-factor row."""
     return bound.name.format(n=n) if bound.per_factor else bound.name
