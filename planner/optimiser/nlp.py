@@ -133,15 +133,20 @@ class WarmStart:
 
 class LazyCache:
     """CasADi objects derived from an immutable problem, each built once on first use under a
-    lock (two threads asking at once get the same object), with a lock of its own for calls."""
+    lock (two threads asking at once get the same object), with a lock of its own for calls.
+    `max_items` (None: no limit) bounds how many are kept: the oldest built is dropped first (a
+    caller holding it keeps using it)."""
 
-    def __init__(self):
+    def __init__(self, max_items: int | None = None):
         self._lock = threading.RLock()
         self._items: dict = {}
+        self._max = max_items
 
     def get(self, key, make):
         with self._lock:
             if key not in self._items:
+                if self._max is not None and len(self._items) >= self._max:
+                    del self._items[next(iter(self._items))]
                 self._items[key] = make()
             return self._items[key]
 

@@ -51,6 +51,28 @@ needs where it converges (15-40 iterations at 40-80 knots); where it stagnates (
 problem at 160 knots, not converged after 500), IPOPT takes over after that many."""
 
 
+MAX_SOLVERS = 8
+"""fatrop instances kept per stage problem (one per iteration cap and bound pattern in use)."""
+
+
+def bound_pattern(args: dict) -> bytes:
+    """Which bounds of the nlpsol inputs `args` (lbx, ubx, lbg, ubg) are infinite and which
+    variables and rows are fixed (lb == ub), as bytes.
+
+    A fatrop instance keeps data between solves that a later solve reads where its bounds are
+    finite and the earlier one's were not: the same problem took 33 iterations on a fresh
+    instance and 37, ending 4e-7 s elsewhere, after another problem of the same structure with
+    other bounds finite. A solve on
+    an instance that only ever saw this pattern is the fresh solve, so that a plan's result does
+    not depend on what the process (or another thread) solved before."""
+    parts = []
+    for lo, hi in (("lbx", "ubx"), ("lbg", "ubg")):
+        lb = np.asarray(args.get(lo, -np.inf), float).ravel()
+        ub = np.asarray(args.get(hi, np.inf), float).ravel()
+        parts += [np.isinf(lb), np.isinf(ub), lb == ub]
+    return b"".join(np.packbits(q).tobytes() + len(q).to_bytes(4, "little") for q in parts)
+
+
 @dataclass(frozen=True, eq=False)
 class StageProblem:
     """A `ChainProblem` in stage order (module docstring), one variant per stroke / no stroke.
@@ -73,10 +95,12 @@ class StageProblem:
     bounded: np.ndarray  # stage variables that take the chain variable's bounds
     src: np.ndarray
     scale: np.ndarray
-    # iteration cap -> (nlpsol, the lock of its calls), built lazily (immutable otherwise)
-    cache: LazyCache = field(default_factory=LazyCache, init=False, repr=False, compare=False)
+    # (iteration cap, bound pattern) -> (nlpsol, the lock of its calls), built lazily
+    # (immutable otherwise); at most MAX_SOLVERS of them, the oldest dropped first
+    cache: LazyCache = field(default_factory=lambda: LazyCache(MAX_SOLVERS), init=False, repr=False,
+                             compare=False)
 
-    def _entry(self, max_iter: int | None) -> tuple[ca.Function, threading.Lock]:
+    def _entry(self, max_iter: int | None, pattern: bytes = b"") -> tuple[ca.Function, threading.Lock]:
         def make():
             opts = dict(FATROP_OPTIONS, equality=self.equality)
             if max_iter is not None:
@@ -85,18 +109,19 @@ class StageProblem:
             name = f"mmpr_fatrop_{'_'.join(str(int(m)) for m in self.chain.signature.modes)}"
             return ca.nlpsol(name, "fatrop", nlp, opts), threading.Lock()
 
-        return self.cache.get(max_iter, make)
+        return self.cache.get((max_iter, pattern), make)
 
-    def solver(self, max_iter: int | None = None) -> ca.Function:
+    def solver(self, max_iter: int | None = None, pattern: bytes = b"") -> ca.Function:
         """fatrop for this problem (FATROP_OPTIONS; `max_iter` replaces their iteration cap),
-        built once per cap; call it through `call`."""
-        return self._entry(max_iter)[0]
+        built once per cap and bound pattern (`bound_pattern`); call it through `call`."""
+        return self._entry(max_iter, pattern)[0]
 
     def call(self, max_iter: int | None = None, **args) -> tuple[dict, dict]:
-        """(outputs, stats) of fatrop (`solver(max_iter)`) on the nlpsol inputs `args`, under
-        that solver's lock (`planner.optimiser.nlp.locked_call`): one fatrop instance is not
-        safe from several threads at once; different instances are."""
-        function, lock = self._entry(max_iter)
+        """(outputs, stats) of fatrop on the nlpsol inputs `args`: the solver of `max_iter` and
+        of the bounds' pattern (`bound_pattern`), under that solver's lock
+        (`planner.optimiser.nlp.locked_call`): one fatrop instance is not safe from several
+        threads at once; different instances are."""
+        function, lock = self._entry(max_iter, bound_pattern(args))
         return locked_call(function, lock, **args)
 
     def to_stage(self, x_chain: np.ndarray) -> np.ndarray:

@@ -29,8 +29,7 @@ def _request(name: str):
 def _jobs():
     """(name, robot, request, options): fatrop, IPOPT and warm-start NLPs, in one mode and across
     modes (2-4 home, 2-3), the time-optimal shortcut, and another robot; three of them twice, so
-    that two threads solve with the same solver at once. (No two different requests share a
-    fatrop instance: see `test_fatrop_keeps_state_between_solves`.)"""
+    that two threads solve with the same solver at once."""
     jobs = [("bounds-and-scaling", PlannerOptions()),  # 2 -> 4, fatrop
             ("mode3-move", PlannerOptions()),  # fatrop
             ("mode2-to-mode4", replace(NLP, backend=ipopt_backend)),
@@ -40,6 +39,7 @@ def _jobs():
             ("other-robot", PlannerOptions()),
             ("mode3-move", PlannerOptions()),
             ("mode2-to-mode4", replace(NLP, backend=ipopt_backend)),
+            ("mode2-to-mode4", NLP),  # fatrop, the signature of bounds-and-scaling, other bounds
             ("bounds-and-scaling", PlannerOptions())]
     return [(name, *_request(name), options) for name, options in jobs]
 
@@ -107,10 +107,10 @@ def test_a_then_b_then_a_with_fatrop_across_signatures():
     assert _same(_fingerprint(first), _fingerprint(again))
 
 
-@pytest.mark.xfail(strict=True, reason="fatrop keeps its iterate data between solves of one instance "
-                   "(CasADi caches the fatrop solver in the Function's memory; fatrop's "
-                   "IpAlgorithm::reset does not reset its IpData): a solve depends on the one before")
-def test_fatrop_keeps_state_between_solves():
+def test_a_solve_is_the_fresh_solve_whatever_was_solved_before():
+    """A and B share a route signature and a stroke variant but not which bounds are finite; a
+    fatrop instance keeps data of B that A's solve would read (33 iterations fresh, 37 after B),
+    so each bound pattern has its own instance."""
     robot, a = _request("bounds-and-scaling")
     robot_b, b = _request("mode2-to-mode4")  # the same (2, 4) problem and stroke variant
     pipeline._problem.cache_clear()  # new solvers: A's first solve is a fresh process's
