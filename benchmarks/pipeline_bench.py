@@ -1,15 +1,17 @@
 """Request -> verified actuator profile: what a user waits for, against an earlier revision.
 
-    .venv/bin/python benchmarks/pipeline_bench.py [--baseline c9d0646] [--limit N] [--repeats 3]
+    .venv/bin/python benchmarks/pipeline_bench.py [--baseline 16f00a8] [--limit N] [--repeats 3]
 
 Times `plan(robot, request)` + `result.trajectory(1e-3)` (the verified Ruckig profile, the
 same work the contenders of compare_bench.py are timed on) on every problem of
 `benchmarks/problems/` (224, issue 7) and `benchmarks/problems_hard/` (the `hard` family:
 the straight rest-to-rest motion fails), median of `repeats` warm calls each: this code
-with and without the certificate, and the baseline revision's code (checked out with `git
-worktree` into a temporary directory and run in a subprocess on the same problems, in the same
-run). Reports medians, p90, maxima, the speed-up ratio on the problems both solve, the
-duration against the jerk-limited lower bound, and the NLP cases on their own.
+with and without the certificate, and the baseline revision's code likewise (checked out with
+`git worktree` into a temporary directory and run in a subprocess on the same problems, in the
+same run). Reports medians, p90, maxima, the speed-up against the baseline with the same
+verification (certified against certified, sampled-only against sampled-only: the ratio of the
+medians, of the p90s, and the median of the per-problem ratios, on the problems both solve),
+the duration against the jerk-limited lower bound, and the NLP cases on their own.
 """
 
 from __future__ import annotations
@@ -94,7 +96,7 @@ def stats(ts) -> str:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--baseline", default="c9d0646")
+    ap.add_argument("--baseline", default="16f00a8")
     ap.add_argument("--limit", type=int, default=0, help="first N problems per family (0: all)")
     ap.add_argument("--repeats", type=int, default=3)
     _results.add_argument(ap)
@@ -112,7 +114,8 @@ def main() -> None:
             subprocess.run(["git", "worktree", "add", "--detach", str(base_root), args.baseline], cwd=ROOT,
                            check=True, capture_output=True)
             try:
-                base = run(base_root, every, args.repeats, "default")
+                base = run(base_root, every, args.repeats, "verified")
+                base_cert = run(base_root, every, args.repeats, "certify")
             finally:
                 subprocess.run(["git", "worktree", "remove", "--force", str(base_root)], cwd=ROOT, capture_output=True)
         lines = [f"One run ({time.time() - t0:.0f} s), "
@@ -122,27 +125,35 @@ def main() -> None:
         bounds = {f: bound(f) for f in every}
         for fam, fl in files.items():
             for name, res in (("this code (verified)", ours), ("this code (verified + certified)", cert),
-                              (f"baseline {args.baseline}", base)):
+                              (f"baseline {args.baseline} (verified)", base),
+                              (f"baseline {args.baseline} (verified + certified)", base_cert)):
                 ok = [f for f in fl if res[f]["ok"]]
                 ratio = [res[f]["duration"] / bounds[f] for f in ok if bounds[f]]
                 lines.append(f"| {fam} | {name} | {len(ok)}/{len(fl)} | {stats([res[f]['t'] for f in ok])} | "
                              f"{np.median(ratio):.4f} |" if ratio else f"| {fam} | {name} | {len(ok)}/{len(fl)} | "
                              f"{stats([res[f]['t'] for f in ok])} | - |")
-        both = [f for f in every if ours[f]["ok"] and base[f]["ok"]]
-        speed = [base[f]["t"] / ours[f]["t"] for f in both]
+        lines += ["", f"Speed-up against {args.baseline}, same verification, on the problems both solve:", "",
+                  "| verification | problems | median ratio | p90 ratio | per-problem ratio: median (p10) | total time |",
+                  "|---|---:|---:|---:|---:|---:|"]
+        for name, mine, theirs in (("sampled only", ours, base), ("certified", cert, base_cert)):
+            both = [f for f in every if mine[f]["ok"] and theirs[f]["ok"]]
+            tm, tb = np.array([mine[f]["t"] for f in both]), np.array([theirs[f]["t"] for f in both])
+            per = tb / tm
+            lines.append(f"| {name} | {len(both)} | {np.median(tb) / np.median(tm):.2f}x | "
+                         f"{np.percentile(tb, 90) / np.percentile(tm, 90):.2f}x | {np.median(per):.2f}x "
+                         f"({np.percentile(per, 10):.2f}x) | {tb.sum() / tm.sum():.2f}x |")
+        both = [f for f in every if cert[f]["ok"] and base_cert[f]["ok"]]
         nlp = [f for f in every if ours[f]["ok"] and ours[f]["status"] != "shortcut"]
-        lines += ["", f"- Speed-up against {args.baseline} on the {len(both)} problems both solve: median "
-                  f"{np.median(speed):.1f}x (p10 {np.percentile(speed, 10):.1f}x); total time "
-                  f"{sum(base[f]['t'] for f in both) / sum(ours[f]['t'] for f in both):.1f}x.",
-                  f"- Problems that needed the NLP ({len(nlp)}): {stats([ours[f]['t'] for f in nlp])} ms "
-                  f"(median | p90 | max).",
-                  f"- Durations, this code / baseline, on the problems both solve: median "
-                  f"{np.median([ours[f]['duration'] / base[f]['duration'] for f in both]):.4f}, max "
-                  f"{max(ours[f]['duration'] / base[f]['duration'] for f in both):.4f}."]
+        lines += ["", f"- Problems that needed the NLP ({len(nlp)}): {stats([ours[f]['t'] for f in nlp])} ms "
+                  f"(median | p90 | max), sampled only.",
+                  f"- Durations, this code / baseline (certified), on the problems both solve: median "
+                  f"{np.median([cert[f]['duration'] / base_cert[f]['duration'] for f in both]):.4f}, max "
+                  f"{max(cert[f]['duration'] / base_cert[f]['duration'] for f in both):.4f}; solved by one "
+                  f"only: {sorted(Path(f).name for f in every if cert[f]['ok'] != base_cert[f]['ok'])[:8]}."]
         fails = [(f, r) for res in (ours, cert) for f, r in res.items() if not r["ok"]]
         if fails:
             lines.append(f"- Failures (this code): " + "; ".join(f"{Path(f).name}: {r['error']}" for f, r in fails[:8]))
-        bfails = [(f, r) for f, r in base.items() if not r["ok"]]
+        bfails = [(f, r) for f, r in base_cert.items() if not r["ok"]]
         if bfails:
             lines.append(f"- Baseline failures: {len(bfails)} (" + "; ".join(
                 f"{Path(f).name}: {r['error'][:50]}" for f, r in bfails[:4]) + ")")

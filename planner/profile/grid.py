@@ -6,7 +6,7 @@ at Ruckig's or the optimiser's knots, which are not on the grid, so its samples 
 chain. `segment_on_grid` builds one that is: per actuator, the jerk of each grid interval is the mean
 jerk of the planned motion over it (exact wherever the plan's jerk is constant on the
 interval: then the states agree at the grid points), corrected on the intervals around the
-plan's jerk switches by the smallest L1 change (a linear programme, HiGHS) that
+plan's jerk switches by the smallest L1 change (a linear programme, HiGHS through highspy) that
 
 - starts in the segment's start state and ends in its end state at the end of a grid interval;
 - keeps |j| <= j_max on every interval, |a| <= a_max and |v| <= v_max at every grid point and
@@ -89,6 +89,38 @@ def _dilate(mask: np.ndarray, w: int) -> np.ndarray:
     return full[w:w + mask.size] > 0.5
 
 
+def _lp(c: np.ndarray, A_ub: np.ndarray, b_ub: np.ndarray, A_eq: np.ndarray, b_eq: np.ndarray) -> np.ndarray | None:
+    """argmin c x subject to A_ub x <= b_ub, A_eq x = b_eq, x >= 0 (dense matrices), by HiGHS'
+    simplex, or None when it finds no optimum. A new HiGHS instance per call: nothing of an
+    earlier solve (a basis) can change this one's answer, and threads share nothing; it costs
+    0.09 ms, a fifth of what scipy's linprog wrapper adds to the same HiGHS solve."""
+    import highspy  # noqa: PLC0415 (only when a motion is put on its grid)
+
+    h = highspy.Highs()
+    for name, value in (("output_flag", False), ("primal_feasibility_tolerance", 1e-10),
+                        ("dual_feasibility_tolerance", 1e-10)):
+        h.setOptionValue(name, value)
+    A = np.vstack([A_ub, A_eq])
+    lp = highspy.HighsLp()
+    lp.num_col_, lp.num_row_ = c.size, A.shape[0]
+    lp.col_cost_ = c
+    lp.col_lower_, lp.col_upper_ = np.zeros(c.size), np.full(c.size, np.inf)
+    lp.row_lower_ = np.concatenate([np.full(b_ub.size, -np.inf), b_eq])
+    lp.row_upper_ = np.concatenate([b_ub, b_eq])
+    At = A.T  # column-wise storage: row k of A.T is column k
+    nz = At != 0
+    lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
+    lp.a_matrix_.start_ = np.concatenate([[0], np.cumsum(nz.sum(axis=1))]).astype(np.int32)
+    lp.a_matrix_.index_ = np.nonzero(nz)[1].astype(np.int32)
+    lp.a_matrix_.value_ = At[nz]
+    lp.a_matrix_.num_col_, lp.a_matrix_.num_row_ = c.size, A.shape[0]
+    h.passModel(lp)
+    h.run()
+    if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
+        return None
+    return np.array(h.getSolution().col_value)
+
+
 def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: float, free: np.ndarray,
                     h: float, V: float, A: float, J: float, lo: float, hi: float,
                     extra: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None) -> np.ndarray | None:
@@ -100,8 +132,6 @@ def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: f
     are peaks found between those points: a peak near an end of its interval moves to that end
     (the acceleration there may not turn the velocity back: sign * a >= 0 at the interval's end,
     <= 0 at its start), one inside is bounded at its time."""
-    from scipy.optimize import linprog  # noqa: PLC0415 (0.2 s import, only when writing)
-
     n = a_ref.size - 1
     base = np.clip(np.diff(a_ref) / h, -J, J)
     f = np.flatnonzero(free)
@@ -161,18 +191,17 @@ def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: f
     near = g <= np.quantile(g, min(1.0, 64 / max(g.size, 1))) if g.size else np.zeros(0, bool)
     for _ in range(8):
         Gn = G[near]
-        res = linprog(np.ones(2 * F), A_ub=np.vstack([np.hstack([Gn, -Gn]), Gj]), b_ub=np.concatenate([g[near], gj]),
-                      A_eq=np.hstack([E, -E]), b_eq=e, bounds=(0.0, None), method="highs",
-                      options=dict(primal_feasibility_tolerance=1e-10, dual_feasibility_tolerance=1e-10))
-        if res.status != 0:
+        sol = _lp(np.ones(2 * F), np.vstack([np.hstack([Gn, -Gn]), Gj]), np.concatenate([g[near], gj]),
+                  np.hstack([E, -E]), e)
+        if sol is None:
             return None
-        worse = (G @ (res.x[:F] - res.x[F:]) > g + 1e-10) & ~near
+        worse = (G @ (sol[:F] - sol[F:]) > g + 1e-10) & ~near
         if not worse.any():
             break
         near |= worse
     else:
         return None
-    x = res.x[:F] - res.x[F:]
+    x = sol[:F] - sol[F:]
     out = base.copy()
     out[f] = np.clip(base[f] + J * x, -J, J)
     # The LP meets the end state to its tolerance (1e-9 l or so): the smallest further change
