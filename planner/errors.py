@@ -91,7 +91,18 @@ class ProfileError(PlanningError):
 
 class StartStateError(PlanningError):
     """A moving start (velocity, acceleration) that no verified motion brings to rest: a state
-    beyond the limits, or one whose fastest stop crosses a margin or a limit."""
+    beyond the limits, or one whose fastest stop crosses a margin or a limit. `proved`: the
+    verdict is a proof (no motion from the state can keep the limits and margins); `closest`:
+    the name of the stop tried that got furthest before it failed (its failed check in
+    `check`, where and when in the message); `nlp_solves`: the NLP solves the plan call ran
+    (None when it ended before planning)."""
+
+    def __init__(self, message: str = "", *, proved: bool = False, closest: str | None = None,
+                 nlp_solves: int | None = None, **kwargs):
+        super().__init__(message, **kwargs)
+        self.proved = proved
+        self.closest = closest
+        self.nlp_solves = nlp_solves
 
 
 class GridError(PlanningError):

@@ -84,14 +84,22 @@ class PlannerOptions:
     solve starts once that much time has passed since the call began, so a plan's solving
     ends within about plan_time_budget + solve_time_budget. The defaults are far above what
     any shipped scenario needs (seconds), so they change no plan.
+    `start_state_budget` (s; None: none) bounds the NLP attempts from a moving start whose
+    fastest stop (Ruckig's brake) fails the verifier: before the first NLP solve the planner
+    tries to prove that the state cannot be stopped (`planner.profile.moving_start.
+    start_verdict`; a proof ends the plan at once with a `StartStateError`, no NLP solved);
+    without a proof, the solves get this much time together, counted from the first (each
+    solve's own budget cut to what is left), then the plan ends with a `StartStateError`
+    that names the closest stop tried and why it fails, and says that it is not a proof.
 
     The rules (each a ValueError naming the argument): `knots` an integer in [2, MAX_KNOTS];
     `refinements` an integer in [0, MAX_REFINEMENTS]; `limit_factor` and `limit_refinement`
     in (0, 1]; `margin_inflation` finite and >= 1; `max_routes` an integer >= 1;
     `bound_inset` in [0, 0.5); `backend` None or a callable (`Backend`); `warm_start`,
     `shortcut`, `certify` True or False; `output_dt` in [MIN_DT, MAX_DT] s (the scenario
-    layer's output.dt rule); `max_iterations` an integer >= 1; `solve_time_budget` and
-    `plan_time_budget` None or finite and > 0. Bools and strings are not numbers."""
+    layer's output.dt rule); `max_iterations` an integer >= 1; `solve_time_budget`,
+    `plan_time_budget` and `start_state_budget` None or finite and > 0. Bools and strings are
+    not numbers."""
 
     knots: int = 40
     refinements: int = 2
@@ -108,6 +116,7 @@ class PlannerOptions:
     max_iterations: int = 300
     solve_time_budget: float | None = 45.0
     plan_time_budget: float | None = 60.0
+    start_state_budget: float | None = 2.0
 
     def __post_init__(self) -> None:
         put = lambda name, value: object.__setattr__(self, name, value)  # noqa: E731 (frozen)
@@ -124,7 +133,7 @@ class PlannerOptions:
             put(name, check_flag(name, getattr(self, name)))
         put("output_dt", check_number("output_dt", self.output_dt, ge=MIN_DT, le=MAX_DT))
         put("max_iterations", check_int("max_iterations", self.max_iterations, ge=1))
-        for name in ("solve_time_budget", "plan_time_budget"):
+        for name in ("solve_time_budget", "plan_time_budget", "start_state_budget"):
             if getattr(self, name) is not None:
                 put(name, check_number(name, getattr(self, name), gt=0))
 
@@ -324,6 +333,71 @@ def stop_names(req: PlanRequest) -> list[str]:
 
 
 # -- the pipeline -------------------------------------------------------------------------------------
+class _StartGate:
+    """A moving start's verdict (`moving_start.start_verdict`), made once per `plan` call just
+    before its first NLP solve (a state with a verified stop from it needs none), and the NLP
+    time of `PlannerOptions.start_state_budget` when its fastest stop fails; counts the solves."""
+
+    def __init__(self, robot: Robot, req: PlanRequest, budget: float | None):
+        self.robot, self.req, self.budget = robot, req, budget
+        self.moving = start_state(req) is not None and req.start.moving
+        self.stoppable = not self.moving  # a verified motion to rest from the state is known
+        self.verdict = None
+        self.t_first: float | None = None
+        self.cut = False  # the last solve's time budget is what was left of start_state_budget
+        self.solves = 0
+
+    def judge(self):
+        """The verdict (made on the first call)."""
+        if self.verdict is None:
+            from planner.profile.moving_start import start_verdict  # noqa: PLC0415
+            self.verdict = start_verdict(self.robot, self.req)
+        return self.verdict
+
+    def before_solve(self, solve_budget: float | None) -> float | None:
+        """Called before every NLP solve: the solve's time budget (s or None); raises
+        StartStateError if the state is proved unstoppable or its NLP budget is used up."""
+        self.cut = False
+        if not self.stoppable:
+            verdict = self.judge()
+            if verdict.proof is not None:
+                raise self.error()
+            if verdict.stoppable:
+                self.stoppable = True
+            elif self.budget is not None:
+                now = time.perf_counter()
+                self.t_first = self.t_first or now
+                left = self.budget - (now - self.t_first)
+                if left <= 0:
+                    raise self.error()
+                if solve_budget is None or left < solve_budget:
+                    solve_budget, self.cut = left, True
+        self.solves += 1
+        return solve_budget
+
+    def error(self, last: PlanningError | None = None) -> StartStateError:
+        """The StartStateError of the verdict: the proof, or the budget used up, or (`last`:
+        the planner's first failure) every route failed; each naming the closest stop."""
+        verdict, req = self.judge(), self.req
+        closest = verdict.closest
+        head = (f"the start's state (velocity {np.round(req.start.velocity, 6).tolist()}, acceleration "
+                f"{np.round(req.start.acceleration, 6).tolist()})")
+        near = f"the closest stop tried: {closest}" if closest is not None else "no stop could be tried"
+        if verdict.proof is not None:
+            msg = (f"{head} cannot be brought to rest inside the margins and limits (proved before any NLP "
+                   f"solve): {verdict.proof}; {near}")
+        elif last is None:
+            msg = (f"{head}: no motion bringing it to rest inside the margins and limits was found within "
+                   f"PlannerOptions.start_state_budget = {self.budget:g} s of NLP solving ({self.solves} solves; "
+                   f"not a proof that none exists): its fastest stop fails; {near}")
+        else:
+            msg = (f"{head} cannot be brought to rest inside the margins and limits: its fastest stop fails, "
+                   f"and no planned motion from it passed ({last}); {near}")
+        return StartStateError(msg, check=None if closest is None else closest.check,
+                               proved=verdict.proof is not None, closest=None if closest is None else closest.name,
+                               nlp_solves=self.solves)
+
+
 def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOptions(), *,
          warm_starts: Mapping[Signature, WarmStart] | None = None) -> Plan:
     """Plan and verify a motion; raises a `PlanningError` subclass saying why when none is found.
@@ -356,6 +430,7 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
         if why:
             raise StartStateError(f"the start's state cannot be brought to rest inside the margins and "
                                   f"limits: {why}", check=Check.STROKE)
+    gate = _StartGate(robot, req, options.start_state_budget)
     legs: list[list[Route]] = []
     for i, (a, b) in enumerate(zip(req.stops[:-1], req.stops[1:])):
         routes = find_routes(robot, (a.mode, a.pose), goal=(b.mode, b.pose), sigma=sigma, margins=req.margins,
@@ -376,9 +451,11 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
             tried += 1
             try:
                 result = _plan_route(robot, req, choice=choice, flips=flips, options=options,
-                                     refine_infeasible=refine_infeasible, warm=warm, deadline=deadline)
+                                     refine_infeasible=refine_infeasible, warm=warm, deadline=deadline, gate=gate)
             except (SolverError, VerificationError, ProfileError) as exc:
                 if isinstance(exc, SolverError) and exc.time_budget is not None:
+                    if gate.cut:  # the start state's budget, not the solve's own
+                        raise gate.error() from None
                     raise  # a used-up budget ends the plan: no other route nor refinement
                 first_error = first_error or exc
                 failures.append(f"route {'-'.join(str(int(m)) for r in choice for m in r.modes)}: {exc}")
@@ -391,14 +468,8 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
             result.warm_starts = MappingProxyType(dict(warm))
             return result
     assert first_error is not None
-    if start_state(req) is not None and req.start.moving:
-        from planner.profile.moving_start import unstoppable  # noqa: PLC0415
-        why = unstoppable(robot, req)
-        if why:
-            raise StartStateError(f"the start's state (velocity {np.round(req.start.velocity, 6).tolist()}, "
-                                  f"acceleration {np.round(req.start.acceleration, 6).tolist()}) cannot be "
-                                  f"brought to rest inside the margins and limits: its fastest stop fails "
-                                  f"({why}), and no planned motion from it passed ({first_error})")
+    if gate.moving and not gate.stoppable and not gate.judge().stoppable:
+        raise gate.error(first_error)
     if tried > 1:
         raise first_error.reworded(f"{first_error} ({tried} routes and turn directions tried)")
     raise first_error
@@ -652,10 +723,11 @@ def _branch_path(robot: Robot, mode: Mode, rho: np.ndarray, sigma, x0: np.ndarra
 
 def _plan_route(robot: Robot, req: PlanRequest, *, choice: tuple[Route, ...], flips, options: PlannerOptions,
                 refine_infeasible: bool = True, warm: dict[Signature, WarmStart],
-                deadline: float | None = None) -> Plan:
+                deadline: float | None = None, gate: _StartGate | None = None) -> Plan:
     """A verified plan along one route choice; `warm`: the plan call's NLP solutions by
     signature (read for warm starts, extended by every solve); `deadline` (time.perf_counter):
-    no solve starts after it (`PlannerOptions.plan_time_budget`)."""
+    no solve starts after it (`PlannerOptions.plan_time_budget`); `gate`: the moving start's
+    verdict and budget, asked before every solve."""
     sigma = np.asarray(req.working_mode, float)
     ctx = Context.of(robot, req)
     chain = _lay_out(robot, req, choice, flips)
@@ -674,6 +746,8 @@ def _plan_route(robot: Robot, req: PlanRequest, *, choice: tuple[Route, ...], fl
                               sign_f=signs[s], certify=options.certify, state=None if s else start_state(req))
             if found is not None and found.findings.ok:
                 final[s] = found
+                if s == 0 and gate is not None:
+                    gate.stoppable = True  # a verified motion to rest from the state
         t_verify += time.perf_counter() - tv
     if all(f is not None for f in final):
         stats.shortcuts = list(range(S))
@@ -693,9 +767,10 @@ def _plan_route(robot: Robot, req: PlanRequest, *, choice: tuple[Route, ...], fl
                               f"{options.plan_time_budget:g} s (PlannerOptions.plan_time_budget) is used up; "
                               f"no further NLP solve started", status=WALL_TIME_STATUS,
                               outcome=SolverOutcome.LIMIT, time_budget=options.plan_time_budget)
+        budget = options.solve_time_budget if gate is None else gate.before_solve(options.solve_time_budget)
         try:
             opt = _solve_chain(robot, req, chain=chain, knots=knots, inflate=inflate, lf=lf, attempt=attempt,
-                               options=options, warm=warm)
+                               options=options, warm=warm, time_budget=budget)
         except SolverError as exc:
             stats.t_nlp += time.perf_counter() - tn
             last = exc.reworded(f"route {' -> '.join(str(int(m)) for m in chain.modes)}: {exc}")
@@ -752,7 +827,8 @@ def _plan_route(robot: Robot, req: PlanRequest, *, choice: tuple[Route, ...], fl
 
 
 def _solve_chain(robot: Robot, req: PlanRequest, *, chain: _Layout, knots: int, inflate: float, lf: float,
-                 attempt: int, options: PlannerOptions, warm: dict[Signature, WarmStart]):
+                 attempt: int, options: PlannerOptions, warm: dict[Signature, WarmStart],
+                 time_budget: float | None):
     sigma = np.asarray(req.working_mode, float)
     nodes, modes = chain.nodes, chain.modes
     switch_zero = tuple(n.zero for n in nodes if n.kind is NodeKind.SWITCH)
@@ -784,7 +860,7 @@ def _solve_chain(robot: Robot, req: PlanRequest, *, chain: _Layout, knots: int, 
                    bound_inset=options.bound_inset * (1 + attempt), backend=options.backend,
                    warm_start=warm.get(sig) if options.warm_start and attempt == 0 else None,
                    start_state=start_state(req), max_iterations=options.max_iterations,
-                   time_budget=options.solve_time_budget)
+                   time_budget=time_budget)
     if result.warm is not None:
         warm[sig] = result.warm
     return result

@@ -520,6 +520,9 @@ def _mode_pose_bounds(ctx: Context, mode: Mode) -> dict[int, tuple[float, float]
             if c in coords for tol in [ctx.tol.angle if c == "alpha" else ctx.tol.position]}
 
 
+mode_pose_bounds = _mode_pose_bounds  # the public name (planner.profile.moving_start reads it)
+
+
 def fac_signs_min(robot: Robot, mode: Mode, poses, rho, sign_f) -> np.ndarray:
     """min over samples of sign_f * f per det A factor, (k,)."""
     return (robot.det_a_factors(mode, poses, rho) * sign_f).min(axis=0)
