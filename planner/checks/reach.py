@@ -43,6 +43,8 @@ MARGIN_SLACK = 1e-6
 verifier passes values down to margin x (1 - 1e-9))."""
 MAX_BOXES = 40_000
 """Boxes evaluated in all by one `exclude` before it gives up (its cost: about 10 us a box)."""
+GRID = 1.0
+"""Width (x l; rad) of the first pose boxes of `exclude`."""
 MAX_ROUNDS = 80
 """Bisection rounds of one `exclude` before it gives up."""
 REASONS = ("no closure (F = 0) in the box", "working mode", "det B margin", "aspect (det A factor sign)",
@@ -174,17 +176,25 @@ def exclude(robot: Robot, mode: Mode, sigma: np.ndarray, sign_f: np.ndarray, eps
     l2 = robot.geometry.l ** 2
     closure_tol = 1e-9 * l2  # the verifier's |F| tolerance: a pose within it would pass
     dropped = [0] * len(REASONS)
-    if stroke is not None and (np.any(rho_hi < stroke[0]) or np.any(rho_lo > stroke[1])):
-        dropped[5] = 1
-        return Exclusion(True, 1, tuple(dropped))
+    if stroke is not None:
+        if np.any(rho_hi < stroke[0]) or np.any(rho_lo > stroke[1]):
+            dropped[5] = 1
+            return Exclusion(True, 1, tuple(dropped))
+        rho_lo, rho_hi = np.maximum(rho_lo, stroke[0]), np.minimum(rho_hi, stroke[1])  # rho stays inside
     x_lo, x_hi = pose_box(robot, mode, rho_lo, rho_hi, pose_bounds)
     if np.any(x_lo > x_hi):
         return Exclusion(True, 1, tuple(dropped))
-    lo = np.concatenate([x_lo, rho_lo])[None]
-    hi = np.concatenate([x_hi, rho_hi])[None]
     # bisection scale per dimension: lengths in l, the angle in rad
     g = robot.geometry
     scale = np.array([1.0 if c == "alpha" else g.l for c in spec(mode).coords] + [g.l] * 3)
+    # start from a grid of pose boxes about 1 (scaled) wide: the large first box would take
+    # a dozen rounds of bisection, each costing the interval calls' fixed overhead
+    cells = [np.linspace(x_lo[k], x_hi[k], max(1, int(np.ceil((x_hi[k] - x_lo[k]) / (GRID * scale[k])))) + 1)
+             for k in range(3)]
+    corners = np.stack(np.meshgrid(*[c[:-1] for c in cells], indexing="ij"), -1).reshape(-1, 3)
+    ends = np.stack(np.meshgrid(*[c[1:] for c in cells], indexing="ij"), -1).reshape(-1, 3)
+    lo = np.concatenate([corners, np.broadcast_to(rho_lo, corners.shape)], axis=1)
+    hi = np.concatenate([ends, np.broadcast_to(rho_hi, ends.shape)], axis=1)
     F_iv, fa_iv, fb_iv = (robot.interval(mode, n) for n in ("F", "det_a_factors", "det_b_factors"))
     use_aspect = eps_a > 0 and bool(np.all(sign_f != 0))
     boxes = 0

@@ -131,8 +131,8 @@ PROOF_TIMES = (1.1, 1.25, 1.5, 2.0, 3.0)
 """Times (x the time at which Ruckig's brake first fails) at which `start_verdict` tries to
 prove that no pose reachable from the state keeps the margins (`reach.exclude`): early the
 reach box is small, later it lies further past where the brake failed."""
-PROOF_BOXES = 20_000
-"""Boxes per attempt of the proof (`reach.exclude`'s max_boxes; about 20 ms of numpy each)."""
+PROOF_BOXES = 12_000
+"""Boxes per attempt of the proof (`reach.exclude`'s max_boxes; about 10-20 ms of numpy each)."""
 
 
 @dataclass(frozen=True)

@@ -80,6 +80,61 @@ def test_a_state_beyond_the_limits_or_that_cannot_stop_is_a_planning_error():
         plan(ROBOT, PlanRequest(rushing, Waypoint(2, MOVES[2][1]), lim))
 
 
+# Mode 2 at 0.9 of the velocity limit towards a det A = 0 curve where the start's DK branch
+# ends: Ruckig's brake leaves the workspace 0.038 s in, and so does every motion (reach box).
+RUSHING_POSE, RUSHING_V = np.array([0.1115, 0.0, -0.4798]), np.array([0.9, 0.0251, 0.0288])
+
+
+def _rushing(scale: float = 1.0) -> PlanRequest:
+    rho = ROBOT.ik(2, RUSHING_POSE, SIGMA)
+    start = ActuatorStart.from_rho(ROBOT, 2, rho, SIGMA, RUSHING_V * scale, [0, 0, 0], hint=RUSHING_POSE)
+    return PlanRequest(start, Waypoint(2, [0.0, 0.1, 0.0]), LIMITS)
+
+
+def test_a_state_that_cannot_stop_is_proved_so_before_any_nlp_solve(monkeypatch):
+    import planner.pipeline as pipeline
+    solves = []
+    real = pipeline._solve_chain
+    monkeypatch.setattr(pipeline, "_solve_chain", lambda *a, **k: solves.append(1) or real(*a, **k))
+    with pytest.raises(StartStateError) as info:
+        plan(ROBOT, _rushing())
+    err = info.value
+    assert err.proved and err.nlp_solves == 0 and not solves
+    assert err.closest == "Ruckig's brake" and err.check == "working_mode"
+    msg = str(err)
+    assert "proved before any NLP solve" in msg and "no pose there keeps the working mode [1, 1, 1]" in msg
+    assert "the closest stop tried: Ruckig's brake (0.28 s) fails 0.03787 s in" in msg
+    assert "no DK solution of working mode [1, 1, 1] remains on the start's branch" in msg
+
+
+def test_a_stoppable_start_whose_brake_fails_near_there_still_plans():
+    # the same direction at 0.5 of the limit: the brake still leaves the workspace, yet a
+    # motion that turns away stops; the early verdict must find no proof
+    from planner.profile.moving_start import start_verdict
+    req = _rushing(0.5 / 0.9)
+    verdict = start_verdict(ROBOT, replace(req, margins=req.margins.resolve(ROBOT)))
+    assert not verdict.stoppable and verdict.proof is None and verdict.boxes > 0
+    assert verdict.closest.name == "Ruckig's brake" and verdict.closest.check == "working_mode"
+    result = plan(ROBOT, req)
+    assert result.verification.ok and result.verification.certified and result.optimised[0] is not None
+
+
+def test_without_a_proof_the_nlp_time_of_a_start_state_is_bounded():
+    # no proof exists here (the reach box straddles the curve), and the NLP needs seconds to
+    # fail: the budget ends it, saying it is no proof and which stop came closest
+    rho = ROBOT.ik(2, np.array([0.4408, 0.0, 0.2643]), SIGMA)
+    start = ActuatorStart.from_rho(ROBOT, 2, rho, SIGMA, [0.9, -0.4589, 0.1267], [0, 0, 0], hint=[0.4408, 0.0, 0.2643])
+    with pytest.raises(StartStateError) as info:
+        plan(ROBOT, PlanRequest(start, Waypoint(2, [0.0, 0.1, 0.0]), LIMITS), PlannerOptions(start_state_budget=0.05))
+    err = info.value
+    assert not err.proved and err.nlp_solves >= 1 and err.closest == "Ruckig's brake"
+    assert "within PlannerOptions.start_state_budget = 0.05 s" in str(err) and "not a proof" in str(err)
+    assert "the closest stop tried: Ruckig's brake" in str(err)
+    for bad in (0, -1.0, float("nan"), True):
+        with pytest.raises(ValueError, match="start_state_budget"):
+            PlannerOptions(start_state_budget=bad)
+
+
 def test_an_unstoppable_start_exits_3_saying_why(tmp_path, capsys):
     path = tmp_path / "fast.yaml"
     path.write_text(BASE + f"start: {{mode: 2, rho: {TWO_SOLUTIONS}, velocity: [1.5, 0, 0], "
@@ -88,6 +143,14 @@ def test_an_unstoppable_start_exits_3_saying_why(tmp_path, capsys):
     assert main([str(path), "-o", str(out)]) == 3
     err = capsys.readouterr().err
     assert "StartStateError" in err and "start.velocity[0] = 1.5 is beyond its limit 1" in err
+    assert not out.exists()
+    rho = ROBOT.ik(2, RUSHING_POSE, SIGMA).tolist()
+    path.write_text(BASE + f"start: {{mode: 2, rho: {rho}, velocity: {RUSHING_V.tolist()}, "
+                           f"pose: {{x: 0.1115, y: 0.0, alpha: -0.4798}}}}\n")
+    assert main([str(path), "-o", str(out)]) == 3
+    err = capsys.readouterr().err
+    assert "StartStateError" in err and "proved before any NLP solve" in err
+    assert "the closest stop tried: Ruckig's brake" in err and "no DK solution of working mode" in err
     assert not out.exists()
 
 

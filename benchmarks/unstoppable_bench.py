@@ -1,0 +1,136 @@
+"""The verdict on a moving start that cannot be stopped, against an earlier revision.
+
+    .venv/bin/python benchmarks/unstoppable_bench.py [--baseline 16f00a8] [--repeats 5] [--base-repeats 1]
+
+Moving starts in mode 2 (limits 1, 5, 50; goal x = 0, y = 0.1, alpha = 0), each moving at 0.9 of
+the velocity limit towards a parallel singularity (det A = 0) where its DK branch ends, so that
+Ruckig's brake leaves the workspace: two that no motion can stop ("proved": the reach box of
+every motion from the state, `planner.checks.reach`) and one for which no proof is found (the
+NLP attempts get `PlannerOptions.start_state_budget`, 2 s). And, at the same poses, the same
+directions at 0.3 of the velocity limit: stoppable starts, which must still plan, to the same
+duration. Times `plan(robot, request)` to its answer (a `StartStateError` or a plan), median
+of `repeats` calls; the baseline revision's code is checked out with `git worktree` into a
+temporary directory and run in a subprocess on the same requests in the same run (median of
+`base-repeats`). Reports the answers, the NLP solves of this code's verdict, and the ratios.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+import _results  # benchmarks/_results.py: the --results flag
+
+ROOT = Path(__file__).resolve().parent.parent
+CASES = {  # name: (pose (x, y, alpha), velocity / max_velocity)
+    "proved A": ([0.1115, 0.0, -0.4798], [0.9, 0.0251, 0.0288]),
+    "proved B": ([0.0343, 0.0, -0.0813], [-0.9, 0.2906, 0.7252]),
+    "no proof C": ([0.4408, 0.0, 0.2643], [0.9, -0.4589, 0.1267]),
+}
+SLOW = 0.3 / 0.9
+"""The stoppable twin of each case: the same direction at 0.3 of the velocity limit."""
+
+RUNNER = r'''
+import json, sys, time
+import numpy as np
+sys.path.insert(0, sys.argv[1])
+# only the code under sys.argv[1]: an editable install's finder would otherwise serve the
+# modules a baseline lacks from the installed tree
+sys.meta_path[:] = [f for f in sys.meta_path if not getattr(f, '__module__', '').startswith('__editable__')]
+from kinematics import Robot
+from planner import ActuatorStart, Limits, PlanningError, PlanRequest, Waypoint, plan
+robot, limits, sigma = Robot(), Limits(1.0, 5.0, 50.0), (1, 1, 1)
+repeats = int(sys.argv[3])
+out = {}
+for name, (pose, v) in json.loads(sys.argv[2]).items():
+    pose = np.array(pose)
+    start = ActuatorStart.from_rho(robot, 2, robot.ik(2, pose, sigma), sigma, v, [0.0, 0.0, 0.0], hint=pose)
+    req = PlanRequest(start, Waypoint(2, [0.0, 0.1, 0.0]), limits)
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        try:
+            p = plan(robot, req)
+            res = {"answer": "plan", "duration": float(p.duration), "certified": bool(p.verification.certified)}
+        except PlanningError as exc:
+            res = {"answer": type(exc).__name__, "solves": getattr(exc, "nlp_solves", None),
+                   "proved": getattr(exc, "proved", None), "message": str(exc)}
+        times.append(time.perf_counter() - t0)
+    res["t"] = float(np.median(times))
+    out[name] = res
+print(json.dumps(out))
+'''
+
+
+def run(code_root: Path, cases: dict, repeats: int) -> dict:
+    res = subprocess.run([sys.executable, "-c", RUNNER, str(code_root), json.dumps(cases), str(repeats)],
+                         capture_output=True, text=True, cwd=code_root, timeout=3600)
+    if res.returncode != 0:
+        raise RuntimeError(res.stderr[-2000:])
+    return json.loads(res.stdout.strip().splitlines()[-1])
+
+
+def _answer(r: dict) -> str:
+    if r["answer"] == "plan":
+        return f"plan, {r['duration']:.6f} s" + (", certified" if r.get("certified") else "")
+    extra = []
+    if r.get("proved") is not None:
+        extra.append("proved" if r["proved"] else "not proved")
+    if r.get("solves") is not None:
+        extra.append(f"{r['solves']} NLP solves")
+    return r["answer"] + (f" ({', '.join(extra)})" if extra else "")
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--baseline", default="16f00a8")
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--base-repeats", type=int, default=1)
+    _results.add_argument(ap)
+    args = ap.parse_args(argv)
+    with _results.recorded(args.results, "unstoppable_bench", "The verdict on a state that cannot be stopped",
+                           doc=__doc__):
+        cases = {name: (pose, [x * 1.0 for x in v]) for name, (pose, v) in CASES.items()}
+        cases.update({f"{name}, at 0.3 vmax": (pose, [x * SLOW for x in v]) for name, (pose, v) in CASES.items()})
+        t0 = time.time()
+        ours = run(ROOT, cases, args.repeats)
+        with tempfile.TemporaryDirectory() as tmp:
+            base_root = Path(tmp) / "base"
+            subprocess.run(["git", "worktree", "add", "--detach", str(base_root), args.baseline], cwd=ROOT,
+                           check=True, capture_output=True)
+            try:
+                base = run(base_root, cases, args.base_repeats)
+            finally:
+                subprocess.run(["git", "worktree", "remove", "--force", str(base_root)], cwd=ROOT,
+                               capture_output=True)
+        print(f"One run ({time.time() - t0:.0f} s); this code: median of {args.repeats} calls, baseline "
+              f"{args.baseline}: median of {args.base_repeats}.\n")
+        print(f"| start | this code: answer | ms | baseline {args.baseline}: answer | ms | baseline / this |")
+        print("|---|---|---:|---|---:|---:|")
+        for name in cases:
+            a, b = ours[name], base[name]
+            print(f"| {name} | {_answer(a)} | {a['t'] * 1e3:.0f} | {_answer(b)} | {b['t'] * 1e3:.0f} | "
+                  f"{b['t'] / a['t']:.1f}x |")
+        proved = [n for n in cases if ours[n].get("proved")]
+        if proved:
+            ratios = [base[n]["t"] / ours[n]["t"] for n in proved]
+            print(f"\n- The proved verdicts: {min(ratios):.0f}x to {max(ratios):.0f}x faster than {args.baseline} "
+                  f"({', '.join('%.0f ms' % (ours[n]['t'] * 1e3) for n in proved)}), no NLP solve.")
+        same = [n for n in cases if ours[n]["answer"] == "plan" and base[n]["answer"] == "plan"]
+        if same:
+            dd = max(abs(ours[n]["duration"] - base[n]["duration"]) for n in same)
+            print(f"- The stoppable starts both plan ({len(same)}): largest duration difference {dd:.3g} s.")
+        for n in proved[:1]:
+            print(f"- The message of {n!r}: {ours[n]['message']}")
+        return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
