@@ -8,7 +8,8 @@ Ruckig's brake leaves the workspace: two that no motion can stop ("proved": the 
 every motion from the state, `planner.checks.reach`) and one for which no proof is found (the
 NLP attempts get `PlannerOptions.start_state_budget`, 2 s). And, at the same poses, the same
 directions at 0.3 of the velocity limit: stoppable starts, which must still plan, to the same
-duration. Times `plan(robot, request)` to its answer (a `StartStateError` or a plan), median
+duration; and at 0.5-0.8 of it, stoppable starts whose brake fails too (the verdict is made and
+finds no proof, then the NLP plans): what the verdict costs such a plan. Times `plan(robot, request)` to its answer (a `StartStateError` or a plan), median
 of `repeats` calls; the baseline revision's code is checked out with `git worktree` into a
 temporary directory and run in a subprocess on the same requests in the same run (median of
 `base-repeats`). Reports the answers, the NLP solves of this code's verdict, and the ratios.
@@ -36,6 +37,9 @@ CASES = {  # name: (pose (x, y, alpha), velocity / max_velocity)
 }
 SLOW = 0.3 / 0.9
 """The stoppable twin of each case: the same direction at 0.3 of the velocity limit."""
+BRAKE_FAILS = {"proved A": 0.5, "proved B": 0.6, "no proof C": 0.8}
+"""And at these fractions of the velocity limit: stoppable starts whose brake still fails (the
+verdict is made, finds no proof, and the NLP plans): what the verdict costs a plan."""
 
 RUNNER = r'''
 import json, sys, time
@@ -99,6 +103,8 @@ def main(argv=None) -> int:
                            doc=__doc__):
         cases = {name: (pose, [x * 1.0 for x in v]) for name, (pose, v) in CASES.items()}
         cases.update({f"{name}, at 0.3 vmax": (pose, [x * SLOW for x in v]) for name, (pose, v) in CASES.items()})
+        cases.update({f"{name}, at {f:g} vmax (brake fails)": (CASES[name][0], [x * f / 0.9 for x in CASES[name][1]])
+                      for name, f in BRAKE_FAILS.items()})
         t0 = time.time()
         ours = run(ROOT, cases, args.repeats)
         with tempfile.TemporaryDirectory() as tmp:

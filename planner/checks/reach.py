@@ -163,6 +163,37 @@ def pose_box(robot: Robot, mode: Mode, rho_lo: np.ndarray, rho_hi: np.ndarray,
     return lo, hi
 
 
+def witness(robot: Robot, mode: Mode, sigma: np.ndarray, sign_f: np.ndarray, eps_a: float, eps_b: float,
+            rho_lo: np.ndarray, rho_hi: np.ndarray, *, stroke: tuple[np.ndarray, np.ndarray] | None = None,
+            pose_bounds: dict[int, tuple[float, float]] | None = None) -> np.ndarray | None:
+    """A rho (3,) of the box [rho_lo, rho_hi] (its corners and centre) with a DK solution that
+    keeps every condition of `exclude`, or None: with one, `exclude` cannot succeed on the box,
+    so the proof need not try (a cheap early answer: 9 DK solves)."""
+    corners = np.array([[(rho_hi if (k >> i) & 1 else rho_lo)[i] for i in range(3)] for k in range(8)])
+    rho = np.vstack([0.5 * (rho_lo + rho_hi), corners])
+    if stroke is not None:
+        rho = rho[np.all((rho >= stroke[0]) & (rho <= stroke[1]), axis=1)]
+    if not len(rho):
+        return None
+    sols = robot.dk(mode, rho)  # (m, K, 3)
+    m, K = sols.shape[:2]
+    X = sols.reshape(-1, 3)
+    R = np.repeat(rho, K, axis=0)
+    ok = np.isfinite(X).all(axis=1)
+    X, R, idx = X[ok], R[ok], np.repeat(np.arange(m), K)[ok]
+    if not len(X):
+        return None
+    fb = robot.det_b_factors(mode, X, R) * np.asarray(sigma, float)
+    fa = robot.det_a_factors(mode, X, R)
+    good = np.all(fb > 0, axis=1) & (np.abs(np.prod(fb, axis=1)) >= eps_b) & (np.abs(np.prod(fa, axis=1)) >= eps_a)
+    if eps_a > 0 and np.all(np.asarray(sign_f) != 0):
+        good &= np.all(fa * np.asarray(sign_f, float) > 0, axis=1)
+    for k, (lo, hi) in (pose_bounds or {}).items():
+        if spec(mode).coords[k] != "alpha":
+            good &= (X[:, k] >= lo) & (X[:, k] <= hi)
+    return rho[idx[np.argmax(good)]] if good.any() else None
+
+
 def exclude(robot: Robot, mode: Mode, sigma: np.ndarray, sign_f: np.ndarray, eps_a: float, eps_b: float,
             rho_lo: np.ndarray, rho_hi: np.ndarray, *, stroke: tuple[np.ndarray, np.ndarray] | None = None,
             pose_bounds: dict[int, tuple[float, float]] | None = None,

@@ -162,13 +162,14 @@ class StartVerdict:
     """What `start_verdict` found for a moving start: `stoppable` (Ruckig's brake passes the
     verifier: a stop exists), the failed stops tried (`trials`; `closest`: the one that got
     furthest), `proof` (None, or why no motion from the state keeps the margins: then it
-    cannot be stopped), the proof's boxes and its wall time (s)."""
+    cannot be stopped), the proof's boxes, the proof times at which the reach box held a pose
+    keeping every condition (`witnesses`: no proof was tried there) and its wall time (s)."""
 
     stoppable: bool
     trials: tuple[StopTrial, ...] = ()
     proof: str | None = None
-    proof_check: Check | None = None
     boxes: int = 0
+    witnesses: int = 0
     seconds: float = 0.0
 
     @property
@@ -243,11 +244,15 @@ def start_verdict(robot: Robot, request: PlanRequest) -> StartVerdict:
     brake_fail = trials[0].reached if trials[0].duration > 0 else 0.0
     stroke = None if lim.stroke is None else lim.stroke_bounds()
     bounds = {k: b for k, b in mode_pose_bounds(ctx, mode).items() if spec(mode).coords[k] != "alpha"}
-    boxes = 0
+    boxes = witnesses = 0
     if brake_fail > 0:
         for f in PROOF_TIMES:
             t = f * brake_fail
             lo, hi = reach.reach_box(start.state, lim, t, robot.geometry.l)
+            if reach.witness(robot, mode, ctx.sigma, sign_f, ctx.eps_a[mode], ctx.eps_b[mode], lo, hi,
+                             stroke=stroke, pose_bounds=bounds) is not None:
+                witnesses += 1
+                continue  # a pose there keeps every condition: no proof at this t
             ex = reach.exclude(robot, mode, ctx.sigma, sign_f, ctx.eps_a[mode], ctx.eps_b[mode], lo, hi,
                                stroke=stroke, pose_bounds=bounds, max_boxes=PROOF_BOXES)
             boxes += ex.boxes
@@ -257,8 +262,8 @@ def start_verdict(robot: Robot, request: PlanRequest) -> StartVerdict:
                          f"{ctx.sigma.astype(int).tolist()}, the start's aspect and the mode-{int(mode)} margins "
                          f"(|det A| >= {ctx.eps_a[mode]:.3g}, |det B| >= {ctx.eps_b[mode]:.3g}): interval proof "
                          f"on {ex.boxes} boxes, dropped for {ex.reasons()}")
-                return StartVerdict(False, tuple(trials), proof, trials[0].check, boxes, time.perf_counter() - t0)
-    return StartVerdict(False, tuple(trials), None, None, boxes, time.perf_counter() - t0)
+                return StartVerdict(False, tuple(trials), proof, boxes, witnesses, time.perf_counter() - t0)
+    return StartVerdict(False, tuple(trials), None, boxes, witnesses, time.perf_counter() - t0)
 
 
 def _stop_name(request: PlanRequest) -> str:

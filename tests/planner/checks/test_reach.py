@@ -91,10 +91,15 @@ def test_the_exclusion_keeps_a_box_with_a_pose_and_drops_one_out_of_reach():
     for w in (0.0, 1e-4, 1e-2):
         ex = reach.exclude(ROBOT, 2, SIGMA, sign_f, eps_a, eps_b, rho - w, rho + w, max_boxes=5000)
         assert not ex.proved
+        found = reach.witness(ROBOT, 2, SIGMA, sign_f, eps_a, eps_b, rho - w, rho + w)
+        assert found is not None and np.all(np.abs(found - rho) <= w)
+    # the other aspect: a witness must keep the start's det A factor signs
+    assert reach.witness(ROBOT, 2, SIGMA, -sign_f, eps_a, eps_b, rho, rho) is None
     # rho2 - rho3 = 3 l: no circle intersection of legs 2 and 3 (both of length l)
     far = rho + np.array([0.0, 3.0, 0.0])
     ex = reach.exclude(ROBOT, 2, SIGMA, sign_f, eps_a, eps_b, far - 1e-3, far + 1e-3)
     assert ex.proved and ex.dropped[0] > 0 and "no closure" in ex.reasons()
+    assert reach.witness(ROBOT, 2, SIGMA, sign_f, eps_a, eps_b, far - 1e-3, far + 1e-3) is None
     # a stroke the box lies outside of is a proof on its own
     ex = reach.exclude(ROBOT, 2, SIGMA, sign_f, eps_a, eps_b, rho - 1e-3, rho + 1e-3,
                        stroke=(rho + 0.1, rho + 1.0))
