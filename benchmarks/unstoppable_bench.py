@@ -1,6 +1,6 @@
 """The verdict on a moving start that cannot be stopped, against an earlier revision.
 
-    .venv/bin/python benchmarks/unstoppable_bench.py [--baseline 16f00a8] [--repeats 5] [--base-repeats 1]
+    .venv/bin/python benchmarks/unstoppable_bench.py [--baseline 16f00a8] [--repeats 5]
 
 Moving starts in mode 2 (limits 1, 5, 50; goal x = 0, y = 0.1, alpha = 0), each moving at 0.9 of
 the velocity limit towards a parallel singularity (det A = 0) where its DK branch ends, so that
@@ -9,10 +9,13 @@ every motion from the state, `planner.checks.reach`) and one for which no proof 
 NLP attempts get `PlannerOptions.start_state_budget`, 2 s). And, at the same poses, the same
 directions at 0.3 of the velocity limit: stoppable starts, which must still plan, to the same
 duration; and at 0.5-0.8 of it, stoppable starts whose brake fails too (the verdict is made and
-finds no proof, then the NLP plans): what the verdict costs such a plan. Times `plan(robot, request)` to its answer (a `StartStateError` or a plan), median
-of `repeats` calls; the baseline revision's code is checked out with `git worktree` into a
-temporary directory and run in a subprocess on the same requests in the same run (median of
-`base-repeats`). Reports the answers, the NLP solves of this code's verdict, and the ratios.
+finds no proof, then the NLP plans): what the verdict costs such a plan.
+
+Times `plan(robot, request)` to its answer (a `StartStateError` or a plan). The baseline
+revision's code is checked out with `git worktree` into a temporary directory and run in a
+subprocess on the same requests in the same run. A request answered within 1 s is timed
+`repeats` times after one warm-up call (the median); a slower one once, on both codes.
+Reports the answers, the NLP solves of this code's verdict, and the ratios.
 """
 
 from __future__ import annotations
@@ -52,21 +55,28 @@ from kinematics import Robot
 from planner import ActuatorStart, Limits, PlanningError, PlanRequest, Waypoint, plan
 robot, limits, sigma = Robot(), Limits(1.0, 5.0, 50.0), (1, 1, 1)
 repeats = int(sys.argv[3])
+
+
+def once(req):
+    t0 = time.perf_counter()
+    try:
+        p = plan(robot, req)
+        res = {"answer": "plan", "duration": float(p.duration), "certified": bool(p.verification.certified)}
+    except PlanningError as exc:
+        res = {"answer": type(exc).__name__, "solves": getattr(exc, "nlp_solves", None),
+               "proved": getattr(exc, "proved", None), "message": str(exc)}
+    return res, time.perf_counter() - t0
+
+
 out = {}
 for name, (pose, v) in json.loads(sys.argv[2]).items():
     pose = np.array(pose)
     start = ActuatorStart.from_rho(robot, 2, robot.ik(2, pose, sigma), sigma, v, [0.0, 0.0, 0.0], hint=pose)
     req = PlanRequest(start, Waypoint(2, [0.0, 0.1, 0.0]), limits)
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        try:
-            p = plan(robot, req)
-            res = {"answer": "plan", "duration": float(p.duration), "certified": bool(p.verification.certified)}
-        except PlanningError as exc:
-            res = {"answer": type(exc).__name__, "solves": getattr(exc, "nlp_solves", None),
-                   "proved": getattr(exc, "proved", None), "message": str(exc)}
-        times.append(time.perf_counter() - t0)
+    res, first = once(req)
+    times = [first]
+    if first < 1.0:  # a quick answer: that call was the warm-up, the median is of `repeats` more
+        times = [once(req)[1] for _ in range(repeats)]
     res["t"] = float(np.median(times))
     out[name] = res
 print(json.dumps(out))
@@ -96,7 +106,6 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--baseline", default="16f00a8")
     ap.add_argument("--repeats", type=int, default=5)
-    ap.add_argument("--base-repeats", type=int, default=1)
     _results.add_argument(ap)
     args = ap.parse_args(argv)
     with _results.recorded(args.results, "unstoppable_bench", "The verdict on a state that cannot be stopped",
@@ -112,12 +121,12 @@ def main(argv=None) -> int:
             subprocess.run(["git", "worktree", "add", "--detach", str(base_root), args.baseline], cwd=ROOT,
                            check=True, capture_output=True)
             try:
-                base = run(base_root, cases, args.base_repeats)
+                base = run(base_root, cases, args.repeats)
             finally:
                 subprocess.run(["git", "worktree", "remove", "--force", str(base_root)], cwd=ROOT,
                                capture_output=True)
-        print(f"One run ({time.time() - t0:.0f} s); this code: median of {args.repeats} calls, baseline "
-              f"{args.baseline}: median of {args.base_repeats}.\n")
+        print(f"One run ({time.time() - t0:.0f} s); per request the median of {args.repeats} calls after a "
+              f"warm-up when it answers within 1 s, else one call; baseline {args.baseline}.\n")
         print(f"| start | this code: answer | ms | baseline {args.baseline}: answer | ms | baseline / this |")
         print("|---|---|---:|---|---:|---:|")
         for name in cases:

@@ -15,6 +15,7 @@ only samples it.
 
 from __future__ import annotations
 
+import math
 import threading
 import time
 from collections.abc import Mapping
@@ -370,6 +371,10 @@ class _StartGate:
                 left = self.budget - (now - self.t_first)
                 if left <= 0:
                     raise self.error()
+                # rounded up to whole seconds (to the budget below 1 s): IPOPT is built per
+                # max_wall_time, and a new value each call would build it again each time
+                step = min(1.0, self.budget)
+                left = step * math.ceil(left / step)
                 if solve_budget is None or left < solve_budget:
                     solve_budget, self.cut = left, True
         self.solves += 1
