@@ -9,7 +9,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from kinematics import Mode, Robot, spec
+from kinematics import Mode, Robot, pose_difference, spec
 
 from planner.profile import ruckig_stage
 from planner.model import jerk_profile
@@ -17,7 +17,7 @@ from planner.model.segment import SegmentResult
 from planner.model.problem import ActuatorStart, PlanRequest
 from planner.model.properties import Check
 from planner.checks import reach
-from planner.checks.verification import (CheckedSegment, Context, Violation, branch_poses, dense_times,
+from planner.checks.verification import (CheckedSegment, Context, Violation, branch_poses, dense_times, dk_candidates,
                                          mode_pose_bounds, verify_segment)
 
 
@@ -184,10 +184,14 @@ def _first_failure(robot: Robot, ctx: Context, start: ActuatorStart, checked: Ch
     its earliest violation."""
     ts = dense_times(seg)
     rho = jerk_profile.evaluate(seg.t, seg.rho, seg.v, seg.a, seg.j, ts)[0] if seg.N else seg.rho[:1]
+    cands = dk_candidates(robot, start.mode, rho, ctx.sigma)  # (m, K, 3), one DK call for all
+    ai = robot.model(start.mode).spec.angle_index
     x = start.pose
     for k in range(1, len(ts)):
-        nxt = robot.dk_nearest(start.mode, rho[k], ctx.sigma, x)
-        if not np.isfinite(nxt).all():
+        diff = pose_difference(ai, cands[k], x[None])
+        dist = np.where(np.isfinite(diff).all(axis=1), (diff * diff).sum(axis=1), np.inf)
+        nxt = x + diff[int(np.argmin(dist))] if np.isfinite(dist).any() else None
+        if nxt is None:
             da, _ = robot.margins(start.mode, x, rho[k - 1])
             return float(ts[k]), Check.WORKING_MODE, (
                 f"at t = {ts[k]:.4g} s (rho = {np.round(rho[k], 4).tolist()}) no DK solution of working mode "
