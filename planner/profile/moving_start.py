@@ -1,6 +1,8 @@
 """A moving start (`ActuatorStart` with velocity or acceleration): the checks that come before
-planning from it, and Ruckig's brake from it (what `planner.online.stop` tries first, and what
-the pipeline uses to tell why a moving start has no motion)."""
+planning from it, Ruckig's brake from it (what `planner.online.stop` tries first), and the
+verdict the pipeline asks for before its first NLP solve from it (`start_verdict`: does the
+brake pass; if not, the stops tried and how far each got, and a proof, when one is found, that
+no motion from the state keeps the margins: `planner.checks.reach`)."""
 
 from __future__ import annotations
 
@@ -174,6 +176,7 @@ class StartVerdict:
 
     @property
     def closest(self) -> StopTrial | None:
+        """The failed stop that got furthest (the largest share of its duration), or None."""
         return max(self.trials, key=lambda s: s.fraction) if self.trials else None
 
 
@@ -210,6 +213,7 @@ def _first_failure(robot: Robot, ctx: Context, start: ActuatorStart, checked: Ch
 
 def _trial(robot: Robot, ctx: Context, start: ActuatorStart, name: str, seg: SegmentResult | None,
            checked: CheckedSegment) -> StopTrial:
+    """The failed stop `seg` (None: none was made; `checked` says why) as a StopTrial."""
     if seg is None:
         return StopTrial(name, 0.0, 0.0, None, "; ".join(str(w) for w in checked.why[:2]))
     t, check, why = _first_failure(robot, ctx, start, checked, seg)
@@ -271,4 +275,5 @@ def start_verdict(robot: Robot, request: PlanRequest) -> StartVerdict:
 
 
 def _stop_name(request: PlanRequest) -> str:
+    """What the request's next stop after the start is called in messages."""
     return "goal" if len(request.stops) == 2 else "first waypoint"
