@@ -28,7 +28,6 @@ import tempfile
 import time
 from pathlib import Path
 
-
 import _results  # benchmarks/_results.py: the --results flag
 
 ROOT = Path(__file__).resolve().parent.parent
