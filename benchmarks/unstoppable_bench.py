@@ -15,7 +15,8 @@ Times `plan(robot, request)` to its answer (a `StartStateError` or a plan). The 
 revision's code is checked out with `git worktree` into a temporary directory and run in a
 subprocess on the same requests in the same run. A request answered within 1 s is timed
 `repeats` times after one warm-up call (the median); a slower one once, on both codes.
-Reports the answers, the NLP solves of this code's verdict, and the ratios.
+Reports the answers, the NLP solves of this code's verdict, and the ratios. Then a scan of
+this code alone: its verdict on `draws` random moving starts in modes 1-4 (`scan`).
 """
 
 from __future__ import annotations
@@ -99,10 +100,56 @@ def _answer(r: dict) -> str:
     return r["answer"] + (f" ({', '.join(extra)})" if extra else "")
 
 
+def scan(draws: int, seed: int) -> list[str]:
+    """This code's verdict (`start_verdict`) on random moving starts: per mode, how many have a
+    brake that passes, how many were proved unstoppable and how many not, and the verdict's
+    times (ms). The starts: poses around each mode's test move, uniform +-0.6 l (rad), in
+    reach and within the margins; velocity a random direction at 0.9 of the limit."""
+    sys.path.insert(0, str(ROOT))
+    from dataclasses import replace  # noqa: PLC0415
+    import numpy as np  # noqa: PLC0415
+    from kinematics import Robot  # noqa: PLC0415
+    from planner import ActuatorStart, Limits, PlanRequest, Waypoint  # noqa: PLC0415
+    from planner.profile.moving_start import start_verdict  # noqa: PLC0415
+    robot, limits, sigma = Robot(), Limits(1.0, 5.0, 50.0), (1, 1, 1)
+    centre = {1: [0.1, 0.0, 0.05], 2: [0.1, 0.0, 0.2], 3: [0.05, 0.0, 0.1], 4: [0.0, 0.1, 0.1]}
+    rng = np.random.default_rng(seed)
+    rows: dict = {m: {"brake passes": [], "proved": [], "not proved": []} for m in centre}
+    for k in range(draws):
+        m = 1 + k % 4
+        pose = np.array(centre[m]) + rng.uniform(-0.6, 0.6, 3)
+        v = rng.uniform(-1, 1, 3)
+        v = v / np.abs(v).max() * 0.9
+        rho = robot.ik(m, pose, sigma)
+        if not np.isfinite(rho).all():
+            continue
+        start = ActuatorStart.from_rho(robot, m, rho, sigma, v, [0.0, 0.0, 0.0], hint=pose)
+        req = PlanRequest(start, Waypoint(m, start.pose), limits)
+        req = replace(req, margins=req.margins.resolve(robot))
+        da, db = robot.margins(m, start.pose, start.rho)
+        if da < req.margins.det_a[m] or db < req.margins.det_b[m]:
+            continue
+        t0 = time.perf_counter()
+        verdict = start_verdict(robot, req)
+        dt = time.perf_counter() - t0
+        kind = "brake passes" if verdict.stoppable else "proved" if verdict.proof else "not proved"
+        rows[m][kind].append(dt)
+    out = [f"| mode | {' | '.join(rows[1])} | verdict when proved: median / max (ms) | "
+           f"when not: median / max (ms) |", "|---|---:|---:|---:|---:|---:|"]
+    for m, r in rows.items():
+        def ms(xs):
+            return f"{np.median(xs) * 1e3:.0f} / {max(xs) * 1e3:.0f}" if xs else "-"
+        out.append(f"| {m} | {' | '.join(str(len(x)) for x in r.values())} | {ms(r['proved'])} | "
+                   f"{ms(r['not proved'])} |")
+    return out
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--baseline", default="16f00a8")
     ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--draws", type=int, default=600, help="random moving starts of the scan")
+    ap.add_argument("--seed", type=int, default=11)
     _results.add_argument(ap)
     args = ap.parse_args(argv)
     with _results.recorded(args.results, "unstoppable_bench", "The verdict on a state that cannot be stopped",
@@ -141,6 +188,10 @@ def main(argv=None) -> int:
             print(f"- The stoppable starts both plan ({len(same)}): largest duration difference {dd:.3g} s.")
         for n in proved[:1]:
             print(f"- The message of {n!r}: {ours[n]['message']}")
+        print(f"\nThis code's verdict on {args.draws} random moving starts (seed {args.seed}; poses within "
+              f"+-0.6 of each mode's test move, in reach and within the margins; a random direction at 0.9 of "
+              f"the velocity limit; the goal at the start pose), counts and `start_verdict`'s time:\n")
+        print("\n".join(scan(args.draws, args.seed)))
         return 0
 
 

@@ -195,12 +195,14 @@ def _first_failure(robot: Robot, ctx: Context, start: ActuatorStart, checked: Ch
         dist = np.where(np.isfinite(diff).all(axis=1), (diff * diff).sum(axis=1), np.inf)
         nxt = x + diff[int(np.argmin(dist))] if np.isfinite(dist).any() else None
         if nxt is None:
-            da, _ = robot.margins(start.mode, x, rho[k - 1])
+            da, db = robot.margins(start.mode, x, rho[k - 1])
+            m = start.mode
             return float(ts[k]), Check.WORKING_MODE, (
                 f"at t = {ts[k]:.4g} s (rho = {np.round(rho[k], 4).tolist()}) no DK solution of working mode "
                 f"{ctx.sigma.astype(int).tolist()} remains on the start's branch: it ends at a parallel "
-                f"singularity or the workspace's boundary (|det A| = {float(da):.3g} at t = {ts[k - 1]:.4g} s, "
-                f"pose {np.round(x, 4).tolist()}; margin {ctx.eps_a[start.mode]:.3g})")
+                f"singularity (det A = 0) or the workspace's boundary (det B = 0); at t = {ts[k - 1]:.4g} s, pose "
+                f"{np.round(x, 4).tolist()}: |det A| = {float(da):.3g} (margin {ctx.eps_a[m]:.3g}), "
+                f"|det B| = {float(db):.3g} (margin {ctx.eps_b[m]:.3g})")
         x = nxt
     found = [v for v in (checked.findings.violations if checked.findings else ()) if v.t is not None]
     found += [v for v in checked.why if isinstance(v, Violation) and v.t is not None]
