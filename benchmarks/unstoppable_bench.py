@@ -45,6 +45,7 @@ verdict is made, finds no proof, and the NLP plans): what the verdict costs a pl
 
 RUNNER = r'''
 import json, sys, time
+import numpy as np
 sys.path.insert(0, sys.argv[1])
 # only the code under sys.argv[1]: an editable install's finder would otherwise serve the
 # modules a baseline lacks from the installed tree

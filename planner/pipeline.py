@@ -90,7 +90,8 @@ class PlannerOptions:
     tries to prove that the state cannot be stopped (`planner.profile.moving_start.
     start_verdict`; a proof ends the plan at once with a `StartStateError`, no NLP solved);
     without a proof, the solves get this much time together, counted from the first (each
-    solve's own budget cut to what is left), then the plan ends with a `StartStateError`
+    solve's own budget cut to what is left, rounded up to whole seconds: the plan may overrun
+    it by about a second and a fatrop run), then the plan ends with a `StartStateError`
     that names the closest stop tried and why it fails, and says that it is not a proof.
 
     The rules (each a ValueError naming the argument): `knots` an integer in [2, MAX_KNOTS];
