@@ -103,19 +103,21 @@ def _answer(r: dict) -> str:
 
 def scan(draws: int, seed: int) -> list[str]:
     """This code's verdict (`start_verdict`) on random moving starts: per mode, how many have a
-    brake that passes, how many were proved unstoppable and how many not, and the verdict's
-    times (ms). The starts: poses around each mode's test move, uniform +-0.6 l (rad), in
-    reach and within the margins; velocity a random direction at 0.9 of the limit."""
+    brake that passes, how many were proved unstoppable and how many not (and of those, how
+    many `plan` stops after all), and the verdict's times (ms). The starts: poses around each
+    mode's test move, uniform +-0.6 l (rad), in reach and within the margins; velocity a random
+    direction at 0.9 of the limit; the goal at the start pose."""
     sys.path.insert(0, str(ROOT))
     from dataclasses import replace  # noqa: PLC0415
     import numpy as np  # noqa: PLC0415
     from kinematics import Robot  # noqa: PLC0415
-    from planner import ActuatorStart, Limits, PlanRequest, Waypoint  # noqa: PLC0415
+    from planner import ActuatorStart, Limits, PlanningError, PlanRequest, Waypoint, plan  # noqa: PLC0415
     from planner.profile.moving_start import start_verdict  # noqa: PLC0415
     robot, limits, sigma = Robot(), Limits(1.0, 5.0, 50.0), (1, 1, 1)
     centre = {1: [0.1, 0.0, 0.05], 2: [0.1, 0.0, 0.2], 3: [0.05, 0.0, 0.1], 4: [0.0, 0.1, 0.1]}
     rng = np.random.default_rng(seed)
     rows: dict = {m: {"brake passes": [], "proved": [], "not proved": []} for m in centre}
+    planned = {m: 0 for m in centre}
     for k in range(draws):
         m = 1 + k % 4
         pose = np.array(centre[m]) + rng.uniform(-0.6, 0.6, 3)
@@ -135,12 +137,18 @@ def scan(draws: int, seed: int) -> list[str]:
         dt = time.perf_counter() - t0
         kind = "brake passes" if verdict.stoppable else "proved" if verdict.proof else "not proved"
         rows[m][kind].append(dt)
-    out = [f"| mode | {' | '.join(rows[1])} | verdict when proved: median / max (ms) | "
-           f"when not: median / max (ms) |", "|---|---:|---:|---:|---:|---:|"]
+        if kind == "not proved":  # does a motion stop it after all?
+            try:
+                plan(robot, req)
+                planned[m] += 1
+            except PlanningError:
+                pass
+    out = [f"| mode | {' | '.join(rows[1])} | of those, plan() finds a stop | verdict when proved: median / "
+           f"max (ms) | when not: median / max (ms) |", "|---|---:|---:|---:|---:|---:|---:|"]
     for m, r in rows.items():
         def ms(xs):
             return f"{np.median(xs) * 1e3:.0f} / {max(xs) * 1e3:.0f}" if xs else "-"
-        out.append(f"| {m} | {' | '.join(str(len(x)) for x in r.values())} | {ms(r['proved'])} | "
+        out.append(f"| {m} | {' | '.join(str(len(x)) for x in r.values())} | {planned[m]} | {ms(r['proved'])} | "
                    f"{ms(r['not proved'])} |")
     return out
 
