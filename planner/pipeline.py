@@ -460,8 +460,6 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
                                      refine_infeasible=refine_infeasible, warm=warm, deadline=deadline, gate=gate)
             except (SolverError, VerificationError, ProfileError) as exc:
                 if isinstance(exc, SolverError) and exc.time_budget is not None:
-                    if gate.cut:  # the start state's budget, not the solve's own
-                        raise gate.error() from None
                     raise  # a used-up budget ends the plan: no other route nor refinement
                 first_error = first_error or exc
                 failures.append(f"route {'-'.join(str(int(m)) for r in choice for m in r.modes)}: {exc}")
@@ -781,6 +779,8 @@ def _plan_route(robot: Robot, req: PlanRequest, *, choice: tuple[Route, ...], fl
             stats.t_nlp += time.perf_counter() - tn
             last = exc.reworded(f"route {' -> '.join(str(int(m)) for m in chain.modes)}: {exc}")
             if exc.time_budget is not None:
+                if gate is not None and gate.cut:  # what was left of the start state's budget
+                    raise gate.error() from None
                 raise last from None
             if not refine_infeasible and exc.infeasible:
                 break  # try the other turn directions and routes before more knots
