@@ -7,7 +7,7 @@ with exit status 130 and SIGTERM with 143 (128 + the signal, as a shell reports 
 the line "<prog>: interrupted" on stderr and no KeyboardInterrupt traceback. Then the command
 runs its `main` and handles them itself: mmpr-plan replaces these handlers with its own
 (`mmpr.plan._terminate_as_interrupt`: SIGTERM then unwinds like ^C, so that no partial file
-is left, and ends with 143); the other commands get Python's defaults back (^C is a KeyboardInterrupt,
+is left, and ends with 143); the other commands (mmpr-verify, mmpr-view, mmpr-analyze, mmpr-sim) get Python's defaults back (^C is a KeyboardInterrupt,
 reported here as 130 without a traceback; SIGTERM ends the process). A signal the caller
 ignores (SIG_IGN: nohup, a background job of a non-interactive shell) stays ignored.
 
@@ -20,7 +20,7 @@ import os
 import signal
 import sys
 
-__all__ = ["EXIT_SIGINT", "EXIT_SIGTERM", "analyze", "is_early", "plan", "verify", "view"]
+__all__ = ["EXIT_SIGINT", "EXIT_SIGTERM", "analyze", "is_early", "plan", "sim", "verify", "view"]
 
 EXIT_SIGINT = 130  # 128 + SIGINT
 EXIT_SIGTERM = 143  # 128 + SIGTERM
@@ -92,3 +92,8 @@ def analyze() -> None:
 def view() -> None:
     """`mmpr-view` (mmpr.view.main)."""
     _run("mmpr-view", "mmpr.view")
+
+
+def sim() -> None:
+    """`mmpr-sim` (mmpr.sim.main)."""
+    _run("mmpr-sim", "mmpr.sim")

@@ -4,8 +4,10 @@ A scenario is a YAML mapping; docs/scenarios.md documents every key, its default
 
     name: mode2-to-mode4                     # optional (default: the file's stem)
     robot: {d1: 0.5, d2: 1.0, d3: 0.1, d4: 0.1, l: 1.0, unit: u}   # optional; the paper's
+                                             # (+ inertia: {...}, for mmpr-sim only)
     working_mode: [1, 1, 1]                  # optional; signs of rho_i - C_i,y
     limits: {max_velocity: 1.0, max_acceleration: 5.0, max_jerk: 50.0, stroke: [-3, 3]}
+                                             # (+ max_force, for mmpr-sim only)
                                              # stroke also [[min, max]] x 3, one per actuator
     velocity_scaling: 1.0                    # optional, (0, 1]: x max_velocity (MoveIt's)
     acceleration_scaling: 1.0                # optional, (0, 1]: x max_acceleration; jerk kept
@@ -61,7 +63,7 @@ from planner.model.trajectory import MAX_ROWS
 from planner.model.problem import (MAX_DT, MAX_DWELL, MAX_LIMIT, MIN_DT, ActuatorStart, Limits, Margins, PlanRequest,
                                    Transitions, Waypoint, check_angle, check_angle_bound)
 
-__all__ = ["Issue", "MAX_REACH_FACTOR", "MAX_ROWS", "OutputTooLongError", "Scenario", "ScenarioError", "check_rows",
+__all__ = ["InertiaSpec", "Issue", "MAX_REACH_FACTOR", "MAX_ROWS", "OutputTooLongError", "Scenario", "ScenarioError", "check_rows",
            "format_loc", "load_yaml"]
 
 # MIN_DT, MAX_DT (output.dt), MAX_DWELL (transitions.dwell) and MAX_LIMIT (each limit) are the
@@ -588,9 +590,38 @@ class _Model(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
 
+def _triple(value: Any) -> Any:
+    if isinstance(value, (list, tuple)) and len(value) != 3:
+        raise ValueError(f"expected a list of 3 numbers, got a list of {len(value)}")
+    return value
+
+
+Triple = Annotated[tuple[Number, Number, Number], BeforeValidator(_triple)]
+PositiveTriple = Annotated[tuple[Positive, Positive, Positive], BeforeValidator(_triple)]
+
+
+class InertiaSpec(_Model):
+    """Masses (kg), the platform's principal moments of inertia about P (kg u^2) and gravity
+    (u/s^2) for `mmpr-sim` (docs/simulation.md). The planner is kinematic: it reads none of
+    these. `platform_inertia` None: a solid sphere of radius max(d3, d4) of platform_mass."""
+
+    platform_mass: Annotated[float, _finite(gt=0, le=1e9)] = 1.0
+    leg_mass: Annotated[float, _finite(gt=0, le=1e9)] = 0.1
+    slider_mass: Annotated[float, _finite(gt=0, le=1e9)] = 0.5
+    platform_inertia: PositiveTriple | None = None
+    gravity: Triple = (0.0, 0.0, 0.0)
+
+    @field_validator("gravity")
+    @classmethod
+    def _gravity_bounded(cls, value: tuple[float, float, float]) -> tuple[float, float, float]:
+        if max(abs(g) for g in value) > MAX_LIMIT:
+            raise ValueError(f"each component must be within +-{MAX_LIMIT:g} u/s^2, got {list(value)}")
+        return value
+
+
 class RobotSpec(_Model):
     """Robot dimensions in its length unit `unit` (the paper's dimensions by default; the
-    paper names no unit, hence 'u')."""
+    paper names no unit, hence 'u'); `inertia`: for mmpr-sim only (None: its defaults)."""
 
     d1: Positive = 0.5
     d2: Positive = 1.0
@@ -598,16 +629,19 @@ class RobotSpec(_Model):
     d4: Positive = 0.1
     l: Positive = 1.0
     unit: Unit = "u"
+    inertia: InertiaSpec | None = None
 
 
 class LimitsSpec(_Model):
     """Actuator limits per actuator (a scalar or 3 values), in unit/s, unit/s^2, unit/s^3;
-    stroke [min, max] for every rho_i or one [min, max] per actuator (unit)."""
+    stroke [min, max] for every rho_i or one [min, max] per actuator (unit); max_force per
+    actuator (kg unit/s^2), checked by mmpr-sim on the simulated forces, ignored by the planner."""
 
     max_velocity: PerActuator
     max_acceleration: PerActuator
     max_jerk: PerActuator
     stroke: Stroke = None
+    max_force: PerActuator | None = None  # kg u/s^2 (N when u is m); mmpr-sim checks it, the planner does not
 
 
 class PoseBoundsSpec(_Model):

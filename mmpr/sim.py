@@ -1,0 +1,143 @@
+"""`mmpr-sim`: play a trajectory CSV on a MuJoCo model of the scenario's robot.
+
+    mmpr-sim SCENARIO.yaml TRAJ.csv [--mjcf OUT.xml] [--report OUT.json] [--tolerance TOL]
+             [--timestep S] [--bandwidth HZ]
+
+Exit status: 0 the simulated platform stays within the tolerance of the CSV's pose (and the
+legs close, and no force exceeds limits.max_force); 1 it does not, one line per failure on
+stdout naming the time and the coordinate (leg, actuator); 2 bad input (usage, the scenario,
+the CSV, an output that is not a regular file). The model and the playback: `sim`
+(docs/simulation.md). mujoco is imported only here and in `sim.play`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+from typing import Sequence
+
+from planner.edge.csv_file import CsvError, read_csv_file
+from planner.edge.scenario import Scenario, ScenarioError
+from planner.edge.writers import OutputTargetError, atomic_write_many, target_problem
+from sim.model import Inertia, Servo
+from sim.play import DEFAULT_TIMESTEP, DEFAULT_TOLERANCE
+
+PROG = "mmpr-sim"
+EXIT_OK, EXIT_FAILED, EXIT_INVALID = 0, 1, 2
+
+
+def _positive(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not (math.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f"must be positive and finite, got {text!r}")
+    return value
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog=PROG, description="Play a trajectory CSV on a MuJoCo model of the scenario's robot (closed "
+                               "chains, the modes' locks switched at the CSV's mode changes) and compare.",
+        epilog="Exit status: 0 within the tolerance; 1 not (the time and the coordinate on stdout); "
+               "2 bad input.")
+    p.add_argument("scenario", type=Path, metavar="SCENARIO.yaml")
+    p.add_argument("trajectory", type=Path, metavar="TRAJ.csv")
+    p.add_argument("--mjcf", type=Path, metavar="OUT.xml",
+                   help="also write the MuJoCo model (MJCF), its first row assembled as keyframe 'start'")
+    p.add_argument("--report", type=Path, metavar="OUT.json",
+                   help="also write the measurements: deviations, closure, peak forces per segment")
+    p.add_argument("--tolerance", type=_positive, default=DEFAULT_TOLERANCE, metavar="TOL",
+                   help=f"largest deviation, a fraction of the leg length l (angles: what moves the "
+                        f"platform's points by as much); default {DEFAULT_TOLERANCE:g}")
+    p.add_argument("--timestep", type=_positive, default=DEFAULT_TIMESTEP, metavar="S",
+                   help=f"largest simulation step, s (default {DEFAULT_TIMESTEP:g})")
+    p.add_argument("--bandwidth", type=_positive, default=Servo().bandwidth, metavar="HZ",
+                   help=f"the position servos' bandwidth, Hz (default {Servo().bandwidth:g})")
+    return p
+
+
+def _inertia(scenario: Scenario) -> Inertia:
+    spec = scenario.robot.inertia
+    if spec is None:
+        return Inertia()
+    return Inertia(spec.platform_mass, spec.leg_mass, spec.slider_mass, spec.platform_inertia, spec.gravity)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    p = build_parser()
+    try:
+        args = p.parse_args(None if argv is None else list(argv))
+    except SystemExit as exc:
+        return EXIT_OK if exc.code in (0, None) else EXIT_INVALID
+    for option, path in (("--mjcf", args.mjcf), ("--report", args.report)):
+        if path is None:
+            continue
+        problem = target_problem(path)
+        if problem is None and not path.parent.is_dir():
+            problem = f"its directory {path.parent} does not exist"
+        if problem is not None:
+            sys.stderr.write(f"{PROG}: {option}: {path} {problem}\n")
+            return EXIT_INVALID
+    try:
+        scenario = Scenario.from_yaml(args.scenario)
+        robot, _ = scenario.to_request()
+        found = read_csv_file(args.trajectory)
+    except ScenarioError as exc:
+        for line in exc.lines():
+            sys.stderr.write(f"{PROG}: {args.scenario}: {line}\n")
+        return EXIT_INVALID
+    except CsvError as exc:
+        sys.stderr.write(f"{PROG}: {exc}\n")
+        return EXIT_INVALID
+    if found.problems:
+        sys.stderr.write(f"{PROG}: {args.trajectory}: {found.problems[0]}\n")
+        return EXIT_INVALID
+    traj = found.trajectory
+    from sim.play import mjcf_for, play  # noqa: PLC0415 (mujoco: after the cheap checks)
+
+    servo = Servo(bandwidth=args.bandwidth)
+    inertia = _inertia(scenario)
+    try:
+        result = play(robot, traj, scenario.working_mode, inertia=inertia, servo=servo,
+                      tolerance=args.tolerance, max_force=scenario.limits.max_force,
+                      timestep=args.timestep, unit=scenario.robot.unit)
+        files = []
+        if args.mjcf is not None:
+            xml, _ = mjcf_for(robot, traj, scenario.working_mode, inertia=inertia, servo=servo,
+                              timestep=args.timestep)
+            files.append((args.mjcf, xml.encode()))
+    except ValueError as exc:  # rows that cannot be played: time not increasing, no rows
+        sys.stderr.write(f"{PROG}: {args.trajectory}: {exc}\n")
+        return EXIT_INVALID
+    if args.report is not None:
+        files.append((args.report, (json.dumps(result.report(), indent=2) + "\n").encode()))
+    try:
+        atomic_write_many(files)
+    except OutputTargetError as exc:
+        sys.stderr.write(f"{PROG}: {exc}\n")
+        return EXIT_INVALID
+    except OSError as exc:
+        sys.stderr.write(f"{PROG}: cannot write: {exc}\n")
+        return EXIT_INVALID
+    coord, t, value = result.worst
+    u = "rad" if coord.split(" ")[0] in ("alpha", "rotation") else scenario.robot.unit
+    peaks = [max(f["peak"][i] for f in result.forces) for i in range(3)]
+    summary = (f"largest pose deviation {value:.3g} {u} ({coord}, t = {t:.6f} s); largest leg closure "
+               f"error {max(c for c, _ in result.closure):.3g} {scenario.robot.unit}; peak forces "
+               + ", ".join(f"{f:.4g}" for f in peaks) + f" kg {scenario.robot.unit}/s^2")
+    if not result.ok:
+        for failure in result.failures:
+            print(failure.line())
+        print(f"failed (tolerance {args.tolerance:g} l): {summary}")
+        return EXIT_FAILED
+    print(f"ok: {result.rows} rows, {result.steps} steps of at most {args.timestep:g} s; {summary}")
+    return EXIT_OK
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
