@@ -1,7 +1,7 @@
 """`mmpr-plan`: YAML scenarios in, verified CSV trajectories out.
 
     mmpr-plan SCENARIO.yaml [more.yaml ...] [-o OUT|-] [--plot PNG] [--trajectory-yaml FILE]
-              [--report JSON [--no-timings]] [--allow-uncertified] [--jobs N] [-q | -v]
+              [--ros DIR] [--report JSON [--no-timings]] [--allow-uncertified] [--jobs N] [-q | -v]
 
 Exit status: 0 every scenario planned and verified; 2 invalid input (usage, unreadable file,
 YAML syntax, schema, value out of its domain), reported before any planning; 3 a valid
@@ -76,6 +76,7 @@ class Job:
     stop_at: float | None = None
     allow_uncertified: bool = False
     timings: bool = True  # False (--no-timings): the report without its wall and CPU times
+    ros: Path | None = None  # --ros DIR: the ROS 2 files (planner.edge.ros) in this directory
 
 
 @dataclass
@@ -197,6 +198,13 @@ def run_job(job: Job, write: bool = True) -> Outcome:
             files.append((job.report, (json.dumps(report, indent=2) + "\n").encode()))
         if job.trajectory_yaml is not None:
             files.append((job.trajectory_yaml, trajectory_yaml_bytes(traj)))
+        if job.ros is not None:
+            from planner.edge.ros import ros_files
+            lim = scenario.limits
+            files += ros_files(job.ros, scenario.stem, traj, lim, result.report(scenario.output.dt)["switches"],
+                               l=robot.geometry.l, dwell=scenario.transitions.dwell, dt=scenario.output.dt,
+                               velocity_scaling=scenario.velocity_scaling,
+                               acceleration_scaling=scenario.acceleration_scaling, max_force=lim.max_force)
         if job.plot is not None:
             files.append((job.plot, plot_png_bytes(traj, request.limits, result.request.margins,
                                                    title=scenario.display_name, unit=scenario.robot.unit)))
@@ -245,6 +253,8 @@ def run_job(job: Job, write: bool = True) -> Outcome:
                    if cert is not None and cert.certified else ""))
         details.extend(f"wrote {p}" for p in (job.csv, job.trajectory_yaml, job.plot, job.report,
                                               job.view) if p)
+        if job.ros is not None:
+            details.append(f"wrote the ROS 2 files of {scenario.stem} in {job.ros}")
     return Outcome(job.label, EXIT_OK, summary, details, [] if write else files, warnings)
 
 
@@ -457,6 +467,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--trajectory-yaml", metavar="FILE",
                    help="also write a ROS JointTrajectory-shaped YAML (in a directory: "
                         "<stem>.trajectory.yaml); never replaces a file that is not one of these")
+    p.add_argument("--ros", metavar="DIR", type=Path,
+                   help="also write the ROS 2 files in DIR (created if missing): per segment "
+                        "<stem>.segment<k>.yaml (JointTrajectory and joint_trajectory_controller "
+                        "constraints), <stem>.joint_limits.yaml (MoveIt) and <stem>.README.md")
     p.add_argument("--report", metavar="JSON",
                    help="also write the plan report: segments, mode switches (when the motion "
                         "stopped and resumed, the switch pose), margins, verification, solver "
@@ -865,13 +879,22 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
                 report=_target("--report", args.report, stem, ".json", several, None),
                 view=_target("--view", args.view, stem, ".html", several, None),
                 stop_at=args.stop_at, allow_uncertified=args.allow_uncertified,
-                timings=not args.no_timings))
+                timings=not args.no_timings, ros=args.ros))
+        if args.ros is not None and args.ros.exists() and not args.ros.is_dir():
+            raise UsageError(f"--ros: {args.ros} is not a directory")
         _check_targets(jobs, paths)
         if jobs:
             for option, value in (("-o", output), ("--plot", args.plot),
                                   ("--trajectory-yaml", args.trajectory_yaml), ("--report", args.report),
                                   ("--view", args.view)):
                 _make_dirs(option, value, several)
+            if args.ros is not None and not args.ros.exists():
+                try:
+                    args.ros.mkdir(parents=True)
+                except OSError as exc:
+                    raise UsageError(f"--ros: cannot create directory {args.ros}: {exc.strerror}") from None
+            if args.ros is not None and not os.access(args.ros, os.W_OK | os.X_OK):
+                raise UsageError(f"--ros: cannot write to directory {args.ros}")
             _check_writable(jobs)
     except UsageError as exc:
         reporter.finish()

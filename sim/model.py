@@ -113,7 +113,7 @@ class Servo:
     carry (`effective_masses`, scheduled along the motion by `sim.play`): kp = m w^2,
     kv = 2 zeta m w (w = 2 pi bandwidth); force in kg u/s^2."""
 
-    bandwidth: float = 100.0
+    bandwidth: float = 150.0
     damping_ratio: float = 1.0
 
     def __post_init__(self) -> None:

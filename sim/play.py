@@ -27,12 +27,13 @@ from sim.model import (LOCKABLE, PLATFORM_JOINTS, Inertia, Servo, assemble, buil
 __all__ = ["DEFAULT_TOLERANCE", "DEFAULT_TIMESTEP", "Failure", "SimResult", "coordinate_name", "load_model",
            "mjcf_for", "model_for", "play"]
 
-DEFAULT_TOLERANCE = 1e-3
+DEFAULT_TOLERANCE = 2e-3
 """Largest accepted deviation of the simulated platform from the CSV's pose: this fraction of
-the leg length l for x, y, z (a robot in mm is the same robot), as many rad for the angles
-(a turn of 1e-3 rad moves a point at distance l by 1e-3 l), and as much of l for the closure
-of each leg. The default servo (100 Hz) follows the shipped plans to 5e-4 l or better; an
-actuator off by 0.01 l moves the platform by about as much (docs/simulation.md)."""
+the leg length l for x, y, z (a robot in mm is the same robot); an angle counts by how far it
+moves the platform's points (the farthest is max(d3, d4) from P: 2e-3 l / max(d3, d4) rad);
+the closure of each leg as much of l. The default servo (150 Hz) follows the shipped plans to
+1.1e-3 l at worst (near the singularity of aspect-change-mode2), 1e-4 l typically; an
+actuator off by 0.01 l moves the platform by 1e-2 l or more (docs/simulation.md)."""
 DEFAULT_TIMESTEP = 1e-4
 """Largest simulation step, s: the rows' interval is cut into equal steps no longer than it.
 The equality constraints' time constant is two steps (MuJoCo's least), so the step sets how
