@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-PACKAGES = ("kinematics", "planner", "analysis", "viewer", "mmpr")
+PACKAGES = ("kinematics", "planner", "analysis", "viewer", "sim", "mmpr")
 LINT = shutil.which("lint-imports", path=str(Path(sys.executable).parent))
 
 
@@ -143,6 +143,14 @@ def test_the_data_model_loads_neither_ruckig_nor_the_nlp():
     modules = sorted(_module_name(p) for p in (ROOT / "planner" / "model").rglob("*.py"))
     loaded = _loaded_after("\n".join(f"import {m}" for m in modules))
     assert not loaded & HEAVY, loaded & HEAVY
+
+
+@pytest.mark.subprocess
+def test_only_mmpr_sim_loads_mujoco():
+    """The other commands and the planner never pay for mujoco; the model's text needs none."""
+    assert "mujoco" not in _loaded_after("import mmpr.plan, mmpr.verify, mmpr.view, planner, planner.edge.ros, "
+                                         "sim, sim.model, mmpr.sim\nplanner.plan")
+    assert "mujoco" in _loaded_after("import sim.play\nsim.play.load_model('<mujoco/>')")
 
 
 @pytest.mark.subprocess

@@ -15,7 +15,6 @@ mujoco = pytest.importorskip("mujoco")
 from kinematics import Robot  # noqa: E402
 from mmpr.sim import main as sim_main  # noqa: E402
 from planner import plan  # noqa: E402
-from planner.edge.csv_file import read_csv  # noqa: E402
 from planner.edge.scenario import Scenario  # noqa: E402
 from planner.edge.writers import write_csv  # noqa: E402
 from sim.model import LOCKABLE, assemble, build_mjcf, mode_locks  # noqa: E402
@@ -204,22 +203,12 @@ def _all_scenarios():
     return sorted(p.stem for p in SCENARIOS.glob("*.yaml"))
 
 
-@pytest.mark.slow
 @pytest.mark.parametrize("name", _all_scenarios())
 def test_every_shipped_scenario_plays_within_the_tolerance(name):
+    """Planned with the library and played (about 4 s for all of them on this machine)."""
     scenario = Scenario.from_yaml(SCENARIOS / f"{name}.yaml")
     robot, request = scenario.to_request()
     traj = plan(robot, request).trajectory(scenario.output.dt)
     result = play(robot, traj, scenario.working_mode)
     assert result.ok, [f.line() for f in result.failures]
-
-
-def test_one_shipped_cross_mode_scenario_plays_within_the_tolerance(tmp_path):
-    """Unmarked: mode2-to-mode4 (the slow set above plays every one)."""
-    scenario = Scenario.from_yaml(SCENARIOS / "mode2-to-mode4.yaml")
-    robot, request = scenario.to_request()
-    traj = plan(robot, request).trajectory(scenario.output.dt)
-    result = play(robot, traj, scenario.working_mode)
-    assert result.ok and result.worst[2] < DEFAULT_TOLERANCE
-    write_csv(traj, tmp_path / "t.csv")
-    assert read_csv(tmp_path / "t.csv").rho.shape == traj.rho.shape
+    assert result.worst[2] > 0 and max(c for c, _ in result.closure) > 0  # it measured something
