@@ -1,7 +1,7 @@
 """`mmpr-sim`: play a trajectory CSV on a MuJoCo model of the scenario's robot.
 
-    mmpr-sim SCENARIO.yaml TRAJ.csv [--mjcf OUT.xml] [--report OUT.json] [--tolerance TOL]
-             [--timestep S] [--bandwidth HZ]
+    mmpr-sim SCENARIO.yaml TRAJ.csv [--mjcf OUT.xml] [--report OUT.json] [--view OUT.html]
+             [--tolerance TOL] [--timestep S] [--bandwidth HZ]
 
 Exit status: 0 the simulated platform stays within the tolerance of the CSV's pose (and the
 legs close, and no force exceeds limits.max_force); 1 it does not, one line per failure on
@@ -51,6 +51,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="also write the MuJoCo model (MJCF), its first row assembled as keyframe 'start'")
     p.add_argument("--report", type=Path, metavar="OUT.json",
                    help="also write the measurements: deviations, closure, peak forces per segment")
+    p.add_argument("--view", type=Path, metavar="OUT.html",
+                   help="also write the playback page of mmpr-view of the simulated robot (its "
+                        "simulated sliders and platform points)")
     p.add_argument("--tolerance", type=_positive, default=DEFAULT_TOLERANCE, metavar="TOL",
                    help=f"largest deviation, a fraction of the leg length l (angles: what moves the "
                         f"platform's points by as much); default {DEFAULT_TOLERANCE:g}")
@@ -74,9 +77,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         args = p.parse_args(None if argv is None else list(argv))
     except SystemExit as exc:
         return EXIT_OK if exc.code in (0, None) else EXIT_INVALID
-    for option, path in (("--mjcf", args.mjcf), ("--report", args.report)):
+    seen = {args.scenario.resolve(): "the scenario", args.trajectory.resolve(): "the trajectory CSV"}
+    for option, path in (("--mjcf", args.mjcf), ("--report", args.report), ("--view", args.view)):
         if path is None:
             continue
+        if path.resolve() in seen:
+            sys.stderr.write(f"{PROG}: {option}: {path} is {seen[path.resolve()]}; not replacing it\n")
+            return EXIT_INVALID
+        seen[path.resolve()] = f"the {option} output"
         problem = target_problem(path)
         if problem is None and not path.parent.is_dir():
             problem = f"its directory {path.parent} does not exist"
@@ -85,7 +93,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             return EXIT_INVALID
     try:
         scenario = Scenario.from_yaml(args.scenario)
-        robot, _ = scenario.to_request()
+        robot, request = scenario.to_request()
         found = read_csv_file(args.trajectory)
     except ScenarioError as exc:
         for line in exc.lines():
@@ -116,6 +124,20 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_INVALID
     if args.report is not None:
         files.append((args.report, (json.dumps(result.report(), indent=2) + "\n").encode()))
+    if args.view is not None:
+        from dataclasses import replace  # noqa: PLC0415
+
+        from viewer.html import playback_html_bytes  # noqa: PLC0415
+        from viewer.scene import Scene  # noqa: PLC0415
+        try:
+            planned = Scene.from_trajectory(traj, robot)  # the rows' times, modes, dwells, det A, det B
+        except ValueError as exc:  # a CSV of another robot: its legs are not this robot's
+            sys.stderr.write(f"{PROG}: --view: {exc}\n")
+            return EXIT_INVALID
+        B, C = result.points
+        scene = replace(planned, B=B, C=C)
+        files.append((args.view, playback_html_bytes(scene, request.margins.resolve(robot),
+                                                     f"{scenario.display_name} (simulated)")))
     try:
         atomic_write_many(files)
     except OutputTargetError as exc:
@@ -136,6 +158,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"failed (tolerance {args.tolerance:g} l): {summary}")
         return EXIT_FAILED
     print(f"ok: {result.rows} rows, {result.steps} steps of at most {args.timestep:g} s; {summary}")
+    for f in result.forces:
+        print(f"  segment {f['segment']} (mode {f['mode']}, {f['t_start']:.3f} to {f['t_end']:.3f} s): peak forces "
+              + ", ".join(f"{v:.4g}" for v in f["peak"]) + f" kg {scenario.robot.unit}/s^2")
     return EXIT_OK
 
 

@@ -170,8 +170,12 @@ def _v(values) -> str:
 
 
 def _quat_between(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """The shortest rotation (w, x, y, z) taking unit vector a to unit vector b (a . b > -1)."""
+    """The shortest rotation (w, x, y, z) taking unit vector a to unit vector b (opposite
+    vectors: a half turn about an axis normal to a)."""
     w = 1.0 + float(a @ b)
+    if w < 1e-12:  # a leg of another working mode than its reference direction's
+        normal = np.cross(a, [1.0, 0.0, 0.0] if abs(a[0]) < 0.9 else [0.0, 0.0, 1.0])
+        return np.concatenate([[0.0], normal / np.linalg.norm(normal)])
     q = np.concatenate([[w], np.cross(a, b)])
     return q / np.linalg.norm(q)
 

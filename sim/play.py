@@ -77,7 +77,8 @@ class SimResult:
     deviation: per coordinate name (x, y, z, alpha, rotations) the largest |simulated - CSV|
     and its time; closure: per leg the largest |tip_i - C_i| and its time; forces: per
     segment (segment, mode, t_start, t_end, peak |force| (3,), time of each peak (3,));
-    failures: every bound exceeded, the worst of each kind and what."""
+    failures: every bound exceeded, the worst of each kind and what; points: the simulated
+    slider points B_i and platform points C_i at every row, each (n, 3, 3) (rows are legs)."""
 
     tolerance: float
     l: float
@@ -89,6 +90,7 @@ class SimResult:
     forces: list[dict]
     failures: list[Failure] = field(default_factory=list)
     worst: tuple[str, float, float] = ("x", 0.0, 0.0)  # coordinate, t, deviation (its unit)
+    points: tuple[np.ndarray, np.ndarray] | None = field(default=None, repr=False)
 
     @property
     def ok(self) -> bool:
@@ -177,6 +179,7 @@ def play(robot: Robot, traj: Trajectory, working_mode=(1, 1, 1), *, inertia: Ine
     lead = 2 * servo.damping_ratio / w
     lock_eq = {j: model.equality(f"lock_{j}").id for j in LOCKABLE}
     tips = [model.site(f"tip{i}").id for i in (1, 2, 3)]
+    bases = [model.site(f"B{i}").id for i in (1, 2, 3)]
     points = [model.site(f"C{i}").id for i in (1, 2, 3)]
     plat = [model.joint(j).qposadr[0] for j in PLATFORM_JOINTS]
     arm = max(robot.geometry.d3, robot.geometry.d4)
@@ -187,6 +190,7 @@ def play(robot: Robot, traj: Trajectory, working_mode=(1, 1, 1), *, inertia: Ine
     n = len(traj)
     sim = np.empty((n, 6))
     gaps = np.empty((n, 3))
+    B_sim, C_sim = np.empty((n, 3, 3)), np.empty((n, 3, 3))
     seg = np.asarray(traj.segment, dtype=int)
     runs: dict[int, dict] = {}
     steps = 0
@@ -196,6 +200,7 @@ def play(robot: Robot, traj: Trajectory, working_mode=(1, 1, 1), *, inertia: Ine
     def measure(k: int) -> None:
         sim[k] = data.qpos[plat]
         gaps[k] = np.linalg.norm(data.site_xpos[tips] - data.site_xpos[points], axis=1)
+        B_sim[k], C_sim[k] = data.site_xpos[bases], data.site_xpos[points]
 
     measure(0)
     for k in range(n - 1):
@@ -278,4 +283,5 @@ def play(robot: Robot, traj: Trajectory, working_mode=(1, 1, 1), *, inertia: Ine
         _, a_i, run = over
         failures.append(Failure("force", float(run["t_peak"][a_i]), f"actuator {a_i + 1}",
                                 float(run["peak"][a_i]), float(bound[a_i]), f"kg {unit}/s^2"))
-    return SimResult(tolerance, l, float(timestep), n, steps, deviation, closure, forces, failures, worst)
+    return SimResult(tolerance, l, float(timestep), n, steps, deviation, closure, forces, failures, worst,
+                     (B_sim, C_sim))

@@ -212,3 +212,26 @@ def test_every_shipped_scenario_plays_within_the_tolerance(name):
     result = play(robot, traj, scenario.working_mode)
     assert result.ok, [f.line() for f in result.failures]
     assert result.worst[2] > 0 and max(c for c, _ in result.closure) > 0  # it measured something
+
+
+def test_view_writes_the_page_of_the_simulated_robot(untuned, tmp_path, capsys):
+    scn, csv, traj = untuned
+    page = tmp_path / "sim.html"
+    assert sim_main([str(scn), str(csv), "--view", str(page)]) == 0
+    text = page.read_text()
+    assert "untuned-3-to-1 (simulated)" in text and "<html" in text.lower()
+
+
+def test_an_output_on_an_input_is_refused(untuned, capsys):
+    scn, csv, traj = untuned
+    before = csv.read_bytes()
+    assert sim_main([str(scn), str(csv), "--report", str(csv)]) == 2
+    assert "is the trajectory CSV" in capsys.readouterr().err and csv.read_bytes() == before
+
+
+def test_the_quaternion_of_an_opposite_leg_is_a_half_turn():
+    from sim.model import _quat_between, _rotate
+    a = np.array([0.0, -1.0, 0.0])
+    for b in (np.array([0.0, 1.0, 0.0]), np.array([0.6, 0.0, 0.8]), a):
+        q = _quat_between(a, b)
+        assert abs(np.linalg.norm(q) - 1) < 1e-12 and np.allclose(_rotate(q, a), b, atol=1e-12)
