@@ -78,15 +78,20 @@ def segment_yaml_bytes(traj: Trajectory, run: tuple[int, int, int, int], tol: Ro
 
 def joint_limits_yaml_bytes(limits, velocity_scaling: float = 1.0, acceleration_scaling: float = 1.0,
                             max_force=None, joint_names: Sequence[str] = JOINT_NAMES) -> bytes:
-    """MoveIt's joint_limits.yaml of `limits` (a `Limits` whose velocity and acceleration are
-    the unscaled ones: `Scenario.limits`-like, attributes max_velocity, max_acceleration,
-    max_jerk (3,) and stroke); the scalings as MoveIt's default factors; max_force (3,) or None."""
+    """MoveIt's joint_limits.yaml of `limits`, the unscaled limits: a scenario's `limits`
+    (`LimitsSpec`) or a `planner.model.problem.Limits` (max_velocity, max_acceleration,
+    max_jerk per actuator, the stroke); the scalings as MoveIt's default factors; max_force
+    (a number or 3) or None."""
     vel = np.broadcast_to(np.asarray(limits.max_velocity, dtype=float), (3,))
     acc = np.broadcast_to(np.asarray(limits.max_acceleration, dtype=float), (3,))
     jerk = np.broadcast_to(np.asarray(limits.max_jerk, dtype=float), (3,))
     stroke = limits.stroke
     if stroke is not None:
-        pairs = [stroke[0]] * 3 if len(stroke) == 1 else list(stroke)
+        if hasattr(limits, "stroke_bounds"):  # Limits: (lo (3,), hi (3,))
+            lo, hi = limits.stroke_bounds()
+            pairs = list(zip(lo.tolist(), hi.tolist()))
+        else:  # LimitsSpec: ((min, max),) or one (min, max) per actuator
+            pairs = [stroke[0]] * 3 if len(stroke) == 1 else list(stroke)
     force = None if max_force is None else np.broadcast_to(np.asarray(max_force, dtype=float), (3,))
     out = ["# MoveIt joint limits (moveit_core joint_limits.yaml) of the scenario; velocity and",
            "# acceleration unscaled, the scenario's scalings as MoveIt's default factors",

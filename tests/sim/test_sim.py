@@ -205,7 +205,7 @@ def _all_scenarios():
 
 @pytest.mark.parametrize("name", _all_scenarios())
 def test_every_shipped_scenario_plays_within_the_tolerance(name):
-    """Planned with the library and played (about 4 s for all of them on this machine)."""
+    """Planned with the library and played with the defaults."""
     scenario = Scenario.from_yaml(SCENARIOS / f"{name}.yaml")
     robot, request = scenario.to_request()
     traj = plan(robot, request).trajectory(scenario.output.dt)

@@ -100,3 +100,14 @@ def test_no_force_limit_means_no_effort_limit(tmp_path):
     doc = yaml.safe_load(joint_limits_yaml_bytes(s.limits))
     assert all(j["has_effort_limits"] is False and j["has_position_limits"] is False and "max_effort" not in j
                for j in doc["joint_limits"].values())
+
+
+def test_joint_limits_of_the_librarys_limits_are_the_same():
+    from planner.edge.ros import joint_limits_yaml_bytes
+    from planner.edge.scenario import Scenario
+    s = Scenario.from_text(SCENARIO)
+    spec = yaml.safe_load(joint_limits_yaml_bytes(s.limits, max_force=s.limits.max_force))
+    lim = s.to_limits()  # the library's Limits: velocity scaled by 0.5 there
+    from planner.model.problem import Limits
+    unscaled = Limits(s.limits.max_velocity, lim.max_acceleration, lim.max_jerk, lim.stroke)
+    assert yaml.safe_load(joint_limits_yaml_bytes(unscaled, max_force=s.limits.max_force)) == spec
