@@ -235,3 +235,30 @@ def test_the_quaternion_of_an_opposite_leg_is_a_half_turn():
     for b in (np.array([0.0, 1.0, 0.0]), np.array([0.6, 0.0, 0.8]), a):
         q = _quat_between(a, b)
         assert abs(np.linalg.norm(q) - 1) < 1e-12 and np.allclose(_rotate(q, a), b, atol=1e-12)
+
+
+def _python_blocks(path: Path) -> list[str]:
+    import re
+    return re.findall(r"^```python[ \t]*\n(.*?)^```", path.read_text(), re.S | re.M)
+
+
+def test_the_docs_python_blocks_run(untuned, tmp_path, monkeypatch):
+    """docs/simulation.md: the library use (from the repository root) and the replay in MuJoCo's
+    viewer (in a directory with robot.xml and plan.csv; the viewer window replaced by a stub)."""
+    import contextlib
+    import types
+    library, replay = _python_blocks(Path(__file__).resolve().parents[2] / "docs" / "simulation.md")
+    monkeypatch.chdir(Path(__file__).resolve().parents[2])
+    exec(compile(library, "simulation.md", "exec"), {})
+    scn, csv, traj = untuned
+    monkeypatch.chdir(tmp_path)
+    assert sim_main([str(scn), str(csv), "--mjcf", "robot.xml"]) == 0
+    (tmp_path / "plan.csv").write_bytes(csv.read_bytes())
+    synced = []
+    stub = types.SimpleNamespace(launch_passive=lambda m, d: contextlib.nullcontext(
+        types.SimpleNamespace(sync=lambda: synced.append(d.qpos[:3].copy()))))
+    monkeypatch.setitem(__import__("sys").modules, "mujoco.viewer", stub)
+    monkeypatch.setattr(mujoco, "viewer", stub, raising=False)
+    exec(compile(replay, "simulation.md", "exec"), {})
+    assert len(synced) == len(traj)
+    assert np.abs(synced[-1] - traj.pose[-1, :3]).max() < 5e-3  # it followed the plan to its end
