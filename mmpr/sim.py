@@ -7,7 +7,7 @@ Exit status: 0 the simulated platform stays within the tolerance of the CSV's po
 legs close, and no force exceeds limits.max_force); 1 it does not, one line per failure on
 stdout naming the time and the coordinate (leg, actuator); 2 bad input (usage, the scenario,
 the CSV, an output that is not a regular file). The model and the playback: `sim`
-(docs/simulation.md). mujoco is imported only here and in `sim.play`.
+(docs/simulation.md). mujoco is imported only here and in `sim.playback`.
 """
 
 from __future__ import annotations
@@ -23,7 +23,7 @@ from planner.edge.csv_file import CsvError, read_csv_file
 from planner.edge.scenario import Scenario, ScenarioError
 from planner.edge.writers import OutputTargetError, atomic_write_many, target_problem
 from sim.model import Inertia, Servo
-from sim.play import DEFAULT_TIMESTEP, DEFAULT_TOLERANCE
+from sim.playback import DEFAULT_TIMESTEP, DEFAULT_TOLERANCE
 
 PROG = "mmpr-sim"
 EXIT_OK, EXIT_FAILED, EXIT_INVALID = 0, 1, 2
@@ -106,7 +106,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         sys.stderr.write(f"{PROG}: {args.trajectory}: {found.problems[0]}\n")
         return EXIT_INVALID
     traj = found.trajectory
-    from sim.play import mjcf_for, play  # noqa: PLC0415 (mujoco: after the cheap checks)
+    from sim.playback import mjcf_for, play  # noqa: PLC0415 (mujoco: after the cheap checks)
 
     servo = Servo(bandwidth=args.bandwidth)
     inertia = _inertia(scenario)

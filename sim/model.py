@@ -110,7 +110,7 @@ class Inertia:
 @dataclass(frozen=True)
 class Servo:
     """The actuators' position servos: bandwidth (Hz) and damping ratio on the mass m they
-    carry (`effective_masses`, scheduled along the motion by `sim.play`): kp = m w^2,
+    carry (`effective_masses`, scheduled along the motion by `sim.playback`): kp = m w^2,
     kv = 2 zeta m w (w = 2 pi bandwidth); force in kg u/s^2."""
 
     bandwidth: float = 150.0

@@ -31,7 +31,7 @@ __all__ = ["POSITION_TOLERANCE", "RosTolerances", "joint_limits_yaml_bytes", "ro
 
 POSITION_TOLERANCE = 2e-3
 """The joints' goal and path tolerance, a fraction of the leg length l: mmpr-sim's default
-tolerance (sim.play.DEFAULT_TOLERANCE), within which the simulated robot follows the plan."""
+tolerance (sim.playback.DEFAULT_TOLERANCE), within which the simulated robot follows the plan."""
 
 
 class RosTolerances:

@@ -150,7 +150,7 @@ def test_only_mmpr_sim_loads_mujoco():
     """The other commands and the planner never pay for mujoco; the model's text needs none."""
     assert "mujoco" not in _loaded_after("import mmpr.plan, mmpr.verify, mmpr.view, planner, planner.edge.ros, "
                                          "sim, sim.model, mmpr.sim\nplanner.plan")
-    assert "mujoco" in _loaded_after("import sim.play\nsim.play.load_model('<mujoco/>')")
+    assert "mujoco" in _loaded_after("import sim.playback\nsim.playback.load_model('<mujoco/>')")
 
 
 @pytest.mark.subprocess

@@ -18,7 +18,7 @@ from planner import plan  # noqa: E402
 from planner.edge.scenario import Scenario  # noqa: E402
 from planner.edge.writers import write_csv  # noqa: E402
 from sim.model import LOCKABLE, assemble, build_mjcf, mode_locks  # noqa: E402
-from sim.play import DEFAULT_TOLERANCE, play  # noqa: E402
+from sim.playback import DEFAULT_TOLERANCE, play  # noqa: E402
 
 SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios"
 
