@@ -126,7 +126,9 @@ def mjcf_for(robot: Robot, traj: Trajectory, working_mode=(1, 1, 1), *, inertia:
     _check_rows(traj)
     modes = [as_mode(int(m)) for m in traj.mode]
     qpos0, qvel0, _ = assemble(robot, wm, modes[0], traj.pose[0], traj.rho[0], traj.v[0])
-    masses = effective_masses(robot, inertia, traj.mode, traj.pose, traj.rho)
+    chunk = 100_000  # rows at a time: the Jacobians of 2e6 rows would take gigabytes at once
+    masses = np.concatenate([effective_masses(robot, inertia, traj.mode[a:a + chunk], traj.pose[a:a + chunk],
+                                              traj.rho[a:a + chunk]) for a in range(0, len(traj), chunk)])
     return build_mjcf(robot, wm, inertia=inertia, servo=servo, masses=masses[0], timestep=timestep,
                       mode=modes[0], start=(qpos0, qvel0)), masses
 

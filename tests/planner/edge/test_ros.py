@@ -3,7 +3,6 @@ trajectories are the CSV's rows and their tolerances follow the plan's."""
 
 from __future__ import annotations
 
-from pathlib import Path
 
 import numpy as np
 import pytest
