@@ -219,7 +219,8 @@ def test_interrupt_with_jobs_during_the_nlp_exits_130_within_two_seconds(tmp_pat
 # -- a signal while the console script still imports its modules -----------------------------------
 EARLY = [("mmpr-plan", signal.SIGINT, 0.1, 130), ("mmpr-plan", signal.SIGINT, 0.2, 130),
          ("mmpr-plan", signal.SIGTERM, 0.15, 143), ("mmpr-plan", signal.SIGTERM, 0.3, 143),
-         ("mmpr-verify", signal.SIGINT, 0.2, 130), ("mmpr-verify", signal.SIGTERM, 0.2, 143)]
+         ("mmpr-verify", signal.SIGINT, 0.2, 130), ("mmpr-verify", signal.SIGTERM, 0.2, 143),
+         ("mmpr-sim", signal.SIGINT, 0.2, 130)]
 
 
 def _catches_sigterm(pid: int) -> bool:
@@ -281,4 +282,4 @@ def test_the_entry_module_imports_only_the_standard_library():
 def test_the_console_scripts_are_the_entry_modules():
     import tomllib
     scripts = tomllib.loads((Path(__file__).resolve().parents[2] / "pyproject.toml").read_text())["project"]["scripts"]
-    assert scripts == {f"mmpr-{c}": f"mmpr._entry:{c}" for c in ("plan", "verify", "analyze", "view")}
+    assert scripts == {f"mmpr-{c}": f"mmpr._entry:{c}" for c in ("plan", "verify", "analyze", "view", "sim")}

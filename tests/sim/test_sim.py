@@ -262,3 +262,21 @@ def test_the_docs_python_blocks_run(untuned, tmp_path, monkeypatch):
     exec(compile(replay, "simulation.md", "exec"), {})
     assert len(synced) == len(traj)
     assert np.abs(synced[-1] - traj.pose[-1, :3]).max() < 5e-3  # it followed the plan to its end
+
+
+def test_an_interrupt_during_the_simulation_writes_nothing(untuned, tmp_path, monkeypatch):
+    """^C while stepping unwinds (mmpr._entry turns it into exit 130): no output, no temporary."""
+    scn, csv, traj = untuned
+    calls = []
+    real = mujoco.mj_step
+
+    def step(m, d):
+        calls.append(1)
+        if len(calls) == 500:
+            raise KeyboardInterrupt
+        real(m, d)
+
+    monkeypatch.setattr(mujoco, "mj_step", step)
+    with pytest.raises(KeyboardInterrupt):
+        sim_main([str(scn), str(csv), "--report", str(tmp_path / "r.json"), "--mjcf", str(tmp_path / "m.xml")])
+    assert list(tmp_path.iterdir()) == []
