@@ -153,15 +153,24 @@ def main(argv: Sequence[str] | None = None) -> int:
                f"error {max(c for c, _ in result.closure):.3g} {scenario.robot.unit}; peak forces "
                + ", ".join(f"{f:.4g}" for f in peaks) + f" kg {scenario.robot.unit}/s^2")
     if not result.ok:
-        for failure in result.failures:
-            print(failure.line())
-        print(f"failed (tolerance {args.tolerance:g} l): {summary}")
+        _emit([f.line() for f in result.failures] + [f"failed (tolerance {args.tolerance:g} l): {summary}"])
         return EXIT_FAILED
-    print(f"ok: {result.rows} rows, {result.steps} steps of at most {args.timestep:g} s; {summary}")
-    for f in result.forces:
-        print(f"  segment {f['segment']} (mode {f['mode']}, {f['t_start']:.3f} to {f['t_end']:.3f} s): peak forces "
-              + ", ".join(f"{v:.4g}" for v in f["peak"]) + f" kg {scenario.robot.unit}/s^2")
+    _emit([f"ok: {result.rows} rows, {result.steps} steps of at most {args.timestep:g} s; {summary}"]
+          + [f"  segment {f['segment']} (mode {f['mode']}, {f['t_start']:.3f} to {f['t_end']:.3f} s): peak "
+             "forces " + ", ".join(f"{v:.4g}" for v in f["peak"]) + f" kg {scenario.robot.unit}/s^2"
+             for f in result.forces])
     return EXIT_OK
+
+
+def _emit(lines: list[str]) -> None:
+    """The lines on stdout; a reader that went away (`| head -1`) is no error of ours."""
+    import os  # noqa: PLC0415
+    try:
+        sys.stdout.write("\n".join(lines) + "\n")
+        sys.stdout.flush()
+    except BrokenPipeError:
+        # Python's advice: point stdout at devnull so the flush at exit raises nothing
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -280,3 +280,25 @@ def test_an_interrupt_during_the_simulation_writes_nothing(untuned, tmp_path, mo
     with pytest.raises(KeyboardInterrupt):
         sim_main([str(scn), str(csv), "--report", str(tmp_path / "r.json"), "--mjcf", str(tmp_path / "m.xml")])
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_robot_in_mm_is_the_same_robot():
+    """The paper's robot in mm (every length x 1000): the same deviation relative to l."""
+    text = """limits: {max_velocity: 1.0, max_acceleration: 5.0, max_jerk: 50.0}
+start: {mode: 2, pose: {x: 0.1, y: 0.0, alpha: 0.2}}
+goal: {mode: 2, pose: {x: -0.1, y: 0.2, alpha: -0.1}}
+"""
+    mm = ("robot: {d1: 500, d2: 1000, d3: 100, d4: 100, l: 1000, unit: mm}\nlimits: {max_velocity: 1000.0, "
+          "max_acceleration: 5000.0, max_jerk: 50000.0}\nstart: {mode: 2, pose: {x: 100, y: 0.0, alpha: 0.2}}\n"
+          "goal: {mode: 2, pose: {x: -100, y: 200, alpha: -0.1}}\n")
+    out = []
+    for t in (text, mm):
+        s = Scenario.from_text(t)
+        robot, request = s.to_request()
+        r = play(robot, plan(robot, request).trajectory(s.output.dt))
+        lengths = {c: v / robot.geometry.l for c, (v, _) in r.deviation.items() if c in ("x", "y", "z")}
+        angles = {c: v for c, (v, _) in r.deviation.items() if c not in ("x", "y", "z")}
+        out.append(({**lengths, **angles}, r.ok))
+    assert out[0][1] and out[1][1] and out[0][0].keys() == out[1][0].keys()
+    for c in ("x", "y", "alpha"):  # the free coordinates (the locked ones are solver noise)
+        assert out[1][0][c] == pytest.approx(out[0][0][c], rel=0.02), c
