@@ -33,7 +33,7 @@ the leg length l for x, y, z (a robot in mm is the same robot); an angle counts 
 moves the platform's points (the farthest is max(d3, d4) from P: 2e-3 l / max(d3, d4) rad);
 the closure of each leg as much of l. The default servo (150 Hz) follows the shipped plans to
 1.1e-3 l at worst (near the singularity of aspect-change-mode2), 1e-4 l typically; an
-actuator off by 0.01 l moves the platform by 1e-2 l or more (docs/simulation.md)."""
+actuator off by 0.01 u moves the platform by 5.7e-3 l or more (docs/simulation.md)."""
 DEFAULT_TIMESTEP = 1e-4
 """Largest simulation step, s: the rows' interval is cut into equal steps no longer than it.
 The equality constraints' time constant is two steps (MuJoCo's least), so the step sets how
