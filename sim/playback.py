@@ -52,7 +52,7 @@ def coordinate_name(mode: int | Mode, joint: int) -> str:
 
 @dataclass(frozen=True)
 class Failure:
-    """A property the simulation broke: `kind` (deviation, closure, force), at time t (s),
+    """A property the simulation broke: `kind` (deviation, closure, force, unstable), at time t (s),
     the value and its bound (length unit, rad or kg u/s^2), and what (coordinate, leg, actuator)."""
 
     kind: str
@@ -64,6 +64,9 @@ class Failure:
 
     def line(self) -> str:
         u = f" {self.unit}" if self.unit else ""
+        if self.kind == "unstable":
+            return (f"t = {self.t:.6f} s: unstable: MuJoCo found the accelerations non-finite or huge and "
+                    f"reset the state ({self.what}); try a smaller --timestep or --bandwidth")
         words = {"deviation": f"the platform's {self.what} deviates from the CSV's by",
                  "closure": f"{self.what} does not close: its tip is off its platform point by",
                  "force": f"{self.what} pushes with"}[self.kind]
@@ -97,8 +100,8 @@ class SimResult:
         return not self.failures
 
     def report(self) -> dict:
-        """The measurements as JSON-ready data (`mmpr-sim --report`)."""
-        return {
+        """The measurements as JSON-ready data (`mmpr-sim --report`; a diverged value, inf, is null)."""
+        return _json_safe({
             "ok": self.ok, "tolerance": self.tolerance, "l": self.l, "timestep": self.timestep,
             "rows": self.rows, "steps": self.steps,
             "max_deviation": {"coordinate": self.worst[0], "t": self.worst[1], "value": self.worst[2]},
@@ -107,7 +110,18 @@ class SimResult:
             "forces": self.forces,
             "failures": [{"kind": f.kind, "t": f.t, "what": f.what, "value": f.value, "bound": f.bound}
                          for f in self.failures],
-        }
+        })
+
+
+def _json_safe(value):
+    """`value` with every non-finite float replaced by None (JSON has no inf)."""
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, dict):
+        return {k: _json_safe(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_json_safe(v) for v in value]
+    return value
 
 
 def load_model(xml: str):
@@ -198,6 +212,8 @@ def play(robot: Robot, traj: Trajectory, working_mode=(1, 1, 1), *, inertia: Ine
     steps = 0
     current = modes[0]
     h_last = None
+    unstable_at: float | None = None
+    bad_qacc = mujoco.mjtWarning.mjWARN_BADQACC
 
     def measure(k: int) -> None:
         sim[k] = data.qpos[plat]
@@ -240,6 +256,8 @@ def play(robot: Robot, traj: Trajectory, working_mode=(1, 1, 1), *, inertia: Ine
         run["t_end"] = float(traj.t[k + 1])
         steps += sub
         measure(k + 1)
+        if unstable_at is None and data.warning[bad_qacc].number > 0:
+            unstable_at = float(traj.t[k + 1])
     if not runs:  # one row: nothing moves
         runs[int(seg[0])] = {"segment": int(seg[0]), "mode": int(modes[0]), "t_start": float(traj.t[0]),
                              "t_end": float(traj.t[0]), "peak": np.zeros(3), "t_peak": np.full(3, float(traj.t[0]))}
@@ -250,7 +268,9 @@ def play(robot: Robot, traj: Trajectory, working_mode=(1, 1, 1), *, inertia: Ine
     for m in np.unique(mode_arr):
         sel = mode_arr == m
         expected[sel] = platform_targets(int(m), traj.pose[sel])
-    dev = np.abs(sim - expected)
+    # non-finite (a diverged state) counts as the largest deviation, never as none
+    dev = np.nan_to_num(np.abs(sim - expected), nan=np.inf)
+    gaps = np.nan_to_num(gaps, nan=np.inf)
     rel = dev / scale
     deviation: dict[str, tuple[float, float]] = {}
     for q in range(6):
@@ -262,6 +282,9 @@ def play(robot: Robot, traj: Trajectory, working_mode=(1, 1, 1), *, inertia: Ine
     worst_name = coordinate_name(modes[r], int(q))
     worst = (worst_name, float(t[r]), float(dev[r, q]))
     failures: list[Failure] = []
+    if unstable_at is not None:
+        count = int(data.warning[bad_qacc].number)
+        failures.append(Failure("unstable", unstable_at, f"{count} times", float(count), 0.0))
     if rel[r, q] > tolerance:
         failures.append(Failure("deviation", float(t[r]), worst_name, float(dev[r, q]), tolerance * scale[q],
                                 unit if q < 3 else "rad"))

@@ -302,3 +302,11 @@ goal: {mode: 2, pose: {x: -0.1, y: 0.2, alpha: -0.1}}
     assert out[0][1] and out[1][1] and out[0][0].keys() == out[1][0].keys()
     for c in ("x", "y", "alpha"):  # the free coordinates (the locked ones are solver noise)
         assert out[1][0][c] == pytest.approx(out[0][0][c], rel=0.02), c
+
+
+def test_an_unstable_simulation_fails_rather_than_passes(untuned, capsys):
+    """A step far too long for the servos: MuJoCo resets the state; that is a failure."""
+    scn, csv, traj = untuned
+    assert sim_main([str(scn), str(csv), "--timestep", "0.001", "--bandwidth", "2000"]) == 1
+    out = capsys.readouterr().out
+    assert "unstable: MuJoCo found the accelerations" in out.splitlines()[0]
