@@ -172,8 +172,21 @@ def play(robot: Robot, traj: Trajectory, working_mode=(1, 1, 1), *, inertia: Ine
          timestep: float = DEFAULT_TIMESTEP, unit: str = "u") -> SimResult:
     """Simulate the rows of `traj` (module docstring) and measure them; ValueError for rows that
     cannot be played (no rows, a non-finite cell, time not increasing, an unknown mode).
-    `max_force`: None or per actuator (3,) (kg u/s^2); `tolerance`: relative (DEFAULT_TOLERANCE)."""
+    `max_force`: None or per actuator (3,) (kg u/s^2); `tolerance`: relative (DEFAULT_TOLERANCE).
+    MuJoCo's warnings are kept from its default handler, which prints them and appends them to
+    MUJOCO_LOG.TXT in the current directory: an instability is a failure of the result."""
     import mujoco
+
+    previous = mujoco.get_mju_user_warning()
+    mujoco.set_mju_user_warning(lambda message: None)  # counted in data.warning, reported as a failure
+    try:
+        return _play(mujoco, robot, traj, working_mode, inertia, servo, tolerance, max_force, timestep, unit)
+    finally:
+        mujoco.set_mju_user_warning(previous)
+
+
+def _play(mujoco, robot: Robot, traj: Trajectory, working_mode, inertia: Inertia | None, servo: Servo | None,
+          tolerance: float, max_force, timestep: float, unit: str) -> SimResult:
 
     if not (math.isfinite(tolerance) and tolerance > 0):
         raise ValueError(f"tolerance: must be positive and finite, got {tolerance!r}")

@@ -304,9 +304,12 @@ goal: {mode: 2, pose: {x: -0.1, y: 0.2, alpha: -0.1}}
         assert out[1][0][c] == pytest.approx(out[0][0][c], rel=0.02), c
 
 
-def test_an_unstable_simulation_fails_rather_than_passes(untuned, capsys):
-    """A step far too long for the servos: MuJoCo resets the state; that is a failure."""
+def test_an_unstable_simulation_fails_rather_than_passes(untuned, capsys, tmp_path, monkeypatch):
+    """A step far too long for the servos: MuJoCo resets the state; that is a failure (and its
+    warning handler, which writes MUJOCO_LOG.TXT in the current directory, is not used)."""
     scn, csv, traj = untuned
+    monkeypatch.chdir(tmp_path)
     assert sim_main([str(scn), str(csv), "--timestep", "0.001", "--bandwidth", "2000"]) == 1
     out = capsys.readouterr().out
     assert "unstable: MuJoCo found the accelerations" in out.splitlines()[0]
+    assert list(tmp_path.iterdir()) == []
