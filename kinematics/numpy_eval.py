@@ -149,13 +149,10 @@ def _translate(fun: ca.Function) -> list[str]:
     return lines
 
 
-def to_numpy(fun: ca.Function) -> Callable[..., tuple[np.ndarray, ...]]:
-    """Translate an SX Function with dense vector inputs into a batched numpy function.
-
-    Every input i is an array (..., n_i) (n_i = numel of input i); leading shapes broadcast.
-    Returns a tuple with one array per output, of shape (..., rows, cols) with unit column
-    dimensions dropped (a column vector output gives (..., rows); a scalar gives (...)).
-    """
+def chunk_source(fun: ca.Function) -> str:
+    """The Python source of `def _chunk(in0, ..., o0, ..., lo, hi)`, which evaluates the SX
+    Function `fun` on rows lo:hi of its inputs (n, n_i) into its outputs (n, nnz_j) (the
+    body of `to_numpy`; `kinematics.model_cache` stores it on disk)."""
     if not fun.is_a("SXFunction"):
         raise TypeError("to_numpy needs an SX Function")
     n_in, n_out = fun.n_in(), fun.n_out()
@@ -168,9 +165,27 @@ def to_numpy(fun: ca.Function) -> Callable[..., tuple[np.ndarray, ...]]:
         for k in range(sizes_in[i]):
             lines.append(f"    c{i}_{k} = in{i}[lo:hi, {k}]")
     lines += ["    " + line for line in body] or ["    pass"]
+    return "\n".join(lines)
+
+
+def to_numpy(fun: ca.Function) -> Callable[..., tuple[np.ndarray, ...]]:
+    """Translate an SX Function with dense vector inputs into a batched numpy function.
+
+    Every input i is an array (..., n_i) (n_i = numel of input i); leading shapes broadcast.
+    Returns a tuple with one array per output, of shape (..., rows, cols) with unit column
+    dimensions dropped (a column vector output gives (..., rows); a scalar gives (...)).
+    """
+    source = chunk_source(fun)
     namespace: dict = {"np": np}
-    exec(compile("\n".join(lines), f"<numpy:{fun.name()}>", "exec"), namespace)  # noqa: S102
-    chunk = namespace["_chunk"]
+    exec(compile(source, f"<numpy:{fun.name()}>", "exec"), namespace)  # noqa: S102
+    return from_chunk(fun, namespace["_chunk"], source)
+
+
+def from_chunk(fun: ca.Function, chunk: Callable, source: str) -> Callable[..., tuple[np.ndarray, ...]]:
+    """The batched numpy function of `to_numpy` around `chunk`, the compiled
+    `chunk_source(fun)` (`source`, kept as the evaluator's `.source`)."""
+    n_in, n_out = fun.n_in(), fun.n_out()
+    sizes_in = [fun.sparsity_in(i).numel() for i in range(n_in)]
     out_shapes = [(fun.sparsity_out(j).size1(), fun.sparsity_out(j).size2()) for j in range(n_out)]
     out_sizes = [rows * cols for rows, cols in out_shapes]
     dense = [fun.sparsity_out(j).nnz() == out_sizes[j] for j in range(n_out)]
@@ -201,5 +216,5 @@ def to_numpy(fun: ca.Function) -> Callable[..., tuple[np.ndarray, ...]]:
         return tuple(rets)
 
     evaluate.__name__ = f"numpy_{fun.name()}"
-    evaluate.source = "\n".join(lines)  # type: ignore[attr-defined]
+    evaluate.source = source  # type: ignore[attr-defined]
     return evaluate

@@ -109,7 +109,16 @@ class ModeModel:
 
 @lru_cache(maxsize=64)
 def build_mode_model(geometry: Geometry, mode: Mode) -> ModeModel:
-    """Derive the model of `mode` for `geometry` (cached: geometry is a frozen value)."""
+    """The model of `mode` for `geometry`, once per process (geometry is a frozen value): read
+    from the disk cache when it holds this geometry, mode and code (`kinematics.model_cache`),
+    else derived (`derive_mode_model`) and stored there. Only the modes asked for are built."""
+    from .model_cache import load_or_derive  # noqa: PLC0415 (model_cache imports this module)
+
+    return load_or_derive(geometry, mode)
+
+
+def derive_mode_model(geometry: Geometry, mode: Mode) -> ModeModel:
+    """Derive the model of `mode` for `geometry` from the points of its legs (module doc)."""
     ms = spec(mode)
     X = ca.SX.sym("X", 3)
     rho = ca.SX.sym("rho", 3)

@@ -1,0 +1,176 @@
+"""The disk cache of the kinematic models (kinematics.model_cache): a cached model is the
+derived one bit for bit; a corrupted, foreign, stale or unsafe entry is ignored and
+rebuilt; another geometry gets another entry; the writes are atomic under concurrent readers.
+
+Every test uses its own cache directory (MMPR_CACHE_DIR in a tmp_path).
+"""
+
+from __future__ import annotations
+
+import os
+import threading
+
+import casadi as ca
+import numpy as np
+import pytest
+
+from kinematics import Geometry, Mode, interval_function, model_cache
+from kinematics.symbolic import derive_mode_model
+
+GEOMETRY = Geometry()
+INTERVAL_NAMES = ("F", "jacobians", "det_a", "det_b", "det_a_factors", "det_b_factors", "points")
+"""The Functions the interval evaluators translate (Robot.interval)."""
+
+
+@pytest.fixture
+def cache(tmp_path, monkeypatch):
+    """An empty cache directory of this test (what `cache_dir()` returns)."""
+    monkeypatch.setenv("MMPR_CACHE_DIR", str(tmp_path))
+    monkeypatch.delenv("MMPR_NO_CACHE", raising=False)
+    return tmp_path / "kinematics"
+
+
+def _inputs(fun: ca.Function, rng) -> list[np.ndarray]:
+    """Random inputs (20, n_i) of a mode Function (poses, rho or sigma around the workspace)."""
+    return [rng.uniform(-1.2, 1.2, (20, fun.sparsity_in(i).numel())) for i in range(fun.n_in())]
+
+
+def _same_model(a, b) -> None:
+    """a and b have the same fields, Functions (instruction for instruction, outputs bit for
+    bit) and numpy evaluators (outputs bit for bit)."""
+    assert [getattr(a, k) for k in model_cache._META] == [getattr(b, k) for k in model_cache._META]
+    assert a.geometry == b.geometry and a.spec == b.spec
+    assert list(a.functions) == list(b.functions) == list(a.numpy) == list(b.numpy)
+    rng = np.random.default_rng(3)
+    for name, fa in a.functions.items():
+        fb = b.functions[name]
+        assert fb.is_a("SXFunction") and fb.name() == fa.name()
+        assert fa.n_instructions() == fb.n_instructions()
+        for k in range(fa.n_instructions()):
+            assert fa.instruction_id(k) == fb.instruction_id(k), (name, k)
+            assert fa.instruction_input(k) == fb.instruction_input(k), (name, k)
+            assert fa.instruction_output(k) == fb.instruction_output(k), (name, k)
+            if fa.instruction_id(k) == ca.OP_CONST:
+                assert fa.instruction_constant(k) == fb.instruction_constant(k)
+        x = _inputs(fa, rng)
+        for oa, ob in zip(a.numpy[name](*x), b.numpy[name](*x)):
+            assert oa.shape == ob.shape and oa.tobytes() == ob.tobytes(), name
+        row = [xi[0] for xi in x]
+        for oa, ob in zip(fa.call(row), fb.call(row)):
+            assert np.array_equal(np.asarray(oa), np.asarray(ob), equal_nan=True), name
+        if name in INTERVAL_NAMES:
+            assert interval_function(fa).source == interval_function(fb).source, name
+
+
+@pytest.mark.parametrize("mode", [Mode(1), Mode(2)])
+def test_a_cached_model_is_the_derived_one_bit_for_bit(cache, mode):
+    fresh = derive_mode_model(GEOMETRY, mode)
+    written = model_cache.load_or_derive(GEOMETRY, mode)  # derives and writes the entry
+    path = model_cache.entry_path(cache, GEOMETRY, mode)
+    assert path.is_file() and oct(path.stat().st_mode & 0o777) == oct(0o600)
+    loaded = model_cache._load(path, model_cache.entry_key(GEOMETRY, mode), GEOMETRY, mode)
+    assert loaded is not None
+    _same_model(fresh, written)
+    _same_model(fresh, loaded)
+    assert model_cache.load_or_derive(GEOMETRY, mode).functions["F"].serialize() == \
+        fresh.functions["F"].serialize()
+
+
+def _entry(cache, mode=Mode(1)):
+    model_cache.load_or_derive(GEOMETRY, mode)
+    path = model_cache.entry_path(cache, GEOMETRY, mode)
+    return path, model_cache.entry_key(GEOMETRY, mode), path.read_bytes()
+
+
+@pytest.mark.parametrize("damage", ["truncated", "flipped", "empty", "valid digest, bad body"])
+def test_a_corrupted_entry_is_ignored_and_rebuilt(cache, damage):
+    path, key, good = _entry(cache)
+    if damage == "truncated":
+        bad = good[: len(good) // 2]
+    elif damage == "flipped":  # one digit of a constant in the numpy code
+        i = good.rindex(b"np.multiply(") - 3
+        bad = good[:i] + (b"7" if good[i:i + 1] != b"7" else b"8") + good[i + 1:]
+    elif damage == "empty":
+        bad = b""
+    else:  # header and digest consistent, the body raises when run
+        body = b"import numpy as np\nKEY = " + repr(key).encode() + b"\nraise RuntimeError('damaged')\n"
+        digest = model_cache.hashlib.sha256(body).hexdigest()
+        bad = f"{model_cache.MAGIC}\n# key: {key}\n# sha256: {digest}\n".encode() + body
+    path.write_bytes(bad)
+    assert model_cache._load(path, key, GEOMETRY, Mode(1)) is None
+    model = model_cache.load_or_derive(GEOMETRY, Mode(1))
+    assert path.read_bytes() == good  # rewritten whole
+    _same_model(derive_mode_model(GEOMETRY, Mode(1)), model)
+
+
+def test_a_foreign_or_unsafe_entry_is_not_trusted(cache):
+    path, key, good = _entry(cache, Mode(1))
+    other = model_cache.entry_path(cache, GEOMETRY, Mode(2))
+    other.write_bytes(good)  # mode 1's entry where mode 2's belongs: its key is not mode 2's
+    os.chmod(other, 0o600)
+    assert model_cache._load(other, model_cache.entry_key(GEOMETRY, Mode(2)), GEOMETRY, Mode(2)) is None
+    assert model_cache.load_or_derive(GEOMETRY, Mode(2)).spec.mode == Mode(2)
+    assert other.read_bytes() != good
+    if hasattr(os, "getuid"):
+        os.chmod(path, 0o664)  # writable by the group: someone else could have written it
+        assert model_cache._load(path, key, GEOMETRY, Mode(1)) is None
+        os.chmod(path, 0o600)
+        assert model_cache._load(path, key, GEOMETRY, Mode(1)) is not None
+
+
+def test_the_key_follows_the_geometry_the_mode_and_the_code(cache, monkeypatch):
+    other = Geometry(l=1.0 + 2.0 ** -52)  # one ulp: another robot
+    keys = {model_cache.entry_key(g, m) for g in (GEOMETRY, other) for m in Mode}
+    assert len(keys) == 8
+    a = model_cache.load_or_derive(GEOMETRY, Mode(1))
+    b = model_cache.load_or_derive(Geometry(d1=0.6), Mode(1))
+    assert len(list(cache.glob("m1-*.py"))) == 2
+    pose, rho = np.array([0.1, 0.05, 0.3]), np.array([0.9, 1.0, 0.7])
+    assert a.numpy["F"](pose, rho)[0].tolist() != b.numpy["F"](pose, rho)[0].tolist()
+    before = model_cache.entry_key(GEOMETRY, Mode(1))
+    monkeypatch.setattr(model_cache, "code_version", lambda: "another version of the code")
+    assert model_cache.entry_key(GEOMETRY, Mode(1)) != before
+
+
+def test_no_cache_turns_it_off(cache, monkeypatch):
+    monkeypatch.setenv("MMPR_NO_CACHE", "1")
+    assert model_cache.cache_dir() is None
+    model_cache.load_or_derive(GEOMETRY, Mode(1))
+    assert not cache.exists()
+    monkeypatch.setenv("MMPR_NO_CACHE", "0")
+    monkeypatch.delenv("MMPR_CACHE_DIR")
+    monkeypatch.setenv("XDG_CACHE_HOME", "/somewhere/else")
+    assert model_cache.cache_dir() == model_cache.Path("/somewhere/else/mmpr/kinematics")
+
+
+def test_an_unwritable_cache_still_gives_the_model(tmp_path, monkeypatch):
+    blocker = tmp_path / "a-file"
+    blocker.write_text("not a directory")
+    monkeypatch.setenv("MMPR_CACHE_DIR", str(blocker))
+    _same_model(derive_mode_model(GEOMETRY, Mode(1)), model_cache.load_or_derive(GEOMETRY, Mode(1)))
+
+
+def test_readers_see_a_whole_entry_while_others_rewrite_it(cache):
+    path, key, good = _entry(cache)
+    text = good.decode()
+    stop, failures = threading.Event(), []
+
+    def write():
+        while not stop.is_set():
+            model_cache._store(path, text)
+
+    def read():
+        for _ in range(15):
+            if model_cache._load(path, key, GEOMETRY, Mode(1)) is None:
+                failures.append("a partial or missing entry")
+    writers = [threading.Thread(target=write) for _ in range(2)]
+    for w in writers:
+        w.start()
+    try:
+        read()
+    finally:
+        stop.set()
+        for w in writers:
+            w.join()
+    assert failures == []
+    assert not list(cache.glob(".tmp-*"))  # no temporary file left behind
