@@ -27,16 +27,22 @@ import os
 import sys
 import time
 import traceback
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures import FIRST_COMPLETED, wait
 from contextlib import contextmanager, suppress
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Iterator, Sequence, TextIO
+from typing import TYPE_CHECKING, Iterator, Sequence, TextIO
 
-from planner.model.properties import Check
 from planner.errors import PlanningError
 from planner.edge.addresses import scheduler_argument
-from planner.edge.scenario import Scenario, ScenarioError
+
+# Loaded when first needed (a fast start: `mmpr-plan --help` or a usage error loads neither
+# numpy nor CasADi nor pydantic): the scenario schema (pydantic) when the first scenario is
+# read, the planner when the first one is planned, the process pool with --jobs.
+if TYPE_CHECKING:
+    from concurrent.futures import ProcessPoolExecutor
+
+    from planner.edge.scenario import Scenario
 
 __all__ = ["EXIT_INTERNAL", "EXIT_INTERRUPTED", "EXIT_INVALID", "EXIT_NO_MOTION", "EXIT_OK", "EXIT_TERMINATED",
            "Job", "Outcome",
@@ -104,6 +110,7 @@ def _uncertified(ver) -> str | None:
     t = T s: certificate: <property>" (None: certified, or no certificate asked for)."""
     if not ver.certify or ver.certified:
         return None
+    from planner.model.properties import Check
     v = next((v for v in ver.violations if v.check is Check.CERTIFICATE), None)
     if v is not None:
         at = "" if v.t is None else f" at t = {v.t:.6f} s"
@@ -156,6 +163,7 @@ def run_job(job: Job, write: bool = True) -> Outcome:
     `Outcome.files` instead, for a remote worker whose disk is not ours). A plan whose
     certificate could not be proved is no motion (exit 3, nothing written) unless
     `job.allow_uncertified`. Never raises (except on ^C)."""
+    from planner.edge.scenario import ScenarioError
     from planner.edge.writers import OutputTargetError, csv_bytes, plot_png_bytes, trajectory_yaml_bytes
 
     scenario = job.scenario
@@ -609,6 +617,7 @@ def _pool(workers: int) -> ProcessPoolExecutor:
     import multiprocessing as mp
     import signal
     import threading
+    from concurrent.futures import ProcessPoolExecutor
     method = "forkserver" if "forkserver" in mp.get_all_start_methods() else "spawn"
     ctx = mp.get_context(method)
     if method == "forkserver":
@@ -830,6 +839,7 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     statuses: list[int] = []
 
     # 1. Validate every scenario before planning anything.
+    from planner.edge.scenario import Scenario, ScenarioError
     loaded: list[tuple[Path, Scenario]] = []
     for path in paths:
         try:

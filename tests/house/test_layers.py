@@ -159,6 +159,26 @@ def test_the_public_api_loads_on_first_use():
         planner.nope  # noqa: B018
 
 
+START_HEAVY = {"numpy", "casadi", "pydantic", "yaml", "kinematics", "planner.edge.scenario", "scipy", "ruckig",
+               "concurrent.futures.process", "multiprocessing"}
+"""What `mmpr-plan` must not load before it reads a scenario (issue 20, a fast start)."""
+
+
+@pytest.mark.subprocess
+def test_mmpr_plan_loads_the_schema_and_the_planner_only_when_a_scenario_is_read(tmp_path):
+    assert not _loaded_after("import mmpr.plan") & START_HEAVY
+    helped = _loaded_after("import mmpr.plan, contextlib\nwith contextlib.suppress(SystemExit):\n"
+                           "    mmpr.plan.main(['--help'])")
+    assert "argparse" in helped and not helped & START_HEAVY, helped & START_HEAVY
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("robot: {l: -1}\n")
+    read = _loaded_after(f"import mmpr.plan\nmmpr.plan.main([{str(bad)!r}, '-q'])")
+    assert {"pydantic", "planner.edge.scenario"} <= read  # the schema, now that a scenario was read
+    # an invalid scenario is refused before anything is planned: no NLP, no Ruckig, no HiGHS
+    assert not read & {"planner.pipeline", "planner.optimiser.nlp", "ruckig", "scipy", "scipy.optimize",
+                       "concurrent.futures.process"}, read
+
+
 def test_the_test_folders_named_after_the_packages_do_not_shadow_them():
     """tests/kinematics, tests/planner, ... are namespace portions on sys.path (the folder of
     tests/conftest.py is): the packages imported are the regular ones of the project."""
