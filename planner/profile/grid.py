@@ -33,6 +33,7 @@ import numpy as np
 from kinematics import manifold
 
 from planner.model import jerk_profile
+from planner.profile.lp import linprog
 from planner.model.segment import SegmentResult
 from planner.model.properties import Check
 from planner.errors import GridError
@@ -100,8 +101,6 @@ def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: f
     are peaks found between those points: a peak near an end of its interval moves to that end
     (the acceleration there may not turn the velocity back: sign * a >= 0 at the interval's end,
     <= 0 at its start), one inside is bounded at its time."""
-    from scipy.optimize import linprog  # noqa: PLC0415 (0.2 s import, only when writing)
-
     n = a_ref.size - 1
     base = np.clip(np.diff(a_ref) / h, -J, J)
     f = np.flatnonzero(free)
@@ -161,9 +160,9 @@ def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: f
     near = g <= np.quantile(g, min(1.0, 64 / max(g.size, 1))) if g.size else np.zeros(0, bool)
     for _ in range(8):
         Gn = G[near]
-        res = linprog(np.ones(2 * F), A_ub=np.vstack([np.hstack([Gn, -Gn]), Gj]), b_ub=np.concatenate([g[near], gj]),
-                      A_eq=np.hstack([E, -E]), b_eq=e, bounds=(0.0, None), method="highs",
-                      options=dict(primal_feasibility_tolerance=1e-10, dual_feasibility_tolerance=1e-10))
+        # HiGHS as scipy.optimize.linprog(..., bounds=(0, None), method="highs") runs it (lp.py)
+        res = linprog(np.ones(2 * F), np.vstack([np.hstack([Gn, -Gn]), Gj]), np.concatenate([g[near], gj]),
+                      np.hstack([E, -E]), e, primal_feasibility_tolerance=1e-10, dual_feasibility_tolerance=1e-10)
         if res.status != 0:
             return None
         worse = (G @ (res.x[:F] - res.x[F:]) > g + 1e-10) & ~near
