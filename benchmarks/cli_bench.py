@@ -1,16 +1,29 @@
-"""Wall time of `mmpr-plan`, cold process, on a 4-segment cross-mode scenario.
+"""Wall time of a cold `mmpr-plan` (a new process) on a 4-segment cross-mode scenario,
+against an earlier revision in the same run.
 
-    .venv/bin/python benchmarks/cli_bench.py [--runs 5] [--scenario FILE] [--plot] [--check]
+    .venv/bin/python benchmarks/cli_bench.py [--runs 7] [--baseline 16f00a8] [--scenario FILE] [--plot] [--check]
 
 Each run is a fresh process of the console script (interpreter start, imports, validation,
-planning, sampling at the scenario's dt, CSV written atomically). Also reported: the import
-time of `mmpr.plan` alone (a fresh process each), so the planning share is visible.
-Target: median <= 1.5 s. With --check the exit status is 1 when the median misses it.
+the kinematic models, planning, sampling at the scenario's dt, the check of the rows, CSV
+written atomically). Timed in rounds, each round one run of every variant in turn (so that
+the load of a shared machine falls on all alike):
+- this code, with its kinematic model cache (`kinematics.model_cache`, in a temporary
+  MMPR_CACHE_DIR filled by the warm-up run: a user's every run after the first);
+- this code with MMPR_NO_CACHE=1 (every model derived: what the cache saves);
+- the baseline revision (checked out with `git worktree` into a temporary directory and run
+  from there with the same interpreter and packages; its own `main`).
+Python's bytecode cache is on, as by default (PYTHONDONTWRITEBYTECODE is dropped for the
+children) and each variant runs once before the rounds: the numbers are a user's second
+and later runs, not the first after installing. Also reported: the import time of the
+`mmpr.plan` module alone (a fresh process each). Reports medians and the ratio of the
+baseline's median to this code's. Target (issue 20): >= 2x faster than 16f00a8 (<= 0.35 s on
+an idle machine); with --check the exit status is 1 when the ratio misses it.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import platform
 import statistics
 import subprocess
@@ -18,51 +31,99 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+
 import _results  # noqa: E402  (benchmarks/_results.py: the --results flag)
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENARIO = ROOT / "scenarios" / "four-segments.yaml"
 SCRIPT = Path(sys.executable).with_name("mmpr-plan")
-TARGET_S = 1.5
+TARGET_RATIO = 2.0
+
+BASELINE_MAIN = r'''
+import sys
+root = sys.argv.pop(1)
+sys.path.insert(0, root)
+# only the code under root: an editable install's finder would serve this tree's modules
+sys.meta_path[:] = [f for f in sys.meta_path if not getattr(f, '__module__', '').startswith('__editable__')]
+try:
+    from mmpr.plan import main
+except ImportError:  # a revision before the mmpr package (16f00a8: planner.cli)
+    from planner.cli import main
+sys.argv[0] = "mmpr-plan"
+sys.exit(main())
+'''
 
 
-def _time(cmd: list[str], cwd: Path) -> float:
+def _time(cmd: list[str], cwd: Path, env: dict[str, str]) -> float:
     t0 = time.perf_counter()
-    proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
+    proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, env=env)
     elapsed = time.perf_counter() - t0
     if proc.returncode != 0:
         raise SystemExit(f"{' '.join(cmd)} exited {proc.returncode}:\n{proc.stderr}")
     return elapsed
 
 
+def _stats(ts: list[float]) -> str:
+    return f"median {statistics.median(ts):.3f} s (min {min(ts):.3f}, max {max(ts):.3f})"
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--runs", type=int, default=5)
+    p.add_argument("--runs", type=int, default=7, help="rounds (each runs every variant once)")
+    p.add_argument("--baseline", default="16f00a8", help="the revision to compare with ('' for none)")
     p.add_argument("--scenario", type=Path, default=SCENARIO)
     p.add_argument("--plot", action="store_true", help="also write the PNG plot")
-    p.add_argument("--check", action="store_true", help=f"exit 1 if the median exceeds {TARGET_S} s")
+    p.add_argument("--check", action="store_true", help=f"exit 1 if not {TARGET_RATIO}x faster than the baseline")
     _results.add_argument(p)
     args = p.parse_args(argv)
     with _results.recorded(args.results, "cli_bench", '`mmpr-plan` cold wall time', doc=__doc__, fenced=True):
-
         with tempfile.TemporaryDirectory() as tmp:
             cwd = Path(tmp)
-            cmd = [str(SCRIPT), str(args.scenario.resolve()), "-q", "-o", "out.csv"]
-            if args.plot:
-                cmd += ["--plot", "out.png"]
-            _time(cmd, cwd)  # warm the OS file cache (still a cold Python process each run)
-            walls = [_time(cmd, cwd) for _ in range(args.runs)]
-            imports = [_time([sys.executable, "-c", "import mmpr.plan"], cwd) for _ in range(args.runs)]
-            rows = (Path(tmp) / "out.csv").read_text().count("\n") - 1
+            env = {k: v for k, v in os.environ.items()
+                   if k not in ("PYTHONDONTWRITEBYTECODE", "MMPR_NO_CACHE", "MMPR_CACHE_DIR")}
+            env["MMPR_CACHE_DIR"] = str(cwd / "cache")
+            tail = [str(args.scenario.resolve()), "-q", "-o", "out.csv"] + (["--plot", "out.png"] if args.plot else [])
+            variants = {"this code (model cache)": ([str(SCRIPT), *tail], env),
+                        "this code, MMPR_NO_CACHE=1": ([str(SCRIPT), *tail], {**env, "MMPR_NO_CACHE": "1"})}
+            base_root = cwd / "base"
+            if args.baseline:
+                subprocess.run(["git", "worktree", "add", "--detach", str(base_root), args.baseline], cwd=ROOT,
+                               check=True, capture_output=True)
+                variants[f"baseline {args.baseline}"] = ([sys.executable, "-c", BASELINE_MAIN, str(base_root), *tail],
+                                                         env)
+            try:
+                walls: dict[str, list[float]] = {name: [] for name in variants}
+                for cmd, e in variants.values():  # warm-up: the OS file cache, bytecode, the model cache
+                    _time(cmd, cwd, e)
+                for _ in range(args.runs):
+                    for name, (cmd, e) in variants.items():
+                        walls[name].append(_time(cmd, cwd, e))
+                imports = [_time([sys.executable, "-c", "import mmpr.plan"], cwd, env) for _ in range(args.runs)]
+                rows = (cwd / "out.csv").read_text().count("\n") - 1
+            finally:
+                if args.baseline:
+                    subprocess.run(["git", "worktree", "remove", "--force", str(base_root)], cwd=ROOT,
+                                   capture_output=True)
 
-        med = statistics.median(walls)
+        ours = statistics.median(walls["this code (model cache)"])
         print(f"mmpr-plan cold wall time, {args.scenario.name}{' + plot' if args.plot else ''} "
-              f"({rows} samples), {args.runs} runs")
-        print(f"  machine: {platform.machine()}, Python {platform.python_version()}")
-        print(f"  wall: min {min(walls):.3f} s, median {med:.3f} s, max {max(walls):.3f} s "
-              f"(target <= {TARGET_S} s: {'met' if med <= TARGET_S else 'MISSED'})")
-        print(f"  of which 'import mmpr.plan' (fresh process): median {statistics.median(imports):.3f} s")
-        return 1 if args.check and med > TARGET_S else 0
+              f"({rows} samples), {args.runs} rounds")
+        print(f"  machine: {platform.machine()}, Python {platform.python_version()}, "
+              f"load average {os.getloadavg()[0]:.2f} at the end")
+        for name, ts in walls.items():
+            print(f"  {name}: {_stats(ts)}")
+        print(f"  'import mmpr.plan' alone (fresh process): median {statistics.median(imports):.3f} s")
+        status = 0
+        if args.baseline:
+            base = statistics.median(walls[f"baseline {args.baseline}"])
+            per_round = [b / o for b, o in zip(walls[f"baseline {args.baseline}"], walls["this code (model cache)"])]
+            ratio = base / ours
+            met = ratio >= TARGET_RATIO
+            print(f"  speed-up against {args.baseline}: {ratio:.2f}x (ratio of the medians; per round: median "
+                  f"{statistics.median(per_round):.2f}x, min {min(per_round):.2f}x, max {max(per_round):.2f}x); "
+                  f"target >= {TARGET_RATIO:.0f}x: {'met' if met else 'MISSED'}")
+            status = 1 if args.check and not met else 0
+        return status
 
 
 if __name__ == "__main__":
