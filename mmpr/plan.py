@@ -622,7 +622,9 @@ def _pool(workers: int) -> ProcessPoolExecutor:
     ctx = mp.get_context(method)
     if method == "forkserver":
         # mmpr._forkserver first: the forkserver dies with this process (`die_with_parent`).
-        ctx.set_forkserver_preload(["mmpr._forkserver", "mmpr.plan", "planner.edge.writers"])
+        # The schema and the planner by name: mmpr.plan loads them only when first needed.
+        ctx.set_forkserver_preload(["mmpr._forkserver", "mmpr.plan", "planner.edge.scenario", "planner.pipeline",
+                                    "planner.edge.writers"])
         # The forkserver inherits an ignored SIGINT across its exec, so a ^C to the process
         # group while it imports the planner cannot print its traceback; only the spawn
         # itself (milliseconds) runs with ^C ignored here.
