@@ -107,13 +107,18 @@ def load_or_derive(geometry: Geometry, mode: Mode) -> ModeModel:
         return derive_mode_model(geometry, mode)
     key = entry_key(geometry, mode)
     path = directory / f"m{int(mode)}-{key[:32]}.py"
-    model = _load(path, key, geometry, mode)
+    try:
+        shared = not _private(os.stat(directory))  # others may write there: neither read nor write
+    except OSError:
+        shared = False  # not there yet: _store creates it, private
+    model = None if shared else _load(path, key, geometry, mode)
     if model is None:
         model = derive_mode_model(geometry, mode)
-        try:
-            _store(path, entry_text(model, key))
-        except OSError:  # read-only or full: the model is still good, the next run derives it again
-            pass
+        if not shared:
+            try:
+                _store(path, entry_text(model, key))
+            except OSError:  # read-only or full: the model is still good, the next run derives it again
+                pass
     return model
 
 

@@ -116,6 +116,11 @@ def test_a_foreign_or_unsafe_entry_is_not_trusted(cache):
         assert model_cache._load(path, key, GEOMETRY, Mode(1)) is None
         os.chmod(path, 0o600)
         assert model_cache._load(path, key, GEOMETRY, Mode(1)) is not None
+        os.chmod(cache, 0o777)  # a directory anyone can write to: not read, not written
+        path.unlink()
+        _same_model(derive_mode_model(GEOMETRY, Mode(1)), model_cache.load_or_derive(GEOMETRY, Mode(1)))
+        assert not path.exists()
+        os.chmod(cache, 0o700)
 
 
 def test_the_key_follows_the_geometry_the_mode_and_the_code(cache, monkeypatch):
