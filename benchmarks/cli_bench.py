@@ -1,5 +1,4 @@
-"""Wall time of a cold `mmpr-plan` (a new process) on a 4-segment cross-mode scenario,
-against an earlier revision in the same run.
+"""Wall time of a cold `mmpr-plan` on a 4-segment cross-mode scenario, against 16f00a8.
 
     .venv/bin/python benchmarks/cli_bench.py [--runs 7] [--baseline 16f00a8] [--scenario FILE] [--plot] [--check]
 

@@ -7,8 +7,12 @@ Every test uses its own cache directory (MMPR_CACHE_DIR in a tmp_path).
 
 from __future__ import annotations
 
+import json
 import os
+import subprocess
+import sys
 import threading
+from pathlib import Path
 
 import casadi as ca
 import numpy as np
@@ -179,3 +183,28 @@ def test_readers_see_a_whole_entry_while_others_rewrite_it(cache):
             w.join()
     assert failures == []
     assert not list(cache.glob(".tmp-*"))  # no temporary file left behind
+
+
+CROSS_PROCESS = """
+import sys
+from kinematics import Robot, model_cache
+derived = []
+original = model_cache.derive_mode_model
+model_cache.derive_mode_model = lambda g, m: derived.append(int(m)) or original(g, m)
+robot = Robot()
+values = [float(robot.det_a(m, robot.home_pose(m), robot.ik(m, robot.home_pose(m)))).hex() for m in (1, 2, 3, 4)]
+import json
+print(json.dumps([derived, values]))
+"""
+
+
+@pytest.mark.subprocess
+def test_a_second_process_reads_the_models_the_first_derived(cache):
+    root = Path(__file__).resolve().parents[2]
+    runs = [subprocess.run([sys.executable, "-c", CROSS_PROCESS], cwd=root, capture_output=True, text=True,
+                           timeout=120, env={**os.environ, "MMPR_CACHE_DIR": str(cache.parent)}) for _ in range(2)]
+    assert all(r.returncode == 0 for r in runs), [r.stderr for r in runs]
+    (first, first_values), (second, second_values) = (json.loads(r.stdout) for r in runs)
+    assert first == [1, 2, 3, 4] and second == []  # the key is the same in another process
+    assert first_values == second_values
+    assert len(list(cache.glob("m*.py"))) == 4
