@@ -6,13 +6,14 @@ and the array-API layer), a third of a whole cold `mmpr-plan`, for HiGHS, whose 
 modules (shipped inside scipy: `scipy.optimize._highspy._core`, `._highs_options`) load in a
 few milliseconds. `linprog` here loads them by file and hands HiGHS what
 `scipy.optimize.linprog(c, A_ub, b_ub, A_eq, b_eq, bounds=(0, None), method="highs",
-options=...)` hands it (scipy's `_linprog_highs` and `_highs_wrapper`, 1.15-1.17): the rows
+options=...)` hands it (scipy's `_linprog_highs` and `_highs_wrapper`, as of scipy 1.17): the rows
 A_ub then A_eq, column-wise with the zeros dropped; row bounds (-inf, b_ub) and (b_eq, b_eq);
 column bounds (0, inf); the same options, set and checked the same way (presolve on, the dual
 simplex, the tolerances given); then scipy's check of the result (`_check_result`: status 4
 when a bound or a row is missed by more than 10 sqrt(1e-9)). The solutions are therefore
-scipy's bit for bit (tests/planner/profile/test_lp.py compares them). Where the modules cannot
-be loaded so (another scipy layout, or an error), `scipy.optimize.linprog` itself is called.
+scipy's bit for bit (tests/planner/profile/test_lp.py compares them with the installed scipy's).
+Where the modules cannot be loaded so, or their bindings differ (another scipy), `scipy.optimize.linprog`
+itself is called.
 """
 
 from __future__ import annotations
@@ -82,12 +83,16 @@ def linprog(c: np.ndarray, A_ub: np.ndarray, b_ub: np.ndarray, A_eq: np.ndarray,
     options = dict(primal_feasibility_tolerance=primal_feasibility_tolerance,
                    dual_feasibility_tolerance=dual_feasibility_tolerance)
     modules = _highs()
-    if modules is None:
-        from scipy.optimize import linprog as scipy_linprog  # noqa: PLC0415 (the fallback)
-        res = scipy_linprog(c, A_ub=A_ub, b_ub=b_ub, A_eq=A_eq, b_eq=b_eq, bounds=(0.0, None), method="highs",
-                            options=options)
-        return LPResult(int(res.status), None if res.status != 0 else np.asarray(res.x))
-    return _solve(*modules, c, A_ub, b_ub, A_eq, b_eq, options)
+    if modules is not None:
+        try:
+            return _solve(*modules, c, A_ub, b_ub, A_eq, b_eq, options)
+        except (AttributeError, TypeError):  # another scipy's HiGHS bindings: scipy's linprog from now on
+            with _LOCK:
+                _MODULES[0] = None
+    from scipy.optimize import linprog as scipy_linprog  # noqa: PLC0415 (the fallback)
+    res = scipy_linprog(c, A_ub=A_ub, b_ub=b_ub, A_eq=A_eq, b_eq=b_eq, bounds=(0.0, None), method="highs",
+                        options=options)
+    return LPResult(int(res.status), None if res.status != 0 else np.asarray(res.x))
 
 
 def _solve(h: ModuleType, hopt: ModuleType, c, A_ub, b_ub, A_eq, b_eq, user: dict) -> LPResult:

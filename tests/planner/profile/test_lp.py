@@ -84,3 +84,12 @@ def test_in_a_fresh_process_scipy_optimize_is_not_imported_and_still_works_after
     run = subprocess.run([sys.executable, "-c", PROBE, order], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert run.returncode == 0, run.stderr
     assert run.stdout.split() == (["False", "True"] if order == "ours first" else ["True", "True"])
+
+
+def test_other_bindings_fall_back_to_scipy(monkeypatch):
+    """HiGHS bindings without what lp._solve uses (another scipy): scipy's linprog answers."""
+    problem = _problem(np.random.default_rng(6), 8, 10, 2)
+    monkeypatch.setattr(lp, "_MODULES", [(object(), object())])
+    ours = lp.linprog(*problem, **TOL)
+    assert ours.status == 0 and ours.x.tobytes() == _scipy(*problem).x.tobytes()
+    assert lp._MODULES == [None]
