@@ -23,6 +23,7 @@ import importlib.util
 import sys
 import threading
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 from types import ModuleType
 
@@ -130,31 +131,7 @@ def _solve(h: ModuleType, hopt: ModuleType, c, A_ub, b_ub, A_eq, b_eq, user: dic
     lp.a_matrix_.value_ = data
 
     highs = h._Highs()
-    highs_options = h.HighsOptions()
-    manager = hopt.HighsOptionsManager()
-    options = {  # _linprog_highs's, in its order; None: not set
-        "presolve": True, "sense": None, "solver": None, "time_limit": None,
-        "highs_debug_level": h.HighsDebugLevel.kHighsDebugLevelNone,
-        "dual_feasibility_tolerance": user["dual_feasibility_tolerance"], "ipm_optimality_tolerance": None,
-        "log_to_console": False, "mip_max_nodes": None, "output_flag": False,
-        "primal_feasibility_tolerance": user["primal_feasibility_tolerance"],
-        "simplex_dual_edge_weight_strategy": None,
-        "simplex_strategy": h.simplex_constants.SimplexStrategy.kSimplexStrategyDual,
-        "ipm_iteration_limit": None, "simplex_iteration_limit": None, "mip_rel_gap": None,
-    }
-    for key, val in options.items():  # _highs_wrapper's loop (what it warns of is skipped)
-        if val is None or key == "sense":
-            continue
-        opt_type = manager.get_option_type(key)
-        if opt_type == -1:
-            continue
-        if key in ("presolve", "parallel"):
-            val = "on" if val else "off"
-        opt_type = h.HighsOptionType(opt_type)
-        if opt_type == h.HighsOptionType.kBool and not isinstance(val, bool):
-            continue
-        if _check_option(h, manager, highs, key, val) == 0:
-            setattr(highs_options, key, val)
+    highs_options = _options(h, hopt, user["primal_feasibility_tolerance"], user["dual_feasibility_tolerance"])
     if (highs.passOptions(highs_options) == h.HighsStatus.kError or highs.passModel(lp) == h.HighsStatus.kError
             or highs.run() == h.HighsStatus.kError):
         return LPResult(4, None)
@@ -176,6 +153,39 @@ def _solve(h: ModuleType, hopt: ModuleType, c, A_ub, b_ub, A_eq, b_eq, user: dic
     if not valid or (slack < -tol).any() or (np.abs(con) > tol).any():
         return LPResult(4, None)
     return LPResult(0, x)
+
+
+@lru_cache(maxsize=8)
+def _options(h: ModuleType, hopt: ModuleType, primal: float, dual: float):
+    """The HighsOptions that scipy's _highs_wrapper builds for these tolerances, built once
+    (HiGHS copies them in passOptions; nobody changes them after)."""
+    highs = h._Highs()  # only to check the options, as scipy does
+    highs_options = h.HighsOptions()
+    manager = hopt.HighsOptionsManager()
+    options = {  # _linprog_highs's, in its order; None: not set
+        "presolve": True, "sense": None, "solver": None, "time_limit": None,
+        "highs_debug_level": h.HighsDebugLevel.kHighsDebugLevelNone,
+        "dual_feasibility_tolerance": dual, "ipm_optimality_tolerance": None,
+        "log_to_console": False, "mip_max_nodes": None, "output_flag": False,
+        "primal_feasibility_tolerance": primal,
+        "simplex_dual_edge_weight_strategy": None,
+        "simplex_strategy": h.simplex_constants.SimplexStrategy.kSimplexStrategyDual,
+        "ipm_iteration_limit": None, "simplex_iteration_limit": None, "mip_rel_gap": None,
+    }
+    for key, val in options.items():  # _highs_wrapper's loop (what it warns of is skipped)
+        if val is None or key == "sense":
+            continue
+        opt_type = manager.get_option_type(key)
+        if opt_type == -1:
+            continue
+        if key in ("presolve", "parallel"):
+            val = "on" if val else "off"
+        opt_type = h.HighsOptionType(opt_type)
+        if opt_type == h.HighsOptionType.kBool and not isinstance(val, bool):
+            continue
+        if _check_option(h, manager, highs, key, val) == 0:
+            setattr(highs_options, key, val)
+    return highs_options
 
 
 def _check_option(h: ModuleType, manager, highs, option: str, value) -> int:
