@@ -1,6 +1,7 @@
 """Wall time of a cold `mmpr-plan` on a 4-segment cross-mode scenario, against 16f00a8.
 
-    .venv/bin/python benchmarks/cli_bench.py [--runs 7] [--baseline 16f00a8] [--scenario FILE] [--plot] [--check]
+    .venv/bin/python benchmarks/cli_bench.py [--runs 7] [--baseline 16f00a8 [--baseline REV ...]] [--scenario FILE]
+                                             [--plot] [--check]
 
 Each run is a fresh process of the console script (interpreter start, imports, validation,
 the kinematic models, planning, sampling at the scenario's dt, the check of the rows, CSV
@@ -9,8 +10,9 @@ the load of a shared machine falls on all alike):
 - this code, with its kinematic model cache (`kinematics.model_cache`, in a temporary
   MMPR_CACHE_DIR filled by the warm-up run: a user's every run after the first);
 - this code with MMPR_NO_CACHE=1 (every model derived: what the cache saves);
-- the baseline revision (checked out with `git worktree` into a temporary directory and run
-  from there with the same interpreter and packages; its own `main`).
+- each baseline revision (checked out with `git worktree` into a temporary directory and run
+  from there with the same interpreter and packages; its own `main`), 16f00a8 by default; the
+  ratio is against the first.
 Python's bytecode cache is on, as by default (PYTHONDONTWRITEBYTECODE is dropped for the
 children) and each variant runs once before the rounds: the numbers are a user's second
 and later runs, not the first after installing. Also reported: the import time of the
@@ -69,12 +71,13 @@ def _stats(ts: list[float]) -> str:
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--runs", type=int, default=7, help="rounds (each runs every variant once)")
-    p.add_argument("--baseline", default="16f00a8", help="the revision to compare with ('' for none)")
+    p.add_argument("--baseline", action="append", help="a revision to compare with (repeatable; default 16f00a8)")
     p.add_argument("--scenario", type=Path, default=SCENARIO)
     p.add_argument("--plot", action="store_true", help="also write the PNG plot")
     p.add_argument("--check", action="store_true", help=f"exit 1 if not {TARGET_RATIO}x faster than the baseline")
     _results.add_argument(p)
     args = p.parse_args(argv)
+    baselines = args.baseline or ["16f00a8"]
     with _results.recorded(args.results, "cli_bench", '`mmpr-plan` cold wall time', doc=__doc__, fenced=True):
         with tempfile.TemporaryDirectory() as tmp:
             cwd = Path(tmp)
@@ -84,13 +87,13 @@ def main(argv: list[str] | None = None) -> int:
             tail = [str(args.scenario.resolve()), "-q", "-o", "out.csv"] + (["--plot", "out.png"] if args.plot else [])
             variants = {"this code (model cache)": ([str(SCRIPT), *tail], env),
                         "this code, MMPR_NO_CACHE=1": ([str(SCRIPT), *tail], {**env, "MMPR_NO_CACHE": "1"})}
-            base_root = cwd / "base"
-            if args.baseline:
-                subprocess.run(["git", "worktree", "add", "--detach", str(base_root), args.baseline], cwd=ROOT,
-                               check=True, capture_output=True)
-                variants[f"baseline {args.baseline}"] = ([sys.executable, "-c", BASELINE_MAIN, str(base_root), *tail],
-                                                         env)
+            roots = []
             try:
+                for k, rev in enumerate(baselines):
+                    roots.append(cwd / f"base{k}")
+                    subprocess.run(["git", "worktree", "add", "--detach", str(roots[-1]), rev], cwd=ROOT,
+                                   check=True, capture_output=True)
+                    variants[f"baseline {rev}"] = ([sys.executable, "-c", BASELINE_MAIN, str(roots[-1]), *tail], env)
                 walls: dict[str, list[float]] = {name: [] for name in variants}
                 for cmd, e in variants.values():  # warm-up: the OS file cache, bytecode, the model cache
                     _time(cmd, cwd, e)
@@ -100,9 +103,8 @@ def main(argv: list[str] | None = None) -> int:
                 imports = [_time([sys.executable, "-c", "import mmpr.plan"], cwd, env) for _ in range(args.runs)]
                 rows = (cwd / "out.csv").read_text().count("\n") - 1
             finally:
-                if args.baseline:
-                    subprocess.run(["git", "worktree", "remove", "--force", str(base_root)], cwd=ROOT,
-                                   capture_output=True)
+                for root in roots:
+                    subprocess.run(["git", "worktree", "remove", "--force", str(root)], cwd=ROOT, capture_output=True)
 
         ours = statistics.median(walls["this code (model cache)"])
         print(f"mmpr-plan cold wall time, {args.scenario.name}{' + plot' if args.plot else ''} "
@@ -112,17 +114,19 @@ def main(argv: list[str] | None = None) -> int:
         for name, ts in walls.items():
             print(f"  {name}: {_stats(ts)}")
         print(f"  'import mmpr.plan' alone (fresh process): median {statistics.median(imports):.3f} s")
-        status = 0
-        if args.baseline:
-            base = statistics.median(walls[f"baseline {args.baseline}"])
-            per_round = [b / o for b, o in zip(walls[f"baseline {args.baseline}"], walls["this code (model cache)"])]
-            ratio = base / ours
-            met = ratio >= TARGET_RATIO
-            print(f"  speed-up against {args.baseline}: {ratio:.2f}x (ratio of the medians; per round: median "
-                  f"{statistics.median(per_round):.2f}x, min {min(per_round):.2f}x, max {max(per_round):.2f}x); "
-                  f"target >= {TARGET_RATIO:.0f}x: {'met' if met else 'MISSED'}")
-            status = 1 if args.check and not met else 0
-        return status
+        met = True
+        for k, rev in enumerate(baselines):
+            base = walls[f"baseline {rev}"]
+            per_round = [b / o for b, o in zip(base, walls["this code (model cache)"])]
+            ratio = statistics.median(base) / ours
+            verdict = ""
+            if k == 0:
+                met = ratio >= TARGET_RATIO
+                verdict = f"; target >= {TARGET_RATIO:.0f}x: {'met' if met else 'MISSED'}"
+            print(f"  speed-up against {rev}: {ratio:.2f}x (ratio of the medians; per round: median "
+                  f"{statistics.median(per_round):.2f}x, min {min(per_round):.2f}x, max {max(per_round):.2f}x)"
+                  + verdict)
+        return 1 if args.check and not met else 0
 
 
 if __name__ == "__main__":
