@@ -174,8 +174,8 @@ def test_mmpr_plan_loads_the_schema_and_the_planner_only_when_a_scenario_is_read
     bad.write_text("robot: {l: -1}\n")
     read = _loaded_after(f"import mmpr.plan\nmmpr.plan.main([{str(bad)!r}, '-q'])")
     assert {"pydantic", "planner.edge.scenario"} <= read  # the schema, now that a scenario was read
-    # an invalid scenario is refused before anything is planned: no NLP, no Ruckig, no HiGHS
-    assert not read & {"planner.pipeline", "planner.optimiser.nlp", "ruckig", "scipy", "scipy.optimize",
+    # an invalid scenario is refused before anything is planned: no NLP, no Ruckig, no HiGHS (highspy), no SciPy
+    assert not read & {"planner.pipeline", "planner.optimiser.nlp", "ruckig", "scipy", "scipy.optimize", "highspy",
                        "concurrent.futures.process"}, read
 
 
