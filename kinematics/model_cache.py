@@ -28,8 +28,8 @@ matches the rest of the file (a truncated or altered entry fails it); anything e
 any error while loading it, means the entry is ignored, the model derived and the entry
 written anew. Writes go to a temporary file in the same directory, then `os.replace`:
 concurrent processes (mmpr-plan --jobs workers) each see a whole entry or none, and two
-that derive the same model write the same bytes. Entries and temporary files not written
-for `MAX_AGE_S` are removed when a new entry is written.
+that derive the same model write the same bytes. When an entry is written, the entries not
+written for `MAX_AGE_S` and all but the `MAX_ENTRIES` newest are removed (`_prune`).
 """
 
 from __future__ import annotations
@@ -59,6 +59,9 @@ FORMAT = 1
 MAGIC = "# mmpr kinematic model cache (kinematics.model_cache): generated; safe to delete"
 MAX_AGE_S = 30 * 24 * 3600.0
 """Entries not written for this long (s) are removed when a new entry is written."""
+MAX_ENTRIES = 128
+"""At most this many entries are kept (32 robots' four modes, about 15 MB with their bytecode):
+a sweep over many geometries does not fill the disk; the oldest written go first."""
 
 _META = ("n_det_a_factors", "angle_free_legs", "angle_leg", "translation_index")
 """The ModeModel fields besides its Functions, stored in an entry."""
@@ -195,12 +198,22 @@ def _store(path: Path, text: str) -> None:
 
 
 def _prune(directory: Path, keep: Path) -> None:
-    """Remove the entries (and their bytecode) and temporary files of `directory` older than
-    MAX_AGE_S, except `keep`."""
+    """Remove from `directory` the entries older than MAX_AGE_S and, beyond the MAX_ENTRIES
+    newest, the oldest (by when they were written; never `keep`), the bytecode of entries that
+    are gone, and temporary files older than MAX_AGE_S (a writer that died)."""
     now = time.time()
-    for pattern in ("m*.py", ".tmp-*", "__pycache__/m*.pyc"):
-        for old in directory.glob(pattern):
-            with suppress(OSError):
-                if old != keep and now - old.stat().st_mtime > MAX_AGE_S:
-                    old.unlink()
 
+    def mtime(path: Path) -> float | None:
+        try:
+            return path.stat().st_mtime
+        except OSError:  # removed meanwhile by another process
+            return None
+
+    entries = sorted(((t, e) for e in directory.glob("m*.py") if (t := mtime(e)) is not None), reverse=True)
+    doomed = [e for k, (t, e) in enumerate(entries) if e != keep and (k >= MAX_ENTRIES or now - t > MAX_AGE_S)]
+    doomed += [f for f in directory.glob(".tmp-*") if (t := mtime(f)) is not None and now - t > MAX_AGE_S]
+    alive = {e.stem for _, e in entries} - {e.stem for e in doomed}
+    doomed += [pyc for pyc in directory.glob("__pycache__/m*.pyc") if pyc.name.split(".")[0] not in alive]
+    for path in doomed:
+        with suppress(OSError):
+            path.unlink()

@@ -12,6 +12,7 @@ import os
 import subprocess
 import sys
 import threading
+import time
 from pathlib import Path
 
 import casadi as ca
@@ -208,3 +209,23 @@ def test_a_second_process_reads_the_models_the_first_derived(cache):
     assert first == [1, 2, 3, 4] and second == []  # the key is the same in another process
     assert first_values == second_values
     assert len(list(cache.glob("m*.py"))) == 4
+
+
+def test_the_cache_keeps_the_newest_entries_only(cache, monkeypatch):
+    monkeypatch.setattr(model_cache, "MAX_ENTRIES", 3)
+    now = time.time()
+    paths = []
+    for k in range(5):  # five robots, written in this order
+        g = Geometry(d1=0.5 + 0.01 * k)
+        model_cache.load_or_derive(g, Mode(1))
+        paths.append(model_cache.entry_path(cache, g, Mode(1)))
+        os.utime(paths[-1], (now - 100 + k, now - 100 + k))  # distinct times (the clock's resolution)
+        (cache / "__pycache__").mkdir(exist_ok=True)
+        (cache / "__pycache__" / f"{paths[-1].stem}.cpython-311.pyc").write_bytes(b"")
+    assert sorted(cache.glob("m*.py")) == sorted(paths[2:])  # the newest three
+    pycs = (cache / "__pycache__").glob("*.pyc")
+    assert sorted(p.name.split(".")[0] for p in pycs) == sorted(p.stem for p in paths[2:])  # the gone ones' go
+    monkeypatch.setattr(model_cache, "MAX_ENTRIES", 10)
+    os.utime(paths[2], (now - 40 * 24 * 3600, now - 40 * 24 * 3600))  # not written for 40 days
+    model_cache.load_or_derive(Geometry(d1=0.7), Mode(1))
+    assert not paths[2].exists() and paths[3].exists() and paths[4].exists()
