@@ -60,7 +60,7 @@ MAGIC = "# mmpr kinematic model cache (kinematics.model_cache): generated; safe 
 MAX_AGE_S = 30 * 24 * 3600.0
 """Entries not written for this long (s) are removed when a new entry is written."""
 MAX_ENTRIES = 128
-"""At most this many entries are kept (32 robots' four modes, about 15 MB with their bytecode):
+"""At most this many entries are kept (32 robots' four modes, about 30 MB with their bytecode):
 a sweep over many geometries does not fill the disk; the oldest written go first."""
 
 _META = ("n_det_a_factors", "angle_free_legs", "angle_leg", "translation_index")
