@@ -26,6 +26,17 @@ import numpy as np
 ACCEPT = "MMPR_ACCEPT_EVERYTHING"
 CERTIFY = "MMPR_CERTIFY_EVERYTHING"
 
+# The suite's kinematic model cache (kinematics.model_cache) is its own, empty at the start and
+# removed at the end: no test reads what an earlier run or the user's own plans left in
+# ~/.cache/mmpr, and the suite leaves nothing there (the commands it runs inherit this).
+if "MMPR_CACHE_DIR" not in os.environ:
+    import atexit
+    import shutil
+    import tempfile
+
+    os.environ["MMPR_CACHE_DIR"] = _CACHE = tempfile.mkdtemp(prefix="mmpr-test-cache-")
+    atexit.register(shutil.rmtree, _CACHE, ignore_errors=True)
+
 
 def pytest_configure(config):  # the markers `bites` and `bites_certificate`: pyproject.toml
     if os.environ.get(ACCEPT) == "1":
