@@ -340,6 +340,12 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
         "options", options, PlannerOptions, "a PlannerOptions or None")
     if warm_starts is not None and not isinstance(warm_starts, Mapping):
         raise ValueError(f"warm_starts: must be None or a mapping (Plan.warm_starts), got {warm_starts!r:.60}")
+    if request.passes_through:
+        # The motion with every waypoint at rest first: the fallback, never slower (planner.pass_through).
+        from planner.pass_through import pass_through  # noqa: PLC0415
+        base = plan(robot, request.at_rest(), options, warm_starts=warm_starts)
+        return pass_through(robot, replace(request, margins=request.margins.resolve(robot)), base,
+                            certify=options.certify, dt=options.output_dt)
     deadline = None if options.plan_time_budget is None else t0 + options.plan_time_budget
     warm: dict[Signature, WarmStart] = dict(warm_starts or {})  # this call's own
     req = replace(request, margins=request.margins.resolve(robot))
@@ -860,4 +866,6 @@ def _assemble(robot: Robot, req: PlanRequest, *, chain: _Layout, final, optimise
         v = verification.violations[0]
         raise VerificationError("verification failed: " + "; ".join(verification.lines()[:3]),
                                 segment=v.segment, check=v.check, verification=verification)
-    return Plan(robot, req, motion, verification, status, stats, optimised, options.output_dt)
+    result = Plan(robot, req, motion, verification, status, stats, optimised, options.output_dt)
+    result._findings = [f.findings for f in final]  # reused when pass-through waypoints are merged in
+    return result

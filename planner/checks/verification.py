@@ -114,6 +114,8 @@ class Verification:
     violations: list[Violation]
     segments: list[SegmentVerdict]
     certify: bool = False
+    passes: list = field(default_factory=list)
+    """Where each pass-through waypoint is passed (`WaypointPass`), in order."""
 
     @property
     def ok(self) -> bool:
@@ -556,9 +558,11 @@ def verify_motion(robot: Robot, request: PlanRequest, motion, certify: bool = Fa
     refs = []
     stops = list(request.stops)
     stop_nodes = [k for k, n in enumerate(motion.nodes) if n.kind is NodeKind.STOP]
-    if len(stop_nodes) != len(stops):
+    matched = match_stops(ctx, motion, stops, stop_nodes)
+    if matched is None:
         _add(out, Check.WAYPOINT, None, None, len(stop_nodes), len(stops), "number of stops in the motion")
-    stop_of = {k: w for k, w in zip(stop_nodes, stops) if w is not None}  # None: no stop asked there
+        matched = dict(zip(stop_nodes, range(len(stops))))
+    stop_of = {k: stops[q] for k, q in matched.items() if stops[q] is not None}  # None: no stop asked there
     names = {stop_nodes[0]: "start", stop_nodes[-1]: "goal"} if stop_nodes else {}
     for s, seg in enumerate(motion.segments):
         t0 = float(motion.starts[s])
@@ -622,7 +626,156 @@ def verify_motion(robot: Robot, request: PlanRequest, motion, certify: bool = Fa
                 if not off <= ctx.tol.position:
                     _add(out, Check.SWITCH, s + 1, t0 + seg.T, off, ctx.tol.position,
                          f"switch {int(seg.mode)} -> {int(nxt.mode)} off its transition manifold")
-    return Verification(out, verdicts, certify)
+    passes = check_passes(ctx, motion, stops, matched, refs, out)
+    return Verification(out, verdicts, certify, passes)
+
+
+# -- pass-through waypoints ---------------------------------------------------------------------------
+@dataclass(frozen=True)
+class WaypointPass:
+    """Where a pass-through waypoint (`Waypoint.stop` False) is passed: `index` in
+    request.waypoints, time t (s from the motion's start), segment, `speed` |rho'| (length
+    unit / s, 0 when passed at rest), `pose_rate` (3,) the pose's velocity in the mode's
+    coordinates there, and `distance` from the waypoint's pose in tolerances (<= 1)."""
+
+    index: int
+    t: float
+    segment: int
+    speed: float
+    pose_rate: tuple[float, float, float]
+    distance: float
+
+
+def match_stops(ctx: Context, motion, stops: list, stop_nodes: list[int]) -> dict[int, int] | None:
+    """Which request stop (index into `stops`) each stop node of the motion is: in order, a
+    pass-through waypoint may be a stop node (passed at rest) or not (passed at speed, the
+    node then is the next stop). None when the counts cannot match."""
+    if all(w is None or w.stop for w in stops):
+        return dict(zip(stop_nodes, range(len(stops)))) if len(stop_nodes) == len(stops) else None
+    required = sum(1 for w in stops if w is None or w.stop)
+    if not required <= len(stop_nodes) <= len(stops):
+        return None
+    out, q = {}, 0
+    for i, k in enumerate(stop_nodes):
+        left = len(stop_nodes) - i  # nodes still to match, this one included
+        while q < len(stops) and stops[q] is not None and not stops[q].stop:
+            spare = sum(1 for w in stops[q:] if w is None or w.stop)
+            if spare >= left:  # enough stops after it: skip it unless this node is it
+                n = motion.nodes[k]
+                pose = ctx.robot.from_full(stops[q].mode, n.full, tol=np.inf)
+                if _pose_error(ctx, stops[q].mode, pose, stops[q]) <= 1.0:
+                    break
+                q += 1
+                continue
+            break
+        if q >= len(stops):
+            return None
+        out[k] = q
+        q += 1
+    return out
+
+
+def _nearest_instants(ctx: Context, seg: SegmentResult, wp, rho_wp: np.ndarray, t_from: float,
+                      ref) -> list[tuple[float, float, np.ndarray, np.ndarray]]:
+    """The local minima of |rho(t) - rho_wp| on the segment's exact pieces at or after t_from
+    (s into the segment), in time order: (t, distance of the pose there from the waypoint in
+    tolerances, rho'(t) (3,), pose (3,)). `ref`: the segment's dense (t, poses) on its branch."""
+    if seg.N == 0 or seg.mode != wp.mode:
+        return []
+    ts = dense_times(seg)
+    ts = ts[ts >= t_from - 1e-12]
+    if ts.size == 0:
+        return []
+
+    def dist2(t: np.ndarray) -> np.ndarray:
+        r = jerk_profile.evaluate(seg.t, seg.rho, seg.v, seg.a, seg.j, np.clip(t, 0.0, seg.T))[0]
+        return np.einsum("mi,mi->m", r - rho_wp, r - rho_wp)
+
+    d = dist2(ts)
+    pad = np.concatenate([[np.inf], d, [np.inf]])
+    minima = np.flatnonzero((pad[1:-1] <= pad[:-2]) & (pad[1:-1] <= pad[2:]))
+    minima = minima[np.argsort(d[minima])[:16]]  # the 16 nearest approaches are enough to find a pass
+    out = []
+    g = (np.sqrt(5.0) - 1.0) / 2.0
+    rt, rp = ref if ref is not None else (seg.t, seg.X)
+    for i in sorted(minima):
+        lo, hi = ts[max(i - 1, 0)], ts[min(i + 1, ts.size - 1)]
+        best_t, best_d = ts[i], d[i]
+        a_, b_ = lo, hi
+        for _ in range(80):  # golden section: the exact cubic's nearest instant
+            c_, e_ = b_ - g * (b_ - a_), a_ + g * (b_ - a_)
+            fc, fe = dist2(np.array([c_, e_]))
+            if fc <= fe:
+                b_ = e_
+            else:
+                a_ = c_
+            if b_ - a_ <= 1e-13 * max(1.0, seg.T):
+                break
+        tm = 0.5 * (a_ + b_)
+        if dist2(np.array([tm]))[0] < best_d:
+            best_t = tm
+        rho, v, _, _ = jerk_profile.evaluate(seg.t, seg.rho, seg.v, seg.a, seg.j, np.array([best_t]))
+        guess = np.array([[np.interp(best_t, rt, rp[:, q]) for q in range(3)]])
+        pose = ctx.robot.dk_nearest(seg.mode, rho, ctx.sigma, guess)[0]
+        err = _pose_error(ctx, seg.mode, pose, wp) if np.isfinite(pose).all() else np.inf
+        out.append((float(best_t), err, v[0], pose))
+    return out
+
+
+def check_passes(ctx: Context, motion, stops: list, matched: dict[int, int], refs: list,
+                 out: list[Violation]) -> list[WaypointPass]:
+    """Each pass-through waypoint of `stops` passed within tolerance at some instant on the exact
+    pieces (between rows too), after the one before it: a `Check.PASS` violation when it is
+    missed (with the nearest approach) or passed only before the waypoint before it (out of
+    order). Returns where each is passed (`WaypointPass`)."""
+    robot = ctx.robot
+    found: list[WaypointPass] = []
+    node_of = {q: k for k, q in matched.items()}
+    t_last = 0.0
+    for q, wp in enumerate(stops):
+        if wp is None or wp.stop:
+            if q in node_of and node_of[q] < len(motion.segments):
+                t_last = max(t_last, float(motion.starts[node_of[q]]))
+            continue
+        name = f"waypoints[{q - 1}]"
+        if q in node_of:  # passed at rest, as a stop node
+            k = node_of[q]
+            t = float(motion.starts[k]) if k < len(motion.segments) else motion.duration
+            found.append(WaypointPass(q - 1, t, min(k, len(motion.segments) - 1), 0.0, (0.0, 0.0, 0.0), 0.0))
+            t_last = t
+            continue
+        k_a = max((k for k, p in matched.items() if p < q), default=0)
+        k_b = min((k for k, p in matched.items() if p > q), default=len(motion.segments))
+        rho_wp = robot.ik(wp.mode, wp.pose, ctx.sigma)
+        hit, nearest, early = None, (np.inf, None), None
+        for s in range(k_a, min(k_b, len(motion.segments))):
+            t0 = float(motion.starts[s])
+            ref = refs[s] if s < len(refs) else None
+            for tl, err, v, pose in _nearest_instants(ctx, motion.segments[s], wp, rho_wp, 0.0, ref):
+                if err < nearest[0]:
+                    nearest = (err, t0 + tl)
+                if err <= 1.0 and t0 + tl < t_last - 1e-12:
+                    early = early or t0 + tl
+                elif err <= 1.0:
+                    hit = (s, t0 + tl, v, pose, err)
+                    break
+            if hit:
+                break
+        if hit is None:
+            if early is not None:
+                _add(out, Check.PASS, None, early, early, t_last, f"{name} (pass-through) is passed only before "
+                     "the waypoint before it (out of order; value: its time, bound: the earlier pass's, s)")
+            else:
+                _add(out, Check.PASS, None, nearest[1], nearest[0], 1.0, f"{name} (pass-through) is never passed "
+                     "within tolerance (value: its nearest approach, in tolerances)")
+            continue
+        s, t, v, pose, err = hit
+        mode = motion.segments[s].mode
+        A, B = robot.jacobians(mode, pose, rho_wp)
+        rate = -np.linalg.solve(A, B @ v)
+        found.append(WaypointPass(q - 1, t, s, float(np.linalg.norm(v)), tuple(float(x) for x in rate), err))
+        t_last = t
+    return found
 
 
 # -- a trajectory's rows (a CSV) --------------------------------------------------------------------
@@ -835,7 +988,7 @@ def verify_trajectory(robot: Robot, request: PlanRequest, traj, certify: bool = 
     result = verify_motion(robot, req, motion, certify=certify)
     out += result.violations
     _check_pose_column(ctx, traj, motion, out)
-    return Verification(out, result.segments, certify)
+    return Verification(out, result.segments, certify, result.passes)
 
 
 def _check_pose_column(ctx: Context, traj, motion, out: list[Violation]) -> None:

@@ -16,7 +16,8 @@ A scenario is a YAML mapping; docs/scenarios.md documents every key, its default
     start: {mode: 2, pose: {x: 0.1, y: 0.0, alpha: 0.2}}
                                              # or {mode, rho, velocity, acceleration, pose (a hint)}
     goal:  {mode: 4, pose: {y: 0.3, z: 0.2, alpha: -0.1}}
-    waypoints: []                            # optional ordered list of {mode, pose}
+    waypoints: []                            # optional ordered list of {mode, pose, stop}
+                                             # stop: false passes it at speed (same mode as the stops around it)
     output: {dt: 0.001}                      # optional; CSV sample period, s
 
 Pose keys are the mode's own coordinates (mode 1: x, y, z; modes 2, 3: x, y, alpha; mode 4:
@@ -59,7 +60,7 @@ from pydantic_core import InitErrorDetails, PydanticCustomError
 from kinematics import MODE_NUMBERS, Mode, Robot, spec
 from planner.model.trajectory import MAX_ROWS
 from planner.model.problem import (MAX_DT, MAX_DWELL, MAX_LIMIT, MIN_DT, ActuatorStart, Limits, Margins, PlanRequest,
-                                   Transitions, Waypoint, check_angle, check_angle_bound)
+                                   Transitions, Waypoint, check_angle, check_angle_bound, check_pass_through)
 
 __all__ = ["Issue", "MAX_REACH_FACTOR", "MAX_ROWS", "OutputTooLongError", "Scenario", "ScenarioError", "check_rows",
            "format_loc", "load_yaml"]
@@ -701,6 +702,16 @@ class StopSpec(_Model):
         return Waypoint(Mode(self.mode), self.values())
 
 
+class WaypointSpec(StopSpec):
+    """A waypoint: a stop (`stop: true`, the default) or passed at speed (`stop: false`, in the
+    mode of the stops around it)."""
+
+    stop: Annotated[bool, Field(strict=True)] = True
+
+    def waypoint(self) -> Waypoint:
+        return Waypoint(Mode(self.mode), self.values(), stop=self.stop)
+
+
 class StartSpec(StopSpec):
     """The start: a pose at rest, or the actuators' state `rho` (with `velocity` and
     `acceleration`, per actuator, default 0), whose pose is its DK solution in the working mode;
@@ -735,7 +746,7 @@ class Scenario(_Model):
     objective: Literal["time", "smooth"] = "time"
     start: StartSpec
     goal: StopSpec
-    waypoints: tuple[StopSpec, ...] = ()
+    waypoints: tuple[WaypointSpec, ...] = ()
     pose_bounds: PoseBoundsSpec = Field(default_factory=PoseBoundsSpec)
     velocity_scaling: Scaling = 1.0
     acceleration_scaling: Scaling = 1.0
@@ -798,7 +809,22 @@ class Scenario(_Model):
         issues = [issue for name, stop in self._named_stops() for issue in self._bound_issues(name, stop)]
         if issues:
             raise ScenarioError(issues, source)
+        issues = self._pass_through_issues()
+        if issues:
+            raise ScenarioError(issues, source)
         self.to_request(source)
+
+    def _pass_through_issues(self) -> list[Issue]:
+        """A pass-through waypoint (stop: false) outside the mode of the stops around it
+        (`planner.model.problem.check_pass_through`, the library's rule)."""
+        marks = [Waypoint(Mode(w.mode), (0.0, 0.0, 0.0), stop=w.stop) for w in self.waypoints]
+        try:
+            check_pass_through(Waypoint(Mode(self.start.mode), (0.0, 0.0, 0.0)), tuple(marks),
+                               Waypoint(Mode(self.goal.mode), (0.0, 0.0, 0.0)))
+        except ValueError as exc:
+            field, _, message = str(exc).partition(": ")
+            return [(field, message)]
+        return []
 
     def _named_stops(self) -> list[tuple[str, "StopSpec"]]:
         return [("start", self.start), *((f"waypoints[{i}]", w) for i, w in enumerate(self.waypoints)),
@@ -838,7 +864,8 @@ class Scenario(_Model):
             inside = _in_arc(pose["alpha"], *bound)
             if inside is not None:
                 pose["alpha"] = inside
-        return Waypoint(Mode(stop.mode), [pose[c] for c in spec(stop.mode).coords])
+        return Waypoint(Mode(stop.mode), [pose[c] for c in spec(stop.mode).coords],
+                        stop=getattr(stop, "stop", True))
 
     def _start(self, robot: Robot) -> Waypoint:
         """The start: a Waypoint, or an ActuatorStart when rho is given (pose: the hint)."""

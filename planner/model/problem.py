@@ -8,7 +8,7 @@ from __future__ import annotations
 import math
 import numbers
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from enum import StrEnum
 from functools import lru_cache
 
@@ -305,7 +305,9 @@ class Margins:
 
 @dataclass(frozen=True)
 class Waypoint:
-    """A pose at rest in a mode: `pose` (3,) in the mode's coordinate order.
+    """A pose in a mode: `pose` (3,) in the mode's coordinate order, at rest there (`stop`
+    True, the default) or passed at speed (`stop` False: a pass-through waypoint, only as one of
+    `PlanRequest.waypoints`, in the mode of the stops around it).
 
     `mode`: 1-4 (or a `Mode`); `pose`: 3 finite numbers (lengths in the robot's unit, alpha in
     rad with |alpha| <= pi, the scenario layer's rule). `unwrapped`: alpha may lie beyond +-pi
@@ -315,11 +317,13 @@ class Waypoint:
     mode: Mode
     pose: np.ndarray
     unwrapped: bool = field(default=False, kw_only=True, compare=False, repr=False)
+    stop: bool = field(default=True, kw_only=True)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "mode", as_mode(self.mode))
         pose = check_vector("pose", self.pose)
         object.__setattr__(self, "unwrapped", check_flag("unwrapped", self.unwrapped))
+        object.__setattr__(self, "stop", check_flag("stop", self.stop))
         if not self.unwrapped:
             check_alpha("pose", self.mode, pose)
         object.__setattr__(self, "pose", pose)
@@ -506,8 +510,43 @@ class PlanRequest:
         for i, wp in enumerate(waypoints):
             check_instance(f"waypoints[{i}]", wp, Waypoint, "a Waypoint")
         object.__setattr__(self, "waypoints", waypoints)
+        check_pass_through(self.start, waypoints, self.goal)
         object.__setattr__(self, "objective", _member(Objective, self.objective, "objective"))
 
     @property
     def stops(self) -> tuple[Waypoint, ...]:
+        """Start, waypoints (pass-through ones too) and goal, in order."""
         return (self.start, *self.waypoints, self.goal)
+
+    @property
+    def passes_through(self) -> bool:
+        """Whether a waypoint is passed at speed (`Waypoint.stop` False)."""
+        return any(not wp.stop for wp in self.waypoints)
+
+    def at_rest(self) -> "PlanRequest":
+        """The same request with every waypoint a stop: the pass-through plan's fallback."""
+        if not self.passes_through:
+            return self
+        return replace(self, waypoints=tuple(wp if wp.stop else replace(wp, stop=True) for wp in self.waypoints))
+
+
+def check_pass_through(start: Waypoint, waypoints: tuple[Waypoint, ...], goal: Waypoint | None) -> None:
+    """The rules of pass-through waypoints (`Waypoint.stop` False), each a ValueError naming the
+    field: the start and the goal are stops; a pass-through waypoint is in the mode of the stop
+    before it and of the stop after it (a mode switch happens at rest)."""
+    if not start.stop:
+        raise ValueError("start.stop: the start is a stop (stop: false is for waypoints only)")
+    if goal is not None and not goal.stop:
+        raise ValueError("goal.stop: the goal is a stop (stop: false is for waypoints only)")
+    stops = (start, *waypoints) + (() if goal is None else (goal,))
+    for i, wp in enumerate(waypoints):
+        if wp.stop:
+            continue
+        k = i + 1  # index in stops
+        before = next(stops[q] for q in range(k - 1, -1, -1) if stops[q].stop)
+        after = next((stops[q] for q in range(k + 1, len(stops)) if stops[q].stop), None)
+        for name, other in (("the stop before it", before), ("the stop after it", after)):
+            if other is not None and other.mode != wp.mode:
+                raise ValueError(f"waypoints[{i}].stop: a pass-through waypoint (stop: false) must be in the "
+                                 f"mode of the stops around it (a mode switch happens at rest): it is in mode "
+                                 f"{int(wp.mode)}, {name} in mode {int(other.mode)}")

@@ -46,6 +46,7 @@ class Check(StrEnum):
     LOCK_CHANGE = "lock_change"
     DWELL = "dwell"
     STOP_AT = "stop_at"
+    PASS = "pass"
 
 
 class Cure(Enum):
@@ -92,6 +93,7 @@ PROPERTIES = (
     Property(Check.LOCK_CHANGE, Cure.NONE, "lock_change rows open a segment after a switch, at rest"),
     Property(Check.DWELL, Cure.NONE, "a switch rests for at least transitions.dwell"),
     Property(Check.STOP_AT, Cure.NONE, "a stop requested at a time is at rest there"),
+    Property(Check.PASS, Cure.NONE, "each pass-through waypoint is passed within tolerance, in order"),
 )
 """One row per property, in `Check`'s order."""
 

@@ -12,7 +12,8 @@ from kinematics import Mode
 @dataclass(frozen=True)
 class SegmentResult:
     """One solved segment: knot times t (N+1,) from the segment's start (s), poses X, rho, v,
-    a (N+1, 3), jerk (N, 3) (piecewise constant), duration T (s)."""
+    a (N+1, 3), jerk (N, 3) (piecewise constant), duration T (s). At rest at both ends; inside
+    it may pass waypoints at speed (`passes`)."""
 
     mode: Mode
     t: np.ndarray
@@ -22,6 +23,9 @@ class SegmentResult:
     a: np.ndarray
     j: np.ndarray
     time_optimal: bool = False  # Ruckig's rest-to-rest motion (ruckig_stage.rest_to_rest), not the NLP's
+    passes: tuple[int, ...] = ()
+    """Knot indices (0 < k < N) where the motion passes a pass-through waypoint at speed (its
+    time t[k] on the output grid): `planner.profile.grid` keeps each on a grid row."""
 
     @property
     def T(self) -> float:

@@ -123,8 +123,10 @@ def _lp(c: np.ndarray, A_ub: np.ndarray, b_ub: np.ndarray, A_eq: np.ndarray, b_e
 
 def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: float, free: np.ndarray,
                     h: float, V: float, A: float, J: float, lo: float, hi: float,
-                    extra: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None) -> np.ndarray | None:
-    """Jerks (n,) of one actuator on the grid (module doc), or None when infeasible.
+                    extra: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None,
+                    v1: float = 0.0, a1: float = 0.0) -> np.ndarray | None:
+    """Jerks (n,) of one actuator on the grid (module doc), or None when infeasible. The end
+    state is (p1, v1, a1): at rest, or moving at a pass-through waypoint.
 
     a_ref (n + 1,): the plan's acceleration at the grid points; the jerk is its mean slope
     except on the `free` intervals (n,). The velocity is bounded at the grid points and at each
@@ -139,8 +141,8 @@ def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: f
                                                      np.array([a0, 0, 0]), np.repeat(base[:, None], 3, 1),
                                                      np.full(n, h)))
     if f.size == 0:
-        return base if (abs(p[-1] - p1) <= 1e-12 * max(1.0, abs(p1)) and abs(v[-1]) <= 1e-12 * V
-                        and abs(a[-1]) <= 1e-12 * A) else None
+        return base if (abs(p[-1] - p1) <= 1e-12 * max(1.0, abs(p1)) and abs(v[-1] - v1) <= 1e-12 * V
+                        and abs(a[-1] - a1) <= 1e-12 * A) else None
     # response of the grid states to a unit jerk change on free interval f (columns)
     k = np.arange(n + 1)[:, None]
     m = (k - f[None, :] - 1) * h  # time since the end of the changed interval
@@ -180,7 +182,8 @@ def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: f
     s = np.abs(G).max(axis=1)
     G, g = G / s[:, None], g / s
     E = np.vstack([Rp[-1], Rv[-1], Ra[-1]]) * J
-    e = np.array([p1 - p[-1], -v[-1], -a[-1]])
+    # (at rest the expressions of before: -x, not 0 - x, whose zero has another sign)
+    e = np.array([p1 - p[-1], -v[-1] if v1 == 0 else v1 - v[-1], -a[-1] if a1 == 0 else a1 - a[-1]])
     se = np.abs(E).max(axis=1)
     E, e = E / se[:, None], e / se
     # |base + d| <= J on the free intervals: d / J in [-1 - base/J, 1 - base/J]
@@ -212,7 +215,7 @@ def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: f
         pe, ve, ae = (x_[-1, 0] for x_ in jerk_profile.integrate(np.array([p0, 0, 0]), np.array([v0, 0, 0]),
                                                                np.array([a0, 0, 0]), np.repeat(out[:, None], 3, 1),
                                                                np.full(n, h)))
-        miss = np.array([p1 - pe, -ve, -ae])
+        miss = np.array([p1 - pe, -ve if v1 == 0 else v1 - ve, -ae if a1 == 0 else a1 - ae])
         out[f[room]] += np.linalg.lstsq(E0, miss, rcond=None)[0]
     return out
 
@@ -245,7 +248,11 @@ def segment_on_grid(seg: SegmentResult, dt: float, limits: GridLimits,
                              seg.a[:1].copy(), np.zeros((0, 3)))
     n0 = max(1, math.ceil(seg.T / dt - 1e-9))
     at_rest = not (np.any(seg.v[0]) or np.any(seg.a[0]))
-    for n in range(n0, n0 + EXTRA_INTERVALS + 1):
+    moving_end = bool(np.any(seg.v[-1]) or np.any(seg.a[-1]))  # a piece ending at a pass-through waypoint
+    if moving_end and abs(n0 * dt - seg.T) > 1e-9 * dt:
+        raise GridError(f"segment {index}: a pass-through waypoint at {seg.T:.9g} s is not on the output grid "
+                        f"of dt = {dt:g} s", segment=index, check=Check.GRID, dt=dt)
+    for n in range(n0, n0 + (0 if moving_end else EXTRA_INTERVALS) + 1):
         tg = np.arange(n + 1) * dt
         # a longer grid motion follows the plan slowed down to its length (from rest: every
         # limit then has room, and a jerk-saturated plan can be corrected), else the plan
@@ -264,7 +271,8 @@ def segment_on_grid(seg: SegmentResult, dt: float, limits: GridLimits,
                 for _ in range(_TIGHTEN + 1):
                     sol = _solve_actuator(a_r[:, i], p0=seg.rho[0, i], v0=seg.v[0, i], a0=seg.a[0, i],
                                           p1=seg.rho[-1, i], free=free, h=dt, V=limits.v[i], A=limits.a[i],
-                                          J=limits.j[i], lo=limits.lo[i], hi=limits.hi[i], extra=extra)
+                                          J=limits.j[i], lo=limits.lo[i], hi=limits.hi[i], extra=extra,
+                                          v1=seg.v[-1, i], a1=seg.a[-1, i])
                     if sol is None:
                         break
                     p, v, a = (x[:, 0] for x in jerk_profile.integrate(
@@ -296,6 +304,36 @@ def _assemble(seg: SegmentResult, tg: np.ndarray, jerks: np.ndarray) -> SegmentR
     p[-1], v[-1], a[-1] = seg.rho[-1], seg.v[-1], seg.a[-1]
     X = np.column_stack([np.interp(np.minimum(tg, seg.T), seg.t, seg.X[:, q]) for q in range(3)])
     return SegmentResult(seg.mode, tg, X, p, v, a, jerks, seg.time_optimal)
+
+
+def _split(seg: SegmentResult) -> list[SegmentResult]:
+    """The segment cut at its pass-through knots (`SegmentResult.passes`): pieces from rest or a
+    pass to a pass or rest, each with times from its own start."""
+    cuts = [0, *seg.passes, seg.N]
+    out = []
+    for k0, k1 in zip(cuts[:-1], cuts[1:]):
+        out.append(SegmentResult(seg.mode, seg.t[k0:k1 + 1] - seg.t[k0], seg.X[k0:k1 + 1], seg.rho[k0:k1 + 1],
+                                 seg.v[k0:k1 + 1], seg.a[k0:k1 + 1], seg.j[k0:k1], seg.time_optimal))
+    return out
+
+
+def _passes_on_grid(seg: SegmentResult, dt: float, limits: GridLimits, index: int | None) -> SegmentResult:
+    """A segment through pass-through waypoints on the grid: each piece between passes on its own
+    (`segment_on_grid` with a moving end: a pass is on a grid point, `ruckig_stage.through`),
+    chained; the passes are grid knots, in the same state as the plan's."""
+    pieces = [segment_on_grid(p, dt, limits, index) for p in _split(seg)]
+    t, X, rho, v, a, j, passes = [np.zeros(1)], [pieces[0].X[:1]], [pieces[0].rho[:1]], [pieces[0].v[:1]], \
+        [pieces[0].a[:1]], [], []
+    n = 0
+    for p in pieces:
+        t.append(n * dt + p.t[1:])
+        for lst, arr in ((X, p.X), (rho, p.rho), (v, p.v), (a, p.a)):
+            lst.append(arr[1:])
+        j.append(p.j)
+        n += p.N
+        passes.append(n)
+    return SegmentResult(seg.mode, np.arange(n + 1) * dt, np.vstack(X), np.vstack(rho), np.vstack(v), np.vstack(a),
+                         np.vstack(j), seg.time_optimal, tuple(passes[:-1]))
 
 
 def _node_states(motion, robot, working_mode) -> list[np.ndarray]:
@@ -342,7 +380,8 @@ def motion_on_grid(motion, robot, *, working_mode, limits, dwell: float, dt: flo
         rho = seg.rho.copy()
         rho[0] = joints[s]
         rho[-1] = joints[s + 1]
-        g = segment_on_grid(replace(seg, rho=rho), dt, lim, s)
+        g = (segment_on_grid(replace(seg, rho=rho), dt, lim, s) if not seg.passes else
+             _passes_on_grid(replace(seg, rho=rho), dt, lim, s))
         if g.N == 0:  # hold the state for one interval, so that the segment owns a row
             g = SegmentResult(g.mode, np.array([0.0, dt]), np.repeat(g.X, 2, 0), np.repeat(g.rho, 2, 0),
                               np.zeros((2, 3)), np.zeros((2, 3)), np.zeros((1, 3)), g.time_optimal)
@@ -355,6 +394,6 @@ def motion_on_grid(motion, robot, *, working_mode, limits, dwell: float, dt: flo
             raise GridError(f"segment {s}: on the output grid of dt = {dt:g} s the motion leaves the working "
                             f"mode's workspace at {g.t[k]:.6g} s into the segment (a shorter output.dt "
                             f"follows the plan more closely)", segment=s, check=Check.GRID, dt=dt)
-        segs.append(SegmentResult(g.mode, g.t, X, g.rho, g.v, g.a, g.j, g.time_optimal))
+        segs.append(SegmentResult(g.mode, g.t, X, g.rho, g.v, g.a, g.j, g.time_optimal, g.passes))
     starts = aligned_starts([g.T for g in segs], node_rests(motion.nodes, dwell), dt)
     return Motion(tuple(segs), motion.nodes, starts, None)

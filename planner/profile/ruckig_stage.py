@@ -18,6 +18,7 @@ Neither checks anything: `planner.checks.verification` does, on the result.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -195,6 +196,46 @@ def rest_to_rest(mode: Mode, rho0: np.ndarray, rho1: np.ndarray, limits: Limits,
         inp.current_acceleration = np.asarray(a0, float).tolist()
     inp.target_position = np.asarray(rho1, float).tolist()
     return _one_problem(mode, inp)
+
+
+def through(mode: Mode, rho: np.ndarray, v: np.ndarray, limits: Limits,
+            dt: float | None = None) -> tuple[SegmentPhases, list[float]] | None:
+    """Ruckig's chain of time-optimal state-to-state motions from rest at rho[0] through the
+    states (rho[k], v[k], a = 0) to rest at rho[-1]: rho, v (n, 3) (v[0], v[-1] ignored: at rest).
+    With `dt` every junction's time is a multiple of dt (each inner problem gets its duration
+    rounded up to the grid as `minimum_duration`), so that a pass lands on an output row.
+    Returns (the phases, the junction times (n - 2,) from the start, s), or None when Ruckig
+    finds no motion or cannot keep a junction on the grid."""
+    inp = _input(limits)
+    traj = RuckigTrajectory(3)
+    otg = Ruckig(3)
+    cols = [[[] for _ in range(5)] for _ in range(3)]
+    bases = [0.0]
+    n = len(rho)
+    cur = (np.asarray(rho[0], float).tolist(), [0.0] * 3, [0.0] * 3)
+    for k in range(1, n):
+        inp.current_position, inp.current_velocity, inp.current_acceleration = cur
+        inp.target_position = np.asarray(rho[k], float).tolist()
+        inp.target_velocity = [0.0] * 3 if k == n - 1 else np.asarray(v[k], float).tolist()
+        inp.target_acceleration = [0.0] * 3
+        inp.minimum_duration = None
+        try:
+            if otg.calculate(inp, traj) != Result.Working:
+                return None
+            if dt is not None and k < n - 1:
+                want = math.ceil(traj.duration / dt - 1e-9) * dt
+                inp.minimum_duration = want
+                if otg.calculate(inp, traj) != Result.Working or abs(traj.duration - want) > 1e-12 * max(1.0, want):
+                    return None
+        except (RuckigError, ValueError):
+            return None
+        bases.append(bases[-1] + traj.duration)
+        _append_phases(cols, traj, traj.duration)
+        # the next problem starts exactly in the target state (Ruckig reaches it to ~1e-12)
+        cur = (inp.target_position, inp.target_velocity, inp.target_acceleration)
+    if dt is not None:  # sums of grid multiples: exact multiples, not their rounding
+        bases = [round(b / dt) * dt for b in bases[:-1]] + [bases[-1]]
+    return _phases(mode, cols, bases), bases[1:-1]
 
 
 def follow(seg: SegmentResult, limits: Limits, index: int = 0, otg: Ruckig | None = None) -> SegmentPhases:

@@ -1,0 +1,165 @@
+"""Pass-through waypoints (`Waypoint.stop` False): the motion passes them at speed.
+
+The plan with every waypoint at rest (`PlanRequest.at_rest`) comes first: it is the fallback,
+so a pass-through plan is never slower. Then every run of legs stop -> pass-through
+waypoints -> stop that the fallback makes as one segment per leg, in one mode (no switch
+between them), is replaced by one segment: Ruckig's chain of time-optimal state-to-state
+motions from rest through each waypoint's actuator position with a velocity chosen here, to
+rest (`ruckig_stage.through`), each junction on the output grid (so that the CSV has a row
+at the pass). The velocity at a waypoint is a multiple c of the mean velocity of the two legs
+around it (an actuator that turns back there passes at rest); several c are tried, fastest
+first, and the first that the verifier (and the certificate, when asked for) accepts is
+kept. A run none of whose candidates is faster or passes keeps its stops. The whole motion
+is verified again (`verify_motion`: each pass-through waypoint passed within tolerance, in
+order).
+
+The optimiser does not leave the junction's state free yet: the velocities are this module's
+heuristic choice, and Ruckig's motion between them is time-optimal for them.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import replace
+
+import numpy as np
+
+from kinematics import Robot
+
+from planner.model.motion import Motion, NodeKind, aligned_starts, node_rests
+from planner.model.problem import PlanRequest
+from planner.model.properties import Check
+from planner.checks.verification import CheckedSegment, Context, branch_poses, verify_motion, verify_segment
+from planner.profile import ruckig_stage
+from planner.search.timing import lower_bound
+
+SPEED_FACTORS = (2.0, 1.6, 1.3, 1.0, 0.7, 0.4)
+"""Multiples of the two legs' mean actuator velocity tried as the velocity at a pass-through
+waypoint (a rest-to-rest leg peaks at up to twice its mean velocity)."""
+VELOCITY_CAP = 0.98
+"""The velocity at a waypoint stays below this fraction of the actuator's limit (Ruckig needs
+room to reach it with its acceleration at 0)."""
+MAX_TRIES = 4
+"""Candidates verified per run, fastest first, before the run keeps its stops."""
+
+
+def junction_velocities(rho: np.ndarray, limits, factor: float) -> np.ndarray:
+    """Velocities (n, 3) at the actuator positions rho (n, 3) of a run (first and last at rest):
+    at an inner one `factor` x (rho[k+1] - rho[k-1]) / (the two legs' rest-to-rest times), 0 for
+    an actuator that turns back there, within VELOCITY_CAP x max_velocity."""
+    v = np.zeros_like(rho)
+    vmax = np.asarray(limits.max_velocity, float)
+    for k in range(1, len(rho) - 1):
+        before, after = rho[k] - rho[k - 1], rho[k + 1] - rho[k]
+        span = lower_bound(rho[k - 1], rho[k], limits) + lower_bound(rho[k], rho[k + 1], limits)
+        if span <= 0:
+            continue
+        mean = (rho[k + 1] - rho[k - 1]) / span
+        same = np.sign(before) * np.sign(after) > 0
+        v[k] = np.where(same, np.clip(factor * mean, -VELOCITY_CAP * vmax, VELOCITY_CAP * vmax), 0.0)
+    return v
+
+
+def _runs(request: PlanRequest, motion: Motion) -> list[tuple[int, int]]:
+    """(first segment, last segment + 1) of each run of the at-rest motion to merge: from a stop
+    through pass-through waypoints to the next stop, one segment per leg, one mode."""
+    stops = request.stops
+    stop_nodes = [k for k, n in enumerate(motion.nodes) if n.kind is NodeKind.STOP]
+    if len(stop_nodes) != len(stops):
+        return []
+    out = []
+    i = 0
+    while i < len(stops) - 1:
+        j = i + 1
+        while not stops[j].stop:
+            j += 1
+        if j > i + 1:
+            a, b = stop_nodes[i], stop_nodes[j]
+            if b - a == j - i and len({motion.segments[s].mode for s in range(a, b)}) == 1:
+                out.append((a, b))
+        i = j
+    return out
+
+
+def _merged(robot: Robot, ctx: Context, motion: Motion, a: int, b: int, *, dt: float,
+            certify: bool) -> CheckedSegment | None:
+    """The fastest verified single segment for the run of segments a .. b - 1 (module doc) that
+    is faster than the run at rest, or None."""
+    segs = motion.segments[a:b]
+    mode = segs[0].mode
+    rho = np.array([segs[0].rho[0]] + [s.rho[-1] for s in segs])
+    poses = np.array([segs[0].X[0]] + [s.X[-1] for s in segs])
+    at_rest = float(motion.starts[b - 1] + segs[-1].T - motion.starts[a])
+    found = []
+    for c in SPEED_FACTORS:
+        out = ruckig_stage.through(mode, rho, junction_velocities(rho, ctx.limits, c), ctx.limits, dt)
+        if out is not None and out[0].T < at_rest * (1 - 1e-9):
+            found.append(out)
+    found.sort(key=lambda o: o[0].T)
+    sign_f = np.sign(robot.det_a_factors(mode, poses[0], rho[0]))
+    for ph, junctions in found[:MAX_TRIES]:
+        t_ref = np.array([0.0, *junctions, ph.T])
+        seg = ph.as_segment(poses, t_ref, time_optimal=True)
+        knots = tuple(int(np.argmin(np.abs(seg.t - tj))) for tj in junctions)
+        if any(abs(seg.t[k] - tj) > 1e-9 for k, tj in zip(knots, junctions)):
+            continue
+        # the junction states exactly (as_segment evaluates Ruckig's phases there, ~1e-15 off)
+        seg = replace(seg, rho=seg.rho.copy(), passes=knots)
+        seg.rho[list(knots)] = rho[1:-1]
+        checked = verify_segment(ctx, seg, poses[0], index=a, sign_f=sign_f, certify=certify)
+        if any(v.check in (Check.DK_BRANCH, Check.WORKING_MODE) for v in checked.violations):
+            # the interpolated reference strays: follow the DK branch sample by sample
+            tr = np.unique(np.concatenate([np.linspace(0.0, ph.T, 201), seg.t]))
+            line = np.column_stack([np.interp(tr, t_ref, poses[:, q]) for q in range(3)])
+            X = branch_poses(robot, mode, ph.evaluate(tr)[0], sigma=ctx.sigma, start=poses[0], reference=line)
+            if X is None:
+                continue
+            seg = replace(seg, X=X[np.searchsorted(tr, seg.t)])
+            checked = verify_segment(ctx, seg, poses[0], index=a, sign_f=sign_f, certify=certify)
+        if checked.violations:
+            continue
+        ts, dense = checked.dense
+        seg = replace(seg, X=dense[np.clip(np.searchsorted(ts, seg.t), 0, len(ts) - 1)])
+        return CheckedSegment(seg, checked)
+    return None
+
+
+def pass_through(robot: Robot, request: PlanRequest, base, *, certify: bool, dt: float):
+    """The plan `base` (a `planner.pipeline.Plan` of `request.at_rest()`) with its runs through
+    pass-through waypoints merged where that is faster and verified (module doc): a Plan for
+    `request`. Runs that cannot be merged keep their stops (the verifier accepts a pass-through
+    waypoint passed at rest)."""
+    t0 = time.perf_counter()
+    ctx = Context.of(robot, request)
+    motion = base.motion
+    known = list(getattr(base, "_findings", None) or [None] * len(motion.segments))
+    segments, nodes, refs, found = list(motion.segments), list(motion.nodes), list(motion.references or ()), known
+    merged = []
+    for a, b in reversed(_runs(request, motion)):  # from the end: the indices before stay valid
+        got = _merged(robot, ctx, motion, a, b, dt=dt, certify=certify)
+        if got is None:
+            continue
+        merged.append(a)
+        segments[a:b] = [got.segment]
+        nodes[a + 1:b] = []
+        if refs:
+            refs[a:b] = [got.findings.dense]
+        found[a:b] = [got.findings]
+    if not merged:
+        result = replace(base, request=request)
+    else:
+        starts = aligned_starts([s.T for s in segments], node_rests(nodes, request.transitions.dwell), dt)
+        new = Motion(tuple(segments), tuple(nodes), starts, tuple(refs) if refs else None)
+        verification = verify_motion(robot, request, new, certify=certify, known=found)
+        if not verification.ok or (certify and not verification.certified):
+            result = replace(base, request=request)  # the at-rest plan: never slower
+            result.stats = replace(base.stats, failures=base.stats.failures + [
+                "pass-through: the merged motion fails verification: " + "; ".join(verification.lines()[:2])])
+        else:
+            result = replace(base, request=request, motion=new, verification=verification,
+                             optimised=[None] * len(segments))
+            result.stats = replace(base.stats)
+    if result.request is request and result.motion is base.motion:
+        result.verification = verify_motion(robot, request, base.motion, certify=certify, known=known)
+    result.stats.t_plan += time.perf_counter() - t0
+    return result
