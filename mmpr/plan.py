@@ -243,6 +243,12 @@ def run_job(job: Job, write: bool = True) -> Outcome:
                 f"(margin {result.request.margins.det_b[v.mode]:.4g})"
                 + (f"; certified >= {cert.min_det_a:.6g} and >= {cert.min_det_b:.6g}"
                    if cert is not None and cert.certified else ""))
+        if request.waypoints:
+            from planner.report import waypoint_passes
+            for w in waypoint_passes(result, scenario.output.dt):
+                at = "not reached" if w["t"] is None else f"t = {w['t']:.6f} s"
+                details.append(f"waypoints[{w['index']}] ({'stop' if w['stop'] else 'pass-through'}): {at}, "
+                               f"speed |rho'| {w['speed']:.6g} {scenario.robot.unit}/s")
         details.extend(f"wrote {p}" for p in (job.csv, job.trajectory_yaml, job.plot, job.report,
                                               job.view) if p)
     return Outcome(job.label, EXIT_OK, summary, details, [] if write else files, warnings)

@@ -33,9 +33,13 @@ from planner.checks.verification import CheckedSegment, Context, branch_poses, v
 from planner.profile import ruckig_stage
 from planner.search.timing import lower_bound
 
-SPEED_FACTORS = (2.0, 1.6, 1.3, 1.0, 0.7, 0.4)
+SPEED_FACTORS = (2.5, 2.0, 1.6, 1.3, 1.0, 0.7, 0.4, 0.0)
 """Multiples of the two legs' mean actuator velocity tried as the velocity at a pass-through
-waypoint (a rest-to-rest leg peaks at up to twice its mean velocity)."""
+waypoint (a rest-to-rest leg peaks at up to twice its mean velocity): first one for every
+waypoint of a run, then each waypoint's changed alone (`DESCENT_ROUNDS`)."""
+DESCENT_ROUNDS = 2
+"""Rounds of the per-waypoint search (coordinate descent over SPEED_FACTORS; Ruckig only, no
+verification: 0.1 ms per candidate chain)."""
 VELOCITY_CAP = 0.98
 """The velocity at a waypoint stays below this fraction of the actuator's limit (Ruckig needs
 room to reach it with its acceleration at 0)."""
@@ -43,10 +47,12 @@ MAX_TRIES = 4
 """Candidates verified per run, fastest first, before the run keeps its stops."""
 
 
-def junction_velocities(rho: np.ndarray, limits, factor: float) -> np.ndarray:
+def junction_velocities(rho: np.ndarray, limits, factor) -> np.ndarray:
     """Velocities (n, 3) at the actuator positions rho (n, 3) of a run (first and last at rest):
-    at an inner one `factor` x (rho[k+1] - rho[k-1]) / (the two legs' rest-to-rest times), 0 for
-    an actuator that turns back there, within VELOCITY_CAP x max_velocity."""
+    at inner one k, factor[k - 1] (a number: the same for all) x (rho[k+1] - rho[k-1]) / (the
+    two legs' rest-to-rest times), 0 for an actuator that turns back there, within
+    VELOCITY_CAP x max_velocity."""
+    factor = np.broadcast_to(np.asarray(factor, float), (max(len(rho) - 2, 0),))
     v = np.zeros_like(rho)
     vmax = np.asarray(limits.max_velocity, float)
     for k in range(1, len(rho) - 1):
@@ -56,7 +62,7 @@ def junction_velocities(rho: np.ndarray, limits, factor: float) -> np.ndarray:
             continue
         mean = (rho[k + 1] - rho[k - 1]) / span
         same = np.sign(before) * np.sign(after) > 0
-        v[k] = np.where(same, np.clip(factor * mean, -VELOCITY_CAP * vmax, VELOCITY_CAP * vmax), 0.0)
+        v[k] = np.where(same, np.clip(factor[k - 1] * mean, -VELOCITY_CAP * vmax, VELOCITY_CAP * vmax), 0.0)
     return v
 
 
@@ -81,6 +87,28 @@ def _runs(request: PlanRequest, motion: Motion) -> list[tuple[int, int]]:
     return out
 
 
+def _candidates(mode, rho: np.ndarray, limits, dt: float) -> dict:
+    """Ruckig's chains (`ruckig_stage.through`) by junction speed factors (one per waypoint):
+    every uniform choice of SPEED_FACTORS, then DESCENT_ROUNDS of changing one waypoint's
+    factor at a time from the fastest so far."""
+    tried: dict[tuple[float, ...], object] = {}
+    n = len(rho) - 2
+
+    def duration(f: tuple[float, ...]) -> float:
+        if f not in tried:
+            tried[f] = ruckig_stage.through(mode, rho, junction_velocities(rho, limits, f), limits, dt)
+        return np.inf if tried[f] is None else tried[f][0].T
+
+    best = min(((c,) * n for c in SPEED_FACTORS), key=duration)
+    for _ in range(DESCENT_ROUNDS):
+        start = best
+        for k in range(n):
+            best = min((best[:k] + (c,) + best[k + 1:] for c in SPEED_FACTORS), key=lambda f: (duration(f), f != best))
+        if best == start:
+            break
+    return tried
+
+
 def _merged(robot: Robot, ctx: Context, motion: Motion, a: int, b: int, *, dt: float,
             certify: bool) -> CheckedSegment | None:
     """The fastest verified single segment for the run of segments a .. b - 1 (module doc) that
@@ -90,11 +118,8 @@ def _merged(robot: Robot, ctx: Context, motion: Motion, a: int, b: int, *, dt: f
     rho = np.array([segs[0].rho[0]] + [s.rho[-1] for s in segs])
     poses = np.array([segs[0].X[0]] + [s.X[-1] for s in segs])
     at_rest = float(motion.starts[b - 1] + segs[-1].T - motion.starts[a])
-    found = []
-    for c in SPEED_FACTORS:
-        out = ruckig_stage.through(mode, rho, junction_velocities(rho, ctx.limits, c), ctx.limits, dt)
-        if out is not None and out[0].T < at_rest * (1 - 1e-9):
-            found.append(out)
+    found = [o for o in _candidates(mode, rho, ctx.limits, dt).values()
+             if o is not None and o[0].T < at_rest * (1 - 1e-9)]
     found.sort(key=lambda o: o[0].T)
     sign_f = np.sign(robot.det_a_factors(mode, poses[0], rho[0]))
     for ph, junctions in found[:MAX_TRIES]:

@@ -5,8 +5,11 @@ dt (the motion on the output grid, `Plan.output`): `segments` (one per CSV segme
 mode, t_start when its motion starts, t_end when it ends), `switches` (one per mode change,
 in order: from_mode, to_mode, t_stop the arrival at rest, the first lock_change row, t_resume
 its last, where the new mode may move; the switch pose), the duration, route,
-minimum margins, verification and solver statistics; `certified` (top level) is true only
-when the certificate proved every segment.
+minimum margins, verification and solver statistics; `waypoints` (one per request waypoint,
+in order: index, stop, t when it is reached (a stop: its arrival at rest; a pass-through
+waypoint: the instant it is passed), speed |rho'| there (0 at rest), pose_rate the pose's
+velocity in the mode's coordinates); `certified` (top level) is true only when the
+certificate proved every segment.
 """
 
 from __future__ import annotations
@@ -61,4 +64,33 @@ def plan_report(plan, dt: float) -> dict:
         "stats": {k: v for k, v in stats.items() if k != "solver"} | {
             "solver": {k: (v if isinstance(v, (bool, int, float, str)) else str(v))
                        for k, v in plan.stats.solver.items()}},
+        "waypoints": waypoint_passes(plan, dt),
     }
+
+
+def waypoint_passes(plan, dt: float) -> list[dict]:
+    """Per request waypoint, in order: {index, mode, stop, t, speed, pose_rate} on the motion
+    written at dt (module doc); t None for one the motion does not reach (never for a plan)."""
+    from planner.checks.verification import Context, check_passes, match_stops  # noqa: PLC0415
+    from planner.model.motion import NodeKind  # noqa: PLC0415
+
+    motion = plan.output(dt)
+    req = plan.request
+    ctx = Context.of(plan.robot, req)
+    stops = list(req.stops)
+    stop_nodes = [k for k, n in enumerate(motion.nodes) if n.kind is NodeKind.STOP]
+    matched = match_stops(ctx, motion, stops, stop_nodes) or {}
+    node_of = {q: k for k, q in matched.items()}
+    passes = {p.index: p for p in check_passes(ctx, motion, stops, matched, [], [])}
+    out = []
+    for i, wp in enumerate(req.waypoints):
+        entry = {"index": i, "mode": int(wp.mode), "stop": bool(wp.stop), "t": None, "speed": 0.0,
+                 "pose_rate": [0.0, 0.0, 0.0]}
+        if i in passes and passes[i].speed > 0:
+            p = passes[i]
+            entry.update(t=float(p.t), speed=float(p.speed), pose_rate=[float(x) for x in p.pose_rate])
+        elif i + 1 in node_of:  # at rest there: the arrival of the segment before the node
+            k = node_of[i + 1]
+            entry["t"] = float(motion.starts[k - 1] + motion.segments[k - 1].T)
+        out.append(entry)
+    return out
