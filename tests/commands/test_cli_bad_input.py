@@ -215,6 +215,13 @@ case("yaml-merge-key-of-an-alias", "base: &b {mode: 4}\n" + with_raw(("goal",), 
 case("yaml-merge-key-at-the-top", "<<: {objective: smooth}\n" + yaml.safe_dump(BASE, sort_keys=False),
      "case.yaml: invalid: merge keys (<<) are not supported")
 
+case("pass-through-in-another-mode",
+     mutate(("waypoints",), [{"mode": 1, "pose": {"x": 0.0, "y": 0.1, "z": 0.1}, "stop": False}]),
+     "waypoints[0].stop", "mode of the stops around it")
+case("pass-through-stop-not-a-bool",
+     mutate(("waypoints",), [{"mode": 1, "pose": {"x": 0.0, "y": 0.1, "z": 0.1}, "stop": "no"}]),
+     "waypoints[0].stop", "boolean")
+
 
 @pytest.fixture
 def no_planning(monkeypatch):

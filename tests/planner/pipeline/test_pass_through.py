@@ -1,0 +1,132 @@
+"""Pass-through waypoints (`Waypoint.stop` False): passed at speed, never slower than the same
+request at rest, verified and certified; the verifier's pass check fails when it should."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from kinematics import Robot
+from planner import Limits, PlanRequest, Waypoint, plan
+from planner.checks.verification import verify_trajectory
+from planner.edge.scenario import Scenario
+from planner.model.properties import Check
+
+SCENARIOS = Path(__file__).resolve().parents[3] / "scenarios"
+
+
+@pytest.fixture(scope="module")
+def mode2():
+    """The shipped mode-2 scenario with three pass-through waypoints: (robot, request, the plan,
+    the plan of the same request with every waypoint at rest, the rows at output.dt)."""
+    scenario = Scenario.from_yaml(SCENARIOS / "mode2-pass-through.yaml")
+    robot, req = scenario.to_request()
+    fast, slow = plan(robot, req), plan(robot, req.at_rest())
+    return robot, req, fast, slow, fast.trajectory(scenario.output.dt)
+
+
+def test_mode2_pass_through_is_faster_than_at_rest_and_moves_at_every_waypoint(mode2):
+    robot, req, fast, slow, rows = mode2
+    assert len(req.waypoints) == 3 and not any(w.stop for w in req.waypoints)
+    assert fast.duration < 0.9 * slow.duration  # 0.89 s against 1.37 s
+    assert fast.verification.ok and fast.verification.certified
+    assert len(fast.segments) == 1  # no stop between start and goal
+    report = fast.report()
+    assert [w["index"] for w in report["waypoints"]] == [0, 1, 2]
+    times = [w["t"] for w in report["waypoints"]]
+    assert all(w["speed"] > 0.05 for w in report["waypoints"]) and times == sorted(times)
+    assert 0 < times[0] and times[-1] < report["duration"]
+    # each pass is a row of the CSV, in the waypoint's actuator state
+    for w, wp in zip(report["waypoints"], req.waypoints):
+        k = int(round(w["t"] / fast.dt))
+        assert abs(rows.t[k] - w["t"]) < 1e-9
+        assert np.abs(rows.rho[k] - robot.ik(wp.mode, wp.pose, req.working_mode)).max() < 1e-9
+        assert np.linalg.norm(rows.v[k]) == pytest.approx(w["speed"], rel=1e-6)
+
+
+def test_the_rows_are_verified_and_certified_with_each_pass_found_between_rows(mode2):
+    robot, req, fast, _, rows = mode2
+    found = verify_trajectory(robot, req, rows, certify=True, dt=fast.dt)
+    assert found.ok and found.certified, found.lines()
+    assert [p.index for p in found.passes] == [0, 1, 2]
+    assert all(p.speed > 0 and p.distance <= 1.0 for p in found.passes)
+    # the pass check reads the cubics, not the rows: a pose between two rows is passed too
+    t = 0.5 * (rows.t[200] + rows.t[201])
+    full = fast.output().sample(robot, req.working_mode, np.array([t])).pose
+    pose = robot.from_full(2, full)[0]
+    assert np.abs(pose - robot.from_full(2, rows.pose[200:202])).min(axis=0).max() > 1e-5  # on no row
+    between = replace(req, waypoints=(Waypoint(2, pose, stop=False), *req.waypoints))
+    found = verify_trajectory(robot, between, rows, dt=fast.dt)
+    assert found.ok, found.lines()
+    assert [p.index for p in found.passes] == [0, 1, 2, 3] and abs(found.passes[0].t - t) < 1e-6
+
+
+def test_a_csv_that_misses_a_pass_through_waypoint_is_refused(mode2):
+    robot, req, fast, _, rows = mode2
+    off = req.waypoints[1].pose + np.array([0.0, 0.01, 0.0])  # 1e-2 l beside the path
+    missed = replace(req, waypoints=(req.waypoints[0], Waypoint(2, off, stop=False), req.waypoints[2]))
+    found = verify_trajectory(robot, missed, rows, dt=fast.dt)
+    bad = [v for v in found.violations if v.check is Check.PASS]
+    assert len(bad) == 1 and "waypoints[1]" in bad[0].detail and "never passed" in bad[0].detail
+    assert bad[0].value > 1e3  # the nearest approach, in tolerances
+
+
+def test_a_csv_that_passes_the_waypoints_out_of_order_is_refused(mode2):
+    robot, req, fast, _, rows = mode2
+    w = req.waypoints
+    swapped = replace(req, waypoints=(w[1], w[0], w[2]))
+    found = verify_trajectory(robot, swapped, rows, dt=fast.dt)
+    bad = [v for v in found.violations if v.check is Check.PASS]
+    assert len(bad) == 1 and "waypoints[1]" in bad[0].detail and "out of order" in bad[0].detail
+
+
+def test_rows_at_rest_at_a_pass_through_waypoint_pass_it(mode2):
+    """The fallback: a pass-through waypoint reached at rest (a stop there) is passed."""
+    robot, req, _, slow, _ = mode2
+    found = verify_trajectory(robot, req, slow.trajectory(), dt=slow.dt)
+    assert found.ok, found.lines()
+    assert [p.speed for p in found.passes] == [0.0, 0.0, 0.0]
+
+
+def test_no_faster_verified_motion_keeps_the_stops(mode2, monkeypatch):
+    """When no merged motion exists (here: Ruckig finds none), the plan is the one at rest."""
+    from planner.profile import ruckig_stage
+
+    robot, req, _, slow, _ = mode2
+    monkeypatch.setattr(ruckig_stage, "through", lambda *a, **k: None)
+    got = plan(robot, req)
+    assert got.duration == slow.duration and got.verification.ok and got.request.waypoints == req.waypoints
+    assert all(w["speed"] == 0.0 and w["t"] is not None for w in got.report()["waypoints"])
+
+
+def test_a_pass_through_waypoint_in_another_mode_is_a_value_error_naming_it():
+    lim = Limits(1.0, 5.0, 50.0)
+    start, goal = Waypoint(2, [0.1, 0.0, 0.2]), Waypoint(2, [-0.1, 0.2, -0.1])
+    with pytest.raises(ValueError, match=r"^waypoints\[1\]\.stop: .*mode 3, the stop before it in mode 2"):
+        PlanRequest(start, goal, lim, waypoints=(Waypoint(2, [0, 0.1, 0]), Waypoint(3, [0, 0.1, 0], stop=False)))
+    with pytest.raises(ValueError, match=r"^waypoints\[0\]\.stop: .*the stop after it in mode 4"):
+        PlanRequest(start, Waypoint(4, [0.1, 0.1, 0]), lim, waypoints=(Waypoint(2, [0, 0.1, 0], stop=False),))
+    with pytest.raises(ValueError, match=r"^goal\.stop"):
+        PlanRequest(start, replace(goal, stop=False), lim)
+    with pytest.raises(ValueError, match=r"^stop: must be True or False"):
+        Waypoint(2, [0, 0.1, 0], stop=0)
+    # in the mode of the stops around it (other stops may be elsewhere): accepted
+    PlanRequest(start, Waypoint(4, [0.1, 0.1, 0]), lim,
+                waypoints=(Waypoint(2, [0, 0.1, 0], stop=False), Waypoint(2, [0, 0.1, 0.1])))
+
+
+def test_pass_through_in_a_cross_mode_plan():
+    """The second shipped scenario: two pass-through waypoints in mode 4, then a stop and a
+    switch to mode 1; faster than at rest, every pass at speed."""
+    robot, req = Scenario.from_yaml(SCENARIOS / "mode4-pass-through-to-mode1.yaml").to_request()
+    fast, slow = plan(robot, req), plan(robot, req.at_rest())
+    assert fast.duration < slow.duration and fast.verification.certified
+    ways = fast.report()["waypoints"]
+    assert [w["stop"] for w in ways] == [False, False, True]
+    assert ways[0]["speed"] > 0 and ways[1]["speed"] > 0 and ways[2]["speed"] == 0.0
+    assert ways[0]["t"] < ways[1]["t"] < ways[2]["t"]
+    rows = fast.trajectory()
+    assert verify_trajectory(robot, req, rows, dt=fast.dt).ok
