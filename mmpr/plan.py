@@ -128,6 +128,15 @@ def _verify_written(robot, request, traj, certify: bool, dt: float):
     return verify_trajectory(robot, request, traj, certify=certify, dt=dt)
 
 
+def _pass_times(result, dt: float) -> list[float]:
+    """Times (s) at which the plan passes its pass-through waypoints at speed (for the plot and
+    the page)."""
+    if not result.request.passes_through:
+        return []
+    from planner.report import waypoint_passes
+    return [w["t"] for w in waypoint_passes(result, dt) if w["speed"] > 0]
+
+
 def _write_outputs(files: list) -> None:
     """Write a job's outputs: the files all-or-nothing (`planner.edge.writers.atomic_write_many`),
     then the CSV whose target is None (`-o -`) to stdout, in one write."""
@@ -199,12 +208,13 @@ def run_job(job: Job, write: bool = True) -> Outcome:
             files.append((job.trajectory_yaml, trajectory_yaml_bytes(traj)))
         if job.plot is not None:
             files.append((job.plot, plot_png_bytes(traj, request.limits, result.request.margins,
-                                                   title=scenario.display_name, unit=scenario.robot.unit)))
+                                                   title=scenario.display_name, unit=scenario.robot.unit,
+                                                   passes=_pass_times(result, scenario.output.dt))))
         if job.view is not None:
             from viewer.html import playback_html_bytes
             from viewer.scene import Scene
-            files.append((job.view, playback_html_bytes(Scene.from_trajectory(traj, robot),
-                                                         result.request.margins, scenario.display_name)))
+            scene = Scene.from_trajectory(traj, robot, _pass_times(result, scenario.output.dt))
+            files.append((job.view, playback_html_bytes(scene, result.request.margins, scenario.display_name)))
         _check_interrupted()
         if write:
             _write_outputs(files)

@@ -17,7 +17,7 @@ import numpy as np
 from planner.model.palette import ACTUATOR_COLORS, MODE_COLORS
 from planner.model.problem import Margins
 
-from .scene import Scene, frame_rows
+from .scene import Scene, frame_rows, nearest_rows
 
 GUIDE_COLORS = ("#7a0000", "#00306a", "#005000")
 """Guide i is a darker shade of its leg's colour; no other trace uses these (the browser test
@@ -193,6 +193,15 @@ def build_figure(scene: Scene, margins: Margins | None = None, title: str | None
         fig.add_trace(go.Scatter(**m, mode="lines", line=dict(color=CURSOR_COLOR, width=2),
                                  showlegend=False, hoverinfo="skip"), row=r, col=2)
     assert len(fig.data) == _CURSOR_B + 1
+    if scene.passes:  # after the moving traces, whose indices the frames name
+        at = nearest_rows(scene.t, scene.passes)
+        P = scene.platform_centre(at)
+        fig.add_trace(go.Scatter3d(x=P[:, 0], y=P[:, 1], z=P[:, 2], mode="markers",
+                                   marker=dict(size=5, symbol="diamond", color="#ff7f0e"),
+                                   name="pass-through waypoint", hoverinfo="name"), row=1, col=1)
+        for r in (1, 2):
+            for tp in scene.passes:
+                fig.add_vline(x=tp, line=dict(color="#ff7f0e", dash="dash", width=1), row=r, col=2)
     for r in (1, 2):
         for m, t0, t1 in runs:
             fig.add_vrect(x0=t0, x1=t1, fillcolor=MODE_COLORS[m], opacity=0.12, line_width=0, row=r, col=2)

@@ -27,7 +27,8 @@ class Scene:
 
     t (n,) s; segment, mode (n,) int; B, C (n, 3, 3): slider points B_i and platform points
     C_i (rows are legs); guide_x, guide_z (3,): where the fixed guides run along y;
-    guide_y (2,): their drawn extent; dwells: (t_begin, t_end) of each rest interval."""
+    guide_y (2,): their drawn extent; dwells: (t_begin, t_end) of each rest interval; passes:
+    the times (s) at which pass-through waypoints are passed at speed (marked in the page)."""
 
     t: np.ndarray
     segment: np.ndarray
@@ -41,11 +42,13 @@ class Scene:
     guide_y: tuple[float, float]
     dwells: tuple[tuple[float, float], ...]
     length: float
+    passes: tuple[float, ...] = ()
 
     @classmethod
-    def from_trajectory(cls, traj: Trajectory, robot: Robot) -> "Scene":
+    def from_trajectory(cls, traj: Trajectory, robot: Robot, passes=()) -> "Scene":
         """Evaluate the points of every row; ValueError if a row's mode is unknown, its pose
-        has a locked coordinate off 0, or its legs do not have the robot's length."""
+        has a locked coordinate off 0, or its legs do not have the robot's length. `passes`:
+        times (s) of pass-through waypoints (`planner.report.waypoint_passes`)."""
         n = len(traj)
         if n == 0:
             raise ValueError("trajectory: no samples")
@@ -79,7 +82,7 @@ class Scene:
                    mode=np.asarray(traj.mode, int), B=B, C=C, det_a=np.asarray(traj.det_a, float),
                    det_b=np.asarray(traj.det_b, float), guide_x=base[:, 0].copy(),
                    guide_z=base[:, 2].copy(), guide_y=(lo - pad, hi + pad),
-                   dwells=dwell_intervals(traj), length=l)
+                   dwells=dwell_intervals(traj), length=l, passes=tuple(float(x) for x in passes))
 
     def __len__(self) -> int:
         return len(self.t)

@@ -184,14 +184,16 @@ def _legend(ax, handles=None, labels=None) -> None:
 
 
 def plot_figure(traj: Trajectory, limits: "Limits | None" = None, margins: "Margins | None" = None,
-                title: str | None = None, unit: str = "u"):
+                title: str | None = None, unit: str = "u", passes: Sequence[float] = ()):
     """The figure of `plot_png_bytes`: a matplotlib Figure on an Agg canvas (no pyplot).
 
     Stacked, time-aligned panels: rho, rho', rho'', rho''' per actuator with their limits
     (and the stroke), |det A| and |det B| against their margins, the platform pose (x, y, z
     left, alpha on the right axis). Every axis names its unit (`unit`: the robot's length
     unit); the modes are shaded and named, mode switches (solid lines) and waypoint stops
-    (dotted) are marked and dwells hatched (`plot_events`); legends sit right of the panels."""
+    (dotted) are marked and dwells hatched (`plot_events`); `passes`: the times (s) at which
+    pass-through waypoints are passed at speed (`planner.report.waypoint_passes`), marked by
+    dashed lines; legends sit right of the panels."""
     check_trajectory(traj)
     import matplotlib
     from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -277,6 +279,9 @@ def plot_figure(traj: Trajectory, limits: "Limits | None" = None, margins: "Marg
             for k, tw in enumerate(events["waypoints"]):
                 ax.axvline(tw, color=_WAYPOINT_COLOR, lw=1.0, ls=":", label="waypoint" if k == 0 else None,
                            gid="waypoint")
+            for k, tp in enumerate(passes):
+                ax.axvline(float(tp), color=_WAYPOINT_COLOR, lw=1.0, ls="--",
+                           label="pass-through waypoint" if k == 0 else None, gid="pass")
         for ax in axes[:6]:
             _legend(ax)
         handles, labels = [], []
@@ -297,9 +302,10 @@ def plot_figure(traj: Trajectory, limits: "Limits | None" = None, margins: "Marg
 
 
 def plot_png_bytes(traj: Trajectory, limits: "Limits | None" = None,
-                   margins: "Margins | None" = None, title: str | None = None, unit: str = "u") -> bytes:
+                   margins: "Margins | None" = None, title: str | None = None, unit: str = "u",
+                   passes: Sequence[float] = ()) -> bytes:
     """PNG of `plot_figure` (matplotlib's Agg renderer, no 'Software' stamp)."""
-    fig = plot_figure(traj, limits, margins, title, unit)
+    fig = plot_figure(traj, limits, margins, title, unit, passes)
     buf = io.BytesIO()
     fig.savefig(buf, format="png", metadata={"Software": None})
     return buf.getvalue()
@@ -410,7 +416,8 @@ def write_trajectory_yaml(traj: Trajectory, path: str | Path) -> Path:
 
 
 def write_plot(traj: Trajectory, path: str | Path, *, limits: "Limits | None" = None,
-               margins: "Margins | None" = None, title: str | None = None, unit: str = "u") -> Path:
+               margins: "Margins | None" = None, title: str | None = None, unit: str = "u",
+               passes: Sequence[float] = ()) -> Path:
     """Write the PNG plot (see `plot_figure`) to `path` atomically; returns the path."""
-    return atomic_write(path, plot_png_bytes(traj, limits, margins, title, unit))
+    return atomic_write(path, plot_png_bytes(traj, limits, margins, title, unit, passes))
 
