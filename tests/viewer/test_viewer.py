@@ -188,3 +188,14 @@ def test_mmpr_plan_view_writes_the_page_of_the_planned_csv(tmp_path):
     meta = json.loads(re.search(r"var meta = (\{.*?\});", page.read_text()).group(1))
     rows = frame_rows(traj.t)
     assert meta["t"] == traj.t[rows].tolist() and meta["mode"] == [2] * len(rows)
+
+
+def test_the_page_marks_pass_through_waypoints_at_the_platform(traj):
+    plain = Scene.from_trajectory(traj, Robot())
+    marked = Scene.from_trajectory(traj, Robot(), passes=(0.3,))
+    fig, _ = build_figure(marked, Margins(), max_frames=20)
+    (trace,) = [d for d in fig.data if d.name == "pass-through waypoint"]
+    k = nearest_rows(marked.t, [0.3])
+    assert np.allclose([trace.x[0], trace.y[0], trace.z[0]], marked.platform_centre(k)[0])
+    assert list(fig.frames[0].traces) == list(MOVING)  # the moving traces keep their indices
+    assert not [d for d in build_figure(plain, Margins(), max_frames=20)[0].data if d.name == "pass-through waypoint"]

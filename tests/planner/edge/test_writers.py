@@ -355,3 +355,11 @@ def test_relative_target_in_current_directory(traj, tmp_path: Path, monkeypatch)
     monkeypatch.chdir(tmp_path)
     write_csv(traj, "rel.csv")
     assert (tmp_path / "rel.csv").read_text().startswith(HEADER)
+
+
+def test_plot_marks_pass_through_waypoints_where_they_are_passed():
+    wp = synthetic_trajectory(waypoint=True)
+    fig = writers.plot_figure(wp, passes=(0.4, 1.6))
+    for ax in fig.axes[:7]:
+        assert _marks(ax, "pass") == [(0.4, 0.4), (1.6, 1.6)]
+    assert all(not _marks(ax, "pass") for ax in _figure(wp).axes[:7])  # none without
