@@ -27,7 +27,7 @@ import numpy as np
 from kinematics import Robot
 
 from planner.model.motion import Motion, NodeKind, aligned_starts, node_rests
-from planner.model.problem import PlanRequest
+from planner.model.problem import PlanRequest, start_state
 from planner.model.properties import Check
 from planner.checks.verification import CheckedSegment, Context, branch_poses, verify_motion, verify_segment
 from planner.profile import ruckig_stage
@@ -74,7 +74,8 @@ def _runs(request: PlanRequest, motion: Motion) -> list[tuple[int, int]]:
     if len(stop_nodes) != len(stops):
         return []
     out = []
-    i = 0
+    # a run from a moving start keeps its stops: the chain of `ruckig_stage.through` starts at rest
+    i = 0 if start_state(request) is None else next(q for q in range(1, len(stops)) if stops[q].stop)
     while i < len(stops) - 1:
         j = i + 1
         while not stops[j].stop:
@@ -159,6 +160,7 @@ def pass_through(robot: Robot, request: PlanRequest, base, *, certify: bool, dt:
     motion = base.motion
     known = list(getattr(base, "_findings", None) or [None] * len(motion.segments))
     segments, nodes, refs, found = list(motion.segments), list(motion.nodes), list(motion.references or ()), known
+    optimised = list(base.optimised)
     merged = []
     for a, b in reversed(_runs(request, motion)):  # from the end: the indices before stay valid
         got = _merged(robot, ctx, motion, a, b, dt=dt, certify=certify)
@@ -170,6 +172,7 @@ def pass_through(robot: Robot, request: PlanRequest, base, *, certify: bool, dt:
         if refs:
             refs[a:b] = [got.findings.dense]
         found[a:b] = [got.findings]
+        optimised[a:b] = [None]  # Ruckig's chain, not the optimiser's
     if not merged:
         result = replace(base, request=request)
     else:
@@ -182,7 +185,7 @@ def pass_through(robot: Robot, request: PlanRequest, base, *, certify: bool, dt:
                 "pass-through: the merged motion fails verification: " + "; ".join(verification.lines()[:2])])
         else:
             result = replace(base, request=request, motion=new, verification=verification,
-                             optimised=[None] * len(segments))
+                             optimised=optimised)
             result.stats = replace(base.stats)
     if result.request is request and result.motion is base.motion:
         result.verification = verify_motion(robot, request, base.motion, certify=certify, known=known)

@@ -275,8 +275,9 @@ def least_duration(robot: Robot, request: PlanRequest) -> float:
     found without planning: per leg between consecutive stops the jerk-limited rest-to-rest
     time of the actuators (a path through switch poses is no faster: that time is subadditive
     in the distance), plus the dwell of each change of mode; 0 for a leg from a moving start
-    or to a stop out of reach (plan() says why)."""
-    stops = request.stops
+    or to a stop out of reach (plan() says why). A pass-through waypoint (`Waypoint.stop` False)
+    is no stop: a leg runs from stop to stop (any motion from rest to rest takes that long)."""
+    stops = tuple(wp for wp in request.stops if wp.stop)
     rho = [np.asarray(wp.rho, float) if isinstance(wp, ActuatorStart)
            else robot.ik(wp.mode, wp.pose, request.working_mode) for wp in stops]
     total = 0.0

@@ -32,6 +32,8 @@ def test_mode2_pass_through_is_faster_than_at_rest_and_moves_at_every_waypoint(m
     robot, req, fast, slow, rows = mode2
     assert len(req.waypoints) == 3 and not any(w.stop for w in req.waypoints)
     assert fast.duration < 0.9 * slow.duration  # 0.89 s against 1.37 s
+    from planner.pipeline import least_duration
+    assert 0 < least_duration(robot, req) <= fast.duration  # a bound for the pass-through motion too
     assert fast.verification.ok and fast.verification.certified
     assert len(fast.segments) == 1  # no stop between start and goal
     report = fast.report()
@@ -130,3 +132,22 @@ def test_pass_through_in_a_cross_mode_plan():
     assert ways[0]["t"] < ways[1]["t"] < ways[2]["t"]
     rows = fast.trajectory()
     assert verify_trajectory(robot, req, rows, dt=fast.dt).ok
+
+
+def test_mmpr_verify_refuses_a_csv_that_misses_a_pass_through_waypoint(tmp_path, capsys):
+    """The command: the written CSV passes against its scenario (--certify) and fails, exit 1
+    naming the check and the waypoint, against one whose pass-through waypoint is elsewhere."""
+    from mmpr import plan as cli
+    from mmpr.verify import main as verify
+
+    src = SCENARIOS / "mode2-pass-through.yaml"
+    csv = tmp_path / "m.csv"
+    assert cli.main([str(src), "-o", str(csv), "-q"]) == 0
+    assert verify([str(src), str(csv), "--certify"]) == 0
+    out = capsys.readouterr().out
+    assert "pass-through waypoints passed: waypoints[0] at t = " in out
+    moved = tmp_path / "moved.yaml"
+    moved.write_text(src.read_text().replace("{x: 0.0, y: 0.1, alpha: 0.05}", "{x: 0.0, y: 0.12, alpha: 0.05}"))
+    assert verify([str(moved), str(csv)]) == 1
+    out = capsys.readouterr().out
+    assert out.startswith("pass") and "waypoints[1] (pass-through) is never passed" in out
