@@ -66,6 +66,7 @@ def test_the_rows_are_verified_and_certified_with_each_pass_found_between_rows(m
     assert [p.index for p in found.passes] == [0, 1, 2, 3] and abs(found.passes[0].t - t) < 1e-6
 
 
+@pytest.mark.bites
 def test_a_csv_that_misses_a_pass_through_waypoint_is_refused(mode2):
     robot, req, fast, _, rows = mode2
     off = req.waypoints[1].pose + np.array([0.0, 0.01, 0.0])  # 1e-2 l beside the path
@@ -76,6 +77,7 @@ def test_a_csv_that_misses_a_pass_through_waypoint_is_refused(mode2):
     assert bad[0].value > 1e3  # the nearest approach, in tolerances
 
 
+@pytest.mark.bites
 def test_a_csv_that_passes_the_waypoints_out_of_order_is_refused(mode2):
     robot, req, fast, _, rows = mode2
     w = req.waypoints
@@ -134,6 +136,7 @@ def test_pass_through_in_a_cross_mode_plan():
     assert verify_trajectory(robot, req, rows, dt=fast.dt).ok
 
 
+@pytest.mark.bites
 def test_mmpr_verify_refuses_a_csv_that_misses_a_pass_through_waypoint(tmp_path, capsys):
     """The command: the written CSV passes against its scenario (--certify) and fails, exit 1
     naming the check and the waypoint, against one whose pass-through waypoint is elsewhere."""
