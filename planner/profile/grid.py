@@ -317,10 +317,35 @@ def _split(seg: SegmentResult) -> list[SegmentResult]:
     return out
 
 
+def _rechained(seg: SegmentResult, dt: float, limits: GridLimits, index: int | None) -> SegmentResult:
+    """The segment's chain through its passes made again with every pass on the grid of dt (it
+    was planned on another grid): Ruckig's chain (`ruckig_stage.through`) through the same
+    states (rho, v at each pass, a = 0), each inner duration rounded up to the grid. The rows
+    are then verified as written (mmpr-plan, mmpr-verify)."""
+    from planner.model.problem import Limits  # noqa: PLC0415
+    from planner.profile import ruckig_stage  # noqa: PLC0415
+
+    cuts = [0, *seg.passes, seg.N]
+    lim = Limits(limits.v, limits.a, limits.j)
+    found = ruckig_stage.through(seg.mode, seg.rho[cuts], seg.v[cuts], lim, dt)
+    if found is None:
+        raise GridError(f"segment {index}: no chain through its pass-through waypoints on the output grid of "
+                        f"dt = {dt:g} s", segment=index, check=Check.GRID, dt=dt)
+    ph, junctions = found
+    new = ph.as_segment(seg.X[cuts], np.array([0.0, *junctions, ph.T]), time_optimal=seg.time_optimal)
+    knots = tuple(int(np.argmin(np.abs(new.t - tj))) for tj in junctions)
+    rho = new.rho.copy()
+    rho[list(knots)] = seg.rho[cuts[1:-1]]
+    return replace(new, rho=rho, passes=knots)
+
+
 def _passes_on_grid(seg: SegmentResult, dt: float, limits: GridLimits, index: int | None) -> SegmentResult:
     """A segment through pass-through waypoints on the grid: each piece between passes on its own
     (`segment_on_grid` with a moving end: a pass is on a grid point, `ruckig_stage.through`),
     chained; the passes are grid knots, in the same state as the plan's."""
+    k = seg.t[list(seg.passes)] / dt
+    if np.any(np.abs(k - np.round(k)) > 1e-9):
+        seg = _rechained(seg, dt, limits, index)
     pieces = [segment_on_grid(p, dt, limits, index) for p in _split(seg)]
     t, X, rho, v, a, j, passes = [np.zeros(1)], [pieces[0].X[:1]], [pieces[0].rho[:1]], [pieces[0].v[:1]], \
         [pieces[0].a[:1]], [], []

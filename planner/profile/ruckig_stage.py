@@ -198,6 +198,10 @@ def rest_to_rest(mode: Mode, rho0: np.ndarray, rho1: np.ndarray, limits: Limits,
     return _one_problem(mode, inp)
 
 
+GRID_TRIES = 8
+"""Grid multiples tried per inner problem of `through` for Ruckig to end exactly on the grid."""
+
+
 def through(mode: Mode, rho: np.ndarray, v: np.ndarray, limits: Limits,
             dt: float | None = None) -> tuple[SegmentPhases, list[float]] | None:
     """Ruckig's chain of time-optimal state-to-state motions from rest at rho[0] through the
@@ -223,9 +227,15 @@ def through(mode: Mode, rho: np.ndarray, v: np.ndarray, limits: Limits,
             if otg.calculate(inp, traj) != Result.Working:
                 return None
             if dt is not None and k < n - 1:
-                want = math.ceil(traj.duration / dt - 1e-9) * dt
-                inp.minimum_duration = want
-                if otg.calculate(inp, traj) != Result.Working or abs(traj.duration - want) > 1e-12 * max(1.0, want):
+                # Ruckig may have no profile of exactly the rounded duration (a blocked interval
+                # of the time-synchronised problem with a target velocity): then a few longer.
+                first = math.ceil(traj.duration / dt - 1e-9)
+                for q in range(first, first + GRID_TRIES):
+                    want = q * dt
+                    inp.minimum_duration = want
+                    if otg.calculate(inp, traj) == Result.Working and abs(traj.duration - want) <= 1e-12 * max(1.0, want):
+                        break
+                else:
                     return None
         except (RuckigError, ValueError):
             return None
