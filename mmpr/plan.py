@@ -258,7 +258,8 @@ def run_job(job: Job, write: bool = True) -> Outcome:
             for w in waypoint_passes(result, scenario.output.dt):
                 at = "not reached" if w["t"] is None else f"t = {w['t']:.6f} s"
                 details.append(f"waypoints[{w['index']}] ({'stop' if w['stop'] else 'pass-through'}): {at}, "
-                               f"speed |rho'| {w['speed']:.6g} {scenario.robot.unit}/s")
+                               f"speed |rho'| {w['speed']:.6g} {scenario.robot.unit}/s, "
+                               f"|rho''| {w['acceleration']:.6g} {scenario.robot.unit}/s^2")
         details.extend(f"wrote {p}" for p in (job.csv, job.trajectory_yaml, job.plot, job.report,
                                               job.view) if p)
     return Outcome(job.label, EXIT_OK, summary, details, [] if write else files, warnings)

@@ -7,8 +7,9 @@ between them), is replaced by one segment: Ruckig's chain of time-optimal state-
 motions from rest through each waypoint's actuator position with a velocity chosen here, to
 rest (`ruckig_stage.through`), each junction on the output grid (so that the CSV has a row
 at the pass). The velocity at a waypoint is a multiple c of the mean velocity of the two legs
-around it (an actuator that turns back there passes at rest); several c are tried, fastest
-first, and the first that the verifier (and the certificate, when asked for) accepts is
+around it (an actuator that turns back there passes at v = 0, accelerating towards its next
+position by g x its limit); several (c, g) are searched (`_candidates`), and the fastest
+chains are tried first, and the first that the verifier (and the certificate, when asked for) accepts is
 kept. A run none of whose candidates is faster or passes keeps its stops. The whole motion
 is verified again (`verify_motion`: each pass-through waypoint passed within tolerance, in
 order).
@@ -37,9 +38,13 @@ SPEED_FACTORS = (2.5, 2.0, 1.6, 1.3, 1.0, 0.7, 0.4, 0.0)
 """Multiples of the two legs' mean actuator velocity tried as the velocity at a pass-through
 waypoint (a rest-to-rest leg peaks at up to twice its mean velocity): first one for every
 waypoint of a run, then each waypoint's changed alone (`DESCENT_ROUNDS`)."""
+BEND_FACTORS = (0.0, 0.5, 0.9)
+"""Fractions of max_acceleration tried as the acceleration, towards where it goes next, of an
+actuator that turns back at a waypoint (it passes there at rest, but need not stop accelerating:
+a bounce)."""
 DESCENT_ROUNDS = 2
-"""Rounds of the per-waypoint search (coordinate descent over SPEED_FACTORS; Ruckig only, no
-verification: 0.1 ms per candidate chain)."""
+"""Rounds of the per-waypoint search (coordinate descent over SPEED_FACTORS x BEND_FACTORS;
+Ruckig only, no verification: 0.1 ms per candidate chain)."""
 VELOCITY_CAP = 0.98
 """The velocity at a waypoint stays below this fraction of the actuator's limit (Ruckig needs
 room to reach it with its acceleration at 0)."""
@@ -47,14 +52,18 @@ MAX_TRIES = 4
 """Candidates verified per run, fastest first, before the run keeps its stops."""
 
 
-def junction_velocities(rho: np.ndarray, limits, factor) -> np.ndarray:
-    """Velocities (n, 3) at the actuator positions rho (n, 3) of a run (first and last at rest):
-    at inner one k, factor[k - 1] (a number: the same for all) x (rho[k+1] - rho[k-1]) / (the
-    two legs' rest-to-rest times), 0 for an actuator that turns back there, within
-    VELOCITY_CAP x max_velocity."""
-    factor = np.broadcast_to(np.asarray(factor, float), (max(len(rho) - 2, 0),))
-    v = np.zeros_like(rho)
+def junction_states(rho: np.ndarray, limits, factor, bend=0.0) -> tuple[np.ndarray, np.ndarray]:
+    """Velocities and accelerations (n, 3) each at the actuator positions rho (n, 3) of a run
+    (first and last at rest). At inner one k: v = factor[k - 1] (a number: the same for all) x
+    (rho[k+1] - rho[k-1]) / (the two legs' rest-to-rest times), within VELOCITY_CAP x
+    max_velocity, a = 0; an actuator that turns back there passes at v = 0 with a = bend[k - 1]
+    x max_acceleration towards its next position."""
+    m = max(len(rho) - 2, 0)
+    factor = np.broadcast_to(np.asarray(factor, float), (m,))
+    bend = np.broadcast_to(np.asarray(bend, float), (m,))
+    v, acc = np.zeros_like(rho), np.zeros_like(rho)
     vmax = np.asarray(limits.max_velocity, float)
+    amax = np.asarray(limits.max_acceleration, float)
     for k in range(1, len(rho) - 1):
         before, after = rho[k] - rho[k - 1], rho[k + 1] - rho[k]
         span = lower_bound(rho[k - 1], rho[k], limits) + lower_bound(rho[k], rho[k + 1], limits)
@@ -63,7 +72,8 @@ def junction_velocities(rho: np.ndarray, limits, factor) -> np.ndarray:
         mean = (rho[k + 1] - rho[k - 1]) / span
         same = np.sign(before) * np.sign(after) > 0
         v[k] = np.where(same, np.clip(factor[k - 1] * mean, -VELOCITY_CAP * vmax, VELOCITY_CAP * vmax), 0.0)
-    return v
+        acc[k] = np.where(same, 0.0, bend[k - 1] * amax * np.sign(after))
+    return v, acc
 
 
 def _runs(request: PlanRequest, motion: Motion) -> list[tuple[int, int]]:
@@ -89,22 +99,24 @@ def _runs(request: PlanRequest, motion: Motion) -> list[tuple[int, int]]:
 
 
 def _candidates(mode, rho: np.ndarray, limits, dt: float) -> dict:
-    """Ruckig's chains (`ruckig_stage.through`) by junction speed factors (one per waypoint):
-    every uniform choice of SPEED_FACTORS, then DESCENT_ROUNDS of changing one waypoint's
-    factor at a time from the fastest so far."""
-    tried: dict[tuple[float, ...], object] = {}
+    """Ruckig's chains (`ruckig_stage.through`) by junction (speed factor, bend) pairs (one per
+    waypoint): every uniform choice of SPEED_FACTORS x BEND_FACTORS, then DESCENT_ROUNDS of
+    changing one waypoint's pair at a time from the fastest so far."""
+    tried: dict[tuple[tuple[float, float], ...], object] = {}
     n = len(rho) - 2
+    pairs = [(c, g) for c in SPEED_FACTORS for g in BEND_FACTORS]
 
-    def duration(f: tuple[float, ...]) -> float:
+    def duration(f: tuple[tuple[float, float], ...]) -> float:
         if f not in tried:
-            tried[f] = ruckig_stage.through(mode, rho, junction_velocities(rho, limits, f), limits, dt)
+            v, a = junction_states(rho, limits, [c for c, _ in f], [g for _, g in f])
+            tried[f] = ruckig_stage.through(mode, rho, v, limits, dt, a=a)
         return np.inf if tried[f] is None else tried[f][0].T
 
-    best = min(((c,) * n for c in SPEED_FACTORS), key=duration)
+    best = min(((p,) * n for p in pairs), key=duration)
     for _ in range(DESCENT_ROUNDS):
         start = best
         for k in range(n):
-            best = min((best[:k] + (c,) + best[k + 1:] for c in SPEED_FACTORS), key=lambda f: (duration(f), f != best))
+            best = min((best[:k] + (p,) + best[k + 1:] for p in pairs), key=lambda f: (duration(f), f != best))
         if best == start:
             break
     return tried

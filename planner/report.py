@@ -7,8 +7,8 @@ in order: from_mode, to_mode, t_stop the arrival at rest, the first lock_change 
 its last, where the new mode may move; the switch pose), the duration, route,
 minimum margins, verification and solver statistics; `waypoints` (one per request waypoint,
 in order: index, stop, t when it is reached (a stop: its arrival at rest; a pass-through
-waypoint: the instant it is passed), speed |rho'| there (0 at rest), pose_rate the pose's
-velocity in the mode's coordinates); `certified` (top level) is true only when the
+waypoint: the instant it is passed), speed |rho'| there (0 at rest), acceleration |rho''|
+there, pose_rate the pose's velocity in the mode's coordinates); `certified` (top level) is true only when the
 certificate proved every segment.
 """
 
@@ -69,7 +69,7 @@ def plan_report(plan, dt: float) -> dict:
 
 
 def waypoint_passes(plan, dt: float) -> list[dict]:
-    """Per request waypoint, in order: {index, mode, stop, t, speed, pose_rate} on the motion
+    """Per request waypoint, in order: {index, mode, stop, t, speed, acceleration, pose_rate} on the motion
     written at dt (module doc); t None for one the motion does not reach (never for a plan)."""
     from planner.checks.verification import Context, check_passes, match_stops  # noqa: PLC0415
     from planner.model.motion import NodeKind  # noqa: PLC0415
@@ -85,12 +85,13 @@ def waypoint_passes(plan, dt: float) -> list[dict]:
     out = []
     for i, wp in enumerate(req.waypoints):
         entry = {"index": i, "mode": int(wp.mode), "stop": bool(wp.stop), "t": None, "speed": 0.0,
-                 "pose_rate": [0.0, 0.0, 0.0]}
-        if i in passes and passes[i].speed > 0:
-            p = passes[i]
-            entry.update(t=float(p.t), speed=float(p.speed), pose_rate=[float(x) for x in p.pose_rate])
-        elif i + 1 in node_of:  # at rest there: the arrival of the segment before the node
+                 "acceleration": 0.0, "pose_rate": [0.0, 0.0, 0.0]}
+        if i + 1 in node_of:  # a stop there: the arrival of the segment before the node
             k = node_of[i + 1]
             entry["t"] = float(motion.starts[k - 1] + motion.segments[k - 1].T)
+        elif i in passes:
+            p = passes[i]
+            entry.update(t=float(p.t), speed=float(p.speed), acceleration=float(p.acceleration),
+                         pose_rate=[float(x) for x in p.pose_rate])
         out.append(entry)
     return out

@@ -636,7 +636,9 @@ class WaypointPass:
     """Where a pass-through waypoint (`Waypoint.stop` False) is passed: `index` in
     request.waypoints, time t (s from the motion's start), segment, `speed` |rho'| (length
     unit / s, 0 when passed at rest), `pose_rate` (3,) the pose's velocity in the mode's
-    coordinates there, and `distance` from the waypoint's pose in tolerances (<= 1)."""
+    coordinates there, `distance` from the waypoint's pose in tolerances (<= 1), and
+    `acceleration` |rho''| there (length unit / s^2; an actuator that turns back at the
+    waypoint passes it at v = 0, possibly accelerating)."""
 
     index: int
     t: float
@@ -644,6 +646,7 @@ class WaypointPass:
     speed: float
     pose_rate: tuple[float, float, float]
     distance: float
+    acceleration: float = 0.0
 
 
 def match_stops(ctx: Context, motion, stops: list, stop_nodes: list[int]) -> dict[int, int] | None:
@@ -676,10 +679,10 @@ def match_stops(ctx: Context, motion, stops: list, stop_nodes: list[int]) -> dic
 
 
 def _nearest_instants(ctx: Context, seg: SegmentResult, wp, rho_wp: np.ndarray, t_from: float,
-                      ref) -> list[tuple[float, float, np.ndarray, np.ndarray]]:
+                      ref) -> list[tuple[float, float, np.ndarray, np.ndarray, np.ndarray]]:
     """The local minima of |rho(t) - rho_wp| on the segment's exact pieces at or after t_from
     (s into the segment), in time order: (t, distance of the pose there from the waypoint in
-    tolerances, rho'(t) (3,), pose (3,)). `ref`: the segment's dense (t, poses) on its branch."""
+    tolerances, rho'(t) (3,), pose (3,), rho''(t) (3,)). `ref`: the segment's dense (t, poses) on its branch."""
     if seg.N == 0 or seg.mode != wp.mode:
         return []
     ts = dense_times(seg)
@@ -714,11 +717,11 @@ def _nearest_instants(ctx: Context, seg: SegmentResult, wp, rho_wp: np.ndarray, 
         tm = 0.5 * (a_ + b_)
         if dist2(np.array([tm]))[0] < best_d:
             best_t = tm
-        rho, v, _, _ = jerk_profile.evaluate(seg.t, seg.rho, seg.v, seg.a, seg.j, np.array([best_t]))
+        rho, v, acc, _ = jerk_profile.evaluate(seg.t, seg.rho, seg.v, seg.a, seg.j, np.array([best_t]))
         guess = np.array([[np.interp(best_t, rt, rp[:, q]) for q in range(3)]])
         pose = ctx.robot.dk_nearest(seg.mode, rho, ctx.sigma, guess)[0]
         err = _pose_error(ctx, seg.mode, pose, wp) if np.isfinite(pose).all() else np.inf
-        out.append((float(best_t), err, v[0], pose))
+        out.append((float(best_t), err, v[0], pose, acc[0]))
     return out
 
 
@@ -751,13 +754,13 @@ def check_passes(ctx: Context, motion, stops: list, matched: dict[int, int], ref
         for s in range(k_a, min(k_b, len(motion.segments))):
             t0 = float(motion.starts[s])
             ref = refs[s] if s < len(refs) else None
-            for tl, err, v, pose in _nearest_instants(ctx, motion.segments[s], wp, rho_wp, 0.0, ref):
+            for tl, err, v, pose, acc in _nearest_instants(ctx, motion.segments[s], wp, rho_wp, 0.0, ref):
                 if err < nearest[0]:
                     nearest = (err, t0 + tl)
                 if err <= 1.0 and t0 + tl < t_last - 1e-12:
                     early = early or t0 + tl
                 elif err <= 1.0:
-                    hit = (s, t0 + tl, v, pose, err)
+                    hit = (s, t0 + tl, v, pose, err, acc)
                     break
             if hit:
                 break
@@ -769,11 +772,12 @@ def check_passes(ctx: Context, motion, stops: list, matched: dict[int, int], ref
                 _add(out, Check.PASS, None, nearest[1], nearest[0], 1.0, f"{name} (pass-through) is never passed "
                      "within tolerance (value: its nearest approach, in tolerances)")
             continue
-        s, t, v, pose, err = hit
+        s, t, v, pose, err, acc = hit
         mode = motion.segments[s].mode
         A, B = robot.jacobians(mode, pose, rho_wp)
         rate = -np.linalg.solve(A, B @ v)
-        found.append(WaypointPass(q - 1, t, s, float(np.linalg.norm(v)), tuple(float(x) for x in rate), err))
+        found.append(WaypointPass(q - 1, t, s, float(np.linalg.norm(v)), tuple(float(x) for x in rate), err,
+                                  float(np.linalg.norm(acc))))
         t_last = t
     return found
 

@@ -320,14 +320,14 @@ def _split(seg: SegmentResult) -> list[SegmentResult]:
 def _rechained(seg: SegmentResult, dt: float, limits: GridLimits, index: int | None) -> SegmentResult:
     """The segment's chain through its passes made again with every pass on the grid of dt (it
     was planned on another grid): Ruckig's chain (`ruckig_stage.through`) through the same
-    states (rho, v at each pass, a = 0), each inner duration rounded up to the grid. The rows
+    states (rho, v, a at each pass), each inner duration rounded up to the grid. The rows
     are then verified as written (mmpr-plan, mmpr-verify)."""
     from planner.model.problem import Limits  # noqa: PLC0415
     from planner.profile import ruckig_stage  # noqa: PLC0415
 
     cuts = [0, *seg.passes, seg.N]
     lim = Limits(limits.v, limits.a, limits.j)
-    found = ruckig_stage.through(seg.mode, seg.rho[cuts], seg.v[cuts], lim, dt)
+    found = ruckig_stage.through(seg.mode, seg.rho[cuts], seg.v[cuts], lim, dt, a=seg.a[cuts])
     if found is None:
         raise GridError(f"segment {index}: no chain through its pass-through waypoints on the output grid of "
                         f"dt = {dt:g} s", segment=index, check=Check.GRID, dt=dt)

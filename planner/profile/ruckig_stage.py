@@ -203,9 +203,10 @@ GRID_TRIES = 8
 
 
 def through(mode: Mode, rho: np.ndarray, v: np.ndarray, limits: Limits,
-            dt: float | None = None) -> tuple[SegmentPhases, list[float]] | None:
+            dt: float | None = None, a: np.ndarray | None = None) -> tuple[SegmentPhases, list[float]] | None:
     """Ruckig's chain of time-optimal state-to-state motions from rest at rho[0] through the
-    states (rho[k], v[k], a = 0) to rest at rho[-1]: rho, v (n, 3) (v[0], v[-1] ignored: at rest).
+    states (rho[k], v[k], a[k]) to rest at rho[-1]: rho, v, a (n, 3) (a None: 0; the first and
+    last rows ignored: at rest).
     With `dt` every junction's time is a multiple of dt (each inner problem gets its duration
     rounded up to the grid as `minimum_duration`), so that a pass lands on an output row.
     Returns (the phases, the junction times (n - 2,) from the start, s), or None when Ruckig
@@ -221,7 +222,7 @@ def through(mode: Mode, rho: np.ndarray, v: np.ndarray, limits: Limits,
         inp.current_position, inp.current_velocity, inp.current_acceleration = cur
         inp.target_position = np.asarray(rho[k], float).tolist()
         inp.target_velocity = [0.0] * 3 if k == n - 1 else np.asarray(v[k], float).tolist()
-        inp.target_acceleration = [0.0] * 3
+        inp.target_acceleration = [0.0] * 3 if k == n - 1 or a is None else np.asarray(a[k], float).tolist()
         inp.minimum_duration = None
         try:
             if otg.calculate(inp, traj) != Result.Working:
