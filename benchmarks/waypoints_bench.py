@@ -5,8 +5,9 @@
 For a few requests (the two shipped pass-through scenarios and three built here: mode 1
 along a line, mode 3 with an actuator turning back, mode 2 with one waypoint) it plans the
 request with every waypoint at rest (`PlanRequest.at_rest`, the fallback) and as given, and
-prints both durations (s, on the output grid), their ratio, the slowest pass (|rho'| at the
-waypoint, u/s) and the median planning wall time of each (ms, `--repeats` plans each, after
+prints both durations (s), their ratio, the lower bound no motion beats (`least_duration`:
+Ruckig's rest-to-rest time from stop to stop, here from the start to the goal), the slowest
+pass (|rho'| at the waypoint, u/s; 0: every actuator turns back there) and the median planning wall time of each (ms, `--repeats` plans each, after
 one warm-up plan of each so that no kernel compilation is timed). A pass-through plan
 includes its at-rest plan (the fallback is planned first), so its planning time is the
 at-rest one plus the merge; both are certified (the default PlannerOptions).
@@ -55,13 +56,14 @@ def main(argv=None) -> int:
     _results.add_argument(ap)
     args = ap.parse_args(argv)
     from planner import plan
+    from planner.pipeline import least_duration
 
     with _results.recorded(args.results, "waypoints_bench", "Pass-through waypoints against stops", doc=__doc__):
         print(f"{platform.processor() or platform.machine()}, Python {platform.python_version()}, "
               f"median of {args.repeats} plans each (wall time)\n")
-        print("| request | passes | at rest (s) | pass-through (s) | pass / rest | slowest pass (u/s) "
-              "| plan at rest (ms) | plan pass-through (ms) | ratio |")
-        print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+        print("| request | passes | at rest (s) | pass-through (s) | pass / rest | lower bound (s) "
+              "| slowest pass (u/s) | plan at rest (ms) | plan pass-through (ms) | ratio |")
+        print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
         for name, robot, req in cases():
             rest_req = req.at_rest()
             slow, fast = plan(robot, rest_req), plan(robot, req)  # warm-up: kernels compiled
@@ -71,7 +73,8 @@ def main(argv=None) -> int:
             ways = [w for w in fast.report()["waypoints"] if not w["stop"]]
             slowest = min(w["speed"] for w in ways)
             print(f"| {name} | {len(ways)} | {slow.duration:.3f} | {fast.duration:.3f} | "
-                  f"{fast.duration / slow.duration:.2f} | {slowest:.3f} | {1e3 * t_rest:.0f} | "
+                  f"{fast.duration / slow.duration:.2f} | {least_duration(robot, req):.3f} | "
+                  f"{slowest:.3f} | {1e3 * t_rest:.0f} | "
                   f"{1e3 * t_pass:.0f} | {t_pass / t_rest:.2f}x |", flush=True)
             print(f"{name}: done at {time.strftime('%H:%M:%S')}", file=sys.stderr)
     return 0

@@ -8,8 +8,8 @@ motions from rest through each waypoint's actuator position with a velocity chos
 rest (`ruckig_stage.through`), each junction on the output grid (so that the CSV has a row
 at the pass). The velocity at a waypoint is a multiple c of the mean velocity of the two legs
 around it (an actuator that turns back there passes at v = 0, accelerating towards its next
-position by g x its limit); several (c, g) are searched (`_candidates`), and the fastest
-chains are tried first, and the first that the verifier (and the certificate, when asked for) accepts is
+position by g x its limit); several (c, g) are searched (`_candidates`), the fastest refined
+per actuator (`_refined`), and the fastest chains are tried first, and the first that the verifier (and the certificate, when asked for) accepts is
 kept. A run none of whose candidates is faster or passes keeps its stops. The whole motion
 is verified again (`verify_motion`: each pass-through waypoint passed within tolerance, in
 order).
@@ -48,6 +48,10 @@ Ruckig only, no verification: 0.1 ms per candidate chain)."""
 VELOCITY_CAP = 0.98
 """The velocity at a waypoint stays below this fraction of the actuator's limit (Ruckig needs
 room to reach it with its acceleration at 0)."""
+ACCELERATION_CAP = 0.95
+"""The acceleration at a waypoint stays below this fraction of the actuator's limit."""
+REFINE_STEPS = (0.2, 0.0125)
+"""First and smallest step of `_refined`'s pattern search, as fractions of each limit."""
 MAX_TRIES = 4
 """Candidates verified per run, fastest first, before the run keeps its stops."""
 
@@ -122,6 +126,45 @@ def _candidates(mode, rho: np.ndarray, limits, dt: float) -> dict:
     return tried
 
 
+def _refined(mode, rho: np.ndarray, limits, dt: float, start) -> list:
+    """A pattern search from the chain `start` (the fastest of `_candidates`) over every
+    actuator's velocity and acceleration at every waypoint separately: each changed by +-step x
+    its limit (within VELOCITY_CAP, ACCELERATION_CAP), a change kept when Ruckig's chain is
+    faster, the step halved from REFINE_STEPS[0] down to REFINE_STEPS[1] when none is. Returns
+    the chains that improved, fastest first (Ruckig only, no verification)."""
+    ph, junctions = start
+    seg = ph.as_segment(np.zeros((len(rho), 3)), np.array([0.0, *junctions, ph.T]))
+    knots = [int(np.argmin(np.abs(seg.t - tj))) for tj in junctions]
+    state = np.stack([seg.v[knots], seg.a[knots]])  # (2, n - 2, 3)
+    vmax, amax = np.asarray(limits.max_velocity, float), np.asarray(limits.max_acceleration, float)
+    scale = np.stack([np.broadcast_to(vmax, state[0].shape), np.broadcast_to(amax, state[1].shape)])
+    cap = scale * np.array([VELOCITY_CAP, ACCELERATION_CAP])[:, None, None]
+
+    def chain(x: np.ndarray):
+        full_v, full_a = np.zeros_like(rho), np.zeros_like(rho)
+        full_v[1:-1], full_a[1:-1] = x[0], x[1]
+        return ruckig_stage.through(mode, rho, full_v, limits, dt, a=full_a)
+
+    best, best_T, out = state, ph.T, []
+    step = REFINE_STEPS[0]
+    while step >= REFINE_STEPS[1]:
+        improved = False
+        for idx in np.ndindex(state.shape):
+            for sign in (1.0, -1.0):
+                x = best.copy()
+                x[idx] = np.clip(x[idx] + sign * step * scale[idx], -cap[idx], cap[idx])
+                if x[idx] == best[idx]:
+                    continue
+                got = chain(x)
+                if got is not None and got[0].T < best_T * (1 - 1e-9):
+                    best, best_T, improved = x, got[0].T, True
+                    out.append(got)
+                    break
+        if not improved:
+            step /= 2
+    return out[::-1]
+
+
 def _merged(robot: Robot, ctx: Context, motion: Motion, a: int, b: int, *, dt: float,
             certify: bool) -> CheckedSegment | None:
     """The fastest verified single segment for the run of segments a .. b - 1 (module doc) that
@@ -134,6 +177,9 @@ def _merged(robot: Robot, ctx: Context, motion: Motion, a: int, b: int, *, dt: f
     found = [o for o in _candidates(mode, rho, ctx.limits, dt).values()
              if o is not None and o[0].T < at_rest * (1 - 1e-9)]
     found.sort(key=lambda o: o[0].T)
+    # the refined chains first (the fastest, each a small change of the one before), then
+    # the coarse search's own: a refinement that the verifier refuses leaves those
+    found = (_refined(mode, rho, ctx.limits, dt, found[0])[:MAX_TRIES - 2] if found else []) + found
     sign_f = np.sign(robot.det_a_factors(mode, poses[0], rho[0]))
     for ph, junctions in found[:MAX_TRIES]:
         t_ref = np.array([0.0, *junctions, ph.T])

@@ -31,7 +31,7 @@ def mode2():
 def test_mode2_pass_through_is_faster_than_at_rest_and_moves_at_every_waypoint(mode2):
     robot, req, fast, slow, rows = mode2
     assert len(req.waypoints) == 3 and not any(w.stop for w in req.waypoints)
-    assert fast.duration < 0.9 * slow.duration  # 0.89 s against 1.37 s
+    assert fast.duration < 0.9 * slow.duration  # 0.76 s against 1.37 s
     from planner.pipeline import least_duration
     assert 0 < least_duration(robot, req) <= fast.duration  # a bound for the pass-through motion too
     assert fast.verification.ok and fast.verification.certified
@@ -157,15 +157,16 @@ def test_mmpr_verify_refuses_a_csv_that_misses_a_pass_through_waypoint(tmp_path,
 
 
 def test_actuators_that_turn_back_at_the_waypoints_bounce_instead_of_stopping():
-    """Every actuator turns back at both waypoints: each passes at v = 0 but accelerating
-    towards its next position, faster than stopping there; the rows pass both, in order."""
+    """Every actuator turns back at both waypoints: none stops there (each passes accelerating
+    towards its next position, at v = 0 or overshooting a little), faster than stopping
+    there; the rows pass both, in order."""
     lim = Limits(1.0, 5.0, 50.0)
     robot = Robot()
     zig = (Waypoint(3, [0.0, 0.08, 0.05], stop=False), Waypoint(3, [-0.05, 0.04, -0.1], stop=False))
     req = PlanRequest(Waypoint(3, [0.05, 0.0, 0.1]), Waypoint(3, [-0.1, 0.15, -0.2]), lim, zig)
     fast, slow = plan(robot, req), plan(robot, req.at_rest())
-    assert fast.duration < 0.9 * slow.duration and fast.verification.certified  # 0.98 s against 1.14 s
+    assert fast.duration < 0.9 * slow.duration and fast.verification.certified  # 0.94 s against 1.14 s
     ways = fast.report()["waypoints"]
-    assert all(w["speed"] < 1e-6 and w["acceleration"] > 1.0 for w in ways)
+    assert all(w["acceleration"] > 1.0 for w in ways)  # u/s^2: not at rest
     found = verify_trajectory(robot, req, fast.trajectory(), certify=True, dt=fast.dt)
     assert found.ok and found.certified and [p.index for p in found.passes] == [0, 1]
