@@ -27,6 +27,7 @@ import numpy as np
 
 from kinematics import Robot
 
+from planner.errors import GridError
 from planner.model.motion import Motion, NodeKind, aligned_starts, node_rests
 from planner.model.problem import PlanRequest, start_state
 from planner.model.properties import Check
@@ -245,6 +246,11 @@ def pass_through(robot: Robot, request: PlanRequest, base, *, certify: bool, dt:
             result = replace(base, request=request, motion=new, verification=verification,
                              optimised=optimised)
             result.stats = replace(base.stats)
+            try:  # the motion as written: on the output grid (a pass is a row), else the stops
+                result.output(dt)
+            except GridError as exc:
+                result = replace(base, request=request)
+                result.stats = replace(base.stats, failures=base.stats.failures + [f"pass-through: {exc}"])
     if result.request is request and result.motion is base.motion:
         result.verification = verify_motion(robot, request, base.motion, certify=certify, known=known)
     result.stats.t_plan += time.perf_counter() - t0

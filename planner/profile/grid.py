@@ -317,17 +317,27 @@ def _split(seg: SegmentResult) -> list[SegmentResult]:
     return out
 
 
-def _rechained(seg: SegmentResult, dt: float, limits: GridLimits, index: int | None) -> SegmentResult:
+RECHAIN = ((1.0, 0), (1.0, 1), (0.95, 1), (0.9, 2), (0.8, 3))
+"""(factor on the limits and the pass states, grid intervals added per piece) of a pass-through
+segment chained again for a grid (`_rechained`), in turn: less than 1 and more intervals leave
+the grid's jerk correction room."""
+
+
+def _rechained(seg: SegmentResult, dt: float, limits: GridLimits, index: int | None,
+               factor: float = 1.0, slack: int = 0) -> SegmentResult:
     """The segment's chain through its passes made again with every pass on the grid of dt (it
-    was planned on another grid): Ruckig's chain (`ruckig_stage.through`) through the same
-    states (rho, v, a at each pass), each inner duration rounded up to the grid. The rows
-    are then verified as written (mmpr-plan, mmpr-verify)."""
+    was planned on another grid, or its pieces have no grid motion): Ruckig's chain
+    (`ruckig_stage.through`) through the same positions with the pass states (v, a) and the
+    limits times `factor` (<= 1), each inner duration rounded up to the grid plus `slack`
+    intervals. The rows are
+    then verified as written (mmpr-plan, mmpr-verify)."""
     from planner.model.problem import Limits  # noqa: PLC0415
     from planner.profile import ruckig_stage  # noqa: PLC0415
 
     cuts = [0, *seg.passes, seg.N]
-    lim = Limits(limits.v, limits.a, limits.j)
-    found = ruckig_stage.through(seg.mode, seg.rho[cuts], seg.v[cuts], lim, dt, a=seg.a[cuts])
+    lim = Limits(limits.v * factor, limits.a * factor, limits.j * factor)
+    found = ruckig_stage.through(seg.mode, seg.rho[cuts], seg.v[cuts] * factor, lim, dt,
+                                 a=seg.a[cuts] * factor, slack=slack)
     if found is None:
         raise GridError(f"segment {index}: no chain through its pass-through waypoints on the output grid of "
                         f"dt = {dt:g} s", segment=index, check=Check.GRID, dt=dt)
@@ -344,9 +354,19 @@ def _passes_on_grid(seg: SegmentResult, dt: float, limits: GridLimits, index: in
     (`segment_on_grid` with a moving end: a pass is on a grid point, `ruckig_stage.through`),
     chained; the passes are grid knots, in the same state as the plan's."""
     k = seg.t[list(seg.passes)] / dt
-    if np.any(np.abs(k - np.round(k)) > 1e-9):
-        seg = _rechained(seg, dt, limits, index)
-    pieces = [segment_on_grid(p, dt, limits, index) for p in _split(seg)]
+    on_grid = not np.any(np.abs(k - np.round(k)) > 1e-9)
+    # the plan's own chain when its passes are on this grid, else (or when its pieces have no
+    # grid motion) chained again, slower in turn: room for the grid's jerk correction
+    attempts = ([None] if on_grid else []) + list(RECHAIN[0 if not on_grid else 1:])
+    for q, again in enumerate(attempts):
+        try:
+            chain = seg if again is None else _rechained(seg, dt, limits, index, *again)
+            pieces = [segment_on_grid(p, dt, limits, index) for p in _split(chain)]
+            break
+        except GridError:
+            if q == len(attempts) - 1:
+                raise
+    seg = chain
     t, X, rho, v, a, j, passes = [np.zeros(1)], [pieces[0].X[:1]], [pieces[0].rho[:1]], [pieces[0].v[:1]], \
         [pieces[0].a[:1]], [], []
     n = 0

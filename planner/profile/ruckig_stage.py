@@ -203,12 +203,14 @@ GRID_TRIES = 8
 
 
 def through(mode: Mode, rho: np.ndarray, v: np.ndarray, limits: Limits,
-            dt: float | None = None, a: np.ndarray | None = None) -> tuple[SegmentPhases, list[float]] | None:
+            dt: float | None = None, a: np.ndarray | None = None,
+            slack: int = 0) -> tuple[SegmentPhases, list[float]] | None:
     """Ruckig's chain of time-optimal state-to-state motions from rest at rho[0] through the
     states (rho[k], v[k], a[k]) to rest at rho[-1]: rho, v, a (n, 3) (a None: 0; the first and
     last rows ignored: at rest).
     With `dt` every junction's time is a multiple of dt (each inner problem gets its duration
-    rounded up to the grid as `minimum_duration`), so that a pass lands on an output row.
+    rounded up to the grid, plus `slack` intervals, as `minimum_duration`), so that a pass
+    lands on an output row.
     Returns (the phases, the junction times (n - 2,) from the start, s), or None when Ruckig
     finds no motion or cannot keep a junction on the grid."""
     inp = _input(limits)
@@ -230,8 +232,9 @@ def through(mode: Mode, rho: np.ndarray, v: np.ndarray, limits: Limits,
             if dt is not None and k < n - 1:
                 # Ruckig may have no profile of exactly the rounded duration (a blocked interval
                 # of the time-synchronised problem with a target velocity): then a few longer.
+                # (a blocked interval may begin right after the optimum: then the slack is dropped)
                 first = math.ceil(traj.duration / dt - 1e-9)
-                for q in range(first, first + GRID_TRIES):
+                for q in [*range(first + slack, first + slack + GRID_TRIES), *range(first, first + slack)]:
                     want = q * dt
                     inp.minimum_duration = want
                     if otg.calculate(inp, traj) == Result.Working and abs(traj.duration - want) <= 1e-12 * max(1.0, want):
