@@ -3,12 +3,13 @@
     .venv/bin/python benchmarks/waypoints_bench.py [--repeats 5] [--results]
 
 For a few requests (the two shipped pass-through scenarios and three built here: mode 1
-along a line, mode 3 with an actuator turning back, mode 2 with one waypoint) it plans the
+along a line, mode 3 with every actuator turning back, mode 2 with one waypoint) it plans the
 request with every waypoint at rest (`PlanRequest.at_rest`, the fallback) and as given, and
 prints both durations (s), their ratio, the lower bound no motion beats (`least_duration`:
 Ruckig's rest-to-rest time from stop to stop, here from the start to the goal), the slowest
-pass (|rho'| at the waypoint, u/s; 0: every actuator turns back there) and the median planning wall time of each (ms, `--repeats` plans each, after
-one warm-up plan of each so that no kernel compilation is timed). A pass-through plan
+pass (|rho'| at the waypoint, u/s; 0: every actuator turns back there) and the median wall
+time of each plan with its motion on the output grid (ms, `--repeats` plans each, after one
+warm-up plan of each so that no kernel compilation is timed). A pass-through plan
 includes its at-rest plan (the fallback is planned first), so its planning time is the
 at-rest one plus the merge; both are certified (the default PlannerOptions).
 """
@@ -68,8 +69,10 @@ def main(argv=None) -> int:
             rest_req = req.at_rest()
             slow, fast = plan(robot, rest_req), plan(robot, req)  # warm-up: kernels compiled
             assert slow.verification.certified and fast.verification.certified, name
-            t_rest = _results.median_seconds(lambda: plan(robot, rest_req), args.repeats)
-            t_pass = _results.median_seconds(lambda: plan(robot, req), args.repeats)
+            # like for like: each plan with its motion on the output grid (what is written; a
+            # pass-through plan makes it to keep its passes on rows, an at-rest one when asked)
+            t_rest = _results.median_seconds(lambda: plan(robot, rest_req).output(), args.repeats)
+            t_pass = _results.median_seconds(lambda: plan(robot, req).output(), args.repeats)
             ways = [w for w in fast.report()["waypoints"] if not w["stop"]]
             slowest = min(w["speed"] for w in ways)
             print(f"| {name} | {len(ways)} | {slow.duration:.3f} | {fast.duration:.3f} | "
