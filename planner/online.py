@@ -181,7 +181,7 @@ def splice(result: Plan, t: float, new: Plan, certify: bool | None = None) -> Pl
         result.request.transitions.dwell, result.dt)
     passed = sum(1 for n in old.nodes[1:k + 1] if n.kind is NodeKind.STOP)
     req = replace(new.request, start=result.request.start,
-                  waypoints=tuple(result.request.waypoints[:passed]) + extra + tuple(new.request.waypoints))
+                  waypoints=result.request.waypoints_to_stop(passed) + extra + tuple(new.request.waypoints))
     certify = result.verification.certify if certify is None else certify
     verification = verify_motion(result.robot, req, motion, certify=certify)
     if not verification.ok:

@@ -988,7 +988,7 @@ def verify_trajectory(robot: Robot, request: PlanRequest, traj, certify: bool = 
     req = request
     if stop_at is not None:  # the stops reached before the end: start and waypoints, no goal
         reached = sum(1 for nd in motion.nodes[1:-1] if nd.kind is NodeKind.STOP)
-        req = replace(request, goal=None, waypoints=tuple(request.waypoints[:reached]))
+        req = replace(request, goal=None, waypoints=request.waypoints_to_stop(reached))
     result = verify_motion(robot, req, motion, certify=certify)
     out += result.violations
     _check_pose_column(ctx, traj, motion, out)

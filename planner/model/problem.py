@@ -523,6 +523,18 @@ class PlanRequest:
         """Whether a waypoint is passed at speed (`Waypoint.stop` False)."""
         return any(not wp.stop for wp in self.waypoints)
 
+    def waypoints_to_stop(self, stops: int) -> tuple[Waypoint, ...]:
+        """The waypoints up to the `stops`-th stop among them (`stop` True), the pass-through
+        ones before it included: those a motion stopped early has reached when it has made
+        `stops` stops (its pass-through waypoints after the last are not required; a motion
+        that stops at pass-through waypoints too, the at-rest fallback's, counts them)."""
+        if not self.passes_through:
+            return self.waypoints[:stops]
+        at = [i for i, wp in enumerate(self.waypoints) if wp.stop]
+        if stops <= 0:
+            return ()
+        return self.waypoints[:at[stops - 1] + 1] if stops <= len(at) else self.waypoints[:stops]
+
     def at_rest(self) -> "PlanRequest":
         """The same request with every waypoint a stop: the pass-through plan's fallback."""
         if not self.passes_through:

@@ -170,3 +170,16 @@ def test_actuators_that_turn_back_at_the_waypoints_bounce_instead_of_stopping():
     assert all(w["acceleration"] > 1.0 for w in ways)  # u/s^2: not at rest
     found = verify_trajectory(robot, req, fast.trajectory(), certify=True, dt=fast.dt)
     assert found.ok and found.certified and [p.index for p in found.passes] == [0, 1]
+
+
+def test_a_motion_stopped_after_its_first_stop_still_passes_the_waypoints_before_it():
+    """`stopped` at 1.0 s, after the mode-4 scenario's stop: the rows (ending at rest at or
+    after 1.0 s) are verified with the two pass-through waypoints before that stop found."""
+    from planner.online import stopped
+
+    robot, req = Scenario.from_yaml(SCENARIOS / "mode4-pass-through-to-mode1.yaml").to_request()
+    assert req.waypoints_to_stop(1) == req.waypoints and req.waypoints_to_stop(0) == ()
+    cut = stopped(plan(robot, req), 1.0)
+    found = verify_trajectory(robot, req, cut.trajectory(), dt=cut.dt, stop_at=1.0)
+    assert found.ok, found.lines()
+    assert [p.index for p in found.passes] == [0, 1] and all(p.speed > 0 for p in found.passes)
