@@ -218,7 +218,7 @@ def pass_through(robot: Robot, request: PlanRequest, base, *, certify: bool, dt:
     ctx = Context.of(robot, request)
     motion = base.motion
     known = list(getattr(base, "_findings", None) or [None] * len(motion.segments))
-    segments, nodes, refs, found = list(motion.segments), list(motion.nodes), list(motion.references or ()), known
+    segments, nodes, refs, found = list(motion.segments), list(motion.nodes), list(motion.references or ()), list(known)
     optimised = list(base.optimised)
     merged = []
     for a, b in reversed(_runs(request, motion)):  # from the end: the indices before stay valid
@@ -246,11 +246,14 @@ def pass_through(robot: Robot, request: PlanRequest, base, *, certify: bool, dt:
             result = replace(base, request=request, motion=new, verification=verification,
                              optimised=optimised)
             result.stats = replace(base.stats)
-            try:  # the motion as written: on the output grid (a pass is a row), else the stops
-                result.output(dt)
+            try:  # the motion as written: on the output grid (a pass is a row), never slower
+                slower = result.output(dt).duration > base.output(dt).duration + 1e-9
+                why = "slower on the output grid than at rest"
             except GridError as exc:
+                slower, why = True, str(exc)
+            if slower:
                 result = replace(base, request=request)
-                result.stats = replace(base.stats, failures=base.stats.failures + [f"pass-through: {exc}"])
+                result.stats = replace(base.stats, failures=base.stats.failures + [f"pass-through: {why}"])
     if result.request is request and result.motion is base.motion:
         result.verification = verify_motion(robot, request, base.motion, certify=certify, known=known)
     result.stats.t_plan += time.perf_counter() - t0

@@ -183,3 +183,21 @@ def test_a_motion_stopped_after_its_first_stop_still_passes_the_waypoints_before
     found = verify_trajectory(robot, req, cut.trajectory(), dt=cut.dt, stop_at=1.0)
     assert found.ok, found.lines()
     assert [p.index for p in found.passes] == [0, 1] and all(p.speed > 0 for p in found.passes)
+
+
+def test_a_merged_motion_without_a_grid_motion_keeps_the_stops(mode2, monkeypatch):
+    """The written motion decides: when the merged segment has no motion on the output grid,
+    the plan is the one at rest (never a plan that cannot be written)."""
+    from planner.errors import GridError
+    from planner.model.properties import Check as C
+    from planner.profile import grid
+
+    robot, req, _, slow, _ = mode2
+
+    def no_grid(seg, dt, limits, index):
+        raise GridError("no grid motion", segment=index, check=C.GRID, dt=dt)
+
+    monkeypatch.setattr(grid, "_passes_on_grid", no_grid)
+    got = plan(robot, req)
+    assert got.duration == slow.duration and got.verification.ok
+    assert any("pass-through: no grid motion" in f for f in got.stats.failures)
