@@ -129,12 +129,12 @@ def _verify_written(robot, request, traj, certify: bool, dt: float):
 
 
 def _pass_times(result, dt: float) -> list[float]:
-    """Times (s) at which the plan passes its pass-through waypoints at speed (for the plot and
-    the page)."""
+    """Times (s) at which the plan passes its pass-through waypoints moving (for the plot and
+    the page; one passed at rest is a stop, marked as such)."""
     if not result.request.passes_through:
         return []
     from planner.report import waypoint_passes
-    return [w["t"] for w in waypoint_passes(result, dt) if w["speed"] > 0]
+    return [w["t"] for w in waypoint_passes(result, dt) if not w["stop"] and (w["speed"] > 0 or w["acceleration"] > 0)]
 
 
 def _write_outputs(files: list) -> None:

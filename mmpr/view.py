@@ -58,7 +58,7 @@ def load_inputs(trajectory: Path, scenario: Path | None):
 
     from viewer.scene import Scene
 
-    robot, margins, title = Robot(), Margins(), trajectory.stem
+    robot, margins, title, request = Robot(), Margins(), trajectory.stem, None
     if scenario is not None:
         from planner.edge.scenario import Scenario
         sc = Scenario.from_yaml(scenario)
@@ -71,7 +71,11 @@ def load_inputs(trajectory: Path, scenario: Path | None):
     except ValueError as exc:
         raise ValueError(f"{trajectory}: {exc}" if str(trajectory) not in str(exc) else str(exc)) from None
     check_trajectory(traj)
-    return Scene.from_trajectory(traj, robot), margins, title
+    passes = ()
+    if request is not None and request.passes_through:  # mark where the rows pass them
+        from planner.checks.verification import trajectory_passes
+        passes = tuple(p.t for p in trajectory_passes(robot, request, traj) if p.speed > 0 or p.acceleration > 0)
+    return Scene.from_trajectory(traj, robot, passes), margins, title
 
 
 def main(argv: Sequence[str] | None = None) -> int:

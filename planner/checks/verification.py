@@ -995,6 +995,22 @@ def verify_trajectory(robot: Robot, request: PlanRequest, traj, certify: bool = 
     return Verification(out, result.segments, certify, result.passes)
 
 
+def trajectory_passes(robot: Robot, request: PlanRequest, traj) -> list[WaypointPass]:
+    """Where the rows pass the request's pass-through waypoints (`check_passes` on the motion
+    the rows describe), without verifying anything else: for drawing them (mmpr-view); [] when
+    the rows do not form a motion or the request has none."""
+    if not request.passes_through:
+        return []
+    ctx = Context.of(robot, request)
+    built = rows_to_motion(ctx, traj, [])
+    if built is None:
+        return []
+    motion = built[0]
+    stops = list(request.stops)
+    matched = match_stops(ctx, motion, stops, [k for k, n in enumerate(motion.nodes) if n.kind is NodeKind.STOP])
+    return [] if matched is None else check_passes(ctx, motion, stops, matched, [], [])
+
+
 def _check_pose_column(ctx: Context, traj, motion, out: list[Violation]) -> None:
     """Each segment's pose column is the DK of its rho on the branch followed from its start."""
     for s, seg in enumerate(motion.segments):

@@ -201,3 +201,18 @@ def test_a_merged_motion_without_a_grid_motion_keeps_the_stops(mode2, monkeypatc
     got = plan(robot, req)
     assert got.duration == slow.duration and got.verification.ok
     assert any("pass-through: no grid motion" in f for f in got.stats.failures)
+
+
+def test_mmpr_view_marks_the_passes_of_the_rows_given_their_scenario(mode2, tmp_path):
+    from mmpr.view import load_inputs
+    from planner.checks.verification import trajectory_passes
+    from planner.edge.writers import write_csv
+
+    robot, req, fast, _, rows = mode2
+    passes = trajectory_passes(robot, req, rows)
+    assert [p.t for p in passes] == pytest.approx([w["t"] for w in fast.report()["waypoints"]], abs=1e-9)
+    assert trajectory_passes(robot, req.at_rest(), rows) == []  # no pass-through waypoint: nothing
+    csv = write_csv(rows, tmp_path / "m.csv")
+    scene, _, _ = load_inputs(csv, SCENARIOS / "mode2-pass-through.yaml")
+    assert scene.passes == pytest.approx([p.t for p in passes], abs=1e-12)
+    assert load_inputs(csv, None)[0].passes == ()
