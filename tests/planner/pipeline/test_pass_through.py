@@ -216,3 +216,19 @@ def test_mmpr_view_marks_the_passes_of_the_rows_given_their_scenario(mode2, tmp_
     scene, _, _ = load_inputs(csv, SCENARIOS / "mode2-pass-through.yaml")
     assert scene.passes == pytest.approx([p.t for p in passes], abs=1e-12)
     assert load_inputs(csv, None)[0].passes == ()
+
+
+@pytest.mark.bites
+def test_a_junction_whose_state_jumps_is_refused(mode2):
+    """The pass is a knot of its segment: a velocity there that the jerk before it does not
+    lead to is a continuity violation at the pass's time."""
+    from planner.checks.verification import Context, verify_segment
+
+    robot, req, fast, _, _ = mode2
+    seg = fast.motion.segments[0]
+    k = seg.passes[1]
+    v = seg.v.copy()
+    v[k] += 1e-3
+    found = verify_segment(Context.of(robot, req), replace(seg, v=v), seg.X[0])
+    bad = [x for x in found.violations if x.check is Check.CONTINUITY]
+    assert bad and abs(bad[0].t - seg.t[k]) < 1e-9
