@@ -457,7 +457,8 @@ class PlanRequest:
 
     `start` a `Waypoint` or an `ActuatorStart`; `goal` a `Waypoint` (None only to verify a
     motion stopped before its goal: `plan` needs one); `limits` a `Limits`;
-    `waypoints` a sequence of `Waypoint`s; `working_mode` 3 signs +-1; `margins` a `Margins`
+    `waypoints` a sequence of `Waypoint`s (a pass-through one, `stop` False, in the mode of the
+    stops around it: `check_pass_through`; start and goal are stops); `working_mode` 3 signs +-1; `margins` a `Margins`
     and `transitions` a `Transitions` (None: the defaults); `objective` an `Objective` or its
     name ('time' or 'smooth'); `pose_bounds` None or a mapping {coordinate: (min, max)} of
     finite numbers min < max, the alpha bound within [-pi, pi] (the scenario layer's rule). A
