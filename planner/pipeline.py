@@ -329,7 +329,10 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
          warm_starts: Mapping[Signature, WarmStart] | None = None) -> Plan:
     """Plan and verify a motion; raises a `PlanningError` subclass saying why when none is found.
     `warm_starts`: NLP solutions to start from (`Plan.warm_starts` of an earlier plan) where
-    `options.warm_start` is set. The result depends on the arguments only: no state is kept
+    `options.warm_start` is set. With pass-through waypoints (`Waypoint.stop` False) the
+    request with every waypoint at rest is planned first, then its runs through them merged
+    where that is faster and verified (`planner.pass_through`): never slower than that plan.
+    The result depends on the arguments only: no state is kept
     between calls, and calls from several threads at once are safe. `robot` a `Robot`,
     `request` a `PlanRequest`, `options` a `PlannerOptions` (None: the defaults), `warm_starts`
     None or a mapping; else a ValueError naming the argument."""
