@@ -53,8 +53,13 @@ ACCELERATION_CAP = 0.95
 """The acceleration at a waypoint stays below this fraction of the actuator's limit."""
 REFINE_STEPS = (0.2, 0.0125)
 """First and smallest step of `_refined`'s pattern search, as fractions of each limit."""
-MAX_TRIES = 4
-"""Candidates verified per run, fastest first, before the run keeps its stops."""
+REFINE_SEEDS = 4
+"""Coarse chains the pattern search starts from (`_refined`), each at least SEED_SPREAD
+(relative) slower or faster than the others."""
+SEED_SPREAD = 0.02
+MAX_TRIES = 5
+"""Candidates verified per run (at most 3 refined, then 2 coarse), fastest first, before the
+run keeps its stops."""
 
 
 def junction_states(rho: np.ndarray, limits, factor, bend=0.0) -> tuple[np.ndarray, np.ndarray]:
@@ -178,9 +183,18 @@ def _merged(robot: Robot, ctx: Context, motion: Motion, a: int, b: int, *, dt: f
     found = [o for o in _candidates(mode, rho, ctx.limits, dt).values()
              if o is not None and o[0].T < at_rest * (1 - 1e-9)]
     found.sort(key=lambda o: o[0].T)
-    # the refined chains first (the fastest, each a small change of the one before), then
-    # the coarse search's own: a refinement that the verifier refuses leaves those
-    found = (_refined(mode, rho, ctx.limits, dt, found[0])[:MAX_TRIES - 2] if found else []) + found
+    # The pattern search from REFINE_SEEDS coarse chains of distinct durations (its local
+    # optima differ: up to 6 % on the benchmark's runs), their results fastest first, then the
+    # coarse search's own two fastest: a refinement that the verifier refuses leaves those.
+    seeds: list = []
+    for o in found:
+        if all(abs(o[0].T - q[0].T) > SEED_SPREAD * q[0].T for q in seeds):
+            seeds.append(o)
+        if len(seeds) == REFINE_SEEDS:
+            break
+    refined = sorted((r[0] for r in (_refined(mode, rho, ctx.limits, dt, q) for q in seeds) if r),
+                     key=lambda o: o[0].T)
+    found = refined[:MAX_TRIES - 2] + found[:2]
     sign_f = np.sign(robot.det_a_factors(mode, poses[0], rho[0]))
     for ph, junctions in found[:MAX_TRIES]:
         t_ref = np.array([0.0, *junctions, ph.T])

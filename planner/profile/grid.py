@@ -363,9 +363,11 @@ def _passes_on_grid(seg: SegmentResult, dt: float, limits: GridLimits, index: in
             chain = seg if again is None else _rechained(seg, dt, limits, index, *again)
             pieces = [segment_on_grid(p, dt, limits, index) for p in _split(chain)]
             break
-        except GridError:
+        except GridError as exc:
             if q == len(attempts) - 1:
-                raise
+                raise GridError(f"{exc} (a plan through pass-through waypoints is written on the output "
+                                f"grid it was planned for: plan with PlannerOptions(output_dt={dt:g}))",
+                                segment=index, check=Check.GRID, dt=dt) from None
     seg = chain
     t, X, rho, v, a, j, passes = [np.zeros(1)], [pieces[0].X[:1]], [pieces[0].rho[:1]], [pieces[0].v[:1]], \
         [pieces[0].a[:1]], [], []

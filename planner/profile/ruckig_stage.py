@@ -202,6 +202,21 @@ GRID_TRIES = 8
 """Grid multiples tried per inner problem of `through` for Ruckig to end exactly on the grid."""
 
 
+def _on_grid(otg: Ruckig, inp: InputParameter, traj: RuckigTrajectory, dt: float, q: int) -> bool:
+    """Ruckig's motion of `inp` ending exactly on a grid point from q dt on, into `traj`: each try
+    with minimum_duration q dt; a longer result (a blocked interval's end) moves q past it.
+    GRID_TRIES tries."""
+    for _ in range(GRID_TRIES):
+        want = q * dt
+        inp.minimum_duration = want
+        if otg.calculate(inp, traj) != Result.Working:
+            return False
+        if abs(traj.duration - want) <= 1e-12 * max(1.0, want):
+            return True
+        q = max(q + 1, math.ceil(traj.duration / dt - 1e-9))
+    return False
+
+
 def through(mode: Mode, rho: np.ndarray, v: np.ndarray, limits: Limits,
             dt: float | None = None, a: np.ndarray | None = None,
             slack: int = 0) -> tuple[SegmentPhases, list[float]] | None:
@@ -230,16 +245,13 @@ def through(mode: Mode, rho: np.ndarray, v: np.ndarray, limits: Limits,
             if otg.calculate(inp, traj) != Result.Working:
                 return None
             if dt is not None and k < n - 1:
-                # Ruckig may have no profile of exactly the rounded duration (a blocked interval
-                # of the time-synchronised problem with a target velocity): then a few longer.
-                # (a blocked interval may begin right after the optimum: then the slack is dropped)
+                # Ruckig may have no profile of exactly the rounded duration (inside a blocked
+                # interval of the time-synchronised problem with a target velocity it returns the
+                # interval's end): then the next grid point after what it returns, and so on; a
+                # blocked interval may begin right after the optimum, so the slack is dropped
+                # when it finds nothing.
                 first = math.ceil(traj.duration / dt - 1e-9)
-                for q in [*range(first + slack, first + slack + GRID_TRIES), *range(first, first + slack)]:
-                    want = q * dt
-                    inp.minimum_duration = want
-                    if otg.calculate(inp, traj) == Result.Working and abs(traj.duration - want) <= 1e-12 * max(1.0, want):
-                        break
-                else:
+                if not (_on_grid(otg, inp, traj, dt, first + slack) or (slack and _on_grid(otg, inp, traj, dt, first))):
                     return None
         except (RuckigError, ValueError):
             return None

@@ -31,7 +31,7 @@ def mode2():
 def test_mode2_pass_through_is_faster_than_at_rest_and_moves_at_every_waypoint(mode2):
     robot, req, fast, slow, rows = mode2
     assert len(req.waypoints) == 3 and not any(w.stop for w in req.waypoints)
-    assert fast.duration < 0.9 * slow.duration  # 0.76 s against 1.37 s
+    assert fast.duration < 0.9 * slow.duration  # 0.72 s against 1.37 s
     from planner.pipeline import least_duration
     assert 0 < least_duration(robot, req) <= fast.duration  # a bound for the pass-through motion too
     assert fast.verification.ok and fast.verification.certified
@@ -165,7 +165,7 @@ def test_actuators_that_turn_back_at_the_waypoints_bounce_instead_of_stopping():
     zig = (Waypoint(3, [0.0, 0.08, 0.05], stop=False), Waypoint(3, [-0.05, 0.04, -0.1], stop=False))
     req = PlanRequest(Waypoint(3, [0.05, 0.0, 0.1]), Waypoint(3, [-0.1, 0.15, -0.2]), lim, zig)
     fast, slow = plan(robot, req), plan(robot, req.at_rest())
-    assert fast.duration < 0.9 * slow.duration and fast.verification.certified  # 0.94 s against 1.14 s
+    assert fast.duration < 0.9 * slow.duration and fast.verification.certified  # 0.92 s against 1.14 s
     ways = fast.report()["waypoints"]
     assert all(w["acceleration"] > 1.0 for w in ways)  # u/s^2: not at rest
     found = verify_trajectory(robot, req, fast.trajectory(), certify=True, dt=fast.dt)
@@ -231,4 +231,4 @@ def test_a_junction_whose_state_jumps_is_refused(mode2):
     v[k] += 1e-3
     found = verify_segment(Context.of(robot, req), replace(seg, v=v), seg.X[0])
     bad = [x for x in found.violations if x.check is Check.CONTINUITY]
-    assert bad and abs(bad[0].t - seg.t[k]) < 1e-9
+    assert bad and min(abs(bad[0].t - seg.t[q]) for q in (k, k + 1)) < 1e-9  # arriving or leaving
