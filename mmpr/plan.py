@@ -180,11 +180,11 @@ def run_job(job: Job, write: bool = True) -> Outcome:
         if job.stop_at is None:  # too many rows even for the fastest motion: exit 2 before planning
             from planner.pipeline import least_duration
             scenario.check_rows(least_duration(robot, request))
-        options = None
+        args: tuple = (robot, request)
         if request.passes_through:  # each pass on a row of the written grid: plan on that grid
             from planner.pipeline import PlannerOptions
-            options = PlannerOptions(output_dt=scenario.output.dt)
-        result = _interruptible(plan, robot, request, options)
+            args += (PlannerOptions(output_dt=scenario.output.dt),)
+        result = _interruptible(plan, *args)
         if job.stop_at is not None:  # the motion up to T, then the fastest verified stop
             from planner.online import stopped
             result = _interruptible(stopped, result, job.stop_at)
