@@ -136,6 +136,15 @@ def _verify_written(robot, request, traj, certify: bool, dt: float):
     return verify_trajectory(robot, request, traj, certify=certify, dt=dt)
 
 
+def _pass_times(result, dt: float) -> list[float]:
+    """Times (s) at which the plan passes its pass-through waypoints moving (for the plot and
+    the page; one passed at rest is a stop, marked as such)."""
+    if not result.request.passes_through:
+        return []
+    from planner.report import waypoint_passes
+    return [w["t"] for w in waypoint_passes(result, dt) if not w["stop"] and (w["speed"] > 0 or w["acceleration"] > 0)]
+
+
 def _write_outputs(files: list) -> None:
     """Write a job's outputs: the files all-or-nothing (`planner.edge.writers.atomic_write_many`),
     then the CSV whose target is None (`-o -`) to stdout, in one write."""
@@ -179,7 +188,11 @@ def run_job(job: Job, write: bool = True) -> Outcome:
         if job.stop_at is None:  # too many rows even for the fastest motion: exit 2 before planning
             from planner.pipeline import least_duration
             scenario.check_rows(least_duration(robot, request))
-        result = _interruptible(plan, robot, request)
+        args: tuple = (robot, request)
+        if request.passes_through:  # each pass on a row of the written grid: plan on that grid
+            from planner.pipeline import PlannerOptions
+            args += (PlannerOptions(output_dt=scenario.output.dt),)
+        result = _interruptible(plan, *args)
         if job.stop_at is not None:  # the motion up to T, then the fastest verified stop
             from planner.online import stopped
             result = _interruptible(stopped, result, job.stop_at)
@@ -215,12 +228,13 @@ def run_job(job: Job, write: bool = True) -> Outcome:
                                acceleration_scaling=scenario.acceleration_scaling, max_force=lim.max_force)
         if job.plot is not None:
             files.append((job.plot, plot_png_bytes(traj, request.limits, result.request.margins,
-                                                   title=scenario.display_name, unit=scenario.robot.unit)))
+                                                   title=scenario.display_name, unit=scenario.robot.unit,
+                                                   passes=_pass_times(result, scenario.output.dt))))
         if job.view is not None:
             from viewer.html import playback_html_bytes
             from viewer.scene import Scene
-            files.append((job.view, playback_html_bytes(Scene.from_trajectory(traj, robot),
-                                                         result.request.margins, scenario.display_name)))
+            scene = Scene.from_trajectory(traj, robot, _pass_times(result, scenario.output.dt))
+            files.append((job.view, playback_html_bytes(scene, result.request.margins, scenario.display_name)))
         _check_interrupted()
         if write:
             _write_outputs(files)
@@ -259,6 +273,13 @@ def run_job(job: Job, write: bool = True) -> Outcome:
                 f"(margin {result.request.margins.det_b[v.mode]:.4g})"
                 + (f"; certified >= {cert.min_det_a:.6g} and >= {cert.min_det_b:.6g}"
                    if cert is not None and cert.certified else ""))
+        if request.waypoints:
+            from planner.report import waypoint_passes
+            for w in waypoint_passes(result, scenario.output.dt):
+                at = "not reached" if w["t"] is None else f"t = {w['t']:.6f} s"
+                details.append(f"waypoints[{w['index']}] ({'stop' if w['stop'] else 'pass-through'}): {at}, "
+                               f"speed |rho'| {w['speed']:.6g} {scenario.robot.unit}/s, "
+                               f"|rho''| {w['acceleration']:.6g} {scenario.robot.unit}/s^2")
         details.extend(f"wrote {p}" for p in (job.csv, job.trajectory_yaml, job.plot, job.report,
                                               job.view) if p)
         if job.ros is not None:

@@ -286,8 +286,9 @@ def least_duration(robot: Robot, request: PlanRequest) -> float:
     found without planning: per leg between consecutive stops the jerk-limited rest-to-rest
     time of the actuators (a path through switch poses is no faster: that time is subadditive
     in the distance), plus the dwell of each change of mode; 0 for a leg from a moving start
-    or to a stop out of reach (plan() says why)."""
-    stops = request.stops
+    or to a stop out of reach (plan() says why). A pass-through waypoint (`Waypoint.stop` False)
+    is no stop: a leg runs from stop to stop (any motion from rest to rest takes that long)."""
+    stops = tuple(wp for wp in request.stops if wp.stop)
     rho = [np.asarray(wp.rho, float) if isinstance(wp, ActuatorStart)
            else robot.ik(wp.mode, wp.pose, request.working_mode) for wp in stops]
     total = 0.0
@@ -408,7 +409,10 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
          warm_starts: Mapping[Signature, WarmStart] | None = None) -> Plan:
     """Plan and verify a motion; raises a `PlanningError` subclass saying why when none is found.
     `warm_starts`: NLP solutions to start from (`Plan.warm_starts` of an earlier plan) where
-    `options.warm_start` is set. The result depends on the arguments only: no state is kept
+    `options.warm_start` is set. With pass-through waypoints (`Waypoint.stop` False) the
+    request with every waypoint at rest is planned first, then its runs through them merged
+    where that is faster and verified (`planner.pass_through`): never slower than that plan.
+    The result depends on the arguments only: no state is kept
     between calls, and calls from several threads at once are safe. `robot` a `Robot`,
     `request` a `PlanRequest`, `options` a `PlannerOptions` (None: the defaults), `warm_starts`
     None or a mapping; else a ValueError naming the argument."""
@@ -420,6 +424,12 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
         "options", options, PlannerOptions, "a PlannerOptions or None")
     if warm_starts is not None and not isinstance(warm_starts, Mapping):
         raise ValueError(f"warm_starts: must be None or a mapping (Plan.warm_starts), got {warm_starts!r:.60}")
+    if request.passes_through:
+        # The motion with every waypoint at rest first: the fallback, never slower (planner.pass_through).
+        from planner.pass_through import pass_through  # noqa: PLC0415
+        base = plan(robot, request.at_rest(), options, warm_starts=warm_starts)
+        return pass_through(robot, replace(request, margins=request.margins.resolve(robot)), base,
+                            certify=options.certify, dt=options.output_dt)
     deadline = None if options.plan_time_budget is None else t0 + options.plan_time_budget
     warm: dict[Signature, WarmStart] = dict(warm_starts or {})  # this call's own
     req = replace(request, margins=request.margins.resolve(robot))
@@ -942,4 +952,6 @@ def _assemble(robot: Robot, req: PlanRequest, *, chain: _Layout, final, optimise
         v = verification.violations[0]
         raise VerificationError("verification failed: " + "; ".join(verification.lines()[:3]),
                                 segment=v.segment, check=v.check, verification=verification)
-    return Plan(robot, req, motion, verification, status, stats, optimised, options.output_dt)
+    result = Plan(robot, req, motion, verification, status, stats, optimised, options.output_dt)
+    result._findings = [f.findings for f in final]  # reused when pass-through waypoints are merged in
+    return result

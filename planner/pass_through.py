@@ -1,0 +1,274 @@
+"""Pass-through waypoints (`Waypoint.stop` False): the motion passes them at speed.
+
+The plan with every waypoint at rest (`PlanRequest.at_rest`) comes first: it is the fallback,
+so a pass-through plan is never slower. Then every run of legs stop -> pass-through
+waypoints -> stop that the fallback makes as one segment per leg, in one mode (no switch
+between them), is replaced by one segment: Ruckig's chain of time-optimal state-to-state
+motions from rest through each waypoint's actuator position with a velocity chosen here, to
+rest (`ruckig_stage.through`), each junction on the output grid (so that the CSV has a row
+at the pass). The velocity at a waypoint is a multiple c of the mean velocity of the two legs
+around it (an actuator that turns back there passes at v = 0, accelerating towards its next
+position by g x its limit); several (c, g) are searched (`_candidates`), the fastest refined
+per actuator (`_refined`), and the fastest chains are tried first, and the first that the verifier (and the certificate, when asked for) accepts is
+kept. A run none of whose candidates is faster or passes keeps its stops. The whole motion
+is verified again (`verify_motion`: each pass-through waypoint passed within tolerance, in
+order).
+
+The optimiser does not leave the junction's state free yet: the velocities are this module's
+heuristic choice, and Ruckig's motion between them is time-optimal for them.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import replace
+
+import numpy as np
+
+from kinematics import Robot
+
+from planner.errors import GridError
+from planner.model.motion import Motion, NodeKind, aligned_starts, node_rests
+from planner.model.problem import PlanRequest, start_state
+from planner.model.properties import Check
+from planner.checks.verification import CheckedSegment, Context, branch_poses, verify_motion, verify_segment
+from planner.profile import ruckig_stage
+from planner.search.timing import lower_bound
+
+SPEED_FACTORS = (2.5, 2.0, 1.6, 1.3, 1.0, 0.7, 0.4, 0.0)
+"""Multiples of the two legs' mean actuator velocity tried as the velocity at a pass-through
+waypoint (a rest-to-rest leg peaks at up to twice its mean velocity): first one for every
+waypoint of a run, then each waypoint's changed alone (`DESCENT_ROUNDS`)."""
+BEND_FACTORS = (0.0, 0.5, 0.9)
+"""Fractions of max_acceleration tried as the acceleration, towards where it goes next, of an
+actuator that turns back at a waypoint (it passes there at rest, but need not stop accelerating:
+a bounce)."""
+DESCENT_ROUNDS = 2
+"""Rounds of the per-waypoint search (coordinate descent over SPEED_FACTORS x BEND_FACTORS;
+Ruckig only, no verification: 0.1 ms per candidate chain)."""
+VELOCITY_CAP = 0.98
+"""The velocity at a waypoint stays below this fraction of the actuator's limit (Ruckig needs
+room to reach it with its acceleration at 0)."""
+ACCELERATION_CAP = 0.95
+"""The acceleration at a waypoint stays below this fraction of the actuator's limit."""
+REFINE_STEPS = (0.2, 0.0125)
+"""First and smallest step of `_refined`'s pattern search, as fractions of each limit."""
+REFINE_SEEDS = 4
+"""Coarse chains the pattern search starts from (`_refined`), each at least SEED_SPREAD
+(relative) slower or faster than the others."""
+SEED_SPREAD = 0.02
+MAX_TRIES = 5
+"""Candidates verified per run (at most 3 refined, then 2 coarse), fastest first, before the
+run keeps its stops."""
+
+
+def junction_states(rho: np.ndarray, limits, factor, bend=0.0) -> tuple[np.ndarray, np.ndarray]:
+    """Velocities and accelerations (n, 3) each at the actuator positions rho (n, 3) of a run
+    (first and last at rest). At inner one k: v = factor[k - 1] (a number: the same for all) x
+    (rho[k+1] - rho[k-1]) / (the two legs' rest-to-rest times), within VELOCITY_CAP x
+    max_velocity, a = 0; an actuator that turns back there passes at v = 0 with a = bend[k - 1]
+    x max_acceleration towards its next position."""
+    m = max(len(rho) - 2, 0)
+    factor = np.broadcast_to(np.asarray(factor, float), (m,))
+    bend = np.broadcast_to(np.asarray(bend, float), (m,))
+    v, acc = np.zeros_like(rho), np.zeros_like(rho)
+    vmax = np.asarray(limits.max_velocity, float)
+    amax = np.asarray(limits.max_acceleration, float)
+    for k in range(1, len(rho) - 1):
+        before, after = rho[k] - rho[k - 1], rho[k + 1] - rho[k]
+        span = lower_bound(rho[k - 1], rho[k], limits) + lower_bound(rho[k], rho[k + 1], limits)
+        if span <= 0:
+            continue
+        mean = (rho[k + 1] - rho[k - 1]) / span
+        same = np.sign(before) * np.sign(after) > 0
+        v[k] = np.where(same, np.clip(factor[k - 1] * mean, -VELOCITY_CAP * vmax, VELOCITY_CAP * vmax), 0.0)
+        acc[k] = np.where(same, 0.0, bend[k - 1] * amax * np.sign(after))
+    return v, acc
+
+
+def _runs(request: PlanRequest, motion: Motion) -> list[tuple[int, int]]:
+    """(first segment, last segment + 1) of each run of the at-rest motion to merge: from a stop
+    through pass-through waypoints to the next stop, one segment per leg, one mode."""
+    stops = request.stops
+    stop_nodes = [k for k, n in enumerate(motion.nodes) if n.kind is NodeKind.STOP]
+    if len(stop_nodes) != len(stops):
+        return []
+    out = []
+    # a run from a moving start keeps its stops: the chain of `ruckig_stage.through` starts at rest
+    i = 0 if start_state(request) is None else next(q for q in range(1, len(stops)) if stops[q].stop)
+    while i < len(stops) - 1:
+        j = i + 1
+        while not stops[j].stop:
+            j += 1
+        if j > i + 1:
+            a, b = stop_nodes[i], stop_nodes[j]
+            if b - a == j - i and len({motion.segments[s].mode for s in range(a, b)}) == 1:
+                out.append((a, b))
+        i = j
+    return out
+
+
+def _candidates(mode, rho: np.ndarray, limits, dt: float) -> dict:
+    """Ruckig's chains (`ruckig_stage.through`) by junction (speed factor, bend) pairs (one per
+    waypoint): every uniform choice of SPEED_FACTORS x BEND_FACTORS, then DESCENT_ROUNDS of
+    changing one waypoint's pair at a time from the fastest so far."""
+    tried: dict[tuple[tuple[float, float], ...], object] = {}
+    n = len(rho) - 2
+    pairs = [(c, g) for c in SPEED_FACTORS for g in BEND_FACTORS]
+
+    def duration(f: tuple[tuple[float, float], ...]) -> float:
+        if f not in tried:
+            v, a = junction_states(rho, limits, [c for c, _ in f], [g for _, g in f])
+            tried[f] = ruckig_stage.through(mode, rho, v, limits, dt, a=a)
+        return np.inf if tried[f] is None else tried[f][0].T
+
+    best = min(((p,) * n for p in pairs), key=duration)
+    for _ in range(DESCENT_ROUNDS):
+        start = best
+        for k in range(n):
+            best = min((best[:k] + (p,) + best[k + 1:] for p in pairs), key=lambda f: (duration(f), f != best))
+        if best == start:
+            break
+    return tried
+
+
+def _refined(mode, rho: np.ndarray, limits, dt: float, start) -> list:
+    """A pattern search from the chain `start` (the fastest of `_candidates`) over every
+    actuator's velocity and acceleration at every waypoint separately: each changed by +-step x
+    its limit (within VELOCITY_CAP, ACCELERATION_CAP), a change kept when Ruckig's chain is
+    faster, the step halved from REFINE_STEPS[0] down to REFINE_STEPS[1] when none is. Returns
+    the chains that improved, fastest first (Ruckig only, no verification)."""
+    ph, junctions = start
+    seg = ph.as_segment(np.zeros((len(rho), 3)), np.array([0.0, *junctions, ph.T]))
+    knots = [int(np.argmin(np.abs(seg.t - tj))) for tj in junctions]
+    state = np.stack([seg.v[knots], seg.a[knots]])  # (2, n - 2, 3)
+    vmax, amax = np.asarray(limits.max_velocity, float), np.asarray(limits.max_acceleration, float)
+    scale = np.stack([np.broadcast_to(vmax, state[0].shape), np.broadcast_to(amax, state[1].shape)])
+    cap = scale * np.array([VELOCITY_CAP, ACCELERATION_CAP])[:, None, None]
+
+    def chain(x: np.ndarray):
+        full_v, full_a = np.zeros_like(rho), np.zeros_like(rho)
+        full_v[1:-1], full_a[1:-1] = x[0], x[1]
+        return ruckig_stage.through(mode, rho, full_v, limits, dt, a=full_a)
+
+    best, best_T, out = state, ph.T, []
+    step = REFINE_STEPS[0]
+    while step >= REFINE_STEPS[1]:
+        improved = False
+        for idx in np.ndindex(state.shape):
+            for sign in (1.0, -1.0):
+                x = best.copy()
+                x[idx] = np.clip(x[idx] + sign * step * scale[idx], -cap[idx], cap[idx])
+                if x[idx] == best[idx]:
+                    continue
+                got = chain(x)
+                if got is not None and got[0].T < best_T * (1 - 1e-9):
+                    best, best_T, improved = x, got[0].T, True
+                    out.append(got)
+                    break
+        if not improved:
+            step /= 2
+    return out[::-1]
+
+
+def _merged(robot: Robot, ctx: Context, motion: Motion, a: int, b: int, *, dt: float,
+            certify: bool) -> CheckedSegment | None:
+    """The fastest verified single segment for the run of segments a .. b - 1 (module doc) that
+    is faster than the run at rest, or None."""
+    segs = motion.segments[a:b]
+    mode = segs[0].mode
+    rho = np.array([segs[0].rho[0]] + [s.rho[-1] for s in segs])
+    poses = np.array([segs[0].X[0]] + [s.X[-1] for s in segs])
+    at_rest = float(motion.starts[b - 1] + segs[-1].T - motion.starts[a])
+    found = [o for o in _candidates(mode, rho, ctx.limits, dt).values()
+             if o is not None and o[0].T < at_rest * (1 - 1e-9)]
+    found.sort(key=lambda o: o[0].T)
+    # The pattern search from REFINE_SEEDS coarse chains of distinct durations (its local
+    # optima differ: up to 6 % on the benchmark's runs), their results fastest first, then the
+    # coarse search's own two fastest: a refinement that the verifier refuses leaves those.
+    seeds: list = []
+    for o in found:
+        if all(abs(o[0].T - q[0].T) > SEED_SPREAD * q[0].T for q in seeds):
+            seeds.append(o)
+        if len(seeds) == REFINE_SEEDS:
+            break
+    refined = sorted((r[0] for r in (_refined(mode, rho, ctx.limits, dt, q) for q in seeds) if r),
+                     key=lambda o: o[0].T)
+    found = refined[:MAX_TRIES - 2] + found[:2]
+    sign_f = np.sign(robot.det_a_factors(mode, poses[0], rho[0]))
+    for ph, junctions in found[:MAX_TRIES]:
+        t_ref = np.array([0.0, *junctions, ph.T])
+        seg = ph.as_segment(poses, t_ref, time_optimal=True)
+        knots = tuple(int(np.argmin(np.abs(seg.t - tj))) for tj in junctions)
+        if any(abs(seg.t[k] - tj) > 1e-9 for k, tj in zip(knots, junctions)):
+            continue
+        # the junction states exactly (as_segment evaluates Ruckig's phases there, ~1e-15 off)
+        seg = replace(seg, rho=seg.rho.copy(), passes=knots)
+        seg.rho[list(knots)] = rho[1:-1]
+        checked = verify_segment(ctx, seg, poses[0], index=a, sign_f=sign_f, certify=certify)
+        if any(v.check in (Check.DK_BRANCH, Check.WORKING_MODE) for v in checked.violations):
+            # the interpolated reference strays: follow the DK branch sample by sample
+            tr = np.unique(np.concatenate([np.linspace(0.0, ph.T, 201), seg.t]))
+            line = np.column_stack([np.interp(tr, t_ref, poses[:, q]) for q in range(3)])
+            X = branch_poses(robot, mode, ph.evaluate(tr)[0], sigma=ctx.sigma, start=poses[0], reference=line)
+            if X is None:
+                continue
+            seg = replace(seg, X=X[np.searchsorted(tr, seg.t)])
+            checked = verify_segment(ctx, seg, poses[0], index=a, sign_f=sign_f, certify=certify)
+        if checked.violations:
+            continue
+        ts, dense = checked.dense
+        seg = replace(seg, X=dense[np.clip(np.searchsorted(ts, seg.t), 0, len(ts) - 1)])
+        return CheckedSegment(seg, checked)
+    return None
+
+
+def pass_through(robot: Robot, request: PlanRequest, base, *, certify: bool, dt: float):
+    """The plan `base` (a `planner.pipeline.Plan` of `request.at_rest()`) with its runs through
+    pass-through waypoints merged where that is faster and verified (module doc): a Plan for
+    `request`. Runs that cannot be merged keep their stops (the verifier accepts a pass-through
+    waypoint passed at rest)."""
+    t0 = time.perf_counter()
+    ctx = Context.of(robot, request)
+    motion = base.motion
+    known = list(getattr(base, "_findings", None) or [None] * len(motion.segments))
+    segments, nodes, refs, found = list(motion.segments), list(motion.nodes), list(motion.references or ()), list(known)
+    optimised = list(base.optimised)
+    merged = []
+    for a, b in reversed(_runs(request, motion)):  # from the end: the indices before stay valid
+        got = _merged(robot, ctx, motion, a, b, dt=dt, certify=certify)
+        if got is None:
+            continue
+        merged.append(a)
+        segments[a:b] = [got.segment]
+        nodes[a + 1:b] = []
+        if refs:
+            refs[a:b] = [got.findings.dense]
+        found[a:b] = [got.findings]
+        optimised[a:b] = [None]  # Ruckig's chain, not the optimiser's
+    if not merged:
+        result = replace(base, request=request)
+    else:
+        starts = aligned_starts([s.T for s in segments], node_rests(nodes, request.transitions.dwell), dt)
+        new = Motion(tuple(segments), tuple(nodes), starts, tuple(refs) if refs else None)
+        verification = verify_motion(robot, request, new, certify=certify, known=found)
+        if not verification.ok or (certify and not verification.certified):
+            result = replace(base, request=request)  # the at-rest plan: never slower
+            result.stats = replace(base.stats, failures=base.stats.failures + [
+                "pass-through: the merged motion fails verification: " + "; ".join(verification.lines()[:2])])
+        else:
+            result = replace(base, request=request, motion=new, verification=verification,
+                             optimised=optimised)
+            result.stats = replace(base.stats)
+            try:  # the motion as written: on the output grid (a pass is a row), never slower
+                slower = result.output(dt).duration > base.output(dt).duration + 1e-9
+                why = "slower on the output grid than at rest"
+            except GridError as exc:
+                slower, why = True, str(exc)
+            if slower:
+                result = replace(base, request=request)
+                result.stats = replace(base.stats, failures=base.stats.failures + [f"pass-through: {why}"])
+    if result.request is request and result.motion is base.motion:
+        result.verification = verify_motion(robot, request, base.motion, certify=certify, known=known)
+    result.stats.t_plan += time.perf_counter() - t0
+    return result
