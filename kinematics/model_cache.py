@@ -104,9 +104,11 @@ def entry_path(directory: Path, geometry: Geometry, mode: Mode) -> Path:
 
 def load_or_derive(geometry: Geometry, mode: Mode) -> ModeModel:
     """The model of `mode` for `geometry`: the cache's entry if it holds a trusted one, else
-    derived and (if the cache is on) written to it."""
+    derived and (if the cache is on) written to it. Only a `Geometry` itself is cached: a
+    subclass may change the points with code outside kinematics/ (analysis.variants does),
+    which the key, made of the lengths and this package's code, would not see."""
     directory = cache_dir()
-    if directory is None:
+    if directory is None or type(geometry) is not Geometry:
         return derive_mode_model(geometry, mode)
     key = entry_key(geometry, mode)
     path = directory / f"m{int(mode)}-{key[:32]}.py"

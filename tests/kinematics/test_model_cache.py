@@ -229,3 +229,17 @@ def test_the_cache_keeps_the_newest_entries_only(cache, monkeypatch):
     os.utime(paths[2], (now - 40 * 24 * 3600, now - 40 * 24 * 3600))  # not written for 40 days
     model_cache.load_or_derive(Geometry(d1=0.7), Mode(1))
     assert not paths[2].exists() and paths[3].exists() and paths[4].exists()
+
+
+def test_a_geometry_subclass_is_derived_never_cached(cache):
+    """A subclass can change the points with code the key does not see (analysis.variants'
+    printed mode-4 geometry moves the guides): it is derived every time and never written."""
+    from analysis.variants import PrintedMode4Geometry
+
+    printed = PrintedMode4Geometry()
+    model = model_cache.load_or_derive(printed, Mode(4))
+    assert not cache.exists() or not list(cache.iterdir())
+    _same_model(model, derive_mode_model(printed, Mode(4)))
+    plain = model_cache.load_or_derive(GEOMETRY, Mode(4))  # the same lengths: another model
+    assert not np.array_equal(plain.numpy["F"](np.zeros(3), np.zeros(3))[0],
+                              model.numpy["F"](np.zeros(3), np.zeros(3))[0])
