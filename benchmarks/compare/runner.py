@@ -125,8 +125,9 @@ def cli_cold_wall(cfg: Config) -> dict:
 
     with tempfile.TemporaryDirectory() as tmp:
         cmd = [str(cli_bench.SCRIPT), str(cli_bench.SCENARIO), "-q", "-o", "out.csv"]
-        cli_bench._time(cmd, Path(tmp))  # file cache
-        walls = [cli_bench._time(cmd, Path(tmp)) for _ in range(cfg.cli_runs)]
+        env = dict(os.environ)
+        cli_bench._time(cmd, Path(tmp), env)  # file cache
+        walls = [cli_bench._time(cmd, Path(tmp), env) for _ in range(cfg.cli_runs)]
     return {"scenario": cli_bench.SCENARIO.name, "median": float(np.median(walls)), "runs": len(walls),
             "min": min(walls), "max": max(walls)}
 

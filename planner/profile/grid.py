@@ -239,16 +239,18 @@ def _peaks(v, a, j, h, V):
 
 
 def segment_on_grid(seg: SegmentResult, dt: float, limits: GridLimits,
-                    index: int | None = None) -> SegmentResult:
+                    index: int | None = None, *, moving_end: bool = False) -> SegmentResult:
     """The segment as grid-aligned piecewise-constant jerk (module doc): knots k dt from the
     segment's start, N = ceil(T / dt) (or a few more) intervals, the same start and end
-    states. X: the plan's poses interpolated at the knots (a reference for the DK branch)."""
+    states. X: the plan's poses interpolated at the knots (a reference for the DK branch).
+    `moving_end`: the segment is a piece that ends at a pass-through waypoint, in its state
+    (then on a grid point, at exactly the segment's length); else it ends at rest (an end
+    velocity or acceleration of a few ulps, the rounding of the plan, is rest)."""
     if seg.N == 0 or seg.T == 0.0:
         return SegmentResult(seg.mode, np.zeros(1), seg.X[:1].copy(), seg.rho[:1].copy(), seg.v[:1].copy(),
                              seg.a[:1].copy(), np.zeros((0, 3)))
     n0 = max(1, math.ceil(seg.T / dt - 1e-9))
     at_rest = not (np.any(seg.v[0]) or np.any(seg.a[0]))
-    moving_end = bool(np.any(seg.v[-1]) or np.any(seg.a[-1]))  # a piece ending at a pass-through waypoint
     if moving_end and abs(n0 * dt - seg.T) > 1e-9 * dt:
         raise GridError(f"segment {index}: a pass-through waypoint at {seg.T:.9g} s is not on the output grid "
                         f"of dt = {dt:g} s", segment=index, check=Check.GRID, dt=dt)
@@ -272,7 +274,8 @@ def segment_on_grid(seg: SegmentResult, dt: float, limits: GridLimits,
                     sol = _solve_actuator(a_r[:, i], p0=seg.rho[0, i], v0=seg.v[0, i], a0=seg.a[0, i],
                                           p1=seg.rho[-1, i], free=free, h=dt, V=limits.v[i], A=limits.a[i],
                                           J=limits.j[i], lo=limits.lo[i], hi=limits.hi[i], extra=extra,
-                                          v1=seg.v[-1, i], a1=seg.a[-1, i])
+                                          v1=seg.v[-1, i] if moving_end else 0.0,
+                                          a1=seg.a[-1, i] if moving_end else 0.0)
                     if sol is None:
                         break
                     p, v, a = (x[:, 0] for x in jerk_profile.integrate(
@@ -361,7 +364,9 @@ def _passes_on_grid(seg: SegmentResult, dt: float, limits: GridLimits, index: in
     for q, again in enumerate(attempts):
         try:
             chain = seg if again is None else _rechained(seg, dt, limits, index, *again)
-            pieces = [segment_on_grid(p, dt, limits, index) for p in _split(chain)]
+            parts = _split(chain)
+            pieces = [segment_on_grid(p, dt, limits, index, moving_end=k < len(parts) - 1)
+                      for k, p in enumerate(parts)]
             break
         except GridError as exc:
             if q == len(attempts) - 1:

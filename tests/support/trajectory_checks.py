@@ -209,11 +209,38 @@ def check_trajectory(robot: Robot, request, traj, goal_tol: float = 1e-8) -> Non
         assert rest[0], f"not at rest at the start: v {traj.v[0]}, a {traj.a[0]}"
     stops = [int(k) for k in np.flatnonzero(steps) + 1 if mode[k] == mode[k - 1]]
     waypoints = [w for w in request.waypoints if w is not None]
-    assert len(stops) == len(waypoints), \
-        f"{len(stops)} stops at t = {[round(float(t[k]), 6) for k in stops]} s for {len(waypoints)} waypoints"
-    for i, (k, wp) in enumerate(zip(stops, waypoints)):
-        _assert_at(robot, wp, traj.pose[k], goal_tol, f"waypoint {i}")
+    at_rest = [w for w in waypoints if getattr(w, "stop", True)]
+    assert len(stops) == len(at_rest), \
+        f"{len(stops)} stops at t = {[round(float(t[k]), 6) for k in stops]} s for {len(at_rest)} waypoints at rest"
+    # every waypoint in order: one at rest at its stop's row, one passed at speed at a row after
+    # the waypoint before and before the next stop (a pass is a row: planner.profile.grid)
+    after, stop_rows = 0, iter(stops)
+    for i, wp in enumerate(waypoints):
+        if getattr(wp, "stop", True):
+            k = next(stop_rows)
+            _assert_at(robot, wp, traj.pose[k], goal_tol, f"waypoint {i}")
+        else:
+            upto = next((s_ for s_ in stops if s_ > after), len(t) - 1)
+            near = [k for k in range(after, upto + 1) if mode[k] == int(wp.mode)
+                    and _distance(robot, wp, traj.pose[k], goal_tol) <= goal_tol]
+            assert near, f"waypoint {i} (stop: false) is not passed between t = {t[after]:.6f} and {t[upto]:.6f} s"
+            k = near[0]
+        after = k
     _assert_at(robot, request.goal, traj.pose[-1], goal_tol, "goal")
+
+
+def _distance(robot: Robot, wp, full_pose, tol) -> float:
+    """The largest coordinate difference between the waypoint and a full pose (angles wrapped);
+    inf where the pose is not one of the waypoint's mode."""
+    try:
+        pose = robot.from_full(wp.mode, full_pose, tol=tol)
+    except ValueError:
+        return np.inf
+    d = pose - wp.pose
+    ai = robot.model(wp.mode).spec.angle_index
+    if ai is not None:
+        d[ai] = wrap(d[ai])
+    return float(np.abs(d).max())
 
 
 def _assert_at(robot: Robot, wp, full_pose, tol, name) -> None:
