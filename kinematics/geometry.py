@@ -40,13 +40,7 @@ class Geometry:
 
     def base_points(self) -> np.ndarray:
         """Points b_i with B_i(rho) = b_i + rho_i * e_y; shape (3, 3), rows are legs."""
-        return np.array(
-            [
-                [-self.d1 / 2.0, 0.0, 0.0],
-                [self.d1 / 2.0 - self.d3, 0.0, 0.0],
-                [0.0, 0.0, self.d2 - self.d4],
-            ]
-        )
+        return np.array(base_rows(self.d1, self.d2, self.d3, self.d4))
 
     def platform_offsets(self) -> np.ndarray:
         """Points c_i of the platform in its own frame, relative to P; shape (3, 3).
@@ -56,13 +50,30 @@ class Geometry:
         leg 2 (no alpha in it); the paper's printed C2 = P + d3 e_x is an erratum
         (docs/errata.md, E1).
         """
-        return np.array(
-            [
-                [-self.d3, 0.0, 0.0],
-                [0.0, 0.0, 0.0],
-                [0.0, 0.0, self.d4],
-            ]
-        )
+        return np.array(platform_rows(self.d3, self.d4))
+
+    def lengths(self) -> tuple[float, float, float, float, float]:
+        """(d1, d2, d3, d4, l), in the order of `LENGTHS` (the kernels' length input)."""
+        return (self.d1, self.d2, self.d3, self.d4, self.l)
+
+
+LENGTHS = ("d1", "d2", "d3", "d4", "l")
+"""The robot's lengths in the order the parametric models take them (`symbolic.parametric_model`)."""
+
+
+def base_rows(d1, d2, d3, d4) -> tuple[tuple, tuple, tuple]:
+    """The points b_i (rows are legs) as expressions in the lengths: floats give the numbers
+    of `Geometry.base_points`, CasADi SX symbols the parametric points (the one definition)."""
+    return ((-d1 / 2.0, 0.0, 0.0),
+            (d1 / 2.0 - d3, 0.0, 0.0),
+            (0.0, 0.0, d2 - d4))
+
+
+def platform_rows(d3, d4) -> tuple[tuple, tuple, tuple]:
+    """The points c_i (rows are legs) as expressions in the lengths (see `base_rows`)."""
+    return ((-d3, 0.0, 0.0),
+            (0.0, 0.0, 0.0),
+            (0.0, 0.0, d4))
 
 
 ACTUATOR_AXIS = np.array([0.0, 1.0, 0.0])

@@ -2,8 +2,10 @@
 
 An interval is a pair of float arrays (lo, hi) of one shape (a batch). Every operation
 rounds its result outward with `np.nextafter`: one ulp after +, -, *, / (IEEE results are
-correctly rounded, so one ulp is an enclosure) and two ulps after sin, cos and sqrt (libm and
-numpy's SIMD paths are accurate to about one ulp, not correctly rounded). The enclosure
+correctly rounded, so one ulp is an enclosure) and two ulps after sin, cos and sqrt (sqrt is
+correctly rounded; sin and cos are the C library's `sin`, `cos`, called through `math.sin`
+here and directly by the compiled kernels, so both paths round alike: glibc documents them
+accurate to 1 ulp, not correctly rounded, and the second ulp is the margin). The enclosure
 therefore holds in real arithmetic: for every real point in the input boxes, the exact
 value of the expression lies in the output interval. NaN never appears in an output: an
 undefined or unbounded result (division by an interval containing 0, sqrt of a negative
@@ -12,7 +14,9 @@ number, overflow) is [-inf, inf], which no bound can pass.
 `interval_function(fun)` translates an SX Function's instruction list once, like
 `numpy_eval.to_numpy`, into Python code in which each instruction is one vectorised interval
 operation; a register used twice in one multiplication is squared (x*x >= 0), and CasADi's
-OP_SQ is the square rule too.
+OP_SQ is the square rule too. The translation goes through `interval_program(fun)`, a list
+of interval operations on registers (constants folded), which `kinematics.interval_c` emits
+as C: the two evaluators run one program, operation for operation, and give the same bits.
 """
 
 from __future__ import annotations
@@ -30,6 +34,9 @@ TWO_PI = 2.0 * math.pi
 _TRIG_SLACK = 1e-12
 """Relative widening of the test "does [lo, hi] contain an extremum of sin/cos": a test that
 errs towards yes only widens the enclosure (the extremum is +-1)."""
+INV_PI = 1.0 / math.pi
+PHASE_MAX = {"sin": 0.5 * math.pi, "cos": 0.0}
+"""Where sin and cos have a maximum (the doubles the C kernels use too)."""
 
 
 def down(x):
@@ -127,8 +134,8 @@ def _trig(al, ah, f, phase_max: float) -> Interval:
     lo = down(down(np.minimum(fl, fh)))
     hi = up(up(np.maximum(fl, fh)))
     # extrema at u = (x - phase_max) / pi integer: maxima even, minima odd
-    ul = (al - phase_max) * (1.0 / math.pi)
-    uh = (ah - phase_max) * (1.0 / math.pi)
+    ul = (al - phase_max) * INV_PI
+    uh = (ah - phase_max) * INV_PI
     slack = _TRIG_SLACK * (1.0 + np.abs(ul) + np.abs(uh))
     first = np.ceil(ul - slack)  # the first integer that may be inside
     last = np.floor(uh + slack)
@@ -142,14 +149,27 @@ def _trig(al, ah, f, phase_max: float) -> Interval:
     return lo, hi
 
 
+def _libm(f) -> Callable[[np.ndarray], np.ndarray]:
+    """f (math.sin or math.cos: the C library's function) elementwise on a float array; NaN
+    at +-inf and NaN, as C's sin and cos give (math raises there). numpy's own np.sin may
+    use SIMD code that rounds differently from libm: the compiled kernels call libm, so the
+    numpy evaluator does too (one function, the same bits)."""
+    ufunc = np.frompyfunc(lambda v: f(v) if math.isfinite(v) else math.nan, 1, 1)
+    return lambda x: np.asarray(ufunc(x), dtype=float)
+
+
+libm_sin = _libm(math.sin)
+libm_cos = _libm(math.cos)
+
+
 def sin(al, ah) -> Interval:
     with np.errstate(invalid="ignore"):
-        return _trig(al, ah, np.sin, 0.5 * math.pi)
+        return _trig(al, ah, libm_sin, PHASE_MAX["sin"])
 
 
 def cos(al, ah) -> Interval:
     with np.errstate(invalid="ignore"):
-        return _trig(al, ah, np.cos, 0.0)
+        return _trig(al, ah, libm_cos, PHASE_MAX["cos"])
 
 
 def hull(al, ah, bl, bh) -> Interval:
@@ -201,18 +221,25 @@ def _literal(x: float) -> str:
     return repr(x) if math.isfinite(x) else f"np.float64({str(x)!r})"
 
 
-def _translate(fun: ca.Function) -> list[str]:
-    """Body lines evaluating `fun` on intervals: input element k of input i is (c{i}_{k}l,
-    c{i}_{k}h), register r is (l{r}, h{r}); outputs go to (o{j}l[:, nz], o{j}h[:, nz])."""
-    lines: list[str] = []
+Operand = tuple  # ("r", register) or ("c", lo, hi): a register, or a folded constant interval
+"""An operand of a program's operation."""
+
+
+def interval_program(fun: ca.Function) -> list[tuple]:
+    """The interval operations that evaluate `fun`, in its instruction order, constants folded:
+    ("input", r, i, k): register r = element k of input i; ("output", j, nz, operand):
+    non-zero nz of output j; ("copy", r, s); ("scale", r, c, s): r = c s for a point constant
+    c; ("op", r, name, operands): r = name(operands), name one of this module's interval
+    functions (add, sub, mul, div, neg, twice, sq, sqrt, sin, cos, inv, fabs). A register is
+    an interval (lo, hi). `interval_function` runs the program with numpy and
+    `kinematics.interval_c` emits it as C: the one translation of both."""
+    program: list[tuple] = []
     const: dict[int, tuple[float, float]] = {}  # registers known here (folded, enclosed)
     out_nz = [fun.sparsity_out(k).find() for k in range(fun.n_out())]
     ns = globals()
 
-    def ref(r: int) -> tuple[str, str]:
-        if r in const:
-            return _literal(const[r][0]), _literal(const[r][1])
-        return f"l{r}", f"h{r}"
+    def ref(r: int) -> Operand:
+        return ("c", *const[r]) if r in const else ("r", r)
 
     for k in range(fun.n_instructions()):
         op = fun.instruction_id(k)
@@ -220,14 +247,11 @@ def _translate(fun: ca.Function) -> list[str]:
         i_out = fun.instruction_output(k)
         if op == ca.OP_INPUT:
             r = i_out[0]
-            nz = fun.sparsity_in(i_in[0]).find()[i_in[1]]
-            lines.append(f"l{r}, h{r} = c{i_in[0]}_{nz}l, c{i_in[0]}_{nz}h")
+            program.append(("input", r, i_in[0], fun.sparsity_in(i_in[0]).find()[i_in[1]]))
             const.pop(r, None)
             continue
         if op == ca.OP_OUTPUT:
-            lo, hi = ref(i_in[0])
-            nz = out_nz[i_out[0]][i_out[1]]
-            lines.append(f"o{i_out[0]}l[:, {nz}] = {lo}; o{i_out[0]}h[:, {nz}] = {hi}")
+            program.append(("output", i_out[0], out_nz[i_out[0]][i_out[1]], ref(i_in[0])))
             continue
         r = i_out[0]
         if op == ca.OP_CONST:
@@ -238,7 +262,7 @@ def _translate(fun: ca.Function) -> list[str]:
             if i_in[0] in const:
                 const[r] = const[i_in[0]]
             else:
-                lines.append(f"l{r}, h{r} = l{i_in[0]}, h{i_in[0]}")
+                program.append(("copy", r, i_in[0]))
                 const.pop(r, None)
             continue
         if op in _UNARY:
@@ -250,11 +274,10 @@ def _translate(fun: ca.Function) -> list[str]:
         else:
             raise NotImplementedError(
                 f"{fun.name()}: CasADi operation {_OP_NAMES.get(op, op)} has no interval rule")
-        operands = [s for a in args for s in ref(a)]
         if op == ca.OP_MUL and sum(a in const for a in args) == 1:
             c, other = (args[0], args[1]) if args[0] in const else (args[1], args[0])
             if const[c][0] == const[c][1]:  # a point constant: one product per bound
-                lines.append(f"l{r}, h{r} = scale({_literal(const[c][0])}, l{other}, h{other})")
+                program.append(("scale", r, const[c][0], other))
                 const.pop(r, None)
                 continue
         if all(a in const for a in args):  # fold: the enclosure of the constant expression
@@ -262,18 +285,68 @@ def _translate(fun: ca.Function) -> list[str]:
                                  for a in args for i in range(2)])
             const[r] = (float(lo), float(hi))
             continue
-        lines.append(f"l{r}, h{r} = {name}({', '.join(operands)})")
+        program.append(("op", r, name, [ref(a) for a in args]))
         const.pop(r, None)
+    return program
+
+
+def _translate(fun: ca.Function) -> list[str]:
+    """Body lines running `interval_program(fun)` on intervals: input element k of input i is
+    (c{i}_{k}l, c{i}_{k}h), register r is (l{r}, h{r}); outputs go to (o{j}l[:, nz], o{j}h[:, nz])."""
+    def ref(a: Operand) -> tuple[str, str]:
+        return (_literal(a[1]), _literal(a[2])) if a[0] == "c" else (f"l{a[1]}", f"h{a[1]}")
+
+    lines: list[str] = []
+    for step in interval_program(fun):
+        kind = step[0]
+        if kind == "input":
+            _, r, i, k = step
+            lines.append(f"l{r}, h{r} = c{i}_{k}l, c{i}_{k}h")
+        elif kind == "output":
+            _, j, nz, a = step
+            lo, hi = ref(a)
+            lines.append(f"o{j}l[:, {nz}] = {lo}; o{j}h[:, {nz}] = {hi}")
+        elif kind == "copy":
+            _, r, src = step
+            lines.append(f"l{r}, h{r} = l{src}, h{src}")
+        elif kind == "scale":
+            _, r, c, src = step
+            lines.append(f"l{r}, h{r} = scale({_literal(c)}, l{src}, h{src})")
+        else:
+            _, r, name, operands = step
+            lines.append(f"l{r}, h{r} = {name}({', '.join(x for a in operands for x in ref(a))})")
     return lines
 
 
-def interval_function(fun: ca.Function) -> Callable[..., list[Interval]]:
+def shape_outputs(out_shapes: list[tuple[int, int]], shape: tuple, pairs) -> list[Interval]:
+    """The outputs (lo, hi) (n, rows * cols each, CasADi's column-major order) in the shape of
+    `to_numpy`'s: (*shape, rows, cols), unit column dimensions dropped."""
+    rets = []
+    for (rows, cols), lohi in zip(out_shapes, pairs):
+        pair = []
+        for res in lohi:
+            if cols == 1:
+                pair.append(res.reshape(shape + (rows,)) if rows > 1 else res.reshape(shape))
+            else:  # column-major, as in to_numpy
+                pair.append(res.reshape(shape + (cols, rows)).swapaxes(-1, -2))
+        rets.append((pair[0], pair[1]))
+    return rets
+
+
+Compiled = Callable[[int, np.ndarray, np.ndarray, np.ndarray, np.ndarray], None]
+"""A compiled program (kinematics.kernels): run(n, in_lo, in_hi, out_lo, out_hi) on the inputs
+packed as (n, sum of input sizes) and the outputs as (n, sum of output sizes), C order."""
+
+
+def interval_function(fun: ca.Function, compiled: Compiled | None = None) -> Callable[..., list[Interval]]:
     """Translate an SX Function with dense vector inputs into a batched interval function.
 
     The result takes, for every input i, two arrays lo_i, hi_i of shape (..., n_i) (leading
     shapes broadcast), and returns one (lo, hi) per output, shaped like `to_numpy`'s outputs:
     (..., rows, cols) with unit column dimensions dropped. Each output interval encloses the
-    exact (real) value of the output over the input boxes."""
+    exact (real) value of the output over the input boxes. `compiled`: the same program as
+    compiled code (`kinematics.interval_c`), run instead of the numpy translation (the checks
+    of the arguments and the shapes of the results are this function's either way)."""
     if not fun.is_a("SXFunction"):
         raise TypeError("interval_function needs an SX Function")
     n_in, n_out = fun.n_in(), fun.n_out()
@@ -290,6 +363,8 @@ def interval_function(fun: ca.Function) -> Callable[..., list[Interval]]:
     exec(compile("\n".join(lines), f"<interval:{fun.name()}>", "exec"), namespace)  # noqa: S102
     run = namespace["_run"]
     out_shapes = [(fun.sparsity_out(j).size1(), fun.sparsity_out(j).size2()) for j in range(n_out)]
+    out_cuts = np.cumsum([rows * cols for rows, cols in out_shapes])[:-1]
+    total_out = sum(rows * cols for rows, cols in out_shapes)
 
     def evaluate(*bounds: np.ndarray) -> list[Interval]:
         if len(bounds) != 2 * n_in:
@@ -308,36 +383,22 @@ def interval_function(fun: ca.Function) -> Callable[..., list[Interval]]:
             lo, hi = flat[2 * i], flat[2 * i + 1]
             if np.any(lo > hi):
                 raise ValueError(f"{fun.name()}: input {fun.name_in(i)} has lo > hi")
-        results = []
-        for rows, cols in out_shapes:
-            results += [np.zeros((n, rows * cols)), np.zeros((n, rows * cols))]
-        with np.errstate(all="ignore"):
-            run(*flat, *results)
-        rets = []
-        for j, (rows, cols) in enumerate(out_shapes):
-            pair = []
-            for res in sanitize(results[2 * j], results[2 * j + 1]):
-                if cols == 1:
-                    pair.append(res.reshape(shape + (rows,)) if rows > 1 else res.reshape(shape))
-                else:  # column-major, as in to_numpy
-                    pair.append(res.reshape(shape + (cols, rows)).swapaxes(-1, -2))
-            rets.append((pair[0], pair[1]))
-        return rets
+        if compiled is not None:
+            packed_lo = np.concatenate(flat[0::2], axis=1) if n_in > 1 else np.ascontiguousarray(flat[0])
+            packed_hi = np.concatenate(flat[1::2], axis=1) if n_in > 1 else np.ascontiguousarray(flat[1])
+            out_lo, out_hi = np.zeros((n, total_out)), np.zeros((n, total_out))
+            compiled(n, packed_lo, packed_hi, out_lo, out_hi)  # NaN already replaced (sanitize)
+            pairs = list(zip(np.split(out_lo, out_cuts, axis=1), np.split(out_hi, out_cuts, axis=1)))
+        else:
+            results = []
+            for rows, cols in out_shapes:
+                results += [np.zeros((n, rows * cols)), np.zeros((n, rows * cols))]
+            with np.errstate(all="ignore"):
+                run(*flat, *results)
+            pairs = [sanitize(results[2 * j], results[2 * j + 1]) for j in range(n_out)]
+        return shape_outputs(out_shapes, shape, pairs)
 
     evaluate.__name__ = f"interval_{fun.name()}"
     evaluate.source = "\n".join(lines)  # type: ignore[attr-defined]
+    evaluate.compiled = compiled is not None  # type: ignore[attr-defined]
     return evaluate
-
-
-_MODEL_CACHE: dict[tuple, Callable[..., list[Interval]]] = {}
-
-
-def model_interval(model, name: str) -> Callable[..., list[Interval]]:
-    """The interval translation of `model.functions[name]` (a `symbolic.ModeModel`), cached."""
-    key = (model.geometry, model.spec.mode, name)
-    if key not in _MODEL_CACHE:
-        if name not in model.functions:
-            raise KeyError(f"mode {int(model.spec.mode)} has no function {name!r}; "
-                           f"known: {sorted(model.functions)}")
-        _MODEL_CACHE[key] = interval_function(model.functions[name])
-    return _MODEL_CACHE[key]

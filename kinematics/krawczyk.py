@@ -17,6 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import interval as iv
+from .kernels import model_interval
 from .modes import Mode
 
 
@@ -100,8 +101,8 @@ def _enclose_pose(robot, mode: int | Mode, rho_lo, rho_hi, x_guess, radius,
     if np.any(~(rho_lo <= rho_hi)):
         raise ValueError("rho_lo: must be <= rho_hi (and finite)")
     model = robot.model(mode)
-    F_iv = iv.model_interval(model, "F")
-    jac_iv = iv.model_interval(model, "jacobians")
+    F_iv = model_interval(model, "F")
+    jac_iv = model_interval(model, "jacobians")
     Xl, Xh = iv.down(xc - radius), iv.up(xc + radius)
     rho_m = 0.5 * (rho_lo + rho_hi)
     Y = inv3(model.numpy["jacobians"](xc, rho_m)[0])

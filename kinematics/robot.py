@@ -13,7 +13,7 @@ import casadi as ca
 import numpy as np
 
 from . import dk as _dk
-from . import interval as _iv
+from . import kernels as _kernels
 from . import transitions as _tr
 from .errors import UnreachableError
 from .geometry import Geometry
@@ -115,7 +115,7 @@ class Robot:
         det_a_factors always (..., k)). Inputs are boxes, arrays (..., 3); every output interval
         encloses the exact value over the box (outward rounding: kinematics.interval)."""
         model = self.model(mode)
-        fun = _iv.model_interval(model, name)
+        fun = _kernels.model_interval(model, name)
         single = name == "det_a_factors" and model.n_det_a_factors == 1
 
         def evaluate(X_lo, X_hi, rho_lo, rho_hi) -> list[tuple[np.ndarray, np.ndarray]]:

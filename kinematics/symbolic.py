@@ -20,7 +20,7 @@ from typing import Callable
 import casadi as ca
 import numpy as np
 
-from .geometry import ACTUATOR_AXIS, Geometry
+from .geometry import ACTUATOR_AXIS, LENGTHS, Geometry, base_rows, platform_rows
 from .modes import FULL_COORDS, Mode, ModeSpec, spec
 from .numpy_eval import to_numpy
 
@@ -55,6 +55,72 @@ def points_sx(geometry: Geometry, mode_spec: ModeSpec, X: ca.SX, rho: ca.SX) -> 
     else:
         C = [P + _rotate(c[i], mode_spec.axis, alpha) for i in range(3)]
     return B, C
+
+
+def _closure(B: list, C: list, l_squared, X: ca.SX, rho: ca.SX) -> tuple:
+    """F_i = ||B_i - C_i||^2 - l^2, A = dF/dX, B = dF/drho and the closure's Functions'
+    outputs {name: (outputs, output names)} (CLOSURE_FUNCTIONS), for numeric or parametric
+    points (the one derivation of both)."""
+    F = ca.vertcat(*[ca.sumsqr(B[i] - C[i]) - l_squared for i in range(3)])
+    A = ca.jacobian(F, X)
+    Bm = ca.jacobian(F, rho)
+    a_factors = determinant_factors(A)
+    b_factors = determinant_factors(Bm)
+    outputs = {
+        "F": ([F], ["F"]),
+        "jacobians": ([ca.densify(A), ca.densify(Bm)], ["A", "B"]),
+        "det_a": ([ca.det(A)], ["det_a"]),
+        "det_b": ([ca.det(Bm)], ["det_b"]),
+        "det_a_factors": ([ca.vertcat(*a_factors)], ["factors"]),
+        "det_b_factors": ([ca.vertcat(*b_factors)], ["factors"]),
+        "points": ([ca.horzcat(*B).T, ca.horzcat(*C).T], ["B", "C"]),
+    }
+    return F, A, Bm, outputs
+
+
+CLOSURE_FUNCTIONS = ("F", "jacobians", "det_a", "det_b", "det_a_factors", "det_b_factors", "points")
+"""The Functions of the closure (inputs X, rho), which the parametric models have too."""
+
+
+def _rotate_sx(vec: ca.SX, axis: tuple[float, float, float], alpha: ca.SX) -> ca.SX:
+    """Rodrigues' rotation of a symbolic 3-vector about a constant unit axis by alpha: the
+    formula of `_rotate`, with the vector's entries SX (CasADi drops the terms that a
+    structural zero of the axis or the vector multiplies)."""
+    n = ca.DM(axis)
+    parallel = n * ca.dot(n, vec)
+    return parallel + (vec - parallel) * ca.cos(alpha) + ca.cross(n, vec) * ca.sin(alpha)
+
+
+def parametric_points_sx(mode_spec: ModeSpec, X: ca.SX, rho: ca.SX, lengths: ca.SX) -> tuple[list, list]:
+    """`points_sx` with the lengths (d1, d2, d3, d4, l: `geometry.LENGTHS`) symbols of the SX
+    vector `lengths` instead of numbers (the same rows: `geometry.base_rows`, `platform_rows`)."""
+    d1, d2, d3, d4, _ = ca.vertsplit(lengths)
+    x, y, z, alpha = full_pose_sx(mode_spec, X)
+    P = ca.vertcat(x, y, z)
+    b = base_rows(d1, d2, d3, d4)
+    c = platform_rows(d3, d4)
+    B = [ca.vertcat(*b[i]) + rho[i] * ca.DM(ACTUATOR_AXIS) for i in range(3)]
+    if mode_spec.axis is None:
+        C = [P + ca.vertcat(*c[i]) for i in range(3)]
+    else:
+        C = [P + _rotate_sx(ca.vertcat(*c[i]), mode_spec.axis, alpha) for i in range(3)]
+    return B, C
+
+
+@lru_cache(maxsize=8)
+def parametric_model(mode: Mode) -> dict[str, ca.Function]:
+    """The closure's Functions of `mode` (CLOSURE_FUNCTIONS) with the robot's lengths as a
+    third input: name -> Function(X (3), rho (3), g (5): d1, d2, d3, d4, l). One derivation
+    serves every geometry; the interval kernels (kinematics.kernels, the generated C of
+    kinematics.interval_c) evaluate these, so that the lengths can be intervals."""
+    ms = spec(mode)
+    X = ca.SX.sym("X", 3)
+    rho = ca.SX.sym("rho", 3)
+    g = ca.SX.sym("g", len(LENGTHS))
+    B, C = parametric_points_sx(ms, X, rho, g)
+    _, _, _, outputs = _closure(B, C, g[len(LENGTHS) - 1] ** 2, X, rho)
+    return {name: ca.Function(f"m{int(mode)}_{name}_g", [X, rho, g], outs, ["X", "rho", "g"], out_names)
+            for name, (outs, out_names) in outputs.items()}
 
 
 def determinant_factors(M: ca.SX) -> list[ca.SX]:
@@ -115,26 +181,10 @@ def build_mode_model(geometry: Geometry, mode: Mode) -> ModeModel:
     rho = ca.SX.sym("rho", 3)
     sigma = ca.SX.sym("sigma", 3)
     B, C = points_sx(geometry, ms, X, rho)
-    F = ca.vertcat(*[ca.sumsqr(B[i] - C[i]) - geometry.l**2 for i in range(3)])
-    A = ca.jacobian(F, X)
-    Bm = ca.jacobian(F, rho)
-    a_factors = determinant_factors(A)
-    b_factors = determinant_factors(Bm)
-    model = ModeModel(geometry=geometry, spec=ms, n_det_a_factors=len(a_factors))
-
-    model.add("F", [X, rho], [F], ["X", "rho"], ["F"])
-    model.add("jacobians", [X, rho], [ca.densify(A), ca.densify(Bm)], ["X", "rho"], ["A", "B"])
-    model.add("det_a", [X, rho], [ca.det(A)], ["X", "rho"], ["det_a"])
-    model.add("det_b", [X, rho], [ca.det(Bm)], ["X", "rho"], ["det_b"])
-    model.add("det_a_factors", [X, rho], [ca.vertcat(*a_factors)], ["X", "rho"], ["factors"])
-    model.add("det_b_factors", [X, rho], [ca.vertcat(*b_factors)], ["X", "rho"], ["factors"])
-    model.add(
-        "points",
-        [X, rho],
-        [ca.horzcat(*B).T, ca.horzcat(*C).T],
-        ["X", "rho"],
-        ["B", "C"],
-    )
+    F, A, Bm, outputs = _closure(B, C, geometry.l**2, X, rho)
+    model = ModeModel(geometry=geometry, spec=ms, n_det_a_factors=outputs["det_a_factors"][0][0].numel())
+    for name, (outs, out_names) in outputs.items():
+        model.add(name, [X, rho], outs, ["X", "rho"], out_names)
 
     # Inverse kinematics: F_i is a quadratic a rho_i^2 + b rho_i + c (B_i moves along a line),
     # so rho_i = (-b + sigma_i sqrt(b^2 - 4ac)) / 2a, and dF_i/drho_i = sigma_i sqrt(disc):
