@@ -1,0 +1,161 @@
+"""The compiled interval kernels (kinematics.interval_c, kinematics.kernels) against the numpy
+evaluator of the same parametric programs: the committed C file is the generator's output,
+both give the same bounds bit for bit on random boxes of every mode and Function (lengths as
+intervals, zeros of both signs, infinities, NaN), the certificate decides the same with
+either, MMPR_KERNELS picks the evaluator, and a build from other source is refused.
+
+The parametric models (the lengths an input) must be the numeric models' Functions: the same
+values at points, the same number of det A factors, for two geometries.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import certify_motions as cm
+from kinematics import Mode, Robot, interval_c, kernels
+from kinematics.symbolic import CLOSURE_FUNCTIONS, parametric_model
+from planner.checks.certify import certify_result
+
+ROBOT = Robot()
+OTHER = Robot(0.6, 1.2, 0.15, 0.08, 1.3)
+MODES = tuple(Mode)
+BUILT = kernels._compiled(Mode.PLANAR_XY, "F")[0] is not None
+needs_c = pytest.mark.skipif(not BUILT, reason="kinematics._interval_kernels is not built (no C compiler)")
+
+
+def _bits(a: np.ndarray) -> np.ndarray:
+    return np.ascontiguousarray(a, dtype=float).view(np.uint64)
+
+
+def test_the_committed_c_file_is_the_generators_output():
+    assert interval_c.C_FILE.read_text() == interval_c.generate(), \
+        "kinematics/_interval_kernels.c is stale: run python -m kinematics.interval_c"
+
+
+@pytest.mark.parametrize("robot", [ROBOT, OTHER], ids=["paper", "other"])
+@pytest.mark.parametrize("mode", MODES)
+def test_the_parametric_model_is_the_numeric_model(robot, mode):
+    rng = np.random.default_rng(int(mode))
+    numeric = robot.model(mode)
+    g = np.asarray(robot.geometry.lengths())
+    for name, fun in parametric_model(mode).items():
+        for _ in range(3):
+            X, rho = rng.uniform(-0.4, 0.4, 3), rng.uniform(-1.5, 1.5, 3)
+            got = [np.asarray(v) for v in fun.call([X, rho, g])]
+            want = [np.asarray(v) for v in numeric.functions[name].call([X, rho])]
+            for a, b in zip(got, want):
+                assert np.allclose(a, b, rtol=1e-13, atol=1e-13), (mode, name)
+    assert parametric_model(mode)["det_a_factors"].size1_out(0) == numeric.n_det_a_factors
+
+
+def _boxes(rng, n: int, lengths: np.ndarray):
+    """Random boxes (lo, hi) of X (n, 3), rho (n, 3) and the lengths (n, 5): widths from 0
+    to ~3, some exact zeros of either sign, some infinite ends, a few NaN."""
+    X, R = rng.uniform(-0.5, 0.5, (n, 3)), rng.uniform(-1.5, 1.5, (n, 3))
+    w = 10.0 ** rng.uniform(-14, 0.5, (n, 12))
+    w[: n // 10] = 0.0
+    Xl, Xh, Rl, Rh = X - w[:, 0:3], X + w[:, 3:6], R - w[:, 6:9], R + w[:, 9:12]
+    k = n // 10
+    Xl[k:2 * k, 0], Xh[k:2 * k, 0] = -0.0, 0.0
+    Xl[2 * k:3 * k, 2], Xh[2 * k:3 * k, 2] = 0.0, -0.0 + 1e-300
+    Rl[3 * k:3 * k + 5, 1] = -np.inf
+    Xh[3 * k + 5:3 * k + 10, 2] = np.inf
+    Xl[3 * k + 10:3 * k + 12, 0] = np.nan
+    gw = 1e-3 * rng.random((n, 5)) * (rng.random((n, 1)) < 0.5)
+    return Xl, Xh, Rl, Rh, lengths - gw, lengths + gw
+
+
+@needs_c
+@pytest.mark.parametrize("mode", MODES)
+def test_compiled_and_numpy_bounds_are_the_same_bits(mode):
+    rng = np.random.default_rng(100 + int(mode))
+    for robot in (ROBOT, OTHER):
+        boxes = _boxes(rng, 600, np.asarray(robot.geometry.lengths()))
+        for name in CLOSURE_FUNCTIONS:
+            c = kernels._evaluator(mode, name, True)
+            ref = kernels._evaluator(mode, name, False)
+            assert c.compiled and not ref.compiled
+            for (cl, ch), (nl, nh) in zip(c(*boxes), ref(*boxes)):
+                assert np.array_equal(_bits(cl), _bits(nl)) and np.array_equal(_bits(ch), _bits(nh)), (mode, name)
+                assert not np.isnan(cl).any() and not np.isnan(ch).any()
+
+
+@needs_c
+@pytest.mark.parametrize("mode", MODES)
+def test_robot_interval_is_the_same_on_both_paths(mode, monkeypatch):
+    rng = np.random.default_rng(int(mode))
+    pose = np.asarray(cm.INNER_POSES[int(mode)]) + rng.uniform(-0.05, 0.05, (40, 3))
+    rho = ROBOT.ik(mode, pose, (1, 1, 1))
+    w = 10.0 ** rng.uniform(-9, -2, (40, 1))
+    args = (pose - w, pose + w, rho - w, rho + w)
+    got = {}
+    for choice in ("c", "numpy"):
+        monkeypatch.setenv(kernels.ENV, choice)
+        assert kernels.backend(mode, "jacobians") == choice
+        got[choice] = [ROBOT.interval(mode, name)(*args) for name in ("F", "jacobians", "det_a_factors")]
+    for fc, fn in zip(got["c"], got["numpy"]):
+        for (cl, ch), (nl, nh) in zip(fc, fn):
+            assert cl.shape == nl.shape and np.array_equal(_bits(cl), _bits(nl)) and np.array_equal(_bits(ch), _bits(nh))
+
+
+@needs_c
+@pytest.mark.parametrize("mode", (2, 4))
+def test_the_certificate_is_the_same_on_both_paths(mode, monkeypatch):
+    motion = cm.spline_motion(ROBOT, mode, (1, 1, 1),
+                              lambda tt: np.asarray(cm.INNER_POSES[mode]) + 0.2 * tt[:, None] * np.array([1.0, 0.5, -1.0]),
+                              np.linspace(0.0, 1.0, 11))
+
+    class Seg:
+        t, rho, v, a, j, X = motion.t, motion.rho, motion.v, motion.a, motion.j, motion.X
+
+    Seg.mode = mode
+    certs = []
+    for choice in ("c", "numpy"):
+        monkeypatch.setenv(kernels.ENV, choice)
+        certs.append(certify_result(ROBOT, Seg, sigma=(1, 1, 1), sign_f=motion.sign_f(ROBOT), eps_a=1e-3, eps_b=1e-3))
+    c, n = certs
+    assert c.certified and n.certified, (c.reason, n.reason)
+    assert (c.min_det_a, c.min_det_b, c.boxes, c.reason) == (n.min_det_a, n.min_det_b, n.boxes, n.reason)
+    assert np.array_equal(c.min_factor, n.min_factor)
+
+
+def test_mmpr_kernels_numpy_forces_numpy_and_a_bad_value_names_the_variable(monkeypatch):
+    monkeypatch.setenv(kernels.ENV, "numpy")
+    assert kernels.backend() == "numpy"
+    assert not kernels.model_interval(ROBOT.model(2), "F").compiled
+    monkeypatch.setenv(kernels.ENV, "fortran")
+    with pytest.raises(ValueError, match="MMPR_KERNELS"):
+        ROBOT.interval(2, "F")
+
+
+def test_without_the_library_auto_falls_back_and_c_is_an_error(monkeypatch):
+    monkeypatch.setattr(kernels, "_library", lambda: (None, "kinematics._interval_kernels is not built"))
+    kernels._compiled.cache_clear()
+    try:
+        monkeypatch.setenv(kernels.ENV, "auto")
+        f = ROBOT.interval(2, "det_a")
+        lo, hi = f([0.1, 0.0, 0.2], [0.1, 0.0, 0.2], [0.9, 0.9, 0.9], [0.9, 0.9, 0.9])[0]
+        assert lo <= hi and kernels.backend() == "numpy"
+        monkeypatch.setenv(kernels.ENV, "c")
+        with pytest.raises(kernels.KernelsUnavailable, match="MMPR_KERNELS=c.*not built"):
+            ROBOT.interval(2, "det_a")
+    finally:
+        kernels._compiled.cache_clear()
+
+
+@needs_c
+def test_a_kernel_built_from_other_source_is_refused(monkeypatch):
+    real = interval_c.kernel
+    monkeypatch.setattr(interval_c, "kernel", lambda mode, name: (real(mode, name)[0], "0" * 32))
+    kernels._compiled.cache_clear()
+    try:
+        run, why = kernels._compiled(Mode.PLANAR_XY, "F")
+        assert run is None and "stale" in why
+        monkeypatch.setenv(kernels.ENV, "auto")
+        with pytest.warns(RuntimeWarning, match="stale"):
+            assert not kernels.parametric_interval(Mode.PLANAR_XY, "F").compiled
+    finally:
+        kernels._compiled.cache_clear()
+        kernels._WARNED.clear()
