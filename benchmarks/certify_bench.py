@@ -1,6 +1,6 @@
 """Cost of the certificate (planner.checks.certify) per second of motion, per operation mode.
 
-    .venv/bin/python benchmarks/certify_bench.py [--runs 7]
+    .venv/bin/python benchmarks/certify_bench.py [--runs 7] [--results]
 
 Three motions per mode, each certified with eps_a, eps_b = half the sampled minima:
 - csv: a 1 s rest-to-rest pose line (its IK through a C2 cubic spline, exact states) written
@@ -10,9 +10,13 @@ Three motions per mode, each certified with eps_a, eps_b = half the sampled mini
 - ruckig: the time-optimal Ruckig segment `plan()` returns for the same start and goal (its
   phases as exact pieces), when the plan takes the shortcut.
 The baseline, timed in the same process on the same motion, is a plain point evaluation of
-det A and det B on 1 ms samples (which proves nothing between them). Figures are medians of
-`--runs` runs of CPU time (time.process_time: the machine is shared, and wall time then
-measures the neighbours); "per 1 s" divides by the motion's duration. Target: <= 50 ms per 1 s of motion.
+det A and det B on 1 ms samples (which proves nothing between them). "numpy ms" is the same
+certificate with the interval Functions on the numpy evaluator (MMPR_KERNELS=numpy, the
+fallback without a compiler) instead of the compiled kernels (kinematics.kernels), in the same
+process; "numpy / C" is its ratio to "certify ms", and "same" says whether both gave the same
+certificate (certified, every bound, boxes: they must). Figures are medians of `--runs` runs
+of CPU time (time.process_time: the machine is shared, and wall time then measures the
+neighbours); "per 1 s" divides by the motion's duration. Target: <= 50 ms per 1 s of motion.
 """
 
 from __future__ import annotations
@@ -30,7 +34,7 @@ from scipy.interpolate import CubicSpline
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from kinematics import Robot  # noqa: E402
+from kinematics import Robot, kernels  # noqa: E402
 from kinematics.krawczyk import newton  # noqa: E402
 from planner import Limits, PlanRequest, SegmentProblem, Waypoint, plan  # noqa: E402
 from planner.model import jerk_profile
@@ -80,12 +84,34 @@ def segment_samples(robot: Robot, seg):
     return newton(robot, seg.mode, guess, rho, 8), rho
 
 
+def on_numpy(fn):
+    """fn() with the interval Functions on the numpy evaluator (MMPR_KERNELS=numpy)."""
+    before = os.environ.get(kernels.ENV)
+    os.environ[kernels.ENV] = "numpy"
+    try:
+        return fn()
+    finally:
+        if before is None:
+            del os.environ[kernels.ENV]
+        else:
+            os.environ[kernels.ENV] = before
+
+
+def _same(a, b) -> bool:
+    return ((a.certified, a.min_det_a, a.min_det_b, a.boxes, a.reason) == (b.certified, b.min_det_a, b.min_det_b,
+                                                                          b.boxes, b.reason)
+            and np.array_equal(a.min_factor, b.min_factor))
+
+
 def row(robot, mode, case, pieces, duration, certify, baseline, runs, da_sampled):
     cert = certify()
     ms = median_ms(certify, runs)
+    reference = on_numpy(certify)
+    ms_numpy = on_numpy(lambda: median_ms(certify, runs))
     base = median_ms(baseline, runs)
     return (f"| {mode} | {case} | {pieces} | {duration:.3f} | {cert.boxes} | {ms:.1f} | "
-            f"{ms / duration:.1f} | {base:.2f} | {ms / base:.0f} | "
+            f"{ms / duration:.1f} | {ms_numpy:.1f} | {ms_numpy / ms:.2f} | {'yes' if _same(cert, reference) else 'NO'} | "
+            f"{base:.2f} | {ms / base:.0f} | "
             f"{'yes' if cert.certified else 'NO: ' + cert.reason[:60]} | "
             f"{cert.min_det_a / da_sampled:.3f} |"), ms / duration
 
@@ -98,10 +124,10 @@ def main(argv=None) -> int:
     with _results.recorded(args.results, "certify_bench", 'Certificate', doc=__doc__):
         robot = Robot()
         print(f"certify_bench: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
-              f"numpy {np.__version__}, median of {args.runs} runs\n")
-        print("| mode | motion | pieces | duration s | boxes | certify ms | ms per 1 s | "
+              f"numpy {np.__version__}, median of {args.runs} runs, interval Functions: {kernels.backend()}\n")
+        print("| mode | motion | pieces | duration s | boxes | certify ms | ms per 1 s | numpy ms | numpy / C | same | "
               "baseline ms | ratio | certified | min det A / sampled |")
-        print("|---|---|---|---|---|---|---|---|---|---|---|")
+        print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
         worst = 0.0
         for mode in (1, 2, 3, 4):
             t, rho, v, a, X, j_max = csv_motion(robot, mode)
@@ -120,7 +146,7 @@ def main(argv=None) -> int:
                 segs += [("ruckig" if getattr(s, "time_optimal", False) else "plan", s)
                          for s in result.segments]
             except Exception as exc:  # noqa: BLE001 - the planner is not what is measured here
-                print(f"| {mode} | plan | - | - | - | - | - | - | - | plan failed: {type(exc).__name__} | - |")
+                print(f"| {mode} | plan | - | - | - | - | - | - | - | - | - | - | plan failed: {type(exc).__name__} | - |")
             for case, seg in segs:
                 Xs, rs = segment_samples(robot, seg)
                 sign_f, eps_a, eps_b, da = margins(robot, mode, Xs, rs)
