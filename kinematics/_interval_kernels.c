@@ -106,1428 +106,1888 @@ static inline void iv_cos(double al, double ah, double *rl, double *rh) {
     iv_trig(al, ah, 0, PHASE_COS, rl, rh);
 }
 
-/* m1_F_g: X, rho, g -> F */
+/* m1_F_g: X, rho, g -> F, one box */
+static inline void mmpr_m1_F_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6, l7, h7;
+    l0 = il[6]; h0 = ih[6];
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
+    l3 = il[0]; h3 = ih[0];
+    l4 = il[8]; h4 = ih[8];
+    iv_sub(l3, h3, l4, h4, &l5, &h5);
+    iv_add(l2, h2, l5, h5, &l2, &h2);
+    iv_sq(l2, h2, &l2, &h2);
+    l5 = il[3]; h5 = ih[3];
+    l6 = il[1]; h6 = ih[1];
+    iv_sub(l5, h5, l6, h6, &l5, &h5);
+    iv_sq(l5, h5, &l5, &h5);
+    iv_add(l2, h2, l5, h5, &l2, &h2);
+    l5 = il[2]; h5 = ih[2];
+    iv_sq(l5, h5, &l7, &h7);
+    iv_add(l2, h2, l7, h7, &l2, &h2);
+    l7 = il[10]; h7 = ih[10];
+    iv_sq(l7, h7, &l7, &h7);
+    iv_sub(l2, h2, l7, h7, &l2, &h2);
+    ol[0] = l2; oh[0] = h2;
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
+    iv_sub(l0, h0, l4, h4, &l0, &h0);
+    iv_sub(l0, h0, l3, h3, &l0, &h0);
+    iv_sq(l0, h0, &l0, &h0);
+    l4 = il[4]; h4 = ih[4];
+    iv_sub(l4, h4, l6, h6, &l4, &h4);
+    iv_sq(l4, h4, &l4, &h4);
+    iv_add(l0, h0, l4, h4, &l0, &h0);
+    iv_sq(l5, h5, &l4, &h4);
+    iv_add(l0, h0, l4, h4, &l0, &h0);
+    iv_sub(l0, h0, l7, h7, &l0, &h0);
+    ol[1] = l0; oh[1] = h0;
+    iv_sq(l3, h3, &l3, &h3);
+    l0 = il[5]; h0 = ih[5];
+    iv_sub(l0, h0, l6, h6, &l0, &h0);
+    iv_sq(l0, h0, &l0, &h0);
+    iv_add(l3, h3, l0, h0, &l3, &h3);
+    l0 = il[7]; h0 = ih[7];
+    l6 = il[9]; h6 = ih[9];
+    iv_sub(l0, h0, l6, h6, &l0, &h0);
+    iv_add(l5, h5, l6, h6, &l5, &h5);
+    iv_sub(l0, h0, l5, h5, &l0, &h0);
+    iv_sq(l0, h0, &l0, &h0);
+    iv_add(l3, h3, l0, h0, &l3, &h3);
+    iv_sub(l3, h3, l7, h7, &l3, &h3);
+    ol[2] = l3; oh[2] = h3;
+    for (int q = 0; q < 3; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m1_F(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
-    for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 3, *oh = out_hi + b * 3;
-        double l0, h0, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6, l7, h7;
-        l0 = il[6]; h0 = ih[6];
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
-        l3 = il[0]; h3 = ih[0];
-        l4 = il[8]; h4 = ih[8];
-        iv_sub(l3, h3, l4, h4, &l5, &h5);
-        iv_add(l2, h2, l5, h5, &l2, &h2);
-        iv_sq(l2, h2, &l2, &h2);
-        l5 = il[3]; h5 = ih[3];
-        l6 = il[1]; h6 = ih[1];
-        iv_sub(l5, h5, l6, h6, &l5, &h5);
-        iv_sq(l5, h5, &l5, &h5);
-        iv_add(l2, h2, l5, h5, &l2, &h2);
-        l5 = il[2]; h5 = ih[2];
-        iv_sq(l5, h5, &l7, &h7);
-        iv_add(l2, h2, l7, h7, &l2, &h2);
-        l7 = il[10]; h7 = ih[10];
-        iv_sq(l7, h7, &l7, &h7);
-        iv_sub(l2, h2, l7, h7, &l2, &h2);
-        ol[0] = l2; oh[0] = h2;
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
-        iv_sub(l0, h0, l4, h4, &l0, &h0);
-        iv_sub(l0, h0, l3, h3, &l0, &h0);
-        iv_sq(l0, h0, &l0, &h0);
-        l4 = il[4]; h4 = ih[4];
-        iv_sub(l4, h4, l6, h6, &l4, &h4);
-        iv_sq(l4, h4, &l4, &h4);
-        iv_add(l0, h0, l4, h4, &l0, &h0);
-        iv_sq(l5, h5, &l4, &h4);
-        iv_add(l0, h0, l4, h4, &l0, &h0);
-        iv_sub(l0, h0, l7, h7, &l0, &h0);
-        ol[1] = l0; oh[1] = h0;
-        iv_sq(l3, h3, &l3, &h3);
-        l0 = il[5]; h0 = ih[5];
-        iv_sub(l0, h0, l6, h6, &l0, &h0);
-        iv_sq(l0, h0, &l0, &h0);
-        iv_add(l3, h3, l0, h0, &l3, &h3);
-        l0 = il[7]; h0 = ih[7];
-        l6 = il[9]; h6 = ih[9];
-        iv_sub(l0, h0, l6, h6, &l0, &h0);
-        iv_add(l5, h5, l6, h6, &l5, &h5);
-        iv_sub(l0, h0, l5, h5, &l0, &h0);
-        iv_sq(l0, h0, &l0, &h0);
-        iv_add(l3, h3, l0, h0, &l3, &h3);
-        iv_sub(l3, h3, l7, h7, &l3, &h3);
-        ol[2] = l3; oh[2] = h3;
-        for (int q = 0; q < 3; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
-    }
+    for (long long b = 0; b < n; ++b)
+        mmpr_m1_F_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 3, out_hi + b * 3);
 }
 
-const char mmpr_m1_F_digest[] = "81a933fbdd348c37cc44cea34b82a53d";
+const char mmpr_m1_F_digest[] = "8f69ad18ff2029a00dbcd5583a11368a";
 
-/* m1_jacobians_g: X, rho, g -> A, B */
+/* m1_jacobians_g: X, rho, g -> A, B, one box */
+static inline void mmpr_m1_jacobians_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5;
+    l0 = il[6]; h0 = ih[6];
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
+    l3 = il[0]; h3 = ih[0];
+    l4 = il[8]; h4 = ih[8];
+    iv_sub(l3, h3, l4, h4, &l5, &h5);
+    iv_add(l2, h2, l5, h5, &l2, &h2);
+    iv_twice(l2, h2, &l2, &h2);
+    ol[0] = l2; oh[0] = h2;
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
+    iv_sub(l0, h0, l4, h4, &l0, &h0);
+    iv_sub(l0, h0, l3, h3, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    iv_neg(l0, h0, &l0, &h0);
+    ol[1] = l0; oh[1] = h0;
+    iv_twice(l3, h3, &l3, &h3);
+    ol[2] = l3; oh[2] = h3;
+    l3 = il[3]; h3 = ih[3];
+    l0 = il[1]; h0 = ih[1];
+    iv_sub(l3, h3, l0, h0, &l3, &h3);
+    iv_twice(l3, h3, &l4, &h4);
+    iv_neg(l4, h4, &l4, &h4);
+    ol[3] = l4; oh[3] = h4;
+    l4 = il[4]; h4 = ih[4];
+    iv_sub(l4, h4, l0, h0, &l4, &h4);
+    iv_twice(l4, h4, &l1, &h1);
+    iv_neg(l1, h1, &l1, &h1);
+    ol[4] = l1; oh[4] = h1;
+    l1 = il[5]; h1 = ih[5];
+    iv_sub(l1, h1, l0, h0, &l1, &h1);
+    iv_twice(l1, h1, &l0, &h0);
+    iv_neg(l0, h0, &l0, &h0);
+    ol[5] = l0; oh[5] = h0;
+    l0 = il[2]; h0 = ih[2];
+    iv_twice(l0, h0, &l2, &h2);
+    ol[6] = l2; oh[6] = h2;
+    iv_twice(l0, h0, &l2, &h2);
+    ol[7] = l2; oh[7] = h2;
+    l2 = il[7]; h2 = ih[7];
+    l5 = il[9]; h5 = ih[9];
+    iv_sub(l2, h2, l5, h5, &l2, &h2);
+    iv_add(l0, h0, l5, h5, &l0, &h0);
+    iv_sub(l2, h2, l0, h0, &l2, &h2);
+    iv_twice(l2, h2, &l2, &h2);
+    iv_neg(l2, h2, &l2, &h2);
+    ol[8] = l2; oh[8] = h2;
+    iv_twice(l3, h3, &l3, &h3);
+    ol[9] = l3; oh[9] = h3;
+    ol[10] = 0x0.0p+0; oh[10] = 0x0.0p+0;
+    ol[11] = 0x0.0p+0; oh[11] = 0x0.0p+0;
+    ol[12] = 0x0.0p+0; oh[12] = 0x0.0p+0;
+    iv_twice(l4, h4, &l4, &h4);
+    ol[13] = l4; oh[13] = h4;
+    ol[14] = 0x0.0p+0; oh[14] = 0x0.0p+0;
+    ol[15] = 0x0.0p+0; oh[15] = 0x0.0p+0;
+    ol[16] = 0x0.0p+0; oh[16] = 0x0.0p+0;
+    iv_twice(l1, h1, &l1, &h1);
+    ol[17] = l1; oh[17] = h1;
+    for (int q = 0; q < 18; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m1_jacobians(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
-    for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 18, *oh = out_hi + b * 18;
-        double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5;
-        l0 = il[6]; h0 = ih[6];
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
-        l3 = il[0]; h3 = ih[0];
-        l4 = il[8]; h4 = ih[8];
-        iv_sub(l3, h3, l4, h4, &l5, &h5);
-        iv_add(l2, h2, l5, h5, &l2, &h2);
-        iv_twice(l2, h2, &l2, &h2);
-        ol[0] = l2; oh[0] = h2;
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
-        iv_sub(l0, h0, l4, h4, &l0, &h0);
-        iv_sub(l0, h0, l3, h3, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        iv_neg(l0, h0, &l0, &h0);
-        ol[1] = l0; oh[1] = h0;
-        iv_twice(l3, h3, &l3, &h3);
-        ol[2] = l3; oh[2] = h3;
-        l3 = il[3]; h3 = ih[3];
-        l0 = il[1]; h0 = ih[1];
-        iv_sub(l3, h3, l0, h0, &l3, &h3);
-        iv_twice(l3, h3, &l4, &h4);
-        iv_neg(l4, h4, &l4, &h4);
-        ol[3] = l4; oh[3] = h4;
-        l4 = il[4]; h4 = ih[4];
-        iv_sub(l4, h4, l0, h0, &l4, &h4);
-        iv_twice(l4, h4, &l1, &h1);
-        iv_neg(l1, h1, &l1, &h1);
-        ol[4] = l1; oh[4] = h1;
-        l1 = il[5]; h1 = ih[5];
-        iv_sub(l1, h1, l0, h0, &l1, &h1);
-        iv_twice(l1, h1, &l0, &h0);
-        iv_neg(l0, h0, &l0, &h0);
-        ol[5] = l0; oh[5] = h0;
-        l0 = il[2]; h0 = ih[2];
-        iv_twice(l0, h0, &l2, &h2);
-        ol[6] = l2; oh[6] = h2;
-        iv_twice(l0, h0, &l2, &h2);
-        ol[7] = l2; oh[7] = h2;
-        l2 = il[7]; h2 = ih[7];
-        l5 = il[9]; h5 = ih[9];
-        iv_sub(l2, h2, l5, h5, &l2, &h2);
-        iv_add(l0, h0, l5, h5, &l0, &h0);
-        iv_sub(l2, h2, l0, h0, &l2, &h2);
-        iv_twice(l2, h2, &l2, &h2);
-        iv_neg(l2, h2, &l2, &h2);
-        ol[8] = l2; oh[8] = h2;
-        iv_twice(l3, h3, &l3, &h3);
-        ol[9] = l3; oh[9] = h3;
-        ol[10] = 0x0.0p+0; oh[10] = 0x0.0p+0;
-        ol[11] = 0x0.0p+0; oh[11] = 0x0.0p+0;
-        ol[12] = 0x0.0p+0; oh[12] = 0x0.0p+0;
-        iv_twice(l4, h4, &l4, &h4);
-        ol[13] = l4; oh[13] = h4;
-        ol[14] = 0x0.0p+0; oh[14] = 0x0.0p+0;
-        ol[15] = 0x0.0p+0; oh[15] = 0x0.0p+0;
-        ol[16] = 0x0.0p+0; oh[16] = 0x0.0p+0;
-        iv_twice(l1, h1, &l1, &h1);
-        ol[17] = l1; oh[17] = h1;
-        for (int q = 0; q < 18; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
-    }
+    for (long long b = 0; b < n; ++b)
+        mmpr_m1_jacobians_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 18, out_hi + b * 18);
 }
 
-const char mmpr_m1_jacobians_digest[] = "6273bd47714ef7aebce8363a529ebd4d";
+const char mmpr_m1_jacobians_digest[] = "b6c41b6bf8d8be0612a59d7c77af55c0";
 
-/* m1_det_a_g: X, rho, g -> det_a */
+/* m1_det_a_g: X, rho, g -> det_a, one box */
+static inline void mmpr_m1_det_a_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6, l7, h7, l8, h8, l9, h9, l10, h10, l11, h11, l12, h12;
+    l0 = il[6]; h0 = ih[6];
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
+    l3 = il[0]; h3 = ih[0];
+    l4 = il[8]; h4 = ih[8];
+    iv_sub(l3, h3, l4, h4, &l5, &h5);
+    iv_add(l2, h2, l5, h5, &l2, &h2);
+    iv_twice(l2, h2, &l2, &h2);
+    l5 = il[4]; h5 = ih[4];
+    l6 = il[1]; h6 = ih[1];
+    iv_sub(l5, h5, l6, h6, &l5, &h5);
+    iv_twice(l5, h5, &l5, &h5);
+    l7 = il[7]; h7 = ih[7];
+    l8 = il[9]; h8 = ih[9];
+    iv_sub(l7, h7, l8, h8, &l7, &h7);
+    l9 = il[2]; h9 = ih[2];
+    iv_add(l9, h9, l8, h8, &l8, &h8);
+    iv_sub(l7, h7, l8, h8, &l7, &h7);
+    iv_twice(l7, h7, &l7, &h7);
+    iv_mul(l5, h5, l7, h7, &l8, &h8);
+    iv_twice(l9, h9, &l10, &h10);
+    l11 = il[5]; h11 = ih[5];
+    iv_sub(l11, h11, l6, h6, &l11, &h11);
+    iv_twice(l11, h11, &l11, &h11);
+    iv_mul(l10, h10, l11, h11, &l12, &h12);
+    iv_add(l8, h8, l12, h12, &l8, &h8);
+    iv_mul(l2, h2, l8, h8, &l2, &h2);
+    l8 = il[3]; h8 = ih[3];
+    iv_sub(l8, h8, l6, h6, &l8, &h8);
+    iv_twice(l8, h8, &l8, &h8);
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
+    iv_sub(l0, h0, l4, h4, &l0, &h0);
+    iv_sub(l0, h0, l3, h3, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    iv_mul(l0, h0, l7, h7, &l7, &h7);
+    iv_twice(l3, h3, &l3, &h3);
+    iv_mul(l10, h10, l3, h3, &l10, &h10);
+    iv_sub(l7, h7, l10, h10, &l7, &h7);
+    iv_mul(l8, h8, l7, h7, &l8, &h8);
+    iv_add(l2, h2, l8, h8, &l2, &h2);
+    iv_twice(l9, h9, &l9, &h9);
+    iv_mul(l0, h0, l11, h11, &l0, &h0);
+    iv_mul(l5, h5, l3, h3, &l5, &h5);
+    iv_add(l0, h0, l5, h5, &l0, &h0);
+    iv_mul(l9, h9, l0, h0, &l9, &h9);
+    iv_add(l2, h2, l9, h9, &l2, &h2);
+    ol[0] = l2; oh[0] = h2;
+    for (int q = 0; q < 1; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m1_det_a(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
-    for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 1, *oh = out_hi + b * 1;
-        double l0, h0, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6, l7, h7, l8, h8, l9, h9, l10, h10, l11, h11, l12, h12;
-        l0 = il[6]; h0 = ih[6];
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
-        l3 = il[0]; h3 = ih[0];
-        l4 = il[8]; h4 = ih[8];
-        iv_sub(l3, h3, l4, h4, &l5, &h5);
-        iv_add(l2, h2, l5, h5, &l2, &h2);
-        iv_twice(l2, h2, &l2, &h2);
-        l5 = il[4]; h5 = ih[4];
-        l6 = il[1]; h6 = ih[1];
-        iv_sub(l5, h5, l6, h6, &l5, &h5);
-        iv_twice(l5, h5, &l5, &h5);
-        l7 = il[7]; h7 = ih[7];
-        l8 = il[9]; h8 = ih[9];
-        iv_sub(l7, h7, l8, h8, &l7, &h7);
-        l9 = il[2]; h9 = ih[2];
-        iv_add(l9, h9, l8, h8, &l8, &h8);
-        iv_sub(l7, h7, l8, h8, &l7, &h7);
-        iv_twice(l7, h7, &l7, &h7);
-        iv_mul(l5, h5, l7, h7, &l8, &h8);
-        iv_twice(l9, h9, &l10, &h10);
-        l11 = il[5]; h11 = ih[5];
-        iv_sub(l11, h11, l6, h6, &l11, &h11);
-        iv_twice(l11, h11, &l11, &h11);
-        iv_mul(l10, h10, l11, h11, &l12, &h12);
-        iv_add(l8, h8, l12, h12, &l8, &h8);
-        iv_mul(l2, h2, l8, h8, &l2, &h2);
-        l8 = il[3]; h8 = ih[3];
-        iv_sub(l8, h8, l6, h6, &l8, &h8);
-        iv_twice(l8, h8, &l8, &h8);
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
-        iv_sub(l0, h0, l4, h4, &l0, &h0);
-        iv_sub(l0, h0, l3, h3, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        iv_mul(l0, h0, l7, h7, &l7, &h7);
-        iv_twice(l3, h3, &l3, &h3);
-        iv_mul(l10, h10, l3, h3, &l10, &h10);
-        iv_sub(l7, h7, l10, h10, &l7, &h7);
-        iv_mul(l8, h8, l7, h7, &l8, &h8);
-        iv_add(l2, h2, l8, h8, &l2, &h2);
-        iv_twice(l9, h9, &l9, &h9);
-        iv_mul(l0, h0, l11, h11, &l0, &h0);
-        iv_mul(l5, h5, l3, h3, &l5, &h5);
-        iv_add(l0, h0, l5, h5, &l0, &h0);
-        iv_mul(l9, h9, l0, h0, &l9, &h9);
-        iv_add(l2, h2, l9, h9, &l2, &h2);
-        ol[0] = l2; oh[0] = h2;
-        for (int q = 0; q < 1; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
-    }
+    for (long long b = 0; b < n; ++b)
+        mmpr_m1_det_a_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 1, out_hi + b * 1);
 }
 
-const char mmpr_m1_det_a_digest[] = "8a265156316bca3c63b9cece0121a889";
+const char mmpr_m1_det_a_digest[] = "18715fcba1752fe6f507da6015977e2d";
 
-/* m1_det_b_g: X, rho, g -> det_b */
+/* m1_det_b_g: X, rho, g -> det_b, one box */
+static inline void mmpr_m1_det_b_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1, l2, h2, l3, h3;
+    l0 = il[3]; h0 = ih[3];
+    l1 = il[1]; h1 = ih[1];
+    iv_sub(l0, h0, l1, h1, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    l2 = il[4]; h2 = ih[4];
+    iv_sub(l2, h2, l1, h1, &l2, &h2);
+    iv_twice(l2, h2, &l2, &h2);
+    l3 = il[5]; h3 = ih[5];
+    iv_sub(l3, h3, l1, h1, &l3, &h3);
+    iv_twice(l3, h3, &l3, &h3);
+    iv_mul(l2, h2, l3, h3, &l2, &h2);
+    iv_mul(l0, h0, l2, h2, &l0, &h0);
+    ol[0] = l0; oh[0] = h0;
+    for (int q = 0; q < 1; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m1_det_b(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
-    for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 1, *oh = out_hi + b * 1;
-        double l0, h0, l1, h1, l2, h2, l3, h3;
-        l0 = il[3]; h0 = ih[3];
-        l1 = il[1]; h1 = ih[1];
-        iv_sub(l0, h0, l1, h1, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        l2 = il[4]; h2 = ih[4];
-        iv_sub(l2, h2, l1, h1, &l2, &h2);
-        iv_twice(l2, h2, &l2, &h2);
-        l3 = il[5]; h3 = ih[5];
-        iv_sub(l3, h3, l1, h1, &l3, &h3);
-        iv_twice(l3, h3, &l3, &h3);
-        iv_mul(l2, h2, l3, h3, &l2, &h2);
-        iv_mul(l0, h0, l2, h2, &l0, &h0);
-        ol[0] = l0; oh[0] = h0;
-        for (int q = 0; q < 1; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
-    }
+    for (long long b = 0; b < n; ++b)
+        mmpr_m1_det_b_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 1, out_hi + b * 1);
 }
 
-const char mmpr_m1_det_b_digest[] = "4866e33b332313b51c4115779fcf0720";
+const char mmpr_m1_det_b_digest[] = "3f1f262014a313a1fd12b8d6af1fa7f3";
 
-/* m1_det_a_factors_g: X, rho, g -> factors */
+/* m1_det_a_factors_g: X, rho, g -> factors, one box */
+static inline void mmpr_m1_det_a_factors_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6, l7, h7, l8, h8, l9, h9, l10, h10, l11, h11, l12, h12;
+    l0 = il[6]; h0 = ih[6];
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
+    l3 = il[0]; h3 = ih[0];
+    l4 = il[8]; h4 = ih[8];
+    iv_sub(l3, h3, l4, h4, &l5, &h5);
+    iv_add(l2, h2, l5, h5, &l2, &h2);
+    iv_twice(l2, h2, &l2, &h2);
+    l5 = il[4]; h5 = ih[4];
+    l6 = il[1]; h6 = ih[1];
+    iv_sub(l5, h5, l6, h6, &l5, &h5);
+    iv_twice(l5, h5, &l5, &h5);
+    l7 = il[7]; h7 = ih[7];
+    l8 = il[9]; h8 = ih[9];
+    iv_sub(l7, h7, l8, h8, &l7, &h7);
+    l9 = il[2]; h9 = ih[2];
+    iv_add(l9, h9, l8, h8, &l8, &h8);
+    iv_sub(l7, h7, l8, h8, &l7, &h7);
+    iv_twice(l7, h7, &l7, &h7);
+    iv_mul(l5, h5, l7, h7, &l8, &h8);
+    iv_twice(l9, h9, &l10, &h10);
+    l11 = il[5]; h11 = ih[5];
+    iv_sub(l11, h11, l6, h6, &l11, &h11);
+    iv_twice(l11, h11, &l11, &h11);
+    iv_mul(l10, h10, l11, h11, &l12, &h12);
+    iv_add(l8, h8, l12, h12, &l8, &h8);
+    iv_mul(l2, h2, l8, h8, &l2, &h2);
+    l8 = il[3]; h8 = ih[3];
+    iv_sub(l8, h8, l6, h6, &l8, &h8);
+    iv_twice(l8, h8, &l8, &h8);
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
+    iv_sub(l0, h0, l4, h4, &l0, &h0);
+    iv_sub(l0, h0, l3, h3, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    iv_mul(l0, h0, l7, h7, &l7, &h7);
+    iv_twice(l3, h3, &l3, &h3);
+    iv_mul(l10, h10, l3, h3, &l10, &h10);
+    iv_sub(l7, h7, l10, h10, &l7, &h7);
+    iv_mul(l8, h8, l7, h7, &l8, &h8);
+    iv_add(l2, h2, l8, h8, &l2, &h2);
+    iv_twice(l9, h9, &l9, &h9);
+    iv_mul(l0, h0, l11, h11, &l0, &h0);
+    iv_mul(l5, h5, l3, h3, &l5, &h5);
+    iv_add(l0, h0, l5, h5, &l0, &h0);
+    iv_mul(l9, h9, l0, h0, &l9, &h9);
+    iv_add(l2, h2, l9, h9, &l2, &h2);
+    ol[0] = l2; oh[0] = h2;
+    for (int q = 0; q < 1; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m1_det_a_factors(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
-    for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 1, *oh = out_hi + b * 1;
-        double l0, h0, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6, l7, h7, l8, h8, l9, h9, l10, h10, l11, h11, l12, h12;
-        l0 = il[6]; h0 = ih[6];
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
-        l3 = il[0]; h3 = ih[0];
-        l4 = il[8]; h4 = ih[8];
-        iv_sub(l3, h3, l4, h4, &l5, &h5);
-        iv_add(l2, h2, l5, h5, &l2, &h2);
-        iv_twice(l2, h2, &l2, &h2);
-        l5 = il[4]; h5 = ih[4];
-        l6 = il[1]; h6 = ih[1];
-        iv_sub(l5, h5, l6, h6, &l5, &h5);
-        iv_twice(l5, h5, &l5, &h5);
-        l7 = il[7]; h7 = ih[7];
-        l8 = il[9]; h8 = ih[9];
-        iv_sub(l7, h7, l8, h8, &l7, &h7);
-        l9 = il[2]; h9 = ih[2];
-        iv_add(l9, h9, l8, h8, &l8, &h8);
-        iv_sub(l7, h7, l8, h8, &l7, &h7);
-        iv_twice(l7, h7, &l7, &h7);
-        iv_mul(l5, h5, l7, h7, &l8, &h8);
-        iv_twice(l9, h9, &l10, &h10);
-        l11 = il[5]; h11 = ih[5];
-        iv_sub(l11, h11, l6, h6, &l11, &h11);
-        iv_twice(l11, h11, &l11, &h11);
-        iv_mul(l10, h10, l11, h11, &l12, &h12);
-        iv_add(l8, h8, l12, h12, &l8, &h8);
-        iv_mul(l2, h2, l8, h8, &l2, &h2);
-        l8 = il[3]; h8 = ih[3];
-        iv_sub(l8, h8, l6, h6, &l8, &h8);
-        iv_twice(l8, h8, &l8, &h8);
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
-        iv_sub(l0, h0, l4, h4, &l0, &h0);
-        iv_sub(l0, h0, l3, h3, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        iv_mul(l0, h0, l7, h7, &l7, &h7);
-        iv_twice(l3, h3, &l3, &h3);
-        iv_mul(l10, h10, l3, h3, &l10, &h10);
-        iv_sub(l7, h7, l10, h10, &l7, &h7);
-        iv_mul(l8, h8, l7, h7, &l8, &h8);
-        iv_add(l2, h2, l8, h8, &l2, &h2);
-        iv_twice(l9, h9, &l9, &h9);
-        iv_mul(l0, h0, l11, h11, &l0, &h0);
-        iv_mul(l5, h5, l3, h3, &l5, &h5);
-        iv_add(l0, h0, l5, h5, &l0, &h0);
-        iv_mul(l9, h9, l0, h0, &l9, &h9);
-        iv_add(l2, h2, l9, h9, &l2, &h2);
-        ol[0] = l2; oh[0] = h2;
-        for (int q = 0; q < 1; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
-    }
+    for (long long b = 0; b < n; ++b)
+        mmpr_m1_det_a_factors_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 1, out_hi + b * 1);
 }
 
-const char mmpr_m1_det_a_factors_digest[] = "4ca81a7d524da7154a6b1244407e7ddb";
+const char mmpr_m1_det_a_factors_digest[] = "57a1da67212c64f39912545f470f6144";
 
-/* m1_det_b_factors_g: X, rho, g -> factors */
+/* m1_det_b_factors_g: X, rho, g -> factors, one box */
+static inline void mmpr_m1_det_b_factors_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1;
+    l0 = il[3]; h0 = ih[3];
+    l1 = il[1]; h1 = ih[1];
+    iv_sub(l0, h0, l1, h1, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    ol[0] = l0; oh[0] = h0;
+    l0 = il[4]; h0 = ih[4];
+    iv_sub(l0, h0, l1, h1, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    ol[1] = l0; oh[1] = h0;
+    l0 = il[5]; h0 = ih[5];
+    iv_sub(l0, h0, l1, h1, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    ol[2] = l0; oh[2] = h0;
+    for (int q = 0; q < 3; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m1_det_b_factors(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
-    for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 3, *oh = out_hi + b * 3;
-        double l0, h0, l1, h1;
-        l0 = il[3]; h0 = ih[3];
-        l1 = il[1]; h1 = ih[1];
-        iv_sub(l0, h0, l1, h1, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        ol[0] = l0; oh[0] = h0;
-        l0 = il[4]; h0 = ih[4];
-        iv_sub(l0, h0, l1, h1, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        ol[1] = l0; oh[1] = h0;
-        l0 = il[5]; h0 = ih[5];
-        iv_sub(l0, h0, l1, h1, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        ol[2] = l0; oh[2] = h0;
-        for (int q = 0; q < 3; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
-    }
+    for (long long b = 0; b < n; ++b)
+        mmpr_m1_det_b_factors_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 3, out_hi + b * 3);
 }
 
-const char mmpr_m1_det_b_factors_digest[] = "5deaf5df93528b45d09fef6e286ff541";
+const char mmpr_m1_det_b_factors_digest[] = "a367aad928dc80f61ef49cd8715230ae";
 
-/* m1_points_g: X, rho, g -> B, C */
+/* m1_points_g: X, rho, g -> B, C, one box */
+static inline void mmpr_m1_points_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1, l2, h2;
+    l0 = il[6]; h0 = ih[6];
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
+    iv_neg(l2, h2, &l2, &h2);
+    ol[0] = l2; oh[0] = h2;
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
+    l1 = il[8]; h1 = ih[8];
+    iv_sub(l0, h0, l1, h1, &l0, &h0);
+    ol[1] = l0; oh[1] = h0;
+    ol[2] = 0x0.0p+0; oh[2] = 0x0.0p+0;
+    l2 = il[3]; h2 = ih[3];
+    ol[3] = l2; oh[3] = h2;
+    l2 = il[4]; h2 = ih[4];
+    ol[4] = l2; oh[4] = h2;
+    l2 = il[5]; h2 = ih[5];
+    ol[5] = l2; oh[5] = h2;
+    ol[6] = 0x0.0p+0; oh[6] = 0x0.0p+0;
+    ol[7] = 0x0.0p+0; oh[7] = 0x0.0p+0;
+    l0 = il[7]; h0 = ih[7];
+    l2 = il[9]; h2 = ih[9];
+    iv_sub(l0, h0, l2, h2, &l0, &h0);
+    ol[8] = l0; oh[8] = h0;
+    l0 = il[0]; h0 = ih[0];
+    iv_sub(l0, h0, l1, h1, &l1, &h1);
+    ol[9] = l1; oh[9] = h1;
+    ol[10] = l0; oh[10] = h0;
+    ol[11] = l0; oh[11] = h0;
+    l0 = il[1]; h0 = ih[1];
+    ol[12] = l0; oh[12] = h0;
+    ol[13] = l0; oh[13] = h0;
+    ol[14] = l0; oh[14] = h0;
+    l0 = il[2]; h0 = ih[2];
+    ol[15] = l0; oh[15] = h0;
+    ol[16] = l0; oh[16] = h0;
+    iv_add(l0, h0, l2, h2, &l0, &h0);
+    ol[17] = l0; oh[17] = h0;
+    for (int q = 0; q < 18; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m1_points(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
+    for (long long b = 0; b < n; ++b)
+        mmpr_m1_points_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 18, out_hi + b * 18);
+}
+
+const char mmpr_m1_points_digest[] = "71da1f0b182a1d4c1daf6ef9a012b774";
+
+/* kinematics/krawczyk.py `_iterations`, box by box, on the kernels mmpr_m1_F and mmpr_m1_jacobians: the same
+   operations in the same order (point_matvec, point_matmat, matvec: products, then sums in
+   index order, each rounded outward). Y (n, 3, 3) row-major; A and B come from mmpr_m1_jacobians's
+   output in CasADi's column-major order. */
+static inline void mmpr_m1_krawczyk_pmatvec(const double *y, const double *xl, const double *xh, double *rl, double *rh) {
+    for (int i = 0; i < 3; ++i) {
+        double sl = 0.0, sh = 0.0;
+        for (int j = 0; j < 3; ++j) {
+            double p1 = y[3 * i + j] * xl[j], p2 = y[3 * i + j] * xh[j];
+            double pl = dn(npmin(p1, p2)), ph = up(npmax(p1, p2));
+            if (j == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+        }
+        rl[i] = sl; rh[i] = sh;
+    }
+}
+static inline void mmpr_m1_krawczyk_yf(int path, const double *y, const double *xt, const double *rl, const double *rh,
+                              const double *ml, const double *mh, const double *vl, const double *vh, double half,
+                              const double *gl, const double *gh, double *YFl, double *YFh) {
+    double il[11], ih[11], Fl[9] = {0}, Fh[9] = {0};
+    for (int k = 0; k < 3; ++k) { il[k] = xt[k]; ih[k] = xt[k]; }
+    for (int k = 0; k < 5; ++k) { il[6 + k] = gl[k]; ih[6 + k] = gh[k]; }
+    if (!path) {
+        for (int k = 0; k < 3; ++k) { il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
+        mmpr_m1_F_box(il, ih, Fl, Fh);
+        mmpr_m1_krawczyk_pmatvec(y, Fl, Fh, YFl, YFh);
+        return;
+    }
+    double Jl[18] = {0}, Jh[18] = {0}, BVl[3], BVh[3], Gl[3], Gh[3], Pl[3], Ph[3];
+    for (int k = 0; k < 3; ++k) { il[3 + k] = ml[k]; ih[3 + k] = mh[k]; }
+    mmpr_m1_F_box(il, ih, Fl, Fh);
+    for (int k = 0; k < 3; ++k) { il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
+    mmpr_m1_jacobians_box(il, ih, Jl, Jh);
+    for (int i = 0; i < 3; ++i) {  /* matvec(B, velocity) */
+        double sl = 0.0, sh = 0.0;
+        for (int j = 0; j < 3; ++j) {
+            double pl, ph;
+            iv_mul(Jl[9 + i + 3 * j], Jh[9 + i + 3 * j], vl[j], vh[j], &pl, &ph);
+            if (j == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+        }
+        BVl[i] = sl; BVh[i] = sh;
+    }
+    mmpr_m1_krawczyk_pmatvec(y, BVl, BVh, Gl, Gh);
+    for (int i = 0; i < 3; ++i) iv_mul(Gl[i], Gh[i], -half, half, &Gl[i], &Gh[i]);
+    mmpr_m1_krawczyk_pmatvec(y, Fl, Fh, Pl, Ph);
+    for (int i = 0; i < 3; ++i) iv_add(Pl[i], Ph[i], Gl[i], Gh[i], &YFl[i], &YFh[i]);
+}
+void mmpr_m1_krawczyk(long long n, long long iterations, long long path, const double *rho_lo, const double *rho_hi,
+             const double *xc, const double *X_lo, const double *X_hi, const double *Y,
+             const double *mid_lo, const double *mid_hi, const double *vel_lo, const double *vel_hi,
+             const double *half, const double *g_lo, const double *g_hi,
+             unsigned char *proved_out, double *X_lo_out, double *X_hi_out, double *K_lo_out, double *K_hi_out) {
     for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 18, *oh = out_hi + b * 18;
-        double l0, h0, l1, h1, l2, h2;
-        l0 = il[6]; h0 = ih[6];
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
-        iv_neg(l2, h2, &l2, &h2);
-        ol[0] = l2; oh[0] = h2;
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
-        l1 = il[8]; h1 = ih[8];
-        iv_sub(l0, h0, l1, h1, &l0, &h0);
-        ol[1] = l0; oh[1] = h0;
-        ol[2] = 0x0.0p+0; oh[2] = 0x0.0p+0;
-        l2 = il[3]; h2 = ih[3];
-        ol[3] = l2; oh[3] = h2;
-        l2 = il[4]; h2 = ih[4];
-        ol[4] = l2; oh[4] = h2;
-        l2 = il[5]; h2 = ih[5];
-        ol[5] = l2; oh[5] = h2;
-        ol[6] = 0x0.0p+0; oh[6] = 0x0.0p+0;
-        ol[7] = 0x0.0p+0; oh[7] = 0x0.0p+0;
-        l0 = il[7]; h0 = ih[7];
-        l2 = il[9]; h2 = ih[9];
-        iv_sub(l0, h0, l2, h2, &l0, &h0);
-        ol[8] = l0; oh[8] = h0;
-        l0 = il[0]; h0 = ih[0];
-        iv_sub(l0, h0, l1, h1, &l1, &h1);
-        ol[9] = l1; oh[9] = h1;
-        ol[10] = l0; oh[10] = h0;
-        ol[11] = l0; oh[11] = h0;
-        l0 = il[1]; h0 = ih[1];
-        ol[12] = l0; oh[12] = h0;
-        ol[13] = l0; oh[13] = h0;
-        ol[14] = l0; oh[14] = h0;
-        l0 = il[2]; h0 = ih[2];
-        ol[15] = l0; oh[15] = h0;
-        ol[16] = l0; oh[16] = h0;
-        iv_add(l0, h0, l2, h2, &l0, &h0);
-        ol[17] = l0; oh[17] = h0;
-        for (int q = 0; q < 18; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+        const double *y = Y + 9 * b, *rl = rho_lo + 3 * b, *rh = rho_hi + 3 * b, *c = xc + 3 * b;
+        const double *ml = path ? mid_lo + 3 * b : 0, *mh = path ? mid_hi + 3 * b : 0;
+        const double *vl = path ? vel_lo + 3 * b : 0, *vh = path ? vel_hi + 3 * b : 0;
+        double hb = path ? half[b] : 0.0;
+        double xt[3], Xl[3], Xh[3], YFl[3], YFh[3];
+        for (int k = 0; k < 3; ++k) { xt[k] = c[k]; Xl[k] = X_lo[3 * b + k]; Xh[k] = X_hi[3 * b + k]; }
+        mmpr_m1_krawczyk_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, YFl, YFh);
+        int proved = 0, empty = 0;
+        for (long long it = 0; it < iterations; ++it) {
+            double il[11], ih[11], Jl[18] = {0}, Jh[18] = {0}, Ml[9], Mh[9], Kl[3], Kh[3];
+            for (int k = 0; k < 3; ++k) { il[k] = Xl[k]; ih[k] = Xh[k]; il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
+            for (int k = 0; k < 5; ++k) { il[6 + k] = g_lo[k]; ih[6 + k] = g_hi[k]; }
+            mmpr_m1_jacobians_box(il, ih, Jl, Jh);
+            for (int i = 0; i < 3; ++i)  /* I - point_matmat(Y, A) */
+                for (int q = 0; q < 3; ++q) {
+                    double sl = 0.0, sh = 0.0;
+                    for (int k = 0; k < 3; ++k) {
+                        double p1 = y[3 * i + k] * Jl[k + 3 * q], p2 = y[3 * i + k] * Jh[k + 3 * q];
+                        double pl = dn(npmin(p1, p2)), ph = up(npmax(p1, p2));
+                        if (k == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+                    }
+                    double e = (i == q) ? 1.0 : 0.0;
+                    iv_sub(e, e, sl, sh, &Ml[3 * i + q], &Mh[3 * i + q]);
+                }
+            for (int i = 0; i < 3; ++i) {  /* K = (xt - YF) + M (X - xt) */
+                double sl = 0.0, sh = 0.0;
+                for (int j = 0; j < 3; ++j) {
+                    double dl, dh, pl, ph;
+                    iv_sub(Xl[j], Xh[j], xt[j], xt[j], &dl, &dh);
+                    iv_mul(Ml[3 * i + j], Mh[3 * i + j], dl, dh, &pl, &ph);
+                    if (j == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+                }
+                double tl, th;
+                iv_sub(xt[i], xt[i], YFl[i], YFh[i], &tl, &th);
+                iv_add(tl, th, sl, sh, &Kl[i], &Kh[i]);
+            }
+            if (it == 0)
+                for (int k = 0; k < 3; ++k) { K_lo_out[3 * b + k] = Kl[k]; K_hi_out[3 * b + k] = Kh[k]; }
+            int inside = 1;
+            for (int k = 0; k < 3; ++k) inside &= (Kl[k] > Xl[k]) && (Kh[k] < Xh[k]);
+            if (inside && !empty) proved = 1;
+            for (int k = 0; k < 3; ++k) {
+                Xl[k] = isnan(Kl[k]) ? Xl[k] : npmax(Xl[k], Kl[k]);
+                Xh[k] = isnan(Kh[k]) ? Xh[k] : npmin(Xh[k], Kh[k]);
+            }
+            for (int k = 0; k < 3; ++k) if (Xl[k] > Xh[k]) empty = 1;
+            if (empty) for (int k = 0; k < 3; ++k) { Xl[k] = c[k]; Xh[k] = c[k]; }
+            if (it + 1 < iterations) {
+                int out = 0;
+                for (int k = 0; k < 3; ++k) out |= (xt[k] < Xl[k]) || (xt[k] > Xh[k]);
+                if (out) {
+                    for (int k = 0; k < 3; ++k) xt[k] = 0.5 * (Xl[k] + Xh[k]);
+                    mmpr_m1_krawczyk_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, YFl, YFh);
+                }
+            }
+        }
+        proved_out[b] = (unsigned char)(proved && !empty);
+        for (int k = 0; k < 3; ++k) { X_lo_out[3 * b + k] = Xl[k]; X_hi_out[3 * b + k] = Xh[k]; }
     }
 }
 
-const char mmpr_m1_points_digest[] = "7ccdc6d914b606bdc41606439a2d2397";
+const char mmpr_m1_krawczyk_digest[] = "6f9c00d7aa8b7c8fe4e1914e6d8904d3";
 
-/* m2_F_g: X, rho, g -> F */
+/* m2_F_g: X, rho, g -> F, one box */
+static inline void mmpr_m2_F_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6, l7, h7;
+    l0 = il[6]; h0 = ih[6];
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
+    l3 = il[0]; h3 = ih[0];
+    l4 = il[8]; h4 = ih[8];
+    l5 = il[2]; h5 = ih[2];
+    iv_cos(l5, h5, &l6, &h6);
+    iv_mul(l4, h4, l6, h6, &l6, &h6);
+    iv_sub(l3, h3, l6, h6, &l6, &h6);
+    iv_add(l2, h2, l6, h6, &l2, &h2);
+    iv_sq(l2, h2, &l2, &h2);
+    l6 = il[3]; h6 = ih[3];
+    l7 = il[1]; h7 = ih[1];
+    iv_sin(l5, h5, &l5, &h5);
+    iv_mul(l4, h4, l5, h5, &l5, &h5);
+    iv_sub(l7, h7, l5, h5, &l5, &h5);
+    iv_sub(l6, h6, l5, h5, &l6, &h6);
+    iv_sq(l6, h6, &l6, &h6);
+    iv_add(l2, h2, l6, h6, &l2, &h2);
+    l6 = il[10]; h6 = ih[10];
+    iv_sq(l6, h6, &l6, &h6);
+    iv_sub(l2, h2, l6, h6, &l2, &h2);
+    ol[0] = l2; oh[0] = h2;
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
+    iv_sub(l0, h0, l4, h4, &l0, &h0);
+    iv_sub(l0, h0, l3, h3, &l0, &h0);
+    iv_sq(l0, h0, &l0, &h0);
+    l4 = il[4]; h4 = ih[4];
+    iv_sub(l4, h4, l7, h7, &l4, &h4);
+    iv_sq(l4, h4, &l4, &h4);
+    iv_add(l0, h0, l4, h4, &l0, &h0);
+    iv_sub(l0, h0, l6, h6, &l0, &h0);
+    ol[1] = l0; oh[1] = h0;
+    iv_sq(l3, h3, &l3, &h3);
+    l0 = il[5]; h0 = ih[5];
+    iv_sub(l0, h0, l7, h7, &l0, &h0);
+    iv_sq(l0, h0, &l0, &h0);
+    iv_add(l3, h3, l0, h0, &l3, &h3);
+    l0 = il[7]; h0 = ih[7];
+    l7 = il[9]; h7 = ih[9];
+    iv_sub(l0, h0, l7, h7, &l0, &h0);
+    iv_sub(l0, h0, l7, h7, &l0, &h0);
+    iv_sq(l0, h0, &l0, &h0);
+    iv_add(l3, h3, l0, h0, &l3, &h3);
+    iv_sub(l3, h3, l6, h6, &l3, &h3);
+    ol[2] = l3; oh[2] = h3;
+    for (int q = 0; q < 3; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m2_F(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
-    for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 3, *oh = out_hi + b * 3;
-        double l0, h0, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6, l7, h7;
-        l0 = il[6]; h0 = ih[6];
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
-        l3 = il[0]; h3 = ih[0];
-        l4 = il[8]; h4 = ih[8];
-        l5 = il[2]; h5 = ih[2];
-        iv_cos(l5, h5, &l6, &h6);
-        iv_mul(l4, h4, l6, h6, &l6, &h6);
-        iv_sub(l3, h3, l6, h6, &l6, &h6);
-        iv_add(l2, h2, l6, h6, &l2, &h2);
-        iv_sq(l2, h2, &l2, &h2);
-        l6 = il[3]; h6 = ih[3];
-        l7 = il[1]; h7 = ih[1];
-        iv_sin(l5, h5, &l5, &h5);
-        iv_mul(l4, h4, l5, h5, &l5, &h5);
-        iv_sub(l7, h7, l5, h5, &l5, &h5);
-        iv_sub(l6, h6, l5, h5, &l6, &h6);
-        iv_sq(l6, h6, &l6, &h6);
-        iv_add(l2, h2, l6, h6, &l2, &h2);
-        l6 = il[10]; h6 = ih[10];
-        iv_sq(l6, h6, &l6, &h6);
-        iv_sub(l2, h2, l6, h6, &l2, &h2);
-        ol[0] = l2; oh[0] = h2;
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
-        iv_sub(l0, h0, l4, h4, &l0, &h0);
-        iv_sub(l0, h0, l3, h3, &l0, &h0);
-        iv_sq(l0, h0, &l0, &h0);
-        l4 = il[4]; h4 = ih[4];
-        iv_sub(l4, h4, l7, h7, &l4, &h4);
-        iv_sq(l4, h4, &l4, &h4);
-        iv_add(l0, h0, l4, h4, &l0, &h0);
-        iv_sub(l0, h0, l6, h6, &l0, &h0);
-        ol[1] = l0; oh[1] = h0;
-        iv_sq(l3, h3, &l3, &h3);
-        l0 = il[5]; h0 = ih[5];
-        iv_sub(l0, h0, l7, h7, &l0, &h0);
-        iv_sq(l0, h0, &l0, &h0);
-        iv_add(l3, h3, l0, h0, &l3, &h3);
-        l0 = il[7]; h0 = ih[7];
-        l7 = il[9]; h7 = ih[9];
-        iv_sub(l0, h0, l7, h7, &l0, &h0);
-        iv_sub(l0, h0, l7, h7, &l0, &h0);
-        iv_sq(l0, h0, &l0, &h0);
-        iv_add(l3, h3, l0, h0, &l3, &h3);
-        iv_sub(l3, h3, l6, h6, &l3, &h3);
-        ol[2] = l3; oh[2] = h3;
-        for (int q = 0; q < 3; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
-    }
+    for (long long b = 0; b < n; ++b)
+        mmpr_m2_F_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 3, out_hi + b * 3);
 }
 
-const char mmpr_m2_F_digest[] = "01fa1589872d1481794efe7a54b3628a";
+const char mmpr_m2_F_digest[] = "8239cfb3618e290cec5a7366120d66d9";
 
-/* m2_jacobians_g: X, rho, g -> A, B */
+/* m2_jacobians_g: X, rho, g -> A, B, one box */
+static inline void mmpr_m2_jacobians_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6, l7, h7;
+    l0 = il[6]; h0 = ih[6];
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
+    l3 = il[0]; h3 = ih[0];
+    l4 = il[8]; h4 = ih[8];
+    l5 = il[2]; h5 = ih[2];
+    iv_cos(l5, h5, &l6, &h6);
+    iv_mul(l4, h4, l6, h6, &l6, &h6);
+    iv_sub(l3, h3, l6, h6, &l6, &h6);
+    iv_add(l2, h2, l6, h6, &l2, &h2);
+    iv_twice(l2, h2, &l2, &h2);
+    ol[0] = l2; oh[0] = h2;
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
+    iv_sub(l0, h0, l4, h4, &l0, &h0);
+    iv_sub(l0, h0, l3, h3, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    iv_neg(l0, h0, &l0, &h0);
+    ol[1] = l0; oh[1] = h0;
+    iv_twice(l3, h3, &l3, &h3);
+    ol[2] = l3; oh[2] = h3;
+    l3 = il[3]; h3 = ih[3];
+    l0 = il[1]; h0 = ih[1];
+    iv_sin(l5, h5, &l1, &h1);
+    iv_mul(l4, h4, l1, h1, &l1, &h1);
+    iv_sub(l0, h0, l1, h1, &l1, &h1);
+    iv_sub(l3, h3, l1, h1, &l3, &h3);
+    iv_twice(l3, h3, &l1, &h1);
+    iv_neg(l1, h1, &l6, &h6);
+    ol[3] = l6; oh[3] = h6;
+    l6 = il[4]; h6 = ih[4];
+    iv_sub(l6, h6, l0, h0, &l6, &h6);
+    iv_twice(l6, h6, &l7, &h7);
+    iv_neg(l7, h7, &l7, &h7);
+    ol[4] = l7; oh[4] = h7;
+    l7 = il[5]; h7 = ih[5];
+    iv_sub(l7, h7, l0, h0, &l7, &h7);
+    iv_twice(l7, h7, &l0, &h0);
+    iv_neg(l0, h0, &l0, &h0);
+    ol[5] = l0; oh[5] = h0;
+    iv_sin(l5, h5, &l0, &h0);
+    iv_mul(l4, h4, l0, h0, &l0, &h0);
+    iv_mul(l2, h2, l0, h0, &l2, &h2);
+    iv_cos(l5, h5, &l5, &h5);
+    iv_mul(l4, h4, l5, h5, &l4, &h4);
+    iv_mul(l1, h1, l4, h4, &l1, &h1);
+    iv_add(l2, h2, l1, h1, &l2, &h2);
+    ol[6] = l2; oh[6] = h2;
+    ol[7] = 0x0.0p+0; oh[7] = 0x0.0p+0;
+    ol[8] = 0x0.0p+0; oh[8] = 0x0.0p+0;
+    iv_twice(l3, h3, &l3, &h3);
+    ol[9] = l3; oh[9] = h3;
+    ol[10] = 0x0.0p+0; oh[10] = 0x0.0p+0;
+    ol[11] = 0x0.0p+0; oh[11] = 0x0.0p+0;
+    ol[12] = 0x0.0p+0; oh[12] = 0x0.0p+0;
+    iv_twice(l6, h6, &l6, &h6);
+    ol[13] = l6; oh[13] = h6;
+    ol[14] = 0x0.0p+0; oh[14] = 0x0.0p+0;
+    ol[15] = 0x0.0p+0; oh[15] = 0x0.0p+0;
+    ol[16] = 0x0.0p+0; oh[16] = 0x0.0p+0;
+    iv_twice(l7, h7, &l7, &h7);
+    ol[17] = l7; oh[17] = h7;
+    for (int q = 0; q < 18; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m2_jacobians(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
-    for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 18, *oh = out_hi + b * 18;
-        double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6, l7, h7;
-        l0 = il[6]; h0 = ih[6];
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
-        l3 = il[0]; h3 = ih[0];
-        l4 = il[8]; h4 = ih[8];
-        l5 = il[2]; h5 = ih[2];
-        iv_cos(l5, h5, &l6, &h6);
-        iv_mul(l4, h4, l6, h6, &l6, &h6);
-        iv_sub(l3, h3, l6, h6, &l6, &h6);
-        iv_add(l2, h2, l6, h6, &l2, &h2);
-        iv_twice(l2, h2, &l2, &h2);
-        ol[0] = l2; oh[0] = h2;
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
-        iv_sub(l0, h0, l4, h4, &l0, &h0);
-        iv_sub(l0, h0, l3, h3, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        iv_neg(l0, h0, &l0, &h0);
-        ol[1] = l0; oh[1] = h0;
-        iv_twice(l3, h3, &l3, &h3);
-        ol[2] = l3; oh[2] = h3;
-        l3 = il[3]; h3 = ih[3];
-        l0 = il[1]; h0 = ih[1];
-        iv_sin(l5, h5, &l1, &h1);
-        iv_mul(l4, h4, l1, h1, &l1, &h1);
-        iv_sub(l0, h0, l1, h1, &l1, &h1);
-        iv_sub(l3, h3, l1, h1, &l3, &h3);
-        iv_twice(l3, h3, &l1, &h1);
-        iv_neg(l1, h1, &l6, &h6);
-        ol[3] = l6; oh[3] = h6;
-        l6 = il[4]; h6 = ih[4];
-        iv_sub(l6, h6, l0, h0, &l6, &h6);
-        iv_twice(l6, h6, &l7, &h7);
-        iv_neg(l7, h7, &l7, &h7);
-        ol[4] = l7; oh[4] = h7;
-        l7 = il[5]; h7 = ih[5];
-        iv_sub(l7, h7, l0, h0, &l7, &h7);
-        iv_twice(l7, h7, &l0, &h0);
-        iv_neg(l0, h0, &l0, &h0);
-        ol[5] = l0; oh[5] = h0;
-        iv_sin(l5, h5, &l0, &h0);
-        iv_mul(l4, h4, l0, h0, &l0, &h0);
-        iv_mul(l2, h2, l0, h0, &l2, &h2);
-        iv_cos(l5, h5, &l5, &h5);
-        iv_mul(l4, h4, l5, h5, &l4, &h4);
-        iv_mul(l1, h1, l4, h4, &l1, &h1);
-        iv_add(l2, h2, l1, h1, &l2, &h2);
-        ol[6] = l2; oh[6] = h2;
-        ol[7] = 0x0.0p+0; oh[7] = 0x0.0p+0;
-        ol[8] = 0x0.0p+0; oh[8] = 0x0.0p+0;
-        iv_twice(l3, h3, &l3, &h3);
-        ol[9] = l3; oh[9] = h3;
-        ol[10] = 0x0.0p+0; oh[10] = 0x0.0p+0;
-        ol[11] = 0x0.0p+0; oh[11] = 0x0.0p+0;
-        ol[12] = 0x0.0p+0; oh[12] = 0x0.0p+0;
-        iv_twice(l6, h6, &l6, &h6);
-        ol[13] = l6; oh[13] = h6;
-        ol[14] = 0x0.0p+0; oh[14] = 0x0.0p+0;
-        ol[15] = 0x0.0p+0; oh[15] = 0x0.0p+0;
-        ol[16] = 0x0.0p+0; oh[16] = 0x0.0p+0;
-        iv_twice(l7, h7, &l7, &h7);
-        ol[17] = l7; oh[17] = h7;
-        for (int q = 0; q < 18; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
-    }
+    for (long long b = 0; b < n; ++b)
+        mmpr_m2_jacobians_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 18, out_hi + b * 18);
 }
 
-const char mmpr_m2_jacobians_digest[] = "c97ff5a62aeb3f64b79f5e9b6e7ef924";
+const char mmpr_m2_jacobians_digest[] = "8f60558a3853609d429bb1fc78e57fa7";
 
-/* m2_det_a_g: X, rho, g -> det_a */
+/* m2_det_a_g: X, rho, g -> det_a, one box */
+static inline void mmpr_m2_det_a_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6, l7, h7;
+    l0 = il[6]; h0 = ih[6];
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
+    l3 = il[8]; h3 = ih[8];
+    iv_sub(l2, h2, l3, h3, &l2, &h2);
+    l4 = il[0]; h4 = ih[0];
+    iv_sub(l2, h2, l4, h4, &l2, &h2);
+    iv_twice(l2, h2, &l2, &h2);
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
+    l1 = il[2]; h1 = ih[2];
+    iv_cos(l1, h1, &l5, &h5);
+    iv_mul(l3, h3, l5, h5, &l5, &h5);
+    iv_sub(l4, h4, l5, h5, &l5, &h5);
+    iv_add(l0, h0, l5, h5, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    iv_sin(l1, h1, &l5, &h5);
+    iv_mul(l3, h3, l5, h5, &l5, &h5);
+    iv_mul(l0, h0, l5, h5, &l0, &h0);
+    l5 = il[3]; h5 = ih[3];
+    l6 = il[1]; h6 = ih[1];
+    iv_sin(l1, h1, &l7, &h7);
+    iv_mul(l3, h3, l7, h7, &l7, &h7);
+    iv_sub(l6, h6, l7, h7, &l7, &h7);
+    iv_sub(l5, h5, l7, h7, &l5, &h5);
+    iv_twice(l5, h5, &l5, &h5);
+    iv_cos(l1, h1, &l1, &h1);
+    iv_mul(l3, h3, l1, h1, &l3, &h3);
+    iv_mul(l5, h5, l3, h3, &l5, &h5);
+    iv_add(l0, h0, l5, h5, &l0, &h0);
+    l5 = il[5]; h5 = ih[5];
+    iv_sub(l5, h5, l6, h6, &l5, &h5);
+    iv_twice(l5, h5, &l5, &h5);
+    iv_mul(l0, h0, l5, h5, &l5, &h5);
+    iv_mul(l2, h2, l5, h5, &l2, &h2);
+    l5 = il[4]; h5 = ih[4];
+    iv_sub(l5, h5, l6, h6, &l5, &h5);
+    iv_twice(l5, h5, &l5, &h5);
+    iv_twice(l4, h4, &l4, &h4);
+    iv_mul(l0, h0, l4, h4, &l0, &h0);
+    iv_mul(l5, h5, l0, h0, &l5, &h5);
+    iv_add(l2, h2, l5, h5, &l2, &h2);
+    ol[0] = l2; oh[0] = h2;
+    for (int q = 0; q < 1; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m2_det_a(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
-    for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 1, *oh = out_hi + b * 1;
-        double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6, l7, h7;
-        l0 = il[6]; h0 = ih[6];
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
-        l3 = il[8]; h3 = ih[8];
-        iv_sub(l2, h2, l3, h3, &l2, &h2);
-        l4 = il[0]; h4 = ih[0];
-        iv_sub(l2, h2, l4, h4, &l2, &h2);
-        iv_twice(l2, h2, &l2, &h2);
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
-        l1 = il[2]; h1 = ih[2];
-        iv_cos(l1, h1, &l5, &h5);
-        iv_mul(l3, h3, l5, h5, &l5, &h5);
-        iv_sub(l4, h4, l5, h5, &l5, &h5);
-        iv_add(l0, h0, l5, h5, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        iv_sin(l1, h1, &l5, &h5);
-        iv_mul(l3, h3, l5, h5, &l5, &h5);
-        iv_mul(l0, h0, l5, h5, &l0, &h0);
-        l5 = il[3]; h5 = ih[3];
-        l6 = il[1]; h6 = ih[1];
-        iv_sin(l1, h1, &l7, &h7);
-        iv_mul(l3, h3, l7, h7, &l7, &h7);
-        iv_sub(l6, h6, l7, h7, &l7, &h7);
-        iv_sub(l5, h5, l7, h7, &l5, &h5);
-        iv_twice(l5, h5, &l5, &h5);
-        iv_cos(l1, h1, &l1, &h1);
-        iv_mul(l3, h3, l1, h1, &l3, &h3);
-        iv_mul(l5, h5, l3, h3, &l5, &h5);
-        iv_add(l0, h0, l5, h5, &l0, &h0);
-        l5 = il[5]; h5 = ih[5];
-        iv_sub(l5, h5, l6, h6, &l5, &h5);
-        iv_twice(l5, h5, &l5, &h5);
-        iv_mul(l0, h0, l5, h5, &l5, &h5);
-        iv_mul(l2, h2, l5, h5, &l2, &h2);
-        l5 = il[4]; h5 = ih[4];
-        iv_sub(l5, h5, l6, h6, &l5, &h5);
-        iv_twice(l5, h5, &l5, &h5);
-        iv_twice(l4, h4, &l4, &h4);
-        iv_mul(l0, h0, l4, h4, &l0, &h0);
-        iv_mul(l5, h5, l0, h0, &l5, &h5);
-        iv_add(l2, h2, l5, h5, &l2, &h2);
-        ol[0] = l2; oh[0] = h2;
-        for (int q = 0; q < 1; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
-    }
+    for (long long b = 0; b < n; ++b)
+        mmpr_m2_det_a_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 1, out_hi + b * 1);
 }
 
-const char mmpr_m2_det_a_digest[] = "201e2a51de4aed9840f1b7c4f4718417";
+const char mmpr_m2_det_a_digest[] = "1a315cb4fa26a15cad63f90ca804a667";
 
-/* m2_det_b_g: X, rho, g -> det_b */
+/* m2_det_b_g: X, rho, g -> det_b, one box */
+static inline void mmpr_m2_det_b_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1, l2, h2, l3, h3;
+    l0 = il[3]; h0 = ih[3];
+    l1 = il[1]; h1 = ih[1];
+    l2 = il[8]; h2 = ih[8];
+    l3 = il[2]; h3 = ih[2];
+    iv_sin(l3, h3, &l3, &h3);
+    iv_mul(l2, h2, l3, h3, &l2, &h2);
+    iv_sub(l1, h1, l2, h2, &l2, &h2);
+    iv_sub(l0, h0, l2, h2, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    l2 = il[4]; h2 = ih[4];
+    iv_sub(l2, h2, l1, h1, &l2, &h2);
+    iv_twice(l2, h2, &l2, &h2);
+    l3 = il[5]; h3 = ih[5];
+    iv_sub(l3, h3, l1, h1, &l3, &h3);
+    iv_twice(l3, h3, &l3, &h3);
+    iv_mul(l2, h2, l3, h3, &l2, &h2);
+    iv_mul(l0, h0, l2, h2, &l0, &h0);
+    ol[0] = l0; oh[0] = h0;
+    for (int q = 0; q < 1; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m2_det_b(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
-    for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 1, *oh = out_hi + b * 1;
-        double l0, h0, l1, h1, l2, h2, l3, h3;
-        l0 = il[3]; h0 = ih[3];
-        l1 = il[1]; h1 = ih[1];
-        l2 = il[8]; h2 = ih[8];
-        l3 = il[2]; h3 = ih[2];
-        iv_sin(l3, h3, &l3, &h3);
-        iv_mul(l2, h2, l3, h3, &l2, &h2);
-        iv_sub(l1, h1, l2, h2, &l2, &h2);
-        iv_sub(l0, h0, l2, h2, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        l2 = il[4]; h2 = ih[4];
-        iv_sub(l2, h2, l1, h1, &l2, &h2);
-        iv_twice(l2, h2, &l2, &h2);
-        l3 = il[5]; h3 = ih[5];
-        iv_sub(l3, h3, l1, h1, &l3, &h3);
-        iv_twice(l3, h3, &l3, &h3);
-        iv_mul(l2, h2, l3, h3, &l2, &h2);
-        iv_mul(l0, h0, l2, h2, &l0, &h0);
-        ol[0] = l0; oh[0] = h0;
-        for (int q = 0; q < 1; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
-    }
+    for (long long b = 0; b < n; ++b)
+        mmpr_m2_det_b_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 1, out_hi + b * 1);
 }
 
-const char mmpr_m2_det_b_digest[] = "71f639fc334093c74132df47d50f5d5e";
+const char mmpr_m2_det_b_digest[] = "87d873467d291e782fd3897c30f3deb8";
 
-/* m2_det_a_factors_g: X, rho, g -> factors */
+/* m2_det_a_factors_g: X, rho, g -> factors, one box */
+static inline void mmpr_m2_det_a_factors_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6, l7, h7, l8, h8;
+    l0 = il[6]; h0 = ih[6];
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
+    l3 = il[0]; h3 = ih[0];
+    l4 = il[8]; h4 = ih[8];
+    l5 = il[2]; h5 = ih[2];
+    iv_cos(l5, h5, &l6, &h6);
+    iv_mul(l4, h4, l6, h6, &l6, &h6);
+    iv_sub(l3, h3, l6, h6, &l6, &h6);
+    iv_add(l2, h2, l6, h6, &l2, &h2);
+    iv_twice(l2, h2, &l2, &h2);
+    iv_sin(l5, h5, &l6, &h6);
+    iv_mul(l4, h4, l6, h6, &l6, &h6);
+    iv_mul(l2, h2, l6, h6, &l2, &h2);
+    l6 = il[3]; h6 = ih[3];
+    l7 = il[1]; h7 = ih[1];
+    iv_sin(l5, h5, &l8, &h8);
+    iv_mul(l4, h4, l8, h8, &l8, &h8);
+    iv_sub(l7, h7, l8, h8, &l8, &h8);
+    iv_sub(l6, h6, l8, h8, &l6, &h6);
+    iv_twice(l6, h6, &l6, &h6);
+    iv_cos(l5, h5, &l5, &h5);
+    iv_mul(l4, h4, l5, h5, &l5, &h5);
+    iv_mul(l6, h6, l5, h5, &l6, &h6);
+    iv_add(l2, h2, l6, h6, &l2, &h2);
+    ol[0] = l2; oh[0] = h2;
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
+    iv_sub(l0, h0, l4, h4, &l0, &h0);
+    iv_sub(l0, h0, l3, h3, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    l4 = il[5]; h4 = ih[5];
+    iv_sub(l4, h4, l7, h7, &l4, &h4);
+    iv_twice(l4, h4, &l4, &h4);
+    iv_mul(l0, h0, l4, h4, &l0, &h0);
+    l4 = il[4]; h4 = ih[4];
+    iv_sub(l4, h4, l7, h7, &l4, &h4);
+    iv_twice(l4, h4, &l4, &h4);
+    iv_twice(l3, h3, &l3, &h3);
+    iv_mul(l4, h4, l3, h3, &l4, &h4);
+    iv_add(l0, h0, l4, h4, &l0, &h0);
+    ol[1] = l0; oh[1] = h0;
+    for (int q = 0; q < 2; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m2_det_a_factors(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
-    for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 2, *oh = out_hi + b * 2;
-        double l0, h0, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6, l7, h7, l8, h8;
-        l0 = il[6]; h0 = ih[6];
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
-        l3 = il[0]; h3 = ih[0];
-        l4 = il[8]; h4 = ih[8];
-        l5 = il[2]; h5 = ih[2];
-        iv_cos(l5, h5, &l6, &h6);
-        iv_mul(l4, h4, l6, h6, &l6, &h6);
-        iv_sub(l3, h3, l6, h6, &l6, &h6);
-        iv_add(l2, h2, l6, h6, &l2, &h2);
-        iv_twice(l2, h2, &l2, &h2);
-        iv_sin(l5, h5, &l6, &h6);
-        iv_mul(l4, h4, l6, h6, &l6, &h6);
-        iv_mul(l2, h2, l6, h6, &l2, &h2);
-        l6 = il[3]; h6 = ih[3];
-        l7 = il[1]; h7 = ih[1];
-        iv_sin(l5, h5, &l8, &h8);
-        iv_mul(l4, h4, l8, h8, &l8, &h8);
-        iv_sub(l7, h7, l8, h8, &l8, &h8);
-        iv_sub(l6, h6, l8, h8, &l6, &h6);
-        iv_twice(l6, h6, &l6, &h6);
-        iv_cos(l5, h5, &l5, &h5);
-        iv_mul(l4, h4, l5, h5, &l5, &h5);
-        iv_mul(l6, h6, l5, h5, &l6, &h6);
-        iv_add(l2, h2, l6, h6, &l2, &h2);
-        ol[0] = l2; oh[0] = h2;
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
-        iv_sub(l0, h0, l4, h4, &l0, &h0);
-        iv_sub(l0, h0, l3, h3, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        l4 = il[5]; h4 = ih[5];
-        iv_sub(l4, h4, l7, h7, &l4, &h4);
-        iv_twice(l4, h4, &l4, &h4);
-        iv_mul(l0, h0, l4, h4, &l0, &h0);
-        l4 = il[4]; h4 = ih[4];
-        iv_sub(l4, h4, l7, h7, &l4, &h4);
-        iv_twice(l4, h4, &l4, &h4);
-        iv_twice(l3, h3, &l3, &h3);
-        iv_mul(l4, h4, l3, h3, &l4, &h4);
-        iv_add(l0, h0, l4, h4, &l0, &h0);
-        ol[1] = l0; oh[1] = h0;
-        for (int q = 0; q < 2; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
-    }
+    for (long long b = 0; b < n; ++b)
+        mmpr_m2_det_a_factors_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 2, out_hi + b * 2);
 }
 
-const char mmpr_m2_det_a_factors_digest[] = "964bc98921cb6257b7906eca987bfef4";
+const char mmpr_m2_det_a_factors_digest[] = "b0a35c6d90047e38ad95dda7a9ee4230";
 
-/* m2_det_b_factors_g: X, rho, g -> factors */
+/* m2_det_b_factors_g: X, rho, g -> factors, one box */
+static inline void mmpr_m2_det_b_factors_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1, l2, h2, l3, h3;
+    l0 = il[3]; h0 = ih[3];
+    l1 = il[1]; h1 = ih[1];
+    l2 = il[8]; h2 = ih[8];
+    l3 = il[2]; h3 = ih[2];
+    iv_sin(l3, h3, &l3, &h3);
+    iv_mul(l2, h2, l3, h3, &l2, &h2);
+    iv_sub(l1, h1, l2, h2, &l2, &h2);
+    iv_sub(l0, h0, l2, h2, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    ol[0] = l0; oh[0] = h0;
+    l0 = il[4]; h0 = ih[4];
+    iv_sub(l0, h0, l1, h1, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    ol[1] = l0; oh[1] = h0;
+    l0 = il[5]; h0 = ih[5];
+    iv_sub(l0, h0, l1, h1, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    ol[2] = l0; oh[2] = h0;
+    for (int q = 0; q < 3; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m2_det_b_factors(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
-    for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 3, *oh = out_hi + b * 3;
-        double l0, h0, l1, h1, l2, h2, l3, h3;
-        l0 = il[3]; h0 = ih[3];
-        l1 = il[1]; h1 = ih[1];
-        l2 = il[8]; h2 = ih[8];
-        l3 = il[2]; h3 = ih[2];
-        iv_sin(l3, h3, &l3, &h3);
-        iv_mul(l2, h2, l3, h3, &l2, &h2);
-        iv_sub(l1, h1, l2, h2, &l2, &h2);
-        iv_sub(l0, h0, l2, h2, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        ol[0] = l0; oh[0] = h0;
-        l0 = il[4]; h0 = ih[4];
-        iv_sub(l0, h0, l1, h1, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        ol[1] = l0; oh[1] = h0;
-        l0 = il[5]; h0 = ih[5];
-        iv_sub(l0, h0, l1, h1, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        ol[2] = l0; oh[2] = h0;
-        for (int q = 0; q < 3; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
-    }
+    for (long long b = 0; b < n; ++b)
+        mmpr_m2_det_b_factors_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 3, out_hi + b * 3);
 }
 
-const char mmpr_m2_det_b_factors_digest[] = "03e896daf98529587d7069cc1d0e7a46";
+const char mmpr_m2_det_b_factors_digest[] = "dcad586b9b0620913b23fa6c5ac5b434";
 
-/* m2_points_g: X, rho, g -> B, C */
+/* m2_points_g: X, rho, g -> B, C, one box */
+static inline void mmpr_m2_points_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5;
+    l0 = il[6]; h0 = ih[6];
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
+    iv_neg(l2, h2, &l2, &h2);
+    ol[0] = l2; oh[0] = h2;
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
+    l1 = il[8]; h1 = ih[8];
+    iv_sub(l0, h0, l1, h1, &l0, &h0);
+    ol[1] = l0; oh[1] = h0;
+    ol[2] = 0x0.0p+0; oh[2] = 0x0.0p+0;
+    l2 = il[3]; h2 = ih[3];
+    ol[3] = l2; oh[3] = h2;
+    l2 = il[4]; h2 = ih[4];
+    ol[4] = l2; oh[4] = h2;
+    l2 = il[5]; h2 = ih[5];
+    ol[5] = l2; oh[5] = h2;
+    ol[6] = 0x0.0p+0; oh[6] = 0x0.0p+0;
+    ol[7] = 0x0.0p+0; oh[7] = 0x0.0p+0;
+    l2 = il[7]; h2 = ih[7];
+    l3 = il[9]; h3 = ih[9];
+    iv_sub(l2, h2, l3, h3, &l2, &h2);
+    ol[8] = l2; oh[8] = h2;
+    l2 = il[0]; h2 = ih[0];
+    l4 = il[2]; h4 = ih[2];
+    iv_cos(l4, h4, &l5, &h5);
+    iv_mul(l1, h1, l5, h5, &l5, &h5);
+    iv_sub(l2, h2, l5, h5, &l5, &h5);
+    ol[9] = l5; oh[9] = h5;
+    ol[10] = l2; oh[10] = h2;
+    ol[11] = l2; oh[11] = h2;
+    l2 = il[1]; h2 = ih[1];
+    iv_sin(l4, h4, &l4, &h4);
+    iv_mul(l1, h1, l4, h4, &l1, &h1);
+    iv_sub(l2, h2, l1, h1, &l1, &h1);
+    ol[12] = l1; oh[12] = h1;
+    ol[13] = l2; oh[13] = h2;
+    ol[14] = l2; oh[14] = h2;
+    ol[15] = 0x0.0p+0; oh[15] = 0x0.0p+0;
+    ol[16] = 0x0.0p+0; oh[16] = 0x0.0p+0;
+    ol[17] = l3; oh[17] = h3;
+    for (int q = 0; q < 18; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m2_points(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
+    for (long long b = 0; b < n; ++b)
+        mmpr_m2_points_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 18, out_hi + b * 18);
+}
+
+const char mmpr_m2_points_digest[] = "adca133e24ab341aa6aef10a717e91a4";
+
+/* kinematics/krawczyk.py `_iterations`, box by box, on the kernels mmpr_m2_F and mmpr_m2_jacobians: the same
+   operations in the same order (point_matvec, point_matmat, matvec: products, then sums in
+   index order, each rounded outward). Y (n, 3, 3) row-major; A and B come from mmpr_m2_jacobians's
+   output in CasADi's column-major order. */
+static inline void mmpr_m2_krawczyk_pmatvec(const double *y, const double *xl, const double *xh, double *rl, double *rh) {
+    for (int i = 0; i < 3; ++i) {
+        double sl = 0.0, sh = 0.0;
+        for (int j = 0; j < 3; ++j) {
+            double p1 = y[3 * i + j] * xl[j], p2 = y[3 * i + j] * xh[j];
+            double pl = dn(npmin(p1, p2)), ph = up(npmax(p1, p2));
+            if (j == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+        }
+        rl[i] = sl; rh[i] = sh;
+    }
+}
+static inline void mmpr_m2_krawczyk_yf(int path, const double *y, const double *xt, const double *rl, const double *rh,
+                              const double *ml, const double *mh, const double *vl, const double *vh, double half,
+                              const double *gl, const double *gh, double *YFl, double *YFh) {
+    double il[11], ih[11], Fl[9] = {0}, Fh[9] = {0};
+    for (int k = 0; k < 3; ++k) { il[k] = xt[k]; ih[k] = xt[k]; }
+    for (int k = 0; k < 5; ++k) { il[6 + k] = gl[k]; ih[6 + k] = gh[k]; }
+    if (!path) {
+        for (int k = 0; k < 3; ++k) { il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
+        mmpr_m2_F_box(il, ih, Fl, Fh);
+        mmpr_m2_krawczyk_pmatvec(y, Fl, Fh, YFl, YFh);
+        return;
+    }
+    double Jl[18] = {0}, Jh[18] = {0}, BVl[3], BVh[3], Gl[3], Gh[3], Pl[3], Ph[3];
+    for (int k = 0; k < 3; ++k) { il[3 + k] = ml[k]; ih[3 + k] = mh[k]; }
+    mmpr_m2_F_box(il, ih, Fl, Fh);
+    for (int k = 0; k < 3; ++k) { il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
+    mmpr_m2_jacobians_box(il, ih, Jl, Jh);
+    for (int i = 0; i < 3; ++i) {  /* matvec(B, velocity) */
+        double sl = 0.0, sh = 0.0;
+        for (int j = 0; j < 3; ++j) {
+            double pl, ph;
+            iv_mul(Jl[9 + i + 3 * j], Jh[9 + i + 3 * j], vl[j], vh[j], &pl, &ph);
+            if (j == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+        }
+        BVl[i] = sl; BVh[i] = sh;
+    }
+    mmpr_m2_krawczyk_pmatvec(y, BVl, BVh, Gl, Gh);
+    for (int i = 0; i < 3; ++i) iv_mul(Gl[i], Gh[i], -half, half, &Gl[i], &Gh[i]);
+    mmpr_m2_krawczyk_pmatvec(y, Fl, Fh, Pl, Ph);
+    for (int i = 0; i < 3; ++i) iv_add(Pl[i], Ph[i], Gl[i], Gh[i], &YFl[i], &YFh[i]);
+}
+void mmpr_m2_krawczyk(long long n, long long iterations, long long path, const double *rho_lo, const double *rho_hi,
+             const double *xc, const double *X_lo, const double *X_hi, const double *Y,
+             const double *mid_lo, const double *mid_hi, const double *vel_lo, const double *vel_hi,
+             const double *half, const double *g_lo, const double *g_hi,
+             unsigned char *proved_out, double *X_lo_out, double *X_hi_out, double *K_lo_out, double *K_hi_out) {
     for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 18, *oh = out_hi + b * 18;
-        double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5;
-        l0 = il[6]; h0 = ih[6];
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
-        iv_neg(l2, h2, &l2, &h2);
-        ol[0] = l2; oh[0] = h2;
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
-        l1 = il[8]; h1 = ih[8];
-        iv_sub(l0, h0, l1, h1, &l0, &h0);
-        ol[1] = l0; oh[1] = h0;
-        ol[2] = 0x0.0p+0; oh[2] = 0x0.0p+0;
-        l2 = il[3]; h2 = ih[3];
-        ol[3] = l2; oh[3] = h2;
-        l2 = il[4]; h2 = ih[4];
-        ol[4] = l2; oh[4] = h2;
-        l2 = il[5]; h2 = ih[5];
-        ol[5] = l2; oh[5] = h2;
-        ol[6] = 0x0.0p+0; oh[6] = 0x0.0p+0;
-        ol[7] = 0x0.0p+0; oh[7] = 0x0.0p+0;
-        l2 = il[7]; h2 = ih[7];
-        l3 = il[9]; h3 = ih[9];
-        iv_sub(l2, h2, l3, h3, &l2, &h2);
-        ol[8] = l2; oh[8] = h2;
-        l2 = il[0]; h2 = ih[0];
-        l4 = il[2]; h4 = ih[2];
-        iv_cos(l4, h4, &l5, &h5);
-        iv_mul(l1, h1, l5, h5, &l5, &h5);
-        iv_sub(l2, h2, l5, h5, &l5, &h5);
-        ol[9] = l5; oh[9] = h5;
-        ol[10] = l2; oh[10] = h2;
-        ol[11] = l2; oh[11] = h2;
-        l2 = il[1]; h2 = ih[1];
-        iv_sin(l4, h4, &l4, &h4);
-        iv_mul(l1, h1, l4, h4, &l1, &h1);
-        iv_sub(l2, h2, l1, h1, &l1, &h1);
-        ol[12] = l1; oh[12] = h1;
-        ol[13] = l2; oh[13] = h2;
-        ol[14] = l2; oh[14] = h2;
-        ol[15] = 0x0.0p+0; oh[15] = 0x0.0p+0;
-        ol[16] = 0x0.0p+0; oh[16] = 0x0.0p+0;
-        ol[17] = l3; oh[17] = h3;
-        for (int q = 0; q < 18; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+        const double *y = Y + 9 * b, *rl = rho_lo + 3 * b, *rh = rho_hi + 3 * b, *c = xc + 3 * b;
+        const double *ml = path ? mid_lo + 3 * b : 0, *mh = path ? mid_hi + 3 * b : 0;
+        const double *vl = path ? vel_lo + 3 * b : 0, *vh = path ? vel_hi + 3 * b : 0;
+        double hb = path ? half[b] : 0.0;
+        double xt[3], Xl[3], Xh[3], YFl[3], YFh[3];
+        for (int k = 0; k < 3; ++k) { xt[k] = c[k]; Xl[k] = X_lo[3 * b + k]; Xh[k] = X_hi[3 * b + k]; }
+        mmpr_m2_krawczyk_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, YFl, YFh);
+        int proved = 0, empty = 0;
+        for (long long it = 0; it < iterations; ++it) {
+            double il[11], ih[11], Jl[18] = {0}, Jh[18] = {0}, Ml[9], Mh[9], Kl[3], Kh[3];
+            for (int k = 0; k < 3; ++k) { il[k] = Xl[k]; ih[k] = Xh[k]; il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
+            for (int k = 0; k < 5; ++k) { il[6 + k] = g_lo[k]; ih[6 + k] = g_hi[k]; }
+            mmpr_m2_jacobians_box(il, ih, Jl, Jh);
+            for (int i = 0; i < 3; ++i)  /* I - point_matmat(Y, A) */
+                for (int q = 0; q < 3; ++q) {
+                    double sl = 0.0, sh = 0.0;
+                    for (int k = 0; k < 3; ++k) {
+                        double p1 = y[3 * i + k] * Jl[k + 3 * q], p2 = y[3 * i + k] * Jh[k + 3 * q];
+                        double pl = dn(npmin(p1, p2)), ph = up(npmax(p1, p2));
+                        if (k == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+                    }
+                    double e = (i == q) ? 1.0 : 0.0;
+                    iv_sub(e, e, sl, sh, &Ml[3 * i + q], &Mh[3 * i + q]);
+                }
+            for (int i = 0; i < 3; ++i) {  /* K = (xt - YF) + M (X - xt) */
+                double sl = 0.0, sh = 0.0;
+                for (int j = 0; j < 3; ++j) {
+                    double dl, dh, pl, ph;
+                    iv_sub(Xl[j], Xh[j], xt[j], xt[j], &dl, &dh);
+                    iv_mul(Ml[3 * i + j], Mh[3 * i + j], dl, dh, &pl, &ph);
+                    if (j == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+                }
+                double tl, th;
+                iv_sub(xt[i], xt[i], YFl[i], YFh[i], &tl, &th);
+                iv_add(tl, th, sl, sh, &Kl[i], &Kh[i]);
+            }
+            if (it == 0)
+                for (int k = 0; k < 3; ++k) { K_lo_out[3 * b + k] = Kl[k]; K_hi_out[3 * b + k] = Kh[k]; }
+            int inside = 1;
+            for (int k = 0; k < 3; ++k) inside &= (Kl[k] > Xl[k]) && (Kh[k] < Xh[k]);
+            if (inside && !empty) proved = 1;
+            for (int k = 0; k < 3; ++k) {
+                Xl[k] = isnan(Kl[k]) ? Xl[k] : npmax(Xl[k], Kl[k]);
+                Xh[k] = isnan(Kh[k]) ? Xh[k] : npmin(Xh[k], Kh[k]);
+            }
+            for (int k = 0; k < 3; ++k) if (Xl[k] > Xh[k]) empty = 1;
+            if (empty) for (int k = 0; k < 3; ++k) { Xl[k] = c[k]; Xh[k] = c[k]; }
+            if (it + 1 < iterations) {
+                int out = 0;
+                for (int k = 0; k < 3; ++k) out |= (xt[k] < Xl[k]) || (xt[k] > Xh[k]);
+                if (out) {
+                    for (int k = 0; k < 3; ++k) xt[k] = 0.5 * (Xl[k] + Xh[k]);
+                    mmpr_m2_krawczyk_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, YFl, YFh);
+                }
+            }
+        }
+        proved_out[b] = (unsigned char)(proved && !empty);
+        for (int k = 0; k < 3; ++k) { X_lo_out[3 * b + k] = Xl[k]; X_hi_out[3 * b + k] = Xh[k]; }
     }
 }
 
-const char mmpr_m2_points_digest[] = "5d5687b21b17bdcb7c5f5b5551629b84";
+const char mmpr_m2_krawczyk_digest[] = "ebb9f681d9a3f6ed88951fbd5e5d57b1";
 
-/* m3_F_g: X, rho, g -> F */
+/* m3_F_g: X, rho, g -> F, one box */
+static inline void mmpr_m3_F_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6;
+    l0 = il[6]; h0 = ih[6];
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
+    l3 = il[0]; h3 = ih[0];
+    l4 = il[8]; h4 = ih[8];
+    iv_sub(l3, h3, l4, h4, &l5, &h5);
+    iv_add(l2, h2, l5, h5, &l2, &h2);
+    iv_sq(l2, h2, &l2, &h2);
+    l5 = il[3]; h5 = ih[3];
+    l6 = il[1]; h6 = ih[1];
+    iv_sub(l5, h5, l6, h6, &l5, &h5);
+    iv_sq(l5, h5, &l5, &h5);
+    iv_add(l2, h2, l5, h5, &l2, &h2);
+    l5 = il[10]; h5 = ih[10];
+    iv_sq(l5, h5, &l5, &h5);
+    iv_sub(l2, h2, l5, h5, &l2, &h2);
+    ol[0] = l2; oh[0] = h2;
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
+    iv_sub(l0, h0, l4, h4, &l0, &h0);
+    iv_sub(l0, h0, l3, h3, &l0, &h0);
+    iv_sq(l0, h0, &l0, &h0);
+    l4 = il[4]; h4 = ih[4];
+    iv_sub(l4, h4, l6, h6, &l4, &h4);
+    iv_sq(l4, h4, &l4, &h4);
+    iv_add(l0, h0, l4, h4, &l0, &h0);
+    iv_sub(l0, h0, l5, h5, &l0, &h0);
+    ol[1] = l0; oh[1] = h0;
+    iv_sq(l3, h3, &l3, &h3);
+    l0 = il[5]; h0 = ih[5];
+    l4 = il[9]; h4 = ih[9];
+    l1 = il[2]; h1 = ih[2];
+    iv_sin(l1, h1, &l2, &h2);
+    iv_mul(l4, h4, l2, h2, &l2, &h2);
+    iv_add(l6, h6, l2, h2, &l6, &h6);
+    iv_sub(l0, h0, l6, h6, &l0, &h0);
+    iv_sq(l0, h0, &l0, &h0);
+    iv_add(l3, h3, l0, h0, &l3, &h3);
+    l0 = il[7]; h0 = ih[7];
+    iv_sub(l0, h0, l4, h4, &l0, &h0);
+    iv_cos(l1, h1, &l1, &h1);
+    iv_mul(l4, h4, l1, h1, &l4, &h4);
+    iv_sub(l0, h0, l4, h4, &l0, &h0);
+    iv_sq(l0, h0, &l0, &h0);
+    iv_add(l3, h3, l0, h0, &l3, &h3);
+    iv_sub(l3, h3, l5, h5, &l3, &h3);
+    ol[2] = l3; oh[2] = h3;
+    for (int q = 0; q < 3; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m3_F(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
-    for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 3, *oh = out_hi + b * 3;
-        double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6;
-        l0 = il[6]; h0 = ih[6];
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
-        l3 = il[0]; h3 = ih[0];
-        l4 = il[8]; h4 = ih[8];
-        iv_sub(l3, h3, l4, h4, &l5, &h5);
-        iv_add(l2, h2, l5, h5, &l2, &h2);
-        iv_sq(l2, h2, &l2, &h2);
-        l5 = il[3]; h5 = ih[3];
-        l6 = il[1]; h6 = ih[1];
-        iv_sub(l5, h5, l6, h6, &l5, &h5);
-        iv_sq(l5, h5, &l5, &h5);
-        iv_add(l2, h2, l5, h5, &l2, &h2);
-        l5 = il[10]; h5 = ih[10];
-        iv_sq(l5, h5, &l5, &h5);
-        iv_sub(l2, h2, l5, h5, &l2, &h2);
-        ol[0] = l2; oh[0] = h2;
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
-        iv_sub(l0, h0, l4, h4, &l0, &h0);
-        iv_sub(l0, h0, l3, h3, &l0, &h0);
-        iv_sq(l0, h0, &l0, &h0);
-        l4 = il[4]; h4 = ih[4];
-        iv_sub(l4, h4, l6, h6, &l4, &h4);
-        iv_sq(l4, h4, &l4, &h4);
-        iv_add(l0, h0, l4, h4, &l0, &h0);
-        iv_sub(l0, h0, l5, h5, &l0, &h0);
-        ol[1] = l0; oh[1] = h0;
-        iv_sq(l3, h3, &l3, &h3);
-        l0 = il[5]; h0 = ih[5];
-        l4 = il[9]; h4 = ih[9];
-        l1 = il[2]; h1 = ih[2];
-        iv_sin(l1, h1, &l2, &h2);
-        iv_mul(l4, h4, l2, h2, &l2, &h2);
-        iv_add(l6, h6, l2, h2, &l6, &h6);
-        iv_sub(l0, h0, l6, h6, &l0, &h0);
-        iv_sq(l0, h0, &l0, &h0);
-        iv_add(l3, h3, l0, h0, &l3, &h3);
-        l0 = il[7]; h0 = ih[7];
-        iv_sub(l0, h0, l4, h4, &l0, &h0);
-        iv_cos(l1, h1, &l1, &h1);
-        iv_mul(l4, h4, l1, h1, &l4, &h4);
-        iv_sub(l0, h0, l4, h4, &l0, &h0);
-        iv_sq(l0, h0, &l0, &h0);
-        iv_add(l3, h3, l0, h0, &l3, &h3);
-        iv_sub(l3, h3, l5, h5, &l3, &h3);
-        ol[2] = l3; oh[2] = h3;
-        for (int q = 0; q < 3; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
-    }
+    for (long long b = 0; b < n; ++b)
+        mmpr_m3_F_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 3, out_hi + b * 3);
 }
 
-const char mmpr_m3_F_digest[] = "d70ae763a4608bf3c8e39067e72d2159";
+const char mmpr_m3_F_digest[] = "9c37c1af6eadfe9f87347af383da96b8";
 
-/* m3_jacobians_g: X, rho, g -> A, B */
+/* m3_jacobians_g: X, rho, g -> A, B, one box */
+static inline void mmpr_m3_jacobians_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6, l7, h7, l8, h8;
+    l0 = il[6]; h0 = ih[6];
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
+    l3 = il[0]; h3 = ih[0];
+    l4 = il[8]; h4 = ih[8];
+    iv_sub(l3, h3, l4, h4, &l5, &h5);
+    iv_add(l2, h2, l5, h5, &l2, &h2);
+    iv_twice(l2, h2, &l2, &h2);
+    ol[0] = l2; oh[0] = h2;
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
+    iv_sub(l0, h0, l4, h4, &l0, &h0);
+    iv_sub(l0, h0, l3, h3, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    iv_neg(l0, h0, &l0, &h0);
+    ol[1] = l0; oh[1] = h0;
+    iv_twice(l3, h3, &l3, &h3);
+    ol[2] = l3; oh[2] = h3;
+    l3 = il[3]; h3 = ih[3];
+    l0 = il[1]; h0 = ih[1];
+    iv_sub(l3, h3, l0, h0, &l3, &h3);
+    iv_twice(l3, h3, &l4, &h4);
+    iv_neg(l4, h4, &l4, &h4);
+    ol[3] = l4; oh[3] = h4;
+    l4 = il[4]; h4 = ih[4];
+    iv_sub(l4, h4, l0, h0, &l4, &h4);
+    iv_twice(l4, h4, &l1, &h1);
+    iv_neg(l1, h1, &l1, &h1);
+    ol[4] = l1; oh[4] = h1;
+    l1 = il[5]; h1 = ih[5];
+    l2 = il[9]; h2 = ih[9];
+    l5 = il[2]; h5 = ih[2];
+    iv_sin(l5, h5, &l6, &h6);
+    iv_mul(l2, h2, l6, h6, &l6, &h6);
+    iv_add(l0, h0, l6, h6, &l0, &h0);
+    iv_sub(l1, h1, l0, h0, &l1, &h1);
+    iv_twice(l1, h1, &l0, &h0);
+    iv_neg(l0, h0, &l6, &h6);
+    ol[5] = l6; oh[5] = h6;
+    ol[6] = 0x0.0p+0; oh[6] = 0x0.0p+0;
+    ol[7] = 0x0.0p+0; oh[7] = 0x0.0p+0;
+    l7 = il[7]; h7 = ih[7];
+    iv_sub(l7, h7, l2, h2, &l7, &h7);
+    iv_cos(l5, h5, &l8, &h8);
+    iv_mul(l2, h2, l8, h8, &l8, &h8);
+    iv_sub(l7, h7, l8, h8, &l7, &h7);
+    iv_twice(l7, h7, &l7, &h7);
+    iv_sin(l5, h5, &l8, &h8);
+    iv_mul(l2, h2, l8, h8, &l8, &h8);
+    iv_mul(l7, h7, l8, h8, &l7, &h7);
+    iv_cos(l5, h5, &l5, &h5);
+    iv_mul(l2, h2, l5, h5, &l2, &h2);
+    iv_mul(l0, h0, l2, h2, &l0, &h0);
+    iv_sub(l7, h7, l0, h0, &l7, &h7);
+    ol[8] = l7; oh[8] = h7;
+    iv_twice(l3, h3, &l3, &h3);
+    ol[9] = l3; oh[9] = h3;
+    ol[10] = 0x0.0p+0; oh[10] = 0x0.0p+0;
+    ol[11] = 0x0.0p+0; oh[11] = 0x0.0p+0;
+    ol[12] = 0x0.0p+0; oh[12] = 0x0.0p+0;
+    iv_twice(l4, h4, &l4, &h4);
+    ol[13] = l4; oh[13] = h4;
+    ol[14] = 0x0.0p+0; oh[14] = 0x0.0p+0;
+    ol[15] = 0x0.0p+0; oh[15] = 0x0.0p+0;
+    ol[16] = 0x0.0p+0; oh[16] = 0x0.0p+0;
+    iv_twice(l1, h1, &l1, &h1);
+    ol[17] = l1; oh[17] = h1;
+    for (int q = 0; q < 18; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m3_jacobians(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
-    for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 18, *oh = out_hi + b * 18;
-        double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6, l7, h7, l8, h8;
-        l0 = il[6]; h0 = ih[6];
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
-        l3 = il[0]; h3 = ih[0];
-        l4 = il[8]; h4 = ih[8];
-        iv_sub(l3, h3, l4, h4, &l5, &h5);
-        iv_add(l2, h2, l5, h5, &l2, &h2);
-        iv_twice(l2, h2, &l2, &h2);
-        ol[0] = l2; oh[0] = h2;
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
-        iv_sub(l0, h0, l4, h4, &l0, &h0);
-        iv_sub(l0, h0, l3, h3, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        iv_neg(l0, h0, &l0, &h0);
-        ol[1] = l0; oh[1] = h0;
-        iv_twice(l3, h3, &l3, &h3);
-        ol[2] = l3; oh[2] = h3;
-        l3 = il[3]; h3 = ih[3];
-        l0 = il[1]; h0 = ih[1];
-        iv_sub(l3, h3, l0, h0, &l3, &h3);
-        iv_twice(l3, h3, &l4, &h4);
-        iv_neg(l4, h4, &l4, &h4);
-        ol[3] = l4; oh[3] = h4;
-        l4 = il[4]; h4 = ih[4];
-        iv_sub(l4, h4, l0, h0, &l4, &h4);
-        iv_twice(l4, h4, &l1, &h1);
-        iv_neg(l1, h1, &l1, &h1);
-        ol[4] = l1; oh[4] = h1;
-        l1 = il[5]; h1 = ih[5];
-        l2 = il[9]; h2 = ih[9];
-        l5 = il[2]; h5 = ih[2];
-        iv_sin(l5, h5, &l6, &h6);
-        iv_mul(l2, h2, l6, h6, &l6, &h6);
-        iv_add(l0, h0, l6, h6, &l0, &h0);
-        iv_sub(l1, h1, l0, h0, &l1, &h1);
-        iv_twice(l1, h1, &l0, &h0);
-        iv_neg(l0, h0, &l6, &h6);
-        ol[5] = l6; oh[5] = h6;
-        ol[6] = 0x0.0p+0; oh[6] = 0x0.0p+0;
-        ol[7] = 0x0.0p+0; oh[7] = 0x0.0p+0;
-        l7 = il[7]; h7 = ih[7];
-        iv_sub(l7, h7, l2, h2, &l7, &h7);
-        iv_cos(l5, h5, &l8, &h8);
-        iv_mul(l2, h2, l8, h8, &l8, &h8);
-        iv_sub(l7, h7, l8, h8, &l7, &h7);
-        iv_twice(l7, h7, &l7, &h7);
-        iv_sin(l5, h5, &l8, &h8);
-        iv_mul(l2, h2, l8, h8, &l8, &h8);
-        iv_mul(l7, h7, l8, h8, &l7, &h7);
-        iv_cos(l5, h5, &l5, &h5);
-        iv_mul(l2, h2, l5, h5, &l2, &h2);
-        iv_mul(l0, h0, l2, h2, &l0, &h0);
-        iv_sub(l7, h7, l0, h0, &l7, &h7);
-        ol[8] = l7; oh[8] = h7;
-        iv_twice(l3, h3, &l3, &h3);
-        ol[9] = l3; oh[9] = h3;
-        ol[10] = 0x0.0p+0; oh[10] = 0x0.0p+0;
-        ol[11] = 0x0.0p+0; oh[11] = 0x0.0p+0;
-        ol[12] = 0x0.0p+0; oh[12] = 0x0.0p+0;
-        iv_twice(l4, h4, &l4, &h4);
-        ol[13] = l4; oh[13] = h4;
-        ol[14] = 0x0.0p+0; oh[14] = 0x0.0p+0;
-        ol[15] = 0x0.0p+0; oh[15] = 0x0.0p+0;
-        ol[16] = 0x0.0p+0; oh[16] = 0x0.0p+0;
-        iv_twice(l1, h1, &l1, &h1);
-        ol[17] = l1; oh[17] = h1;
-        for (int q = 0; q < 18; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
-    }
+    for (long long b = 0; b < n; ++b)
+        mmpr_m3_jacobians_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 18, out_hi + b * 18);
 }
 
-const char mmpr_m3_jacobians_digest[] = "aabf6a900e919d5441cc62b740a6d76b";
+const char mmpr_m3_jacobians_digest[] = "ede8041ce34f5f02b5ef55de7bd82442";
 
-/* m3_det_a_g: X, rho, g -> det_a */
+/* m3_det_a_g: X, rho, g -> det_a, one box */
+static inline void mmpr_m3_det_a_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6, l7, h7, l8, h8, l9, h9, l10, h10, l11, h11;
+    l0 = il[6]; h0 = ih[6];
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
+    l3 = il[0]; h3 = ih[0];
+    l4 = il[8]; h4 = ih[8];
+    iv_sub(l3, h3, l4, h4, &l5, &h5);
+    iv_add(l2, h2, l5, h5, &l2, &h2);
+    iv_twice(l2, h2, &l2, &h2);
+    l5 = il[4]; h5 = ih[4];
+    l6 = il[1]; h6 = ih[1];
+    iv_sub(l5, h5, l6, h6, &l5, &h5);
+    iv_twice(l5, h5, &l5, &h5);
+    l7 = il[7]; h7 = ih[7];
+    l8 = il[9]; h8 = ih[9];
+    iv_sub(l7, h7, l8, h8, &l7, &h7);
+    l9 = il[2]; h9 = ih[2];
+    iv_cos(l9, h9, &l10, &h10);
+    iv_mul(l8, h8, l10, h10, &l10, &h10);
+    iv_sub(l7, h7, l10, h10, &l7, &h7);
+    iv_twice(l7, h7, &l7, &h7);
+    iv_sin(l9, h9, &l10, &h10);
+    iv_mul(l8, h8, l10, h10, &l10, &h10);
+    iv_mul(l7, h7, l10, h10, &l7, &h7);
+    l10 = il[5]; h10 = ih[5];
+    iv_sin(l9, h9, &l11, &h11);
+    iv_mul(l8, h8, l11, h11, &l11, &h11);
+    iv_add(l6, h6, l11, h11, &l11, &h11);
+    iv_sub(l10, h10, l11, h11, &l10, &h10);
+    iv_twice(l10, h10, &l10, &h10);
+    iv_cos(l9, h9, &l9, &h9);
+    iv_mul(l8, h8, l9, h9, &l8, &h8);
+    iv_mul(l10, h10, l8, h8, &l10, &h10);
+    iv_sub(l7, h7, l10, h10, &l7, &h7);
+    iv_mul(l5, h5, l7, h7, &l5, &h5);
+    iv_mul(l2, h2, l5, h5, &l2, &h2);
+    l5 = il[3]; h5 = ih[3];
+    iv_sub(l5, h5, l6, h6, &l5, &h5);
+    iv_twice(l5, h5, &l5, &h5);
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
+    iv_sub(l0, h0, l4, h4, &l0, &h0);
+    iv_sub(l0, h0, l3, h3, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    iv_mul(l0, h0, l7, h7, &l0, &h0);
+    iv_mul(l5, h5, l0, h0, &l5, &h5);
+    iv_add(l2, h2, l5, h5, &l2, &h2);
+    iv_neg(l2, h2, &l2, &h2);
+    ol[0] = l2; oh[0] = h2;
+    for (int q = 0; q < 1; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m3_det_a(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
-    for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 1, *oh = out_hi + b * 1;
-        double l0, h0, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6, l7, h7, l8, h8, l9, h9, l10, h10, l11, h11;
-        l0 = il[6]; h0 = ih[6];
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
-        l3 = il[0]; h3 = ih[0];
-        l4 = il[8]; h4 = ih[8];
-        iv_sub(l3, h3, l4, h4, &l5, &h5);
-        iv_add(l2, h2, l5, h5, &l2, &h2);
-        iv_twice(l2, h2, &l2, &h2);
-        l5 = il[4]; h5 = ih[4];
-        l6 = il[1]; h6 = ih[1];
-        iv_sub(l5, h5, l6, h6, &l5, &h5);
-        iv_twice(l5, h5, &l5, &h5);
-        l7 = il[7]; h7 = ih[7];
-        l8 = il[9]; h8 = ih[9];
-        iv_sub(l7, h7, l8, h8, &l7, &h7);
-        l9 = il[2]; h9 = ih[2];
-        iv_cos(l9, h9, &l10, &h10);
-        iv_mul(l8, h8, l10, h10, &l10, &h10);
-        iv_sub(l7, h7, l10, h10, &l7, &h7);
-        iv_twice(l7, h7, &l7, &h7);
-        iv_sin(l9, h9, &l10, &h10);
-        iv_mul(l8, h8, l10, h10, &l10, &h10);
-        iv_mul(l7, h7, l10, h10, &l7, &h7);
-        l10 = il[5]; h10 = ih[5];
-        iv_sin(l9, h9, &l11, &h11);
-        iv_mul(l8, h8, l11, h11, &l11, &h11);
-        iv_add(l6, h6, l11, h11, &l11, &h11);
-        iv_sub(l10, h10, l11, h11, &l10, &h10);
-        iv_twice(l10, h10, &l10, &h10);
-        iv_cos(l9, h9, &l9, &h9);
-        iv_mul(l8, h8, l9, h9, &l8, &h8);
-        iv_mul(l10, h10, l8, h8, &l10, &h10);
-        iv_sub(l7, h7, l10, h10, &l7, &h7);
-        iv_mul(l5, h5, l7, h7, &l5, &h5);
-        iv_mul(l2, h2, l5, h5, &l2, &h2);
-        l5 = il[3]; h5 = ih[3];
-        iv_sub(l5, h5, l6, h6, &l5, &h5);
-        iv_twice(l5, h5, &l5, &h5);
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
-        iv_sub(l0, h0, l4, h4, &l0, &h0);
-        iv_sub(l0, h0, l3, h3, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        iv_mul(l0, h0, l7, h7, &l0, &h0);
-        iv_mul(l5, h5, l0, h0, &l5, &h5);
-        iv_add(l2, h2, l5, h5, &l2, &h2);
-        iv_neg(l2, h2, &l2, &h2);
-        ol[0] = l2; oh[0] = h2;
-        for (int q = 0; q < 1; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
-    }
+    for (long long b = 0; b < n; ++b)
+        mmpr_m3_det_a_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 1, out_hi + b * 1);
 }
 
-const char mmpr_m3_det_a_digest[] = "5c1038d0c69517a63bf47bce95f65871";
+const char mmpr_m3_det_a_digest[] = "e25ee3432fe87f1762b31fb2919eed77";
 
-/* m3_det_b_g: X, rho, g -> det_b */
+/* m3_det_b_g: X, rho, g -> det_b, one box */
+static inline void mmpr_m3_det_b_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5;
+    l0 = il[3]; h0 = ih[3];
+    l1 = il[1]; h1 = ih[1];
+    iv_sub(l0, h0, l1, h1, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    l2 = il[4]; h2 = ih[4];
+    iv_sub(l2, h2, l1, h1, &l2, &h2);
+    iv_twice(l2, h2, &l2, &h2);
+    l3 = il[5]; h3 = ih[5];
+    l4 = il[9]; h4 = ih[9];
+    l5 = il[2]; h5 = ih[2];
+    iv_sin(l5, h5, &l5, &h5);
+    iv_mul(l4, h4, l5, h5, &l4, &h4);
+    iv_add(l1, h1, l4, h4, &l1, &h1);
+    iv_sub(l3, h3, l1, h1, &l3, &h3);
+    iv_twice(l3, h3, &l3, &h3);
+    iv_mul(l2, h2, l3, h3, &l2, &h2);
+    iv_mul(l0, h0, l2, h2, &l0, &h0);
+    ol[0] = l0; oh[0] = h0;
+    for (int q = 0; q < 1; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m3_det_b(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
-    for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 1, *oh = out_hi + b * 1;
-        double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5;
-        l0 = il[3]; h0 = ih[3];
-        l1 = il[1]; h1 = ih[1];
-        iv_sub(l0, h0, l1, h1, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        l2 = il[4]; h2 = ih[4];
-        iv_sub(l2, h2, l1, h1, &l2, &h2);
-        iv_twice(l2, h2, &l2, &h2);
-        l3 = il[5]; h3 = ih[5];
-        l4 = il[9]; h4 = ih[9];
-        l5 = il[2]; h5 = ih[2];
-        iv_sin(l5, h5, &l5, &h5);
-        iv_mul(l4, h4, l5, h5, &l4, &h4);
-        iv_add(l1, h1, l4, h4, &l1, &h1);
-        iv_sub(l3, h3, l1, h1, &l3, &h3);
-        iv_twice(l3, h3, &l3, &h3);
-        iv_mul(l2, h2, l3, h3, &l2, &h2);
-        iv_mul(l0, h0, l2, h2, &l0, &h0);
-        ol[0] = l0; oh[0] = h0;
-        for (int q = 0; q < 1; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
-    }
+    for (long long b = 0; b < n; ++b)
+        mmpr_m3_det_b_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 1, out_hi + b * 1);
 }
 
-const char mmpr_m3_det_b_digest[] = "49f964ec8704b95789c8ec4b5d9f3407";
+const char mmpr_m3_det_b_digest[] = "70abc4340af6bf2b45b681ea62d202fd";
 
-/* m3_det_a_factors_g: X, rho, g -> factors */
+/* m3_det_a_factors_g: X, rho, g -> factors, one box */
+static inline void mmpr_m3_det_a_factors_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6;
+    l0 = il[7]; h0 = ih[7];
+    l1 = il[9]; h1 = ih[9];
+    iv_sub(l0, h0, l1, h1, &l0, &h0);
+    l2 = il[2]; h2 = ih[2];
+    iv_cos(l2, h2, &l3, &h3);
+    iv_mul(l1, h1, l3, h3, &l3, &h3);
+    iv_sub(l0, h0, l3, h3, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    iv_sin(l2, h2, &l3, &h3);
+    iv_mul(l1, h1, l3, h3, &l3, &h3);
+    iv_mul(l0, h0, l3, h3, &l0, &h0);
+    l3 = il[5]; h3 = ih[5];
+    l4 = il[1]; h4 = ih[1];
+    iv_sin(l2, h2, &l5, &h5);
+    iv_mul(l1, h1, l5, h5, &l5, &h5);
+    iv_add(l4, h4, l5, h5, &l5, &h5);
+    iv_sub(l3, h3, l5, h5, &l3, &h3);
+    iv_twice(l3, h3, &l3, &h3);
+    iv_cos(l2, h2, &l2, &h2);
+    iv_mul(l1, h1, l2, h2, &l1, &h1);
+    iv_mul(l3, h3, l1, h1, &l3, &h3);
+    iv_sub(l0, h0, l3, h3, &l0, &h0);
+    ol[0] = l0; oh[0] = h0;
+    l0 = il[6]; h0 = ih[6];
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l1, &h1);
+    l2 = il[0]; h2 = ih[0];
+    l5 = il[8]; h5 = ih[8];
+    iv_sub(l2, h2, l5, h5, &l6, &h6);
+    iv_add(l1, h1, l6, h6, &l1, &h1);
+    iv_twice(l1, h1, &l1, &h1);
+    l6 = il[4]; h6 = ih[4];
+    iv_sub(l6, h6, l4, h4, &l6, &h6);
+    iv_twice(l6, h6, &l6, &h6);
+    iv_mul(l1, h1, l6, h6, &l1, &h1);
+    l6 = il[3]; h6 = ih[3];
+    iv_sub(l6, h6, l4, h4, &l6, &h6);
+    iv_twice(l6, h6, &l6, &h6);
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
+    iv_sub(l0, h0, l5, h5, &l0, &h0);
+    iv_sub(l0, h0, l2, h2, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    iv_mul(l6, h6, l0, h0, &l6, &h6);
+    iv_add(l1, h1, l6, h6, &l1, &h1);
+    iv_neg(l1, h1, &l1, &h1);
+    ol[1] = l1; oh[1] = h1;
+    for (int q = 0; q < 2; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m3_det_a_factors(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
-    for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 2, *oh = out_hi + b * 2;
-        double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6;
-        l0 = il[7]; h0 = ih[7];
-        l1 = il[9]; h1 = ih[9];
-        iv_sub(l0, h0, l1, h1, &l0, &h0);
-        l2 = il[2]; h2 = ih[2];
-        iv_cos(l2, h2, &l3, &h3);
-        iv_mul(l1, h1, l3, h3, &l3, &h3);
-        iv_sub(l0, h0, l3, h3, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        iv_sin(l2, h2, &l3, &h3);
-        iv_mul(l1, h1, l3, h3, &l3, &h3);
-        iv_mul(l0, h0, l3, h3, &l0, &h0);
-        l3 = il[5]; h3 = ih[5];
-        l4 = il[1]; h4 = ih[1];
-        iv_sin(l2, h2, &l5, &h5);
-        iv_mul(l1, h1, l5, h5, &l5, &h5);
-        iv_add(l4, h4, l5, h5, &l5, &h5);
-        iv_sub(l3, h3, l5, h5, &l3, &h3);
-        iv_twice(l3, h3, &l3, &h3);
-        iv_cos(l2, h2, &l2, &h2);
-        iv_mul(l1, h1, l2, h2, &l1, &h1);
-        iv_mul(l3, h3, l1, h1, &l3, &h3);
-        iv_sub(l0, h0, l3, h3, &l0, &h0);
-        ol[0] = l0; oh[0] = h0;
-        l0 = il[6]; h0 = ih[6];
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l1, &h1);
-        l2 = il[0]; h2 = ih[0];
-        l5 = il[8]; h5 = ih[8];
-        iv_sub(l2, h2, l5, h5, &l6, &h6);
-        iv_add(l1, h1, l6, h6, &l1, &h1);
-        iv_twice(l1, h1, &l1, &h1);
-        l6 = il[4]; h6 = ih[4];
-        iv_sub(l6, h6, l4, h4, &l6, &h6);
-        iv_twice(l6, h6, &l6, &h6);
-        iv_mul(l1, h1, l6, h6, &l1, &h1);
-        l6 = il[3]; h6 = ih[3];
-        iv_sub(l6, h6, l4, h4, &l6, &h6);
-        iv_twice(l6, h6, &l6, &h6);
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
-        iv_sub(l0, h0, l5, h5, &l0, &h0);
-        iv_sub(l0, h0, l2, h2, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        iv_mul(l6, h6, l0, h0, &l6, &h6);
-        iv_add(l1, h1, l6, h6, &l1, &h1);
-        iv_neg(l1, h1, &l1, &h1);
-        ol[1] = l1; oh[1] = h1;
-        for (int q = 0; q < 2; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
-    }
+    for (long long b = 0; b < n; ++b)
+        mmpr_m3_det_a_factors_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 2, out_hi + b * 2);
 }
 
-const char mmpr_m3_det_a_factors_digest[] = "146055078da8a42a40a1de77d3e84c0c";
+const char mmpr_m3_det_a_factors_digest[] = "669a3bbfedc4c247093d4ba885d8c8e6";
 
-/* m3_det_b_factors_g: X, rho, g -> factors */
+/* m3_det_b_factors_g: X, rho, g -> factors, one box */
+static inline void mmpr_m3_det_b_factors_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1, l2, h2, l3, h3;
+    l0 = il[3]; h0 = ih[3];
+    l1 = il[1]; h1 = ih[1];
+    iv_sub(l0, h0, l1, h1, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    ol[0] = l0; oh[0] = h0;
+    l0 = il[4]; h0 = ih[4];
+    iv_sub(l0, h0, l1, h1, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    ol[1] = l0; oh[1] = h0;
+    l0 = il[5]; h0 = ih[5];
+    l2 = il[9]; h2 = ih[9];
+    l3 = il[2]; h3 = ih[2];
+    iv_sin(l3, h3, &l3, &h3);
+    iv_mul(l2, h2, l3, h3, &l2, &h2);
+    iv_add(l1, h1, l2, h2, &l1, &h1);
+    iv_sub(l0, h0, l1, h1, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    ol[2] = l0; oh[2] = h0;
+    for (int q = 0; q < 3; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m3_det_b_factors(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
-    for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 3, *oh = out_hi + b * 3;
-        double l0, h0, l1, h1, l2, h2, l3, h3;
-        l0 = il[3]; h0 = ih[3];
-        l1 = il[1]; h1 = ih[1];
-        iv_sub(l0, h0, l1, h1, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        ol[0] = l0; oh[0] = h0;
-        l0 = il[4]; h0 = ih[4];
-        iv_sub(l0, h0, l1, h1, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        ol[1] = l0; oh[1] = h0;
-        l0 = il[5]; h0 = ih[5];
-        l2 = il[9]; h2 = ih[9];
-        l3 = il[2]; h3 = ih[2];
-        iv_sin(l3, h3, &l3, &h3);
-        iv_mul(l2, h2, l3, h3, &l2, &h2);
-        iv_add(l1, h1, l2, h2, &l1, &h1);
-        iv_sub(l0, h0, l1, h1, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        ol[2] = l0; oh[2] = h0;
-        for (int q = 0; q < 3; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
-    }
+    for (long long b = 0; b < n; ++b)
+        mmpr_m3_det_b_factors_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 3, out_hi + b * 3);
 }
 
-const char mmpr_m3_det_b_factors_digest[] = "79e470c7bc278e08a62f8f8fe7f01ba0";
+const char mmpr_m3_det_b_factors_digest[] = "7832da18879e116be71061f93ad99f95";
 
-/* m3_points_g: X, rho, g -> B, C */
+/* m3_points_g: X, rho, g -> B, C, one box */
+static inline void mmpr_m3_points_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4;
+    l0 = il[6]; h0 = ih[6];
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
+    iv_neg(l2, h2, &l2, &h2);
+    ol[0] = l2; oh[0] = h2;
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
+    l1 = il[8]; h1 = ih[8];
+    iv_sub(l0, h0, l1, h1, &l0, &h0);
+    ol[1] = l0; oh[1] = h0;
+    ol[2] = 0x0.0p+0; oh[2] = 0x0.0p+0;
+    l2 = il[3]; h2 = ih[3];
+    ol[3] = l2; oh[3] = h2;
+    l2 = il[4]; h2 = ih[4];
+    ol[4] = l2; oh[4] = h2;
+    l2 = il[5]; h2 = ih[5];
+    ol[5] = l2; oh[5] = h2;
+    ol[6] = 0x0.0p+0; oh[6] = 0x0.0p+0;
+    ol[7] = 0x0.0p+0; oh[7] = 0x0.0p+0;
+    l2 = il[7]; h2 = ih[7];
+    l3 = il[9]; h3 = ih[9];
+    iv_sub(l2, h2, l3, h3, &l2, &h2);
+    ol[8] = l2; oh[8] = h2;
+    l2 = il[0]; h2 = ih[0];
+    iv_sub(l2, h2, l1, h1, &l1, &h1);
+    ol[9] = l1; oh[9] = h1;
+    ol[10] = l2; oh[10] = h2;
+    ol[11] = l2; oh[11] = h2;
+    l2 = il[1]; h2 = ih[1];
+    ol[12] = l2; oh[12] = h2;
+    ol[13] = l2; oh[13] = h2;
+    l1 = il[2]; h1 = ih[2];
+    iv_sin(l1, h1, &l4, &h4);
+    iv_mul(l3, h3, l4, h4, &l4, &h4);
+    iv_add(l2, h2, l4, h4, &l2, &h2);
+    ol[14] = l2; oh[14] = h2;
+    ol[15] = 0x0.0p+0; oh[15] = 0x0.0p+0;
+    ol[16] = 0x0.0p+0; oh[16] = 0x0.0p+0;
+    iv_cos(l1, h1, &l1, &h1);
+    iv_mul(l3, h3, l1, h1, &l3, &h3);
+    ol[17] = l3; oh[17] = h3;
+    for (int q = 0; q < 18; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m3_points(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
+    for (long long b = 0; b < n; ++b)
+        mmpr_m3_points_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 18, out_hi + b * 18);
+}
+
+const char mmpr_m3_points_digest[] = "fbb4b03beff16cff119aeb18a70bf93f";
+
+/* kinematics/krawczyk.py `_iterations`, box by box, on the kernels mmpr_m3_F and mmpr_m3_jacobians: the same
+   operations in the same order (point_matvec, point_matmat, matvec: products, then sums in
+   index order, each rounded outward). Y (n, 3, 3) row-major; A and B come from mmpr_m3_jacobians's
+   output in CasADi's column-major order. */
+static inline void mmpr_m3_krawczyk_pmatvec(const double *y, const double *xl, const double *xh, double *rl, double *rh) {
+    for (int i = 0; i < 3; ++i) {
+        double sl = 0.0, sh = 0.0;
+        for (int j = 0; j < 3; ++j) {
+            double p1 = y[3 * i + j] * xl[j], p2 = y[3 * i + j] * xh[j];
+            double pl = dn(npmin(p1, p2)), ph = up(npmax(p1, p2));
+            if (j == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+        }
+        rl[i] = sl; rh[i] = sh;
+    }
+}
+static inline void mmpr_m3_krawczyk_yf(int path, const double *y, const double *xt, const double *rl, const double *rh,
+                              const double *ml, const double *mh, const double *vl, const double *vh, double half,
+                              const double *gl, const double *gh, double *YFl, double *YFh) {
+    double il[11], ih[11], Fl[9] = {0}, Fh[9] = {0};
+    for (int k = 0; k < 3; ++k) { il[k] = xt[k]; ih[k] = xt[k]; }
+    for (int k = 0; k < 5; ++k) { il[6 + k] = gl[k]; ih[6 + k] = gh[k]; }
+    if (!path) {
+        for (int k = 0; k < 3; ++k) { il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
+        mmpr_m3_F_box(il, ih, Fl, Fh);
+        mmpr_m3_krawczyk_pmatvec(y, Fl, Fh, YFl, YFh);
+        return;
+    }
+    double Jl[18] = {0}, Jh[18] = {0}, BVl[3], BVh[3], Gl[3], Gh[3], Pl[3], Ph[3];
+    for (int k = 0; k < 3; ++k) { il[3 + k] = ml[k]; ih[3 + k] = mh[k]; }
+    mmpr_m3_F_box(il, ih, Fl, Fh);
+    for (int k = 0; k < 3; ++k) { il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
+    mmpr_m3_jacobians_box(il, ih, Jl, Jh);
+    for (int i = 0; i < 3; ++i) {  /* matvec(B, velocity) */
+        double sl = 0.0, sh = 0.0;
+        for (int j = 0; j < 3; ++j) {
+            double pl, ph;
+            iv_mul(Jl[9 + i + 3 * j], Jh[9 + i + 3 * j], vl[j], vh[j], &pl, &ph);
+            if (j == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+        }
+        BVl[i] = sl; BVh[i] = sh;
+    }
+    mmpr_m3_krawczyk_pmatvec(y, BVl, BVh, Gl, Gh);
+    for (int i = 0; i < 3; ++i) iv_mul(Gl[i], Gh[i], -half, half, &Gl[i], &Gh[i]);
+    mmpr_m3_krawczyk_pmatvec(y, Fl, Fh, Pl, Ph);
+    for (int i = 0; i < 3; ++i) iv_add(Pl[i], Ph[i], Gl[i], Gh[i], &YFl[i], &YFh[i]);
+}
+void mmpr_m3_krawczyk(long long n, long long iterations, long long path, const double *rho_lo, const double *rho_hi,
+             const double *xc, const double *X_lo, const double *X_hi, const double *Y,
+             const double *mid_lo, const double *mid_hi, const double *vel_lo, const double *vel_hi,
+             const double *half, const double *g_lo, const double *g_hi,
+             unsigned char *proved_out, double *X_lo_out, double *X_hi_out, double *K_lo_out, double *K_hi_out) {
     for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 18, *oh = out_hi + b * 18;
-        double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4;
-        l0 = il[6]; h0 = ih[6];
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
-        iv_neg(l2, h2, &l2, &h2);
-        ol[0] = l2; oh[0] = h2;
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
-        l1 = il[8]; h1 = ih[8];
-        iv_sub(l0, h0, l1, h1, &l0, &h0);
-        ol[1] = l0; oh[1] = h0;
-        ol[2] = 0x0.0p+0; oh[2] = 0x0.0p+0;
-        l2 = il[3]; h2 = ih[3];
-        ol[3] = l2; oh[3] = h2;
-        l2 = il[4]; h2 = ih[4];
-        ol[4] = l2; oh[4] = h2;
-        l2 = il[5]; h2 = ih[5];
-        ol[5] = l2; oh[5] = h2;
-        ol[6] = 0x0.0p+0; oh[6] = 0x0.0p+0;
-        ol[7] = 0x0.0p+0; oh[7] = 0x0.0p+0;
-        l2 = il[7]; h2 = ih[7];
-        l3 = il[9]; h3 = ih[9];
-        iv_sub(l2, h2, l3, h3, &l2, &h2);
-        ol[8] = l2; oh[8] = h2;
-        l2 = il[0]; h2 = ih[0];
-        iv_sub(l2, h2, l1, h1, &l1, &h1);
-        ol[9] = l1; oh[9] = h1;
-        ol[10] = l2; oh[10] = h2;
-        ol[11] = l2; oh[11] = h2;
-        l2 = il[1]; h2 = ih[1];
-        ol[12] = l2; oh[12] = h2;
-        ol[13] = l2; oh[13] = h2;
-        l1 = il[2]; h1 = ih[2];
-        iv_sin(l1, h1, &l4, &h4);
-        iv_mul(l3, h3, l4, h4, &l4, &h4);
-        iv_add(l2, h2, l4, h4, &l2, &h2);
-        ol[14] = l2; oh[14] = h2;
-        ol[15] = 0x0.0p+0; oh[15] = 0x0.0p+0;
-        ol[16] = 0x0.0p+0; oh[16] = 0x0.0p+0;
-        iv_cos(l1, h1, &l1, &h1);
-        iv_mul(l3, h3, l1, h1, &l3, &h3);
-        ol[17] = l3; oh[17] = h3;
-        for (int q = 0; q < 18; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+        const double *y = Y + 9 * b, *rl = rho_lo + 3 * b, *rh = rho_hi + 3 * b, *c = xc + 3 * b;
+        const double *ml = path ? mid_lo + 3 * b : 0, *mh = path ? mid_hi + 3 * b : 0;
+        const double *vl = path ? vel_lo + 3 * b : 0, *vh = path ? vel_hi + 3 * b : 0;
+        double hb = path ? half[b] : 0.0;
+        double xt[3], Xl[3], Xh[3], YFl[3], YFh[3];
+        for (int k = 0; k < 3; ++k) { xt[k] = c[k]; Xl[k] = X_lo[3 * b + k]; Xh[k] = X_hi[3 * b + k]; }
+        mmpr_m3_krawczyk_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, YFl, YFh);
+        int proved = 0, empty = 0;
+        for (long long it = 0; it < iterations; ++it) {
+            double il[11], ih[11], Jl[18] = {0}, Jh[18] = {0}, Ml[9], Mh[9], Kl[3], Kh[3];
+            for (int k = 0; k < 3; ++k) { il[k] = Xl[k]; ih[k] = Xh[k]; il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
+            for (int k = 0; k < 5; ++k) { il[6 + k] = g_lo[k]; ih[6 + k] = g_hi[k]; }
+            mmpr_m3_jacobians_box(il, ih, Jl, Jh);
+            for (int i = 0; i < 3; ++i)  /* I - point_matmat(Y, A) */
+                for (int q = 0; q < 3; ++q) {
+                    double sl = 0.0, sh = 0.0;
+                    for (int k = 0; k < 3; ++k) {
+                        double p1 = y[3 * i + k] * Jl[k + 3 * q], p2 = y[3 * i + k] * Jh[k + 3 * q];
+                        double pl = dn(npmin(p1, p2)), ph = up(npmax(p1, p2));
+                        if (k == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+                    }
+                    double e = (i == q) ? 1.0 : 0.0;
+                    iv_sub(e, e, sl, sh, &Ml[3 * i + q], &Mh[3 * i + q]);
+                }
+            for (int i = 0; i < 3; ++i) {  /* K = (xt - YF) + M (X - xt) */
+                double sl = 0.0, sh = 0.0;
+                for (int j = 0; j < 3; ++j) {
+                    double dl, dh, pl, ph;
+                    iv_sub(Xl[j], Xh[j], xt[j], xt[j], &dl, &dh);
+                    iv_mul(Ml[3 * i + j], Mh[3 * i + j], dl, dh, &pl, &ph);
+                    if (j == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+                }
+                double tl, th;
+                iv_sub(xt[i], xt[i], YFl[i], YFh[i], &tl, &th);
+                iv_add(tl, th, sl, sh, &Kl[i], &Kh[i]);
+            }
+            if (it == 0)
+                for (int k = 0; k < 3; ++k) { K_lo_out[3 * b + k] = Kl[k]; K_hi_out[3 * b + k] = Kh[k]; }
+            int inside = 1;
+            for (int k = 0; k < 3; ++k) inside &= (Kl[k] > Xl[k]) && (Kh[k] < Xh[k]);
+            if (inside && !empty) proved = 1;
+            for (int k = 0; k < 3; ++k) {
+                Xl[k] = isnan(Kl[k]) ? Xl[k] : npmax(Xl[k], Kl[k]);
+                Xh[k] = isnan(Kh[k]) ? Xh[k] : npmin(Xh[k], Kh[k]);
+            }
+            for (int k = 0; k < 3; ++k) if (Xl[k] > Xh[k]) empty = 1;
+            if (empty) for (int k = 0; k < 3; ++k) { Xl[k] = c[k]; Xh[k] = c[k]; }
+            if (it + 1 < iterations) {
+                int out = 0;
+                for (int k = 0; k < 3; ++k) out |= (xt[k] < Xl[k]) || (xt[k] > Xh[k]);
+                if (out) {
+                    for (int k = 0; k < 3; ++k) xt[k] = 0.5 * (Xl[k] + Xh[k]);
+                    mmpr_m3_krawczyk_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, YFl, YFh);
+                }
+            }
+        }
+        proved_out[b] = (unsigned char)(proved && !empty);
+        for (int k = 0; k < 3; ++k) { X_lo_out[3 * b + k] = Xl[k]; X_hi_out[3 * b + k] = Xh[k]; }
     }
 }
 
-const char mmpr_m3_points_digest[] = "146d8e78e35006b92cdee193aab000dd";
+const char mmpr_m3_krawczyk_digest[] = "0b74fd3dea704ff59eb6828163aab0f6";
 
-/* m4_F_g: X, rho, g -> F */
+/* m4_F_g: X, rho, g -> F, one box */
+static inline void mmpr_m4_F_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1, l2, h2, l3, h3, l5, h5, l6, h6;
+    l0 = il[8]; h0 = ih[8];
+    l1 = il[2]; h1 = ih[2];
+    iv_cos(l1, h1, &l2, &h2);
+    iv_mul(l0, h0, l2, h2, &l2, &h2);
+    l3 = il[6]; h3 = ih[6];
+    iv_div(l3, h3, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l5, &h5);
+    iv_sub(l2, h2, l5, h5, &l2, &h2);
+    iv_sq(l2, h2, &l2, &h2);
+    l5 = il[3]; h5 = ih[3];
+    l6 = il[0]; h6 = ih[0];
+    iv_sin(l1, h1, &l1, &h1);
+    iv_mul(l0, h0, l1, h1, &l1, &h1);
+    iv_sub(l6, h6, l1, h1, &l1, &h1);
+    iv_sub(l5, h5, l1, h1, &l5, &h5);
+    iv_sq(l5, h5, &l5, &h5);
+    iv_add(l2, h2, l5, h5, &l2, &h2);
+    l5 = il[1]; h5 = ih[1];
+    iv_sq(l5, h5, &l1, &h1);
+    iv_add(l2, h2, l1, h1, &l2, &h2);
+    l1 = il[10]; h1 = ih[10];
+    iv_sq(l1, h1, &l1, &h1);
+    iv_sub(l2, h2, l1, h1, &l2, &h2);
+    ol[0] = l2; oh[0] = h2;
+    iv_div(l3, h3, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l3, &h3);
+    iv_sub(l3, h3, l0, h0, &l3, &h3);
+    iv_sq(l3, h3, &l3, &h3);
+    l0 = il[4]; h0 = ih[4];
+    iv_sub(l0, h0, l6, h6, &l0, &h0);
+    iv_sq(l0, h0, &l0, &h0);
+    iv_add(l3, h3, l0, h0, &l3, &h3);
+    iv_sq(l5, h5, &l0, &h0);
+    iv_add(l3, h3, l0, h0, &l3, &h3);
+    iv_sub(l3, h3, l1, h1, &l3, &h3);
+    ol[1] = l3; oh[1] = h3;
+    l3 = il[5]; h3 = ih[5];
+    iv_sub(l3, h3, l6, h6, &l3, &h3);
+    iv_sq(l3, h3, &l3, &h3);
+    l6 = il[7]; h6 = ih[7];
+    l0 = il[9]; h0 = ih[9];
+    iv_sub(l6, h6, l0, h0, &l6, &h6);
+    iv_add(l5, h5, l0, h0, &l5, &h5);
+    iv_sub(l6, h6, l5, h5, &l6, &h6);
+    iv_sq(l6, h6, &l6, &h6);
+    iv_add(l3, h3, l6, h6, &l3, &h3);
+    iv_sub(l3, h3, l1, h1, &l3, &h3);
+    ol[2] = l3; oh[2] = h3;
+    for (int q = 0; q < 3; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m4_F(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
-    for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 3, *oh = out_hi + b * 3;
-        double l0, h0, l1, h1, l2, h2, l3, h3, l5, h5, l6, h6;
-        l0 = il[8]; h0 = ih[8];
-        l1 = il[2]; h1 = ih[2];
-        iv_cos(l1, h1, &l2, &h2);
-        iv_mul(l0, h0, l2, h2, &l2, &h2);
-        l3 = il[6]; h3 = ih[6];
-        iv_div(l3, h3, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l5, &h5);
-        iv_sub(l2, h2, l5, h5, &l2, &h2);
-        iv_sq(l2, h2, &l2, &h2);
-        l5 = il[3]; h5 = ih[3];
-        l6 = il[0]; h6 = ih[0];
-        iv_sin(l1, h1, &l1, &h1);
-        iv_mul(l0, h0, l1, h1, &l1, &h1);
-        iv_sub(l6, h6, l1, h1, &l1, &h1);
-        iv_sub(l5, h5, l1, h1, &l5, &h5);
-        iv_sq(l5, h5, &l5, &h5);
-        iv_add(l2, h2, l5, h5, &l2, &h2);
-        l5 = il[1]; h5 = ih[1];
-        iv_sq(l5, h5, &l1, &h1);
-        iv_add(l2, h2, l1, h1, &l2, &h2);
-        l1 = il[10]; h1 = ih[10];
-        iv_sq(l1, h1, &l1, &h1);
-        iv_sub(l2, h2, l1, h1, &l2, &h2);
-        ol[0] = l2; oh[0] = h2;
-        iv_div(l3, h3, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l3, &h3);
-        iv_sub(l3, h3, l0, h0, &l3, &h3);
-        iv_sq(l3, h3, &l3, &h3);
-        l0 = il[4]; h0 = ih[4];
-        iv_sub(l0, h0, l6, h6, &l0, &h0);
-        iv_sq(l0, h0, &l0, &h0);
-        iv_add(l3, h3, l0, h0, &l3, &h3);
-        iv_sq(l5, h5, &l0, &h0);
-        iv_add(l3, h3, l0, h0, &l3, &h3);
-        iv_sub(l3, h3, l1, h1, &l3, &h3);
-        ol[1] = l3; oh[1] = h3;
-        l3 = il[5]; h3 = ih[5];
-        iv_sub(l3, h3, l6, h6, &l3, &h3);
-        iv_sq(l3, h3, &l3, &h3);
-        l6 = il[7]; h6 = ih[7];
-        l0 = il[9]; h0 = ih[9];
-        iv_sub(l6, h6, l0, h0, &l6, &h6);
-        iv_add(l5, h5, l0, h0, &l5, &h5);
-        iv_sub(l6, h6, l5, h5, &l6, &h6);
-        iv_sq(l6, h6, &l6, &h6);
-        iv_add(l3, h3, l6, h6, &l3, &h3);
-        iv_sub(l3, h3, l1, h1, &l3, &h3);
-        ol[2] = l3; oh[2] = h3;
-        for (int q = 0; q < 3; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
-    }
+    for (long long b = 0; b < n; ++b)
+        mmpr_m4_F_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 3, out_hi + b * 3);
 }
 
-const char mmpr_m4_F_digest[] = "c09912580681ed63a69851d19af18342";
+const char mmpr_m4_F_digest[] = "152d5982c5e302b3790d0f9b13d0e107";
 
-/* m4_jacobians_g: X, rho, g -> A, B */
+/* m4_jacobians_g: X, rho, g -> A, B, one box */
+static inline void mmpr_m4_jacobians_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6, l7, h7, l8, h8;
+    l0 = il[3]; h0 = ih[3];
+    l1 = il[0]; h1 = ih[0];
+    l2 = il[8]; h2 = ih[8];
+    l3 = il[2]; h3 = ih[2];
+    iv_sin(l3, h3, &l4, &h4);
+    iv_mul(l2, h2, l4, h4, &l4, &h4);
+    iv_sub(l1, h1, l4, h4, &l4, &h4);
+    iv_sub(l0, h0, l4, h4, &l0, &h0);
+    iv_twice(l0, h0, &l4, &h4);
+    iv_neg(l4, h4, &l5, &h5);
+    ol[0] = l5; oh[0] = h5;
+    l5 = il[4]; h5 = ih[4];
+    iv_sub(l5, h5, l1, h1, &l5, &h5);
+    iv_twice(l5, h5, &l6, &h6);
+    iv_neg(l6, h6, &l6, &h6);
+    ol[1] = l6; oh[1] = h6;
+    l6 = il[5]; h6 = ih[5];
+    iv_sub(l6, h6, l1, h1, &l6, &h6);
+    iv_twice(l6, h6, &l1, &h1);
+    iv_neg(l1, h1, &l1, &h1);
+    ol[2] = l1; oh[2] = h1;
+    l1 = il[1]; h1 = ih[1];
+    iv_twice(l1, h1, &l7, &h7);
+    ol[3] = l7; oh[3] = h7;
+    iv_twice(l1, h1, &l7, &h7);
+    ol[4] = l7; oh[4] = h7;
+    l7 = il[7]; h7 = ih[7];
+    l8 = il[9]; h8 = ih[9];
+    iv_sub(l7, h7, l8, h8, &l7, &h7);
+    iv_add(l1, h1, l8, h8, &l1, &h1);
+    iv_sub(l7, h7, l1, h1, &l7, &h7);
+    iv_twice(l7, h7, &l7, &h7);
+    iv_neg(l7, h7, &l7, &h7);
+    ol[5] = l7; oh[5] = h7;
+    iv_cos(l3, h3, &l7, &h7);
+    iv_mul(l2, h2, l7, h7, &l7, &h7);
+    iv_mul(l4, h4, l7, h7, &l4, &h4);
+    iv_cos(l3, h3, &l7, &h7);
+    iv_mul(l2, h2, l7, h7, &l7, &h7);
+    l1 = il[6]; h1 = ih[6];
+    iv_div(l1, h1, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l1, &h1);
+    iv_sub(l7, h7, l1, h1, &l7, &h7);
+    iv_twice(l7, h7, &l7, &h7);
+    iv_sin(l3, h3, &l3, &h3);
+    iv_mul(l2, h2, l3, h3, &l2, &h2);
+    iv_mul(l7, h7, l2, h2, &l7, &h7);
+    iv_sub(l4, h4, l7, h7, &l4, &h4);
+    ol[6] = l4; oh[6] = h4;
+    ol[7] = 0x0.0p+0; oh[7] = 0x0.0p+0;
+    ol[8] = 0x0.0p+0; oh[8] = 0x0.0p+0;
+    iv_twice(l0, h0, &l0, &h0);
+    ol[9] = l0; oh[9] = h0;
+    ol[10] = 0x0.0p+0; oh[10] = 0x0.0p+0;
+    ol[11] = 0x0.0p+0; oh[11] = 0x0.0p+0;
+    ol[12] = 0x0.0p+0; oh[12] = 0x0.0p+0;
+    iv_twice(l5, h5, &l5, &h5);
+    ol[13] = l5; oh[13] = h5;
+    ol[14] = 0x0.0p+0; oh[14] = 0x0.0p+0;
+    ol[15] = 0x0.0p+0; oh[15] = 0x0.0p+0;
+    ol[16] = 0x0.0p+0; oh[16] = 0x0.0p+0;
+    iv_twice(l6, h6, &l6, &h6);
+    ol[17] = l6; oh[17] = h6;
+    for (int q = 0; q < 18; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m4_jacobians(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
-    for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 18, *oh = out_hi + b * 18;
-        double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6, l7, h7, l8, h8;
-        l0 = il[3]; h0 = ih[3];
-        l1 = il[0]; h1 = ih[0];
-        l2 = il[8]; h2 = ih[8];
-        l3 = il[2]; h3 = ih[2];
-        iv_sin(l3, h3, &l4, &h4);
-        iv_mul(l2, h2, l4, h4, &l4, &h4);
-        iv_sub(l1, h1, l4, h4, &l4, &h4);
-        iv_sub(l0, h0, l4, h4, &l0, &h0);
-        iv_twice(l0, h0, &l4, &h4);
-        iv_neg(l4, h4, &l5, &h5);
-        ol[0] = l5; oh[0] = h5;
-        l5 = il[4]; h5 = ih[4];
-        iv_sub(l5, h5, l1, h1, &l5, &h5);
-        iv_twice(l5, h5, &l6, &h6);
-        iv_neg(l6, h6, &l6, &h6);
-        ol[1] = l6; oh[1] = h6;
-        l6 = il[5]; h6 = ih[5];
-        iv_sub(l6, h6, l1, h1, &l6, &h6);
-        iv_twice(l6, h6, &l1, &h1);
-        iv_neg(l1, h1, &l1, &h1);
-        ol[2] = l1; oh[2] = h1;
-        l1 = il[1]; h1 = ih[1];
-        iv_twice(l1, h1, &l7, &h7);
-        ol[3] = l7; oh[3] = h7;
-        iv_twice(l1, h1, &l7, &h7);
-        ol[4] = l7; oh[4] = h7;
-        l7 = il[7]; h7 = ih[7];
-        l8 = il[9]; h8 = ih[9];
-        iv_sub(l7, h7, l8, h8, &l7, &h7);
-        iv_add(l1, h1, l8, h8, &l1, &h1);
-        iv_sub(l7, h7, l1, h1, &l7, &h7);
-        iv_twice(l7, h7, &l7, &h7);
-        iv_neg(l7, h7, &l7, &h7);
-        ol[5] = l7; oh[5] = h7;
-        iv_cos(l3, h3, &l7, &h7);
-        iv_mul(l2, h2, l7, h7, &l7, &h7);
-        iv_mul(l4, h4, l7, h7, &l4, &h4);
-        iv_cos(l3, h3, &l7, &h7);
-        iv_mul(l2, h2, l7, h7, &l7, &h7);
-        l1 = il[6]; h1 = ih[6];
-        iv_div(l1, h1, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l1, &h1);
-        iv_sub(l7, h7, l1, h1, &l7, &h7);
-        iv_twice(l7, h7, &l7, &h7);
-        iv_sin(l3, h3, &l3, &h3);
-        iv_mul(l2, h2, l3, h3, &l2, &h2);
-        iv_mul(l7, h7, l2, h2, &l7, &h7);
-        iv_sub(l4, h4, l7, h7, &l4, &h4);
-        ol[6] = l4; oh[6] = h4;
-        ol[7] = 0x0.0p+0; oh[7] = 0x0.0p+0;
-        ol[8] = 0x0.0p+0; oh[8] = 0x0.0p+0;
-        iv_twice(l0, h0, &l0, &h0);
-        ol[9] = l0; oh[9] = h0;
-        ol[10] = 0x0.0p+0; oh[10] = 0x0.0p+0;
-        ol[11] = 0x0.0p+0; oh[11] = 0x0.0p+0;
-        ol[12] = 0x0.0p+0; oh[12] = 0x0.0p+0;
-        iv_twice(l5, h5, &l5, &h5);
-        ol[13] = l5; oh[13] = h5;
-        ol[14] = 0x0.0p+0; oh[14] = 0x0.0p+0;
-        ol[15] = 0x0.0p+0; oh[15] = 0x0.0p+0;
-        ol[16] = 0x0.0p+0; oh[16] = 0x0.0p+0;
-        iv_twice(l6, h6, &l6, &h6);
-        ol[17] = l6; oh[17] = h6;
-        for (int q = 0; q < 18; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
-    }
+    for (long long b = 0; b < n; ++b)
+        mmpr_m4_jacobians_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 18, out_hi + b * 18);
 }
 
-const char mmpr_m4_jacobians_digest[] = "47e2fdf21af603f1488da28cf66d31d8";
+const char mmpr_m4_jacobians_digest[] = "bae32b35bd79fb3304688d2fc00a45cb";
 
-/* m4_det_a_g: X, rho, g -> det_a */
+/* m4_det_a_g: X, rho, g -> det_a, one box */
+static inline void mmpr_m4_det_a_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6;
+    l0 = il[4]; h0 = ih[4];
+    l1 = il[0]; h1 = ih[0];
+    iv_sub(l0, h0, l1, h1, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    l2 = il[3]; h2 = ih[3];
+    l3 = il[8]; h3 = ih[8];
+    l4 = il[2]; h4 = ih[2];
+    iv_sin(l4, h4, &l5, &h5);
+    iv_mul(l3, h3, l5, h5, &l5, &h5);
+    iv_sub(l1, h1, l5, h5, &l5, &h5);
+    iv_sub(l2, h2, l5, h5, &l2, &h2);
+    iv_twice(l2, h2, &l2, &h2);
+    iv_cos(l4, h4, &l5, &h5);
+    iv_mul(l3, h3, l5, h5, &l5, &h5);
+    iv_mul(l2, h2, l5, h5, &l2, &h2);
+    iv_cos(l4, h4, &l5, &h5);
+    iv_mul(l3, h3, l5, h5, &l5, &h5);
+    l6 = il[6]; h6 = ih[6];
+    iv_div(l6, h6, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l6, &h6);
+    iv_sub(l5, h5, l6, h6, &l5, &h5);
+    iv_twice(l5, h5, &l5, &h5);
+    iv_sin(l4, h4, &l4, &h4);
+    iv_mul(l3, h3, l4, h4, &l3, &h3);
+    iv_mul(l5, h5, l3, h3, &l5, &h5);
+    iv_sub(l2, h2, l5, h5, &l2, &h2);
+    l5 = il[7]; h5 = ih[7];
+    l3 = il[9]; h3 = ih[9];
+    iv_sub(l5, h5, l3, h3, &l5, &h5);
+    l4 = il[1]; h4 = ih[1];
+    iv_add(l4, h4, l3, h3, &l3, &h3);
+    iv_sub(l5, h5, l3, h3, &l5, &h5);
+    iv_twice(l5, h5, &l5, &h5);
+    iv_mul(l2, h2, l5, h5, &l5, &h5);
+    iv_mul(l0, h0, l5, h5, &l0, &h0);
+    iv_twice(l4, h4, &l4, &h4);
+    l5 = il[5]; h5 = ih[5];
+    iv_sub(l5, h5, l1, h1, &l5, &h5);
+    iv_twice(l5, h5, &l5, &h5);
+    iv_mul(l2, h2, l5, h5, &l2, &h2);
+    iv_mul(l4, h4, l2, h2, &l4, &h4);
+    iv_add(l0, h0, l4, h4, &l0, &h0);
+    ol[0] = l0; oh[0] = h0;
+    for (int q = 0; q < 1; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m4_det_a(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
-    for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 1, *oh = out_hi + b * 1;
-        double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6;
-        l0 = il[4]; h0 = ih[4];
-        l1 = il[0]; h1 = ih[0];
-        iv_sub(l0, h0, l1, h1, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        l2 = il[3]; h2 = ih[3];
-        l3 = il[8]; h3 = ih[8];
-        l4 = il[2]; h4 = ih[2];
-        iv_sin(l4, h4, &l5, &h5);
-        iv_mul(l3, h3, l5, h5, &l5, &h5);
-        iv_sub(l1, h1, l5, h5, &l5, &h5);
-        iv_sub(l2, h2, l5, h5, &l2, &h2);
-        iv_twice(l2, h2, &l2, &h2);
-        iv_cos(l4, h4, &l5, &h5);
-        iv_mul(l3, h3, l5, h5, &l5, &h5);
-        iv_mul(l2, h2, l5, h5, &l2, &h2);
-        iv_cos(l4, h4, &l5, &h5);
-        iv_mul(l3, h3, l5, h5, &l5, &h5);
-        l6 = il[6]; h6 = ih[6];
-        iv_div(l6, h6, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l6, &h6);
-        iv_sub(l5, h5, l6, h6, &l5, &h5);
-        iv_twice(l5, h5, &l5, &h5);
-        iv_sin(l4, h4, &l4, &h4);
-        iv_mul(l3, h3, l4, h4, &l3, &h3);
-        iv_mul(l5, h5, l3, h3, &l5, &h5);
-        iv_sub(l2, h2, l5, h5, &l2, &h2);
-        l5 = il[7]; h5 = ih[7];
-        l3 = il[9]; h3 = ih[9];
-        iv_sub(l5, h5, l3, h3, &l5, &h5);
-        l4 = il[1]; h4 = ih[1];
-        iv_add(l4, h4, l3, h3, &l3, &h3);
-        iv_sub(l5, h5, l3, h3, &l5, &h5);
-        iv_twice(l5, h5, &l5, &h5);
-        iv_mul(l2, h2, l5, h5, &l5, &h5);
-        iv_mul(l0, h0, l5, h5, &l0, &h0);
-        iv_twice(l4, h4, &l4, &h4);
-        l5 = il[5]; h5 = ih[5];
-        iv_sub(l5, h5, l1, h1, &l5, &h5);
-        iv_twice(l5, h5, &l5, &h5);
-        iv_mul(l2, h2, l5, h5, &l2, &h2);
-        iv_mul(l4, h4, l2, h2, &l4, &h4);
-        iv_add(l0, h0, l4, h4, &l0, &h0);
-        ol[0] = l0; oh[0] = h0;
-        for (int q = 0; q < 1; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
-    }
+    for (long long b = 0; b < n; ++b)
+        mmpr_m4_det_a_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 1, out_hi + b * 1);
 }
 
-const char mmpr_m4_det_a_digest[] = "68b72e5cf173b3aed758bfc70234b763";
+const char mmpr_m4_det_a_digest[] = "dc73196315582f4f6b5353601aaa9357";
 
-/* m4_det_b_g: X, rho, g -> det_b */
+/* m4_det_b_g: X, rho, g -> det_b, one box */
+static inline void mmpr_m4_det_b_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1, l2, h2, l3, h3;
+    l0 = il[3]; h0 = ih[3];
+    l1 = il[0]; h1 = ih[0];
+    l2 = il[8]; h2 = ih[8];
+    l3 = il[2]; h3 = ih[2];
+    iv_sin(l3, h3, &l3, &h3);
+    iv_mul(l2, h2, l3, h3, &l2, &h2);
+    iv_sub(l1, h1, l2, h2, &l2, &h2);
+    iv_sub(l0, h0, l2, h2, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    l2 = il[4]; h2 = ih[4];
+    iv_sub(l2, h2, l1, h1, &l2, &h2);
+    iv_twice(l2, h2, &l2, &h2);
+    l3 = il[5]; h3 = ih[5];
+    iv_sub(l3, h3, l1, h1, &l3, &h3);
+    iv_twice(l3, h3, &l3, &h3);
+    iv_mul(l2, h2, l3, h3, &l2, &h2);
+    iv_mul(l0, h0, l2, h2, &l0, &h0);
+    ol[0] = l0; oh[0] = h0;
+    for (int q = 0; q < 1; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m4_det_b(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
-    for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 1, *oh = out_hi + b * 1;
-        double l0, h0, l1, h1, l2, h2, l3, h3;
-        l0 = il[3]; h0 = ih[3];
-        l1 = il[0]; h1 = ih[0];
-        l2 = il[8]; h2 = ih[8];
-        l3 = il[2]; h3 = ih[2];
-        iv_sin(l3, h3, &l3, &h3);
-        iv_mul(l2, h2, l3, h3, &l2, &h2);
-        iv_sub(l1, h1, l2, h2, &l2, &h2);
-        iv_sub(l0, h0, l2, h2, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        l2 = il[4]; h2 = ih[4];
-        iv_sub(l2, h2, l1, h1, &l2, &h2);
-        iv_twice(l2, h2, &l2, &h2);
-        l3 = il[5]; h3 = ih[5];
-        iv_sub(l3, h3, l1, h1, &l3, &h3);
-        iv_twice(l3, h3, &l3, &h3);
-        iv_mul(l2, h2, l3, h3, &l2, &h2);
-        iv_mul(l0, h0, l2, h2, &l0, &h0);
-        ol[0] = l0; oh[0] = h0;
-        for (int q = 0; q < 1; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
-    }
+    for (long long b = 0; b < n; ++b)
+        mmpr_m4_det_b_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 1, out_hi + b * 1);
 }
 
-const char mmpr_m4_det_b_digest[] = "33eb20c7fcec3340eb882de9cbccb3e0";
+const char mmpr_m4_det_b_digest[] = "eaa15610150a8b639574dcfddb5981c3";
 
-/* m4_det_a_factors_g: X, rho, g -> factors */
+/* m4_det_a_factors_g: X, rho, g -> factors, one box */
+static inline void mmpr_m4_det_a_factors_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5;
+    l0 = il[3]; h0 = ih[3];
+    l1 = il[0]; h1 = ih[0];
+    l2 = il[8]; h2 = ih[8];
+    l3 = il[2]; h3 = ih[2];
+    iv_sin(l3, h3, &l4, &h4);
+    iv_mul(l2, h2, l4, h4, &l4, &h4);
+    iv_sub(l1, h1, l4, h4, &l4, &h4);
+    iv_sub(l0, h0, l4, h4, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    iv_cos(l3, h3, &l4, &h4);
+    iv_mul(l2, h2, l4, h4, &l4, &h4);
+    iv_mul(l0, h0, l4, h4, &l0, &h0);
+    iv_cos(l3, h3, &l4, &h4);
+    iv_mul(l2, h2, l4, h4, &l4, &h4);
+    l5 = il[6]; h5 = ih[6];
+    iv_div(l5, h5, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l5, &h5);
+    iv_sub(l4, h4, l5, h5, &l4, &h4);
+    iv_twice(l4, h4, &l4, &h4);
+    iv_sin(l3, h3, &l3, &h3);
+    iv_mul(l2, h2, l3, h3, &l2, &h2);
+    iv_mul(l4, h4, l2, h2, &l4, &h4);
+    iv_sub(l0, h0, l4, h4, &l0, &h0);
+    ol[0] = l0; oh[0] = h0;
+    l0 = il[4]; h0 = ih[4];
+    iv_sub(l0, h0, l1, h1, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    l4 = il[7]; h4 = ih[7];
+    l2 = il[9]; h2 = ih[9];
+    iv_sub(l4, h4, l2, h2, &l4, &h4);
+    l3 = il[1]; h3 = ih[1];
+    iv_add(l3, h3, l2, h2, &l2, &h2);
+    iv_sub(l4, h4, l2, h2, &l4, &h4);
+    iv_twice(l4, h4, &l4, &h4);
+    iv_mul(l0, h0, l4, h4, &l0, &h0);
+    iv_twice(l3, h3, &l3, &h3);
+    l4 = il[5]; h4 = ih[5];
+    iv_sub(l4, h4, l1, h1, &l4, &h4);
+    iv_twice(l4, h4, &l4, &h4);
+    iv_mul(l3, h3, l4, h4, &l3, &h3);
+    iv_add(l0, h0, l3, h3, &l0, &h0);
+    ol[1] = l0; oh[1] = h0;
+    for (int q = 0; q < 2; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m4_det_a_factors(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
-    for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 2, *oh = out_hi + b * 2;
-        double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5;
-        l0 = il[3]; h0 = ih[3];
-        l1 = il[0]; h1 = ih[0];
-        l2 = il[8]; h2 = ih[8];
-        l3 = il[2]; h3 = ih[2];
-        iv_sin(l3, h3, &l4, &h4);
-        iv_mul(l2, h2, l4, h4, &l4, &h4);
-        iv_sub(l1, h1, l4, h4, &l4, &h4);
-        iv_sub(l0, h0, l4, h4, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        iv_cos(l3, h3, &l4, &h4);
-        iv_mul(l2, h2, l4, h4, &l4, &h4);
-        iv_mul(l0, h0, l4, h4, &l0, &h0);
-        iv_cos(l3, h3, &l4, &h4);
-        iv_mul(l2, h2, l4, h4, &l4, &h4);
-        l5 = il[6]; h5 = ih[6];
-        iv_div(l5, h5, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l5, &h5);
-        iv_sub(l4, h4, l5, h5, &l4, &h4);
-        iv_twice(l4, h4, &l4, &h4);
-        iv_sin(l3, h3, &l3, &h3);
-        iv_mul(l2, h2, l3, h3, &l2, &h2);
-        iv_mul(l4, h4, l2, h2, &l4, &h4);
-        iv_sub(l0, h0, l4, h4, &l0, &h0);
-        ol[0] = l0; oh[0] = h0;
-        l0 = il[4]; h0 = ih[4];
-        iv_sub(l0, h0, l1, h1, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        l4 = il[7]; h4 = ih[7];
-        l2 = il[9]; h2 = ih[9];
-        iv_sub(l4, h4, l2, h2, &l4, &h4);
-        l3 = il[1]; h3 = ih[1];
-        iv_add(l3, h3, l2, h2, &l2, &h2);
-        iv_sub(l4, h4, l2, h2, &l4, &h4);
-        iv_twice(l4, h4, &l4, &h4);
-        iv_mul(l0, h0, l4, h4, &l0, &h0);
-        iv_twice(l3, h3, &l3, &h3);
-        l4 = il[5]; h4 = ih[5];
-        iv_sub(l4, h4, l1, h1, &l4, &h4);
-        iv_twice(l4, h4, &l4, &h4);
-        iv_mul(l3, h3, l4, h4, &l3, &h3);
-        iv_add(l0, h0, l3, h3, &l0, &h0);
-        ol[1] = l0; oh[1] = h0;
-        for (int q = 0; q < 2; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
-    }
+    for (long long b = 0; b < n; ++b)
+        mmpr_m4_det_a_factors_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 2, out_hi + b * 2);
 }
 
-const char mmpr_m4_det_a_factors_digest[] = "e8c86845807e80646a55c02572339ea7";
+const char mmpr_m4_det_a_factors_digest[] = "87fbd2be9c353e756aed5d21b5c39e00";
 
-/* m4_det_b_factors_g: X, rho, g -> factors */
+/* m4_det_b_factors_g: X, rho, g -> factors, one box */
+static inline void mmpr_m4_det_b_factors_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1, l2, h2, l3, h3;
+    l0 = il[3]; h0 = ih[3];
+    l1 = il[0]; h1 = ih[0];
+    l2 = il[8]; h2 = ih[8];
+    l3 = il[2]; h3 = ih[2];
+    iv_sin(l3, h3, &l3, &h3);
+    iv_mul(l2, h2, l3, h3, &l2, &h2);
+    iv_sub(l1, h1, l2, h2, &l2, &h2);
+    iv_sub(l0, h0, l2, h2, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    ol[0] = l0; oh[0] = h0;
+    l0 = il[4]; h0 = ih[4];
+    iv_sub(l0, h0, l1, h1, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    ol[1] = l0; oh[1] = h0;
+    l0 = il[5]; h0 = ih[5];
+    iv_sub(l0, h0, l1, h1, &l0, &h0);
+    iv_twice(l0, h0, &l0, &h0);
+    ol[2] = l0; oh[2] = h0;
+    for (int q = 0; q < 3; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m4_det_b_factors(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
-    for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 3, *oh = out_hi + b * 3;
-        double l0, h0, l1, h1, l2, h2, l3, h3;
-        l0 = il[3]; h0 = ih[3];
-        l1 = il[0]; h1 = ih[0];
-        l2 = il[8]; h2 = ih[8];
-        l3 = il[2]; h3 = ih[2];
-        iv_sin(l3, h3, &l3, &h3);
-        iv_mul(l2, h2, l3, h3, &l2, &h2);
-        iv_sub(l1, h1, l2, h2, &l2, &h2);
-        iv_sub(l0, h0, l2, h2, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        ol[0] = l0; oh[0] = h0;
-        l0 = il[4]; h0 = ih[4];
-        iv_sub(l0, h0, l1, h1, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        ol[1] = l0; oh[1] = h0;
-        l0 = il[5]; h0 = ih[5];
-        iv_sub(l0, h0, l1, h1, &l0, &h0);
-        iv_twice(l0, h0, &l0, &h0);
-        ol[2] = l0; oh[2] = h0;
-        for (int q = 0; q < 3; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
-    }
+    for (long long b = 0; b < n; ++b)
+        mmpr_m4_det_b_factors_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 3, out_hi + b * 3);
 }
 
-const char mmpr_m4_det_b_factors_digest[] = "71c5eb0305d721607e32dbeab165c612";
+const char mmpr_m4_det_b_factors_digest[] = "b1956afaab1b29f5f9d210beb386eb09";
 
-/* m4_points_g: X, rho, g -> B, C */
+/* m4_points_g: X, rho, g -> B, C, one box */
+static inline void mmpr_m4_points_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4;
+    l0 = il[6]; h0 = ih[6];
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
+    iv_neg(l2, h2, &l2, &h2);
+    ol[0] = l2; oh[0] = h2;
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
+    l1 = il[8]; h1 = ih[8];
+    iv_sub(l0, h0, l1, h1, &l0, &h0);
+    ol[1] = l0; oh[1] = h0;
+    ol[2] = 0x0.0p+0; oh[2] = 0x0.0p+0;
+    l2 = il[3]; h2 = ih[3];
+    ol[3] = l2; oh[3] = h2;
+    l2 = il[4]; h2 = ih[4];
+    ol[4] = l2; oh[4] = h2;
+    l2 = il[5]; h2 = ih[5];
+    ol[5] = l2; oh[5] = h2;
+    ol[6] = 0x0.0p+0; oh[6] = 0x0.0p+0;
+    ol[7] = 0x0.0p+0; oh[7] = 0x0.0p+0;
+    l2 = il[7]; h2 = ih[7];
+    l3 = il[9]; h3 = ih[9];
+    iv_sub(l2, h2, l3, h3, &l2, &h2);
+    ol[8] = l2; oh[8] = h2;
+    l2 = il[2]; h2 = ih[2];
+    iv_cos(l2, h2, &l4, &h4);
+    iv_mul(l1, h1, l4, h4, &l4, &h4);
+    iv_neg(l4, h4, &l4, &h4);
+    ol[9] = l4; oh[9] = h4;
+    ol[10] = 0x0.0p+0; oh[10] = 0x0.0p+0;
+    ol[11] = 0x0.0p+0; oh[11] = 0x0.0p+0;
+    l0 = il[0]; h0 = ih[0];
+    iv_sin(l2, h2, &l2, &h2);
+    iv_mul(l1, h1, l2, h2, &l1, &h1);
+    iv_sub(l0, h0, l1, h1, &l1, &h1);
+    ol[12] = l1; oh[12] = h1;
+    ol[13] = l0; oh[13] = h0;
+    ol[14] = l0; oh[14] = h0;
+    l0 = il[1]; h0 = ih[1];
+    ol[15] = l0; oh[15] = h0;
+    ol[16] = l0; oh[16] = h0;
+    iv_add(l0, h0, l3, h3, &l0, &h0);
+    ol[17] = l0; oh[17] = h0;
+    for (int q = 0; q < 18; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
 void mmpr_m4_points(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
+    for (long long b = 0; b < n; ++b)
+        mmpr_m4_points_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 18, out_hi + b * 18);
+}
+
+const char mmpr_m4_points_digest[] = "a3c73d3fe9f4a37772ad6d1dc8b51f73";
+
+/* kinematics/krawczyk.py `_iterations`, box by box, on the kernels mmpr_m4_F and mmpr_m4_jacobians: the same
+   operations in the same order (point_matvec, point_matmat, matvec: products, then sums in
+   index order, each rounded outward). Y (n, 3, 3) row-major; A and B come from mmpr_m4_jacobians's
+   output in CasADi's column-major order. */
+static inline void mmpr_m4_krawczyk_pmatvec(const double *y, const double *xl, const double *xh, double *rl, double *rh) {
+    for (int i = 0; i < 3; ++i) {
+        double sl = 0.0, sh = 0.0;
+        for (int j = 0; j < 3; ++j) {
+            double p1 = y[3 * i + j] * xl[j], p2 = y[3 * i + j] * xh[j];
+            double pl = dn(npmin(p1, p2)), ph = up(npmax(p1, p2));
+            if (j == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+        }
+        rl[i] = sl; rh[i] = sh;
+    }
+}
+static inline void mmpr_m4_krawczyk_yf(int path, const double *y, const double *xt, const double *rl, const double *rh,
+                              const double *ml, const double *mh, const double *vl, const double *vh, double half,
+                              const double *gl, const double *gh, double *YFl, double *YFh) {
+    double il[11], ih[11], Fl[9] = {0}, Fh[9] = {0};
+    for (int k = 0; k < 3; ++k) { il[k] = xt[k]; ih[k] = xt[k]; }
+    for (int k = 0; k < 5; ++k) { il[6 + k] = gl[k]; ih[6 + k] = gh[k]; }
+    if (!path) {
+        for (int k = 0; k < 3; ++k) { il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
+        mmpr_m4_F_box(il, ih, Fl, Fh);
+        mmpr_m4_krawczyk_pmatvec(y, Fl, Fh, YFl, YFh);
+        return;
+    }
+    double Jl[18] = {0}, Jh[18] = {0}, BVl[3], BVh[3], Gl[3], Gh[3], Pl[3], Ph[3];
+    for (int k = 0; k < 3; ++k) { il[3 + k] = ml[k]; ih[3 + k] = mh[k]; }
+    mmpr_m4_F_box(il, ih, Fl, Fh);
+    for (int k = 0; k < 3; ++k) { il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
+    mmpr_m4_jacobians_box(il, ih, Jl, Jh);
+    for (int i = 0; i < 3; ++i) {  /* matvec(B, velocity) */
+        double sl = 0.0, sh = 0.0;
+        for (int j = 0; j < 3; ++j) {
+            double pl, ph;
+            iv_mul(Jl[9 + i + 3 * j], Jh[9 + i + 3 * j], vl[j], vh[j], &pl, &ph);
+            if (j == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+        }
+        BVl[i] = sl; BVh[i] = sh;
+    }
+    mmpr_m4_krawczyk_pmatvec(y, BVl, BVh, Gl, Gh);
+    for (int i = 0; i < 3; ++i) iv_mul(Gl[i], Gh[i], -half, half, &Gl[i], &Gh[i]);
+    mmpr_m4_krawczyk_pmatvec(y, Fl, Fh, Pl, Ph);
+    for (int i = 0; i < 3; ++i) iv_add(Pl[i], Ph[i], Gl[i], Gh[i], &YFl[i], &YFh[i]);
+}
+void mmpr_m4_krawczyk(long long n, long long iterations, long long path, const double *rho_lo, const double *rho_hi,
+             const double *xc, const double *X_lo, const double *X_hi, const double *Y,
+             const double *mid_lo, const double *mid_hi, const double *vel_lo, const double *vel_hi,
+             const double *half, const double *g_lo, const double *g_hi,
+             unsigned char *proved_out, double *X_lo_out, double *X_hi_out, double *K_lo_out, double *K_hi_out) {
     for (long long b = 0; b < n; ++b) {
-        const double *il = in_lo + b * 11, *ih = in_hi + b * 11;
-        double *ol = out_lo + b * 18, *oh = out_hi + b * 18;
-        double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4;
-        l0 = il[6]; h0 = ih[6];
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
-        iv_neg(l2, h2, &l2, &h2);
-        ol[0] = l2; oh[0] = h2;
-        iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
-        l1 = il[8]; h1 = ih[8];
-        iv_sub(l0, h0, l1, h1, &l0, &h0);
-        ol[1] = l0; oh[1] = h0;
-        ol[2] = 0x0.0p+0; oh[2] = 0x0.0p+0;
-        l2 = il[3]; h2 = ih[3];
-        ol[3] = l2; oh[3] = h2;
-        l2 = il[4]; h2 = ih[4];
-        ol[4] = l2; oh[4] = h2;
-        l2 = il[5]; h2 = ih[5];
-        ol[5] = l2; oh[5] = h2;
-        ol[6] = 0x0.0p+0; oh[6] = 0x0.0p+0;
-        ol[7] = 0x0.0p+0; oh[7] = 0x0.0p+0;
-        l2 = il[7]; h2 = ih[7];
-        l3 = il[9]; h3 = ih[9];
-        iv_sub(l2, h2, l3, h3, &l2, &h2);
-        ol[8] = l2; oh[8] = h2;
-        l2 = il[2]; h2 = ih[2];
-        iv_cos(l2, h2, &l4, &h4);
-        iv_mul(l1, h1, l4, h4, &l4, &h4);
-        iv_neg(l4, h4, &l4, &h4);
-        ol[9] = l4; oh[9] = h4;
-        ol[10] = 0x0.0p+0; oh[10] = 0x0.0p+0;
-        ol[11] = 0x0.0p+0; oh[11] = 0x0.0p+0;
-        l0 = il[0]; h0 = ih[0];
-        iv_sin(l2, h2, &l2, &h2);
-        iv_mul(l1, h1, l2, h2, &l1, &h1);
-        iv_sub(l0, h0, l1, h1, &l1, &h1);
-        ol[12] = l1; oh[12] = h1;
-        ol[13] = l0; oh[13] = h0;
-        ol[14] = l0; oh[14] = h0;
-        l0 = il[1]; h0 = ih[1];
-        ol[15] = l0; oh[15] = h0;
-        ol[16] = l0; oh[16] = h0;
-        iv_add(l0, h0, l3, h3, &l0, &h0);
-        ol[17] = l0; oh[17] = h0;
-        for (int q = 0; q < 18; ++q)
-            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+        const double *y = Y + 9 * b, *rl = rho_lo + 3 * b, *rh = rho_hi + 3 * b, *c = xc + 3 * b;
+        const double *ml = path ? mid_lo + 3 * b : 0, *mh = path ? mid_hi + 3 * b : 0;
+        const double *vl = path ? vel_lo + 3 * b : 0, *vh = path ? vel_hi + 3 * b : 0;
+        double hb = path ? half[b] : 0.0;
+        double xt[3], Xl[3], Xh[3], YFl[3], YFh[3];
+        for (int k = 0; k < 3; ++k) { xt[k] = c[k]; Xl[k] = X_lo[3 * b + k]; Xh[k] = X_hi[3 * b + k]; }
+        mmpr_m4_krawczyk_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, YFl, YFh);
+        int proved = 0, empty = 0;
+        for (long long it = 0; it < iterations; ++it) {
+            double il[11], ih[11], Jl[18] = {0}, Jh[18] = {0}, Ml[9], Mh[9], Kl[3], Kh[3];
+            for (int k = 0; k < 3; ++k) { il[k] = Xl[k]; ih[k] = Xh[k]; il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
+            for (int k = 0; k < 5; ++k) { il[6 + k] = g_lo[k]; ih[6 + k] = g_hi[k]; }
+            mmpr_m4_jacobians_box(il, ih, Jl, Jh);
+            for (int i = 0; i < 3; ++i)  /* I - point_matmat(Y, A) */
+                for (int q = 0; q < 3; ++q) {
+                    double sl = 0.0, sh = 0.0;
+                    for (int k = 0; k < 3; ++k) {
+                        double p1 = y[3 * i + k] * Jl[k + 3 * q], p2 = y[3 * i + k] * Jh[k + 3 * q];
+                        double pl = dn(npmin(p1, p2)), ph = up(npmax(p1, p2));
+                        if (k == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+                    }
+                    double e = (i == q) ? 1.0 : 0.0;
+                    iv_sub(e, e, sl, sh, &Ml[3 * i + q], &Mh[3 * i + q]);
+                }
+            for (int i = 0; i < 3; ++i) {  /* K = (xt - YF) + M (X - xt) */
+                double sl = 0.0, sh = 0.0;
+                for (int j = 0; j < 3; ++j) {
+                    double dl, dh, pl, ph;
+                    iv_sub(Xl[j], Xh[j], xt[j], xt[j], &dl, &dh);
+                    iv_mul(Ml[3 * i + j], Mh[3 * i + j], dl, dh, &pl, &ph);
+                    if (j == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+                }
+                double tl, th;
+                iv_sub(xt[i], xt[i], YFl[i], YFh[i], &tl, &th);
+                iv_add(tl, th, sl, sh, &Kl[i], &Kh[i]);
+            }
+            if (it == 0)
+                for (int k = 0; k < 3; ++k) { K_lo_out[3 * b + k] = Kl[k]; K_hi_out[3 * b + k] = Kh[k]; }
+            int inside = 1;
+            for (int k = 0; k < 3; ++k) inside &= (Kl[k] > Xl[k]) && (Kh[k] < Xh[k]);
+            if (inside && !empty) proved = 1;
+            for (int k = 0; k < 3; ++k) {
+                Xl[k] = isnan(Kl[k]) ? Xl[k] : npmax(Xl[k], Kl[k]);
+                Xh[k] = isnan(Kh[k]) ? Xh[k] : npmin(Xh[k], Kh[k]);
+            }
+            for (int k = 0; k < 3; ++k) if (Xl[k] > Xh[k]) empty = 1;
+            if (empty) for (int k = 0; k < 3; ++k) { Xl[k] = c[k]; Xh[k] = c[k]; }
+            if (it + 1 < iterations) {
+                int out = 0;
+                for (int k = 0; k < 3; ++k) out |= (xt[k] < Xl[k]) || (xt[k] > Xh[k]);
+                if (out) {
+                    for (int k = 0; k < 3; ++k) xt[k] = 0.5 * (Xl[k] + Xh[k]);
+                    mmpr_m4_krawczyk_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, YFl, YFh);
+                }
+            }
+        }
+        proved_out[b] = (unsigned char)(proved && !empty);
+        for (int k = 0; k < 3; ++k) { X_lo_out[3 * b + k] = Xl[k]; X_hi_out[3 * b + k] = Xh[k]; }
     }
 }
 
-const char mmpr_m4_points_digest[] = "34f84c7c69ab86e51c1d48e6e70ce1de";
+const char mmpr_m4_krawczyk_digest[] = "2bec792589d7b7197f30114f683f89b0";
 
 static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_interval_kernels",
     "Interval kernels of the closure Functions (ctypes entry points; see kinematics/kernels.py).",

@@ -25,6 +25,7 @@ from __future__ import annotations
 import argparse
 import hashlib
 import math
+import string
 import sys
 from pathlib import Path
 
@@ -206,24 +207,154 @@ def kernel_source(fun: ca.Function, name: str) -> str:
             _, r, op, operands = step
             args = ", ".join(x for a in operands for x in ref(a))
             body.append(f"iv_{op}({args}, &l{r}, &h{r});")
-    decl = (f"        double {', '.join(f'l{r}, h{r}' for r in regs)};" if regs else "")
+    decl = (f"    double {', '.join(f'l{r}, h{r}' for r in regs)};" if regs else "")
     lines = [
-        f"/* {fun.name()}: {', '.join(fun.name_in())} -> {', '.join(fun.name_out())} */",
-        f"void {name}(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {{",
-        "    for (long long b = 0; b < n; ++b) {",
-        f"        const double *il = in_lo + b * {in_off[-1]}, *ih = in_hi + b * {in_off[-1]};",
-        f"        double *ol = out_lo + b * {out_off[-1]}, *oh = out_hi + b * {out_off[-1]};",
+        f"/* {fun.name()}: {', '.join(fun.name_in())} -> {', '.join(fun.name_out())}, one box */",
+        f"static inline void {name}_box(const double *il, const double *ih, double *ol, double *oh) {{",
     ]
     if decl:
         lines.append(decl)
-    lines += ["        " + line for line in body]
+    lines += ["    " + line for line in body]
     lines += [
-        f"        for (int q = 0; q < {out_off[-1]}; ++q)",
-        "            if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }",
-        "    }",
+        f"    for (int q = 0; q < {out_off[-1]}; ++q)",
+        "        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }",
+        "}",
+        f"void {name}(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {{",
+        "    for (long long b = 0; b < n; ++b)",
+        f"        {name}_box(in_lo + b * {in_off[-1]}, in_hi + b * {in_off[-1]}, out_lo + b * {out_off[-1]}, "
+        f"out_hi + b * {out_off[-1]});",
         "}",
     ]
     return "\n".join(lines) + "\n"
+
+
+KRAWCZYK = string.Template(r"""/* kinematics/krawczyk.py `_iterations`, box by box, on the kernels $F and $JAC: the same
+   operations in the same order (point_matvec, point_matmat, matvec: products, then sums in
+   index order, each rounded outward). Y (n, 3, 3) row-major; A and B come from $JAC's
+   output in CasADi's column-major order. */
+static inline void ${NAME}_pmatvec(const double *y, const double *xl, const double *xh, double *rl, double *rh) {
+    for (int i = 0; i < 3; ++i) {
+        double sl = 0.0, sh = 0.0;
+        for (int j = 0; j < 3; ++j) {
+            double p1 = y[3 * i + j] * xl[j], p2 = y[3 * i + j] * xh[j];
+            double pl = dn(npmin(p1, p2)), ph = up(npmax(p1, p2));
+            if (j == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+        }
+        rl[i] = sl; rh[i] = sh;
+    }
+}
+static inline void ${NAME}_yf(int path, const double *y, const double *xt, const double *rl, const double *rh,
+                              const double *ml, const double *mh, const double *vl, const double *vh, double half,
+                              const double *gl, const double *gh, double *YFl, double *YFh) {
+    double il[11], ih[11], Fl[9] = {0}, Fh[9] = {0};
+    for (int k = 0; k < 3; ++k) { il[k] = xt[k]; ih[k] = xt[k]; }
+    for (int k = 0; k < 5; ++k) { il[6 + k] = gl[k]; ih[6 + k] = gh[k]; }
+    if (!path) {
+        for (int k = 0; k < 3; ++k) { il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
+        ${F}_box(il, ih, Fl, Fh);
+        ${NAME}_pmatvec(y, Fl, Fh, YFl, YFh);
+        return;
+    }
+    double Jl[18] = {0}, Jh[18] = {0}, BVl[3], BVh[3], Gl[3], Gh[3], Pl[3], Ph[3];
+    for (int k = 0; k < 3; ++k) { il[3 + k] = ml[k]; ih[3 + k] = mh[k]; }
+    ${F}_box(il, ih, Fl, Fh);
+    for (int k = 0; k < 3; ++k) { il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
+    ${JAC}_box(il, ih, Jl, Jh);
+    for (int i = 0; i < 3; ++i) {  /* matvec(B, velocity) */
+        double sl = 0.0, sh = 0.0;
+        for (int j = 0; j < 3; ++j) {
+            double pl, ph;
+            iv_mul(Jl[9 + i + 3 * j], Jh[9 + i + 3 * j], vl[j], vh[j], &pl, &ph);
+            if (j == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+        }
+        BVl[i] = sl; BVh[i] = sh;
+    }
+    ${NAME}_pmatvec(y, BVl, BVh, Gl, Gh);
+    for (int i = 0; i < 3; ++i) iv_mul(Gl[i], Gh[i], -half, half, &Gl[i], &Gh[i]);
+    ${NAME}_pmatvec(y, Fl, Fh, Pl, Ph);
+    for (int i = 0; i < 3; ++i) iv_add(Pl[i], Ph[i], Gl[i], Gh[i], &YFl[i], &YFh[i]);
+}
+void ${NAME}(long long n, long long iterations, long long path, const double *rho_lo, const double *rho_hi,
+             const double *xc, const double *X_lo, const double *X_hi, const double *Y,
+             const double *mid_lo, const double *mid_hi, const double *vel_lo, const double *vel_hi,
+             const double *half, const double *g_lo, const double *g_hi,
+             unsigned char *proved_out, double *X_lo_out, double *X_hi_out, double *K_lo_out, double *K_hi_out) {
+    for (long long b = 0; b < n; ++b) {
+        const double *y = Y + 9 * b, *rl = rho_lo + 3 * b, *rh = rho_hi + 3 * b, *c = xc + 3 * b;
+        const double *ml = path ? mid_lo + 3 * b : 0, *mh = path ? mid_hi + 3 * b : 0;
+        const double *vl = path ? vel_lo + 3 * b : 0, *vh = path ? vel_hi + 3 * b : 0;
+        double hb = path ? half[b] : 0.0;
+        double xt[3], Xl[3], Xh[3], YFl[3], YFh[3];
+        for (int k = 0; k < 3; ++k) { xt[k] = c[k]; Xl[k] = X_lo[3 * b + k]; Xh[k] = X_hi[3 * b + k]; }
+        ${NAME}_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, YFl, YFh);
+        int proved = 0, empty = 0;
+        for (long long it = 0; it < iterations; ++it) {
+            double il[11], ih[11], Jl[18] = {0}, Jh[18] = {0}, Ml[9], Mh[9], Kl[3], Kh[3];
+            for (int k = 0; k < 3; ++k) { il[k] = Xl[k]; ih[k] = Xh[k]; il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
+            for (int k = 0; k < 5; ++k) { il[6 + k] = g_lo[k]; ih[6 + k] = g_hi[k]; }
+            ${JAC}_box(il, ih, Jl, Jh);
+            for (int i = 0; i < 3; ++i)  /* I - point_matmat(Y, A) */
+                for (int q = 0; q < 3; ++q) {
+                    double sl = 0.0, sh = 0.0;
+                    for (int k = 0; k < 3; ++k) {
+                        double p1 = y[3 * i + k] * Jl[k + 3 * q], p2 = y[3 * i + k] * Jh[k + 3 * q];
+                        double pl = dn(npmin(p1, p2)), ph = up(npmax(p1, p2));
+                        if (k == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+                    }
+                    double e = (i == q) ? 1.0 : 0.0;
+                    iv_sub(e, e, sl, sh, &Ml[3 * i + q], &Mh[3 * i + q]);
+                }
+            for (int i = 0; i < 3; ++i) {  /* K = (xt - YF) + M (X - xt) */
+                double sl = 0.0, sh = 0.0;
+                for (int j = 0; j < 3; ++j) {
+                    double dl, dh, pl, ph;
+                    iv_sub(Xl[j], Xh[j], xt[j], xt[j], &dl, &dh);
+                    iv_mul(Ml[3 * i + j], Mh[3 * i + j], dl, dh, &pl, &ph);
+                    if (j == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+                }
+                double tl, th;
+                iv_sub(xt[i], xt[i], YFl[i], YFh[i], &tl, &th);
+                iv_add(tl, th, sl, sh, &Kl[i], &Kh[i]);
+            }
+            if (it == 0)
+                for (int k = 0; k < 3; ++k) { K_lo_out[3 * b + k] = Kl[k]; K_hi_out[3 * b + k] = Kh[k]; }
+            int inside = 1;
+            for (int k = 0; k < 3; ++k) inside &= (Kl[k] > Xl[k]) && (Kh[k] < Xh[k]);
+            if (inside && !empty) proved = 1;
+            for (int k = 0; k < 3; ++k) {
+                Xl[k] = isnan(Kl[k]) ? Xl[k] : npmax(Xl[k], Kl[k]);
+                Xh[k] = isnan(Kh[k]) ? Xh[k] : npmin(Xh[k], Kh[k]);
+            }
+            for (int k = 0; k < 3; ++k) if (Xl[k] > Xh[k]) empty = 1;
+            if (empty) for (int k = 0; k < 3; ++k) { Xl[k] = c[k]; Xh[k] = c[k]; }
+            if (it + 1 < iterations) {
+                int out = 0;
+                for (int k = 0; k < 3; ++k) out |= (xt[k] < Xl[k]) || (xt[k] > Xh[k]);
+                if (out) {
+                    for (int k = 0; k < 3; ++k) xt[k] = 0.5 * (Xl[k] + Xh[k]);
+                    ${NAME}_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, YFl, YFh);
+                }
+            }
+        }
+        proved_out[b] = (unsigned char)(proved && !empty);
+        for (int k = 0; k < 3; ++k) { X_lo_out[3 * b + k] = Xl[k]; X_hi_out[3 * b + k] = Xh[k]; }
+    }
+}
+""")
+"""The Krawczyk iterations of one mode (kinematics.krawczyk `_iterations`), on its F and
+jacobians kernels; instantiated per mode."""
+
+
+def krawczyk_source(mode: Mode | int) -> str:
+    """The C function `symbol(mode, "krawczyk")` (see KRAWCZYK)."""
+    return KRAWCZYK.substitute(NAME=symbol(mode, "krawczyk"), F=symbol(mode, "F"), JAC=symbol(mode, "jacobians"))
+
+
+def krawczyk_kernel(mode: Mode | int) -> tuple[str, str]:
+    """(C source, digest) of the Krawczyk kernel of `mode`: its digest covers the F and
+    jacobians kernels it calls."""
+    source = krawczyk_source(mode)
+    return source, digest(kernel(mode, "F")[0] + kernel(mode, "jacobians")[0] + source)
 
 
 def digest(source: str) -> str:
@@ -251,6 +382,9 @@ def generate() -> str:
             source, dig = kernel(mode, name)
             parts.append(source)
             parts.append(f'const char {symbol(mode, name)}_digest[] = "{dig}";\n')
+        source, dig = krawczyk_kernel(mode)
+        parts.append(source)
+        parts.append(f'const char {symbol(mode, "krawczyk")}_digest[] = "{dig}";\n')
     parts.append(
         f"static struct PyModuleDef module = {{PyModuleDef_HEAD_INIT, \"{MODULE}\",\n"
         "    \"Interval kernels of the closure Functions (ctypes entry points; see kinematics/kernels.py).\",\n"

@@ -186,3 +186,60 @@ def _packed(mode: Mode, name: str, g: np.ndarray) -> Callable[..., list[iv.Inter
         return iv.shape_outputs(out_shapes, shape, [(out_lo[:, a:b], out_hi[:, a:b]) for a, b in zip(starts, cuts)])
 
     return evaluate
+
+
+@lru_cache(maxsize=None)
+def _compiled_krawczyk(mode: Mode):
+    """The compiled Krawczyk iterations of `mode` (ctypes function), or None with the reason."""
+    import ctypes
+
+    from .interval_c import krawczyk_kernel as source_of, symbol
+
+    lib, why = _library()
+    if lib is None:
+        return None, why
+    sym = symbol(mode, "krawczyk")
+    try:
+        fn = getattr(lib, sym)
+        built = ctypes.string_at(ctypes.addressof(ctypes.c_char.in_dll(lib, f"{sym}_digest")))
+    except (AttributeError, ValueError):
+        return None, f"kinematics._interval_kernels has no kernel {sym}: rebuild with `pip install -e .`"
+    if built.decode(errors="replace") != source_of(mode)[1]:
+        return None, (f"kinematics._interval_kernels is stale ({sym} was built from other source): "
+                      "run `python -m kinematics.interval_c` if the models changed, then `pip install -e .`")
+    fn.restype = None
+    fn.argtypes = [ctypes.c_longlong] * 3 + [ctypes.c_void_p] * 18
+    return fn, ""
+
+
+def krawczyk_kernel(model) -> Callable | None:
+    """The compiled form of `krawczyk._iterations` for the model's mode and geometry (same
+    arguments and results, the same bits), or None where the numpy evaluator is to be used
+    (MMPR_KERNELS=numpy, or no usable kernels: `parametric_interval` says why)."""
+    mode = Mode(int(model.spec.mode))
+    if not parametric_interval(mode, "jacobians").compiled or not parametric_interval(mode, "F").compiled:
+        return None
+    fn, why = _compiled_krawczyk(mode)
+    if fn is None:
+        if requested() == "c":
+            raise KernelsUnavailable(f"{ENV}=c: {why}")
+        return None
+    g = np.asarray(model.geometry.lengths(), dtype=float)
+
+    def iterate(model, rho_lo, rho_hi, xc, Xl, Xh, Y, iterations, rho_mid, velocity, half_time):
+        n = xc.shape[0]
+        c = np.ascontiguousarray
+        rho_lo, rho_hi, xc, Xl, Xh, Y = (c(a, dtype=float) for a in (rho_lo, rho_hi, xc, Xl, Xh, Y))
+        path = rho_mid is not None
+        if path:
+            ml, mh, vl, vh = (c(a, dtype=float) for a in (*rho_mid, *velocity))
+            half = c(np.broadcast_to(half_time, (n,)), dtype=float)
+        else:
+            ml = mh = vl = vh = half = xc  # not read
+        proved = np.zeros(n, dtype=np.uint8)
+        out_l, out_h, k_l, k_h = (np.empty((n, 3)) for _ in range(4))
+        fn(n, int(iterations), int(path), *(a.ctypes.data for a in (
+            rho_lo, rho_hi, xc, Xl, Xh, Y, ml, mh, vl, vh, half, g, g, proved, out_l, out_h, k_l, k_h)))
+        return proved.astype(bool), out_l, out_h, ((k_l, k_h) if iterations > 0 else None)
+
+    return iterate

@@ -159,3 +159,54 @@ def test_a_kernel_built_from_other_source_is_refused(monkeypatch):
     finally:
         kernels._compiled.cache_clear()
         kernels._WARNED.clear()
+
+
+@needs_c
+def test_a_krawczyk_kernel_built_from_other_source_is_refused(monkeypatch):
+    real = interval_c.krawczyk_kernel
+    monkeypatch.setattr(interval_c, "krawczyk_kernel", lambda mode: (real(mode)[0], "0" * 32))
+    kernels._compiled_krawczyk.cache_clear()
+    try:
+        monkeypatch.setenv(kernels.ENV, "auto")
+        assert kernels.krawczyk_kernel(ROBOT.model(3)) is None  # numpy's iterations then
+        monkeypatch.setenv(kernels.ENV, "c")
+        with pytest.raises(kernels.KernelsUnavailable, match="stale"):
+            kernels.krawczyk_kernel(ROBOT.model(3))
+    finally:
+        kernels._compiled_krawczyk.cache_clear()
+
+
+@needs_c
+@pytest.mark.parametrize("mode", MODES)
+@pytest.mark.parametrize("path", [False, True], ids=["box", "path"])
+def test_compiled_and_numpy_krawczyk_iterations_are_the_same_bits(mode, path, monkeypatch):
+    from kinematics import interval as iv
+    from kinematics.krawczyk import _iterations, inv3
+
+    rng = np.random.default_rng(7 + int(mode))
+    model = ROBOT.model(mode)
+    n = 300
+    pose = np.asarray(cm.INNER_POSES[int(mode)]) + rng.uniform(-0.1, 0.1, (n, 3))
+    rho = ROBOT.ik(mode, pose, (1, 1, 1))
+    keep = np.isfinite(rho).all(axis=1)
+    pose, rho, n = pose[keep], rho[keep], int(keep.sum())
+    w = 10.0 ** rng.uniform(-9, -1, (n, 1))  # from easily proved to hopeless boxes
+    Rl, Rh = rho - w * rng.random((n, 3)), rho + w * rng.random((n, 3))
+    xc = pose + 1e-3 * rng.standard_normal((n, 3)) * (rng.random((n, 1)) < 0.3)  # some guesses off
+    radius = 10.0 ** rng.uniform(-8, -1, (n, 3))
+    Xl, Xh = iv.down(xc - radius), iv.up(xc + radius)
+    Y = inv3(model.numpy["jacobians"](xc, 0.5 * (Rl + Rh))[0])
+    Y[:5] = np.nan  # a singular midpoint
+    extra = (None, None, None)
+    if path:
+        extra = ((Rl + 0.25 * (Rh - Rl), Rh - 0.25 * (Rh - Rl)), (-w * rng.random((n, 3)), w * rng.random((n, 3))),
+                 rng.uniform(0.0, 1e-2, n))
+    compiled = kernels.krawczyk_kernel(model)
+    assert compiled is not None
+    got = compiled(model, Rl, Rh, xc, Xl, Xh, Y, 3, *extra)
+    monkeypatch.setenv(kernels.ENV, "numpy")  # the reference: numpy all through
+    assert kernels.krawczyk_kernel(model) is None
+    want = _iterations(model, Rl, Rh, xc, Xl, Xh, Y, 3, *extra)
+    assert np.array_equal(got[0], want[0]) and 0 < got[0].sum() < n  # some proved, some not
+    for a, b in [(got[1], want[1]), (got[2], want[2]), *zip(got[3], want[3])]:
+        assert np.array_equal(_bits(a), _bits(b)), (mode, path)
