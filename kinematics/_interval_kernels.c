@@ -567,6 +567,145 @@ void mmpr_m1_krawczyk(long long n, long long iterations, long long path, const d
 
 const char mmpr_m1_krawczyk_digest[] = "6f9c00d7aa8b7c8fe4e1914e6d8904d3";
 
+/* m1_F_g, point values (numpy_eval.point_program), one point */
+static inline void mmpr_m1_F_point_box(const double *in, double *out) {
+    double w0, w2, w3, w4, w5, w6, w7;
+    w0 = in[6];
+    w2 = (w0 / 0x1.0000000000000p+1);
+    w3 = in[0];
+    w4 = in[8];
+    w5 = (w3 - w4);
+    w2 = (w2 + w5);
+    w2 = (w2 * w2);
+    w5 = in[3];
+    w6 = in[1];
+    w5 = (w5 - w6);
+    w5 = (w5 * w5);
+    w2 = (w2 + w5);
+    w5 = in[2];
+    w7 = (w5 * w5);
+    w2 = (w2 + w7);
+    w7 = in[10];
+    w7 = (w7 * w7);
+    w2 = (w2 - w7);
+    out[0] = w2;
+    w0 = (w0 / 0x1.0000000000000p+1);
+    w0 = (w0 - w4);
+    w0 = (w0 - w3);
+    w0 = (w0 * w0);
+    w4 = in[4];
+    w4 = (w4 - w6);
+    w4 = (w4 * w4);
+    w0 = (w0 + w4);
+    w4 = (w5 * w5);
+    w0 = (w0 + w4);
+    w0 = (w0 - w7);
+    out[1] = w0;
+    w3 = (w3 * w3);
+    w0 = in[5];
+    w0 = (w0 - w6);
+    w0 = (w0 * w0);
+    w3 = (w3 + w0);
+    w0 = in[7];
+    w6 = in[9];
+    w0 = (w0 - w6);
+    w5 = (w5 + w6);
+    w0 = (w0 - w5);
+    w0 = (w0 * w0);
+    w3 = (w3 + w0);
+    w3 = (w3 - w7);
+    out[2] = w3;
+}
+/* m1_jacobians_g, point values (numpy_eval.point_program), one point */
+static inline void mmpr_m1_jacobians_point_box(const double *in, double *out) {
+    double w0, w1, w2, w3, w4, w5;
+    w0 = in[6];
+    w2 = (w0 / 0x1.0000000000000p+1);
+    w3 = in[0];
+    w4 = in[8];
+    w5 = (w3 - w4);
+    w2 = (w2 + w5);
+    w2 = (2.0 * w2);
+    out[0] = w2;
+    w0 = (w0 / 0x1.0000000000000p+1);
+    w0 = (w0 - w4);
+    w0 = (w0 - w3);
+    w0 = (2.0 * w0);
+    w0 = (-w0);
+    out[1] = w0;
+    w3 = (2.0 * w3);
+    out[2] = w3;
+    w3 = in[3];
+    w0 = in[1];
+    w3 = (w3 - w0);
+    w4 = (2.0 * w3);
+    w4 = (-w4);
+    out[3] = w4;
+    w4 = in[4];
+    w4 = (w4 - w0);
+    w1 = (2.0 * w4);
+    w1 = (-w1);
+    out[4] = w1;
+    w1 = in[5];
+    w1 = (w1 - w0);
+    w0 = (2.0 * w1);
+    w0 = (-w0);
+    out[5] = w0;
+    w0 = in[2];
+    w2 = (2.0 * w0);
+    out[6] = w2;
+    w2 = (2.0 * w0);
+    out[7] = w2;
+    w2 = in[7];
+    w5 = in[9];
+    w2 = (w2 - w5);
+    w0 = (w0 + w5);
+    w2 = (w2 - w0);
+    w2 = (2.0 * w2);
+    w2 = (-w2);
+    out[8] = w2;
+    w3 = (2.0 * w3);
+    out[9] = w3;
+    out[10] = 0x0.0p+0;
+    out[11] = 0x0.0p+0;
+    out[12] = 0x0.0p+0;
+    w4 = (2.0 * w4);
+    out[13] = w4;
+    out[14] = 0x0.0p+0;
+    out[15] = 0x0.0p+0;
+    out[16] = 0x0.0p+0;
+    w1 = (2.0 * w1);
+    out[17] = w1;
+}
+/* kinematics/krawczyk.py `newton` (the point path), box by box: x -= inv3(A(x, rho)) F(x, rho),
+   inv3 by the adjugate as krawczyk.inv3, the product summed in index order. */
+void mmpr_m1_newton(long long n, long long iterations, double *x, const double *rho, const double *g) {
+    for (long long b = 0; b < n; ++b) {
+        double in[11], J[18] = {0}, F[3] = {0}, *xb = x + 3 * b;
+        for (int k = 0; k < 3; ++k) in[3 + k] = rho[3 * b + k];
+        for (int k = 0; k < 5; ++k) in[6 + k] = g[k];
+        for (long long it = 0; it < iterations; ++it) {
+            for (int k = 0; k < 3; ++k) in[k] = xb[k];
+            mmpr_m1_jacobians_point_box(in, J);
+            mmpr_m1_F_point_box(in, F);
+            /* A[i][j] = J[i + 3 j] (column-major) */
+            double a = J[0], bb = J[3], c = J[6], d = J[1], e = J[4], f = J[7], gg = J[2], h = J[5], k = J[8];
+            double adj[9] = {e * k - f * h, c * h - bb * k, bb * f - c * e,
+                             f * gg - d * k, a * k - c * gg, c * d - a * f,
+                             d * h - e * gg, bb * gg - a * h, a * e - bb * d};
+            double det = a * adj[0] + bb * adj[3] + c * adj[6];
+            double step[3];
+            for (int i = 0; i < 3; ++i) {
+                double y0 = adj[3 * i] / det, y1 = adj[3 * i + 1] / det, y2 = adj[3 * i + 2] / det;
+                step[i] = y0 * F[0] + y1 * F[1] + y2 * F[2];
+            }
+            for (int q = 0; q < 3; ++q) xb[q] = xb[q] - step[q];
+        }
+    }
+}
+
+const char mmpr_m1_newton_digest[] = "eabf5adab820c88183f6f501683a4117";
+
 /* m2_F_g: X, rho, g -> F, one box */
 static inline void mmpr_m2_F_box(const double *il, const double *ih, double *ol, double *oh) {
     double l0, h0, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6, l7, h7;
@@ -1033,6 +1172,148 @@ void mmpr_m2_krawczyk(long long n, long long iterations, long long path, const d
 }
 
 const char mmpr_m2_krawczyk_digest[] = "ebb9f681d9a3f6ed88951fbd5e5d57b1";
+
+/* m2_F_g, point values (numpy_eval.point_program), one point */
+static inline void mmpr_m2_F_point_box(const double *in, double *out) {
+    double w0, w2, w3, w4, w5, w6, w7;
+    w0 = in[6];
+    w2 = (w0 / 0x1.0000000000000p+1);
+    w3 = in[0];
+    w4 = in[8];
+    w5 = in[2];
+    w6 = libm_cos(w5);
+    w6 = (w4 * w6);
+    w6 = (w3 - w6);
+    w2 = (w2 + w6);
+    w2 = (w2 * w2);
+    w6 = in[3];
+    w7 = in[1];
+    w5 = libm_sin(w5);
+    w5 = (w4 * w5);
+    w5 = (w7 - w5);
+    w6 = (w6 - w5);
+    w6 = (w6 * w6);
+    w2 = (w2 + w6);
+    w6 = in[10];
+    w6 = (w6 * w6);
+    w2 = (w2 - w6);
+    out[0] = w2;
+    w0 = (w0 / 0x1.0000000000000p+1);
+    w0 = (w0 - w4);
+    w0 = (w0 - w3);
+    w0 = (w0 * w0);
+    w4 = in[4];
+    w4 = (w4 - w7);
+    w4 = (w4 * w4);
+    w0 = (w0 + w4);
+    w0 = (w0 - w6);
+    out[1] = w0;
+    w3 = (w3 * w3);
+    w0 = in[5];
+    w0 = (w0 - w7);
+    w0 = (w0 * w0);
+    w3 = (w3 + w0);
+    w0 = in[7];
+    w7 = in[9];
+    w0 = (w0 - w7);
+    w0 = (w0 - w7);
+    w0 = (w0 * w0);
+    w3 = (w3 + w0);
+    w3 = (w3 - w6);
+    out[2] = w3;
+}
+/* m2_jacobians_g, point values (numpy_eval.point_program), one point */
+static inline void mmpr_m2_jacobians_point_box(const double *in, double *out) {
+    double w0, w1, w2, w3, w4, w5, w6, w7;
+    w0 = in[6];
+    w2 = (w0 / 0x1.0000000000000p+1);
+    w3 = in[0];
+    w4 = in[8];
+    w5 = in[2];
+    w6 = libm_cos(w5);
+    w6 = (w4 * w6);
+    w6 = (w3 - w6);
+    w2 = (w2 + w6);
+    w2 = (2.0 * w2);
+    out[0] = w2;
+    w0 = (w0 / 0x1.0000000000000p+1);
+    w0 = (w0 - w4);
+    w0 = (w0 - w3);
+    w0 = (2.0 * w0);
+    w0 = (-w0);
+    out[1] = w0;
+    w3 = (2.0 * w3);
+    out[2] = w3;
+    w3 = in[3];
+    w0 = in[1];
+    w1 = libm_sin(w5);
+    w1 = (w4 * w1);
+    w1 = (w0 - w1);
+    w3 = (w3 - w1);
+    w1 = (2.0 * w3);
+    w6 = (-w1);
+    out[3] = w6;
+    w6 = in[4];
+    w6 = (w6 - w0);
+    w7 = (2.0 * w6);
+    w7 = (-w7);
+    out[4] = w7;
+    w7 = in[5];
+    w7 = (w7 - w0);
+    w0 = (2.0 * w7);
+    w0 = (-w0);
+    out[5] = w0;
+    w0 = libm_sin(w5);
+    w0 = (w4 * w0);
+    w2 = (w2 * w0);
+    w5 = libm_cos(w5);
+    w4 = (w4 * w5);
+    w1 = (w1 * w4);
+    w2 = (w2 + w1);
+    out[6] = w2;
+    out[7] = 0x0.0p+0;
+    out[8] = 0x0.0p+0;
+    w3 = (2.0 * w3);
+    out[9] = w3;
+    out[10] = 0x0.0p+0;
+    out[11] = 0x0.0p+0;
+    out[12] = 0x0.0p+0;
+    w6 = (2.0 * w6);
+    out[13] = w6;
+    out[14] = 0x0.0p+0;
+    out[15] = 0x0.0p+0;
+    out[16] = 0x0.0p+0;
+    w7 = (2.0 * w7);
+    out[17] = w7;
+}
+/* kinematics/krawczyk.py `newton` (the point path), box by box: x -= inv3(A(x, rho)) F(x, rho),
+   inv3 by the adjugate as krawczyk.inv3, the product summed in index order. */
+void mmpr_m2_newton(long long n, long long iterations, double *x, const double *rho, const double *g) {
+    for (long long b = 0; b < n; ++b) {
+        double in[11], J[18] = {0}, F[3] = {0}, *xb = x + 3 * b;
+        for (int k = 0; k < 3; ++k) in[3 + k] = rho[3 * b + k];
+        for (int k = 0; k < 5; ++k) in[6 + k] = g[k];
+        for (long long it = 0; it < iterations; ++it) {
+            for (int k = 0; k < 3; ++k) in[k] = xb[k];
+            mmpr_m2_jacobians_point_box(in, J);
+            mmpr_m2_F_point_box(in, F);
+            /* A[i][j] = J[i + 3 j] (column-major) */
+            double a = J[0], bb = J[3], c = J[6], d = J[1], e = J[4], f = J[7], gg = J[2], h = J[5], k = J[8];
+            double adj[9] = {e * k - f * h, c * h - bb * k, bb * f - c * e,
+                             f * gg - d * k, a * k - c * gg, c * d - a * f,
+                             d * h - e * gg, bb * gg - a * h, a * e - bb * d};
+            double det = a * adj[0] + bb * adj[3] + c * adj[6];
+            double step[3];
+            for (int i = 0; i < 3; ++i) {
+                double y0 = adj[3 * i] / det, y1 = adj[3 * i + 1] / det, y2 = adj[3 * i + 2] / det;
+                step[i] = y0 * F[0] + y1 * F[1] + y2 * F[2];
+            }
+            for (int q = 0; q < 3; ++q) xb[q] = xb[q] - step[q];
+        }
+    }
+}
+
+const char mmpr_m2_newton_digest[] = "249f723eee73046ae2e5ef6b06e2c7ef";
 
 /* m3_F_g: X, rho, g -> F, one box */
 static inline void mmpr_m3_F_box(const double *il, const double *ih, double *ol, double *oh) {
@@ -1516,6 +1797,153 @@ void mmpr_m3_krawczyk(long long n, long long iterations, long long path, const d
 
 const char mmpr_m3_krawczyk_digest[] = "0b74fd3dea704ff59eb6828163aab0f6";
 
+/* m3_F_g, point values (numpy_eval.point_program), one point */
+static inline void mmpr_m3_F_point_box(const double *in, double *out) {
+    double w0, w1, w2, w3, w4, w5, w6;
+    w0 = in[6];
+    w2 = (w0 / 0x1.0000000000000p+1);
+    w3 = in[0];
+    w4 = in[8];
+    w5 = (w3 - w4);
+    w2 = (w2 + w5);
+    w2 = (w2 * w2);
+    w5 = in[3];
+    w6 = in[1];
+    w5 = (w5 - w6);
+    w5 = (w5 * w5);
+    w2 = (w2 + w5);
+    w5 = in[10];
+    w5 = (w5 * w5);
+    w2 = (w2 - w5);
+    out[0] = w2;
+    w0 = (w0 / 0x1.0000000000000p+1);
+    w0 = (w0 - w4);
+    w0 = (w0 - w3);
+    w0 = (w0 * w0);
+    w4 = in[4];
+    w4 = (w4 - w6);
+    w4 = (w4 * w4);
+    w0 = (w0 + w4);
+    w0 = (w0 - w5);
+    out[1] = w0;
+    w3 = (w3 * w3);
+    w0 = in[5];
+    w4 = in[9];
+    w1 = in[2];
+    w2 = libm_sin(w1);
+    w2 = (w4 * w2);
+    w6 = (w6 + w2);
+    w0 = (w0 - w6);
+    w0 = (w0 * w0);
+    w3 = (w3 + w0);
+    w0 = in[7];
+    w0 = (w0 - w4);
+    w1 = libm_cos(w1);
+    w4 = (w4 * w1);
+    w0 = (w0 - w4);
+    w0 = (w0 * w0);
+    w3 = (w3 + w0);
+    w3 = (w3 - w5);
+    out[2] = w3;
+}
+/* m3_jacobians_g, point values (numpy_eval.point_program), one point */
+static inline void mmpr_m3_jacobians_point_box(const double *in, double *out) {
+    double w0, w1, w2, w3, w4, w5, w6, w7, w8;
+    w0 = in[6];
+    w2 = (w0 / 0x1.0000000000000p+1);
+    w3 = in[0];
+    w4 = in[8];
+    w5 = (w3 - w4);
+    w2 = (w2 + w5);
+    w2 = (2.0 * w2);
+    out[0] = w2;
+    w0 = (w0 / 0x1.0000000000000p+1);
+    w0 = (w0 - w4);
+    w0 = (w0 - w3);
+    w0 = (2.0 * w0);
+    w0 = (-w0);
+    out[1] = w0;
+    w3 = (2.0 * w3);
+    out[2] = w3;
+    w3 = in[3];
+    w0 = in[1];
+    w3 = (w3 - w0);
+    w4 = (2.0 * w3);
+    w4 = (-w4);
+    out[3] = w4;
+    w4 = in[4];
+    w4 = (w4 - w0);
+    w1 = (2.0 * w4);
+    w1 = (-w1);
+    out[4] = w1;
+    w1 = in[5];
+    w2 = in[9];
+    w5 = in[2];
+    w6 = libm_sin(w5);
+    w6 = (w2 * w6);
+    w0 = (w0 + w6);
+    w1 = (w1 - w0);
+    w0 = (2.0 * w1);
+    w6 = (-w0);
+    out[5] = w6;
+    out[6] = 0x0.0p+0;
+    out[7] = 0x0.0p+0;
+    w7 = in[7];
+    w7 = (w7 - w2);
+    w8 = libm_cos(w5);
+    w8 = (w2 * w8);
+    w7 = (w7 - w8);
+    w7 = (2.0 * w7);
+    w8 = libm_sin(w5);
+    w8 = (w2 * w8);
+    w7 = (w7 * w8);
+    w5 = libm_cos(w5);
+    w2 = (w2 * w5);
+    w0 = (w0 * w2);
+    w7 = (w7 - w0);
+    out[8] = w7;
+    w3 = (2.0 * w3);
+    out[9] = w3;
+    out[10] = 0x0.0p+0;
+    out[11] = 0x0.0p+0;
+    out[12] = 0x0.0p+0;
+    w4 = (2.0 * w4);
+    out[13] = w4;
+    out[14] = 0x0.0p+0;
+    out[15] = 0x0.0p+0;
+    out[16] = 0x0.0p+0;
+    w1 = (2.0 * w1);
+    out[17] = w1;
+}
+/* kinematics/krawczyk.py `newton` (the point path), box by box: x -= inv3(A(x, rho)) F(x, rho),
+   inv3 by the adjugate as krawczyk.inv3, the product summed in index order. */
+void mmpr_m3_newton(long long n, long long iterations, double *x, const double *rho, const double *g) {
+    for (long long b = 0; b < n; ++b) {
+        double in[11], J[18] = {0}, F[3] = {0}, *xb = x + 3 * b;
+        for (int k = 0; k < 3; ++k) in[3 + k] = rho[3 * b + k];
+        for (int k = 0; k < 5; ++k) in[6 + k] = g[k];
+        for (long long it = 0; it < iterations; ++it) {
+            for (int k = 0; k < 3; ++k) in[k] = xb[k];
+            mmpr_m3_jacobians_point_box(in, J);
+            mmpr_m3_F_point_box(in, F);
+            /* A[i][j] = J[i + 3 j] (column-major) */
+            double a = J[0], bb = J[3], c = J[6], d = J[1], e = J[4], f = J[7], gg = J[2], h = J[5], k = J[8];
+            double adj[9] = {e * k - f * h, c * h - bb * k, bb * f - c * e,
+                             f * gg - d * k, a * k - c * gg, c * d - a * f,
+                             d * h - e * gg, bb * gg - a * h, a * e - bb * d};
+            double det = a * adj[0] + bb * adj[3] + c * adj[6];
+            double step[3];
+            for (int i = 0; i < 3; ++i) {
+                double y0 = adj[3 * i] / det, y1 = adj[3 * i + 1] / det, y2 = adj[3 * i + 2] / det;
+                step[i] = y0 * F[0] + y1 * F[1] + y2 * F[2];
+            }
+            for (int q = 0; q < 3; ++q) xb[q] = xb[q] - step[q];
+        }
+    }
+}
+
+const char mmpr_m3_newton_digest[] = "c5bed8a4dc6143e97e08a3a3c03de952";
+
 /* m4_F_g: X, rho, g -> F, one box */
 static inline void mmpr_m4_F_box(const double *il, const double *ih, double *ol, double *oh) {
     double l0, h0, l1, h1, l2, h2, l3, h3, l5, h5, l6, h6;
@@ -1988,6 +2416,151 @@ void mmpr_m4_krawczyk(long long n, long long iterations, long long path, const d
 }
 
 const char mmpr_m4_krawczyk_digest[] = "2bec792589d7b7197f30114f683f89b0";
+
+/* m4_F_g, point values (numpy_eval.point_program), one point */
+static inline void mmpr_m4_F_point_box(const double *in, double *out) {
+    double w0, w1, w2, w3, w5, w6;
+    w0 = in[8];
+    w1 = in[2];
+    w2 = libm_cos(w1);
+    w2 = (w0 * w2);
+    w3 = in[6];
+    w5 = (w3 / 0x1.0000000000000p+1);
+    w2 = (w2 - w5);
+    w2 = (w2 * w2);
+    w5 = in[3];
+    w6 = in[0];
+    w1 = libm_sin(w1);
+    w1 = (w0 * w1);
+    w1 = (w6 - w1);
+    w5 = (w5 - w1);
+    w5 = (w5 * w5);
+    w2 = (w2 + w5);
+    w5 = in[1];
+    w1 = (w5 * w5);
+    w2 = (w2 + w1);
+    w1 = in[10];
+    w1 = (w1 * w1);
+    w2 = (w2 - w1);
+    out[0] = w2;
+    w3 = (w3 / 0x1.0000000000000p+1);
+    w3 = (w3 - w0);
+    w3 = (w3 * w3);
+    w0 = in[4];
+    w0 = (w0 - w6);
+    w0 = (w0 * w0);
+    w3 = (w3 + w0);
+    w0 = (w5 * w5);
+    w3 = (w3 + w0);
+    w3 = (w3 - w1);
+    out[1] = w3;
+    w3 = in[5];
+    w3 = (w3 - w6);
+    w3 = (w3 * w3);
+    w6 = in[7];
+    w0 = in[9];
+    w6 = (w6 - w0);
+    w5 = (w5 + w0);
+    w6 = (w6 - w5);
+    w6 = (w6 * w6);
+    w3 = (w3 + w6);
+    w3 = (w3 - w1);
+    out[2] = w3;
+}
+/* m4_jacobians_g, point values (numpy_eval.point_program), one point */
+static inline void mmpr_m4_jacobians_point_box(const double *in, double *out) {
+    double w0, w1, w2, w3, w4, w5, w6, w7, w8;
+    w0 = in[3];
+    w1 = in[0];
+    w2 = in[8];
+    w3 = in[2];
+    w4 = libm_sin(w3);
+    w4 = (w2 * w4);
+    w4 = (w1 - w4);
+    w0 = (w0 - w4);
+    w4 = (2.0 * w0);
+    w5 = (-w4);
+    out[0] = w5;
+    w5 = in[4];
+    w5 = (w5 - w1);
+    w6 = (2.0 * w5);
+    w6 = (-w6);
+    out[1] = w6;
+    w6 = in[5];
+    w6 = (w6 - w1);
+    w1 = (2.0 * w6);
+    w1 = (-w1);
+    out[2] = w1;
+    w1 = in[1];
+    w7 = (2.0 * w1);
+    out[3] = w7;
+    w7 = (2.0 * w1);
+    out[4] = w7;
+    w7 = in[7];
+    w8 = in[9];
+    w7 = (w7 - w8);
+    w1 = (w1 + w8);
+    w7 = (w7 - w1);
+    w7 = (2.0 * w7);
+    w7 = (-w7);
+    out[5] = w7;
+    w7 = libm_cos(w3);
+    w7 = (w2 * w7);
+    w4 = (w4 * w7);
+    w7 = libm_cos(w3);
+    w7 = (w2 * w7);
+    w1 = in[6];
+    w1 = (w1 / 0x1.0000000000000p+1);
+    w7 = (w7 - w1);
+    w7 = (2.0 * w7);
+    w3 = libm_sin(w3);
+    w2 = (w2 * w3);
+    w7 = (w7 * w2);
+    w4 = (w4 - w7);
+    out[6] = w4;
+    out[7] = 0x0.0p+0;
+    out[8] = 0x0.0p+0;
+    w0 = (2.0 * w0);
+    out[9] = w0;
+    out[10] = 0x0.0p+0;
+    out[11] = 0x0.0p+0;
+    out[12] = 0x0.0p+0;
+    w5 = (2.0 * w5);
+    out[13] = w5;
+    out[14] = 0x0.0p+0;
+    out[15] = 0x0.0p+0;
+    out[16] = 0x0.0p+0;
+    w6 = (2.0 * w6);
+    out[17] = w6;
+}
+/* kinematics/krawczyk.py `newton` (the point path), box by box: x -= inv3(A(x, rho)) F(x, rho),
+   inv3 by the adjugate as krawczyk.inv3, the product summed in index order. */
+void mmpr_m4_newton(long long n, long long iterations, double *x, const double *rho, const double *g) {
+    for (long long b = 0; b < n; ++b) {
+        double in[11], J[18] = {0}, F[3] = {0}, *xb = x + 3 * b;
+        for (int k = 0; k < 3; ++k) in[3 + k] = rho[3 * b + k];
+        for (int k = 0; k < 5; ++k) in[6 + k] = g[k];
+        for (long long it = 0; it < iterations; ++it) {
+            for (int k = 0; k < 3; ++k) in[k] = xb[k];
+            mmpr_m4_jacobians_point_box(in, J);
+            mmpr_m4_F_point_box(in, F);
+            /* A[i][j] = J[i + 3 j] (column-major) */
+            double a = J[0], bb = J[3], c = J[6], d = J[1], e = J[4], f = J[7], gg = J[2], h = J[5], k = J[8];
+            double adj[9] = {e * k - f * h, c * h - bb * k, bb * f - c * e,
+                             f * gg - d * k, a * k - c * gg, c * d - a * f,
+                             d * h - e * gg, bb * gg - a * h, a * e - bb * d};
+            double det = a * adj[0] + bb * adj[3] + c * adj[6];
+            double step[3];
+            for (int i = 0; i < 3; ++i) {
+                double y0 = adj[3 * i] / det, y1 = adj[3 * i + 1] / det, y2 = adj[3 * i + 2] / det;
+                step[i] = y0 * F[0] + y1 * F[1] + y2 * F[2];
+            }
+            for (int q = 0; q < 3; ++q) xb[q] = xb[q] - step[q];
+        }
+    }
+}
+
+const char mmpr_m4_newton_digest[] = "37adf8fbd790aa9b56dfd4a336bc5e9d";
 
 static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_interval_kernels",
     "Interval kernels of the closure Functions (ctypes entry points; see kinematics/kernels.py).",

@@ -33,6 +33,7 @@ import casadi as ca
 
 from . import interval as iv
 from .modes import ALL_MODES, Mode
+from .numpy_eval import point_program
 from .symbolic import CLOSURE_FUNCTIONS, parametric_model
 
 C_FILE = Path(__file__).with_name("_interval_kernels.c")
@@ -228,6 +229,87 @@ def kernel_source(fun: ca.Function, name: str) -> str:
     return "\n".join(lines) + "\n"
 
 
+POINT_C = {
+    "add": "({0} + {1})", "sub": "({0} - {1})", "mul": "({0} * {1})", "div": "({0} / {1})",
+    "neg": "(-{0})", "sq": "({0} * {0})", "twice": "(2.0 * {0})", "inv": "(1.0 / {0})",
+    "sqrt": "sqrt({0})", "sin": "libm_sin({0})", "cos": "libm_cos({0})", "fabs": "fabs({0})",
+}
+"""numpy_eval.POINT_NUMPY in C (the same IEEE operations; sin and cos through libm)."""
+
+
+def point_source(fun: ca.Function, name: str) -> str:
+    """`static inline void name_box(const double *in, double *out)`: `numpy_eval.point_program(fun)`
+    on one point, inputs packed (sum of input sizes), outputs packed (sum of output sizes;
+    entries that are not structural non-zeros left as they are)."""
+    program = point_program(fun)
+    in_off = [0]
+    for i in range(fun.n_in()):
+        in_off.append(in_off[-1] + fun.sparsity_in(i).numel())
+    out_off = [0]
+    for j in range(fun.n_out()):
+        out_off.append(out_off[-1] + fun.sparsity_out(j).numel())
+    regs = sorted({step[1] for step in program if step[0] in ("input", "copy", "op")})
+
+    def ref(a) -> str:
+        return c_literal(a[1]) if a[0] == "c" else f"w{a[1]}"
+
+    lines = [f"/* {fun.name()}, point values (numpy_eval.point_program), one point */",
+             f"static inline void {name}_box(const double *in, double *out) {{"]
+    if regs:
+        lines.append(f"    double {', '.join(f'w{r}' for r in regs)};")
+    for step in program:
+        if step[0] == "input":
+            lines.append(f"    w{step[1]} = in[{in_off[step[2]] + step[3]}];")
+        elif step[0] == "output":
+            lines.append(f"    out[{out_off[step[1]] + step[2]}] = {ref(step[3])};")
+        elif step[0] == "copy":
+            lines.append(f"    w{step[1]} = w{step[2]};")
+        else:
+            lines.append(f"    w{step[1]} = " + POINT_C[step[2]].format(*[ref(a) for a in step[3]]) + ";")
+    lines.append("}")
+    return "\n".join(lines) + "\n"
+
+
+NEWTON = string.Template(r"""/* kinematics/krawczyk.py `newton` (the point path), box by box: x -= inv3(A(x, rho)) F(x, rho),
+   inv3 by the adjugate as krawczyk.inv3, the product summed in index order. */
+void ${NAME}(long long n, long long iterations, double *x, const double *rho, const double *g) {
+    for (long long b = 0; b < n; ++b) {
+        double in[11], J[18] = {0}, F[3] = {0}, *xb = x + 3 * b;
+        for (int k = 0; k < 3; ++k) in[3 + k] = rho[3 * b + k];
+        for (int k = 0; k < 5; ++k) in[6 + k] = g[k];
+        for (long long it = 0; it < iterations; ++it) {
+            for (int k = 0; k < 3; ++k) in[k] = xb[k];
+            ${JAC}_box(in, J);
+            ${F}_box(in, F);
+            /* A[i][j] = J[i + 3 j] (column-major) */
+            double a = J[0], bb = J[3], c = J[6], d = J[1], e = J[4], f = J[7], gg = J[2], h = J[5], k = J[8];
+            double adj[9] = {e * k - f * h, c * h - bb * k, bb * f - c * e,
+                             f * gg - d * k, a * k - c * gg, c * d - a * f,
+                             d * h - e * gg, bb * gg - a * h, a * e - bb * d};
+            double det = a * adj[0] + bb * adj[3] + c * adj[6];
+            double step[3];
+            for (int i = 0; i < 3; ++i) {
+                double y0 = adj[3 * i] / det, y1 = adj[3 * i + 1] / det, y2 = adj[3 * i + 2] / det;
+                step[i] = y0 * F[0] + y1 * F[1] + y2 * F[2];
+            }
+            for (int q = 0; q < 3; ++q) xb[q] = xb[q] - step[q];
+        }
+    }
+}
+""")
+"""krawczyk.newton of one mode on the point kernels of F and jacobians; instantiated per mode."""
+
+
+def newton_kernel(mode: Mode | int) -> tuple[str, str]:
+    """(C source, digest) of the Newton kernel of `mode`, with the point kernels it calls."""
+    models = parametric_model(Mode(int(mode)))
+    points = (point_source(models["F"], symbol(mode, "F_point"))
+              + point_source(models["jacobians"], symbol(mode, "jacobians_point")))
+    source = points + NEWTON.substitute(NAME=symbol(mode, "newton"), F=symbol(mode, "F_point"),
+                                        JAC=symbol(mode, "jacobians_point"))
+    return source, digest(source)
+
+
 KRAWCZYK = string.Template(r"""/* kinematics/krawczyk.py `_iterations`, box by box, on the kernels $F and $JAC: the same
    operations in the same order (point_matvec, point_matmat, matvec: products, then sums in
    index order, each rounded outward). Y (n, 3, 3) row-major; A and B come from $JAC's
@@ -385,6 +467,9 @@ def generate() -> str:
         source, dig = krawczyk_kernel(mode)
         parts.append(source)
         parts.append(f'const char {symbol(mode, "krawczyk")}_digest[] = "{dig}";\n')
+        source, dig = newton_kernel(mode)
+        parts.append(source)
+        parts.append(f'const char {symbol(mode, "newton")}_digest[] = "{dig}";\n')
     parts.append(
         f"static struct PyModuleDef module = {{PyModuleDef_HEAD_INIT, \"{MODULE}\",\n"
         "    \"Interval kernels of the closure Functions (ctypes entry points; see kinematics/kernels.py).\",\n"

@@ -243,3 +243,60 @@ def krawczyk_kernel(model) -> Callable | None:
         return proved.astype(bool), out_l, out_h, ((k_l, k_h) if iterations > 0 else None)
 
     return iterate
+
+
+@lru_cache(maxsize=None)
+def _compiled_newton(mode: Mode):
+    """The compiled Newton iterations of `mode` (ctypes function), or None with the reason."""
+    import ctypes
+
+    from .interval_c import newton_kernel as source_of, symbol
+
+    lib, why = _library()
+    if lib is None:
+        return None, why
+    sym = symbol(mode, "newton")
+    try:
+        fn = getattr(lib, sym)
+        built = ctypes.string_at(ctypes.addressof(ctypes.c_char.in_dll(lib, f"{sym}_digest")))
+    except (AttributeError, ValueError):
+        return None, f"kinematics._interval_kernels has no kernel {sym}: rebuild with `pip install -e .`"
+    if built.decode(errors="replace") != source_of(mode)[1]:
+        return None, (f"kinematics._interval_kernels is stale ({sym} was built from other source): "
+                      "run `python -m kinematics.interval_c` if the models changed, then `pip install -e .`")
+    fn.restype = None
+    fn.argtypes = [ctypes.c_longlong] * 2 + [ctypes.c_void_p] * 3
+    return fn, ""
+
+
+@lru_cache(maxsize=None)
+def point_functions(mode: Mode):
+    """numpy_eval.point_function of the parametric F and jacobians of `mode` (the reference
+    of the compiled point kernels: inputs (n, 3), (n, 3), (n, 5); outputs packed)."""
+    from .numpy_eval import point_function
+
+    models = parametric_model(mode)
+    return point_function(models["F"]), point_function(models["jacobians"])
+
+
+def newton_kernel(model) -> Callable | None:
+    """The compiled form of `krawczyk.newton`'s iterations for the model's mode and geometry:
+    run(x (n, 3), rho (n, 3), iterations) -> x, the same bits as the numpy form; or None where
+    numpy is to be used (MMPR_KERNELS=numpy, or no usable kernels)."""
+    choice = requested()
+    if choice == "numpy":
+        return None
+    fn, why = _compiled_newton(Mode(int(model.spec.mode)))
+    if fn is None:
+        if choice == "c":
+            raise KernelsUnavailable(f"{ENV}=c: {why}")
+        return None
+    g = np.asarray(model.geometry.lengths(), dtype=float)
+
+    def run(x: np.ndarray, rho: np.ndarray, iterations: int) -> np.ndarray:
+        x = np.array(x, dtype=float, order="C")  # a copy: iterated in place
+        rho = np.ascontiguousarray(rho, dtype=float)
+        fn(x.shape[0], int(iterations), x.ctypes.data, rho.ctypes.data, g.ctypes.data)
+        return x
+
+    return run

@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import interval as iv
-from .kernels import krawczyk_kernel, model_interval
+from .kernels import krawczyk_kernel, model_interval, newton_kernel, point_functions
 from .modes import Mode
 
 
@@ -37,15 +37,30 @@ def inv3(A: np.ndarray) -> np.ndarray:
 
 
 def newton(robot, mode: int | Mode, x: np.ndarray, rho: np.ndarray, iterations: int = 4) -> np.ndarray:
-    """Newton's method on F(., rho) = 0 from x (n, 3) (point arithmetic; NaN where singular)."""
+    """Newton's method on F(., rho) = 0 from x (..., 3) (point arithmetic; NaN where singular).
+
+    F and A are the parametric model's point programs (`numpy_eval.point_program`, the
+    geometry's lengths as input) and the step Y F is summed in index order, so the compiled
+    kernel (`kernels.newton_kernel`) and this numpy form give the same bits."""
     model = robot.model(mode)
-    F, jac = model.numpy["F"], model.numpy["jacobians"]
     x = np.array(x, dtype=float)
+    rho = np.asarray(rho, dtype=float)
+    shape = np.broadcast_shapes(x.shape, rho.shape)
+    x = np.broadcast_to(x, shape).reshape(-1, 3)
+    rho = np.broadcast_to(rho, shape).reshape(-1, 3)
+    run = newton_kernel(model)
+    if run is not None:
+        return run(x, rho, iterations).reshape(shape)
+    F, jac = point_functions(Mode(int(model.spec.mode)))
+    g = np.broadcast_to(np.asarray(model.geometry.lengths(), dtype=float), (x.shape[0], 5))
+    x = x.copy()
     with np.errstate(all="ignore"):
         for _ in range(iterations):
-            step = np.einsum("...ij,...j->...i", inv3(jac(x, rho)[0]), F(x, rho)[0])
+            Y = inv3(jac(x, rho, g)[0][:, :9].reshape(-1, 3, 3).swapaxes(-1, -2))
+            f = F(x, rho, g)[0]
+            step = Y[:, :, 0] * f[:, 0, None] + Y[:, :, 1] * f[:, 1, None] + Y[:, :, 2] * f[:, 2, None]
             x = x - step
-    return x
+    return x.reshape(shape)
 
 
 def enclose_pose(robot, mode: int | Mode, rho_lo, rho_hi, x_guess, radius,

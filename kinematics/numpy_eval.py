@@ -203,3 +203,102 @@ def to_numpy(fun: ca.Function) -> Callable[..., tuple[np.ndarray, ...]]:
     evaluate.__name__ = f"numpy_{fun.name()}"
     evaluate.source = "\n".join(lines)  # type: ignore[attr-defined]
     return evaluate
+
+
+# -- the point program of the compiled kernels ---------------------------------------------------
+_POINT_OPS = {
+    ca.OP_ADD: "add", ca.OP_SUB: "sub", ca.OP_MUL: "mul", ca.OP_DIV: "div", ca.OP_NEG: "neg",
+    ca.OP_SQ: "sq", ca.OP_TWICE: "twice", ca.OP_INV: "inv", ca.OP_SQRT: "sqrt", ca.OP_SIN: "sin",
+    ca.OP_COS: "cos", ca.OP_FABS: "fabs",
+}
+POINT_NUMPY = {
+    "add": "({0} + {1})", "sub": "({0} - {1})", "mul": "({0} * {1})", "div": "({0} / {1})",
+    "neg": "(-{0})", "sq": "({0} * {0})", "twice": "(2.0 * {0})", "inv": "(1.0 / {0})",
+    "sqrt": "np.sqrt({0})", "sin": "libm_sin({0})", "cos": "libm_cos({0})", "fabs": "np.abs({0})",
+}
+"""Each point operation as numpy source (sin and cos: the C library's, as the C kernels call)."""
+
+
+def point_program(fun: ca.Function) -> list[tuple]:
+    """The point operations that evaluate `fun` (the compiled kernels' form, `interval_c`):
+    ("input", r, i, k), ("output", j, nz, operand), ("copy", r, s), ("op", r, name, operands)
+    with name a key of POINT_NUMPY and an operand ("r", register) or ("c", value) (constants
+    folded in IEEE doubles, sin and cos by libm). `to_numpy` (np.sin, numpy's own) serves the
+    point evaluation of the models and is not this."""
+    from .interval import libm_cos, libm_sin
+
+    program: list[tuple] = []
+    const: dict[int, float] = {}
+    out_nz = [fun.sparsity_out(k).find() for k in range(fun.n_out())]
+    env = {"np": np, "libm_sin": libm_sin, "libm_cos": libm_cos}
+    for k in range(fun.n_instructions()):
+        op = fun.instruction_id(k)
+        i_in = fun.instruction_input(k)
+        i_out = fun.instruction_output(k)
+        if op == ca.OP_INPUT:
+            program.append(("input", i_out[0], i_in[0], fun.sparsity_in(i_in[0]).find()[i_in[1]]))
+            const.pop(i_out[0], None)
+            continue
+        if op == ca.OP_OUTPUT:
+            a = i_in[0]
+            program.append(("output", i_out[0], out_nz[i_out[0]][i_out[1]], ("c", const[a]) if a in const else ("r", a)))
+            continue
+        r = i_out[0]
+        if op == ca.OP_CONST:
+            const[r] = float(fun.instruction_constant(k))
+            continue
+        if op == ca.OP_ASSIGN:
+            if i_in[0] in const:
+                const[r] = const[i_in[0]]
+            else:
+                program.append(("copy", r, i_in[0]))
+                const.pop(r, None)
+            continue
+        if op not in _POINT_OPS:
+            raise NotImplementedError(f"{fun.name()}: CasADi operation {op} has no compiled point form")
+        name = _POINT_OPS[op]
+        args = [i_in[0]] if name in ("neg", "sq", "twice", "inv", "sqrt", "sin", "cos", "fabs") else [i_in[0], i_in[1]]
+        if all(a in const for a in args):
+            with np.errstate(all="ignore"):
+                values = [f"np.float64({const[a]!r})" if np.isfinite(const[a]) else f"np.float64('{const[a]}')"
+                          for a in args]
+                const[r] = float(eval(POINT_NUMPY[name].format(*values), env))  # noqa: S307
+            continue
+        program.append(("op", r, name, [("c", const[a]) if a in const else ("r", a) for a in args]))
+        const.pop(r, None)
+    return program
+
+
+def point_function(fun: ca.Function) -> Callable[..., tuple[np.ndarray, ...]]:
+    """`point_program(fun)` run by numpy on batches: inputs (n, n_i) each, outputs (n, nnz_j)
+    (zeros where not structural), the reference of the compiled point kernels."""
+    from .interval import libm_cos, libm_sin
+
+    n_in, n_out = fun.n_in(), fun.n_out()
+    lines = [f"def _run({', '.join(f'in{i}' for i in range(n_in))}, {', '.join(f'o{j}' for j in range(n_out))}):"]
+
+    def ref(a) -> str:
+        return repr(a[1]) if a[0] == "c" and np.isfinite(a[1]) else (f"np.float64('{a[1]}')" if a[0] == "c" else f"w{a[1]}")
+
+    for step in point_program(fun):
+        if step[0] == "input":
+            lines.append(f"    w{step[1]} = in{step[2]}[:, {step[3]}]")
+        elif step[0] == "output":
+            lines.append(f"    o{step[1]}[:, {step[2]}] = {ref(step[3])}")
+        elif step[0] == "copy":
+            lines.append(f"    w{step[1]} = w{step[2]}")
+        else:
+            lines.append(f"    w{step[1]} = " + POINT_NUMPY[step[2]].format(*[ref(a) for a in step[3]]))
+    namespace: dict = {"np": np, "libm_sin": libm_sin, "libm_cos": libm_cos}
+    exec(compile("\n".join(lines + ["    pass"]), f"<point:{fun.name()}>", "exec"), namespace)  # noqa: S102
+    run = namespace["_run"]
+    sizes = [fun.sparsity_out(j).numel() for j in range(n_out)]
+
+    def evaluate(*inputs: np.ndarray) -> tuple[np.ndarray, ...]:
+        n = inputs[0].shape[0]
+        outs = [np.zeros((n, s)) for s in sizes]
+        with np.errstate(all="ignore"):
+            run(*inputs, *outs)
+        return tuple(outs)
+
+    return evaluate

@@ -162,18 +162,21 @@ def test_a_kernel_built_from_other_source_is_refused(monkeypatch):
 
 
 @needs_c
-def test_a_krawczyk_kernel_built_from_other_source_is_refused(monkeypatch):
-    real = interval_c.krawczyk_kernel
-    monkeypatch.setattr(interval_c, "krawczyk_kernel", lambda mode: (real(mode)[0], "0" * 32))
-    kernels._compiled_krawczyk.cache_clear()
+@pytest.mark.parametrize("which", ["krawczyk", "newton"])
+def test_a_krawczyk_or_newton_kernel_built_from_other_source_is_refused(which, monkeypatch):
+    source, compiled, cached = {"krawczyk": ("krawczyk_kernel", kernels.krawczyk_kernel, kernels._compiled_krawczyk),
+                                "newton": ("newton_kernel", kernels.newton_kernel, kernels._compiled_newton)}[which]
+    real = getattr(interval_c, source)
+    monkeypatch.setattr(interval_c, source, lambda mode: (real(mode)[0], "0" * 32))
+    cached.cache_clear()
     try:
         monkeypatch.setenv(kernels.ENV, "auto")
-        assert kernels.krawczyk_kernel(ROBOT.model(3)) is None  # numpy's iterations then
+        assert compiled(ROBOT.model(3)) is None  # the numpy form then
         monkeypatch.setenv(kernels.ENV, "c")
         with pytest.raises(kernels.KernelsUnavailable, match="stale"):
-            kernels.krawczyk_kernel(ROBOT.model(3))
+            compiled(ROBOT.model(3))
     finally:
-        kernels._compiled_krawczyk.cache_clear()
+        cached.cache_clear()
 
 
 @needs_c
@@ -210,3 +213,29 @@ def test_compiled_and_numpy_krawczyk_iterations_are_the_same_bits(mode, path, mo
     assert np.array_equal(got[0], want[0]) and 0 < got[0].sum() < n  # some proved, some not
     for a, b in [(got[1], want[1]), (got[2], want[2]), *zip(got[3], want[3])]:
         assert np.array_equal(_bits(a), _bits(b)), (mode, path)
+
+
+@needs_c
+@pytest.mark.parametrize("mode", MODES)
+def test_compiled_and_numpy_newton_are_the_same_bits_and_converge(mode, monkeypatch):
+    from kinematics.krawczyk import newton
+
+    rng = np.random.default_rng(30 + int(mode))
+    for robot in (ROBOT, OTHER):
+        pose = np.asarray(cm.INNER_POSES[int(mode)]) + rng.uniform(-0.1, 0.1, (200, 3))
+        rho = robot.ik(mode, pose, (1, 1, 1))
+        keep = np.isfinite(rho).all(axis=1)
+        pose, rho = pose[keep], rho[keep]
+        guess = pose + 1e-2 * rng.standard_normal(pose.shape)
+        guess[:3] = np.nan  # NaN stays NaN on both
+        assert kernels.newton_kernel(robot.model(mode)) is not None
+        got = newton(robot, mode, guess, rho, 6)
+        monkeypatch.setenv(kernels.ENV, "numpy")
+        assert kernels.newton_kernel(robot.model(mode)) is None
+        want = newton(robot, mode, guess, rho, 6)
+        monkeypatch.delenv(kernels.ENV)
+        assert np.array_equal(np.isnan(got), np.isnan(want))
+        fin = ~np.isnan(want)
+        assert np.array_equal(_bits(got[fin]), _bits(want[fin])), mode
+        assert np.abs(got[3:] - pose[3:]).max() < 1e-12
+        assert np.abs(robot.constraints(mode, got[3:], rho[3:])).max() < 1e-13
