@@ -2562,6 +2562,100 @@ void mmpr_m4_newton(long long n, long long iterations, double *x, const double *
 
 const char mmpr_m4_newton_digest[] = "37adf8fbd790aa9b56dfd4a336bc5e9d";
 
+#define EIGHT_EPS 0x1.0000000000000p-49
+#define SIXTEEN_EPS 0x1.0000000000000p-48
+/* kinematics/cubic.py (`_rho_range`, `_velocity_range`, `_rho_at`), element by element: the
+   same interval operations in the same order. Arrays (n, 3) row-major, times (n,). */
+static inline void cb_half(double x, double *l, double *h) { *l = dn(0.5 * x); *h = up(0.5 * x); }
+static inline void cb_poly(double r, double v, double a, double j6l, double j6h, double tl, double th,
+                           double *rl, double *rh) {
+    double ql, qh, hl, hh;
+    iv_mul(tl, th, j6l, j6h, &ql, &qh);
+    cb_half(a, &hl, &hh);
+    iv_add(ql, qh, hl, hh, &ql, &qh);
+    iv_mul(tl, th, ql, qh, &ql, &qh);
+    iv_add(ql, qh, v, v, &ql, &qh);
+    iv_mul(tl, th, ql, qh, &ql, &qh);
+    iv_add(ql, qh, r, r, rl, rh);
+}
+static inline void cb_dpoly(double v, double a, double j, double tau, double *rl, double *rh) {
+    double ql, qh, hl, hh;
+    cb_half(j, &hl, &hh);
+    iv_mul(tau, tau, hl, hh, &ql, &qh);
+    iv_add(ql, qh, a, a, &ql, &qh);
+    iv_mul(tau, tau, ql, qh, &ql, &qh);
+    iv_add(ql, qh, v, v, rl, rh);
+}
+void mmpr_cubic_range(long long n, const double *R, const double *V, const double *A, const double *JL,
+                      const double *JH, const double *S0, const double *S1, double *lo_out, double *hi_out) {
+    for (long long e = 0; e < 3 * n; ++e) {
+        double r = R[e], v = V[e], a = A[e], jlo = JL[e], jhi = JH[e];
+        double s0 = S0[e / 3] * 1.0, s1 = S1[e / 3] * 1.0;
+        double l0, h0, l1, h1;
+        cb_poly(r, v, a, 0.0, 0.0, s0, s0, &l0, &h0);
+        cb_poly(r, v, a, 0.0, 0.0, s1, s1, &l1, &h1);
+        double lo = npmin(l0, l1), hi = npmax(h0, h1);
+        double tv = -v / a;
+        double slack = EIGHT_EPS * (fabs(tv) + s1);
+        int has_vertex = (a != 0) && isfinite(tv) && (tv >= s0 - slack) && (tv <= s1 + slack);
+        double ql, qh, vl, vh;
+        iv_sq(v, v, &ql, &qh);
+        iv_div(ql, qh, 2.0 * a, 2.0 * a, &ql, &qh);
+        iv_sub(r, r, ql, qh, &vl, &vh);
+        if (has_vertex) { lo = npmin(lo, vl); hi = npmax(hi, vh); }
+        double t3l = dn(dn(s0 * s0) * s0), t3h = up(up(s1 * s1) * s1);
+        double j6l = dn(jlo / 6.0), j6h = up(jhi / 6.0);
+        iv_mul(t3l, t3h, j6l, j6h, &ql, &qh);
+        iv_add(lo, hi, ql, qh, &lo, &hi);
+        int exact = (jlo == jhi) && (jlo != 0);
+        if (exact) {
+            double j = jlo, el, eh, dl, dh, ml, mh;
+            cb_poly(r, v, a, j6l, j6h, s0, s0, &l0, &h0);
+            cb_poly(r, v, a, j6l, j6h, s1, s1, &l1, &h1);
+            el = npmin(l0, l1); eh = npmax(h0, h1);
+            iv_sq(a, a, &ql, &qh);
+            iv_mul(2.0 * j, 2.0 * j, v, v, &ml, &mh);
+            iv_sub(ql, qh, ml, mh, &dl, &dh);
+            int monotone = dh < 0;
+            double root = sqrt(npmax(a * a - 2.0 * j * v, 0.0));
+            double roots[2] = {(-a - root) / j, (-a + root) / j};
+            double delta = 1e-9 * (s1 - s0) + SIXTEEN_EPS * ((fabs(roots[0]) + fabs(roots[1])) + s1);
+            int verified = fabs(roots[1] - roots[0]) > 2.0 * delta;
+            for (int q = 0; q < 2; ++q) {
+                double tr = roots[q], pl, ph, xl, xh;
+                cb_dpoly(v, a, j, tr - delta, &pl, &ph);
+                cb_dpoly(v, a, j, tr + delta, &ql, &qh);
+                verified = verified && (((ph < 0) && (ql > 0)) || ((pl > 0) && (qh < 0)));
+                double bl = npmax(tr - delta, s0), bh = npmin(tr + delta, s1);
+                int meets = (bl <= bh) && !monotone;
+                cb_poly(r, v, a, j6l, j6h, meets ? bl : s0, meets ? bh : s0, &xl, &xh);
+                if (meets) { el = npmin(el, xl); eh = npmax(eh, xh); }
+            }
+            if (monotone || verified) { lo = npmax(lo, el); hi = npmin(hi, eh); }
+        }
+        lo_out[e] = lo; hi_out[e] = hi;
+    }
+}
+void mmpr_cubic_velocity(long long n, const double *V, const double *A, const double *JL, const double *JH,
+                         const double *S0, const double *S1, double *lo_out, double *hi_out) {
+    for (long long e = 0; e < 3 * n; ++e) {
+        double s0 = S0[e / 3] * 1.0, s1 = S1[e / 3] * 1.0, ql, qh;
+        iv_mul(s0, s1, dn(0.5 * JL[e]), up(0.5 * JH[e]), &ql, &qh);
+        iv_add(ql, qh, A[e], A[e], &ql, &qh);
+        iv_mul(s0, s1, ql, qh, &ql, &qh);
+        iv_add(ql, qh, V[e], V[e], &lo_out[e], &hi_out[e]);
+    }
+}
+void mmpr_cubic_at(long long n, const double *R, const double *V, const double *A, const double *JL,
+                   const double *JH, const double *S, double *lo_out, double *hi_out) {
+    for (long long e = 0; e < 3 * n; ++e) {
+        double s = S[e / 3] * 1.0;
+        cb_poly(R[e], V[e], A[e], dn(JL[e] / 6.0), up(JH[e] / 6.0), s, s, &lo_out[e], &hi_out[e]);
+    }
+}
+
+const char mmpr_cubic_digest[] = "b8af67c10a6e8f5ffbb284e13ceaf76e";
+
 static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_interval_kernels",
     "Interval kernels of the closure Functions (ctypes entry points; see kinematics/kernels.py).",
     -1, NULL};

@@ -300,3 +300,51 @@ def newton_kernel(model) -> Callable | None:
         return x
 
     return run
+
+
+@lru_cache(maxsize=None)
+def _compiled_cubic():
+    """The compiled enclosures of kinematics.cubic (name -> ctypes function), or None, with the reason."""
+    import ctypes
+
+    from .interval_c import cubic_kernel as source_of
+
+    lib, why = _library()
+    if lib is None:
+        return None, why
+    try:
+        fns = {name: getattr(lib, f"mmpr_cubic_{name}") for name in ("range", "velocity", "at")}
+        built = ctypes.string_at(ctypes.addressof(ctypes.c_char.in_dll(lib, "mmpr_cubic_digest")))
+    except (AttributeError, ValueError):
+        return None, "kinematics._interval_kernels has no kernel mmpr_cubic_range: rebuild with `pip install -e .`"
+    if built.decode(errors="replace") != source_of()[1]:
+        return None, ("kinematics._interval_kernels is stale (mmpr_cubic_* were built from other source): "
+                      "rebuild with `pip install -e .`")
+    for name, fn in fns.items():
+        fn.restype = None
+        fn.argtypes = [ctypes.c_longlong] + [ctypes.c_void_p] * {"range": 9, "velocity": 8, "at": 8}[name]
+    return fns, ""
+
+
+def cubic_kernel(name: str) -> Callable | None:
+    """The compiled form of kinematics.cubic's enclosure `name` ("range", "velocity", "at"):
+    run(n, arrays (n, 3) each, times (n,) each) -> (lo, hi) (n, 3), the same bits as the numpy
+    form; or None where numpy is to be used (MMPR_KERNELS=numpy, or no usable kernels)."""
+    choice = requested()
+    if choice == "numpy":
+        return None
+    fns, why = _compiled_cubic()
+    if fns is None:
+        if choice == "c":
+            raise KernelsUnavailable(f"{ENV}=c: {why}")
+        return None
+    fn = fns[name]
+
+    def run(n: int, arrays: tuple, times: tuple) -> tuple[np.ndarray, np.ndarray]:
+        arrays = [np.ascontiguousarray(a, dtype=float) for a in arrays]
+        times = [np.ascontiguousarray(t, dtype=float) for t in times]
+        lo, hi = np.empty((n, 3)), np.empty((n, 3))
+        fn(n, *(a.ctypes.data for a in (*arrays, *times, lo, hi)))
+        return lo, hi
+
+    return run

@@ -34,6 +34,7 @@ import numpy as np
 
 from kinematics import Mode, Robot, as_mode, wrap
 from kinematics import interval as iv
+from kinematics.cubic import rho_at, rho_range, velocity_range
 from kinematics.krawczyk import enclose_pose, inv3, newton
 
 from planner.model.properties import (KINEMATIC_BOUNDS, Check, Sign, bound_values, kinematic_bound_name,
@@ -90,103 +91,7 @@ class Certificate:
     boxes: int
 
 
-# -- enclosures of the actuator motion ----------------------------------------------------------
-def _half(x):
-    return iv.down(0.5 * x), iv.up(0.5 * x)
-
-
-def _sixth(x):
-    return iv.down(x / 6.0), iv.up(x / 6.0)
-
-
-def _poly(r, v, a, j6l, j6h, tl, th):
-    """r + tau (v + tau (a/2 + tau J/6)) for tau in [tl, th], J/6 in [j6l, j6h] (intervals)."""
-    ql, qh = iv.mul(tl, th, j6l, j6h)
-    ql, qh = iv.add(ql, qh, *_half(a))
-    ql, qh = iv.mul(tl, th, ql, qh)
-    ql, qh = iv.add(ql, qh, v, v)
-    ql, qh = iv.mul(tl, th, ql, qh)
-    return iv.add(ql, qh, r, r)
-
-
-def _dpoly(v, a, j, tau):
-    """v + tau (a + tau j/2) at a point tau (interval result), j a point."""
-    ql, qh = iv.mul(tau, tau, *_half(j))
-    ql, qh = iv.add(ql, qh, a, a)
-    ql, qh = iv.mul(tau, tau, ql, qh)
-    return iv.add(ql, qh, v, v)
-
-
-@_quiet
-def rho_range(r, v, a, j_lo, j_hi, s0, s1):
-    """Enclosure of rho(tau) over tau in [s0, s1] (0 <= s0 <= s1), every J in [j_lo, j_hi].
-
-    r, v, a, j_lo, j_hi: (n, 3); s0, s1: (n,). The quadratic part's exact range (endpoints and
-    vertex value r - v^2 / 2a) plus the range of J tau^3 / 6; where j_lo == j_hi != 0 it is
-    intersected with the exact cubic's range (endpoints and the values near each stationary
-    point, whose location is proved by a sign change of rho' around it)."""
-    s0 = np.asarray(s0, dtype=float)[:, None] * np.ones_like(r)
-    s1 = np.asarray(s1, dtype=float)[:, None] * np.ones_like(r)
-    zero = np.zeros_like(r)
-    lo, hi = iv.hull(*_poly(r, v, a, zero, zero, s0, s0), *_poly(r, v, a, zero, zero, s1, s1))
-    with np.errstate(all="ignore"):  # a = 0 or tiny: the vertex is at +-inf, outside
-        tv = -v / a
-        slack = 8.0 * _EPS * (np.abs(tv) + s1)
-    # errs towards including the vertex value, which only widens the range
-    has_vertex = (a != 0) & np.isfinite(tv) & (tv >= s0 - slack) & (tv <= s1 + slack)
-    vl, vh = iv.sub(r, r, *iv.div(*iv.sq(v, v), 2.0 * a, 2.0 * a))
-    lo = np.where(has_vertex, np.minimum(lo, vl), lo)
-    hi = np.where(has_vertex, np.maximum(hi, vh), hi)
-    t3l = iv.down(iv.down(s0 * s0) * s0)
-    t3h = iv.up(iv.up(s1 * s1) * s1)
-    j6l, j6h = iv.down(j_lo / 6.0), iv.up(j_hi / 6.0)
-    lo, hi = iv.add(lo, hi, *iv.mul(t3l, t3h, j6l, j6h))
-
-    exact = (j_lo == j_hi) & (j_lo != 0)
-    if not exact.any():
-        return lo, hi
-    j = np.where(exact, j_lo, 1.0)
-    el, eh = iv.hull(*_poly(r, v, a, j6l, j6h, s0, s0), *_poly(r, v, a, j6l, j6h, s1, s1))
-    dl, dh = iv.sub(*iv.sq(a, a), *iv.mul(2.0 * j, 2.0 * j, v, v))
-    monotone = dh < 0  # rho' has no real root
-    with np.errstate(all="ignore"):  # a tiny j puts roots at +-inf: outside, not verified
-        root = np.sqrt(np.maximum(a * a - 2.0 * j * v, 0.0))
-        roots = ((-a - root) / j, (-a + root) / j)
-    delta = 1e-9 * (s1 - s0) + 16.0 * _EPS * (np.abs(roots[0]) + np.abs(roots[1]) + s1)
-    verified = np.abs(roots[1] - roots[0]) > 2.0 * delta
-    for tr in roots:
-        pl, ph = _dpoly(v, a, j, tr - delta)
-        ql, qh = _dpoly(v, a, j, tr + delta)
-        verified &= ((ph < 0) & (ql > 0)) | ((pl > 0) & (qh < 0))
-        bl = np.maximum(tr - delta, s0)
-        bh = np.minimum(tr + delta, s1)
-        meets = (bl <= bh) & ~monotone
-        xl, xh = _poly(r, v, a, j6l, j6h, np.where(meets, bl, s0), np.where(meets, bh, s0))
-        el = np.where(meets, np.minimum(el, xl), el)
-        eh = np.where(meets, np.maximum(eh, xh), eh)
-    use = exact & (monotone | verified)
-    return np.where(use, np.maximum(lo, el), lo), np.where(use, np.minimum(hi, eh), hi)
-
-
-@_quiet
-def velocity_range(v, a, j_lo, j_hi, s0, s1):
-    """Enclosure of rho'(tau) = v + a tau + J tau^2 / 2 over tau in [s0, s1] (n,), every J in
-    [j_lo, j_hi] (natural interval extension); (n, 3) each."""
-    s0 = np.asarray(s0, dtype=float)[:, None] * np.ones_like(v)
-    s1 = np.asarray(s1, dtype=float)[:, None] * np.ones_like(v)
-    ql, qh = iv.mul(s0, s1, iv.down(0.5 * j_lo), iv.up(0.5 * j_hi))
-    ql, qh = iv.add(ql, qh, a, a)
-    ql, qh = iv.mul(s0, s1, ql, qh)
-    return iv.add(ql, qh, v, v)
-
-
-@_quiet
-def rho_at(r, v, a, j_lo, j_hi, s):
-    """Enclosure of rho at tau = s (n,) for every J in [j_lo, j_hi]; (n, 3) each."""
-    s = np.asarray(s, dtype=float)[:, None] * np.ones_like(r)
-    return _poly(r, v, a, iv.down(j_lo / 6.0), iv.up(j_hi / 6.0), s, s)
-
-
+# -- enclosures of the actuator motion: kinematics.cubic (rho_range, velocity_range, rho_at) --------
 def _rho_point(r, v, a, j, s):
     s = s[:, None]
     return r + v * s + a * s**2 / 2.0 + j * s**3 / 6.0

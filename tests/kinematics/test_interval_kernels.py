@@ -239,3 +239,38 @@ def test_compiled_and_numpy_newton_are_the_same_bits_and_converge(mode, monkeypa
         assert np.array_equal(_bits(got[fin]), _bits(want[fin])), mode
         assert np.abs(got[3:] - pose[3:]).max() < 1e-12
         assert np.abs(robot.constraints(mode, got[3:], rho[3:])).max() < 1e-13
+
+
+@needs_c
+def test_compiled_and_numpy_cubic_enclosures_are_the_same_bits(monkeypatch):
+    from kinematics import cubic
+
+    rng = np.random.default_rng(5)
+    n = 4000
+    r, v, a = rng.uniform(-1, 1, (n, 3)), rng.uniform(-1, 1, (n, 3)), rng.uniform(-5, 5, (n, 3))
+    j = rng.uniform(-50, 50, (n, 3)) * 10.0 ** rng.integers(-12, 2, (n, 1))
+    spread = np.where(rng.random((n, 3)) < 0.5, 0.0, rng.uniform(0, 20, (n, 3)))  # half exact
+    j_lo, j_hi = j - spread, j + spread
+    a[:200] = 0.0
+    j_lo[200:400] = j_hi[200:400] = 0.0
+    v[400:500] = 0.0
+    s0 = rng.uniform(0, 0.05, n) * (rng.random(n) < 0.7)
+    s1 = s0 + rng.uniform(0, 0.05, n) * (rng.random(n) < 0.9)
+    # stationary points inside the boxes: v chosen so that rho' = 0 at a random tau
+    tau = s0[600:1200, None] + (s1 - s0)[600:1200, None] * rng.random((600, 3))
+    v[600:1200] = -(a[600:1200] * tau + 0.5 * j_lo[600:1200] * tau**2)
+    j_hi[600:1200] = j_lo[600:1200]
+    got = (cubic.rho_range(r, v, a, j_lo, j_hi, s0, s1), cubic.velocity_range(v, a, j_lo, j_hi, s0, s1),
+           cubic.rho_at(r, v, a, j_lo, j_hi, s1))
+    monkeypatch.setenv(kernels.ENV, "numpy")
+    assert kernels.cubic_kernel("range") is None
+    want = (cubic.rho_range(r, v, a, j_lo, j_hi, s0, s1), cubic.velocity_range(v, a, j_lo, j_hi, s0, s1),
+            cubic.rho_at(r, v, a, j_lo, j_hi, s1))
+    for (gl, gh), (wl, wh) in zip(got, want):
+        assert np.array_equal(_bits(gl), _bits(wl)) and np.array_equal(_bits(gh), _bits(wh))
+    # the exact cubic's branch ran: on rows with j_lo == j_hi != 0 the range is the cubic's,
+    # inside the natural enclosure that the same J as an interval gives, and narrower somewhere
+    lo, hi = want[0]
+    exact = (j_lo == j_hi) & (j_lo != 0)
+    nl, nh = cubic._rho_range(r, v, a, j_lo, np.nextafter(j_hi, np.inf), s0, s1)
+    assert np.all((nl <= lo) & (hi <= nh)) and ((hi - lo) < (nh - nl))[exact].any()
