@@ -39,6 +39,11 @@ ENV = "MMPR_KERNELS"
 CHOICES = ("auto", "c", "numpy")
 
 
+def _ptr(a: np.ndarray) -> int:
+    """The address of a C-contiguous array's data (cheaper than a.ctypes.data)."""
+    return a.__array_interface__["data"][0]
+
+
 class KernelsUnavailable(RuntimeError):
     """MMPR_KERNELS=c, but the compiled kernels are missing or stale."""
 
@@ -90,7 +95,7 @@ def _compiled(mode: Mode, name: str) -> tuple[iv.Compiled | None, str]:
     fn.argtypes = [ctypes.c_longlong] + [ctypes.c_void_p] * 4
 
     def run(n: int, in_lo: np.ndarray, in_hi: np.ndarray, out_lo: np.ndarray, out_hi: np.ndarray) -> None:
-        fn(n, in_lo.ctypes.data, in_hi.ctypes.data, out_lo.ctypes.data, out_hi.ctypes.data)
+        fn(n, _ptr(in_lo), _ptr(in_hi), _ptr(out_lo), _ptr(out_hi))
 
     return run, ""
 
@@ -143,15 +148,21 @@ def model_interval(model, name: str) -> Callable[..., list[iv.Interval]]:
     of (lo, hi), one per output, shaped like `interval.interval_function`'s; the lengths are
     the geometry's, degenerate intervals. ValueError when an input has lo > hi."""
     mode = Mode(int(model.spec.mode))
-    fun = parametric_interval(mode, name)
-    g = np.asarray(model.geometry.lengths(), dtype=float)
-    if not fun.compiled:
+    return _model_evaluator(mode, name, model.geometry.lengths(), parametric_interval(mode, name).compiled)
+
+
+@lru_cache(maxsize=256)
+def _model_evaluator(mode: Mode, name: str, lengths: tuple, compiled: bool) -> Callable[..., list[iv.Interval]]:
+    """`model_interval`'s callable for one mode, Function, geometry and evaluator."""
+    fun = _evaluator(mode, name, compiled)
+    g = np.asarray(lengths, dtype=float)
+    if not compiled:
         def evaluate(X_lo, X_hi, rho_lo, rho_hi) -> list[iv.Interval]:
             return fun(X_lo, X_hi, rho_lo, rho_hi, g, g)
     else:
         evaluate = _packed(mode, name, g)
     evaluate.__name__ = f"interval_m{int(mode)}_{name}"
-    evaluate.compiled = fun.compiled  # type: ignore[attr-defined]
+    evaluate.compiled = compiled  # type: ignore[attr-defined]
     return evaluate
 
 
@@ -238,7 +249,7 @@ def krawczyk_kernel(model) -> Callable | None:
             ml = mh = vl = vh = half = xc  # not read
         proved = np.zeros(n, dtype=np.uint8)
         out_l, out_h, k_l, k_h = (np.empty((n, 3)) for _ in range(4))
-        fn(n, int(iterations), int(path), *(a.ctypes.data for a in (
+        fn(n, int(iterations), int(path), *(_ptr(a) for a in (
             rho_lo, rho_hi, xc, Xl, Xh, Y, ml, mh, vl, vh, half, g, g, proved, out_l, out_h, k_l, k_h)))
         return proved.astype(bool), out_l, out_h, ((k_l, k_h) if iterations > 0 else None)
 
@@ -296,7 +307,7 @@ def newton_kernel(model) -> Callable | None:
     def run(x: np.ndarray, rho: np.ndarray, iterations: int) -> np.ndarray:
         x = np.array(x, dtype=float, order="C")  # a copy: iterated in place
         rho = np.ascontiguousarray(rho, dtype=float)
-        fn(x.shape[0], int(iterations), x.ctypes.data, rho.ctypes.data, g.ctypes.data)
+        fn(x.shape[0], int(iterations), _ptr(x), _ptr(rho), _ptr(g))
         return x
 
     return run
@@ -344,7 +355,7 @@ def cubic_kernel(name: str) -> Callable | None:
         arrays = [np.ascontiguousarray(a, dtype=float) for a in arrays]
         times = [np.ascontiguousarray(t, dtype=float) for t in times]
         lo, hi = np.empty((n, 3)), np.empty((n, 3))
-        fn(n, *(a.ctypes.data for a in (*arrays, *times, lo, hi)))
+        fn(n, *(_ptr(a) for a in (*arrays, *times, lo, hi)))
         return lo, hi
 
     return run
