@@ -706,6 +706,63 @@ void mmpr_m1_newton(long long n, long long iterations, double *x, const double *
 
 const char mmpr_m1_newton_digest[] = "eabf5adab820c88183f6f501683a4117";
 
+/* kinematics/krawczyk.py `jacobian_inverse` and `pose_spread`, point by point: the same
+   products and sums, in index order. */
+static inline void mmpr_m1_pose_inv3(const double *J, double *Y) {
+    double a = J[0], bb = J[3], c = J[6], d = J[1], e = J[4], f = J[7], gg = J[2], h = J[5], k = J[8];
+    double adj[9] = {e * k - f * h, c * h - bb * k, bb * f - c * e,
+                     f * gg - d * k, a * k - c * gg, c * d - a * f,
+                     d * h - e * gg, bb * gg - a * h, a * e - bb * d};
+    double det = a * adj[0] + bb * adj[3] + c * adj[6];
+    for (int q = 0; q < 9; ++q) Y[q] = adj[q] / det;
+}
+void mmpr_m1_pose_inverse(long long n, const double *x, const double *rho, const double *g, double *Y) {
+    for (long long b = 0; b < n; ++b) {
+        double in[11], J[18] = {0}, *y = Y + 9 * b;
+        for (int k = 0; k < 3; ++k) { in[k] = x[3 * b + k]; in[3 + k] = rho[3 * b + k]; }
+        for (int k = 0; k < 5; ++k) in[6 + k] = g[k];
+        mmpr_m1_jacobians_point_box(in, J);
+        mmpr_m1_pose_inv3(J, y);
+        int finite = 1;
+        for (int q = 0; q < 9; ++q) finite &= isfinite(y[q]) != 0;
+        if (!finite) for (int q = 0; q < 9; ++q) y[q] = NAN;
+    }
+}
+void mmpr_m1_pose_spread(long long n, long long has_vel, const double *x, const double *rho, const double *mid_lo,
+                    const double *mid_hi, const double *vel_lo, const double *vel_hi, const double *half,
+                    const double *g, double *out) {
+    for (long long b = 0; b < n; ++b) {
+        double in[11], J[18] = {0}, F[3] = {0}, Y[9], YB[9], s[3];
+        for (int k = 0; k < 3; ++k) { in[k] = x[3 * b + k]; in[3 + k] = rho[3 * b + k]; }
+        for (int k = 0; k < 5; ++k) in[6 + k] = g[k];
+        mmpr_m1_jacobians_point_box(in, J);
+        mmpr_m1_F_point_box(in, F);
+        mmpr_m1_pose_inv3(J, Y);
+        /* B[i][k] = J[9 + i + 3 k] */
+        for (int i = 0; i < 3; ++i)
+            for (int k = 0; k < 3; ++k)
+                YB[3 * i + k] = Y[3 * i] * J[9 + 3 * k] + Y[3 * i + 1] * J[10 + 3 * k] + Y[3 * i + 2] * J[11 + 3 * k];
+        const double *ml = mid_lo + 3 * b, *mh = mid_hi + 3 * b;
+        double mr[3] = {0.5 * (mh[0] - ml[0]), 0.5 * (mh[1] - ml[1]), 0.5 * (mh[2] - ml[2])};
+        for (int i = 0; i < 3; ++i) {
+            s[i] = fabs(YB[3 * i]) * mr[0] + fabs(YB[3 * i + 1]) * mr[1] + fabs(YB[3 * i + 2]) * mr[2];
+            s[i] = s[i] + fabs(Y[3 * i] * F[0] + Y[3 * i + 1] * F[1] + Y[3 * i + 2] * F[2]);
+        }
+        if (has_vel) {
+            const double *vl = vel_lo + 3 * b, *vh = vel_hi + 3 * b;
+            double vm[3], vr[3], h = half[b];
+            for (int k = 0; k < 3; ++k) { vm[k] = 0.5 * (vl[k] + vh[k]); vr[k] = 0.5 * (vh[k] - vl[k]); }
+            for (int i = 0; i < 3; ++i) {
+                s[i] = s[i] + h * fabs(YB[3 * i] * vm[0] + YB[3 * i + 1] * vm[1] + YB[3 * i + 2] * vm[2]);
+                s[i] = s[i] + h * (fabs(YB[3 * i]) * vr[0] + fabs(YB[3 * i + 1]) * vr[1] + fabs(YB[3 * i + 2]) * vr[2]);
+            }
+        }
+        for (int i = 0; i < 3; ++i) out[3 * b + i] = s[i];
+    }
+}
+
+const char mmpr_m1_pose_digest[] = "1d35d504eb3c66b471a0d8c4ffbbfccd";
+
 /* m2_F_g: X, rho, g -> F, one box */
 static inline void mmpr_m2_F_box(const double *il, const double *ih, double *ol, double *oh) {
     double l0, h0, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6, l7, h7;
@@ -1314,6 +1371,63 @@ void mmpr_m2_newton(long long n, long long iterations, double *x, const double *
 }
 
 const char mmpr_m2_newton_digest[] = "249f723eee73046ae2e5ef6b06e2c7ef";
+
+/* kinematics/krawczyk.py `jacobian_inverse` and `pose_spread`, point by point: the same
+   products and sums, in index order. */
+static inline void mmpr_m2_pose_inv3(const double *J, double *Y) {
+    double a = J[0], bb = J[3], c = J[6], d = J[1], e = J[4], f = J[7], gg = J[2], h = J[5], k = J[8];
+    double adj[9] = {e * k - f * h, c * h - bb * k, bb * f - c * e,
+                     f * gg - d * k, a * k - c * gg, c * d - a * f,
+                     d * h - e * gg, bb * gg - a * h, a * e - bb * d};
+    double det = a * adj[0] + bb * adj[3] + c * adj[6];
+    for (int q = 0; q < 9; ++q) Y[q] = adj[q] / det;
+}
+void mmpr_m2_pose_inverse(long long n, const double *x, const double *rho, const double *g, double *Y) {
+    for (long long b = 0; b < n; ++b) {
+        double in[11], J[18] = {0}, *y = Y + 9 * b;
+        for (int k = 0; k < 3; ++k) { in[k] = x[3 * b + k]; in[3 + k] = rho[3 * b + k]; }
+        for (int k = 0; k < 5; ++k) in[6 + k] = g[k];
+        mmpr_m2_jacobians_point_box(in, J);
+        mmpr_m2_pose_inv3(J, y);
+        int finite = 1;
+        for (int q = 0; q < 9; ++q) finite &= isfinite(y[q]) != 0;
+        if (!finite) for (int q = 0; q < 9; ++q) y[q] = NAN;
+    }
+}
+void mmpr_m2_pose_spread(long long n, long long has_vel, const double *x, const double *rho, const double *mid_lo,
+                    const double *mid_hi, const double *vel_lo, const double *vel_hi, const double *half,
+                    const double *g, double *out) {
+    for (long long b = 0; b < n; ++b) {
+        double in[11], J[18] = {0}, F[3] = {0}, Y[9], YB[9], s[3];
+        for (int k = 0; k < 3; ++k) { in[k] = x[3 * b + k]; in[3 + k] = rho[3 * b + k]; }
+        for (int k = 0; k < 5; ++k) in[6 + k] = g[k];
+        mmpr_m2_jacobians_point_box(in, J);
+        mmpr_m2_F_point_box(in, F);
+        mmpr_m2_pose_inv3(J, Y);
+        /* B[i][k] = J[9 + i + 3 k] */
+        for (int i = 0; i < 3; ++i)
+            for (int k = 0; k < 3; ++k)
+                YB[3 * i + k] = Y[3 * i] * J[9 + 3 * k] + Y[3 * i + 1] * J[10 + 3 * k] + Y[3 * i + 2] * J[11 + 3 * k];
+        const double *ml = mid_lo + 3 * b, *mh = mid_hi + 3 * b;
+        double mr[3] = {0.5 * (mh[0] - ml[0]), 0.5 * (mh[1] - ml[1]), 0.5 * (mh[2] - ml[2])};
+        for (int i = 0; i < 3; ++i) {
+            s[i] = fabs(YB[3 * i]) * mr[0] + fabs(YB[3 * i + 1]) * mr[1] + fabs(YB[3 * i + 2]) * mr[2];
+            s[i] = s[i] + fabs(Y[3 * i] * F[0] + Y[3 * i + 1] * F[1] + Y[3 * i + 2] * F[2]);
+        }
+        if (has_vel) {
+            const double *vl = vel_lo + 3 * b, *vh = vel_hi + 3 * b;
+            double vm[3], vr[3], h = half[b];
+            for (int k = 0; k < 3; ++k) { vm[k] = 0.5 * (vl[k] + vh[k]); vr[k] = 0.5 * (vh[k] - vl[k]); }
+            for (int i = 0; i < 3; ++i) {
+                s[i] = s[i] + h * fabs(YB[3 * i] * vm[0] + YB[3 * i + 1] * vm[1] + YB[3 * i + 2] * vm[2]);
+                s[i] = s[i] + h * (fabs(YB[3 * i]) * vr[0] + fabs(YB[3 * i + 1]) * vr[1] + fabs(YB[3 * i + 2]) * vr[2]);
+            }
+        }
+        for (int i = 0; i < 3; ++i) out[3 * b + i] = s[i];
+    }
+}
+
+const char mmpr_m2_pose_digest[] = "cd59b4c8e659a4a4ce377811ef58684e";
 
 /* m3_F_g: X, rho, g -> F, one box */
 static inline void mmpr_m3_F_box(const double *il, const double *ih, double *ol, double *oh) {
@@ -1944,6 +2058,63 @@ void mmpr_m3_newton(long long n, long long iterations, double *x, const double *
 
 const char mmpr_m3_newton_digest[] = "c5bed8a4dc6143e97e08a3a3c03de952";
 
+/* kinematics/krawczyk.py `jacobian_inverse` and `pose_spread`, point by point: the same
+   products and sums, in index order. */
+static inline void mmpr_m3_pose_inv3(const double *J, double *Y) {
+    double a = J[0], bb = J[3], c = J[6], d = J[1], e = J[4], f = J[7], gg = J[2], h = J[5], k = J[8];
+    double adj[9] = {e * k - f * h, c * h - bb * k, bb * f - c * e,
+                     f * gg - d * k, a * k - c * gg, c * d - a * f,
+                     d * h - e * gg, bb * gg - a * h, a * e - bb * d};
+    double det = a * adj[0] + bb * adj[3] + c * adj[6];
+    for (int q = 0; q < 9; ++q) Y[q] = adj[q] / det;
+}
+void mmpr_m3_pose_inverse(long long n, const double *x, const double *rho, const double *g, double *Y) {
+    for (long long b = 0; b < n; ++b) {
+        double in[11], J[18] = {0}, *y = Y + 9 * b;
+        for (int k = 0; k < 3; ++k) { in[k] = x[3 * b + k]; in[3 + k] = rho[3 * b + k]; }
+        for (int k = 0; k < 5; ++k) in[6 + k] = g[k];
+        mmpr_m3_jacobians_point_box(in, J);
+        mmpr_m3_pose_inv3(J, y);
+        int finite = 1;
+        for (int q = 0; q < 9; ++q) finite &= isfinite(y[q]) != 0;
+        if (!finite) for (int q = 0; q < 9; ++q) y[q] = NAN;
+    }
+}
+void mmpr_m3_pose_spread(long long n, long long has_vel, const double *x, const double *rho, const double *mid_lo,
+                    const double *mid_hi, const double *vel_lo, const double *vel_hi, const double *half,
+                    const double *g, double *out) {
+    for (long long b = 0; b < n; ++b) {
+        double in[11], J[18] = {0}, F[3] = {0}, Y[9], YB[9], s[3];
+        for (int k = 0; k < 3; ++k) { in[k] = x[3 * b + k]; in[3 + k] = rho[3 * b + k]; }
+        for (int k = 0; k < 5; ++k) in[6 + k] = g[k];
+        mmpr_m3_jacobians_point_box(in, J);
+        mmpr_m3_F_point_box(in, F);
+        mmpr_m3_pose_inv3(J, Y);
+        /* B[i][k] = J[9 + i + 3 k] */
+        for (int i = 0; i < 3; ++i)
+            for (int k = 0; k < 3; ++k)
+                YB[3 * i + k] = Y[3 * i] * J[9 + 3 * k] + Y[3 * i + 1] * J[10 + 3 * k] + Y[3 * i + 2] * J[11 + 3 * k];
+        const double *ml = mid_lo + 3 * b, *mh = mid_hi + 3 * b;
+        double mr[3] = {0.5 * (mh[0] - ml[0]), 0.5 * (mh[1] - ml[1]), 0.5 * (mh[2] - ml[2])};
+        for (int i = 0; i < 3; ++i) {
+            s[i] = fabs(YB[3 * i]) * mr[0] + fabs(YB[3 * i + 1]) * mr[1] + fabs(YB[3 * i + 2]) * mr[2];
+            s[i] = s[i] + fabs(Y[3 * i] * F[0] + Y[3 * i + 1] * F[1] + Y[3 * i + 2] * F[2]);
+        }
+        if (has_vel) {
+            const double *vl = vel_lo + 3 * b, *vh = vel_hi + 3 * b;
+            double vm[3], vr[3], h = half[b];
+            for (int k = 0; k < 3; ++k) { vm[k] = 0.5 * (vl[k] + vh[k]); vr[k] = 0.5 * (vh[k] - vl[k]); }
+            for (int i = 0; i < 3; ++i) {
+                s[i] = s[i] + h * fabs(YB[3 * i] * vm[0] + YB[3 * i + 1] * vm[1] + YB[3 * i + 2] * vm[2]);
+                s[i] = s[i] + h * (fabs(YB[3 * i]) * vr[0] + fabs(YB[3 * i + 1]) * vr[1] + fabs(YB[3 * i + 2]) * vr[2]);
+            }
+        }
+        for (int i = 0; i < 3; ++i) out[3 * b + i] = s[i];
+    }
+}
+
+const char mmpr_m3_pose_digest[] = "8448edbb0ed6218b6fc189890e88f82c";
+
 /* m4_F_g: X, rho, g -> F, one box */
 static inline void mmpr_m4_F_box(const double *il, const double *ih, double *ol, double *oh) {
     double l0, h0, l1, h1, l2, h2, l3, h3, l5, h5, l6, h6;
@@ -2561,6 +2732,63 @@ void mmpr_m4_newton(long long n, long long iterations, double *x, const double *
 }
 
 const char mmpr_m4_newton_digest[] = "37adf8fbd790aa9b56dfd4a336bc5e9d";
+
+/* kinematics/krawczyk.py `jacobian_inverse` and `pose_spread`, point by point: the same
+   products and sums, in index order. */
+static inline void mmpr_m4_pose_inv3(const double *J, double *Y) {
+    double a = J[0], bb = J[3], c = J[6], d = J[1], e = J[4], f = J[7], gg = J[2], h = J[5], k = J[8];
+    double adj[9] = {e * k - f * h, c * h - bb * k, bb * f - c * e,
+                     f * gg - d * k, a * k - c * gg, c * d - a * f,
+                     d * h - e * gg, bb * gg - a * h, a * e - bb * d};
+    double det = a * adj[0] + bb * adj[3] + c * adj[6];
+    for (int q = 0; q < 9; ++q) Y[q] = adj[q] / det;
+}
+void mmpr_m4_pose_inverse(long long n, const double *x, const double *rho, const double *g, double *Y) {
+    for (long long b = 0; b < n; ++b) {
+        double in[11], J[18] = {0}, *y = Y + 9 * b;
+        for (int k = 0; k < 3; ++k) { in[k] = x[3 * b + k]; in[3 + k] = rho[3 * b + k]; }
+        for (int k = 0; k < 5; ++k) in[6 + k] = g[k];
+        mmpr_m4_jacobians_point_box(in, J);
+        mmpr_m4_pose_inv3(J, y);
+        int finite = 1;
+        for (int q = 0; q < 9; ++q) finite &= isfinite(y[q]) != 0;
+        if (!finite) for (int q = 0; q < 9; ++q) y[q] = NAN;
+    }
+}
+void mmpr_m4_pose_spread(long long n, long long has_vel, const double *x, const double *rho, const double *mid_lo,
+                    const double *mid_hi, const double *vel_lo, const double *vel_hi, const double *half,
+                    const double *g, double *out) {
+    for (long long b = 0; b < n; ++b) {
+        double in[11], J[18] = {0}, F[3] = {0}, Y[9], YB[9], s[3];
+        for (int k = 0; k < 3; ++k) { in[k] = x[3 * b + k]; in[3 + k] = rho[3 * b + k]; }
+        for (int k = 0; k < 5; ++k) in[6 + k] = g[k];
+        mmpr_m4_jacobians_point_box(in, J);
+        mmpr_m4_F_point_box(in, F);
+        mmpr_m4_pose_inv3(J, Y);
+        /* B[i][k] = J[9 + i + 3 k] */
+        for (int i = 0; i < 3; ++i)
+            for (int k = 0; k < 3; ++k)
+                YB[3 * i + k] = Y[3 * i] * J[9 + 3 * k] + Y[3 * i + 1] * J[10 + 3 * k] + Y[3 * i + 2] * J[11 + 3 * k];
+        const double *ml = mid_lo + 3 * b, *mh = mid_hi + 3 * b;
+        double mr[3] = {0.5 * (mh[0] - ml[0]), 0.5 * (mh[1] - ml[1]), 0.5 * (mh[2] - ml[2])};
+        for (int i = 0; i < 3; ++i) {
+            s[i] = fabs(YB[3 * i]) * mr[0] + fabs(YB[3 * i + 1]) * mr[1] + fabs(YB[3 * i + 2]) * mr[2];
+            s[i] = s[i] + fabs(Y[3 * i] * F[0] + Y[3 * i + 1] * F[1] + Y[3 * i + 2] * F[2]);
+        }
+        if (has_vel) {
+            const double *vl = vel_lo + 3 * b, *vh = vel_hi + 3 * b;
+            double vm[3], vr[3], h = half[b];
+            for (int k = 0; k < 3; ++k) { vm[k] = 0.5 * (vl[k] + vh[k]); vr[k] = 0.5 * (vh[k] - vl[k]); }
+            for (int i = 0; i < 3; ++i) {
+                s[i] = s[i] + h * fabs(YB[3 * i] * vm[0] + YB[3 * i + 1] * vm[1] + YB[3 * i + 2] * vm[2]);
+                s[i] = s[i] + h * (fabs(YB[3 * i]) * vr[0] + fabs(YB[3 * i + 1]) * vr[1] + fabs(YB[3 * i + 2]) * vr[2]);
+            }
+        }
+        for (int i = 0; i < 3; ++i) out[3 * b + i] = s[i];
+    }
+}
+
+const char mmpr_m4_pose_digest[] = "98130ea00dddb08d304fd66285d1c442";
 
 #define EIGHT_EPS 0x1.0000000000000p-49
 #define SIXTEEN_EPS 0x1.0000000000000p-48

@@ -299,6 +299,63 @@ void ${NAME}(long long n, long long iterations, double *x, const double *rho, co
 """)
 """krawczyk.newton of one mode on the point kernels of F and jacobians; instantiated per mode."""
 
+POSE = string.Template(r"""/* kinematics/krawczyk.py `jacobian_inverse` and `pose_spread`, point by point: the same
+   products and sums, in index order. */
+static inline void ${NAME}_inv3(const double *J, double *Y) {
+    double a = J[0], bb = J[3], c = J[6], d = J[1], e = J[4], f = J[7], gg = J[2], h = J[5], k = J[8];
+    double adj[9] = {e * k - f * h, c * h - bb * k, bb * f - c * e,
+                     f * gg - d * k, a * k - c * gg, c * d - a * f,
+                     d * h - e * gg, bb * gg - a * h, a * e - bb * d};
+    double det = a * adj[0] + bb * adj[3] + c * adj[6];
+    for (int q = 0; q < 9; ++q) Y[q] = adj[q] / det;
+}
+void ${NAME}_inverse(long long n, const double *x, const double *rho, const double *g, double *Y) {
+    for (long long b = 0; b < n; ++b) {
+        double in[11], J[18] = {0}, *y = Y + 9 * b;
+        for (int k = 0; k < 3; ++k) { in[k] = x[3 * b + k]; in[3 + k] = rho[3 * b + k]; }
+        for (int k = 0; k < 5; ++k) in[6 + k] = g[k];
+        ${JAC}_box(in, J);
+        ${NAME}_inv3(J, y);
+        int finite = 1;
+        for (int q = 0; q < 9; ++q) finite &= isfinite(y[q]) != 0;
+        if (!finite) for (int q = 0; q < 9; ++q) y[q] = NAN;
+    }
+}
+void ${NAME}_spread(long long n, long long has_vel, const double *x, const double *rho, const double *mid_lo,
+                    const double *mid_hi, const double *vel_lo, const double *vel_hi, const double *half,
+                    const double *g, double *out) {
+    for (long long b = 0; b < n; ++b) {
+        double in[11], J[18] = {0}, F[3] = {0}, Y[9], YB[9], s[3];
+        for (int k = 0; k < 3; ++k) { in[k] = x[3 * b + k]; in[3 + k] = rho[3 * b + k]; }
+        for (int k = 0; k < 5; ++k) in[6 + k] = g[k];
+        ${JAC}_box(in, J);
+        ${F}_box(in, F);
+        ${NAME}_inv3(J, Y);
+        /* B[i][k] = J[9 + i + 3 k] */
+        for (int i = 0; i < 3; ++i)
+            for (int k = 0; k < 3; ++k)
+                YB[3 * i + k] = Y[3 * i] * J[9 + 3 * k] + Y[3 * i + 1] * J[10 + 3 * k] + Y[3 * i + 2] * J[11 + 3 * k];
+        const double *ml = mid_lo + 3 * b, *mh = mid_hi + 3 * b;
+        double mr[3] = {0.5 * (mh[0] - ml[0]), 0.5 * (mh[1] - ml[1]), 0.5 * (mh[2] - ml[2])};
+        for (int i = 0; i < 3; ++i) {
+            s[i] = fabs(YB[3 * i]) * mr[0] + fabs(YB[3 * i + 1]) * mr[1] + fabs(YB[3 * i + 2]) * mr[2];
+            s[i] = s[i] + fabs(Y[3 * i] * F[0] + Y[3 * i + 1] * F[1] + Y[3 * i + 2] * F[2]);
+        }
+        if (has_vel) {
+            const double *vl = vel_lo + 3 * b, *vh = vel_hi + 3 * b;
+            double vm[3], vr[3], h = half[b];
+            for (int k = 0; k < 3; ++k) { vm[k] = 0.5 * (vl[k] + vh[k]); vr[k] = 0.5 * (vh[k] - vl[k]); }
+            for (int i = 0; i < 3; ++i) {
+                s[i] = s[i] + h * fabs(YB[3 * i] * vm[0] + YB[3 * i + 1] * vm[1] + YB[3 * i + 2] * vm[2]);
+                s[i] = s[i] + h * (fabs(YB[3 * i]) * vr[0] + fabs(YB[3 * i + 1]) * vr[1] + fabs(YB[3 * i + 2]) * vr[2]);
+            }
+        }
+        for (int i = 0; i < 3; ++i) out[3 * b + i] = s[i];
+    }
+}
+""")
+"""The point matrix Y = A^-1 and the linearised pose spread of one mode; instantiated per mode."""
+
 
 def newton_kernel(mode: Mode | int) -> tuple[str, str]:
     """(C source, digest) of the Newton kernel of `mode`, with the point kernels it calls."""
@@ -308,6 +365,13 @@ def newton_kernel(mode: Mode | int) -> tuple[str, str]:
     source = points + NEWTON.substitute(NAME=symbol(mode, "newton"), F=symbol(mode, "F_point"),
                                         JAC=symbol(mode, "jacobians_point"))
     return source, digest(source)
+
+
+def pose_kernel(mode: Mode | int) -> tuple[str, str]:
+    """(C source, digest) of the Y and spread kernels of `mode` (POSE; after `newton_kernel`'s
+    point kernels in the file, which its digest covers)."""
+    source = POSE.substitute(NAME=symbol(mode, "pose"), F=symbol(mode, "F_point"), JAC=symbol(mode, "jacobians_point"))
+    return source, digest(newton_kernel(mode)[0] + source)
 
 
 KRAWCZYK = string.Template(r"""/* kinematics/krawczyk.py `_iterations`, box by box, on the kernels $F and $JAC: the same
@@ -570,6 +634,9 @@ def generate() -> str:
         source, dig = newton_kernel(mode)
         parts.append(source)
         parts.append(f'const char {symbol(mode, "newton")}_digest[] = "{dig}";\n')
+        source, dig = pose_kernel(mode)
+        parts.append(source)
+        parts.append(f'const char {symbol(mode, "pose")}_digest[] = "{dig}";\n')
     source, dig = cubic_kernel()
     parts.append(source)
     parts.append(f'const char mmpr_cubic_digest[] = "{dig}";\n')

@@ -359,3 +359,64 @@ def cubic_kernel(name: str) -> Callable | None:
         return lo, hi
 
     return run
+
+
+@lru_cache(maxsize=None)
+def _compiled_pose(mode: Mode):
+    """The compiled Y and spread kernels of `mode` ((inverse, spread) ctypes functions), or None, with the reason."""
+    import ctypes
+
+    from .interval_c import pose_kernel as source_of, symbol
+
+    lib, why = _library()
+    if lib is None:
+        return None, why
+    sym = symbol(mode, "pose")
+    try:
+        fns = (getattr(lib, f"{sym}_inverse"), getattr(lib, f"{sym}_spread"))
+        built = ctypes.string_at(ctypes.addressof(ctypes.c_char.in_dll(lib, f"{sym}_digest")))
+    except (AttributeError, ValueError):
+        return None, f"kinematics._interval_kernels has no kernel {sym}_inverse: rebuild with `pip install -e .`"
+    if built.decode(errors="replace") != source_of(mode)[1]:
+        return None, (f"kinematics._interval_kernels is stale ({sym} was built from other source): "
+                      "run `python -m kinematics.interval_c` if the models changed, then `pip install -e .`")
+    fns[0].restype = fns[1].restype = None
+    fns[0].argtypes = [ctypes.c_longlong] + [ctypes.c_void_p] * 4
+    fns[1].argtypes = [ctypes.c_longlong] * 2 + [ctypes.c_void_p] * 9
+    return fns, ""
+
+
+def pose_kernels(model) -> tuple[Callable, Callable] | None:
+    """The compiled forms of `krawczyk.jacobian_inverse` and `krawczyk.pose_spread` for the
+    model's mode and geometry, (inverse(x, rho) -> Y (n, 3, 3), spread(x, rho, mid, vel, half)
+    -> (n, 3)), the same bits as the numpy forms; or None where numpy is to be used."""
+    choice = requested()
+    if choice == "numpy":
+        return None
+    fns, why = _compiled_pose(Mode(int(model.spec.mode)))
+    if fns is None:
+        if choice == "c":
+            raise KernelsUnavailable(f"{ENV}=c: {why}")
+        return None
+    g = np.asarray(model.geometry.lengths(), dtype=float)
+    c = np.ascontiguousarray
+
+    def inverse(x, rho):
+        x, rho = c(x, dtype=float), c(rho, dtype=float)
+        Y = np.empty((x.shape[0], 3, 3))
+        fns[0](x.shape[0], _ptr(x), _ptr(rho), _ptr(g), _ptr(Y))
+        return Y
+
+    def spread(x, rho, mid, vel, half):
+        x, rho, ml, mh = (c(a, dtype=float) for a in (x, rho, *mid))
+        n = x.shape[0]
+        if vel is None:
+            vl = vh = hf = x  # not read
+        else:
+            vl, vh = (c(a, dtype=float) for a in vel)
+            hf = c(np.broadcast_to(np.asarray(half, dtype=float), (n,)))
+        out = np.empty((n, 3))
+        fns[1](n, int(vel is not None), *(_ptr(a) for a in (x, rho, ml, mh, vl, vh, hf, g, out)))
+        return out
+
+    return inverse, spread

@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import interval as iv
-from .kernels import krawczyk_kernel, model_interval, newton_kernel, point_functions
+from .kernels import krawczyk_kernel, model_interval, newton_kernel, point_functions, pose_kernels
 from .modes import Mode
 
 
@@ -56,11 +56,59 @@ def newton(robot, mode: int | Mode, x: np.ndarray, rho: np.ndarray, iterations: 
     x = x.copy()
     with np.errstate(all="ignore"):
         for _ in range(iterations):
-            Y = inv3(jac(x, rho, g)[0][:, :9].reshape(-1, 3, 3).swapaxes(-1, -2))
+            Y = inv3(jac(x, rho, g)[0].reshape(-1, 3, 3).swapaxes(-1, -2))
             f = F(x, rho, g)[0]
             step = Y[:, :, 0] * f[:, 0, None] + Y[:, :, 1] * f[:, 1, None] + Y[:, :, 2] * f[:, 2, None]
             x = x - step
     return x.reshape(shape)
+
+
+def _point_jacobians(model, x: np.ndarray, rho: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(A, B (n, 3, 3), F (n, 3)) at points (n, 3): the parametric model's point programs
+    (the compiled kernels' reference)."""
+    F, jac = point_functions(Mode(int(model.spec.mode)))
+    g = np.broadcast_to(np.asarray(model.geometry.lengths(), dtype=float), (x.shape[0], 5))
+    A, B = jac(x, rho, g)  # column-major (n, 9) each
+    return A.reshape(-1, 3, 3).swapaxes(-1, -2), B.reshape(-1, 3, 3).swapaxes(-1, -2), F(x, rho, g)[0]
+
+
+def jacobian_inverse(model, x: np.ndarray, rho: np.ndarray) -> np.ndarray:
+    """Y = A(x, rho)^-1 (n, 3, 3) at points (n, 3), all NaN where it is not finite (Krawczyk's
+    point matrix); compiled where the kernels are built (the same bits)."""
+    kernels = pose_kernels(model)
+    if kernels is not None:
+        return kernels[0](x, rho)
+    with np.errstate(all="ignore"):
+        Y = inv3(_point_jacobians(model, np.asarray(x, dtype=float), np.asarray(rho, dtype=float))[0])
+    return np.where(np.isfinite(Y).all(axis=(-2, -1), keepdims=True), Y, np.nan)
+
+
+def pose_spread(model, x: np.ndarray, rho: np.ndarray, mid: tuple, velocity: tuple | None = None,
+                half_time: np.ndarray | None = None) -> np.ndarray:
+    """Linearised spread (n, 3) of the pose around points x (n, 3) at rho (n, 3): |A^-1 B| times
+    the radius of rho's box mid = (lo, hi), plus the Newton residual |A^-1 F|, and, given the
+    velocity box (lo, hi) and the half time box (n,), |A^-1 B rho'_mid| h + |A^-1 B| rho'_radius h
+    (the motion's direction kept). Sums in index order; compiled where the kernels are built
+    (the same bits)."""
+    kernels = pose_kernels(model)
+    if kernels is not None:
+        return kernels[1](x, rho, mid, velocity, half_time)
+    with np.errstate(all="ignore"):
+        A, B, F = _point_jacobians(model, np.asarray(x, dtype=float), np.asarray(rho, dtype=float))
+        Y = inv3(A)
+
+        def times(M, u):  # M (n, 3, 3) u (n, 3), summed in index order
+            return M[:, :, 0] * u[:, 0, None] + M[:, :, 1] * u[:, 1, None] + M[:, :, 2] * u[:, 2, None]
+
+        YB = Y[:, :, 0, None] * B[:, None, 0, :] + Y[:, :, 1, None] * B[:, None, 1, :] + Y[:, :, 2, None] * B[:, None, 2, :]
+        spread = times(np.abs(YB), 0.5 * (mid[1] - mid[0]))
+        spread = spread + np.abs(times(Y, F))
+        if velocity is not None:
+            vm, vr = 0.5 * (velocity[0] + velocity[1]), 0.5 * (velocity[1] - velocity[0])
+            h = np.broadcast_to(np.asarray(half_time, dtype=float), (x.shape[0],))[:, None]
+            spread = spread + h * np.abs(times(YB, vm))
+            spread = spread + h * times(np.abs(YB), vr)
+    return spread
 
 
 def enclose_pose(robot, mode: int | Mode, rho_lo, rho_hi, x_guess, radius,
@@ -118,8 +166,7 @@ def _enclose_pose(robot, mode: int | Mode, rho_lo, rho_hi, x_guess, radius,
     model = robot.model(mode)
     Xl, Xh = iv.down(xc - radius), iv.up(xc + radius)
     rho_m = 0.5 * (rho_lo + rho_hi)
-    Y = inv3(model.numpy["jacobians"](xc, rho_m)[0])
-    Y = np.where(np.isfinite(Y).all(axis=(-2, -1), keepdims=True), Y, np.nan)
+    Y = jacobian_inverse(model, xc, rho_m)
     path = rho_mid is not None
     if path:
         rho_mid = tuple(np.asarray(m, dtype=float) for m in rho_mid)

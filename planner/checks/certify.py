@@ -35,7 +35,7 @@ import numpy as np
 from kinematics import Mode, Robot, as_mode, wrap
 from kinematics import interval as iv
 from kinematics.cubic import rho_at, rho_range, velocity_range
-from kinematics.krawczyk import enclose_pose, inv3, newton
+from kinematics.krawczyk import enclose_pose, newton, pose_spread
 
 from planner.model.properties import (KINEMATIC_BOUNDS, Check, Sign, bound_values, kinematic_bound_name,
                                       kinematic_values)
@@ -386,17 +386,7 @@ def _pose_box(robot: Robot, mode: Mode, *, guess, rho_m, mid, abs_tol, vel=None,
     xt = newton(robot, mode, guess, rho_m)
     xt = np.where(np.isfinite(xt), xt, guess)
     with np.errstate(all="ignore"):
-        A, B = model.numpy["jacobians"](xt, rho_m)
-        Y = inv3(A)
-        YB = Y @ B
-        F = model.numpy["F"](xt, rho_m)[0]
-        spread = (np.abs(YB) @ (0.5 * (mid[1] - mid[0]))[..., None])[..., 0]
-        spread += np.abs(np.einsum("nij,nj->ni", Y, F))
-        if vel is not None:
-            vm, vr = 0.5 * (vel[0] + vel[1]), 0.5 * (vel[1] - vel[0])
-            h = np.asarray(half)[:, None]
-            spread += h * np.abs(np.einsum("nij,nj->ni", YB, vm))
-            spread += h * (np.abs(YB) @ vr[..., None])[..., 0]
+        spread = pose_spread(model, xt, rho_m, mid, vel, half)
     radius = INFLATE * spread + abs_tol
     radius = np.where(np.isfinite(radius), radius, abs_tol)
     return xt, radius

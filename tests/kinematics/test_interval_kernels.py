@@ -25,6 +25,12 @@ BUILT = kernels._compiled(Mode.PLANAR_XY, "F")[0] is not None
 needs_c = pytest.mark.skipif(not BUILT, reason="kinematics._interval_kernels is not built (no C compiler)")
 
 
+@pytest.fixture(autouse=True)
+def _auto(monkeypatch):
+    """Each test starts from MMPR_KERNELS unset (auto) and sets what it compares."""
+    monkeypatch.delenv(kernels.ENV, raising=False)
+
+
 def _bits(a: np.ndarray) -> np.ndarray:
     return np.ascontiguousarray(a, dtype=float).view(np.uint64)
 
@@ -162,10 +168,11 @@ def test_a_kernel_built_from_other_source_is_refused(monkeypatch):
 
 
 @needs_c
-@pytest.mark.parametrize("which", ["krawczyk", "newton"])
+@pytest.mark.parametrize("which", ["krawczyk", "newton", "pose"])
 def test_a_krawczyk_or_newton_kernel_built_from_other_source_is_refused(which, monkeypatch):
     source, compiled, cached = {"krawczyk": ("krawczyk_kernel", kernels.krawczyk_kernel, kernels._compiled_krawczyk),
-                                "newton": ("newton_kernel", kernels.newton_kernel, kernels._compiled_newton)}[which]
+                                "newton": ("newton_kernel", kernels.newton_kernel, kernels._compiled_newton),
+                                "pose": ("pose_kernel", kernels.pose_kernels, kernels._compiled_pose)}[which]
     real = getattr(interval_c, source)
     monkeypatch.setattr(interval_c, source, lambda mode: (real(mode)[0], "0" * 32))
     cached.cache_clear()
@@ -274,3 +281,30 @@ def test_compiled_and_numpy_cubic_enclosures_are_the_same_bits(monkeypatch):
     exact = (j_lo == j_hi) & (j_lo != 0)
     nl, nh = cubic._rho_range(r, v, a, j_lo, np.nextafter(j_hi, np.inf), s0, s1)
     assert np.all((nl <= lo) & (hi <= nh)) and ((hi - lo) < (nh - nl))[exact].any()
+
+
+@needs_c
+@pytest.mark.parametrize("mode", MODES)
+def test_compiled_and_numpy_pose_spread_and_y_are_the_same_bits(mode, monkeypatch):
+    from kinematics.krawczyk import jacobian_inverse, pose_spread
+
+    rng = np.random.default_rng(50 + int(mode))
+    model = OTHER.model(mode)
+    pose = np.asarray(cm.INNER_POSES[int(mode)]) + rng.uniform(-0.1, 0.1, (300, 3))
+    rho = OTHER.ik(mode, pose, (1, 1, 1))
+    keep = np.isfinite(rho).all(axis=1)
+    pose, rho = pose[keep] + 1e-4 * rng.standard_normal((keep.sum(), 3)), rho[keep]
+    n = len(pose)
+    w = 10.0 ** rng.uniform(-9, -2, (n, 1))
+    mid, vel, half = (rho - w, rho + w), (-rng.random((n, 3)), rng.random((n, 3))), rng.uniform(0, 1e-2, n)
+    got = (jacobian_inverse(model, pose, rho), pose_spread(model, pose, rho, mid),
+           pose_spread(model, pose, rho, mid, vel, half))
+    monkeypatch.setenv(kernels.ENV, "numpy")
+    assert kernels.pose_kernels(model) is None
+    want = (jacobian_inverse(model, pose, rho), pose_spread(model, pose, rho, mid),
+            pose_spread(model, pose, rho, mid, vel, half))
+    for a, b in zip(got, want):
+        assert a.shape == b.shape and np.array_equal(_bits(a), _bits(b)), mode
+    A, _ = OTHER.jacobians(mode, pose, rho)
+    assert np.allclose(np.einsum("nij,njk->nik", want[0], A), np.eye(3), atol=1e-9)  # it is A's inverse
+    assert np.all(want[2] >= want[1]) and np.all(want[1] > 0)
