@@ -3,9 +3,10 @@
 An interval is a pair of float arrays (lo, hi) of one shape (a batch). Every operation
 rounds its result outward with `np.nextafter`: one ulp after +, -, *, / (IEEE results are
 correctly rounded, so one ulp is an enclosure) and two ulps after sin, cos and sqrt (sqrt is
-correctly rounded; sin and cos are the C library's `sin`, `cos`, called through `math.sin`
-here and directly by the compiled kernels, so both paths round alike: glibc documents them
-accurate to 1 ulp, not correctly rounded, and the second ulp is the margin). The enclosure
+correctly rounded; sin and cos are the C library's `sin`, `cos`, called by the compiled
+kernels and here through np.sin where it gives libm's bits, else `math.sin`, so both paths
+round alike: glibc documents them accurate to 1 ulp, not correctly rounded, and the second
+ulp is the margin). The enclosure
 therefore holds in real arithmetic: for every real point in the input boxes, the exact
 value of the expression lies in the output interval. NaN never appears in an output: an
 undefined or unbounded result (division by an interval containing 0, sqrt of a negative
@@ -21,6 +22,7 @@ as C: the two evaluators run one program, operation for operation, and give the 
 
 from __future__ import annotations
 
+import functools
 import math
 from typing import Callable
 
@@ -149,17 +151,37 @@ def _trig(al, ah, f, phase_max: float) -> Interval:
     return lo, hi
 
 
-def _libm(f) -> Callable[[np.ndarray], np.ndarray]:
+@functools.lru_cache(maxsize=1)
+def numpy_trig_is_libm() -> bool:
+    """Whether np.sin and np.cos give libm's bits (math.sin, math.cos) on a probe of 4 000
+    arguments (small, large, near multiples of pi/2): then they are used, else libm is
+    called element by element (numpy may have SIMD code of its own, which rounds otherwise)."""
+    rng = np.random.default_rng(0)
+    x = np.concatenate([rng.uniform(-7.0, 7.0, 2000), rng.uniform(-1e4, 1e4, 1000),
+                        np.arange(-250, 250) * (0.5 * math.pi) + rng.uniform(-1e-6, 1e-6, 500),
+                        10.0 ** rng.uniform(-12, 0, 500)])
+    return (np.array_equal(np.sin(x), [math.sin(v) for v in x])
+            and np.array_equal(np.cos(x), [math.cos(v) for v in x]))
+
+
+def _libm(f, numpy_f) -> Callable[[np.ndarray], np.ndarray]:
     """f (math.sin or math.cos: the C library's function) elementwise on a float array; NaN
-    at +-inf and NaN, as C's sin and cos give (math raises there). numpy's own np.sin may
-    use SIMD code that rounds differently from libm: the compiled kernels call libm, so the
-    numpy evaluator does too (one function, the same bits)."""
+    at +-inf and NaN, as C's sin and cos give (math raises there). The compiled kernels call
+    libm, so the numpy evaluator does too (one function, the same bits): through numpy_f
+    where `numpy_trig_is_libm`, else one math call per element (slower)."""
     ufunc = np.frompyfunc(lambda v: f(v) if math.isfinite(v) else math.nan, 1, 1)
-    return lambda x: np.asarray(ufunc(x), dtype=float)
+
+    def evaluate(x):
+        if numpy_trig_is_libm():
+            with np.errstate(invalid="ignore"):
+                return numpy_f(np.asarray(x, dtype=float))
+        return np.asarray(ufunc(x), dtype=float)
+
+    return evaluate
 
 
-libm_sin = _libm(math.sin)
-libm_cos = _libm(math.cos)
+libm_sin = _libm(math.sin, np.sin)
+libm_cos = _libm(math.cos, np.cos)
 
 
 def sin(al, ah) -> Interval:

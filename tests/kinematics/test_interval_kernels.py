@@ -308,3 +308,17 @@ def test_compiled_and_numpy_pose_spread_and_y_are_the_same_bits(mode, monkeypatc
     A, _ = OTHER.jacobians(mode, pose, rho)
     assert np.allclose(np.einsum("nij,njk->nik", want[0], A), np.eye(3), atol=1e-9)  # it is A's inverse
     assert np.all(want[2] >= want[1]) and np.all(want[1] > 0)
+
+
+def test_libm_sin_and_cos_are_one_function_on_both_routes(monkeypatch):
+    """np.sin is used for libm's sin only where the probe found the same bits; the element-wise
+    math.sin route (taken elsewhere) gives them too, NaN at inf and NaN."""
+    from kinematics import interval as iv
+
+    x = np.concatenate([np.random.default_rng(3).uniform(-1e3, 1e3, 3000), [np.inf, -np.inf, np.nan, 0.0, -0.0]])
+    fast = (iv.libm_sin(x), iv.libm_cos(x))
+    monkeypatch.setattr(iv, "numpy_trig_is_libm", lambda: False)
+    slow = (iv.libm_sin(x), iv.libm_cos(x))
+    for a, b in zip(fast, slow):
+        assert np.array_equal(np.isnan(a), np.isnan(b)) and np.isnan(a[-5:-2]).all()
+        assert np.array_equal(_bits(a[~np.isnan(a)]), _bits(b[~np.isnan(b)]))
