@@ -381,9 +381,11 @@ def interval_function(fun: ca.Function, compiled: Compiled | None = None) -> Cal
         for k in range(sizes_in[i]):
             lines.append(f"    c{i}_{k}l = in{i}l[:, {k}]; c{i}_{k}h = in{i}h[:, {k}]")
     lines += ["    " + line for line in body] or ["    pass"]
-    namespace: dict = dict(globals())
-    exec(compile("\n".join(lines), f"<interval:{fun.name()}>", "exec"), namespace)  # noqa: S102
-    run = namespace["_run"]
+    run = None
+    if compiled is None:  # the numpy translation is run only without a compiled program
+        namespace: dict = dict(globals())
+        exec(compile("\n".join(lines), f"<interval:{fun.name()}>", "exec"), namespace)  # noqa: S102
+        run = namespace["_run"]
     out_shapes = [(fun.sparsity_out(j).size1(), fun.sparsity_out(j).size2()) for j in range(n_out)]
     out_cuts = np.cumsum([rows * cols for rows, cols in out_shapes])[:-1]
     total_out = sum(rows * cols for rows, cols in out_shapes)

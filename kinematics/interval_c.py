@@ -23,6 +23,7 @@ derives, so a library built from an older file is not used.
 from __future__ import annotations
 
 import argparse
+import functools
 import hashlib
 import math
 import string
@@ -357,6 +358,7 @@ void ${NAME}_spread(long long n, long long has_vel, const double *x, const doubl
 """The point matrix Y = A^-1 and the linearised pose spread of one mode; instantiated per mode."""
 
 
+@functools.lru_cache(maxsize=None)
 def newton_kernel(mode: Mode | int) -> tuple[str, str]:
     """(C source, digest) of the Newton kernel of `mode`, with the point kernels it calls."""
     models = parametric_model(Mode(int(mode)))
@@ -367,6 +369,7 @@ def newton_kernel(mode: Mode | int) -> tuple[str, str]:
     return source, digest(source)
 
 
+@functools.lru_cache(maxsize=None)
 def pose_kernel(mode: Mode | int) -> tuple[str, str]:
     """(C source, digest) of the Y and spread kernels of `mode` (POSE; after `newton_kernel`'s
     point kernels in the file, which its digest covers)."""
@@ -496,6 +499,7 @@ def krawczyk_source(mode: Mode | int) -> str:
     return KRAWCZYK.substitute(NAME=symbol(mode, "krawczyk"), F=symbol(mode, "F"), JAC=symbol(mode, "jacobians"))
 
 
+@functools.lru_cache(maxsize=None)
 def krawczyk_kernel(mode: Mode | int) -> tuple[str, str]:
     """(C source, digest) of the Krawczyk kernel of `mode`: its digest covers the F and
     jacobians kernels it calls."""
@@ -596,6 +600,7 @@ void mmpr_cubic_at(long long n, const double *R, const double *V, const double *
 """kinematics.cubic's enclosures in C (written once, by hand: not a CasADi Function)."""
 
 
+@functools.lru_cache(maxsize=None)
 def cubic_kernel() -> tuple[str, str]:
     """(C source, digest) of the cubic pieces' kernels (mmpr_cubic_range, _velocity, _at)."""
     eps = float(__import__("numpy").finfo(float).eps)
@@ -608,6 +613,7 @@ def digest(source: str) -> str:
     return hashlib.sha256((prelude() + source).encode()).hexdigest()[:32]
 
 
+@functools.lru_cache(maxsize=None)
 def kernel(mode: Mode | int, name: str) -> tuple[str, str]:
     """(C source, digest) of the kernel of `name` in `mode`, from the parametric model."""
     source = kernel_source(parametric_model(Mode(int(mode)))[name], symbol(mode, name))
