@@ -12,7 +12,7 @@ from setuptools.command.build_ext import build_ext
 
 STRICT_FLAGS = {
     "msvc": ["/O2", "/fp:strict"],
-    "unix": ["-O2", "-fno-fast-math", "-ffp-contract=off", "-fexcess-precision=standard"],
+    "unix": ["-O2", "-fno-fast-math", "-ffp-contract=off"],
 }
 
 

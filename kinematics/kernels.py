@@ -166,6 +166,46 @@ def _model_evaluator(mode: Mode, name: str, lengths: tuple, compiled: bool) -> C
     return evaluate
 
 
+def model_intervals(model, names: tuple[str, ...]) -> Callable[..., dict[str, list[iv.Interval]]]:
+    """`model_interval` of several Functions on the same boxes: (X_lo, X_hi, rho_lo, rho_hi)
+    (n, 3) each -> {name: outputs}; with the compiled kernels the boxes are packed once."""
+    mode = Mode(int(model.spec.mode))
+    lengths = model.geometry.lengths()
+    funs = {name: _model_evaluator(mode, name, lengths, parametric_interval(mode, name).compiled) for name in names}
+    if not all(f.compiled for f in funs.values()):
+        return lambda *boxes: {name: f(*boxes) for name, f in funs.items()}
+    return _packed_many(mode, tuple(names), np.asarray(lengths, dtype=float))
+
+
+def _packed_many(mode: Mode, names: tuple[str, ...], g: np.ndarray) -> Callable[..., dict[str, list[iv.Interval]]]:
+    """The kernels of `names` on boxes (n, 3) packed once (see `_packed`)."""
+    parts = []
+    for name in names:
+        f = parametric_model(mode)[name]
+        shapes = [(f.sparsity_out(j).size1(), f.sparsity_out(j).size2()) for j in range(f.n_out())]
+        cuts = np.cumsum([r * c for r, c in shapes])
+        parts.append((name, _compiled(mode, name)[0], shapes, [0, *cuts[:-1]], cuts, int(cuts[-1])))
+
+    def evaluate(X_lo, X_hi, rho_lo, rho_hi) -> dict[str, list[iv.Interval]]:
+        arrays = [np.asarray(a, dtype=float) for a in (X_lo, X_hi, rho_lo, rho_hi)]
+        n = arrays[0].shape[0]
+        if any(a.shape != (n, 3) for a in arrays):
+            raise ValueError(f"boxes: expected four arrays (n, 3), got {[a.shape for a in arrays]}")
+        lo, hi = np.empty((n, 6 + g.size)), np.empty((n, 6 + g.size))
+        lo[:, 0:3], hi[:, 0:3], lo[:, 3:6], hi[:, 3:6] = arrays
+        lo[:, 6:], hi[:, 6:] = g, g
+        if np.any(lo > hi):
+            raise ValueError("boxes: an input has lo > hi")
+        out = {}
+        for name, run, shapes, starts, cuts, width in parts:
+            out_lo, out_hi = np.zeros((n, width)), np.zeros((n, width))
+            run(n, lo, hi, out_lo, out_hi)
+            out[name] = iv.shape_outputs(shapes, (n,), [(out_lo[:, a:b], out_hi[:, a:b]) for a, b in zip(starts, cuts)])
+        return out
+
+    return evaluate
+
+
 def _packed(mode: Mode, name: str, g: np.ndarray) -> Callable[..., list[iv.Interval]]:
     """The compiled kernel behind `model_interval`, with the inputs packed directly (the
     generic `interval_function` wrapper's checks and copies cost more than the kernel on the

@@ -35,6 +35,7 @@ import numpy as np
 from kinematics import Mode, Robot, as_mode, wrap
 from kinematics import interval as iv
 from kinematics.cubic import rho_at, rho_range, velocity_range
+from kinematics.kernels import model_intervals
 from kinematics.krawczyk import enclose_pose, newton, pose_spread
 
 from planner.model.properties import (KINEMATIC_BOUNDS, Check, Sign, bound_values, kinematic_bound_name,
@@ -121,12 +122,18 @@ def _bounds(robot: Robot, mode: Mode, *, Xl, Xh, Rl, Rh, sigma, sign_f) -> dict[
     below by the product of their bounds; where the row encloses the quantity itself too, the
     larger of the two lower bounds holds (both are valid)."""
     signs = {Sign.ASPECT: np.asarray(sign_f, float), Sign.WORKING_MODE: np.asarray(sigma, float)}
+    rows = sorted(KINEMATIC_BOUNDS, key=lambda r: not r.per_factor)  # factors first
+    # every Function a row encloses directly, on the boxes packed once (kinematics.kernels)
+    enclosed = model_intervals(robot.model(mode), tuple(r.quantity for r in rows if r.direct or r.factors is None))(
+        Xl, Xh, Rl, Rh)
     out: dict[Check, np.ndarray] = {}
-    for row in sorted(KINEMATIC_BOUNDS, key=lambda r: not r.per_factor):  # factors first
+    for row in rows:
         sign = signs[row.sign] if row.per_factor else np.prod(signs[row.sign])
         lower = _product_lower(out[row.factors]) if row.factors is not None else None
         if row.direct or lower is None:
-            lo, hi = robot.interval(mode, row.quantity)(Xl, Xh, Rl, Rh)[0]
+            lo, hi = enclosed[row.quantity][0]
+            if row.per_factor:  # (n, k) also for a single factor
+                lo, hi = lo.reshape(len(lo), -1), hi.reshape(len(hi), -1)
             direct = _lower(lo, hi, sign)
             lower = direct if lower is None else np.maximum(direct, lower)
         out[row.check] = lower
