@@ -2,7 +2,8 @@
 
 Public API: `Robot`, `Mode`, `Geometry`, `WORKING_MODES`, `manifold`, `Manifold`,
 `UnreachableError`, `NotOnManifoldError`, `KinematicsError`, `wrap`; interval enclosures:
-`interval_function` (any SX Function), `Robot.interval`, `enclose_pose` (Krawczyk).
+`interval_function` (any SX Function), `Robot.interval`, `enclose_pose` (Krawczyk); their
+compiled kernels and the numpy fallback: `kinematics.kernels` (MMPR_KERNELS=auto|c|numpy).
 """
 
 from .angles import pose_difference, wrap

@@ -9,7 +9,13 @@ evaluated in interval arithmetic (kinematics.interval). Every solution in X of
 F(x, rho) = 0 with rho in R lies in K. If K lies strictly inside X, then for every rho in R
 there is exactly one solution in X, and every matrix of A(X, R) is nonsingular (Krawczyk,
 Moore; Neumaier, "Interval methods for systems of equations", Thm. 5.1.8). The angle
-coordinate is an ordinary real coordinate here.
+coordinate is an ordinary real coordinate here. Y only has to be some point matrix for this
+to hold, so it (and Newton's box centres) may come from the parametric point programs,
+whose last bits differ from the numeric models'.
+
+The iterations (`_iterations`), Newton's method, Y and the pose spread run as compiled
+kernels where they are built (kinematics.kernels; the same bits as the numpy code here,
+which is the reference and the fallback).
 """
 
 from __future__ import annotations
