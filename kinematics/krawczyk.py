@@ -9,7 +9,13 @@ evaluated in interval arithmetic (kinematics.interval). Every solution in X of
 F(x, rho) = 0 with rho in R lies in K. If K lies strictly inside X, then for every rho in R
 there is exactly one solution in X, and every matrix of A(X, R) is nonsingular (Krawczyk,
 Moore; Neumaier, "Interval methods for systems of equations", Thm. 5.1.8). The angle
-coordinate is an ordinary real coordinate here.
+coordinate is an ordinary real coordinate here. Y only has to be some point matrix for this
+to hold, so it (and Newton's box centres) may come from the parametric point programs,
+whose last bits differ from the numeric models'.
+
+The iterations (`_iterations`), Newton's method, Y and the pose spread run as compiled
+kernels where they are built (kinematics.kernels; the same bits as the numpy code here,
+which is the reference and the fallback).
 """
 
 from __future__ import annotations
@@ -17,6 +23,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import interval as iv
+from .kernels import krawczyk_kernel, model_interval, newton_kernel, point_functions, pose_kernels
 from .modes import Mode
 
 
@@ -36,15 +43,78 @@ def inv3(A: np.ndarray) -> np.ndarray:
 
 
 def newton(robot, mode: int | Mode, x: np.ndarray, rho: np.ndarray, iterations: int = 4) -> np.ndarray:
-    """Newton's method on F(., rho) = 0 from x (n, 3) (point arithmetic; NaN where singular)."""
+    """Newton's method on F(., rho) = 0 from x (..., 3) (point arithmetic; NaN where singular).
+
+    F and A are the parametric model's point programs (`numpy_eval.point_program`, the
+    geometry's lengths as input) and the step Y F is summed in index order, so the compiled
+    kernel (`kernels.newton_kernel`) and this numpy form give the same bits."""
     model = robot.model(mode)
-    F, jac = model.numpy["F"], model.numpy["jacobians"]
     x = np.array(x, dtype=float)
+    rho = np.asarray(rho, dtype=float)
+    shape = np.broadcast_shapes(x.shape, rho.shape)
+    x = np.broadcast_to(x, shape).reshape(-1, 3)
+    rho = np.broadcast_to(rho, shape).reshape(-1, 3)
+    run = newton_kernel(model)
+    if run is not None:
+        return run(x, rho, iterations).reshape(shape)
+    F, jac = point_functions(Mode(int(model.spec.mode)))
+    g = np.broadcast_to(np.asarray(model.geometry.lengths(), dtype=float), (x.shape[0], 5))
+    x = x.copy()
     with np.errstate(all="ignore"):
         for _ in range(iterations):
-            step = np.einsum("...ij,...j->...i", inv3(jac(x, rho)[0]), F(x, rho)[0])
+            Y = inv3(jac(x, rho, g)[0].reshape(-1, 3, 3).swapaxes(-1, -2))
+            f = F(x, rho, g)[0]
+            step = Y[:, :, 0] * f[:, 0, None] + Y[:, :, 1] * f[:, 1, None] + Y[:, :, 2] * f[:, 2, None]
             x = x - step
-    return x
+    return x.reshape(shape)
+
+
+def _point_jacobians(model, x: np.ndarray, rho: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(A, B (n, 3, 3), F (n, 3)) at points (n, 3): the parametric model's point programs
+    (the compiled kernels' reference)."""
+    F, jac = point_functions(Mode(int(model.spec.mode)))
+    g = np.broadcast_to(np.asarray(model.geometry.lengths(), dtype=float), (x.shape[0], 5))
+    A, B = jac(x, rho, g)  # column-major (n, 9) each
+    return A.reshape(-1, 3, 3).swapaxes(-1, -2), B.reshape(-1, 3, 3).swapaxes(-1, -2), F(x, rho, g)[0]
+
+
+def jacobian_inverse(model, x: np.ndarray, rho: np.ndarray) -> np.ndarray:
+    """Y = A(x, rho)^-1 (n, 3, 3) at points (n, 3), all NaN where it is not finite (Krawczyk's
+    point matrix); compiled where the kernels are built (the same bits)."""
+    kernels = pose_kernels(model)
+    if kernels is not None:
+        return kernels[0](x, rho)
+    with np.errstate(all="ignore"):
+        Y = inv3(_point_jacobians(model, np.asarray(x, dtype=float), np.asarray(rho, dtype=float))[0])
+    return np.where(np.isfinite(Y).all(axis=(-2, -1), keepdims=True), Y, np.nan)
+
+
+def pose_spread(model, x: np.ndarray, rho: np.ndarray, mid: tuple, velocity: tuple | None = None,
+                half_time: np.ndarray | None = None) -> np.ndarray:
+    """Linearised spread (n, 3) of the pose around points x (n, 3) at rho (n, 3): |A^-1 B| times
+    the radius of rho's box mid = (lo, hi), plus the Newton residual |A^-1 F|, and, given the
+    velocity box (lo, hi) and the half time box (n,), |A^-1 B rho'_mid| h + |A^-1 B| rho'_radius h
+    (the motion's direction kept). Sums in index order; compiled where the kernels are built
+    (the same bits)."""
+    kernels = pose_kernels(model)
+    if kernels is not None:
+        return kernels[1](x, rho, mid, velocity, half_time)
+    with np.errstate(all="ignore"):
+        A, B, F = _point_jacobians(model, np.asarray(x, dtype=float), np.asarray(rho, dtype=float))
+        Y = inv3(A)
+
+        def times(M, u):  # M (n, 3, 3) u (n, 3), summed in index order
+            return M[:, :, 0] * u[:, 0, None] + M[:, :, 1] * u[:, 1, None] + M[:, :, 2] * u[:, 2, None]
+
+        YB = Y[:, :, 0, None] * B[:, None, 0, :] + Y[:, :, 1, None] * B[:, None, 1, :] + Y[:, :, 2, None] * B[:, None, 2, :]
+        spread = times(np.abs(YB), 0.5 * (mid[1] - mid[0]))
+        spread = spread + np.abs(times(Y, F))
+        if velocity is not None:
+            vm, vr = 0.5 * (velocity[0] + velocity[1]), 0.5 * (velocity[1] - velocity[0])
+            h = np.broadcast_to(np.asarray(half_time, dtype=float), (x.shape[0],))[:, None]
+            spread = spread + h * np.abs(times(YB, vm))
+            spread = spread + h * times(np.abs(YB), vr)
+    return spread
 
 
 def enclose_pose(robot, mode: int | Mode, rho_lo, rho_hi, x_guess, radius,
@@ -100,16 +170,49 @@ def _enclose_pose(robot, mode: int | Mode, rho_lo, rho_hi, x_guess, radius,
     if np.any(~(rho_lo <= rho_hi)):
         raise ValueError("rho_lo: must be <= rho_hi (and finite)")
     model = robot.model(mode)
-    F_iv = iv.model_interval(model, "F")
-    jac_iv = iv.model_interval(model, "jacobians")
     Xl, Xh = iv.down(xc - radius), iv.up(xc + radius)
     rho_m = 0.5 * (rho_lo + rho_hi)
-    Y = inv3(model.numpy["jacobians"](xc, rho_m)[0])
-    Y = np.where(np.isfinite(Y).all(axis=(-2, -1), keepdims=True), Y, np.nan)
+    Y = jacobian_inverse(model, xc, rho_m)
+    path = rho_mid is not None
+    if path:
+        rho_mid = tuple(np.asarray(m, dtype=float) for m in rho_mid)
+        velocity = tuple(np.asarray(m, dtype=float) for m in velocity)
+        half_time = np.asarray(half_time, dtype=float)
+    iterate = krawczyk_kernel(model) or _iterations
+    proved, Xl, Xh, first_K = iterate(model, rho_lo, rho_hi, xc, Xl, Xh, Y, iterations,
+                                      rho_mid if path else None, velocity if path else None,
+                                      half_time if path else None)
+    if retries > 0 and not proved.all():
+        with np.errstate(invalid="ignore"):
+            reach = np.maximum(np.abs(first_K[0] - xc), np.abs(first_K[1] - xc))
+            wider = np.maximum(radius, 2.0 * reach)
+        again = ~proved & np.all(np.isfinite(wider) & (wider > radius), axis=-1)
+        if again.any():
+            idx = np.flatnonzero(again)
+            sub = (lambda pair: None if pair is None else (pair[0][idx], pair[1][idx]))
+            r2 = np.empty((idx.size, 3))
+            p2, l2, h2 = _enclose_pose(
+                robot, mode, rho_lo[idx], rho_hi[idx], xc[idx], wider[idx], iterations,
+                rho_mid=sub(rho_mid), velocity=sub(velocity),
+                half_time=None if half_time is None else np.asarray(half_time)[idx],
+                retries=retries - 1, out_radius=r2)
+            proved[idx], Xl[idx], Xh[idx] = p2, l2, h2
+            if out_radius is not None:
+                out_radius[idx] = np.where(p2[:, None], r2, out_radius[idx])
+    return proved, Xl, Xh
+
+
+def _iterations(model, rho_lo, rho_hi, xc, Xl, Xh, Y, iterations, rho_mid, velocity, half_time):
+    """Krawczyk's operator iterated on n boxes [Xl, Xh] (n, 3) around xc with the point
+    matrices Y (n, 3, 3), in numpy: (proved (n,), X_lo, X_hi, the first K (lo, hi)). The
+    compiled kernel (`kernels.krawczyk_kernel`, generated by `interval_c.KRAWCZYK`) does the
+    same operations in the same order and gives the same bits."""
+    F_iv = model_interval(model, "F")
+    jac_iv = model_interval(model, "jacobians")
     eye = np.eye(3)
+    n = xc.shape[0]
     proved = np.zeros(n, dtype=bool)
     empty = np.zeros(n, dtype=bool)
-    xt = xc
     path = rho_mid is not None
     if path:
         hl = -np.asarray(half_time, dtype=float)[:, None]
@@ -156,21 +259,4 @@ def _enclose_pose(robot, mode: int | Mode, rho_lo, rho_hi, x_guess, radius,
                 xt = np.where(out[:, None], 0.5 * (Xl + Xh), xt)
                 YFl, YFh = y_f(xt)
     proved &= ~empty
-    if retries > 0 and not proved.all():
-        with np.errstate(invalid="ignore"):
-            reach = np.maximum(np.abs(first_K[0] - xc), np.abs(first_K[1] - xc))
-            wider = np.maximum(radius, 2.0 * reach)
-        again = ~proved & np.all(np.isfinite(wider) & (wider > radius), axis=-1)
-        if again.any():
-            idx = np.flatnonzero(again)
-            sub = (lambda pair: None if pair is None else (pair[0][idx], pair[1][idx]))
-            r2 = np.empty((idx.size, 3))
-            p2, l2, h2 = _enclose_pose(
-                robot, mode, rho_lo[idx], rho_hi[idx], xc[idx], wider[idx], iterations,
-                rho_mid=sub(rho_mid), velocity=sub(velocity),
-                half_time=None if half_time is None else np.asarray(half_time)[idx],
-                retries=retries - 1, out_radius=r2)
-            proved[idx], Xl[idx], Xh[idx] = p2, l2, h2
-            if out_radius is not None:
-                out_radius[idx] = np.where(p2[:, None], r2, out_radius[idx])
-    return proved, Xl, Xh
+    return proved, Xl, Xh, first_K
