@@ -71,28 +71,48 @@ def _library():
         return None, f"kinematics._interval_kernels could not be loaded: {exc}"
 
 
-@lru_cache(maxsize=None)
-def _compiled(mode: Mode, name: str) -> tuple[iv.Compiled | None, str]:
-    """The kernel of `name` in `mode` as a callable on packed arrays, or None with the reason."""
+def _checked(digest: str, functions: dict[str, list], want: Callable[[], str], what: str):
+    """The library's ctypes functions named in `functions` (name -> argtypes; no result), when
+    the digest the library was built with (the C string `digest`) is `want()`, the digest of
+    the source the generator writes now; else None, with the reason (no library, no such
+    kernel, a stale build)."""
     import ctypes
-
-    from .interval_c import kernel, symbol  # generating one kernel's source: ~1 ms
 
     lib, why = _library()
     if lib is None:
         return None, why
-    sym = symbol(mode, name)
     try:
-        fn = getattr(lib, sym)
-        built = ctypes.string_at(ctypes.addressof(ctypes.c_char.in_dll(lib, f"{sym}_digest")))
+        fns = {name: getattr(lib, name) for name in functions}
+        built = ctypes.string_at(ctypes.addressof(ctypes.c_char.in_dll(lib, digest)))
     except (AttributeError, ValueError):
-        return None, f"kinematics._interval_kernels has no kernel {sym}: rebuild with `pip install -e .`"
-    _, want = kernel(mode, name)
-    if built.decode(errors="replace") != want:
-        return None, (f"kinematics._interval_kernels is stale ({sym} was built from other source): "
+        return None, f"kinematics._interval_kernels has no kernel {next(iter(functions))}: rebuild with `pip install -e .`"
+    if built.decode(errors="replace") != want():
+        return None, (f"kinematics._interval_kernels is stale ({what} was built from other source): "
                       "run `python -m kinematics.interval_c` if the models changed, then `pip install -e .`")
-    fn.restype = None
-    fn.argtypes = [ctypes.c_longlong] + [ctypes.c_void_p] * 4
+    for name, argtypes in functions.items():
+        fns[name].restype = None
+        fns[name].argtypes = argtypes
+    return fns, ""
+
+
+def _types():
+    """(c_longlong, c_void_p)."""
+    import ctypes
+
+    return ctypes.c_longlong, ctypes.c_void_p
+
+
+@lru_cache(maxsize=None)
+def _compiled(mode: Mode, name: str) -> tuple[iv.Compiled | None, str]:
+    """The kernel of `name` in `mode` as a callable on packed arrays, or None with the reason."""
+    from .interval_c import kernel, symbol  # generating one kernel's source: ~1 ms
+
+    n_, p_ = _types()
+    sym = symbol(mode, name)
+    fns, why = _checked(f"{sym}_digest", {sym: [n_] + [p_] * 4}, lambda: kernel(mode, name)[1], sym)
+    if fns is None:
+        return None, why
+    fn = fns[sym]
 
     def run(n: int, in_lo: np.ndarray, in_hi: np.ndarray, out_lo: np.ndarray, out_hi: np.ndarray) -> None:
         fn(n, _ptr(in_lo), _ptr(in_hi), _ptr(out_lo), _ptr(out_hi))
@@ -242,25 +262,12 @@ def _packed(mode: Mode, name: str, g: np.ndarray) -> Callable[..., list[iv.Inter
 @lru_cache(maxsize=None)
 def _compiled_krawczyk(mode: Mode):
     """The compiled Krawczyk iterations of `mode` (ctypes function), or None with the reason."""
-    import ctypes
-
     from .interval_c import krawczyk_kernel as source_of, symbol
 
-    lib, why = _library()
-    if lib is None:
-        return None, why
+    n_, p_ = _types()
     sym = symbol(mode, "krawczyk")
-    try:
-        fn = getattr(lib, sym)
-        built = ctypes.string_at(ctypes.addressof(ctypes.c_char.in_dll(lib, f"{sym}_digest")))
-    except (AttributeError, ValueError):
-        return None, f"kinematics._interval_kernels has no kernel {sym}: rebuild with `pip install -e .`"
-    if built.decode(errors="replace") != source_of(mode)[1]:
-        return None, (f"kinematics._interval_kernels is stale ({sym} was built from other source): "
-                      "run `python -m kinematics.interval_c` if the models changed, then `pip install -e .`")
-    fn.restype = None
-    fn.argtypes = [ctypes.c_longlong] * 3 + [ctypes.c_void_p] * 18
-    return fn, ""
+    fns, why = _checked(f"{sym}_digest", {sym: [n_] * 3 + [p_] * 18}, lambda: source_of(mode)[1], sym)
+    return (None, why) if fns is None else (fns[sym], "")
 
 
 def krawczyk_kernel(model) -> Callable | None:
@@ -299,25 +306,12 @@ def krawczyk_kernel(model) -> Callable | None:
 @lru_cache(maxsize=None)
 def _compiled_newton(mode: Mode):
     """The compiled Newton iterations of `mode` (ctypes function), or None with the reason."""
-    import ctypes
-
     from .interval_c import newton_kernel as source_of, symbol
 
-    lib, why = _library()
-    if lib is None:
-        return None, why
+    n_, p_ = _types()
     sym = symbol(mode, "newton")
-    try:
-        fn = getattr(lib, sym)
-        built = ctypes.string_at(ctypes.addressof(ctypes.c_char.in_dll(lib, f"{sym}_digest")))
-    except (AttributeError, ValueError):
-        return None, f"kinematics._interval_kernels has no kernel {sym}: rebuild with `pip install -e .`"
-    if built.decode(errors="replace") != source_of(mode)[1]:
-        return None, (f"kinematics._interval_kernels is stale ({sym} was built from other source): "
-                      "run `python -m kinematics.interval_c` if the models changed, then `pip install -e .`")
-    fn.restype = None
-    fn.argtypes = [ctypes.c_longlong] * 2 + [ctypes.c_void_p] * 3
-    return fn, ""
+    fns, why = _checked(f"{sym}_digest", {sym: [n_] * 2 + [p_] * 3}, lambda: source_of(mode)[1], sym)
+    return (None, why) if fns is None else (fns[sym], "")
 
 
 @lru_cache(maxsize=None)
@@ -356,25 +350,13 @@ def newton_kernel(model) -> Callable | None:
 @lru_cache(maxsize=None)
 def _compiled_cubic():
     """The compiled enclosures of kinematics.cubic (name -> ctypes function), or None, with the reason."""
-    import ctypes
-
     from .interval_c import cubic_kernel as source_of
 
-    lib, why = _library()
-    if lib is None:
-        return None, why
-    try:
-        fns = {name: getattr(lib, f"mmpr_cubic_{name}") for name in ("range", "velocity", "at")}
-        built = ctypes.string_at(ctypes.addressof(ctypes.c_char.in_dll(lib, "mmpr_cubic_digest")))
-    except (AttributeError, ValueError):
-        return None, "kinematics._interval_kernels has no kernel mmpr_cubic_range: rebuild with `pip install -e .`"
-    if built.decode(errors="replace") != source_of()[1]:
-        return None, ("kinematics._interval_kernels is stale (mmpr_cubic_* were built from other source): "
-                      "rebuild with `pip install -e .`")
-    for name, fn in fns.items():
-        fn.restype = None
-        fn.argtypes = [ctypes.c_longlong] + [ctypes.c_void_p] * {"range": 9, "velocity": 8, "at": 8}[name]
-    return fns, ""
+    n_, p_ = _types()
+    args = {"range": 9, "velocity": 8, "at": 8}
+    fns, why = _checked("mmpr_cubic_digest", {f"mmpr_cubic_{k}": [n_] + [p_] * m for k, m in args.items()},
+                        lambda: source_of()[1], "mmpr_cubic_*")
+    return (None, why) if fns is None else ({k: fns[f"mmpr_cubic_{k}"] for k in args}, "")
 
 
 def cubic_kernel(name: str) -> Callable | None:
@@ -404,26 +386,13 @@ def cubic_kernel(name: str) -> Callable | None:
 @lru_cache(maxsize=None)
 def _compiled_pose(mode: Mode):
     """The compiled Y and spread kernels of `mode` ((inverse, spread) ctypes functions), or None, with the reason."""
-    import ctypes
-
     from .interval_c import pose_kernel as source_of, symbol
 
-    lib, why = _library()
-    if lib is None:
-        return None, why
+    n_, p_ = _types()
     sym = symbol(mode, "pose")
-    try:
-        fns = (getattr(lib, f"{sym}_inverse"), getattr(lib, f"{sym}_spread"))
-        built = ctypes.string_at(ctypes.addressof(ctypes.c_char.in_dll(lib, f"{sym}_digest")))
-    except (AttributeError, ValueError):
-        return None, f"kinematics._interval_kernels has no kernel {sym}_inverse: rebuild with `pip install -e .`"
-    if built.decode(errors="replace") != source_of(mode)[1]:
-        return None, (f"kinematics._interval_kernels is stale ({sym} was built from other source): "
-                      "run `python -m kinematics.interval_c` if the models changed, then `pip install -e .`")
-    fns[0].restype = fns[1].restype = None
-    fns[0].argtypes = [ctypes.c_longlong] + [ctypes.c_void_p] * 4
-    fns[1].argtypes = [ctypes.c_longlong] * 2 + [ctypes.c_void_p] * 9
-    return fns, ""
+    fns, why = _checked(f"{sym}_digest", {f"{sym}_inverse": [n_] + [p_] * 4, f"{sym}_spread": [n_] * 2 + [p_] * 9},
+                        lambda: source_of(mode)[1], sym)
+    return (None, why) if fns is None else ((fns[f"{sym}_inverse"], fns[f"{sym}_spread"]), "")
 
 
 def pose_kernels(model) -> tuple[Callable, Callable] | None:
