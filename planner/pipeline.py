@@ -412,8 +412,9 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
     `options.warm_start` is set. With pass-through waypoints (`Waypoint.stop` False) the
     request with every waypoint at rest is planned first, then its runs through them merged
     where that is faster and verified (`planner.pass_through`): never slower than that plan.
-    The result depends on the arguments only: no state is kept
-    between calls, and calls from several threads at once are safe. `robot` a `Robot`,
+    The result depends on the arguments only (and, where one of the options' wall-time
+    budgets ends a search, on how fast the machine is): no state is kept between calls, and
+    calls from several threads at once are safe. `robot` a `Robot`,
     `request` a `PlanRequest`, `options` a `PlannerOptions` (None: the defaults), `warm_starts`
     None or a mapping; else a ValueError naming the argument."""
     t0 = time.perf_counter()
