@@ -11,7 +11,8 @@ is left, and ends with 143); the other commands (mmpr-verify, mmpr-view, mmpr-an
 reported here as 130 without a traceback; SIGTERM ends the process). A signal the caller
 ignores (SIG_IGN: nohup, a background job of a non-interactive shell) stays ignored.
 
-This module imports only the standard library's signal, os and sys.
+This module imports only the standard library's signal, os and sys (and, where MMPR_KERNELS
+is set, kinematics.kernels, to check its value before any work).
 """
 
 from __future__ import annotations
@@ -62,6 +63,8 @@ def _run(prog: str, module: str, keep: bool = False) -> None:
     _prog = prog
     _install()
     try:
+        if os.environ.get("MMPR_KERNELS") is not None:
+            _check_kernels_choice(prog)  # a typo is a usage error before any work, not an internal one
         import importlib
         main = importlib.import_module(module).main
         if not keep:
@@ -72,6 +75,17 @@ def _run(prog: str, module: str, keep: bool = False) -> None:
         sys.stderr.write(f"{prog}: interrupted\n")
         status = EXIT_SIGINT
     sys.exit(status)
+
+
+def _check_kernels_choice(prog: str) -> None:
+    """Exit 2 naming MMPR_KERNELS when it is set to no evaluator (kinematics.kernels.requested)."""
+    from kinematics.kernels import requested
+
+    try:
+        requested()
+    except ValueError as exc:
+        sys.stderr.write(f"{prog}: error: {exc}\n")
+        sys.exit(2)
 
 
 def plan() -> None:

@@ -623,3 +623,15 @@ def test_console_script_exits_2(tmp_path, name):
 def test_console_script_usage_error(tmp_path):
     proc = _subprocess(["--jobs", "0", "x.yaml"], tmp_path)
     assert proc.returncode == 2 and "usage:" in proc.stderr and "Traceback" not in proc.stderr
+
+
+@pytest.mark.subprocess
+@pytest.mark.parametrize("script", ["mmpr-plan", "mmpr-verify"])
+def test_an_unknown_kernels_choice_exits_2_naming_the_variable(tmp_path, script):
+    (tmp_path / "s.yaml").write_text("not read")
+    proc = subprocess.run([str(SCRIPT.with_name(script)), "s.yaml", *(["s.csv"] if script == "mmpr-verify" else [])],
+                          cwd=tmp_path, capture_output=True, text=True, timeout=60,
+                          env={**os.environ, "MMPR_KERNELS": "fortran"})
+    assert proc.returncode == 2 and "MMPR_KERNELS" in proc.stderr and "fortran" in proc.stderr
+    assert "Traceback" not in proc.stderr and proc.stdout == ""
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["s.yaml"]
