@@ -233,10 +233,15 @@ def _distance(robot: Robot, wp, full_pose, tol) -> float:
     """The largest coordinate difference between the waypoint and a full pose (angles wrapped);
     inf where the pose is not one of the waypoint's mode."""
     try:
-        pose = robot.from_full(wp.mode, full_pose, tol=tol)
+        return _error(robot, wp, full_pose, tol)
     except ValueError:
         return np.inf
-    d = pose - wp.pose
+
+
+def _error(robot: Robot, wp, full_pose, tol) -> float:
+    """The largest coordinate difference between the waypoint and a full pose of its mode
+    (angles wrapped); raises if a coordinate the mode locks is not 0."""
+    d = robot.from_full(wp.mode, full_pose, tol=tol) - wp.pose
     ai = robot.model(wp.mode).spec.angle_index
     if ai is not None:
         d[ai] = wrap(d[ai])
@@ -244,9 +249,5 @@ def _distance(robot: Robot, wp, full_pose, tol) -> float:
 
 
 def _assert_at(robot: Robot, wp, full_pose, tol, name) -> None:
-    pose = robot.from_full(wp.mode, full_pose, tol=tol)
-    d = pose - wp.pose
-    ai = robot.model(wp.mode).spec.angle_index
-    if ai is not None:
-        d[ai] = wrap(d[ai])
-    assert np.abs(d).max() <= tol, f"{name} missed by {np.abs(d).max():.3g}"
+    err = _error(robot, wp, full_pose, tol)
+    assert err <= tol, f"{name} missed by {err:.3g}"
