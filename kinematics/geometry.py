@@ -78,3 +78,82 @@ def platform_rows(d3, d4) -> tuple[tuple, tuple, tuple]:
 
 ACTUATOR_AXIS = np.array([0.0, 1.0, 0.0])
 """Direction of every actuated prismatic joint (the y-axis)."""
+
+
+@dataclass(frozen=True)
+class Uncertainty:
+    """How far the real robot may be from the one planned for, in the robot's length unit.
+
+    geometry (5,): half-widths of the boxes of d1, d2, d3, d4, l (the order of `LENGTHS`): the
+    real length lies in [nominal - delta, nominal + delta]. tracking: the actuators' deviation
+    from the planned rho(t), |rho_real(t) - rho(t)| <= tracking at every instant, per actuator
+    (a position error only: its rate is not bounded). Both >= 0 and finite; the nominal robot
+    with no tracking error is the all-zero value. A certificate under an `Uncertainty` holds
+    for every robot in the box and every actuator motion within the tracking band
+    (planner.checks.certify).
+    """
+
+    geometry: tuple[float, float, float, float, float] = (0.0, 0.0, 0.0, 0.0, 0.0)
+    tracking: float = 0.0
+
+    def __post_init__(self) -> None:
+        g = self.geometry
+        if isinstance(g, (str, bytes)) or not hasattr(g, "__len__") or len(g) != len(LENGTHS):
+            raise ValueError(f"geometry: expected {len(LENGTHS)} half-widths ({', '.join(LENGTHS)}), got {g!r:.80}")
+        values = []
+        for name, value in zip(LENGTHS, g):
+            values.append(_half_width(f"geometry.{name}", value))
+        object.__setattr__(self, "geometry", tuple(values))
+        object.__setattr__(self, "tracking", _half_width("tracking", self.tracking))
+
+    @classmethod
+    def of(cls, geometry: float | dict | tuple = 0.0, tracking: float = 0.0) -> "Uncertainty":
+        """From one half-width for every length, a mapping {length name: half-width} (the
+        others 0), or the five half-widths."""
+        if isinstance(geometry, dict):
+            unknown = sorted(set(geometry) - set(LENGTHS))
+            if unknown:
+                raise ValueError(f"geometry: unknown length {unknown[0]!r} (use {', '.join(LENGTHS)})")
+            geometry = tuple(geometry.get(name, 0.0) for name in LENGTHS)
+        elif not hasattr(geometry, "__len__") or isinstance(geometry, (str, bytes)):
+            geometry = (geometry,) * len(LENGTHS)
+        return cls(tuple(geometry), tracking)
+
+    @property
+    def nominal(self) -> bool:
+        """No uncertainty at all (the certificate is then the nominal one, bit for bit)."""
+        return not any(self.geometry) and self.tracking == 0.0
+
+    def check(self, geometry: Geometry) -> "Uncertainty":
+        """Itself, if it makes sense for the robot: every length's half-width below the length
+        (each length in its box stays positive) and the tracking error below l (an error the
+        size of a leg cannot be certified anywhere); else a ValueError naming the field."""
+        for name, delta in zip(LENGTHS, self.geometry):
+            nominal = getattr(geometry, name)
+            if not delta < nominal:
+                raise ValueError(f"geometry.{name}: the half-width {delta!r} must be below the length itself "
+                                 f"({nominal!r}): the length's box would reach 0")
+        if not self.tracking < geometry.l:
+            raise ValueError(f"tracking: {self.tracking!r} must be below the leg length l = {geometry.l!r}")
+        return self
+
+    def lengths(self, geometry: Geometry) -> tuple[np.ndarray, np.ndarray]:
+        """The boxes of (d1, d2, d3, d4, l): (lo (5,), hi (5,)), rounded outward (the kernels'
+        length input)."""
+        g = np.asarray(geometry.lengths(), dtype=float)
+        d = np.asarray(self.geometry, dtype=float)
+        lo = np.where(d > 0, np.nextafter(g - d, -np.inf), g)
+        hi = np.where(d > 0, np.nextafter(g + d, np.inf), g)
+        return lo, hi
+
+    def as_dict(self) -> dict:
+        """{"geometry": {d1: ..., l: ...}, "tracking": e} (a report's or a file's record)."""
+        return {"geometry": dict(zip(LENGTHS, self.geometry)), "tracking": self.tracking}
+
+
+def _half_width(name: str, value) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
+        raise ValueError(f"{name}: must be a real number, got {value!r:.60}")
+    if not math.isfinite(value) or value < 0.0:
+        raise ValueError(f"{name}: must be finite and >= 0, got {value!r}")
+    return float(value)

@@ -162,43 +162,61 @@ def parametric_interval(mode: Mode | int, name: str) -> Callable[..., list[iv.In
     return _evaluator(mode, name, use_c)
 
 
-def model_interval(model, name: str) -> Callable[..., list[iv.Interval]]:
+def _length_box(model, lengths) -> tuple[tuple, tuple]:
+    """The lengths' box (lo, hi), each a tuple of 5 floats: the geometry's values as degenerate
+    intervals when `lengths` is None, else `lengths` = (lo (5,), hi (5,)) (e.g.
+    `Uncertainty.lengths`); ValueError when lo > hi or not 5 of each."""
+    if lengths is None:
+        g = tuple(model.geometry.lengths())
+        return g, g
+    lo, hi = (tuple(float(x) for x in np.asarray(b, dtype=float).reshape(-1)) for b in lengths)
+    if len(lo) != 5 or len(hi) != 5 or not all(a <= b for a, b in zip(lo, hi)):
+        raise ValueError(f"lengths: expected (lo, hi) of 5 lengths each with lo <= hi, got {lengths!r:.80}")
+    return lo, hi
+
+
+def model_interval(model, name: str, lengths=None) -> Callable[..., list[iv.Interval]]:
     """Interval evaluator of `name` for a `symbolic.ModeModel` (its mode and geometry): a
     callable (X_lo, X_hi, rho_lo, rho_hi) (arrays (..., 3), leading shapes broadcast) -> list
     of (lo, hi), one per output, shaped like `interval.interval_function`'s; the lengths are
-    the geometry's, degenerate intervals. ValueError when an input has lo > hi."""
+    the geometry's, degenerate intervals, or the box `lengths` = (lo (5,), hi (5,)) (d1, d2,
+    d3, d4, l). ValueError when an input has lo > hi."""
     mode = Mode(int(model.spec.mode))
-    return _model_evaluator(mode, name, model.geometry.lengths(), parametric_interval(mode, name).compiled)
+    return _model_evaluator(mode, name, *_length_box(model, lengths), parametric_interval(mode, name).compiled)
 
 
 @lru_cache(maxsize=256)
-def _model_evaluator(mode: Mode, name: str, lengths: tuple, compiled: bool) -> Callable[..., list[iv.Interval]]:
-    """`model_interval`'s callable for one mode, Function, geometry and evaluator."""
+def _model_evaluator(mode: Mode, name: str, g_lo: tuple, g_hi: tuple, compiled: bool) -> Callable[..., list[iv.Interval]]:
+    """`model_interval`'s callable for one mode, Function, box of lengths and evaluator."""
     fun = _evaluator(mode, name, compiled)
-    g = np.asarray(lengths, dtype=float)
+    gl, gh = np.asarray(g_lo, dtype=float), np.asarray(g_hi, dtype=float)
     if not compiled:
         def evaluate(X_lo, X_hi, rho_lo, rho_hi) -> list[iv.Interval]:
-            return fun(X_lo, X_hi, rho_lo, rho_hi, g, g)
+            return fun(X_lo, X_hi, rho_lo, rho_hi, gl, gh)
     else:
-        evaluate = _packed(mode, name, g)
+        evaluate = _packed(mode, name, gl, gh)
     evaluate.__name__ = f"interval_m{int(mode)}_{name}"
     evaluate.compiled = compiled  # type: ignore[attr-defined]
     return evaluate
 
 
-def model_intervals(model, names: tuple[str, ...]) -> Callable[..., dict[str, list[iv.Interval]]]:
+def model_intervals(model, names: tuple[str, ...], lengths=None) -> Callable[..., dict[str, list[iv.Interval]]]:
     """`model_interval` of several Functions on the same boxes: (X_lo, X_hi, rho_lo, rho_hi)
-    (n, 3) each -> {name: outputs}; with the compiled kernels the boxes are packed once."""
+    (n, 3) each -> {name: outputs}; with the compiled kernels the boxes are packed once.
+    `lengths`: as `model_interval`'s."""
     mode = Mode(int(model.spec.mode))
-    lengths = model.geometry.lengths()
-    funs = {name: _model_evaluator(mode, name, lengths, parametric_interval(mode, name).compiled) for name in names}
+    g_lo, g_hi = _length_box(model, lengths)
+    funs = {name: _model_evaluator(mode, name, g_lo, g_hi, parametric_interval(mode, name).compiled)
+            for name in names}
     if not all(f.compiled for f in funs.values()):
         return lambda *boxes: {name: f(*boxes) for name, f in funs.items()}
-    return _packed_many(mode, tuple(names), np.asarray(lengths, dtype=float))
+    return _packed_many(mode, tuple(names), np.asarray(g_lo, dtype=float), np.asarray(g_hi, dtype=float))
 
 
-def _packed_many(mode: Mode, names: tuple[str, ...], g: np.ndarray) -> Callable[..., dict[str, list[iv.Interval]]]:
-    """The kernels of `names` on boxes (n, 3) packed once (see `_packed`)."""
+def _packed_many(mode: Mode, names: tuple[str, ...], g_lo: np.ndarray,
+                 g_hi: np.ndarray) -> Callable[..., dict[str, list[iv.Interval]]]:
+    """The kernels of `names` on boxes (n, 3) packed once (see `_packed`); the lengths' box
+    [g_lo, g_hi] (5,)."""
     parts = []
     for name in names:
         f = parametric_model(mode)[name]
@@ -211,9 +229,9 @@ def _packed_many(mode: Mode, names: tuple[str, ...], g: np.ndarray) -> Callable[
         n = arrays[0].shape[0]
         if any(a.shape != (n, 3) for a in arrays):
             raise ValueError(f"boxes: expected four arrays (n, 3), got {[a.shape for a in arrays]}")
-        lo, hi = np.empty((n, 6 + g.size)), np.empty((n, 6 + g.size))
+        lo, hi = np.empty((n, 6 + g_lo.size)), np.empty((n, 6 + g_lo.size))
         lo[:, 0:3], hi[:, 0:3], lo[:, 3:6], hi[:, 3:6] = arrays
-        lo[:, 6:], hi[:, 6:] = g, g
+        lo[:, 6:], hi[:, 6:] = g_lo, g_hi
         if np.any(lo > hi):
             raise ValueError("boxes: an input has lo > hi")
         out = {}
@@ -226,7 +244,7 @@ def _packed_many(mode: Mode, names: tuple[str, ...], g: np.ndarray) -> Callable[
     return evaluate
 
 
-def _packed(mode: Mode, name: str, g: np.ndarray) -> Callable[..., list[iv.Interval]]:
+def _packed(mode: Mode, name: str, g_lo: np.ndarray, g_hi: np.ndarray) -> Callable[..., list[iv.Interval]]:
     """The compiled kernel behind `model_interval`, with the inputs packed directly (the
     generic `interval_function` wrapper's checks and copies cost more than the kernel on the
     few boxes of a bisection level). Same results as `interval_function(..., compiled=...)`."""
@@ -235,7 +253,7 @@ def _packed(mode: Mode, name: str, g: np.ndarray) -> Callable[..., list[iv.Inter
     out_shapes = [(f.sparsity_out(j).size1(), f.sparsity_out(j).size2()) for j in range(f.n_out())]
     cuts = np.cumsum([r * c for r, c in out_shapes])
     width = int(cuts[-1])
-    n_g = g.size
+    n_g = g_lo.size
 
     def evaluate(X_lo, X_hi, rho_lo, rho_hi) -> list[iv.Interval]:
         arrays = [np.asarray(a, dtype=float) for a in (X_lo, X_hi, rho_lo, rho_hi)]
@@ -247,7 +265,7 @@ def _packed(mode: Mode, name: str, g: np.ndarray) -> Callable[..., list[iv.Inter
         lo = np.empty(shape + (6 + n_g,))
         hi = np.empty(shape + (6 + n_g,))
         lo[..., 0:3], hi[..., 0:3], lo[..., 3:6], hi[..., 3:6] = arrays
-        lo[..., 6:], hi[..., 6:] = g, g
+        lo[..., 6:], hi[..., 6:] = g_lo, g_hi
         if np.any(lo > hi):
             what = "X" if np.any(lo[..., :3] > hi[..., :3]) else "rho"
             raise ValueError(f"{f.name()}: input {what} has lo > hi")
@@ -270,10 +288,11 @@ def _compiled_krawczyk(mode: Mode):
     return (None, why) if fns is None else (fns[sym], "")
 
 
-def krawczyk_kernel(model) -> Callable | None:
+def krawczyk_kernel(model, lengths=None) -> Callable | None:
     """The compiled form of `krawczyk._iterations` for the model's mode and geometry (same
     arguments and results, the same bits), or None where the numpy evaluator is to be used
-    (MMPR_KERNELS=numpy, or no usable kernels: `parametric_interval` says why)."""
+    (MMPR_KERNELS=numpy, or no usable kernels: `parametric_interval` says why). `lengths`:
+    the box of the lengths, as `model_interval`'s (None: the geometry's values)."""
     mode = Mode(int(model.spec.mode))
     if not parametric_interval(mode, "jacobians").compiled or not parametric_interval(mode, "F").compiled:
         return None
@@ -282,7 +301,7 @@ def krawczyk_kernel(model) -> Callable | None:
         if requested() == "c":
             raise KernelsUnavailable(f"{ENV}=c: {why}")
         return None
-    g = np.asarray(model.geometry.lengths(), dtype=float)
+    g_lo, g_hi = (np.asarray(b, dtype=float) for b in _length_box(model, lengths))
 
     def iterate(model, rho_lo, rho_hi, xc, Xl, Xh, Y, iterations, rho_mid, velocity, half_time):
         n = xc.shape[0]
@@ -297,7 +316,7 @@ def krawczyk_kernel(model) -> Callable | None:
         proved = np.zeros(n, dtype=np.uint8)
         out_l, out_h, k_l, k_h = (np.empty((n, 3)) for _ in range(4))
         fn(n, int(iterations), int(path), *(_ptr(a) for a in (
-            rho_lo, rho_hi, xc, Xl, Xh, Y, ml, mh, vl, vh, half, g, g, proved, out_l, out_h, k_l, k_h)))
+            rho_lo, rho_hi, xc, Xl, Xh, Y, ml, mh, vl, vh, half, g_lo, g_hi, proved, out_l, out_h, k_l, k_h)))
         return proved.astype(bool), out_l, out_h, ((k_l, k_h) if iterations > 0 else None)
 
     return iterate

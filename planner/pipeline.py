@@ -59,6 +59,12 @@ MAX_KNOTS = 10_000
 the NLP's size grows with them, and each refinement may double them)."""
 MAX_REFINEMENTS = 10
 """Most refinements `PlannerOptions.refinements` accepts (each may double the knots)."""
+UNCERTAINTY_INFLATION = 2.0
+"""Factor on the margin inflation after a plan that is verified but not certified under the
+request's `Uncertainty` (a wider margin is what keeps the box of robots clear of det A = 0)."""
+MAX_UNCERTAINTY_INFLATION = 64.0
+"""Largest margin inflation tried for an uncertainty (x the margins: beyond it a stop's own
+det A caps the margin in the modes' usual workspaces)."""
 
 
 @dataclass(frozen=True)
@@ -423,6 +429,11 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
     check_instance("request.goal", request.goal, Waypoint, "a Waypoint")
     options = PlannerOptions() if options is None else check_instance(
         "options", options, PlannerOptions, "a PlannerOptions or None")
+    if request.uncertainty is not None:
+        try:
+            request.uncertainty.check(robot.geometry)
+        except ValueError as exc:
+            raise ValueError(f"uncertainty.{exc}") from None
     if warm_starts is not None and not isinstance(warm_starts, Mapping):
         raise ValueError(f"warm_starts: must be None or a mapping (Plan.warm_starts), got {warm_starts!r:.60}")
     if request.passes_through:
@@ -774,7 +785,10 @@ def _plan_route(robot: Robot, req: PlanRequest, *, choice: tuple[Route, ...], fl
     inflate, lf = options.margin_inflation, options.limit_factor
     last: PlanningError | None = None
     fallback: Plan | None = None
-    for attempt in range(options.refinements + 1):
+    attempts = options.refinements + 1
+    attempt = -1
+    while attempt + 1 < attempts:
+        attempt += 1
         stats.attempts, stats.knots, stats.limit_factor, stats.margin_inflation = attempt + 1, knots, lf, inflate
         tn = time.perf_counter()
         if deadline is not None and tn >= deadline:
@@ -828,6 +842,14 @@ def _plan_route(robot: Robot, req: PlanRequest, *, choice: tuple[Route, ...], fl
                 + "; ".join(str(v) for v in bad[:3]), segment=bad[0].segment, check=bad[0].check)
         stats.failures.append(f"attempt {attempt + 1} ({knots} knots): {last}")
         checks = {v.check for v in bad}
+        if (checks == {Check.CERTIFICATE} and req.uncertainty is not None and fallback is not None
+                and inflate * UNCERTAINTY_INFLATION <= MAX_UNCERTAINTY_INFLATION):
+            # Verified, not certified under the uncertainty: plan with wider margins at the
+            # same knots, an extra attempt (the box of robots needs room the nominal one does
+            # not); the margin inflation that was certified is reported (PlanStats).
+            inflate *= UNCERTAINTY_INFLATION
+            attempts += 1
+            continue
         if checks & MARGIN_CHECKS:
             inflate *= 1.5
         if checks & LIMIT_CHECKS:

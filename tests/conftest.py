@@ -117,7 +117,7 @@ def _certify_everything() -> None:
         raise RuntimeError(f"{CERTIFY}: planner.checks.certify has no {', '.join(missing)}: update the swap in "
                            "tests/conftest.py")
 
-    def bounds(robot, mode, Xl, Xh, Rl, Rh, sigma, sign_f):
+    def bounds(robot, mode, Xl, Xh, Rl, Rh, sigma, sign_f, lengths=None):
         from planner.model.properties import KINEMATIC_BOUNDS, Sign
 
         n = np.shape(Xl)[0]

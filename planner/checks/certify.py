@@ -23,6 +23,17 @@ polynomials (or the jerk bound) and IEEE arithmetic:
 - the pose is on one DK branch, the one through x_knots (no branch jump);
 - sign_f * f > 0 for every det A factor f, and sign_a * det A >= min_det_a >= eps_a;
 - sigma_i * B_ii > 0 (working mode kept) and |det B| >= min_det_b >= eps_b.
+
+Under an `Uncertainty` (kinematics.Uncertainty: a box of the lengths d1, d2, d3, d4, l and a
+tracking band e), these hold for every robot in the box and every actuator motion
+rho(t) + delta(t) with |delta_i(t)| <= e: the lengths enter every interval evaluation as their
+box (Krawczyk's uniqueness is proved over it: kinematics.krawczyk), and each box of rho is
+widened by e. The path form of Krawczyk's test keeps the planned velocity: at a fixed t,
+F(x~, rho(t) + delta) = F(x~, rho(t_m) + delta) + B(x~, xi) (rho(t) - rho(t_m)), with xi in the
+widened box, so the mid-time box is widened by e and the velocity is the plan's; the rate of
+delta is not bounded (nor needed). The knot poses are the nominal robot's: the anchor at the
+ends measures their distance to the enclosure over the whole box, which holds the nominal
+solution.
 """
 
 from __future__ import annotations
@@ -32,11 +43,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from kinematics import Mode, Robot, as_mode, wrap
+from kinematics import Mode, Robot, Uncertainty, as_mode, wrap
 from kinematics import interval as iv
 from kinematics.cubic import rho_at, rho_range, velocity_range
-from kinematics.kernels import model_intervals
-from kinematics.krawczyk import enclose_pose, newton, pose_spread
+from kinematics.kernels import model_interval, model_intervals
+from kinematics.krawczyk import enclose_pose, jacobian_inverse, newton, pose_spread
 
 from planner.model.properties import (KINEMATIC_BOUNDS, Check, Sign, bound_values, kinematic_bound_name,
                                       kinematic_values)
@@ -80,7 +91,9 @@ class Certificate:
     sign_a * det A over the segment; min_det_b: of |det B|; min_factor (k,): of sign_f * f per
     det A factor (when not certified: over the boxes proved before the failure). failed_piece,
     failed_time (t0, t1) in s: where the proof failed (None when certified). reason: which
-    property could not be proved, with the bounds found. boxes: pose boxes evaluated."""
+    property could not be proved, with the bounds found. boxes: pose boxes evaluated.
+    uncertainty: the `Uncertainty` it was proved under (None: the nominal robot, exact
+    tracking)."""
 
     certified: bool
     min_det_a: float
@@ -90,6 +103,7 @@ class Certificate:
     failed_time: tuple[float, float] | None
     reason: str
     boxes: int
+    uncertainty: Uncertainty | None = None
 
 
 # -- enclosures of the actuator motion: kinematics.cubic (rho_range, velocity_range, rho_at) --------
@@ -116,16 +130,17 @@ MINIMA = (("det_a", Check.DET_A_MARGIN), ("det_b", Check.DET_B_MARGIN), ("factor
 """The certificate's lower bounds (min_det_a, min_det_b, min_factor) and the rows they are of."""
 
 
-def _bounds(robot: Robot, mode: Mode, *, Xl, Xh, Rl, Rh, sigma, sign_f) -> dict[Check, np.ndarray]:
+def _bounds(robot: Robot, mode: Mode, *, Xl, Xh, Rl, Rh, sigma, sign_f, lengths=None) -> dict[Check, np.ndarray]:
     """Certified lower bounds over the boxes of sign * quantity, per row of `KINEMATIC_BOUNDS`:
-    (n, k) for a per-factor row, (n,) for a product. A product of positive factors is bounded
+    (n, k) for a per-factor row, (n,) for a product; over the lengths' box `lengths` (lo, hi)
+    (5,) each, None: the geometry's). A product of positive factors is bounded
     below by the product of their bounds; where the row encloses the quantity itself too, the
     larger of the two lower bounds holds (both are valid)."""
     signs = {Sign.ASPECT: np.asarray(sign_f, float), Sign.WORKING_MODE: np.asarray(sigma, float)}
     rows = sorted(KINEMATIC_BOUNDS, key=lambda r: not r.per_factor)  # factors first
     # every Function a row encloses directly, on the boxes packed once (kinematics.kernels)
-    enclosed = model_intervals(robot.model(mode), tuple(r.quantity for r in rows if r.direct or r.factors is None))(
-        Xl, Xh, Rl, Rh)
+    enclosed = model_intervals(robot.model(mode), tuple(r.quantity for r in rows if r.direct or r.factors is None),
+                               lengths)(Xl, Xh, Rl, Rh)
     out: dict[Check, np.ndarray] = {}
     for row in rows:
         sign = signs[row.sign] if row.per_factor else np.prod(signs[row.sign])
@@ -249,7 +264,8 @@ def _validate(mode, *, sigma, sign_f, t, rho, v, a, j_lo, j_hi, x_knots, eps_a, 
 def certify_segment(robot: Robot, mode: int | Mode, sigma, *, sign_f, t, rho, v, a, j_lo, j_hi,
                     x_knots, eps_a: float, eps_b: float, max_depth: int = MAX_DEPTH,
                     max_boxes: int = MAX_BOXES, anchor: str = "ends",
-                    pose_bounds: dict[int, tuple[float, float]] | None = None) -> Certificate:
+                    pose_bounds: dict[int, tuple[float, float]] | None = None,
+                    uncertainty: Uncertainty | None = None) -> Certificate:
     """Certify one segment in one mode (see the module docstring for what is proved).
 
     sigma (3,): working mode; sign_f (k,): det A factor signs of the segment's aspect;
@@ -259,7 +275,11 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, *, sign_f, t, rho, v,
     anchor: "ends" (the certified branch must pass within POSE_TOL of the first and last knot
     pose; the others only guide the search: planners may store reference poses there) or
     "knots" (of every knot pose). pose_bounds: {index of a coordinate of the mode's pose:
-    (lo, hi)}, proved on every pose box too (the angle modulo 2 pi when hi - lo < 2 pi)."""
+    (lo, hi)}, proved on every pose box too (the angle modulo 2 pi when hi - lo < 2 pi).
+    uncertainty: an `Uncertainty` (None or all zero: the nominal robot, the motion exact);
+    the claim is then for every robot in its box of lengths and every actuator motion within
+    its tracking band (module docstring); a ValueError naming the field when it makes no
+    sense for the robot (`Uncertainty.check`)."""
     if anchor not in ("ends", "knots"):
         raise ValueError(f"anchor: must be 'ends' or 'knots', got {anchor!r}")
     mode = as_mode(mode)
@@ -268,6 +288,13 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, *, sign_f, t, rho, v,
                                       j_hi=j_hi, x_knots=x_knots, eps_a=eps_a, eps_b=eps_b,
                                       n_factors=model.n_det_a_factors)
     rho, v, a, jl, jh, xk = (arr[k] for k in ("rho", "v", "a", "j_lo", "j_hi", "x_knots"))
+    if uncertainty is not None and not isinstance(uncertainty, Uncertainty):
+        raise ValueError(f"uncertainty: must be an Uncertainty or None, got {uncertainty!r:.60}")
+    if uncertainty is not None:
+        uncertainty.check(robot.geometry)
+    lengths = uncertainty.lengths(robot.geometry) if uncertainty is not None and any(uncertainty.geometry) else None
+    track = uncertainty.tracking if uncertainty is not None else 0.0
+    uncertain = lengths is not None or track > 0
     l = robot.geometry.l
     ai = model.spec.angle_index
     if ai is not None:
@@ -294,28 +321,31 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, *, sign_f, t, rho, v,
 
     def result(ok: bool, reason: str, k: int | None = None, when=None) -> Certificate:
         return Certificate(ok, float(mins["det_a"]), float(mins["det_b"]), mins["factor"].copy(),
-                           k, when, reason, boxes)
+                           k, when, reason, boxes, uncertainty)
 
     for junction_round in range(JUNCTION_ROUNDS + 1):
         for depth in range(max_depth + 1):
             n = piece.size
             boxes += n
             r0, v0, a0, jl0, jh0 = rho[piece], v[piece], a[piece], jl[piece], jh[piece]
-            Rl, Rh = rho_range(r0, v0, a0, jl0, jh0, s0, s1)
+            Rl, Rh = _widened(rho_range(r0, v0, a0, jl0, jh0, s0, s1), track)
             sm = 0.5 * (s0 + s1)
             frac = (sm / h[piece])[:, None]
             guess = xk[piece] + frac * (xk[piece + 1] - xk[piece])
             rho_m = _rho_point(r0, v0, a0, 0.5 * (jl0 + jh0), sm)
-            mid = rho_at(r0, v0, a0, jl0, jh0, sm)
+            mid = _widened(rho_at(r0, v0, a0, jl0, jh0, sm), track)
             vel = velocity_range(v0, a0, jl0, jh0, s0, s1)
             half = iv.up(np.maximum(sm - s0, s1 - sm))  # |t - t_m| <= half on the whole box
             xt, radius = _pose_box(robot, mode, guess=guess, rho_m=rho_m, mid=mid, abs_tol=abs_tol, vel=vel,
-                                   half=half)
+                                   half=half, lengths=lengths)
+            if uncertain:  # the part of the radius that no bisection in time removes
+                fixed = _pose_box(robot, mode, guess=guess, rho_m=rho_m, mid=mid, abs_tol=abs_tol,
+                                  lengths=lengths)[1]
             used = np.empty_like(radius)
             proved, Xl, Xh = enclose_pose(robot, mode, Rl, Rh, xt, radius, rho_mid=mid,
-                                          velocity=vel, half_time=half, out_radius=used)
+                                          velocity=vel, half_time=half, out_radius=used, lengths=lengths)
             radius = used  # the box where the solution is unique (the junctions need it)
-            bnd = _bounds(robot, mode, Xl=Xl, Xh=Xh, Rl=Rl, Rh=Rh, sigma=sigma, sign_f=sign_f)
+            bnd = _bounds(robot, mode, Xl=Xl, Xh=Xh, Rl=Rl, Rh=Rh, sigma=sigma, sign_f=sign_f, lengths=lengths)
             bnd["pose"] = _inside_bounds(Xl, Xh, pose_bounds, ai)
             ok = proved & _proved(bnd, bound_values(eps_a, eps_b)) & bnd["pose"]
             if ok.any():
@@ -342,6 +372,19 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, *, sign_f, t, rho, v,
                 # the certificate fails: only the boxes up to the first violation can still
                 # move the first failure earlier
                 bad = order[:q + 1]
+            if uncertain:
+                # Under uncertainty a box's pose spread does not shrink below what the lengths'
+                # box and the tracking band give it: a box whose radius is already within
+                # 1/16 of that would be bisected in vain (as a CSV's jerk bound near a
+                # singularity), so the certificate gives up on it at once.
+                stuck = np.all(radius[bad] - fixed[bad] <= fixed[bad] / 16.0, axis=1)
+                if stuck.any():
+                    k = bad[np.argmax(stuck)]
+                    why = "; ".join(_failures(bnd, k, eps_a, eps_b, bool(proved[k])))
+                    return result(False, f"not proved under the uncertainty (geometry +-{_widths(uncertainty)}, "
+                                  f"tracking +-{uncertainty.tracking:g}; bisection in time cannot narrow the box "
+                                  f"further): {why}", int(piece[k]),
+                                  (float(t[piece[k]] + s0[k]), float(t[piece[k]] + s1[k])))
             if depth == max_depth or boxes + 2 * bad.size > max_boxes:
                 k = order[0]
                 why = "; ".join(_failures(bnd, k, eps_a, eps_b, bool(proved[k])))
@@ -356,7 +399,7 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, *, sign_f, t, rho, v,
 
         reason, where, extra, split = _junctions(robot, mode, t=t, rho=rho, v=v, a=a, jl=jl, jh=jh, xk=xk,
                                              leaves=leaves, abs_tol=abs_tol, pose_tol=pose_tol, l=l,
-                                             every_knot=anchor == "knots")
+                                             every_knot=anchor == "knots", lengths=lengths, track=track)
         boxes += extra
         if not reason:
             return result(True, "certified")
@@ -383,25 +426,48 @@ def _without(leaves: list, drop: tuple) -> list:
     return out
 
 
-def _pose_box(robot: Robot, mode: Mode, *, guess, rho_m, mid, abs_tol, vel=None, half=None):
+def _widths(u: Uncertainty) -> str:
+    """The lengths' half-widths, as one number when they are all the same."""
+    if len(set(u.geometry)) == 1:
+        return f"{u.geometry[0]:g}"
+    return "(" + ", ".join(f"{n} {d:g}" for n, d in zip(("d1", "d2", "d3", "d4", "l"), u.geometry)) + ")"
+
+
+def _widened(box: tuple, e: float) -> tuple:
+    """The box (lo, hi) of rho widened by the tracking error e on both sides (outward
+    rounded); the box itself when e is 0."""
+    if not e:
+        return box
+    return iv.down(box[0] - e), iv.up(box[1] + e)
+
+
+def _pose_box(robot: Robot, mode: Mode, *, guess, rho_m, mid, abs_tol, vel=None, half=None, lengths=None):
     """Centre (Newton's solution at rho_m from the guess) and radius of the pose boxes: INFLATE
     x the linearised spread of the pose, at least abs_tol. The spread is |A^-1 B rho'| over
     the half time box (the motion's direction kept), plus |A^-1 B| times the radius of rho at
-    mid-time (mid = (lo, hi): a CSV's jerk uncertainty) and of the velocity, plus the Newton
-    residual."""
+    mid-time (mid = (lo, hi): a CSV's jerk uncertainty, the tracking band) and of the
+    velocity, plus the Newton residual; with a box of lengths, plus |A^-1| times the radius
+    of F(x~, rho_m) over it (how far the other robots' poses lie)."""
     model = robot.model(mode)
     xt = newton(robot, mode, guess, rho_m)
     xt = np.where(np.isfinite(xt), xt, guess)
     with np.errstate(all="ignore"):
         spread = pose_spread(model, xt, rho_m, mid, vel, half)
+        if lengths is not None:
+            Fl, Fh = model_interval(model, "F", lengths)(xt, xt, rho_m, rho_m)[0]
+            Y = np.abs(jacobian_inverse(model, xt, rho_m))
+            w = 0.5 * (Fh - Fl)
+            spread = spread + Y[:, :, 0] * w[:, 0, None] + Y[:, :, 1] * w[:, 1, None] + Y[:, :, 2] * w[:, 2, None]
     radius = INFLATE * spread + abs_tol
     radius = np.where(np.isfinite(radius), radius, abs_tol)
     return xt, radius
 
 
-def _junctions(robot, mode, *, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l, every_knot):
+def _junctions(robot, mode, *, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l, every_knot,
+               lengths=None, track=0.0):
     """Prove that consecutive boxes hold the same solution at their common instant, and that
-    the knot poses are on it. Returns (reason or "", (piece, (t0, t1)), boxes used, the boxes
+    the knot poses are on it (over the lengths' box `lengths`, with rho widened by the
+    tracking error `track`: `certify_segment`). Returns (reason or "", (piece, (t0, t1)), boxes used, the boxes
     (pieces, s0, s1) on either side of the junctions not proved, or None)."""
     piece = np.concatenate([lf[0] for lf in leaves])
     s0 = np.concatenate([lf[1] for lf in leaves])
@@ -441,9 +507,10 @@ def _junctions(robot, mode, *, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_t
     Rh = np.where(after[:, None], np.maximum(Rh, end_h[prev]), Rh)
     guess = np.concatenate([xt, xt[-1:]])
     rho_m = 0.5 * (Rl + Rh)
-    xj, radius = _pose_box(robot, mode, guess=guess, rho_m=rho_m, mid=(Rl, Rh), abs_tol=abs_tol)
+    Rl, Rh = _widened((Rl, Rh), track)
+    xj, radius = _pose_box(robot, mode, guess=guess, rho_m=rho_m, mid=(Rl, Rh), abs_tol=abs_tol, lengths=lengths)
     used = np.empty_like(radius)
-    proved, El, Eh = enclose_pose(robot, mode, Rl, Rh, xj, radius, out_radius=used)
+    proved, El, Eh = enclose_pose(robot, mode, Rl, Rh, xj, radius, out_radius=used, lengths=lengths)
     jlo, jhi = iv.down(xj - used), iv.up(xj + used)  # where the junction's solution is unique
     left = np.arange(n + 1) - 1
     right = np.minimum(np.arange(n + 1), n - 1)

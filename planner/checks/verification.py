@@ -27,7 +27,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from kinematics import FULL_COORDS, MODE_NUMBERS, Mode, Robot, manifold, pose_difference
+from kinematics import FULL_COORDS, MODE_NUMBERS, Mode, Robot, Uncertainty, manifold, pose_difference
 
 from planner.model import jerk_profile
 from planner.model.motion import Motion, Node, NodeKind
@@ -164,13 +164,14 @@ class Context:
     pose_bounds: dict[str, tuple[float, float]] | None
     tol: Tolerances
     dwell: float = 0.0  # s, the least rest of a switch (transitions.dwell)
+    uncertainty: Uncertainty | None = None  # what the certificate holds under (None: the nominal robot)
 
     @classmethod
     def of(cls, robot: Robot, request: PlanRequest) -> "Context":
         margins = request.margins.resolve(robot)
         return cls(robot, np.asarray(request.working_mode, float), margins.det_a, margins.det_b,
                    request.limits, request.pose_bounds, Tolerances.for_robot(robot),
-                   float(request.transitions.dwell))
+                   float(request.transitions.dwell), request.uncertainty)
 
 
 # -- sampling and the DK branch ----------------------------------------------------------------------
@@ -496,7 +497,7 @@ def verify_segment(ctx: Context, seg: SegmentResult, start_pose: np.ndarray, *, 
         sign_f = np.sign(robot.det_a_factors(mode, poses[:1], rho[:1])[0])
     check_kinematics(ctx, mode, poses=poses, rho=rho, t=t0 + ts, sign_f=sign_f, seg=s, verdict=verdict,
                      out=out)
-    if certify and not out and seg.N == 0:  # no motion: the one state is the whole segment
+    if certify and not out and seg.N == 0 and ctx.uncertainty is None:  # no motion: the one state is the whole segment
         from planner.checks.certify import Certificate  # noqa: PLC0415
         verdict.certificate = Certificate(True, verdict.min_det_a, verdict.min_det_b,
                                           fac_signs_min(robot, mode, poses, rho, sign_f), None, None,
@@ -504,9 +505,14 @@ def verify_segment(ctx: Context, seg: SegmentResult, start_pose: np.ndarray, *, 
     elif certify and not out:
         from planner.checks.certify import certify_segment  # noqa: PLC0415 (the certificate is optional)
         kidx = np.searchsorted(ts, seg.t)
+        if seg.N == 0:  # a state at rest, under uncertainty: proved as a piece that does not move
+            seg = replace(seg, t=np.array([0.0, 1.0]), rho=np.repeat(seg.rho[:1], 2, axis=0),
+                          v=np.zeros((2, 3)), a=np.zeros((2, 3)), j=np.zeros((1, 3)))
+            kidx = np.zeros(2, dtype=int)
         cert = certify_segment(robot, mode, ctx.sigma, sign_f=sign_f, t=seg.t, rho=seg.rho, v=seg.v, a=seg.a,
                                j_lo=seg.j, j_hi=seg.j, x_knots=poses[kidx], eps_a=ctx.eps_a[mode],
-                               eps_b=ctx.eps_b[mode], pose_bounds=_mode_pose_bounds(ctx, mode))
+                               eps_b=ctx.eps_b[mode], pose_bounds=_mode_pose_bounds(ctx, mode),
+                               uncertainty=ctx.uncertainty)
         verdict.certificate = cert
         if not cert.certified:
             tt = cert.failed_time[0] if cert.failed_time is not None else 0.0

@@ -59,7 +59,7 @@ from pydantic import (AfterValidator, BaseModel, BeforeValidator, ConfigDict, Fi
                       PrivateAttr, ValidationError, ValidationInfo, field_validator, model_validator)
 from pydantic_core import InitErrorDetails, PydanticCustomError
 
-from kinematics import MODE_NUMBERS, Mode, Robot, spec
+from kinematics import MODE_NUMBERS, Mode, Robot, Uncertainty, spec
 from planner.model.trajectory import MAX_ROWS
 from planner.model.problem import (MAX_DT, MAX_DWELL, MAX_LIMIT, MIN_DT, ActuatorStart, Limits, Margins, PlanRequest,
                                    Transitions, Waypoint, check_angle, check_angle_bound, check_pass_through)
@@ -645,6 +645,41 @@ class LimitsSpec(_Model):
     max_force: PerActuator | None = None  # kg u/s^2 (N when u is m); mmpr-sim checks it, the planner does not
 
 
+class LengthWidthsSpec(_Model):
+    """Half-widths of the boxes of the robot's lengths (its unit); a length not given: 0."""
+
+    d1: NonNegative = 0.0
+    d2: NonNegative = 0.0
+    d3: NonNegative = 0.0
+    d4: NonNegative = 0.0
+    l: NonNegative = 0.0
+
+
+def _length_widths(value: Any) -> Any:
+    """uncertainty.geometry: one number (every length) -> a mapping of all five."""
+    if _is_number(value):
+        _check_scalar(value, 0.0, False)
+        return {name: value for name in ("d1", "d2", "d3", "d4", "l")}
+    if isinstance(value, dict):
+        return value
+    raise ValueError(f"expected a number (every length) or a mapping {{d1, d2, d3, d4, l: half-width}}, "
+                     f"got {_short(value)}")
+
+
+class UncertaintySpec(_Model):
+    """What the certificate must hold under (docs/scenarios.md): `geometry` bounds each of d1,
+    d2, d3, d4, l by +-delta around its value (one number for all, or per length), `tracking`
+    the actuators' deviation from the planned rho(t) by +-e at every instant (the robot's
+    unit). Each half-width must be below its length, the tracking below l."""
+
+    geometry: Annotated[LengthWidthsSpec, BeforeValidator(_length_widths)] = Field(default_factory=LengthWidthsSpec)
+    tracking: NonNegative = 0.0
+
+    def to_uncertainty(self) -> Uncertainty:
+        g = self.geometry
+        return Uncertainty((g.d1, g.d2, g.d3, g.d4, g.l), self.tracking)
+
+
 class PoseBoundsSpec(_Model):
     """Bounds [min, max] on full-pose coordinates, kept by the whole motion in every mode.
 
@@ -785,6 +820,7 @@ class Scenario(_Model):
     velocity_scaling: Scaling = 1.0
     acceleration_scaling: Scaling = 1.0
     output: OutputSpec = Field(default_factory=OutputSpec)
+    uncertainty: UncertaintySpec | None = None
 
     _source: Path | None = PrivateAttr(default=None)
 
@@ -961,12 +997,16 @@ class Scenario(_Model):
             margins = self.to_margins()
             section = "transitions"
             transitions = Transitions(self.transitions.policy, self.transitions.dwell)
+            section = "uncertainty"
+            uncertainty = (None if self.uncertainty is None
+                           else self.uncertainty.to_uncertainty().check(robot.geometry))
             section = ""
             request = PlanRequest(
                 start=self._start(robot), goal=self._waypoint(self.goal), limits=limits,
                 waypoints=tuple(self._waypoint(w) for w in self.waypoints),
                 working_mode=self.working_mode, margins=margins, transitions=transitions,
-                objective=self.objective, pose_bounds=self.pose_bounds.as_dict() or None)
+                objective=self.objective, pose_bounds=self.pose_bounds.as_dict() or None,
+                uncertainty=uncertainty)
         except ValueError as exc:
             raise ScenarioError([_issue_from_value_error(section, str(exc))], source) from None
         except (ArithmeticError, NotImplementedError) as exc:

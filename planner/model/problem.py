@@ -14,7 +14,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from kinematics import FULL_COORDS, Mode, Robot, as_mode
+from kinematics import FULL_COORDS, Mode, Robot, Uncertainty, as_mode
 from kinematics.modes import as_working_mode
 
 MARGIN_FRACTION_DET_A = 0.03
@@ -461,7 +461,9 @@ class PlanRequest:
     stops around it: `check_pass_through`; start and goal are stops); `working_mode` 3 signs +-1; `margins` a `Margins`
     and `transitions` a `Transitions` (None: the defaults); `objective` an `Objective` or its
     name ('time' or 'smooth'); `pose_bounds` None or a mapping {coordinate: (min, max)} of
-    finite numbers min < max, the alpha bound within [-pi, pi] (the scenario layer's rule). A
+    finite numbers min < max, the alpha bound within [-pi, pi] (the scenario layer's rule);
+    `uncertainty` None or a `kinematics.Uncertainty` (the lengths' box and the tracking band
+    the certificate must hold under; None or all zero: the nominal robot, exact tracking). A
     value out of these rules is a ValueError naming the argument."""
 
     start: Waypoint
@@ -474,6 +476,8 @@ class PlanRequest:
     objective: Objective = Objective.TIME
     pose_bounds: dict[str, tuple[float, float]] | None = None
     """Optional bounds on full-pose coordinates ('x', 'y', 'z', 'alpha'), kept in every mode."""
+    uncertainty: Uncertainty | None = None
+    """The robot's geometry and the actuators' tracking as far as known: certify under it."""
 
     def __post_init__(self) -> None:
         check_instance("start", self.start, Waypoint, "a Waypoint or an ActuatorStart")
@@ -513,6 +517,10 @@ class PlanRequest:
         object.__setattr__(self, "waypoints", waypoints)
         check_pass_through(self.start, waypoints, self.goal)
         object.__setattr__(self, "objective", _member(Objective, self.objective, "objective"))
+        if self.uncertainty is not None:
+            check_instance("uncertainty", self.uncertainty, Uncertainty, "an Uncertainty or None")
+            if self.uncertainty.nominal:
+                object.__setattr__(self, "uncertainty", None)  # the nominal certificate, bit for bit
 
     @property
     def stops(self) -> tuple[Waypoint, ...]:
