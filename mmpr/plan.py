@@ -115,7 +115,8 @@ def _uncertified(ver) -> str | None:
     v = next((v for v in ver.violations if v.check is Check.CERTIFICATE), None)
     if v is not None:
         at = "" if v.t is None else f" at t = {v.t:.6f} s"
-        return f"segment {v.segment}{at}: certificate: {v.detail or 'not certified'}"
+        cert = ver.segments[v.segment].certificate if v.segment is not None and v.segment < len(ver.segments) else None
+        return f"segment {v.segment}{at}: {_certificate_name(cert)}: {v.detail or 'not certified'}"
     for s, verdict in enumerate(ver.segments):
         cert = verdict.certificate
         if cert is None:
@@ -123,8 +124,18 @@ def _uncertified(ver) -> str | None:
         if not cert.certified:
             at = ("" if cert.failed_time is None else
                   f" between {cert.failed_time[0]:.6f} and {cert.failed_time[1]:.6f} s into the segment")
-            return f"segment {s}{at}: certificate: not certified: {cert.reason}"
+            return f"segment {s}{at}: {_certificate_name(cert)}: not certified: {cert.reason}"
     return "certificate: " + "; ".join(ver.lines()[:1])  # certified segments, other violations
+
+
+def _certificate_name(cert) -> str:
+    """'certificate', or 'certificate under uncertainty (geometry +-d, tracking +-e)'."""
+    u = getattr(cert, "uncertainty", None)
+    if u is None:
+        return "certificate"
+    widths = (f"{u.geometry[0]:g}" if len(set(u.geometry)) == 1
+              else ", ".join(f"{n} {d:g}" for n, d in zip(("d1", "d2", "d3", "d4", "l"), u.geometry)))
+    return f"certificate under uncertainty (geometry +-{widths}, tracking +-{u.tracking:g})"
 
 
 def _verify_written(robot, request, traj, certify: bool, dt: float):
@@ -273,6 +284,16 @@ def run_job(job: Job, write: bool = True) -> Outcome:
                 f"(margin {result.request.margins.det_b[v.mode]:.4g})"
                 + (f"; certified >= {cert.min_det_a:.6g} and >= {cert.min_det_b:.6g}"
                    if cert is not None and cert.certified else ""))
+        if result.request.uncertainty is not None:
+            u = result.request.uncertainty
+            tol = result.tracking_tolerance(scenario.output.dt) if ver.certified else None
+            unit = scenario.robot.unit
+            details.append(
+                f"{_certificate_name(ver.segments[0].certificate) if ver.segments else 'uncertainty'}: "
+                + ("no wider margins needed" if result.stats.uncertainty_inflation == 1.0 else
+                   f"planned with margins x{result.stats.uncertainty_inflation:g} wider for it")
+                + (f"; certified for tracking errors up to {tol.tracking:.4g} {unit} (within "
+                   f"{tol.precision:.3g} relative; {u.tracking:g} {unit} asked)" if tol is not None else ""))
         if request.waypoints:
             from planner.report import waypoint_passes
             for w in waypoint_passes(result, scenario.output.dt):

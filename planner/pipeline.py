@@ -174,6 +174,9 @@ class PlanStats:
     knots: int = 0
     limit_factor: float = 1.0
     margin_inflation: float = 1.0
+    uncertainty_inflation: float = 1.0
+    """The part of margin_inflation that the request's uncertainty asked for: the nominal plan
+    was not certified under it, so the NLP planned with margins this many times wider."""
     shortcuts: list[int] = field(default_factory=list)
     solver: dict = field(default_factory=dict)
     jerk_caps: list[tuple[int, ...]] = field(default_factory=list)
@@ -254,6 +257,21 @@ class Plan:
         motion on the output grid (`output`), with t, segment, mode, lock_change, rho, v, a,
         j (the jerk of the interval from the row on), pose, det_a, det_b (`Motion.rows`)."""
         return self.output(dt).rows(self.robot)
+
+    def tracking_tolerance(self, dt: float | None = None):
+        """The largest tracking error for which the motion written at dt (default: the plan's
+        output period) is still certified, on the request's box of lengths
+        (`planner.checks.tolerance.largest_tracking`: a `TrackingTolerance`, cached per dt); None
+        when the request has no uncertainty or the plan is not certified."""
+        if self.request.uncertainty is None or not self.verification.certified:
+            return None
+        dt = self.dt if dt is None else check_number("dt", dt, ge=MIN_DT, le=MAX_DT)
+        cache = self.__dict__.setdefault("_tolerances", {})
+        if dt not in cache:
+            from planner.checks.tolerance import largest_tracking  # noqa: PLC0415
+
+            cache[dt] = largest_tracking(self.robot, self.request, self.output(dt))
+        return cache[dt]
 
     def report(self, dt: float | None = None) -> dict:
         """The plan as data (JSON-ready): segments and switches with their times on the dt
@@ -474,6 +492,7 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
     # at once; only if every one fails are those refined (more knots) in a second pass.
     infeasible: list = []
     candidates = [(c, f) for c in _route_choices(legs, options.max_routes) for f in _alpha_flips(robot, req, c)]
+    uncertified: Plan | None = None  # under an uncertainty: the first plan verified but not certified
     for refine_infeasible, todo in ((False, candidates), (True, infeasible)):
         for choice, flips in list(todo):
             tried += 1
@@ -488,11 +507,24 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
                 if not refine_infeasible and isinstance(exc, SolverError) and exc.infeasible:
                     infeasible.append((choice, flips))
                 continue
+            if req.uncertainty is not None and options.certify and not result.verification.certified:
+                # Not certified under the uncertainty on this route even with wider margins:
+                # another route or turn direction may keep further from the singularities.
+                failures.append(f"route {'-'.join(str(m) for m in result.stats.route)}: verified, not certified "
+                                f"under the uncertainty: {result.verification.violations[0]}")
+                uncertified = uncertified or result
+                continue
             result.stats.routes_tried = tried
             result.stats.failures = failures + result.stats.failures
             result.stats.t_plan = time.perf_counter() - t0
             result.warm_starts = MappingProxyType(dict(warm))
             return result
+    if uncertified is not None:
+        uncertified.stats.routes_tried = tried
+        uncertified.stats.failures = failures + uncertified.stats.failures
+        uncertified.stats.t_plan = time.perf_counter() - t0
+        uncertified.warm_starts = MappingProxyType(dict(warm))
+        return uncertified
     assert first_error is not None
     if gate.moving and not gate.stoppable and not gate.judge().stoppable:
         raise gate.error(first_error)
@@ -848,6 +880,7 @@ def _plan_route(robot: Robot, req: PlanRequest, *, choice: tuple[Route, ...], fl
             # same knots, an extra attempt (the box of robots needs room the nominal one does
             # not); the margin inflation that was certified is reported (PlanStats).
             inflate *= UNCERTAINTY_INFLATION
+            stats.uncertainty_inflation *= UNCERTAINTY_INFLATION
             attempts += 1
             continue
         if checks & MARGIN_CHECKS:

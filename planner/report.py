@@ -9,7 +9,13 @@ minimum margins, verification and solver statistics; `waypoints` (one per reques
 in order: index, stop, t when it is reached (a stop: its arrival at rest; a pass-through
 waypoint: the instant it is passed), speed |rho'| there (0 at rest), acceleration |rho''|
 there, pose_rate the pose's velocity in the mode's coordinates); `certified` (top level) is true only when the
-certificate proved every segment.
+certificate proved every segment; `uncertainty` (None without one in the request): the box of
+lengths and the tracking error the certificate holds under (the segments' certified minima are
+then under it), `uncertainty_inflation` how much wider the NLP's margins were for it (1: the
+nominal plan was certified under it), and `largest_tracking`, the largest tracking error for
+which the motion written at dt is still certified (min over segments; per segment in each
+segment's `largest_tracking`), within `largest_tracking_precision` relative
+(`planner.checks.tolerance`).
 """
 
 from __future__ import annotations
@@ -29,6 +35,7 @@ def _num(x) -> float | None:
 def plan_report(plan, dt: float) -> dict:
     motion = plan.output(dt)
     ver = plan.verification
+    tolerance = plan.tracking_tolerance(dt)
     segments = []
     for s, seg in enumerate(motion.segments):
         v = ver.segments[s]
@@ -42,7 +49,7 @@ def plan_report(plan, dt: float) -> dict:
             "certified_min_det_a": None if cert is None else _num(cert.min_det_a),
             "certified_min_det_b": None if cert is None else _num(cert.min_det_b),
             "max_ratio": {k: _num(r) for k, r in v.max_ratio.items()},
-        })
+        } | ({} if tolerance is None else {"largest_tracking": _num(tolerance.segments[s])}))
     switches = []
     for s in range(len(motion.segments) - 1):
         a, b = motion.segments[s], motion.segments[s + 1]
@@ -65,6 +72,19 @@ def plan_report(plan, dt: float) -> dict:
             "solver": {k: (v if isinstance(v, (bool, int, float, str)) else str(v))
                        for k, v in plan.stats.solver.items()}},
         "waypoints": waypoint_passes(plan, dt),
+        "uncertainty": _uncertainty(plan, tolerance),
+    }
+
+
+def _uncertainty(plan, tolerance) -> dict | None:
+    """The report's `uncertainty` section (module doc)."""
+    u = plan.request.uncertainty
+    if u is None:
+        return None
+    return u.as_dict() | {
+        "uncertainty_inflation": float(plan.stats.uncertainty_inflation),
+        "largest_tracking": None if tolerance is None else _num(tolerance.tracking),
+        "largest_tracking_precision": None if tolerance is None else float(tolerance.precision),
     }
 
 

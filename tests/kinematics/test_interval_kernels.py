@@ -189,7 +189,8 @@ def test_a_krawczyk_or_newton_kernel_built_from_other_source_is_refused(which, m
 @needs_c
 @pytest.mark.parametrize("mode", MODES)
 @pytest.mark.parametrize("path", [False, True], ids=["box", "path"])
-def test_compiled_and_numpy_krawczyk_iterations_are_the_same_bits(mode, path, monkeypatch):
+@pytest.mark.parametrize("lengths", [None, 1e-4], ids=["nominal", "length-box"])
+def test_compiled_and_numpy_krawczyk_iterations_are_the_same_bits(mode, path, lengths, monkeypatch):
     from kinematics import interval as iv
     from kinematics.krawczyk import _iterations, inv3
 
@@ -211,12 +212,16 @@ def test_compiled_and_numpy_krawczyk_iterations_are_the_same_bits(mode, path, mo
     if path:
         extra = ((Rl + 0.25 * (Rh - Rl), Rh - 0.25 * (Rh - Rl)), (-w * rng.random((n, 3)), w * rng.random((n, 3))),
                  rng.uniform(0.0, 1e-2, n))
-    compiled = kernels.krawczyk_kernel(model)
+    if lengths is not None:  # a box of robots (kinematics.Uncertainty): the lengths as intervals
+        from kinematics import Uncertainty
+
+        lengths = Uncertainty.of(lengths).lengths(ROBOT.geometry)
+    compiled = kernels.krawczyk_kernel(model, lengths)
     assert compiled is not None
     got = compiled(model, Rl, Rh, xc, Xl, Xh, Y, 3, *extra)
     monkeypatch.setenv(kernels.ENV, "numpy")  # the reference: numpy all through
-    assert kernels.krawczyk_kernel(model) is None
-    want = _iterations(model, Rl, Rh, xc, Xl, Xh, Y, 3, *extra)
+    assert kernels.krawczyk_kernel(model, lengths) is None
+    want = _iterations(model, Rl, Rh, xc, Xl, Xh, Y, 3, *extra, lengths=lengths)
     assert np.array_equal(got[0], want[0]) and 0 < got[0].sum() < n  # some proved, some not
     for a, b in [(got[1], want[1]), (got[2], want[2]), *zip(got[3], want[3])]:
         assert np.array_equal(_bits(a), _bits(b)), (mode, path)

@@ -1,0 +1,297 @@
+"""The certificate under uncertainty (kinematics.Uncertainty; planner.checks.certify): a box of
+the robot's lengths and a tracking band around the planned rho(t).
+
+- Monte Carlo against the certificate: random robots in the box of lengths (its vertices
+  too) following the plan's rho(t) with random errors within the band, each one's DK followed
+  at 1 ms samples on its own lengths: sign_a det A, |det B|, every det A factor (times its
+  sign) and every sigma_i B_ii never fall below the certified bounds (seeded; a failure prints
+  the robot, the time and the error);
+- a plan certified for the nominal robot is refused under an uncertainty it cannot hold
+  (geometry, tracking), naming the uncertainty; the bounds under uncertainty lie below the
+  nominal ones; Krawczyk's enclosure over a box of lengths holds every robot's pose;
+- the type's and the scenario's rules (exit 2 naming the field), and the planner's verdict on
+  a scenario whose uncertainty no route can hold (exit 3 naming `uncertainty` and the segment).
+
+The refusals are marked `bites_certificate` (tests/house/test_meta.py).
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from cli_helpers import SCENARIOS
+from kinematics import Mode, Robot, Uncertainty
+from kinematics.geometry import LENGTHS
+from kinematics.krawczyk import enclose_pose, newton
+from kinematics.numpy_eval import point_function
+from kinematics.symbolic import parametric_model
+from planner.checks.certify import certify_result
+from planner.checks.verification import Context
+from planner.edge.scenario import Scenario, ScenarioError
+from planner.pipeline import plan
+
+refusal = pytest.mark.bites_certificate  # fails when the certificate proves everything
+E = 1e-4  # the scenario's geometry and tracking half-widths
+
+
+def _planned(name: str, uncertainty: Uncertainty | None = None):
+    robot, req = Scenario.from_yaml(SCENARIOS / f"{name}.yaml").to_request()
+    if uncertainty is not None:
+        req = replace(req, uncertainty=uncertainty)
+    return robot, req, plan(robot, req)
+
+
+def _certificates(robot, req, motion, uncertainty):
+    """Per segment of `motion`: (segment, sign_f, certificate under `uncertainty`)."""
+    ctx = Context.of(robot, req)
+    out = []
+    for seg in motion.segments:
+        sign_f = np.sign(robot.det_a_factors(seg.mode, seg.X[0], seg.rho[0]))
+        out.append((seg, sign_f, certify_result(robot, seg, sigma=ctx.sigma, sign_f=sign_f, eps_a=ctx.eps_a[seg.mode],
+                                                eps_b=ctx.eps_b[seg.mode], uncertainty=uncertainty)))
+    return out
+
+
+@pytest.fixture(scope="module")
+def uncertain_plan():
+    robot, req, p = _planned("mode2-uncertain")
+    assert req.uncertainty == Uncertainty.of(E, E)
+    return robot, req, p
+
+
+# -- the plan of the shipped scenario ----------------------------------------------------------------
+def test_the_uncertain_scenario_plans_and_is_certified_under_its_uncertainty(uncertain_plan):
+    robot, req, p = uncertain_plan
+    assert p.verification.certified
+    for s in p.verification.segments:
+        assert s.certificate.uncertainty == req.uncertainty
+        assert s.certificate.min_det_a >= req.margins.det_a[Mode(s.mode)]
+    # what is written is certified under it too (its own pieces on the output grid)
+    for _, _, cert in _certificates(robot, req, p.output(), req.uncertainty):
+        assert cert.certified, cert.reason
+
+
+def _samples(fun, x, rho, g):
+    """A parametric Function's first output at points (n, 3), (n, 3), (n, 5): (n, k)."""
+    return point_function(fun)(x, rho, g)[0]
+
+
+def _follow(mode: Mode, x0: np.ndarray, rho: np.ndarray, g: np.ndarray) -> np.ndarray:
+    """The DK of robots g (R, 5) along rho (m, R, 3), continued by Newton's method from x0 (R, 3)
+    sample by sample (each robot's own branch through its pose nearest the nominal start)."""
+    F, jac = point_function(parametric_model(mode)["F"]), point_function(parametric_model(mode)["jacobians"])
+    out = np.empty_like(rho)
+    x = x0.copy()
+    for k in range(rho.shape[0]):
+        for _ in range(6):
+            A = jac(x, rho[k], g)[0].reshape(-1, 3, 3).swapaxes(-1, -2)
+            x = x - np.linalg.solve(A, F(x, rho[k], g)[0][..., None])[..., 0]
+        out[k] = x
+    assert np.abs(F(x, rho[-1], g)[0]).max() < 1e-11
+    return out
+
+
+def _robots(rng, geometry, n: int) -> np.ndarray:
+    """n robots' lengths (n, 5) in the box: a quarter at its vertices, the rest uniform."""
+    g = np.asarray(geometry.lengths())
+    d = np.asarray(Uncertainty.of(E).geometry)
+    signs = rng.choice([-1.0, 1.0], (n, 5))
+    uniform = rng.uniform(-1.0, 1.0, (n, 5))
+    pick = np.where((np.arange(n) % 4 == 0)[:, None], signs, uniform)
+    return g + pick * d
+
+
+def _tracking(rng, t: np.ndarray, n: int) -> np.ndarray:
+    """n tracking errors (m, n, 3) within +-E at the times t: constant at the band's edge,
+    white noise over the band, or sinusoids of random frequency and phase."""
+    m = t.size
+    kind = np.arange(n) % 3
+    edge = rng.choice([-1.0, 1.0], (1, n, 3)) * np.ones((m, 1, 1))
+    noise = rng.uniform(-1.0, 1.0, (m, n, 3))
+    f, ph = rng.uniform(1.0, 40.0, (1, n, 3)), rng.uniform(0, 2 * np.pi, (1, n, 3))
+    wave = np.sin(2 * np.pi * f * t[:, None, None] + ph)
+    out = np.where(kind[None, :, None] == 0, edge, np.where(kind[None, :, None] == 1, noise, wave))
+    return E * np.clip(out, -1.0, 1.0)
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_monte_carlo_robots_in_the_box_never_fall_below_the_certified_bounds(uncertain_plan, seed):
+    robot, req, p = uncertain_plan
+    rng = np.random.default_rng(seed)
+    n = 24
+    g = _robots(rng, robot.geometry, n)
+    models = parametric_model(Mode(2))
+    for s, (seg, sign_f, cert) in enumerate(_certificates(robot, req, p.output(), req.uncertainty)):
+        assert cert.certified, cert.reason
+        mode = seg.mode
+        t = np.arange(0.0, seg.T + 1e-12, 1e-3)
+        from planner.model import jerk_profile
+
+        rho_plan = jerk_profile.evaluate(seg.t, seg.rho, seg.v, seg.a, seg.j, t)[0]
+        delta = _tracking(rng, t, n)
+        rho = rho_plan[:, None, :] + delta  # (m, n, 3)
+        x0 = newton(robot, mode, np.repeat(seg.X[:1], n, axis=0), rho[0], 4)  # nominal start: a guess
+        x = _follow(mode, x0, rho, g)
+        assert np.abs(x - seg.X[0]).max() < 0.2  # on the nominal robot's branch, not another
+        assert np.abs(np.diff(x, axis=0)).max() < 0.02  # one continuous branch, no jump
+        flat = lambda a: a.reshape(-1, a.shape[-1])  # noqa: E731
+        G = np.broadcast_to(g, (t.size, n, 5))
+        X, R, GG = flat(x), flat(rho), flat(G)
+        det_a = np.prod(sign_f) * _samples(models["det_a"], X, R, GG)[:, 0]
+        det_b = np.abs(_samples(models["det_b"], X, R, GG)[:, 0])
+        fac = sign_f * _samples(models["det_a_factors"], X, R, GG)
+        bii = np.asarray(req.working_mode) * _samples(models["det_b_factors"], X, R, GG)
+
+        def where(k: int) -> str:
+            i, r = divmod(int(k), n)
+            return (f"seed {seed}, segment {s}: robot {r} {dict(zip(LENGTHS, g[r].tolist()))} at t = {t[i]:.4f} s, "
+                    f"tracking error {delta[i, r].tolist()}")
+
+        assert det_a.min() >= cert.min_det_a, where(np.argmin(det_a))
+        assert det_b.min() >= cert.min_det_b, where(np.argmin(det_b))
+        for q in range(fac.shape[1]):
+            assert fac[:, q].min() >= cert.min_factor[q], where(np.argmin(fac[:, q]))
+        assert bii.min() > 0, where(np.argmin(bii.min(axis=1)))
+        # the bounds are not vacuous: within a few per cent of what the sampled robots reach
+        assert cert.min_det_a > 0.5 * det_a.min() and cert.min_det_b > 0.9 * det_b.min()
+
+
+def test_the_bounds_under_uncertainty_lie_below_the_nominal_ones(uncertain_plan):
+    robot, req, p = uncertain_plan
+    nominal = _certificates(robot, req, p.output(), None)
+    uncertain = _certificates(robot, req, p.output(), req.uncertainty)
+    for (_, _, a), (_, _, b) in zip(nominal, uncertain):
+        assert a.certified and b.certified and a.uncertainty is None
+        assert b.min_det_a < a.min_det_a and b.min_det_b < a.min_det_b
+        assert np.all(b.min_factor < a.min_factor)
+
+
+# -- refused ----------------------------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def nominal_plan():
+    robot, req, p = _planned("mode2-move")
+    assert p.verification.certified and req.uncertainty is None
+    return robot, req, p
+
+
+@refusal
+@pytest.mark.parametrize("uncertainty", [Uncertainty.of(E, E), Uncertainty.of(E, 0.0), Uncertainty.of(0.0, 5e-3)],
+                         ids=["both", "geometry", "tracking"])
+def test_a_plan_certified_only_nominally_is_refused_under_uncertainty(nominal_plan, uncertainty):
+    robot, req, p = nominal_plan
+    for _, _, cert in _certificates(robot, req, p.output(), None):
+        assert cert.certified
+    refused = [c for _, _, c in _certificates(robot, req, p.output(), uncertainty)]
+    assert not all(c.certified for c in refused)
+    bad = next(c for c in refused if not c.certified)
+    assert bad.failed_piece is not None and bad.failed_time is not None
+    assert bad.uncertainty == uncertainty
+    assert "not proved" in bad.reason
+
+
+@refusal
+def test_the_pipeline_refuses_to_certify_what_the_uncertainty_breaks(nominal_plan):
+    robot, req, _ = nominal_plan
+    p = plan(robot, replace(req, uncertainty=Uncertainty.of(E, E)))
+    assert p.verification.ok and not p.verification.certified  # verified, not certified: mmpr-plan exits 3
+    assert p.stats.margin_inflation > 1.5  # it tried wider margins first
+    assert any("not certified" in f and "uncertainty" in f for f in p.stats.failures)
+
+
+def test_krawczyk_over_a_box_of_lengths_encloses_every_robot_in_it():
+    robot = Robot()
+    rng = np.random.default_rng(3)
+    x = np.array([[0.05, 0.0, 0.1]])
+    rho = robot.ik(2, x, np.ones(3))
+    u = Uncertainty.of(E)
+    proved, lo, hi = enclose_pose(robot, 2, rho, rho, x, np.array([[0.01, 0.001, 0.03]]), lengths=u.lengths(robot.geometry))
+    assert proved[0]
+    g = _robots(rng, robot.geometry, 64)
+    xs = _follow(Mode(2), np.repeat(x, 64, axis=0), np.repeat(rho[None], 1, axis=0).repeat(64, axis=1), g)[0]
+    assert np.all((xs >= lo) & (xs <= hi))
+    nominal = enclose_pose(robot, 2, rho, rho, x, np.array([[0.01, 0.001, 0.03]]))
+    assert np.all(hi - lo > 10 * (nominal[2] - nominal[1]))  # the box holds the other robots' poses
+
+
+# -- the rules --------------------------------------------------------------------------------------
+@pytest.mark.parametrize("kwargs, field", [
+    ({"geometry": (-1e-4, 0, 0, 0, 0)}, "geometry.d1"), ({"geometry": (0, 0, 0, 0, np.nan)}, "geometry.l"),
+    ({"geometry": (0, 0, np.inf, 0, 0)}, "geometry.d3"), ({"geometry": (0, 0, 0)}, "geometry"),
+    ({"tracking": -1.0}, "tracking"), ({"tracking": True}, "tracking"), ({"geometry": "1e-4"}, "geometry"),
+])
+def test_the_uncertainty_type_refuses_bad_values_naming_the_field(kwargs, field):
+    with pytest.raises(ValueError, match=rf"^{field}: "):
+        Uncertainty(**kwargs)
+
+
+def test_the_uncertainty_must_make_sense_for_the_robot():
+    robot = Robot()
+    with pytest.raises(ValueError, match=r"^geometry\.d3: .*below the length"):
+        Uncertainty.of(0.1).check(robot.geometry)
+    with pytest.raises(ValueError, match=r"^tracking: "):
+        Uncertainty.of(0.0, 1.0).check(robot.geometry)
+    with pytest.raises(ValueError, match=r"^geometry: unknown length 'd5'"):
+        Uncertainty.of({"d5": 1e-3})
+    u = Uncertainty.of({"d4": 1e-3, "l": 2e-3}, 1e-4).check(robot.geometry)
+    lo, hi = u.lengths(robot.geometry)
+    assert lo[3] < 0.099 and hi[3] > 0.101 and lo[0] == hi[0] == 0.5 and lo[4] < 0.998
+    with pytest.raises(ValueError, match=r"^uncertainty\.geometry\.d3: "):
+        _, req, _ = _planned_request_only()
+        plan(robot, replace(req, uncertainty=Uncertainty.of(0.2)))
+
+
+def _planned_request_only():
+    robot, req = Scenario.from_yaml(SCENARIOS / "mode2-move.yaml").to_request()
+    return robot, req, None
+
+
+BASE = ("limits: {max_velocity: 1, max_acceleration: 5, max_jerk: 50}\n"
+        "start: {mode: 2, pose: {x: 0, y: 0, alpha: 0}}\ngoal: {mode: 2, pose: {x: 0, y: 0.2, alpha: 0}}\n")
+
+
+@pytest.mark.parametrize("text, field", [
+    ("{geometry: -1e-4}", "uncertainty.geometry"), ("{geometry: .nan}", "uncertainty.geometry"),
+    ("{geometry: {d5: 1e-4}}", "uncertainty.geometry.d5"), ("{geometry: {l: -1}}", "uncertainty.geometry.l"),
+    ("{geometry: 0.2}", "uncertainty.geometry.d3"), ("{tracking: 2}", "uncertainty.tracking"),
+    ("{tracking: -1e-3}", "uncertainty.tracking"), ("{tracking: .inf}", "uncertainty.tracking"),
+    ("{foo: 1}", "uncertainty.foo"), ("{geometry: [1, 2]}", "uncertainty.geometry"),
+    ("{tracking: true}", "uncertainty.tracking"), ("1e-4", "uncertainty"),
+])
+def test_the_scenario_refuses_bad_uncertainty_naming_the_field(text, field):
+    with pytest.raises(ScenarioError) as info:
+        Scenario.from_text(BASE + "uncertainty: " + text)
+    assert any(f == field for f, _ in info.value.issues), info.value.issues
+
+
+def test_the_scenario_reads_the_uncertainty():
+    assert Scenario.from_text(BASE).to_request()[1].uncertainty is None
+    req = Scenario.from_text(BASE + "uncertainty: {geometry: {d1: 1e-4, l: 2e-4}, tracking: 3e-5}").to_request()[1]
+    assert req.uncertainty == Uncertainty((1e-4, 0.0, 0.0, 0.0, 2e-4), 3e-5)
+    zero = Scenario.from_text(BASE + "uncertainty: {geometry: 0, tracking: 0}").to_request()[1]
+    assert zero.uncertainty is None  # nothing uncertain: the nominal certificate
+
+
+# -- the command --------------------------------------------------------------------------------------
+def test_mmpr_plan_exits_3_naming_the_uncertainty_and_the_segment(tmp_path, capsys):
+    from mmpr import plan as cli
+
+    out = tmp_path / "out.csv"
+    code = cli.main([str(SCENARIOS / "infeasible" / "uncertain-tight.yaml"), "-o", str(out)])
+    err = capsys.readouterr().err
+    assert code == 3, err
+    assert "uncertainty" in err and "segment 0" in err, err
+    assert not out.exists()
+
+
+def test_mmpr_plan_exits_2_on_a_bad_uncertainty(tmp_path, capsys):
+    from mmpr import plan as cli
+
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(BASE + "uncertainty: {geometry: {d4: 0.5}}\n")
+    code = cli.main([str(bad), "-o", str(tmp_path / "out.csv")])
+    err = capsys.readouterr().err
+    assert code == 2 and "uncertainty.geometry.d4" in err, err
+    assert not (tmp_path / "out.csv").exists()
