@@ -355,6 +355,32 @@ def check_stop(robot: Robot, req: PlanRequest, which: str, wp: Waypoint) -> np.n
     return rho
 
 
+def certify_stop(robot: Robot, req: PlanRequest, which: str, wp: Waypoint, *, segment: int | None = None) -> None:
+    """Under the request's uncertainty: the certificate of the stop itself, at rest (for every
+    robot in the box of lengths and every rho within the tracking band of the stop's). A motion
+    through the stop is certified only if this is (its boxes there hold this one), so a stop
+    that fails it ends the plan at once, on every route: a VerificationError (check
+    `certificate`) naming the uncertainty, the stop and, for the start, segment 0."""
+    from planner.checks.certify import certify_segment  # noqa: PLC0415
+
+    sigma = np.asarray(req.working_mode, float)
+    rho = robot.ik(wp.mode, wp.pose, req.working_mode)
+    x = np.asarray(wp.pose, float)
+    sign_f = np.sign(robot.det_a_factors(wp.mode, x, rho))
+    still = np.zeros((2, 3))
+    cert = certify_segment(robot, wp.mode, sigma, sign_f=sign_f, t=[0.0, 1.0], rho=np.vstack([rho, rho]), v=still,
+                           a=still, j_lo=still[:1], j_hi=still[:1], x_knots=np.vstack([x, x]),
+                           eps_a=req.margins.det_a[wp.mode], eps_b=req.margins.det_b[wp.mode],
+                           uncertainty=req.uncertainty)
+    if not cert.certified:
+        u = req.uncertainty
+        where = f"segment {segment}, " if segment is not None else ""
+        raise VerificationError(
+            f"{where}{which}: not certified under the uncertainty (geometry +-{max(u.geometry):g}, tracking "
+            f"+-{u.tracking:g}) even at rest there, so no motion through it can be (on any route): {cert.reason}",
+            segment=segment, check=Check.CERTIFICATE)
+
+
 def stop_names(req: PlanRequest) -> list[str]:
     return ["start"] + [f"waypoints[{i}]" for i in range(len(req.stops) - 2)] + ["goal"]
 
@@ -467,6 +493,9 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
     names = stop_names(req)
     for name, wp in zip(names, req.stops):
         check_stop(robot, req, name, wp)
+    if req.uncertainty is not None and options.certify:
+        for k, (name, wp) in enumerate(zip(names, req.stops)):
+            certify_stop(robot, req, name, wp, segment=0 if k == 0 else None)
     if start_state(req) is not None:
         from planner.profile.moving_start import brake_leaves_stroke, state_problem  # noqa: PLC0415
         why = state_problem(req)
@@ -511,7 +540,7 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
                 # Not certified under the uncertainty on this route even with wider margins:
                 # another route or turn direction may keep further from the singularities.
                 failures.append(f"route {'-'.join(str(m) for m in result.stats.route)}: verified, not certified "
-                                f"under the uncertainty: {result.verification.violations[0]}")
+                                f"under the uncertainty: {next(iter(result.verification.violations), 'no certificate')}")
                 uncertified = uncertified or result
                 continue
             result.stats.routes_tried = tried

@@ -117,6 +117,7 @@ def _tracking(rng, t: np.ndarray, n: int) -> np.ndarray:
     return E * np.clip(out, -1.0, 1.0)
 
 
+@refusal
 @pytest.mark.parametrize("seed", [0, 1])
 def test_monte_carlo_robots_in_the_box_never_fall_below_the_certified_bounds(uncertain_plan, seed):
     robot, req, p = uncertain_plan
@@ -159,6 +160,7 @@ def test_monte_carlo_robots_in_the_box_never_fall_below_the_certified_bounds(unc
         assert cert.min_det_a > 0.5 * det_a.min() and cert.min_det_b > 0.9 * det_b.min()
 
 
+@refusal
 def test_the_bounds_under_uncertainty_lie_below_the_nominal_ones(uncertain_plan):
     robot, req, p = uncertain_plan
     nominal = _certificates(robot, req, p.output(), None)
@@ -193,12 +195,17 @@ def test_a_plan_certified_only_nominally_is_refused_under_uncertainty(nominal_pl
 
 
 @refusal
-def test_the_pipeline_refuses_to_certify_what_the_uncertainty_breaks(nominal_plan):
+def test_the_pipeline_refuses_a_stop_the_uncertainty_breaks_before_any_solve(nominal_plan):
+    from planner.errors import VerificationError
+    from planner.model.properties import Check
+
     robot, req, _ = nominal_plan
-    p = plan(robot, replace(req, uncertainty=Uncertainty.of(E, E)))
-    assert p.verification.ok and not p.verification.certified  # verified, not certified: mmpr-plan exits 3
-    assert p.stats.margin_inflation > 1.5  # it tried wider margins first
-    assert any("not certified" in f and "uncertainty" in f for f in p.stats.failures)
+    with pytest.raises(VerificationError) as info:
+        plan(robot, replace(req, uncertainty=Uncertainty.of(E, E)))
+    assert info.value.check is Check.CERTIFICATE
+    assert "goal: not certified under the uncertainty" in str(info.value)  # its goal: |det A| 0.040
+    with pytest.raises(VerificationError, match=r"^segment 0, start: not certified under the uncertainty"):
+        plan(robot, replace(req, start=req.goal, goal=req.start, uncertainty=Uncertainty.of(E, E)))
 
 
 def test_krawczyk_over_a_box_of_lengths_encloses_every_robot_in_it():
