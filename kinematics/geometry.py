@@ -150,6 +150,13 @@ class Uncertainty:
         """{"geometry": {d1: ..., l: ...}, "tracking": e} (a report's or a file's record)."""
         return {"geometry": dict(zip(LENGTHS, self.geometry)), "tracking": self.tracking}
 
+    @classmethod
+    def from_dict(cls, data: dict) -> "Uncertainty":
+        """The inverse of `as_dict` (either key may be missing: 0); ValueError naming the field."""
+        if not isinstance(data, dict) or set(data) - {"geometry", "tracking"}:
+            raise ValueError(f"uncertainty: expected a mapping with geometry and tracking, got {data!r:.80}")
+        return cls.of(data.get("geometry", 0.0), data.get("tracking", 0.0))
+
 
 def _half_width(name: str, value) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):

@@ -18,6 +18,7 @@ The refusals are marked `bites_certificate` (tests/house/test_meta.py).
 from __future__ import annotations
 
 from dataclasses import replace
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -117,20 +118,20 @@ def _tracking(rng, t: np.ndarray, n: int) -> np.ndarray:
     return E * np.clip(out, -1.0, 1.0)
 
 
-@refusal
-@pytest.mark.parametrize("seed", [0, 1])
-def test_monte_carlo_robots_in_the_box_never_fall_below_the_certified_bounds(uncertain_plan, seed):
-    robot, req, p = uncertain_plan
+def _monte_carlo(robot, req, p, certified_under: Uncertainty, seed: int, n: int = 24) -> list[str]:
+    """Robots in the box of `req.uncertainty` following p's written motion within its tracking
+    band, sampled at 1 ms, against the certificates under `certified_under`: the samples below
+    a certified bound (each with the robot, the time and the error), [] if none."""
+    from planner.model import jerk_profile
+
     rng = np.random.default_rng(seed)
-    n = 24
     g = _robots(rng, robot.geometry, n)
     models = parametric_model(Mode(2))
-    for s, (seg, sign_f, cert) in enumerate(_certificates(robot, req, p.output(), req.uncertainty)):
+    bad = []
+    for s, (seg, sign_f, cert) in enumerate(_certificates(robot, req, p.output(), certified_under)):
         assert cert.certified, cert.reason
         mode = seg.mode
         t = np.arange(0.0, seg.T + 1e-12, 1e-3)
-        from planner.model import jerk_profile
-
         rho_plan = jerk_profile.evaluate(seg.t, seg.rho, seg.v, seg.a, seg.j, t)[0]
         delta = _tracking(rng, t, n)
         rho = rho_plan[:, None, :] + delta  # (m, n, 3)
@@ -139,25 +140,44 @@ def test_monte_carlo_robots_in_the_box_never_fall_below_the_certified_bounds(unc
         assert np.abs(x - seg.X[0]).max() < 0.2  # on the nominal robot's branch, not another
         assert np.abs(np.diff(x, axis=0)).max() < 0.02  # one continuous branch, no jump
         flat = lambda a: a.reshape(-1, a.shape[-1])  # noqa: E731
-        G = np.broadcast_to(g, (t.size, n, 5))
-        X, R, GG = flat(x), flat(rho), flat(G)
-        det_a = np.prod(sign_f) * _samples(models["det_a"], X, R, GG)[:, 0]
-        det_b = np.abs(_samples(models["det_b"], X, R, GG)[:, 0])
-        fac = sign_f * _samples(models["det_a_factors"], X, R, GG)
-        bii = np.asarray(req.working_mode) * _samples(models["det_b_factors"], X, R, GG)
+        X, R, G = flat(x), flat(rho), flat(np.broadcast_to(g, (t.size, n, 5)))
+        det_a = np.prod(sign_f) * _samples(models["det_a"], X, R, G)[:, 0]
+        det_b = np.abs(_samples(models["det_b"], X, R, G)[:, 0])
+        fac = sign_f * _samples(models["det_a_factors"], X, R, G)
+        bii = np.asarray(req.working_mode) * _samples(models["det_b_factors"], X, R, G)
 
-        def where(k: int) -> str:
+        def where(what: str, value: float, bound: float, k: int) -> str:
             i, r = divmod(int(k), n)
-            return (f"seed {seed}, segment {s}: robot {r} {dict(zip(LENGTHS, g[r].tolist()))} at t = {t[i]:.4f} s, "
-                    f"tracking error {delta[i, r].tolist()}")
+            return (f"seed {seed}, segment {s}: {what} = {value:.9g} < certified {bound:.9g} for robot {r} "
+                    f"{dict(zip(LENGTHS, g[r].tolist()))} at t = {t[i]:.4f} s, tracking error {delta[i, r].tolist()}")
 
-        assert det_a.min() >= cert.min_det_a, where(np.argmin(det_a))
-        assert det_b.min() >= cert.min_det_b, where(np.argmin(det_b))
-        for q in range(fac.shape[1]):
-            assert fac[:, q].min() >= cert.min_factor[q], where(np.argmin(fac[:, q]))
-        assert bii.min() > 0, where(np.argmin(bii.min(axis=1)))
-        # the bounds are not vacuous: within a few per cent of what the sampled robots reach
+        checks = [("sign_a det A", det_a, cert.min_det_a), ("|det B|", det_b, cert.min_det_b),
+                  *((f"det A factor {q + 1}", fac[:, q], cert.min_factor[q]) for q in range(fac.shape[1])),
+                  *((f"sigma_{q + 1} B_{q + 1}{q + 1}", bii[:, q], 0.0) for q in range(3))]
+        for what, values, bound in checks:
+            k = int(np.argmin(values))
+            if not values[k] >= bound or (bound == 0.0 and not values[k] > 0):
+                bad.append(where(what, values[k], bound, k))
+        # the bounds are not vacuous: near what the sampled robots reach
         assert cert.min_det_a > 0.5 * det_a.min() and cert.min_det_b > 0.9 * det_b.min()
+    return bad
+
+
+@refusal
+@pytest.mark.parametrize("seed", [0, 1])
+def test_monte_carlo_robots_in_the_box_never_fall_below_the_certified_bounds(uncertain_plan, seed):
+    robot, req, p = uncertain_plan
+    bad = _monte_carlo(robot, req, p, req.uncertainty, seed)
+    assert not bad, "\n".join(bad)
+
+
+def test_monte_carlo_finds_robots_below_the_bounds_of_a_smaller_box(uncertain_plan):
+    """The sampling bites: the same robots and errors fall below the bounds certified for a box
+    100 times smaller (and for the nominal robot)."""
+    robot, req, p = uncertain_plan
+    for smaller in (Uncertainty.of(E / 100, E / 100), Uncertainty()):
+        bad = _monte_carlo(robot, req, p, smaller, seed=0)
+        assert any("sign_a det A" in b for b in bad), bad
 
 
 @refusal
@@ -169,6 +189,32 @@ def test_the_bounds_under_uncertainty_lie_below_the_nominal_ones(uncertain_plan)
         assert a.certified and b.certified and a.uncertainty is None
         assert b.min_det_a < a.min_det_a and b.min_det_b < a.min_det_b
         assert np.all(b.min_factor < a.min_factor)
+
+
+def test_the_largest_tracking_error_is_certified_and_the_next_one_up_is_not(uncertain_plan):
+    from planner.checks.tolerance import largest_tracking
+
+    robot, req, p = uncertain_plan
+    tol = p.tracking_tolerance()
+    assert tol is not None and tol == largest_tracking(robot, req, p.output())
+    assert tol.tracking >= req.uncertainty.tracking  # the plan is certified at the request's own
+    for s, (lo, hi) in enumerate(zip(tol.segments, tol.upper)):
+        assert hi - lo <= tol.precision * lo
+        at = {e: _certificates(robot, replace(req, uncertainty=Uncertainty(req.uncertainty.geometry, e)),
+                               SimpleNamespace(segments=(p.output().segments[s],)),
+                               Uncertainty(req.uncertainty.geometry, e))[0][2] for e in (lo, hi)}
+        assert at[lo].certified and not at[hi].certified
+    report = p.report()
+    assert report["uncertainty"]["largest_tracking"] == tol.tracking
+    assert report["uncertainty"]["geometry"] == dict(zip(LENGTHS, req.uncertainty.geometry))
+    assert report["uncertainty"]["uncertainty_inflation"] == 1.0
+    assert report["segments"][0]["largest_tracking"] == tol.segments[0]
+    assert Uncertainty.from_dict(req.uncertainty.as_dict()) == req.uncertainty
+
+
+def test_a_nominal_plan_reports_no_uncertainty(nominal_plan):
+    _, _, p = nominal_plan
+    assert p.tracking_tolerance() is None and p.report()["uncertainty"] is None
 
 
 # -- refused ----------------------------------------------------------------------------------------
