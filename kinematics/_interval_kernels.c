@@ -452,6 +452,60 @@ void mmpr_m1_points(long long n, const double *in_lo, const double *in_hi, doubl
 
 const char mmpr_m1_points_digest[] = "71da1f0b182a1d4c1daf6ef9a012b774";
 
+/* m1_F_lengths_g: X, rho, g -> F_g, one box */
+static inline void mmpr_m1_F_lengths_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5;
+    l0 = il[6]; h0 = ih[6];
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
+    l3 = il[0]; h3 = ih[0];
+    l4 = il[8]; h4 = ih[8];
+    iv_sub(l3, h3, l4, h4, &l5, &h5);
+    iv_add(l2, h2, l5, h5, &l2, &h2);
+    ol[0] = l2; oh[0] = h2;
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
+    iv_sub(l0, h0, l4, h4, &l0, &h0);
+    iv_sub(l0, h0, l3, h3, &l0, &h0);
+    ol[1] = l0; oh[1] = h0;
+    ol[2] = 0x0.0p+0; oh[2] = 0x0.0p+0;
+    ol[3] = 0x0.0p+0; oh[3] = 0x0.0p+0;
+    ol[4] = 0x0.0p+0; oh[4] = 0x0.0p+0;
+    l4 = il[7]; h4 = ih[7];
+    l1 = il[9]; h1 = ih[9];
+    iv_sub(l4, h4, l1, h1, &l4, &h4);
+    l5 = il[2]; h5 = ih[2];
+    iv_add(l5, h5, l1, h1, &l5, &h5);
+    iv_sub(l4, h4, l5, h5, &l4, &h4);
+    iv_twice(l4, h4, &l5, &h5);
+    ol[5] = l5; oh[5] = h5;
+    iv_twice(l2, h2, &l2, &h2);
+    iv_neg(l2, h2, &l2, &h2);
+    ol[6] = l2; oh[6] = h2;
+    iv_twice(l0, h0, &l0, &h0);
+    iv_neg(l0, h0, &l0, &h0);
+    ol[7] = l0; oh[7] = h0;
+    ol[8] = 0x0.0p+0; oh[8] = 0x0.0p+0;
+    ol[9] = 0x0.0p+0; oh[9] = 0x0.0p+0;
+    ol[10] = 0x0.0p+0; oh[10] = 0x0.0p+0;
+    iv_scale((-0x1.0000000000000p+2), l4, h4, &l3, &h3);
+    ol[11] = l3; oh[11] = h3;
+    l3 = il[10]; h3 = ih[10];
+    iv_twice(l3, h3, &l3, &h3);
+    iv_neg(l3, h3, &l4, &h4);
+    ol[12] = l4; oh[12] = h4;
+    iv_neg(l3, h3, &l4, &h4);
+    ol[13] = l4; oh[13] = h4;
+    iv_neg(l3, h3, &l3, &h3);
+    ol[14] = l3; oh[14] = h3;
+    for (int q = 0; q < 15; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
+void mmpr_m1_F_lengths(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
+    for (long long b = 0; b < n; ++b)
+        mmpr_m1_F_lengths_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 15, out_hi + b * 15);
+}
+
+const char mmpr_m1_F_lengths_digest[] = "6b97fa88c893e58ffa4f37e24f416b2d";
+
 /* kinematics/krawczyk.py `_iterations`, box by box, on the kernels mmpr_m1_F and mmpr_m1_jacobians: the same
    operations in the same order (point_matvec, point_matmat, matvec: products, then sums in
    index order, each rounded outward). Y (n, 3, 3) row-major; A and B come from mmpr_m1_jacobians's
@@ -467,22 +521,41 @@ static inline void mmpr_m1_krawczyk_pmatvec(const double *y, const double *xl, c
         rl[i] = sl; rh[i] = sh;
     }
 }
+/* The lengths' term of the mean-value form over their box: (Y F_g(X, R, G)) (G - g0), the
+   product Y F_g taken first (the rows of F share the lengths) and summed in index order. */
+static inline void mmpr_m1_krawczyk_lengths(const double *YGl, const double *YGh, const double *dgl, const double *dgh,
+                                   double *Tl, double *Th) {
+    for (int i = 0; i < 3; ++i) {
+        double sl = 0.0, sh = 0.0;
+        for (int k = 0; k < 5; ++k) {
+            double pl, ph;
+            iv_mul(YGl[5 * i + k], YGh[5 * i + k], dgl[k], dgh[k], &pl, &ph);
+            if (k == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+        }
+        Tl[i] = sl; Th[i] = sh;
+    }
+}
 static inline void mmpr_m1_krawczyk_yf(int path, const double *y, const double *xt, const double *rl, const double *rh,
                               const double *ml, const double *mh, const double *vl, const double *vh, double half,
-                              const double *gl, const double *gh, double *YFl, double *YFh) {
-    double il[11], ih[11], Fl[9] = {0}, Fh[9] = {0};
+                              const double *gl, const double *gh, int unc, const double *g0, const double *YGl,
+                              const double *YGh, const double *dgl, const double *dgh, double *YFl, double *YFh) {
+    double il[11], ih[11], Fl[9] = {0}, Fh[9] = {0}, Tl[3], Th[3];
     for (int k = 0; k < 3; ++k) { il[k] = xt[k]; ih[k] = xt[k]; }
-    for (int k = 0; k < 5; ++k) { il[6 + k] = gl[k]; ih[6 + k] = gh[k]; }
+    /* over a box of lengths: F at the point g0, plus the lengths' term (mean-value form) */
+    for (int k = 0; k < 5; ++k) { il[6 + k] = unc ? g0[k] : gl[k]; ih[6 + k] = unc ? g0[k] : gh[k]; }
+    if (unc) mmpr_m1_krawczyk_lengths(YGl, YGh, dgl, dgh, Tl, Th);
     if (!path) {
         for (int k = 0; k < 3; ++k) { il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
         mmpr_m1_F_box(il, ih, Fl, Fh);
         mmpr_m1_krawczyk_pmatvec(y, Fl, Fh, YFl, YFh);
+        if (unc) for (int i = 0; i < 3; ++i) iv_add(YFl[i], YFh[i], Tl[i], Th[i], &YFl[i], &YFh[i]);
         return;
     }
     double Jl[18] = {0}, Jh[18] = {0}, BVl[3], BVh[3], Gl[3], Gh[3], Pl[3], Ph[3];
     for (int k = 0; k < 3; ++k) { il[3 + k] = ml[k]; ih[3 + k] = mh[k]; }
     mmpr_m1_F_box(il, ih, Fl, Fh);
     for (int k = 0; k < 3; ++k) { il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
+    for (int k = 0; k < 5; ++k) { il[6 + k] = gl[k]; ih[6 + k] = gh[k]; }
     mmpr_m1_jacobians_box(il, ih, Jl, Jh);
     for (int i = 0; i < 3; ++i) {  /* matvec(B, velocity) */
         double sl = 0.0, sh = 0.0;
@@ -497,6 +570,7 @@ static inline void mmpr_m1_krawczyk_yf(int path, const double *y, const double *
     for (int i = 0; i < 3; ++i) iv_mul(Gl[i], Gh[i], -half, half, &Gl[i], &Gh[i]);
     mmpr_m1_krawczyk_pmatvec(y, Fl, Fh, Pl, Ph);
     for (int i = 0; i < 3; ++i) iv_add(Pl[i], Ph[i], Gl[i], Gh[i], &YFl[i], &YFh[i]);
+    if (unc) for (int i = 0; i < 3; ++i) iv_add(YFl[i], YFh[i], Tl[i], Th[i], &YFl[i], &YFh[i]);
 }
 void mmpr_m1_krawczyk(long long n, long long iterations, long long path, const double *rho_lo, const double *rho_hi,
              const double *xc, const double *X_lo, const double *X_hi, const double *Y,
@@ -510,7 +584,30 @@ void mmpr_m1_krawczyk(long long n, long long iterations, long long path, const d
         double hb = path ? half[b] : 0.0;
         double xt[3], Xl[3], Xh[3], YFl[3], YFh[3];
         for (int k = 0; k < 3; ++k) { xt[k] = c[k]; Xl[k] = X_lo[3 * b + k]; Xh[k] = X_hi[3 * b + k]; }
-        mmpr_m1_krawczyk_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, YFl, YFh);
+        int unc = 0;
+        double g0[5], dgl[5], dgh[5], YGl[15] = {0}, YGh[15] = {0};
+        for (int k = 0; k < 5; ++k) unc |= g_lo[k] != g_hi[k];
+        if (unc) {  /* F_g over the first box (x~ stays in it), point_matmat(Y, F_g) */
+            double il[11], ih[11], Gl[15] = {0}, Gh[15] = {0};
+            for (int k = 0; k < 5; ++k) {
+                g0[k] = 0.5 * (g_lo[k] + g_hi[k]);
+                iv_sub(g_lo[k], g_hi[k], g0[k], g0[k], &dgl[k], &dgh[k]);
+                il[6 + k] = g_lo[k]; ih[6 + k] = g_hi[k];
+            }
+            for (int k = 0; k < 3; ++k) { il[k] = Xl[k]; ih[k] = Xh[k]; il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
+            mmpr_m1_F_lengths_box(il, ih, Gl, Gh);
+            for (int i = 0; i < 3; ++i)
+                for (int q = 0; q < 5; ++q) {
+                    double sl = 0.0, sh = 0.0;
+                    for (int k = 0; k < 3; ++k) {
+                        double p1 = y[3 * i + k] * Gl[k + 3 * q], p2 = y[3 * i + k] * Gh[k + 3 * q];
+                        double pl = dn(npmin(p1, p2)), ph = up(npmax(p1, p2));
+                        if (k == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+                    }
+                    YGl[5 * i + q] = sl; YGh[5 * i + q] = sh;
+                }
+        }
+        mmpr_m1_krawczyk_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, unc, g0, YGl, YGh, dgl, dgh, YFl, YFh);
         int proved = 0, empty = 0;
         for (long long it = 0; it < iterations; ++it) {
             double il[11], ih[11], Jl[18] = {0}, Jh[18] = {0}, Ml[9], Mh[9], Kl[3], Kh[3];
@@ -556,7 +653,8 @@ void mmpr_m1_krawczyk(long long n, long long iterations, long long path, const d
                 for (int k = 0; k < 3; ++k) out |= (xt[k] < Xl[k]) || (xt[k] > Xh[k]);
                 if (out) {
                     for (int k = 0; k < 3; ++k) xt[k] = 0.5 * (Xl[k] + Xh[k]);
-                    mmpr_m1_krawczyk_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, YFl, YFh);
+                    mmpr_m1_krawczyk_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, unc, g0, YGl, YGh, dgl, dgh,
+                               YFl, YFh);
                 }
             }
         }
@@ -565,7 +663,7 @@ void mmpr_m1_krawczyk(long long n, long long iterations, long long path, const d
     }
 }
 
-const char mmpr_m1_krawczyk_digest[] = "6f9c00d7aa8b7c8fe4e1914e6d8904d3";
+const char mmpr_m1_krawczyk_digest[] = "03066c33fd757171b19153fd135d8d17";
 
 /* m1_F_g, point values (numpy_eval.point_program), one point */
 static inline void mmpr_m1_F_point_box(const double *in, double *out) {
@@ -1115,6 +1213,70 @@ void mmpr_m2_points(long long n, const double *in_lo, const double *in_hi, doubl
 
 const char mmpr_m2_points_digest[] = "adca133e24ab341aa6aef10a717e91a4";
 
+/* m2_F_lengths_g: X, rho, g -> F_g, one box */
+static inline void mmpr_m2_F_lengths_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6, l7, h7, l8, h8;
+    l0 = il[6]; h0 = ih[6];
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
+    l3 = il[0]; h3 = ih[0];
+    l4 = il[8]; h4 = ih[8];
+    l5 = il[2]; h5 = ih[2];
+    iv_cos(l5, h5, &l6, &h6);
+    iv_mul(l4, h4, l6, h6, &l7, &h7);
+    iv_sub(l3, h3, l7, h7, &l7, &h7);
+    iv_add(l2, h2, l7, h7, &l2, &h2);
+    ol[0] = l2; oh[0] = h2;
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
+    iv_sub(l0, h0, l4, h4, &l0, &h0);
+    iv_sub(l0, h0, l3, h3, &l0, &h0);
+    ol[1] = l0; oh[1] = h0;
+    ol[2] = 0x0.0p+0; oh[2] = 0x0.0p+0;
+    ol[3] = 0x0.0p+0; oh[3] = 0x0.0p+0;
+    ol[4] = 0x0.0p+0; oh[4] = 0x0.0p+0;
+    l1 = il[7]; h1 = ih[7];
+    l7 = il[9]; h7 = ih[9];
+    iv_sub(l1, h1, l7, h7, &l1, &h1);
+    iv_sub(l1, h1, l7, h7, &l1, &h1);
+    iv_twice(l1, h1, &l7, &h7);
+    ol[5] = l7; oh[5] = h7;
+    l7 = il[3]; h7 = ih[3];
+    l8 = il[1]; h8 = ih[1];
+    iv_sin(l5, h5, &l5, &h5);
+    iv_mul(l4, h4, l5, h5, &l4, &h4);
+    iv_sub(l8, h8, l4, h4, &l8, &h8);
+    iv_sub(l7, h7, l8, h8, &l7, &h7);
+    iv_twice(l7, h7, &l7, &h7);
+    iv_mul(l7, h7, l5, h5, &l7, &h7);
+    iv_twice(l2, h2, &l2, &h2);
+    iv_mul(l2, h2, l6, h6, &l2, &h2);
+    iv_sub(l7, h7, l2, h2, &l7, &h7);
+    ol[6] = l7; oh[6] = h7;
+    iv_twice(l0, h0, &l0, &h0);
+    iv_neg(l0, h0, &l0, &h0);
+    ol[7] = l0; oh[7] = h0;
+    ol[8] = 0x0.0p+0; oh[8] = 0x0.0p+0;
+    ol[9] = 0x0.0p+0; oh[9] = 0x0.0p+0;
+    ol[10] = 0x0.0p+0; oh[10] = 0x0.0p+0;
+    iv_scale((-0x1.0000000000000p+2), l1, h1, &l3, &h3);
+    ol[11] = l3; oh[11] = h3;
+    l3 = il[10]; h3 = ih[10];
+    iv_twice(l3, h3, &l3, &h3);
+    iv_neg(l3, h3, &l1, &h1);
+    ol[12] = l1; oh[12] = h1;
+    iv_neg(l3, h3, &l1, &h1);
+    ol[13] = l1; oh[13] = h1;
+    iv_neg(l3, h3, &l3, &h3);
+    ol[14] = l3; oh[14] = h3;
+    for (int q = 0; q < 15; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
+void mmpr_m2_F_lengths(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
+    for (long long b = 0; b < n; ++b)
+        mmpr_m2_F_lengths_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 15, out_hi + b * 15);
+}
+
+const char mmpr_m2_F_lengths_digest[] = "4df732fcfc83cdb7b18a12720be99f65";
+
 /* kinematics/krawczyk.py `_iterations`, box by box, on the kernels mmpr_m2_F and mmpr_m2_jacobians: the same
    operations in the same order (point_matvec, point_matmat, matvec: products, then sums in
    index order, each rounded outward). Y (n, 3, 3) row-major; A and B come from mmpr_m2_jacobians's
@@ -1130,22 +1292,41 @@ static inline void mmpr_m2_krawczyk_pmatvec(const double *y, const double *xl, c
         rl[i] = sl; rh[i] = sh;
     }
 }
+/* The lengths' term of the mean-value form over their box: (Y F_g(X, R, G)) (G - g0), the
+   product Y F_g taken first (the rows of F share the lengths) and summed in index order. */
+static inline void mmpr_m2_krawczyk_lengths(const double *YGl, const double *YGh, const double *dgl, const double *dgh,
+                                   double *Tl, double *Th) {
+    for (int i = 0; i < 3; ++i) {
+        double sl = 0.0, sh = 0.0;
+        for (int k = 0; k < 5; ++k) {
+            double pl, ph;
+            iv_mul(YGl[5 * i + k], YGh[5 * i + k], dgl[k], dgh[k], &pl, &ph);
+            if (k == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+        }
+        Tl[i] = sl; Th[i] = sh;
+    }
+}
 static inline void mmpr_m2_krawczyk_yf(int path, const double *y, const double *xt, const double *rl, const double *rh,
                               const double *ml, const double *mh, const double *vl, const double *vh, double half,
-                              const double *gl, const double *gh, double *YFl, double *YFh) {
-    double il[11], ih[11], Fl[9] = {0}, Fh[9] = {0};
+                              const double *gl, const double *gh, int unc, const double *g0, const double *YGl,
+                              const double *YGh, const double *dgl, const double *dgh, double *YFl, double *YFh) {
+    double il[11], ih[11], Fl[9] = {0}, Fh[9] = {0}, Tl[3], Th[3];
     for (int k = 0; k < 3; ++k) { il[k] = xt[k]; ih[k] = xt[k]; }
-    for (int k = 0; k < 5; ++k) { il[6 + k] = gl[k]; ih[6 + k] = gh[k]; }
+    /* over a box of lengths: F at the point g0, plus the lengths' term (mean-value form) */
+    for (int k = 0; k < 5; ++k) { il[6 + k] = unc ? g0[k] : gl[k]; ih[6 + k] = unc ? g0[k] : gh[k]; }
+    if (unc) mmpr_m2_krawczyk_lengths(YGl, YGh, dgl, dgh, Tl, Th);
     if (!path) {
         for (int k = 0; k < 3; ++k) { il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
         mmpr_m2_F_box(il, ih, Fl, Fh);
         mmpr_m2_krawczyk_pmatvec(y, Fl, Fh, YFl, YFh);
+        if (unc) for (int i = 0; i < 3; ++i) iv_add(YFl[i], YFh[i], Tl[i], Th[i], &YFl[i], &YFh[i]);
         return;
     }
     double Jl[18] = {0}, Jh[18] = {0}, BVl[3], BVh[3], Gl[3], Gh[3], Pl[3], Ph[3];
     for (int k = 0; k < 3; ++k) { il[3 + k] = ml[k]; ih[3 + k] = mh[k]; }
     mmpr_m2_F_box(il, ih, Fl, Fh);
     for (int k = 0; k < 3; ++k) { il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
+    for (int k = 0; k < 5; ++k) { il[6 + k] = gl[k]; ih[6 + k] = gh[k]; }
     mmpr_m2_jacobians_box(il, ih, Jl, Jh);
     for (int i = 0; i < 3; ++i) {  /* matvec(B, velocity) */
         double sl = 0.0, sh = 0.0;
@@ -1160,6 +1341,7 @@ static inline void mmpr_m2_krawczyk_yf(int path, const double *y, const double *
     for (int i = 0; i < 3; ++i) iv_mul(Gl[i], Gh[i], -half, half, &Gl[i], &Gh[i]);
     mmpr_m2_krawczyk_pmatvec(y, Fl, Fh, Pl, Ph);
     for (int i = 0; i < 3; ++i) iv_add(Pl[i], Ph[i], Gl[i], Gh[i], &YFl[i], &YFh[i]);
+    if (unc) for (int i = 0; i < 3; ++i) iv_add(YFl[i], YFh[i], Tl[i], Th[i], &YFl[i], &YFh[i]);
 }
 void mmpr_m2_krawczyk(long long n, long long iterations, long long path, const double *rho_lo, const double *rho_hi,
              const double *xc, const double *X_lo, const double *X_hi, const double *Y,
@@ -1173,7 +1355,30 @@ void mmpr_m2_krawczyk(long long n, long long iterations, long long path, const d
         double hb = path ? half[b] : 0.0;
         double xt[3], Xl[3], Xh[3], YFl[3], YFh[3];
         for (int k = 0; k < 3; ++k) { xt[k] = c[k]; Xl[k] = X_lo[3 * b + k]; Xh[k] = X_hi[3 * b + k]; }
-        mmpr_m2_krawczyk_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, YFl, YFh);
+        int unc = 0;
+        double g0[5], dgl[5], dgh[5], YGl[15] = {0}, YGh[15] = {0};
+        for (int k = 0; k < 5; ++k) unc |= g_lo[k] != g_hi[k];
+        if (unc) {  /* F_g over the first box (x~ stays in it), point_matmat(Y, F_g) */
+            double il[11], ih[11], Gl[15] = {0}, Gh[15] = {0};
+            for (int k = 0; k < 5; ++k) {
+                g0[k] = 0.5 * (g_lo[k] + g_hi[k]);
+                iv_sub(g_lo[k], g_hi[k], g0[k], g0[k], &dgl[k], &dgh[k]);
+                il[6 + k] = g_lo[k]; ih[6 + k] = g_hi[k];
+            }
+            for (int k = 0; k < 3; ++k) { il[k] = Xl[k]; ih[k] = Xh[k]; il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
+            mmpr_m2_F_lengths_box(il, ih, Gl, Gh);
+            for (int i = 0; i < 3; ++i)
+                for (int q = 0; q < 5; ++q) {
+                    double sl = 0.0, sh = 0.0;
+                    for (int k = 0; k < 3; ++k) {
+                        double p1 = y[3 * i + k] * Gl[k + 3 * q], p2 = y[3 * i + k] * Gh[k + 3 * q];
+                        double pl = dn(npmin(p1, p2)), ph = up(npmax(p1, p2));
+                        if (k == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+                    }
+                    YGl[5 * i + q] = sl; YGh[5 * i + q] = sh;
+                }
+        }
+        mmpr_m2_krawczyk_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, unc, g0, YGl, YGh, dgl, dgh, YFl, YFh);
         int proved = 0, empty = 0;
         for (long long it = 0; it < iterations; ++it) {
             double il[11], ih[11], Jl[18] = {0}, Jh[18] = {0}, Ml[9], Mh[9], Kl[3], Kh[3];
@@ -1219,7 +1424,8 @@ void mmpr_m2_krawczyk(long long n, long long iterations, long long path, const d
                 for (int k = 0; k < 3; ++k) out |= (xt[k] < Xl[k]) || (xt[k] > Xh[k]);
                 if (out) {
                     for (int k = 0; k < 3; ++k) xt[k] = 0.5 * (Xl[k] + Xh[k]);
-                    mmpr_m2_krawczyk_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, YFl, YFh);
+                    mmpr_m2_krawczyk_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, unc, g0, YGl, YGh, dgl, dgh,
+                               YFl, YFh);
                 }
             }
         }
@@ -1228,7 +1434,7 @@ void mmpr_m2_krawczyk(long long n, long long iterations, long long path, const d
     }
 }
 
-const char mmpr_m2_krawczyk_digest[] = "ebb9f681d9a3f6ed88951fbd5e5d57b1";
+const char mmpr_m2_krawczyk_digest[] = "64d29f358fcd2b919a91f544afb3e05a";
 
 /* m2_F_g, point values (numpy_eval.point_program), one point */
 static inline void mmpr_m2_F_point_box(const double *in, double *out) {
@@ -1796,6 +2002,71 @@ void mmpr_m3_points(long long n, const double *in_lo, const double *in_hi, doubl
 
 const char mmpr_m3_points_digest[] = "fbb4b03beff16cff119aeb18a70bf93f";
 
+/* m3_F_lengths_g: X, rho, g -> F_g, one box */
+static inline void mmpr_m3_F_lengths_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6, l7, h7;
+    l0 = il[6]; h0 = ih[6];
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l2, &h2);
+    l3 = il[0]; h3 = ih[0];
+    l4 = il[8]; h4 = ih[8];
+    iv_sub(l3, h3, l4, h4, &l5, &h5);
+    iv_add(l2, h2, l5, h5, &l2, &h2);
+    ol[0] = l2; oh[0] = h2;
+    iv_div(l0, h0, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l0, &h0);
+    iv_sub(l0, h0, l4, h4, &l0, &h0);
+    iv_sub(l0, h0, l3, h3, &l0, &h0);
+    ol[1] = l0; oh[1] = h0;
+    ol[2] = 0x0.0p+0; oh[2] = 0x0.0p+0;
+    ol[3] = 0x0.0p+0; oh[3] = 0x0.0p+0;
+    ol[4] = 0x0.0p+0; oh[4] = 0x0.0p+0;
+    l4 = il[7]; h4 = ih[7];
+    l1 = il[9]; h1 = ih[9];
+    iv_sub(l4, h4, l1, h1, &l4, &h4);
+    l5 = il[2]; h5 = ih[2];
+    iv_cos(l5, h5, &l6, &h6);
+    iv_mul(l1, h1, l6, h6, &l7, &h7);
+    iv_sub(l4, h4, l7, h7, &l4, &h4);
+    iv_twice(l4, h4, &l4, &h4);
+    ol[5] = l4; oh[5] = h4;
+    iv_twice(l2, h2, &l2, &h2);
+    iv_neg(l2, h2, &l2, &h2);
+    ol[6] = l2; oh[6] = h2;
+    iv_twice(l0, h0, &l0, &h0);
+    iv_neg(l0, h0, &l0, &h0);
+    ol[7] = l0; oh[7] = h0;
+    ol[8] = 0x0.0p+0; oh[8] = 0x0.0p+0;
+    ol[9] = 0x0.0p+0; oh[9] = 0x0.0p+0;
+    ol[10] = 0x0.0p+0; oh[10] = 0x0.0p+0;
+    iv_sub((-0x1.0000000000000p+0), (-0x1.0000000000000p+0), l6, h6, &l3, &h3);
+    iv_mul(l4, h4, l3, h3, &l4, &h4);
+    l3 = il[5]; h3 = ih[5];
+    l6 = il[1]; h6 = ih[1];
+    iv_sin(l5, h5, &l5, &h5);
+    iv_mul(l1, h1, l5, h5, &l1, &h1);
+    iv_add(l6, h6, l1, h1, &l6, &h6);
+    iv_sub(l3, h3, l6, h6, &l3, &h3);
+    iv_twice(l3, h3, &l3, &h3);
+    iv_mul(l3, h3, l5, h5, &l3, &h3);
+    iv_sub(l4, h4, l3, h3, &l4, &h4);
+    ol[11] = l4; oh[11] = h4;
+    l4 = il[10]; h4 = ih[10];
+    iv_twice(l4, h4, &l4, &h4);
+    iv_neg(l4, h4, &l3, &h3);
+    ol[12] = l3; oh[12] = h3;
+    iv_neg(l4, h4, &l3, &h3);
+    ol[13] = l3; oh[13] = h3;
+    iv_neg(l4, h4, &l4, &h4);
+    ol[14] = l4; oh[14] = h4;
+    for (int q = 0; q < 15; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
+void mmpr_m3_F_lengths(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
+    for (long long b = 0; b < n; ++b)
+        mmpr_m3_F_lengths_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 15, out_hi + b * 15);
+}
+
+const char mmpr_m3_F_lengths_digest[] = "cb4bd252373aa8f73691e00b0977318c";
+
 /* kinematics/krawczyk.py `_iterations`, box by box, on the kernels mmpr_m3_F and mmpr_m3_jacobians: the same
    operations in the same order (point_matvec, point_matmat, matvec: products, then sums in
    index order, each rounded outward). Y (n, 3, 3) row-major; A and B come from mmpr_m3_jacobians's
@@ -1811,22 +2082,41 @@ static inline void mmpr_m3_krawczyk_pmatvec(const double *y, const double *xl, c
         rl[i] = sl; rh[i] = sh;
     }
 }
+/* The lengths' term of the mean-value form over their box: (Y F_g(X, R, G)) (G - g0), the
+   product Y F_g taken first (the rows of F share the lengths) and summed in index order. */
+static inline void mmpr_m3_krawczyk_lengths(const double *YGl, const double *YGh, const double *dgl, const double *dgh,
+                                   double *Tl, double *Th) {
+    for (int i = 0; i < 3; ++i) {
+        double sl = 0.0, sh = 0.0;
+        for (int k = 0; k < 5; ++k) {
+            double pl, ph;
+            iv_mul(YGl[5 * i + k], YGh[5 * i + k], dgl[k], dgh[k], &pl, &ph);
+            if (k == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+        }
+        Tl[i] = sl; Th[i] = sh;
+    }
+}
 static inline void mmpr_m3_krawczyk_yf(int path, const double *y, const double *xt, const double *rl, const double *rh,
                               const double *ml, const double *mh, const double *vl, const double *vh, double half,
-                              const double *gl, const double *gh, double *YFl, double *YFh) {
-    double il[11], ih[11], Fl[9] = {0}, Fh[9] = {0};
+                              const double *gl, const double *gh, int unc, const double *g0, const double *YGl,
+                              const double *YGh, const double *dgl, const double *dgh, double *YFl, double *YFh) {
+    double il[11], ih[11], Fl[9] = {0}, Fh[9] = {0}, Tl[3], Th[3];
     for (int k = 0; k < 3; ++k) { il[k] = xt[k]; ih[k] = xt[k]; }
-    for (int k = 0; k < 5; ++k) { il[6 + k] = gl[k]; ih[6 + k] = gh[k]; }
+    /* over a box of lengths: F at the point g0, plus the lengths' term (mean-value form) */
+    for (int k = 0; k < 5; ++k) { il[6 + k] = unc ? g0[k] : gl[k]; ih[6 + k] = unc ? g0[k] : gh[k]; }
+    if (unc) mmpr_m3_krawczyk_lengths(YGl, YGh, dgl, dgh, Tl, Th);
     if (!path) {
         for (int k = 0; k < 3; ++k) { il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
         mmpr_m3_F_box(il, ih, Fl, Fh);
         mmpr_m3_krawczyk_pmatvec(y, Fl, Fh, YFl, YFh);
+        if (unc) for (int i = 0; i < 3; ++i) iv_add(YFl[i], YFh[i], Tl[i], Th[i], &YFl[i], &YFh[i]);
         return;
     }
     double Jl[18] = {0}, Jh[18] = {0}, BVl[3], BVh[3], Gl[3], Gh[3], Pl[3], Ph[3];
     for (int k = 0; k < 3; ++k) { il[3 + k] = ml[k]; ih[3 + k] = mh[k]; }
     mmpr_m3_F_box(il, ih, Fl, Fh);
     for (int k = 0; k < 3; ++k) { il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
+    for (int k = 0; k < 5; ++k) { il[6 + k] = gl[k]; ih[6 + k] = gh[k]; }
     mmpr_m3_jacobians_box(il, ih, Jl, Jh);
     for (int i = 0; i < 3; ++i) {  /* matvec(B, velocity) */
         double sl = 0.0, sh = 0.0;
@@ -1841,6 +2131,7 @@ static inline void mmpr_m3_krawczyk_yf(int path, const double *y, const double *
     for (int i = 0; i < 3; ++i) iv_mul(Gl[i], Gh[i], -half, half, &Gl[i], &Gh[i]);
     mmpr_m3_krawczyk_pmatvec(y, Fl, Fh, Pl, Ph);
     for (int i = 0; i < 3; ++i) iv_add(Pl[i], Ph[i], Gl[i], Gh[i], &YFl[i], &YFh[i]);
+    if (unc) for (int i = 0; i < 3; ++i) iv_add(YFl[i], YFh[i], Tl[i], Th[i], &YFl[i], &YFh[i]);
 }
 void mmpr_m3_krawczyk(long long n, long long iterations, long long path, const double *rho_lo, const double *rho_hi,
              const double *xc, const double *X_lo, const double *X_hi, const double *Y,
@@ -1854,7 +2145,30 @@ void mmpr_m3_krawczyk(long long n, long long iterations, long long path, const d
         double hb = path ? half[b] : 0.0;
         double xt[3], Xl[3], Xh[3], YFl[3], YFh[3];
         for (int k = 0; k < 3; ++k) { xt[k] = c[k]; Xl[k] = X_lo[3 * b + k]; Xh[k] = X_hi[3 * b + k]; }
-        mmpr_m3_krawczyk_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, YFl, YFh);
+        int unc = 0;
+        double g0[5], dgl[5], dgh[5], YGl[15] = {0}, YGh[15] = {0};
+        for (int k = 0; k < 5; ++k) unc |= g_lo[k] != g_hi[k];
+        if (unc) {  /* F_g over the first box (x~ stays in it), point_matmat(Y, F_g) */
+            double il[11], ih[11], Gl[15] = {0}, Gh[15] = {0};
+            for (int k = 0; k < 5; ++k) {
+                g0[k] = 0.5 * (g_lo[k] + g_hi[k]);
+                iv_sub(g_lo[k], g_hi[k], g0[k], g0[k], &dgl[k], &dgh[k]);
+                il[6 + k] = g_lo[k]; ih[6 + k] = g_hi[k];
+            }
+            for (int k = 0; k < 3; ++k) { il[k] = Xl[k]; ih[k] = Xh[k]; il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
+            mmpr_m3_F_lengths_box(il, ih, Gl, Gh);
+            for (int i = 0; i < 3; ++i)
+                for (int q = 0; q < 5; ++q) {
+                    double sl = 0.0, sh = 0.0;
+                    for (int k = 0; k < 3; ++k) {
+                        double p1 = y[3 * i + k] * Gl[k + 3 * q], p2 = y[3 * i + k] * Gh[k + 3 * q];
+                        double pl = dn(npmin(p1, p2)), ph = up(npmax(p1, p2));
+                        if (k == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+                    }
+                    YGl[5 * i + q] = sl; YGh[5 * i + q] = sh;
+                }
+        }
+        mmpr_m3_krawczyk_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, unc, g0, YGl, YGh, dgl, dgh, YFl, YFh);
         int proved = 0, empty = 0;
         for (long long it = 0; it < iterations; ++it) {
             double il[11], ih[11], Jl[18] = {0}, Jh[18] = {0}, Ml[9], Mh[9], Kl[3], Kh[3];
@@ -1900,7 +2214,8 @@ void mmpr_m3_krawczyk(long long n, long long iterations, long long path, const d
                 for (int k = 0; k < 3; ++k) out |= (xt[k] < Xl[k]) || (xt[k] > Xh[k]);
                 if (out) {
                     for (int k = 0; k < 3; ++k) xt[k] = 0.5 * (Xl[k] + Xh[k]);
-                    mmpr_m3_krawczyk_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, YFl, YFh);
+                    mmpr_m3_krawczyk_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, unc, g0, YGl, YGh, dgl, dgh,
+                               YFl, YFh);
                 }
             }
         }
@@ -1909,7 +2224,7 @@ void mmpr_m3_krawczyk(long long n, long long iterations, long long path, const d
     }
 }
 
-const char mmpr_m3_krawczyk_digest[] = "0b74fd3dea704ff59eb6828163aab0f6";
+const char mmpr_m3_krawczyk_digest[] = "a069a887bdb213a130730f1ca1fbe3e3";
 
 /* m3_F_g, point values (numpy_eval.point_program), one point */
 static inline void mmpr_m3_F_point_box(const double *in, double *out) {
@@ -2473,6 +2788,70 @@ void mmpr_m4_points(long long n, const double *in_lo, const double *in_hi, doubl
 
 const char mmpr_m4_points_digest[] = "a3c73d3fe9f4a37772ad6d1dc8b51f73";
 
+/* m4_F_lengths_g: X, rho, g -> F_g, one box */
+static inline void mmpr_m4_F_lengths_box(const double *il, const double *ih, double *ol, double *oh) {
+    double l0, h0, l1, h1, l2, h2, l3, h3, l4, h4, l5, h5, l6, h6, l7, h7, l8, h8;
+    l0 = il[8]; h0 = ih[8];
+    l1 = il[2]; h1 = ih[2];
+    iv_cos(l1, h1, &l2, &h2);
+    iv_mul(l0, h0, l2, h2, &l3, &h3);
+    l4 = il[6]; h4 = ih[6];
+    iv_div(l4, h4, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l6, &h6);
+    iv_sub(l3, h3, l6, h6, &l3, &h3);
+    iv_neg(l3, h3, &l6, &h6);
+    ol[0] = l6; oh[0] = h6;
+    iv_div(l4, h4, 0x1.0000000000000p+1, 0x1.0000000000000p+1, &l4, &h4);
+    iv_sub(l4, h4, l0, h0, &l4, &h4);
+    ol[1] = l4; oh[1] = h4;
+    ol[2] = 0x0.0p+0; oh[2] = 0x0.0p+0;
+    ol[3] = 0x0.0p+0; oh[3] = 0x0.0p+0;
+    ol[4] = 0x0.0p+0; oh[4] = 0x0.0p+0;
+    l6 = il[7]; h6 = ih[7];
+    l7 = il[9]; h7 = ih[9];
+    iv_sub(l6, h6, l7, h7, &l6, &h6);
+    l8 = il[1]; h8 = ih[1];
+    iv_add(l8, h8, l7, h7, &l8, &h8);
+    iv_sub(l6, h6, l8, h8, &l6, &h6);
+    iv_twice(l6, h6, &l8, &h8);
+    ol[5] = l8; oh[5] = h8;
+    iv_twice(l3, h3, &l3, &h3);
+    iv_mul(l3, h3, l2, h2, &l3, &h3);
+    l2 = il[3]; h2 = ih[3];
+    l8 = il[0]; h8 = ih[0];
+    iv_sin(l1, h1, &l1, &h1);
+    iv_mul(l0, h0, l1, h1, &l0, &h0);
+    iv_sub(l8, h8, l0, h0, &l8, &h8);
+    iv_sub(l2, h2, l8, h8, &l2, &h2);
+    iv_twice(l2, h2, &l2, &h2);
+    iv_mul(l2, h2, l1, h1, &l2, &h2);
+    iv_add(l3, h3, l2, h2, &l3, &h3);
+    ol[6] = l3; oh[6] = h3;
+    iv_twice(l4, h4, &l4, &h4);
+    iv_neg(l4, h4, &l4, &h4);
+    ol[7] = l4; oh[7] = h4;
+    ol[8] = 0x0.0p+0; oh[8] = 0x0.0p+0;
+    ol[9] = 0x0.0p+0; oh[9] = 0x0.0p+0;
+    ol[10] = 0x0.0p+0; oh[10] = 0x0.0p+0;
+    iv_scale((-0x1.0000000000000p+2), l6, h6, &l5, &h5);
+    ol[11] = l5; oh[11] = h5;
+    l5 = il[10]; h5 = ih[10];
+    iv_twice(l5, h5, &l5, &h5);
+    iv_neg(l5, h5, &l6, &h6);
+    ol[12] = l6; oh[12] = h6;
+    iv_neg(l5, h5, &l6, &h6);
+    ol[13] = l6; oh[13] = h6;
+    iv_neg(l5, h5, &l5, &h5);
+    ol[14] = l5; oh[14] = h5;
+    for (int q = 0; q < 15; ++q)
+        if (isnan(ol[q]) || isnan(oh[q])) { ol[q] = -INFINITY; oh[q] = INFINITY; }
+}
+void mmpr_m4_F_lengths(long long n, const double *in_lo, const double *in_hi, double *out_lo, double *out_hi) {
+    for (long long b = 0; b < n; ++b)
+        mmpr_m4_F_lengths_box(in_lo + b * 11, in_hi + b * 11, out_lo + b * 15, out_hi + b * 15);
+}
+
+const char mmpr_m4_F_lengths_digest[] = "1104ba443fcdcf5b54ae303572378751";
+
 /* kinematics/krawczyk.py `_iterations`, box by box, on the kernels mmpr_m4_F and mmpr_m4_jacobians: the same
    operations in the same order (point_matvec, point_matmat, matvec: products, then sums in
    index order, each rounded outward). Y (n, 3, 3) row-major; A and B come from mmpr_m4_jacobians's
@@ -2488,22 +2867,41 @@ static inline void mmpr_m4_krawczyk_pmatvec(const double *y, const double *xl, c
         rl[i] = sl; rh[i] = sh;
     }
 }
+/* The lengths' term of the mean-value form over their box: (Y F_g(X, R, G)) (G - g0), the
+   product Y F_g taken first (the rows of F share the lengths) and summed in index order. */
+static inline void mmpr_m4_krawczyk_lengths(const double *YGl, const double *YGh, const double *dgl, const double *dgh,
+                                   double *Tl, double *Th) {
+    for (int i = 0; i < 3; ++i) {
+        double sl = 0.0, sh = 0.0;
+        for (int k = 0; k < 5; ++k) {
+            double pl, ph;
+            iv_mul(YGl[5 * i + k], YGh[5 * i + k], dgl[k], dgh[k], &pl, &ph);
+            if (k == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+        }
+        Tl[i] = sl; Th[i] = sh;
+    }
+}
 static inline void mmpr_m4_krawczyk_yf(int path, const double *y, const double *xt, const double *rl, const double *rh,
                               const double *ml, const double *mh, const double *vl, const double *vh, double half,
-                              const double *gl, const double *gh, double *YFl, double *YFh) {
-    double il[11], ih[11], Fl[9] = {0}, Fh[9] = {0};
+                              const double *gl, const double *gh, int unc, const double *g0, const double *YGl,
+                              const double *YGh, const double *dgl, const double *dgh, double *YFl, double *YFh) {
+    double il[11], ih[11], Fl[9] = {0}, Fh[9] = {0}, Tl[3], Th[3];
     for (int k = 0; k < 3; ++k) { il[k] = xt[k]; ih[k] = xt[k]; }
-    for (int k = 0; k < 5; ++k) { il[6 + k] = gl[k]; ih[6 + k] = gh[k]; }
+    /* over a box of lengths: F at the point g0, plus the lengths' term (mean-value form) */
+    for (int k = 0; k < 5; ++k) { il[6 + k] = unc ? g0[k] : gl[k]; ih[6 + k] = unc ? g0[k] : gh[k]; }
+    if (unc) mmpr_m4_krawczyk_lengths(YGl, YGh, dgl, dgh, Tl, Th);
     if (!path) {
         for (int k = 0; k < 3; ++k) { il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
         mmpr_m4_F_box(il, ih, Fl, Fh);
         mmpr_m4_krawczyk_pmatvec(y, Fl, Fh, YFl, YFh);
+        if (unc) for (int i = 0; i < 3; ++i) iv_add(YFl[i], YFh[i], Tl[i], Th[i], &YFl[i], &YFh[i]);
         return;
     }
     double Jl[18] = {0}, Jh[18] = {0}, BVl[3], BVh[3], Gl[3], Gh[3], Pl[3], Ph[3];
     for (int k = 0; k < 3; ++k) { il[3 + k] = ml[k]; ih[3 + k] = mh[k]; }
     mmpr_m4_F_box(il, ih, Fl, Fh);
     for (int k = 0; k < 3; ++k) { il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
+    for (int k = 0; k < 5; ++k) { il[6 + k] = gl[k]; ih[6 + k] = gh[k]; }
     mmpr_m4_jacobians_box(il, ih, Jl, Jh);
     for (int i = 0; i < 3; ++i) {  /* matvec(B, velocity) */
         double sl = 0.0, sh = 0.0;
@@ -2518,6 +2916,7 @@ static inline void mmpr_m4_krawczyk_yf(int path, const double *y, const double *
     for (int i = 0; i < 3; ++i) iv_mul(Gl[i], Gh[i], -half, half, &Gl[i], &Gh[i]);
     mmpr_m4_krawczyk_pmatvec(y, Fl, Fh, Pl, Ph);
     for (int i = 0; i < 3; ++i) iv_add(Pl[i], Ph[i], Gl[i], Gh[i], &YFl[i], &YFh[i]);
+    if (unc) for (int i = 0; i < 3; ++i) iv_add(YFl[i], YFh[i], Tl[i], Th[i], &YFl[i], &YFh[i]);
 }
 void mmpr_m4_krawczyk(long long n, long long iterations, long long path, const double *rho_lo, const double *rho_hi,
              const double *xc, const double *X_lo, const double *X_hi, const double *Y,
@@ -2531,7 +2930,30 @@ void mmpr_m4_krawczyk(long long n, long long iterations, long long path, const d
         double hb = path ? half[b] : 0.0;
         double xt[3], Xl[3], Xh[3], YFl[3], YFh[3];
         for (int k = 0; k < 3; ++k) { xt[k] = c[k]; Xl[k] = X_lo[3 * b + k]; Xh[k] = X_hi[3 * b + k]; }
-        mmpr_m4_krawczyk_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, YFl, YFh);
+        int unc = 0;
+        double g0[5], dgl[5], dgh[5], YGl[15] = {0}, YGh[15] = {0};
+        for (int k = 0; k < 5; ++k) unc |= g_lo[k] != g_hi[k];
+        if (unc) {  /* F_g over the first box (x~ stays in it), point_matmat(Y, F_g) */
+            double il[11], ih[11], Gl[15] = {0}, Gh[15] = {0};
+            for (int k = 0; k < 5; ++k) {
+                g0[k] = 0.5 * (g_lo[k] + g_hi[k]);
+                iv_sub(g_lo[k], g_hi[k], g0[k], g0[k], &dgl[k], &dgh[k]);
+                il[6 + k] = g_lo[k]; ih[6 + k] = g_hi[k];
+            }
+            for (int k = 0; k < 3; ++k) { il[k] = Xl[k]; ih[k] = Xh[k]; il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
+            mmpr_m4_F_lengths_box(il, ih, Gl, Gh);
+            for (int i = 0; i < 3; ++i)
+                for (int q = 0; q < 5; ++q) {
+                    double sl = 0.0, sh = 0.0;
+                    for (int k = 0; k < 3; ++k) {
+                        double p1 = y[3 * i + k] * Gl[k + 3 * q], p2 = y[3 * i + k] * Gh[k + 3 * q];
+                        double pl = dn(npmin(p1, p2)), ph = up(npmax(p1, p2));
+                        if (k == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+                    }
+                    YGl[5 * i + q] = sl; YGh[5 * i + q] = sh;
+                }
+        }
+        mmpr_m4_krawczyk_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, unc, g0, YGl, YGh, dgl, dgh, YFl, YFh);
         int proved = 0, empty = 0;
         for (long long it = 0; it < iterations; ++it) {
             double il[11], ih[11], Jl[18] = {0}, Jh[18] = {0}, Ml[9], Mh[9], Kl[3], Kh[3];
@@ -2577,7 +2999,8 @@ void mmpr_m4_krawczyk(long long n, long long iterations, long long path, const d
                 for (int k = 0; k < 3; ++k) out |= (xt[k] < Xl[k]) || (xt[k] > Xh[k]);
                 if (out) {
                     for (int k = 0; k < 3; ++k) xt[k] = 0.5 * (Xl[k] + Xh[k]);
-                    mmpr_m4_krawczyk_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, YFl, YFh);
+                    mmpr_m4_krawczyk_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, unc, g0, YGl, YGh, dgl, dgh,
+                               YFl, YFh);
                 }
             }
         }
@@ -2586,7 +3009,7 @@ void mmpr_m4_krawczyk(long long n, long long iterations, long long path, const d
     }
 }
 
-const char mmpr_m4_krawczyk_digest[] = "2bec792589d7b7197f30114f683f89b0";
+const char mmpr_m4_krawczyk_digest[] = "c62b81925576363a1108356e7c33ed23";
 
 /* m4_F_g, point values (numpy_eval.point_program), one point */
 static inline void mmpr_m4_F_point_box(const double *in, double *out) {

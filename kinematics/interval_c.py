@@ -1,6 +1,6 @@
 """C source of the interval kernels: the programs of `interval.interval_program`, emitted as C.
 
-For every mode and every closure Function (`symbolic.CLOSURE_FUNCTIONS`) of the parametric
+For every mode and every Function (`symbolic.PARAMETRIC_FUNCTIONS`) of the parametric
 models (`symbolic.parametric_model`: inputs X (3), rho (3), g (5) = d1, d2, d3, d4, l), this
 module writes one C function that runs the same interval program as `interval_function`'s
 numpy translation, box after box, operation for operation: each helper below is the scalar
@@ -35,7 +35,7 @@ import casadi as ca
 from . import interval as iv
 from .modes import ALL_MODES, Mode
 from .numpy_eval import point_program
-from .symbolic import CLOSURE_FUNCTIONS, parametric_model
+from .symbolic import PARAMETRIC_FUNCTIONS, parametric_model
 
 C_FILE = Path(__file__).with_name("_interval_kernels.c")
 MODULE = "_interval_kernels"
@@ -392,22 +392,41 @@ static inline void ${NAME}_pmatvec(const double *y, const double *xl, const doub
         rl[i] = sl; rh[i] = sh;
     }
 }
+/* The lengths' term of the mean-value form over their box: (Y F_g(X, R, G)) (G - g0), the
+   product Y F_g taken first (the rows of F share the lengths) and summed in index order. */
+static inline void ${NAME}_lengths(const double *YGl, const double *YGh, const double *dgl, const double *dgh,
+                                   double *Tl, double *Th) {
+    for (int i = 0; i < 3; ++i) {
+        double sl = 0.0, sh = 0.0;
+        for (int k = 0; k < 5; ++k) {
+            double pl, ph;
+            iv_mul(YGl[5 * i + k], YGh[5 * i + k], dgl[k], dgh[k], &pl, &ph);
+            if (k == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+        }
+        Tl[i] = sl; Th[i] = sh;
+    }
+}
 static inline void ${NAME}_yf(int path, const double *y, const double *xt, const double *rl, const double *rh,
                               const double *ml, const double *mh, const double *vl, const double *vh, double half,
-                              const double *gl, const double *gh, double *YFl, double *YFh) {
-    double il[11], ih[11], Fl[9] = {0}, Fh[9] = {0};
+                              const double *gl, const double *gh, int unc, const double *g0, const double *YGl,
+                              const double *YGh, const double *dgl, const double *dgh, double *YFl, double *YFh) {
+    double il[11], ih[11], Fl[9] = {0}, Fh[9] = {0}, Tl[3], Th[3];
     for (int k = 0; k < 3; ++k) { il[k] = xt[k]; ih[k] = xt[k]; }
-    for (int k = 0; k < 5; ++k) { il[6 + k] = gl[k]; ih[6 + k] = gh[k]; }
+    /* over a box of lengths: F at the point g0, plus the lengths' term (mean-value form) */
+    for (int k = 0; k < 5; ++k) { il[6 + k] = unc ? g0[k] : gl[k]; ih[6 + k] = unc ? g0[k] : gh[k]; }
+    if (unc) ${NAME}_lengths(YGl, YGh, dgl, dgh, Tl, Th);
     if (!path) {
         for (int k = 0; k < 3; ++k) { il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
         ${F}_box(il, ih, Fl, Fh);
         ${NAME}_pmatvec(y, Fl, Fh, YFl, YFh);
+        if (unc) for (int i = 0; i < 3; ++i) iv_add(YFl[i], YFh[i], Tl[i], Th[i], &YFl[i], &YFh[i]);
         return;
     }
     double Jl[18] = {0}, Jh[18] = {0}, BVl[3], BVh[3], Gl[3], Gh[3], Pl[3], Ph[3];
     for (int k = 0; k < 3; ++k) { il[3 + k] = ml[k]; ih[3 + k] = mh[k]; }
     ${F}_box(il, ih, Fl, Fh);
     for (int k = 0; k < 3; ++k) { il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
+    for (int k = 0; k < 5; ++k) { il[6 + k] = gl[k]; ih[6 + k] = gh[k]; }
     ${JAC}_box(il, ih, Jl, Jh);
     for (int i = 0; i < 3; ++i) {  /* matvec(B, velocity) */
         double sl = 0.0, sh = 0.0;
@@ -422,6 +441,7 @@ static inline void ${NAME}_yf(int path, const double *y, const double *xt, const
     for (int i = 0; i < 3; ++i) iv_mul(Gl[i], Gh[i], -half, half, &Gl[i], &Gh[i]);
     ${NAME}_pmatvec(y, Fl, Fh, Pl, Ph);
     for (int i = 0; i < 3; ++i) iv_add(Pl[i], Ph[i], Gl[i], Gh[i], &YFl[i], &YFh[i]);
+    if (unc) for (int i = 0; i < 3; ++i) iv_add(YFl[i], YFh[i], Tl[i], Th[i], &YFl[i], &YFh[i]);
 }
 void ${NAME}(long long n, long long iterations, long long path, const double *rho_lo, const double *rho_hi,
              const double *xc, const double *X_lo, const double *X_hi, const double *Y,
@@ -435,7 +455,30 @@ void ${NAME}(long long n, long long iterations, long long path, const double *rh
         double hb = path ? half[b] : 0.0;
         double xt[3], Xl[3], Xh[3], YFl[3], YFh[3];
         for (int k = 0; k < 3; ++k) { xt[k] = c[k]; Xl[k] = X_lo[3 * b + k]; Xh[k] = X_hi[3 * b + k]; }
-        ${NAME}_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, YFl, YFh);
+        int unc = 0;
+        double g0[5], dgl[5], dgh[5], YGl[15] = {0}, YGh[15] = {0};
+        for (int k = 0; k < 5; ++k) unc |= g_lo[k] != g_hi[k];
+        if (unc) {  /* F_g over the first box (x~ stays in it), point_matmat(Y, F_g) */
+            double il[11], ih[11], Gl[15] = {0}, Gh[15] = {0};
+            for (int k = 0; k < 5; ++k) {
+                g0[k] = 0.5 * (g_lo[k] + g_hi[k]);
+                iv_sub(g_lo[k], g_hi[k], g0[k], g0[k], &dgl[k], &dgh[k]);
+                il[6 + k] = g_lo[k]; ih[6 + k] = g_hi[k];
+            }
+            for (int k = 0; k < 3; ++k) { il[k] = Xl[k]; ih[k] = Xh[k]; il[3 + k] = rl[k]; ih[3 + k] = rh[k]; }
+            ${FG}_box(il, ih, Gl, Gh);
+            for (int i = 0; i < 3; ++i)
+                for (int q = 0; q < 5; ++q) {
+                    double sl = 0.0, sh = 0.0;
+                    for (int k = 0; k < 3; ++k) {
+                        double p1 = y[3 * i + k] * Gl[k + 3 * q], p2 = y[3 * i + k] * Gh[k + 3 * q];
+                        double pl = dn(npmin(p1, p2)), ph = up(npmax(p1, p2));
+                        if (k == 0) { sl = pl; sh = ph; } else iv_add(sl, sh, pl, ph, &sl, &sh);
+                    }
+                    YGl[5 * i + q] = sl; YGh[5 * i + q] = sh;
+                }
+        }
+        ${NAME}_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, unc, g0, YGl, YGh, dgl, dgh, YFl, YFh);
         int proved = 0, empty = 0;
         for (long long it = 0; it < iterations; ++it) {
             double il[11], ih[11], Jl[18] = {0}, Jh[18] = {0}, Ml[9], Mh[9], Kl[3], Kh[3];
@@ -481,7 +524,8 @@ void ${NAME}(long long n, long long iterations, long long path, const double *rh
                 for (int k = 0; k < 3; ++k) out |= (xt[k] < Xl[k]) || (xt[k] > Xh[k]);
                 if (out) {
                     for (int k = 0; k < 3; ++k) xt[k] = 0.5 * (Xl[k] + Xh[k]);
-                    ${NAME}_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, YFl, YFh);
+                    ${NAME}_yf((int)path, y, xt, rl, rh, ml, mh, vl, vh, hb, g_lo, g_hi, unc, g0, YGl, YGh, dgl, dgh,
+                               YFl, YFh);
                 }
             }
         }
@@ -496,7 +540,8 @@ jacobians kernels; instantiated per mode."""
 
 def krawczyk_source(mode: Mode | int) -> str:
     """The C function `symbol(mode, "krawczyk")` (see KRAWCZYK)."""
-    return KRAWCZYK.substitute(NAME=symbol(mode, "krawczyk"), F=symbol(mode, "F"), JAC=symbol(mode, "jacobians"))
+    return KRAWCZYK.substitute(NAME=symbol(mode, "krawczyk"), F=symbol(mode, "F"), JAC=symbol(mode, "jacobians"),
+                               FG=symbol(mode, "F_lengths"))
 
 
 @functools.lru_cache(maxsize=None)
@@ -504,7 +549,7 @@ def krawczyk_kernel(mode: Mode | int) -> tuple[str, str]:
     """(C source, digest) of the Krawczyk kernel of `mode`: its digest covers the F and
     jacobians kernels it calls."""
     source = krawczyk_source(mode)
-    return source, digest(kernel(mode, "F")[0] + kernel(mode, "jacobians")[0] + source)
+    return source, digest(kernel(mode, "F")[0] + kernel(mode, "jacobians")[0] + kernel(mode, "F_lengths")[0] + source)
 
 
 CUBIC = r"""/* kinematics/cubic.py (`_rho_range`, `_velocity_range`, `_rho_at`), element by element: the
@@ -630,7 +675,7 @@ def generate() -> str:
         prelude(),
     ]
     for mode in ALL_MODES:
-        for name in CLOSURE_FUNCTIONS:
+        for name in PARAMETRIC_FUNCTIONS:
             source, dig = kernel(mode, name)
             parts.append(source)
             parts.append(f'const char {symbol(mode, name)}_digest[] = "{dig}";\n')

@@ -1,7 +1,7 @@
 """The interval evaluators of a robot's closure Functions: compiled kernels, or numpy.
 
 `model_interval(model, name)` is what the certificate and Krawczyk's test call: an interval
-evaluator of the Function `name` (`symbolic.CLOSURE_FUNCTIONS`) of the model's mode, taking
+evaluator of the Function `name` (`symbolic.PARAMETRIC_FUNCTIONS`) of the model's mode, taking
 boxes of X and rho, for the model's geometry. Both evaluators run the parametric model's
 program (`symbolic.parametric_model`: the lengths d1, d2, d3, d4, l are an input, here the
 geometry's values as degenerate intervals; they may be intervals), so that one program
@@ -32,7 +32,7 @@ import numpy as np
 
 from . import interval as iv
 from .modes import Mode
-from .symbolic import CLOSURE_FUNCTIONS, parametric_model
+from .symbolic import PARAMETRIC_FUNCTIONS, parametric_model
 
 ENV = "MMPR_KERNELS"
 """The environment variable that chooses the evaluator: auto (default), c or numpy."""
@@ -147,8 +147,8 @@ def parametric_interval(mode: Mode | int, name: str) -> Callable[..., list[iv.In
     """The interval evaluator of the parametric Function `name` of `mode` (inputs X, rho, g:
     lo and hi of each, (..., 3), (..., 3), (..., 5)), with the evaluator MMPR_KERNELS picks."""
     mode = Mode(int(mode))
-    if name not in CLOSURE_FUNCTIONS:
-        raise KeyError(f"mode {int(mode)} has no function {name!r}; known: {sorted(CLOSURE_FUNCTIONS)}")
+    if name not in PARAMETRIC_FUNCTIONS:
+        raise KeyError(f"mode {int(mode)} has no function {name!r}; known: {sorted(PARAMETRIC_FUNCTIONS)}")
     choice = requested()
     use_c = False
     if choice != "numpy":
@@ -294,7 +294,7 @@ def krawczyk_kernel(model, lengths=None) -> Callable | None:
     (MMPR_KERNELS=numpy, or no usable kernels: `parametric_interval` says why). `lengths`:
     the box of the lengths, as `model_interval`'s (None: the geometry's values)."""
     mode = Mode(int(model.spec.mode))
-    if not parametric_interval(mode, "jacobians").compiled or not parametric_interval(mode, "F").compiled:
+    if not all(parametric_interval(mode, name).compiled for name in ("jacobians", "F", "F_lengths")):
         return None
     fn, why = _compiled_krawczyk(mode)
     if fn is None:

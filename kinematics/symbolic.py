@@ -80,6 +80,9 @@ def _closure(B: list, C: list, l_squared, X: ca.SX, rho: ca.SX) -> tuple:
 
 CLOSURE_FUNCTIONS = ("F", "jacobians", "det_a", "det_b", "det_a_factors", "det_b_factors", "points")
 """The Functions of the closure (inputs X, rho), which the parametric models have too."""
+PARAMETRIC_FUNCTIONS = CLOSURE_FUNCTIONS + ("F_lengths",)
+"""The parametric models' Functions: the closure's, and F_lengths = dF/dg (3 x 5), the
+closure's sensitivity to the lengths (Krawczyk's mean-value form over a box of lengths)."""
 
 
 def _rotate_sx(vec: ca.SX, axis: tuple[float, float, float], alpha: ca.SX) -> ca.SX:
@@ -109,7 +112,7 @@ def parametric_points_sx(mode_spec: ModeSpec, X: ca.SX, rho: ca.SX, lengths: ca.
 
 @lru_cache(maxsize=8)
 def parametric_model(mode: Mode) -> dict[str, ca.Function]:
-    """The closure's Functions of `mode` (CLOSURE_FUNCTIONS) with the robot's lengths as a
+    """The closure's Functions of `mode` (PARAMETRIC_FUNCTIONS: CLOSURE_FUNCTIONS and F_lengths) with the robot's lengths as a
     third input: name -> Function(X (3), rho (3), g (5): d1, d2, d3, d4, l). One derivation
     serves every geometry; the interval kernels (kinematics.kernels, the generated C of
     kinematics.interval_c) evaluate these, so that the lengths can be intervals."""
@@ -118,7 +121,8 @@ def parametric_model(mode: Mode) -> dict[str, ca.Function]:
     rho = ca.SX.sym("rho", 3)
     g = ca.SX.sym("g", len(LENGTHS))
     B, C = parametric_points_sx(ms, X, rho, g)
-    _, _, _, outputs = _closure(B, C, g[len(LENGTHS) - 1] ** 2, X, rho)
+    F, _, _, outputs = _closure(B, C, g[len(LENGTHS) - 1] ** 2, X, rho)
+    outputs["F_lengths"] = ([ca.densify(ca.jacobian(F, g))], ["F_g"])
     return {name: ca.Function(f"m{int(mode)}_{name}_g", [X, rho, g], outs, ["X", "rho", "g"], out_names)
             for name, (outs, out_names) in outputs.items()}
 

@@ -446,18 +446,20 @@ def _pose_box(robot: Robot, mode: Mode, *, guess, rho_m, mid, abs_tol, vel=None,
     x the linearised spread of the pose, at least abs_tol. The spread is |A^-1 B rho'| over
     the half time box (the motion's direction kept), plus |A^-1 B| times the radius of rho at
     mid-time (mid = (lo, hi): a CSV's jerk uncertainty, the tracking band) and of the
-    velocity, plus the Newton residual; with a box of lengths, plus |A^-1| times the radius
-    of F(x~, rho_m) over it (how far the other robots' poses lie)."""
+    velocity, plus the Newton residual; with a box of lengths, plus |A^-1 F_g| times the
+    lengths' half-widths (how far the other robots' poses lie)."""
     model = robot.model(mode)
     xt = newton(robot, mode, guess, rho_m)
     xt = np.where(np.isfinite(xt), xt, guess)
     with np.errstate(all="ignore"):
         spread = pose_spread(model, xt, rho_m, mid, vel, half)
         if lengths is not None:
-            Fl, Fh = model_interval(model, "F", lengths)(xt, xt, rho_m, rho_m)[0]
-            Y = np.abs(jacobian_inverse(model, xt, rho_m))
-            w = 0.5 * (Fh - Fl)
-            spread = spread + Y[:, :, 0] * w[:, 0, None] + Y[:, :, 1] * w[:, 1, None] + Y[:, :, 2] * w[:, 2, None]
+            # |A^-1 F_g| (G - g0): F_g at the point (the lengths' midpoints), its columns kept
+            # apart (the rows of F share the lengths)
+            g0 = 0.5 * (lengths[0] + lengths[1])
+            FG = model_interval(model, "F_lengths", (g0, g0))(xt, xt, rho_m, rho_m)[0][0]  # (n, 3, 5)
+            YG = np.einsum("nij,njk->nik", jacobian_inverse(model, xt, rho_m), FG)
+            spread = spread + np.abs(YG) @ (0.5 * (lengths[1] - lengths[0]))
     radius = INFLATE * spread + abs_tol
     radius = np.where(np.isfinite(radius), radius, abs_tol)
     return xt, radius

@@ -15,7 +15,7 @@ import pytest
 
 import certify_motions as cm
 from kinematics import Mode, Robot, interval_c, kernels
-from kinematics.symbolic import CLOSURE_FUNCTIONS, parametric_model
+from kinematics.symbolic import PARAMETRIC_FUNCTIONS, parametric_model
 from planner.checks.certify import certify_result
 
 ROBOT = Robot()
@@ -50,6 +50,13 @@ def test_the_parametric_model_is_the_numeric_model(robot, mode):
         for _ in range(3):
             X, rho = rng.uniform(-0.4, 0.4, 3), rng.uniform(-1.5, 1.5, 3)
             got = [np.asarray(v) for v in fun.call([X, rho, g])]
+            if name == "F_lengths":  # parametric only: dF/dg, against central differences of F
+                F = parametric_model(mode)["F"]
+                h = 1e-6
+                fd = np.column_stack([(np.asarray(F(X, rho, g + h * e)) - np.asarray(F(X, rho, g - h * e))).ravel()
+                                      / (2 * h) for e in np.eye(5)])
+                assert np.allclose(got[0], fd, rtol=1e-7, atol=1e-8), (mode, name)
+                continue
             want = [np.asarray(v) for v in numeric.functions[name].call([X, rho])]
             for a, b in zip(got, want):
                 assert np.allclose(a, b, rtol=1e-13, atol=1e-13), (mode, name)
@@ -79,7 +86,7 @@ def test_compiled_and_numpy_bounds_are_the_same_bits(mode):
     rng = np.random.default_rng(100 + int(mode))
     for robot in (ROBOT, OTHER):
         boxes = _boxes(rng, 600, np.asarray(robot.geometry.lengths()))
-        for name in CLOSURE_FUNCTIONS:
+        for name in PARAMETRIC_FUNCTIONS:
             c = kernels._evaluator(mode, name, True)
             ref = kernels._evaluator(mode, name, False)
             assert c.compiled and not ref.compiled

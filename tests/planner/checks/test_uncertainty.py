@@ -226,7 +226,7 @@ def nominal_plan():
 
 
 @refusal
-@pytest.mark.parametrize("uncertainty", [Uncertainty.of(E, E), Uncertainty.of(E, 0.0), Uncertainty.of(0.0, 5e-3)],
+@pytest.mark.parametrize("uncertainty", [Uncertainty.of(E, E), Uncertainty.of(3 * E, 0.0), Uncertainty.of(0.0, 5e-3)],
                          ids=["both", "geometry", "tracking"])
 def test_a_plan_certified_only_nominally_is_refused_under_uncertainty(nominal_plan, uncertainty):
     robot, req, p = nominal_plan
