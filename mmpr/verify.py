@@ -74,6 +74,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         certs = [s.certificate for s in result.segments if s.certificate is not None]
         msg += (f"; certified: s_A det A >= {min((c.min_det_a for c in certs), default=np.inf):.6g}, "
                 f"|det B| >= {min((c.min_det_b for c in certs), default=np.inf):.6g}")
+        if request.uncertainty is not None:  # the scenario's `uncertainty`: proved for its box and band
+            u = request.uncertainty
+            msg += (f" for every robot within +-{max(u.geometry):g} of the lengths following the rows within "
+                    f"+-{u.tracking:g}")
     if result.passes:
         msg += "; pass-through waypoints passed: " + ", ".join(
             f"waypoints[{p.index}] at t = {p.t:.6f} s (|rho'| {p.speed:.4g})" for p in result.passes)

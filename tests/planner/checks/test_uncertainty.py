@@ -328,6 +328,7 @@ def test_the_scenario_reads_the_uncertainty():
 
 
 # -- the command --------------------------------------------------------------------------------------
+@refusal
 def test_mmpr_plan_exits_3_naming_the_uncertainty_and_the_segment(tmp_path, capsys):
     from mmpr import plan as cli
 
@@ -348,3 +349,24 @@ def test_mmpr_plan_exits_2_on_a_bad_uncertainty(tmp_path, capsys):
     err = capsys.readouterr().err
     assert code == 2 and "uncertainty.geometry.d4" in err, err
     assert not (tmp_path / "out.csv").exists()
+
+
+@refusal
+def test_mmpr_verify_certifies_a_csv_under_the_scenarios_uncertainty(tmp_path, capsys):
+    """The CSV of the uncertain scenario is certified under its uncertainty; the nominal
+    mode2-move CSV is certified for its own scenario and refused under the same uncertainty."""
+    from mmpr import plan as cli
+    from mmpr import verify
+
+    for name in ("mode2-uncertain", "mode2-move"):
+        assert cli.main([str(SCENARIOS / f"{name}.yaml"), "-q", "-o", str(tmp_path / f"{name}.csv")]) == 0
+    capsys.readouterr()
+    assert verify.main([str(SCENARIOS / "mode2-uncertain.yaml"), str(tmp_path / "mode2-uncertain.csv"), "--certify"]) == 0
+    assert "following the rows within +-0.0001" in capsys.readouterr().out
+    assert verify.main([str(SCENARIOS / "mode2-move.yaml"), str(tmp_path / "mode2-move.csv"), "--certify"]) == 0
+    capsys.readouterr()
+    uncertain = tmp_path / "mode2-move-uncertain.yaml"
+    uncertain.write_text((SCENARIOS / "mode2-move.yaml").read_text() + "uncertainty: {geometry: 1e-4, tracking: 1e-4}\n")
+    assert verify.main([str(uncertain), str(tmp_path / "mode2-move.csv"), "--certify"]) == 1
+    out = capsys.readouterr().out
+    assert "certificate" in out and "not proved under the uncertainty" in out, out
