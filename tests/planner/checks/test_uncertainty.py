@@ -254,6 +254,36 @@ def test_the_pipeline_refuses_a_stop_the_uncertainty_breaks_before_any_solve(nom
         plan(robot, replace(req, start=req.goal, goal=req.start, uncertainty=Uncertainty.of(E, E)))
 
 
+# A mode-2 motion of another robot with an alpha bound it passes close to (the hard problem
+# benchmarks/problems_hard/hard-22.yaml): under +-1e-5 the nominal plan is not certified (its
+# pose boxes, which hold every robot's pose, leave the bound), and the planner's next attempt,
+# with wider margins and its inner knots further inside the bounds, is.
+BENT = """
+robot: {d1: 0.45, d2: 0.95, d3: 0.1, d4: 0.12, l: 0.95}
+limits: {max_velocity: 1.0, max_acceleration: 5.0, max_jerk: 50.0}
+start: {mode: 2, pose: {x: 0.2874968787111034, y: -0.06935051385944296, alpha: 0.4291365381886445}}
+goal: {mode: 2, pose: {x: -0.16376361931866157, y: 0.11477979746769601, alpha: -0.1794904823912571}}
+pose_bounds: {alpha: [-0.19949048239125708, 0.4491365381886445]}
+"""
+
+
+@refusal
+def test_where_the_nominal_plan_is_not_certified_it_plans_with_wider_margins_and_says_by_how_much():
+    robot, req = Scenario.from_text(BENT).to_request()
+    u = Uncertainty.of(1e-5, 1e-5)
+    from planner.checks.verification import verify_motion
+
+    nominal = plan(robot, req)
+    assert nominal.verification.certified
+    under = verify_motion(robot, replace(req, uncertainty=u), nominal.motion, certify=True)
+    assert under.ok and not under.certified  # the nominal plan, under the uncertainty
+    p = plan(robot, replace(req, uncertainty=u))
+    assert p.verification.certified and p.stats.uncertainty_inflation >= 2.0
+    assert p.stats.margin_inflation >= nominal.stats.margin_inflation * p.stats.uncertainty_inflation
+    assert any("not proved under the uncertainty" in f for f in p.stats.failures)  # the first attempt's
+    assert p.report()["uncertainty"]["uncertainty_inflation"] == p.stats.uncertainty_inflation
+
+
 def test_krawczyk_over_a_box_of_lengths_encloses_every_robot_in_it():
     robot = Robot()
     rng = np.random.default_rng(3)
