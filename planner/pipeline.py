@@ -355,12 +355,14 @@ def check_stop(robot: Robot, req: PlanRequest, which: str, wp: Waypoint) -> np.n
     return rho
 
 
-def certify_stop(robot: Robot, req: PlanRequest, which: str, wp: Waypoint, *, segment: int | None = None) -> None:
+def certify_stop(robot: Robot, req: PlanRequest, which: str, wp: Waypoint, *, segment: int | None = None,
+                 where: str = "") -> None:
     """Under the request's uncertainty: the certificate of the stop itself, at rest (for every
     robot in the box of lengths and every rho within the tracking band of the stop's). A motion
     through the stop is certified only if this is (its boxes there hold this one), so a stop
     that fails it ends the plan at once, on every route: a VerificationError (check
-    `certificate`) naming the uncertainty, the stop and, for the start, segment 0."""
+    `certificate`) naming the uncertainty, the stop and its segment: `segment` (the start's is
+    0) or, before the route is known, `where` (e.g. "the last segment")."""
     from planner.checks.certify import certify_segment  # noqa: PLC0415
 
     sigma = np.asarray(req.working_mode, float)
@@ -374,9 +376,9 @@ def certify_stop(robot: Robot, req: PlanRequest, which: str, wp: Waypoint, *, se
                            uncertainty=req.uncertainty)
     if not cert.certified:
         u = req.uncertainty
-        where = f"segment {segment}, " if segment is not None else ""
+        at = f"segment {segment}, {which}" if segment is not None else f"{which} ({where})" if where else which
         raise VerificationError(
-            f"{where}{which}: not certified under the uncertainty (geometry +-{max(u.geometry):g}, tracking "
+            f"{at}: not certified under the uncertainty (geometry +-{max(u.geometry):g}, tracking "
             f"+-{u.tracking:g}) even at rest there, so no motion through it can be (on any route): {cert.reason}",
             segment=segment, check=Check.CERTIFICATE)
 
@@ -494,8 +496,10 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
     for name, wp in zip(names, req.stops):
         check_stop(robot, req, name, wp)
     if req.uncertainty is not None and options.certify:
+        last = len(req.stops) - 1
         for k, (name, wp) in enumerate(zip(names, req.stops)):
-            certify_stop(robot, req, name, wp, segment=0 if k == 0 else None)
+            certify_stop(robot, req, name, wp, segment=0 if k == 0 else None,
+                         where="the last segment" if k == last else "the segments either side of it")
     if start_state(req) is not None:
         from planner.profile.moving_start import brake_leaves_stroke, state_problem  # noqa: PLC0415
         why = state_problem(req)

@@ -249,7 +249,7 @@ def test_the_pipeline_refuses_a_stop_the_uncertainty_breaks_before_any_solve(nom
     with pytest.raises(VerificationError) as info:
         plan(robot, replace(req, uncertainty=Uncertainty.of(E, E)))
     assert info.value.check is Check.CERTIFICATE
-    assert "goal: not certified under the uncertainty" in str(info.value)  # its goal: |det A| 0.040
+    assert "goal (the last segment): not certified under the uncertainty" in str(info.value)  # |det A| 0.040
     with pytest.raises(VerificationError, match=r"^segment 0, start: not certified under the uncertainty"):
         plan(robot, replace(req, start=req.goal, goal=req.start, uncertainty=Uncertainty.of(E, E)))
 
