@@ -237,7 +237,7 @@ def test_a_plan_certified_only_nominally_is_refused_under_uncertainty(nominal_pl
     bad = next(c for c in refused if not c.certified)
     assert bad.failed_piece is not None and bad.failed_time is not None
     assert bad.uncertainty == uncertainty
-    assert "not proved" in bad.reason
+    assert "not proved under the uncertainty" in bad.reason, bad.reason  # bisection cannot narrow the box
 
 
 @refusal
