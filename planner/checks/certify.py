@@ -90,6 +90,37 @@ class Certificate:
     failed_time: tuple[float, float] | None
     reason: str
     boxes: int
+    tiles: "Tiles | None" = None
+    """The accepted boxes (`certify_segment(..., record=True)` and certified only), else None."""
+
+
+@dataclass(frozen=True)
+class Tiles:
+    """The boxes of a certified segment that tile its time, in time order (n boxes), and the
+    n + 1 junction boxes at their common instants (the first box's start, every box's end):
+    what `planner.checks.certificate_file` writes and re-checks without any search.
+
+    piece (n,): the piece (knot interval) of each box; s0, s1 (n,): its time box, s from the
+    piece's knot; rho_lo, rho_hi (n, 3): the enclosure of rho over the time box (length unit);
+    centre, radius (n, 3): the pose box [centre - radius, centre + radius] (outward rounded) in
+    which Krawczyk's test proved a unique pose for every rho(t) of the box (the mode's pose
+    coordinates: lengths, the angle in rad); pose_lo, pose_hi (n, 3): the enclosure of that
+    pose (inside the box); bounds: per row of `KINEMATIC_BOUNDS` (by its `Check`), the
+    certified lower bound of sign * quantity on each box, (n,) or (n, k).
+    junction_centre, junction_radius (n + 1, 3): the box of each junction's Krawczyk proof."""
+
+    piece: np.ndarray
+    s0: np.ndarray
+    s1: np.ndarray
+    rho_lo: np.ndarray
+    rho_hi: np.ndarray
+    centre: np.ndarray
+    radius: np.ndarray
+    pose_lo: np.ndarray
+    pose_hi: np.ndarray
+    bounds: dict
+    junction_centre: np.ndarray
+    junction_radius: np.ndarray
 
 
 # -- enclosures of the actuator motion: kinematics.cubic (rho_range, velocity_range, rho_at) --------
@@ -249,7 +280,8 @@ def _validate(mode, *, sigma, sign_f, t, rho, v, a, j_lo, j_hi, x_knots, eps_a, 
 def certify_segment(robot: Robot, mode: int | Mode, sigma, *, sign_f, t, rho, v, a, j_lo, j_hi,
                     x_knots, eps_a: float, eps_b: float, max_depth: int = MAX_DEPTH,
                     max_boxes: int = MAX_BOXES, anchor: str = "ends",
-                    pose_bounds: dict[int, tuple[float, float]] | None = None) -> Certificate:
+                    pose_bounds: dict[int, tuple[float, float]] | None = None,
+                    record: bool = False) -> Certificate:
     """Certify one segment in one mode (see the module docstring for what is proved).
 
     sigma (3,): working mode; sign_f (k,): det A factor signs of the segment's aspect;
@@ -259,7 +291,8 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, *, sign_f, t, rho, v,
     anchor: "ends" (the certified branch must pass within POSE_TOL of the first and last knot
     pose; the others only guide the search: planners may store reference poses there) or
     "knots" (of every knot pose). pose_bounds: {index of a coordinate of the mode's pose:
-    (lo, hi)}, proved on every pose box too (the angle modulo 2 pi when hi - lo < 2 pi)."""
+    (lo, hi)}, proved on every pose box too (the angle modulo 2 pi when hi - lo < 2 pi).
+    record: a certified result carries its boxes (`Certificate.tiles`, for the certificate file)."""
     if anchor not in ("ends", "knots"):
         raise ValueError(f"anchor: must be 'ends' or 'knots', got {anchor!r}")
     mode = as_mode(mode)
@@ -292,9 +325,12 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, *, sign_f, t, rho, v,
     leaves = []
     boxes = 0
 
+    junctions: list | None = [] if record else None
+
     def result(ok: bool, reason: str, k: int | None = None, when=None) -> Certificate:
+        tiles = _tiles(leaves, junctions) if ok and record else None
         return Certificate(ok, float(mins["det_a"]), float(mins["det_b"]), mins["factor"].copy(),
-                           k, when, reason, boxes)
+                           k, when, reason, boxes, tiles)
 
     for junction_round in range(JUNCTION_ROUNDS + 1):
         for depth in range(max_depth + 1):
@@ -322,7 +358,10 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, *, sign_f, t, rho, v,
                 for name, check in MINIMA:  # a row left out of the table proves nothing
                     if check in bnd:
                         mins[name] = np.minimum(mins[name], bnd[check][ok].min(axis=0))
-                leaves.append((piece[ok], s0[ok], s1[ok], xt[ok], radius[ok], Xl[ok], Xh[ok]))
+                leaf = (piece[ok], s0[ok], s1[ok], xt[ok], radius[ok], Xl[ok], Xh[ok])
+                if record:  # what the certificate file needs besides (`Tiles`)
+                    leaf += (Rl[ok], Rh[ok], *(bnd[row.check][ok] for row in KINEMATIC_BOUNDS))
+                leaves.append(leaf)
             bad = np.flatnonzero(~ok)
             if bad.size == 0:
                 break
@@ -356,7 +395,7 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, *, sign_f, t, rho, v,
 
         reason, where, extra, split = _junctions(robot, mode, t=t, rho=rho, v=v, a=a, jl=jl, jh=jh, xk=xk,
                                              leaves=leaves, abs_tol=abs_tol, pose_tol=pose_tol, l=l,
-                                             every_knot=anchor == "knots")
+                                             every_knot=anchor == "knots", record=junctions)
         boxes += extra
         if not reason:
             return result(True, "certified")
@@ -369,6 +408,20 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, *, sign_f, t, rho, v,
         s0 = np.stack([split[1], centre], axis=1).reshape(-1)
         s1 = np.stack([centre, split[2]], axis=1).reshape(-1)
     raise AssertionError("unreachable: the last junction round returns")
+
+
+def _tiles(leaves: list, junctions: list) -> Tiles:
+    """The recorded leaves (`certify_segment(record=True)`) in `_junctions`' order, with the
+    junction boxes it recorded last."""
+    cols = [np.concatenate([lf[q] for lf in leaves]) for q in range(len(leaves[0]))]
+    order = np.lexsort((cols[1], cols[0]))
+    cols = [c[order] for c in cols]
+    n = cols[0].size
+    centre, radius = junctions[-1] if junctions else (np.full((n + 1, 3), np.nan),) * 2  # a swapped _junctions
+    return Tiles(piece=cols[0], s0=cols[1], s1=cols[2], centre=cols[3], radius=cols[4], pose_lo=cols[5],
+                 pose_hi=cols[6], rho_lo=cols[7], rho_hi=cols[8],
+                 bounds={row.check: cols[9 + q] for q, row in enumerate(KINEMATIC_BOUNDS)},
+                 junction_centre=centre, junction_radius=radius)
 
 
 def _without(leaves: list, drop: tuple) -> list:
@@ -399,10 +452,11 @@ def _pose_box(robot: Robot, mode: Mode, *, guess, rho_m, mid, abs_tol, vel=None,
     return xt, radius
 
 
-def _junctions(robot, mode, *, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l, every_knot):
+def _junctions(robot, mode, *, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_tol, l, every_knot, record=None):
     """Prove that consecutive boxes hold the same solution at their common instant, and that
     the knot poses are on it. Returns (reason or "", (piece, (t0, t1)), boxes used, the boxes
-    (pieces, s0, s1) on either side of the junctions not proved, or None)."""
+    (pieces, s0, s1) on either side of the junctions not proved, or None). `record` (a list):
+    on success, (centre, radius) (n + 1, 3) of the junctions' boxes is appended to it."""
     piece = np.concatenate([lf[0] for lf in leaves])
     s0 = np.concatenate([lf[1] for lf in leaves])
     s1 = np.concatenate([lf[2] for lf in leaves])
@@ -465,6 +519,8 @@ def _junctions(robot, mode, *, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_t
     on_branch = ~anchored | np.all(dist <= pose_tol, axis=1)
     ok = proved & inside & on_branch
     if ok.all():
+        if record is not None:
+            record.append((xj, used))
         return "", None, n + 1, None
     q = int(np.argmax(~ok))
     tq = float(t[p[q]] + s[q]) if not (at_knot[q]) else float(t[knot[q]])

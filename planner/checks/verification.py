@@ -454,10 +454,12 @@ class CheckedSegment:
 
 
 def verify_segment(ctx: Context, seg: SegmentResult, start_pose: np.ndarray, *, index: int = 0,
-                   t0: float = 0.0, sign_f: np.ndarray | None = None, certify: bool = False) -> SegmentFindings:
+                   t0: float = 0.0, sign_f: np.ndarray | None = None, certify: bool = False,
+                   tiles: bool = False) -> SegmentFindings:
     """Check one segment (module doc), segment number `index` of its motion, starting at absolute
     time t0 (s) from `start_pose` (3,) (the DK branch to follow); sign_f: the aspect's det A
-    factor signs (default: at the start); certify: prove it between the samples, too."""
+    factor signs (default: at the start); certify: prove it between the samples, too; tiles: the
+    certificate keeps its boxes (`Certificate.tiles`, for the certificate file)."""
     s = index
     robot, mode = ctx.robot, seg.mode
     out: list[Violation] = []
@@ -506,7 +508,7 @@ def verify_segment(ctx: Context, seg: SegmentResult, start_pose: np.ndarray, *, 
         kidx = np.searchsorted(ts, seg.t)
         cert = certify_segment(robot, mode, ctx.sigma, sign_f=sign_f, t=seg.t, rho=seg.rho, v=seg.v, a=seg.a,
                                j_lo=seg.j, j_hi=seg.j, x_knots=poses[kidx], eps_a=ctx.eps_a[mode],
-                               eps_b=ctx.eps_b[mode], pose_bounds=_mode_pose_bounds(ctx, mode))
+                               eps_b=ctx.eps_b[mode], pose_bounds=_mode_pose_bounds(ctx, mode), record=tiles)
         verdict.certificate = cert
         if not cert.certified:
             tt = cert.failed_time[0] if cert.failed_time is not None else 0.0
@@ -546,13 +548,14 @@ def _check_arguments(robot, request, certify) -> None:
 
 
 def verify_motion(robot: Robot, request: PlanRequest, motion, certify: bool = False,
-                  *, signs: list[np.ndarray] | None = None, known: list | None = None) -> Verification:
+                  *, signs: list[np.ndarray] | None = None, known: list | None = None,
+                  tiles: bool = False) -> Verification:
     """Check a planned `Motion` against its request (module doc). `signs`: the det A factor
     signs of each segment's aspect (default: taken at each segment's start); `known`: per
     segment, the result of `verify_segment` already computed for it (same segment, start
     pose, signs and certification), reused instead of checking the segment again. `robot` a
     `Robot`, `request` a `PlanRequest`, `motion` a `Motion`, `certify` True or False; else a
-    ValueError naming the argument."""
+    ValueError naming the argument. `tiles`: each certificate keeps its boxes (`Certificate.tiles`)."""
     _check_arguments(robot, request, certify)
     check_instance("motion", motion, Motion, "a Motion")
     ctx = Context.of(robot, request)
@@ -597,7 +600,7 @@ def verify_motion(robot: Robot, request: PlanRequest, motion, certify: bool = Fa
             v_out = [v if v.t is None else replace(v, t=v.t + t0) for v in found.violations]
         else:
             found = verify_segment(ctx, seg, start_pose, index=s, t0=t0,
-                                   sign_f=None if signs is None else signs[s], certify=certify)
+                                   sign_f=None if signs is None else signs[s], certify=certify, tiles=tiles)
             v_out = found.violations
         verdict, ref = found.verdict, found.dense
         out += v_out
@@ -929,7 +932,7 @@ def rows_to_motion(ctx: Context, traj, out: list[Violation]):
 
 
 def verify_trajectory(robot: Robot, request: PlanRequest, traj, certify: bool = False, *,
-                      dt: float | None = None, stop_at: float | None = None) -> Verification:
+                      dt: float | None = None, stop_at: float | None = None, tiles: bool = False) -> Verification:
     """Check a controller's rows (a `Trajectory`, e.g. a CSV read by `planner.edge.writers.read_csv`)
     against a request, independently of how they were made. The rows are the motion they
     describe (the controller contract, docs/scenarios.md): on the interval from a row to the
@@ -949,7 +952,8 @@ def verify_trajectory(robot: Robot, request: PlanRequest, traj, certify: bool = 
       stop_at), and with `certify` the certificate on every segment's pieces.
     `robot` a `Robot`, `request` a `PlanRequest`, `traj` a `Trajectory`, `certify` True or
     False, `dt` None or in [MIN_DT, MAX_DT] s, `stop_at` None or a time >= 0 s; else a
-    ValueError naming the argument."""
+    ValueError naming the argument. `tiles`: each certificate keeps its boxes (`Certificate.tiles`,
+    for the certificate file, planner.checks.certificate_file)."""
     _check_arguments(robot, request, certify)
     check_instance("traj", traj, Trajectory, "a Trajectory")
     if dt is not None:
@@ -992,7 +996,7 @@ def verify_trajectory(robot: Robot, request: PlanRequest, traj, certify: bool = 
     if stop_at is not None:  # the stops reached before the end: start and waypoints, no goal
         reached = sum(1 for nd in motion.nodes[1:-1] if nd.kind is NodeKind.STOP)
         req = replace(request, goal=None, waypoints=request.waypoints_to_stop(reached))
-    result = verify_motion(robot, req, motion, certify=certify)
+    result = verify_motion(robot, req, motion, certify=certify, tiles=tiles)
     out += result.violations
     _check_pose_column(ctx, traj, motion, out)
     return Verification(out, result.segments, certify, result.passes)
