@@ -1,7 +1,8 @@
 """`mmpr-plan`: YAML scenarios in, verified CSV trajectories out.
 
     mmpr-plan SCENARIO.yaml [more.yaml ...] [-o OUT|-] [--plot PNG] [--trajectory-yaml FILE]
-              [--ros DIR] [--report JSON [--no-timings]] [--allow-uncertified] [--jobs N] [-q | -v]
+              [--ros DIR] [--report JSON [--no-timings]] [--certificate JSON] [--allow-uncertified]
+              [--jobs N] [-q | -v]
 
 Exit status: 0 every scenario planned and verified; 2 invalid input (usage, unreadable file,
 YAML syntax, schema, value out of its domain), reported before any planning; 3 a valid
@@ -83,6 +84,7 @@ class Job:
     allow_uncertified: bool = False
     timings: bool = True  # False (--no-timings): the report without its wall and CPU times
     ros: Path | None = None  # --ros DIR: the ROS 2 files (planner.edge.ros) in this directory
+    certificate: Path | None = None  # --certificate: the certificate file of the CSV (docs/certificate.md)
 
 
 @dataclass
@@ -127,13 +129,24 @@ def _uncertified(ver) -> str | None:
     return "certificate: " + "; ".join(ver.lines()[:1])  # certified segments, other violations
 
 
-def _verify_written(robot, request, traj, certify: bool, dt: float):
+def _verify_written(robot, request, traj, certify: bool, dt: float, tiles: bool = False):
     """The one check of the trajectory as written (rows and between them): the verifier of
     mmpr-verify, `planner.checks.verification.verify_trajectory`, certifying the rows' own cubics
     when the plan was certified; an unproved certificate here is refused like the plan's
-    (`run_job`)."""
+    (`run_job`). `tiles`: the certificates keep their boxes (for --certificate)."""
     from planner.checks.verification import verify_trajectory
-    return verify_trajectory(robot, request, traj, certify=certify, dt=dt)
+    return verify_trajectory(robot, request, traj, certify=certify, dt=dt, tiles=tiles)
+
+
+def _certificate_file(robot, request, traj, csv_check, csv: bytes) -> bytes:
+    """The certificate file of the CSV bytes `csv` (the rows `traj`, certified with their boxes
+    by `csv_check`): `planner.checks.certificate_file`, rendered by `planner.edge.certificate_json`."""
+    import hashlib
+
+    from planner.checks.certificate_file import certificate_of
+    from planner.edge.certificate_json import certificate_json_bytes
+    cert = certificate_of(robot, request, traj, csv_check, csv_sha256=hashlib.sha256(csv).hexdigest())
+    return certificate_json_bytes(cert)
 
 
 def _pass_times(result, dt: float) -> list[float]:
@@ -201,16 +214,23 @@ def run_job(job: Job, write: bool = True) -> Outcome:
         if unproved is not None and not job.allow_uncertified:
             return _not_certified(job, unproved)
         traj = result.trajectory(scenario.output.dt)
-        csv_check = _verify_written(robot, result.request, traj, result.verification.certify,
-                                    scenario.output.dt)
+        csv_check = _verify_written(robot, result.request, traj, result.verification.certify or
+                                    job.certificate is not None, scenario.output.dt,
+                                    tiles=job.certificate is not None)
         if not csv_check.ok:
             return Outcome(job.label, EXIT_NO_MOTION, "no motion: the sampled trajectory fails "
                            "verification: " + "; ".join(csv_check.lines()[:3]))
         unproved = unproved or _uncertified(csv_check)
         if unproved is not None and not job.allow_uncertified:
             return _not_certified(job, unproved)
+        if job.certificate is not None and not csv_check.certified:
+            return Outcome(job.label, EXIT_NO_MOTION, f"no motion: --certificate: the rows are not certified "
+                           f"({_uncertified(csv_check) or 'no certificate'}), so there is no certificate to "
+                           "write; nothing written")
         t_plan = time.perf_counter() - t0
         files = [(job.csv, csv_bytes(traj))]
+        if job.certificate is not None:
+            files.append((job.certificate, _certificate_file(robot, result.request, traj, csv_check, files[0][1])))
         if job.report is not None:
             import json
             report = result.report(scenario.output.dt)
@@ -281,7 +301,7 @@ def run_job(job: Job, write: bool = True) -> Outcome:
                                f"speed |rho'| {w['speed']:.6g} {scenario.robot.unit}/s, "
                                f"|rho''| {w['acceleration']:.6g} {scenario.robot.unit}/s^2")
         details.extend(f"wrote {p}" for p in (job.csv, job.trajectory_yaml, job.plot, job.report,
-                                              job.view) if p)
+                                              job.view, job.certificate) if p)
         if job.ros is not None:
             details.append(f"wrote the ROS 2 files of {scenario.stem} in {job.ros}")
     return Outcome(job.label, EXIT_OK, summary, details, [] if write else files, warnings)
@@ -507,6 +527,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--view", metavar="HTML",
                    help="also write the 3D playback page of mmpr-view (a directory with several "
                         "scenarios)")
+    p.add_argument("--certificate", metavar="JSON",
+                   help="also write the certificate of the CSV (docs/certificate.md): the boxes that "
+                        "tile its time, with what each proves, which `mmpr-verify SCENARIO CSV "
+                        "--certificate JSON` re-checks without any search (a directory with several "
+                        "scenarios: <stem>.certificate.json)")
     p.add_argument("--no-timings", action="store_true",
                    help="leave the wall and CPU times (stats.t_plan, t_nlp, t_verify, the solver's "
                         "t_wall_total, t_proc_total) out of --report, so that identical runs write "
@@ -564,7 +589,7 @@ def _check_targets(jobs: list[Job], inputs: list[Path]) -> None:
     input_files = {p.resolve() for p in inputs if p.is_file()}
     for job in jobs:
         for kind, path in (("csv", job.csv), ("plot", job.plot), ("trajectory yaml", job.trajectory_yaml),
-                           ("report", job.report), ("view", job.view)):
+                           ("report", job.report), ("view", job.view), ("certificate", job.certificate)):
             if path is None:
                 continue
             key = path.resolve()
@@ -625,7 +650,7 @@ def _make_dirs(option: str, raw: str | None, several: bool) -> None:
 
 def _check_writable(jobs: list[Job]) -> None:
     dirs = {p.parent for job in jobs for p in (job.csv, job.plot, job.trajectory_yaml, job.report,
-                                               job.view) if p}
+                                               job.view, job.certificate) if p}
     for d in sorted(dirs):
         if not os.access(d if str(d) else ".", os.W_OK | os.X_OK):
             raise UsageError(f"cannot write to directory {d}")
@@ -897,7 +922,7 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
                              "directory for several")
         for option, value in (("-o", output), ("--plot", args.plot),
                               ("--trajectory-yaml", args.trajectory_yaml), ("--report", args.report),
-                              ("--view", args.view)):
+                              ("--view", args.view), ("--certificate", args.certificate)):
             if several and value is not None and Path(value).exists() and not Path(value).is_dir():
                 raise UsageError(f"{option}: {value} is a file, but several scenarios need a directory")
         for path, scenario in loaded:
@@ -912,14 +937,15 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
                 report=_target("--report", args.report, stem, ".json", several, None),
                 view=_target("--view", args.view, stem, ".html", several, None),
                 stop_at=args.stop_at, allow_uncertified=args.allow_uncertified,
-                timings=not args.no_timings, ros=args.ros))
+                timings=not args.no_timings, ros=args.ros,
+                certificate=_target("--certificate", args.certificate, stem, ".certificate.json", several, None)))
         if args.ros is not None and args.ros.exists() and not args.ros.is_dir():
             raise UsageError(f"--ros: {args.ros} is not a directory")
         _check_targets(jobs, paths)
         if jobs:
             for option, value in (("-o", output), ("--plot", args.plot),
                                   ("--trajectory-yaml", args.trajectory_yaml), ("--report", args.report),
-                                  ("--view", args.view)):
+                                  ("--view", args.view), ("--certificate", args.certificate)):
                 _make_dirs(option, value, several)
             if args.ros is not None and not args.ros.exists():
                 try:
