@@ -270,10 +270,11 @@ def _compiled_krawczyk(mode: Mode):
     return (None, why) if fns is None else (fns[sym], "")
 
 
-def krawczyk_kernel(model) -> Callable | None:
+def krawczyk_kernel(model, lengths: tuple[np.ndarray, np.ndarray] | None = None) -> Callable | None:
     """The compiled form of `krawczyk._iterations` for the model's mode and geometry (same
     arguments and results, the same bits), or None where the numpy evaluator is to be used
-    (MMPR_KERNELS=numpy, or no usable kernels: `parametric_interval` says why)."""
+    (MMPR_KERNELS=numpy, or no usable kernels: `parametric_interval` says why). lengths: the
+    lengths (d1, d2, d3, d4, l) as intervals (lo (5,), hi (5,)) instead of the geometry's."""
     mode = Mode(int(model.spec.mode))
     if not parametric_interval(mode, "jacobians").compiled or not parametric_interval(mode, "F").compiled:
         return None
@@ -283,6 +284,9 @@ def krawczyk_kernel(model) -> Callable | None:
             raise KernelsUnavailable(f"{ENV}=c: {why}")
         return None
     g = np.asarray(model.geometry.lengths(), dtype=float)
+    g_lo, g_hi = (g, g) if lengths is None else (np.ascontiguousarray(x, dtype=float) for x in lengths)
+    if g_lo.shape != (5,) or g_hi.shape != (5,):
+        raise ValueError(f"lengths: expected two arrays (5,), got {g_lo.shape}, {g_hi.shape}")
 
     def iterate(model, rho_lo, rho_hi, xc, Xl, Xh, Y, iterations, rho_mid, velocity, half_time):
         n = xc.shape[0]
@@ -297,7 +301,7 @@ def krawczyk_kernel(model) -> Callable | None:
         proved = np.zeros(n, dtype=np.uint8)
         out_l, out_h, k_l, k_h = (np.empty((n, 3)) for _ in range(4))
         fn(n, int(iterations), int(path), *(_ptr(a) for a in (
-            rho_lo, rho_hi, xc, Xl, Xh, Y, ml, mh, vl, vh, half, g, g, proved, out_l, out_h, k_l, k_h)))
+            rho_lo, rho_hi, xc, Xl, Xh, Y, ml, mh, vl, vh, half, g_lo, g_hi, proved, out_l, out_h, k_l, k_h)))
         return proved.astype(bool), out_l, out_h, ((k_l, k_h) if iterations > 0 else None)
 
     return iterate

@@ -43,10 +43,10 @@ import numpy as np
 from kinematics import Mode, Robot, as_mode, wrap
 from kinematics import interval as iv
 from kinematics.cubic import rho_at, rho_range, velocity_range
-from kinematics.kernels import parametric_interval
+from kinematics.kernels import krawczyk_kernel, parametric_interval
 from kinematics.krawczyk import jacobian_inverse
 
-from planner.checks.certify import POSE_TOL, STATE_TOL, Tiles, _inside_bounds
+from planner.checks.certify import STATE_TOL, Tiles, _inside_bounds
 from planner.checks.verification import Context, mode_pose_bounds, rows_to_motion
 from planner.model.properties import KINEMATIC_BOUNDS, Sign, bound_values, kinematic_bound_name
 from planner.model.trajectory import Trajectory
@@ -197,11 +197,26 @@ def _widen(lo, hi, e):
     return np.where(e > 0, iv.down(lo - e), lo), np.where(e > 0, iv.up(hi + e), hi)
 
 
-def _krawczyk(mode: Mode, g, rho_lo, rho_hi, xc, radius, Y, path=None):
+def _krawczyk(model, g, rho_lo, rho_hi, xc, radius, Y, path=None):
     """Krawczyk's operator iterated on the boxes [xc - radius, xc + radius] (n, 3), lengths g =
     (lo, hi) (5,) each: (proved (n,), enclosure lo, hi (n, 3)). path: (rho_mid lo, hi, velocity
     lo, hi, half time (n,)) for the mean-value form along the motion, else F over the box of rho.
-    The operations of `kinematics.krawczyk._iterations`, with the lengths as intervals."""
+    model: the mode's `ModeModel`. The operations of `kinematics.krawczyk._iterations`, with the
+    lengths as intervals: its
+    compiled kernel where it is built (the same bits), else numpy."""
+    mode = Mode(int(model.spec.mode))
+    run = krawczyk_kernel(model, lengths=g)
+    if run is not None:
+        c = np.ascontiguousarray
+        Xl, Xh = iv.down(xc - radius), iv.up(xc + radius)
+        if path is None:
+            proved, Xl, Xh, _ = run(model, c(rho_lo), c(rho_hi), c(xc), Xl, Xh, c(Y), KRAWCZYK_ITERATIONS,
+                                    None, None, None)
+        else:
+            ml, mh, vl, vh, half = path
+            proved, Xl, Xh, _ = run(model, c(rho_lo), c(rho_hi), c(xc), Xl, Xh, c(Y), KRAWCZYK_ITERATIONS,
+                                    (ml, mh), (vl, vh), half)
+        return proved, Xl, Xh
     F_iv, jac_iv = parametric_interval(mode, "F"), parametric_interval(mode, "jacobians")
     gl, gh = g
     eye = np.eye(3)
@@ -376,6 +391,14 @@ def _recheck_segment(robot, ctx, traj, cert, sc: SegmentCertificate, seg, s, r0,
         _fail(s, k + 1, when(k + 1), "tiling", f"{kind} between tiles {k} and {k + 1} (tile {k} ends at "
               f"piece {int(p[k])}, {s1[k]!r} s; tile {k + 1} starts at piece {int(p[k + 1])}, {s0[k + 1]!r} s)")
     j = seg.j
+    # the data is continuous: each piece's cubic ends at the next row, to rounding
+    end_l, end_h = rho_at(seg.rho[:-1], seg.v[:-1], seg.a[:-1], j, j, h)
+    tol = STATE_TOL * l
+    gap = np.maximum(end_l - tol - seg.rho[1:], seg.rho[1:] - end_h - tol).max(axis=1)
+    if np.any(gap > 0):
+        k = int(np.argmax(gap > 0))
+        _fail(s, None, (t0 + float(seg.t[k]), t0 + float(seg.t[k + 1])), "continuity",
+              f"the cubic of row {r0 + k} ends {gap[k] + tol:.3g} from the next row's rho")
     r, v, a, jj = seg.rho[p], seg.v[p], seg.a[p], j[p]
     # 1. rho over each time box, from the CSV's cubic, widened by the tracking bound
     Rl, Rh = _widen(*rho_range(r, v, a, jj, jj, s0, s1), e)
@@ -413,7 +436,7 @@ def _recheck_segment(robot, ctx, traj, cert, sc: SegmentCertificate, seg, s, r0,
     vl, vh = velocity_range(v, a, jj, jj, s0, s1)
     half = iv.up(np.maximum(sm - s0, s1 - sm))
     Y = jacobian_inverse(model, T.centre, 0.5 * (T.rho_lo + T.rho_hi))
-    proved, El, Eh = _krawczyk(mode, g, T.rho_lo, T.rho_hi, T.centre, T.radius, Y, path=(ml, mh, vl, vh, half))
+    proved, El, Eh = _krawczyk(model, g, T.rho_lo, T.rho_hi, T.centre, T.radius, Y, path=(ml, mh, vl, vh, half))
     if not proved.all():
         k = int(np.argmax(~proved))
         _fail(s, k, when(k), "pose", "Krawczyk's test does not prove a unique pose in the tile's pose box "
@@ -454,10 +477,14 @@ def _recheck_segment(robot, ctx, traj, cert, sc: SegmentCertificate, seg, s, r0,
         k = int(np.argmax(~inside))
         _fail(s, k, when(k), "pose bounds", "the pose enclosure is not inside the scenario's pose bounds")
     # 5. the junctions: the same solution on both sides of every common instant
-    _recheck_junctions(robot, mode, model, g, e, sc, seg, s, t0, l, El, Eh, when)
+    _recheck_junctions(model, g, e, sc, seg, s, t0, when)
 
 
-def _recheck_junctions(robot, mode, model, g, e, sc, seg, s, t0, l, El, Eh, when) -> None:
+def _recheck_junctions(model, g, e, sc, seg, s, t0, when) -> None:
+    """5.: Krawczyk's test at every common instant of two tiles (and at both ends), on the
+    junction's box, whose solution must be the tiles' on both sides: their poses form one
+    continuous branch (as `certify._junctions` proves it). The rows' check (6.) ties the branch
+    to the rows' poses: each row's pose lies in the enclosure of the tile that starts at it."""
     T = sc.tiles
     p, s0, s1 = T.piece, T.s0, T.s1
     n = p.size
@@ -466,14 +493,7 @@ def _recheck_junctions(robot, mode, model, g, e, sc, seg, s, t0, l, El, Eh, when
     if T.junction_centre.shape != (n + 1, 3):
         _fail(s, None, (sc.t0, sc.t1), "junctions", f"{T.junction_centre.shape[0]} junctions for {n} tiles "
               f"(expected {n + 1})")
-    # the data is continuous: each piece's end is the next row, to rounding
     end_l, end_h = rho_at(rho[:-1], v[:-1], a[:-1], j, j, h)
-    tol = STATE_TOL * l
-    gap = np.maximum(end_l - tol - rho[1:], rho[1:] - end_h - tol).max(axis=1)
-    if np.any(gap > 0):
-        k = int(np.argmax(gap > 0))
-        _fail(s, None, (t0 + float(seg.t[k]), t0 + float(seg.t[k + 1])), "continuity",
-              f"the cubic of row {sc.first_row + k} ends {gap[k] + tol:.3g} from the next row's rho")
     at_knot = np.append(s0 == 0.0, True)
     pp = np.append(p, p[-1])
     ss = np.append(s0, s1[-1])
@@ -491,7 +511,7 @@ def _recheck_junctions(robot, mode, model, g, e, sc, seg, s, t0, l, El, Eh, when
         k = int(np.argmax(~(np.all(np.isfinite(xj), axis=1) & np.all(rj > 0, axis=1))))
         _fail(s, min(k, n - 1), when(min(k, n - 1)), "junction", f"junction {k}'s box is not a box")
     Y = jacobian_inverse(model, xj, 0.5 * (Rl + Rh))
-    proved, Jl, Jh = _krawczyk(mode, g, Rl, Rh, xj, rj, Y)
+    proved, Jl, Jh = _krawczyk(model, g, Rl, Rh, xj, rj, Y)
     ulo, uhi = iv.down(xj - rj), iv.up(xj + rj)
     box_lo, box_hi = iv.down(T.centre - T.radius), iv.up(T.centre + T.radius)
     inside = np.ones(n + 1, dtype=bool)
@@ -508,16 +528,3 @@ def _recheck_junctions(robot, mode, model, g, e, sc, seg, s, t0, l, El, Eh, when
         why = ("Krawczyk's test does not prove a unique pose in its box" if not proved[k] else
                "its pose is not proved to be the same solution as the tiles' on both sides")
         _fail(s, min(k, n - 1), (tk, tk), "junction", f"junction {k}: {why}")
-    # the branch is the rows' one: the first and last rows' poses on it
-    ai = model.spec.angle_index
-    pose_tol = np.full(3, POSE_TOL * l)
-    if ai is not None:
-        pose_tol[ai] = POSE_TOL
-    for k, x in ((0, seg.X[0]), (n, seg.X[-1])):
-        dist = np.abs(x - np.clip(x, Jl[k], Jh[k]))
-        if ai is not None:
-            dist[ai] = abs(wrap(dist[ai]))
-        if np.any(dist > pose_tol):
-            tk = t0 + float(seg.t[pp[k]] + ss[k])
-            _fail(s, min(k, n - 1), (tk, tk), "branch", f"the row's pose {x.tolist()} is {dist.max():.3g} from the "
-                  f"certified branch (tolerance {POSE_TOL:g} x l)")

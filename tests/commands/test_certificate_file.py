@@ -10,7 +10,6 @@ Exit 2: a file that is not a certificate, with the field named.
 
 from __future__ import annotations
 
-import copy
 import hashlib
 import json
 import re
