@@ -381,8 +381,6 @@ def _recheck_segment(robot, ctx, traj, cert, sc: SegmentCertificate, seg, s, r0,
     if p[0] != 0 or s0[0] != 0.0:
         _fail(s, 0, when(0), "tiling", f"a gap: the first tile starts at piece {int(p[0])}, {s0[0]!r} s, not "
               "at the segment's start")
-    if p[-1] != M - 1 or s1[-1] != h[M - 1]:
-        _fail(s, n - 1, when(n - 1), "tiling", "a gap: the last tile does not end at the segment's end")
     same = p[1:] == p[:-1]
     joined = np.where(same, s0[1:] == s1[:-1], (p[1:] == p[:-1] + 1) & (s1[:-1] == h[p[:-1]]) & (s0[1:] == 0.0))
     if not joined.all():
@@ -390,6 +388,8 @@ def _recheck_segment(robot, ctx, traj, cert, sc: SegmentCertificate, seg, s, r0,
         kind = "an overlap" if same[k] and s0[k + 1] < s1[k] or p[k + 1] <= p[k] and not same[k] else "a gap"
         _fail(s, k + 1, when(k + 1), "tiling", f"{kind} between tiles {k} and {k + 1} (tile {k} ends at "
               f"piece {int(p[k])}, {s1[k]!r} s; tile {k + 1} starts at piece {int(p[k + 1])}, {s0[k + 1]!r} s)")
+    if p[-1] != M - 1 or s1[-1] != h[M - 1]:
+        _fail(s, n - 1, when(n - 1), "tiling", "a gap: the last tile does not end at the segment's end")
     j = seg.j
     # the data is continuous: each piece's cubic ends at the next row, to rounding
     end_l, end_h = rho_at(seg.rho[:-1], seg.v[:-1], seg.a[:-1], j, j, h)

@@ -149,11 +149,34 @@ def _time_box(doc):
     t["s"][1] = t["s"][1] * 0.75  # the next tile starts where this one ended before: a gap
 
 
-def _overlap(doc):
+def _late_start(doc):
     t = _tile(doc)
     t["s"][0] = t["s"][0] + 0.25 * (t["s"][1] - t["s"][0])
-    prev = _tile(doc, k=len(doc["segments"][0]["tiles"]) // 2 - 1)
-    prev["s"][1] = prev["s"][1] * 1.0  # unchanged: the boxes no longer meet
+
+
+def _overlap(doc):
+    """The middle tile made the second half of the piece before it, which the tile before covers."""
+    k = len(doc["segments"][0]["tiles"]) // 2
+    prev, t = _tile(doc, k=k - 1), _tile(doc, k=k)
+    t["piece"] = prev["piece"]
+    t["s"] = [0.5 * (prev["s"][0] + prev["s"][1]), prev["s"][1]]
+
+
+def _reversed(doc):
+    t = _tile(doc)
+    t["s"] = [t["s"][1], t["s"][0]]
+
+
+def _no_piece(doc):
+    _tile(doc)["piece"] = 10**6
+
+
+def _zero_radius(doc):
+    _tile(doc)["pose"]["radius"][1] = 0.0
+
+
+def _zero_junction(doc):
+    doc["segments"][0]["junctions"][3]["radius"][0] = 0.0
 
 
 def _robot(doc):
@@ -198,36 +221,42 @@ def _mode(doc):
     doc["segments"][0]["mode"] = 3
 
 
-# name -> (tampering, the property named, its segment, whether a tile is named)
+# name -> (tampering, the property named, its segment, whether a tile is named, words of the detail)
 TAMPERS = {
     "half-the-tiles-removed": (lambda d: _drop(d, 0, list(range(1, len(d["segments"][0]["tiles"]), 2))),
-                               "tiling", 0, True),
-    "one-tile-removed": (lambda d: _drop(d, 0, [len(d["segments"][0]["tiles"]) // 2]), "tiling", 0, True),
-    "last-tile-removed": (lambda d: _drop(d, 0, [len(d["segments"][0]["tiles"]) - 1]), "tiling", 0, True),
-    "time-box-shortened": (_time_box, "tiling", 0, True),
-    "time-boxes-overlap": (_overlap, "tiling", 0, True),
-    "bound-raised": (_raise_bound, "det_a_margin", 0, True),
-    "bound-below-the-margin": (_bound_below_margin, "det_a_margin", 0, True),
-    "segment-claims-more": (_claim, "det_a_margin", 0, False),
-    "rho-box-shrunk": (_shrink_rho, "rho box", 0, True),
-    "pose-box-shrunk": (_shrink_pose_box, "pose", 0, True),
-    "pose-enclosure-shrunk": (_shrink_enclosure, "pose", 0, True),
-    "pose-enclosure-off-the-row": (_shift_pose, "rows", 0, True),
-    "junction-box-moved": (_move_junction, "junction", 0, True),
-    "geometry-changed": (_robot, "robot", None, False),
-    "working-mode-changed": (_sigma, "working mode", 0, False),
-    "aspect-changed": (_aspect, "aspect", 0, False),
-    "margin-lowered": (_margin, "margins", 0, False),
-    "tracking-bound": (_tracking, "rho box", 0, True),
-    "geometry-uncertain": (_geometry, "pose", 0, True),
-    "rows-of-another-run": (_rows, "segment", 0, False),
-    "mode-changed": (_mode, "segment", 0, False),
+                               "tiling", 0, True, "a gap between tiles 0 and 1"),
+    "one-tile-removed": (lambda d: _drop(d, 0, [len(d["segments"][0]["tiles"]) // 2]), "tiling", 0, True, "a gap"),
+    "first-tile-removed": (lambda d: _drop(d, 0, [0]), "tiling", 0, True, "not at the segment's start"),
+    "last-tile-removed": (lambda d: _drop(d, 0, [len(d["segments"][0]["tiles"]) - 1]), "tiling", 0, True,
+                          "does not end at the segment's end"),
+    "time-box-starts-late": (_late_start, "tiling", 0, True, "a gap"),
+    "time-boxes-overlap": (_overlap, "tiling", 0, True, "an overlap"),
+    "time-box-reversed": (_reversed, "tiling", 0, True, "is not inside its piece"),
+    "no-such-piece": (_no_piece, "tiling", 0, True, "does not exist"),
+    "bound-raised": (_raise_bound, "det_a_margin", 0, True, "is above the recomputed one"),
+    "bound-below-the-margin": (_bound_below_margin, "det_a_margin", 0, True, "does not prove"),
+    "segment-claims-more": (_claim, "det_a_margin", 0, False, "more than its tiles' least lower bound"),
+    "rho-box-shrunk": (_shrink_rho, "rho box", 0, True, "is not inside the tile's rho box"),
+    "pose-box-shrunk": (_shrink_pose_box, "pose", 0, True, "Krawczyk's test does not prove"),
+    "pose-box-of-radius-0": (_zero_radius, "pose", 0, True, "radius is not positive"),
+    "pose-enclosure-shrunk": (_shrink_enclosure, "pose", 0, True, "enclosure"),
+    "pose-enclosure-off-the-row": (_shift_pose, "rows", 0, True, "is not inside the tile's boxes"),
+    "junction-box-moved": (_move_junction, "junction", 0, True, "Krawczyk's test does not prove"),
+    "junction-box-of-radius-0": (_zero_junction, "junction", 0, True, "is not a box"),
+    "geometry-changed": (_robot, "robot", None, False, "is not the scenario's"),
+    "working-mode-changed": (_sigma, "working mode", 0, False, "is not the scenario's"),
+    "aspect-changed": (_aspect, "aspect", 0, False, "is not the det A factor signs"),
+    "margin-lowered": (_margin, "margins", 0, False, "below the scenario's"),
+    "tracking-bound": (_tracking, "rho box", 0, True, "is not inside the tile's rho box"),
+    "geometry-uncertain": (_geometry, "pose", 0, True, "Krawczyk's test does not prove"),
+    "rows-of-another-run": (_rows, "segment", 0, False, "is not the rows'"),
+    "mode-changed": (_mode, "segment", 0, False, "is not the rows'"),
 }
 
 
 @pytest.mark.parametrize("case", TAMPERS)
 def test_a_tampered_certificate_is_rejected(written, capsys, tmp_path, case):
-    tamper, prop, seg, named_tile = TAMPERS[case]
+    tamper, prop, seg, named_tile, words = TAMPERS[case]
     scenario, csv, cert = written["mode2-to-mode3"]
     doc = json.loads(cert.read_text())
     tamper(doc)
@@ -238,6 +267,7 @@ def test_a_tampered_certificate_is_rejected(written, capsys, tmp_path, case):
     s, tile, named = failure(out)
     assert named == prop, out
     assert s == seg and (tile is not None) == named_tile, out
+    assert words in out, out
 
 
 def test_another_scenarios_csv_is_rejected(written, capsys):
