@@ -197,9 +197,10 @@ def _widen(lo, hi, e):
     return np.where(e > 0, iv.down(lo - e), lo), np.where(e > 0, iv.up(hi + e), hi)
 
 
-def _krawczyk(model, g, rho_lo, rho_hi, xc, radius, Y, path=None):
-    """Krawczyk's operator iterated on the boxes [xc - radius, xc + radius] (n, 3), lengths g =
-    (lo, hi) (5,) each: (proved (n,), enclosure lo, hi (n, 3)). path: (rho_mid lo, hi, velocity
+def _krawczyk(model, g, rho_lo, rho_hi, xc, Xl, Xh, Y, path=None, iterations: int = KRAWCZYK_ITERATIONS):
+    """Krawczyk's operator iterated on the pose boxes [Xl, Xh] (n, 3) around the points xc (n, 3)
+    inside them, with the point matrices Y (n, 3, 3) and the lengths g = (lo, hi) (5,) each:
+    (proved (n,), enclosure lo, hi (n, 3)). path: (rho_mid lo, hi, velocity
     lo, hi, half time (n,)) for the mean-value form along the motion, else F over the box of rho.
     model: the mode's `ModeModel`. The operations of `kinematics.krawczyk._iterations`, with the
     lengths as intervals: its
@@ -208,20 +209,19 @@ def _krawczyk(model, g, rho_lo, rho_hi, xc, radius, Y, path=None):
     run = krawczyk_kernel(model, lengths=g)
     if run is not None:
         c = np.ascontiguousarray
-        Xl, Xh = iv.down(xc - radius), iv.up(xc + radius)
+        Xl, Xh = c(Xl, dtype=float), c(Xh, dtype=float)
         if path is None:
-            proved, Xl, Xh, _ = run(model, c(rho_lo), c(rho_hi), c(xc), Xl, Xh, c(Y), KRAWCZYK_ITERATIONS,
+            proved, Xl, Xh, _ = run(model, c(rho_lo), c(rho_hi), c(xc), Xl, Xh, c(Y), iterations,
                                     None, None, None)
         else:
             ml, mh, vl, vh, half = path
-            proved, Xl, Xh, _ = run(model, c(rho_lo), c(rho_hi), c(xc), Xl, Xh, c(Y), KRAWCZYK_ITERATIONS,
+            proved, Xl, Xh, _ = run(model, c(rho_lo), c(rho_hi), c(xc), Xl, Xh, c(Y), iterations,
                                     (ml, mh), (vl, vh), half)
         return proved, Xl, Xh
     F_iv, jac_iv = parametric_interval(mode, "F"), parametric_interval(mode, "jacobians")
     gl, gh = g
     eye = np.eye(3)
     n = xc.shape[0]
-    Xl, Xh = iv.down(xc - radius), iv.up(xc + radius)
     proved = np.zeros(n, dtype=bool)
     empty = np.zeros(n, dtype=bool)
 
@@ -237,7 +237,7 @@ def _krawczyk(model, g, rho_lo, rho_hi, xc, radius, Y, path=None):
 
     xt = xc
     YFl, YFh = y_f(xt)
-    for it in range(KRAWCZYK_ITERATIONS):
+    for it in range(iterations):
         (Al, Ah), _ = jac_iv(Xl, Xh, rho_lo, rho_hi, gl, gh)
         Ml, Mh = iv.sub(eye, eye, *iv.point_matmat(Y, Al, Ah))
         Dl, Dh = iv.matvec(Ml, Mh, *iv.sub(Xl, Xh, xt, xt))
@@ -248,7 +248,7 @@ def _krawczyk(model, g, rho_lo, rho_hi, xc, radius, Y, path=None):
         empty |= np.any(Xl > Xh, axis=-1)
         Xl = np.where(empty[:, None], xc, Xl)
         Xh = np.where(empty[:, None], xc, Xh)
-        if it + 1 < KRAWCZYK_ITERATIONS:
+        if it + 1 < iterations:
             out = np.any((xt < Xl) | (xt > Xh), axis=-1)
             if out.any():
                 xt = np.where(out[:, None], 0.5 * (Xl + Xh), xt)
@@ -436,16 +436,31 @@ def _recheck_segment(robot, ctx, traj, cert, sc: SegmentCertificate, seg, s, r0,
     vl, vh = velocity_range(v, a, jj, jj, s0, s1)
     half = iv.up(np.maximum(sm - s0, s1 - sm))
     Y = jacobian_inverse(model, T.centre, 0.5 * (T.rho_lo + T.rho_hi))
-    proved, El, Eh = _krawczyk(model, g, T.rho_lo, T.rho_hi, T.centre, T.radius, Y, path=(ml, mh, vl, vh, half))
-    if not proved.all():
-        k = int(np.argmax(~proved))
-        _fail(s, k, when(k), "pose", "Krawczyk's test does not prove a unique pose in the tile's pose box "
-              f"(centre {T.centre[k].tolist()}, radius {T.radius[k].tolist()})")
-    loose = np.any((El < T.pose_lo) | (Eh > T.pose_hi), axis=1)
-    if loose.any():
-        k = int(np.argmax(loose))
-        _fail(s, k, when(k), "pose", f"the pose's enclosure [{El[k].tolist()}, {Eh[k].tolist()}] is not inside the "
-              f"tile's [{T.pose_lo[k].tolist()}, {T.pose_hi[k].tolist()}]")
+    path = (ml, mh, vl, vh, half)
+    # First on the enclosure itself, one iteration: K(E) inside E's interior proves one pose in
+    # E for every rho(t) of the tile (most tiles; the centre must lie in E).
+    centred = np.all((T.pose_lo <= T.centre) & (T.centre <= T.pose_hi) & (T.pose_lo <= T.pose_hi), axis=1)
+    fast = centred & _krawczyk(model, g, T.rho_lo, T.rho_hi, T.centre, T.pose_lo, T.pose_hi, Y, path=path,
+                               iterations=1)[0]
+    # The others as the producer proved them: the box centre +- radius, three iterations, the
+    # enclosure they give inside the tile's.
+    U_lo, U_hi = iv.down(T.centre - T.radius), iv.up(T.centre + T.radius)
+    unique_lo, unique_hi = np.where(fast[:, None], T.pose_lo, U_lo), np.where(fast[:, None], T.pose_hi, U_hi)
+    slow = np.flatnonzero(~fast)
+    if slow.size:
+        sub = tuple(x[slow] for x in path)
+        proved, El, Eh = _krawczyk(model, g, T.rho_lo[slow], T.rho_hi[slow], T.centre[slow], U_lo[slow], U_hi[slow],
+                                   Y[slow], path=sub)
+        if not proved.all():
+            k = int(slow[np.argmax(~proved)])
+            _fail(s, k, when(k), "pose", "Krawczyk's test does not prove a unique pose in the tile's pose box "
+                  f"(centre {T.centre[k].tolist()}, radius {T.radius[k].tolist()}) nor in its enclosure")
+        loose = np.any((El < T.pose_lo[slow]) | (Eh > T.pose_hi[slow]), axis=1)
+        if loose.any():
+            q = int(np.argmax(loose))
+            k = int(slow[q])
+            _fail(s, k, when(k), "pose", f"the pose's enclosure [{El[q].tolist()}, {Eh[q].tolist()}] is not inside "
+                  f"the tile's [{T.pose_lo[k].tolist()}, {T.pose_hi[k].tolist()}]")
     # 3. the bounds on the tile's boxes, and the margins they prove
     found = _bounds(mode, g, T.pose_lo, T.pose_hi, T.rho_lo, T.rho_hi, sc.sigma, sc.sign_f)
     margin = bound_values(sc.eps_a, sc.eps_b)
@@ -477,14 +492,15 @@ def _recheck_segment(robot, ctx, traj, cert, sc: SegmentCertificate, seg, s, r0,
         k = int(np.argmax(~inside))
         _fail(s, k, when(k), "pose bounds", "the pose enclosure is not inside the scenario's pose bounds")
     # 5. the junctions: the same solution on both sides of every common instant
-    _recheck_junctions(model, g, e, sc, seg, s, t0, when)
+    _recheck_junctions(model, g, e, sc, seg, s, t0, when, unique_lo, unique_hi)
 
 
-def _recheck_junctions(model, g, e, sc, seg, s, t0, when) -> None:
+def _recheck_junctions(model, g, e, sc, seg, s, t0, when, unique_lo, unique_hi) -> None:
     """5.: Krawczyk's test at every common instant of two tiles (and at both ends), on the
     junction's box, whose solution must be the tiles' on both sides: their poses form one
-    continuous branch (as `certify._junctions` proves it). The rows' check (6.) ties the branch
-    to the rows' poses: each row's pose lies in the enclosure of the tile that starts at it."""
+    continuous branch (as `certify._junctions` proves it). unique_lo, unique_hi (n, 3): the box in
+    which each tile's pose was proved unique. The rows' check (6.) ties the branch to the rows'
+    poses: each row's pose lies in the enclosure of the tile that starts at it."""
     T = sc.tiles
     p, s0, s1 = T.piece, T.s0, T.s1
     n = p.size
@@ -511,17 +527,30 @@ def _recheck_junctions(model, g, e, sc, seg, s, t0, when) -> None:
         k = int(np.argmax(~(np.all(np.isfinite(xj), axis=1) & np.all(rj > 0, axis=1))))
         _fail(s, min(k, n - 1), when(min(k, n - 1)), "junction", f"junction {k}'s box is not a box")
     Y = jacobian_inverse(model, xj, 0.5 * (Rl + Rh))
-    proved, Jl, Jh = _krawczyk(model, g, Rl, Rh, xj, rj, Y)
     ulo, uhi = iv.down(xj - rj), iv.up(xj + rj)
-    box_lo, box_hi = iv.down(T.centre - T.radius), iv.up(T.centre + T.radius)
-    inside = np.ones(n + 1, dtype=bool)
-    for side in (np.arange(n + 1) - 1, np.minimum(np.arange(n + 1), n - 1)):
-        valid = side >= 0
-        sd = np.maximum(side, 0)
-        same = (np.all((Jl >= box_lo[sd]) & (Jh <= box_hi[sd]), axis=1)
-                | np.all((T.pose_lo[sd] >= ulo) & (T.pose_hi[sd] <= uhi), axis=1))
-        inside &= ~valid | same
-    ok = proved & inside
+    box_lo, box_hi = unique_lo, unique_hi
+    sides = [(np.arange(n + 1) - 1 >= 0, np.maximum(np.arange(n + 1) - 1, 0)),
+             (np.ones(n + 1, dtype=bool), np.minimum(np.arange(n + 1), n - 1))]
+
+    def holds(idx, iterations):
+        """(proved, same solution as both neighbours) of the junctions idx."""
+        proved, Jl, Jh = _krawczyk(model, g, Rl[idx], Rh[idx], xj[idx], ulo[idx], uhi[idx], Y[idx],
+                                   iterations=iterations)
+        inside = proved.copy()
+        for valid, sd in sides:
+            sd = sd[idx]
+            same = (np.all((Jl >= box_lo[sd]) & (Jh <= box_hi[sd]), axis=1)
+                    | np.all((T.pose_lo[sd] >= ulo[idx]) & (T.pose_hi[sd] <= uhi[idx]), axis=1))
+            inside &= ~valid[idx] | same
+        return proved, inside
+
+    # One iteration proves most junctions (its enclosure K n X is looser, still inside both
+    # neighbours' boxes); the producer's three (a tighter enclosure) decide the others.
+    every = np.arange(n + 1)
+    proved, ok = holds(every, 1)
+    if not ok.all():
+        again = np.flatnonzero(~ok)
+        proved[again], ok[again] = holds(again, KRAWCZYK_ITERATIONS)
     if not ok.all():
         k = int(np.argmax(~ok))
         tk = t0 + float(seg.t[pp[k]] + ss[k])

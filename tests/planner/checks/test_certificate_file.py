@@ -2,7 +2,7 @@
 certificate of a CSV's rows (`certificate_of`) and its search-free re-check (`recheck`).
 
 The command-line side (the file written and read, tampered files rejected): tests/commands/
-test_certificate_file.py. Here: what the re-check refuses that a file cannot express (rows that
+test_certificate_cli.py. Here: what the re-check refuses that a file cannot express (rows that
 are no motion, a dwell that moves, rows that do not chain, pose bounds), that recording the
 tiles changes no certificate, and that the compiled and the numpy re-check agree."""
 
@@ -166,10 +166,11 @@ def test_the_numpy_and_the_compiled_recheck_agree(switch, monkeypatch):
     g = np.asarray(robot.geometry.lengths(), float)
     from kinematics.krawczyk import jacobian_inverse
     Y = jacobian_inverse(model, T.centre, 0.5 * (T.rho_lo + T.rho_hi))
+    box = (T.centre - T.radius, T.centre + T.radius)
     for lengths in ((g, g), (g - 1e-7, g + 1e-7), (g - 1e-2, g + 1e-2)):
-        compiled = cf._krawczyk(model, lengths, T.rho_lo, T.rho_hi, T.centre, T.radius, Y)
+        compiled = cf._krawczyk(model, lengths, T.rho_lo, T.rho_hi, T.centre, *box, Y)
         monkeypatch.setenv(kernels.ENV, "numpy")
-        numpy = cf._krawczyk(model, lengths, T.rho_lo, T.rho_hi, T.centre, T.radius, Y)
+        numpy = cf._krawczyk(model, lengths, T.rho_lo, T.rho_hi, T.centre, *box, Y)
         monkeypatch.delenv(kernels.ENV)
         for x, y in zip(compiled, numpy):
             assert np.array_equal(x, y)

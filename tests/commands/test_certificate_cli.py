@@ -120,6 +120,9 @@ def _shrink_rho(doc):
 
 
 def _shrink_pose_box(doc):
+    """Both boxes of the middle tile shrunk: the enclosure as in _shrink_enclosure, the box
+    around its centre to 1e-3 of its radius."""
+    _shrink_enclosure(doc)
     t = _tile(doc)
     t["pose"]["radius"] = _scale(t["pose"]["radius"], 1e-3)
 
@@ -268,6 +271,19 @@ def test_a_tampered_certificate_is_rejected(written, capsys, tmp_path, case):
     assert named == prop, out
     assert s == seg and (tile is not None) == named_tile, out
     assert words in out, out
+
+
+def test_a_smaller_box_around_the_centre_is_still_a_proof(written, capsys, tmp_path):
+    """The re-check proves each tile on its enclosure first (one Krawczyk iteration): a pose box
+    of the producer's that is shrunk changes nothing there, and the certificate still holds."""
+    scenario, csv, cert = written["mode2-to-mode3"]
+    doc = json.loads(cert.read_text())
+    t = _tile(doc)
+    t["pose"]["radius"] = _scale(t["pose"]["radius"], 1e-3)
+    smaller = tmp_path / "smaller.json"
+    smaller.write_text(json.dumps(doc))
+    status, out, _ = run(capsys, scenario, csv, smaller)
+    assert status == 0, out
 
 
 def test_another_scenarios_csv_is_rejected(written, capsys):
