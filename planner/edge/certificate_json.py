@@ -13,6 +13,7 @@ from __future__ import annotations
 import json
 import math
 import os
+from itertools import chain
 from pathlib import Path
 
 import numpy as np
@@ -106,9 +107,9 @@ def _column(items: list, path: tuple, shape: tuple, where: str, fmt: str) -> np.
             for key in path:
                 it = it[key]
             vals.append(it)
-        numbers = (int, float)  # exactly: a bool or a string of digits is no number here
-        typed = (all(type(v) in numbers for v in vals) if not shape else
-                 all(type(v) is list and all(type(w) in numbers for w in v) for v in vals))
+        numbers = {int, float}  # exactly: a bool or a string of digits is no number here
+        typed = (set(map(type, vals)) <= numbers if not shape else
+                 set(map(type, vals)) <= {list} and set(map(type, chain.from_iterable(vals))) <= numbers)
         arr = np.array(vals, dtype=float) if typed else None
         if arr is not None and arr.shape == (len(items), *shape) and np.all(np.isfinite(arr)):
             return arr
