@@ -39,13 +39,15 @@ def _floats(a) -> list:
 
 def _segment(sc: SegmentCertificate) -> dict:
     T = sc.tiles
-    bounds = [(row.check.value, row.per_factor, np.asarray(T.bounds[row.check], float)) for row in KINEMATIC_BOUNDS]
-    tiles = [{"piece": int(T.piece[k]), "s": [float(T.s0[k]), float(T.s1[k])],
-              "rho": {"lo": _floats(T.rho_lo[k]), "hi": _floats(T.rho_hi[k])},
-              "pose": {"centre": _floats(T.centre[k]), "radius": _floats(T.radius[k]),
-                       "lo": _floats(T.pose_lo[k]), "hi": _floats(T.pose_hi[k])},
-              "bounds": {name: (_floats(b[k]) if per else float(b[k])) for name, per, b in bounds}}
-             for k in range(T.piece.size)]
+    # whole columns to Python lists at once (per-tile conversions cost more than the JSON)
+    cols = [_floats(x) for x in (T.rho_lo, T.rho_hi, T.centre, T.radius, T.pose_lo, T.pose_hi)]
+    names = [row.check.value for row in KINEMATIC_BOUNDS]
+    bounds = [_floats(T.bounds[row.check]) for row in KINEMATIC_BOUNDS]
+    tiles = [{"piece": k, "s": [a, b], "rho": {"lo": rl, "hi": rh},
+              "pose": {"centre": c, "radius": r, "lo": pl, "hi": ph},
+              "bounds": dict(zip(names, bs))}
+             for k, a, b, rl, rh, c, r, pl, ph, *bs in zip(T.piece.tolist(), _floats(T.s0), _floats(T.s1), *cols,
+                                                             *bounds)]
     return {"index": sc.index, "mode": int(sc.mode), "sigma": [int(x) for x in sc.sigma],
             "sign_f": [int(x) for x in sc.sign_f], "eps_a": sc.eps_a, "eps_b": sc.eps_b,
             "t": [sc.t0, sc.t1], "rows": [sc.first_row, sc.last_row],
