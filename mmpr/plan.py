@@ -214,9 +214,9 @@ def run_job(job: Job, write: bool = True) -> Outcome:
         if unproved is not None and not job.allow_uncertified:
             return _not_certified(job, unproved)
         traj = result.trajectory(scenario.output.dt)
-        csv_check = _verify_written(robot, result.request, traj, result.verification.certify or
-                                    job.certificate is not None, scenario.output.dt,
-                                    tiles=job.certificate is not None)
+        keep = {"tiles": True} if job.certificate is not None else {}  # the boxes, for --certificate
+        csv_check = _verify_written(robot, result.request, traj, result.verification.certify or bool(keep),
+                                    scenario.output.dt, **keep)
         if not csv_check.ok:
             return Outcome(job.label, EXIT_NO_MOTION, "no motion: the sampled trajectory fails "
                            "verification: " + "; ".join(csv_check.lines()[:3]))

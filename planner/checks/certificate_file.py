@@ -48,7 +48,7 @@ from kinematics.krawczyk import jacobian_inverse
 
 from planner.checks.certify import STATE_TOL, Tiles, _inside_bounds
 from planner.checks.verification import Context, mode_pose_bounds, rows_to_motion
-from planner.model.properties import KINEMATIC_BOUNDS, Sign, bound_values, kinematic_bound_name
+from planner.model.properties import KINEMATIC_BOUNDS, Check, Sign, bound_values, kinematic_bound_name
 from planner.model.trajectory import Trajectory
 
 FORMAT = "mmpr-certificate"
@@ -326,9 +326,12 @@ def _recheck(robot: Robot, request, traj: Trajectory, cert: CertificateFile, csv
          np.where(cert.halfwidth > 0, iv.up(lengths + cert.halfwidth), lengths))
     for s, (sc, seg, (r0, r1)) in enumerate(zip(cert.segments, motion.segments, runs)):
         _recheck_segment(robot, ctx, traj, cert, sc, seg, s, r0, r1, g)
-    # between segments: a switch's dwell is one state at rest, the state both segments certify
+    # between segments: a switch's dwell is one state at rest, the state the next segment's
+    # first tile certifies in its mode (without a dwell the segments share their row)
     for s in range(len(runs) - 1):
         a, b = runs[s][1], runs[s + 1][0]
+        if b == a:
+            continue
         rows = np.arange(a, b + 1)
         same = all(np.array_equal(getattr(traj, c)[rows], np.broadcast_to(getattr(traj, c)[b], (rows.size,) +
                    getattr(traj, c)[b].shape)) for c in ("rho", "pose"))
@@ -480,13 +483,14 @@ def _recheck_segment(robot, ctx, traj, cert, sc: SegmentCertificate, seg, s, r0,
             _fail(s, k, when(k), str(row.check), f"the lower bound {low[k].tolist()} does not prove "
                   f"{kinematic_bound_name(row, 1) if row.per_factor else kinematic_bound_name(row)} "
                   f"{'> 0' if row.per_factor else f'>= {margin[row.bound]!r}'}")
-    for row in KINEMATIC_BOUNDS:
-        if not row.per_factor:
-            least = float(np.min(T.bounds[row.check]))
-            claimed = sc.min_det_a if row.bound.value == "eps_a" else sc.min_det_b
-            if not claimed <= least:
-                _fail(s, None, (sc.t0, sc.t1), str(row.check), f"the segment claims {claimed!r}, more than its "
-                      f"tiles' least lower bound {least!r}")
+    # the segment's own claims (`certified`): no more than its tiles prove
+    claims = {Check.DET_A_MARGIN: np.atleast_1d(sc.min_det_a), Check.DET_B_MARGIN: np.atleast_1d(sc.min_det_b),
+              Check.ASPECT: np.asarray(sc.min_factor, float)}
+    for check, claimed in claims.items():
+        least = np.asarray(T.bounds[check], float).reshape(n, -1).min(axis=0)
+        if claimed.shape != least.shape or not np.all(claimed <= least):
+            _fail(s, None, (sc.t0, sc.t1), str(check), f"the segment claims {claimed.tolist()}, more than its "
+                  f"tiles' least lower bounds {least.tolist()}")
     inside = _inside_bounds(T.pose_lo, T.pose_hi, mode_pose_bounds(ctx, mode), ai)
     if not inside.all():
         k = int(np.argmax(~inside))

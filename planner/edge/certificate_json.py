@@ -13,6 +13,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import stat
 from itertools import chain
 from pathlib import Path
 
@@ -221,7 +222,10 @@ def read_certificate(path: str | Path, max_bytes: int = MAX_BYTES) -> Certificat
     it cannot be read, is larger than max_bytes, is not JSON, or is not a certificate."""
     path = Path(path)
     try:
-        size = os.stat(path).st_size
+        info = os.stat(path)
+        if not stat.S_ISREG(info.st_mode):
+            raise CertificateFileError(f"{path}: cannot read: not a regular file")
+        size = info.st_size
         if size > max_bytes:
             raise CertificateFileError(f"{path}: {size} bytes, more than the {max_bytes} a certificate may have")
         with open(path, "rb") as f:

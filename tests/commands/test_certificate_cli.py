@@ -203,6 +203,11 @@ def _claim(doc):
     c["min_det_a"] = min(t["bounds"]["det_a_margin"] for t in doc["segments"][0]["tiles"]) * 1.01
 
 
+def _claim_factor(doc):
+    c = doc["segments"][0]["certified"]
+    c["min_factor"][1] = min(t["bounds"]["aspect"][1] for t in doc["segments"][0]["tiles"]) * 1.01
+
+
 def _bound_below_margin(doc):
     s = doc["segments"][0]
     s["eps_a"] = max(t["bounds"]["det_a_margin"] for t in s["tiles"]) * 2
@@ -239,6 +244,7 @@ TAMPERS = {
     "bound-raised": (_raise_bound, "det_a_margin", 0, True, "is above the recomputed one"),
     "bound-below-the-margin": (_bound_below_margin, "det_a_margin", 0, True, "does not prove"),
     "segment-claims-more": (_claim, "det_a_margin", 0, False, "more than its tiles' least lower bound"),
+    "segment-claims-more-of-a-factor": (_claim_factor, "aspect", 0, False, "more than its tiles' least"),
     "rho-box-shrunk": (_shrink_rho, "rho box", 0, True, "is not inside the tile's rho box"),
     "pose-box-shrunk": (_shrink_pose_box, "pose", 0, True, "Krawczyk's test does not prove"),
     "pose-box-of-radius-0": (_zero_radius, "pose", 0, True, "radius is not positive"),
@@ -284,6 +290,34 @@ def test_a_smaller_box_around_the_centre_is_still_a_proof(written, capsys, tmp_p
     smaller.write_text(json.dumps(doc))
     status, out, _ = run(capsys, scenario, csv, smaller)
     assert status == 0, out
+
+
+def test_mode_2_half_the_boxes_removed_or_another_csv(written, capsys, tmp_path):
+    """The issue's demonstration: mode2-move's certificate holds; with half its boxes removed, or
+    with another scenario's rows, exit 1."""
+    scenario, csv, cert = written["mode2-move"]
+    assert run(capsys, scenario, csv, cert)[0] == 0
+    doc = json.loads(cert.read_text())
+    _drop(doc, 0, list(range(0, len(doc["segments"][0]["tiles"]), 2)))
+    half = tmp_path / "half.json"
+    half.write_text(json.dumps(doc))
+    status, out, _ = run(capsys, scenario, csv, half)
+    assert status == 1 and failure(out)[:3] == (0, 0, "tiling"), out
+    status, out, _ = run(capsys, SCENARIOS / "mode2-to-mode3.yaml", written["mode2-to-mode3"][1], cert)
+    assert status == 1 and failure(out)[2] == "csv", out
+
+
+def test_several_scenarios_write_their_certificates_in_a_directory(tmp_path, capsys):
+    names = ("mode3-move", "mode4-move")
+    out, certs = tmp_path / "csv", tmp_path / "certs"
+    assert cli.main([*(str(SCENARIOS / f"{n}.yaml") for n in names), "-o", str(out), "--certificate",
+                     str(certs), "-q"]) == 0
+    for n in names:
+        status, text, _ = run(capsys, SCENARIOS / f"{n}.yaml", out / f"{n}.csv", certs / f"{n}.certificate.json")
+        assert status == 0, text
+    status, text, _ = run(capsys, SCENARIOS / "mode3-move.yaml", out / "mode3-move.csv",
+                          certs / "mode4-move.certificate.json")
+    assert status == 1 and failure(text)[2] == "csv", text
 
 
 def test_another_scenarios_csv_is_rejected(written, capsys):
@@ -402,6 +436,8 @@ def test_an_unreadable_or_huge_file_is_exit_2(written, capsys, tmp_path):
     assert status == 2 and "cannot read" in err
     status, _, err = run(capsys, scenario, csv, tmp_path)  # a directory
     assert status == 2 and "cannot read" in err
+    status, _, err = run(capsys, scenario, csv, Path("/dev/zero"))  # endless: not read at all
+    assert status == 2 and "not a regular file" in err
     huge = tmp_path / "huge.json"
     with open(huge, "wb") as f:  # sparse: nothing is written to the disk
         f.truncate(MAX_BYTES + 1)
