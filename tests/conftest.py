@@ -14,6 +14,10 @@ continuity of the data) proves every junction, and `_inside_bounds` puts every p
 the pose bounds. `certify_segment` still validates its input,
 builds and bisects its boxes. Every test marked `bites_certificate` must then fail, on its own
 assertion.
+
+MMPR_RECHECK_EVERYTHING=1: the certificate file's re-check (`planner.checks.certificate_file.recheck`,
+behind `mmpr-verify --certificate`) accepts every file it is given (a file that cannot be read is
+still refused). Every test marked `bites_recheck` must then fail, on its own assertion.
 """
 
 from __future__ import annotations
@@ -25,6 +29,7 @@ import numpy as np
 
 ACCEPT = "MMPR_ACCEPT_EVERYTHING"
 CERTIFY = "MMPR_CERTIFY_EVERYTHING"
+RECHECK = "MMPR_RECHECK_EVERYTHING"
 
 # The suite's kinematic model cache (kinematics.model_cache) is its own, empty at the start and
 # removed at the end: no test reads what an earlier run or the user's own plans left in
@@ -43,6 +48,8 @@ def pytest_configure(config):  # the markers `bites` and `bites_certificate`: py
         _accept_everything()
     if os.environ.get(CERTIFY) == "1":
         _certify_everything()
+    if os.environ.get(RECHECK) == "1":
+        _recheck_everything()
 
 
 def _rebind(module, swaps: dict) -> None:
@@ -141,3 +148,12 @@ def _certify_everything() -> None:
     # only the certificate's references: Krawczyk's test itself (kinematics.krawczyk) is kept
     certify._bounds, certify.enclose_pose, certify._junctions = bounds, enclose_pose, junctions
     certify._inside_bounds = inside_bounds
+
+
+def _recheck_everything() -> None:
+    from planner.checks import certificate_file
+
+    def recheck(robot, request, traj, cert, *, csv_sha256):  # as certificate_file.recheck: no failure
+        return None
+
+    _rebind(certificate_file, {"recheck": (certificate_file.recheck, recheck)})

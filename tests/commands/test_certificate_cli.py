@@ -22,6 +22,7 @@ from mmpr.verify import main as verify
 from planner.edge.certificate_json import MAX_BYTES, read_certificate
 
 SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios"
+bites_recheck = pytest.mark.bites_recheck  # fails when the re-check accepts every file (tests/conftest.py)
 FAILURE = re.compile(r"^certificate \S+: (?:certificate|segment (\d+)(?:, tile (\d+))?(?: \(t = (\S+) \.\. (\S+) s\))?)"
                      r": ([\w ]+): ")
 """mmpr-verify's line for a certificate that does not hold: segment, tile, time interval, property."""
@@ -263,6 +264,7 @@ TAMPERS = {
 }
 
 
+@bites_recheck
 @pytest.mark.parametrize("case", TAMPERS)
 def test_a_tampered_certificate_is_rejected(written, capsys, tmp_path, case):
     tamper, prop, seg, named_tile, words = TAMPERS[case]
@@ -292,6 +294,7 @@ def test_a_smaller_box_around_the_centre_is_still_a_proof(written, capsys, tmp_p
     assert status == 0, out
 
 
+@bites_recheck
 def test_mode_2_half_the_boxes_removed_or_another_csv(written, capsys, tmp_path):
     """The issue's demonstration: mode2-move's certificate holds; with half its boxes removed, or
     with another scenario's rows, exit 1."""
@@ -307,6 +310,7 @@ def test_mode_2_half_the_boxes_removed_or_another_csv(written, capsys, tmp_path)
     assert status == 1 and failure(out)[2] == "csv", out
 
 
+@bites_recheck
 def test_several_scenarios_write_their_certificates_in_a_directory(tmp_path, capsys):
     names = ("mode3-move", "mode4-move")
     out, certs = tmp_path / "csv", tmp_path / "certs"
@@ -320,6 +324,7 @@ def test_several_scenarios_write_their_certificates_in_a_directory(tmp_path, cap
     assert status == 1 and failure(text)[2] == "csv", text
 
 
+@bites_recheck
 def test_another_scenarios_csv_is_rejected(written, capsys):
     scenario, _, cert = written["mode2-move"]
     _, other_csv, _ = written["mode2-to-mode3"]
@@ -329,6 +334,7 @@ def test_another_scenarios_csv_is_rejected(written, capsys):
     del scenario
 
 
+@bites_recheck
 def test_another_scenarios_certificate_is_rejected_also_with_the_digest_forged(written, capsys, tmp_path):
     scenario, csv, _ = written["mode2-move"]
     _, _, other = written["mode2-to-mode3"]
@@ -356,6 +362,7 @@ def test_another_scenarios_certificate_is_rejected_also_with_the_digest_forged(w
     assert failure(out)[2] in ("aspect", "tiling", "rho box", "rows"), out
 
 
+@bites_recheck
 def test_another_robots_certificate_is_rejected(written, capsys, tmp_path):
     """other-robot's certificate, its digest and rows forged to mode2-move's CSV: the robot differs."""
     scenario, csv, _ = written["mode2-move"]

@@ -1,6 +1,7 @@
 """The suite bites: with the verifier swapped for one that accepts everything, every test
 marked `bites` fails; with the certificate's proofs swapped for ones that prove everything,
-every test marked `bites_certificate` fails (the swaps: tests/conftest.py).
+every test marked `bites_certificate` fails; with the certificate file's re-check swapped for one
+that accepts every file, every test marked `bites_recheck` fails (the swaps: tests/conftest.py).
 
 Each swap runs the marked tests of the whole suite (picked by marker, wherever they are) in a
 pytest subprocess with a small plugin that records every test's outcome per phase. A test
@@ -20,7 +21,7 @@ from pathlib import Path
 
 import pytest
 
-ACCEPT, CERTIFY = "MMPR_ACCEPT_EVERYTHING", "MMPR_CERTIFY_EVERYTHING"  # the swaps of conftest.py
+ACCEPT, CERTIFY, RECHECK = "MMPR_ACCEPT_EVERYTHING", "MMPR_CERTIFY_EVERYTHING", "MMPR_RECHECK_EVERYTHING"  # conftest.py
 
 TESTS = Path(__file__).resolve().parents[1]
 ROOT = TESTS.parent
@@ -90,7 +91,7 @@ def _run_marked(marker: str, swap: str, tmp_path: Path) -> tuple[dict, str]:
     """Run the tests marked `marker` with `swap`=1; (the plugin's records, pytest's output)."""
     (tmp_path / "mmpr_meta_plugin.py").write_text(PLUGIN)
     out_file = tmp_path / "records.json"
-    env = {k: v for k, v in os.environ.items() if k not in (ACCEPT, CERTIFY, "PYTEST_ADDOPTS")}
+    env = {k: v for k, v in os.environ.items() if k not in (ACCEPT, CERTIFY, RECHECK, "PYTEST_ADDOPTS")}
     env.update({swap: "1", "MMPR_META_ROOT": str(ROOT), "MMPR_META_OUT": str(out_file),
                 "PYTHONPATH": os.pathsep.join([str(tmp_path)] + ([env["PYTHONPATH"]] if env.get("PYTHONPATH")
                                                                   else []))})
@@ -128,6 +129,7 @@ def _improper(tests: dict) -> dict[str, str]:
 @pytest.mark.parametrize("marker,swap,at_least", [
     ("bites", ACCEPT, 19),
     ("bites_certificate", CERTIFY, 36),
+    ("bites_recheck", RECHECK, 38),
 ])
 def test_every_marked_test_fails_on_its_own_check_under_its_swap(marker, swap, at_least, tmp_path):
     tests, output = _run_marked(marker, swap, tmp_path)

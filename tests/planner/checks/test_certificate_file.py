@@ -26,6 +26,7 @@ from planner.edge.scenario import Scenario
 from planner.model.properties import Check
 
 SCENARIOS = Path(__file__).resolve().parents[3] / "scenarios"
+bites_recheck = pytest.mark.bites_recheck  # fails when the re-check accepts every file (tests/conftest.py)
 
 
 @pytest.fixture(scope="module")
@@ -84,6 +85,7 @@ def test_recording_the_tiles_changes_nothing_else(switch):
     assert T.junction_centre.shape == (T.piece.size + 1, 3)
 
 
+@bites_recheck
 def test_rows_that_do_not_chain_are_refused(switch):
     traj = switch[2]
     rho = traj.rho.copy()
@@ -92,6 +94,7 @@ def test_rows_that_do_not_chain_are_refused(switch):
     assert f is not None and f.prop == "continuity" and f.segment == 0 and "row 99" in f.detail
 
 
+@bites_recheck
 def test_a_dwell_that_moves_is_refused(switch):
     traj = switch[2]
     runs = cf.segment_rows(traj)
@@ -102,6 +105,7 @@ def test_a_dwell_that_moves_is_refused(switch):
     assert f is not None and f.prop == "dwell" and f.segment == 1, f
 
 
+@bites_recheck
 def test_rows_that_are_no_motion_are_refused(switch):
     traj = switch[2]
     lock = traj.lock_change.copy()
@@ -110,11 +114,13 @@ def test_rows_that_are_no_motion_are_refused(switch):
     assert f is not None and f.prop == "rows" and f.segment is None
 
 
+@bites_recheck
 def test_negative_uncertainty_is_refused(switch):
     f = _recheck(switch, cert=replace(switch[4], tracking=-1e-9))
     assert f is not None and f.prop == "uncertainty"
 
 
+@bites_recheck
 def test_tiles_without_a_row_of_bounds_are_refused(switch):
     cert = switch[4]
     sc = cert.segments[0]
@@ -124,6 +130,7 @@ def test_tiles_without_a_row_of_bounds_are_refused(switch):
     assert f is not None and f.prop == str(Check.ASPECT) and "no bounds" in f.detail
 
 
+@bites_recheck
 def test_pose_bounds_the_boxes_leave_are_refused(switch):
     """The scenario's pose bounds tightened below the motion's largest x in mode 2: the boxes
     are not inside them."""
