@@ -212,3 +212,23 @@ def test_uncertain_lengths_widen_the_krawczyk_enclosures(switch):
     assert np.any((wide[1][ok] < base[1][ok]) | (wide[2][ok] > base[2][ok]))
     with pytest.raises(ValueError, match="lengths"):
         kernels.krawczyk_kernel(model, (g[:4], g))
+
+
+def test_the_bounds_with_uncertain_lengths(switch, monkeypatch):
+    """The re-check's bounds (`certificate_file._bounds`) with the lengths as intervals: the
+    geometry's lengths as degenerate intervals give the certificate's own bounds, to the bit;
+    wider intervals, lower bounds no higher; compiled and numpy the same bits."""
+    robot, _, _, _, cert, _ = switch
+    sc = cert.segments[0]
+    T = sc.tiles
+    g = np.asarray(robot.geometry.lengths(), float)
+    boxes = (T.pose_lo, T.pose_hi, T.rho_lo, T.rho_hi, sc.sigma, sc.sign_f)
+    nominal = cf._bounds(sc.mode, (g, g), *boxes)
+    for check, stored in T.bounds.items():
+        assert np.array_equal(nominal[check], stored), check
+    wide = cf._bounds(sc.mode, (g - 1e-6, g + 1e-6), *boxes)
+    monkeypatch.setenv(kernels.ENV, "numpy")
+    wide_numpy = cf._bounds(sc.mode, (g - 1e-6, g + 1e-6), *boxes)
+    for check in nominal:
+        assert np.all(wide[check] <= nominal[check]) and np.any(wide[check] < nominal[check]), check
+        assert np.array_equal(wide[check], wide_numpy[check]), check
