@@ -37,6 +37,7 @@ property.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from enum import StrEnum
 
 import numpy as np
 
@@ -62,6 +63,27 @@ KRAWCZYK_ITERATIONS = 3
 ROW_POSE_TOL = 1e-9
 """How far (x l; rad for the angle) a row's pose column may lie outside its tile's pose
 enclosure: the column is the DK rounded to doubles, the enclosure a proof."""
+
+
+class Part(StrEnum):
+    """What the re-check found false, besides a row of `KINEMATIC_BOUNDS` (whose `Check` names
+    it, as it names the segment's aspect and working mode): docs/certificate.md, "What the
+    re-check does"."""
+
+    ROBOT = "robot"
+    CSV = "csv"
+    UNCERTAINTY = "uncertainty"
+    ROWS = "rows"
+    SEGMENTS = "segments"
+    SEGMENT = "segment"
+    MARGINS = "margins"
+    TILING = "tiling"
+    CONTINUITY = "continuity"
+    RHO_BOX = "rho box"
+    POSE = "pose"
+    POSE_BOUNDS = "pose bounds"
+    JUNCTION = "junction"
+    DWELL = "dwell"
 
 
 @dataclass(frozen=True)
@@ -110,14 +132,14 @@ class CertificateFile:
 @dataclass(frozen=True)
 class Failure:
     """Why a certificate does not hold: the segment (None: the whole file), the tile (index in
-    the segment, None: the segment) and its time interval (s, the CSV's time), the property
-    (a short name: `csv`, `robot`, `tiling`, `rho box`, `pose`, a `KINEMATIC_BOUNDS` check, ...)
-    and the detail."""
+    the segment, None: the segment) and its time interval (t0, t1) (s, the CSV's time), the
+    property (a `Part`, or the `Check` of a row of `KINEMATIC_BOUNDS`, of the aspect or of the
+    working mode) and the detail."""
 
     segment: int | None
     tile: int | None
     time: tuple[float, float] | None
-    prop: str
+    prop: Part | Check
     detail: str
 
     def __str__(self) -> str:
@@ -305,22 +327,22 @@ def _fail(segment, tile, time, prop, detail):
 def _recheck(robot: Robot, request, traj: Trajectory, cert: CertificateFile, csv_sha256: str) -> None:
     lengths = np.asarray(robot.geometry.lengths(), float)
     if not np.array_equal(cert.lengths, lengths):
-        _fail(None, None, None, "robot", "the certificate's robot ("
+        _fail(None, None, None, Part.ROBOT, "the certificate's robot ("
               + ", ".join(f"{n} {v!r}" for n, v in zip(LENGTHS, cert.lengths)) + ") is not the scenario's ("
               + ", ".join(f"{n} {v!r}" for n, v in zip(LENGTHS, lengths)) + ")")
     if cert.csv_sha256 != csv_sha256 or cert.csv_rows != len(traj):
-        _fail(None, None, None, "csv", f"the certificate is of another CSV (SHA-256 {cert.csv_sha256[:16]}..., "
+        _fail(None, None, None, Part.CSV, f"the certificate is of another CSV (SHA-256 {cert.csv_sha256[:16]}..., "
               f"{cert.csv_rows} rows; this one: {csv_sha256[:16]}..., {len(traj)} rows)")
     if np.any(cert.halfwidth < 0) or cert.tracking < 0:
-        _fail(None, None, None, "uncertainty", "negative half-widths or tracking bound")
+        _fail(None, None, None, Part.UNCERTAINTY, "negative half-widths or tracking bound")
     ctx = Context.of(robot, request)
     built = rows_to_motion(ctx, traj, [])
     if built is None:
-        _fail(None, None, None, "rows", "the rows do not form a motion (mmpr-verify says why)")
+        _fail(None, None, None, Part.ROWS, "the rows do not form a motion (mmpr-verify says why)")
     motion = built[0]
     runs = segment_rows(traj)
     if len(cert.segments) != len(motion.segments):
-        _fail(None, None, None, "segments", f"{len(cert.segments)} in the certificate, {len(motion.segments)} "
+        _fail(None, None, None, Part.SEGMENTS, f"{len(cert.segments)} in the certificate, {len(motion.segments)} "
               "in the rows")
     g = (np.where(cert.halfwidth > 0, iv.down(lengths - cert.halfwidth), lengths),
          np.where(cert.halfwidth > 0, iv.up(lengths + cert.halfwidth), lengths))
@@ -337,7 +359,7 @@ def _recheck(robot: Robot, request, traj: Trajectory, cert: CertificateFile, csv
                    getattr(traj, c)[b].shape)) for c in ("rho", "pose"))
         still = not (np.any(traj.v[rows]) or np.any(traj.a[rows]) or np.any(traj.j[rows[:-1]]))
         if not (same and still):
-            _fail(s + 1, None, (float(traj.t[a]), float(traj.t[b])), "dwell",
+            _fail(s + 1, None, (float(traj.t[a]), float(traj.t[b])), Part.DWELL,
                   f"rows {a} to {b} (between the segments' motions) are not one state at rest")
 
 
@@ -350,23 +372,23 @@ def _recheck_segment(robot, ctx, traj, cert, sc: SegmentCertificate, seg, s, r0,
     t0 = float(traj.t[r0])
     if (sc.index != s or sc.first_row != r0 or sc.last_row != r1 or sc.mode != mode
             or sc.t0 != t0 or sc.t1 != float(traj.t[r1])):
-        _fail(s, None, (sc.t0, sc.t1), "segment", f"the certificate's segment (mode {int(sc.mode)}, rows "
+        _fail(s, None, (sc.t0, sc.t1), Part.SEGMENT, f"the certificate's segment (mode {int(sc.mode)}, rows "
               f"{sc.first_row}..{sc.last_row}) is not the rows' (mode {int(mode)}, rows {r0}..{r1})")
     if not np.array_equal(sc.sigma, ctx.sigma):
-        _fail(s, None, (sc.t0, sc.t1), "working mode", f"sigma {sc.sigma.tolist()} is not the scenario's "
+        _fail(s, None, (sc.t0, sc.t1), Check.WORKING_MODE, f"sigma {sc.sigma.tolist()} is not the scenario's "
               f"{ctx.sigma.tolist()}")
     aspect = np.sign(robot.det_a_factors(mode, seg.X[:1], seg.rho[:1])[0])
     if sc.sign_f.shape != aspect.shape or not np.array_equal(sc.sign_f, aspect):
-        _fail(s, None, (sc.t0, sc.t1), "aspect", f"sign_f {sc.sign_f.tolist()} is not the det A factor signs "
+        _fail(s, None, (sc.t0, sc.t1), Check.ASPECT, f"sign_f {sc.sign_f.tolist()} is not the det A factor signs "
               f"{aspect.tolist()} at the segment's first row")
     if not (sc.eps_a >= ctx.eps_a[mode] and sc.eps_b >= ctx.eps_b[mode]):
-        _fail(s, None, (sc.t0, sc.t1), "margins", f"eps_a {sc.eps_a!r}, eps_b {sc.eps_b!r} are below the "
+        _fail(s, None, (sc.t0, sc.t1), Part.MARGINS, f"eps_a {sc.eps_a!r}, eps_b {sc.eps_b!r} are below the "
               f"scenario's {ctx.eps_a[mode]!r}, {ctx.eps_b[mode]!r}")
     h = np.diff(seg.t)
     M = h.size
     n = T.piece.size
     if n == 0 or M == 0:
-        _fail(s, None, (sc.t0, sc.t1), "tiling", "no tiles" if n == 0 else "a segment of one row has no motion")
+        _fail(s, None, (sc.t0, sc.t1), Part.TILING, "no tiles" if n == 0 else "a segment of one row has no motion")
     p, s0, s1 = T.piece, T.s0, T.s1
 
     def when(k):
@@ -376,23 +398,23 @@ def _recheck_segment(robot, ctx, traj, cert, sc: SegmentCertificate, seg, s, r0,
     # 4. the tiling: sorted, contiguous to the bit, from the first row to the last
     if np.any((p < 0) | (p >= M)):
         k = int(np.argmax((p < 0) | (p >= M)))
-        _fail(s, k, None, "tiling", f"piece {int(p[k])} does not exist (the segment has {M})")
+        _fail(s, k, None, Part.TILING, f"piece {int(p[k])} does not exist (the segment has {M})")
     bad = ~(s0 < s1) | (s0 < 0) | (s1 > h[p])
     if bad.any():
         k = int(np.argmax(bad))
-        _fail(s, k, when(k), "tiling", f"time box [{s0[k]!r}, {s1[k]!r}] is not inside its piece [0, {h[p[k]]!r}]")
+        _fail(s, k, when(k), Part.TILING, f"time box [{s0[k]!r}, {s1[k]!r}] is not inside its piece [0, {h[p[k]]!r}]")
     if p[0] != 0 or s0[0] != 0.0:
-        _fail(s, 0, when(0), "tiling", f"a gap: the first tile starts at piece {int(p[0])}, {s0[0]!r} s, not "
+        _fail(s, 0, when(0), Part.TILING, f"a gap: the first tile starts at piece {int(p[0])}, {s0[0]!r} s, not "
               "at the segment's start")
     same = p[1:] == p[:-1]
     joined = np.where(same, s0[1:] == s1[:-1], (p[1:] == p[:-1] + 1) & (s1[:-1] == h[p[:-1]]) & (s0[1:] == 0.0))
     if not joined.all():
         k = int(np.argmax(~joined))
         kind = "an overlap" if same[k] and s0[k + 1] < s1[k] or p[k + 1] <= p[k] and not same[k] else "a gap"
-        _fail(s, k + 1, when(k + 1), "tiling", f"{kind} between tiles {k} and {k + 1} (tile {k} ends at "
+        _fail(s, k + 1, when(k + 1), Part.TILING, f"{kind} between tiles {k} and {k + 1} (tile {k} ends at "
               f"piece {int(p[k])}, {s1[k]!r} s; tile {k + 1} starts at piece {int(p[k + 1])}, {s0[k + 1]!r} s)")
     if p[-1] != M - 1 or s1[-1] != h[M - 1]:
-        _fail(s, n - 1, when(n - 1), "tiling", "a gap: the last tile does not end at the segment's end")
+        _fail(s, n - 1, when(n - 1), Part.TILING, "a gap: the last tile does not end at the segment's end")
     j = seg.j
     # the data is continuous: each piece's cubic ends at the next row, to rounding
     end_l, end_h = rho_at(seg.rho[:-1], seg.v[:-1], seg.a[:-1], j, j, h)
@@ -400,7 +422,7 @@ def _recheck_segment(robot, ctx, traj, cert, sc: SegmentCertificate, seg, s, r0,
     gap = np.maximum(end_l - tol - seg.rho[1:], seg.rho[1:] - end_h - tol).max(axis=1)
     if np.any(gap > 0):
         k = int(np.argmax(gap > 0))
-        _fail(s, None, (t0 + float(seg.t[k]), t0 + float(seg.t[k + 1])), "continuity",
+        _fail(s, None, (t0 + float(seg.t[k]), t0 + float(seg.t[k + 1])), Part.CONTINUITY,
               f"the cubic of row {r0 + k} ends {gap[k] + tol:.3g} from the next row's rho")
     r, v, a, jj = seg.rho[p], seg.v[p], seg.a[p], j[p]
     # 1. rho over each time box, from the CSV's cubic, widened by the tracking bound
@@ -408,7 +430,7 @@ def _recheck_segment(robot, ctx, traj, cert, sc: SegmentCertificate, seg, s, r0,
     outside = np.any((Rl < T.rho_lo) | (Rh > T.rho_hi) | ~(T.rho_lo <= T.rho_hi), axis=1)
     if outside.any():
         k = int(np.argmax(outside))
-        _fail(s, k, when(k), "rho box", f"the CSV's motion over the tile, [{Rl[k].tolist()}, {Rh[k].tolist()}], "
+        _fail(s, k, when(k), Part.RHO_BOX, f"the CSV's motion over the tile, [{Rl[k].tolist()}, {Rh[k].tolist()}], "
               f"is not inside the tile's rho box [{T.rho_lo[k].tolist()}, {T.rho_hi[k].tolist()}]")
     # 6. the rows inside the boxes: each knot's row in the tile that starts at it
     starts = np.flatnonzero(s0 == 0.0)
@@ -428,12 +450,12 @@ def _recheck_segment(robot, ctx, traj, cert, sc: SegmentCertificate, seg, s, r0,
         if off.any():
             q = int(np.argmax(off))
             k = int(k_of[q])
-            _fail(s, k, when(k), "rows", f"row {r0 + int(rows_of[q])} (rho {rho_row[q].tolist()}, pose "
+            _fail(s, k, when(k), Part.ROWS, f"row {r0 + int(rows_of[q])} (rho {rho_row[q].tolist()}, pose "
                   f"{x[q].tolist()}) is not inside the tile's boxes")
     # 2. Krawczyk's test on each tile's pose box, along the cubic
     if np.any(~(T.radius > 0)):
         k = int(np.argmax(np.any(~(T.radius > 0), axis=1)))
-        _fail(s, k, when(k), "pose", "the pose box's radius is not positive")
+        _fail(s, k, when(k), Part.POSE, "the pose box's radius is not positive")
     sm = 0.5 * (s0 + s1)
     ml, mh = _widen(*rho_at(r, v, a, jj, jj, sm), e)
     vl, vh = velocity_range(v, a, jj, jj, s0, s1)
@@ -456,13 +478,13 @@ def _recheck_segment(robot, ctx, traj, cert, sc: SegmentCertificate, seg, s, r0,
                                    Y[slow], path=sub)
         if not proved.all():
             k = int(slow[np.argmax(~proved)])
-            _fail(s, k, when(k), "pose", "Krawczyk's test does not prove a unique pose in the tile's pose box "
+            _fail(s, k, when(k), Part.POSE, "Krawczyk's test does not prove a unique pose in the tile's pose box "
                   f"(centre {T.centre[k].tolist()}, radius {T.radius[k].tolist()}) nor in its enclosure")
         loose = np.any((El < T.pose_lo[slow]) | (Eh > T.pose_hi[slow]), axis=1)
         if loose.any():
             q = int(np.argmax(loose))
             k = int(slow[q])
-            _fail(s, k, when(k), "pose", f"the pose's enclosure [{El[q].tolist()}, {Eh[q].tolist()}] is not inside "
+            _fail(s, k, when(k), Part.POSE, f"the pose's enclosure [{El[q].tolist()}, {Eh[q].tolist()}] is not inside "
                   f"the tile's [{T.pose_lo[k].tolist()}, {T.pose_hi[k].tolist()}]")
     # 3. the bounds on the tile's boxes, and the margins they prove
     found = _bounds(mode, g, T.pose_lo, T.pose_hi, T.rho_lo, T.rho_hi, sc.sigma, sc.sign_f)
@@ -470,17 +492,17 @@ def _recheck_segment(robot, ctx, traj, cert, sc: SegmentCertificate, seg, s, r0,
     for row in KINEMATIC_BOUNDS:
         stored = np.asarray(T.bounds.get(row.check), float) if row.check in T.bounds else None
         if stored is None or stored.shape != found[row.check].shape:
-            _fail(s, None, (sc.t0, sc.t1), str(row.check), "the tiles have no bounds of it (or of another shape)")
+            _fail(s, None, (sc.t0, sc.t1), row.check, "the tiles have no bounds of it (or of another shape)")
         low = stored.reshape(n, -1)
         raised = np.any(~(found[row.check].reshape(n, -1) >= low), axis=1)
         if raised.any():
             k = int(np.argmax(raised))
-            _fail(s, k, when(k), str(row.check), f"the stored lower bound of {kinematic_bound_name(row)} "
+            _fail(s, k, when(k), row.check, f"the stored lower bound of {kinematic_bound_name(row)} "
                   f"{low[k].tolist()} is above the recomputed one {found[row.check].reshape(n, -1)[k].tolist()}")
         weak = np.any(~(low > 0), axis=1) if row.per_factor else ~(low[:, 0] >= margin[row.bound])
         if weak.any():
             k = int(np.argmax(weak))
-            _fail(s, k, when(k), str(row.check), f"the lower bound {low[k].tolist()} does not prove "
+            _fail(s, k, when(k), row.check, f"the lower bound {low[k].tolist()} does not prove "
                   f"{kinematic_bound_name(row, 1) if row.per_factor else kinematic_bound_name(row)} "
                   f"{'> 0' if row.per_factor else f'>= {margin[row.bound]!r}'}")
     # the segment's own claims (`certified`): no more than its tiles prove
@@ -489,12 +511,12 @@ def _recheck_segment(robot, ctx, traj, cert, sc: SegmentCertificate, seg, s, r0,
     for check, claimed in claims.items():
         least = np.asarray(T.bounds[check], float).reshape(n, -1).min(axis=0)
         if claimed.shape != least.shape or not np.all(claimed <= least):
-            _fail(s, None, (sc.t0, sc.t1), str(check), f"the segment claims {claimed.tolist()}, more than its "
+            _fail(s, None, (sc.t0, sc.t1), check, f"the segment claims {claimed.tolist()}, more than its "
                   f"tiles' least lower bounds {least.tolist()}")
     inside = _inside_bounds(T.pose_lo, T.pose_hi, mode_pose_bounds(ctx, mode), ai)
     if not inside.all():
         k = int(np.argmax(~inside))
-        _fail(s, k, when(k), "pose bounds", "the pose enclosure is not inside the scenario's pose bounds")
+        _fail(s, k, when(k), Part.POSE_BOUNDS, "the pose enclosure is not inside the scenario's pose bounds")
     # 5. the junctions: the same solution on both sides of every common instant
     _recheck_junctions(model, g, e, sc, seg, s, t0, when, unique_lo, unique_hi)
 
@@ -511,7 +533,7 @@ def _recheck_junctions(model, g, e, sc, seg, s, t0, when, unique_lo, unique_hi) 
     rho, v, a, j = seg.rho, seg.v, seg.a, seg.j
     h = np.diff(seg.t)
     if T.junction_centre.shape != (n + 1, 3):
-        _fail(s, None, (sc.t0, sc.t1), "junctions", f"{T.junction_centre.shape[0]} junctions for {n} tiles "
+        _fail(s, None, (sc.t0, sc.t1), Part.JUNCTION, f"{T.junction_centre.shape[0]} junctions for {n} tiles "
               f"(expected {n + 1})")
     end_l, end_h = rho_at(rho[:-1], v[:-1], a[:-1], j, j, h)
     at_knot = np.append(s0 == 0.0, True)
@@ -529,7 +551,7 @@ def _recheck_junctions(model, g, e, sc, seg, s, t0, when, unique_lo, unique_hi) 
     xj, rj = T.junction_centre, T.junction_radius
     if not np.all(np.isfinite(xj)) or np.any(~(rj > 0)):
         k = int(np.argmax(~(np.all(np.isfinite(xj), axis=1) & np.all(rj > 0, axis=1))))
-        _fail(s, min(k, n - 1), when(min(k, n - 1)), "junction", f"junction {k}'s box is not a box")
+        _fail(s, min(k, n - 1), when(min(k, n - 1)), Part.JUNCTION, f"junction {k}'s box is not a box")
     Y = jacobian_inverse(model, xj, 0.5 * (Rl + Rh))
     ulo, uhi = iv.down(xj - rj), iv.up(xj + rj)
     box_lo, box_hi = unique_lo, unique_hi
@@ -560,4 +582,4 @@ def _recheck_junctions(model, g, e, sc, seg, s, t0, when, unique_lo, unique_hi) 
         tk = t0 + float(seg.t[pp[k]] + ss[k])
         why = ("Krawczyk's test does not prove a unique pose in its box" if not proved[k] else
                "its pose is not proved to be the same solution as the tiles' on both sides")
-        _fail(s, min(k, n - 1), (tk, tk), "junction", f"junction {k}: {why}")
+        _fail(s, min(k, n - 1), (tk, tk), Part.JUNCTION, f"junction {k}: {why}")

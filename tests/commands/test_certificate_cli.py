@@ -254,7 +254,7 @@ TAMPERS = {
     "junction-box-moved": (_move_junction, "junction", 0, True, "Krawczyk's test does not prove"),
     "junction-box-of-radius-0": (_zero_junction, "junction", 0, True, "is not a box"),
     "geometry-changed": (_robot, "robot", None, False, "is not the scenario's"),
-    "working-mode-changed": (_sigma, "working mode", 0, False, "is not the scenario's"),
+    "working-mode-changed": (_sigma, "working_mode", 0, False, "is not the scenario's"),
     "aspect-changed": (_aspect, "aspect", 0, False, "is not the det A factor signs"),
     "margin-lowered": (_margin, "margins", 0, False, "below the scenario's"),
     "tracking-bound": (_tracking, "rho box", 0, True, "is not inside the tile's rho box"),

@@ -127,7 +127,7 @@ def test_tiles_without_a_row_of_bounds_are_refused(switch):
     bounds = {k: v for k, v in sc.tiles.bounds.items() if k is not Check.ASPECT}
     tiles = replace(sc.tiles, bounds=bounds)
     f = _recheck(switch, cert=replace(cert, segments=(replace(sc, tiles=tiles),) + cert.segments[1:]))
-    assert f is not None and f.prop == str(Check.ASPECT) and "no bounds" in f.detail
+    assert f is not None and f.prop is Check.ASPECT and "no bounds" in f.detail
 
 
 @bites_recheck
