@@ -13,9 +13,10 @@ intervals [nominal - delta, nominal + delta] (`CertificateFile.halfwidth`) and r
 the tracking bound e:
 
 1. the enclosure of the CSV's cubic over the time box: it must lie inside the tile's rho box;
-2. Krawczyk's test on the tile's pose box (its centre and radius, the path form along the
-   cubic): K inside the box proves one pose for every rho(t) of the tile; its enclosure must
-   lie inside the tile's pose enclosure;
+2. Krawczyk's test along the cubic (the mean-value form): on the tile's pose enclosure, one
+   iteration, K inside its interior proving one pose there for every rho(t) of the tile; where
+   that fails, on the producer's box (centre +- radius), three iterations, whose enclosure must
+   lie inside the tile's;
 3. the lower bound of every row of `KINEMATIC_BOUNDS` on the tile's boxes: each must be at least
    the tile's stored bound, and the stored bounds must prove the margins (det A factors and
    B_ii of the right signs, s_A det A >= eps_a, |det B| >= eps_b); the pose enclosure inside
@@ -23,12 +24,12 @@ the tracking bound e:
 4. that the tiles tile [0, T] of the segment: sorted, contiguous (the end of one is the start
    of the next, to the bit), from the first row to the last;
 5. the junctions: at every common instant, Krawczyk's test on the junction's box, whose
-   enclosure lies in both neighbours' boxes (or theirs in its), so that the poses of the
-   tiles are one continuous DK branch; the first and last row's poses on it;
+   enclosure lies in the boxes where both neighbours' poses were proved unique (or theirs in
+   its), so that the poses of the tiles are one continuous DK branch;
 6. the rows inside the boxes: each row's rho in the tile that starts at it, its pose in that
-   tile's enclosure; the dwell of a switch one state at rest; the CSV's digest, the robot, the
-   working mode, the margins, each segment's mode and its aspect (the signs of det A's factors
-   at its first row).
+   tile's enclosure (so the branch is the CSV's); the rows chained by their cubics; the dwell
+   of a switch one state at rest; the CSV's digest, the robot, the working mode, the margins,
+   each segment's mode and its aspect (the signs of det A's factors at its first row).
 
 A failure is a `Failure` naming the segment, the tile (index and time interval) and the
 property.
