@@ -306,6 +306,9 @@ def test_mode_2_half_the_boxes_removed_or_another_csv(written, capsys, tmp_path)
     half.write_text(json.dumps(doc))
     status, out, _ = run(capsys, scenario, csv, half)
     assert status == 1 and failure(out)[:3] == (0, 0, "tiling"), out
+    # the tile named is the first one left, the second row interval: 1 to 2 ms
+    t0, t1 = (float(x) for x in FAILURE.match(out.strip()).group(3, 4))
+    assert (t0, t1) == pytest.approx((0.001, 0.002), abs=1e-12), out
     status, out, _ = run(capsys, SCENARIOS / "mode2-to-mode3.yaml", written["mode2-to-mode3"][1], cert)
     assert status == 1 and failure(out)[2] == "csv", out
 
