@@ -11,6 +11,9 @@ For each shipped scenario (scenarios/*.yaml), planned once, its rows at output.d
 - read: parsing and validating the file (`read_certificate`);
 - re-check: `recheck`, every box's enclosures and bounds recomputed once, no search.
 "ratio" is re-check / produce, "ratio with I/O" is (read + re-check) / (produce + write).
+The last two columns are what `mmpr-verify` does with the rows, in process: "--certify" the
+sampled check and the certificate proved anew (`verify_trajectory(certify=True)`),
+"--certificate" the sampled check, the CSV's digest, reading the file and its re-check.
 Figures are medians of `--runs` runs of CPU time (time.process_time: the 2 cores are shared).
 """
 
@@ -62,7 +65,7 @@ def measure(name: str, runs: int, tmp: Path) -> str:
     digest = hashlib.sha256(data).hexdigest()
     ver = verify_trajectory(robot, req, traj, certify=True, dt=scenario.output.dt, tiles=True)
     if not ver.certified:
-        return f"| {name} | not certified | | | | | | | | | | |"
+        return f"| {name} | not certified | | | | | | | | | | | |"
     ctx = Context.of(robot, req)
     motion = rows_to_motion(ctx, traj, [])[0]
     cert = certificate_of(robot, req, traj, ver, csv_sha256=digest)
@@ -83,9 +86,17 @@ def measure(name: str, runs: int, tmp: Path) -> str:
     t_write = median_ms(lambda: certificate_json_bytes(cert), runs)
     t_read = median_ms(lambda: read_certificate(path), runs)
     t_check = median_ms(lambda: recheck(robot, req, traj, cert, csv_sha256=digest), runs)
+    dt = scenario.output.dt
+
+    def with_file():
+        verify_trajectory(robot, req, traj, certify=False, dt=dt)
+        assert recheck(robot, req, traj, read_certificate(path), csv_sha256=hashlib.sha256(data).hexdigest()) is None
+
+    t_certify = median_ms(lambda: verify_trajectory(robot, req, traj, certify=True, dt=dt), runs)
+    t_file = median_ms(with_file, runs)
     return (f"| {name} | {traj.duration:.3f} | {len(cert.segments)} | {cert.tiles} | {len(body) / 1024:.0f} | "
             f"{t_produce:.1f} | {t_write:.1f} | {t_read:.1f} | {t_check:.1f} | {t_check / t_produce:.2f} | "
-            f"{(t_read + t_check) / (t_produce + t_write):.2f} |")
+            f"{(t_read + t_check) / (t_produce + t_write):.2f} | {t_certify:.1f} | {t_file:.1f} |")
 
 
 def main(argv=None) -> int:
@@ -101,8 +112,8 @@ def main(argv=None) -> int:
               f"numpy {np.__version__}, median of {args.runs} runs (CPU ms), interval Functions: "
               f"{kernels.backend()}\n")
         print("| scenario | duration s | segments | tiles | file KiB | produce ms | write ms | read ms | re-check ms | "
-              "ratio | ratio with I/O |")
-        print("|---|---|---|---|---|---|---|---|---|---|---|")
+              "ratio | ratio with I/O | --certify ms | --certificate ms |")
+        print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
         with tempfile.TemporaryDirectory() as tmp:
             for name in names:
                 print(measure(name, args.runs, Path(tmp)), flush=True)
