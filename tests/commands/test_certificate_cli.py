@@ -453,3 +453,39 @@ def test_an_unreadable_or_huge_file_is_exit_2(written, capsys, tmp_path):
         f.truncate(MAX_BYTES + 1)
     status, _, err = run(capsys, scenario, csv, huge)
     assert status == 2 and "more than the" in err, err
+
+
+# -- mmpr-plan --certificate ---------------------------------------------------------------------------
+def test_rows_that_are_not_certified_get_no_certificate_and_nothing_is_written(tmp_path, monkeypatch, capsys):
+    """Also with --allow-uncertified: there is no proof to write, so neither file is written."""
+    from planner.checks.verification import Verification, Violation
+    real = cli._verify_written
+
+    def unproved(robot, request, traj, certify, dt, **kw):
+        found = real(robot, request, traj, certify, dt, **kw)
+        return Verification([Violation("certificate", 0, 0.25, 0.0, 0.0, "not certified: a stand-in")],
+                            found.segments, True)
+
+    monkeypatch.setattr(cli, "_verify_written", unproved)
+    csv, cert = tmp_path / "s.csv", tmp_path / "s.certificate.json"
+    status = cli.main([str(SCENARIOS / "mode2-move.yaml"), "-o", str(csv), "--certificate", str(cert),
+                       "--allow-uncertified"])
+    err = capsys.readouterr().err
+    assert status == cli.EXIT_NO_MOTION, err
+    assert "--certificate: the rows are not certified" in err and "a stand-in" in err
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
+
+
+def test_the_certificate_of_a_csv_on_stdout_is_of_those_bytes(tmp_path, capsysbinary):
+    cert = tmp_path / "c.json"
+    assert cli.main([str(SCENARIOS / "mode3-move.yaml"), "-o", "-", "--certificate", str(cert), "-q"]) == 0
+    out = capsysbinary.readouterr().out
+    assert out.startswith(b"t,segment,mode")
+    assert json.loads(cert.read_text())["csv"]["sha256"] == hashlib.sha256(out).hexdigest()
+
+
+def test_the_certificate_and_the_csv_may_not_be_one_file(tmp_path, capsys):
+    target = tmp_path / "same.json"
+    status = cli.main([str(SCENARIOS / "mode3-move.yaml"), "-o", str(target), "--certificate", str(target)])
+    assert status == cli.EXIT_INVALID and "would both write" in capsys.readouterr().err
+    assert not target.exists()
