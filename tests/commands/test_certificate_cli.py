@@ -16,6 +16,7 @@ import re
 from pathlib import Path
 
 import pytest
+import yaml
 
 from mmpr import plan as cli
 from mmpr.verify import main as verify
@@ -37,6 +38,14 @@ def written(tmp_path_factory):
         csv, cert = d / f"{name}.csv", d / f"{name}.certificate.json"
         assert cli.main([str(SCENARIOS / f"{name}.yaml"), "-o", str(csv), "--certificate", str(cert), "-q"]) == 0
         out[name] = (SCENARIOS / f"{name}.yaml", csv, cert)
+    # rows 10 ms apart: the producer splits pieces, so tiles start inside them too
+    coarse = d / "mode2-move-10ms.yaml"
+    data = yaml.safe_load((SCENARIOS / "mode2-move.yaml").read_text())
+    data["output"] = {"dt": 0.01}
+    coarse.write_text(yaml.safe_dump(data))
+    csv, cert = d / "coarse.csv", d / "coarse.certificate.json"
+    assert cli.main([str(coarse), "-o", str(csv), "--certificate", str(cert), "-q"]) == 0
+    out["mode2-move-10ms"] = (coarse, csv, cert)
     return out
 
 
@@ -55,7 +64,7 @@ def failure(out: str) -> tuple[int | None, int | None, str]:
 
 
 # -- accepted ------------------------------------------------------------------------------------------
-@pytest.mark.parametrize("name", ["mode2-move", "mode2-to-mode3", "other-robot"])
+@pytest.mark.parametrize("name", ["mode2-move", "mode2-to-mode3", "other-robot", "mode2-move-10ms"])
 def test_the_certificate_mmpr_plan_writes_holds(written, capsys, name):
     scenario, csv, cert = written[name]
     status, out, _ = run(capsys, scenario, csv, cert)
@@ -64,7 +73,7 @@ def test_the_certificate_mmpr_plan_writes_holds(written, capsys, name):
     doc = json.loads(cert.read_text())
     assert doc["csv"]["sha256"] == hashlib.sha256(csv.read_bytes()).hexdigest()
     modes = [s["mode"] for s in doc["segments"]]
-    assert modes == ({"mode2-move": [2], "mode2-to-mode3": [2, 3], "other-robot": [2, 1]}[name])
+    assert modes == ({"mode2-move": [2], "mode2-to-mode3": [2, 3], "other-robot": [2, 1], "mode2-move-10ms": [2]}[name])
     for s in doc["segments"]:  # the tiles cover the segment: the first starts at 0, the last ends at its end
         assert s["tiles"][0]["piece"] == 0 and s["tiles"][0]["s"][0] == 0.0
         assert len(s["junctions"]) == len(s["tiles"]) + 1
@@ -325,6 +334,42 @@ def test_several_scenarios_write_their_certificates_in_a_directory(tmp_path, cap
     status, text, _ = run(capsys, SCENARIOS / "mode3-move.yaml", out / "mode3-move.csv",
                           certs / "mode4-move.certificate.json")
     assert status == 1 and failure(text)[2] == "csv", text
+
+
+@bites_recheck
+def _inner(doc) -> int:
+    """The first tile that starts inside its piece (the producer split the piece there)."""
+    return next(k for k, t in enumerate(doc["segments"][0]["tiles"]) if t["s"][0] > 0)
+
+
+def _inner_overlap(doc):
+    t = doc["segments"][0]["tiles"][_inner(doc)]
+    t["s"][0] = 0.5 * t["s"][0]
+
+
+def _inner_gap(doc):
+    k = _inner(doc)
+    doc["segments"][0]["tiles"][k - 1]["s"][1] *= 0.9
+
+
+def _inner_junction(doc):
+    j = doc["segments"][0]["junctions"][_inner(doc)]
+    j["centre"] = [c + 100 * r for c, r in zip(j["centre"], j["radius"])]
+
+
+@bites_recheck
+@pytest.mark.parametrize("tamper,prop,words", [(_inner_overlap, "tiling", "an overlap"),
+                                               (_inner_gap, "tiling", "a gap"),
+                                               (_inner_junction, "junction", "does not prove")])
+def test_tiles_inside_a_piece_are_checked_too(written, capsys, tmp_path, tamper, prop, words):
+    scenario, csv, cert = written["mode2-move-10ms"]
+    doc = json.loads(cert.read_text())
+    assert _inner(doc) > 0
+    tamper(doc)
+    bad = tmp_path / "inner.json"
+    bad.write_text(json.dumps(doc))
+    status, out, _ = run(capsys, scenario, csv, bad)
+    assert status == 1 and failure(out)[2] == prop and words in out, out
 
 
 @bites_recheck
