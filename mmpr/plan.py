@@ -230,7 +230,11 @@ def run_job(job: Job, write: bool = True) -> Outcome:
         t_plan = time.perf_counter() - t0
         files = [(job.csv, csv_bytes(traj))]
         if job.certificate is not None:
-            files.append((job.certificate, _certificate_file(robot, result.request, traj, csv_check, files[0][1])))
+            try:
+                files.append((job.certificate, _certificate_file(robot, result.request, traj, csv_check,
+                                                                 files[0][1])))
+            except ValueError as exc:  # e.g. a segment of one row: no boxes to write
+                return Outcome(job.label, EXIT_NO_MOTION, f"no motion: --certificate: {exc}; nothing written")
         if job.report is not None:
             import json
             report = result.report(scenario.output.dt)
