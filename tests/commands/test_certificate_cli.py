@@ -534,3 +534,15 @@ def test_the_certificate_and_the_csv_may_not_be_one_file(tmp_path, capsys):
     status = cli.main([str(SCENARIOS / "mode3-move.yaml"), "-o", str(target), "--certificate", str(target)])
     assert status == cli.EXIT_INVALID and "would both write" in capsys.readouterr().err
     assert not target.exists()
+
+
+def test_rows_without_boxes_to_write_are_exit_3_and_nothing_written(tmp_path, monkeypatch, capsys):
+    def refused(*args):
+        raise ValueError("verification: segment 1 has no boxes (a stand-in)")
+
+    monkeypatch.setattr(cli, "_certificate_file", refused)
+    csv, cert = tmp_path / "s.csv", tmp_path / "c.json"
+    assert cli.main([str(SCENARIOS / "mode3-move.yaml"), "-o", str(csv), "--certificate", str(cert)]) == \
+        cli.EXIT_NO_MOTION
+    assert "--certificate: verification: segment 1 has no boxes" in capsys.readouterr().err
+    assert list(tmp_path.iterdir()) == []
