@@ -232,3 +232,33 @@ def test_the_bounds_with_uncertain_lengths(switch, monkeypatch):
     for check in nominal:
         assert np.all(wide[check] <= nominal[check]) and np.any(wide[check] < nominal[check]), check
         assert np.array_equal(wide[check], wide_numpy[check]), check
+
+
+def _widened(cert, delta: float, e: float, slack: float):
+    """The certificate's boxes as a producer under uncertainty would give them: the lengths known
+    to +-delta, rho played within e; every rho box and pose enclosure widened by `slack`, the
+    stored bounds lowered by a thousandth of themselves (they stay far above the margins here)."""
+    segments = []
+    for sc in cert.segments:
+        T = sc.tiles
+        bounds = {k: v - 1e-3 * np.abs(v) for k, v in T.bounds.items()}
+        tiles = replace(T, rho_lo=T.rho_lo - slack, rho_hi=T.rho_hi + slack, pose_lo=T.pose_lo - slack,
+                        pose_hi=T.pose_hi + slack, bounds=bounds)
+        segments.append(replace(sc, tiles=tiles, min_det_a=float(np.min(bounds[Check.DET_A_MARGIN])),
+                                min_det_b=float(np.min(bounds[Check.DET_B_MARGIN])),
+                                min_factor=bounds[Check.ASPECT].min(axis=0)))
+    return replace(cert, halfwidth=np.full(5, delta), tracking=e, segments=tuple(segments))
+
+
+@bites_recheck
+def test_a_certificate_under_uncertainty_is_rechecked_under_it(switch):
+    """With half-widths of the lengths and a tracking bound in the file, the re-check evaluates
+    every box with the lengths as intervals and rho widened: boxes wide enough for them hold, the
+    same boxes with a much larger uncertainty do not."""
+    cert = switch[4]
+    held = _widened(cert, delta=1e-12, e=1e-12, slack=1e-9)
+    assert _recheck(switch, cert=held) is None
+    f = _recheck(switch, cert=replace(held, tracking=1e-7))  # more than the slack of the rho boxes
+    assert f is not None and f.prop == "rho box", f
+    f = _recheck(switch, cert=replace(held, halfwidth=np.full(5, 1e-4)))
+    assert f is not None and f.prop in ("pose", *(str(c) for c in Check)), f
