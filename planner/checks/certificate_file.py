@@ -179,13 +179,23 @@ def segment_rows(traj: Trajectory) -> list[tuple[int, int]]:
     return out
 
 
+def _asked(request) -> tuple[np.ndarray, float]:
+    """The uncertainty a request asks its certificate for: (half-widths (5,), tracking), zeros
+    when it has none (a request without an `uncertainty` attribute, or None)."""
+    u = getattr(request, "uncertainty", None)
+    if u is None:
+        return np.zeros(5), 0.0
+    return np.asarray(u.geometry, float), float(u.tracking)
+
+
 def certificate_of(robot: Robot, request, traj: Trajectory, verification, *, csv_sha256: str,
-                   halfwidth=None, tracking: float = 0.0) -> CertificateFile:
+                   halfwidth=None, tracking: float | None = None) -> CertificateFile:
     """The certificate file of the rows `traj` from their verification (`verify_trajectory(robot,
     request, traj, certify=True, tiles=True)` on these very rows). ValueError when it is not
     certified or a segment kept no boxes. csv_sha256: the hex SHA-256 of the CSV's bytes;
     halfwidth (5,) (length unit) and tracking (length unit): the uncertainty the boxes were
-    proved under (0: the nominal robot and the CSV's own cubics)."""
+    proved under; by default the request's (`request.uncertainty`, where requests have one),
+    else 0 (the nominal robot and the CSV's own cubics)."""
     if not verification.certified:
         raise ValueError("verification: not certified, so there is no certificate to write")
     ctx = Context.of(robot, request)
@@ -206,8 +216,10 @@ def certificate_of(robot: Robot, request, traj: Trajectory, verification, *, csv
             eps_b=float(ctx.eps_b[mode]), t0=float(traj.t[r0]), t1=float(traj.t[r1]), first_row=r0, last_row=r1,
             min_det_a=cert.min_det_a, min_det_b=cert.min_det_b, min_factor=np.asarray(cert.min_factor, float),
             tiles=cert.tiles))
-    hw = np.zeros(5) if halfwidth is None else np.asarray(halfwidth, float)
-    return CertificateFile(np.asarray(robot.geometry.lengths(), float), hw, float(tracking), csv_sha256,
+    asked_hw, asked_e = _asked(request)
+    hw = asked_hw if halfwidth is None else np.asarray(halfwidth, float)
+    e = asked_e if tracking is None else float(tracking)
+    return CertificateFile(np.asarray(robot.geometry.lengths(), float), hw, e, csv_sha256,
                            len(traj), tuple(segments))
 
 
@@ -336,6 +348,10 @@ def _recheck(robot: Robot, request, traj: Trajectory, cert: CertificateFile, csv
               f"{cert.csv_rows} rows; this one: {csv_sha256[:16]}..., {len(traj)} rows)")
     if np.any(cert.halfwidth < 0) or cert.tracking < 0:
         _fail(None, None, None, Part.UNCERTAINTY, "negative half-widths or tracking bound")
+    asked_hw, asked_e = _asked(request)
+    if np.any(cert.halfwidth < asked_hw) or cert.tracking < asked_e:
+        _fail(None, None, None, Part.UNCERTAINTY, f"the certificate is for half-widths {cert.halfwidth.tolist()} "
+              f"and tracking {cert.tracking!r}, less than the scenario's {asked_hw.tolist()} and {asked_e!r}")
     ctx = Context.of(robot, request)
     built = rows_to_motion(ctx, traj, [])
     if built is None:
@@ -345,6 +361,7 @@ def _recheck(robot: Robot, request, traj: Trajectory, cert: CertificateFile, csv
     if len(cert.segments) != len(motion.segments):
         _fail(None, None, None, Part.SEGMENTS, f"{len(cert.segments)} in the certificate, {len(motion.segments)} "
               "in the rows")
+    # the lengths' box as the certificate's producer rounds it (kinematics.Uncertainty.lengths)
     g = (np.where(cert.halfwidth > 0, iv.down(lengths - cert.halfwidth), lengths),
          np.where(cert.halfwidth > 0, iv.up(lengths + cert.halfwidth), lengths))
     for s, (sc, seg, (r0, r1)) in enumerate(zip(cert.segments, motion.segments, runs)):

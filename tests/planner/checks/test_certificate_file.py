@@ -262,3 +262,26 @@ def test_a_certificate_under_uncertainty_is_rechecked_under_it(switch):
     assert f is not None and f.prop == "rho box", f
     f = _recheck(switch, cert=replace(held, halfwidth=np.full(5, 1e-4)))
     assert f is not None and f.prop in ("pose", *(str(c) for c in Check)), f
+
+
+def _asking(request, geometry, tracking):
+    """The request, asking for a certificate under an uncertainty (as requests with an
+    `uncertainty` field do: geometry (5,) half-widths, tracking)."""
+    from types import SimpleNamespace
+    asking = replace(request)
+    object.__setattr__(asking, "uncertainty", SimpleNamespace(geometry=tuple(geometry), tracking=tracking))
+    return asking
+
+
+@bites_recheck
+def test_a_certificate_for_less_uncertainty_than_the_scenario_asks_is_refused(switch):
+    robot, req, traj, ver, cert, digest = switch
+    held = _widened(cert, delta=1e-12, e=1e-12, slack=1e-9)
+    assert _recheck(switch, cert=held, request=_asking(req, (1e-12,) * 5, 1e-12)) is None
+    f = _recheck(switch, cert=held, request=_asking(req, (1e-12,) * 5, 1e-11))
+    assert f is not None and f.prop == "uncertainty" and "less than the scenario's" in f.detail
+    f = _recheck(switch, cert=held, request=_asking(req, (0, 0, 0, 0, 1e-11), 0.0))
+    assert f is not None and f.prop == "uncertainty"
+    # the producer writes what the request asks for
+    written = cf.certificate_of(robot, _asking(req, (1e-12,) * 5, 2e-12), traj, ver, csv_sha256=digest)
+    assert written.halfwidth.tolist() == [1e-12] * 5 and written.tracking == 2e-12
