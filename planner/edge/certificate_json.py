@@ -81,7 +81,7 @@ class _Bad(Exception):
 
 def _get(obj, key, where: str):
     if not isinstance(obj, dict):
-        raise _Bad(f"{where}: expected an object")
+        raise _Bad(f"{where or 'the file'}: expected a JSON object")
     if key not in obj:
         raise _Bad(f"{where}.{key}: missing" if where else f"{key}: missing")
     return obj[key]

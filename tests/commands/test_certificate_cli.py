@@ -458,6 +458,8 @@ MALFORMED = {
     "bad-digest": (_set(["csv", "sha256"], "xyz"), "csv.sha256: expected 64 lowercase hex digits"),
     "bad-mode": (_set(["segments", 0, "mode"], 7), "segments[0].mode: must be one of"),
     "bad-sign": (_set(["segments", 0, "sigma"], [1, 0, 1]), "segments[0].sigma: entries must be 1 or -1"),
+    "a-tile-not-an-object": (_set(["segments", 0, "tiles", 4], [0, 1]), "segments[0].tiles[4]: expected a JSON object"),
+    "a-list-for-the-robot": (_set(["robot"], [0.5, 1.0, 0.1, 0.1, 1.0]), "robot: expected a JSON object"),
     "negative-half-width": (_set(["geometry", "d2"], -1.0), "geometry.d2: a half-width must be >= 0"),
 }
 
@@ -475,7 +477,7 @@ def test_a_malformed_certificate_is_exit_2_naming_the_field(written, capsys, tmp
     assert message in err, err
 
 
-@pytest.mark.parametrize("content", [b"", b"{\"format\": ", b"[1, 2", b"\xff\xfe", b"NaN",
+@pytest.mark.parametrize("content", [b"", b"{\"format\": ", b"[1, 2", b"[1, 2]", b"\xff\xfe", b"NaN",
                                      b'{"format": "mmpr-certificate", "version": 1, "tracking": NaN}'])
 def test_a_file_that_is_not_json_is_exit_2(written, capsys, tmp_path, content):
     scenario, csv, _ = written["mode2-move"]
