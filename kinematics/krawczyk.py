@@ -188,10 +188,9 @@ def _enclose_pose(robot, mode: int | Mode, rho_lo, rho_hi, x_guess, radius,
         rho_mid = tuple(np.asarray(m, dtype=float) for m in rho_mid)
         velocity = tuple(np.asarray(m, dtype=float) for m in velocity)
         half_time = np.asarray(half_time, dtype=float)
-    iterate = krawczyk_kernel(model, lengths) or partial(_iterations, lengths=lengths)
-    proved, Xl, Xh, first_K = iterate(model, rho_lo, rho_hi, xc, Xl, Xh, Y, iterations,
-                                      rho_mid if path else None, velocity if path else None,
-                                      half_time if path else None)
+    proved, Xl, Xh, first_K = krawczyk_iterations(model, rho_lo, rho_hi, xc, Xl, Xh, Y, iterations,
+                                                  rho_mid if path else None, velocity if path else None,
+                                                  half_time if path else None, lengths=lengths)
     if retries > 0 and not proved.all():
         with np.errstate(invalid="ignore"):
             reach = np.maximum(np.abs(first_K[0] - xc), np.abs(first_K[1] - xc))
@@ -210,6 +209,19 @@ def _enclose_pose(robot, mode: int | Mode, rho_lo, rho_hi, x_guess, radius,
             if out_radius is not None:
                 out_radius[idx] = np.where(p2[:, None], r2, out_radius[idx])
     return proved, Xl, Xh
+
+
+def krawczyk_iterations(model, rho_lo, rho_hi, xc, Xl, Xh, Y, iterations, rho_mid, velocity, half_time,
+                        lengths=None):
+    """Krawczyk's operator iterated on the boxes [Xl, Xh] (n, 3) around xc (n, 3) with the
+    point matrices Y (n, 3, 3), for rho in [rho_lo, rho_hi] (n, 3), over the lengths' box
+    `lengths` ((lo (5,), hi (5,)), None: the geometry's): (proved (n,), X_lo, X_hi, the first
+    K (lo, hi)). rho_mid, velocity ((lo, hi) each) and half_time (n,): the mean-value form
+    along a motion, else None (F over the box of rho). The compiled kernel where it is built,
+    else numpy: the same bits. What `enclose_pose` runs, and what a re-check of a stored
+    enclosure runs (no Newton, no retry)."""
+    iterate = krawczyk_kernel(model, lengths) or partial(_iterations, lengths=lengths)
+    return iterate(model, rho_lo, rho_hi, xc, Xl, Xh, Y, iterations, rho_mid, velocity, half_time)
 
 
 def _iterations(model, rho_lo, rho_hi, xc, Xl, Xh, Y, iterations, rho_mid, velocity, half_time, *,
