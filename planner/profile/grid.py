@@ -26,6 +26,7 @@ margins are proved on its own pieces.
 from __future__ import annotations
 
 import math
+import threading
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -89,17 +90,25 @@ def _dilate(mask: np.ndarray, w: int) -> np.ndarray:
     return full[w:w + mask.size] > 0.5
 
 
+_highs = threading.local()
+"""This thread's HiGHS instance (`_lp`): one per thread, so that threads share nothing."""
+
+
 def _lp(c: np.ndarray, A_ub: np.ndarray, b_ub: np.ndarray, A_eq: np.ndarray, b_eq: np.ndarray) -> np.ndarray | None:
     """argmin c x subject to A_ub x <= b_ub, A_eq x = b_eq, x >= 0 (dense matrices), by HiGHS'
-    simplex, or None when it finds no optimum. A new HiGHS instance per call: nothing of an
-    earlier solve (a basis) can change this one's answer, and threads share nothing; it costs
-    0.09 ms, a fifth of what scipy's linprog wrapper adds to the same HiGHS solve."""
+    simplex, or None when it finds no optimum. One HiGHS instance per thread, reused: passModel
+    clears the incumbent model and everything solved for it (solution, basis, factorisation), so
+    nothing of an earlier solve can change this one's answer (tests/planner/profile/test_grid.py
+    holds the answers equal, bit for bit, to fresh instances'); a fresh instance costs 0.1 ms
+    more, and its first run a few tenths of a millisecond."""
     import highspy  # noqa: PLC0415 (only when a motion is put on its grid)
 
-    h = highspy.Highs()
-    for name, value in (("output_flag", False), ("primal_feasibility_tolerance", 1e-10),
-                        ("dual_feasibility_tolerance", 1e-10)):
-        h.setOptionValue(name, value)
+    h = getattr(_highs, "h", None)
+    if h is None:
+        h = _highs.h = highspy.Highs()
+        for name, value in (("output_flag", False), ("primal_feasibility_tolerance", 1e-10),
+                            ("dual_feasibility_tolerance", 1e-10)):
+            h.setOptionValue(name, value)
     A = np.vstack([A_ub, A_eq])
     lp = highspy.HighsLp()
     lp.num_col_, lp.num_row_ = c.size, A.shape[0]
@@ -121,6 +130,28 @@ def _lp(c: np.ndarray, A_ub: np.ndarray, b_ub: np.ndarray, A_eq: np.ndarray, b_e
     return np.array(h.getSolution().col_value)
 
 
+def _integrate1(p0: float, v0: float, a0: float, jerk: np.ndarray, h: float):
+    """One actuator's knot states (p, v, a), each (n + 1,), from its start state and jerks (n,)
+    held for h s each: `jerk_profile.integrate` on one column, bit for bit the column it gives
+    for the same actuator among three (the same element-wise operations and running sums)."""
+    p, v, a = jerk_profile.integrate(np.array([p0]), np.array([v0]), np.array([a0]), jerk[:, None],
+                                     np.full(jerk.size, h))
+    return p[:, 0], v[:, 0], a[:, 0]
+
+
+def _blocks(Ra: np.ndarray, Rv: np.ndarray, Rp: np.ndarray, *, p, v, a, base, f, q, tau, turns, J, A, V,
+            lo, hi) -> list[tuple[np.ndarray, list[tuple[float, np.ndarray]]]]:
+    """The inequality rows of `_solve_actuator` by kind, in the LP's order: (R J (rows, F), [(sign,
+    right-hand side (rows,)), ...]) with the row sign*R J <= rhs for each sign; unscaled."""
+    Rm = Rv[q] + Ra[q] * tau[:, None] + np.where(q[:, None] == f[None, :], tau[:, None] ** 2 / 2, 0.0)
+    vm = v[q] + a[q] * tau + base[q] * tau * tau / 2
+    out = [(R * J, [(1.0, cap - val), (-1.0, cap + val)]) for R, val, cap in ((Ra, a, A), (Rv, v, V), (Rm, vm, V))]
+    out += [(R * J, [(1.0, rhs)]) for R, rhs in turns]
+    if np.isfinite(lo) or np.isfinite(hi):
+        out.append((Rp * J, [(1.0, hi - p), (-1.0, p - lo)]))
+    return out
+
+
 def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: float, free: np.ndarray,
                     h: float, V: float, A: float, J: float, lo: float, hi: float,
                     extra: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None,
@@ -133,13 +164,17 @@ def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: f
     interval's midpoint; `extra` (intervals q, times tau into them, signs of the velocity there)
     are peaks found between those points: a peak near an end of its interval moves to that end
     (the acceleration there may not turn the velocity back: sign * a >= 0 at the interval's end,
-    <= 0 at its start), one inside is bounded at its time."""
+    <= 0 at its start), one inside is bounded at its time.
+
+    HiGHS is given the LP of the dense formulation (every row of every kind stacked and scaled,
+    those near their bound picked), but only the picked rows are built; which other rows the
+    solution violates is decided on products per kind, or on the dense product for a row within
+    rounding of its bound (tests/planner/profile/test_grid.py holds the result equal, bit for bit,
+    to the dense formulation's on random inputs)."""
     n = a_ref.size - 1
     base = np.clip(np.diff(a_ref) / h, -J, J)
     f = np.flatnonzero(free)
-    p, v, a = (x[:, 0] for x in jerk_profile.integrate(np.array([p0, 0, 0]), np.array([v0, 0, 0]),
-                                                     np.array([a0, 0, 0]), np.repeat(base[:, None], 3, 1),
-                                                     np.full(n, h)))
+    p, v, a = _integrate1(p0, v0, a0, base, h)
     if f.size == 0:
         return base if (abs(p[-1] - p1) <= 1e-12 * max(1.0, abs(p1)) and abs(v[-1] - v1) <= 1e-12 * V
                         and abs(a[-1] - a1) <= 1e-12 * A) else None
@@ -160,27 +195,22 @@ def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: f
         q, tau = np.concatenate([q, eq[inner]]), np.concatenate([tau, et[inner]])
         for k, side in ((eq[et >= 3 * h / 4] + 1, -es[et >= 3 * h / 4]), (eq[et <= h / 4], es[et <= h / 4])):
             turns.append((side[:, None] * Ra[k], -side * a[k]))  # side * a_k <= 0
-    Rm = Rv[q] + Ra[q] * tau[:, None] + np.where(q[:, None] == f[None, :], tau[:, None] ** 2 / 2, 0.0)
-    vm = v[q] + a[q] * tau + base[q] * tau * tau / 2
-    blocks_ub, rhs_ub = [], []
-    for R, val, cap in ((Ra, a, A), (Rv, v, V), (Rm, vm, V)):
-        blocks_ub += [R * J, -R * J]
-        rhs_ub += [cap - val, cap + val]
-    for R, rhs in turns:
-        blocks_ub.append(R * J)
-        rhs_ub.append(rhs)
     # variables x = d / J (F), and |d| split as x = xp - xm; LP in (xp, xm) >= 0
     F = f.size
-    if np.isfinite(lo) or np.isfinite(hi):
-        blocks_ub += [Rp * J, -Rp * J]
-        rhs_ub += [hi - p, p - lo]
-    G = np.vstack(blocks_ub)
-    g = np.concatenate(rhs_ub)
-    keep = np.isfinite(g) & np.any(G != 0, axis=1)
-    G, g = G[keep], g[keep]
-    # scale rows: each by its largest coefficient, so HiGHS' tolerances are relative
-    s = np.abs(G).max(axis=1)
-    G, g = G / s[:, None], g / s
+    blocks = _blocks(Ra, Rv, Rp, p=p, v=v, a=a, base=base, f=f, q=q, tau=tau, turns=turns, J=J, A=A, V=V,
+                     lo=lo, hi=hi)
+    # Per kind: each row scaled by its largest coefficient (HiGHS' tolerances are then relative),
+    # rows without a finite bound or without a coefficient left out; g: the scaled bounds of
+    # every row in the LP's order, `where`: (kind, sign, rows of the kind) of each run of g.
+    scale, g, where = [], [], []
+    for b, (RJ, sides) in enumerate(blocks):
+        s = np.abs(RJ).max(axis=1)
+        scale.append(s)
+        for sign, rhs in sides:
+            rows = np.flatnonzero(np.isfinite(rhs) & (s != 0))
+            g.append(rhs[rows] / s[rows])
+            where.append((b, sign, rows))
+    g = np.concatenate(g)
     E = np.vstack([Rp[-1], Rv[-1], Ra[-1]]) * J
     # (at rest the expressions of before: -x, not 0 - x, whose zero has another sign)
     e = np.array([p1 - p[-1], -v[-1] if v1 == 0 else v1 - v[-1], -a[-1] if a1 == 0 else a1 - a[-1]])
@@ -189,16 +219,41 @@ def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: f
     # |base + d| <= J on the free intervals: d / J in [-1 - base/J, 1 - base/J]
     Gj = np.vstack([np.hstack([np.eye(F), -np.eye(F)]), np.hstack([-np.eye(F), np.eye(F)])])
     gj = np.concatenate([1 - base[f] / J, 1 + base[f] / J])
+
+    def picked(mask: np.ndarray) -> np.ndarray:
+        """The scaled rows of the LP's order where mask (over g) is True, in that order."""
+        out, at = [], 0
+        for b, sign, rows in where:
+            sel = rows[mask[at:at + rows.size]]
+            at += rows.size
+            if sel.size:
+                R = blocks[b][0][sel] / scale[b][sel, None]
+                out.append(R if sign > 0 else -R)
+        return np.vstack(out) if out else np.zeros((0, F))
+
+    def response(x: np.ndarray) -> np.ndarray:
+        """G x for every row of g (G: the scaled rows): per kind R J x / s, within `_BAND` of
+        the dense G @ x; None where some row is that close to its bound g + 1e-10 (then only
+        the dense product says on which side it is)."""
+        y = [(blocks[b][0][rows] @ x) / scale[b][rows] * sign for b, sign, rows in where]
+        y = np.concatenate(y)
+        band = _BAND * (F + 2) * float(np.abs(x).sum())
+        return None if np.any(np.abs(y - (g + 1e-10)) <= band) else y
+
     # Only rows near their bound can become active (the change is small): solve with those,
     # add any other row the solution violates, solve again (a cutting-plane loop).
     near = g <= np.quantile(g, min(1.0, 64 / max(g.size, 1))) if g.size else np.zeros(0, bool)
     for _ in range(8):
-        Gn = G[near]
+        Gn = picked(near)
         sol = _lp(np.ones(2 * F), np.vstack([np.hstack([Gn, -Gn]), Gj]), np.concatenate([g[near], gj]),
                   np.hstack([E, -E]), e)
         if sol is None:
             return None
-        worse = (G @ (sol[:F] - sol[F:]) > g + 1e-10) & ~near
+        x = sol[:F] - sol[F:]
+        y = response(x)
+        if y is None:
+            y = picked(np.ones(g.size, bool)) @ x  # the dense product, as the LP's rows are stacked
+        worse = (y > g + 1e-10) & ~near
         if not worse.any():
             break
         near |= worse
@@ -212,12 +267,17 @@ def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: f
     room = np.abs(out[f]) < J * (1 - 1e-6)  # saturated jerks stay as they are
     E0 = np.vstack([Rp[-1], Rv[-1], Ra[-1]])[:, room]
     for _ in range(2 if room.any() else 0):
-        pe, ve, ae = (x_[-1, 0] for x_ in jerk_profile.integrate(np.array([p0, 0, 0]), np.array([v0, 0, 0]),
-                                                               np.array([a0, 0, 0]), np.repeat(out[:, None], 3, 1),
-                                                               np.full(n, h)))
+        pe, ve, ae = (x_[-1] for x_ in _integrate1(p0, v0, a0, out, h))
         miss = np.array([p1 - pe, -ve if v1 == 0 else v1 - ve, -ae if a1 == 0 else a1 - ae])
         out[f[room]] += np.linalg.lstsq(E0, miss, rcond=None)[0]
     return out
+
+
+_BAND = 4 * np.finfo(float).eps
+"""Per coefficient of a row: a bound on how far two evaluations of a scaled row's product with
+x (entries of size <= 1, in any order of summation, the scaling rounded or not) can differ,
+relative to sum |x|. A row farther than (F + 2) _BAND sum |x| from its bound is on the same side
+of it in both."""
 
 
 PEAK_RTOL = 1e-10
