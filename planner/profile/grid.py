@@ -338,9 +338,7 @@ def segment_on_grid(seg: SegmentResult, dt: float, limits: GridLimits,
                                           a1=seg.a[-1, i] if moving_end else 0.0)
                     if sol is None:
                         break
-                    p, v, a = (x[:, 0] for x in jerk_profile.integrate(
-                        np.array([seg.rho[0, i], 0, 0]), np.array([seg.v[0, i], 0, 0]),
-                        np.array([seg.a[0, i], 0, 0]), np.repeat(sol[:, None], 3, 1), np.full(n, dt)))
+                    p, v, a = _integrate1(seg.rho[0, i], seg.v[0, i], seg.a[0, i], sol, dt)
                     bad, at, sign = _peaks(v, a, sol, dt, limits.v[i])
                     if not bad.size:
                         break

@@ -111,3 +111,188 @@ def test_a_dt_finer_than_max_rows_allows_is_refused_before_any_work():
     with pytest.raises(ValueError, match=r"dt: .* more than MAX_ROWS"):
         p.trajectory(MIN_DT)
     assert MIN_DT not in p.__dict__.get("_outputs", {})
+
+
+# --- the lean LP build and the reused HiGHS instance give the dense formulation's answer -------------
+
+
+def _dense_solve_actuator(a_ref, *, p0, v0, a0, p1, free, h, V, A, J, lo, hi, extra=None, v1=0.0, a1=0.0):
+    """grid._solve_actuator as it was written first (every row of every kind built, stacked and
+    scaled; the states integrated on three copied columns): the reference the lean build must
+    equal bit for bit."""
+    from planner.profile.grid import _lp
+
+    n = a_ref.size - 1
+    base = np.clip(np.diff(a_ref) / h, -J, J)
+    f = np.flatnonzero(free)
+    p, v, a = (x[:, 0] for x in jerk_profile.integrate(np.array([p0, 0, 0]), np.array([v0, 0, 0]),
+                                                     np.array([a0, 0, 0]), np.repeat(base[:, None], 3, 1),
+                                                     np.full(n, h)))
+    if f.size == 0:
+        return base if (abs(p[-1] - p1) <= 1e-12 * max(1.0, abs(p1)) and abs(v[-1] - v1) <= 1e-12 * V
+                        and abs(a[-1] - a1) <= 1e-12 * A) else None
+    k = np.arange(n + 1)[:, None]
+    m = (k - f[None, :] - 1) * h
+    after = m >= 0
+    Ra = np.where(after, h, 0.0)
+    Rv = np.where(after, h * h / 2 + h * m, 0.0)
+    Rp = np.where(after, h ** 3 / 6 + h * h / 2 * m + h * m * m / 2, 0.0)
+    q = np.arange(n)
+    tau = np.full(n, h / 2)
+    turns = []
+    if extra is not None:
+        eq, et, es = extra
+        inner = (et > h / 4) & (et < 3 * h / 4)
+        q, tau = np.concatenate([q, eq[inner]]), np.concatenate([tau, et[inner]])
+        for k, side in ((eq[et >= 3 * h / 4] + 1, -es[et >= 3 * h / 4]), (eq[et <= h / 4], es[et <= h / 4])):
+            turns.append((side[:, None] * Ra[k], -side * a[k]))
+    Rm = Rv[q] + Ra[q] * tau[:, None] + np.where(q[:, None] == f[None, :], tau[:, None] ** 2 / 2, 0.0)
+    vm = v[q] + a[q] * tau + base[q] * tau * tau / 2
+    blocks_ub, rhs_ub = [], []
+    for R, val, cap in ((Ra, a, A), (Rv, v, V), (Rm, vm, V)):
+        blocks_ub += [R * J, -R * J]
+        rhs_ub += [cap - val, cap + val]
+    for R, rhs in turns:
+        blocks_ub.append(R * J)
+        rhs_ub.append(rhs)
+    F = f.size
+    if np.isfinite(lo) or np.isfinite(hi):
+        blocks_ub += [Rp * J, -Rp * J]
+        rhs_ub += [hi - p, p - lo]
+    G = np.vstack(blocks_ub)
+    g = np.concatenate(rhs_ub)
+    keep = np.isfinite(g) & np.any(G != 0, axis=1)
+    G, g = G[keep], g[keep]
+    s = np.abs(G).max(axis=1)
+    G, g = G / s[:, None], g / s
+    E = np.vstack([Rp[-1], Rv[-1], Ra[-1]]) * J
+    e = np.array([p1 - p[-1], -v[-1] if v1 == 0 else v1 - v[-1], -a[-1] if a1 == 0 else a1 - a[-1]])
+    se = np.abs(E).max(axis=1)
+    E, e = E / se[:, None], e / se
+    Gj = np.vstack([np.hstack([np.eye(F), -np.eye(F)]), np.hstack([-np.eye(F), np.eye(F)])])
+    gj = np.concatenate([1 - base[f] / J, 1 + base[f] / J])
+    near = g <= np.quantile(g, min(1.0, 64 / max(g.size, 1))) if g.size else np.zeros(0, bool)
+    for _ in range(8):
+        Gn = G[near]
+        sol = _lp(np.ones(2 * F), np.vstack([np.hstack([Gn, -Gn]), Gj]), np.concatenate([g[near], gj]),
+                  np.hstack([E, -E]), e)
+        if sol is None:
+            return None
+        worse = (G @ (sol[:F] - sol[F:]) > g + 1e-10) & ~near
+        if not worse.any():
+            break
+        near |= worse
+    else:
+        return None
+    x = sol[:F] - sol[F:]
+    out = base.copy()
+    out[f] = np.clip(base[f] + J * x, -J, J)
+    room = np.abs(out[f]) < J * (1 - 1e-6)
+    E0 = np.vstack([Rp[-1], Rv[-1], Ra[-1]])[:, room]
+    for _ in range(2 if room.any() else 0):
+        pe, ve, ae = (x_[-1, 0] for x_ in jerk_profile.integrate(np.array([p0, 0, 0]), np.array([v0, 0, 0]),
+                                                               np.array([a0, 0, 0]), np.repeat(out[:, None], 3, 1),
+                                                               np.full(n, h)))
+        miss = np.array([p1 - pe, -ve if v1 == 0 else v1 - ve, -ae if a1 == 0 else a1 - ae])
+        out[f[room]] += np.linalg.lstsq(E0, miss, rcond=None)[0]
+    return out
+
+
+def _actuator_cases(seed: int):
+    """Keyword arguments of `_solve_actuator` from a random segment: every actuator, a few free
+    widths, limits loosened or not, a stroke or none, peaks between the grid points (inside an
+    interval and near either end), a moving end."""
+    from planner.profile import grid
+
+    rng = np.random.default_rng(seed)
+    seg, lim = random_segment(rng)
+    dt = float(rng.choice([1e-3, 4e-3]))
+    n = max(1, math.ceil(seg.T / dt - 1e-9)) + int(rng.integers(0, 2))
+    tg = np.arange(n + 1) * dt
+    a_r = jerk_profile.evaluate(seg.t, seg.rho, seg.v, seg.a, seg.j, np.minimum(tg, seg.T))[2]
+    a_r[tg >= seg.T] = 0.0
+    for i in range(3):
+        for w in (0, 2, 20):
+            loose = float(rng.choice([1.0, 1.0 + 1e-3, 1.05]))
+            stroke = rng.random() < 0.5
+            lo = seg.rho[:, i].min() - (0.0 if rng.random() < 0.5 else 1e-4) if stroke else -np.inf
+            hi = seg.rho[:, i].max() + (0.0 if rng.random() < 0.5 else 1e-4) if stroke else np.inf
+            extra = None
+            if rng.random() < 0.5:
+                m = int(rng.integers(1, 6))
+                eq = rng.integers(0, n, m)
+                et = rng.choice([0.1, 0.5, 0.9], m) * dt * rng.uniform(0.9, 1.1, m)
+                extra = (eq, et, rng.choice([-1.0, 1.0], m))
+            yield dict(a_ref=a_r[:, i], p0=seg.rho[0, i], v0=0.0, a0=0.0, p1=seg.rho[-1, i],
+                       free=grid._dilate(grid._switch_intervals(seg, i, dt, n), w), h=dt,
+                       V=lim.v[i] * loose, A=lim.a[i] * loose, J=lim.j[i] * loose, lo=lo, hi=hi, extra=extra)
+
+
+@pytest.mark.parametrize("band", ["as is", "every row within it"])
+def test_the_lean_lp_build_gives_the_dense_formulations_jerks_bit_for_bit(band, monkeypatch):
+    from planner.profile import grid
+
+    if band != "as is":  # every violation check then takes the dense product
+        monkeypatch.setattr(grid, "_BAND", 1e300)
+    solved = 0
+    for seed in range(12):
+        for case in _actuator_cases(seed):
+            want = _dense_solve_actuator(**case)
+            got = grid._solve_actuator(**case)
+            msg = f"seed {seed}, free {int(case['free'].sum())}, extra {case['extra'] is not None}"
+            assert (want is None) == (got is None), msg
+            if want is not None:
+                solved += 1
+                assert np.array_equal(want.view(np.int64), got.view(np.int64)), msg
+    assert solved >= 50  # the comparison is not vacuous
+
+
+def test_the_reused_highs_instance_answers_as_a_fresh_one_in_any_order():
+    import highspy
+
+    from planner.profile import grid
+
+    lps = []
+    orig = grid._lp
+
+    def keep(*args):
+        lps.append(args)
+        return orig(*args)
+
+    for seed in range(6):
+        for case in _actuator_cases(seed):
+            grid._lp = keep
+            try:
+                grid._solve_actuator(**case)
+            finally:
+                grid._lp = orig
+
+    def fresh(c, A_ub, b_ub, A_eq, b_eq):
+        from scipy.sparse import csc_matrix
+
+        h = highspy.Highs()
+        for name, value in (("output_flag", False), ("primal_feasibility_tolerance", 1e-10),
+                            ("dual_feasibility_tolerance", 1e-10)):
+            h.setOptionValue(name, value)
+        A = csc_matrix(np.vstack([A_ub, A_eq]))
+        lp = highspy.HighsLp()
+        lp.num_col_, lp.num_row_ = c.size, A.shape[0]
+        lp.col_cost_ = c
+        lp.col_lower_, lp.col_upper_ = np.zeros(c.size), np.full(c.size, np.inf)
+        lp.row_lower_ = np.concatenate([np.full(b_ub.size, -np.inf), b_eq])
+        lp.row_upper_ = np.concatenate([b_ub, b_eq])
+        lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
+        lp.a_matrix_.start_, lp.a_matrix_.index_, lp.a_matrix_.value_ = A.indptr, A.indices, A.data
+        lp.a_matrix_.num_col_, lp.a_matrix_.num_row_ = c.size, A.shape[0]
+        h.passModel(lp)
+        h.run()
+        ok = h.getModelStatus() == highspy.HighsModelStatus.kOptimal
+        return np.array(h.getSolution().col_value) if ok else None
+
+    assert len(lps) >= 50
+    order = np.random.default_rng(0).permutation(len(lps))
+    for k in order:  # another order than the one they were made in: no state carries over
+        want, got = fresh(*lps[k]), grid._lp(*lps[k])
+        assert (want is None) == (got is None), k
+        if want is not None:
+            assert np.array_equal(want, got), k
