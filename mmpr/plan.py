@@ -477,6 +477,18 @@ def _version() -> str:
         return "unknown (not installed)"
 
 
+class _VersionAction(argparse.Action):
+    """--version: prints "<prog> <version>" and exits 0, as argparse's "version" action, but
+    reads the version (importlib.metadata: tens of milliseconds) only when asked for it."""
+
+    def __init__(self, option_strings, dest=argparse.SUPPRESS, default=argparse.SUPPRESS, help=None):
+        super().__init__(option_strings=option_strings, dest=dest, default=default, nargs=0, help=help)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        parser._print_message(f"{PROG} {_version()}\n", sys.stdout)
+        parser.exit()
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog=PROG,
@@ -523,7 +535,7 @@ def build_parser() -> argparse.ArgumentParser:
                         "its workers need mmpr installed); the outputs come back and are written here")
     p.add_argument("-j", "--jobs", type=_jobs, default=1, metavar="N",
                    help="plan up to N scenarios in parallel processes (default 1)")
-    p.add_argument("--version", action="version", version=f"{PROG} {_version()}")
+    p.add_argument("--version", action=_VersionAction, help="show program's version number and exit")
     g = p.add_mutually_exclusive_group()
     g.add_argument("-q", "--quiet", action="store_true", help="report failures only")
     g.add_argument("-v", "--verbose", action="store_true",
