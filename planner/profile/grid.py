@@ -143,8 +143,12 @@ def _blocks(Ra: np.ndarray, Rv: np.ndarray, Rp: np.ndarray, *, p, v, a, base, f,
             lo, hi) -> list[tuple[np.ndarray, list[tuple[float, np.ndarray]]]]:
     """The inequality rows of `_solve_actuator` by kind, in the LP's order: (R J (rows, F), [(sign,
     right-hand side (rows,)), ...]) with the row sign*R J <= rhs for each sign; unscaled."""
-    Rm = Rv[q] + Ra[q] * tau[:, None] + np.where(q[:, None] == f[None, :], tau[:, None] ** 2 / 2, 0.0)
-    vm = v[q] + a[q] * tau + base[q] * tau * tau / 2
+    if q.size == base.size:  # the midpoints only: q is 0 .. n - 1, tau h / 2 (the same values, no gathers)
+        Rm = Rv[:-1] + Ra[:-1] * tau[:1, None] + np.where(q[:, None] == f[None, :], tau[:1, None] ** 2 / 2, 0.0)
+        vm = v[:-1] + a[:-1] * tau + base * tau * tau / 2
+    else:
+        Rm = Rv[q] + Ra[q] * tau[:, None] + np.where(q[:, None] == f[None, :], tau[:, None] ** 2 / 2, 0.0)
+        vm = v[q] + a[q] * tau + base[q] * tau * tau / 2
     out = [(R * J, [(1.0, cap - val), (-1.0, cap + val)]) for R, val, cap in ((Ra, a, A), (Rv, v, V), (Rm, vm, V))]
     out += [(R * J, [(1.0, rhs)]) for R, rhs in turns]
     if np.isfinite(lo) or np.isfinite(hi):
@@ -235,8 +239,8 @@ def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: f
         """G x for every row of g (G: the scaled rows): per kind R J x / s, within `_BAND` of
         the dense G @ x; None where some row is that close to its bound g + 1e-10 (then only
         the dense product says on which side it is)."""
-        y = [(blocks[b][0][rows] @ x) / scale[b][rows] * sign for b, sign, rows in where]
-        y = np.concatenate(y)
+        Rx = [RJ @ x for RJ, _ in blocks]
+        y = np.concatenate([Rx[b][rows] / scale[b][rows] * sign for b, sign, rows in where])
         band = _BAND * (F + 2) * float(np.abs(x).sum())
         return None if np.any(np.abs(y - (g + 1e-10)) <= band) else y
 
