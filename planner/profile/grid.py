@@ -132,11 +132,35 @@ def _lp(c: np.ndarray, A_ub: np.ndarray, b_ub: np.ndarray, A_eq: np.ndarray, b_e
 
 def _integrate1(p0: float, v0: float, a0: float, jerk: np.ndarray, h: float):
     """One actuator's knot states (p, v, a), each (n + 1,), from its start state and jerks (n,)
-    held for h s each: `jerk_profile.integrate` on one column, bit for bit the column it gives
-    for the same actuator among three (the same element-wise operations and running sums)."""
-    p, v, a = jerk_profile.integrate(np.array([p0]), np.array([v0]), np.array([a0]), jerk[:, None],
-                                     np.full(jerk.size, h))
-    return p[:, 0], v[:, 0], a[:, 0]
+    held for h s each: `jerk_profile.integrate`'s operations on one column, in its order (so
+    bit for bit the column it gives for the same actuator among three; tests/planner/profile/
+    test_grid.py), without its per-call overhead."""
+    hh = np.full(jerk.size, h)
+    a = np.empty(jerk.size + 1)
+    v = np.empty(jerk.size + 1)
+    p = np.empty(jerk.size + 1)
+    a[0], v[0], p[0] = a0, v0, p0
+    np.add(a0, np.cumsum(jerk * hh), out=a[1:])
+    h2 = hh ** 2
+    np.add(v0, np.cumsum(a[:-1] * hh + jerk * h2 / 2.0), out=v[1:])
+    np.add(p0, np.cumsum(v[:-1] * hh + a[:-1] * h2 / 2.0 + jerk * hh ** 3 / 6.0), out=p[1:])
+    return p, v, a
+
+
+def _quantile(g: np.ndarray, q: float) -> float:
+    """np.quantile(g, q) (method "linear") of a finite 1-D g, with q in [0, 1]: the same
+    order statistics and the same interpolation (numpy's `_lerp`), so the same number (but
+    perhaps for a zero's sign: -0 and 0 tie in the order) and the same rows g <= it
+    (tests/planner/profile/test_grid.py), without np.quantile's per-call overhead (0.1 ms)."""
+    n = g.size
+    virtual = (n - 1) * q
+    k = math.floor(virtual)
+    if virtual >= n - 1:
+        return float(np.max(g))
+    low, high = np.partition(g, [k, k + 1])[[k, k + 1]]
+    gamma = virtual - k
+    diff = high - low
+    return float(high - diff * (1 - gamma)) if gamma >= 0.5 else float(low + diff * gamma)
 
 
 def _blocks(Ra: np.ndarray, Rv: np.ndarray, Rp: np.ndarray, *, p, v, a, base, f, q, tau, turns, J, A, V,
@@ -246,7 +270,7 @@ def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: f
 
     # Only rows near their bound can become active (the change is small): solve with those,
     # add any other row the solution violates, solve again (a cutting-plane loop).
-    near = g <= np.quantile(g, min(1.0, 64 / max(g.size, 1))) if g.size else np.zeros(0, bool)
+    near = g <= _quantile(g, min(1.0, 64 / max(g.size, 1))) if g.size else np.zeros(0, bool)
     for _ in range(8):
         Gn = picked(near)
         sol = _lp(np.ones(2 * F), np.vstack([np.hstack([Gn, -Gn]), Gj]), np.concatenate([g[near], gj]),

@@ -296,3 +296,33 @@ def test_the_reused_highs_instance_answers_as_a_fresh_one_in_any_order():
         assert (want is None) == (got is None), k
         if want is not None:
             assert np.array_equal(want, got), k
+
+
+def test_the_one_column_integration_is_jerk_profiles_bit_for_bit():
+    from planner.profile.grid import _integrate1
+
+    rng = np.random.default_rng(3)
+    for _ in range(200):
+        n = int(rng.integers(1, 3000))
+        h = float(rng.choice([1e-3, 4e-3, 1e-2, rng.uniform(1e-4, 2e-2)]))
+        jerk = rng.normal(0, 50, n) * (rng.random(n) < 0.7)
+        x0 = rng.normal(0, 1, 3) * (rng.random(3) < 0.8)
+        want = jerk_profile.integrate(x0[[0]], x0[[1]], x0[[2]], np.repeat(jerk[:, None], 3, 1), np.full(n, h))
+        got = _integrate1(x0[0], x0[1], x0[2], jerk, h)
+        for w, g in zip(want, got):
+            assert np.array_equal(w[:, 0].view(np.int64), g.view(np.int64))
+
+
+def test_the_quantile_is_numpys():
+    from planner.profile.grid import _quantile
+
+    rng = np.random.default_rng(4)
+    for _ in range(2000):
+        n = int(rng.integers(1, 5000))
+        g = rng.normal(0, 1, n) * 10.0 ** rng.integers(-12, 3)
+        if rng.random() < 0.3:  # ties
+            g = np.round(g, 1)
+        q = min(1.0, 64 / n) if rng.random() < 0.7 else float(rng.random())
+        want, got = np.quantile(g, q), _quantile(g.copy(), q)
+        assert got == want  # the same number (a zero's sign aside: the order statistics of -0 and 0 tie)
+        assert np.array_equal(g <= got, g <= want)  # so the same rows are near their bound
