@@ -175,7 +175,7 @@ def _blocks(Ra: np.ndarray, Rv: np.ndarray, Rp: np.ndarray, *, p, v, a, base, f,
         vm = v[q] + a[q] * tau + base[q] * tau * tau / 2
     out = [(R * J, [(1.0, cap - val), (-1.0, cap + val)]) for R, val, cap in ((Ra, a, A), (Rv, v, V), (Rm, vm, V))]
     out += [(R * J, [(1.0, rhs)]) for R, rhs in turns]
-    if np.isfinite(lo) or np.isfinite(hi):
+    if np.isfinite(lo) or np.isfinite(hi):  # (then Rp has every row)
         out.append((Rp * J, [(1.0, hi - p), (-1.0, p - lo)]))
     return out
 
@@ -212,7 +212,10 @@ def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: f
     after = m >= 0
     Ra = np.where(after, h, 0.0)
     Rv = np.where(after, h * h / 2 + h * m, 0.0)
-    Rp = np.where(after, h ** 3 / 6 + h * h / 2 * m + h * m * m / 2, 0.0)
+    stroke = bool(np.isfinite(lo) or np.isfinite(hi))
+    # the position's response: every row for the stroke's rows, else the end's (the same values)
+    mp = m if stroke else m[-1:]
+    Rp = np.where(mp >= 0, h ** 3 / 6 + h * h / 2 * mp + h * mp * mp / 2, 0.0)
     # velocity inside interval q at time tau: v_q + a_q tau + j_q tau^2 / 2
     q = np.arange(n)
     tau = np.full(n, h / 2)
