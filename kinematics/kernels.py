@@ -39,9 +39,24 @@ ENV = "MMPR_KERNELS"
 CHOICES = ("auto", "c", "numpy")
 
 
+_from_buffer = None
+"""ctypes.c_char.from_buffer and ctypes.addressof, once `_ptr` first runs (ctypes is imported
+only where kernels are used: `import kinematics` stays light)."""
+
+
 def _ptr(a: np.ndarray) -> int:
-    """The address of a C-contiguous array's data (cheaper than a.ctypes.data)."""
-    return a.__array_interface__["data"][0]
+    """The address of a C-contiguous array's data, a.__array_interface__["data"][0]: through
+    the buffer protocol where the array is writable and not empty (a quarter of the cost of
+    building the interface dict, which a kernel call pays per argument), else from it."""
+    global _from_buffer
+    if _from_buffer is None:
+        import ctypes
+
+        _from_buffer = (ctypes.c_char.from_buffer, ctypes.addressof)
+    try:
+        return _from_buffer[1](_from_buffer[0](a))
+    except (TypeError, ValueError, BufferError):  # read-only, empty or not contiguous
+        return a.__array_interface__["data"][0]
 
 
 class KernelsUnavailable(RuntimeError):

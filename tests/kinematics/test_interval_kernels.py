@@ -322,3 +322,16 @@ def test_libm_sin_and_cos_are_one_function_on_both_routes(monkeypatch):
     for a, b in zip(fast, slow):
         assert np.array_equal(np.isnan(a), np.isnan(b)) and np.isnan(a[-5:-2]).all()
         assert np.array_equal(_bits(a[~np.isnan(a)]), _bits(b[~np.isnan(b)]))
+
+
+def test_the_address_a_kernel_is_given_is_the_arrays_data():
+    from kinematics.kernels import _ptr
+
+    base = np.arange(30.0).reshape(10, 3)
+    read_only = base.copy()
+    read_only.flags.writeable = False
+    arrays = [base, base[2:], base[:0], read_only, np.empty(0), np.broadcast_to(np.ones(3), (4, 3)),
+              np.zeros((2, 3, 3)), np.zeros(5, np.uint8), base[:, 1], np.ascontiguousarray(base[::2])]
+    for a in arrays:
+        assert _ptr(a) == a.__array_interface__["data"][0], (a.shape, a.flags)
+    assert base.flags.writeable and not read_only.flags.writeable  # nothing of the arrays changed
