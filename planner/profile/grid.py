@@ -165,19 +165,32 @@ def _quantile(g: np.ndarray, q: float) -> float:
 
 def _blocks(Ra: np.ndarray, Rv: np.ndarray, Rp: np.ndarray, *, p, v, a, base, f, q, tau, turns, J, A, V,
             lo, hi) -> list[tuple[np.ndarray, list[tuple[float, np.ndarray]]]]:
-    """The inequality rows of `_solve_actuator` by kind, in the LP's order: (R J (rows, F), [(sign,
-    right-hand side (rows,)), ...]) with the row sign*R J <= rhs for each sign; unscaled."""
+    """The inequality rows of `_solve_actuator` by kind, in the LP's order: (R (rows, F), [(sign,
+    right-hand side (rows,)), ...]) with the row sign * R J <= rhs for each sign; unscaled.
+    In every kind a row's coefficients do not decrease towards its first column (the free
+    interval that ends first: the longest time since a change), so that column holds the row's
+    largest |R J| (`_row_scale`)."""
     if q.size == base.size:  # the midpoints only: q is 0 .. n - 1, tau h / 2 (the same values, no gathers)
         Rm = Rv[:-1] + Ra[:-1] * tau[:1, None] + np.where(q[:, None] == f[None, :], tau[:1, None] ** 2 / 2, 0.0)
         vm = v[:-1] + a[:-1] * tau + base * tau * tau / 2
     else:
         Rm = Rv[q] + Ra[q] * tau[:, None] + np.where(q[:, None] == f[None, :], tau[:, None] ** 2 / 2, 0.0)
         vm = v[q] + a[q] * tau + base[q] * tau * tau / 2
-    out = [(R * J, [(1.0, cap - val), (-1.0, cap + val)]) for R, val, cap in ((Ra, a, A), (Rv, v, V), (Rm, vm, V))]
-    out += [(R * J, [(1.0, rhs)]) for R, rhs in turns]
+    out = [(R, [(1.0, cap - val), (-1.0, cap + val)]) for R, val, cap in ((Ra, a, A), (Rv, v, V), (Rm, vm, V))]
+    out += [(R, [(1.0, rhs)]) for R, rhs in turns]
     if np.isfinite(lo) or np.isfinite(hi):  # (then Rp has every row)
-        out.append((Rp * J, [(1.0, hi - p), (-1.0, p - lo)]))
+        out.append((Rp, [(1.0, hi - p), (-1.0, p - lo)]))
     return out
+
+
+def _row_scale(R: np.ndarray, J: float) -> np.ndarray:
+    """max |R J| of each row (rows,) of a `_blocks` kind: |R J| of its first column. Every
+    coefficient there is a rounded expression that does not decrease with the time since the
+    change (Ra: h; Rv: h^2/2 + h m; Rp: h^3/6 + h^2/2 m + h m^2/2; the turns: +-h; Rm: Rv + h tau
+    after the change, tau^2/2 < h^2/2 on its own interval, 0 before), and rounding keeps that
+    order, so the first column's is the largest, exactly the dense maximum (tests/planner/
+    profile/test_grid.py)."""
+    return np.abs(R[:, 0] * J)
 
 
 def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: float, free: np.ndarray,
@@ -234,8 +247,8 @@ def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: f
     # rows without a finite bound or without a coefficient left out; g: the scaled bounds of
     # every row in the LP's order, `where`: (kind, sign, rows of the kind) of each run of g.
     scale, g, where = [], [], []
-    for b, (RJ, sides) in enumerate(blocks):
-        s = np.abs(RJ).max(axis=1)
+    for b, (R, sides) in enumerate(blocks):
+        s = _row_scale(R, J)
         scale.append(s)
         for sign, rhs in sides:
             rows = np.flatnonzero(np.isfinite(rhs) & (s != 0))
@@ -258,15 +271,15 @@ def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: f
             sel = rows[mask[at:at + rows.size]]
             at += rows.size
             if sel.size:
-                R = blocks[b][0][sel] / scale[b][sel, None]
+                R = blocks[b][0][sel] * J / scale[b][sel, None]  # (R J)[sel] / s, as the dense stack's
                 out.append(R if sign > 0 else -R)
         return np.vstack(out) if out else np.zeros((0, F))
 
     def response(x: np.ndarray) -> np.ndarray:
-        """G x for every row of g (G: the scaled rows): per kind R J x / s, within `_BAND` of
+        """G x for every row of g (G: the scaled rows): per kind (R x) J / s, within `_BAND` of
         the dense G @ x; None where some row is that close to its bound g + 1e-10 (then only
         the dense product says on which side it is)."""
-        Rx = [RJ @ x for RJ, _ in blocks]
+        Rx = [(R @ x) * J for R, _ in blocks]
         y = np.concatenate([Rx[b][rows] / scale[b][rows] * sign for b, sign, rows in where])
         band = _BAND * (F + 2) * float(np.abs(x).sum())
         return None if np.any(np.abs(y - (g + 1e-10)) <= band) else y

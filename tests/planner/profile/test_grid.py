@@ -326,3 +326,23 @@ def test_the_quantile_is_numpys():
         want, got = np.quantile(g, q), _quantile(g.copy(), q)
         assert got == want  # the same number (a zero's sign aside: the order statistics of -0 and 0 tie)
         assert np.array_equal(g <= got, g <= want)  # so the same rows are near their bound
+
+
+def test_a_rows_scale_is_its_largest_coefficient_exactly(monkeypatch):
+    from planner.profile import grid
+
+    seen = []
+    real = grid._row_scale
+
+    def checked(R, J):
+        got = real(R, J)
+        want = np.abs(R * J).max(axis=1)
+        assert np.array_equal(got, want)
+        seen.append(R.shape[0])
+        return got
+
+    monkeypatch.setattr(grid, "_row_scale", checked)
+    for seed in range(12):
+        for case in _actuator_cases(seed):
+            grid._solve_actuator(**case)
+    assert len(seen) >= 200 and sum(seen) >= 10_000  # every kind, many rows
