@@ -111,3 +111,21 @@ class GridError(PlanningError):
     def __init__(self, message: str = "", *, dt: float | None = None, **kw):
         super().__init__(message, **kw)
         self.dt = dt
+
+
+class PathError(PlanningError):
+    """A stop's task-space path (`Waypoint.path`) that no motion can follow: it crosses a margin,
+    changes the aspect or the working mode, or leaves the workspace, the pose bounds or the
+    stroke (`check`: the property, as the verifier names it). `stop`: the stop's name (e.g.
+    'goal'); `parameter`: the path parameter s in [0, 1] where it first does; `pose`: the
+    pose there (3,), in the mode's coordinates; `value`, `margin`: the quantity there and its
+    bound (None where it has none: out of reach)."""
+
+    def __init__(self, message: str = "", *, stop: str | None = None, parameter: float | None = None,
+                 pose=None, value: float | None = None, margin: float | None = None, **kwargs):
+        super().__init__(message, **kwargs)
+        self.stop = stop
+        self.parameter = parameter
+        self.pose = pose
+        self.value = value
+        self.margin = margin

@@ -409,7 +409,9 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
          warm_starts: Mapping[Signature, WarmStart] | None = None) -> Plan:
     """Plan and verify a motion; raises a `PlanningError` subclass saying why when none is found.
     `warm_starts`: NLP solutions to start from (`Plan.warm_starts` of an earlier plan) where
-    `options.warm_start` is set. With pass-through waypoints (`Waypoint.stop` False) the
+    `options.warm_start` is set. With task-space paths (`Waypoint.path`) each path is scanned
+    first (a `PathError` names the path parameter, the pose and the margin where it fails),
+    then its leg is the motion along it (`planner.path_plan`). With pass-through waypoints (`Waypoint.stop` False) the
     request with every waypoint at rest is planned first, then its runs through them merged
     where that is faster and verified (`planner.pass_through`): never slower than that plan.
     The result depends on the arguments only (and, where one of the options' wall-time
@@ -425,6 +427,17 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
         "options", options, PlannerOptions, "a PlannerOptions or None")
     if warm_starts is not None and not isinstance(warm_starts, Mapping):
         raise ValueError(f"warm_starts: must be None or a mapping (Plan.warm_starts), got {warm_starts!r:.60}")
+    if request.has_paths:
+        # Task-space paths (planner.path_plan): the stops, then every path scanned (a PathError
+        # names where it fails), then the request without its paths planned, then each path's
+        # leg replaced by the motion along it.
+        from planner.path_plan import plan_paths, scan_paths  # noqa: PLC0415
+        req = replace(request, margins=request.margins.resolve(robot))
+        for name, wp in zip(stop_names(req), req.stops):
+            check_stop(robot, req, name, wp)
+        scan_paths(robot, req)
+        base = plan(robot, req.without_paths(), options, warm_starts=warm_starts)
+        return plan_paths(robot, req, base, options)
     if request.passes_through:
         # The motion with every waypoint at rest first: the fallback, never slower (planner.pass_through).
         from planner.pass_through import pass_through  # noqa: PLC0415

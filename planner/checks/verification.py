@@ -116,6 +116,8 @@ class Verification:
     certify: bool = False
     passes: list = field(default_factory=list)
     """Where each pass-through waypoint is passed (`WaypointPass`), in order."""
+    paths: list = field(default_factory=list)
+    """How closely each stop's task-space path is followed (`planner.checks.paths.PathFinding`)."""
 
     @property
     def ok(self) -> bool:
@@ -630,7 +632,11 @@ def verify_motion(robot: Robot, request: PlanRequest, motion, certify: bool = Fa
                     _add(out, Check.SWITCH, s + 1, t0 + seg.T, off, ctx.tol.position,
                          f"switch {int(seg.mode)} -> {int(nxt.mode)} off its transition manifold")
     passes = check_passes(ctx, motion, stops, matched, refs, out)
-    return Verification(out, verdicts, certify, passes)
+    paths = []
+    if request.has_paths:  # task-space paths (Waypoint.path): the DK pose within path_tolerance
+        from planner.checks.paths import check_paths  # noqa: PLC0415
+        paths = check_paths(ctx, request, motion, matched, refs, out)
+    return Verification(out, verdicts, certify, passes, paths)
 
 
 # -- pass-through waypoints ---------------------------------------------------------------------------
@@ -995,7 +1001,7 @@ def verify_trajectory(robot: Robot, request: PlanRequest, traj, certify: bool = 
     result = verify_motion(robot, req, motion, certify=certify)
     out += result.violations
     _check_pose_column(ctx, traj, motion, out)
-    return Verification(out, result.segments, certify, result.passes)
+    return Verification(out, result.segments, certify, result.passes, result.paths)
 
 
 def trajectory_passes(robot: Robot, request: PlanRequest, traj) -> list[WaypointPass]:

@@ -17,6 +17,8 @@ import numpy as np
 from kinematics import FULL_COORDS, Mode, Robot, as_mode
 from kinematics.modes import as_working_mode
 
+from planner.model.path import Path, PathSpec, PathTolerance
+
 MARGIN_FRACTION_DET_A = 0.03
 """Default |det A| margin of a mode: this fraction of |det A| at the home pose (y = 0), the
 largest over the 8 working modes, of the robot's own geometry. det A's scale differs a lot
@@ -311,19 +313,24 @@ class Waypoint:
 
     `mode`: 1-4 (or a `Mode`); `pose`: 3 finite numbers (lengths in the robot's unit, alpha in
     rad with |alpha| <= pi, the scenario layer's rule). `unwrapped`: alpha may lie beyond +-pi
-    (a pose on a motion that has turned through +-pi, as the planner's own states are). A value
-    out of these rules is a ValueError naming the argument."""
+    (a pose on a motion that has turned through +-pi, as the planner's own states are).
+    `path`: None, or the task-space path (`planner.model.path.PathSpec`: a line or an arc) the
+    pose follows from the stop before it to this one (`check_paths`). A value out of these
+    rules is a ValueError naming the argument."""
 
     mode: Mode
     pose: np.ndarray
     unwrapped: bool = field(default=False, kw_only=True, compare=False, repr=False)
     stop: bool = field(default=True, kw_only=True)
+    path: PathSpec | None = field(default=None, kw_only=True)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "mode", as_mode(self.mode))
         pose = check_vector("pose", self.pose)
         object.__setattr__(self, "unwrapped", check_flag("unwrapped", self.unwrapped))
         object.__setattr__(self, "stop", check_flag("stop", self.stop))
+        if self.path is not None:
+            check_instance("path", self.path, PathSpec, "a PathSpec or None")
         if not self.unwrapped:
             check_alpha("pose", self.mode, pose)
         object.__setattr__(self, "pose", pose)
@@ -474,6 +481,8 @@ class PlanRequest:
     objective: Objective = Objective.TIME
     pose_bounds: dict[str, tuple[float, float]] | None = None
     """Optional bounds on full-pose coordinates ('x', 'y', 'z', 'alpha'), kept in every mode."""
+    path_tolerance: PathTolerance = field(default_factory=PathTolerance)
+    """How far the pose may stray from a stop's path (`Waypoint.path`; default 1e-5 l, 1e-5 rad)."""
 
     def __post_init__(self) -> None:
         check_instance("start", self.start, Waypoint, "a Waypoint or an ActuatorStart")
@@ -512,12 +521,35 @@ class PlanRequest:
             check_instance(f"waypoints[{i}]", wp, Waypoint, "a Waypoint")
         object.__setattr__(self, "waypoints", waypoints)
         check_pass_through(self.start, waypoints, self.goal)
+        if self.path_tolerance is None:
+            object.__setattr__(self, "path_tolerance", PathTolerance())
+        check_instance("path_tolerance", self.path_tolerance, PathTolerance, "a PathTolerance or None")
+        check_paths(self.start, waypoints, self.goal)
         object.__setattr__(self, "objective", _member(Objective, self.objective, "objective"))
 
     @property
     def stops(self) -> tuple[Waypoint, ...]:
         """Start, waypoints (pass-through ones too) and goal, in order."""
         return (self.start, *self.waypoints, self.goal)
+
+    @property
+    def has_paths(self) -> bool:
+        """Whether a stop is reached along a task-space path (`Waypoint.path`)."""
+        return any(wp is not None and wp.path is not None for wp in self.stops)
+
+    def paths(self) -> list[tuple[int, Path]]:
+        """(index in `stops` of the stop reached along it, the resolved `Path`) of every path."""
+        stops = self.stops
+        return [(q, Path.between(wp.mode, stops[q - 1].pose, wp.path, wp.pose))
+                for q, wp in enumerate(stops) if q and wp is not None and wp.path is not None]
+
+    def without_paths(self) -> "PlanRequest":
+        """The same stops without their paths (the plan the paths' legs are put into)."""
+        if not self.has_paths:
+            return self
+        strip = lambda wp: wp if wp is None or wp.path is None else replace(wp, path=None)  # noqa: E731
+        return replace(self, start=strip(self.start), goal=strip(self.goal),
+                       waypoints=tuple(strip(wp) for wp in self.waypoints))
 
     @property
     def passes_through(self) -> bool:
@@ -563,3 +595,30 @@ def check_pass_through(start: Waypoint, waypoints: tuple[Waypoint, ...], goal: W
                 raise ValueError(f"waypoints[{i}].stop: a pass-through waypoint (stop: false) must be in the "
                                  f"mode of the stops around it (a mode switch happens at rest): it is in mode "
                                  f"{int(wp.mode)}, {name} in mode {int(other.mode)}")
+
+
+def check_paths(start: Waypoint, waypoints: tuple[Waypoint, ...], goal: Waypoint | None) -> None:
+    """The rules of task-space paths (`Waypoint.path`), each a ValueError naming the field: the
+    start has none (no stop before it); a path leads from the stop before it in the same mode
+    (a mode switch is no path); not from a moving start; not in a request with pass-through
+    waypoints (not supported yet); an arc's via point has the mode's position coordinates and
+    is not collinear with the two stops."""
+    if start.path is not None:
+        raise ValueError("start.path: the start has no stop before it to follow a path from")
+    stops = (start, *waypoints) + (() if goal is None else (goal,))
+    names = ["start"] + [f"waypoints[{i}]" for i in range(len(waypoints))] + (["goal"] if goal is not None else [])
+    passing = any(not wp.stop for wp in waypoints)
+    for q in range(1, len(stops)):
+        wp, prev = stops[q], stops[q - 1]
+        if wp.path is None:
+            continue
+        name = f"{names[q]}.path"
+        if passing:
+            raise ValueError(f"{name}: a path cannot be combined with pass-through waypoints (stop: false) in one "
+                             f"request (not supported yet)")
+        if prev.mode != wp.mode:
+            raise ValueError(f"{name}: a path stays in one mode, but the stop before it is in mode {int(prev.mode)} "
+                             f"and this one in mode {int(wp.mode)}")
+        if q == 1 and getattr(start, "moving", False):
+            raise ValueError(f"{name}: the leg from a moving start (velocity or acceleration) cannot follow a path")
+        Path.between(wp.mode, prev.pose, wp.path, wp.pose, name=name)

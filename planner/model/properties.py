@@ -47,6 +47,7 @@ class Check(StrEnum):
     DWELL = "dwell"
     STOP_AT = "stop_at"
     PASS = "pass"
+    PATH = "path"
 
 
 class Cure(Enum):
@@ -94,6 +95,7 @@ PROPERTIES = (
     Property(Check.DWELL, Cure.NONE, "a switch rests for at least transitions.dwell"),
     Property(Check.STOP_AT, Cure.NONE, "a stop requested at a time is at rest there"),
     Property(Check.PASS, Cure.NONE, "each pass-through waypoint is passed within tolerance, in order"),
+    Property(Check.PATH, Cure.NONE, "a stop's task-space path is followed within path_tolerance"),
 )
 """One row per property, in `Check`'s order."""
 

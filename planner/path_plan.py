@@ -1,0 +1,193 @@
+"""Stops reached along task-space paths (`Waypoint.path`: a line or an arc).
+
+`plan` hands a request with paths here (`plan_paths`):
+
+1. every stop is checked as usual (`pipeline.check_stop`), then every path is scanned densely
+   in s (`scan_path`, SCAN_SAMPLES points, the first failure located by bisection): the IK
+   along it (the workspace), the kinematic bounds of `KINEMATIC_BOUNDS` (s_A det A >= eps_A,
+   every det A factor keeping its sign at the previous stop, sigma_i B_ii > 0, sigma_1 sigma_2
+   sigma_3 det B >= eps_B), the pose bounds and the stroke. A path that fails is refused
+   before any timing with a `PathError` naming the stop, the path parameter s, the pose there
+   and the margin (mmpr-plan: exit 3);
+2. the request without its paths is planned by the pipeline (the legs between stops without a
+   path, and the route of every leg);
+3. each path's leg is replaced by the motion along the path (`time_path`: the jerk-limited
+   time-optimal law of `planner.profile.path_timing` on the output grid), verified (limits
+   exactly, margins on dense samples, the distance from the path: `Check.PATH`) and certified
+   like every segment; a limit failure (the law's constraints hold at its knots and midpoints
+   only) retries within LIMIT_RETRY x the limits;
+4. the whole motion is verified again (`verify_motion`, which checks the paths too).
+
+A path's leg is one segment from rest to rest in one mode (no switch, no pass-through
+waypoint on it).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import replace
+
+import numpy as np
+
+from kinematics import Robot
+
+from planner.errors import PathError, VerificationError
+from planner.model.motion import Motion, NodeKind, aligned_starts, node_rests
+from planner.model.path import Path
+from planner.model.properties import (KINEMATIC_BOUNDS, LIMIT_CHECKS, Bound, Check, bound_values,
+                                      kinematic_bound_name, kinematic_values)
+from planner.checks.paths import off_path_message, segment_distance
+from planner.checks.verification import CheckedSegment, Context, pose_bound_excess, verify_motion, verify_segment
+from planner.profile import path_timing
+
+SCAN_SAMPLES = 4001
+"""Points of s in [0, 1] at which a path is scanned before it is timed."""
+LIMIT_RETRY = (1.0, 0.95, 0.9, 0.8)
+"""Factors on path_timing.LIMIT_FACTOR tried in turn when the motion along a path passes a limit."""
+
+
+def _conditions(robot: Robot, ctx: Context, path: Path, s: np.ndarray, sign_f: np.ndarray | None):
+    """Per condition (name, check, ok (m,), value (m,), bound) at path parameters s (m,); and the
+    det A factor signs at s[0] (the aspect kept, when sign_f is None)."""
+    mode = path.mode
+    X = path.pose(s)
+    rho = robot.ik(mode, X, ctx.sigma)
+    reach = np.isfinite(rho).all(axis=1)
+    Xs, rs = np.where(reach[:, None], X, X[0]), np.where(reach[:, None], rho, rho[0])
+    if sign_f is None:
+        sign_f = np.sign(robot.det_a_factors(mode, X[0], rho[0]))
+    out = [("the pose is out of the working mode's reach (the IK has no solution)", Check.WORKING_MODE,
+            reach, np.where(reach, 0.0, np.nan), None)]
+    vals = kinematic_values(robot, mode, Xs, rs, sign_f=sign_f, sigma=ctx.sigma)
+    bounds = bound_values(ctx.eps_a[mode], ctx.eps_b[mode])
+    for row in KINEMATIC_BOUNDS:
+        v = np.asarray(vals[row.check], float)
+        b = bounds[row.bound]
+        cols = v.reshape(len(s), -1)
+        for n in range(cols.shape[1]):
+            ok = (cols[:, n] > b) if row.bound is Bound.POSITIVE else (cols[:, n] >= b)
+            label = kinematic_bound_name(row, n + 1 if row.per_factor else None)
+            out.append((label, row.check, ok | ~reach, cols[:, n], b))
+    for c, col, excess, tol in pose_bound_excess(ctx, mode, Xs):
+        out.append((f"{c} within pose_bounds.{c} {list(ctx.pose_bounds[c])}", Check.POSE_BOUND, (excess <= tol) | ~reach,
+                    col, None))
+    if ctx.limits.stroke is not None:
+        lo, hi = ctx.limits.stroke_bounds()
+        for i in range(3):
+            ok = (rs[:, i] >= lo[i]) & (rs[:, i] <= hi[i])
+            out.append((f"rho_{i + 1} within the stroke [{lo[i]:g}, {hi[i]:g}]", Check.STROKE, ok | ~reach,
+                        rs[:, i], None))
+    return out, sign_f
+
+
+def scan_path(robot: Robot, ctx: Context, path: Path, name: str) -> None:
+    """Raise a `PathError` at the first path parameter where `path` (the path of stop `name`)
+    leaves the workspace or crosses a bound (module doc, step 1), located to 1e-9 in s."""
+    s = np.linspace(0.0, 1.0, SCAN_SAMPLES)
+    conds, sign_f = _conditions(robot, ctx, path, s, None)
+    first = [(int(np.argmax(~ok)), q) for q, (_, _, ok, _, _) in enumerate(conds) if not ok.all()]
+    if not first:
+        return
+    k, q = min(first)
+    lo, hi = (s[k - 1], s[k]) if k > 0 else (0.0, 0.0)
+    while hi - lo > 1e-9:  # bisection on this condition: where it first fails
+        mid = 0.5 * (lo + hi)
+        if _conditions(robot, ctx, path, np.array([0.0, mid]), sign_f)[0][q][2][1]:
+            lo = mid
+        else:
+            hi = mid
+    conds_at = _conditions(robot, ctx, path, np.array([0.0, hi]), sign_f)[0][q]
+    label, check, _, value, bound = conds_at
+    pose = path.pose(np.array([hi]))[0]
+    coords = robot.model(path.mode).spec.coords
+    shown = ", ".join(f"{c} = {v:.6g}" for c, v in zip(coords, pose))
+    what = label if bound is None else f"{label} = {value[1]:.4g}, below its bound {bound:.4g}"
+    if check is Check.ASPECT:
+        what += " (the path crosses det A = 0: a parallel singularity)"
+    elif check is Check.DET_A_MARGIN:
+        what += f" (the det A margin of mode {int(path.mode)}: the path comes too close to a parallel singularity)"
+    elif check is Check.DET_B_MARGIN:
+        what += f" (the det B margin of mode {int(path.mode)}: too close to a serial singularity)"
+    raise PathError(f"{name}.path ({path.kind}): at path parameter s = {hi:.6f} (pose {shown}): {what}; no motion "
+                    f"can follow this path", stop=name, parameter=float(hi), pose=pose, check=check,
+                    value=None if bound is None else float(value[1]), margin=bound)
+
+
+def time_path(robot: Robot, ctx: Context, path: Path, *, name: str, tolerance, index: int, dt: float,
+              certify: bool) -> tuple[CheckedSegment, path_timing.TimeLaw]:
+    """The verified (and, with `certify`, certified) segment along `path` on the output grid of
+    dt (module doc, step 3) and its time law; a PathError (limits or margins the motion along
+    it cannot keep) or a VerificationError (off the path) when none is found."""
+    fn = path_timing.path_functions(robot, path, ctx.sigma)
+    tol = tolerance.per_coordinate(path.mode, robot.geometry.l)
+    rho0 = robot.ik(path.mode, path.start, ctx.sigma)
+    sign_f = np.sign(robot.det_a_factors(path.mode, path.start, rho0))
+    last = None
+    for k in LIMIT_RETRY:
+        law = path_timing.optimal_law(fn, ctx.limits, factor=path_timing.LIMIT_FACTOR * k)
+        seg = path_timing.segment_on_path(fn, law, robot, dt=dt)
+        found = verify_segment(ctx, seg, seg.X[0], index=index, sign_f=sign_f, certify=certify)
+        bad = [v for v in found.violations if v.check is not Check.CERTIFICATE]
+        if found.dense is not None and not bad:
+            dist, t, s, pose, _ = segment_distance(ctx, path, seg, found.dense, tol)
+            if not dist <= 1.0:
+                raise VerificationError(f"{name}.path ({path.kind}): " + off_path_message(ctx, name, path, pose, s)
+                                        + f" at {t:.6f} s into the leg (output.dt {dt:g} s)",
+                                        segment=index, check=Check.PATH)
+            ts, poses = found.dense
+            seg = replace(seg, X=poses[np.clip(np.searchsorted(ts, seg.t), 0, len(ts) - 1)])
+            return CheckedSegment(seg, found), law
+        last = bad
+        if not {v.check for v in bad} <= LIMIT_CHECKS:
+            break
+    v = last[0]
+    raise PathError(f"{name}.path ({path.kind}): no motion along the path passes the verifier: {v}", stop=name,
+                    check=v.check)
+
+
+def scan_paths(robot: Robot, request) -> None:
+    """`scan_path` on every path of `request` (margins resolved for `robot`), in order."""
+    ctx = Context.of(robot, request)
+    names = ["start"] + [f"waypoints[{i}]" for i in range(len(request.waypoints))] + ["goal"]
+    for q, path in request.paths():
+        scan_path(robot, ctx, path, names[q])
+
+
+def plan_paths(robot: Robot, req, base, options):
+    """The plan `base` (a `planner.pipeline.Plan` of `req.without_paths()`) with the leg of every
+    path of `req` (margins resolved for `robot`; the paths scanned: `scan_paths`) replaced by
+    the motion along it (module doc, steps 3 and 4): a Plan for `req`."""
+    t0 = time.perf_counter()
+    ctx = Context.of(robot, req)
+    names = ["start"] + [f"waypoints[{i}]" for i in range(len(req.waypoints))] + ["goal"]
+    legs = req.paths()
+    motion = base.motion
+    stop_nodes = [k for k, n in enumerate(motion.nodes) if n.kind is NodeKind.STOP]
+    segments, nodes = list(motion.segments), list(motion.nodes)
+    refs = list(motion.references or [None] * len(segments))
+    found = list(getattr(base, "_findings", None) or [None] * len(segments))
+    optimised = list(base.optimised)
+    laws = {}
+    for q, path in reversed(legs):  # from the end: the indices before stay valid
+        a, b = stop_nodes[q - 1], stop_nodes[q]
+        checked, law = time_path(robot, ctx, path, name=names[q], tolerance=req.path_tolerance, index=a,
+                                 dt=options.output_dt, certify=options.certify)
+        laws[q] = law
+        segments[a:b] = [checked.segment]
+        nodes[a + 1:b] = []
+        refs[a:b] = [checked.findings.dense]
+        found[a:b] = [checked.findings]
+        optimised[a:b] = [None]
+    # the findings were computed from time 0 of their segment: verify_motion shifts their times
+    starts = aligned_starts([s.T for s in segments], node_rests(nodes, req.transitions.dwell), options.output_dt)
+    new = Motion(tuple(segments), tuple(nodes), starts, tuple(refs))
+    verification = verify_motion(robot, req, new, certify=options.certify, known=found)
+    if not verification.ok:
+        v = verification.violations[0]
+        raise VerificationError("verification failed: " + "; ".join(verification.lines()[:3]), segment=v.segment,
+                                check=v.check, verification=verification)
+    result = replace(base, request=req, motion=new, verification=verification, optimised=optimised)
+    result.stats = replace(base.stats, t_plan=base.stats.t_plan + time.perf_counter() - t0)
+    result.path_laws = laws  # the time laws by stop index (the benchmark reads them)
+    result._findings = found
+    return result

@@ -1,0 +1,275 @@
+"""The time along a task-space path (`planner.model.path.Path`), jerk-limited.
+
+The actuators follow rho(s) = IK(P(s)) for the path parameter s in [0, 1] (`path_functions`:
+rho and its first three derivatives in s, by CasADi's differentiation of the symbolic IK).
+The time law s(t) is piecewise-constant jerk in s (s''' constant on each of `KNOTS` equal
+intervals of a free duration T), and through the chain rule
+
+    rho' = r1 s',  rho'' = r1 s'' + r2 s'^2,  rho''' = r1 s''' + 3 r2 s' s'' + r3 s'^3
+
+(r_k = d^k rho / ds^k) the actuators' velocity, acceleration and jerk limits are constraints on
+(s, s', s'', s''') at every knot and interval midpoint: the jerk-limited time-optimal path
+parameterisation written as a small NLP (IPOPT; TOPP-RA and its jerk-limited variants solve the
+same problem by passes over a grid of s, which a jerk limit makes non-convex). It starts from
+the baseline (`baseline_law`: the rest-to-rest polynomial s(tau) = 35 tau^4 - 84 tau^5 +
+70 tau^6 - 20 tau^7 slowed down until every limit holds) and plans within `LIMIT_FACTOR` x the
+limits (the constraints hold at the knots and midpoints only; the verifier checks the result
+exactly).
+
+The motion written is piecewise-constant jerk in rho on the output grid of dt
+(`segment_on_path`): per actuator the jerk of each grid interval follows the path's
+acceleration rho''(t) from one grid point to the next, with a feedback on the state error
+(`FEEDBACK_RATE`, a stable discrete triple integrator) so that the integration's error does
+not grow, and a last least-squares change of the jerks meets the goal's rho at rest exactly.
+The rows then are the path to ~1e-9 l at 1 ms; the verifier measures the distance of its DK
+poses from the path (`Check.PATH`).
+Units: lengths in the robot's unit, time in s.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from kinematics import Mode, Robot
+
+from planner.model import jerk_profile
+from planner.model.path import Path
+from planner.model.segment import SegmentResult
+
+KNOTS = 80
+"""Intervals of the time law's NLP."""
+LIMIT_FACTOR = 0.98
+"""The NLP plans within this fraction of each limit (the constraints hold at its knots and
+midpoints; between them, and after the output grid's tracking, the rest is room)."""
+FEEDBACK_RATE = 150.0
+"""rad/s: the poles exp(-FEEDBACK_RATE dt) (triple) of the grid tracking's error dynamics."""
+SMOOTH_WEIGHT = 1e-4
+"""Weight of the time law's jerk term sum h (s'''/s'''_0)^2 against its duration (a tie-break:
+among nearly equally fast laws the smoothest)."""
+
+
+def _poly(tau: np.ndarray):
+    """The rest-to-rest polynomial s(tau) on [0, 1] and its first three derivatives."""
+    t = np.asarray(tau, float)
+    s = 35 * t**4 - 84 * t**5 + 70 * t**6 - 20 * t**7
+    d1 = 140 * t**3 - 420 * t**4 + 420 * t**5 - 140 * t**6
+    d2 = 420 * t**2 - 1680 * t**3 + 2100 * t**4 - 840 * t**5
+    d3 = 840 * t - 5040 * t**2 + 8400 * t**3 - 4200 * t**4
+    return s, d1, d2, d3
+
+
+@dataclass(frozen=True)
+class PathFunctions:
+    """rho(s) along a path and its derivatives: `derivatives` a CasADi Function s -> (rho,
+    r1, r2, r3), each (3,); `numeric(s)` the same at s (m,), each (m, 3)."""
+
+    path: Path
+    derivatives: object
+
+    def numeric(self, s: np.ndarray) -> tuple[np.ndarray, ...]:
+        s = np.atleast_1d(np.asarray(s, float))
+        f = self.derivatives.map(s.size)
+        return tuple(np.asarray(x).T for x in f(s[None, :]))
+
+
+def path_functions(robot: Robot, path: Path, sigma) -> PathFunctions:
+    """`PathFunctions` of `path` for `robot` in working mode sigma (3,)."""
+    import casadi as ca  # noqa: PLC0415
+
+    s = ca.SX.sym("s")
+    X = path.pose(s, ca)
+    rho = robot.casadi(path.mode)["ik"](X, ca.DM(np.asarray(sigma, float)))
+    r1 = ca.jacobian(rho, s)
+    r2 = ca.jacobian(r1, s)
+    r3 = ca.jacobian(r2, s)
+    return PathFunctions(path, ca.Function("rho_path", [s], [rho, r1, r2, r3]))
+
+
+def _rates(fn: PathFunctions, s, sd, sdd, sddd):
+    """rho's velocity, acceleration and jerk (m, 3) along the law (s, s', s'', s''') (m,)."""
+    _, r1, r2, r3 = fn.numeric(s)
+    sd, sdd, sddd = (np.asarray(x, float)[:, None] for x in (sd, sdd, sddd))
+    return r1 * sd, r1 * sdd + r2 * sd**2, r1 * sddd + 3 * r2 * sd * sdd + r3 * sd**3
+
+
+def baseline_law(fn: PathFunctions, limits, samples: int = 2001) -> float:
+    """The baseline's duration T (s): s(t) = poly(t / T) (module doc) with the least T at which
+    |rho'| <= v_max, |rho''| <= a_max, |rho'''| <= j_max at `samples` points (a time scaling:
+    velocity / T, acceleration / T^2, jerk / T^3)."""
+    tau = np.linspace(0.0, 1.0, samples)
+    s, d1, d2, d3 = _poly(tau)
+    v, a, j = _rates(fn, s, d1, d2, d3)
+    V, A, J = (np.asarray(x, float) for x in (limits.max_velocity, limits.max_acceleration, limits.max_jerk))
+    return float(max(np.max(np.abs(v) / V), math.sqrt(np.max(np.abs(a) / A)), np.cbrt(np.max(np.abs(j) / J))))
+
+
+@dataclass(frozen=True)
+class TimeLaw:
+    """s(t) piecewise-constant jerk: knot times t (N + 1,), knot states s, s', s'' (N + 1,),
+    jerks (N,); duration T (s); `solver`: how it was found ('ipopt' or 'baseline')."""
+
+    t: np.ndarray
+    s: np.ndarray
+    sd: np.ndarray
+    sdd: np.ndarray
+    sddd: np.ndarray
+    solver: str
+
+    @property
+    def T(self) -> float:
+        return float(self.t[-1])
+
+    def at(self, t: np.ndarray):
+        """(s, s', s'', s''') at times t (m,) in [0, T]."""
+        col = lambda x: np.repeat(np.asarray(x, float)[:, None], 3, 1)  # noqa: E731 (jerk_profile is 3-wide)
+        out = jerk_profile.evaluate(self.t, col(self.s), col(self.sd), col(self.sdd), col(self.sddd),
+                                    np.clip(t, 0.0, self.T))
+        return tuple(x[:, 0] for x in out)
+
+    def stretched(self, T: float) -> "TimeLaw":
+        """The same law played in duration T >= self.T (slower: s'/k, s''/k^2, s'''/k^3)."""
+        k = T / self.T
+        return TimeLaw(self.t * k, self.s, self.sd / k, self.sdd / k**2, self.sddd / k**3, self.solver)
+
+
+def _baseline_knots(T: float, n: int) -> TimeLaw:
+    t = np.linspace(0.0, T, n + 1)
+    s, d1, d2, _ = _poly(t / T)
+    law = TimeLaw(t, s, d1 / T, d2 / T**2, np.zeros(n), "baseline")
+    # the knot jerks that carry the states from knot to knot best: the mean of s''' over each interval
+    sddd = np.diff(law.sdd) / np.diff(t)
+    p, v, a = jerk_profile.integrate(np.zeros(3), np.zeros(3), np.zeros(3), np.repeat(sddd[:, None], 3, 1),
+                                     np.diff(t))
+    return TimeLaw(t, p[:, 0], v[:, 0], a[:, 0], sddd, "baseline")
+
+
+def optimal_law(fn: PathFunctions, limits, *, knots: int = KNOTS, factor: float = LIMIT_FACTOR,
+                max_iterations: int = 300) -> TimeLaw:
+    """The jerk-limited time-optimal law (module doc), within `factor` x the limits; the
+    baseline (time-scaled to the same factor) when IPOPT fails."""
+    import casadi as ca  # noqa: PLC0415
+
+    V, A, J = (np.asarray(x, float) * factor for x in (limits.max_velocity, limits.max_acceleration,
+                                                       limits.max_jerk))
+    T0 = baseline_law(fn, type("L", (), {"max_velocity": V, "max_acceleration": A, "max_jerk": J})())
+    guess = _baseline_knots(T0, knots)
+    n = knots
+    # scaled variables: time by T0 (tau = t / T0), so every variable is O(1)
+    Ts = ca.SX.sym("T")  # T / T0
+    S = ca.SX.sym("s", n + 1)
+    D = ca.SX.sym("sd", n + 1)  # s' T0
+    D2 = ca.SX.sym("sdd", n + 1)  # s'' T0^2
+    U = ca.SX.sym("u", n)  # s''' T0^3
+    h = Ts / n  # scaled interval
+    g, lbg, ubg = [], [], []
+
+    def add(expr, lo, hi):
+        g.append(expr)
+        lbg.extend(np.broadcast_to(lo, (expr.numel(),)).tolist())
+        ubg.extend(np.broadcast_to(hi, (expr.numel(),)).tolist())
+
+    fmap = fn.derivatives
+
+    def limits_at(s, sd, sdd, u):
+        _, r1, r2, r3 = fmap(s)
+        add((r1 * sd) / (V * T0), -1, 1)
+        add((r1 * sdd + r2 * sd**2) / (A * T0**2), -1, 1)
+        add((r1 * u + 3 * r2 * sd * sdd + r3 * sd**3) / (J * T0**3), -1, 1)
+
+    for k in range(n):
+        # exact integration of constant jerk over the interval
+        add(S[k + 1] - (S[k] + h * D[k] + h**2 / 2 * D2[k] + h**3 / 6 * U[k]), 0, 0)
+        add(D[k + 1] - (D[k] + h * D2[k] + h**2 / 2 * U[k]), 0, 0)
+        add(D2[k + 1] - (D2[k] + h * U[k]), 0, 0)
+        limits_at(S[k], D[k], D2[k], U[k])
+        limits_at(S[k + 1], D[k + 1], D2[k + 1], U[k])
+        hm = h / 2
+        limits_at(S[k] + hm * D[k] + hm**2 / 2 * D2[k] + hm**3 / 6 * U[k],
+                  D[k] + hm * D2[k] + hm**2 / 2 * U[k], D2[k] + hm * U[k], U[k])
+    x = ca.vertcat(Ts, S, D, D2, U)
+    u0 = max(float(np.abs(guess.sddd).max()) * T0**3, 1.0)
+    f = Ts + SMOOTH_WEIGHT * ca.sumsqr(U / u0) * h
+    lbx = np.concatenate([[0.05], np.zeros(n + 1), np.zeros(n + 1), np.full(n + 1, -np.inf), np.full(n, -np.inf)])
+    ubx = np.concatenate([[10.0], np.ones(n + 1), np.full(n + 1, np.inf), np.full(n + 1, np.inf), np.full(n, np.inf)])
+    for arr, val in ((0, 0.0), (n, 1.0)):  # s at the ends
+        lbx[1 + arr] = ubx[1 + arr] = val
+    for base in (1 + (n + 1), 1 + 2 * (n + 1)):  # s', s'' = 0 at both ends
+        for k in (0, n):
+            lbx[base + k] = ubx[base + k] = 0.0
+    x0 = np.concatenate([[1.0], guess.s, guess.sd * T0, guess.sdd * T0**2, guess.sddd * T0**3])
+    solver = ca.nlpsol("path_law", "ipopt", {"x": x, "f": f, "g": ca.vertcat(*g)},
+                       {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
+                        "ipopt.max_iter": max_iterations, "ipopt.tol": 1e-9,
+                        "ipopt.hessian_approximation": "limited-memory"})
+    sol = solver(x0=x0, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
+    if not solver.stats()["success"]:
+        return guess
+    z = np.asarray(sol["x"]).ravel()
+    T = float(z[0]) * T0
+    t = np.linspace(0.0, T, n + 1)
+    sd = z[1 + (n + 1):1 + 2 * (n + 1)] / T0
+    sdd = z[1 + 2 * (n + 1):1 + 3 * (n + 1)] / T0**2
+    sddd = z[1 + 3 * (n + 1):] / T0**3
+    # the states again from the jerks (the solver's equalities hold to its tolerance), s ending at 1
+    p, v, a = jerk_profile.integrate(np.zeros(3), np.zeros(3), np.zeros(3), np.repeat(sddd[:, None], 3, 1),
+                                     np.diff(t))
+    return TimeLaw(t, p[:, 0], v[:, 0], a[:, 0], sddd, "ipopt")
+
+
+def _feedback_gain(h: float, rate: float) -> np.ndarray:
+    """K (3,) with Phi - Gamma K of the discrete triple integrator (step h) having the triple
+    pole exp(-rate h) (Ackermann's formula)."""
+    Phi = np.array([[1.0, h, h * h / 2], [0.0, 1.0, h], [0.0, 0.0, 1.0]])
+    Gam = np.array([h**3 / 6, h * h / 2, h])
+    z = math.exp(-rate * h)
+    C = np.column_stack([Gam, Phi @ Gam, Phi @ Phi @ Gam])
+    I = np.eye(3)
+    poly = (Phi - z * I) @ (Phi - z * I) @ (Phi - z * I)
+    return np.linalg.solve(C.T, np.array([0.0, 0.0, 1.0])) @ poly
+
+
+def segment_on_path(fn: PathFunctions, law: TimeLaw, robot: Robot, *, dt: float) -> SegmentResult:
+    """The actuators' motion along the path with the law stretched to whole intervals of dt,
+    as piecewise-constant jerk on that grid (module doc): knots k dt, X the path's poses at
+    the knots (the DK reference), at rest at both ends, rho at the ends the path's IK."""
+    n = max(1, math.ceil(law.T / dt - 1e-9))
+    law = law.stretched(n * dt)
+    tg = np.arange(n + 1) * dt
+    s, sd, sdd, _ = law.at(tg)
+    s[0], s[-1] = 0.0, 1.0
+    rho_d, r1, r2, _ = fn.numeric(s)
+    v_d = r1 * sd[:, None]
+    a_d = r1 * sdd[:, None] + r2 * sd[:, None] ** 2
+    v_d[[0, -1]] = 0.0
+    a_d[[0, -1]] = 0.0
+    K = _feedback_gain(dt, FEEDBACK_RATE)
+    Phi = np.array([[1.0, dt, dt * dt / 2], [0.0, 1.0, dt], [0.0, 0.0, 1.0]])
+    Gam = np.array([dt**3 / 6, dt * dt / 2, dt])
+    x = np.stack([rho_d[0], np.zeros(3), np.zeros(3)])  # (3 states, 3 actuators)
+    jerks = np.empty((n, 3))
+    for k in range(n):
+        ff = (a_d[k + 1] - a_d[k]) / dt
+        err = x - np.stack([rho_d[k], v_d[k], a_d[k]])
+        jerks[k] = ff - K @ err
+        x = Phi @ x + np.outer(Gam, jerks[k])
+    # meet the end state exactly: the least-norm change of the jerks (p, v, a at the end are
+    # linear in them), twice (the second takes the first's rounding)
+    m = (n - 1 - np.arange(n)) * dt  # time from the end of interval q to the end
+    E = np.vstack([dt**3 / 6 + dt * dt / 2 * m + dt * m * m / 2, dt * dt / 2 + dt * m, np.full(n, dt)])
+    for _ in range(2):
+        p, v, a = jerk_profile.integrate(rho_d[0], np.zeros(3), np.zeros(3), jerks, np.full(n, dt))
+        miss = np.stack([rho_d[-1] - p[-1], -v[-1], -a[-1]])  # (3 states, 3 actuators)
+        jerks += E.T @ np.linalg.solve(E @ E.T, miss)
+    p, v, a = jerk_profile.integrate(rho_d[0], np.zeros(3), np.zeros(3), jerks, np.full(n, dt))
+    p[-1], v[-1], a[-1] = rho_d[-1], 0.0, 0.0
+    return SegmentResult(fn.path.mode, tg, fn.path.pose(s), p, v, a, jerks, time_optimal=False)
+
+
+def tracking_error(fn: PathFunctions, seg: SegmentResult) -> float:
+    """Largest |rho - rho(s(t))| at the knots (robot's unit), against the path's IK at the
+    knots' path parameters recovered from X (a diagnostic for tests and the benchmark)."""
+    s, _ = fn.path.nearest(seg.X, np.ones(3))
+    return float(np.abs(fn.numeric(s)[0] - seg.rho).max())
