@@ -18,8 +18,11 @@ A scenario is a YAML mapping; docs/scenarios.md documents every key, its default
     start: {mode: 2, pose: {x: 0.1, y: 0.0, alpha: 0.2}}
                                              # or {mode, rho, velocity, acceleration, pose (a hint)}
     goal:  {mode: 4, pose: {y: 0.3, z: 0.2, alpha: -0.1}}
-    waypoints: []                            # optional ordered list of {mode, pose, stop}
+    waypoints: []                            # optional ordered list of {mode, pose, stop, path}
                                              # stop: false passes it at speed (same mode as the stops around it)
+                                             # path: line | {arc: {via: POSE}} (goal and waypoints): the
+                                             # pose follows it from the stop before (same mode)
+    path_tolerance: {position: 1e-5, angle: 1e-5}   # optional; robot unit (default 1e-5 l), rad
     output: {dt: 0.001}                      # optional; CSV sample period, s
 
 Pose keys are the mode's own coordinates (mode 1: x, y, z; modes 2, 3: x, y, alpha; mode 4:
@@ -61,6 +64,7 @@ from pydantic_core import InitErrorDetails, PydanticCustomError
 
 from kinematics import MODE_NUMBERS, Mode, Robot, spec
 from planner.model.trajectory import MAX_ROWS
+from planner.model.path import PathSpec, PathTolerance, position_coords
 from planner.model.problem import (MAX_DT, MAX_DWELL, MAX_LIMIT, MIN_DT, ActuatorStart, Limits, Margins, PlanRequest,
                                    Transitions, Waypoint, check_angle, check_angle_bound, check_pass_through)
 
@@ -703,11 +707,62 @@ class _Pose4(_Model):
 _POSE_MODELS: dict[int, type[_Model]] = {1: _Pose1, 2: _Pose23, 3: _Pose23, 4: _Pose4}
 
 
+class ArcViaSpec(_Model):
+    """The point an arc passes through: the mode's position coordinates (no alpha)."""
+
+    via: dict[str, Number]
+
+
+class ArcSpec(_Model):
+    arc: ArcViaSpec
+
+
+class PathToleranceSpec(_Model):
+    """How far the pose may be from a stop's path: position (robot unit; default 1e-5 l) and
+    angle (rad; default 1e-5)."""
+
+    position: Positive | None = None
+    angle: Positive = 1e-5
+
+
 class StopSpec(_Model):
-    """A pose at rest in a mode; `pose` holds exactly the mode's coordinates."""
+    """A pose at rest in a mode; `pose` holds exactly the mode's coordinates; `path` (not for the
+    start): 'line' or {arc: {via: POSE}}, the path the pose follows from the stop before."""
 
     mode: ModeNumber
     pose: dict[str, Number]
+    path: Any = None
+
+    @field_validator("path", mode="before")
+    @classmethod
+    def _path_form(cls, value: Any, info: ValidationInfo) -> Any:
+        if value is None or value == "line":
+            return value
+        if not isinstance(value, dict):
+            raise ValueError(f"must be 'line' or {{arc: {{via: POSE}}}}, got {_short(value)}")
+        arc = ArcSpec.model_validate(value)
+        mode = info.data.get("mode")
+        if mode is None:
+            return arc
+        coords = position_coords(Mode(mode))
+        via = arc.arc.via
+        issues = [InitErrorDetails(type=PydanticCustomError(
+            "unknown_pose_key", "unknown key: a mode {mode} arc's via has {coords}",
+            {"mode": mode, "coords": ", ".join(coords)}), loc=("arc", "via", k), input=via[k])
+            for k in via if k not in coords]
+        issues += [InitErrorDetails(type=PydanticCustomError("missing", "field required"), loc=("arc", "via", c),
+                                    input=via) for c in coords if c not in via]
+        if issues:
+            raise ValidationError.from_exception_data("path", issues)
+        return arc
+
+    def path_spec(self) -> PathSpec | None:
+        """The stop's path as the library's `PathSpec` (None: none)."""
+        if self.path is None:
+            return None
+        if self.path == "line":
+            return PathSpec.line()
+        return PathSpec.arc([self.path.arc.via[c] for c in position_coords(Mode(self.mode))])
 
     @field_validator("pose", mode="before")
     @classmethod
@@ -785,6 +840,7 @@ class Scenario(_Model):
     velocity_scaling: Scaling = 1.0
     acceleration_scaling: Scaling = 1.0
     output: OutputSpec = Field(default_factory=OutputSpec)
+    path_tolerance: PathToleranceSpec = Field(default_factory=PathToleranceSpec)
 
     _source: Path | None = PrivateAttr(default=None)
 
@@ -899,13 +955,15 @@ class Scenario(_Model):
             if inside is not None:
                 pose["alpha"] = inside
         return Waypoint(Mode(stop.mode), [pose[c] for c in spec(stop.mode).coords],
-                        stop=getattr(stop, "stop", True))
+                        stop=getattr(stop, "stop", True), path=stop.path_spec())
 
     def _start(self, robot: Robot) -> Waypoint:
         """The start: a Waypoint, or an ActuatorStart when rho is given (pose: the hint)."""
         st = self.start
         if st.rho is None:
             return self._waypoint(st)
+        if st.path is not None:
+            raise ValueError("start.path: the start has no stop before it to follow a path from")
         hint = None if st.pose is None else self._waypoint(st).pose
         return ActuatorStart.from_rho(robot, Mode(st.mode), st.rho, self.working_mode, st.velocity,
                                       st.acceleration, hint=hint, name="start")
@@ -966,7 +1024,8 @@ class Scenario(_Model):
                 start=self._start(robot), goal=self._waypoint(self.goal), limits=limits,
                 waypoints=tuple(self._waypoint(w) for w in self.waypoints),
                 working_mode=self.working_mode, margins=margins, transitions=transitions,
-                objective=self.objective, pose_bounds=self.pose_bounds.as_dict() or None)
+                objective=self.objective, pose_bounds=self.pose_bounds.as_dict() or None,
+                path_tolerance=PathTolerance(self.path_tolerance.position, self.path_tolerance.angle))
         except ValueError as exc:
             raise ScenarioError([_issue_from_value_error(section, str(exc))], source) from None
         except (ArithmeticError, NotImplementedError) as exc:
