@@ -189,7 +189,7 @@ def run_job(job: Job, write: bool = True) -> Outcome:
             from planner.pipeline import least_duration
             scenario.check_rows(least_duration(robot, request))
         args: tuple = (robot, request)
-        if request.passes_through:  # each pass on a row of the written grid: plan on that grid
+        if request.passes_through or request.has_paths:  # each pass (a path's leg) on the written grid: plan on it
             from planner.pipeline import PlannerOptions
             args += (PlannerOptions(output_dt=scenario.output.dt),)
         result = _interruptible(plan, *args)
@@ -229,7 +229,8 @@ def run_job(job: Job, write: bool = True) -> Outcome:
         if job.plot is not None:
             files.append((job.plot, plot_png_bytes(traj, request.limits, result.request.margins,
                                                    title=scenario.display_name, unit=scenario.robot.unit,
-                                                   passes=_pass_times(result, scenario.output.dt))))
+                                                   passes=_pass_times(result, scenario.output.dt),
+                                                   paths=[p for _, p in result.request.paths()])))
         if job.view is not None:
             from viewer.html import playback_html_bytes
             from viewer.scene import Scene

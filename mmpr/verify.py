@@ -77,6 +77,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     if result.passes:
         msg += "; pass-through waypoints passed: " + ", ".join(
             f"waypoints[{p.index}] at t = {p.t:.6f} s (|rho'| {p.speed:.4g})" for p in result.passes)
+    if result.paths:
+        names = ["start"] + [f"waypoints[{i}]" for i in range(len(request.waypoints))] + ["goal"]
+        msg += "; paths followed: " + ", ".join(
+            f"{names[f.stop]} within {f.distance:.3g} of path_tolerance ({f.samples} samples)" for f in result.paths)
     print(msg)
     return 0
 

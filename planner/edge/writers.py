@@ -184,7 +184,8 @@ def _legend(ax, handles=None, labels=None) -> None:
 
 
 def plot_figure(traj: Trajectory, limits: "Limits | None" = None, margins: "Margins | None" = None,
-                title: str | None = None, unit: str = "u", passes: Sequence[float] = ()):
+                title: str | None = None, unit: str = "u", passes: Sequence[float] = (),
+                paths: Sequence = ()):
     """The figure of `plot_png_bytes`: a matplotlib Figure on an Agg canvas (no pyplot).
 
     Stacked, time-aligned panels: rho, rho', rho'', rho''' per actuator with their limits
@@ -193,7 +194,11 @@ def plot_figure(traj: Trajectory, limits: "Limits | None" = None, margins: "Marg
     unit); the modes are shaded and named, mode switches (solid lines) and waypoint stops
     (dotted) are marked and dwells hatched (`plot_events`); `passes`: the times (s) at which
     pass-through waypoints are passed at speed (`planner.report.waypoint_passes`), marked by
-    dashed lines; legends sit right of the panels."""
+    dashed lines; legends sit right of the panels. `paths`: the stops' task-space paths
+    (`planner.model.path.Path`); with any, a workspace map below the panels draws each path
+    (dashed, its stops and via point marked) and the platform's position along the rows in the
+    plane of the first path's position coordinates (x, y in mode 2 and 3, y, z in mode 4, x, z
+    for a mode-1 path)."""
     check_trajectory(traj)
     import matplotlib
     from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -204,11 +209,14 @@ def plot_figure(traj: Trajectory, limits: "Limits | None" = None, margins: "Marg
     events = plot_events(traj)
     u = unit
     with matplotlib.rc_context({"svg.hashsalt": "mmpr", "path.simplify": True, "hatch.linewidth": 0.6}):
-        fig = Figure(figsize=(11.0, 15.0), dpi=100)
+        fig = Figure(figsize=(11.0, 15.0 if not paths else 20.0), dpi=100)
         FigureCanvasAgg(fig)
         # fixed margins (a layout engine would double the rendering time); legends on the right
         axes = fig.subplots(7, 1, sharex=True, gridspec_kw=dict(
-            left=0.085, right=0.77, top=0.94, bottom=0.04, hspace=0.12))
+            left=0.085, right=0.77, top=0.94 if not paths else 0.955,
+            bottom=0.04 if not paths else 0.27, hspace=0.12))
+        if paths:
+            _workspace_map(fig.add_axes((0.085, 0.03, 0.45, 0.19)), traj, paths, u)
         if title:  # user text: "$" is no mathtext delimiter here (a name "$$" failed to plot)
             fig.suptitle(title, parse_math=False)
 
@@ -301,11 +309,43 @@ def plot_figure(traj: Trajectory, limits: "Limits | None" = None, margins: "Marg
     return fig
 
 
+def _workspace_map(ax, traj: Trajectory, paths: Sequence, unit: str) -> None:
+    """The platform's position along the rows and each task-space path, in one plane (the first
+    path's first two position coordinates: `plot_figure`)."""
+    from kinematics import FULL_COORDS, Robot  # noqa: PLC0415
+    from planner.model.path import position_coords  # noqa: PLC0415
+
+    plane = position_coords(paths[0].mode)
+    if len(plane) == 3:
+        plane = ("x", "z")
+    qi = [FULL_COORDS.index(c) for c in plane[:2]]
+    ax.plot(traj.pose[:, qi[0]], traj.pose[:, qi[1]], color="k", lw=1.2, label="platform (rows)")
+    s = np.linspace(0.0, 1.0, 401)
+    for k, path in enumerate(paths):
+        full = Robot.to_full(path.mode, path.pose(s))
+        # wide and light under the rows' thin line: the two coincide where the path is followed
+        ax.plot(full[:, qi[0]], full[:, qi[1]], color=_WAYPOINT_COLOR, lw=6.0, alpha=0.3, zorder=1,
+                label="task-space path" if k == 0 else None, gid="path")
+        ends = Robot.to_full(path.mode, np.stack([path.start, path.end]))
+        ax.plot(ends[:, qi[0]], ends[:, qi[1]], "o", color=_WAYPOINT_COLOR, ms=4,
+                label="stop" if k == 0 else None)
+        if path.via is not None:
+            pos = list(position_coords(path.mode))
+            ax.plot(path.via[pos.index(plane[0])], path.via[pos.index(plane[1])], "x", color=_WAYPOINT_COLOR,
+                    ms=6, label="via" if k == 0 else None)
+    ax.set_xlabel(f"{plane[0]} ({unit})")
+    ax.set_ylabel(f"{plane[1]} ({unit})")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_title("workspace map", fontsize=9)
+    ax.grid(True, lw=0.3, alpha=0.5)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.04, 1.0), fontsize=7, frameon=False)
+
+
 def plot_png_bytes(traj: Trajectory, limits: "Limits | None" = None,
                    margins: "Margins | None" = None, title: str | None = None, unit: str = "u",
-                   passes: Sequence[float] = ()) -> bytes:
+                   passes: Sequence[float] = (), paths: Sequence = ()) -> bytes:
     """PNG of `plot_figure` (matplotlib's Agg renderer, no 'Software' stamp)."""
-    fig = plot_figure(traj, limits, margins, title, unit, passes)
+    fig = plot_figure(traj, limits, margins, title, unit, passes, paths)
     buf = io.BytesIO()
     fig.savefig(buf, format="png", metadata={"Software": None})
     return buf.getvalue()
@@ -417,7 +457,7 @@ def write_trajectory_yaml(traj: Trajectory, path: str | Path) -> Path:
 
 def write_plot(traj: Trajectory, path: str | Path, *, limits: "Limits | None" = None,
                margins: "Margins | None" = None, title: str | None = None, unit: str = "u",
-               passes: Sequence[float] = ()) -> Path:
+               passes: Sequence[float] = (), paths: Sequence = ()) -> Path:
     """Write the PNG plot (see `plot_figure`) to `path` atomically; returns the path."""
-    return atomic_write(path, plot_png_bytes(traj, limits, margins, title, unit, passes))
+    return atomic_write(path, plot_png_bytes(traj, limits, margins, title, unit, passes, paths))
 
