@@ -196,7 +196,7 @@ def plot_figure(traj: Trajectory, limits: "Limits | None" = None, margins: "Marg
     pass-through waypoints are passed at speed (`planner.report.waypoint_passes`), marked by
     dashed lines; legends sit right of the panels. `paths`: the stops' task-space paths
     (`planner.model.path.Path`); with any, a workspace map below the panels draws each path
-    (dashed, its stops and via point marked) and the platform's position along the rows in the
+    (a wide light band, its stops and via point marked) and the platform's position along the rows in the
     plane of the first path's position coordinates (x, y in mode 2 and 3, y, z in mode 4, x, z
     for a mode-1 path)."""
     check_trajectory(traj)
