@@ -15,7 +15,8 @@
    time-optimal law of `planner.profile.path_timing` on the output grid), verified (limits
    exactly, margins on dense samples, the distance from the path: `Check.PATH`) and certified
    like every segment; a limit failure (the law's constraints hold at its knots and midpoints
-   only) retries within LIMIT_RETRY x the limits;
+   only, and the grid's spline overshoots the law's jerk near its jumps) plans the law again
+   with that limit cut by the ratio found (`LIMIT_RETRIES`);
 4. the whole motion is verified again (`verify_motion`, which checks the paths too).
 
 A path's leg is one segment from rest to rest in one mode (no switch, no pass-through
@@ -25,7 +26,7 @@ waypoint on it).
 from __future__ import annotations
 
 import time
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -34,16 +35,21 @@ from kinematics import Robot
 from planner.errors import PathError, VerificationError
 from planner.model.motion import Motion, NodeKind, aligned_starts, node_rests
 from planner.model.path import Path
-from planner.model.properties import (KINEMATIC_BOUNDS, LIMIT_CHECKS, Bound, Check, bound_values,
+from planner.model.segment import SegmentResult
+from planner.model.properties import (KINEMATIC_BOUNDS, Bound, Check, bound_values,
                                       kinematic_bound_name, kinematic_values)
 from planner.checks.paths import off_path_message, segment_distance
-from planner.checks.verification import CheckedSegment, Context, pose_bound_excess, verify_motion, verify_segment
+from planner.checks.verification import (CheckedSegment, Context, piece_extrema, pose_bound_excess, verify_motion,
+                                         verify_segment)
 from planner.profile import path_timing
 
 SCAN_SAMPLES = 4001
 """Points of s in [0, 1] at which a path is scanned before it is timed."""
-LIMIT_RETRY = (1.0, 0.95, 0.9, 0.8)
-"""Factors on path_timing.LIMIT_FACTOR tried in turn when the motion along a path passes a limit."""
+LIMIT_RETRIES = 4
+"""Laws planned per path at most: after one whose motion passes a limit (the law's constraints
+hold at its knots and midpoints, and the output grid's spline overshoots its jerk near the
+law's jerk jumps), that limit's factor is cut by the ratio found, times RETRY_ROOM."""
+RETRY_ROOM = 0.99
 
 
 def _conditions(robot: Robot, ctx: Context, path: Path, s: np.ndarray, sign_f: np.ndarray | None):
@@ -113,6 +119,45 @@ def scan_path(robot: Robot, ctx: Context, path: Path, name: str) -> None:
                     value=None if bound is None else float(value[1]), margin=bound)
 
 
+def _within_limits(fn, limits, robot: Robot, dt: float, factors: np.ndarray):
+    """(law, segment on the grid of dt, factors) with the segment's exact velocity, acceleration
+    and jerk peaks within the limits: the law planned within `factors` x the limits, and again
+    with a limit's factor cut by the ratio its peak passed it by (LIMIT_RETRIES laws at most;
+    the last one's segment when none keeps them)."""
+    factors = np.array(factors, float)
+    for _ in range(LIMIT_RETRIES):
+        law = path_timing.optimal_law(fn, limits, factor=factors)
+        seg = path_timing.segment_on_path(fn, law, robot, dt=dt)
+        peaks = piece_extrema(seg)[:3]
+        ratios = [float(np.max(np.asarray(p) / np.asarray(b))) for p, b in
+                  zip(peaks, (limits.max_velocity, limits.max_acceleration, limits.max_jerk))]
+        if max(ratios) <= 1.0:
+            break
+        for q, ratio in enumerate(ratios):
+            if ratio > 1.0:
+                factors[q] *= RETRY_ROOM / ratio
+    return law, seg, factors
+
+
+@dataclass(frozen=True)
+class PathLeg:
+    """A path's leg as its segment can be made again on another output grid (`on_grid`, which
+    `planner.profile.grid.motion_on_grid` calls through `SegmentResult.on_grid`): the path's
+    functions, the limits and the factors that kept them on the planned grid."""
+
+    fn: object
+    limits: object
+    robot: Robot
+    factors: tuple[float, float, float]
+    dt: float
+    segment: SegmentResult
+
+    def __call__(self, dt: float) -> SegmentResult:
+        if dt == self.dt:
+            return self.segment
+        return _within_limits(self.fn, self.limits, self.robot, dt, np.array(self.factors))[1]
+
+
 def time_path(robot: Robot, ctx: Context, path: Path, *, name: str, tolerance, index: int, dt: float,
               certify: bool) -> tuple[CheckedSegment, path_timing.TimeLaw]:
     """The verified (and, with `certify`, certified) segment along `path` on the output grid of
@@ -122,27 +167,22 @@ def time_path(robot: Robot, ctx: Context, path: Path, *, name: str, tolerance, i
     tol = tolerance.per_coordinate(path.mode, robot.geometry.l)
     rho0 = robot.ik(path.mode, path.start, ctx.sigma)
     sign_f = np.sign(robot.det_a_factors(path.mode, path.start, rho0))
-    last = None
-    for k in LIMIT_RETRY:
-        law = path_timing.optimal_law(fn, ctx.limits, factor=path_timing.LIMIT_FACTOR * k)
-        seg = path_timing.segment_on_path(fn, law, robot, dt=dt)
-        found = verify_segment(ctx, seg, seg.X[0], index=index, sign_f=sign_f, certify=certify)
-        bad = [v for v in found.violations if v.check is not Check.CERTIFICATE]
-        if found.dense is not None and not bad:
-            dist, t, s, pose, _ = segment_distance(ctx, path, seg, found.dense, tol)
-            if not dist <= 1.0:
-                raise VerificationError(f"{name}.path ({path.kind}): " + off_path_message(ctx, name, path, pose, s)
-                                        + f" at {t:.6f} s into the leg (output.dt {dt:g} s)",
-                                        segment=index, check=Check.PATH)
-            ts, poses = found.dense
-            seg = replace(seg, X=poses[np.clip(np.searchsorted(ts, seg.t), 0, len(ts) - 1)])
-            return CheckedSegment(seg, found), law
-        last = bad
-        if not {v.check for v in bad} <= LIMIT_CHECKS:
-            break
-    v = last[0]
-    raise PathError(f"{name}.path ({path.kind}): no motion along the path passes the verifier: {v}", stop=name,
-                    check=v.check)
+    law, seg, factors = _within_limits(fn, ctx.limits, robot, dt, np.full(3, path_timing.LIMIT_FACTOR))
+    found = verify_segment(ctx, seg, seg.X[0], index=index, sign_f=sign_f, certify=certify)
+    bad = [v for v in found.violations if v.check is not Check.CERTIFICATE]
+    if bad or found.dense is None:
+        v = bad[0] if bad else found.violations[0]
+        raise PathError(f"{name}.path ({path.kind}): no motion along the path passes the verifier: {v}",
+                        stop=name, check=v.check)
+    dist, t, s, pose, _ = segment_distance(ctx, path, seg, found.dense, tol)
+    if not dist <= 1.0:
+        raise VerificationError(f"{name}.path ({path.kind}): " + off_path_message(ctx, name, path, pose, s)
+                                + f" at {t:.6f} s into the leg (output.dt {dt:g} s)", segment=index,
+                                check=Check.PATH)
+    ts, poses = found.dense
+    seg = replace(seg, X=poses[np.clip(np.searchsorted(ts, seg.t), 0, len(ts) - 1)])
+    seg = replace(seg, on_grid=PathLeg(fn, ctx.limits, robot, tuple(factors), dt, seg))
+    return CheckedSegment(seg, found), law
 
 
 def scan_paths(robot: Robot, request) -> None:

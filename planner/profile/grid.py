@@ -432,8 +432,11 @@ def motion_on_grid(motion, robot, *, working_mode, limits, dwell: float, dt: flo
         rho = seg.rho.copy()
         rho[0] = joints[s]
         rho[-1] = joints[s + 1]
-        g = (segment_on_grid(replace(seg, rho=rho), dt, lim, s) if not seg.passes else
-             _passes_on_grid(replace(seg, rho=rho), dt, lim, s))
+        if seg.on_grid is not None:  # a task-space path's leg: made along its path on this grid
+            g = seg.on_grid(dt)
+        else:
+            g = (segment_on_grid(replace(seg, rho=rho), dt, lim, s) if not seg.passes else
+                 _passes_on_grid(replace(seg, rho=rho), dt, lim, s))
         if g.N == 0:  # hold the state for one interval, so that the segment owns a row
             g = SegmentResult(g.mode, np.array([0.0, dt]), np.repeat(g.X, 2, 0), np.repeat(g.rho, 2, 0),
                               np.zeros((2, 3)), np.zeros((2, 3)), np.zeros((1, 3)), g.time_optimal)

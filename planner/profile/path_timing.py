@@ -17,12 +17,15 @@ limits (the constraints hold at the knots and midpoints only; the verifier check
 exactly).
 
 The motion written is piecewise-constant jerk in rho on the output grid of dt
-(`segment_on_path`): per actuator the jerk of each grid interval follows the path's
-acceleration rho''(t) from one grid point to the next, with a feedback on the state error
-(`FEEDBACK_RATE`, a stable discrete triple integrator) so that the integration's error does
-not grow, and a last least-squares change of the jerks meets the goal's rho at rest exactly.
-The rows then are the path to ~1e-9 l at 1 ms; the verifier measures the distance of its DK
-poses from the path (`Check.PATH`).
+(`segment_on_path`): per actuator the C2 cubic spline through rho(s(t)) at the grid points
+(a piecewise cubic with continuous acceleration is piecewise-constant jerk), at rest at both
+stops (`_spline_moments`: the second and second-last points give way to v = 0 at the ends),
+and a last least-squares change of the jerks that meets the goal's rho at rest to rounding.
+Measured on mode4-line and a mode-2 quarter circle: within 5e-10 l of rho(s(t)) at 1 ms,
+5e-8 l at 4 ms, 9e-7 l at 10 ms, between the rows too. Near a jump of the law's s''' the
+spline's jerk overshoots the law's by up to ~10 %: `planner.path_plan.time_path` then plans
+the law again with that limit cut by the overshoot found. The verifier measures the
+distance of the DK poses from the path (`Check.PATH`).
 Units: lengths in the robot's unit, time in s.
 """
 
@@ -44,8 +47,8 @@ KNOTS = 80
 LIMIT_FACTOR = 0.98
 """The NLP plans within this fraction of each limit (the constraints hold at its knots and
 midpoints; between them, and after the output grid's tracking, the rest is room)."""
-FEEDBACK_RATE = 150.0
-"""rad/s: the poles exp(-FEEDBACK_RATE dt) (triple) of the grid tracking's error dynamics."""
+MIN_INTERVALS = 4
+"""Fewest grid intervals of a path's segment (the spline's end conditions need 4)."""
 SMOOTH_WEIGHT = 1e-4
 """Weight of the time law's jerk term sum h (s'''/s'''_0)^2 against its duration (a tie-break:
 among nearly equally fast laws the smoothest)."""
@@ -148,12 +151,14 @@ def _baseline_knots(T: float, n: int) -> TimeLaw:
 
 def optimal_law(fn: PathFunctions, limits, *, knots: int = KNOTS, factor: float = LIMIT_FACTOR,
                 max_iterations: int = 300) -> TimeLaw:
-    """The jerk-limited time-optimal law (module doc), within `factor` x the limits; the
-    baseline (time-scaled to the same factor) when IPOPT fails."""
+    """The jerk-limited time-optimal law (module doc), within `factor` x the limits (a number,
+    or 3: the velocity's, the acceleration's and the jerk's); the baseline (time-scaled to the
+    same factors) when IPOPT fails."""
     import casadi as ca  # noqa: PLC0415
 
-    V, A, J = (np.asarray(x, float) * factor for x in (limits.max_velocity, limits.max_acceleration,
-                                                       limits.max_jerk))
+    fv, fa, fj = np.broadcast_to(np.asarray(factor, float), (3,))
+    V, A, J = (np.asarray(x, float) * f for x, f in ((limits.max_velocity, fv), (limits.max_acceleration, fa),
+                                                      (limits.max_jerk, fj)))
     T0 = baseline_law(fn, type("L", (), {"max_velocity": V, "max_acceleration": A, "max_jerk": J})())
     guess = _baseline_knots(T0, knots)
     n = knots
@@ -219,42 +224,17 @@ def optimal_law(fn: PathFunctions, limits, *, knots: int = KNOTS, factor: float 
     return TimeLaw(t, p[:, 0], v[:, 0], a[:, 0], sddd, "ipopt")
 
 
-def _feedback_gain(h: float, rate: float) -> np.ndarray:
-    """K (3,) with Phi - Gamma K of the discrete triple integrator (step h) having the triple
-    pole exp(-rate h) (Ackermann's formula)."""
-    Phi = np.array([[1.0, h, h * h / 2], [0.0, 1.0, h], [0.0, 0.0, 1.0]])
-    Gam = np.array([h**3 / 6, h * h / 2, h])
-    z = math.exp(-rate * h)
-    C = np.column_stack([Gam, Phi @ Gam, Phi @ Phi @ Gam])
-    I = np.eye(3)
-    poly = (Phi - z * I) @ (Phi - z * I) @ (Phi - z * I)
-    return np.linalg.solve(C.T, np.array([0.0, 0.0, 1.0])) @ poly
-
-
 def segment_on_path(fn: PathFunctions, law: TimeLaw, robot: Robot, *, dt: float) -> SegmentResult:
     """The actuators' motion along the path with the law stretched to whole intervals of dt,
     as piecewise-constant jerk on that grid (module doc): knots k dt, X the path's poses at
     the knots (the DK reference), at rest at both ends, rho at the ends the path's IK."""
-    n = max(1, math.ceil(law.T / dt - 1e-9))
+    n = max(MIN_INTERVALS, math.ceil(law.T / dt - 1e-9))
     law = law.stretched(n * dt)
     tg = np.arange(n + 1) * dt
-    s, sd, sdd, _ = law.at(tg)
+    s = law.at(tg)[0]
     s[0], s[-1] = 0.0, 1.0
-    rho_d, r1, r2, _ = fn.numeric(s)
-    v_d = r1 * sd[:, None]
-    a_d = r1 * sdd[:, None] + r2 * sd[:, None] ** 2
-    v_d[[0, -1]] = 0.0
-    a_d[[0, -1]] = 0.0
-    K = _feedback_gain(dt, FEEDBACK_RATE)
-    Phi = np.array([[1.0, dt, dt * dt / 2], [0.0, 1.0, dt], [0.0, 0.0, 1.0]])
-    Gam = np.array([dt**3 / 6, dt * dt / 2, dt])
-    x = np.stack([rho_d[0], np.zeros(3), np.zeros(3)])  # (3 states, 3 actuators)
-    jerks = np.empty((n, 3))
-    for k in range(n):
-        ff = (a_d[k + 1] - a_d[k]) / dt
-        err = x - np.stack([rho_d[k], v_d[k], a_d[k]])
-        jerks[k] = ff - K @ err
-        x = Phi @ x + np.outer(Gam, jerks[k])
+    rho_d = fn.numeric(s)[0]
+    jerks = np.diff(_spline_moments(rho_d, dt), axis=0) / dt
     # meet the end state exactly: the least-norm change of the jerks (p, v, a at the end are
     # linear in them), twice (the second takes the first's rounding)
     m = (n - 1 - np.arange(n)) * dt  # time from the end of interval q to the end
@@ -273,3 +253,40 @@ def tracking_error(fn: PathFunctions, seg: SegmentResult) -> float:
     knots' path parameters recovered from X (a diagnostic for tests and the benchmark)."""
     s, _ = fn.path.nearest(seg.X, np.ones(3))
     return float(np.abs(fn.numeric(s)[0] - seg.rho).max())
+
+
+def _spline_moments(rho: np.ndarray, h: float) -> np.ndarray:
+    """The accelerations M (n + 1, 3) at the knots of the C2 piecewise cubic (piecewise-constant
+    jerk) on the uniform grid of step h that starts and ends at rest (v = a = 0) at rho[0] and
+    rho[-1] and passes rho[k] at every knot but the second and the second-last (whose positions
+    the two end conditions v = 0 decide instead): the spline equations
+    h/6 M[k-1] + 2h/3 M[k] + h/6 M[k+1] = (rho[k+1] - 2 rho[k] + rho[k-1]) / h, with M[0] = M[n] = 0
+    and rho[1] = rho[0] + h^2 M[1] / 6 (v = 0 at the start; likewise at the end) substituted,
+    a tridiagonal system solved by the Thomas algorithm. rho (n + 1, 3), n >= 4."""
+    n = len(rho) - 1
+    m = n - 1  # unknowns M[1] .. M[n-1]
+    sub = np.full(m, h / 6)
+    dia = np.full(m, 2 * h / 3)
+    sup = np.full(m, h / 6)
+    rhs = (rho[2:] - 2 * rho[1:-1] + rho[:-2]) / h  # rows k = 1 .. n-1
+    # rho[1] and rho[n-1] are unknowns: row 1 and row n-1 change, rows 2 and n-2 lose M[1], M[n-1]
+    rhs[0] = (rho[2] - rho[0]) / h
+    dia[0] = h
+    rhs[1] = (rho[3] - 2 * rho[2] + rho[0]) / h
+    sub[1] = 0.0
+    rhs[-1] = (rho[n - 2] - rho[n]) / h
+    dia[-1] = h
+    rhs[-2] = (rho[n] - 2 * rho[n - 2] + rho[n - 3]) / h
+    sup[-2] = 0.0
+    c, d = np.empty(m), np.empty((m, 3))
+    c[0], d[0] = sup[0] / dia[0], rhs[0] / dia[0]
+    for k in range(1, m):
+        w = dia[k] - sub[k] * c[k - 1]
+        c[k] = sup[k] / w
+        d[k] = (rhs[k] - sub[k] * d[k - 1]) / w
+    M = np.zeros((n + 1, 3))
+    M[m] = d[m - 1]
+    for k in range(m - 2, -1, -1):
+        d[k] -= c[k] * d[k + 1]
+    M[1:n] = d
+    return M
