@@ -234,7 +234,8 @@ def run_job(job: Job, write: bool = True) -> Outcome:
         if job.view is not None:
             from viewer.html import playback_html_bytes
             from viewer.scene import Scene
-            scene = Scene.from_trajectory(traj, robot, _pass_times(result, scenario.output.dt))
+            scene = Scene.from_trajectory(traj, robot, _pass_times(result, scenario.output.dt),
+                                          [p for _, p in result.request.paths()])
             files.append((job.view, playback_html_bytes(scene, result.request.margins, scenario.display_name)))
         _check_interrupted()
         if write:

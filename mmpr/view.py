@@ -75,7 +75,8 @@ def load_inputs(trajectory: Path, scenario: Path | None):
     if request is not None and request.passes_through:  # mark where the rows pass them
         from planner.checks.verification import trajectory_passes
         passes = tuple(p.t for p in trajectory_passes(robot, request, traj) if p.speed > 0 or p.acceleration > 0)
-    return Scene.from_trajectory(traj, robot, passes), margins, title
+    paths = [p for _, p in request.paths()] if request is not None else []  # drawn where they run
+    return Scene.from_trajectory(traj, robot, passes, paths), margins, title
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -193,6 +193,10 @@ def build_figure(scene: Scene, margins: Margins | None = None, title: str | None
         fig.add_trace(go.Scatter(**m, mode="lines", line=dict(color=CURSOR_COLOR, width=2),
                                  showlegend=False, hoverinfo="skip"), row=r, col=2)
     assert len(fig.data) == _CURSOR_B + 1
+    for k, pts in enumerate(scene.paths):  # after the moving traces, whose indices the frames name
+        fig.add_trace(go.Scatter3d(x=pts[:, 0], y=pts[:, 1], z=pts[:, 2], mode="lines",
+                                   line=dict(color="#ff7f0e", width=8), opacity=0.45, name="task-space path",
+                                   showlegend=k == 0, hoverinfo="name"), row=1, col=1)
     if scene.passes:  # after the moving traces, whose indices the frames name
         at = nearest_rows(scene.t, scene.passes)
         P = scene.platform_centre(at)

@@ -43,12 +43,15 @@ class Scene:
     dwells: tuple[tuple[float, float], ...]
     length: float
     passes: tuple[float, ...] = ()
+    paths: tuple[np.ndarray, ...] = ()
+    """The stops' task-space paths, each as points (m, 3) of the platform's point P (x, y, z)."""
 
     @classmethod
-    def from_trajectory(cls, traj: Trajectory, robot: Robot, passes=()) -> "Scene":
+    def from_trajectory(cls, traj: Trajectory, robot: Robot, passes=(), paths=()) -> "Scene":
         """Evaluate the points of every row; ValueError if a row's mode is unknown, its pose
         has a locked coordinate off 0, or its legs do not have the robot's length. `passes`:
-        times (s) of pass-through waypoints (`planner.report.waypoint_passes`)."""
+        times (s) of pass-through waypoints (`planner.report.waypoint_passes`); `paths`: the
+        stops' task-space paths (`planner.model.path.Path`, `PlanRequest.paths`)."""
         n = len(traj)
         if n == 0:
             raise ValueError("trajectory: no samples")
@@ -82,7 +85,8 @@ class Scene:
                    mode=np.asarray(traj.mode, int), B=B, C=C, det_a=np.asarray(traj.det_a, float),
                    det_b=np.asarray(traj.det_b, float), guide_x=base[:, 0].copy(),
                    guide_z=base[:, 2].copy(), guide_y=(lo - pad, hi + pad),
-                   dwells=dwell_intervals(traj), length=l, passes=tuple(float(x) for x in passes))
+                   dwells=dwell_intervals(traj), length=l, passes=tuple(float(x) for x in passes),
+                   paths=tuple(robot.to_full(p.mode, p.pose(np.linspace(0.0, 1.0, 201)))[:, :3] for p in paths))
 
     def __len__(self) -> int:
         return len(self.t)

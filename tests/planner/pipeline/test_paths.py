@@ -246,3 +246,25 @@ def test_schema_reads_path_tolerance_and_refuses_a_bad_one(tmp_path):
                           capture_output=True, text=True, cwd=ROOT)
     assert done.returncode == 2 and "start.path" in done.stdout + done.stderr
     assert not (tmp_path / "x.csv").exists() and not (tmp_path / "y.csv").exists()
+
+
+def test_the_plot_and_the_viewer_draw_the_path(arc2):
+    scenario, robot, req, _, rows = arc2
+    from planner.edge.writers import plot_figure
+    from viewer.html import build_figure
+    from viewer.scene import Scene
+
+    paths = [p for _, p in req.paths()]
+    fig = plot_figure(rows, req.limits, req.margins, paths=paths)
+    drawn = [line for ax in fig.axes for line in ax.get_lines() if line.get_gid() == "path"]
+    assert len(drawn) == 1
+    x, y = drawn[0].get_data()
+    assert np.allclose(np.hypot(x, y), 0.1) and y.min() > -1e-12 and abs(y.max() - 0.1) < 1e-6  # the half circle
+    assert len(plot_figure(rows, req.limits, req.margins).axes) == len(fig.axes) - 1  # the map only with a path
+    scene = Scene.from_trajectory(rows, robot, paths=paths)
+    (pts,) = scene.paths
+    # the path runs through the platform point P of the first and the last row
+    assert np.abs(pts[0] - scene.C[0, 1]).max() < 1e-9 and np.abs(pts[-1] - scene.C[-1, 1]).max() < 1e-6
+    figure, _ = build_figure(scene, req.margins)
+    traces = [tr for tr in figure.data if tr.name == "task-space path"]
+    assert len(traces) == 1 and np.allclose(np.asarray(traces[0].x), pts[:, 0])
