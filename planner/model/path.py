@@ -181,6 +181,41 @@ class Path:
             th_v, th_1 = angle(via), angle(p1)
         return cls(mode, PathKind.ARC, start, end, via=via, center=c, radius=r, u=u, w=w, sweep=th_1, turn=turn)
 
+    def parameters(self) -> np.ndarray:
+        """The numbers that place this path among those of its mode and kind (`pose_of`): a
+        line: start (3), end - start (3) with alpha's short turn; an arc: centre (k), radius,
+        u (k), w (k), sweep, alpha at the start, alpha's turn (k the position coordinates)."""
+        ai = spec(self.mode).angle_index
+        if self.kind is PathKind.LINE:
+            d = self.end - self.start
+            if ai is not None:
+                d[ai] = self.turn
+            return np.concatenate([self.start, d])
+        a0 = self.start[ai] if ai is not None else 0.0
+        return np.concatenate([self.center, [self.radius], self.u, self.w, [self.sweep, a0, self.turn]])
+
+    @staticmethod
+    def pose_of(mode: Mode, kind: PathKind, s, P, lib=np):
+        """The pose (3,) at s of the path of `mode` and `kind` with `parameters()` P; `lib`
+        numpy, or CasADi (s and P symbolic: one expression serves every such path)."""
+        ai = spec(mode).angle_index
+        pi = position_index(mode)
+        out = [None, None, None]
+        if kind is PathKind.LINE:
+            for i in range(3):
+                out[i] = P[i] + s * P[3 + i]
+        else:
+            k = len(pi)
+            c, r, u, w = P[0:k], P[k], P[k + 1:2 * k + 1], P[2 * k + 1:3 * k + 1]
+            sweep, a0, turn = P[3 * k + 1], P[3 * k + 2], P[3 * k + 3]
+            th = s * sweep
+            cth, sth = lib.cos(th), lib.sin(th)
+            for q, i in enumerate(pi):
+                out[i] = c[q] + r * (cth * u[q] + sth * w[q])
+            if ai is not None:
+                out[ai] = a0 + s * turn
+        return lib.vertcat(*out) if lib is not np else np.stack(out, axis=-1)
+
     @property
     def length(self) -> float:
         """Length of the position part, robot's unit."""

@@ -32,14 +32,16 @@ Units: lengths in the robot's unit, time in s.
 from __future__ import annotations
 
 import math
+import threading
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
 from kinematics import Mode, Robot
 
 from planner.model import jerk_profile
-from planner.model.path import Path
+from planner.model.path import Path, PathKind
 from planner.model.segment import SegmentResult
 
 KNOTS = 80
@@ -49,6 +51,8 @@ LIMIT_FACTOR = 0.98
 midpoints; between them, and after the output grid's tracking, the rest is room)."""
 MIN_INTERVALS = 4
 """Fewest grid intervals of a path's segment (the spline's end conditions need 4)."""
+MAX_ITERATIONS = 300
+"""IPOPT's iteration cap for the time law (a law that does not converge falls back to the baseline)."""
 SMOOTH_WEIGHT = 1e-4
 """Weight of the time law's jerk term sum h (s'''/s'''_0)^2 against its duration (a tie-break:
 among nearly equally fast laws the smoothest)."""
@@ -66,29 +70,44 @@ def _poly(tau: np.ndarray):
 
 @dataclass(frozen=True)
 class PathFunctions:
-    """rho(s) along a path and its derivatives: `derivatives` a CasADi Function s -> (rho,
-    r1, r2, r3), each (3,); `numeric(s)` the same at s (m,), each (m, 3)."""
+    """rho(s) along a path and its derivatives: `derivatives` a CasADi Function (s, P) -> (rho,
+    r1, r2, r3), each (3,), for every path of the mode and kind (P: `Path.parameters()`, here
+    `params`); `numeric(s)` the same at s (m,), each (m, 3)."""
 
     path: Path
     derivatives: object
+    params: np.ndarray
+    sigma: tuple[int, int, int]
+    robot: Robot
 
     def numeric(self, s: np.ndarray) -> tuple[np.ndarray, ...]:
         s = np.atleast_1d(np.asarray(s, float))
         f = self.derivatives.map(s.size)
-        return tuple(np.asarray(x).T for x in f(s[None, :]))
+        P = np.repeat(self.params[:, None], s.size, axis=1)
+        return tuple(np.asarray(x).T for x in f(s[None, :], P))
+
+
+@lru_cache(maxsize=64)
+def _rho_function(robot: Robot, mode: Mode, kind: PathKind, sigma: tuple[int, int, int], n_params: int):
+    """(s, P) -> (rho, r1, r2, r3): the IK of `Path.pose_of` and its derivatives in s, built
+    once per robot, mode, kind and working mode."""
+    import casadi as ca  # noqa: PLC0415
+
+    s = ca.SX.sym("s")
+    P = ca.SX.sym("P", n_params)
+    X = Path.pose_of(mode, kind, s, ca.vertsplit(P), ca)
+    rho = robot.casadi(mode)["ik"](X, ca.DM(np.asarray(sigma, float)))
+    r1 = ca.jacobian(rho, s)
+    r2 = ca.jacobian(r1, s)
+    r3 = ca.jacobian(r2, s)
+    return ca.Function("rho_path", [s, P], [rho, r1, r2, r3])
 
 
 def path_functions(robot: Robot, path: Path, sigma) -> PathFunctions:
     """`PathFunctions` of `path` for `robot` in working mode sigma (3,)."""
-    import casadi as ca  # noqa: PLC0415
-
-    s = ca.SX.sym("s")
-    X = path.pose(s, ca)
-    rho = robot.casadi(path.mode)["ik"](X, ca.DM(np.asarray(sigma, float)))
-    r1 = ca.jacobian(rho, s)
-    r2 = ca.jacobian(r1, s)
-    r3 = ca.jacobian(r2, s)
-    return PathFunctions(path, ca.Function("rho_path", [s], [rho, r1, r2, r3]))
+    params = path.parameters()
+    sig = tuple(int(x) for x in np.asarray(sigma, float))
+    return PathFunctions(path, _rho_function(robot, path.mode, path.kind, sig, params.size), params, sig, robot)
 
 
 def _rates(fn: PathFunctions, s, sd, sdd, sddd):
@@ -149,76 +168,90 @@ def _baseline_knots(T: float, n: int) -> TimeLaw:
     return TimeLaw(t, p[:, 0], v[:, 0], a[:, 0], sddd, "baseline")
 
 
-def optimal_law(fn: PathFunctions, limits, *, knots: int = KNOTS, factor: float = LIMIT_FACTOR,
-                max_iterations: int = 300) -> TimeLaw:
-    """The jerk-limited time-optimal law (module doc), within `factor` x the limits (a number,
-    or 3: the velocity's, the acceleration's and the jerk's); the baseline (time-scaled to the
-    same factors) when IPOPT fails."""
+_SOLVER_LOCK = threading.Lock()
+
+
+@lru_cache(maxsize=32)
+def _law_solver(robot: Robot, mode: Mode, kind: PathKind, sigma: tuple[int, int, int], n_params: int, n: int):
+    """The time law's NLP (module doc) for every path of a mode and kind, n intervals: an
+    IPOPT nlpsol whose parameters are the path's (`Path.parameters`), the scaled limits
+    (V T0, A T0^2, J T0^3, each (3,)) and the jerk scale u0 of the smoothing term. Variables
+    (T / T0; s, ds/dt T0, d2s/dt2 T0^2 (n + 1 each); d3s/dt3 T0^3 (n)): time scaled by the
+    baseline's T0, so every one is O(1). Built once per process and structure (0.5 s)."""
     import casadi as ca  # noqa: PLC0415
 
-    fv, fa, fj = np.broadcast_to(np.asarray(factor, float), (3,))
-    V, A, J = (np.asarray(x, float) * f for x, f in ((limits.max_velocity, fv), (limits.max_acceleration, fa),
-                                                      (limits.max_jerk, fj)))
-    T0 = baseline_law(fn, type("L", (), {"max_velocity": V, "max_acceleration": A, "max_jerk": J})())
-    guess = _baseline_knots(T0, knots)
-    n = knots
-    # scaled variables: time by T0 (tau = t / T0), so every variable is O(1)
-    Ts = ca.SX.sym("T")  # T / T0
-    S = ca.SX.sym("s", n + 1)
-    D = ca.SX.sym("sd", n + 1)  # s' T0
-    D2 = ca.SX.sym("sdd", n + 1)  # s'' T0^2
-    U = ca.SX.sym("u", n)  # s''' T0^3
-    h = Ts / n  # scaled interval
+    fn = _rho_function(robot, mode, kind, sigma, n_params)
+    par = ca.SX.sym("par", n_params + 10)
+    P, V, A, J, u0 = par[:n_params], par[n_params:n_params + 3], par[n_params + 3:n_params + 6], \
+        par[n_params + 6:n_params + 9], par[n_params + 9]
+    Ts = ca.SX.sym("T")
+    S, D, D2, U = ca.SX.sym("s", n + 1), ca.SX.sym("sd", n + 1), ca.SX.sym("sdd", n + 1), ca.SX.sym("u", n)
+    h = Ts / n
     g, lbg, ubg = [], [], []
 
     def add(expr, lo, hi):
         g.append(expr)
-        lbg.extend(np.broadcast_to(lo, (expr.numel(),)).tolist())
-        ubg.extend(np.broadcast_to(hi, (expr.numel(),)).tolist())
-
-    fmap = fn.derivatives
+        lbg.extend([lo] * expr.numel())
+        ubg.extend([hi] * expr.numel())
 
     def limits_at(s, sd, sdd, u):
-        _, r1, r2, r3 = fmap(s)
-        add((r1 * sd) / (V * T0), -1, 1)
-        add((r1 * sdd + r2 * sd**2) / (A * T0**2), -1, 1)
-        add((r1 * u + 3 * r2 * sd * sdd + r3 * sd**3) / (J * T0**3), -1, 1)
+        _, r1, r2, r3 = fn(s, P)
+        add((r1 * sd) / V, -1.0, 1.0)
+        add((r1 * sdd + r2 * sd**2) / A, -1.0, 1.0)
+        add((r1 * u + 3 * r2 * sd * sdd + r3 * sd**3) / J, -1.0, 1.0)
 
     for k in range(n):
-        # exact integration of constant jerk over the interval
-        add(S[k + 1] - (S[k] + h * D[k] + h**2 / 2 * D2[k] + h**3 / 6 * U[k]), 0, 0)
-        add(D[k + 1] - (D[k] + h * D2[k] + h**2 / 2 * U[k]), 0, 0)
-        add(D2[k + 1] - (D2[k] + h * U[k]), 0, 0)
+        # the exact integration of a constant third derivative of s over the interval
+        add(S[k + 1] - (S[k] + h * D[k] + h**2 / 2 * D2[k] + h**3 / 6 * U[k]), 0.0, 0.0)
+        add(D[k + 1] - (D[k] + h * D2[k] + h**2 / 2 * U[k]), 0.0, 0.0)
+        add(D2[k + 1] - (D2[k] + h * U[k]), 0.0, 0.0)
         limits_at(S[k], D[k], D2[k], U[k])
         limits_at(S[k + 1], D[k + 1], D2[k + 1], U[k])
         hm = h / 2
         limits_at(S[k] + hm * D[k] + hm**2 / 2 * D2[k] + hm**3 / 6 * U[k],
                   D[k] + hm * D2[k] + hm**2 / 2 * U[k], D2[k] + hm * U[k], U[k])
     x = ca.vertcat(Ts, S, D, D2, U)
-    u0 = max(float(np.abs(guess.sddd).max()) * T0**3, 1.0)
     f = Ts + SMOOTH_WEIGHT * ca.sumsqr(U / u0) * h
+    solver = ca.nlpsol("path_law", "ipopt", {"x": x, "p": par, "f": f, "g": ca.vertcat(*g)},
+                       {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes", "ipopt.tol": 1e-9,
+                        "ipopt.max_iter": MAX_ITERATIONS, "ipopt.hessian_approximation": "limited-memory"})
+    return solver, np.array(lbg), np.array(ubg)
+
+
+def optimal_law(fn: PathFunctions, limits, *, knots: int = KNOTS, factor=LIMIT_FACTOR) -> TimeLaw:
+    """The jerk-limited time-optimal law (module doc), within `factor` x the limits (a number,
+    or 3: the velocity's, the acceleration's and the jerk's); the baseline (time-scaled to the
+    same factors) when IPOPT fails."""
+    fv, fa, fj = np.broadcast_to(np.asarray(factor, float), (3,))
+    V, A, J = (np.asarray(x, float) * f for x, f in ((limits.max_velocity, fv), (limits.max_acceleration, fa),
+                                                      (limits.max_jerk, fj)))
+    T0 = baseline_law(fn, type("L", (), {"max_velocity": V, "max_acceleration": A, "max_jerk": J})())
+    n = knots
+    guess = _baseline_knots(T0, n)
+    path = fn.path
+    solver, lbg, ubg = _law_solver(fn.robot, path.mode, path.kind, fn.sigma, fn.params.size, n)
+    u0 = max(float(np.abs(guess.sddd).max()) * T0**3, 1.0)
+    par = np.concatenate([fn.params, V * T0, A * T0**2, J * T0**3, [u0]])
     lbx = np.concatenate([[0.05], np.zeros(n + 1), np.zeros(n + 1), np.full(n + 1, -np.inf), np.full(n, -np.inf)])
     ubx = np.concatenate([[10.0], np.ones(n + 1), np.full(n + 1, np.inf), np.full(n + 1, np.inf), np.full(n, np.inf)])
-    for arr, val in ((0, 0.0), (n, 1.0)):  # s at the ends
-        lbx[1 + arr] = ubx[1 + arr] = val
+    lbx[1] = ubx[1] = 0.0  # s at the ends
+    lbx[1 + n] = ubx[1 + n] = 1.0
     for base in (1 + (n + 1), 1 + 2 * (n + 1)):  # s', s'' = 0 at both ends
         for k in (0, n):
             lbx[base + k] = ubx[base + k] = 0.0
     x0 = np.concatenate([[1.0], guess.s, guess.sd * T0, guess.sdd * T0**2, guess.sddd * T0**3])
-    solver = ca.nlpsol("path_law", "ipopt", {"x": x, "f": f, "g": ca.vertcat(*g)},
-                       {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
-                        "ipopt.max_iter": max_iterations, "ipopt.tol": 1e-9,
-                        "ipopt.hessian_approximation": "limited-memory"})
-    sol = solver(x0=x0, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
-    if not solver.stats()["success"]:
+    with _SOLVER_LOCK:  # one solver object per structure, shared by threads (and MUMPS is not thread-safe)
+        from planner.optimiser.nlp import IPOPT_LOCK  # noqa: PLC0415
+        with IPOPT_LOCK:
+            sol = solver(x0=x0, p=par, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
+            ok = solver.stats()["success"]
+    if not ok:
         return guess
     z = np.asarray(sol["x"]).ravel()
     T = float(z[0]) * T0
     t = np.linspace(0.0, T, n + 1)
-    sd = z[1 + (n + 1):1 + 2 * (n + 1)] / T0
-    sdd = z[1 + 2 * (n + 1):1 + 3 * (n + 1)] / T0**2
     sddd = z[1 + 3 * (n + 1):] / T0**3
-    # the states again from the jerks (the solver's equalities hold to its tolerance), s ending at 1
+    # the states again from the jerks (the solver's equalities hold to its tolerance)
     p, v, a = jerk_profile.integrate(np.zeros(3), np.zeros(3), np.zeros(3), np.repeat(sddd[:, None], 3, 1),
                                      np.diff(t))
     return TimeLaw(t, p[:, 0], v[:, 0], a[:, 0], sddd, "ipopt")
