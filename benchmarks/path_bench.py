@@ -71,7 +71,8 @@ def main(argv=None) -> int:
     from planner.profile import path_timing  # noqa: PLC0415
     from planner.search.timing import lower_bound  # noqa: PLC0415
 
-    with _results.recorded(args.results, "path_bench", "Task-space paths: time-optimal law against the baseline"):
+    with _results.recorded(args.results, "path_bench", "Task-space paths: time-optimal law against the baseline",
+                           doc=__doc__, fenced=True):
         print(f"{'case':<16}{'leg':>4}{'baseline s':>12}{'optimal s':>11}{'ratio':>8}{'bound s':>10}"
               f"{'dist':>10}{'law ms':>9}")
         ratios = []
