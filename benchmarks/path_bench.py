@@ -10,14 +10,15 @@ mode-3 line, a mode-4 arc and a quarter circle in mode 2) it prints
   jerk / T^3) to the least T at which every actuator keeps its limits
   (`path_timing.baseline_law`);
 - `optimal`: the duration of the law that `plan` writes (`path_timing.optimal_law`, within
-  0.98 of the limits, before the output grid's rounding up), and `ratio` optimal / baseline;
+  0.98 of the limits, or less where the rows' spline passed a limit and the law was planned
+  again; before the output grid's rounding up), and `ratio` optimal / baseline;
 - `bound`: the jerk-limited time-optimal rest-to-rest time of the actuators between the two
   stops without any path (Ruckig's, `planner.search.timing.lower_bound`): no motion along any
   path between them is faster;
 - `dist`: the largest distance of the written rows (1 ms) from the path, in path tolerances
   (1e-5 l, 1e-5 rad), as the verifier measures it, between rows too;
-- `law ms`: the median wall time of one `optimal_law` (building and solving its NLP), over
-  `--repeats` runs.
+- `law ms`: the median wall time of one `optimal_law` at 0.98 of the limits over `--repeats`
+  runs (its NLP is built once per mode and path kind, before: the plan built it).
 """
 
 from __future__ import annotations
