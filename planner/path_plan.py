@@ -75,13 +75,13 @@ def _conditions(robot: Robot, ctx: Context, path: Path, s: np.ndarray, sign_f: n
             label = kinematic_bound_name(row, n + 1 if row.per_factor else None)
             out.append((label, row.check, ok | ~reach, cols[:, n], b))
     for c, col, excess, tol in pose_bound_excess(ctx, mode, Xs):
-        out.append((f"{c} within pose_bounds.{c} {list(ctx.pose_bounds[c])}", Check.POSE_BOUND, (excess <= tol) | ~reach,
-                    col, None))
+        out.append((f"{c} = {{value}} leaves pose_bounds.{c} {list(ctx.pose_bounds[c])}", Check.POSE_BOUND,
+                    (excess <= tol) | ~reach, col, None))
     if ctx.limits.stroke is not None:
         lo, hi = ctx.limits.stroke_bounds()
         for i in range(3):
             ok = (rs[:, i] >= lo[i]) & (rs[:, i] <= hi[i])
-            out.append((f"rho_{i + 1} within the stroke [{lo[i]:g}, {hi[i]:g}]", Check.STROKE, ok | ~reach,
+            out.append((f"rho_{i + 1} = {{value}} leaves the stroke [{lo[i]:g}, {hi[i]:g}]", Check.STROKE, ok | ~reach,
                         rs[:, i], None))
     return out, sign_f
 
@@ -107,7 +107,8 @@ def scan_path(robot: Robot, ctx: Context, path: Path, name: str) -> None:
     pose = path.pose(np.array([hi]))[0]
     coords = robot.model(path.mode).spec.coords
     shown = ", ".join(f"{c} = {v:.6g}" for c, v in zip(coords, pose))
-    what = label if bound is None else f"{label} = {value[1]:.4g}, below its bound {bound:.4g}"
+    what = (label.replace("{value}", f"{value[1]:.6g}") if bound is None else
+            f"{label} = {value[1]:.4g}, below its bound {bound:.4g}")
     if check is Check.ASPECT:
         what += " (the path crosses det A = 0: a parallel singularity)"
     elif check is Check.DET_A_MARGIN:

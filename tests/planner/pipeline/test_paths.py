@@ -268,3 +268,34 @@ def test_the_plot_and_the_viewer_draw_the_path(arc2):
     figure, _ = build_figure(scene, req.margins)
     traces = [tr for tr in figure.data if tr.name == "task-space path"]
     assert len(traces) == 1 and np.allclose(np.asarray(traces[0].x), pts[:, 0])
+
+
+def test_a_path_out_of_the_pose_bounds_or_the_workspace_is_refused_where_it_leaves():
+    lim = Limits(1.0, 5.0, 50.0)
+    start, goal = Waypoint(2, [0.1, 0.0, 0.2]), Waypoint(2, [-0.1, 0.0, -0.1], path=PathSpec.arc([0.0, 0.1]))
+    robot = Robot()
+    # the half circle of radius 0.1 reaches y = 0.05 at 30 degrees: s = 1/6
+    bounded = PlanRequest(start, goal, lim, pose_bounds={"y": (-1.0, 0.05)})
+    with pytest.raises(PathError) as info:
+        plan(robot, bounded)
+    assert info.value.check is Check.POSE_BOUND and info.value.parameter == pytest.approx(1 / 6, abs=1e-6)
+    assert "pose_bounds.y" in str(info.value)
+    # an arc through a via point far up: out of the legs' reach on the way
+    far = PlanRequest(start, replace(goal, path=PathSpec.arc([0.0, 1.8])), lim)
+    with pytest.raises(PathError) as info:
+        plan(robot, far)
+    err = info.value
+    assert 0 < err.parameter < 0.5 and "reach" in str(err)
+    path = TaskPath.between(2, start.pose, far.goal.path, goal.pose)
+    before, after = path.pose(np.array([err.parameter - 1e-6, err.parameter + 1e-6]))
+    assert np.isfinite(robot.ik(2, before)).all() and not np.isfinite(robot.ik(2, after)).all()
+
+
+def test_a_path_plan_is_written_along_the_path_on_another_output_grid(arc2):
+    scenario, robot, req, result, _ = arc2
+    for dt in (0.004, 0.01):
+        rows = result.trajectory(dt)
+        assert np.allclose(np.diff(rows.t), dt)
+        found = verify_trajectory(robot, req, rows, certify=True, dt=dt)
+        assert found.ok and found.certified, found.lines()
+        assert found.paths[0].distance <= 1.0
