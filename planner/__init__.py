@@ -1,7 +1,8 @@
 """mmpr planner: singularity-free, jerk-limited motions of the 3-PRPiR robot across modes.
 
 Public API: `plan(robot, request) -> Plan` (the one pipeline, `planner.pipeline`), the problem
-statement (`PlanRequest`, `Waypoint`, `Limits`, `Margins`, `Transitions`), `Plan` (the final
+statement (`PlanRequest`, `Waypoint`, `Limits`, `Margins`, `Transitions`; a stop's task-space
+path `PathSpec` and its `PathTolerance`), `Plan` (the final
 verified motion: `trajectory(dt)`, `report(dt)`), `ActuatorStart` (a start given by the
 actuators' state; `planner.online` replans from and stops any plan's state), the verifier
 (`verify_motion`, `verify_trajectory`, `Verification`, `Violation`), `Trajectory`,
@@ -25,8 +26,9 @@ import importlib
 from typing import TYPE_CHECKING
 
 _WHERE = {
-    "planner.errors": ("NoRouteError", "PlanningError", "ProfileError", "SingularPoseError", "SolverError",
-                       "StartStateError", "UnreachablePoseError", "VerificationError"),
+    "planner.errors": ("NoRouteError", "PathError", "PlanningError", "ProfileError", "SingularPoseError",
+                       "SolverError", "StartStateError", "UnreachablePoseError", "VerificationError"),
+    "planner.model.path": ("PathSpec", "PathTolerance"),
     "planner.pipeline": ("Plan", "PlannerOptions", "PlanStats", "PlanStatus", "plan"),
     "planner.model.problem": ("ActuatorStart", "Limits", "Margins", "Objective", "PlanRequest", "Policy",
                               "Transitions", "Waypoint"),
@@ -55,8 +57,9 @@ def __dir__() -> list[str]:
 
 if TYPE_CHECKING:  # for type checkers and IDEs: the same names, eagerly
     from planner.checks.verification import Tolerances, Verification, Violation, verify_motion, verify_trajectory
-    from planner.errors import (NoRouteError, PlanningError, ProfileError, SingularPoseError, SolverError,
-                                StartStateError, UnreachablePoseError, VerificationError)
+    from planner.errors import (NoRouteError, PathError, PlanningError, ProfileError, SingularPoseError,
+                                SolverError, StartStateError, UnreachablePoseError, VerificationError)
+    from planner.model.path import PathSpec, PathTolerance
     from planner.model.problem import (ActuatorStart, Limits, Margins, Objective, PlanRequest, Policy, Transitions,
                                        Waypoint)
     from planner.model.trajectory import Trajectory

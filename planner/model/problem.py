@@ -468,8 +468,10 @@ class PlanRequest:
     stops around it: `check_pass_through`; start and goal are stops); `working_mode` 3 signs +-1; `margins` a `Margins`
     and `transitions` a `Transitions` (None: the defaults); `objective` an `Objective` or its
     name ('time' or 'smooth'); `pose_bounds` None or a mapping {coordinate: (min, max)} of
-    finite numbers min < max, the alpha bound within [-pi, pi] (the scenario layer's rule). A
-    value out of these rules is a ValueError naming the argument."""
+    finite numbers min < max, the alpha bound within [-pi, pi] (the scenario layer's rule);
+    `path_tolerance` a `PathTolerance` or None (the default: 1e-5 l, 1e-5 rad), how far the pose
+    may be from a stop's path (`Waypoint.path`, whose rules are `check_paths`). A value out of
+    these rules is a ValueError naming the argument."""
 
     start: Waypoint
     goal: Waypoint

@@ -82,13 +82,24 @@ class PathFunctions:
 
     def numeric(self, s: np.ndarray) -> tuple[np.ndarray, ...]:
         s = np.atleast_1d(np.asarray(s, float))
-        f = self.derivatives.map(s.size)
+        with _BUILD_LOCK:  # a new CasADi Function (the map), built by one thread at a time
+            f = self.derivatives.map(s.size)
         P = np.repeat(self.params[:, None], s.size, axis=1)
         return tuple(np.asarray(x).T for x in f(s[None, :], P))
 
 
-@lru_cache(maxsize=64)
+_BUILD_LOCK = threading.RLock()
+"""Held while CasADi builds a Function here (the caches' entries, a map): one thread at a time."""
+
+
 def _rho_function(robot: Robot, mode: Mode, kind: PathKind, sigma: tuple[int, int, int], n_params: int):
+    """`_rho_function_built` under the build lock."""
+    with _BUILD_LOCK:
+        return _rho_function_built(robot, mode, kind, sigma, n_params)
+
+
+@lru_cache(maxsize=64)
+def _rho_function_built(robot: Robot, mode: Mode, kind: PathKind, sigma: tuple[int, int, int], n_params: int):
     """(s, P) -> (rho, r1, r2, r3): the IK of `Path.pose_of` and its derivatives in s, built
     once per robot, mode, kind and working mode."""
     import casadi as ca  # noqa: PLC0415
@@ -168,11 +179,14 @@ def _baseline_knots(T: float, n: int) -> TimeLaw:
     return TimeLaw(t, p[:, 0], v[:, 0], a[:, 0], sddd, "baseline")
 
 
-_SOLVER_LOCK = threading.Lock()
+def _law_solver(robot: Robot, mode: Mode, kind: PathKind, sigma: tuple[int, int, int], n_params: int, n: int):
+    """`_law_solver_built` under the build lock."""
+    with _BUILD_LOCK:
+        return _law_solver_built(robot, mode, kind, sigma, n_params, n)
 
 
 @lru_cache(maxsize=32)
-def _law_solver(robot: Robot, mode: Mode, kind: PathKind, sigma: tuple[int, int, int], n_params: int, n: int):
+def _law_solver_built(robot: Robot, mode: Mode, kind: PathKind, sigma: tuple[int, int, int], n_params: int, n: int):
     """The time law's NLP (module doc) for every path of a mode and kind, n intervals: an
     IPOPT nlpsol whose parameters are the path's (`Path.parameters`), the scaled limits
     (V T0, A T0^2, J T0^3, each (3,)) and the jerk scale u0 of the smoothing term. Variables
@@ -240,11 +254,10 @@ def optimal_law(fn: PathFunctions, limits, *, knots: int = KNOTS, factor=LIMIT_F
         for k in (0, n):
             lbx[base + k] = ubx[base + k] = 0.0
     x0 = np.concatenate([[1.0], guess.s, guess.sd * T0, guess.sdd * T0**2, guess.sddd * T0**3])
-    with _SOLVER_LOCK:  # one solver object per structure, shared by threads (and MUMPS is not thread-safe)
-        from planner.optimiser.nlp import IPOPT_LOCK  # noqa: PLC0415
-        with IPOPT_LOCK:
-            sol = solver(x0=x0, p=par, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
-            ok = solver.stats()["success"]
+    from planner.optimiser.nlp import IPOPT_LOCK  # noqa: PLC0415
+    with IPOPT_LOCK:  # one solver per structure, shared by threads; its stats() are its last call's; MUMPS
+        sol = solver(x0=x0, p=par, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
+        ok = solver.stats()["success"]
     if not ok:
         return guess
     z = np.asarray(sol["x"]).ravel()
