@@ -8,8 +8,9 @@ its last, where the new mode may move; the switch pose), the duration, route,
 minimum margins, verification and solver statistics; `waypoints` (one per request waypoint,
 in order: index, stop, t when it is reached (a stop: its arrival at rest; a pass-through
 waypoint: the instant it is passed), speed |rho'| there (0 at rest), acceleration |rho''|
-there, pose_rate the pose's velocity in the mode's coordinates); `certified` (top level) is true only when the
-certificate proved every segment.
+there, pose_rate the pose's velocity in the mode's coordinates); `paths` (one per stop reached
+along a task-space path: stop, kind, segment, max_distance in path tolerances, duration);
+`certified` (top level) is true only when the certificate proved every segment.
 """
 
 from __future__ import annotations
@@ -65,7 +66,20 @@ def plan_report(plan, dt: float) -> dict:
             "solver": {k: (v if isinstance(v, (bool, int, float, str)) else str(v))
                        for k, v in plan.stats.solver.items()}},
         "waypoints": waypoint_passes(plan, dt),
+        "paths": path_findings(plan),
     }
+
+
+def path_findings(plan) -> list[dict]:
+    """Per task-space path of the request (`Waypoint.path`), in order: {stop (its name), kind,
+    segment, max_distance (the largest distance of the planned motion from the path, in
+    path_tolerance: <= 1), duration (s, the path leg's segment)}; [] without paths."""
+    req = plan.request
+    names = ["start"] + [f"waypoints[{i}]" for i in range(len(req.waypoints))] + ["goal"]
+    kinds = dict(req.paths())
+    return [{"stop": names[f.stop], "kind": str(kinds[f.stop].kind), "segment": int(f.segment),
+             "max_distance": _num(f.distance), "duration": float(plan.motion.segments[f.segment].T)}
+            for f in plan.verification.paths]
 
 
 def waypoint_passes(plan, dt: float) -> list[dict]:

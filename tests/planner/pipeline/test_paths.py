@@ -78,6 +78,9 @@ def test_mode4_line_rows_stay_on_each_line_and_are_certified(line4):
     found = verify_trajectory(robot, req, rows, certify=True, dt=scenario.output.dt)
     assert found.ok and found.certified, found.lines()
     assert [f.stop for f in found.paths] == [1, 2]
+    report = result.report()["paths"]
+    assert [(p["stop"], p["kind"], p["segment"]) for p in report] == [("waypoints[0]", "line", 0), ("goal", "line", 1)]
+    assert all(0 <= p["max_distance"] <= 1 and p["duration"] > 0.4 for p in report)
     # the distance is measured between rows too: several instants per row
     assert all(f.distance <= 1.0 and f.samples >= 3 * (rows.segment == f.segment).sum() for f in found.paths)
 
