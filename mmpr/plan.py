@@ -282,6 +282,11 @@ def run_job(job: Job, write: bool = True) -> Outcome:
                 details.append(f"waypoints[{w['index']}] ({'stop' if w['stop'] else 'pass-through'}): {at}, "
                                f"speed |rho'| {w['speed']:.6g} {scenario.robot.unit}/s, "
                                f"|rho''| {w['acceleration']:.6g} {scenario.robot.unit}/s^2")
+        if request.has_paths:
+            from planner.report import path_findings
+            for f in path_findings(result):
+                details.append(f"{f['stop']}.path ({f['kind']}): segment {f['segment']}, {f['duration']:.6g} s, "
+                               f"within {f['max_distance']:.3g} of path_tolerance")
         details.extend(f"wrote {p}" for p in (job.csv, job.trajectory_yaml, job.plot, job.report,
                                               job.view) if p)
         if job.ros is not None:

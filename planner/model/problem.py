@@ -603,8 +603,8 @@ def check_paths(start: Waypoint, waypoints: tuple[Waypoint, ...], goal: Waypoint
     """The rules of task-space paths (`Waypoint.path`), each a ValueError naming the field: the
     start has none (no stop before it); a path leads from the stop before it in the same mode
     (a mode switch is no path); not from a moving start; not in a request with pass-through
-    waypoints (not supported yet); an arc's via point has the mode's position coordinates and
-    is not collinear with the two stops."""
+    waypoints (not supported yet); it joins two different poses; an arc's via point has the
+    mode's position coordinates and is not collinear with the two stops."""
     if start.path is not None:
         raise ValueError("start.path: the start has no stop before it to follow a path from")
     stops = (start, *waypoints) + (() if goal is None else (goal,))
@@ -623,4 +623,6 @@ def check_paths(start: Waypoint, waypoints: tuple[Waypoint, ...], goal: Waypoint
                              f"and this one in mode {int(wp.mode)}")
         if q == 1 and getattr(start, "moving", False):
             raise ValueError(f"{name}: the leg from a moving start (velocity or acceleration) cannot follow a path")
-        Path.between(wp.mode, prev.pose, wp.path, wp.pose, name=name)
+        path = Path.between(wp.mode, prev.pose, wp.path, wp.pose, name=name)
+        if path.length == 0.0 and path.turn == 0.0:
+            raise ValueError(f"{name}: the stop is the stop before it (no path to follow between them)")

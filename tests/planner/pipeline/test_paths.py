@@ -203,6 +203,10 @@ def test_the_library_rules_name_the_field():
     with pytest.raises(ValueError, match=r"^waypoints\[1\]\.path: a path cannot be combined with pass-through"):
         PlanRequest(a, b, lim, waypoints=(Waypoint(2, [0.0, 0.05, 0.0], stop=False),
                                           Waypoint(2, [0.0, 0.1, 0.0], path=PathSpec.line())))
+    with pytest.raises(ValueError, match=r"^goal\.path: the stop is the stop before it"):
+        PlanRequest(a, replace(a, path=PathSpec.line()), lim)
+    turn = PlanRequest(a, Waypoint(2, [0.1, 0.0, -0.2], path=PathSpec.line()), lim)  # a turn on the spot is a path
+    assert turn.paths()[0][1].length == 0.0 and turn.paths()[0][1].turn == pytest.approx(-0.4)
     with pytest.raises(ValueError, match=r"^path: must be 'line' or 'arc'"):
         PathSpec("circle")
     with pytest.raises(ValueError, match=r"^path\.arc\.via: an arc needs"):
