@@ -306,3 +306,27 @@ def test_a_path_plan_is_written_along_the_path_on_another_output_grid(arc2):
         found = verify_trajectory(robot, req, rows, certify=True, dt=dt)
         assert found.ok and found.certified, found.lines()
         assert found.paths[0].distance <= 1.0
+
+
+def _arc_distance(start, goal, poses, tol) -> np.ndarray:
+    """Distance (in tolerances) of mode-2 poses (m, 3) from mode2-arc's half circle (radius 0.1
+    about the origin, alpha linear in the angle from the start's to the goal's), in closed form
+    (the radial and the alpha deviation at the pose's own angle: within 1e-3 of the nearest)."""
+    theta = np.clip(np.unwrap(np.arctan2(poses[:, 1], poses[:, 0])), 0.0, math.pi)
+    radial = np.hypot(poses[:, 0], poses[:, 1]) - 0.1
+    alpha = wrap(poses[:, 2] - (start[2] + theta / math.pi * wrap(goal[2] - start[2])))
+    return np.hypot(radial / tol[0], alpha / tol[2])
+
+
+@pytest.mark.bites
+def test_the_path_check_reads_the_cubics_between_the_rows(arc2):
+    _, robot, req, result, _ = arc2
+    # at 50 ms every row is on the arc (the spline through the path passes the rows), but the
+    # cubics between them leave it by several tolerances
+    rows = result.trajectory(0.05)
+    tol = req.path_tolerance.per_coordinate(2, robot.geometry.l)
+    assert _arc_distance(req.start.pose, req.goal.pose, robot.from_full(2, rows.pose), tol).max() <= 1.0
+    found = verify_trajectory(robot, req, rows, dt=0.05)
+    assert [v.check for v in found.violations] == [Check.PATH], found.lines()
+    v = found.violations[0]
+    assert v.value > 2.0 and np.abs(rows.t - v.t).min() > 5e-3  # off the path between two rows
