@@ -163,7 +163,7 @@ def time_path(robot: Robot, ctx: Context, path: Path, *, name: str, tolerance, i
               certify: bool) -> tuple[CheckedSegment, path_timing.TimeLaw]:
     """The verified (and, with `certify`, certified) segment along `path` on the output grid of
     dt (module doc, step 3) and its time law; a PathError (limits or margins the motion along
-    it cannot keep) or a VerificationError (off the path) when none is found."""
+    it cannot keep, or off the path between the rows of a coarse grid) when none is found."""
     fn = path_timing.path_functions(robot, path, ctx.sigma)
     tol = tolerance.per_coordinate(path.mode, robot.geometry.l)
     rho0 = robot.ik(path.mode, path.start, ctx.sigma)
@@ -176,10 +176,11 @@ def time_path(robot: Robot, ctx: Context, path: Path, *, name: str, tolerance, i
         raise PathError(f"{name}.path ({path.kind}): no motion along the path passes the verifier: {v}",
                         stop=name, check=v.check)
     dist, t, s, pose, _ = segment_distance(ctx, path, seg, found.dense, tol)
-    if not dist <= 1.0:
-        raise VerificationError(f"{name}.path ({path.kind}): " + off_path_message(ctx, name, path, pose, s)
-                                + f" at {t:.6f} s into the leg (output.dt {dt:g} s)", segment=index,
-                                check=Check.PATH)
+    if not dist <= 1.0:  # between the rows of a coarse grid, a cubic cannot follow a curved path
+        raise PathError(off_path_message(ctx, f"{name}.path ({path.kind})", path, pose, s)
+                        + f", {dist:.3g} path tolerances, at {t:.6f} s into the leg on the output grid of dt = "
+                        f"{dt:g} s (a shorter output.dt follows the path more closely)", stop=name, parameter=s,
+                        pose=pose, check=Check.PATH, value=dist, margin=1.0, segment=index)
     ts, poses = found.dense
     seg = replace(seg, X=poses[np.clip(np.searchsorted(ts, seg.t), 0, len(ts) - 1)])
     seg = replace(seg, on_grid=PathLeg(fn, ctx.limits, robot, tuple(factors), dt, seg))
