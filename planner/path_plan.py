@@ -17,7 +17,8 @@
    like every segment; a limit failure (the law's constraints hold at its knots and midpoints
    only, and the grid's spline overshoots the law's jerk near its jumps) plans the law again
    with that limit cut by the ratio found (`LIMIT_RETRIES`);
-4. the whole motion is verified again (`verify_motion`, which checks the paths too).
+4. the pieces are joined at their stops and the whole motion is verified again
+   (`verify_motion`, which checks the paths too).
 
 A path's leg is one segment from rest to rest in one mode (no switch, no pass-through
 waypoint on it).
@@ -195,41 +196,88 @@ def scan_paths(robot: Robot, request) -> None:
         scan_path(robot, ctx, path, names[q])
 
 
-def plan_paths(robot: Robot, req, base, options):
-    """The plan `base` (a `planner.pipeline.Plan` of `req.without_paths()`) with the leg of every
-    path of `req` (margins resolved for `robot`; the paths scanned: `scan_paths`) replaced by
-    the motion along it (module doc, steps 3 and 4): a Plan for `req`."""
+def _pieces(req) -> list[tuple[str, int, int]]:
+    """The request cut at its paths, in order: ("path", q - 1, q) for the leg to stop q along its
+    path, ("plan", i, j) for each run of legs without one, from stop i to stop j."""
+    along = {q for q, _ in req.paths()}
+    out, i = [], 0
+    for q in range(1, len(req.stops)):
+        if q in along:
+            if q - 1 > i:
+                out.append(("plan", i, q - 1))
+            out.append(("path", q - 1, q))
+            i = q
+    if len(req.stops) - 1 > i:
+        out.append(("plan", i, len(req.stops) - 1))
+    return out
+
+
+def plan_paths(robot: Robot, req, options, *, planner, warm_starts=None) -> "JoinedPaths":
+    """The motion of `req` (margins resolved for `robot`; every path scanned:
+    `scan_paths`) with every path's leg along its path (module doc, steps 2 to 4): each run of
+    legs without a path planned by `planner` (`planner.pipeline.plan`) as a request of its own,
+    each path's leg timed along it (`time_path`), joined at their stops and verified as a
+    whole. `warm_starts`: as for `plan`."""
+    from planner.model.motion import Node  # noqa: PLC0415
+
     t0 = time.perf_counter()
     ctx = Context.of(robot, req)
     names = ["start"] + [f"waypoints[{i}]" for i in range(len(req.waypoints))] + ["goal"]
-    legs = req.paths()
-    motion = base.motion
-    stop_nodes = [k for k, n in enumerate(motion.nodes) if n.kind is NodeKind.STOP]
-    segments, nodes = list(motion.segments), list(motion.nodes)
-    refs = list(motion.references or [None] * len(segments))
-    found = list(getattr(base, "_findings", None) or [None] * len(segments))
-    optimised = list(base.optimised)
-    laws = {}
-    for q, path in reversed(legs):  # from the end: the indices before stay valid
-        a, b = stop_nodes[q - 1], stop_nodes[q]
-        checked, law = time_path(robot, ctx, path, name=names[q], tolerance=req.path_tolerance, index=a,
+    paths = dict(req.paths())
+    stops = req.stops
+    segments, nodes, refs, found, optimised = [], [], [], [], []
+    laws, plans = {}, []
+    warm = dict(warm_starts or {})
+    for kind, i, j in _pieces(req):
+        if kind == "plan":
+            plain = lambda wp: replace(wp, path=None) if wp.path is not None else wp  # noqa: E731
+            sub = replace(req, start=plain(stops[i]), goal=plain(stops[j]),
+                          waypoints=tuple(plain(wp) for wp in stops[i + 1:j]))
+            got = planner(robot, sub, options, warm_starts=warm)
+            warm.update(got.warm_starts)
+            plans.append(got)
+            m = got.motion
+            nodes += list(m.nodes) if not nodes else list(m.nodes[1:])
+            segments += list(m.segments)
+            refs += list(m.references or [None] * len(m.segments))
+            found += list(getattr(got, "_findings", None) or [None] * len(m.segments))
+            optimised += list(got.optimised)
+            continue
+        path = paths[j]
+        checked, law = time_path(robot, ctx, path, name=names[j], tolerance=req.path_tolerance, index=len(segments),
                                  dt=options.output_dt, certify=options.certify)
-        laws[q] = law
-        segments[a:b] = [checked.segment]
-        nodes[a + 1:b] = []
-        refs[a:b] = [checked.findings.dense]
-        found[a:b] = [checked.findings]
-        optimised[a:b] = [None]
+        laws[j] = law
+        if not nodes:
+            nodes.append(Node(NodeKind.STOP, robot.to_full(path.mode, path.start), (None, path.mode)))
+        segments.append(checked.segment)
+        nodes.append(Node(NodeKind.STOP, robot.to_full(path.mode, checked.findings.dense.poses[-1]), (path.mode, None)))
+        refs.append(checked.findings.dense)
+        found.append(checked.findings)
+        optimised.append(None)
     # the findings were computed from time 0 of their segment: verify_motion shifts their times
     starts = aligned_starts([s.T for s in segments], node_rests(nodes, req.transitions.dwell), options.output_dt)
-    new = Motion(tuple(segments), tuple(nodes), starts, tuple(refs))
-    verification = verify_motion(robot, req, new, certify=options.certify, known=found)
+    motion = Motion(tuple(segments), tuple(nodes), starts, tuple(refs))
+    verification = verify_motion(robot, req, motion, certify=options.certify, known=found)
     if not verification.ok:
         v = verification.violations[0]
         raise VerificationError("verification failed: " + "; ".join(verification.lines()[:3]), segment=v.segment,
                                 check=v.check, verification=verification)
-    result = replace(base, request=req, motion=new, verification=verification, optimised=optimised)
-    result.stats = replace(base.stats, t_plan=base.stats.t_plan + time.perf_counter() - t0)
-    result.path_laws = laws  # the time laws by stop index (the benchmark reads them)
-    result._findings = found
-    return result
+    return JoinedPaths(motion, verification, tuple(plans), optimised, warm, laws, found,
+                       time.perf_counter() - t0)
+
+
+@dataclass(frozen=True)
+class JoinedPaths:
+    """What `plan_paths` made, for the pipeline to return as its `Plan`: the joined `motion`, its
+    `verification`, the `plans` of the runs without a path (in order), per segment the
+    optimiser's segment or None (`optimised`) and the verifier's findings (`findings`), the NLP
+    solutions known (`warm`), the time laws by stop index (`laws`), and the wall time (s)."""
+
+    motion: Motion
+    verification: object
+    plans: tuple
+    optimised: list
+    warm: dict
+    laws: dict
+    findings: list
+    t_plan: float

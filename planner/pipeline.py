@@ -429,15 +429,14 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
         raise ValueError(f"warm_starts: must be None or a mapping (Plan.warm_starts), got {warm_starts!r:.60}")
     if request.has_paths:
         # Task-space paths (planner.path_plan): the stops, then every path scanned (a PathError
-        # names where it fails), then the request without its paths planned, then each path's
-        # leg replaced by the motion along it.
+        # names where it fails), then the runs of legs without a path planned here and each
+        # path's leg timed along it.
         from planner.path_plan import plan_paths, scan_paths  # noqa: PLC0415
         req = replace(request, margins=request.margins.resolve(robot))
         for name, wp in zip(stop_names(req), req.stops):
             check_stop(robot, req, name, wp)
         scan_paths(robot, req)
-        base = plan(robot, req.without_paths(), options, warm_starts=warm_starts)
-        return plan_paths(robot, req, base, options)
+        return _joined(robot, req, options, plan_paths(robot, req, options, planner=plan, warm_starts=warm_starts))
     if request.passes_through:
         # The motion with every waypoint at rest first: the fallback, never slower (planner.pass_through).
         from planner.pass_through import pass_through  # noqa: PLC0415
@@ -501,6 +500,29 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
     if tried > 1:
         raise first_error.reworded(f"{first_error} ({tried} routes and turn directions tried)")
     raise first_error
+
+
+def _joined(robot: Robot, req: PlanRequest, options: PlannerOptions, joined) -> Plan:
+    """The `Plan` of a request with task-space paths (`planner.path_plan.JoinedPaths`): the
+    statistics of its runs without a path added up, the status the least good of theirs."""
+    plans = joined.plans
+    segments = joined.motion.segments
+    stats = PlanStats(route=[int(s.mode) for s in segments],
+                      routes_tried=sum(p.stats.routes_tried for p in plans),
+                      attempts=sum(p.stats.attempts for p in plans),
+                      knots=max((p.stats.knots for p in plans), default=0),
+                      shortcuts=[s for s, seg in enumerate(segments) if seg.time_optimal],
+                      solver=next((p.stats.solver for p in reversed(plans) if p.stats.solver), {}),
+                      t_plan=joined.t_plan, t_nlp=sum(p.stats.t_nlp for p in plans),
+                      t_verify=sum(p.stats.t_verify for p in plans),
+                      failures=[f for p in plans for f in p.stats.failures])
+    status = (PlanStatus.REFINED if any(p.status is PlanStatus.REFINED for p in plans) else
+              PlanStatus.SOLVED if any(p.status is PlanStatus.SOLVED for p in plans) else PlanStatus.SHORTCUT)
+    result = Plan(robot, req, joined.motion, joined.verification, status, stats, joined.optimised,
+                  options.output_dt, MappingProxyType(dict(joined.warm)))
+    result.path_laws = joined.laws  # the time laws by stop index (the benchmark reads them)
+    result._findings = joined.findings
+    return result
 
 
 def _no_route_message(robot, req, na, a, nb, b) -> str:
