@@ -330,3 +330,29 @@ def test_the_path_check_reads_the_cubics_between_the_rows(arc2):
     assert [v.check for v in found.violations] == [Check.PATH], found.lines()
     v = found.violations[0]
     assert v.value > 2.0 and np.abs(rows.t - v.t).min() > 5e-3  # off the path between two rows
+
+
+def test_paths_join_the_legs_planned_without_one_across_a_mode_switch():
+    text = """
+limits: {max_velocity: 1.0, max_acceleration: 5.0, max_jerk: 50.0}
+start: {mode: 2, pose: {x: 0.1, y: 0.0, alpha: 0.2}}
+waypoints:
+  - {mode: 2, pose: {x: 0.05, y: 0.1, alpha: 0.0}}
+  - {mode: 2, pose: {x: -0.05, y: 0.15, alpha: -0.1}, path: line}
+  - {mode: 4, pose: {y: 0.1, z: 0.1, alpha: 0.0}}
+goal: {mode: 4, pose: {y: 0.2, z: 0.2, alpha: -0.1}, path: {arc: {via: {y: 0.12, z: 0.17}}}}
+"""
+    scenario = Scenario.from_text(text)
+    robot, req = scenario.to_request()
+    result = plan(robot, req)
+    # start -> wp0 (planned), wp0 -> wp1 (line), wp1 -> switch -> wp2 (planned), wp2 -> goal (arc)
+    assert [int(m) for m in result.modes] == [2, 2, 2, 4, 4]
+    assert result.verification.ok and result.verification.certified, result.verification.lines()
+    assert [(f.stop, f.segment) for f in result.verification.paths] == [(2, 1), (4, 4)]
+    rows = result.trajectory()
+    found = verify_trajectory(robot, result.request, rows, certify=True, dt=scenario.output.dt)
+    assert found.ok and found.certified, found.lines()
+    assert all(f.distance <= 1.0 for f in found.paths)
+    # the leg without a path is the pipeline's own plan of it: the same as planning it alone
+    alone = plan(robot, PlanRequest(req.stops[0], replace(req.stops[1]), req.limits))
+    assert result.segments[0].T == pytest.approx(alone.segments[0].T, rel=1e-12)
