@@ -602,22 +602,24 @@ def check_pass_through(start: Waypoint, waypoints: tuple[Waypoint, ...], goal: W
 def check_paths(start: Waypoint, waypoints: tuple[Waypoint, ...], goal: Waypoint | None) -> None:
     """The rules of task-space paths (`Waypoint.path`), each a ValueError naming the field: the
     start has none (no stop before it); a path leads from the stop before it in the same mode
-    (a mode switch is no path); not from a moving start; not in a request with pass-through
-    waypoints (not supported yet); it joins two different poses; an arc's via point has the
+    (a mode switch is no path); not from a moving start; from a stop to a stop (not to or from
+    a pass-through waypoint, which the legs without a path may have); it joins two different poses; an arc's via point has the
     mode's position coordinates and is not collinear with the two stops."""
     if start.path is not None:
         raise ValueError("start.path: the start has no stop before it to follow a path from")
     stops = (start, *waypoints) + (() if goal is None else (goal,))
     names = ["start"] + [f"waypoints[{i}]" for i in range(len(waypoints))] + (["goal"] if goal is not None else [])
-    passing = any(not wp.stop for wp in waypoints)
     for q in range(1, len(stops)):
         wp, prev = stops[q], stops[q - 1]
         if wp.path is None:
             continue
         name = f"{names[q]}.path"
-        if passing:
-            raise ValueError(f"{name}: a path cannot be combined with pass-through waypoints (stop: false) in one "
-                             f"request (not supported yet)")
+        if not wp.stop:
+            raise ValueError(f"{name}: a pass-through waypoint (stop: false) cannot end a path (a path runs from a "
+                             f"stop to a stop)")
+        if not prev.stop:
+            raise ValueError(f"{name}: the waypoint before it is passed at speed (stop: false): a path runs from a "
+                             f"stop to a stop")
         if prev.mode != wp.mode:
             raise ValueError(f"{name}: a path stays in one mode, but the stop before it is in mode {int(prev.mode)} "
                              f"and this one in mode {int(wp.mode)}")

@@ -200,9 +200,11 @@ def test_the_library_rules_name_the_field():
         PlanRequest(a, replace(b, path=PathSpec.arc([0.0, 0.0])), lim)
     with pytest.raises(ValueError, match=r"^goal\.path\.arc\.via: mode 2 arcs lie in x, y"):
         PlanRequest(a, replace(b, path=PathSpec.arc([0.0, 0.1, 0.0])), lim)
-    with pytest.raises(ValueError, match=r"^waypoints\[1\]\.path: a path cannot be combined with pass-through"):
+    with pytest.raises(ValueError, match=r"^waypoints\[1\]\.path: the waypoint before it is passed at speed"):
         PlanRequest(a, b, lim, waypoints=(Waypoint(2, [0.0, 0.05, 0.0], stop=False),
                                           Waypoint(2, [0.0, 0.1, 0.0], path=PathSpec.line())))
+    with pytest.raises(ValueError, match=r"^waypoints\[0\]\.path: a pass-through waypoint \(stop: false\) cannot"):
+        PlanRequest(a, b, lim, waypoints=(Waypoint(2, [0.0, 0.05, 0.0], stop=False, path=PathSpec.line()),))
     with pytest.raises(ValueError, match=r"^goal\.path: the stop is the stop before it"):
         PlanRequest(a, replace(a, path=PathSpec.line()), lim)
     turn = PlanRequest(a, Waypoint(2, [0.1, 0.0, -0.2], path=PathSpec.line()), lim)  # a turn on the spot is a path
@@ -356,3 +358,20 @@ goal: {mode: 4, pose: {y: 0.2, z: 0.2, alpha: -0.1}, path: {arc: {via: {y: 0.12,
     # the leg without a path is the pipeline's own plan of it: the same as planning it alone
     alone = plan(robot, PlanRequest(req.stops[0], replace(req.stops[1]), req.limits))
     assert result.segments[0].T == pytest.approx(alone.segments[0].T, rel=1e-12)
+
+
+def test_a_path_after_legs_through_pass_through_waypoints():
+    lim = Limits(1.0, 5.0, 50.0)
+    robot = Robot()
+    req = PlanRequest(Waypoint(2, [0.1, 0.0, 0.2]), Waypoint(2, [-0.1, 0.15, -0.1], path=PathSpec.line()), lim,
+                      waypoints=(Waypoint(2, [0.06, 0.05, 0.1], stop=False), Waypoint(2, [0.0, 0.08, 0.0])))
+    result = plan(robot, req)
+    assert result.verification.ok and result.verification.certified, result.verification.lines()
+    (found,) = result.verification.paths
+    assert found.stop == 3 and found.distance <= 1.0
+    passes = result.verification.passes
+    assert len(passes) == 1 and passes[0].index == 0 and passes[0].speed > 0.05  # passed at speed
+    rows = result.trajectory()
+    checked = verify_trajectory(robot, result.request, rows, certify=True, dt=result.dt)
+    assert checked.ok and checked.certified, checked.lines()
+    assert [p.index for p in checked.passes] == [0] and checked.paths[0].distance <= 1.0
