@@ -9,9 +9,10 @@
    sigma_3 det B >= eps_B), the pose bounds and the stroke. A path that fails is refused
    before any timing with a `PathError` naming the stop, the path parameter s, the pose there
    and the margin (mmpr-plan: exit 3);
-2. the request without its paths is planned by the pipeline (the legs between stops without a
-   path, and the route of every leg);
-3. each path's leg is replaced by the motion along the path (`time_path`: the jerk-limited
+2. each run of legs without a path is planned by the pipeline as a request of its own
+   (`plan_paths`' `planner`; pass-through waypoints, mode switches and the NLP as for any
+   request), so that no path's leg is planned straight first;
+3. each path's leg is the motion along the path (`time_path`: the jerk-limited
    time-optimal law of `planner.profile.path_timing` on the output grid), verified (limits
    exactly, margins on dense samples, the distance from the path: `Check.PATH`) and certified
    like every segment; a limit failure (the law's constraints hold at its knots and midpoints
@@ -21,7 +22,8 @@
    (`verify_motion`, which checks the paths too).
 
 A path's leg is one segment from rest to rest in one mode (no switch, no pass-through
-waypoint on it).
+waypoint on it); the pipeline makes the `Plan` of the joined pieces (`JoinedPaths`,
+`planner.pipeline._joined`).
 """
 
 from __future__ import annotations
