@@ -15,6 +15,10 @@ mode-3 line, a mode-4 arc and a quarter circle in mode 2) it prints
 - `bound`: the jerk-limited time-optimal rest-to-rest time of the actuators between the two
   stops without any path (Ruckig's, `planner.search.timing.lower_bound`): no motion along any
   path between them is faster;
+- `v,a s`: the time-optimal law along the path under the velocity and acceleration limits
+  alone (`path_timing.va_bound`: the phase-plane passes of the classical time-optimal path
+  parameterisation, which TOPP-RA computes by reachability): no jerk-limited law along the
+  path is faster;
 - `dist`: the largest distance of the written rows (1 ms) from the path, in path tolerances
   (1e-5 l, 1e-5 rad), as the verifier measures it, between rows too;
 - `law ms`: the median wall time of one `optimal_law` at 0.98 of the limits over `--repeats`
@@ -75,7 +79,7 @@ def main(argv=None) -> int:
     with _results.recorded(args.results, "path_bench", "Task-space paths: time-optimal law against the baseline",
                            doc=__doc__, fenced=True):
         print(f"{'case':<16}{'leg':>4}{'baseline s':>12}{'optimal s':>11}{'ratio':>8}{'bound s':>10}"
-              f"{'dist':>10}{'law ms':>9}")
+              f"{'v,a s':>8}{'dist':>10}{'law ms':>9}")
         ratios = []
         for name, robot, req in cases():
             result = plan(robot, req)
@@ -95,8 +99,9 @@ def main(argv=None) -> int:
                     path_timing.optimal_law(fn, req.limits)
                     times.append(time.perf_counter() - t0)
                 ratios.append(law.T / base)
+                va = path_timing.va_bound(fn, req.limits)
                 print(f"{name:<16}{q:>4}{base:>12.4f}{law.T:>11.4f}{law.T / base:>8.3f}{bound:>10.4f}"
-                      f"{dist[q]:>10.2e}{1e3 * statistics.median(times):>9.0f}", flush=True)
+                      f"{va:>8.4f}{dist[q]:>10.2e}{1e3 * statistics.median(times):>9.0f}", flush=True)
         print(f"\noptimal / baseline: median {statistics.median(ratios):.3f}, range {min(ratios):.3f} .. "
               f"{max(ratios):.3f} over {len(ratios)} legs")
     return 0

@@ -139,6 +139,50 @@ def baseline_law(fn: PathFunctions, limits, samples: int = 2001) -> float:
     return float(max(np.max(np.abs(v) / V), math.sqrt(np.max(np.abs(a) / A)), np.cbrt(np.max(np.abs(j) / J))))
 
 
+def va_bound(fn: PathFunctions, limits, samples: int = 2001) -> float:
+    """Duration (s) of the time-optimal law along the path under the velocity and acceleration
+    limits only (no jerk limit): the classical phase-plane passes over b = s'^2 on a grid of s
+    (the maximum velocity curve, a forward pass at the largest s'' and a backward pass at the
+    smallest); a lower bound of every jerk-limited law (to the grid's resolution)."""
+    s = np.linspace(0.0, 1.0, samples)
+    ds = s[1] - s[0]
+    _, r1, r2, _ = fn.numeric(s)
+    V = np.asarray(limits.max_velocity, float)
+    A = np.asarray(limits.max_acceleration, float)
+
+    def u_range(k, b):
+        lo, hi = -np.inf, np.inf
+        for i in range(3):
+            a1, a2 = r1[k, i], r2[k, i]
+            if abs(a1) < 1e-12:
+                continue
+            x, y = (-A[i] - a2 * b) / a1, (A[i] - a2 * b) / a1
+            lo, hi = max(lo, min(x, y)), min(hi, max(x, y))
+        return lo, hi
+
+    with np.errstate(divide="ignore"):
+        mvc = np.min(np.where(np.abs(r1) > 1e-12, V**2 / r1**2, np.inf), axis=1)
+    for k in range(samples):  # the acceleration's own limit on b: the largest b with a u range
+        lo_b, hi_b = 0.0, mvc[k] if np.isfinite(mvc[k]) else 1e6
+        if u_range(k, hi_b)[0] <= u_range(k, hi_b)[1]:
+            continue
+        for _ in range(60):
+            mid = 0.5 * (lo_b + hi_b)
+            lo, hi = u_range(k, mid)
+            lo_b, hi_b = (mid, hi_b) if lo <= hi else (lo_b, mid)
+        mvc[k] = lo_b
+    fwd = np.zeros(samples)
+    for k in range(samples - 1):
+        u = u_range(k, fwd[k])[1]
+        fwd[k + 1] = min(mvc[k + 1], max(fwd[k] + 2 * ds * u, 0.0))
+    b = np.zeros(samples)
+    for k in range(samples - 2, -1, -1):
+        u = u_range(k + 1, b[k + 1])[0]
+        b[k] = min(fwd[k], max(b[k + 1] - 2 * ds * u, 0.0))
+    v = np.sqrt(np.maximum(b, 0.0))
+    return float(np.sum(2 * ds / np.maximum(v[:-1] + v[1:], 1e-300)))
+
+
 @dataclass(frozen=True)
 class TimeLaw:
     """s(t) piecewise-constant jerk: knot times t (N + 1,), knot states s, s', s'' (N + 1,),

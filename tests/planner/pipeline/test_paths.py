@@ -116,6 +116,9 @@ def test_the_time_law_is_faster_than_the_baseline_and_no_faster_than_the_actuato
             assert law.T < 0.95 * base  # 0.645 s against 0.781 s on mode4-line's first leg
             rho = robot.ik(path.mode, np.stack([path.start, path.end]), req.working_mode)
             assert law.T >= lower_bound(rho[0], rho[1], req.limits) * (1 - 1e-9)
+            # no faster than the time-optimal law without a jerk limit (0.557 s, 0.396 s, 0.601 s)
+            va = path_timing.va_bound(fn, req.limits)
+            assert va <= law.T and va > 0.5 * law.T
 
 
 def test_the_commands_write_rows_that_mmpr_verify_certifies(tmp_path):
