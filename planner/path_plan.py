@@ -156,6 +156,11 @@ class PathLeg:
     dt: float
     segment: SegmentResult
 
+    def follows(self, seg: SegmentResult) -> bool:
+        """Whether `seg` is still this leg's segment (a segment cut or changed since, by
+        `dataclasses.replace`, keeps `on_grid` but is another motion: the grid's own then)."""
+        return seg.N == self.segment.N and seg.T == self.segment.T and np.array_equal(seg.rho, self.segment.rho)
+
     def __call__(self, dt: float) -> SegmentResult:
         if dt == self.dt:
             return self.segment

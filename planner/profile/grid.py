@@ -432,7 +432,7 @@ def motion_on_grid(motion, robot, *, working_mode, limits, dwell: float, dt: flo
         rho = seg.rho.copy()
         rho[0] = joints[s]
         rho[-1] = joints[s + 1]
-        if seg.on_grid is not None:  # a task-space path's leg: made along its path on this grid
+        if seg.on_grid is not None and seg.on_grid.follows(seg):  # a path's leg: along its path on this grid
             g = seg.on_grid(dt)
         else:
             g = (segment_on_grid(replace(seg, rho=rho), dt, lim, s) if not seg.passes else

@@ -378,3 +378,16 @@ def test_a_path_after_legs_through_pass_through_waypoints():
     checked = verify_trajectory(robot, result.request, rows, certify=True, dt=result.dt)
     assert checked.ok and checked.certified, checked.lines()
     assert [p.index for p in checked.passes] == [0] and checked.paths[0].distance <= 1.0
+
+
+def test_a_path_segment_changed_since_is_put_on_the_grid_as_any_other(arc2):
+    _, _, _, result, _ = arc2
+    seg = result.segments[0]
+    assert seg.on_grid is not None and seg.on_grid.follows(seg)
+    assert seg.on_grid(result.dt) is not None and seg.on_grid(result.dt).T == seg.T
+    # a segment cut short (as online replanning does with its own SegmentResult, or by replace)
+    # keeps the attribute but is another motion: the grid must not put the whole path back
+    cut = replace(seg, t=seg.t[:100], X=seg.X[:100], rho=seg.rho[:100], v=seg.v[:100], a=seg.a[:100], j=seg.j[:99])
+    assert not seg.on_grid.follows(cut)
+    moved = replace(seg, rho=seg.rho + 1e-9)
+    assert not seg.on_grid.follows(moved)
