@@ -213,7 +213,7 @@ def run_job(job: Job, write: bool = True) -> Outcome:
             from planner.pipeline import least_duration
             scenario.check_rows(least_duration(robot, request))
         args: tuple = (robot, request)
-        if request.passes_through:  # each pass on a row of the written grid: plan on that grid
+        if request.passes_through or request.has_paths:  # each pass (a path's leg) on the written grid: plan on it
             from planner.pipeline import PlannerOptions
             args += (PlannerOptions(output_dt=scenario.output.dt),)
         result = _interruptible(plan, *args)
@@ -264,11 +264,13 @@ def run_job(job: Job, write: bool = True) -> Outcome:
         if job.plot is not None:
             files.append((job.plot, plot_png_bytes(traj, request.limits, result.request.margins,
                                                    title=scenario.display_name, unit=scenario.robot.unit,
-                                                   passes=_pass_times(result, scenario.output.dt))))
+                                                   passes=_pass_times(result, scenario.output.dt),
+                                                   paths=[p for _, p in result.request.paths()])))
         if job.view is not None:
             from viewer.html import playback_html_bytes
             from viewer.scene import Scene
-            scene = Scene.from_trajectory(traj, robot, _pass_times(result, scenario.output.dt))
+            scene = Scene.from_trajectory(traj, robot, _pass_times(result, scenario.output.dt),
+                                          [p for _, p in result.request.paths()])
             files.append((job.view, playback_html_bytes(scene, result.request.margins, scenario.display_name)))
         _check_interrupted()
         if write:
@@ -325,6 +327,11 @@ def run_job(job: Job, write: bool = True) -> Outcome:
                 details.append(f"waypoints[{w['index']}] ({'stop' if w['stop'] else 'pass-through'}): {at}, "
                                f"speed |rho'| {w['speed']:.6g} {scenario.robot.unit}/s, "
                                f"|rho''| {w['acceleration']:.6g} {scenario.robot.unit}/s^2")
+        if request.has_paths:
+            from planner.report import path_findings
+            for f in path_findings(result):
+                details.append(f"{f['stop']}.path ({f['kind']}): segment {f['segment']}, {f['duration']:.6g} s, "
+                               f"within {f['max_distance']:.3g} of path_tolerance")
         details.extend(f"wrote {p}" for p in (job.csv, job.trajectory_yaml, job.plot, job.report,
                                               job.view, job.certificate) if p)
         if job.ros is not None:

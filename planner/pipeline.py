@@ -461,7 +461,9 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
          warm_starts: Mapping[Signature, WarmStart] | None = None) -> Plan:
     """Plan and verify a motion; raises a `PlanningError` subclass saying why when none is found.
     `warm_starts`: NLP solutions to start from (`Plan.warm_starts` of an earlier plan) where
-    `options.warm_start` is set. With pass-through waypoints (`Waypoint.stop` False) the
+    `options.warm_start` is set. With task-space paths (`Waypoint.path`) each path is scanned
+    first (a `PathError` names the path parameter, the pose and the margin where it fails),
+    then its leg is the motion along it (`planner.path_plan`). With pass-through waypoints (`Waypoint.stop` False) the
     request with every waypoint at rest is planned first, then its runs through them merged
     where that is faster and verified (`planner.pass_through`): never slower than that plan.
     The result depends on the arguments only (and, where one of the options' wall-time
@@ -482,6 +484,16 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
             raise ValueError(f"uncertainty.{exc}") from None
     if warm_starts is not None and not isinstance(warm_starts, Mapping):
         raise ValueError(f"warm_starts: must be None or a mapping (Plan.warm_starts), got {warm_starts!r:.60}")
+    if request.has_paths:
+        # Task-space paths (planner.path_plan): the stops, then every path scanned (a PathError
+        # names where it fails), then the runs of legs without a path planned here and each
+        # path's leg timed along it.
+        from planner.path_plan import plan_paths, scan_paths  # noqa: PLC0415
+        req = replace(request, margins=request.margins.resolve(robot))
+        for name, wp in zip(stop_names(req), req.stops):
+            check_stop(robot, req, name, wp)
+        scan_paths(robot, req)
+        return _joined(robot, req, options, plan_paths(robot, req, options, planner=plan, warm_starts=warm_starts))
     if request.passes_through:
         # The motion with every waypoint at rest first: the fallback, never slower (planner.pass_through).
         from planner.pass_through import pass_through  # noqa: PLC0415
@@ -564,6 +576,29 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
     if tried > 1:
         raise first_error.reworded(f"{first_error} ({tried} routes and turn directions tried)")
     raise first_error
+
+
+def _joined(robot: Robot, req: PlanRequest, options: PlannerOptions, joined) -> Plan:
+    """The `Plan` of a request with task-space paths (`planner.path_plan.JoinedPaths`): the
+    statistics of its runs without a path added up, the status the least good of theirs."""
+    plans = joined.plans
+    segments = joined.motion.segments
+    stats = PlanStats(route=[int(s.mode) for s in segments],
+                      routes_tried=sum(p.stats.routes_tried for p in plans),
+                      attempts=sum(p.stats.attempts for p in plans),
+                      knots=max((p.stats.knots for p in plans), default=0),
+                      shortcuts=[s for s, seg in enumerate(segments) if seg.time_optimal],
+                      solver=next((p.stats.solver for p in reversed(plans) if p.stats.solver), {}),
+                      t_plan=joined.t_plan, t_nlp=sum(p.stats.t_nlp for p in plans),
+                      t_verify=sum(p.stats.t_verify for p in plans),
+                      failures=[f for p in plans for f in p.stats.failures])
+    status = (PlanStatus.REFINED if any(p.status is PlanStatus.REFINED for p in plans) else
+              PlanStatus.SOLVED if any(p.status is PlanStatus.SOLVED for p in plans) else PlanStatus.SHORTCUT)
+    result = Plan(robot, req, joined.motion, joined.verification, status, stats, joined.optimised,
+                  options.output_dt, MappingProxyType(dict(joined.warm)))
+    result.path_laws = joined.laws  # the time laws by stop index (the benchmark reads them)
+    result._findings = joined.findings
+    return result
 
 
 def _no_route_message(robot, req, na, a, nb, b) -> str:
