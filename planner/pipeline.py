@@ -463,9 +463,9 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
     `warm_starts`: NLP solutions to start from (`Plan.warm_starts` of an earlier plan) where
     `options.warm_start` is set. With task-space paths (`Waypoint.path`) each path is scanned
     first (a `PathError` names the path parameter, the pose and the margin where it fails),
-    then its leg is the motion along it (`planner.path_plan`). With pass-through waypoints (`Waypoint.stop` False) the
+    then its leg is the motion along it (`planner.compose.task_paths`). With pass-through waypoints (`Waypoint.stop` False) the
     request with every waypoint at rest is planned first, then its runs through them merged
-    where that is faster and verified (`planner.pass_through`): never slower than that plan.
+    where that is faster and verified (`planner.compose.pass_through`): never slower than that plan.
     The result depends on the arguments only (and, where one of the options' wall-time
     budgets ends a search, on how fast the machine is): no state is kept between calls, and
     calls from several threads at once are safe. `robot` a `Robot`,
@@ -485,18 +485,18 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
     if warm_starts is not None and not isinstance(warm_starts, Mapping):
         raise ValueError(f"warm_starts: must be None or a mapping (Plan.warm_starts), got {warm_starts!r:.60}")
     if request.has_paths:
-        # Task-space paths (planner.path_plan): the stops, then every path scanned (a PathError
+        # Task-space paths (planner.compose.task_paths): the stops, then every path scanned (a PathError
         # names where it fails), then the runs of legs without a path planned here and each
         # path's leg timed along it.
-        from planner.path_plan import plan_paths, scan_paths  # noqa: PLC0415
+        from planner.compose.task_paths import plan_paths, scan_paths  # noqa: PLC0415
         req = replace(request, margins=request.margins.resolve(robot))
         for name, wp in zip(stop_names(req), req.stops):
             check_stop(robot, req, name, wp)
         scan_paths(robot, req)
         return _joined(robot, req, options, plan_paths(robot, req, options, planner=plan, warm_starts=warm_starts))
     if request.passes_through:
-        # The motion with every waypoint at rest first: the fallback, never slower (planner.pass_through).
-        from planner.pass_through import pass_through  # noqa: PLC0415
+        # The motion with every waypoint at rest first: the fallback, never slower (planner.compose.pass_through).
+        from planner.compose.pass_through import pass_through  # noqa: PLC0415
         base = plan(robot, request.at_rest(), options, warm_starts=warm_starts)
         return pass_through(robot, replace(request, margins=request.margins.resolve(robot)), base,
                             certify=options.certify, dt=options.output_dt)
@@ -579,7 +579,7 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
 
 
 def _joined(robot: Robot, req: PlanRequest, options: PlannerOptions, joined) -> Plan:
-    """The `Plan` of a request with task-space paths (`planner.path_plan.JoinedPaths`): the
+    """The `Plan` of a request with task-space paths (`planner.compose.task_paths.JoinedPaths`): the
     statistics of its runs without a path added up, the status the least good of theirs."""
     plans = joined.plans
     segments = joined.motion.segments

@@ -28,7 +28,7 @@ class SegmentResult:
     time t[k] on the output grid): `planner.profile.grid` keeps each on a grid row."""
     on_grid: object = field(default=None, compare=False, repr=False)
     """None, or a callable dt -> SegmentResult with a method `follows(segment)`: the same motion
-    made on the output grid of dt (a task-space path's leg, `planner.path_plan.PathLeg`: along
+    made on the output grid of dt (a task-space path's leg, `planner.compose.task_paths.PathLeg`: along
     the path on any grid), which `planner.profile.grid.motion_on_grid` takes instead of its own
     regridding while the segment is still the one it was made for (`follows`)."""
 

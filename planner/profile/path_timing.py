@@ -23,7 +23,7 @@ stops (`_spline_moments`: the second and second-last points give way to v = 0 at
 and a last least-squares change of the jerks that meets the goal's rho at rest to rounding.
 Measured on mode4-line and a mode-2 quarter circle: within 5e-10 l of rho(s(t)) at 1 ms,
 5e-8 l at 4 ms, 9e-7 l at 10 ms, between the rows too. Near a jump of the law's s''' the
-spline's jerk overshoots the law's by up to ~10 %: `planner.path_plan.time_path` then plans
+spline's jerk overshoots the law's by up to ~10 %: `planner.compose.task_paths.time_path` then plans
 the law again with that limit cut by the overshoot found. The verifier measures the
 distance of the DK poses from the path (`Check.PATH`).
 Units: lengths in the robot's unit, time in s.
