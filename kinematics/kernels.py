@@ -463,3 +463,70 @@ def pose_kernels(model) -> tuple[Callable, Callable] | None:
         return out
 
     return inverse, spread
+
+
+# -- the point kernels (kinematics.point_c) ----------------------------------------------------
+_NUMPY_UFUNCS: dict[str, Callable] = {}
+
+
+def point_kernel(fun) -> Callable | None:
+    """The compiled point kernel of the model Function `fun` (an SX Function of
+    `symbolic.ModeModel.functions`; kinematics/_point_kernels.c, `point_c`): run(n, inputs,
+    outputs), inputs C-contiguous (n, size_i) float arrays, outputs (n, numel_j) written at
+    their structural non-zeros, the same bits as `numpy_eval.to_numpy(fun)`; or None where
+    numpy is to be used: the library is not built (MMPR_KERNELS=c: an error), it has no
+    kernel of this program's structure (another geometry with special lengths: not an error),
+    or the program calls sin or cos and numpy's are not libm's (`interval.numpy_trig_is_libm`).
+    The caller decides on MMPR_KERNELS=numpy (`requested`)."""
+    import ctypes
+
+    from .point_c import plan  # generating one program's source: ~1 ms
+
+    try:
+        p = plan(fun)
+    except (NotImplementedError, TypeError):
+        return None
+    lib, why = _library()
+    if lib is None:
+        if requested() == "c":
+            raise KernelsUnavailable(f"{ENV}=c: {why}")
+        return None
+    try:
+        built = ctypes.string_at(ctypes.addressof(ctypes.c_char.in_dll(lib, f"{p.symbol}_digest")))
+        stages = [getattr(lib, f"{p.symbol}_s{s}") for s in range(p.n_stages)]
+    except (AttributeError, ValueError):  # no kernel of this structure
+        return None
+    if built.decode(errors="replace") != p.digest or (p.trig and not iv.numpy_trig_is_libm()):
+        return None
+    n_, v_ = _types()
+    for fn in stages:
+        fn.restype = None
+        fn.argtypes = [n_] + [v_] * (2 + fun.n_in() + fun.n_out())
+    K = np.array(p.consts if p.consts else (0.0,), dtype=float)
+    foreign = []
+    for steps in p.foreign:
+        ops = []
+        for slot, ufunc, operands in steps:
+            if ufunc not in _NUMPY_UFUNCS:
+                _NUMPY_UFUNCS[ufunc] = getattr(np, ufunc.removeprefix("np."))
+            ops.append((slot, _NUMPY_UFUNCS[ufunc], operands))
+        foreign.append(ops)
+    n_slots, consts = p.n_slots, p.consts
+
+    def run(n: int, inputs: list[np.ndarray], outputs: list[np.ndarray]) -> None:
+        ptrs = [_ptr(a) for a in inputs] + [_ptr(o) for o in outputs]
+        if len(stages) == 1:
+            stages[0](n, _ptr(K), None, *ptrs)
+            return
+        W = np.empty((n_slots, n))
+        kp, wp = _ptr(K), _ptr(W)
+        with np.errstate(all="ignore"):
+            for s, fn in enumerate(stages):
+                for slot, ufunc, operands in foreign[s]:  # numpy's own operations, on whole rows
+                    args = [W[a[1]] if a[0] == "w" else (consts[a[1]] if a[0] == "k" else inputs[a[1]][:, a[2]])
+                            for a in operands]
+                    ufunc(*args, out=W[slot])
+                fn(n, kp, wp, *ptrs)
+
+    run.plan = p  # type: ignore[attr-defined]
+    return run

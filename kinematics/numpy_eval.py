@@ -80,6 +80,22 @@ _UFUNC_UNARY = {
 }
 
 
+def is_unary(op: int) -> bool:
+    """Whether the CasADi operation `op` has one operand (else two)."""
+    return op in _UNARY or op in _UFUNC_UNARY
+
+
+def fold(op: int, values: list[float]) -> float:
+    """The CasADi operation `op` on constant operands, as `to_numpy` folds it at translation
+    time (its numpy template on Python floats); NotImplementedError if it has none."""
+    tmpl = _UNARY.get(op) or _BINARY.get(op)
+    if tmpl is None:
+        raise NotImplementedError(f"CasADi operation {op} has no numpy translation")
+    env = {f"w{k}": v for k, v in enumerate(values)}
+    with np.errstate(all="ignore"):
+        return float(eval(tmpl.format(*env), {"np": np}, env))  # noqa: S307
+
+
 def _translate(fun: ca.Function) -> list[str]:
     """Body lines evaluating `fun` on one chunk: inputs `c{i}_{k}` (arrays of the chunk's
     length, or views), outputs written to `o{j}[:, nz]`."""
@@ -110,15 +126,9 @@ def _translate(fun: ca.Function) -> list[str]:
         if op == ca.OP_CONST:
             kind[r], value[r] = "const", float(fun.instruction_constant(k))
             continue
-        args = [i_in[0]] if (op in _UNARY or op in _UFUNC_UNARY) else [i_in[0], i_in[1]]
+        args = [i_in[0]] if is_unary(op) else [i_in[0], i_in[1]]
         if all(kind[a] == "const" for a in args):  # fold constants now
-            env = {f"w{a}": value[a] for a in args}
-            tmpl = _UNARY.get(op) or _BINARY.get(op)
-            if tmpl is None:
-                raise NotImplementedError(f"CasADi operation {op} has no numpy translation")
-            expr = tmpl.format(*[f"w{a}" for a in args])
-            with np.errstate(all="ignore"):
-                kind[r], value[r] = "const", float(eval(expr, {"np": np}, env))  # noqa: S307
+            kind[r], value[r] = "const", fold(op, [value[a] for a in args])
             continue
         if op == ca.OP_ASSIGN:
             a = args[0]
@@ -189,6 +199,7 @@ def from_chunk(fun: ca.Function, chunk: Callable, source: str) -> Callable[..., 
     out_shapes = [(fun.sparsity_out(j).size1(), fun.sparsity_out(j).size2()) for j in range(n_out)]
     out_sizes = [rows * cols for rows, cols in out_shapes]
     dense = [fun.sparsity_out(j).nnz() == out_sizes[j] for j in range(n_out)]
+    compiled: list = []  # [the point kernel or None], found on the first call (kernels.point_kernel)
 
     def evaluate(*inputs):
         if len(inputs) != n_in:
@@ -204,9 +215,13 @@ def from_chunk(fun: ca.Function, chunk: Callable, source: str) -> Callable[..., 
                 a = np.broadcast_to(a, shape + (size,))
             flat.append(a.reshape(n, size) if a.ndim != 2 else a)
         results = [np.empty((n, size)) if d else np.zeros((n, size)) for size, d in zip(out_sizes, dense)]
-        with np.errstate(all="ignore"):
-            for lo in range(0, n, CHUNK):
-                chunk(*flat, *results, lo, min(lo + CHUNK, n))
+        run = _point_kernel(fun, compiled) if n else None
+        if run is not None:
+            run(n, [np.ascontiguousarray(a) for a in flat], results)
+        else:
+            with np.errstate(all="ignore"):
+                for lo in range(0, n, CHUNK):
+                    chunk(*flat, *results, lo, min(lo + CHUNK, n))
         rets = []
         for res, (rows, cols) in zip(results, out_shapes):
             if cols == 1:
@@ -218,6 +233,26 @@ def from_chunk(fun: ca.Function, chunk: Callable, source: str) -> Callable[..., 
     evaluate.__name__ = f"numpy_{fun.name()}"
     evaluate.source = source  # type: ignore[attr-defined]
     return evaluate
+
+
+_kernels = None
+"""kinematics.kernels, once `_point_kernel` first runs (it imports this module's users)."""
+
+
+def _point_kernel(fun: ca.Function, found: list) -> Callable | None:
+    """The compiled point kernel that evaluates `fun` as this module's numpy code does (the
+    same bits: kinematics.point_c), unless MMPR_KERNELS=numpy; None where numpy is to be used.
+    `found` holds the kernel (or None) once looked up, for the evaluator it belongs to."""
+    global _kernels
+    if _kernels is None:
+        from . import kernels  # noqa: PLC0415 (kernels imports symbolic, which imports this module)
+
+        _kernels = kernels
+    if _kernels.requested() == "numpy":
+        return None
+    if not found:
+        found.append(_kernels.point_kernel(fun))
+    return found[0]
 
 
 # -- the point program of the compiled kernels ---------------------------------------------------
