@@ -155,11 +155,16 @@ def _trig(al, ah, f, phase_max: float) -> Interval:
 def numpy_trig_is_libm() -> bool:
     """Whether np.sin and np.cos give libm's bits (math.sin, math.cos) on a probe of 4 000
     arguments (small, large, near multiples of pi/2): then they are used, else libm is
-    called element by element (numpy may have SIMD code of its own, which rounds otherwise)."""
-    rng = np.random.default_rng(0)
-    x = np.concatenate([rng.uniform(-7.0, 7.0, 2000), rng.uniform(-1e4, 1e4, 1000),
-                        np.arange(-250, 250) * (0.5 * math.pi) + rng.uniform(-1e-6, 1e-6, 500),
-                        10.0 ** rng.uniform(-12, 0, 500)])
+    called element by element (numpy may have SIMD code of its own, which rounds otherwise).
+    The arguments are a fixed low-discrepancy sequence (not numpy.random: importing it costs
+    more than the probe, and the point kernels' first use waits for this)."""
+
+    def uniform(lo: float, hi: float, n: int, seed: float) -> np.ndarray:
+        return lo + (hi - lo) * ((seed + np.arange(n) * 0.6180339887498949) % 1.0)  # Weyl sequence
+
+    x = np.concatenate([uniform(-7.0, 7.0, 2000, 0.1), uniform(-1e4, 1e4, 1000, 0.2),
+                        np.arange(-250, 250) * (0.5 * math.pi) + uniform(-1e-6, 1e-6, 500, 0.3),
+                        10.0 ** uniform(-12, 0, 500, 0.4)])
     return (np.array_equal(np.sin(x), [math.sin(v) for v in x])
             and np.array_equal(np.cos(x), [math.cos(v) for v in x]))
 

@@ -65,7 +65,10 @@ class KernelsUnavailable(RuntimeError):
 
 def requested() -> str:
     """The evaluator MMPR_KERNELS asks for (auto when unset); ValueError naming it if invalid."""
-    value = os.environ.get(ENV, "auto").strip().lower() or "auto"
+    raw = os.environ.get(ENV)
+    if raw is None:  # the usual case, on every point evaluation: quick
+        return "auto"
+    value = raw.strip().lower() or "auto"
     if value not in CHOICES:
         raise ValueError(f"{ENV}: must be one of {', '.join(CHOICES)}, got {os.environ.get(ENV)!r}")
     return value
@@ -469,7 +472,7 @@ def pose_kernels(model) -> tuple[Callable, Callable] | None:
 _NUMPY_UFUNCS: dict[str, Callable] = {}
 
 
-def point_kernel(fun) -> Callable | None:
+def point_kernel(fun, plan=None) -> Callable | None:
     """The compiled point kernel of the model Function `fun` (an SX Function of
     `symbolic.ModeModel.functions`; kinematics/_point_kernels.c, `point_c`): run(n, inputs,
     outputs), inputs C-contiguous (n, size_i) float arrays, outputs (n, numel_j) written at
@@ -477,41 +480,47 @@ def point_kernel(fun) -> Callable | None:
     numpy is to be used: the library is not built (MMPR_KERNELS=c: an error), it has no
     kernel of this program's structure (another geometry with special lengths: not an error),
     or the program calls sin or cos and numpy's are not libm's (`interval.numpy_trig_is_libm`).
-    The caller decides on MMPR_KERNELS=numpy (`requested`)."""
+    `plan`: `point_c.plan(fun)` if known (the model cache stores it), False if `fun` is known
+    to have no point form, None to make it here (~1-6 ms a Function). The caller decides on
+    MMPR_KERNELS=numpy (`requested`)."""
     import ctypes
 
-    from .point_c import plan  # generating one program's source: ~1 ms
-
-    try:
-        p = plan(fun)
-    except (NotImplementedError, TypeError):
+    if plan is False:  # known to have no point form
         return None
     lib, why = _library()
     if lib is None:
         if requested() == "c":
             raise KernelsUnavailable(f"{ENV}=c: {why}")
         return None
+    if plan is None:
+        from .point_c import plan_or_none  # noqa: PLC0415 (generating the source: only without a stored plan)
+
+        plan = plan_or_none(fun)
+        if plan is None:
+            return None
+    # a PointPlan, or its data() (the model cache's: read as it is, point_c is not imported)
+    _, digest, symbol, consts, n_stages, n_slots, foreign_steps, trig = plan.data() if hasattr(plan, "data") else plan
+    consts = tuple(float.fromhex(c) for c in consts)
     try:
-        built = ctypes.string_at(ctypes.addressof(ctypes.c_char.in_dll(lib, f"{p.symbol}_digest")))
-        stages = [getattr(lib, f"{p.symbol}_s{s}") for s in range(p.n_stages)]
+        built = ctypes.string_at(ctypes.addressof(ctypes.c_char.in_dll(lib, f"{symbol}_digest")))
+        stages = [getattr(lib, f"{symbol}_s{s}") for s in range(n_stages)]
     except (AttributeError, ValueError):  # no kernel of this structure
         return None
-    if built.decode(errors="replace") != p.digest or (p.trig and not iv.numpy_trig_is_libm()):
+    if built.decode(errors="replace") != digest or (trig and not iv.numpy_trig_is_libm()):
         return None
     n_, v_ = _types()
     for fn in stages:
         fn.restype = None
         fn.argtypes = [n_] + [v_] * (2 + fun.n_in() + fun.n_out())
-    K = np.array(p.consts if p.consts else (0.0,), dtype=float)
+    K = np.array(consts if consts else (0.0,), dtype=float)
     foreign = []
-    for steps in p.foreign:
+    for steps in foreign_steps:
         ops = []
         for slot, ufunc, operands in steps:
             if ufunc not in _NUMPY_UFUNCS:
                 _NUMPY_UFUNCS[ufunc] = getattr(np, ufunc.removeprefix("np."))
             ops.append((slot, _NUMPY_UFUNCS[ufunc], operands))
         foreign.append(ops)
-    n_slots, consts = p.n_slots, p.consts
 
     def run(n: int, inputs: list[np.ndarray], outputs: list[np.ndarray]) -> None:
         ptrs = [_ptr(a) for a in inputs] + [_ptr(o) for o in outputs]
@@ -528,5 +537,5 @@ def point_kernel(fun) -> Callable | None:
                     ufunc(*args, out=W[slot])
                 fn(n, kp, wp, *ptrs)
 
-    run.plan = p  # type: ignore[attr-defined]
+    run.symbol = symbol  # type: ignore[attr-defined]
     return run

@@ -20,7 +20,9 @@ An entry is a generated Python module `m<mode>-<key[:32]>.py`: the CasADi Functi
 `Function.serialize()` strings (read with `Function.deserialize`; nothing is unpickled),
 the numpy evaluators' chunk functions as the source `numpy_eval.chunk_source` generated (the
 very code `numpy_eval.to_numpy` compiles, so a cached model gives bit for bit the results of
-a derived one), and the model's few integers. Python keeps its bytecode in
+a derived one), the plans of their compiled point kernels (`point_c.PointPlan.data`: the
+digest that finds the kernel and the constants it reads, so that a cached model does not
+regenerate its kernels' source to find them), and the model's few integers. Python keeps its bytecode in
 `__pycache__/` beside it, as for any module (that is what makes the load fast). An entry is
 trusted only when (`_load`): the file and the directory are owned by this user and writable
 by nobody else, its header names the expected key, and the SHA-256 its header records
@@ -53,7 +55,7 @@ from .modes import Mode, spec
 from .numpy_eval import from_chunk
 from .symbolic import ModeModel, derive_mode_model
 
-FORMAT = 1
+FORMAT = 2
 """Version of the entry layout written here (part of the key)."""
 
 MAGIC = "# mmpr kinematic model cache (kinematics.model_cache): generated; safe to delete"
@@ -130,13 +132,18 @@ def load_or_derive(geometry: Geometry, mode: Mode) -> ModeModel:
 def entry_text(model: ModeModel, key: str) -> str:
     """The text of the entry of `model` under `key` (module doc): a header of three comment
     lines (MAGIC, the key, the SHA-256 of the body), then the body, a Python module."""
+    from .point_c import plan_or_none  # noqa: PLC0415 (only where an entry is written)
+
     names = list(model.functions)
+    plans = {name: (p.data() if (p := plan_or_none(model.functions[name])) is not None else None) for name in names}
     body = ["import numpy as np", "", f"KEY = {key!r}",
             "META = {" + ", ".join(f"{k!r}: {getattr(model, k)!r}" for k in _META) + "}",
             "CASADI = {"]
     body += [f"    {name!r}: {model.functions[name].serialize()!r}," for name in names]
     body += ["}", "SOURCES = {"]
     body += [f"    {name!r}: {model.numpy[name].source!r}," for name in names]
+    body += ["}", "PLANS = {"]  # the point kernels' plans (point_c.PointPlan.data), None: numpy only
+    body += [f"    {name!r}: {plans[name]!r}," for name in names]
     body += ["}", ""]
     for name in names:  # the chunk source under a name of its own (the same code, compiled once)
         body += [model.numpy[name].source.replace("def _chunk(", f"def _chunk_{name}(", 1), ""]
@@ -168,7 +175,7 @@ def _load(path: Path, key: str, geometry: Geometry, mode: Mode) -> ModeModel | N
         module_spec = importlib.util.spec_from_file_location(f"_mmpr_model_cache_m{int(mode)}", path)
         module = importlib.util.module_from_spec(module_spec)
         module_spec.loader.exec_module(module)
-        if module.KEY != key or not set(module.CASADI) == set(module.CHUNKS) == set(module.SOURCES):
+        if module.KEY != key or not set(module.CASADI) == set(module.CHUNKS) == set(module.SOURCES) == set(module.PLANS):
             return None
         model = ModeModel(geometry=geometry, spec=spec(mode), **module.META)
         for name, text in module.CASADI.items():
@@ -176,7 +183,9 @@ def _load(path: Path, key: str, geometry: Geometry, mode: Mode) -> ModeModel | N
             if not fun.is_a("SXFunction"):
                 return None
             model.functions[name] = fun
-            model.numpy[name] = from_chunk(fun, module.CHUNKS[name], module.SOURCES[name])
+            plan = module.PLANS[name]  # PointPlan.data(), read by kernels.point_kernel as it is
+            model.numpy[name] = from_chunk(fun, module.CHUNKS[name], module.SOURCES[name],
+                                           plan if plan is not None else False)
         return model
     except Exception:  # noqa: BLE001 - a damaged entry (valid digest, bad content) is rebuilt, not fatal
         return None

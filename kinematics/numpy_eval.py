@@ -14,6 +14,7 @@ silenced once per call (NaN results, e.g. sqrt of a negative, are the caller's b
 
 from __future__ import annotations
 
+import math
 from typing import Callable
 
 import casadi as ca
@@ -191,9 +192,12 @@ def to_numpy(fun: ca.Function) -> Callable[..., tuple[np.ndarray, ...]]:
     return from_chunk(fun, namespace["_chunk"], source)
 
 
-def from_chunk(fun: ca.Function, chunk: Callable, source: str) -> Callable[..., tuple[np.ndarray, ...]]:
+def from_chunk(fun: ca.Function, chunk: Callable, source: str, plan=None) -> Callable[..., tuple[np.ndarray, ...]]:
     """The batched numpy function of `to_numpy` around `chunk`, the compiled
-    `chunk_source(fun)` (`source`, kept as the evaluator's `.source`)."""
+    `chunk_source(fun)` (`source`, kept as the evaluator's `.source`). It runs the compiled
+    point kernel of `fun` instead where there is one (`kernels.point_kernel`: the same bits),
+    unless MMPR_KERNELS=numpy; `plan`: its `point_c.PointPlan` if known, False if it has none,
+    None: made on the first call."""
     n_in, n_out = fun.n_in(), fun.n_out()
     sizes_in = [fun.sparsity_in(i).numel() for i in range(n_in)]
     out_shapes = [(fun.sparsity_out(j).size1(), fun.sparsity_out(j).size2()) for j in range(n_out)]
@@ -205,8 +209,9 @@ def from_chunk(fun: ca.Function, chunk: Callable, source: str) -> Callable[..., 
         if len(inputs) != n_in:
             raise TypeError(f"{fun.name()}: expected {n_in} inputs, got {len(inputs)}")
         arrays = [np.asarray(v, dtype=float) for v in inputs]
-        shape = np.broadcast_shapes(*[a.shape[:-1] for a in arrays])
-        n = int(np.prod(shape, dtype=np.int64))
+        leading = [a.shape[:-1] for a in arrays]
+        shape = leading[0] if leading.count(leading[0]) == n_in else np.broadcast_shapes(*leading)
+        n = math.prod(shape)
         flat = []
         for a, size in zip(arrays, sizes_in):
             if a.shape[-1:] != (size,):
@@ -215,7 +220,7 @@ def from_chunk(fun: ca.Function, chunk: Callable, source: str) -> Callable[..., 
                 a = np.broadcast_to(a, shape + (size,))
             flat.append(a.reshape(n, size) if a.ndim != 2 else a)
         results = [np.empty((n, size)) if d else np.zeros((n, size)) for size, d in zip(out_sizes, dense)]
-        run = _point_kernel(fun, compiled) if n else None
+        run = _point_kernel(fun, compiled, plan) if n else None
         if run is not None:
             run(n, [np.ascontiguousarray(a) for a in flat], results)
         else:
@@ -239,10 +244,11 @@ _kernels = None
 """kinematics.kernels, once `_point_kernel` first runs (it imports this module's users)."""
 
 
-def _point_kernel(fun: ca.Function, found: list) -> Callable | None:
+def _point_kernel(fun: ca.Function, found: list, plan) -> Callable | None:
     """The compiled point kernel that evaluates `fun` as this module's numpy code does (the
     same bits: kinematics.point_c), unless MMPR_KERNELS=numpy; None where numpy is to be used.
-    `found` holds the kernel (or None) once looked up, for the evaluator it belongs to."""
+    `found` holds the kernel (or None) once looked up, for the evaluator it belongs to; `plan`:
+    as `from_chunk`'s."""
     global _kernels
     if _kernels is None:
         from . import kernels  # noqa: PLC0415 (kernels imports symbolic, which imports this module)
@@ -251,7 +257,7 @@ def _point_kernel(fun: ca.Function, found: list) -> Callable | None:
     if _kernels.requested() == "numpy":
         return None
     if not found:
-        found.append(_kernels.point_kernel(fun))
+        found.append(_kernels.point_kernel(fun, plan))
     return found[0]
 
 

@@ -41,9 +41,7 @@ exactly the compiled one.
 
 from __future__ import annotations
 
-import argparse
 import functools
-import hashlib
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -110,6 +108,27 @@ class PointPlan:
     foreign: tuple[tuple[tuple[int, str, tuple], ...], ...]
     trig: bool
     source: str
+
+    def data(self) -> tuple:
+        """The plan without its C source, as literals (the constants as float.hex strings,
+        exact): what `kinematics.model_cache` stores, read back by `from_data`."""
+        return (self.name, self.digest, self.symbol, tuple(float(c).hex() for c in self.consts), self.n_stages,
+                self.n_slots, self.foreign, self.trig)
+
+    @classmethod
+    def from_data(cls, data: tuple) -> "PointPlan":
+        """The plan `data()` describes (its `source` empty: only the generator needs it)."""
+        name, digest, symbol, consts, n_stages, n_slots, foreign, trig = data
+        return cls(name=name, digest=digest, symbol=symbol, consts=tuple(float.fromhex(c) for c in consts),
+                   n_stages=n_stages, n_slots=n_slots, foreign=foreign, trig=trig, source="")
+
+
+def plan_or_none(fun: ca.Function) -> PointPlan | None:
+    """`plan(fun)`, or None where an operation has no point form (numpy evaluates it)."""
+    try:
+        return plan(fun)
+    except NotImplementedError:
+        return None
 
 
 def _steps(fun: ca.Function):
@@ -233,6 +252,8 @@ def plan(fun: ca.Function) -> PointPlan:
         body += ["        " + line for line in lines]
         body += ["    }", "}"]
     generic = "\n".join(body) + "\n"
+    import hashlib  # noqa: PLC0415 (here: the model cache imports this module for PointPlan's data only)
+
     digest = hashlib.sha256((PRELUDE + generic).encode()).hexdigest()[:32]
     symbol = f"mmpr_pt_{digest}"
     return PointPlan(name=fun.name(), digest=digest, symbol=symbol, consts=tuple(consts), n_stages=n_stages,
@@ -273,6 +294,8 @@ def generate() -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
+    import argparse  # noqa: PLC0415
+
     ap = argparse.ArgumentParser(description="Generate kinematics/_point_kernels.c from the kinematic models.")
     ap.add_argument("--check", action="store_true", help="exit 1 if the committed file differs from the generator's")
     args = ap.parse_args(argv)
