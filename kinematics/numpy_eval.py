@@ -10,6 +10,9 @@ cache; CasADi's register allocation is kept (an instruction whose output registe
 temporary array writes into it with `out=`, so a chunk allocates only a few arrays);
 constant sub-expressions are folded at translation time; floating-point warnings are
 silenced once per call (NaN results, e.g. sqrt of a negative, are the caller's business).
+Where the compiled point kernels are built, an evaluator runs its program as C instead, with
+the same bits (`kernels.point_kernel`, `kinematics.point_c`; MMPR_KERNELS=numpy forces this
+module's code, the reference).
 """
 
 from __future__ import annotations

@@ -56,8 +56,9 @@ C_FILE = Path(__file__).with_name("_point_kernels.c")
 
 GEOMETRIES = (Geometry(), Geometry(d1=0.6, d2=1.2, d3=0.12, d4=0.08, l=1.1))
 """The robots whose models' kernels are compiled: the paper's (the default) and the other
-robot of the shipped scenarios; a robot of lengths without special values (0, 1, equal
-lengths) has the latter's structure."""
+robot of the shipped scenarios (scenarios/other-robot.yaml). A robot whose lengths have no
+coincidence that CasADi simplifies away (d1/2 = d3 puts leg 2's guide on the axis and drops
+terms) has the latter's structure; one that has such a coincidence is evaluated by numpy."""
 
 NATIVE = {
     ca.OP_ADD: "({0} + {1})", ca.OP_SUB: "({0} - {1})", ca.OP_MUL: "({0} * {1})", ca.OP_DIV: "({0} / {1})",

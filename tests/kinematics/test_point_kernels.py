@@ -111,12 +111,12 @@ def test_numpys_own_operations_stay_numpys_between_c_stages(mode):
         run = kernels.point_kernel(fun)
         got = [np.zeros((n, fun.sparsity_out(j).numel())) for j in range(fun.n_out())]
         run(n, [np.ascontiguousarray(rho)], got)
-        want = [w.reshape(n, -1) for w in (kernels_off(evaluate, rho))]
+        want = [w.reshape(n, -1) for w in (_reference(evaluate, rho))]
         assert all(_same_bits(g, w) for g, w in zip(got, want))
         assert np.isfinite(got[0]).any()  # some real solutions: the branches after the cut ran
 
 
-def kernels_off(evaluate, *inputs):
+def _reference(evaluate, *inputs):
     """`evaluate` with MMPR_KERNELS=numpy (the reference), whatever the environment was."""
     import os
 
@@ -153,7 +153,7 @@ def test_a_program_of_another_structure_or_digest_has_no_kernel():
     assert kernels.point_kernel(special) is None
     rng = np.random.default_rng(0)
     X, rho = rng.uniform(-0.3, 0.3, (50, 3)), rng.uniform(0, 1, (50, 3))
-    assert _same_bits(to_numpy(special)(X, rho)[0], kernels_off(to_numpy(special), X, rho)[0])  # numpy evaluates it
+    assert _same_bits(to_numpy(special)(X, rho)[0], _reference(to_numpy(special), X, rho)[0])  # numpy evaluates it
     fun = derive_mode_model(Geometry(), Mode(1)).functions["F"]
     p = point_c.plan(fun)
     data = list(p.data())
@@ -176,7 +176,7 @@ def test_without_the_library_auto_uses_numpy_and_c_is_an_error(monkeypatch):
     monkeypatch.setattr(kernels, "_library", lambda: (None, "kinematics._interval_kernels is not built"))
     assert kernels.point_kernel(fun) is None
     X, rho = np.zeros((2, 3)), np.ones((2, 3))
-    assert _same_bits(to_numpy(fun)(X, rho)[0], kernels_off(to_numpy(fun), X, rho)[0])
+    assert _same_bits(to_numpy(fun)(X, rho)[0], _reference(to_numpy(fun), X, rho)[0])
     monkeypatch.setenv(kernels.ENV, "c")
     with pytest.raises(kernels.KernelsUnavailable, match="MMPR_KERNELS=c.*not built"):
         to_numpy(fun)(X, rho)
@@ -204,7 +204,7 @@ def test_a_cached_model_carries_its_kernels_plans(tmp_path, monkeypatch):
     real = kernels.point_kernel
     monkeypatch.setattr(kernels, "point_kernel", lambda f, plan=None: (calls.append(plan), real(f, plan))[1])
     rho = np.array([[0.9, 0.8, 0.85]])
-    for a, b in zip(cached.numpy["dk_solve"](rho), kernels_off(derived.numpy["dk_solve"], rho)):
+    for a, b in zip(cached.numpy["dk_solve"](rho), _reference(derived.numpy["dk_solve"], rho)):
         assert _same_bits(a, b)
     assert calls == [point_c.plan(derived.functions["dk_solve"]).data()]
 
