@@ -6,7 +6,7 @@ For the problems of `benchmarks/problems/` (every `--limit`-th file: single- and
 the median CPU time of the sampled pipeline's stages, `plan` (PlannerOptions(certify=False)),
 `Plan.trajectory(1e-3)` (the output grid, recomputed each time) and `verify_trajectory` of
 those rows, with MMPR_KERNELS=numpy (the models' numpy evaluators, the reference) and with
-the compiled point kernels (unset: auto), alternated in the same process; and, in a second
+the compiled point kernels (unset: auto), alternated call by call in the same process; and, in a second
 pass, the share of each stage spent in the models' evaluators (`ModeModel.numpy`: DK, IK,
 closure, determinants and their factors), timed around each call. Both paths give the same
 rows and findings bit for bit (tests/kinematics/test_point_kernels.py); only the time differs.
@@ -111,10 +111,14 @@ def main() -> None:
                 _set(p)
                 for s in STAGES:
                     stages[s]()
-            for s in STAGES:
+            for s in STAGES:  # the two paths alternated call by call: a change of load hits both
+                runs = {p: [] for p in PATHS}
+                for _ in range(args.repeats):
+                    for p in PATHS:
+                        _set(p)
+                        runs[p].append(_results.median_seconds(stages[s], 1, clock=clock))
                 for p in PATHS:
-                    _set(p)
-                    times[s, p].append(_results.median_seconds(stages[s], args.repeats, clock=clock))
+                    times[s, p].append(float(np.median(runs[p])))
             timed = _Timed(robot)
             try:
                 for s in STAGES:

@@ -136,13 +136,16 @@ def _steps(fun: ca.Function):
     """The program of `fun` in single assignment: (steps, consts) with steps ("op", v, op,
     operands) (a NATIVE operation giving value v), ("foreign", v, op, operands), ("out", j, nz,
     operand); an operand ("in", i, k), ("k", index into consts) or ("v", value). Constants are
-    folded as `numpy_eval._translate` folds them; NotImplementedError for an operation that is
-    neither NATIVE nor FOREIGN."""
+    folded as `numpy_eval._translate` folds them; a NATIVE operation repeated on the same
+    values (no constant among them) is done once (it is pure: the same bits; the graph has a
+    sin(alpha) per leg); NotImplementedError for an operation that is neither NATIVE nor
+    FOREIGN."""
     steps: list[tuple] = []
     consts: list[float] = []
     reg: dict[int, tuple] = {}
     out_nz = [fun.sparsity_out(j).find() for j in range(fun.n_out())]
     n_values = 0
+    seen: dict[tuple, tuple] = {}  # (op, operands) -> its value: CasADi repeats e.g. sin(alpha) per leg
 
     def use(ref: tuple) -> tuple:
         if ref[0] == "c":
@@ -177,8 +180,14 @@ def _steps(fun: ca.Function):
             kind = "foreign"
         else:
             raise NotImplementedError(f"{fun.name()}: CasADi operation {op} has no point kernel form")
+        key = (op, tuple(reg[a] for a in args))
+        if kind == "op" and key in seen:  # the same operation on the same values: the same bits
+            reg[r] = seen[key]
+            continue
         steps.append((kind, n_values, op, [use(reg[a]) for a in args]))
         reg[r] = ("v", n_values)
+        if kind == "op" and all(a[0] != "c" for a in key[1]):  # by structure only, not constants' values
+            seen[key] = reg[r]
         n_values += 1
     return steps, consts
 

@@ -230,3 +230,13 @@ def test_the_rows_and_the_verifiers_findings_are_the_same_on_both_paths(problem,
                            [(s.min_det_a, s.min_det_b, s.max_ratio, s.max_residual, s.samples) for s in v.segments])
     (t_n, v_n, s_n), (t_c, v_c, s_c) = results["numpy"], results["c"]
     assert _same_bits(t_c, t_n) and v_c == v_n and s_c == s_n and len(s_n) > 0
+
+
+@pytest.mark.parametrize("mode", MODES[1:])
+def test_a_repeated_pure_operation_is_done_once(mode):
+    """The graph has a sin(alpha) and a cos(alpha) per rotated leg; the kernel calls each once
+    (the same bits: `test_compiled_and_numpy_point_values_are_the_same_bits`)."""
+    fun = derive_mode_model(Geometry(), mode).functions["det_a"]
+    source = point_c.plan(fun).source
+    n_trig = sum(1 for k in range(fun.n_instructions()) if fun.instruction_id(k) in point_c.TRIG)
+    assert n_trig == 4 and source.count("pt_sin(") == 1 and source.count("pt_cos(") == 1
