@@ -10,6 +10,8 @@ static inline double pt_sign(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 
 static double (*volatile pt_sin)(double) = sin;
 static double (*volatile pt_cos)(double) = cos;
 
+const char mmpr_point_kernels[] = "49 point kernels";
+
 /* m1_F: X, rho -> F, point by point (1 stage) */
 void mmpr_pt_5d2948206c88815ac63c1f0309c762bb_s0(long long n, const double *K, double *W, const double *in0, const double *in1, double *out0) {
     (void)K; (void)W;

@@ -482,8 +482,9 @@ def point_kernel(fun, plan=None) -> Callable | None:
     `symbolic.ModeModel.functions`; kinematics/_point_kernels.c, `point_c`): run(n, inputs,
     outputs), inputs C-contiguous (n, size_i) float arrays, outputs (n, numel_j) written at
     their structural non-zeros, the same bits as `numpy_eval.to_numpy(fun)`; or None where
-    numpy is to be used: the library is not built (MMPR_KERNELS=c: an error), it has no
-    kernel of this program's structure (another geometry with special lengths: not an error),
+    numpy is to be used: the library is not built or predates the point kernels (MMPR_KERNELS=c:
+    an error; auto: the latter warns once), it has no kernel of this program's structure
+    (another geometry with special lengths: not an error),
     or the program calls sin or cos and numpy's are not libm's (`interval.numpy_trig_is_libm`).
     `plan`: `point_c.plan(fun)` if known (the model cache stores it), False if `fun` is known
     to have no point form, None to make it here (~1-6 ms a Function). The caller decides on
@@ -510,6 +511,16 @@ def point_kernel(fun, plan=None) -> Callable | None:
         built = ctypes.string_at(ctypes.addressof(ctypes.c_char.in_dll(lib, f"{symbol}_digest")))
         stages = [getattr(lib, f"{symbol}_s{s}") for s in range(n_stages)]
     except (AttributeError, ValueError):  # no kernel of this structure
+        try:
+            ctypes.c_char.in_dll(lib, "mmpr_point_kernels")  # point_c.MARKER
+        except ValueError:  # a library built before the point kernels: stale
+            why = ("kinematics._interval_kernels has no point kernels (built from older source): "
+                   "rebuild with `pip install -e .`")
+            if requested() == "c":
+                raise KernelsUnavailable(f"{ENV}=c: {why}") from None
+            if why not in _WARNED:
+                _WARNED.add(why)
+                warnings.warn(f"point kernels: {why}; using numpy", RuntimeWarning, stacklevel=2)
         return None
     if built.decode(errors="replace") != digest or (trig and not iv.numpy_trig_is_libm()):
         return None

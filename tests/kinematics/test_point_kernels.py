@@ -240,3 +240,19 @@ def test_a_repeated_pure_operation_is_done_once(mode):
     source = point_c.plan(fun).source
     n_trig = sum(1 for k in range(fun.n_instructions()) if fun.instruction_id(k) in point_c.TRIG)
     assert n_trig == 4 and source.count("pt_sin(") == 1 and source.count("pt_cos(") == 1
+
+
+def test_a_library_older_than_the_point_kernels_is_stale(monkeypatch):
+    """A library built before the point kernels (here libm: no kernel, no marker) means numpy
+    with a warning, and an error with MMPR_KERNELS=c."""
+    import ctypes
+    import ctypes.util
+
+    fun = derive_mode_model(Geometry(), Mode(1)).functions["F"]
+    monkeypatch.setattr(kernels, "_library", lambda: (ctypes.CDLL(ctypes.util.find_library("m")), ""))
+    monkeypatch.setattr(kernels, "_WARNED", set())
+    with pytest.warns(RuntimeWarning, match="no point kernels"):
+        assert kernels.point_kernel(fun) is None
+    monkeypatch.setenv(kernels.ENV, "c")
+    with pytest.raises(kernels.KernelsUnavailable, match="no point kernels"):
+        kernels.point_kernel(fun)
