@@ -128,12 +128,26 @@ class PointPlan:
                    n_stages=n_stages, n_slots=n_slots, foreign=foreign, trig=trig, source="")
 
 
+_RECENT: dict[int, tuple[ca.Function, PointPlan | None]] = {}
+"""`plan_or_none`'s last results by the Function's id (the Function kept with it, so that the
+id is not reused): the model cache makes a derived model's plans to store them, and its
+evaluators then look theirs up without making them again."""
+_RECENT_MAX = 256
+
+
 def plan_or_none(fun: ca.Function) -> PointPlan | None:
     """`plan(fun)`, or None where an operation has no point form (numpy evaluates it)."""
+    hit = _RECENT.get(id(fun))
+    if hit is not None and hit[0] is fun:
+        return hit[1]
     try:
-        return plan(fun)
+        p = plan(fun)
     except NotImplementedError:
-        return None
+        p = None
+    if len(_RECENT) >= _RECENT_MAX:
+        _RECENT.pop(next(iter(_RECENT)))  # the oldest (dicts keep insertion order)
+    _RECENT[id(fun)] = (fun, p)
+    return p
 
 
 def _steps(fun: ca.Function):
