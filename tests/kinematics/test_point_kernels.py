@@ -256,3 +256,23 @@ def test_a_library_older_than_the_point_kernels_is_stale(monkeypatch):
     monkeypatch.setenv(kernels.ENV, "c")
     with pytest.raises(kernels.KernelsUnavailable, match="no point kernels"):
         kernels.point_kernel(fun)
+
+
+@needs_c
+def test_leading_shapes_broadcast_alike_on_both_paths(monkeypatch):
+    """Batches of any leading shape, broadcast between the inputs, non-contiguous views and
+    integer arrays: the same shapes and bits from both paths."""
+    model = derive_mode_model(Geometry(), Mode(3))
+    rng = np.random.default_rng(7)
+    X = rng.uniform(-0.2, 0.2, (4, 5, 3))
+    rho = rng.uniform(0.5, 1.5, (5, 3))
+    wide = rng.uniform(0.5, 1.5, (5, 6))[:, ::2]  # a strided view
+    cases = [("det_b_factors", (X, rho)), ("jacobians", (X[0], wide)), ("F", (X[:, 0], rho[0])),
+             ("ik", (X, np.array([1, -1, 1]))), ("dk_solve", (rho[None],))]
+    for name, args in cases:
+        evaluate = to_numpy(model.functions[name])
+        monkeypatch.setenv(kernels.ENV, "numpy")
+        want = evaluate(*args)
+        monkeypatch.setenv(kernels.ENV, "c")
+        got = evaluate(*args)
+        assert all(g.shape == w.shape and _same_bits(g, w) for g, w in zip(got, want)), name
