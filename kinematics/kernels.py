@@ -484,10 +484,10 @@ def point_kernel(fun, plan=None) -> Callable | None:
     their structural non-zeros, the same bits as `numpy_eval.to_numpy(fun)`; or None where
     numpy is to be used: the library is not built or predates the point kernels (MMPR_KERNELS=c:
     an error; auto: the latter warns once), it has no kernel of this program's structure
-    (another geometry with special lengths: not an error),
-    or the program calls sin or cos and numpy's are not libm's (`interval.numpy_trig_is_libm`).
-    `plan`: `point_c.plan(fun)` if known (the model cache stores it), False if `fun` is known
-    to have no point form, None to make it here (~1-6 ms a Function). The caller decides on
+    (another geometry with special lengths: not an error), or the program calls sin or cos
+    and numpy's are not libm's (`interval.numpy_trig_is_libm`). `plan`: `point_c.plan(fun)`
+    or its `data()` if known (the model cache stores the latter), False if `fun` is known to
+    have no point form, None to make it here (~1-6 ms a Function). The caller decides on
     MMPR_KERNELS=numpy (`requested`)."""
     import ctypes
 

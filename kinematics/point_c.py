@@ -211,7 +211,10 @@ def _steps(fun: ca.Function):
 
 
 def _c_ref(a: tuple) -> str:
-    return {"in": lambda: f"i{a[1]}[{a[2]}]", "k": lambda: f"K[{a[1]}]", "v": lambda: f"v{a[1]}"}[a[0]]()
+    """An operand in C: input i's element k of the point, K[index], or a value's variable."""
+    if a[0] == "in":
+        return f"i{a[1]}[{a[2]}]"
+    return f"K[{a[1]}]" if a[0] == "k" else f"v{a[1]}"
 
 
 def plan(fun: ca.Function) -> PointPlan:
