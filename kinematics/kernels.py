@@ -475,6 +475,8 @@ def pose_kernels(model) -> tuple[Callable, Callable] | None:
 
 # -- the point kernels (kinematics.point_c) ----------------------------------------------------
 _NUMPY_UFUNCS: dict[str, Callable] = {}
+CHUNK = 4096
+"""Points per pass of a kernel of several stages (its workspace holds n_slots x CHUNK doubles)."""
 
 
 def point_kernel(fun, plan=None) -> Callable | None:
@@ -543,15 +545,23 @@ def point_kernel(fun, plan=None) -> Callable | None:
         if len(stages) == 1:
             stages[0](n, _ptr(K), None, *ptrs)
             return
-        W = np.empty((n_slots, n))
-        kp, wp = _ptr(K), _ptr(W)
+        # several stages: chunks of CHUNK points, so that the workspace stays small (and in cache)
+        row_bytes = [8 * a.shape[1] for a in inputs] + [8 * o.shape[1] for o in outputs]
+        kp = _ptr(K)
+        W = np.empty((n_slots, min(n, CHUNK)))
         with np.errstate(all="ignore"):
-            for s, fn in enumerate(stages):
-                for slot, ufunc, operands in foreign[s]:  # numpy's own operations, on whole rows
-                    args = [W[a[1]] if a[0] == "w" else (consts[a[1]] if a[0] == "k" else inputs[a[1]][:, a[2]])
-                            for a in operands]
-                    ufunc(*args, out=W[slot])
-                fn(n, kp, wp, *ptrs)
+            for lo in range(0, n, CHUNK):
+                m = min(CHUNK, n - lo)
+                if W.shape[1] != m:  # the last, shorter chunk: rows of its length
+                    W = np.empty((n_slots, m))
+                wp = _ptr(W)
+                at = [p + lo * b for p, b in zip(ptrs, row_bytes)]
+                for s, fn in enumerate(stages):
+                    for slot, ufunc, operands in foreign[s]:  # numpy's own operations, on whole rows
+                        args = [W[a[1]] if a[0] == "w" else consts[a[1]] if a[0] == "k"
+                                else inputs[a[1]][lo:lo + m, a[2]] for a in operands]
+                        ufunc(*args, out=W[slot])
+                    fn(m, kp, wp, *at)
 
     run.symbol = symbol  # type: ignore[attr-defined]
     return run

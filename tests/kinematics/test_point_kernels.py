@@ -103,9 +103,9 @@ def test_numpys_own_operations_stay_numpys_between_c_stages(mode):
     ufuncs = sorted({u for stage in p.foreign for _, u, _ in stage})
     assert p.n_stages >= 2 and ufuncs == ["np.arccos", "np.arctan2"]
     assert "atan2" not in p.source and "acos" not in p.source
-    # the multi-stage path on a batch bigger than the reference's chunks, and on one point
+    # the multi-stage path on one point, and on batches of several chunks (kernels.CHUNK)
     rng = np.random.default_rng(int(mode))
-    for n in (1, 5000):
+    for n in (1, 5000, 2 * kernels.CHUNK):
         rho = rng.uniform(-0.5, 1.8, (n, 3))
         evaluate = to_numpy(fun)
         run = kernels.point_kernel(fun)
