@@ -10,10 +10,14 @@ cache; CasADi's register allocation is kept (an instruction whose output registe
 temporary array writes into it with `out=`, so a chunk allocates only a few arrays);
 constant sub-expressions are folded at translation time; floating-point warnings are
 silenced once per call (NaN results, e.g. sqrt of a negative, are the caller's business).
+Where the compiled point kernels are built, an evaluator runs its program as C instead, with
+the same bits (`kernels.point_kernel`, `kinematics.point_c`; MMPR_KERNELS=numpy forces this
+module's code, the reference).
 """
 
 from __future__ import annotations
 
+import math
 from typing import Callable
 
 import casadi as ca
@@ -80,6 +84,22 @@ _UFUNC_UNARY = {
 }
 
 
+def is_unary(op: int) -> bool:
+    """Whether the CasADi operation `op` has one operand (else two)."""
+    return op in _UNARY or op in _UFUNC_UNARY
+
+
+def fold(op: int, values: list[float]) -> float:
+    """The CasADi operation `op` on constant operands, as `to_numpy` folds it at translation
+    time (its numpy template on Python floats); NotImplementedError if it has none."""
+    tmpl = _UNARY.get(op) or _BINARY.get(op)
+    if tmpl is None:
+        raise NotImplementedError(f"CasADi operation {op} has no numpy translation")
+    env = {f"w{k}": v for k, v in enumerate(values)}
+    with np.errstate(all="ignore"):
+        return float(eval(tmpl.format(*env), {"np": np}, env))  # noqa: S307
+
+
 def _translate(fun: ca.Function) -> list[str]:
     """Body lines evaluating `fun` on one chunk: inputs `c{i}_{k}` (arrays of the chunk's
     length, or views), outputs written to `o{j}[:, nz]`."""
@@ -110,15 +130,9 @@ def _translate(fun: ca.Function) -> list[str]:
         if op == ca.OP_CONST:
             kind[r], value[r] = "const", float(fun.instruction_constant(k))
             continue
-        args = [i_in[0]] if (op in _UNARY or op in _UFUNC_UNARY) else [i_in[0], i_in[1]]
+        args = [i_in[0]] if is_unary(op) else [i_in[0], i_in[1]]
         if all(kind[a] == "const" for a in args):  # fold constants now
-            env = {f"w{a}": value[a] for a in args}
-            tmpl = _UNARY.get(op) or _BINARY.get(op)
-            if tmpl is None:
-                raise NotImplementedError(f"CasADi operation {op} has no numpy translation")
-            expr = tmpl.format(*[f"w{a}" for a in args])
-            with np.errstate(all="ignore"):
-                kind[r], value[r] = "const", float(eval(expr, {"np": np}, env))  # noqa: S307
+            kind[r], value[r] = "const", fold(op, [value[a] for a in args])
             continue
         if op == ca.OP_ASSIGN:
             a = args[0]
@@ -181,21 +195,26 @@ def to_numpy(fun: ca.Function) -> Callable[..., tuple[np.ndarray, ...]]:
     return from_chunk(fun, namespace["_chunk"], source)
 
 
-def from_chunk(fun: ca.Function, chunk: Callable, source: str) -> Callable[..., tuple[np.ndarray, ...]]:
+def from_chunk(fun: ca.Function, chunk: Callable, source: str, plan=None) -> Callable[..., tuple[np.ndarray, ...]]:
     """The batched numpy function of `to_numpy` around `chunk`, the compiled
-    `chunk_source(fun)` (`source`, kept as the evaluator's `.source`)."""
+    `chunk_source(fun)` (`source`, kept as the evaluator's `.source`). It runs the compiled
+    point kernel of `fun` instead where there is one (`kernels.point_kernel`: the same bits),
+    unless MMPR_KERNELS=numpy; `plan`: its `point_c.PointPlan` if known, False if it has none,
+    None: made on the first call."""
     n_in, n_out = fun.n_in(), fun.n_out()
     sizes_in = [fun.sparsity_in(i).numel() for i in range(n_in)]
     out_shapes = [(fun.sparsity_out(j).size1(), fun.sparsity_out(j).size2()) for j in range(n_out)]
     out_sizes = [rows * cols for rows, cols in out_shapes]
     dense = [fun.sparsity_out(j).nnz() == out_sizes[j] for j in range(n_out)]
+    compiled: list = []  # [the point kernel or None], found on the first call (kernels.point_kernel)
 
     def evaluate(*inputs):
         if len(inputs) != n_in:
             raise TypeError(f"{fun.name()}: expected {n_in} inputs, got {len(inputs)}")
         arrays = [np.asarray(v, dtype=float) for v in inputs]
-        shape = np.broadcast_shapes(*[a.shape[:-1] for a in arrays])
-        n = int(np.prod(shape, dtype=np.int64))
+        leading = [a.shape[:-1] for a in arrays]
+        shape = leading[0] if leading.count(leading[0]) == n_in else np.broadcast_shapes(*leading)
+        n = math.prod(shape)
         flat = []
         for a, size in zip(arrays, sizes_in):
             if a.shape[-1:] != (size,):
@@ -204,9 +223,13 @@ def from_chunk(fun: ca.Function, chunk: Callable, source: str) -> Callable[..., 
                 a = np.broadcast_to(a, shape + (size,))
             flat.append(a.reshape(n, size) if a.ndim != 2 else a)
         results = [np.empty((n, size)) if d else np.zeros((n, size)) for size, d in zip(out_sizes, dense)]
-        with np.errstate(all="ignore"):
-            for lo in range(0, n, CHUNK):
-                chunk(*flat, *results, lo, min(lo + CHUNK, n))
+        run = _point_kernel(fun, compiled, plan) if n else None
+        if run is not None:
+            run(n, [np.ascontiguousarray(a) for a in flat], results)
+        else:
+            with np.errstate(all="ignore"):
+                for lo in range(0, n, CHUNK):
+                    chunk(*flat, *results, lo, min(lo + CHUNK, n))
         rets = []
         for res, (rows, cols) in zip(results, out_shapes):
             if cols == 1:
@@ -218,6 +241,27 @@ def from_chunk(fun: ca.Function, chunk: Callable, source: str) -> Callable[..., 
     evaluate.__name__ = f"numpy_{fun.name()}"
     evaluate.source = source  # type: ignore[attr-defined]
     return evaluate
+
+
+_kernels = None
+"""kinematics.kernels, once `_point_kernel` first runs (it imports this module's users)."""
+
+
+def _point_kernel(fun: ca.Function, found: list, plan) -> Callable | None:
+    """The compiled point kernel that evaluates `fun` as this module's numpy code does (the
+    same bits: kinematics.point_c), unless MMPR_KERNELS=numpy; None where numpy is to be used.
+    `found` holds the kernel (or None) once looked up, for the evaluator it belongs to; `plan`:
+    as `from_chunk`'s."""
+    global _kernels
+    if _kernels is None:
+        from . import kernels  # noqa: PLC0415 (kernels imports symbolic, which imports this module)
+
+        _kernels = kernels
+    if _kernels.requested() == "numpy":
+        return None
+    if not found:
+        found.append(_kernels.point_kernel(fun, plan))
+    return found[0]
 
 
 # -- the point program of the compiled kernels ---------------------------------------------------
