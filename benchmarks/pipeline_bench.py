@@ -7,10 +7,12 @@ same work the contenders of compare_bench.py are timed on) on every problem of
 `benchmarks/problems/` (224, issue 7) and `benchmarks/problems_hard/` (the `hard` family:
 the straight rest-to-rest motion fails), median of `repeats` warm calls each: this code
 with and without the certificate, and the baseline revision's code likewise (checked out with
-`git worktree` into a temporary directory and run in a subprocess on the same problems, in the
-same run). Reports medians, p90, maxima, the speed-up against the baseline with the same
-verification (certified against certified, sampled-only against sampled-only: the ratio of the
-medians, of the p90s, and the median of the per-problem ratios, on the problems both solve),
+`git worktree` into a temporary directory). Each code tree runs in its own persistent process
+(its imports and first calls paid once, outside the timings), and the two take turns on every
+problem and verification, in alternating order, so that both are timed under the same load of
+a shared machine: the ratios do not depend on when each ran. Reports medians, p90, maxima,
+the speed-up against the baseline with the same verification (certified against certified,
+sampled-only against sampled-only: the ratio of the medians, of the p90s, and the median of the per-problem ratios, on the problems both solve),
 the duration against the jerk-limited lower bound, and the NLP cases on their own.
 """
 
@@ -31,50 +33,83 @@ import _results  # benchmarks/_results.py: the --results flag
 ROOT = Path(__file__).resolve().parent.parent
 FAMILIES = {"problems": ROOT / "benchmarks" / "problems", "hard": ROOT / "benchmarks" / "problems_hard"}
 
-RUNNER = r'''
-import json, sys, time, glob
+WORKER = r"""
+import json, sys, time
 import numpy as np
 sys.path.insert(0, sys.argv[1])
 # only the code under sys.argv[1]: an editable install's finder would otherwise serve the
 # modules a baseline lacks (planner.edge.scenario) from the installed tree
 sys.meta_path[:] = [f for f in sys.meta_path if not getattr(f, '__module__', '').startswith('__editable__')]
-from planner import plan
+from planner import plan, PlannerOptions
 try:
     from planner.edge.scenario import Scenario, ScenarioError
 except ImportError:  # a baseline before the planner's rooms (5dd3dc8)
     from planner.scenario import Scenario, ScenarioError
-opts = None
-if sys.argv[4] != "default":
-    from planner import PlannerOptions
-    opts = PlannerOptions(certify=sys.argv[4] == "certify")
-repeats = int(sys.argv[3])
-out = {}
-for f in json.loads(sys.argv[2]):
+print(json.dumps({"ready": True}), flush=True)
+for line in sys.stdin:  # one job a line: {"file", "mode", "repeats"}; one JSON answer a line
+    job = json.loads(line)
+    opts = PlannerOptions(certify=job["mode"] == "certify")
     try:
-        robot, req = Scenario.from_yaml(f).to_request()
+        robot, req = Scenario.from_yaml(job["file"]).to_request()
     except (ScenarioError, ValueError) as exc:  # a baseline without this schema field
-        out[f] = {"ok": False, "error": "schema: " + str(exc)[:80]}; continue
+        print(json.dumps({"ok": False, "error": "schema: " + str(exc)[:80]}), flush=True); continue
     times = []
     try:
-        for _ in range(repeats + 1):
+        for _ in range(job["repeats"] + 1):
             t0 = time.perf_counter()
-            p = plan(robot, req) if opts is None else plan(robot, req, opts)
+            p = plan(robot, req, opts)
             p.trajectory(1e-3)
             times.append(time.perf_counter() - t0)
         status = getattr(p.status, "value", str(p.status))
-        out[f] = {"ok": True, "t": float(np.median(times[1:])), "duration": float(p.duration), "status": status}
+        out = {"ok": True, "t": float(np.median(times[1:])), "duration": float(p.duration), "status": status}
     except Exception as exc:
-        out[f] = {"ok": False, "error": type(exc).__name__ + ": " + str(exc)[:80]}
-print(json.dumps(out))
-'''
+        out = {"ok": False, "error": type(exc).__name__ + ": " + str(exc)[:80]}
+    print(json.dumps(out), flush=True)
+"""
 
 
-def run(code_root: Path, files: list[str], repeats: int, mode: str) -> dict:
-    res = subprocess.run([sys.executable, "-c", RUNNER, str(code_root), json.dumps(files), str(repeats), mode],
-                         capture_output=True, text=True, cwd=code_root, timeout=7200)
-    if res.returncode != 0:
-        raise RuntimeError(res.stderr[-2000:])
-    return json.loads(res.stdout.strip().splitlines()[-1])
+class Worker:
+    """A persistent process timing one code tree's pipeline (`WORKER`): `time(file, mode)` runs
+    one problem there (the first of repeats + 1 calls untimed, the median of the rest) and
+    returns its answer. Two of them, taking turns problem by problem, see the same load."""
+
+    def __init__(self, code_root: Path, repeats: int):
+        self.repeats = repeats
+        self.proc = subprocess.Popen([sys.executable, "-c", WORKER, str(code_root)], cwd=code_root, text=True,
+                                     stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        self._answer()
+
+    def _answer(self) -> dict:
+        while True:
+            line = self.proc.stdout.readline()
+            if not line:
+                raise RuntimeError(f"pipeline worker died: {self.proc.stderr.read()[-2000:]}")
+            if line.startswith("{"):  # anything else a worker prints is not an answer
+                return json.loads(line)
+
+    def time(self, file: str, mode: str) -> dict:
+        self.proc.stdin.write(json.dumps({"file": file, "mode": mode, "repeats": self.repeats}) + "\n")
+        self.proc.stdin.flush()
+        return self._answer()
+
+    def close(self) -> None:
+        self.proc.stdin.close()
+        self.proc.wait(timeout=60)
+
+
+def interleaved(workers: dict[str, "Worker"], files: list[str]) -> dict[tuple[str, str], dict]:
+    """{(worker name, mode): {file: answer}} for both modes ("verified": sampled only,
+    "certify"), the workers taking turns on each problem and mode, in alternating order (so
+    that neither always runs first after a change of load)."""
+    out = {(name, mode): {} for name in workers for mode in ("verified", "certify")}
+    names = list(workers)
+    for k, f in enumerate(files):
+        for mode in ("verified", "certify"):
+            for name in (names if k % 2 == 0 else names[::-1]):
+                out[name, mode][f] = workers[name].time(f, mode)
+        if k % 20 == 19:
+            print(f"  {k + 1}/{len(files)} problems", file=sys.stderr, flush=True)
+    return out
 
 
 def bound(f: str) -> float | None:
@@ -107,19 +142,23 @@ def main() -> None:
             files = {k: v[: args.limit] for k, v in files.items()}
         every = [f for v in files.values() for f in v]
         t0 = time.time()
-        ours = run(ROOT, every, args.repeats, "verified")
-        cert = run(ROOT, every, args.repeats, "certify")
         with tempfile.TemporaryDirectory() as tmp:
             base_root = Path(tmp) / "base"
             subprocess.run(["git", "worktree", "add", "--detach", str(base_root), args.baseline], cwd=ROOT,
                            check=True, capture_output=True)
+            workers = {}
             try:
-                base = run(base_root, every, args.repeats, "verified")
-                base_cert = run(base_root, every, args.repeats, "certify")
+                workers = {"ours": Worker(ROOT, args.repeats), "base": Worker(base_root, args.repeats)}
+                res = interleaved(workers, every)
             finally:
+                for w in workers.values():
+                    w.close()
                 subprocess.run(["git", "worktree", "remove", "--force", str(base_root)], cwd=ROOT, capture_output=True)
+        ours, cert = res["ours", "verified"], res["ours", "certify"]
+        base, base_cert = res["base", "verified"], res["base", "certify"]
         lines = [f"One run ({time.time() - t0:.0f} s), "
-                 f"{args.repeats} warm calls per problem (median), plan() + trajectory(1e-3).", "",
+                 f"{args.repeats} warm calls per problem (median), plan() + trajectory(1e-3); this code and "
+                 f"the baseline in two persistent processes taking turns on every problem.", "",
                  "| family | code | solved | median (ms) | p90 (ms) | max (ms) | duration / bound (median, single-mode) |",
                  "|---|---|---:|---:|---:|---:|---:|"]
         bounds = {f: bound(f) for f in every}
