@@ -25,6 +25,8 @@ margins are proved on its own pieces.
 
 from __future__ import annotations
 
+import functools
+import itertools
 import math
 import threading
 from dataclasses import dataclass, replace
@@ -128,6 +130,120 @@ def _lp(c: np.ndarray, A_ub: np.ndarray, b_ub: np.ndarray, A_eq: np.ndarray, b_e
     if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
         return None
     return np.array(h.getSolution().col_value)
+
+
+VERTEX_START = 16
+"""`_l1_vertex` starts from the cheapest basis of three among at most this many columns (all of
+them when there are no more: 560 bases), spread over the free intervals."""
+VERTEX_STEPS = 60
+"""Exchanges `_l1_vertex` may make from there; beyond, HiGHS alone."""
+DUAL_TOL = 1e-10
+"""The dual feasibility tolerance of `_l1_vertex`'s simplex steps: HiGHS' own (as `_lp` sets it)."""
+NEGLIGIBLE_END = 1e-8
+"""`_l1_vertex` leaves an LP whose end state is missed by at most this much (scaled: every row of
+E has the largest coefficient 1) to HiGHS: within a hundred of its primal tolerances (1e-10), it
+may answer x = 0, or a point nearer it, where the exact optimum is not (the polish that follows
+then meets the end state)."""
+UNIQUE_GAP = 1e-9
+"""`_l1_vertex`'s certificate: |E_j y| <= 1 - UNIQUE_GAP on every column outside the basis, so
+that the optimum is unique (far above the rounding of E_j y)."""
+
+
+@functools.lru_cache(maxsize=None)
+def _triples(F: int) -> np.ndarray:
+    """(C(F, 3), 3): every set of three of F columns, in lexicographic order."""
+    return np.array(list(itertools.combinations(range(F), 3)), dtype=np.intp).reshape(-1, 3)
+
+
+def _cheapest_basis(E: np.ndarray, e: np.ndarray, cols: np.ndarray) -> np.ndarray | None:
+    """The three columns (3,) among `cols` whose basic solution x_B = B^-1 e of E x = e has the
+    least |x_B|_1 (Cramer's rule on every basis at once: only a pick), or None when every basis
+    is singular."""
+    T = cols[_triples(cols.size)]
+    c0, c1, c2 = E[:, T[:, 0]], E[:, T[:, 1]], E[:, T[:, 2]]  # (3, K) each: the bases' columns
+    roll1, roll2 = [1, 2, 0], [2, 0, 1]
+    x12 = c1[roll1] * c2[roll2] - c1[roll2] * c2[roll1]  # cross products, (3, K)
+    x20 = c2[roll1] * c0[roll2] - c2[roll2] * c0[roll1]
+    x01 = c0[roll1] * c1[roll2] - c0[roll2] * c1[roll1]
+    det = (c0 * x12).sum(axis=0)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        cost = (np.abs(e @ x12) + np.abs(e @ x20) + np.abs(e @ x01)) / np.abs(det)
+    cost[~np.isfinite(cost) | (det == 0)] = np.inf
+    k = int(np.argmin(cost))
+    return T[k] if np.isfinite(cost[k]) else None
+
+
+def _l1_vertex(E: np.ndarray, e: np.ndarray, G: np.ndarray, g: np.ndarray, lo: np.ndarray,
+               hi: np.ndarray) -> np.ndarray | None:
+    """The optimum x (F,) of `_l1_lp`'s LP when it is the least-|x|_1 solution of E x = e alone
+    with three nonzero entries, proved so; None when that is not the case (then ask HiGHS).
+
+    Without the inequalities and the box, min |x|_1 s.t. E x = e (3 rows) is an LP whose
+    basic solutions are x_B = B^-1 e on three columns B. From the cheapest basis among a few
+    columns (`_cheapest_basis`: among all when F <= VERTEX_START), the simplex method on the
+    split x = xp - xm: with y = B^-T sign(x_B), the column of the largest |E_j y| > 1 enters
+    (with the sign of E_j y) and the first basic entry to reach 0 leaves. The result is
+    taken (x_B by `np.linalg.solve`, partial pivoting) when it is exactly feasible for the
+    full LP (lo <= x <= hi, G x <= g with no tolerance) and proved the one optimum by its dual
+    y: no x_B is 0 and |E_j y| <= 1 - UNIQUE_GAP on every other column j, so that every x' with
+    E x' = e has |x'|_1 >= y E x' = y e = sign(x_B) x_B = |x|_1, with equality only if x' = x
+    (its entries outside the basis cost at least UNIQUE_GAP |x'_j| more than they give). A
+    relaxation's optimum that is feasible is the LP's optimum, and a unique one is what HiGHS
+    finds too, to its tolerances (1e-10; here feasible to none, E x = e to rounding). An end
+    state missed by at most NEGLIGIBLE_END is left to HiGHS, whose tolerance may take x = 0."""
+    F = E.shape[1]
+    if F < 3 or np.abs(e).max() <= NEGLIGIBLE_END:
+        return None
+    cols = np.arange(F) if F <= VERTEX_START else np.unique(np.linspace(0, F - 1, VERTEX_START).round().astype(np.intp))
+    basis = _cheapest_basis(E, e, cols)
+    if basis is None:
+        return None
+    for _ in range(VERTEX_STEPS + 1):
+        B = E[:, basis]
+        try:
+            xb = np.linalg.solve(B, e)
+            sign = np.where(xb < 0, -1.0, 1.0)
+            y = np.linalg.solve(B.T, sign)
+        except np.linalg.LinAlgError:
+            return None
+        r = np.abs(y @ E)
+        r[basis] = 0.0
+        j = int(np.argmax(r))
+        if r[j] <= 1 + DUAL_TOL:  # optimal (unique or not: below)
+            break
+        d = np.linalg.solve(B, E[:, j]) * (1.0 if y @ E[:, j] > 0 else -1.0)  # x_B - t d as x_j = +-t grows
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = np.where(sign * d > 0, xb / d, np.inf)
+        i = int(np.argmin(t))
+        if not np.isfinite(t[i]):
+            return None
+        basis = basis.copy()
+        basis[i] = j
+    else:
+        return None
+    if not xb.all() or r[j] > 1 - UNIQUE_GAP:  # degenerate, or perhaps not the one optimum
+        return None
+    x = np.zeros(F)
+    x[basis] = xb
+    if (x >= lo).all() and (x <= hi).all() and (g.size == 0 or (G @ x <= g).all()):
+        return x
+    return None
+
+
+def _l1_lp(E: np.ndarray, e: np.ndarray, G: np.ndarray, g: np.ndarray, lo: np.ndarray,
+           hi: np.ndarray) -> np.ndarray | None:
+    """argmin |x|_1 (F,) subject to E x = e (3 rows), G x <= g, lo <= x <= hi, or None when
+    there is no optimum: the exact vertex (`_l1_vertex`) when it is proved the optimum (most
+    LPs of a plan: three columns meet the end state, no bound is active), else HiGHS (`_lp`)
+    on the split x = xp - xm >= 0."""
+    x = _l1_vertex(E, e, G, g, lo, hi)
+    if x is not None:
+        return x
+    F = E.shape[1]
+    Gj = np.vstack([np.hstack([np.eye(F), -np.eye(F)]), np.hstack([-np.eye(F), np.eye(F)])])
+    sol = _lp(np.ones(2 * F), np.vstack([np.hstack([G, -G]), Gj]), np.concatenate([g, hi, -lo]),
+              np.hstack([E, -E]), e)
+    return None if sol is None else sol[:F] - sol[F:]
 
 
 def _integrate1(p0: float, v0: float, a0: float, jerk: np.ndarray, h: float):
@@ -261,8 +377,7 @@ def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: f
     se = np.abs(E).max(axis=1)
     E, e = E / se[:, None], e / se
     # |base + d| <= J on the free intervals: d / J in [-1 - base/J, 1 - base/J]
-    Gj = np.vstack([np.hstack([np.eye(F), -np.eye(F)]), np.hstack([-np.eye(F), np.eye(F)])])
-    gj = np.concatenate([1 - base[f] / J, 1 + base[f] / J])
+    xhi, xlo = 1 - base[f] / J, -(1 + base[f] / J)
 
     def picked(mask: np.ndarray) -> np.ndarray:
         """The scaled rows of the LP's order where mask (over g) is True, in that order."""
@@ -288,12 +403,9 @@ def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: f
     # add any other row the solution violates, solve again (a cutting-plane loop).
     near = g <= _quantile(g, min(1.0, 64 / max(g.size, 1))) if g.size else np.zeros(0, bool)
     for _ in range(8):
-        Gn = picked(near)
-        sol = _lp(np.ones(2 * F), np.vstack([np.hstack([Gn, -Gn]), Gj]), np.concatenate([g[near], gj]),
-                  np.hstack([E, -E]), e)
-        if sol is None:
+        x = _l1_lp(E, e, picked(near), g[near], xlo, xhi)
+        if x is None:
             return None
-        x = sol[:F] - sol[F:]
         y = response(x)
         if y is None:
             y = picked(np.ones(g.size, bool)) @ x  # the dense product, as the LP's rows are stacked
@@ -303,7 +415,6 @@ def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: f
         near |= worse
     else:
         return None
-    x = sol[:F] - sol[F:]
     out = base.copy()
     out[f] = np.clip(base[f] + J * x, -J, J)
     # The LP meets the end state to its tolerance (1e-9 l or so): the smallest further change

@@ -120,7 +120,7 @@ def _dense_solve_actuator(a_ref, *, p0, v0, a0, p1, free, h, V, A, J, lo, hi, ex
     """grid._solve_actuator as it was written first (every row of every kind built, stacked and
     scaled; the states integrated on three copied columns): the reference the lean build must
     equal bit for bit."""
-    from planner.profile.grid import _lp
+    from planner.profile.grid import _l1_lp
 
     n = a_ref.size - 1
     base = np.clip(np.diff(a_ref) / h, -J, J)
@@ -169,22 +169,17 @@ def _dense_solve_actuator(a_ref, *, p0, v0, a0, p1, free, h, V, A, J, lo, hi, ex
     e = np.array([p1 - p[-1], -v[-1] if v1 == 0 else v1 - v[-1], -a[-1] if a1 == 0 else a1 - a[-1]])
     se = np.abs(E).max(axis=1)
     E, e = E / se[:, None], e / se
-    Gj = np.vstack([np.hstack([np.eye(F), -np.eye(F)]), np.hstack([-np.eye(F), np.eye(F)])])
-    gj = np.concatenate([1 - base[f] / J, 1 + base[f] / J])
     near = g <= np.quantile(g, min(1.0, 64 / max(g.size, 1))) if g.size else np.zeros(0, bool)
     for _ in range(8):
-        Gn = G[near]
-        sol = _lp(np.ones(2 * F), np.vstack([np.hstack([Gn, -Gn]), Gj]), np.concatenate([g[near], gj]),
-                  np.hstack([E, -E]), e)
-        if sol is None:
+        x = _l1_lp(E, e, G[near], g[near], -(1 + base[f] / J), 1 - base[f] / J)
+        if x is None:
             return None
-        worse = (G @ (sol[:F] - sol[F:]) > g + 1e-10) & ~near
+        worse = (G @ x > g + 1e-10) & ~near
         if not worse.any():
             break
         near |= worse
     else:
         return None
-    x = sol[:F] - sol[F:]
     out = base.copy()
     out[f] = np.clip(base[f] + J * x, -J, J)
     room = np.abs(out[f]) < J * (1 - 1e-6)
@@ -259,7 +254,9 @@ def test_the_reused_highs_instance_answers_as_a_fresh_one_in_any_order():
         lps.append(args)
         return orig(*args)
 
-    for seed in range(6):
+    for seed in range(40):  # (most LPs are answered by their vertex, without HiGHS: `_l1_vertex`)
+        if len(lps) >= 60:
+            break
         for case in _actuator_cases(seed):
             grid._lp = keep
             try:
@@ -346,3 +343,93 @@ def test_a_rows_scale_is_its_largest_coefficient_exactly(monkeypatch):
         for case in _actuator_cases(seed):
             grid._solve_actuator(**case)
     assert len(seen) >= 200 and sum(seen) >= 10_000  # every kind, many rows
+
+
+# --- the exact vertex of the L1 LP is HiGHS' optimum ---------------------------------------------------
+
+
+def _highs_l1(E, e, G, g, lo, hi):
+    """x of `_l1_lp`'s LP by HiGHS alone (the split x = xp - xm), or None."""
+    from planner.profile.grid import _lp
+
+    F = E.shape[1]
+    Gj = np.vstack([np.hstack([np.eye(F), -np.eye(F)]), np.hstack([-np.eye(F), np.eye(F)])])
+    sol = _lp(np.ones(2 * F), np.vstack([np.hstack([G, -G]), Gj]), np.concatenate([g, hi, -lo]),
+              np.hstack([E, -E]), e)
+    return None if sol is None else sol[:F] - sol[F:]
+
+
+def _l1_cases():
+    """`_l1_lp`'s arguments: those the grid's actuators pose (random segments, every width) and
+    random ones (Gaussian E of 3 to 120 columns, boxes and inequalities active or not)."""
+    from planner.profile import grid
+
+    cases = []
+    orig = grid._l1_lp
+
+    def keep(*args):
+        cases.append(args)
+        return orig(*args)
+
+    grid._l1_lp = keep
+    try:
+        for seed in range(8):
+            for case in _actuator_cases(seed):
+                grid._solve_actuator(**case)
+    finally:
+        grid._l1_lp = orig
+    rng = np.random.default_rng(1)
+    for _ in range(300):
+        F = int(rng.choice([3, 4, 5, 8, 16, 17, 40, 120]))
+        E = rng.normal(size=(3, F))
+        e = rng.normal(size=3) * rng.choice([1e-6, 1.0])
+        box = rng.choice([0.05, 1.0, 100.0])
+        lo, hi = -box * rng.uniform(0.5, 1.5, F), box * rng.uniform(0.5, 1.5, F)
+        m = int(rng.integers(0, 10))
+        G = rng.normal(size=(m, F))
+        g = rng.uniform(-0.1, 1.0, m) * rng.choice([1e-3, 1.0, 100.0])
+        cases.append((E, e, G, g, lo, hi))
+    return cases
+
+
+def test_the_exact_vertex_is_highs_optimum_and_is_exactly_feasible():
+    from planner.profile.grid import _l1_vertex
+
+    hits, misses = 0, 0
+    for k, (E, e, G, g, lo, hi) in enumerate(_l1_cases()):
+        x = _l1_vertex(E, e, G, g, lo, hi)
+        want = _highs_l1(E, e, G, g, lo, hi)
+        if x is None:
+            misses += 1
+            continue
+        hits += 1
+        assert want is not None, k  # HiGHS finds an optimum where the vertex is one
+        # exactly feasible: the box, the inequalities, the equalities to rounding
+        assert np.all(x >= lo) and np.all(x <= hi) and np.all(G @ x <= g), k
+        scale = np.abs(E).sum(axis=1) * max(np.abs(x).max(), 1e-300)
+        assert np.all(np.abs(E @ x - e) <= 1e-13 * scale + 1e-300), k
+        # HiGHS' optimum is no cheaper but by what its tolerance on E x = e (1e-10 a row) buys
+        # (y: the vertex's dual), and it is the same point (the optimum is unique)
+        basis = np.flatnonzero(x)
+        y = np.linalg.solve(E[:, basis].T, np.sign(x[basis]))
+        cost, theirs = np.abs(x).sum(), np.abs(want).sum()
+        assert cost <= theirs * (1 + 1e-9) + 2e-10 * np.abs(y).sum(), k
+        assert np.abs(x - want).max() <= 1e-6 * cost + 1e-8, k
+    assert hits >= 150 and misses >= 20, (hits, misses)  # both ways taken, not vacuous
+
+
+def test_a_tie_between_optima_is_left_to_highs():
+    """With every sign alike and a row of ones (the end acceleration's row) every basis costs
+    the same: the optimum is not unique, so no vertex is claimed for it."""
+    from planner.profile.grid import _l1_vertex
+
+    rng = np.random.default_rng(3)
+    for F in (4, 9, 30):
+        m = np.sort(rng.uniform(0, 1, F))[::-1]
+        E = np.vstack([m ** 2, m, np.ones(F)])
+        e = E[:, [0, F // 2, F - 1]] @ np.array([0.2, 0.3, 0.5])  # a convex mix: all signs alike
+        assert _l1_vertex(E, e, np.zeros((0, F)), np.zeros(0), np.full(F, -10.0), np.full(F, 10.0)) is None
+    # while a unique optimum is taken: signs alternate
+    E = np.vstack([m ** 2, m, np.ones(m.size)])
+    e = E[:, [0, m.size // 2, m.size - 1]] @ np.array([-1.0, 2.0, -1.0])
+    assert _l1_vertex(E, e, np.zeros((0, m.size)), np.zeros(0), np.full(m.size, -10.0), np.full(m.size, 10.0)) is not None
