@@ -23,18 +23,17 @@ from dataclasses import dataclass, field, replace
 from enum import Enum, StrEnum
 from functools import lru_cache
 from types import MappingProxyType
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from kinematics import FULL_COORDS, HOME_COORDS, Mode, Robot, UnreachableError, manifold, wrap
 
 from planner.profile import ruckig_stage
-from planner.optimiser.solve import WALL_TIME_STATUS, Backend, segment_setup, solve
 from planner.model.segment import SegmentResult
 from .errors import (NoRouteError, PlanningError, ProfileError, SingularPoseError, SolverError, SolverOutcome,
                      StartStateError, UnreachablePoseError, VerificationError)
 from planner.model.motion import Motion, Node, NodeKind, aligned_starts, node_rests
-from planner.optimiser.nlp import ChainProblem, Signature, WarmStart, build
 from planner.model.problem import (MAX_DT, MIN_DT, ActuatorStart, Objective, PlanRequest, Policy, Waypoint, check_flag,
                                    check_instance, check_int, check_number, start_state)
 from planner.search.route import Route, find_routes, ik_point, label
@@ -43,6 +42,12 @@ from planner.model.trajectory import MAX_ROWS, Trajectory
 from planner.model.properties import LIMIT_CHECKS, MARGIN_CHECKS, Check
 from planner.checks.verification import (CheckedSegment, Context, SegmentFindings, Verification, Violation,
                                          branch_poses, pose_bound_excess, verify_motion, verify_segment)
+
+# CasADi's NLP (planner.optimiser: its problem builder and solver) is loaded when a plan first
+# needs it: a plan that Ruckig's shortcut solves (most, and `mmpr-plan`'s cold start) does not.
+if TYPE_CHECKING:
+    from planner.optimiser.nlp import ChainProblem, Signature, WarmStart
+    from planner.optimiser.solve import Backend
 
 SAME_KNOTS = frozenset({Check.DET_A_MARGIN, Check.DET_B_MARGIN, Check.ASPECT, Check.VELOCITY, Check.ACCELERATION,
                         Check.JERK})
@@ -281,8 +286,18 @@ class Plan:
         return plan_report(self, self.dt if dt is None else check_number("dt", dt, ge=MIN_DT, le=MAX_DT))
 
 
+def solve(*args, **kwargs):
+    """`planner.optimiser.solve.solve`, loaded on the first call (a name of this module, so that
+    tests can count or slow the NLP solves of a plan)."""
+    from planner.optimiser.solve import solve as solve_nlp  # noqa: PLC0415
+
+    return solve_nlp(*args, **kwargs)
+
+
 @lru_cache(maxsize=128)
 def _built(robot: Robot, sig: Signature) -> ChainProblem:
+    from planner.optimiser.nlp import build  # noqa: PLC0415
+
     return build(robot, sig)
 
 
@@ -892,6 +907,8 @@ def _plan_route(robot: Robot, req: PlanRequest, *, choice: tuple[Route, ...], fl
         stats.attempts, stats.knots, stats.limit_factor, stats.margin_inflation = attempt + 1, knots, lf, inflate
         tn = time.perf_counter()
         if deadline is not None and tn >= deadline:
+            from planner.optimiser.solve import WALL_TIME_STATUS  # noqa: PLC0415
+
             raise SolverError(f"route {' -> '.join(str(int(m)) for m in chain.modes)}: the plan time budget of "
                               f"{options.plan_time_budget:g} s (PlannerOptions.plan_time_budget) is used up; "
                               f"no further NLP solve started", status=WALL_TIME_STATUS,
@@ -969,6 +986,9 @@ def _plan_route(robot: Robot, req: PlanRequest, *, choice: tuple[Route, ...], fl
 def _solve_chain(robot: Robot, req: PlanRequest, *, chain: _Layout, knots: int, inflate: float, lf: float,
                  attempt: int, options: PlannerOptions, warm: dict[Signature, WarmStart],
                  time_budget: float | None):
+    from planner.optimiser.nlp import Signature  # noqa: PLC0415
+    from planner.optimiser.solve import segment_setup  # noqa: PLC0415
+
     sigma = np.asarray(req.working_mode, float)
     nodes, modes = chain.nodes, chain.modes
     switch_zero = tuple(n.zero for n in nodes if n.kind is NodeKind.SWITCH)

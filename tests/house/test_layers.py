@@ -187,6 +187,18 @@ def test_mmpr_plan_loads_the_schema_and_the_planner_only_when_a_scenario_is_read
                        "concurrent.futures.process"}, read
 
 
+@pytest.mark.subprocess
+def test_a_plan_ruckig_solves_loads_no_nlp():
+    """CasADi's NLP (planner.optimiser) is loaded by the first plan that needs it: a cold
+    `mmpr-plan` of a scenario Ruckig's shortcut solves pays for none of it."""
+    nlp = {"planner.optimiser.nlp", "planner.optimiser.solve", "planner.optimiser.stages"}
+    code = ("from planner import plan\nfrom planner.edge.scenario import Scenario\n"
+            "robot, req = Scenario.from_yaml({!r}).to_request()\np = plan(robot, req)\n"
+            "assert p.status.value == {!r}, p.status\np.trajectory(1e-3)")
+    assert not _loaded_after(code.format(str(ROOT / "scenarios" / "four-segments.yaml"), "shortcut")) & nlp
+    assert nlp <= _loaded_after(code.format(str(ROOT / "benchmarks" / "problems_hard" / "hard-00.yaml"), "solved"))
+
+
 def test_the_test_folders_named_after_the_packages_do_not_shadow_them():
     """tests/kinematics, tests/planner, ... are namespace portions on sys.path (the folder of
     tests/conftest.py is): the packages imported are the regular ones of the project."""
