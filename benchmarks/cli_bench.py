@@ -15,7 +15,9 @@ the load of a shared machine falls on all alike):
   ratio is against the first.
 Python's bytecode cache is on, as by default (PYTHONDONTWRITEBYTECODE is dropped for the
 children) and each variant runs once before the rounds: the numbers are a user's second
-and later runs, not the first after installing. Also reported: the import time of the
+and later runs, not the first after installing. Each run's CPU time (user + system, the
+children's rusage) is reported too: on a loaded machine it varies less than the wall time
+(the target is on the wall time). Also reported: the import time of the
 `mmpr.plan` module alone (a fresh process each). Reports medians and the ratio of the
 baseline's median to this code's. Target (issue 20): >= 2x faster than 16f00a8 (<= 0.35 s on
 an idle machine); with --check the exit status is 1 when the ratio misses it.
@@ -26,6 +28,7 @@ from __future__ import annotations
 import argparse
 import os
 import platform
+import resource
 import statistics
 import subprocess
 import sys
@@ -55,12 +58,21 @@ sys.exit(main())
 '''
 
 
-def _time(cmd: list[str], cwd: Path, env: dict[str, str]) -> float:
+CPU: dict[str, list[float]] = {}
+"""The CPU time (user + system, s) of every run of a variant, by its name (`_time`)."""
+
+
+def _time(cmd: list[str], cwd: Path, env: dict[str, str], name: str = "") -> float:
+    """The wall time (s) of one run of cmd; its CPU time goes to CPU[name] (the children's
+    rusage before and after: this process runs one child at a time)."""
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, env=env)
     elapsed = time.perf_counter() - t0
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
     if proc.returncode != 0:
         raise SystemExit(f"{' '.join(cmd)} exited {proc.returncode}:\n{proc.stderr}")
+    CPU.setdefault(name, []).append(r1.ru_utime - r0.ru_utime + r1.ru_stime - r0.ru_stime)
     return elapsed
 
 
@@ -97,9 +109,10 @@ def main(argv: list[str] | None = None) -> int:
                 walls: dict[str, list[float]] = {name: [] for name in variants}
                 for cmd, e in variants.values():  # warm-up: the OS file cache, bytecode, the model cache
                     _time(cmd, cwd, e)
+                CPU.clear()
                 for _ in range(args.runs):
                     for name, (cmd, e) in variants.items():
-                        walls[name].append(_time(cmd, cwd, e))
+                        walls[name].append(_time(cmd, cwd, e, name))
                 imports = [_time([sys.executable, "-c", "import mmpr.plan"], cwd, env) for _ in range(args.runs)]
                 rows = (cwd / "out.csv").read_text().count("\n") - 1
             finally:
@@ -111,8 +124,9 @@ def main(argv: list[str] | None = None) -> int:
               f"({rows} samples), {args.runs} rounds")
         print(f"  machine: {platform.machine()}, Python {platform.python_version()}, "
               f"load average {os.getloadavg()[0]:.2f} at the end")
+        cpu = {name: CPU[name] for name in variants}
         for name, ts in walls.items():
-            print(f"  {name}: {_stats(ts)}")
+            print(f"  {name}: {_stats(ts)}; CPU (user + system) median {statistics.median(cpu[name]):.3f} s")
         print(f"  'import mmpr.plan' alone (fresh process): median {statistics.median(imports):.3f} s")
         met = True
         for k, rev in enumerate(baselines):
@@ -123,9 +137,10 @@ def main(argv: list[str] | None = None) -> int:
             if k == 0:
                 met = ratio >= TARGET_RATIO
                 verdict = f"; target >= {TARGET_RATIO:.0f}x: {'met' if met else 'MISSED'}"
+            cpu_ratio = statistics.median(cpu[f"baseline {rev}"]) / statistics.median(cpu["this code (model cache)"])
             print(f"  speed-up against {rev}: {ratio:.2f}x (ratio of the medians; per round: median "
-                  f"{statistics.median(per_round):.2f}x, min {min(per_round):.2f}x, max {max(per_round):.2f}x)"
-                  + verdict)
+                  f"{statistics.median(per_round):.2f}x, min {min(per_round):.2f}x, max {max(per_round):.2f}x; "
+                  f"CPU time: {cpu_ratio:.2f}x)" + verdict)
         return 1 if args.check and not met else 0
 
 

@@ -6,7 +6,8 @@ at Ruckig's or the optimiser's knots, which are not on the grid, so its samples 
 chain. `segment_on_grid` builds one that is: per actuator, the jerk of each grid interval is the mean
 jerk of the planned motion over it (exact wherever the plan's jerk is constant on the
 interval: then the states agree at the grid points), corrected on the intervals around the
-plan's jerk switches by the smallest L1 change (a linear programme, HiGHS through highspy) that
+plan's jerk switches by the smallest L1 change (a linear programme: `_l1_lp`, its unique optimum
+exactly where its dual proves one, else HiGHS through highspy) that
 
 - starts in the segment's start state and ends in its end state at the end of a grid interval;
 - keeps |j| <= j_max on every interval, |a| <= a_max and |v| <= v_max at every grid point and
