@@ -12,8 +12,9 @@ with and without the certificate, and the baseline revision's code likewise (che
 problem and verification, in alternating order, so that both are timed under the same load of
 a shared machine: the ratios do not depend on when each ran. Reports medians, p90, maxima,
 the speed-up against the baseline with the same verification (certified against certified,
-sampled-only against sampled-only: the ratio of the medians, of the p90s, and the median of the per-problem ratios, on the problems both solve),
-the duration against the jerk-limited lower bound, and the NLP cases on their own.
+sampled-only against sampled-only: the ratio of the medians, of the p90s, and the median of
+the per-problem ratios, on the problems both solve), the duration against the jerk-limited
+lower bound, and the NLP cases on their own.
 """
 
 from __future__ import annotations
