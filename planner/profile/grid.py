@@ -140,6 +140,12 @@ VERTEX_STEPS = 60
 """Exchanges `_l1_vertex` may make from there; beyond, HiGHS alone."""
 DUAL_TOL = 1e-10
 """The dual feasibility tolerance of `_l1_vertex`'s simplex steps: HiGHS' own (as `_lp` sets it)."""
+MAX_DUAL = 1e5
+"""`_l1_vertex` claims no optimum whose dual y has |y|_1 above this: the rounding of E_j y
+(below 4 eps |y|_1 with |E_j| <= 1) then stays far below UNIQUE_GAP."""
+DUALITY_GAP = 1e-12
+"""`_l1_vertex`'s |x|_1 may exceed the bound y e / max_j |E_j y| that the computed dual y sets
+on every solution of E x = e by this much (relative): rounding (the grid's vertices: 4e-14)."""
 NEGLIGIBLE_END = 1e-8
 """`_l1_vertex` leaves an LP whose end state is missed by at most this much (scaled: every row of
 E has the largest coefficient 1) to HiGHS: within a hundred of its primal tolerances (1e-10), it
@@ -152,8 +158,11 @@ that the optimum is unique (far above the rounding of E_j y)."""
 
 @functools.lru_cache(maxsize=None)
 def _triples(F: int) -> np.ndarray:
-    """(C(F, 3), 3): every set of three of F columns, in lexicographic order."""
-    return np.array(list(itertools.combinations(range(F), 3)), dtype=np.intp).reshape(-1, 3)
+    """(C(F, 3), 3): every set of three of F columns, in lexicographic order (read-only: shared
+    by every call and thread)."""
+    out = np.array(list(itertools.combinations(range(F), 3)), dtype=np.intp).reshape(-1, 3)
+    out.setflags(write=False)
+    return out
 
 
 def _cheapest_basis(E: np.ndarray, e: np.ndarray, cols: np.ndarray) -> np.ndarray | None:
@@ -188,7 +197,9 @@ def _l1_vertex(E: np.ndarray, e: np.ndarray, G: np.ndarray, g: np.ndarray, lo: n
     full LP (lo <= x <= hi, G x <= g with no tolerance) and proved the one optimum by its dual
     y: no x_B is 0 and |E_j y| <= 1 - UNIQUE_GAP on every other column j, so that every x' with
     E x' = e has |x'|_1 >= y E x' = y e = sign(x_B) x_B = |x|_1, with equality only if x' = x
-    (its entries outside the basis cost at least UNIQUE_GAP |x'_j| more than they give). A
+    (its entries outside the basis cost at least UNIQUE_GAP |x'_j| more than they give); the
+    computed y is checked as it is: |y|_1 <= MAX_DUAL (the rounding of E_j y is then far below
+    the gap) and |x|_1 <= (y e / max_j |E_j y|) (1 + DUALITY_GAP), y's own bound. A
     relaxation's optimum that is feasible is the LP's optimum, and a unique one is what HiGHS
     finds too, to its tolerances (1e-10; here feasible to none, E x = e to rounding). An end
     state missed by at most NEGLIGIBLE_END is left to HiGHS, whose tolerance may take x = 0."""
@@ -222,10 +233,13 @@ def _l1_vertex(E: np.ndarray, e: np.ndarray, G: np.ndarray, g: np.ndarray, lo: n
         basis[i] = j
     else:
         return None
-    if not xb.all() or r[j] > 1 - UNIQUE_GAP:  # degenerate, or perhaps not the one optimum
-        return None
     x = np.zeros(F)
     x[basis] = xb
+    cost, ry = float(np.abs(xb).sum()), np.abs(y @ E)  # (ry: 1 on the basis, to rounding)
+    if (not xb.all() or r[j] > 1 - UNIQUE_GAP  # degenerate, or perhaps not the one optimum
+            or np.abs(y).sum() > MAX_DUAL  # r's rounding (< 4 eps |y|_1) not far below UNIQUE_GAP
+            or cost * ry.max() - float(y @ e) > DUALITY_GAP * cost):  # |x|_1 above the dual's bound
+        return None
     if (x >= lo).all() and (x <= hi).all() and (g.size == 0 or (G @ x <= g).all()):
         return x
     return None
