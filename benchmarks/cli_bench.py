@@ -10,9 +10,9 @@ the load of a shared machine falls on all alike):
 - this code, with its kinematic model cache (`kinematics.model_cache`, in a temporary
   MMPR_CACHE_DIR filled by the warm-up run: a user's every run after the first);
 - this code with MMPR_NO_CACHE=1 (every model derived: what the cache saves);
-- each baseline revision (checked out with `git worktree` into a temporary directory and run
-  from there with the same interpreter and packages; its own `main`), 16f00a8 by default; the
-  ratio is against the first.
+- each baseline revision (checked out with `git worktree` into a temporary directory, its
+  compiled extensions built: `_baseline.py`, and run from there with the same interpreter and
+  packages; its own `main`), 16f00a8 by default; the ratio is against the first.
 Python's bytecode cache is on, as by default (PYTHONDONTWRITEBYTECODE is dropped for the
 children) and each variant runs once before the rounds: the numbers are a user's second
 and later runs, not the first after installing. Each run's CPU time (user + system, the
@@ -34,8 +34,10 @@ import subprocess
 import sys
 import tempfile
 import time
+from contextlib import ExitStack
 from pathlib import Path
 
+import _baseline  # noqa: E402  (benchmarks/_baseline.py: a baseline's worktree)
 import _results  # noqa: E402  (benchmarks/_results.py: the --results flag)
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -99,13 +101,10 @@ def main(argv: list[str] | None = None) -> int:
             tail = [str(args.scenario.resolve()), "-q", "-o", "out.csv"] + (["--plot", "out.png"] if args.plot else [])
             variants = {"this code (model cache)": ([str(SCRIPT), *tail], env),
                         "this code, MMPR_NO_CACHE=1": ([str(SCRIPT), *tail], {**env, "MMPR_NO_CACHE": "1"})}
-            roots = []
-            try:
+            with ExitStack() as trees:
                 for k, rev in enumerate(baselines):
-                    roots.append(cwd / f"base{k}")
-                    subprocess.run(["git", "worktree", "add", "--detach", str(roots[-1]), rev], cwd=ROOT,
-                                   check=True, capture_output=True)
-                    variants[f"baseline {rev}"] = ([sys.executable, "-c", BASELINE_MAIN, str(roots[-1]), *tail], env)
+                    root = trees.enter_context(_baseline.checked_out(rev, cwd / f"base{k}"))
+                    variants[f"baseline {rev}"] = ([sys.executable, "-c", BASELINE_MAIN, str(root), *tail], env)
                 walls: dict[str, list[float]] = {name: [] for name in variants}
                 for cmd, e in variants.values():  # warm-up: the OS file cache, bytecode, the model cache
                     _time(cmd, cwd, e)
@@ -115,9 +114,6 @@ def main(argv: list[str] | None = None) -> int:
                         walls[name].append(_time(cmd, cwd, e, name))
                 imports = [_time([sys.executable, "-c", "import mmpr.plan"], cwd, env) for _ in range(args.runs)]
                 rows = (cwd / "out.csv").read_text().count("\n") - 1
-            finally:
-                for root in roots:
-                    subprocess.run(["git", "worktree", "remove", "--force", str(root)], cwd=ROOT, capture_output=True)
 
         ours = statistics.median(walls["this code (model cache)"])
         print(f"mmpr-plan cold wall time, {args.scenario.name}{' + plot' if args.plot else ''} "

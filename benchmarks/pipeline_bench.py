@@ -7,10 +7,10 @@ same work the contenders of compare_bench.py are timed on) on every problem of
 `benchmarks/problems/` (224, issue 7) and `benchmarks/problems_hard/` (the `hard` family:
 the straight rest-to-rest motion fails), median of `repeats` warm calls each: this code
 with and without the certificate, and the baseline revision's code likewise (checked out with
-`git worktree` into a temporary directory). Each code tree runs in its own persistent process
-(its imports and first calls paid once, outside the timings), and the two take turns on every
-problem and verification, in alternating order, so that both are timed under the same load of
-a shared machine: the ratios do not depend on when each ran. Reports medians, p90, maxima,
+`git worktree` into a temporary directory, its compiled extensions built: `_baseline.py`). Each
+code tree runs in its own persistent process (its imports and first calls paid once, outside
+the timings), and the two take turns on every problem and verification, in alternating
+order, so that both are timed under the same load of a shared machine: the ratios do not depend on when each ran. Reports medians, p90, maxima,
 the speed-up against the baseline with the same verification (certified against certified,
 sampled-only against sampled-only: the ratio of the medians, of the p90s, and the median of
 the per-problem ratios, on the problems both solve), the duration against the jerk-limited
@@ -29,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
+import _baseline  # benchmarks/_baseline.py: the baseline's worktree
 import _results  # benchmarks/_results.py: the --results flag
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -143,10 +144,8 @@ def main() -> None:
             files = {k: v[: args.limit] for k, v in files.items()}
         every = [f for v in files.values() for f in v]
         t0 = time.time()
-        with tempfile.TemporaryDirectory() as tmp:
-            base_root = Path(tmp) / "base"
-            subprocess.run(["git", "worktree", "add", "--detach", str(base_root), args.baseline], cwd=ROOT,
-                           check=True, capture_output=True)
+        with tempfile.TemporaryDirectory() as tmp, \
+                _baseline.checked_out(args.baseline, Path(tmp) / "base") as base_root:
             workers = {}
             try:
                 workers = {"ours": Worker(ROOT, args.repeats), "base": Worker(base_root, args.repeats)}
@@ -154,7 +153,6 @@ def main() -> None:
             finally:
                 for w in workers.values():
                     w.close()
-                subprocess.run(["git", "worktree", "remove", "--force", str(base_root)], cwd=ROOT, capture_output=True)
         ours, cert = res["ours", "verified"], res["ours", "certify"]
         base, base_cert = res["base", "verified"], res["base", "certify"]
         lines = [f"One run ({time.time() - t0:.0f} s), "
