@@ -21,17 +21,21 @@ heuristic choice, and Ruckig's motion between them is time-optimal for them.
 from __future__ import annotations
 
 import time
-from dataclasses import replace
+from dataclasses import dataclass, replace
+from typing import Callable
 
 import numpy as np
 
 from kinematics import Robot
 
-from planner.errors import GridError
+from planner.errors import GridError, SolverError
 from planner.model.motion import Motion, NodeKind, aligned_starts, node_rests
-from planner.model.problem import PlanRequest, start_state
+from planner.model.problem import Objective, PlanRequest, start_state
 from planner.model.properties import Check
+from planner.model.segment import SegmentResult
 from planner.checks.verification import CheckedSegment, Context, branch_poses, verify_motion, verify_segment
+from planner.optimiser.nlp import ChainProblem, Signature
+from planner.optimiser.solve import segment_setup, solve
 from planner.profile import ruckig_stage
 from planner.search.timing import lower_bound
 
@@ -60,6 +64,75 @@ SEED_SPREAD = 0.02
 MAX_TRIES = 5
 """Candidates verified per run (at most 3 refined, then 2 coarse), fastest first, before the
 run keeps its stops."""
+
+
+@dataclass(frozen=True)
+class Optimiser:
+    """What the chain NLP with pass-through nodes (`NodeKind.PASS`) is built and solved with,
+    as the pipeline plans (`planner.pipeline.PlannerOptions`): `problem` (robot, signature) ->
+    the built, cached `ChainProblem`; knots per leg; the factor on the limits and on the
+    margins; the bound inset (of `pose_bounds`); the backend (None: fatrop, IPOPT on failure);
+    the iteration cap and the solve's wall-time budget (s, None: none); `weight` per objective,
+    the smoothness term's weight (`planner.pipeline.OBJECTIVE_WEIGHT`)."""
+
+    problem: Callable[[Robot, Signature], ChainProblem]
+    weight: dict
+    knots: int = 40
+    limit_factor: float = 0.995
+    margin_inflation: float = 1.1
+    bound_inset: float = 2e-3
+    backend: object = None
+    max_iterations: int | None = None
+    time_budget: float | None = None
+
+
+def _guess(robot: Robot, mode, ph, junctions, poses: np.ndarray, sigma, N: int) -> list[dict]:
+    """Per leg of Ruckig's chain `ph` (junction times `junctions`, poses (n, 3) at its ends),
+    an NLP guess on N intervals: X, rho, v, a (N + 1, 3), j (N, 3), T."""
+    bases = np.array([0.0, *junctions, ph.T])
+    out = []
+    for k in range(len(bases) - 1):
+        t = np.linspace(bases[k], bases[k + 1], N + 1)
+        rho, v, a, _ = ph.evaluate(t)
+        ref = poses[k] + np.linspace(0.0, 1.0, N + 1)[:, None] * (poses[k + 1] - poses[k])
+        X = robot.dk_nearest(mode, rho, sigma, ref)
+        X = np.where(np.isfinite(X), X, ref)
+        X[0], X[-1] = poses[k], poses[k + 1]
+        h = (bases[k + 1] - bases[k]) / N
+        out.append({"X": X, "rho": rho, "v": v, "a": a, "j": np.diff(a, axis=0) / h, "T": bases[k + 1] - bases[k]})
+    return out
+
+
+def _nlp_chain(robot: Robot, request: PlanRequest, opt: Optimiser, mode, poses: np.ndarray,
+               guesses: list[dict] | None, durations: list[float] | None = None):
+    """The chain NLP of one run in `mode` through `poses` (n, 3) (first and last stops, the rest
+    pass-through nodes), `opt.knots` per leg, from `guesses` (per leg, `_guess`; None: straight
+    lines), with the legs' `durations` fixed (None: free): the solved legs (`SegmentResult`
+    each, n - 1), or None when the solver fails."""
+    sigma = np.asarray(request.working_mode, float)
+    n = len(poses)
+    sig = Signature((mode,) * (n - 1), (NodeKind.PASS,) * (n - 2), (opt.knots,) * (n - 1))
+    problem = opt.problem(robot, sig)
+    rho = robot.ik(mode, poses, sigma)
+    da, db = robot.margins(mode, poses, rho)
+    ea, eb = request.margins.det_a[mode], request.margins.det_b[mode]
+    setups = []
+    for s in range(n - 1):
+        # both ends fixed poses (a stop or a pass): the margin there may lie between the margin
+        # and the inflated one, as the pipeline allows at a stop
+        ea_s = max(ea, min(ea * opt.margin_inflation, float(da[s:s + 2].min()) * (1 - 1e-9)))
+        eb_s = max(eb, min(eb * opt.margin_inflation, float(db[s:s + 2].min()) * (1 - 1e-9)))
+        setups.append(segment_setup(robot, mode, poses[s], sigma, ea_s, eb_s))
+    node_poses = [(None, poses[0])] + [(poses[s + 1], poses[s + 1] if s + 2 < n else None) for s in range(n - 1)]
+    try:
+        result = solve(problem, robot, [poses[0], poses[-1]], [], setups, request.limits.scaled(opt.limit_factor),
+                       sigma=sigma, weight=opt.weight[request.objective], node_poses=node_poses,
+                       guesses=guesses, pose_bounds=request.pose_bounds, bound_inset=opt.bound_inset,
+                       backend=opt.backend, max_iterations=opt.max_iterations, time_budget=opt.time_budget,
+                       passes=list(poses[1:-1]), durations=durations)
+    except SolverError:
+        return None
+    return result.segments
 
 
 def junction_states(rho: np.ndarray, limits, factor, bend=0.0) -> tuple[np.ndarray, np.ndarray]:

@@ -24,10 +24,15 @@ from planner.model.trajectory import Trajectory
 
 
 class NodeKind(StrEnum):
-    """What a node is: a stop (a waypoint, the start or the goal) or a mode switch."""
+    """What a node is: a stop (a waypoint, the start or the goal) or a mode switch, both at
+    rest; or, in the optimiser's chain only (`planner.optimiser.nlp.Signature`), a pass-through
+    waypoint (`PASS`): the pose fixed, the actuators' velocity and acceleration free and
+    continuous there. A `Motion`'s nodes are stops and switches (a pass is a knot of a segment,
+    `SegmentResult.passes`)."""
 
     STOP = "stop"
     SWITCH = "switch"
+    PASS = "pass"
 
 
 @dataclass(frozen=True)

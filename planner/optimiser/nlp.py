@@ -9,7 +9,12 @@ X_k as decision variables (docs/design.md says why). Margins are sign-consistent
 where s_A, s_f are the signs at the segment's start (its aspect) and sigma the working mode;
 |det A| is never used (it would let a solution jump a singularity between two knots).
 Segments are joined at nodes: stops (fixed poses, parameters) or switch poses on a transition
-manifold whose free coordinates are decision variables, shared by the two segments.
+manifold whose free coordinates are decision variables, shared by the two segments, both at
+rest; or pass-through waypoints (`NodeKind.PASS`): the pose fixed (a parameter, as a stop's:
+the verifier's pass tolerance, 1e-7 l, is a numerical one), the actuators' velocity and
+acceleration there free but the same at the end of one segment and the start of the next (the
+rows `node{n}_pass`; the position is the same by the closure F = 0 at the one pose and the
+working mode, so that no redundant row makes the constraints' Jacobian rank-deficient).
 Everything that changes between requests (stops, limits, margins, signs, weights) is a
 parameter or a variable bound, so a problem is built once and cached. A built problem is
 immutable: it keeps no solution (a warm start is the caller's `WarmStart`, passed in and
@@ -68,7 +73,8 @@ MAX_ANGLE_STEP = np.pi / 4
 @dataclass(frozen=True)
 class Signature:
     """What a built problem depends on: modes of the segments, the kind of each inner node
-    (`NodeKind`), knots per segment, and the zero coordinates of each switch node."""
+    (`NodeKind`: STOP, SWITCH or PASS), knots per segment, and the zero coordinates of each
+    switch node."""
 
     modes: tuple[Mode, ...]
     nodes: tuple[NodeKind, ...]  # inner nodes, len = len(modes) - 1
@@ -287,7 +293,7 @@ def build(robot: Robot, sig: Signature) -> ChainProblem:
     switch_free: list[tuple[str, ...]] = []
     kinds = (NodeKind.STOP, *sig.nodes, NodeKind.STOP)
     zero_iter = iter(sig.switch_zero)
-    n_stop = 0
+    n_stop = n_pass = 0
     for n, kind in enumerate(kinds):
         before = segments[n - 1] if n > 0 else None
         after = segments[n] if n < len(segments) else None
@@ -298,6 +304,17 @@ def build(robot: Robot, sig: Signature) -> ChainProblem:
                 constrain(before.X[:, -1] - pose, 0.0, 0.0, f"node{n}_before")
             if after is not None:
                 constrain(after.X[:, 0] - pose, 0.0, 0.0, f"node{n}_after")
+        elif kind is NodeKind.PASS:
+            if before.mode != after.mode:
+                raise ValueError(f"node {n}: a pass-through node joins segments of one mode, not "
+                                 f"{int(before.mode)} and {int(after.mode)}")
+            pose = p.new(f"pass{n_pass}", 3)
+            n_pass += 1
+            constrain(before.X[:, -1] - pose, 0.0, 0.0, f"node{n}_before")
+            constrain(after.X[:, 0] - pose, 0.0, 0.0, f"node{n}_after")
+            # v and a in units of their limits (rows of order 1)
+            constrain(ca.vertcat((after.v[:, 0] - before.v[:, -1]) / vmax,
+                                 (after.a[:, 0] - before.a[:, -1]) / amax), 0.0, 0.0, f"node{n}_pass")
         else:
             zero = next(zero_iter)
             free = tuple(c for c in FULL_COORDS if c not in zero)

@@ -12,6 +12,7 @@ import numpy as np
 from kinematics import Mode, Robot, spec
 
 from planner.errors import SolverError, SolverOutcome
+from planner.model.motion import NodeKind
 from planner.model.segment import SegmentResult
 from planner.search.guess import straight_line
 from planner.optimiser.nlp import ChainProblem, WarmStart
@@ -245,7 +246,8 @@ def prepare(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch
             setups: list[SegmentSetup], limits: Limits, *, sigma, weight: float,
             node_poses: list[tuple], guesses: list[dict] | None = None,
             pose_bounds: dict[str, tuple[float, float]] | None = None,
-            bound_inset: float = 0.0, start_state=None) -> NumericNLP:
+            bound_inset: float = 0.0, start_state=None, passes: list[np.ndarray] = (),
+            durations: list[float] | None = None) -> NumericNLP:
     """The numbers of the chain NLP for one request.
 
     stops: pose (3,) of every stop node (in the mode of its segments, alpha unwrapped);
@@ -256,8 +258,14 @@ def prepare(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch
     pose_bounds: bounds on full-pose coordinates, kept by every knot, the inner knots
     `bound_inset` x (max - min) inside; the stroke holds at knots and mid-interval;
     start_state: (rho, v, a) (3,) each that the first knot is fixed to (a moving start; None:
-    at rest)."""
+    at rest); passes: pose (3,) of every pass-through node (`NodeKind.PASS`: the segments there
+    are not at rest); durations: per segment its duration T (s) fixed (None: free, in
+    [1e-3, 1e3] s)."""
     xs, ps = problem.x.slices, problem.p.slices
+    kinds = (NodeKind.STOP, *problem.signature.nodes, NodeKind.STOP)
+    if len(passes) != sum(k is NodeKind.PASS for k in kinds):
+        raise ValueError(f"passes: one pose per pass-through node ({sum(k is NodeKind.PASS for k in kinds)}), "
+                         f"not {len(passes)}")
     lbg, ubg = (b.copy() for b in problem.bounds_g)
     x0 = np.zeros(problem.x.size)
     lbx = np.full(problem.x.size, -np.inf)
@@ -268,6 +276,8 @@ def prepare(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch
     pv[ps["weight"]] = weight
     for n, value in enumerate(stops):
         pv[ps[f"stop{n}"]] = value
+    for n, value in enumerate(passes):
+        pv[ps[f"pass{n}"]] = value
     for n, value in enumerate(switch_guess):
         x0[xs[f"switch{n}"]] = value
     for s, (seg, setup) in enumerate(zip(problem.segments, setups)):
@@ -292,11 +302,13 @@ def prepare(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch
                 lb[sl], ub[sl] = np.tile(lo, reps), np.tile(hi, reps)
         for name in ("v", "a", "j"):
             lbx[xs[key + name]], ubx[xs[key + name]] = -1.0, 1.0
-        for name in ("v", "a"):  # at rest at both ends
+        for name in ("v", "a"):  # at rest at both ends, but where a waypoint is passed
             sl = xs[key + name]
-            lbx[sl.start:sl.start + 3] = ubx[sl.start:sl.start + 3] = 0.0
-            lbx[sl.stop - 3:sl.stop] = ubx[sl.stop - 3:sl.stop] = 0.0
-        lbx[xs[key + "T"]], ubx[xs[key + "T"]] = 1e-3, 1e3
+            if kinds[s] is not NodeKind.PASS:
+                lbx[sl.start:sl.start + 3] = ubx[sl.start:sl.start + 3] = 0.0
+            if kinds[s + 1] is not NodeKind.PASS:
+                lbx[sl.stop - 3:sl.stop] = ubx[sl.stop - 3:sl.stop] = 0.0
+        lbx[xs[key + "T"]], ubx[xs[key + "T"]] = (1e-3, 1e3) if durations is None else (durations[s],) * 2
         for c, (lo, hi) in (pose_bounds or {}).items():
             coords = spec(seg.mode).coords
             if c in coords:
@@ -337,11 +349,14 @@ def solve(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch_g
           pose_bounds: dict[str, tuple[float, float]] | None = None,
           bound_inset: float = 0.0, backend: Backend | None = None,
           warm_start: WarmStart | None = None, start_state=None, max_iterations: int | None = None,
-          time_budget: float | None = None) -> ChainResult:
+          time_budget: float | None = None, passes: list[np.ndarray] = (),
+          durations: list[float] | None = None) -> ChainResult:
     """Prepare (see `prepare`) and solve the chain with `backend` (fatrop by default;
     `warm_start`: a solution of this problem, a `ChainResult.warm`, to start from with IPOPT,
     see `ipopt_backend`). Without a backend, DEFAULT_SOLVER picks it. The result's `warm` is the
     solution to warm-start the next solve from: the problem itself keeps nothing.
+    `passes`: the pose (3,) of each pass-through node, in order; `durations`: fixed segment
+    durations (s; None: free) (see `prepare`).
     `max_iterations` (None: the solvers' own caps, 300 for IPOPT, 75 for fatrop) caps each
     solver run's iterations (fatrop's at most its 75); `time_budget` (s, None: none) bounds the
     solve's wall time (see `FatropBackend`); both apply to the default backends only, a given
@@ -351,7 +366,7 @@ def solve(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch_g
         raise TypeError("warm_start: the WarmStart to start from (a ChainResult.warm) or None, not a bool")
     nlp = prepare(problem, robot, stops, switch_guess, setups, limits, sigma=sigma, weight=weight,
                   node_poses=node_poses, guesses=guesses, pose_bounds=pose_bounds, bound_inset=bound_inset,
-                  start_state=start_state)
+                  start_state=start_state, passes=passes, durations=durations)
     if backend is None:
         ipopt = DEFAULT_SOLVER == "ipopt" or warm_start is not None
         if ipopt:

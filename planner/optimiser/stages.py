@@ -17,7 +17,9 @@ The chain NLP (`planner.optimiser.nlp`) becomes such a problem without changing 
 - the last knot of a segment that is not the last one takes the next segment's first state
   as controls (rho as an increment, so that the first gap-closing row depends on a state) and
   the switch node's free coordinates q; the next stage carries q as a state, so each of the
-  node's two rows sits on one stage;
+  node's two rows sits on one stage; a pass-through node's continuity rows (v, a of the next
+  segment's first knot = this one's last) sit on this stage, the next state read as these
+  controls;
 - every row that is not a gap-closing row is the chain's own row (the same SX expression),
   with T replaced by the stage's copy and the previous alpha or q by their carried states, so
   margins, signs and stops are the same constraints; the gap-closing rows for rho, v and a are
@@ -312,7 +314,7 @@ class _Builder:
                 if p is not None:
                     self.gap(p[k + 1] - X[ai])
             elif not last_seg:
-                self.boundary(s, rho)
+                subs += self.boundary(s, rho)
             if k < N:
                 self.path(key + "rho_mid", k, 3)
             if p is not None and k > 0:
@@ -327,11 +329,14 @@ class _Builder:
                 subs += q_subs
             if k == N:
                 self.path(f"node{s + 1}_before", 0, 3)
+                self.path(f"node{s + 1}_pass", 0, 6)  # a pass-through node: v, a continuous
             self.flush(subs)
 
-    def boundary(self, s: int, rho: list[ca.SX]) -> None:
+    def boundary(self, s: int, rho: list[ca.SX]) -> list[tuple[ca.SX, ca.SX]]:
         """Controls and gap-closing rows from the last knot of segment s to the first of s+1:
-        u = (..., rho increment, next v, a, T, the switch's free coordinates q)."""
+        u = (..., rho increment, next v, a, T, the switch's free coordinates q). Returns the
+        substitutions of the next segment's first v and a by their controls here, for the rows
+        of this stage that read them (a pass-through node's continuity, `node{n}_pass`)."""
         key, nkey = self.chain.segments[s].key, self.chain.segments[s + 1].key
         N = self.chain.segments[s].N
         u = {n: ca.SX.sym(f"{key}u{n}", 3) for n in ("rho", "v", "a")}
@@ -358,6 +363,7 @@ class _Builder:
                         enumerate(range(self.q[s + 1].start, self.q[s + 1].stop))] if q else []
         for _, qi, copy in self._q_next:
             self.gap(copy - qi)
+        return [(nxt[n][i], u[n][i]) for n in ("v", "a") for i in range(3)]
 
     def switch_state(self, s: int) -> list[tuple[ca.SX, ca.SX]]:
         """At the first knot of segment s > 0: the copies of the switch's free coordinates
