@@ -496,10 +496,14 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
         return _joined(robot, req, options, plan_paths(robot, req, options, planner=plan, warm_starts=warm_starts))
     if request.passes_through:
         # The motion with every waypoint at rest first: the fallback, never slower (planner.compose.pass_through).
-        from planner.compose.pass_through import pass_through  # noqa: PLC0415
+        from planner.compose.pass_through import Optimiser, pass_through  # noqa: PLC0415
         base = plan(robot, request.at_rest(), options, warm_starts=warm_starts)
+        optimiser = Optimiser(_problem, OBJECTIVE_WEIGHT, knots=options.knots, limit_factor=options.limit_factor,
+                              margin_inflation=options.margin_inflation, bound_inset=options.bound_inset,
+                              backend=options.backend, max_iterations=options.max_iterations,
+                              time_budget=options.solve_time_budget)
         return pass_through(robot, replace(request, margins=request.margins.resolve(robot)), base,
-                            certify=options.certify, dt=options.output_dt)
+                            certify=options.certify, dt=options.output_dt, optimiser=optimiser)
     deadline = None if options.plan_time_budget is None else t0 + options.plan_time_budget
     warm: dict[Signature, WarmStart] = dict(warm_starts or {})  # this call's own
     req = replace(request, margins=request.margins.resolve(robot))

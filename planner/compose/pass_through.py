@@ -28,7 +28,7 @@ import numpy as np
 
 from kinematics import Robot
 
-from planner.errors import GridError, SolverError
+from planner.errors import GridError, ProfileError, SolverError
 from planner.model.motion import Motion, NodeKind, aligned_starts, node_rests
 from planner.model.problem import Objective, PlanRequest, start_state
 from planner.model.properties import Check
@@ -61,6 +61,13 @@ REFINE_SEEDS = 4
 """Coarse chains the pattern search starts from (`_refined`), each at least SEED_SPREAD
 (relative) slower or faster than the others."""
 SEED_SPREAD = 0.02
+GRID_MULTIPLES = (1, 4)
+"""Grids (multiples of the output period dt) the optimiser's junctions are put on, in turn
+(`_grid_durations`): the next only when the last one's solution is slower than the free one
+by more than twice what the rounding added (plus dt). A leg at speed between fixed states may
+have no motion of a slightly longer duration (Ruckig's blocked intervals), so the rest of the
+chain can move by far more than the rounding: on the shipped mode-2 run the free optimum is
+0.624 s, with its junctions rounded up to 1 ms 0.672 s, to 4 ms 0.628 s."""
 MAX_TRIES = 5
 """Candidates verified per run (at most 3 refined, then 2 coarse), fastest first, before the
 run keeps its stops."""
@@ -244,10 +251,117 @@ def _refined(mode, rho: np.ndarray, limits, dt: float, start) -> list:
     return out[::-1]
 
 
-def _merged(robot: Robot, ctx: Context, motion: Motion, a: int, b: int, *, dt: float,
-            certify: bool) -> CheckedSegment | None:
+def _joined(legs: list[SegmentResult]) -> SegmentResult:
+    """The NLP's legs of a run as one segment: their knots end to end (each junction a knot, in
+    `passes`), times from the first leg's start."""
+    t, X, rho, v, a, j, passes = [legs[0].t[:1]], [legs[0].X[:1]], [legs[0].rho[:1]], [legs[0].v[:1]], \
+        [legs[0].a[:1]], [], []
+    t0, n = 0.0, 0
+    for leg in legs:
+        t.append(t0 + leg.t[1:])
+        for lst, arr in ((X, leg.X), (rho, leg.rho), (v, leg.v), (a, leg.a)):
+            lst.append(arr[1:])
+        j.append(leg.j)
+        t0, n = t0 + leg.T, n + leg.N
+        passes.append(n)
+    return SegmentResult(legs[0].mode, np.concatenate(t), np.vstack(X), np.vstack(rho), np.vstack(v),
+                         np.vstack(a), np.vstack(j), False, tuple(passes[:-1]))
+
+
+def _grid_durations(legs: list[SegmentResult], grid: float) -> list[float | None]:
+    """Fixed leg durations (s) that put every junction on a grid of `grid` s: each leg but the
+    last its free solution's duration rounded up to the grid (never shorter: a shorter leg may
+    have no motion), the last leg free (the segment's end need not be on the grid: the next one
+    starts on it)."""
+    return [float(np.ceil(leg.T / grid - 1e-9) * grid) for leg in legs[:-1]] + [None]
+
+
+@dataclass(frozen=True)
+class _Candidate:
+    """A motion for a run: Ruckig's phases `ph` with the junction times (s), the poses X_ref (m,
+    3) at times t_ref (m,) as the DK reference, and the optimiser's segment it follows (None:
+    Ruckig's chain of state-to-state motions)."""
+
+    ph: object
+    junctions: tuple
+    X_ref: np.ndarray
+    t_ref: np.ndarray
+    optimised: SegmentResult | None = None
+
+    @property
+    def T(self) -> float:
+        return float(self.ph.T)
+
+
+def _chain_candidate(mode, rho: np.ndarray, poses: np.ndarray, v: np.ndarray, a: np.ndarray, limits,
+                     dt: float) -> _Candidate | None:
+    """Ruckig's chain through the run's actuator positions rho (n, 3) with the junction states
+    v, a (n, 3) (within VELOCITY_CAP, ACCELERATION_CAP), junctions on the grid of dt."""
+    vmax, amax = np.asarray(limits.max_velocity, float), np.asarray(limits.max_acceleration, float)
+    got = ruckig_stage.through(mode, rho, np.clip(v, -VELOCITY_CAP * vmax, VELOCITY_CAP * vmax), limits, dt,
+                               a=np.clip(a, -ACCELERATION_CAP * amax, ACCELERATION_CAP * amax))
+    if got is None:
+        return None
+    ph, junctions = got
+    return _Candidate(ph, tuple(junctions), poses, np.array([0.0, *junctions, ph.T]))
+
+
+def _optimised(robot: Robot, request: PlanRequest, opt: Optimiser, mode, rho: np.ndarray, poses: np.ndarray,
+               seed, limits, dt: float) -> list[_Candidate]:
+    """The optimiser's candidates for a run (module doc): the chain NLP with pass-through nodes
+    from Ruckig's chain `seed` ((phases, junction times); None: straight lines), then again with
+    every junction on the grid of dt (`_grid_durations`): that solution followed by Ruckig
+    (`ruckig_stage.follow`, the pipeline's profile of an optimised segment), and Ruckig's chains
+    through both solutions' junction states."""
+    sigma = np.asarray(request.working_mode, float)
+    guesses = None if seed is None else _guess(robot, mode, seed[0], seed[1], poses, sigma, opt.knots)
+    legs = _nlp_chain(robot, request, opt, mode, poses, guesses)
+    if legs is None and guesses is not None:
+        legs = _nlp_chain(robot, request, opt, mode, poses, None)
+    if legs is None:
+        return []
+    out = []
+    on_grid = []
+    free = sum(leg.T for leg in legs)
+    for multiple in GRID_MULTIPLES:
+        durations = _grid_durations(legs, multiple * dt)
+        got = _nlp_chain(robot, request, opt, mode, poses, [_as_guess(leg, T) for leg, T in zip(legs, durations)],
+                         durations=durations)
+        if got is not None:
+            on_grid.append(got)
+            rounding = sum(d - leg.T for d, leg in zip(durations[:-1], legs))
+            if sum(leg.T for leg in got) <= free + 2 * rounding + dt:
+                break  # the rounding cost what it added: no coarser grid needed
+    for found in (legs, *on_grid):
+        v = np.array([np.zeros(3)] + [leg.v[-1] for leg in found[:-1]] + [np.zeros(3)])
+        a = np.array([np.zeros(3)] + [leg.a[-1] for leg in found[:-1]] + [np.zeros(3)])
+        chained = _chain_candidate(mode, rho, poses, v, a, limits, dt)
+        if chained is not None:
+            out.append(chained)
+    for found in on_grid:
+        seg = _joined(found)
+        seg = replace(seg, rho=seg.rho.copy())
+        seg.rho[list(seg.passes)] = rho[1:-1]  # the waypoints' actuator positions exactly
+        try:
+            ph = ruckig_stage.follow(seg, limits)
+        except ProfileError:  # Ruckig cannot follow a knot interval: the chains remain
+            continue
+        out.append(_Candidate(ph, tuple(float(seg.t[k]) for k in seg.passes), seg.X, seg.t, seg))
+    return out
+
+
+def _as_guess(leg: SegmentResult, T: float | None = None) -> dict:
+    """A solved leg as an NLP guess, time-scaled to the duration T (s; None: its own): the same
+    path, v / c, a / c^2, j / c^3 for c = T / leg.T (a consistent start for a fixed duration)."""
+    c = 1.0 if T is None else T / leg.T
+    return {"X": leg.X, "rho": leg.rho, "v": leg.v / c, "a": leg.a / c**2, "j": leg.j / c**3, "T": leg.T * c}
+
+
+def _merged(robot: Robot, ctx: Context, motion: Motion, a: int, b: int, *, dt: float, certify: bool,
+            request: PlanRequest, optimiser: Optimiser | None) -> tuple[CheckedSegment, SegmentResult | None] | None:
     """The fastest verified single segment for the run of segments a .. b - 1 (module doc) that
-    is faster than the run at rest, or None."""
+    is faster than the run at rest, with the optimiser's segment it follows (None: Ruckig's
+    chain), or None."""
     segs = motion.segments[a:b]
     mode = segs[0].mode
     rho = np.array([segs[0].rho[0]] + [s.rho[-1] for s in segs])
@@ -256,22 +370,33 @@ def _merged(robot: Robot, ctx: Context, motion: Motion, a: int, b: int, *, dt: f
     found = [o for o in _candidates(mode, rho, ctx.limits, dt).values()
              if o is not None and o[0].T < at_rest * (1 - 1e-9)]
     found.sort(key=lambda o: o[0].T)
+    # The optimiser's candidates (module doc), from the fastest coarse chain.
+    nlp = [] if optimiser is None else _optimised(robot, request, optimiser, mode, rho, poses,
+                                                  found[0] if found else None, ctx.limits, dt)
+    nlp = [c for c in nlp if c.T < at_rest * (1 - 1e-9)]
     # The pattern search from REFINE_SEEDS coarse chains of distinct durations (its local
     # optima differ: up to 6 % on the benchmark's runs), their results fastest first, then the
     # coarse search's own two fastest: a refinement that the verifier refuses leaves those.
-    seeds: list = []
+    # The optimiser's chains through its junction states are seeds too.
+    seeds: list = [(c.ph, list(c.junctions)) for c in nlp if c.optimised is None]
+    own = len(seeds)
     for o in found:
-        if all(abs(o[0].T - q[0].T) > SEED_SPREAD * q[0].T for q in seeds):
+        if all(abs(o[0].T - q[0].T) > SEED_SPREAD * q[0].T for q in seeds[own:]):
             seeds.append(o)
-        if len(seeds) == REFINE_SEEDS:
+        if len(seeds) == REFINE_SEEDS + own:
             break
     refined = sorted((r[0] for r in (_refined(mode, rho, ctx.limits, dt, q) for q in seeds) if r),
                      key=lambda o: o[0].T)
-    found = refined[:MAX_TRIES - 2] + found[:2]
+    heuristic = [_Candidate(ph, tuple(junctions), poses, np.array([0.0, *junctions, ph.T]))
+                 for ph, junctions in refined[:MAX_TRIES - 2] + found[:2]]
+    tries = sorted(heuristic + nlp, key=lambda c: c.T)
+    if request.objective is Objective.SMOOTH:
+        # the optimiser's own motion first (its smoothness is what was asked for), then the rest
+        tries.sort(key=lambda c: c.optimised is None)
     sign_f = np.sign(robot.det_a_factors(mode, poses[0], rho[0]))
-    for ph, junctions in found[:MAX_TRIES]:
-        t_ref = np.array([0.0, *junctions, ph.T])
-        seg = ph.as_segment(poses, t_ref, time_optimal=True)
+    for cand in tries[:MAX_TRIES + len(nlp)]:
+        ph, junctions, t_ref = cand.ph, cand.junctions, cand.t_ref
+        seg = ph.as_segment(cand.X_ref, t_ref, time_optimal=cand.optimised is None)
         knots = tuple(int(np.argmin(np.abs(seg.t - tj))) for tj in junctions)
         if any(abs(seg.t[k] - tj) > 1e-9 for k, tj in zip(knots, junctions)):
             continue
@@ -282,7 +407,7 @@ def _merged(robot: Robot, ctx: Context, motion: Motion, a: int, b: int, *, dt: f
         if any(v.check in (Check.DK_BRANCH, Check.WORKING_MODE) for v in checked.violations):
             # the interpolated reference strays: follow the DK branch sample by sample
             tr = np.unique(np.concatenate([np.linspace(0.0, ph.T, 201), seg.t]))
-            line = np.column_stack([np.interp(tr, t_ref, poses[:, q]) for q in range(3)])
+            line = np.column_stack([np.interp(tr, t_ref, cand.X_ref[:, q]) for q in range(3)])
             X = branch_poses(robot, mode, ph.evaluate(tr)[0], sigma=ctx.sigma, start=poses[0], reference=line)
             if X is None:
                 continue
@@ -292,11 +417,12 @@ def _merged(robot: Robot, ctx: Context, motion: Motion, a: int, b: int, *, dt: f
             continue
         ts, dense = checked.dense
         seg = replace(seg, X=dense[np.clip(np.searchsorted(ts, seg.t), 0, len(ts) - 1)])
-        return CheckedSegment(seg, checked)
+        return CheckedSegment(seg, checked), cand.optimised
     return None
 
 
-def pass_through(robot: Robot, request: PlanRequest, base, *, certify: bool, dt: float):
+def pass_through(robot: Robot, request: PlanRequest, base, *, certify: bool, dt: float,
+                 optimiser: Optimiser | None = None):
     """The plan `base` (a `planner.pipeline.Plan` of `request.at_rest()`) with its runs through
     pass-through waypoints merged where that is faster and verified (module doc): a Plan for
     `request`. Runs that cannot be merged keep their stops (the verifier accepts a pass-through
@@ -309,16 +435,17 @@ def pass_through(robot: Robot, request: PlanRequest, base, *, certify: bool, dt:
     optimised = list(base.optimised)
     merged = []
     for a, b in reversed(_runs(request, motion)):  # from the end: the indices before stay valid
-        got = _merged(robot, ctx, motion, a, b, dt=dt, certify=certify)
+        got = _merged(robot, ctx, motion, a, b, dt=dt, certify=certify, request=request, optimiser=optimiser)
         if got is None:
             continue
+        got, nlp_segment = got
         merged.append(a)
         segments[a:b] = [got.segment]
         nodes[a + 1:b] = []
         if refs:
             refs[a:b] = [got.findings.dense]
         found[a:b] = [got.findings]
-        optimised[a:b] = [None]  # Ruckig's chain, not the optimiser's
+        optimised[a:b] = [nlp_segment]  # None: Ruckig's chain, not the optimiser's
     if not merged:
         result = replace(base, request=request)
     else:

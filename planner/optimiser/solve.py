@@ -247,7 +247,7 @@ def prepare(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch
             node_poses: list[tuple], guesses: list[dict] | None = None,
             pose_bounds: dict[str, tuple[float, float]] | None = None,
             bound_inset: float = 0.0, start_state=None, passes: list[np.ndarray] = (),
-            durations: list[float] | None = None) -> NumericNLP:
+            durations: list[float | None] | None = None) -> NumericNLP:
     """The numbers of the chain NLP for one request.
 
     stops: pose (3,) of every stop node (in the mode of its segments, alpha unwrapped);
@@ -259,8 +259,8 @@ def prepare(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch
     `bound_inset` x (max - min) inside; the stroke holds at knots and mid-interval;
     start_state: (rho, v, a) (3,) each that the first knot is fixed to (a moving start; None:
     at rest); passes: pose (3,) of every pass-through node (`NodeKind.PASS`: the segments there
-    are not at rest); durations: per segment its duration T (s) fixed (None: free, in
-    [1e-3, 1e3] s)."""
+    are not at rest); durations: per segment its duration T (s) fixed, or None (free, in
+    [1e-3, 1e3] s); None: all free."""
     xs, ps = problem.x.slices, problem.p.slices
     kinds = (NodeKind.STOP, *problem.signature.nodes, NodeKind.STOP)
     if len(passes) != sum(k is NodeKind.PASS for k in kinds):
@@ -308,7 +308,8 @@ def prepare(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch
                 lbx[sl.start:sl.start + 3] = ubx[sl.start:sl.start + 3] = 0.0
             if kinds[s + 1] is not NodeKind.PASS:
                 lbx[sl.stop - 3:sl.stop] = ubx[sl.stop - 3:sl.stop] = 0.0
-        lbx[xs[key + "T"]], ubx[xs[key + "T"]] = (1e-3, 1e3) if durations is None else (durations[s],) * 2
+        fixed = None if durations is None else durations[s]
+        lbx[xs[key + "T"]], ubx[xs[key + "T"]] = (1e-3, 1e3) if fixed is None else (fixed, fixed)
         for c, (lo, hi) in (pose_bounds or {}).items():
             coords = spec(seg.mode).coords
             if c in coords:
@@ -350,7 +351,7 @@ def solve(problem: ChainProblem, robot: Robot, stops: list[np.ndarray], switch_g
           bound_inset: float = 0.0, backend: Backend | None = None,
           warm_start: WarmStart | None = None, start_state=None, max_iterations: int | None = None,
           time_budget: float | None = None, passes: list[np.ndarray] = (),
-          durations: list[float] | None = None) -> ChainResult:
+          durations: list[float | None] | None = None) -> ChainResult:
     """Prepare (see `prepare`) and solve the chain with `backend` (fatrop by default;
     `warm_start`: a solution of this problem, a `ChainResult.warm`, to start from with IPOPT,
     see `ipopt_backend`). Without a backend, DEFAULT_SOLVER picks it. The result's `warm` is the
