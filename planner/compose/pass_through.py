@@ -346,7 +346,8 @@ def _optimised(robot: Robot, request: PlanRequest, opt: Optimiser, mode, rho: np
             ph = ruckig_stage.follow(seg, limits)
         except ProfileError:  # Ruckig cannot follow a knot interval: the chains remain
             continue
-        out.append(_Candidate(ph, tuple(float(seg.t[k]) for k in seg.passes), seg.X, seg.t, seg))
+        # junctions on the grid exactly (fatrop's fixed durations are a few ulps off)
+        out.append(_Candidate(ph, tuple(round(seg.t[k] / dt) * dt for k in seg.passes), seg.X, seg.t, seg))
     return out
 
 
@@ -400,9 +401,12 @@ def _merged(robot: Robot, ctx: Context, motion: Motion, a: int, b: int, *, dt: f
         knots = tuple(int(np.argmin(np.abs(seg.t - tj))) for tj in junctions)
         if any(abs(seg.t[k] - tj) > 1e-9 for k, tj in zip(knots, junctions)):
             continue
-        # the junction states exactly (as_segment evaluates Ruckig's phases there, ~1e-15 off)
-        seg = replace(seg, rho=seg.rho.copy(), passes=knots)
+        # the junction states exactly (as_segment evaluates Ruckig's phases there, ~1e-15 off),
+        # at their times exactly (Ruckig following the optimiser's knots ends each to ~1e-13 s;
+        # the output grid needs a pass within 1e-12 s of its row)
+        seg = replace(seg, t=seg.t.copy(), rho=seg.rho.copy(), passes=knots)
         seg.rho[list(knots)] = rho[1:-1]
+        seg.t[list(knots)] = junctions
         checked = verify_segment(ctx, seg, poses[0], index=a, sign_f=sign_f, certify=certify)
         if any(v.check in (Check.DK_BRANCH, Check.WORKING_MODE) for v in checked.violations):
             # the interpolated reference strays: follow the DK branch sample by sample
