@@ -96,11 +96,14 @@ def test_rows_at_rest_at_a_pass_through_waypoint_pass_it(mode2):
 
 
 def test_no_faster_verified_motion_keeps_the_stops(mode2, monkeypatch):
-    """When no merged motion exists (here: Ruckig finds none), the plan is the one at rest."""
+    """When no merged motion exists (here: Ruckig finds no chain, and the optimiser's
+    candidates are gone), the plan is the one at rest."""
+    from planner.compose import pass_through
     from planner.profile import ruckig_stage
 
     robot, req, _, slow, _ = mode2
     monkeypatch.setattr(ruckig_stage, "through", lambda *a, **k: None)
+    monkeypatch.setattr(pass_through, "_optimised", lambda *a, **k: [])
     got = plan(robot, req)
     assert got.duration == slow.duration and got.verification.ok and got.request.waypoints == req.waypoints
     assert all(w["speed"] == 0.0 and w["t"] is not None for w in got.report()["waypoints"])
@@ -232,3 +235,86 @@ def test_a_junction_whose_state_jumps_is_refused(mode2):
     found = verify_segment(Context.of(robot, req), replace(seg, v=v), seg.X[0])
     bad = [x for x in found.violations if x.check is Check.CONTINUITY]
     assert bad and min(abs(bad[0].t - seg.t[q]) for q in (k, k + 1)) < 1e-9  # arriving or leaving
+
+
+def _heuristic(robot, req, base):
+    """The pass-through plan of `req` from its at-rest plan `base` with the heuristic chains
+    alone (no optimiser's candidates)."""
+    from planner.compose.pass_through import pass_through
+
+    return pass_through(robot, replace(req, margins=req.margins.resolve(robot)), base, certify=True, dt=base.dt)
+
+
+def test_the_optimisers_junction_states_are_never_slower_than_the_heuristic_or_at_rest(mode2):
+    """The optimiser leaves the junctions' state free (NodeKind.PASS): the plan is at least as
+    fast as the heuristic chains alone and as the plan at rest, here clearly faster."""
+    robot, req, fast, slow, _ = mode2
+    heuristic = _heuristic(robot, req, slow)
+    assert heuristic.verification.ok and fast.verification.certified
+    assert fast.duration <= heuristic.duration + 1e-12 and fast.duration < slow.duration
+    assert fast.duration < 0.95 * heuristic.duration  # 0.628 s against 0.716 s
+    assert fast.output().duration <= heuristic.output().duration + 1e-12
+
+
+def _jerk_cost(rows) -> float:
+    """The integral of the squared jerk over the rows' intervals (each row's jerk holds to the next)."""
+    return float(np.sum(np.diff(rows.t)[:, None] * rows.j[:-1] ** 2))
+
+
+def test_a_smooth_pass_through_plan_is_the_optimisers():
+    """With objective smooth the merged motion is the optimiser's (its segment kept in
+    `optimised`), smoother than the heuristic's time-optimal chain, never slower than at rest;
+    the rows are verified and pass the waypoints in order."""
+    from planner.model.problem import Objective
+
+    scenario = Scenario.from_yaml(SCENARIOS / "mode2-pass-through.yaml")
+    robot, req = scenario.to_request()
+    req = replace(req, objective=Objective.SMOOTH)
+    smooth, slow = plan(robot, req), plan(robot, req.at_rest())
+    heuristic = _heuristic(robot, req, slow)
+    assert len(smooth.segments) == 1 and smooth.optimised[0] is not None  # the optimiser's motion
+    assert heuristic.optimised[0] is None and len(heuristic.segments) == 1  # Ruckig's chain
+    assert smooth.duration < slow.duration
+    rows, rows_h = smooth.trajectory(), heuristic.trajectory()
+    assert _jerk_cost(rows) < 0.5 * _jerk_cost(rows_h)
+    found = verify_trajectory(robot, req, rows, certify=True, dt=smooth.dt)
+    assert found.ok and found.certified, found.lines()
+    assert [p.index for p in found.passes] == [0, 1, 2] and all(p.speed > 0.05 for p in found.passes)
+
+
+def _random_request(rng: np.random.Generator) -> PlanRequest:
+    """A mode-2 request from a start to a goal through 1-3 pass-through waypoints near the line
+    between them (poses in the workspace region of the shipped mode-2 scenarios)."""
+    start = np.array([rng.uniform(0.05, 0.12), rng.uniform(-0.02, 0.05), rng.uniform(-0.2, 0.2)])
+    goal = np.array([rng.uniform(-0.12, -0.05), rng.uniform(0.15, 0.22), rng.uniform(-0.2, 0.2)])
+    n = int(rng.integers(1, 4))
+    ways = []
+    for k in range(n):
+        s = (k + 1) / (n + 1)
+        pose = start + s * (goal - start) + rng.normal(0.0, [0.015, 0.015, 0.05])
+        ways.append(Waypoint(2, pose, stop=False))
+    return PlanRequest(Waypoint(2, start), Waypoint(2, goal), Limits(1.0, 5.0, 50.0), tuple(ways))
+
+
+def test_random_pass_through_requests_are_verified_and_never_slower_than_at_rest():
+    """A seeded random set: every returned motion's rows are verified (each waypoint passed, in
+    order) and never slower than the same request at rest."""
+    from planner.errors import PlanningError
+
+    rng = np.random.default_rng(2222)
+    robot, returned = Robot(), 0
+    for trial in range(5):
+        req = _random_request(rng)
+        where = (f"trial {trial}: start {req.start.pose.tolist()}, goal {req.goal.pose.tolist()}, "
+                 f"waypoints {[w.pose.tolist() for w in req.waypoints]}")
+        try:
+            got = plan(robot, req)
+        except PlanningError:
+            continue  # no motion returned (a stop out of reach): nothing to verify
+        returned += 1
+        slow = plan(robot, req.at_rest())
+        assert got.duration <= slow.duration + 1e-12, where
+        found = verify_trajectory(robot, req, got.trajectory(), certify=True, dt=got.dt)
+        assert found.ok and found.certified, (where, found.lines())
+        assert [p.index for p in found.passes] == list(range(len(req.waypoints))), where
+    assert returned >= 3
