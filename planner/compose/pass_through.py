@@ -3,19 +3,28 @@
 The plan with every waypoint at rest (`PlanRequest.at_rest`) comes first: it is the fallback,
 so a pass-through plan is never slower. Then every run of legs stop -> pass-through
 waypoints -> stop that the fallback makes as one segment per leg, in one mode (no switch
-between them), is replaced by one segment: Ruckig's chain of time-optimal state-to-state
-motions from rest through each waypoint's actuator position with a velocity chosen here, to
-rest (`ruckig_stage.through`), each junction on the output grid (so that the CSV has a row
-at the pass). The velocity at a waypoint is a multiple c of the mean velocity of the two legs
-around it (an actuator that turns back there passes at v = 0, accelerating towards its next
-position by g x its limit); several (c, g) are searched (`_candidates`), the fastest refined
-per actuator (`_refined`), and the fastest chains are tried first, and the first that the verifier (and the certificate, when asked for) accepts is
-kept. A run none of whose candidates is faster or passes keeps its stops. The whole motion
-is verified again (`verify_motion`: each pass-through waypoint passed within tolerance, in
-order).
+between them), is replaced by one segment, the fastest verified of two kinds of candidates:
 
-The optimiser does not leave the junction's state free yet: the velocities are this module's
-heuristic choice, and Ruckig's motion between them is time-optimal for them.
+- the heuristic's: Ruckig's chain of time-optimal state-to-state motions from rest through
+  each waypoint's actuator position with a velocity chosen here, to rest
+  (`ruckig_stage.through`), each junction on the output grid (so that the CSV has a row at
+  the pass). The velocity at a waypoint is a multiple c of the mean velocity of the two legs
+  around it (an actuator that turns back there passes at v = 0, accelerating towards its
+  next position by g x its limit); several (c, g) are searched (`_candidates`), the fastest
+  refined per actuator (`_refined`);
+- the optimiser's (`_optimised`, given an `Optimiser`): the chain NLP with a pass-through
+  node at each waypoint (`NodeKind.PASS`: the pose fixed, the actuators' velocity and
+  acceleration free and continuous), warm-started from the fastest heuristic chain; solved
+  again with every junction on the output grid (the legs' durations fixed, rounded up,
+  `GRID_MULTIPLES`); Ruckig's chains through both solutions' junction states (and the
+  pattern search from them), and the on-grid solution followed by Ruckig
+  (`ruckig_stage.follow`, the pipeline's profile of an optimised segment).
+
+The candidates are verified fastest first (with `objective: smooth` the optimiser's followed
+motion first: its smoothness is what was asked for), and the first that the verifier (and
+the certificate, when asked for) accepts is kept. A run none of whose candidates is faster
+than at rest or passes keeps its stops. The whole motion is verified again (`verify_motion`:
+each pass-through waypoint passed within tolerance, in order).
 """
 
 from __future__ import annotations

@@ -298,7 +298,8 @@ def _random_request(rng: np.random.Generator) -> PlanRequest:
 
 def test_random_pass_through_requests_are_verified_and_never_slower_than_at_rest():
     """A seeded random set: every returned motion's rows are verified (each waypoint passed, in
-    order) and never slower than the same request at rest."""
+    order) and never slower than the same request at rest nor than the heuristic chains alone
+    (on this set the optimiser's junction states are 0.3-12 % faster than the heuristic's)."""
     from planner.errors import PlanningError
 
     rng = np.random.default_rng(2222)
@@ -313,7 +314,7 @@ def test_random_pass_through_requests_are_verified_and_never_slower_than_at_rest
             continue  # no motion returned (a stop out of reach): nothing to verify
         returned += 1
         slow = plan(robot, req.at_rest())
-        assert got.duration <= slow.duration + 1e-12, where
+        assert got.duration <= min(slow.duration, _heuristic(robot, req, slow).duration) + 1e-12, where
         found = verify_trajectory(robot, req, got.trajectory(), certify=True, dt=got.dt)
         assert found.ok and found.certified, (where, found.lines())
         assert [p.index for p in found.passes] == list(range(len(req.waypoints))), where
