@@ -31,7 +31,7 @@ def mode2():
 def test_mode2_pass_through_is_faster_than_at_rest_and_moves_at_every_waypoint(mode2):
     robot, req, fast, slow, rows = mode2
     assert len(req.waypoints) == 3 and not any(w.stop for w in req.waypoints)
-    assert fast.duration < 0.9 * slow.duration  # 0.72 s against 1.37 s
+    assert fast.duration < 0.9 * slow.duration  # 0.63 s against 1.37 s
     from planner.pipeline import least_duration
     assert 0 < least_duration(robot, req) <= fast.duration  # a bound for the pass-through motion too
     assert fast.verification.ok and fast.verification.certified
@@ -252,7 +252,7 @@ def test_the_optimisers_junction_states_are_never_slower_than_the_heuristic_or_a
     heuristic = _heuristic(robot, req, slow)
     assert heuristic.verification.ok and fast.verification.certified
     assert fast.duration <= heuristic.duration + 1e-12 and fast.duration < slow.duration
-    assert fast.duration < 0.95 * heuristic.duration  # 0.628 s against 0.716 s
+    assert fast.duration < 0.95 * heuristic.duration  # 0.627 s against 0.716 s
     assert fast.output().duration <= heuristic.output().duration + 1e-12
 
 
