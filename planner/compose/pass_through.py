@@ -44,7 +44,7 @@ from planner.model.properties import Check
 from planner.model.segment import SegmentResult
 from planner.checks.verification import CheckedSegment, Context, branch_poses, verify_motion, verify_segment
 from planner.optimiser.nlp import ChainProblem, Signature
-from planner.optimiser.solve import segment_setup, solve
+from planner.optimiser.solve import Backend, segment_setup, solve
 from planner.profile import ruckig_stage
 from planner.search.timing import lower_bound
 
@@ -97,7 +97,7 @@ class Optimiser:
     limit_factor: float = 0.995
     margin_inflation: float = 1.1
     bound_inset: float = 2e-3
-    backend: object = None
+    backend: Backend | None = None
     max_iterations: int | None = None
     time_budget: float | None = None
 
@@ -438,7 +438,8 @@ def pass_through(robot: Robot, request: PlanRequest, base, *, certify: bool, dt:
                  optimiser: Optimiser | None = None):
     """The plan `base` (a `planner.pipeline.Plan` of `request.at_rest()`) with its runs through
     pass-through waypoints merged where that is faster and verified (module doc): a Plan for
-    `request`. Runs that cannot be merged keep their stops (the verifier accepts a pass-through
+    `request`. `optimiser`: how the chain NLP with pass-through nodes is solved (None: the
+    heuristic chains only); `dt`: the output period (s) every pass is a row of. Runs that cannot be merged keep their stops (the verifier accepts a pass-through
     waypoint passed at rest)."""
     t0 = time.perf_counter()
     ctx = Context.of(robot, request)
