@@ -319,3 +319,14 @@ def test_random_pass_through_requests_are_verified_and_never_slower_than_at_rest
         assert found.ok and found.certified, (where, found.lines())
         assert [p.index for p in found.passes] == list(range(len(req.waypoints))), where
     assert returned >= 3
+
+
+def test_an_optimiser_that_fails_leaves_the_heuristic_chain(mode2, monkeypatch):
+    """Without a solution of the chain NLP (here: every solve fails) the plan is the heuristic's."""
+    from planner.compose import pass_through
+
+    robot, req, _, slow, _ = mode2
+    monkeypatch.setattr(pass_through, "_nlp_chain", lambda *a, **k: None)
+    got = plan(robot, req)
+    assert got.duration == pytest.approx(_heuristic(robot, req, slow).duration, abs=1e-12)
+    assert got.verification.ok and got.optimised == [None] and got.duration < slow.duration
