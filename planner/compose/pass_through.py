@@ -73,10 +73,11 @@ SEED_SPREAD = 0.02
 GRID_MULTIPLES = (1, 4)
 """Grids (multiples of the output period dt) the optimiser's junctions are put on, in turn
 (`_grid_durations`): the next only when the last one's solution is slower than the free one
-by more than twice what the rounding added (plus dt). A leg at speed between fixed states may
-have no motion of a slightly longer duration (Ruckig's blocked intervals), so the rest of the
-chain can move by far more than the rounding: on the shipped mode-2 run the free optimum is
-0.624 s, with its junctions rounded up to 1 ms 0.672 s, to 4 ms 0.628 s."""
+by more than twice what the rounding added (plus dt). With the legs' durations fixed the
+optimum of the rest of the chain can move by far more than the rounding, and not in step
+with the grid: on the shipped mode-2 run the free optimum is 0.624 s, with its junctions
+rounded up to 1 ms 0.672 s, to 2 ms 0.691 s, to 4 ms 0.628 s (measured; the same from every
+initial guess tried)."""
 MAX_TRIES = 5
 """Candidates verified per run (at most 3 refined, then 2 coarse), fastest first, before the
 run keeps its stops."""
@@ -92,7 +93,7 @@ class Optimiser:
     the smoothness term's weight (`planner.pipeline.OBJECTIVE_WEIGHT`)."""
 
     problem: Callable[[Robot, Signature], ChainProblem]
-    weight: dict
+    weight: dict[Objective, float]
     knots: int = 40
     limit_factor: float = 0.995
     margin_inflation: float = 1.1
