@@ -16,9 +16,10 @@ between them), is replaced by one segment, the fastest verified of two kinds of 
   node at each waypoint (`NodeKind.PASS`: the pose fixed, the actuators' velocity and
   acceleration free and continuous), warm-started from the fastest heuristic chain; solved
   again with every junction on the output grid (the legs' durations fixed, rounded up,
-  `GRID_MULTIPLES`); Ruckig's chains through both solutions' junction states (and the
-  pattern search from them), and the on-grid solution followed by Ruckig
-  (`ruckig_stage.follow`, the pipeline's profile of an optimised segment).
+  `GRID_MULTIPLES`); Ruckig's chains through both solutions' junction states, and the
+  on-grid solution followed by Ruckig (`ruckig_stage.follow`, the pipeline's profile of an
+  optimised segment). (The pattern search starts from the heuristic's chains alone: from the
+  optimiser's it found nothing faster on `benchmarks/waypoints_bench.py`'s runs.)
 
 The candidates are verified fastest first (with `objective: smooth` the optimiser's followed
 motion first: its smoothness is what was asked for), and the first that the verifier (and
@@ -388,13 +389,11 @@ def _merged(robot: Robot, ctx: Context, motion: Motion, a: int, b: int, *, dt: f
     # The pattern search from REFINE_SEEDS coarse chains of distinct durations (its local
     # optima differ: up to 6 % on the benchmark's runs), their results fastest first, then the
     # coarse search's own two fastest: a refinement that the verifier refuses leaves those.
-    # The optimiser's chains through its junction states are seeds too.
-    seeds: list = [(c.ph, list(c.junctions)) for c in nlp if c.optimised is None]
-    own = len(seeds)
+    seeds: list = []
     for o in found:
-        if all(abs(o[0].T - q[0].T) > SEED_SPREAD * q[0].T for q in seeds[own:]):
+        if all(abs(o[0].T - q[0].T) > SEED_SPREAD * q[0].T for q in seeds):
             seeds.append(o)
-        if len(seeds) == REFINE_SEEDS + own:
+        if len(seeds) == REFINE_SEEDS:
             break
     refined = sorted((r[0] for r in (_refined(mode, rho, ctx.limits, dt, q) for q in seeds) if r),
                      key=lambda o: o[0].T)
