@@ -482,6 +482,17 @@ def pass_through(robot: Robot, request: PlanRequest, base, *, certify: bool, dt:
             if slower:
                 result = replace(base, request=request)
                 result.stats = replace(base.stats, failures=base.stats.failures + [f"pass-through: {why}"])
+    if merged and optimiser is not None and result.motion is base.motion:
+        # The merged motion failed as a whole (its verification, or on the output grid: a
+        # chain the optimiser timed for dt may have no grid motion there, e.g. the shipped
+        # mode-2 scenario at dt = 10 ms): the heuristic's chains alone, as before the optimiser
+        # chose junction states, so that the plan is never slower than theirs.
+        t_base = base.stats.t_plan
+        alone = pass_through(robot, request, base, certify=certify, dt=dt, optimiser=None)
+        alone.stats = replace(alone.stats, failures=alone.stats.failures + result.stats.failures[
+            len(base.stats.failures):])
+        alone.stats.t_plan = t_base + time.perf_counter() - t0
+        return alone
     if result.request is request and result.motion is base.motion:
         result.verification = verify_motion(robot, request, base.motion, certify=certify, known=known)
     result.stats.t_plan += time.perf_counter() - t0

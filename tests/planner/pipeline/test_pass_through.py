@@ -330,3 +330,20 @@ def test_an_optimiser_that_fails_leaves_the_heuristic_chain(mode2, monkeypatch):
     got = plan(robot, req)
     assert got.duration == pytest.approx(_heuristic(robot, req, slow).duration, abs=1e-12)
     assert got.verification.ok and got.optimised == [None] and got.duration < slow.duration
+
+
+def test_a_merged_motion_that_fails_on_the_grid_leaves_the_heuristic_chain():
+    """Planned for dt = 10 ms the optimiser's chain of the shipped mode-2 scenario has no
+    motion on that grid as fast as the stops: the plan is the heuristic's chain (not the
+    stops), never slower than it, and its failure is reported."""
+    from planner import PlannerOptions
+
+    robot, req = Scenario.from_yaml(SCENARIOS / "mode2-pass-through.yaml").to_request()
+    options = PlannerOptions(output_dt=0.01)
+    got, slow = plan(robot, req, options), plan(robot, req.at_rest(), options)
+    heuristic = _heuristic(robot, req, slow)
+    assert got.duration <= heuristic.duration + 1e-12 and got.duration < 0.7 * slow.duration
+    assert got.output().duration <= heuristic.output().duration + 1e-12
+    assert any(f.startswith("pass-through:") for f in got.stats.failures)
+    found = verify_trajectory(robot, req, got.trajectory(), certify=True, dt=got.dt)
+    assert found.ok and found.certified, found.lines()
