@@ -15,6 +15,7 @@ after a killed worker's nanny restarts it.
 
 from __future__ import annotations
 
+import contextlib
 import importlib
 import logging
 import os
@@ -198,20 +199,39 @@ class Executor:
         client = self.client
         if client is None:
             return
-        try:
-            client.cancel(list(client.futures.values()), force=True)
-            if self.cluster is None:
-                return
-            procs = []
-            for pid in self.worker_pids().values():
-                try:
-                    procs.append(psutil.Process(pid))
-                except psutil.Error:
-                    pass
-            client.run(_exit_now, wait=False)
-            psutil.wait_procs(procs, timeout=timeout)
-        finally:
-            self.close()
+        with _teardown_quiet():
+            try:
+                client.cancel(list(client.futures.values()), force=True)
+                if self.cluster is None:
+                    return
+                procs = []
+                for pid in self.worker_pids().values():
+                    try:
+                        procs.append(psutil.Process(pid))
+                    except psutil.Error:
+                        pass
+                client.run(_exit_now, wait=False)
+                psutil.wait_procs(procs, timeout=timeout)
+            finally:
+                self.close()
+
+
+TEARDOWN_LOGGERS = ("tornado.application", "tornado.general", "distributed", "asyncio")
+"""Loggers that report the comms of workers ended on purpose (`Executor.stop`) as errors, a
+traceback the user of a ^C would read as a crash: silenced while the stop lasts."""
+
+
+@contextlib.contextmanager
+def _teardown_quiet():
+    loggers = [logging.getLogger(name) for name in TEARDOWN_LOGGERS]
+    levels = [lg.level for lg in loggers]
+    for lg in loggers:
+        lg.setLevel(logging.CRITICAL + 1)
+    try:
+        yield
+    finally:
+        for lg, level in zip(loggers, levels):
+            lg.setLevel(level)
 
 async def _exit_now(dask_worker=None) -> None:
     """On a worker (`Client.run`; a coroutine, so that the client need not wait): end the
