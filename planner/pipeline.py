@@ -31,7 +31,7 @@ from kinematics import FULL_COORDS, HOME_COORDS, Mode, Robot, UnreachableError, 
 
 from planner.profile import ruckig_stage
 from planner.model.segment import SegmentResult
-from .errors import (NoRouteError, PlanningError, ProfileError, SingularPoseError, SolverError, SolverOutcome,
+from .errors import (GridError, NoRouteError, PlanningError, ProfileError, SingularPoseError, SolverError, SolverOutcome,
                      StartStateError, UnreachablePoseError, VerificationError)
 from planner.model.motion import Motion, Node, NodeKind, aligned_starts, node_rests
 from planner.model.problem import (MAX_DT, MIN_DT, ActuatorStart, Objective, PlanRequest, Policy, Waypoint, check_flag,
@@ -242,7 +242,10 @@ class Plan:
 
     def output(self, dt: float | None = None) -> Motion:
         """The motion on the output grid of dt (default: the plan's output period): the one
-        that is written, verified and certified on its own pieces (`planner.profile.grid`)."""
+        that is written, verified and certified on its own pieces (`planner.profile.grid`). A
+        plan through pass-through waypoints that has no motion on another grid is planned
+        again for it (its options with output_dt = dt): the rows then pass the waypoints as that
+        plan does, and may take longer."""
         dt = self.dt if dt is None else check_number("dt", dt, ge=MIN_DT, le=MAX_DT)
         rows = self.duration / dt + 1
         if not rows <= MAX_ROWS:  # before any work: the grid would take minutes and gigabytes
@@ -253,8 +256,17 @@ class Plan:
         if dt not in cache:
             from planner.profile.grid import motion_on_grid  # noqa: PLC0415 (scipy's LP, only when writing)
 
-            cache[dt] = motion_on_grid(self.motion, self.robot, working_mode=self.request.working_mode,
-                                       limits=self.request.limits, dwell=self.request.transitions.dwell, dt=dt)
+            try:
+                cache[dt] = motion_on_grid(self.motion, self.robot, working_mode=self.request.working_mode,
+                                           limits=self.request.limits, dwell=self.request.transitions.dwell, dt=dt)
+            except GridError:
+                # A motion through pass-through waypoints made for its own grid (the optimiser's
+                # states at the passes, at the limits) may have none on another: the request is
+                # planned again for that grid, which keeps only motions it can write there.
+                options = self.__dict__.get("_pass_through_options")
+                if options is None or dt == self.dt:
+                    raise
+                cache[dt] = plan(self.robot, self.request, replace(options, output_dt=dt)).output(dt)
         return cache[dt]
 
     def trajectory(self, dt: float | None = None) -> Trajectory:
@@ -517,8 +529,10 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
                               margin_inflation=options.margin_inflation, bound_inset=options.bound_inset,
                               backend=options.backend, max_iterations=options.max_iterations,
                               time_budget=options.solve_time_budget)
-        return pass_through(robot, replace(request, margins=request.margins.resolve(robot)), base,
-                            certify=options.certify, dt=options.output_dt, optimiser=optimiser)
+        merged = pass_through(robot, replace(request, margins=request.margins.resolve(robot)), base,
+                              certify=options.certify, dt=options.output_dt, optimiser=optimiser)
+        merged._pass_through_options = options  # `Plan.output` on another grid plans again with them
+        return merged
     deadline = None if options.plan_time_budget is None else t0 + options.plan_time_budget
     warm: dict[Signature, WarmStart] = dict(warm_starts or {})  # this call's own
     req = replace(request, margins=request.margins.resolve(robot))

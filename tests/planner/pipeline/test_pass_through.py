@@ -66,6 +66,18 @@ def test_the_rows_are_verified_and_certified_with_each_pass_found_between_rows(m
     assert [p.index for p in found.passes] == [0, 1, 2, 3] and abs(found.passes[0].t - t) < 1e-6
 
 
+def test_a_plan_written_at_another_period_still_passes_every_waypoint(mode2):
+    """The optimiser's pass states suit the grid they were planned for; on a 10 ms grid the
+    request is planned again for it (`Plan.output`): the rows are verified and certified there,
+    pass every waypoint in order, and are never faster than the plan's own."""
+    robot, req, fast, slow, _ = mode2
+    rows = fast.trajectory(0.01)
+    found = verify_trajectory(robot, req, rows, certify=True, dt=0.01)
+    assert found.ok and found.certified, found.lines()
+    assert [p.index for p in found.passes] == [0, 1, 2]
+    assert fast.duration - 1e-9 <= rows.t[-1] <= slow.trajectory(0.01).t[-1] + 1e-9
+
+
 @pytest.mark.bites
 def test_a_csv_that_misses_a_pass_through_waypoint_is_refused(mode2):
     robot, req, fast, _, rows = mode2
