@@ -22,7 +22,6 @@ derives, so a library built from an older file is not used.
 
 from __future__ import annotations
 
-import argparse
 import functools
 import hashlib
 import math
@@ -700,17 +699,9 @@ def generate() -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description="Generate kinematics/_interval_kernels.c from the parametric models.")
-    ap.add_argument("--check", action="store_true", help="exit 1 if the committed file differs from the generator's")
-    args = ap.parse_args(argv)
-    text = generate()
-    if args.check:
-        same = C_FILE.exists() and C_FILE.read_text() == text
-        print(f"{C_FILE.name}: {'up to date' if same else 'STALE: run python -m kinematics.interval_c'}")
-        return 0 if same else 1
-    C_FILE.write_text(text)
-    print(f"wrote {C_FILE} ({len(text.splitlines())} lines)")
-    return 0
+    from .generated import generator_main  # noqa: PLC0415
+
+    return generator_main(C_FILE, generate, "kinematics.interval_c", "the parametric models", argv)
 
 
 if __name__ == "__main__":

@@ -326,19 +326,9 @@ def generate() -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    import argparse  # noqa: PLC0415
+    from .generated import generator_main  # noqa: PLC0415
 
-    ap = argparse.ArgumentParser(description="Generate kinematics/_point_kernels.c from the kinematic models.")
-    ap.add_argument("--check", action="store_true", help="exit 1 if the committed file differs from the generator's")
-    args = ap.parse_args(argv)
-    text = generate()
-    if args.check:
-        same = C_FILE.exists() and C_FILE.read_text() == text
-        print(f"{C_FILE.name}: {'up to date' if same else 'STALE: run python -m kinematics.point_c'}")
-        return 0 if same else 1
-    C_FILE.write_text(text)
-    print(f"wrote {C_FILE} ({len(text.splitlines())} lines, {len(compiled_plans())} kernels)")
-    return 0
+    return generator_main(C_FILE, generate, "kinematics.point_c", "the kinematic models", argv)
 
 
 if __name__ == "__main__":
