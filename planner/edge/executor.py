@@ -204,6 +204,9 @@ class Executor:
                 client.cancel(list(client.futures.values()), force=True)
                 if self.cluster is None:
                     return
+                # the workers and their nannies report their own end too, on the same stderr
+                for nanny in (True, False):
+                    client.run(_logs_off, nanny=nanny, on_error="ignore")
                 procs = []
                 for pid in self.worker_pids().values():
                     try:
@@ -216,22 +219,22 @@ class Executor:
                 self.close()
 
 
-TEARDOWN_LOGGERS = ("tornado.application", "tornado.general", "distributed", "asyncio")
-"""Loggers that report the comms of workers ended on purpose (`Executor.stop`) as errors, a
-traceback the user of a ^C would read as a crash: silenced while the stop lasts."""
-
-
 @contextlib.contextmanager
 def _teardown_quiet():
-    loggers = [logging.getLogger(name) for name in TEARDOWN_LOGGERS]
-    levels = [lg.level for lg in loggers]
-    for lg in loggers:
-        lg.setLevel(logging.CRITICAL + 1)
+    """No logging in this process while a stop lasts: distributed and tornado report the comms
+    of the workers ended on purpose (`Executor.stop`) as errors with tracebacks, which the user
+    of a ^C would read as a crash (their loggers' own levels, set by dask's config, would
+    override a parent's: hence `logging.disable`)."""
+    logging.disable(logging.CRITICAL)
     try:
         yield
     finally:
-        for lg, level in zip(loggers, levels):
-            lg.setLevel(level)
+        logging.disable(logging.NOTSET)
+
+
+def _logs_off(dask_worker=None, dask_scheduler=None) -> None:
+    """On a worker or its nanny (`Client.run`): no more logging there; it is about to end."""
+    logging.disable(logging.CRITICAL)
 
 async def _exit_now(dask_worker=None) -> None:
     """On a worker (`Client.run`; a coroutine, so that the client need not wait): end the
