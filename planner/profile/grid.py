@@ -147,10 +147,10 @@ DUALITY_GAP = 1e-12
 """`_l1_vertex`'s |x|_1 may exceed the bound y e / max_j |E_j y| that the computed dual y sets
 on every solution of E x = e by this much (relative): rounding (the grid's vertices: 4e-14)."""
 NEGLIGIBLE_END = 1e-8
-"""`_l1_vertex` leaves an LP whose end state is missed by at most this much (scaled: every row of
-E has the largest coefficient 1) to HiGHS: within a hundred of its primal tolerances (1e-10), it
-may answer x = 0, or a point nearer it, where the exact optimum is not (the polish that follows
-then meets the end state)."""
+"""`_l1_vertex` and `_l1_active` leave an LP whose end state is missed by at most this much
+(scaled: every row of E has the largest coefficient 1) to `_l1_lp`'s x = 0 (ZERO_END) or HiGHS:
+within a hundred of its primal tolerances (1e-10), HiGHS may answer x = 0, or a point nearer it,
+where the exact optimum is not (the polish that follows then meets the end state)."""
 UNIQUE_GAP = 1e-9
 """`_l1_vertex`'s certificate: |E_j y| <= 1 - UNIQUE_GAP on every column outside the basis, so
 that the optimum is unique (far above the rounding of E_j y)."""
@@ -183,29 +183,11 @@ def _cheapest_basis(E: np.ndarray, e: np.ndarray, cols: np.ndarray) -> np.ndarra
     return T[k] if np.isfinite(cost[k]) else None
 
 
-def _l1_vertex(E: np.ndarray, e: np.ndarray, G: np.ndarray, g: np.ndarray, lo: np.ndarray,
-               hi: np.ndarray) -> np.ndarray | None:
-    """The optimum x (F,) of `_l1_lp`'s LP when it is the least-|x|_1 solution of E x = e alone
-    with three nonzero entries, proved so; None when that is not the case (then ask HiGHS).
-
-    Without the inequalities and the box, min |x|_1 s.t. E x = e (3 rows) is an LP whose
-    basic solutions are x_B = B^-1 e on three columns B. From the cheapest basis among a few
-    columns (`_cheapest_basis`: among all when F <= VERTEX_START), the simplex method on the
-    split x = xp - xm: with y = B^-T sign(x_B), the column of the largest |E_j y| > 1 enters
-    (with the sign of E_j y) and the first basic entry to reach 0 leaves. The result is
-    taken (x_B by `np.linalg.solve`, partial pivoting) when it is exactly feasible for the
-    full LP (lo <= x <= hi, G x <= g with no tolerance) and proved the one optimum by its dual
-    y: no x_B is 0 and |E_j y| <= 1 - UNIQUE_GAP on every other column j, so that every x' with
-    E x' = e has |x'|_1 >= y E x' = y e = sign(x_B) x_B = |x|_1, with equality only if x' = x
-    (its entries outside the basis cost at least UNIQUE_GAP |x'_j| more than they give); the
-    computed y is checked as it is: |y|_1 <= MAX_DUAL (the rounding of E_j y is then far below
-    the gap) and |x|_1 <= (y e / max_j |E_j y|) (1 + DUALITY_GAP), y's own bound. A
-    relaxation's optimum that is feasible is the LP's optimum, and a unique one is what HiGHS
-    finds too, to its tolerances (1e-10; here feasible to none, E x = e to rounding). An end
-    state missed by at most NEGLIGIBLE_END is left to HiGHS, whose tolerance may take x = 0."""
+def _relaxed(E: np.ndarray, e: np.ndarray):
+    """The simplex method of `_l1_vertex` on min |x|_1 s.t. E x = e alone: (basis (3,), x_B (3,),
+    y (3,), r (F,) = |E^T y| with the basis' entries 0) where it ends optimal (r <= 1 + DUAL_TOL;
+    unique or not), else None."""
     F = E.shape[1]
-    if F < 3 or np.abs(e).max() <= NEGLIGIBLE_END:
-        return None
     cols = np.arange(F) if F <= VERTEX_START else np.unique(np.linspace(0, F - 1, VERTEX_START).round().astype(np.intp))
     basis = _cheapest_basis(E, e, cols)
     if basis is None:
@@ -221,8 +203,8 @@ def _l1_vertex(E: np.ndarray, e: np.ndarray, G: np.ndarray, g: np.ndarray, lo: n
         r = np.abs(y @ E)
         r[basis] = 0.0
         j = int(np.argmax(r))
-        if r[j] <= 1 + DUAL_TOL:  # optimal (unique or not: below)
-            break
+        if r[j] <= 1 + DUAL_TOL:  # optimal (unique or not: the caller's certificate)
+            return basis, xb, y, r
         d = np.linalg.solve(B, E[:, j]) * (1.0 if y @ E[:, j] > 0 else -1.0)  # x_B - t d as x_j = +-t grows
         with np.errstate(divide="ignore", invalid="ignore"):
             t = np.where(sign * d > 0, xb / d, np.inf)
@@ -231,12 +213,41 @@ def _l1_vertex(E: np.ndarray, e: np.ndarray, G: np.ndarray, g: np.ndarray, lo: n
             return None
         basis = basis.copy()
         basis[i] = j
-    else:
+    return None
+
+
+def _l1_vertex(E: np.ndarray, e: np.ndarray, G: np.ndarray, g: np.ndarray, lo: np.ndarray,
+               hi: np.ndarray, relaxed=None) -> np.ndarray | None:
+    """The optimum x (F,) of `_l1_lp`'s LP when it is the least-|x|_1 solution of E x = e alone
+    with three nonzero entries, proved so; None when that is not the case (then `_l1_active`,
+    else HiGHS). `relaxed`: `_relaxed(E, e)` when the caller has it.
+
+    Without the inequalities and the box, min |x|_1 s.t. E x = e (3 rows) is an LP whose
+    basic solutions are x_B = B^-1 e on three columns B. From the cheapest basis among a few
+    columns (`_cheapest_basis`: among all when F <= VERTEX_START), the simplex method on the
+    split x = xp - xm (`_relaxed`): with y = B^-T sign(x_B), the column of the largest |E_j y| > 1 enters
+    (with the sign of E_j y) and the first basic entry to reach 0 leaves. The result is
+    taken (x_B by `np.linalg.solve`, partial pivoting) when it is exactly feasible for the
+    full LP (lo <= x <= hi, G x <= g with no tolerance) and proved the one optimum by its dual
+    y: no x_B is 0 and |E_j y| <= 1 - UNIQUE_GAP on every other column j, so that every x' with
+    E x' = e has |x'|_1 >= y E x' = y e = sign(x_B) x_B = |x|_1, with equality only if x' = x
+    (its entries outside the basis cost at least UNIQUE_GAP |x'_j| more than they give); the
+    computed y is checked as it is: |y|_1 <= MAX_DUAL (the rounding of E_j y is then far below
+    the gap) and |x|_1 <= (y e / max_j |E_j y|) (1 + DUALITY_GAP), y's own bound. A
+    relaxation's optimum that is feasible is the LP's optimum, and a unique one is what HiGHS
+    finds too, to its tolerances (1e-10; here feasible to none, E x = e to rounding). An end
+    state missed by at most NEGLIGIBLE_END is not taken here (`_l1_lp`: x = 0 or HiGHS)."""
+    F = E.shape[1]
+    if F < 3 or np.abs(e).max() <= NEGLIGIBLE_END:
         return None
+    found = _relaxed(E, e) if relaxed is None else relaxed
+    if found is None:
+        return None
+    basis, xb, y, r = found
     x = np.zeros(F)
     x[basis] = xb
     cost, ry = float(np.abs(xb).sum()), np.abs(y @ E)  # (ry: 1 on the basis, to rounding)
-    if (not xb.all() or r[j] > 1 - UNIQUE_GAP  # degenerate, or perhaps not the one optimum
+    if (not xb.all() or r.max() > 1 - UNIQUE_GAP  # degenerate, or perhaps not the one optimum
             or np.abs(y).sum() > MAX_DUAL  # r's rounding (< 4 eps |y|_1) not far below UNIQUE_GAP
             or cost * ry.max() - float(y @ e) > DUALITY_GAP * cost):  # |x|_1 above the dual's bound
         return None
@@ -245,16 +256,174 @@ def _l1_vertex(E: np.ndarray, e: np.ndarray, G: np.ndarray, g: np.ndarray, lo: n
     return None
 
 
+ACTIVE_STEPS = 24
+"""Dual simplex steps `_l1_active` may take from the relaxation's optimum; beyond, HiGHS."""
+MIN_MULTIPLIER = 1e-9
+"""`_l1_active`'s certificate: every active row's multiplier is at least this (the row's
+coefficients are at most 1 and the cost's 1: far above the multipliers' rounding), so that
+every optimum keeps the row active."""
+
+
+def _l1_active(E: np.ndarray, e: np.ndarray, G: np.ndarray, g: np.ndarray, lo: np.ndarray,
+               hi: np.ndarray, relaxed) -> np.ndarray | None:
+    """The optimum x (F,) of `_l1_lp`'s LP where inequality rows or bounds are active, proved
+    the unique one; None when it is not proved (then HiGHS).
+
+    The LP's constraints a_i x <= b_i are G's rows and the box (x_j <= hi_j, -x_j <= -lo_j).
+    A basis is a set W of k of them (active) and a support S of 3 + k columns with signs s_S:
+    x_S solves [E_S; A_WS] x_S = [e; b_W], and the dual z = (y, -mu_W) solves
+    [E_S; A_WS]^T z = s_S, which gives the reduced costs c = E^T y - A_W^T mu (c_S = s_S).
+    It starts at the relaxation's optimum (`_relaxed`: W empty, |c| <= 1 + DUAL_TOL) and takes
+    dual simplex steps, each on the most violated primal condition: a row a_r x > b_r
+    (its multiplier t grows from 0: z(t) = z + t [E_S; A_WS]^-T a_rS keeps c_S, and c(t) = c +
+    t dc) or an entry of x_S against its sign (c_p moves from s_p towards -s_p). The step ends
+    at the first t where a column's |c_j(t)| reaches 1 (it enters S with that sign), an active
+    row's mu reaches 0 (it leaves W) or, for a sign, c_p reaches -s_p (its sign flips).
+
+    The active rows are solved for a bound `shift` below their own (twice the rounding band
+    `_BAND` (F + 2) |x|_1 of a row's product): a row that is a combination of the basis' rows
+    (the velocity at every grid point of a cruise at v_max, after the last free interval) is
+    then on the feasible side of its bound, not above it by the rounding of the solve; the cost
+    this adds (mu shift, below 1e-14 |x|_1) is far below HiGHS' tolerances and is counted
+    in the dual bound below.
+
+    The end is taken only under the certificate of `_l1_vertex`, extended by the rows: x exactly
+    feasible (G x <= g, lo <= x <= hi with no tolerance), every x_S nonzero with its sign,
+    every mu_i >= MIN_MULTIPLIER, |c_j| <= 1 - UNIQUE_GAP off S, |z|_1 <= MAX_DUAL and
+    |x|_1 <= (y e - mu b_W) / max_j |c_j| (1 + DUALITY_GAP). Then every feasible x' has
+    |x'|_1 >= c x' / max|c| >= (y e - mu A_W x') / max|c| >= (y e - mu b_W) / max|c| (as
+    mu >= 0, A_W x' <= b_W), so x is optimal; an optimal x' makes each step an equality: it is
+    0 off S (|c_j| < 1 there) and keeps every row of W active (mu > 0), so it solves the square
+    system of the basis, whose one solution is the optimum (x, to the shift): the optimum is
+    unique, and HiGHS finds it to its tolerances (tests/planner/profile/test_grid.py). A tie (an optimum that is not unique) fails the certificate and goes to
+    HiGHS, which then picks among the optima as it did."""
+    F, m = E.shape[1], g.size
+    basis, xb, y, _ = relaxed
+    S = [int(j) for j in basis]
+    s = [1.0 if v >= 0 else -1.0 for v in xb]
+    W: list[int] = []  # active constraints: i < m a row of G, m + j x_j <= hi_j, m + F + j -x_j <= -lo_j
+
+    def row(i: int) -> tuple[np.ndarray, float]:
+        if i < m:
+            return G[i], float(g[i])
+        j, up = (i - m, True) if i < m + F else (i - m - F, False)
+        a = np.zeros(F)
+        a[j] = 1.0 if up else -1.0
+        return a, float(hi[j] if up else -lo[j])
+
+    shift = 2 * _BAND * (F + 2) * float(np.abs(xb).sum())
+    for _ in range(ACTIVE_STEPS + 1):
+        rows = [row(i) for i in W]
+        A_W = np.array([r for r, _ in rows]).reshape(len(W), F)
+        b_W = np.array([b for _, b in rows])
+        M = np.vstack([E, A_W])  # (3 + k, F)
+        MS = M[:, S]
+        sv = np.array(s)
+        try:
+            xS = np.linalg.solve(MS, np.concatenate([e, b_W - shift]))
+            z = np.linalg.solve(MS.T, sv)
+        except np.linalg.LinAlgError:
+            return None
+        if not (np.isfinite(xS).all() and np.isfinite(z).all()):  # (a basis singular to rounding)
+            return None
+        x = np.zeros(F)
+        x[S] = xS
+        shift = max(shift, 2 * _BAND * (F + 2) * float(np.abs(xS).sum()))
+        c = z @ M
+        # the most violated primal condition: a row, a bound, or a sign of x_S
+        over = np.concatenate([G @ x - g if m else np.zeros(0), x - hi, lo - x])
+        over[W] = -np.inf  # (the basis' own rows: met to rounding, as E x = e)
+        against = -sv * xS
+        i_row, p = int(np.argmax(over)), int(np.argmax(against))
+        if over[i_row] <= 0 and against[p] <= 0:
+            break
+        if over[i_row] >= against[p]:  # a row's multiplier t grows from 0
+            a, _ = row(i_row)
+            dz = np.linalg.solve(MS.T, a[S])
+            dc = dz @ M - a
+            flip = math.inf
+        else:  # c_p moves from s_p towards -s_p
+            unit = np.zeros(len(S))
+            unit[p] = -sv[p]
+            dz = np.linalg.solve(MS.T, unit)
+            dc = dz @ M
+            flip = 2.0
+        dc[S] = 0.0
+        with np.errstate(divide="ignore", invalid="ignore"):
+            tj = np.where(dc != 0, (np.sign(dc) - c) / dc, np.inf)
+        tj[S] = np.inf
+        tj = np.maximum(tj, 0.0)
+        dmu = -dz[3:]
+        mu = -z[3:]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            tw = np.where(dmu < 0, np.maximum(mu, 0.0) / -dmu, np.inf)
+        j = int(np.argmin(tj))
+        w = int(np.argmin(tw)) if tw.size else -1
+        t_w = tw[w] if tw.size else math.inf
+        t = min(tj[j], t_w, flip)
+        if not np.isfinite(t):
+            return None  # dual unbounded: no feasible x (HiGHS says so)
+        if over[i_row] >= against[p]:
+            if t == tj[j]:
+                S.append(j)
+                s.append(float(np.sign(dc[j])))
+                W.append(i_row)
+            else:
+                W[w] = i_row
+        elif t == flip and flip <= min(tj[j], t_w):
+            s[p] = -s[p]
+        elif t == tj[j]:
+            S[p], s[p] = j, float(np.sign(dc[j]))
+        else:
+            del S[p], s[p], W[w]
+    else:
+        return None
+    k = len(W)
+    y, mu = z[:3], -z[3:]
+    cost = float(np.abs(xS).sum())
+    off = np.abs(c)
+    off[S] = 0.0
+    bound = float(y @ e - mu @ b_W)
+    if (k == 0 or not (sv * xS > 0).all() or (mu < MIN_MULTIPLIER).any() or off.max() > 1 - UNIQUE_GAP
+            or np.abs(z).sum() > MAX_DUAL or cost * np.abs(c).max() - bound > DUALITY_GAP * cost):
+        return None
+    if (x >= lo).all() and (x <= hi).all() and (m == 0 or (G @ x <= g).all()):
+        return x
+    return None
+
+
+ZERO_END = 1e-10
+"""`_l1_lp` answers x = 0 when every end-state row is missed by at most this (scaled) and 0
+meets every row: HiGHS' primal feasibility tolerance (`_lp`)."""
+
+
 def _l1_lp(E: np.ndarray, e: np.ndarray, G: np.ndarray, g: np.ndarray, lo: np.ndarray,
            hi: np.ndarray) -> np.ndarray | None:
     """argmin |x|_1 (F,) subject to E x = e (3 rows), G x <= g, lo <= x <= hi, or None when
     there is no optimum: the exact vertex (`_l1_vertex`) when it is proved the optimum (most
-    LPs of a plan: three columns meet the end state, no bound is active), else HiGHS (`_lp`)
-    on the split x = xp - xm >= 0."""
-    x = _l1_vertex(E, e, G, g, lo, hi)
-    if x is not None:
-        return x
+    LPs of a plan: three columns meet the end state, no bound is active), the exact optimum
+    with active rows (`_l1_active`) when it is proved the unique one, x = 0 when the end state
+    is met to HiGHS' tolerance (ZERO_END) and 0 meets every row and bound; else HiGHS (`_lp`) on the split x = xp - xm >= 0.
+
+    x = 0: with |e| <= ZERO_END (HiGHS' primal tolerance, 1e-10) x = 0 is feasible to HiGHS'
+    tolerance and costs 0, the least any x can; HiGHS starts its simplex there (every split
+    column at its lower bound 0, the slack basis) and, finding it primal feasible, stops at it.
+    On the LPs of benchmarks/problems/ and problems_hard/ at dt = 1 ms it answered exactly 0 in
+    127 of the 133 with |e| <= ZERO_END (|e| up to 5.3e-12); in the 6 others (|e| 4e-12 ..
+    2e-11) its scaling of the rows (powers of 2, unknown here) made the miss exceed its
+    tolerance and it answered one column of about the miss's size instead. The polish that
+    follows (`_solve_actuator`) meets the end state to rounding either way, so the jerks then
+    differ by a few 1e-11 j_max at most (benchmarks/grid_bench.py reports the largest change)."""
     F = E.shape[1]
+    if np.abs(e).max() <= ZERO_END and (g.size == 0 or (g >= 0).all()) and (lo <= 0).all() and (hi >= 0).all():
+        return np.zeros(F)
+    relaxed = _relaxed(E, e) if F >= 3 and np.abs(e).max() > NEGLIGIBLE_END else None
+    if relaxed is not None:
+        x = _l1_vertex(E, e, G, g, lo, hi, relaxed)
+        if x is None:
+            x = _l1_active(E, e, G, g, lo, hi, relaxed)
+        if x is not None:
+            return x
     Gj = np.vstack([np.hstack([np.eye(F), -np.eye(F)]), np.hstack([-np.eye(F), np.eye(F)])])
     sol = _lp(np.ones(2 * F), np.vstack([np.hstack([G, -G]), Gj]), np.concatenate([g, hi, -lo]),
               np.hstack([E, -E]), e)
