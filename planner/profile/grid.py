@@ -430,20 +430,31 @@ def _l1_lp(E: np.ndarray, e: np.ndarray, G: np.ndarray, g: np.ndarray, lo: np.nd
     return None if sol is None else sol[:F] - sol[F:]
 
 
+@functools.lru_cache(maxsize=64)
+def _cube(h: float) -> float:
+    """h ** 3 as numpy's power gives it element by element on an array of h (`jerk_profile.
+    integrate`'s hh ** 3: libm's pow, which may differ from h * h * h by an ulp)."""
+    return float((np.full(1, h) ** 3)[0])
+
+
 def _integrate1(p0: float, v0: float, a0: float, jerk: np.ndarray, h: float):
     """One actuator's knot states (p, v, a), each (n + 1,), from its start state and jerks (n,)
     held for h s each: `jerk_profile.integrate`'s operations on one column, in its order (so
     bit for bit the column it gives for the same actuator among three; tests/planner/profile/
-    test_grid.py), without its per-call overhead."""
-    hh = np.full(jerk.size, h)
-    a = np.empty(jerk.size + 1)
-    v = np.empty(jerk.size + 1)
-    p = np.empty(jerk.size + 1)
+    test_grid.py), without its per-call overhead: h a scalar (x * h, h * h and `_cube` are
+    what the array of h gave element by element), the sums in place."""
+    n = jerk.size
+    a = np.empty(n + 1)
+    v = np.empty(n + 1)
+    p = np.empty(n + 1)
     a[0], v[0], p[0] = a0, v0, p0
-    np.add(a0, np.cumsum(jerk * hh), out=a[1:])
-    h2 = hh ** 2
-    np.add(v0, np.cumsum(a[:-1] * hh + jerk * h2 / 2.0), out=v[1:])
-    np.add(p0, np.cumsum(v[:-1] * hh + a[:-1] * h2 / 2.0 + jerk * hh ** 3 / 6.0), out=p[1:])
+    h2, h3 = h * h, _cube(h)
+    np.cumsum(jerk * h, out=a[1:])
+    a[1:] += a0
+    np.cumsum(a[:-1] * h + jerk * h2 / 2.0, out=v[1:])
+    v[1:] += v0
+    np.cumsum(v[:-1] * h + a[:-1] * h2 / 2.0 + jerk * h3 / 6.0, out=p[1:])
+    p[1:] += p0
     return p, v, a
 
 
@@ -662,6 +673,7 @@ def segment_on_grid(seg: SegmentResult, dt: float, limits: GridLimits,
         a_r = jerk_profile.evaluate(seg.t, seg.rho, seg.v, seg.a, seg.j, np.minimum(s * tg, seg.T))[2] * s * s
         a_r[s * tg >= seg.T] = 0.0
         jerks = np.empty((n, 3))
+        states = np.empty((3, n + 1, 3))  # (p, v, a) of each actuator's grid jerks, as integrated for its peaks
         for i in range(3):
             sw = _switch_intervals(seg, i, dt * s, n)  # the plan's knot t is at t / s on the grid
             sol = None
@@ -689,18 +701,19 @@ def segment_on_grid(seg: SegmentResult, dt: float, limits: GridLimits,
             if sol is None:
                 break
             jerks[:, i] = sol
+            states[:, :, i] = p, v, a
         else:
-            return _assemble(seg, tg, jerks)
+            return _assemble(seg, tg, jerks, states)
     raise GridError(f"segment {index}: no jerk-limited motion on the output grid of dt = {dt:g} s "
                     f"within {EXTRA_INTERVALS} intervals of the planned duration {seg.T:.6g} s",
                     segment=index, check=Check.GRID, dt=dt)
 
 
-def _assemble(seg: SegmentResult, tg: np.ndarray, jerks: np.ndarray) -> SegmentResult:
-    """Knot states by exact integration of the grid jerks; the last knot is the segment's end
-    state itself (the integration reaches it to rounding)."""
-    n = tg.size - 1
-    p, v, a = jerk_profile.integrate(seg.rho[0], seg.v[0], seg.a[0], jerks, np.full(n, tg[1] - tg[0]))
+def _assemble(seg: SegmentResult, tg: np.ndarray, jerks: np.ndarray, states: np.ndarray) -> SegmentResult:
+    """Knot states by exact integration of the grid jerks: `states` (3, n + 1, 3), (p, v, a) of
+    each actuator by `_integrate1` (bit for bit `jerk_profile.integrate`'s columns); the last knot
+    is the segment's end state itself (the integration reaches it to rounding)."""
+    p, v, a = states
     p[-1], v[-1], a[-1] = seg.rho[-1], seg.v[-1], seg.a[-1]
     X = np.column_stack([np.interp(np.minimum(tg, seg.T), seg.t, seg.X[:, q]) for q in range(3)])
     return SegmentResult(seg.mode, tg, X, p, v, a, jerks, seg.time_optimal)
