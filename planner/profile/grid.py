@@ -328,7 +328,7 @@ def _l1_active(E: np.ndarray, e: np.ndarray, G: np.ndarray, g: np.ndarray, lo: n
             return None
         x = np.zeros(F)
         x[S] = xS
-        shift = max(shift, 2 * _BAND * (F + 2) * float(np.abs(xS).sum()))
+        next_shift = 2 * _BAND * (F + 2) * float(np.abs(xS).sum())  # (for the next basis: this one's size)
         c = z @ M
         # the most violated primal condition: a row, a bound, or a sign of x_S
         over = np.concatenate([G @ x - g if m else np.zeros(0), x - hi, lo - x])
@@ -337,6 +337,7 @@ def _l1_active(E: np.ndarray, e: np.ndarray, G: np.ndarray, g: np.ndarray, lo: n
         i_row, p = int(np.argmax(over)), int(np.argmax(against))
         if over[i_row] <= 0 and against[p] <= 0:
             break
+        shift = next_shift
         if over[i_row] >= against[p]:  # a row's multiplier t grows from 0
             a, _ = row(i_row)
             dz = np.linalg.solve(MS.T, a[S])

@@ -433,3 +433,178 @@ def test_a_tie_between_optima_is_left_to_highs():
     E = np.vstack([m ** 2, m, np.ones(m.size)])
     e = E[:, [0, m.size // 2, m.size - 1]] @ np.array([-1.0, 2.0, -1.0])
     assert _l1_vertex(E, e, np.zeros((0, m.size)), np.zeros(0), np.full(m.size, -10.0), np.full(m.size, 10.0)) is not None
+
+
+# --- the exact optimum with active rows (`_l1_active`) and x = 0 for a negligible end are HiGHS' -----
+
+
+def _active_cases():
+    """`_l1_cases` and random LPs whose relaxation's vertex breaks some rows or bounds: Gaussian E
+    of 4 to 60 columns, rows that cut the vertex off by a little or much (some of them repeated
+    or combined with E's rows, as the grid's rows are), boxes tight on the vertex's entries."""
+    from planner.profile import grid
+
+    cases = list(_l1_cases())
+    rng = np.random.default_rng(5)
+    while len(cases) < 1200:
+        F = int(rng.choice([4, 5, 6, 8, 12, 16, 30, 60]))
+        E = rng.normal(size=(3, F))
+        e = rng.normal(size=3)
+        rel = grid._relaxed(E, e)
+        if rel is None:
+            continue
+        x0 = np.zeros(F)
+        x0[rel[0]] = rel[1]
+        m = int(rng.integers(1, 12))
+        G = rng.normal(size=(m, F))
+        G /= np.abs(G).max(axis=1)[:, None]
+        g = G @ x0 - rng.choice([1e-6, 1e-3, 0.1, 1.0], m) * np.abs(x0).sum() * rng.uniform(-0.5, 1.0, m)
+        if rng.random() < 0.3:  # a row that is a combination of another and E's: active with it
+            lam = rng.normal(size=3)
+            extra = G[:1] + lam @ E
+            s = np.abs(extra).max()
+            G, g = np.vstack([G, extra / s]), np.concatenate([g, (g[:1] + lam @ e) / s])
+        box = np.abs(x0).max() * rng.choice([0.5, 0.9, 2.0, 100.0])
+        lo, hi = -box * rng.uniform(0.5, 1.5, F), box * rng.uniform(0.5, 1.5, F)
+        cases.append((E, e, G, g, lo, hi))
+    return cases
+
+
+def _dual_of(E, G, g, lo, hi, x):
+    """|z|_1 of a dual that proves x (its support and every row or bound within 1e-12 of active):
+    what HiGHS' tolerance on a row (1e-10) can buy in cost, per unit of it."""
+    return 1.0 + np.abs(np.linalg.lstsq(E[:, np.flatnonzero(x)].T, np.sign(x[x != 0]), rcond=None)[0]).sum()
+
+
+def test_the_exact_optimum_with_active_rows_is_highs_and_exactly_feasible():
+    from planner.profile import grid
+
+    hits, refused = 0, 0
+    for k, (E, e, G, g, lo, hi) in enumerate(_active_cases()):
+        if E.shape[1] < 3 or np.abs(e).max() <= grid.NEGLIGIBLE_END:
+            continue
+        rel = grid._relaxed(E, e)
+        if rel is None or grid._l1_vertex(E, e, G, g, lo, hi, rel) is not None:
+            continue
+        x = grid._l1_active(E, e, G, g, lo, hi, rel)
+        want = _highs_l1(E, e, G, g, lo, hi)
+        if x is None:
+            refused += 1
+            continue
+        hits += 1
+        assert want is not None, k  # HiGHS finds an optimum where one is proved
+        # exactly feasible: the box and every row with no tolerance, E x = e to rounding
+        assert np.all(x >= lo) and np.all(x <= hi) and np.all(G @ x <= g), k
+        scale = np.abs(E).sum(axis=1) * max(np.abs(x).max(), 1e-300)
+        assert np.all(np.abs(E @ x - e) <= 1e-13 * scale + 1e-300), k
+        # some row or bound is active (else it is the vertex's case)
+        tol = 1e-11 * np.abs(x).sum()
+        assert np.any(np.abs(G @ x - g) <= tol * np.abs(G).max(axis=1, initial=0)) \
+            or np.any(np.abs(np.concatenate([x - lo, hi - x])) <= tol), k
+        # HiGHS' optimum is no cheaper but by what its tolerances buy, and it is the same point
+        cost, theirs = np.abs(x).sum(), np.abs(want).sum()
+        assert cost <= theirs * (1 + 1e-9) + 1e-8 * max(cost, 1e-3), (k, cost, theirs)
+        assert np.abs(x - want).max() <= 1e-6 * cost + 1e-8, (k, np.abs(x - want).max(), cost)
+    assert hits >= 300 and refused >= 20, (hits, refused)  # both ways taken, not vacuous
+
+
+def _an_active_case():
+    """An LP (E, e, G, g, lo, hi) of `_active_cases` that `_l1_active` answers, and its answer."""
+    from planner.profile import grid
+
+    for E, e, G, g, lo, hi in _active_cases()[372:]:
+        rel = grid._relaxed(E, e)
+        if rel is not None and grid._l1_vertex(E, e, G, g, lo, hi, rel) is None:
+            x = grid._l1_active(E, e, G, g, lo, hi, rel)
+            if x is not None and np.count_nonzero(x) >= 4:
+                return (E, e, G, g, lo, hi), x
+    raise AssertionError("no case")
+
+
+def test_a_tie_at_the_active_rows_is_left_to_highs():
+    """A column of the proved optimum's support given twice (the same coefficients in E, every
+    row and the box): the optimum may split its entry between the copies at the same cost, so it
+    is not unique and no answer is claimed; without the copy the answer stands."""
+    from planner.profile import grid
+
+    (E, e, G, g, lo, hi), x = _an_active_case()
+    for j in np.flatnonzero(x):
+        twice = (np.hstack([E, E[:, [j]]]), e, np.hstack([G, G[:, [j]]]), g, np.append(lo, lo[j]), np.append(hi, hi[j]))
+        rel = grid._relaxed(twice[0], e)
+        assert rel is None or grid._l1_active(*twice, rel) is None, j
+        # (HiGHS picks one of the optima: as cheap as the proved one)
+        assert np.abs(_highs_l1(*twice)).sum() <= np.abs(x).sum() * (1 + 1e-9)
+
+
+def test_an_infeasible_or_unproved_candidate_is_refused():
+    from planner.profile import grid
+
+    (E, e, G, g, lo, hi), x = _an_active_case()
+    rel = grid._relaxed(E, e)
+    # rows that no x meets (a G_0 x <= g_0 and -G_0 x <= -g_0 - 1): no answer, and HiGHS finds none
+    bad = (E, e, np.vstack([G, -G[:1]]), np.append(g, -g[0] - 1.0), lo, hi)
+    assert grid._l1_active(*bad, rel) is None and _highs_l1(*bad) is None
+    assert grid._l1_lp(*bad) is None
+    # a box that excludes the answer's entries (all of it but a sliver at 0): none claimed
+    narrow = (E, e, G, g, np.full_like(lo, -1e-9 * np.abs(x).max()), np.full_like(hi, 1e-9 * np.abs(x).max()))
+    got = grid._l1_active(*narrow, rel)
+    want = _highs_l1(*narrow)
+    assert got is None or (want is not None and np.abs(got - want).max() <= 1e-6 * np.abs(got).sum() + 1e-8)
+    # too few steps to reach it: refused, not the last iterate
+    saved = grid.ACTIVE_STEPS
+    try:
+        grid.ACTIVE_STEPS = 0
+        assert grid._l1_active(E, e, G, g, lo, hi, rel) is None
+    finally:
+        grid.ACTIVE_STEPS = saved
+    assert np.array_equal(grid._l1_active(E, e, G, g, lo, hi, rel), x)
+    # the relaxation's own vertex, feasible: not this path's (a tie there stays with HiGHS)
+    assert grid._l1_active(E, e, np.zeros((0, E.shape[1])), np.zeros(0), np.full(E.shape[1], -1e9),
+                           np.full(E.shape[1], 1e9), rel) is None
+
+
+def test_the_certificate_refuses_what_it_does_not_prove(monkeypatch):
+    """With the multipliers' and the gap's checks off, the path claims answers on the tied and
+    degenerate LPs that HiGHS answers otherwise: the checks are what keeps it HiGHS' answer."""
+    from planner.profile import grid
+
+    loose = 0
+    monkeypatch.setattr(grid, "UNIQUE_GAP", -1.0)
+    monkeypatch.setattr(grid, "MIN_MULTIPLIER", -np.inf)
+    for E, e, G, g, lo, hi in _active_cases():
+        if E.shape[1] < 3 or np.abs(e).max() <= grid.NEGLIGIBLE_END:
+            continue
+        rel = grid._relaxed(E, e)
+        if rel is None:
+            continue
+        x = grid._l1_active(E, e, G, g, lo, hi, rel)
+        want = _highs_l1(E, e, G, g, lo, hi)
+        if x is not None and want is not None and np.abs(x - want).max() > 1e-6 * np.abs(x).sum() + 1e-8:
+            loose += 1
+    assert loose >= 1  # (with the checks on, none: the test above)
+
+
+def test_a_negligible_end_is_x_0_where_highs_answers_it_to_its_tolerance():
+    from planner.profile import grid
+
+    rng = np.random.default_rng(8)
+    zeros = 0
+    for _ in range(300):
+        F = int(rng.choice([3, 5, 20, 80]))
+        E = rng.normal(size=(3, F))
+        E /= np.abs(E).max(axis=1)[:, None]
+        e = rng.normal(size=3) * 10.0 ** rng.uniform(-16, -9.5)
+        m = int(rng.integers(0, 6))
+        G = rng.normal(size=(m, F))
+        g = rng.uniform(-1e-3, 1.0, m) if rng.random() < 0.3 else rng.uniform(0, 1.0, m)
+        lo, hi = -rng.uniform(0.1, 2, F), rng.uniform(0.1, 2, F)
+        got = grid._l1_lp(E, e, G, g, lo, hi)
+        want = _highs_l1(E, e, G, g, lo, hi)
+        if np.abs(e).max() <= grid.ZERO_END and np.all(g >= 0):
+            zeros += 1
+            assert got is not None and not got.any()
+            # HiGHS' answer is 0 or within its tolerance of it: the end state met to 1e-10 either way
+            assert want is not None and np.abs(want).sum() <= 1e-9
+        elif (g < 0).any():  # 0 breaks a row: not answered by x = 0
+            assert got is None or np.all(G @ got <= g + 1e-10)
+    assert zeros >= 100
