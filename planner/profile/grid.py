@@ -476,14 +476,15 @@ def _quantile(g: np.ndarray, q: float) -> float:
 
 
 def _blocks(Ra: np.ndarray, Rv: np.ndarray, Rp: np.ndarray, *, p, v, a, base, f, q, tau, turns, J, A, V,
-            lo, hi) -> list[tuple[np.ndarray, list[tuple[float, np.ndarray]]]]:
+            lo, hi, Rm=None) -> list[tuple[np.ndarray, list[tuple[float, np.ndarray]]]]:
     """The inequality rows of `_solve_actuator` by kind, in the LP's order: (R (rows, F), [(sign,
     right-hand side (rows,)), ...]) with the row sign * R J <= rhs for each sign; unscaled.
     In every kind a row's coefficients do not decrease towards its first column (the free
     interval that ends first: the longest time since a change), so that column holds the row's
-    largest |R J| (`_row_scale`)."""
+    largest |R J| (`_row_scale`). Rm: the midpoints' rows when the caller has them (the same values)."""
     if q.size == base.size:  # the midpoints only: q is 0 .. n - 1, tau h / 2 (the same values, no gathers)
-        Rm = Rv[:-1] + Ra[:-1] * tau[:1, None] + np.where(q[:, None] == f[None, :], tau[:1, None] ** 2 / 2, 0.0)
+        if Rm is None:
+            Rm = Rv[:-1] + Ra[:-1] * tau[:1, None] + np.where(q[:, None] == f[None, :], tau[:1, None] ** 2 / 2, 0.0)
         vm = v[:-1] + a[:-1] * tau + base * tau * tau / 2
     else:
         Rm = Rv[q] + Ra[q] * tau[:, None] + np.where(q[:, None] == f[None, :], tau[:, None] ** 2 / 2, 0.0)
@@ -532,15 +533,22 @@ def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: f
         return base if (abs(p[-1] - p1) <= 1e-12 * max(1.0, abs(p1)) and abs(v[-1] - v1) <= 1e-12 * V
                         and abs(a[-1] - a1) <= 1e-12 * A) else None
     # response of the grid states to a unit jerk change on free interval f (columns)
-    k = np.arange(n + 1)[:, None]
-    m = (k - f[None, :] - 1) * h  # time since the end of the changed interval
-    after = m >= 0
-    Ra = np.where(after, h, 0.0)
-    Rv = np.where(after, h * h / 2 + h * m, 0.0)
+    # Entry (k, j) is a function of the whole intervals d = k - f_j - 1 since the change (0 for
+    # d < 0): each kind is a table over d = 0 .. n - 1 (m = d h, the time since the end of the
+    # changed interval), gathered, so every entry is the dense formulation's expression of m
+    # for the same m, bit for bit (tests/planner/profile/test_grid.py).
+    m = np.arange(n) * h
+    at = (n + np.arange(n + 1))[:, None] - f[None, :]  # entry (k, j) is table[n + 1 + d]
+    none = np.zeros(n + 1)
+    Ra = np.concatenate([none, np.full(n, h)])[at]
+    Rv = np.concatenate([none, h * h / 2 + h * m])[at]
     stroke = bool(np.isfinite(lo) or np.isfinite(hi))
     # the position's response: every row for the stroke's rows, else the end's (the same values)
-    mp = m if stroke else m[-1:]
-    Rp = np.where(mp >= 0, h ** 3 / 6 + h * h / 2 * mp + h * mp * mp / 2, 0.0)
+    if stroke:
+        Rp = np.concatenate([none, h ** 3 / 6 + h * h / 2 * m + h * m * m / 2])[at]
+    else:
+        mp = (n - f[None, :] - 1) * h
+        Rp = np.where(mp >= 0, h ** 3 / 6 + h * h / 2 * mp + h * mp * mp / 2, 0.0)
     # velocity inside interval q at time tau: v_q + a_q tau + j_q tau^2 / 2
     q = np.arange(n)
     tau = np.full(n, h / 2)
@@ -553,8 +561,12 @@ def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: f
             turns.append((side[:, None] * Ra[k], -side * a[k]))  # side * a_k <= 0
     # variables x = d / J (F), and |d| split as x = xp - xm; LP in (xp, xm) >= 0
     F = f.size
+    Rm = None
+    if q.size == n:  # the midpoints only (`_blocks`): Rv + Ra h / 2 after the change, (h / 2)^2 / 2 on it
+        t2 = h / 2
+        Rm = np.concatenate([none[:-1], [t2 * t2 / 2], (h * h / 2 + h * m) + h * t2])[at[:-1]]
     blocks = _blocks(Ra, Rv, Rp, p=p, v=v, a=a, base=base, f=f, q=q, tau=tau, turns=turns, J=J, A=A, V=V,
-                     lo=lo, hi=hi)
+                     lo=lo, hi=hi, Rm=Rm)
     # Per kind: each row scaled by its largest coefficient (HiGHS' tolerances are then relative),
     # rows without a finite bound or without a coefficient left out; g: the scaled bounds of
     # every row in the LP's order, `where`: (kind, sign, rows of the kind) of each run of g.
