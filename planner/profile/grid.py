@@ -569,15 +569,23 @@ def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: f
                      lo=lo, hi=hi, Rm=Rm)
     # Per kind: each row scaled by its largest coefficient (HiGHS' tolerances are then relative),
     # rows without a finite bound or without a coefficient left out; g: the scaled bounds of
-    # every row in the LP's order, `where`: (kind, sign, rows of the kind) of each run of g.
+    # every row in the LP's order, `where`: (kind, sign, rows of the kind (a slice where they
+    # are a run to the kind's end: most are), how many) of each run of g.
     scale, g, where = [], [], []
     for b, (R, sides) in enumerate(blocks):
         s = _row_scale(R, J)
         scale.append(s)
         for sign, rhs in sides:
-            rows = np.flatnonzero(np.isfinite(rhs) & (s != 0))
+            keep = np.isfinite(rhs) & (s != 0)
+            first = int(keep.argmax()) if keep.size else 0
+            if keep[first:].all():  # (most kinds: every row from the first change on, a view)
+                rows = slice(first, keep.size)
+                size = keep.size - first
+            else:
+                rows = np.flatnonzero(keep)
+                size = rows.size
             g.append(rhs[rows] / s[rows])
-            where.append((b, sign, rows))
+            where.append((b, sign, rows, size))
     g = np.concatenate(g)
     E = np.vstack([Rp[-1], Rv[-1], Ra[-1]]) * J
     # (at rest the expressions of before: -x, not 0 - x, whose zero has another sign)
@@ -590,9 +598,9 @@ def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: f
     def picked(mask: np.ndarray) -> np.ndarray:
         """The scaled rows of the LP's order where mask (over g) is True, in that order."""
         out, at = [], 0
-        for b, sign, rows in where:
-            sel = rows[mask[at:at + rows.size]]
-            at += rows.size
+        for b, sign, rows, size in where:
+            sel = rows.start + np.flatnonzero(mask[at:at + size]) if isinstance(rows, slice) else rows[mask[at:at + size]]
+            at += size
             if sel.size:
                 R = blocks[b][0][sel] * J / scale[b][sel, None]  # (R J)[sel] / s, as the dense stack's
                 out.append(R if sign > 0 else -R)
@@ -603,7 +611,7 @@ def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: f
         the dense G @ x; None where some row is that close to its bound g + 1e-10 (then only
         the dense product says on which side it is)."""
         Rx = [(R @ x) * J for R, _ in blocks]
-        y = np.concatenate([Rx[b][rows] / scale[b][rows] * sign for b, sign, rows in where])
+        y = np.concatenate([Rx[b][rows] / scale[b][rows] * sign for b, sign, rows, _ in where])
         band = _BAND * (F + 2) * float(np.abs(x).sum())
         return None if np.any(np.abs(y - (g + 1e-10)) <= band) else y
 
