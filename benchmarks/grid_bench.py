@@ -169,8 +169,8 @@ def main(argv: list[str] | None = None) -> None:
                 base = np.array([t[what, "old"] for t in sel]) * 1e3
                 call = f"trajectory({args.dt:g})" if what == "trajectory" else f"output({args.dt:g}) (grid)"
                 print(f"| {fam} | {len(sel)} | {call} | {np.median(new):.2f} | {np.percentile(new, 90):.2f} "
-                      f"| {np.median(base):.2f} | {np.percentile(base, 90):.2f} | {np.median(base) / np.median(new):.2f} "
-                      f"| {np.median(base / new):.2f} |")
+                      f"| {np.median(base):.2f} | {np.percentile(base, 90):.2f} "
+                      f"| {np.median(base) / np.median(new):.2f} | {np.median(base / new):.2f} |")
         print(f"\nHiGHS calls (one pass over the {len(rows)} problems): this code {highs[0]}, baseline {highs[1]}.")
         print(f"Grid motions: written durations equal on all {len(rows)} problems"
               + (f" but {len(mismatch)}: " + "; ".join(mismatch) if mismatch else "")

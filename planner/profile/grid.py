@@ -283,19 +283,20 @@ def _l1_active(E: np.ndarray, e: np.ndarray, G: np.ndarray, g: np.ndarray, lo: n
     The active rows are solved for a bound `shift` below their own (twice the rounding band
     `_BAND` (F + 2) |x|_1 of a row's product): a row that is a combination of the basis' rows
     (the velocity at every grid point of a cruise at v_max, after the last free interval) is
-    then on the feasible side of its bound, not above it by the rounding of the solve; the cost
-    this adds (mu shift, below 1e-14 |x|_1) is far below HiGHS' tolerances and is counted
-    in the dual bound below.
+    then on the feasible side of its bound, not above it by the rounding of the solve. The cost
+    this adds, mu shift, is held by the dual bound below to at most DUALITY_GAP |x|_1 (a larger
+    mu is refused), far below what HiGHS' tolerances (1e-10 a row) buy.
 
     The end is taken only under the certificate of `_l1_vertex`, extended by the rows: x exactly
     feasible (G x <= g, lo <= x <= hi with no tolerance), every x_S nonzero with its sign,
     every mu_i >= MIN_MULTIPLIER, |c_j| <= 1 - UNIQUE_GAP off S, |z|_1 <= MAX_DUAL and
     |x|_1 <= (y e - mu b_W) / max_j |c_j| (1 + DUALITY_GAP). Then every feasible x' has
     |x'|_1 >= c x' / max|c| >= (y e - mu A_W x') / max|c| >= (y e - mu b_W) / max|c| (as
-    mu >= 0, A_W x' <= b_W), so x is optimal; an optimal x' makes each step an equality: it is
-    0 off S (|c_j| < 1 there) and keeps every row of W active (mu > 0), so it solves the square
-    system of the basis, whose one solution is the optimum (x, to the shift): the optimum is
-    unique, and HiGHS finds it to its tolerances (tests/planner/profile/test_grid.py). A tie (an optimum that is not unique) fails the certificate and goes to
+    mu >= 0, A_W x' <= b_W), so x is optimal (to DUALITY_GAP); an optimal x' makes each step an
+    equality: it is 0 off S (|c_j| < 1 there) and keeps every row of W active (mu > 0), so it
+    solves the square system of the basis, whose one solution is the optimum (x, to the shift):
+    the optimum is unique, and HiGHS finds it to its tolerances (tests/planner/profile/
+    test_grid.py). A tie (an optimum that is not unique) fails the certificate and goes to
     HiGHS, which then picks among the optima as it did."""
     F, m = E.shape[1], g.size
     basis, xb, y, _ = relaxed
@@ -404,7 +405,8 @@ def _l1_lp(E: np.ndarray, e: np.ndarray, G: np.ndarray, g: np.ndarray, lo: np.nd
     there is no optimum: the exact vertex (`_l1_vertex`) when it is proved the optimum (most
     LPs of a plan: three columns meet the end state, no bound is active), the exact optimum
     with active rows (`_l1_active`) when it is proved the unique one, x = 0 when the end state
-    is met to HiGHS' tolerance (ZERO_END) and 0 meets every row and bound; else HiGHS (`_lp`) on the split x = xp - xm >= 0.
+    is met to HiGHS' tolerance (ZERO_END) and 0 meets every row and bound; else HiGHS (`_lp`)
+    on the split x = xp - xm >= 0.
 
     x = 0: with |e| <= ZERO_END (HiGHS' primal tolerance, 1e-10) x = 0 is feasible to HiGHS'
     tolerance and costs 0, the least any x can; HiGHS starts its simplex there (every split
@@ -599,7 +601,8 @@ def _solve_actuator(a_ref: np.ndarray, *, p0: float, v0: float, a0: float, p1: f
         """The scaled rows of the LP's order where mask (over g) is True, in that order."""
         out, at = [], 0
         for b, sign, rows, size in where:
-            sel = rows.start + np.flatnonzero(mask[at:at + size]) if isinstance(rows, slice) else rows[mask[at:at + size]]
+            part = mask[at:at + size]
+            sel = rows.start + np.flatnonzero(part) if isinstance(rows, slice) else rows[part]
             at += size
             if sel.size:
                 R = blocks[b][0][sel] * J / scale[b][sel, None]  # (R J)[sel] / s, as the dense stack's
