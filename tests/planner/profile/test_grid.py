@@ -608,3 +608,49 @@ def test_a_negligible_end_is_x_0_where_highs_answers_it_to_its_tolerance():
         elif (g < 0).any():  # 0 breaks a row: not answered by x = 0
             assert got is None or np.all(G @ got <= g + 1e-10)
     assert zeros >= 100
+
+
+def test_on_the_benchmark_problems_lps_every_exact_answer_is_highs():
+    """The LPs the plans of benchmarks/problems/ pose at 1 ms (every 8th problem): wherever x = 0,
+    the vertex or the active rows' optimum is taken, HiGHS' answer is the same to its
+    tolerances, and each exact path is taken on many of them (HiGHS keeps the rest: 3 of 93)."""
+    from pathlib import Path
+
+    from planner import plan
+    from planner.edge.scenario import Scenario
+    from planner.profile import grid
+
+    lps = []
+    orig = grid._l1_lp
+
+    def keep(*args):
+        lps.append(args)
+        return orig(*args)
+
+    root = Path(__file__).resolve().parents[3] / "benchmarks" / "problems"
+    grid._l1_lp = keep
+    try:
+        for path in sorted(root.glob("*.yaml"))[::8]:
+            plan(*Scenario.from_yaml(path).to_request()).output(1e-3)
+    finally:
+        grid._l1_lp = orig
+    taken = {"zero": 0, "vertex": 0, "active": 0, "highs": 0}
+    for k, (E, e, G, g, lo, hi) in enumerate(lps):
+        rel = grid._relaxed(E, e) if E.shape[1] >= 3 and np.abs(e).max() > grid.NEGLIGIBLE_END else None
+        got = grid._l1_lp(E, e, G, g, lo, hi)
+        if got is not None and not got.any():
+            path = "zero"
+        elif rel is not None and grid._l1_vertex(E, e, G, g, lo, hi, rel) is not None:
+            path = "vertex"
+        elif rel is not None and grid._l1_active(E, e, G, g, lo, hi, rel) is not None:
+            path = "active"
+        else:
+            taken["highs"] += 1
+            continue
+        taken[path] += 1
+        want = _highs_l1(E, e, G, g, lo, hi)
+        assert want is not None, (k, path)
+        cost = np.abs(got).sum()
+        assert np.abs(got - want).max() <= 1e-6 * cost + 1e-9, (k, path, np.abs(got - want).max(), cost)
+        assert np.all(G @ got <= g) and np.all(got >= lo) and np.all(got <= hi), (k, path)
+    assert taken["zero"] >= 5 and taken["vertex"] >= 20 and taken["active"] >= 10, taken  # not vacuous
