@@ -31,6 +31,7 @@ from kinematics import FULL_COORDS, MODE_NUMBERS, Mode, Robot, Uncertainty, mani
 
 from planner.model import jerk_profile
 from planner.model.motion import Motion, Node, NodeKind
+from planner.model.arrays import unique
 from planner.model.segment import SegmentResult
 from planner.model.problem import (MAX_DT, MIN_DT, Limits, PlanRequest, check_flag, check_instance,
                                    check_number)
@@ -191,7 +192,7 @@ def dense_times(seg: SegmentResult) -> np.ndarray:
     frac = (np.arange(total) - np.repeat(first, per)) / np.repeat(per, per)
     inner = t[piece] + frac * h[piece]
     peaks = jerk_profile.interval_extrema_times(t, seg.a, seg.j)
-    return np.unique(np.concatenate([inner, t, peaks]))
+    return unique(np.concatenate([inner, t, peaks]))
 
 
 def dk_candidates(robot: Robot, mode: Mode, rho: np.ndarray, sigma) -> np.ndarray:
@@ -835,7 +836,7 @@ def _check_columns(ctx: Context, traj, dt: float | None, out: list[Violation]) -
             q = int(np.argmax(bad))
             _add(out, Check.GRID, None, t[q], t[q], q * dt, f"row {q} is not on the output grid of dt = {dt:g} s "
                  "(the rows are t = 0, dt, 2 dt, ...)")
-    for m in np.unique(traj.mode):
+    for m in unique(traj.mode):
         sel = np.flatnonzero(traj.mode == m)
         spec = ctx.robot.model(int(m)).spec
         locked = [q for q, c in enumerate(FULL_COORDS) if c not in spec.coords]
@@ -850,7 +851,7 @@ def _check_columns(ctx: Context, traj, dt: float | None, out: list[Violation]) -
 
 def _check_determinants(ctx: Context, traj, poses: np.ndarray, out: list[Violation]) -> None:
     """The det_a and det_b columns are the robot's at the row's pose, rho and mode."""
-    for m in np.unique(traj.mode):
+    for m in unique(traj.mode):
         sel = np.flatnonzero(traj.mode == m)
         for name, fn, col in (("det_a", ctx.robot.det_a, traj.det_a), ("det_b", ctx.robot.det_b, traj.det_b)):
             ref = fn(int(m), poses[sel], traj.rho[sel])
@@ -874,7 +875,7 @@ def rows_to_motion(ctx: Context, traj, out: list[Violation]):
     n = len(t)
     rest = _rows_at_rest(ctx, v, a)
     poses = np.empty((n, 3))
-    for m in np.unique(traj.mode):
+    for m in unique(traj.mode):
         sel = traj.mode == m
         poses[sel] = robot.from_full(int(m), traj.pose[sel], tol=np.inf)
     seg = np.asarray(traj.segment, int)

@@ -19,6 +19,7 @@ import numpy as np
 from kinematics import FULL_COORDS, Mode, Robot
 
 from planner.model import jerk_profile
+from planner.model.arrays import unique
 from planner.model.segment import SegmentResult
 from planner.model.trajectory import Trajectory
 
@@ -196,7 +197,7 @@ class Motion:
         full = np.empty((len(modes), 4))
         det_a = np.empty(len(modes))
         det_b = np.empty(len(modes))
-        for m in np.unique(modes):
+        for m in unique(modes):
             sel = modes == m
             full[sel] = robot.to_full(int(m), poses[sel])
             det_a[sel] = robot.det_a(int(m), poses[sel], rho[sel])

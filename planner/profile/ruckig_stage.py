@@ -27,6 +27,7 @@ from ruckig import Trajectory as RuckigTrajectory
 
 from kinematics import Mode
 
+from planner.model.arrays import unique
 from planner.model.segment import SegmentResult
 from planner.errors import ProfileError
 from planner.model.problem import Limits
@@ -107,7 +108,7 @@ class SegmentPhases:
         t_ref (n,) (from the segment's start), interpolated to the knots as the DK reference.
         `start_state`: (rho, v, a) (3,) each of a moving start, kept exactly (else at rest)."""
         edges = np.concatenate([[0.0, self.T], (self.t0 + self.dur)[self.dur > 0], self.t0[self.dur > 0]])
-        edges = np.unique(np.clip(edges, 0.0, self.T))
+        edges = unique(np.clip(edges, 0.0, self.T))
         knots = edges[np.concatenate([[True], np.diff(edges) > MERGE_TOL])]
         knots[-1] = self.T
         if len(knots) == 1:
