@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import functools
 import math
+from dataclasses import dataclass
 from typing import Callable
 
 import casadi as ca
@@ -317,14 +318,15 @@ def interval_program(fun: ca.Function) -> list[tuple]:
     return program
 
 
-def _translate(fun: ca.Function) -> list[str]:
-    """Body lines running `interval_program(fun)` on intervals: input element k of input i is
-    (c{i}_{k}l, c{i}_{k}h), register r is (l{r}, h{r}); outputs go to (o{j}l[:, nz], o{j}h[:, nz])."""
+def _translate_steps(steps) -> list[str]:
+    """Body lines running the program `steps` (`interval_program`'s) on intervals: input element
+    k of input i is (c{i}_{k}l, c{i}_{k}h), register r is (l{r}, h{r}); outputs go to
+    (o{j}l[:, nz], o{j}h[:, nz])."""
     def ref(a: Operand) -> tuple[str, str]:
         return (_literal(a[1]), _literal(a[2])) if a[0] == "c" else (f"l{a[1]}", f"h{a[1]}")
 
     lines: list[str] = []
-    for step in interval_program(fun):
+    for step in steps:
         kind = step[0]
         if kind == "input":
             _, r, i, k = step
@@ -365,45 +367,89 @@ Compiled = Callable[[int, np.ndarray, np.ndarray, np.ndarray, np.ndarray], None]
 packed as (n, sum of input sizes) and the outputs as (n, sum of output sizes), C order."""
 
 
-def interval_function(fun: ca.Function, compiled: Compiled | None = None) -> Callable[..., list[Interval]]:
-    """Translate an SX Function with dense vector inputs into a batched interval function.
+@dataclass(frozen=True)
+class Program:
+    """An SX Function's interval program (`interval_program`) and what its evaluators need of
+    the Function besides (names and shapes): what `kinematics.model_cache` stores on disk, so
+    that a process whose models are cached neither derives the parametric Functions nor
+    translates them again. `out_shapes`: (rows, cols) per output; `sizes_in`: the number of
+    elements of each (dense) input."""
+
+    name: str
+    names_in: tuple[str, ...]
+    sizes_in: tuple[int, ...]
+    out_shapes: tuple[tuple[int, int], ...]
+    steps: tuple[tuple, ...]
+
+    def data(self) -> dict:
+        """The fields as plain Python values (tuples, strings, ints, floats): `from_data` reads
+        them back equal (floats exactly, -0.0 and infinities included)."""
+        return {"name": self.name, "names_in": self.names_in, "sizes_in": self.sizes_in,
+                "out_shapes": self.out_shapes, "steps": self.steps}
+
+    @classmethod
+    def from_data(cls, data: dict) -> "Program":
+        return cls(str(data["name"]), tuple(data["names_in"]), tuple(int(n) for n in data["sizes_in"]),
+                   tuple((int(r), int(c)) for r, c in data["out_shapes"]), tuple(data["steps"]))
+
+
+def _frozen(step):
+    """A program step with its lists as tuples (hashable, and what a cached one reads back)."""
+    return tuple(_frozen(x) if isinstance(x, (list, tuple)) else x for x in step)
+
+
+def program_of(fun: ca.Function) -> Program:
+    """The `Program` of an SX Function with dense vector inputs."""
+    if not fun.is_a("SXFunction"):
+        raise TypeError("interval_function needs an SX Function")
+    return Program(fun.name(), tuple(fun.name_in(i) for i in range(fun.n_in())),
+                   tuple(fun.sparsity_in(i).numel() for i in range(fun.n_in())),
+                   tuple((fun.sparsity_out(j).size1(), fun.sparsity_out(j).size2()) for j in range(fun.n_out())),
+                   tuple(_frozen(step) for step in interval_program(fun)))
+
+
+def interval_function(fun: ca.Function | Program, compiled: Compiled | None = None) -> Callable[..., list[Interval]]:
+    """Translate an SX Function with dense vector inputs (or its `Program`, e.g. a cached one)
+    into a batched interval function.
 
     The result takes, for every input i, two arrays lo_i, hi_i of shape (..., n_i) (leading
     shapes broadcast), and returns one (lo, hi) per output, shaped like `to_numpy`'s outputs:
     (..., rows, cols) with unit column dimensions dropped. Each output interval encloses the
     exact (real) value of the output over the input boxes. `compiled`: the same program as
     compiled code (`kinematics.interval_c`), run instead of the numpy translation (the checks
-    of the arguments and the shapes of the results are this function's either way)."""
-    if not fun.is_a("SXFunction"):
-        raise TypeError("interval_function needs an SX Function")
-    n_in, n_out = fun.n_in(), fun.n_out()
-    sizes_in = [fun.sparsity_in(i).numel() for i in range(n_in)]
-    body = _translate(fun)
-    args = ", ".join(f"in{i}l, in{i}h" for i in range(n_in))
-    outs = ", ".join(f"o{j}l, o{j}h" for j in range(n_out))
-    lines = [f"def _run({args}, {outs}):"]
-    for i in range(n_in):
-        for k in range(sizes_in[i]):
-            lines.append(f"    c{i}_{k}l = in{i}l[:, {k}]; c{i}_{k}h = in{i}h[:, {k}]")
-    lines += ["    " + line for line in body] or ["    pass"]
+    of the arguments and the shapes of the results are this function's either way; the numpy
+    translation is then not made)."""
+    prog = fun if isinstance(fun, Program) else program_of(fun)
+    fname = prog.name
+    n_in, n_out = len(prog.sizes_in), len(prog.out_shapes)
+    sizes_in = list(prog.sizes_in)
     run = None
-    if compiled is None:  # the numpy translation is run only without a compiled program
+    source = ""
+    if compiled is None:  # the numpy translation is made and run only without a compiled program
+        args = ", ".join(f"in{i}l, in{i}h" for i in range(n_in))
+        outs = ", ".join(f"o{j}l, o{j}h" for j in range(n_out))
+        lines = [f"def _run({args}, {outs}):"]
+        for i in range(n_in):
+            for k in range(sizes_in[i]):
+                lines.append(f"    c{i}_{k}l = in{i}l[:, {k}]; c{i}_{k}h = in{i}h[:, {k}]")
+        lines += ["    " + line for line in _translate_steps(prog.steps)] or ["    pass"]
+        source = "\n".join(lines)
         namespace: dict = dict(globals())
-        exec(compile("\n".join(lines), f"<interval:{fun.name()}>", "exec"), namespace)  # noqa: S102
+        exec(compile(source, f"<interval:{fname}>", "exec"), namespace)  # noqa: S102
         run = namespace["_run"]
-    out_shapes = [(fun.sparsity_out(j).size1(), fun.sparsity_out(j).size2()) for j in range(n_out)]
+    out_shapes = list(prog.out_shapes)
     out_cuts = np.cumsum([rows * cols for rows, cols in out_shapes])[:-1]
     total_out = sum(rows * cols for rows, cols in out_shapes)
 
     def evaluate(*bounds: np.ndarray) -> list[Interval]:
         if len(bounds) != 2 * n_in:
-            raise TypeError(f"{fun.name()}: expected {2 * n_in} arrays (lo, hi per input), "
+            raise TypeError(f"{fname}: expected {2 * n_in} arrays (lo, hi per input), "
                             f"got {len(bounds)}")
         arrays = [np.asarray(b, dtype=float) for b in bounds]
         for i, size in enumerate(sizes_in):
             for a, side in ((arrays[2 * i], "lo"), (arrays[2 * i + 1], "hi")):
                 if a.ndim == 0 or a.shape[-1] != size:
-                    raise ValueError(f"{fun.name()}: input {fun.name_in(i)} {side} has shape "
+                    raise ValueError(f"{fname}: input {prog.names_in[i]} {side} has shape "
                                      f"{a.shape}, expected (..., {size})")
         shape = np.broadcast_shapes(*[a.shape[:-1] for a in arrays])
         n = int(np.prod(shape, dtype=np.int64))
@@ -411,7 +457,7 @@ def interval_function(fun: ca.Function, compiled: Compiled | None = None) -> Cal
         for i in range(n_in):
             lo, hi = flat[2 * i], flat[2 * i + 1]
             if np.any(lo > hi):
-                raise ValueError(f"{fun.name()}: input {fun.name_in(i)} has lo > hi")
+                raise ValueError(f"{fname}: input {prog.names_in[i]} has lo > hi")
         if compiled is not None:
             packed_lo = np.concatenate(flat[0::2], axis=1) if n_in > 1 else np.ascontiguousarray(flat[0])
             packed_hi = np.concatenate(flat[1::2], axis=1) if n_in > 1 else np.ascontiguousarray(flat[1])
@@ -427,7 +473,7 @@ def interval_function(fun: ca.Function, compiled: Compiled | None = None) -> Cal
             pairs = [sanitize(results[2 * j], results[2 * j + 1]) for j in range(n_out)]
         return shape_outputs(out_shapes, shape, pairs)
 
-    evaluate.__name__ = f"interval_{fun.name()}"
-    evaluate.source = "\n".join(lines)  # type: ignore[attr-defined]
+    evaluate.__name__ = f"interval_{fname}"
+    evaluate.source = source  # type: ignore[attr-defined]  # "" with a compiled program
     evaluate.compiled = compiled is not None  # type: ignore[attr-defined]
     return evaluate

@@ -94,11 +94,13 @@ def _library():
         return None, f"kinematics._interval_kernels could not be loaded: {exc}"
 
 
-def _checked(digest: str, functions: dict[str, list], want: Callable[[], str], what: str):
+def _checked(digest: str, functions: dict[str, list], want: Callable[[], str], what: str,
+             mode: Mode | None = None):
     """The library's ctypes functions named in `functions` (name -> argtypes; no result), when
     the digest the library was built with (the C string `digest`) is `want()`, the digest of
     the source the generator writes now; else None, with the reason (no library, no such
-    kernel, a stale build)."""
+    kernel, a stale build). `mode`: the kernel's mode, whose parametric cache entry
+    (`model_cache.parametric`) may hold that digest already (then the source is not generated)."""
     import ctypes
 
     lib, why = _library()
@@ -109,7 +111,8 @@ def _checked(digest: str, functions: dict[str, list], want: Callable[[], str], w
         built = ctypes.string_at(ctypes.addressof(ctypes.c_char.in_dll(lib, digest)))
     except (AttributeError, ValueError):
         return None, f"kinematics._interval_kernels has no kernel {next(iter(functions))}: rebuild with `pip install -e .`"
-    if built.decode(errors="replace") != want():
+    expected = _parametric(mode).digests.get(digest) if mode is not None else None
+    if built.decode(errors="replace") != (expected if expected is not None else want()):
         return None, (f"kinematics._interval_kernels is stale ({what} was built from other source): "
                       "run `python -m kinematics.interval_c` if the models changed, then `pip install -e .`")
     for name, argtypes in functions.items():
@@ -132,7 +135,7 @@ def _compiled(mode: Mode, name: str) -> tuple[iv.Compiled | None, str]:
 
     n_, p_ = _types()
     sym = symbol(mode, name)
-    fns, why = _checked(f"{sym}_digest", {sym: [n_] + [p_] * 4}, lambda: kernel(mode, name)[1], sym)
+    fns, why = _checked(f"{sym}_digest", {sym: [n_] + [p_] * 4}, lambda: kernel(mode, name)[1], sym, mode)
     if fns is None:
         return None, why
     fn = fns[sym]
@@ -160,7 +163,15 @@ def backend(mode: Mode | int = Mode.PLANAR_XY, name: str = "jacobians") -> str:
 def _evaluator(mode: Mode, name: str, use_c: bool) -> Callable[..., list[iv.Interval]]:
     """The interval function of the parametric Function, compiled or numpy."""
     run = _compiled(mode, name)[0] if use_c else None
-    return iv.interval_function(parametric_model(mode)[name], compiled=run)
+    return iv.interval_function(_parametric(mode).programs[name], compiled=run)
+
+
+def _parametric(mode: Mode):
+    """The parametric programs and kernel digests of `mode` (`model_cache.parametric`: from
+    the disk cache when it holds them, else derived from `symbolic.parametric_model`)."""
+    from .model_cache import parametric  # noqa: PLC0415 (model_cache imports kinematics.interval)
+
+    return parametric(Mode(int(mode)))
 
 
 _WARNED: set[str] = set()
@@ -242,8 +253,7 @@ def _packed_many(mode: Mode, names: tuple[str, ...], g_lo: np.ndarray,
     [g_lo, g_hi] (5,)."""
     parts = []
     for name in names:
-        f = parametric_model(mode)[name]
-        shapes = [(f.sparsity_out(j).size1(), f.sparsity_out(j).size2()) for j in range(f.n_out())]
+        shapes = list(_parametric(mode).programs[name].out_shapes)
         cuts = np.cumsum([r * c for r, c in shapes])
         parts.append((name, _compiled(mode, name)[0], shapes, [0, *cuts[:-1]], cuts, int(cuts[-1])))
 
@@ -272,8 +282,8 @@ def _packed(mode: Mode, name: str, g_lo: np.ndarray, g_hi: np.ndarray) -> Callab
     generic `interval_function` wrapper's checks and copies cost more than the kernel on the
     few boxes of a bisection level). Same results as `interval_function(..., compiled=...)`."""
     run = _compiled(mode, name)[0]
-    f = parametric_model(mode)[name]
-    out_shapes = [(f.sparsity_out(j).size1(), f.sparsity_out(j).size2()) for j in range(f.n_out())]
+    f = _parametric(mode).programs[name]
+    out_shapes = list(f.out_shapes)
     cuts = np.cumsum([r * c for r, c in out_shapes])
     width = int(cuts[-1])
     n_g = g_lo.size
@@ -282,7 +292,7 @@ def _packed(mode: Mode, name: str, g_lo: np.ndarray, g_hi: np.ndarray) -> Callab
         arrays = [np.asarray(a, dtype=float) for a in (X_lo, X_hi, rho_lo, rho_hi)]
         for a, what in zip(arrays, ("X lo", "X hi", "rho lo", "rho hi")):
             if a.ndim == 0 or a.shape[-1] != 3:
-                raise ValueError(f"{f.name()}: input {what} has shape {a.shape}, expected (..., 3)")
+                raise ValueError(f"{f.name}: input {what} has shape {a.shape}, expected (..., 3)")
         shape = np.broadcast_shapes(*[a.shape[:-1] for a in arrays])
         n = int(np.prod(shape, dtype=np.int64))
         lo = np.empty(shape + (6 + n_g,))
@@ -291,7 +301,7 @@ def _packed(mode: Mode, name: str, g_lo: np.ndarray, g_hi: np.ndarray) -> Callab
         lo[..., 6:], hi[..., 6:] = g_lo, g_hi
         if np.any(lo > hi):
             what = "X" if np.any(lo[..., :3] > hi[..., :3]) else "rho"
-            raise ValueError(f"{f.name()}: input {what} has lo > hi")
+            raise ValueError(f"{f.name}: input {what} has lo > hi")
         out_lo, out_hi = np.zeros((n, width)), np.zeros((n, width))
         run(n, lo, hi, out_lo, out_hi)
         starts = [0, *cuts[:-1]]
@@ -307,7 +317,7 @@ def _compiled_krawczyk(mode: Mode):
 
     n_, p_ = _types()
     sym = symbol(mode, "krawczyk")
-    fns, why = _checked(f"{sym}_digest", {sym: [n_] * 3 + [p_] * 18}, lambda: source_of(mode)[1], sym)
+    fns, why = _checked(f"{sym}_digest", {sym: [n_] * 3 + [p_] * 18}, lambda: source_of(mode)[1], sym, mode)
     return (None, why) if fns is None else (fns[sym], "")
 
 
@@ -352,7 +362,7 @@ def _compiled_newton(mode: Mode):
 
     n_, p_ = _types()
     sym = symbol(mode, "newton")
-    fns, why = _checked(f"{sym}_digest", {sym: [n_] * 2 + [p_] * 3}, lambda: source_of(mode)[1], sym)
+    fns, why = _checked(f"{sym}_digest", {sym: [n_] * 2 + [p_] * 3}, lambda: source_of(mode)[1], sym, mode)
     return (None, why) if fns is None else (fns[sym], "")
 
 
@@ -433,7 +443,7 @@ def _compiled_pose(mode: Mode):
     n_, p_ = _types()
     sym = symbol(mode, "pose")
     fns, why = _checked(f"{sym}_digest", {f"{sym}_inverse": [n_] + [p_] * 4, f"{sym}_spread": [n_] * 2 + [p_] * 9},
-                        lambda: source_of(mode)[1], sym)
+                        lambda: source_of(mode)[1], sym, mode)
     return (None, why) if fns is None else ((fns[f"{sym}_inverse"], fns[f"{sym}_spread"]), "")
 
 

@@ -32,6 +32,18 @@ written anew. Writes go to a temporary file in the same directory, then `os.repl
 concurrent processes (mmpr-plan --jobs workers) each see a whole entry or none, and two
 that derive the same model write the same bytes. When an entry is written, the entries not
 written for `MAX_AGE_S` and all but the `MAX_ENTRIES` newest are removed (`_prune`).
+
+Beside the models, one parametric entry per mode, `p<mode>-<key[:32]>.py` (`parametric`): the
+interval programs of the mode's parametric Functions (`interval.Program`: the steps
+`interval.interval_program` makes, with the Functions' names and shapes) and the digests of
+the C source `kinematics.interval_c` generates for the mode's compiled kernels, as Python
+literals. With it a process neither derives the parametric models (`symbolic.parametric_model`)
+nor translates them, nor generates the C source to check that the compiled kernels are not
+stale (`kinematics.kernels`). Its key (`parametric_key`) is that of a model's without the
+geometry (the lengths are an input of those Functions): the format, the mode and
+`code_version`, which covers every input of the programs and of the generated source (the
+kinematics sources, interval_c.py among them, and CasADi's and numpy's versions). It is
+trusted, written and pruned as a model's entry.
 """
 
 from __future__ import annotations
@@ -50,13 +62,14 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 
+from . import interval as iv
 from .geometry import Geometry
 from .modes import Mode, spec
 from .numpy_eval import from_chunk
 from .symbolic import ModeModel, derive_mode_model
 
-FORMAT = 2
-"""Version of the entry layout written here (part of the key)."""
+FORMAT = 3
+"""Version of the entry layout written here (part of the key). 3: the parametric entries."""
 
 MAGIC = "# mmpr kinematic model cache (kinematics.model_cache): generated; safe to delete"
 MAX_AGE_S = 30 * 24 * 3600.0
@@ -158,8 +171,9 @@ def _private(st: os.stat_result) -> bool:
     return getuid is None or (st.st_uid == getuid() and not st.st_mode & 0o022)
 
 
-def _load(path: Path, key: str, geometry: Geometry, mode: Mode) -> ModeModel | None:
-    """The model in the entry at `path` if it is trusted (module doc), else None."""
+def _trusted_module(path: Path, key: str, name: str):
+    """The module of the entry at `path` if it is trusted (module doc: private file and
+    directory, MAGIC, the key, the body's SHA-256), executed under `name`; else None."""
     try:
         if not (_private(os.stat(path.parent)) and _private(os.stat(path))):
             return None
@@ -170,12 +184,18 @@ def _load(path: Path, key: str, geometry: Geometry, mode: Mode) -> ModeModel | N
     if (len(head) != 4 or head[0] != MAGIC.encode() or head[1] != f"# key: {key}".encode()
             or head[2] != f"# sha256: {hashlib.sha256(head[3]).hexdigest()}".encode()):
         return None
+    # importlib's loader: its bytecode cache in __pycache__/ spares compiling the body
+    module_spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(module_spec)
+    module_spec.loader.exec_module(module)
+    return module if module.KEY == key else None
+
+
+def _load(path: Path, key: str, geometry: Geometry, mode: Mode) -> ModeModel | None:
+    """The model in the entry at `path` if it is trusted (module doc), else None."""
     try:
-        # importlib's loader: its bytecode cache in __pycache__/ spares compiling the chunks
-        module_spec = importlib.util.spec_from_file_location(f"_mmpr_model_cache_m{int(mode)}", path)
-        module = importlib.util.module_from_spec(module_spec)
-        module_spec.loader.exec_module(module)
-        if module.KEY != key or not set(module.CASADI) == set(module.CHUNKS) == set(module.SOURCES) == set(module.PLANS):
+        module = _trusted_module(path, key, f"_mmpr_model_cache_m{int(mode)}")
+        if module is None or not set(module.CASADI) == set(module.CHUNKS) == set(module.SOURCES) == set(module.PLANS):
             return None
         model = ModeModel(geometry=geometry, spec=spec(mode), **module.META)
         for name, text in module.CASADI.items():
@@ -188,6 +208,107 @@ def _load(path: Path, key: str, geometry: Geometry, mode: Mode) -> ModeModel | N
                                            plan if plan is not None else False)
         return model
     except Exception:  # noqa: BLE001 - a damaged entry (valid digest, bad content) is rebuilt, not fatal
+        return None
+
+
+# -- the parametric entries -------------------------------------------------------------------
+@dataclasses.dataclass(frozen=True)
+class Parametric:
+    """What the interval evaluators (`kinematics.kernels`) need of a mode's parametric model
+    (`symbolic.parametric_model`, the same for every geometry): the interval program of each of
+    its Functions (`interval.Program`, by PARAMETRIC_FUNCTIONS name), and `digests`: the digest
+    of the C source `kinematics.interval_c` generates now for each of the mode's compiled
+    kernels, by the name of the digest's C string (``mmpr_m2_F_digest``), which the stale-build
+    check compares with the library's. Empty when the cache is off: the check then generates
+    the source itself."""
+
+    programs: dict[str, iv.Program]
+    digests: dict[str, str]
+
+
+def parametric_key(mode: Mode) -> str:
+    """The key (hex SHA-256) of the parametric entry of `mode` for this code: no geometry (the
+    lengths are an input of the parametric model), the rest as `entry_key`."""
+    return hashlib.sha256(f"format {FORMAT}; parametric; mode {int(mode)}; code {code_version()}".encode()).hexdigest()
+
+
+@lru_cache(maxsize=None)
+def parametric(mode: Mode) -> Parametric:
+    """The parametric programs and kernel digests of `mode`: the cache's entry
+    ``p<mode>-<key[:32]>.py`` if it holds a trusted one (as `load_or_derive`'s), else derived
+    (the parametric model, its programs, the kernels' C source) and, if the cache is on,
+    written to it. A cached Program equals the derived one, step for step."""
+    mode = Mode(int(mode))
+    directory = cache_dir()
+    if directory is None:
+        return Parametric(_derived_programs(mode), {})
+    key = parametric_key(mode)
+    path = directory / f"p{int(mode)}-{key[:32]}.py"
+    try:
+        shared = not _private(os.stat(directory))
+    except OSError:
+        shared = False
+    found = None if shared else _load_parametric(path, key, mode)
+    if found is not None:
+        return found
+    found = Parametric(_derived_programs(mode), {})
+    if shared:
+        return found
+    try:
+        found = Parametric(found.programs, _kernel_digests(mode))
+        _store(path, parametric_text(found, key))
+    except OSError:  # read-only or full: derived again by the next run
+        pass
+    except Exception:  # noqa: BLE001 - no C source for a program: the check generates it itself
+        found = Parametric(found.programs, {})
+    return found
+
+
+def _derived_programs(mode: Mode) -> dict[str, iv.Program]:
+    from .symbolic import PARAMETRIC_FUNCTIONS, parametric_model  # noqa: PLC0415
+
+    functions = parametric_model(mode)
+    return {name: iv.program_of(functions[name]) for name in PARAMETRIC_FUNCTIONS}
+
+
+def _kernel_digests(mode: Mode) -> dict[str, str]:
+    """The digests of the C source of `mode`'s compiled kernels (`Parametric.digests`)."""
+    from . import interval_c  # noqa: PLC0415 (only where an entry is written)
+    from .symbolic import PARAMETRIC_FUNCTIONS  # noqa: PLC0415
+
+    digests = {f"{interval_c.symbol(mode, name)}_digest": interval_c.kernel(mode, name)[1]
+               for name in PARAMETRIC_FUNCTIONS}
+    for kind, source_of in (("krawczyk", interval_c.krawczyk_kernel), ("newton", interval_c.newton_kernel),
+                            ("pose", interval_c.pose_kernel)):
+        digests[f"{interval_c.symbol(mode, kind)}_digest"] = source_of(mode)[1]
+    return digests
+
+
+def parametric_text(entry: Parametric, key: str) -> str:
+    """The text of the parametric entry `entry` under `key`: the header of `entry_text`, then a
+    module of literals (the programs' `Program.data()`, the digests); `inf` and `nan` are
+    names bound in it (repr writes the folded constants' infinities so)."""
+    body = ["inf = float('inf')", "nan = float('nan')", "", f"KEY = {key!r}", "PROGRAMS = {"]
+    body += [f"    {name!r}: {prog.data()!r}," for name, prog in entry.programs.items()]
+    body += ["}", "DIGESTS = {"]
+    body += [f"    {sym!r}: {dig!r}," for sym, dig in entry.digests.items()]
+    body += ["}", ""]
+    text = "\n".join(body)
+    return f"{MAGIC}\n# key: {key}\n# sha256: {hashlib.sha256(text.encode()).hexdigest()}\n{text}"
+
+
+def _load_parametric(path: Path, key: str, mode: Mode) -> Parametric | None:
+    """The parametric entry at `path` if it is trusted and whole, else None."""
+    from .symbolic import PARAMETRIC_FUNCTIONS  # noqa: PLC0415
+
+    try:
+        module = _trusted_module(path, key, f"_mmpr_model_cache_p{int(mode)}")
+        if module is None or set(module.PROGRAMS) != set(PARAMETRIC_FUNCTIONS):
+            return None
+        programs = {name: iv.Program.from_data(module.PROGRAMS[name]) for name in PARAMETRIC_FUNCTIONS}
+        digests = {str(k): str(v) for k, v in module.DIGESTS.items()}
+        return Parametric(programs, digests)
+    except Exception:  # noqa: BLE001 - a damaged entry is rebuilt, not fatal
         return None
 
 
@@ -220,11 +341,13 @@ def _prune(directory: Path, keep: Path) -> None:
         except OSError:  # removed meanwhile by another process
             return None
 
-    entries = sorted(((t, e) for e in directory.glob("m*.py") if (t := mtime(e)) is not None), reverse=True)
+    entries = sorted(((t, e) for pattern in ("m*.py", "p*.py") for e in directory.glob(pattern)
+                      if (t := mtime(e)) is not None), reverse=True)
     doomed = [e for k, (t, e) in enumerate(entries) if e != keep and (k >= MAX_ENTRIES or now - t > MAX_AGE_S)]
     doomed += [f for f in directory.glob(".tmp-*") if (t := mtime(f)) is not None and now - t > MAX_AGE_S]
     alive = {e.stem for _, e in entries} - {e.stem for e in doomed}
-    doomed += [pyc for pyc in directory.glob("__pycache__/m*.pyc") if pyc.name.split(".")[0] not in alive]
+    doomed += [pyc for pattern in ("__pycache__/m*.pyc", "__pycache__/p*.pyc") for pyc in directory.glob(pattern)
+               if pyc.name.split(".")[0] not in alive]
     for path in doomed:
         with suppress(OSError):
             path.unlink()

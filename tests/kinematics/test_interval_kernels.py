@@ -158,8 +158,21 @@ def test_without_the_library_auto_falls_back_and_c_is_an_error(monkeypatch):
         kernels._compiled.cache_clear()
 
 
+@pytest.fixture
+def generated_digests(monkeypatch):
+    """The stale-build check compares with the source generated now, not with the digests a
+    parametric cache entry holds (`model_cache.parametric`): the tests below change the
+    generator in-process, which in a real change of kinematics/ changes the entry's key."""
+    from kinematics import model_cache
+
+    monkeypatch.setenv("MMPR_NO_CACHE", "1")
+    model_cache.parametric.cache_clear()
+    yield
+    model_cache.parametric.cache_clear()
+
+
 @needs_c
-def test_a_kernel_built_from_other_source_is_refused(monkeypatch):
+def test_a_kernel_built_from_other_source_is_refused(monkeypatch, generated_digests):
     real = interval_c.kernel
     monkeypatch.setattr(interval_c, "kernel", lambda mode, name: (real(mode, name)[0], "0" * 32))
     kernels._compiled.cache_clear()
@@ -176,7 +189,7 @@ def test_a_kernel_built_from_other_source_is_refused(monkeypatch):
 
 @needs_c
 @pytest.mark.parametrize("which", ["krawczyk", "newton", "pose"])
-def test_a_krawczyk_or_newton_kernel_built_from_other_source_is_refused(which, monkeypatch):
+def test_a_krawczyk_or_newton_kernel_built_from_other_source_is_refused(which, monkeypatch, generated_digests):
     source, compiled, cached = {"krawczyk": ("krawczyk_kernel", kernels.krawczyk_kernel, kernels._compiled_krawczyk),
                                 "newton": ("newton_kernel", kernels.newton_kernel, kernels._compiled_newton),
                                 "pose": ("pose_kernel", kernels.pose_kernels, kernels._compiled_pose)}[which]

@@ -243,3 +243,117 @@ def test_a_geometry_subclass_is_derived_never_cached(cache):
     plain = model_cache.load_or_derive(GEOMETRY, Mode(4))  # the same lengths: another model
     assert not np.array_equal(plain.numpy["F"](np.zeros(3), np.zeros(3))[0],
                               model.numpy["F"](np.zeros(3), np.zeros(3))[0])
+
+
+# -- the parametric entries (interval programs and kernel digests) ------------------------------
+def _parametric_fresh(mode: Mode) -> "model_cache.Parametric":
+    """`model_cache.parametric(mode)` from this process's cache directory, not its memo."""
+    model_cache.parametric.cache_clear()
+    try:
+        return model_cache.parametric(mode)
+    finally:
+        model_cache.parametric.cache_clear()
+
+
+def _boxes(prog, rng, n: int = 40) -> list[np.ndarray]:
+    """Random (lo, hi) per input (n, size) of a parametric program, widths 0 to 0.05."""
+    out = []
+    for size in prog.sizes_in:
+        lo = rng.uniform(-1.2, 1.2, (n, size)) if size == 3 else rng.uniform(0.1, 1.2, (n, size))
+        out += [lo, lo + rng.uniform(0.0, 0.05, (n, size)) * (rng.random((n, 1)) < 0.7)]
+    return out
+
+
+@pytest.mark.parametrize("mode", list(Mode))
+def test_a_cached_parametric_program_is_the_derived_one(cache, mode):
+    """Written, then read back by a fresh lookup: every program equals the one derived from
+    the parametric Function step for step (constants exactly), and its numpy and compiled
+    interval evaluators give the derived ones' bounds bit for bit; the entry's kernel digests
+    are those of the C source generated now."""
+    from kinematics import interval as iv
+    from kinematics import interval_c, kernels
+    from kinematics.symbolic import PARAMETRIC_FUNCTIONS, parametric_model
+
+    written = _parametric_fresh(mode)
+    assert len(list(cache.glob(f"p{int(mode)}-*.py"))) == 1
+    read = _parametric_fresh(mode)
+    assert read is not written
+    rng = np.random.default_rng(int(mode))
+    for name in PARAMETRIC_FUNCTIONS:
+        fun = parametric_model(mode)[name]
+        fresh = iv.program_of(fun)
+        assert read.programs[name] == fresh == written.programs[name], name
+        assert repr(read.programs[name].steps) == repr(fresh.steps)  # -0.0 and inf kept as such
+        boxes = _boxes(fresh, rng)
+        runs = [(None, "numpy")]
+        compiled = kernels._compiled(mode, name)[0]
+        if compiled is not None:
+            runs.append((compiled, "c"))
+        for run, what in runs:
+            want = interval_function(fun, compiled=run)(*boxes)
+            got = interval_function(read.programs[name], compiled=run)(*boxes)
+            assert len(got) == len(want)
+            for (gl, gh), (wl, wh) in zip(got, want):
+                assert gl.shape == wl.shape, (name, what)
+                assert gl.tobytes() == wl.tobytes() and gh.tobytes() == wh.tobytes(), (name, what)
+        sym = f"{interval_c.symbol(mode, name)}_digest"
+        assert read.digests[sym] == interval_c.kernel(mode, name)[1]
+    for kind, source_of in (("krawczyk", interval_c.krawczyk_kernel), ("newton", interval_c.newton_kernel),
+                            ("pose", interval_c.pose_kernel)):
+        assert read.digests[f"{interval_c.symbol(mode, kind)}_digest"] == source_of(mode)[1]
+
+
+def test_a_damaged_or_foreign_parametric_entry_is_rebuilt(cache):
+    _parametric_fresh(Mode(2))
+    (path,) = cache.glob("p2-*.py")
+    good = path.read_bytes()
+    i = good.rindex(b"'op'")  # a step of the last program, renamed: the digest no longer matches
+    path.write_bytes(good[:i] + b"'po'" + good[i + 4:])
+    key = model_cache.parametric_key(Mode(2))
+    assert model_cache._load_parametric(path, key, Mode(2)) is None
+    assert model_cache._load_parametric(path, model_cache.parametric_key(Mode(3)), Mode(2)) is None
+    _parametric_fresh(Mode(2))
+    assert path.read_bytes() == good  # rewritten whole
+    assert model_cache._load_parametric(path, key, Mode(2)) is not None
+    assert model_cache._load_parametric(path, model_cache.parametric_key(Mode(3)), Mode(2)) is None  # another key
+
+
+def test_the_parametric_key_follows_the_mode_and_the_code(cache, monkeypatch):
+    keys = {model_cache.parametric_key(m) for m in Mode}
+    assert len(keys) == 4 and not keys & {model_cache.entry_key(GEOMETRY, m) for m in Mode}
+    before = model_cache.parametric_key(Mode(1))
+    monkeypatch.setattr(model_cache, "code_version", lambda: "another version of the code")
+    assert model_cache.parametric_key(Mode(1)) != before
+
+
+def test_no_cache_derives_the_programs_and_leaves_the_digests_to_the_check(cache, monkeypatch):
+    monkeypatch.setenv("MMPR_NO_CACHE", "1")
+    entry = _parametric_fresh(Mode(1))
+    assert entry.digests == {} and set(entry.programs) and not cache.exists()
+
+
+CACHED_RUN = """
+import sys
+from kinematics import Robot, symbolic, interval_c
+calls = []
+for module, name in ((symbolic, "parametric_model"), (interval_c, "kernel"), (interval_c, "krawczyk_kernel")):
+    real = getattr(module, name)
+    setattr(module, name, lambda *a, real=real, name=name: calls.append(name) or real(*a))
+robot = Robot()
+X = robot.home_pose(2)
+lo, hi = robot.interval(2, "det_a")(X - 1e-3, X + 1e-3, robot.ik(2, X) - 1e-3, robot.ik(2, X) + 1e-3)[0]
+import json
+print(json.dumps([sorted(set(calls)), float(lo).hex(), float(hi).hex()]))
+"""
+
+
+@pytest.mark.subprocess
+def test_a_second_process_neither_derives_nor_generates_the_parametric_programs(cache):
+    root = Path(__file__).resolve().parents[2]
+    runs = [subprocess.run([sys.executable, "-c", CACHED_RUN], cwd=root, capture_output=True, text=True,
+                           timeout=120, env={**os.environ, "MMPR_CACHE_DIR": str(cache.parent)}) for _ in range(2)]
+    assert all(r.returncode == 0 for r in runs), [r.stderr for r in runs]
+    first, second = (json.loads(r.stdout) for r in runs)
+    assert "parametric_model" in first[0] and "kernel" in first[0]
+    assert second[0] == []  # the programs and the digests came from the entry
+    assert first[1:] == second[1:]  # the same bounds, bit for bit
