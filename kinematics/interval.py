@@ -27,8 +27,9 @@ import math
 from dataclasses import dataclass
 from typing import Callable
 
-import casadi as ca
 import numpy as np
+
+from ._deferred import casadi as ca
 
 Interval = tuple[np.ndarray, np.ndarray]
 
@@ -238,10 +239,19 @@ def sanitize(lo: np.ndarray, hi: np.ndarray) -> Interval:
     return np.where(bad, -_INF, lo), np.where(bad, _INF, hi)
 
 
-_BINARY = {ca.OP_ADD: "add", ca.OP_SUB: "sub", ca.OP_MUL: "mul", ca.OP_DIV: "div"}
-_UNARY = {ca.OP_NEG: "neg", ca.OP_TWICE: "twice", ca.OP_SQ: "sq", ca.OP_SQRT: "sqrt",
-          ca.OP_SIN: "sin", ca.OP_COS: "cos", ca.OP_INV: "inv", ca.OP_FABS: "fabs"}
-_OP_NAMES = {getattr(ca, n): n for n in dir(ca) if n.startswith("OP_")}
+_BINARY_NAMES = {"OP_ADD": "add", "OP_SUB": "sub", "OP_MUL": "mul", "OP_DIV": "div"}
+_UNARY_NAMES = {"OP_NEG": "neg", "OP_TWICE": "twice", "OP_SQ": "sq", "OP_SQRT": "sqrt",
+                "OP_SIN": "sin", "OP_COS": "cos", "OP_INV": "inv", "OP_FABS": "fabs"}
+"""The interval rule of each CasADi operation, by the name of its code (`_rules`: by the code)."""
+
+
+@functools.lru_cache(maxsize=1)
+def _rules() -> tuple[dict[int, str], dict[int, str], dict[int, str]]:
+    """(binary rules, unary rules, every operation's name) keyed by CasADi's operation codes:
+    made at the first translation (CasADi is loaded then, not when this module is)."""
+    return ({getattr(ca, op): rule for op, rule in _BINARY_NAMES.items()},
+            {getattr(ca, op): rule for op, rule in _UNARY_NAMES.items()},
+            {getattr(ca, n): n for n in dir(ca) if n.startswith("OP_")})
 
 
 def _literal(x: float) -> str:
@@ -261,6 +271,7 @@ def interval_program(fun: ca.Function) -> list[tuple]:
     functions (add, sub, mul, div, neg, twice, sq, sqrt, sin, cos, inv, fabs). A register is
     an interval (lo, hi). `interval_function` runs the program with numpy and
     `kinematics.interval_c` emits it as C: the one translation of both."""
+    _BINARY, _UNARY, _OP_NAMES = _rules()
     program: list[tuple] = []
     const: dict[int, tuple[float, float]] = {}  # registers known here (folded, enclosed)
     out_nz = [fun.sparsity_out(k).find() for k in range(fun.n_out())]

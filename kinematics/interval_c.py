@@ -29,7 +29,7 @@ import string
 import sys
 from pathlib import Path
 
-import casadi as ca
+from ._deferred import casadi as ca
 
 from . import interval as iv
 from .modes import ALL_MODES, Mode

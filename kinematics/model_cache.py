@@ -12,12 +12,16 @@ delete at any time.
 
 Key (`entry_key`): SHA-256 of the entry format, the geometry's lengths (`float.hex`: exact),
 the mode, and the code's version (`code_version`: the SHA-256 of every source file of the
-`kinematics` package, and the versions of CasADi, numpy and the Python implementation).
+`kinematics` package, and the versions of CasADi (from its distribution's metadata, which
+does not import it: `casadi_version`), numpy and the Python implementation).
 Another geometry, mode, a changed source file or another CasADi gets another entry; an
 entry is never updated in place.
 
 An entry is a generated Python module `m<mode>-<key[:32]>.py`: the CasADi Functions as
-`Function.serialize()` strings (read with `Function.deserialize`; nothing is unpickled),
+`Function.serialize()` strings (read with `Function.deserialize`; nothing is unpickled) and
+their names and shapes (a loaded model's Functions are `CachedFunction`s, deserialized at
+their first use: the numpy evaluators and the compiled kernels need only the shapes, so a
+process whose models are all cached never imports CasADi, ~25 ms),
 the numpy evaluators' chunk functions as the source `numpy_eval.chunk_source` generated (the
 very code `numpy_eval.to_numpy` compiles, so a cached model gives bit for bit the results of
 a derived one), the plans of their compiled point kernels (`point_c.PointPlan.data`: the
@@ -59,12 +63,12 @@ from contextlib import suppress
 from functools import lru_cache
 from pathlib import Path
 
-import casadi as ca
 import numpy as np
 
 from . import interval as iv
 from .geometry import Geometry
 from .modes import Mode, spec
+from ._deferred import casadi as ca
 from .numpy_eval import from_chunk
 from .symbolic import ModeModel, derive_mode_model
 
@@ -97,12 +101,27 @@ def cache_dir() -> Path | None:
 @lru_cache(maxsize=1)
 def code_version() -> str:
     """SHA-256 (hex) of every source file of the `kinematics` package (name and bytes) and of
-    the versions of CasADi, numpy and the Python implementation."""
+    the versions of CasADi (`casadi_version`), numpy and the Python implementation."""
     h = hashlib.sha256()
     for path in sorted(Path(__file__).resolve().parent.glob("*.py")):
         h.update(path.name.encode() + b"\0" + path.read_bytes() + b"\0")
-    h.update(f"casadi {ca.__version__}; numpy {np.__version__}; {sys.implementation.cache_tag}".encode())
+    h.update(f"casadi {casadi_version()}; numpy {np.__version__}; {sys.implementation.cache_tag}".encode())
     return h.hexdigest()
+
+
+def casadi_version() -> str:
+    """CasADi's version, from the metadata of its installed distribution, which does not
+    import it (a process whose models are all cached never loads CasADi); where no
+    distribution describes it, its `__version__` (importing it). Always the one source for
+    one installation, so that the key does not depend on whether CasADi was loaded."""
+    from importlib import metadata  # noqa: PLC0415 (loaded anyway by a CLI run: pydantic's plugins)
+
+    try:
+        return metadata.version("casadi")
+    except metadata.PackageNotFoundError:
+        import casadi  # noqa: PLC0415
+
+        return f"{casadi.__version__} (no distribution metadata)"
 
 
 def entry_key(geometry: Geometry, mode: Mode) -> str:
@@ -157,6 +176,8 @@ def entry_text(model: ModeModel, key: str) -> str:
     body += [f"    {name!r}: {model.numpy[name].source!r}," for name in names]
     body += ["}", "PLANS = {"]  # the point kernels' plans (point_c.PointPlan.data), None: numpy only
     body += [f"    {name!r}: {plans[name]!r}," for name in names]
+    body += ["}", "SHAPES = {"]  # what is asked of a Function without deserializing it (CachedFunction)
+    body += [f"    {name!r}: {CachedFunction.shapes_of(model.functions[name])!r}," for name in names]
     body += ["}", ""]
     for name in names:  # the chunk source under a name of its own (the same code, compiled once)
         body += [model.numpy[name].source.replace("def _chunk(", f"def _chunk_{name}(", 1), ""]
@@ -191,17 +212,114 @@ def _trusted_module(path: Path, key: str, name: str):
     return module if module.KEY == key else None
 
 
+class CachedFunction:
+    """A model's CasADi Function read from an entry: its name and shapes, which the numpy
+    evaluators (`numpy_eval.from_chunk`) and the point kernels (`kernels.point_kernel`) ask,
+    are answered without CasADi; any other use (a call, `.map`, `instruction_id`, the
+    sparsity's pattern, ...) deserializes the Function once (`function`: CasADi's
+    `Function.deserialize` of the stored `serialize()` text; nothing is unpickled) and is
+    delegated to it. So a process that only evaluates cached models never imports CasADi."""
+
+    __slots__ = ("_text", "_name", "_ins", "_outs", "_fun")
+
+    def __init__(self, text: str, name: str, ins: tuple[tuple[int, int, int], ...],
+                 outs: tuple[tuple[int, int, int], ...]):
+        self._text = text
+        self._name = name
+        self._ins = tuple(tuple(int(n) for n in shape) for shape in ins)  # (size1, size2, nnz) per input
+        self._outs = tuple(tuple(int(n) for n in shape) for shape in outs)  # and per output
+        self._fun = None
+
+    @staticmethod
+    def shapes_of(fun) -> tuple:
+        """(name, ins, outs) of a Function, (size1, size2, nnz) of each input and output, as an
+        entry stores them for the constructor."""
+        def shape(sp) -> tuple[int, int, int]:
+            return (sp.size1(), sp.size2(), sp.nnz())
+
+        return (fun.name(), tuple(shape(fun.sparsity_in(i)) for i in range(fun.n_in())),
+                tuple(shape(fun.sparsity_out(j)) for j in range(fun.n_out())))
+
+    @property
+    def function(self):
+        """The CasADi Function (deserialized at the first call; RuntimeError if the text is
+        not an SX Function's)."""
+        if self._fun is None:
+            fun = ca.Function.deserialize(self._text)
+            if not fun.is_a("SXFunction"):
+                raise RuntimeError(f"kinematics.model_cache: the entry's {self._name} is not an SX Function")
+            self._fun = fun
+        return self._fun
+
+    def name(self) -> str:
+        return self._name
+
+    def n_in(self) -> int:
+        return len(self._ins)
+
+    def n_out(self) -> int:
+        return len(self._outs)
+
+    def sparsity_in(self, i: int):
+        return _Sparsity(self, "in", i, self._ins[i])
+
+    def sparsity_out(self, j: int):
+        return _Sparsity(self, "out", j, self._outs[j])
+
+    def __getattr__(self, attr: str):  # anything else: the Function's
+        if attr.startswith("__"):
+            raise AttributeError(attr)
+        return getattr(self.function, attr)
+
+    def __call__(self, *args, **kwargs):
+        return self.function(*args, **kwargs)
+
+    def __reduce__(self):
+        return (CachedFunction, (self._text, self._name, self._ins, self._outs))
+
+    def __repr__(self) -> str:
+        return f"CachedFunction({self._name!r})"
+
+
+class _Sparsity:
+    """The shape of an input or output of a `CachedFunction` (numel, size1, size2, nnz); any
+    other question goes to the Function's own Sparsity."""
+
+    __slots__ = ("_owner", "_side", "_index", "_shape")
+
+    def __init__(self, owner: CachedFunction, side: str, index: int, shape: tuple[int, int, int]):
+        self._owner, self._side, self._index, self._shape = owner, side, index, shape
+
+    def size1(self) -> int:
+        return self._shape[0]
+
+    def size2(self) -> int:
+        return self._shape[1]
+
+    def numel(self) -> int:
+        return self._shape[0] * self._shape[1]
+
+    def nnz(self) -> int:
+        return self._shape[2]
+
+    def __getattr__(self, attr: str):
+        if attr.startswith("__"):
+            raise AttributeError(attr)
+        fun = self._owner.function
+        real = fun.sparsity_in(self._index) if self._side == "in" else fun.sparsity_out(self._index)
+        return getattr(real, attr)
+
+
 def _load(path: Path, key: str, geometry: Geometry, mode: Mode) -> ModeModel | None:
     """The model in the entry at `path` if it is trusted (module doc), else None."""
     try:
         module = _trusted_module(path, key, f"_mmpr_model_cache_m{int(mode)}")
-        if module is None or not set(module.CASADI) == set(module.CHUNKS) == set(module.SOURCES) == set(module.PLANS):
+        if module is None or not (set(module.CASADI) == set(module.CHUNKS) == set(module.SOURCES)
+                                  == set(module.PLANS) == set(module.SHAPES)):
             return None
         model = ModeModel(geometry=geometry, spec=spec(mode), **module.META)
         for name, text in module.CASADI.items():
-            fun = ca.Function.deserialize(text)
-            if not fun.is_a("SXFunction"):
-                return None
+            fun = CachedFunction(text, *module.SHAPES[name])  # deserialized at its first use, if any
             model.functions[name] = fun
             plan = module.PLANS[name]  # PointPlan.data(), read by kernels.point_kernel as it is
             model.numpy[name] = from_chunk(fun, module.CHUNKS[name], module.SOURCES[name],

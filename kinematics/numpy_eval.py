@@ -17,51 +17,55 @@ module's code, the reference).
 
 from __future__ import annotations
 
+import functools
 import math
 from typing import Callable
 
-import casadi as ca
 import numpy as np
 
+from ._deferred import casadi as ca
+
+# The tables of the operations, keyed by the names of CasADi's operation codes (`_table`:
+# keyed by the codes, once CasADi is loaded: a process whose models are cached never loads it).
 _BINARY = {
-    ca.OP_ADD: "({0} + {1})",
-    ca.OP_SUB: "({0} - {1})",
-    ca.OP_MUL: "({0} * {1})",
-    ca.OP_DIV: "({0} / {1})",
-    ca.OP_POW: "np.power({0}, {1})",
-    ca.OP_CONSTPOW: "np.power({0}, {1})",
-    ca.OP_ATAN2: "np.arctan2({0}, {1})",
-    ca.OP_FMIN: "np.minimum({0}, {1})",
-    ca.OP_FMAX: "np.maximum({0}, {1})",
-    ca.OP_LT: "np.less({0}, {1}).astype(float)",
-    ca.OP_LE: "np.less_equal({0}, {1}).astype(float)",
-    ca.OP_EQ: "np.equal({0}, {1}).astype(float)",
-    ca.OP_NE: "np.not_equal({0}, {1}).astype(float)",
-    ca.OP_COPYSIGN: "np.copysign({0}, {1})",
-    ca.OP_IF_ELSE_ZERO: "np.where({0} != 0, {1}, 0.0)",
+    "OP_ADD": "({0} + {1})",
+    "OP_SUB": "({0} - {1})",
+    "OP_MUL": "({0} * {1})",
+    "OP_DIV": "({0} / {1})",
+    "OP_POW": "np.power({0}, {1})",
+    "OP_CONSTPOW": "np.power({0}, {1})",
+    "OP_ATAN2": "np.arctan2({0}, {1})",
+    "OP_FMIN": "np.minimum({0}, {1})",
+    "OP_FMAX": "np.maximum({0}, {1})",
+    "OP_LT": "np.less({0}, {1}).astype(float)",
+    "OP_LE": "np.less_equal({0}, {1}).astype(float)",
+    "OP_EQ": "np.equal({0}, {1}).astype(float)",
+    "OP_NE": "np.not_equal({0}, {1}).astype(float)",
+    "OP_COPYSIGN": "np.copysign({0}, {1})",
+    "OP_IF_ELSE_ZERO": "np.where({0} != 0, {1}, 0.0)",
 }
 _UNARY = {
-    ca.OP_ASSIGN: "{0}",
-    ca.OP_NEG: "(-{0})",
-    ca.OP_SQ: "({0} * {0})",
-    ca.OP_TWICE: "(2.0 * {0})",
-    ca.OP_INV: "(1.0 / {0})",
-    ca.OP_SQRT: "np.sqrt({0})",
-    ca.OP_EXP: "np.exp({0})",
-    ca.OP_LOG: "np.log({0})",
-    ca.OP_SIN: "np.sin({0})",
-    ca.OP_COS: "np.cos({0})",
-    ca.OP_TAN: "np.tan({0})",
-    ca.OP_ASIN: "np.arcsin({0})",
-    ca.OP_ACOS: "np.arccos({0})",
-    ca.OP_ATAN: "np.arctan({0})",
-    ca.OP_FABS: "np.abs({0})",
-    ca.OP_SIGN: "np.sign({0})",
-    ca.OP_FLOOR: "np.floor({0})",
-    ca.OP_CEIL: "np.ceil({0})",
-    ca.OP_SINH: "np.sinh({0})",
-    ca.OP_COSH: "np.cosh({0})",
-    ca.OP_TANH: "np.tanh({0})",
+    "OP_ASSIGN": "{0}",
+    "OP_NEG": "(-{0})",
+    "OP_SQ": "({0} * {0})",
+    "OP_TWICE": "(2.0 * {0})",
+    "OP_INV": "(1.0 / {0})",
+    "OP_SQRT": "np.sqrt({0})",
+    "OP_EXP": "np.exp({0})",
+    "OP_LOG": "np.log({0})",
+    "OP_SIN": "np.sin({0})",
+    "OP_COS": "np.cos({0})",
+    "OP_TAN": "np.tan({0})",
+    "OP_ASIN": "np.arcsin({0})",
+    "OP_ACOS": "np.arccos({0})",
+    "OP_ATAN": "np.arctan({0})",
+    "OP_FABS": "np.abs({0})",
+    "OP_SIGN": "np.sign({0})",
+    "OP_FLOOR": "np.floor({0})",
+    "OP_CEIL": "np.ceil({0})",
+    "OP_SINH": "np.sinh({0})",
+    "OP_COSH": "np.cosh({0})",
+    "OP_TANH": "np.tanh({0})",
 }
 
 
@@ -70,29 +74,36 @@ CHUNK = 4096
 
 # ufuncs for the operations that can write into an existing array (out=)
 _UFUNC_BINARY = {
-    ca.OP_ADD: "np.add", ca.OP_SUB: "np.subtract", ca.OP_MUL: "np.multiply",
-    ca.OP_DIV: "np.divide", ca.OP_POW: "np.power", ca.OP_CONSTPOW: "np.power",
-    ca.OP_ATAN2: "np.arctan2", ca.OP_FMIN: "np.minimum", ca.OP_FMAX: "np.maximum",
-    ca.OP_COPYSIGN: "np.copysign",
+    "OP_ADD": "np.add", "OP_SUB": "np.subtract", "OP_MUL": "np.multiply",
+    "OP_DIV": "np.divide", "OP_POW": "np.power", "OP_CONSTPOW": "np.power",
+    "OP_ATAN2": "np.arctan2", "OP_FMIN": "np.minimum", "OP_FMAX": "np.maximum",
+    "OP_COPYSIGN": "np.copysign",
 }
 _UFUNC_UNARY = {
-    ca.OP_NEG: "np.negative", ca.OP_SQ: "np.square", ca.OP_SQRT: "np.sqrt", ca.OP_EXP: "np.exp",
-    ca.OP_LOG: "np.log", ca.OP_SIN: "np.sin", ca.OP_COS: "np.cos", ca.OP_TAN: "np.tan",
-    ca.OP_ASIN: "np.arcsin", ca.OP_ACOS: "np.arccos", ca.OP_ATAN: "np.arctan",
-    ca.OP_FABS: "np.abs", ca.OP_SIGN: "np.sign", ca.OP_FLOOR: "np.floor", ca.OP_CEIL: "np.ceil",
-    ca.OP_SINH: "np.sinh", ca.OP_COSH: "np.cosh", ca.OP_TANH: "np.tanh",
+    "OP_NEG": "np.negative", "OP_SQ": "np.square", "OP_SQRT": "np.sqrt", "OP_EXP": "np.exp",
+    "OP_LOG": "np.log", "OP_SIN": "np.sin", "OP_COS": "np.cos", "OP_TAN": "np.tan",
+    "OP_ASIN": "np.arcsin", "OP_ACOS": "np.arccos", "OP_ATAN": "np.arctan",
+    "OP_FABS": "np.abs", "OP_SIGN": "np.sign", "OP_FLOOR": "np.floor", "OP_CEIL": "np.ceil",
+    "OP_SINH": "np.sinh", "OP_COSH": "np.cosh", "OP_TANH": "np.tanh",
 }
+
+
+@functools.lru_cache(maxsize=None)
+def _table(name: str) -> dict[int, str]:
+    """The table `name` (_BINARY, _UNARY, _UFUNC_BINARY, _UFUNC_UNARY, _POINT_OPS) keyed by
+    CasADi's operation codes (CasADi is loaded by the first translation)."""
+    return {getattr(ca, op): value for op, value in globals()[name].items()}
 
 
 def is_unary(op: int) -> bool:
     """Whether the CasADi operation `op` has one operand (else two)."""
-    return op in _UNARY or op in _UFUNC_UNARY
+    return op in _table("_UNARY") or op in _table("_UFUNC_UNARY")
 
 
 def fold(op: int, values: list[float]) -> float:
     """The CasADi operation `op` on constant operands, as `to_numpy` folds it at translation
     time (its numpy template on Python floats); NotImplementedError if it has none."""
-    tmpl = _UNARY.get(op) or _BINARY.get(op)
+    tmpl = _table("_UNARY").get(op) or _table("_BINARY").get(op)
     if tmpl is None:
         raise NotImplementedError(f"CasADi operation {op} has no numpy translation")
     env = {f"w{k}": v for k, v in enumerate(values)}
@@ -149,14 +160,14 @@ def _translate(fun: ca.Function) -> list[str]:
         elif op == ca.OP_INV:
             ufunc, operands = "np.divide", ["1.0", operands[0]]
         else:
-            ufunc = _UFUNC_BINARY.get(op) or _UFUNC_UNARY.get(op)
+            ufunc = _table("_UFUNC_BINARY").get(op) or _table("_UFUNC_UNARY").get(op)
         if ufunc is not None:
             out = f", out=w{r}" if target is not None else ""
             lines.append(f"w{r} = {ufunc}({', '.join(operands)}{out})")
-        elif op in _BINARY:
-            lines.append(f"w{r} = " + _BINARY[op].format(*operands))
-        elif op in _UNARY:
-            lines.append(f"w{r} = " + _UNARY[op].format(*operands))
+        elif op in _table("_BINARY"):
+            lines.append(f"w{r} = " + _table("_BINARY")[op].format(*operands))
+        elif op in _table("_UNARY"):
+            lines.append(f"w{r} = " + _table("_UNARY")[op].format(*operands))
         else:
             raise NotImplementedError(f"CasADi operation {op} has no numpy translation")
         kind[r] = "own"
@@ -266,9 +277,9 @@ def _point_kernel(fun: ca.Function, found: list, plan) -> Callable | None:
 
 # -- the point program of the compiled kernels ---------------------------------------------------
 _POINT_OPS = {
-    ca.OP_ADD: "add", ca.OP_SUB: "sub", ca.OP_MUL: "mul", ca.OP_DIV: "div", ca.OP_NEG: "neg",
-    ca.OP_SQ: "sq", ca.OP_TWICE: "twice", ca.OP_INV: "inv", ca.OP_SQRT: "sqrt", ca.OP_SIN: "sin",
-    ca.OP_COS: "cos", ca.OP_FABS: "fabs",
+    "OP_ADD": "add", "OP_SUB": "sub", "OP_MUL": "mul", "OP_DIV": "div", "OP_NEG": "neg",
+    "OP_SQ": "sq", "OP_TWICE": "twice", "OP_INV": "inv", "OP_SQRT": "sqrt", "OP_SIN": "sin",
+    "OP_COS": "cos", "OP_FABS": "fabs",
 }
 POINT_NUMPY = {
     "add": "({0} + {1})", "sub": "({0} - {1})", "mul": "({0} * {1})", "div": "({0} / {1})",
@@ -313,9 +324,9 @@ def point_program(fun: ca.Function) -> list[tuple]:
                 program.append(("copy", r, i_in[0]))
                 const.pop(r, None)
             continue
-        if op not in _POINT_OPS:
+        if op not in _table("_POINT_OPS"):
             raise NotImplementedError(f"{fun.name()}: CasADi operation {op} has no compiled point form")
-        name = _POINT_OPS[op]
+        name = _table("_POINT_OPS")[op]
         args = [i_in[0]] if name in ("neg", "sq", "twice", "inv", "sqrt", "sin", "cos", "fabs") else [i_in[0], i_in[1]]
         if all(a in const for a in args):
             with np.errstate(all="ignore"):

@@ -74,7 +74,7 @@ TWICE np.multiply(x, 2.0), INV np.divide(1.0, x), the comparisons np.less(a, b).
 IF_ELSE_ZERO np.where(a != 0, b, 0.0), np.sign 0.0 at +-0 and NaN at NaN)."""
 TRIG = (ca.OP_SIN, ca.OP_COS)
 
-FOREIGN = {op: name for op, name in {**ne._UFUNC_BINARY, **ne._UFUNC_UNARY}.items() if op not in NATIVE}
+FOREIGN = {op: name for op, name in {**ne._table("_UFUNC_BINARY"), **ne._table("_UFUNC_UNARY")}.items() if op not in NATIVE}
 """The operations numpy performs between C stages: CasADi operation -> numpy ufunc source
 ("np.arctan2", ...), the very ufunc `to_numpy` calls."""
 

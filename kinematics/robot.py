@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import Sequence
 
-import casadi as ca
+from ._deferred import casadi as ca  # only for an annotation: imported where a Function is built
 import numpy as np
 
 from . import dk as _dk

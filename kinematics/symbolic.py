@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import Callable
 
-import casadi as ca
+from ._deferred import casadi as ca
 import numpy as np
 
 from .geometry import ACTUATOR_AXIS, LENGTHS, Geometry, base_rows, platform_rows

@@ -357,3 +357,37 @@ def test_a_second_process_neither_derives_nor_generates_the_parametric_programs(
     assert "parametric_model" in first[0] and "kernel" in first[0]
     assert second[0] == []  # the programs and the digests came from the entry
     assert first[1:] == second[1:]  # the same bounds, bit for bit
+
+
+def test_the_key_reads_casadis_version_without_importing_it():
+    """`casadi_version` (part of `code_version`) is the installed CasADi's own version."""
+    assert model_cache.casadi_version() == ca.__version__
+
+
+def test_a_cached_function_answers_shapes_without_casadi_and_delegates_the_rest(cache):
+    import pickle
+
+    model_cache.load_or_derive(GEOMETRY, Mode(2))
+    path = model_cache.entry_path(cache, GEOMETRY, Mode(2))
+    model = model_cache._load(path, model_cache.entry_key(GEOMETRY, Mode(2)), GEOMETRY, Mode(2))
+    derived = derive_mode_model(GEOMETRY, Mode(2))
+    for name, fun in model.functions.items():
+        real = derived.functions[name]
+        assert isinstance(fun, model_cache.CachedFunction) and fun._fun is None
+        assert fun.name() == real.name() and (fun.n_in(), fun.n_out()) == (real.n_in(), real.n_out())
+        for i in range(real.n_in()):
+            a, b = fun.sparsity_in(i), real.sparsity_in(i)
+            assert (a.size1(), a.size2(), a.numel(), a.nnz()) == (b.size1(), b.size2(), b.numel(), b.nnz())
+        for j in range(real.n_out()):
+            a, b = fun.sparsity_out(j), real.sparsity_out(j)
+            assert (a.size1(), a.size2(), a.numel(), a.nnz()) == (b.size1(), b.size2(), b.numel(), b.nnz())
+        assert fun._fun is None  # none of that deserialized it
+    fun = model.functions["F"]
+    assert fun.sparsity_out(0).find() == derived.functions["F"].sparsity_out(0).find()  # the real pattern
+    x, rho = np.array([0.1, 0.05, 0.3]), np.array([0.9, 1.0, 0.7])
+    assert np.array_equal(np.asarray(fun(x, rho)), np.asarray(derived.functions["F"](x, rho)))  # a call
+    assert np.array_equal(np.asarray(fun.map(2)(np.c_[x, x], np.c_[rho, rho])),
+                          np.asarray(derived.functions["F"].map(2)(np.c_[x, x], np.c_[rho, rho])))
+    again = pickle.loads(pickle.dumps(model.functions["det_a"]))
+    assert again._fun is None and np.array_equal(np.asarray(again(x, rho)),
+                                                 np.asarray(derived.functions["det_a"](x, rho)))

@@ -1,0 +1,50 @@
+"""What a cold `mmpr-plan` loads (issue 20: its start-up time): once the kinematic model
+cache holds the robot (a user's every run after the first), a plan loads neither CasADi
+(the models and the interval programs come from the cache: `kinematics.model_cache`) nor
+numpy.ma (np.unique imports it: `planner.model.arrays.unique`), and writes the same CSV as a
+run that derives everything."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+SCENARIO = ROOT / "scenarios" / "four-segments.yaml"
+
+RUN = """
+import json, sys
+from mmpr.plan import main
+sys.argv = ["mmpr-plan", sys.argv[1], "-q", "-o", sys.argv[2]]
+status = main()
+print(json.dumps([status, sorted(sys.modules)]))
+"""
+
+
+def _plan(tmp_path: Path, out: str, **env: str) -> tuple[int, set[str], bytes]:
+    run = subprocess.run([sys.executable, "-c", RUN, str(SCENARIO), out], cwd=tmp_path, capture_output=True,
+                         text=True, timeout=300, env={**os.environ, "MMPR_CACHE_DIR": str(tmp_path / "cache"), **env})
+    assert run.returncode == 0, run.stderr
+    status, modules = json.loads(run.stdout.splitlines()[-1])
+    return status, set(modules), (tmp_path / out).read_bytes()
+
+
+@pytest.mark.subprocess
+def test_a_cached_run_loads_no_casadi_and_writes_the_same_csv(tmp_path):
+    env = {k: "" for k in ("MMPR_NO_CACHE", "MMPR_KERNELS")}
+    first_status, first_modules, first = _plan(tmp_path, "first.csv", **env)  # derives, fills the cache
+    status, modules, second = _plan(tmp_path, "second.csv", **env)
+    assert first_status == status == 0
+    assert "casadi" in first_modules  # deriving the models needs it
+    assert not {m for m in modules if m == "casadi" or m.startswith("casadi.")}, "a cached run imported CasADi"
+    assert "numpy.ma" not in modules
+    assert second == first
+    _, _, uncached = _plan(tmp_path, "uncached.csv", MMPR_NO_CACHE="1", MMPR_KERNELS="")
+    assert uncached == first
+    _, _, numpy_kernels = _plan(tmp_path, "numpy.csv", MMPR_NO_CACHE="", MMPR_KERNELS="numpy")
+    assert numpy_kernels == first  # the numpy interval path on the cached programs: the same rows
