@@ -12,8 +12,8 @@ delete at any time.
 
 Key (`entry_key`): SHA-256 of the entry format, the geometry's lengths (`float.hex`: exact),
 the mode, and the code's version (`code_version`: the SHA-256 of every source file of the
-`kinematics` package, and the versions of CasADi (from its distribution's metadata, which
-does not import it: `casadi_version`), numpy and the Python implementation).
+`kinematics` package, the installed CasADi (its files' paths, sizes and times, read without
+importing it: `casadi_version`), and the versions of numpy and the Python implementation).
 Another geometry, mode, a changed source file or another CasADi gets another entry; an
 entry is never updated in place.
 
@@ -101,7 +101,7 @@ def cache_dir() -> Path | None:
 @lru_cache(maxsize=1)
 def code_version() -> str:
     """SHA-256 (hex) of every source file of the `kinematics` package (name and bytes) and of
-    the versions of CasADi (`casadi_version`), numpy and the Python implementation."""
+    the installed CasADi (`casadi_version`) and the versions of numpy and the Python implementation."""
     h = hashlib.sha256()
     for path in sorted(Path(__file__).resolve().parent.glob("*.py")):
         h.update(path.name.encode() + b"\0" + path.read_bytes() + b"\0")
@@ -110,18 +110,28 @@ def code_version() -> str:
 
 
 def casadi_version() -> str:
-    """CasADi's version, from the metadata of its installed distribution, which does not
-    import it (a process whose models are all cached never loads CasADi); where no
-    distribution describes it, its `__version__` (importing it). Always the one source for
-    one installation, so that the key does not depend on whether CasADi was loaded."""
-    from importlib import metadata  # noqa: PLC0415 (loaded anyway by a CLI run: pydantic's plugins)
-
-    try:
-        return metadata.version("casadi")
-    except metadata.PackageNotFoundError:
+    """Which CasADi is installed, without importing it (a process whose models are all cached
+    never loads CasADi, ~25 ms), nor reading its distribution's metadata (importlib.metadata's
+    parser, ~5 ms): the path, size and modification time (ns) of the files of the package
+    that hold its code (casadi.py, __init__.py, the compiled _casadi* and libcasadi*), so
+    another version, or the same one rebuilt or reinstalled, gets other entries. Where the
+    package is not a directory of files, its `__version__` (importing it)."""
+    spec = importlib.util.find_spec("casadi")
+    locations = list(spec.submodule_search_locations or ()) if spec is not None else []
+    parts = []
+    if locations:
+        root = Path(locations[0])
+        files = [root / "__init__.py", root / "casadi.py", *sorted(root.glob("_casadi*")),
+                 *sorted(root.glob("libcasadi.*"))]
+        for path in files:
+            with suppress(OSError):
+                st = path.stat()
+                parts.append(f"{path} {st.st_size} {st.st_mtime_ns}")
+    if len(parts) < 3:  # not the layout of a CasADi wheel: ask the module itself
         import casadi  # noqa: PLC0415
 
-        return f"{casadi.__version__} (no distribution metadata)"
+        return f"casadi {casadi.__version__} at {getattr(casadi, '__file__', None)}"
+    return "; ".join(parts)
 
 
 def entry_key(geometry: Geometry, mode: Mode) -> str:

@@ -359,9 +359,22 @@ def test_a_second_process_neither_derives_nor_generates_the_parametric_programs(
     assert first[1:] == second[1:]  # the same bounds, bit for bit
 
 
-def test_the_key_reads_casadis_version_without_importing_it():
-    """`casadi_version` (part of `code_version`) is the installed CasADi's own version."""
-    assert model_cache.casadi_version() == ca.__version__
+@pytest.mark.subprocess
+def test_the_key_names_the_installed_casadi_without_importing_it():
+    """`casadi_version` (part of `code_version`) names the files of the CasADi that `import
+    casadi` loads, with their sizes and times (another build gets another key), and does not
+    import it."""
+    code = ("import sys, json\nfrom kinematics import model_cache\nv = model_cache.casadi_version()\n"
+            "print(json.dumps([v, 'casadi' in sys.modules]))")
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr
+    version, imported = json.loads(run.stdout)
+    assert not imported
+    assert version == model_cache.casadi_version()
+    package = Path(ca.__file__).parent
+    binary = next(package.glob("_casadi*"))
+    assert f"{package / 'casadi.py'} {(package / 'casadi.py').stat().st_size} " in version
+    assert f"{binary} {binary.stat().st_size} {binary.stat().st_mtime_ns}" in version
 
 
 def test_a_cached_function_answers_shapes_without_casadi_and_delegates_the_rest(cache):
