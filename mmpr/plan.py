@@ -22,13 +22,11 @@ which is worse than a scenario without a motion). Status lines and errors go to 
 from __future__ import annotations
 
 import argparse
-import logging
 import math
 import os
 import sys
 import time
 import traceback
-from concurrent.futures import FIRST_COMPLETED, wait
 from contextlib import contextmanager, suppress
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -702,6 +700,7 @@ def _check_writable(jobs: list[Job]) -> None:
 
 def _setup_logging(verbose: bool) -> None:
     if verbose:
+        import logging  # only for -v (with concurrent.futures, --jobs: 5-10 ms of a cold start)
         handler = logging.StreamHandler(sys.stderr)
         handler.setFormatter(logging.Formatter("    %(name)s: %(message)s"))
         for name in ("planner", "kinematics"):
@@ -812,6 +811,7 @@ def _stop_workers(pool: ProcessPoolExecutor, timeout: float = 10.0) -> None:
 def _as_completed(futures, poll: float = 0.2) -> Iterator:
     """as_completed with timed waits: a signal that the kernel hands to another thread (the
     executor's) reaches the main thread's handler only when it runs, not in an untimed wait."""
+    from concurrent.futures import FIRST_COMPLETED, wait
     pending = set(futures)
     while pending:
         done, pending = wait(pending, timeout=poll, return_when=FIRST_COMPLETED)
