@@ -49,7 +49,6 @@ OutputTooLongError naming output.dt, raised before any row is sampled).
 from __future__ import annotations
 
 from contextlib import suppress
-import difflib
 import math
 import os
 import re
@@ -213,6 +212,8 @@ def _issue_from_error(err: dict[str, Any]) -> Issue:
     if kind == "extra_forbidden":
         allowed = _allowed_keys(loc)
         if allowed:
+            import difflib  # only for an unknown key's hint (its import is a cold start's cost)
+
             close = difflib.get_close_matches(str(loc[-1]), allowed, n=1)
             hint = f"; did you mean {close[0]!r}?" if close else ""
             return path, f"unknown key (allowed: {', '.join(allowed)}){hint}"
