@@ -26,7 +26,6 @@ import math
 import os
 import sys
 import time
-import traceback
 from contextlib import contextmanager, suppress
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -282,6 +281,7 @@ def run_job(job: Job, write: bool = True) -> Outcome:
     except KeyboardInterrupt:
         raise
     except Exception as exc:  # the CLI edge: report, do not crash the other scenarios
+        import traceback  # only here: nothing else on a plan's path imports it
         details = traceback.format_exc().rstrip().splitlines() if job.verbose else []
         return Outcome(job.label, EXIT_INTERNAL,
                        f"internal error: {type(exc).__name__}: {exc}"

@@ -1,8 +1,9 @@
 """What a cold `mmpr-plan` loads (issue 20: its start-up time): once the kinematic model
 cache holds the robot (a user's every run after the first), a plan loads neither CasADi
 (the models and the interval programs come from the cache: `kinematics.model_cache`) nor
-numpy.ma (np.unique imports it: `planner.model.arrays.unique`), and writes the same CSV as a
-run that derives everything."""
+numpy.ma (np.unique imports it: `planner.model.arrays.unique`), nor logging (only for -v)
+and concurrent.futures (only for --jobs), and writes the same CSV as a run that derives
+everything."""
 
 from __future__ import annotations
 
@@ -43,6 +44,7 @@ def test_a_cached_run_loads_no_casadi_and_writes_the_same_csv(tmp_path):
     assert "casadi" in first_modules  # deriving the models needs it
     assert not {m for m in modules if m == "casadi" or m.startswith("casadi.")}, "a cached run imported CasADi"
     assert "numpy.ma" not in modules
+    assert not {"logging", "concurrent.futures"} & modules  # only for -v and --jobs (mmpr.plan)
     assert second == first
     _, _, uncached = _plan(tmp_path, "uncached.csv", MMPR_NO_CACHE="1", MMPR_KERNELS="")
     assert uncached == first
