@@ -30,7 +30,6 @@ import sys
 from pathlib import Path
 
 from ._deferred import casadi as ca
-
 from . import interval as iv
 from .modes import ALL_MODES, Mode
 from .numpy_eval import point_program

@@ -9,9 +9,9 @@ from __future__ import annotations
 
 from typing import Sequence
 
-from ._deferred import casadi as ca  # only for an annotation: imported where a Function is built
 import numpy as np
 
+from ._deferred import casadi as ca  # only for an annotation: imported where a Function is built
 from . import dk as _dk
 from . import kernels as _kernels
 from . import transitions as _tr

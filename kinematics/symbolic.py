@@ -17,9 +17,9 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import Callable
 
-from ._deferred import casadi as ca
 import numpy as np
 
+from ._deferred import casadi as ca
 from .geometry import ACTUATOR_AXIS, LENGTHS, Geometry, base_rows, platform_rows
 from .modes import FULL_COORDS, Mode, ModeSpec, spec
 from .numpy_eval import to_numpy
