@@ -11,17 +11,24 @@ is left, and ends with 143); the other commands (mmpr-verify, mmpr-view, mmpr-an
 reported here as 130 without a traceback; SIGTERM ends the process). A signal the caller
 ignores (SIG_IGN: nohup, a background job of a non-interactive shell) stays ignored.
 
-This module imports only the standard library's signal, os and sys (and, where MMPR_KERNELS
-is set, kinematics.kernels, to check its value before any work).
+The cyclic garbage collector is off while a command starts (`_run`: its modules load,
+mmpr-plan also reads its scenarios), then on again, with what was loaded frozen
+(`end_start_up`): the start-up allocates some 10^5 objects that live to the end, which the
+collector would otherwise scan again and again (about 2 % of a cold `mmpr-plan`'s
+instructions); the work after it is collected as usual.
+
+This module imports only the standard library's gc, signal, os and sys (and, where
+MMPR_KERNELS is set, kinematics.kernels, to check its value before any work).
 """
 
 from __future__ import annotations
 
+import gc
 import os
 import signal
 import sys
 
-__all__ = ["EXIT_SIGINT", "EXIT_SIGTERM", "analyze", "is_early", "plan", "sim", "verify", "view"]
+__all__ = ["EXIT_SIGINT", "EXIT_SIGTERM", "analyze", "end_start_up", "is_early", "plan", "sim", "verify", "view"]
 
 EXIT_SIGINT = 130  # 128 + SIGINT
 EXIT_SIGTERM = 143  # 128 + SIGTERM
@@ -56,12 +63,33 @@ def _restore() -> None:
             signal.signal(sig, default)
 
 
+_GC_DEFERRED = False
+"""Whether `_run` turned the garbage collector off for the start-up (`end_start_up` turns it on)."""
+
+
+def end_start_up() -> None:
+    """The start-up is over: freeze the objects that exist now (`gc.freeze`: the loaded
+    modules, classes and functions, which live to the end anyway, are not scanned again) and
+    turn the garbage collector back on, if `_run` had turned it off; else nothing. mmpr-plan
+    calls it before its first plan (`mmpr.plan`), the other commands when their module is
+    loaded."""
+    global _GC_DEFERRED
+    if _GC_DEFERRED:
+        _GC_DEFERRED = False
+        gc.freeze()
+        gc.enable()
+
+
 def _run(prog: str, module: str, keep: bool = False) -> None:
-    """Import `module` with the early handlers, then exit with its `main()`'s status; `keep`:
-    leave the handlers to the command's main (it replaces them; mmpr-plan)."""
-    global _prog
+    """Import `module` with the early handlers and the garbage collector off (`end_start_up`),
+    then exit with its `main()`'s status; `keep`: leave the handlers and the end of the start-up
+    to the command's main (mmpr-plan)."""
+    global _prog, _GC_DEFERRED
     _prog = prog
     _install()
+    if gc.isenabled():  # not if the caller turned it off
+        gc.disable()
+        _GC_DEFERRED = True
     try:
         if os.environ.get("MMPR_KERNELS") is not None:
             _check_kernels_choice(prog)  # a typo is a usage error before any work, not an internal one
@@ -69,6 +97,7 @@ def _run(prog: str, module: str, keep: bool = False) -> None:
         main = importlib.import_module(module).main
         if not keep:
             _restore()
+            end_start_up()
         status = main()
     except KeyboardInterrupt:
         _restore()

@@ -213,6 +213,7 @@ def run_job(job: Job, write: bool = True) -> Outcome:
         if request.passes_through or request.has_paths:  # each pass (a path's leg) on the written grid: plan on it
             from planner.pipeline import PlannerOptions
             args += (PlannerOptions(output_dt=scenario.output.dt),)
+        _end_start_up()
         result = _interruptible(plan, *args)
         if job.stop_at is not None:  # the motion up to T, then the fastest verified stop
             from planner.online import stopped
@@ -937,6 +938,14 @@ def _interrupted_status() -> int:
     return EXIT_TERMINATED if _SIGNAL == signal.SIGTERM else EXIT_INTERRUPTED
 
 
+def _end_start_up() -> None:
+    """The console script's start-up is over (`mmpr._entry.end_start_up`: the garbage
+    collector, off while the modules and the scenarios loaded, on again); a no-op when main
+    was not started by the console script, and after the first call."""
+    from mmpr._entry import end_start_up
+    end_start_up()
+
+
 def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     stderr = sys.stderr
     paths: list[Path] = args.scenarios
@@ -1007,6 +1016,8 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
 
     # 3. Plan: in this process, or in a pool of worker processes.
     reporter.start()
+    if args.scheduler is not None or (args.jobs > 1 and len(jobs) > 1):
+        _end_start_up()  # in this process, run_job's first plan ends it
     try:
         if args.scheduler is not None:
             statuses += _run_on_cluster(args.scheduler, jobs, reporter)

@@ -276,7 +276,7 @@ def test_the_entry_module_imports_only_the_standard_library():
     code = ("import sys; before = set(sys.modules); import mmpr._entry; "
             "print(sorted(m for m in set(sys.modules) - before if not m.startswith('mmpr')))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
-    assert set(eval(out)) <= {"signal", "_signal", "enum"}, out  # os and sys are loaded at startup
+    assert set(eval(out)) <= {"signal", "_signal", "enum", "gc"}, out  # os and sys are loaded at startup; gc is built in
 
 
 def test_the_console_scripts_are_the_entry_modules():

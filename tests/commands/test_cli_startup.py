@@ -50,3 +50,53 @@ def test_a_cached_run_loads_no_casadi_and_writes_the_same_csv(tmp_path):
     assert uncached == first
     _, _, numpy_kernels = _plan(tmp_path, "numpy.csv", MMPR_NO_CACHE="", MMPR_KERNELS="numpy")
     assert numpy_kernels == first  # the numpy interval path on the cached programs: the same rows
+
+
+GC_RUN = """
+import gc, json, sys
+import mmpr.plan as mp
+from planner.edge import scenario
+seen = {}
+real_read, real_run = scenario.Scenario.from_yaml.__func__, mp._interruptible
+def read(cls, path):
+    seen["reading"] = gc.isenabled()
+    return real_read(cls, path)
+def run(fn, *args):
+    seen.setdefault("planning", gc.isenabled())
+    seen.setdefault("frozen", gc.get_freeze_count())
+    return real_run(fn, *args)
+scenario.Scenario.from_yaml = classmethod(read)
+mp._interruptible = run
+sys.argv = ["mmpr-plan", sys.argv[1], "-q", "-o", sys.argv[2]]
+from mmpr._entry import plan
+try:
+    plan()
+except SystemExit as exc:
+    seen["status"] = exc.code
+print(json.dumps(seen))
+"""
+
+
+@pytest.mark.subprocess
+def test_the_console_script_collects_garbage_from_its_first_plan_on(tmp_path):
+    """mmpr._entry turns the garbage collector off while the modules and the scenarios load,
+    and mmpr-plan turns it back on, the start-up's objects frozen, before it plans."""
+    run = subprocess.run([sys.executable, "-c", GC_RUN, str(SCENARIO), "out.csv"], cwd=tmp_path, capture_output=True,
+                         text=True, timeout=300, env={**os.environ, "MMPR_CACHE_DIR": str(tmp_path / "cache")})
+    assert run.returncode == 0, run.stderr
+    seen = json.loads(run.stdout.splitlines()[-1])
+    assert seen["status"] == 0 and (tmp_path / "out.csv").stat().st_size > 0
+    assert seen["reading"] is False  # the start-up: off
+    assert seen["planning"] is True and seen["frozen"] > 10_000  # on, with what the start-up loaded frozen
+
+
+def test_main_called_directly_leaves_the_collector_alone(tmp_path, monkeypatch):
+    """Not started by the console script (a library or test calling main): no change."""
+    import gc
+
+    from mmpr import _entry
+
+    assert not _entry._GC_DEFERRED
+    enabled = gc.isenabled()
+    _entry.end_start_up()
+    assert gc.isenabled() == enabled and not _entry._GC_DEFERRED
