@@ -26,8 +26,9 @@ the numpy evaluators' chunk functions as the source `numpy_eval.chunk_source` ge
 very code `numpy_eval.to_numpy` compiles, so a cached model gives bit for bit the results of
 a derived one), the plans of their compiled point kernels (`point_c.PointPlan.data`: the
 digest that finds the kernel and the constants it reads, so that a cached model does not
-regenerate its kernels' source to find them), and the model's few integers. Python keeps its bytecode in
-`__pycache__/` beside it, as for any module (that is what makes the load fast). An entry is
+regenerate its kernels' source to find them), and the model's few integers. Its bytecode is
+in `__pycache__/` beside it, as for any module (that is what makes the load fast), written
+with the entry (`_store`), so that already the next run loads it without compiling. An entry is
 trusted only when (`_load`): the file and the directory are owned by this user and writable
 by nobody else, its header names the expected key, and the SHA-256 its header records
 matches the rest of the file (a truncated or altered entry fails it); anything else, or
@@ -442,7 +443,10 @@ def _load_parametric(path: Path, key: str, mode: Mode) -> Parametric | None:
 
 def _store(path: Path, text: str) -> None:
     """Write `text` to `path` atomically (a temporary file in the same directory, then
-    os.replace), then remove the directory's entries older than MAX_AGE_S."""
+    os.replace), remove the directory's entries older than MAX_AGE_S, and write the entry's
+    bytecode (`py_compile`, as the import system would at its first load; not where Python
+    writes none, PYTHONDONTWRITEBYTECODE): the next run loads the entry at once instead of
+    compiling it (about 0.1 s for a robot's entries, which the second run paid)."""
     directory = path.parent
     directory.mkdir(mode=0o700, parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=directory, prefix=".tmp-", suffix=".part")  # mode 0600
@@ -455,6 +459,11 @@ def _store(path: Path, text: str) -> None:
             os.unlink(tmp)
         raise
     _prune(directory, keep=path)
+    if not sys.dont_write_bytecode:
+        with suppress(Exception):  # only an optimisation: the first load compiles it otherwise
+            import py_compile  # noqa: PLC0415 (only where an entry is written)
+
+            py_compile.compile(str(path), doraise=True)  # atomic, the source's mode (0600)
 
 
 def _prune(directory: Path, keep: Path) -> None:

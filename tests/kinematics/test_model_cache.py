@@ -404,3 +404,27 @@ def test_a_cached_function_answers_shapes_without_casadi_and_delegates_the_rest(
     again = pickle.loads(pickle.dumps(model.functions["det_a"]))
     assert again._fun is None and np.array_equal(np.asarray(again(x, rho)),
                                                  np.asarray(derived.functions["det_a"](x, rho)))
+
+
+@pytest.mark.subprocess
+def test_an_entry_is_written_with_its_bytecode(cache):
+    """The next process loads the entry's bytecode instead of compiling the entry (unless
+    Python writes no bytecode)."""
+    import importlib.util
+
+    root = Path(__file__).resolve().parents[2]
+    code = "from kinematics import Robot; Robot().model(2)"
+    for dont_write, mode in (("1", Mode(2)), ("", Mode(2))):
+        env = {**os.environ, "MMPR_CACHE_DIR": str(cache.parent), "PYTHONDONTWRITEBYTECODE": dont_write}
+        run = subprocess.run([sys.executable, "-c", code], cwd=root, capture_output=True, text=True, timeout=120, env=env)
+        assert run.returncode == 0, run.stderr
+        entry = model_cache.entry_path(cache, GEOMETRY, mode)
+        pyc = Path(importlib.util.cache_from_source(str(entry)))
+        if dont_write:
+            assert entry.exists() and not pyc.exists()
+            entry.unlink()  # written again by the next run, with its bytecode
+        else:
+            assert pyc.exists() and pyc.stat().st_mode & 0o077 == 0
+            data = pyc.read_bytes()  # the loader's check: the source's mtime and size in the header
+            assert int.from_bytes(data[8:12], "little") == int(entry.stat().st_mtime)
+            assert int.from_bytes(data[12:16], "little") == entry.stat().st_size
