@@ -1,7 +1,7 @@
 """Wall time of a cold `mmpr-plan` on a 4-segment cross-mode scenario, against 16f00a8.
 
     .venv/bin/python benchmarks/cli_bench.py [--runs 7] [--baseline 16f00a8 [--baseline REV ...]] [--scenario FILE]
-                                             [--plot] [--check]
+                                             [--plot] [--check] [--instructions]
 
 Each run is a fresh process of the console script (interpreter start, imports, validation,
 the kinematic models, planning, sampling at the scenario's dt, the check of the rows, CSV
@@ -21,6 +21,11 @@ children's rusage) is reported too: on a loaded machine it varies less than the 
 `mmpr.plan` module alone (a fresh process each). Reports medians and the ratio of the
 baseline's median to this code's. Target (issue 20): >= 2x faster than 16f00a8 (<= 0.35 s on
 an idle machine); with --check the exit status is 1 when the ratio misses it.
+
+--instructions: also one run of each variant under valgrind's callgrind, after the rounds
+(so with every cache warm), counting the instructions it executes: a measure that the load
+of a shared machine does not change (it counts work, not cache misses or waiting; valgrind's
+floating point differs slightly from the hardware's, so the CSV it writes is not compared).
 """
 
 from __future__ import annotations
@@ -28,6 +33,7 @@ from __future__ import annotations
 import argparse
 import os
 import platform
+import re
 import resource
 import statistics
 import subprocess
@@ -78,6 +84,16 @@ def _time(cmd: list[str], cwd: Path, env: dict[str, str], name: str = "") -> flo
     return elapsed
 
 
+def _instructions(cmd: list[str], cwd: Path, env: dict[str, str]) -> int:
+    """The instructions one run of cmd executes (valgrind --tool=callgrind's count)."""
+    run = subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null", *cmd], cwd=cwd,
+                         capture_output=True, text=True, env=env)
+    found = re.search(r"Collected : (\d+)", run.stderr)
+    if run.returncode != 0 or found is None:
+        raise SystemExit(f"valgrind {' '.join(cmd)} exited {run.returncode}:\n{run.stderr[-2000:]}")
+    return int(found.group(1))
+
+
 def _stats(ts: list[float]) -> str:
     return f"median {statistics.median(ts):.3f} s (min {min(ts):.3f}, max {max(ts):.3f})"
 
@@ -89,6 +105,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--scenario", type=Path, default=SCENARIO)
     p.add_argument("--plot", action="store_true", help="also write the PNG plot")
     p.add_argument("--check", action="store_true", help=f"exit 1 if not {TARGET_RATIO}x faster than the baseline")
+    p.add_argument("--instructions", action="store_true",
+                   help="also count each variant's instructions (valgrind --tool=callgrind, one run each)")
     _results.add_argument(p)
     args = p.parse_args(argv)
     baselines = args.baseline or ["16f00a8"]
@@ -114,6 +132,8 @@ def main(argv: list[str] | None = None) -> int:
                         walls[name].append(_time(cmd, cwd, e, name))
                 imports = [_time([sys.executable, "-c", "import mmpr.plan"], cwd, env) for _ in range(args.runs)]
                 rows = (cwd / "out.csv").read_text().count("\n") - 1
+                counts = ({name: _instructions(cmd, cwd, e) for name, (cmd, e) in variants.items()}
+                          if args.instructions else {})
 
         ours = statistics.median(walls["this code (model cache)"])
         print(f"mmpr-plan cold wall time, {args.scenario.name}{' + plot' if args.plot else ''} "
@@ -137,6 +157,13 @@ def main(argv: list[str] | None = None) -> int:
             print(f"  speed-up against {rev}: {ratio:.2f}x (ratio of the medians; per round: median "
                   f"{statistics.median(per_round):.2f}x, min {min(per_round):.2f}x, max {max(per_round):.2f}x; "
                   f"CPU time: {cpu_ratio:.2f}x)" + verdict)
+        if counts:
+            print("  instructions (callgrind, one run each, caches warm):")
+            for name, n in counts.items():
+                print(f"    {name}: {n / 1e9:.3f} G")
+            for rev in baselines:
+                print(f"  instructions, {rev} / this code (model cache): "
+                      f"{counts[f'baseline {rev}'] / counts['this code (model cache)']:.2f}x")
         return 1 if args.check and not met else 0
 
 
