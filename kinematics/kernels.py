@@ -37,7 +37,7 @@ import numpy as np
 
 from . import interval as iv
 from .modes import Mode
-from .symbolic import PARAMETRIC_FUNCTIONS, parametric_model
+from .symbolic import PARAMETRIC_FUNCTIONS
 
 ENV = "MMPR_KERNELS"
 """The environment variable that chooses the evaluator: auto (default), c or numpy."""
@@ -372,8 +372,8 @@ def point_functions(mode: Mode):
     of the compiled point kernels: inputs (n, 3), (n, 3), (n, 5); outputs packed)."""
     from .numpy_eval import point_function
 
-    models = parametric_model(mode)
-    return point_function(models["F"]), point_function(models["jacobians"])
+    points = _parametric(mode).points  # the point programs (model_cache: cached, else derived)
+    return point_function(points["F"]), point_function(points["jacobians"])
 
 
 def newton_kernel(model) -> Callable | None:

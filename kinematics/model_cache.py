@@ -41,8 +41,9 @@ written for `MAX_AGE_S` and all but the `MAX_ENTRIES` newest are removed (`_prun
 Beside the models, one parametric entry per mode, `p<mode>-<key[:32]>.py` (`parametric`): the
 interval programs of the mode's parametric Functions (`interval.Program`: the steps
 `interval.interval_program` makes, with the Functions' names and shapes) and the digests of
-the C source `kinematics.interval_c` generates for the mode's compiled kernels, as Python
-literals. With it a process neither derives the parametric models (`symbolic.parametric_model`)
+the C source `kinematics.interval_c` generates for the mode's compiled kernels, and the point
+programs of F and jacobians (the numpy Newton steps where the kernels are not used), as
+Python literals. With it a process neither derives the parametric models (`symbolic.parametric_model`)
 nor translates them, nor generates the C source to check that the compiled kernels are not
 stale (`kinematics.kernels`). Its key (`parametric_key`) is that of a model's without the
 geometry (the lengths are an input of those Functions): the format, the mode and
@@ -353,6 +354,13 @@ class Parametric:
 
     programs: dict[str, iv.Program]
     digests: dict[str, str]
+    points: dict[str, iv.Program] = dataclasses.field(default_factory=dict)
+    """The point programs (`numpy_eval.point_program_of`) of POINT_FUNCTIONS: the numpy form of
+    the Newton steps (`kernels.point_functions`, where the compiled kernels are not used)."""
+
+
+POINT_FUNCTIONS = ("F", "jacobians")
+"""The parametric Functions whose point programs a parametric entry holds (`Parametric.points`)."""
 
 
 def parametric_key(mode: Mode) -> str:
@@ -370,7 +378,7 @@ def parametric(mode: Mode) -> Parametric:
     mode = Mode(int(mode))
     directory = cache_dir()
     if directory is None:
-        return Parametric(_derived_programs(mode), {})
+        return Parametric(_derived_programs(mode), {}, _derived_points(mode))
     key = parametric_key(mode)
     path = directory / f"p{int(mode)}-{key[:32]}.py"
     try:
@@ -380,16 +388,16 @@ def parametric(mode: Mode) -> Parametric:
     found = None if shared else _load_parametric(path, key, mode)
     if found is not None:
         return found
-    found = Parametric(_derived_programs(mode), {})
+    found = Parametric(_derived_programs(mode), {}, _derived_points(mode))
     if shared:
         return found
     try:
-        found = Parametric(found.programs, _kernel_digests(mode))
+        found = Parametric(found.programs, _kernel_digests(mode), found.points)
         _store(path, parametric_text(found, key))
     except OSError:  # read-only or full: derived again by the next run
         pass
     except Exception:  # noqa: BLE001 - no C source for a program: the check generates it itself
-        found = Parametric(found.programs, {})
+        found = Parametric(found.programs, {}, found.points)
     return found
 
 
@@ -398,6 +406,14 @@ def _derived_programs(mode: Mode) -> dict[str, iv.Program]:
 
     functions = parametric_model(mode)
     return {name: iv.program_of(functions[name]) for name in PARAMETRIC_FUNCTIONS}
+
+
+def _derived_points(mode: Mode) -> dict[str, iv.Program]:
+    from .numpy_eval import point_program_of  # noqa: PLC0415
+    from .symbolic import parametric_model  # noqa: PLC0415
+
+    functions = parametric_model(mode)
+    return {name: point_program_of(functions[name]) for name in POINT_FUNCTIONS}
 
 
 def _kernel_digests(mode: Mode) -> dict[str, str]:
@@ -421,6 +437,8 @@ def parametric_text(entry: Parametric, key: str) -> str:
     body += [f"    {name!r}: {prog.data()!r}," for name, prog in entry.programs.items()]
     body += ["}", "DIGESTS = {"]
     body += [f"    {sym!r}: {dig!r}," for sym, dig in entry.digests.items()]
+    body += ["}", "POINTS = {"]
+    body += [f"    {name!r}: {prog.data()!r}," for name, prog in entry.points.items()]
     body += ["}", ""]
     text = "\n".join(body)
     return f"{MAGIC}\n# key: {key}\n# sha256: {hashlib.sha256(text.encode()).hexdigest()}\n{text}"
@@ -432,11 +450,13 @@ def _load_parametric(path: Path, key: str, mode: Mode) -> Parametric | None:
 
     try:
         module = _trusted_module(path, key, f"_mmpr_model_cache_p{int(mode)}")
-        if module is None or set(module.PROGRAMS) != set(PARAMETRIC_FUNCTIONS):
+        if (module is None or set(module.PROGRAMS) != set(PARAMETRIC_FUNCTIONS)
+                or set(module.POINTS) != set(POINT_FUNCTIONS)):
             return None
         programs = {name: iv.Program.from_data(module.PROGRAMS[name]) for name in PARAMETRIC_FUNCTIONS}
         digests = {str(k): str(v) for k, v in module.DIGESTS.items()}
-        return Parametric(programs, digests)
+        points = {name: iv.Program.from_data(module.POINTS[name]) for name in POINT_FUNCTIONS}
+        return Parametric(programs, digests, points)
     except Exception:  # noqa: BLE001 - a damaged entry is rebuilt, not fatal
         return None
 

@@ -339,18 +339,31 @@ def point_program(fun: ca.Function) -> list[tuple]:
     return program
 
 
-def point_function(fun: ca.Function) -> Callable[..., tuple[np.ndarray, ...]]:
-    """`point_program(fun)` run by numpy on batches: inputs (n, n_i) each, outputs (n, nnz_j)
-    (zeros where not structural), the reference of the compiled point kernels."""
-    from .interval import libm_cos, libm_sin
+def point_program_of(fun: ca.Function):
+    """`point_program(fun)` with the Function's names and shapes, as an `interval.Program`."""
+    from .interval import Program, _frozen
 
-    n_in, n_out = fun.n_in(), fun.n_out()
+    return Program(fun.name(), tuple(fun.name_in(i) for i in range(fun.n_in())),
+                   tuple(fun.sparsity_in(i).numel() for i in range(fun.n_in())),
+                   tuple((fun.sparsity_out(j).size1(), fun.sparsity_out(j).size2()) for j in range(fun.n_out())),
+                   tuple(_frozen(step) for step in point_program(fun)))
+
+
+def point_function(fun) -> Callable[..., tuple[np.ndarray, ...]]:
+    """`point_program(fun)` run by numpy on batches: inputs (n, n_i) each, outputs (n, nnz_j)
+    (zeros where not structural), the reference of the compiled point kernels. `fun`: an SX
+    Function, or an `interval.Program` whose steps are its `point_program` (`point_program_of`,
+    what `kinematics.model_cache` stores)."""
+    from .interval import Program, libm_cos, libm_sin
+
+    prog = fun if isinstance(fun, Program) else point_program_of(fun)
+    n_in, n_out = len(prog.sizes_in), len(prog.out_shapes)
     lines = [f"def _run({', '.join(f'in{i}' for i in range(n_in))}, {', '.join(f'o{j}' for j in range(n_out))}):"]
 
     def ref(a) -> str:
         return repr(a[1]) if a[0] == "c" and np.isfinite(a[1]) else (f"np.float64('{a[1]}')" if a[0] == "c" else f"w{a[1]}")
 
-    for step in point_program(fun):
+    for step in prog.steps:
         if step[0] == "input":
             lines.append(f"    w{step[1]} = in{step[2]}[:, {step[3]}]")
         elif step[0] == "output":
@@ -360,9 +373,9 @@ def point_function(fun: ca.Function) -> Callable[..., tuple[np.ndarray, ...]]:
         else:
             lines.append(f"    w{step[1]} = " + POINT_NUMPY[step[2]].format(*[ref(a) for a in step[3]]))
     namespace: dict = {"np": np, "libm_sin": libm_sin, "libm_cos": libm_cos}
-    exec(compile("\n".join(lines + ["    pass"]), f"<point:{fun.name()}>", "exec"), namespace)  # noqa: S102
+    exec(compile("\n".join(lines + ["    pass"]), f"<point:{prog.name}>", "exec"), namespace)  # noqa: S102
     run = namespace["_run"]
-    sizes = [fun.sparsity_out(j).numel() for j in range(n_out)]
+    sizes = [rows * cols for rows, cols in prog.out_shapes]
 
     def evaluate(*inputs: np.ndarray) -> tuple[np.ndarray, ...]:
         n = inputs[0].shape[0]

@@ -48,8 +48,9 @@ def test_a_cached_run_loads_no_casadi_and_writes_the_same_csv(tmp_path):
     assert second == first
     _, _, uncached = _plan(tmp_path, "uncached.csv", MMPR_NO_CACHE="1", MMPR_KERNELS="")
     assert uncached == first
-    _, _, numpy_kernels = _plan(tmp_path, "numpy.csv", MMPR_NO_CACHE="", MMPR_KERNELS="numpy")
-    assert numpy_kernels == first  # the numpy interval path on the cached programs: the same rows
+    _, numpy_modules, numpy_kernels = _plan(tmp_path, "numpy.csv", MMPR_NO_CACHE="", MMPR_KERNELS="numpy")
+    assert numpy_kernels == first  # the numpy interval and Newton paths on the cached programs: the same rows
+    assert "casadi" not in numpy_modules
 
 
 GC_RUN = """

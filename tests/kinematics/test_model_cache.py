@@ -301,6 +301,16 @@ def test_a_cached_parametric_program_is_the_derived_one(cache, mode):
     for kind, source_of in (("krawczyk", interval_c.krawczyk_kernel), ("newton", interval_c.newton_kernel),
                             ("pose", interval_c.pose_kernel)):
         assert read.digests[f"{interval_c.symbol(mode, kind)}_digest"] == source_of(mode)[1]
+    from kinematics.numpy_eval import point_function, point_program_of
+
+    for name in model_cache.POINT_FUNCTIONS:  # the numpy Newton steps' point programs
+        fun = parametric_model(mode)[name]
+        fresh = point_program_of(fun)
+        assert read.points[name] == fresh == written.points[name], name
+        boxes = _boxes(fresh, rng)
+        x = [boxes[0], boxes[2], boxes[4]]  # points: the boxes' lower corners
+        for got, want in zip(point_function(read.points[name])(*x), point_function(fun)(*x)):
+            assert got.tobytes() == want.tobytes(), name
 
 
 def test_a_damaged_or_foreign_parametric_entry_is_rebuilt(cache):
@@ -329,7 +339,7 @@ def test_the_parametric_key_follows_the_mode_and_the_code(cache, monkeypatch):
 def test_no_cache_derives_the_programs_and_leaves_the_digests_to_the_check(cache, monkeypatch):
     monkeypatch.setenv("MMPR_NO_CACHE", "1")
     entry = _parametric_fresh(Mode(1))
-    assert entry.digests == {} and set(entry.programs) and not cache.exists()
+    assert entry.digests == {} and set(entry.programs) and set(entry.points) and not cache.exists()
 
 
 CACHED_RUN = """
