@@ -377,8 +377,8 @@ def parametric(mode: Mode) -> Parametric:
     written to it. A cached Program equals the derived one, step for step."""
     mode = Mode(int(mode))
     directory = cache_dir()
-    if directory is None:
-        return Parametric(_derived_programs(mode), {}, _derived_points(mode))
+    if directory is None:  # each program derived when first asked for: a run needs some of them
+        return Parametric(_Derived(mode, iv.program_of), {}, _Derived(mode, _point_program_of))
     key = parametric_key(mode)
     path = directory / f"p{int(mode)}-{key[:32]}.py"
     try:
@@ -399,6 +399,27 @@ def parametric(mode: Mode) -> Parametric:
     except Exception:  # noqa: BLE001 - no C source for a program: the check generates it itself
         found = Parametric(found.programs, {}, found.points)
     return found
+
+
+class _Derived(dict):
+    """name -> the Program `make(Function)` of the parametric Function `name` of `mode`, made
+    at the first lookup (MMPR_NO_CACHE: nothing is written, so nothing needs them all)."""
+
+    def __init__(self, mode: Mode, make):
+        super().__init__()
+        self.mode, self.make = mode, make
+
+    def __missing__(self, name: str) -> iv.Program:
+        from .symbolic import parametric_model  # noqa: PLC0415
+
+        self[name] = program = self.make(parametric_model(self.mode)[name])
+        return program
+
+
+def _point_program_of(fun) -> iv.Program:
+    from .numpy_eval import point_program_of  # noqa: PLC0415
+
+    return point_program_of(fun)
 
 
 def _derived_programs(mode: Mode) -> dict[str, iv.Program]:

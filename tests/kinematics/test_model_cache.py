@@ -339,7 +339,14 @@ def test_the_parametric_key_follows_the_mode_and_the_code(cache, monkeypatch):
 def test_no_cache_derives_the_programs_and_leaves_the_digests_to_the_check(cache, monkeypatch):
     monkeypatch.setenv("MMPR_NO_CACHE", "1")
     entry = _parametric_fresh(Mode(1))
-    assert entry.digests == {} and set(entry.programs) and set(entry.points) and not cache.exists()
+    assert entry.digests == {} and not cache.exists()
+    from kinematics import interval as iv
+    from kinematics.numpy_eval import point_program_of
+    from kinematics.symbolic import parametric_model
+
+    assert entry.programs["det_a"] == iv.program_of(parametric_model(Mode(1))["det_a"])  # made when asked for
+    assert set(entry.programs) == {"det_a"}
+    assert entry.points["F"] == point_program_of(parametric_model(Mode(1))["F"])
 
 
 CACHED_RUN = """
