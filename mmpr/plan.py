@@ -22,13 +22,10 @@ which is worse than a scenario without a motion). Status lines and errors go to 
 from __future__ import annotations
 
 import argparse
-import logging
 import math
 import os
 import sys
 import time
-import traceback
-from concurrent.futures import FIRST_COMPLETED, wait
 from contextlib import contextmanager, suppress
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -216,6 +213,7 @@ def run_job(job: Job, write: bool = True) -> Outcome:
         if request.passes_through or request.has_paths:  # each pass (a path's leg) on the written grid: plan on it
             from planner.pipeline import PlannerOptions
             args += (PlannerOptions(output_dt=scenario.output.dt),)
+        _end_start_up()
         result = _interruptible(plan, *args)
         if job.stop_at is not None:  # the motion up to T, then the fastest verified stop
             from planner.online import stopped
@@ -284,6 +282,7 @@ def run_job(job: Job, write: bool = True) -> Outcome:
     except KeyboardInterrupt:
         raise
     except Exception as exc:  # the CLI edge: report, do not crash the other scenarios
+        import traceback  # only here: nothing else on a plan's path imports it
         details = traceback.format_exc().rstrip().splitlines() if job.verbose else []
         return Outcome(job.label, EXIT_INTERNAL,
                        f"internal error: {type(exc).__name__}: {exc}"
@@ -702,6 +701,7 @@ def _check_writable(jobs: list[Job]) -> None:
 
 def _setup_logging(verbose: bool) -> None:
     if verbose:
+        import logging  # only for -v (with concurrent.futures, --jobs: 5-10 ms of a cold start)
         handler = logging.StreamHandler(sys.stderr)
         handler.setFormatter(logging.Formatter("    %(name)s: %(message)s"))
         for name in ("planner", "kinematics"):
@@ -812,6 +812,7 @@ def _stop_workers(pool: ProcessPoolExecutor, timeout: float = 10.0) -> None:
 def _as_completed(futures, poll: float = 0.2) -> Iterator:
     """as_completed with timed waits: a signal that the kernel hands to another thread (the
     executor's) reaches the main thread's handler only when it runs, not in an untimed wait."""
+    from concurrent.futures import FIRST_COMPLETED, wait
     pending = set(futures)
     while pending:
         done, pending = wait(pending, timeout=poll, return_when=FIRST_COMPLETED)
@@ -937,6 +938,14 @@ def _interrupted_status() -> int:
     return EXIT_TERMINATED if _SIGNAL == signal.SIGTERM else EXIT_INTERRUPTED
 
 
+def _end_start_up() -> None:
+    """The console script's start-up is over (`mmpr._entry.end_start_up`: the garbage
+    collector, off while the modules and the scenarios loaded, on again); a no-op when main
+    was not started by the console script, and after the first call."""
+    from mmpr._entry import end_start_up
+    end_start_up()
+
+
 def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     stderr = sys.stderr
     paths: list[Path] = args.scenarios
@@ -1007,6 +1016,8 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
 
     # 3. Plan: in this process, or in a pool of worker processes.
     reporter.start()
+    if args.scheduler is not None or (args.jobs > 1 and len(jobs) > 1):
+        _end_start_up()  # in this process, run_job's first plan ends it
     try:
         if args.scheduler is not None:
             statuses += _run_on_cluster(args.scheduler, jobs, reporter)

@@ -243,3 +243,205 @@ def test_a_geometry_subclass_is_derived_never_cached(cache):
     plain = model_cache.load_or_derive(GEOMETRY, Mode(4))  # the same lengths: another model
     assert not np.array_equal(plain.numpy["F"](np.zeros(3), np.zeros(3))[0],
                               model.numpy["F"](np.zeros(3), np.zeros(3))[0])
+
+
+# -- the parametric entries (interval programs and kernel digests) ------------------------------
+def _parametric_fresh(mode: Mode) -> "model_cache.Parametric":
+    """`model_cache.parametric(mode)` from this process's cache directory, not its memo."""
+    model_cache.parametric.cache_clear()
+    try:
+        return model_cache.parametric(mode)
+    finally:
+        model_cache.parametric.cache_clear()
+
+
+def _boxes(prog, rng, n: int = 40) -> list[np.ndarray]:
+    """Random (lo, hi) per input (n, size) of a parametric program, widths 0 to 0.05."""
+    out = []
+    for size in prog.sizes_in:
+        lo = rng.uniform(-1.2, 1.2, (n, size)) if size == 3 else rng.uniform(0.1, 1.2, (n, size))
+        out += [lo, lo + rng.uniform(0.0, 0.05, (n, size)) * (rng.random((n, 1)) < 0.7)]
+    return out
+
+
+@pytest.mark.parametrize("mode", list(Mode))
+def test_a_cached_parametric_program_is_the_derived_one(cache, mode):
+    """Written, then read back by a fresh lookup: every program equals the one derived from
+    the parametric Function step for step (constants exactly), and its numpy and compiled
+    interval evaluators give the derived ones' bounds bit for bit; the entry's kernel digests
+    are those of the C source generated now."""
+    from kinematics import interval as iv
+    from kinematics import interval_c, kernels
+    from kinematics.symbolic import PARAMETRIC_FUNCTIONS, parametric_model
+
+    written = _parametric_fresh(mode)
+    assert len(list(cache.glob(f"p{int(mode)}-*.py"))) == 1
+    read = _parametric_fresh(mode)
+    assert read is not written
+    rng = np.random.default_rng(int(mode))
+    for name in PARAMETRIC_FUNCTIONS:
+        fun = parametric_model(mode)[name]
+        fresh = iv.program_of(fun)
+        assert read.programs[name] == fresh == written.programs[name], name
+        assert repr(read.programs[name].steps) == repr(fresh.steps)  # -0.0 and inf kept as such
+        boxes = _boxes(fresh, rng)
+        runs = [(None, "numpy")]
+        compiled = kernels._compiled(mode, name)[0]
+        if compiled is not None:
+            runs.append((compiled, "c"))
+        for run, what in runs:
+            want = interval_function(fun, compiled=run)(*boxes)
+            got = interval_function(read.programs[name], compiled=run)(*boxes)
+            assert len(got) == len(want)
+            for (gl, gh), (wl, wh) in zip(got, want):
+                assert gl.shape == wl.shape, (name, what)
+                assert gl.tobytes() == wl.tobytes() and gh.tobytes() == wh.tobytes(), (name, what)
+        sym = f"{interval_c.symbol(mode, name)}_digest"
+        assert read.digests[sym] == interval_c.kernel(mode, name)[1]
+    for kind, source_of in (("krawczyk", interval_c.krawczyk_kernel), ("newton", interval_c.newton_kernel),
+                            ("pose", interval_c.pose_kernel)):
+        assert read.digests[f"{interval_c.symbol(mode, kind)}_digest"] == source_of(mode)[1]
+    from kinematics.numpy_eval import point_function, point_program_of
+
+    for name in model_cache.POINT_FUNCTIONS:  # the numpy Newton steps' point programs
+        fun = parametric_model(mode)[name]
+        fresh = point_program_of(fun)
+        assert read.points[name] == fresh == written.points[name], name
+        boxes = _boxes(fresh, rng)
+        x = [boxes[0], boxes[2], boxes[4]]  # points: the boxes' lower corners
+        for got, want in zip(point_function(read.points[name])(*x), point_function(fun)(*x)):
+            assert got.tobytes() == want.tobytes(), name
+
+
+def test_a_damaged_or_foreign_parametric_entry_is_rebuilt(cache):
+    _parametric_fresh(Mode(2))
+    (path,) = cache.glob("p2-*.py")
+    good = path.read_bytes()
+    i = good.rindex(b"'op'")  # a step of the last program, renamed: the digest no longer matches
+    path.write_bytes(good[:i] + b"'po'" + good[i + 4:])
+    key = model_cache.parametric_key(Mode(2))
+    assert model_cache._load_parametric(path, key, Mode(2)) is None
+    assert model_cache._load_parametric(path, model_cache.parametric_key(Mode(3)), Mode(2)) is None
+    _parametric_fresh(Mode(2))
+    assert path.read_bytes() == good  # rewritten whole
+    assert model_cache._load_parametric(path, key, Mode(2)) is not None
+    assert model_cache._load_parametric(path, model_cache.parametric_key(Mode(3)), Mode(2)) is None  # another key
+
+
+def test_the_parametric_key_follows_the_mode_and_the_code(cache, monkeypatch):
+    keys = {model_cache.parametric_key(m) for m in Mode}
+    assert len(keys) == 4 and not keys & {model_cache.entry_key(GEOMETRY, m) for m in Mode}
+    before = model_cache.parametric_key(Mode(1))
+    monkeypatch.setattr(model_cache, "code_version", lambda: "another version of the code")
+    assert model_cache.parametric_key(Mode(1)) != before
+
+
+def test_no_cache_derives_the_programs_and_leaves_the_digests_to_the_check(cache, monkeypatch):
+    monkeypatch.setenv("MMPR_NO_CACHE", "1")
+    entry = _parametric_fresh(Mode(1))
+    assert entry.digests == {} and not cache.exists()
+    from kinematics import interval as iv
+    from kinematics.numpy_eval import point_program_of
+    from kinematics.symbolic import parametric_model
+
+    assert entry.programs["det_a"] == iv.program_of(parametric_model(Mode(1))["det_a"])  # made when asked for
+    assert set(entry.programs) == {"det_a"}
+    assert entry.points["F"] == point_program_of(parametric_model(Mode(1))["F"])
+
+
+CACHED_RUN = """
+import sys
+from kinematics import Robot, symbolic, interval_c
+calls = []
+for module, name in ((symbolic, "parametric_model"), (interval_c, "kernel"), (interval_c, "krawczyk_kernel")):
+    real = getattr(module, name)
+    setattr(module, name, lambda *a, real=real, name=name: calls.append(name) or real(*a))
+robot = Robot()
+X = robot.home_pose(2)
+lo, hi = robot.interval(2, "det_a")(X - 1e-3, X + 1e-3, robot.ik(2, X) - 1e-3, robot.ik(2, X) + 1e-3)[0]
+import json
+print(json.dumps([sorted(set(calls)), float(lo).hex(), float(hi).hex()]))
+"""
+
+
+@pytest.mark.subprocess
+def test_a_second_process_neither_derives_nor_generates_the_parametric_programs(cache):
+    root = Path(__file__).resolve().parents[2]
+    runs = [subprocess.run([sys.executable, "-c", CACHED_RUN], cwd=root, capture_output=True, text=True,
+                           timeout=120, env={**os.environ, "MMPR_CACHE_DIR": str(cache.parent)}) for _ in range(2)]
+    assert all(r.returncode == 0 for r in runs), [r.stderr for r in runs]
+    first, second = (json.loads(r.stdout) for r in runs)
+    assert "parametric_model" in first[0] and "kernel" in first[0]
+    assert second[0] == []  # the programs and the digests came from the entry
+    assert first[1:] == second[1:]  # the same bounds, bit for bit
+
+
+@pytest.mark.subprocess
+def test_the_key_names_the_installed_casadi_without_importing_it():
+    """`casadi_version` (part of `code_version`) names the files of the CasADi that `import
+    casadi` loads, with their sizes and times (another build gets another key), and does not
+    import it."""
+    code = ("import sys, json\nfrom kinematics import model_cache\nv = model_cache.casadi_version()\n"
+            "print(json.dumps([v, 'casadi' in sys.modules]))")
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr
+    version, imported = json.loads(run.stdout)
+    assert not imported
+    assert version == model_cache.casadi_version()
+    package = Path(ca.__file__).parent
+    binary = next(package.glob("_casadi*"))
+    assert f"{package / 'casadi.py'} {(package / 'casadi.py').stat().st_size} " in version
+    assert f"{binary} {binary.stat().st_size} {binary.stat().st_mtime_ns}" in version
+
+
+def test_a_cached_function_answers_shapes_without_casadi_and_delegates_the_rest(cache):
+    import pickle
+
+    model_cache.load_or_derive(GEOMETRY, Mode(2))
+    path = model_cache.entry_path(cache, GEOMETRY, Mode(2))
+    model = model_cache._load(path, model_cache.entry_key(GEOMETRY, Mode(2)), GEOMETRY, Mode(2))
+    derived = derive_mode_model(GEOMETRY, Mode(2))
+    for name, fun in model.functions.items():
+        real = derived.functions[name]
+        assert isinstance(fun, model_cache.CachedFunction) and fun._fun is None
+        assert fun.name() == real.name() and (fun.n_in(), fun.n_out()) == (real.n_in(), real.n_out())
+        for i in range(real.n_in()):
+            a, b = fun.sparsity_in(i), real.sparsity_in(i)
+            assert (a.size1(), a.size2(), a.numel(), a.nnz()) == (b.size1(), b.size2(), b.numel(), b.nnz())
+        for j in range(real.n_out()):
+            a, b = fun.sparsity_out(j), real.sparsity_out(j)
+            assert (a.size1(), a.size2(), a.numel(), a.nnz()) == (b.size1(), b.size2(), b.numel(), b.nnz())
+        assert fun._fun is None  # none of that deserialized it
+    fun = model.functions["F"]
+    assert fun.sparsity_out(0).find() == derived.functions["F"].sparsity_out(0).find()  # the real pattern
+    x, rho = np.array([0.1, 0.05, 0.3]), np.array([0.9, 1.0, 0.7])
+    assert np.array_equal(np.asarray(fun(x, rho)), np.asarray(derived.functions["F"](x, rho)))  # a call
+    assert np.array_equal(np.asarray(fun.map(2)(np.c_[x, x], np.c_[rho, rho])),
+                          np.asarray(derived.functions["F"].map(2)(np.c_[x, x], np.c_[rho, rho])))
+    again = pickle.loads(pickle.dumps(model.functions["det_a"]))
+    assert again._fun is None and np.array_equal(np.asarray(again(x, rho)),
+                                                 np.asarray(derived.functions["det_a"](x, rho)))
+
+
+@pytest.mark.subprocess
+def test_an_entry_is_written_with_its_bytecode(cache):
+    """The next process loads the entry's bytecode instead of compiling the entry (unless
+    Python writes no bytecode)."""
+    import importlib.util
+
+    root = Path(__file__).resolve().parents[2]
+    code = "from kinematics import Robot; Robot().model(2)"
+    for dont_write, mode in (("1", Mode(2)), ("", Mode(2))):
+        env = {**os.environ, "MMPR_CACHE_DIR": str(cache.parent), "PYTHONDONTWRITEBYTECODE": dont_write}
+        run = subprocess.run([sys.executable, "-c", code], cwd=root, capture_output=True, text=True, timeout=120, env=env)
+        assert run.returncode == 0, run.stderr
+        entry = model_cache.entry_path(cache, GEOMETRY, mode)
+        pyc = Path(importlib.util.cache_from_source(str(entry)))
+        if dont_write:
+            assert entry.exists() and not pyc.exists()
+            entry.unlink()  # written again by the next run, with its bytecode
+        else:
+            assert pyc.exists() and pyc.stat().st_mode & 0o077 == 0
+            data = pyc.read_bytes()  # the loader's check: the source's mtime and size in the header
+            assert int.from_bytes(data[8:12], "little") == int(entry.stat().st_mtime)
+            assert int.from_bytes(data[12:16], "little") == entry.stat().st_size
