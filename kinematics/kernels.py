@@ -233,19 +233,23 @@ def model_intervals(model, names: tuple[str, ...], lengths=None) -> Callable[...
             for name in names}
     if not all(f.compiled for f in funs.values()):
         return lambda *boxes: {name: f(*boxes) for name, f in funs.items()}
-    return _packed_many(mode, tuple(names), np.asarray(g_lo, dtype=float), np.asarray(g_hi, dtype=float))
+    names = tuple(names)
+    return _packed_many(mode, names, g_lo, g_hi, tuple(_compiled(mode, name)[0] for name in names))
 
 
-def _packed_many(mode: Mode, names: tuple[str, ...], g_lo: np.ndarray,
-                 g_hi: np.ndarray) -> Callable[..., dict[str, list[iv.Interval]]]:
-    """The kernels of `names` on boxes (n, 3) packed once (see `_packed`); the lengths' box
-    [g_lo, g_hi] (5,)."""
+@lru_cache(maxsize=256)
+def _packed_many(mode: Mode, names: tuple[str, ...], g_lo: tuple, g_hi: tuple,
+                 runs: tuple) -> Callable[..., dict[str, list[iv.Interval]]]:
+    """The kernels `runs` of `names` on boxes (n, 3) packed once (see `_packed`); the lengths'
+    box [g_lo, g_hi] (5 floats each). Made once per mode, names, box and kernels (its layout,
+    read from the Functions, costs more than the kernels on the few boxes of a call)."""
+    g_lo, g_hi = np.asarray(g_lo, dtype=float), np.asarray(g_hi, dtype=float)
     parts = []
-    for name in names:
+    for name, run in zip(names, runs):
         f = parametric_model(mode)[name]
         shapes = [(f.sparsity_out(j).size1(), f.sparsity_out(j).size2()) for j in range(f.n_out())]
         cuts = np.cumsum([r * c for r, c in shapes])
-        parts.append((name, _compiled(mode, name)[0], shapes, [0, *cuts[:-1]], cuts, int(cuts[-1])))
+        parts.append((name, run, shapes, [0, *cuts[:-1]], cuts, int(cuts[-1])))
 
     def evaluate(X_lo, X_hi, rho_lo, rho_hi) -> dict[str, list[iv.Interval]]:
         arrays = [np.asarray(a, dtype=float) for a in (X_lo, X_hi, rho_lo, rho_hi)]
@@ -540,10 +544,13 @@ def point_kernel(fun, plan=None) -> Callable | None:
             ops.append((slot, _NUMPY_UFUNCS[ufunc], operands))
         foreign.append(ops)
 
+    k_ptr = _ptr(K)  # K lives as long as `run`
+    single = stages[0] if len(stages) == 1 else None
+
     def run(n: int, inputs: list[np.ndarray], outputs: list[np.ndarray]) -> None:
         ptrs = [_ptr(a) for a in inputs] + [_ptr(o) for o in outputs]
-        if len(stages) == 1:
-            stages[0](n, _ptr(K), None, *ptrs)
+        if single is not None:
+            single(n, k_ptr, None, *ptrs)
             return
         # several stages: chunks of CHUNK points, so that the workspace stays small (and in cache)
         row_bytes = [8 * a.shape[1] for a in inputs] + [8 * o.shape[1] for o in outputs]
@@ -564,4 +571,5 @@ def point_kernel(fun, plan=None) -> Callable | None:
                     fn(m, kp, wp, *at)
 
     run.symbol = symbol  # type: ignore[attr-defined]
+    run.constants = K  # type: ignore[attr-defined]  # the memory k_ptr points to, kept alive with `run`
     return run

@@ -208,12 +208,15 @@ def from_chunk(fun: ca.Function, chunk: Callable, source: str, plan=None) -> Cal
     dense = [fun.sparsity_out(j).nnz() == out_sizes[j] for j in range(n_out)]
     compiled: list = []  # [the point kernel or None], found on the first call (kernels.point_kernel)
 
+    makers = [np.empty if d else np.zeros for d in dense]
+
     def evaluate(*inputs):
         if len(inputs) != n_in:
             raise TypeError(f"{fun.name()}: expected {n_in} inputs, got {len(inputs)}")
         arrays = [np.asarray(v, dtype=float) for v in inputs]
-        leading = [a.shape[:-1] for a in arrays]
-        shape = leading[0] if leading.count(leading[0]) == n_in else np.broadcast_shapes(*leading)
+        shape = arrays[0].shape[:-1]
+        if not all(a.shape[:-1] == shape for a in arrays):
+            shape = np.broadcast_shapes(*[a.shape[:-1] for a in arrays])
         n = math.prod(shape)
         flat = []
         for a, size in zip(arrays, sizes_in):
@@ -222,10 +225,11 @@ def from_chunk(fun: ca.Function, chunk: Callable, source: str, plan=None) -> Cal
             if a.shape[:-1] != shape:
                 a = np.broadcast_to(a, shape + (size,))
             flat.append(a.reshape(n, size) if a.ndim != 2 else a)
-        results = [np.empty((n, size)) if d else np.zeros((n, size)) for size, d in zip(out_sizes, dense)]
-        run = _point_kernel(fun, compiled, plan) if n else None
+        results = [make((n, size)) for size, make in zip(out_sizes, makers)]
+        run = (compiled[0] if compiled and _kernels.requested() != "numpy" else _point_kernel(fun, compiled, plan)) \
+            if n else None
         if run is not None:
-            run(n, [np.ascontiguousarray(a) for a in flat], results)
+            run(n, [a if a.flags.c_contiguous else np.ascontiguousarray(a) for a in flat], results)
         else:
             with np.errstate(all="ignore"):
                 for lo in range(0, n, CHUNK):

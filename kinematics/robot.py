@@ -7,6 +7,7 @@ the robot's unit, alpha in rad) and rho = (rho1, rho2, rho3). Leading dimensions
 
 from __future__ import annotations
 
+import math
 from typing import Sequence
 
 import casadi as ca
@@ -25,7 +26,9 @@ def _batch(name: str, value, allow_nan: bool = False) -> np.ndarray:
     arr = np.asarray(value, dtype=float)
     if arr.ndim == 0 or arr.shape[-1] != 3:
         raise ValueError(f"{name}: expected an array of shape (..., 3), got shape {arr.shape}")
-    if not allow_nan and not np.all(np.isfinite(arr)):
+    # the sum is finite when every entry is (a NaN or an infinity makes it non-finite); a
+    # non-finite sum of finite entries (an overflow) is told apart by the full test
+    if not allow_nan and not math.isfinite(arr.sum()) and not np.isfinite(arr).all():
         raise ValueError(f"{name}: contains NaN or infinite values")
     return arr
 
@@ -36,6 +39,14 @@ class Robot:
     def __init__(self, d1: float = 0.5, d2: float = 1.0, d3: float = 0.1, d4: float = 0.1,
                  l: float = 1.0, *, geometry: Geometry | None = None):
         self.geometry = geometry if geometry is not None else Geometry(d1, d2, d3, d4, l)
+        self._models: dict[int, ModeModel] = {}  # `model`'s, by mode number (a lookup per evaluation)
+
+    def __getstate__(self) -> dict:
+        return {"geometry": self.geometry}  # the models are derived (or read from the cache) again
+
+    def __setstate__(self, state: dict) -> None:
+        self.geometry = state["geometry"]
+        self._models = {}
 
     def __repr__(self) -> str:
         g = self.geometry
@@ -50,6 +61,11 @@ class Robot:
     # -- symbolic access --------------------------------------------------------------------
     def model(self, mode: int | Mode) -> ModeModel:
         """The derived model of a mode (CasADi Functions in `.functions`, numpy in `.numpy`)."""
+        if type(mode) is int or type(mode) is Mode:  # noqa: E721 (bool, 2.0 and the like: as_mode's rules)
+            found = self._models.get(mode)
+            if found is None:
+                found = self._models[mode] = build_mode_model(self.geometry, as_mode(mode))
+            return found
         return build_mode_model(self.geometry, as_mode(mode))
 
     def casadi(self, mode: int | Mode) -> dict[str, ca.Function]:

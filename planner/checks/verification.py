@@ -27,7 +27,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from kinematics import FULL_COORDS, MODE_NUMBERS, Mode, Robot, Uncertainty, manifold, pose_difference
+from kinematics import FULL_COORDS, MODE_NUMBERS, Mode, Robot, Uncertainty, manifold, pose_difference, wrap
 
 from planner.model import jerk_profile
 from planner.model.motion import Motion, Node, NodeKind
@@ -200,18 +200,24 @@ def dk_candidates(robot: Robot, mode: Mode, rho: np.ndarray, sigma) -> np.ndarra
     rho_b = np.broadcast_to(rho[:, None, :], sols.shape)
     with np.errstate(invalid="ignore"):
         signs = np.sign(robot.det_b_factors(mode, np.nan_to_num(sols), rho_b))
-    ok = np.all(signs == np.asarray(sigma), axis=-1) & np.isfinite(sols).all(axis=-1)
+    ok = (signs == np.asarray(sigma)).all(axis=-1) & np.isfinite(sols).all(axis=-1)
     return np.where(ok[..., None], sols, np.nan)
 
 
 def _nearest(ai, cands: np.ndarray, ref: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Index (m,) of the candidate (m, K, 3) nearest to ref (m, 3) (angle modulo 2 pi), and the
     candidate as an offset from ref (m, 3) (so alpha comes out unwrapped next to ref)."""
-    diff = pose_difference(ai, cands, ref[:, None, :])
-    dist = np.where(np.isfinite(diff).all(axis=-1), np.einsum("mki,mki->mk", diff, diff), np.inf)
-    best = np.argmin(dist, axis=-1)
-    off = np.take_along_axis(diff, best[:, None, None], axis=1)[:, 0, :]
-    off[~np.isfinite(np.take_along_axis(dist, best[:, None], axis=1)[:, 0])] = np.nan
+    diff = cands - ref[:, None, :]
+    if ai is not None:
+        diff[..., ai] = wrap(diff[..., ai])
+    # the squared distance is NaN or infinite exactly where diff is not finite (or overflows
+    # to infinity): infinite there
+    dist = np.einsum("mki,mki->mk", diff, diff)
+    np.copyto(dist, np.inf, where=np.isnan(dist))
+    best = dist.argmin(axis=-1)
+    rows = np.arange(best.size)
+    off = diff[rows, best]
+    off[~np.isfinite(dist[rows, best])] = np.nan
     return best, off
 
 
