@@ -367,17 +367,18 @@ def piece_extrema(seg: SegmentResult) -> tuple[np.ndarray, ...]:
         tz = {k: np.zeros(3) for k in ("velocity", "acceleration", "jerk", "rho_min", "rho_max")}
         return np.abs(v[0]), np.abs(a[0]), z, p[0].copy(), p[0].copy(), tz
     h = np.diff(t)[:, None]
-    # candidate (time, value) tables, shape (c, N, 3)
-    kt = np.broadcast_to(t[:-1, None], j.shape)
-    ke = np.broadcast_to(t[1:, None], j.shape)
+    N = j.shape[0]
+    # candidate (time, value) tables: values stacked (c, N, 3), the times as c arrays (N, 3) or
+    # (N, 1), read only at the chosen candidate
+    kt, ke = t[:-1, None], t[1:, None]
     with np.errstate(divide="ignore", invalid="ignore"):
         tau_v = np.where(j != 0, -a[:-1] / j, np.nan)
     inside = (tau_v > 0) & (tau_v < h)
     tau_v = np.where(inside, tau_v, 0.0)
     v_pk = v[:-1] + tau_v * (a[:-1] + tau_v * j / 2)
     v_pk = np.where(inside, v_pk, v[:-1])
-    vt = np.stack([kt, ke, kt + tau_v]); vv = np.abs(np.stack([v[:-1], v[1:], v_pk]))
-    at = np.stack([kt, ke]); av = np.abs(np.stack([a[:-1], a[1:]]))
+    vv = np.abs(np.stack([v[:-1], v[1:], v_pk]))
+    av = np.abs(np.stack([a[:-1], a[1:]]))
     # rho extrema: piece ends and the roots of v + a tau + j tau^2 / 2 inside a piece
     qa, qb, qc = j / 2, a[:-1], v[:-1]
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -385,27 +386,35 @@ def piece_extrema(seg: SegmentResult) -> tuple[np.ndarray, ...]:
         sq = np.sqrt(np.where(disc >= 0, disc, np.nan))
         roots = [np.where(qa != 0, (-qb + sq) / (2 * qa), np.where(qb != 0, -qc / qb, np.nan)),
                  np.where(qa != 0, (-qb - sq) / (2 * qa), np.nan)]
-    rt, rv = [kt, ke], [p[:-1], p[1:]]
+    r_off, rv = [], [p[:-1], p[1:]]
     for r in roots:
         ok = np.isfinite(r) & (r > 0) & (r < h)
         r = np.where(ok, r, 0.0)
         pr = p[:-1] + r * (v[:-1] + r * (a[:-1] / 2 + r * j / 6))
-        rt.append(kt + r)
+        r_off.append(r)
         rv.append(np.where(ok, pr, p[:-1]))
-    rt, rv = np.stack(rt), np.stack(rv)
+    rv = np.stack(rv)
+    cols = np.arange(3)
 
-    def arg(vals, times, fn):
+    def arg(vals, offsets, fn):
+        """The extreme candidate per actuator (NaN never chosen unless all are), and its time:
+        the piece's start (c = 0), end (c = 1), or start + offsets[c - 2]."""
         flat = vals.reshape(-1, 3)
         k = fn(np.where(np.isnan(flat), -np.inf if fn is np.argmax else np.inf, flat), axis=0)
-        return flat[k, np.arange(3)], times.reshape(-1, 3)[k, np.arange(3)]
+        c, q = np.divmod(k, N)
+        times = np.empty(3)
+        for i in range(3):
+            ci, qi = int(c[i]), int(q[i])
+            times[i] = kt[qi, 0] if ci == 0 else ke[qi, 0] if ci == 1 else kt[qi, 0] + offsets[ci - 2][qi, i]
+        return flat[k, cols], times
 
-    vmax, tv = arg(vv, vt, np.argmax)
-    amax, ta = arg(av, at, np.argmax)
+    vmax, tv = arg(vv, [tau_v], np.argmax)
+    amax, ta = arg(av, [], np.argmax)
     jabs = np.abs(j)
     kj = np.argmax(np.where(np.isnan(jabs), np.inf, jabs), axis=0)
-    jmax, tj = jabs[kj, np.arange(3)], t[kj]
-    rmin, tmin = arg(rv, rt, np.argmin)
-    rmax, tmax = arg(rv, rt, np.argmax)
+    jmax, tj = jabs[kj, cols], t[kj]
+    rmin, tmin = arg(rv, r_off, np.argmin)
+    rmax, tmax = arg(rv, r_off, np.argmax)
     if not (np.isfinite(v).all() and np.isfinite(a).all() and np.isfinite(j).all()):
         vmax = amax = jmax = np.full(3, np.nan)
     return vmax, amax, jmax, rmin, rmax, {"velocity": tv, "acceleration": ta, "jerk": tj,

@@ -89,11 +89,13 @@ class SegmentPhases:
         t = np.asarray(t, float)
         out = [np.empty((len(t), 3)) for _ in range(4)]
         for i in range(3):
-            live = self.dur[i] > 0
+            live = np.flatnonzero(self.dur[i] > 0)
             t0 = self.t0[i][live]
-            k = np.clip(np.searchsorted(t0, t, side="right") - 1, 0, len(t0) - 1)
+            k = np.searchsorted(t0, t, side="right") - 1
+            np.clip(k, 0, len(t0) - 1, out=k)
             tau = t - t0[k]
-            p, v, a, j = (arr[i][live][k] for arr in (self.p, self.v, self.a, self.j))
+            idx = live[k]
+            p, v, a, j = (arr[i][idx] for arr in (self.p, self.v, self.a, self.j))
             out[0][:, i] = p + tau * (v + tau * (a / 2 + tau * j / 6))
             out[1][:, i] = v + tau * (a + tau * j / 2)
             out[2][:, i] = a + tau * j
@@ -112,9 +114,12 @@ class SegmentPhases:
         knots[-1] = self.T
         if len(knots) == 1:
             knots = np.array([0.0, self.T]) if self.T > 0 else knots
-        rho, v, a, _ = self.evaluate(knots)
+        n = len(knots)
         mid = 0.5 * (knots[:-1] + knots[1:])
-        jerk = self.evaluate(mid)[3] if len(knots) > 1 else np.zeros((0, 3))
+        # one evaluation at the knots and the midpoints (each time on its own: the same values)
+        rho, v, a, j_all = self.evaluate(np.concatenate([knots, mid]))
+        rho, v, a = rho[:n], v[:n], a[:n]
+        jerk = j_all[n:] if n > 1 else np.zeros((0, 3))
         v[[0, -1]] = 0.0
         a[[0, -1]] = 0.0
         if start_state is not None:
