@@ -23,11 +23,12 @@ violated property with its time, value and bound, and the minimum margins found.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from functools import lru_cache
 from typing import NamedTuple
 
 import numpy as np
 
-from kinematics import FULL_COORDS, MODE_NUMBERS, Mode, Robot, Uncertainty, manifold, pose_difference, wrap
+from kinematics import FULL_COORDS, MODE_NUMBERS, Mode, Robot, Uncertainty, manifold, pose_difference, spec, wrap
 
 from planner.model import jerk_profile
 from planner.model.motion import Motion, Node, NodeKind
@@ -558,10 +559,29 @@ def fac_signs_min(robot: Robot, mode: Mode, poses, rho, sign_f) -> np.ndarray:
 def _pose_error(ctx: Context, mode: Mode, pose: np.ndarray, wp) -> float:
     """Distance (in units of the tolerance) of a pose in `mode` from a waypoint in its mode."""
     full = ctx.robot.to_full(mode, pose)
-    other = ctx.robot.from_full(wp.mode, full, tol=np.inf)
-    diff = pose_difference(ctx.robot.model(wp.mode).spec.angle_index, other, wp.pose)
-    locked = np.abs(np.delete(full, list(ctx.robot.model(wp.mode).spec.index))).max(initial=0.0)
-    return float(max(np.max(np.abs(diff) / ctx.tol.pose(wp.mode)), locked / ctx.tol.position))
+    index, locked_at, ai = _layout(wp.mode)
+    diff = full[..., index] - np.asarray(wp.pose, dtype=float)  # from_full(wp.mode, full, tol=inf) - wp.pose
+    if ai is not None:
+        diff[..., ai] = wrap(diff[..., ai])
+    locked = np.abs(full[..., locked_at]).max(initial=0.0)
+    return float(max(np.max(np.abs(diff) / _pose_tolerance(ctx.tol, wp.mode)), locked / ctx.tol.position))
+
+
+@lru_cache(maxsize=None)
+def _layout(mode: Mode) -> tuple[list[int], list[int], int | None]:
+    """A mode's pose coordinates in the full pose (their indices), the locked ones', and its
+    angle's index in the mode pose (None: no angle)."""
+    ms = spec(mode)
+    index = list(ms.index)
+    return index, [q for q in range(len(FULL_COORDS)) if q not in index], ms.angle_index
+
+
+@lru_cache(maxsize=64)
+def _pose_tolerance(tol: Tolerances, mode: Mode) -> np.ndarray:
+    """`tol.pose(mode)`, made once (read-only)."""
+    out = tol.pose(mode)
+    out.setflags(write=False)
+    return out
 
 
 def _check_arguments(robot, request, certify) -> None:
