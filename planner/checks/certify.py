@@ -39,6 +39,7 @@ solution.
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -259,6 +260,17 @@ def _witness(robot: Robot, mode: Mode, *, x, rho, sigma, sign_f, eps_a, eps_b, l
 
 
 # -- the certificate ----------------------------------------------------------------------------------
+def _finite(arr: np.ndarray) -> bool:
+    """Every entry finite: the sum is finite when they all are (a NaN or an infinity makes it
+    not), and an overflowing sum of finite entries is told apart by the full test."""
+    return math.isfinite(arr.sum()) or bool(np.isfinite(arr).all())
+
+
+def _unit_signs(arr: np.ndarray) -> bool:
+    """Every entry +1 or -1."""
+    return bool(((arr == 1.0) | (arr == -1.0)).all())
+
+
 def _validate(mode, *, sigma, sign_f, t, rho, v, a, j_lo, j_hi, x_knots, eps_a, eps_b, n_factors):
     t = np.asarray(t, dtype=float)
     if t.ndim != 1 or t.size < 2:
@@ -271,18 +283,18 @@ def _validate(mode, *, sigma, sign_f, t, rho, v, a, j_lo, j_hi, x_knots, eps_a, 
         arr = np.asarray(arr, dtype=float)
         if arr.shape != shape:
             raise ValueError(f"{name}: expected shape {shape}, got {arr.shape}")
-        if not np.all(np.isfinite(arr)):
+        if not _finite(arr):
             raise ValueError(f"{name}: contains NaN or infinite values")
         arrays[name] = arr
-    if not np.all(np.isfinite(t)) or not np.all(np.diff(t) > 0):
+    if not _finite(t) or not (t[1:] > t[:-1]).all():
         raise ValueError("t: must be finite and strictly increasing")
-    if np.any(arrays["j_lo"] > arrays["j_hi"]):
+    if (arrays["j_lo"] > arrays["j_hi"]).any():
         raise ValueError("j_lo: must be <= j_hi")
     sigma = np.asarray(sigma, dtype=float)
-    if sigma.shape != (3,) or not np.all(np.isin(sigma, (1, -1))):
+    if sigma.shape != (3,) or not _unit_signs(sigma):
         raise ValueError(f"sigma: must be three entries of +1/-1, got {sigma.tolist()}")
     sign_f = np.asarray(sign_f, dtype=float).reshape(-1)
-    if sign_f.shape != (n_factors,) or not np.all(np.isin(sign_f, (1, -1))):
+    if sign_f.shape != (n_factors,) or not _unit_signs(sign_f):
         raise ValueError(f"sign_f: must be {n_factors} entries of +1/-1 (one per det A factor of "
                          f"mode {int(mode)}), got {sign_f.tolist()}")
     for name, eps in (("eps_a", eps_a), ("eps_b", eps_b)):
