@@ -239,13 +239,16 @@ def follow_dk(robot: Robot, mode: Mode, rho: np.ndarray, *, sigma, reference: np
     if not np.isfinite(chosen).all():
         k = int(np.argmax(~np.isfinite(chosen).all(axis=1)))
         return chosen, (Check.WORKING_MODE, f"no DK solution in working mode {np.asarray(sigma).astype(int).tolist()}"), k
-    b0, off0 = _nearest(ai, cands[:1], np.asarray(start, float)[None])
+    # each sample's candidates against its predecessor's choice, the first's against `start`:
+    # one search (rows are independent)
+    prev, off_prev = _nearest(ai, cands, np.concatenate([np.asarray(start, float)[None], chosen[:-1]]))
+    off0 = off_prev[:1]
     tol = 1e-7 * max(1.0, robot.geometry.l)
     if not np.isfinite(off0).all() or np.abs(off0).max() > tol:
         return chosen, (Check.DK_BRANCH, "the DK at the segment's start is not its start pose"), 0
-    if b0[0] != best[0]:
+    if prev[0] != best[0]:
         return chosen, (Check.DK_BRANCH, "the DK branch at the start is ambiguous"), 0
-    succ, _ = _nearest(ai, cands[1:], chosen[:-1])
+    succ = prev[1:]
     bad = np.nonzero(succ != best[1:])[0]
     if bad.size:
         return chosen, (Check.DK_BRANCH, "the DK branch is not followed continuously"), int(bad[0]) + 1
