@@ -155,11 +155,25 @@ def _product_lower(bounds: np.ndarray) -> np.ndarray:
     p = bounds[..., 0]
     for q in range(1, bounds.shape[-1]):
         p = iv.down(p * bounds[..., q])
-    return np.where(np.all(bounds > 0, axis=-1), p, -np.inf)
+    return np.where((bounds > 0).all(axis=-1), p, -np.inf)
 
 
 MINIMA = (("det_a", Check.DET_A_MARGIN), ("det_b", Check.DET_B_MARGIN), ("factor", Check.ASPECT))
 """The certificate's lower bounds (min_det_a, min_det_b, min_factor) and the rows they are of."""
+
+
+_ROW_LAYOUTS: dict[int, tuple] = {}
+
+
+def _row_layout(table: tuple) -> tuple[tuple, tuple[str, ...]]:
+    """A `KINEMATIC_BOUNDS` table's rows with the per-factor rows first, and the Functions that
+    `_bounds` encloses directly, made once per table (a test may swap the table)."""
+    found = _ROW_LAYOUTS.get(id(table))
+    if found is None or found[0] is not table:
+        rows = tuple(sorted(table, key=lambda r: not r.per_factor))  # factors first
+        found = _ROW_LAYOUTS[id(table)] = (table, rows, tuple(r.quantity for r in rows
+                                                              if r.direct or r.factors is None))
+    return found[1], found[2]
 
 
 def _bounds(robot: Robot, mode: Mode, *, Xl, Xh, Rl, Rh, sigma, sign_f, lengths=None) -> dict[Check, np.ndarray]:
@@ -169,13 +183,13 @@ def _bounds(robot: Robot, mode: Mode, *, Xl, Xh, Rl, Rh, sigma, sign_f, lengths=
     below by the product of their bounds; where the row encloses the quantity itself too, the
     larger of the two lower bounds holds (both are valid)."""
     signs = {Sign.ASPECT: np.asarray(sign_f, float), Sign.WORKING_MODE: np.asarray(sigma, float)}
-    rows = sorted(KINEMATIC_BOUNDS, key=lambda r: not r.per_factor)  # factors first
+    products = {key: np.prod(value) for key, value in signs.items()}
+    rows, direct_names = _row_layout(KINEMATIC_BOUNDS)
     # every Function a row encloses directly, on the boxes packed once (kinematics.kernels)
-    enclosed = model_intervals(robot.model(mode), tuple(r.quantity for r in rows if r.direct or r.factors is None),
-                               lengths)(Xl, Xh, Rl, Rh)
+    enclosed = model_intervals(robot.model(mode), direct_names, lengths)(Xl, Xh, Rl, Rh)
     out: dict[Check, np.ndarray] = {}
     for row in rows:
-        sign = signs[row.sign] if row.per_factor else np.prod(signs[row.sign])
+        sign = signs[row.sign] if row.per_factor else products[row.sign]
         lower = _product_lower(out[row.factors]) if row.factors is not None else None
         if row.direct or lower is None:
             lo, hi = enclosed[row.quantity][0]
@@ -192,7 +206,7 @@ def _proved(bnd: dict, margin: dict) -> np.ndarray:
     ok = np.ones(len(bnd[KINEMATIC_BOUNDS[0].check]), dtype=bool)
     for row in KINEMATIC_BOUNDS:
         low = bnd[row.check]
-        ok &= np.all(low > 0, axis=1) if row.per_factor else low >= margin[row.bound]
+        ok &= (low > 0).all(axis=1) if row.per_factor else low >= margin[row.bound]
     return ok
 
 
@@ -239,7 +253,7 @@ def _witness(robot: Robot, mode: Mode, *, x, rho, sigma, sign_f, eps_a, eps_b, l
         x0 = np.nan_to_num(x)
         F = robot.model(mode).numpy["F"](x0, rho)[0]
         values = kinematic_values(robot, mode, x0, rho, sign_f=sign_f, sigma=sigma)
-    on = np.all(np.isfinite(x), axis=-1) & (np.abs(F).max(axis=-1) <= 1e-10 * l * l)
+    on = np.isfinite(x).all(axis=-1) & (np.abs(F).max(axis=-1) <= 1e-10 * l * l)
     margin = bound_values(eps_a, eps_b)
     wrong = {row.check: ~(values[row.check] > 0) if row.per_factor else ~(values[row.check] >= margin[row.bound])
              for row in KINEMATIC_BOUNDS}
@@ -352,7 +366,8 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, *, sign_f, t, rho, v,
     M = h.size
     # long pieces start as several boxes, so that one batch does what bisection levels would
     Rl, Rh = rho_range(rho[:-1], v[:-1], a[:-1], jl, jh, np.zeros(M), h)
-    travel = np.nan_to_num((Rh - Rl).max(axis=1), nan=np.inf)
+    travel = (Rh - Rl).max(axis=1)
+    travel[np.isnan(travel)] = np.inf  # (nan_to_num's finite stand-ins for +-inf clip to the same parts)
     parts = np.clip(np.ceil(travel / (INITIAL_TRAVEL * l)), 1, 256).astype(int)
     piece = np.repeat(np.arange(M), parts)
     first = np.concatenate([[0], np.cumsum(parts)[:-1]])
@@ -551,18 +566,18 @@ def _junctions(robot, mode, *, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_t
     n = piece.size
     # instants: the start of every box, and the end of the last; at a knot (s0 == 0) the
     # state is the knot's own
-    at_knot = np.append(s0 == 0.0, True)
-    p = np.append(piece, piece[-1])
-    s = np.append(s0, s1[-1])
+    at_knot = np.concatenate([s0 == 0.0, [True]])
+    p = np.concatenate([piece, piece[-1:]])
+    s = np.concatenate([s0, s1[-1:]])
     Rl, Rh = rho_at(rho[p], v[p], a[p], jl[p], jh[p], s)
-    knot = np.append(piece, piece[-1] + 1)
+    knot = np.concatenate([piece, piece[-1:] + 1])
     Rl = np.where(at_knot[:, None], rho[knot], Rl)
     Rh = np.where(at_knot[:, None], rho[knot], Rh)
     # the data must be continuous: each piece's end encloses the next knot's rho
     end_l, end_h = rho_at(rho[:-1], v[:-1], a[:-1], jl, jh, np.diff(t))
     tol = STATE_TOL * l
     gap = np.maximum(end_l - tol - rho[1:], rho[1:] - end_h - tol).max(axis=1)
-    if np.any(gap > 0):
+    if (gap > 0).any():
         k = int(np.argmax(gap > 0))
         return (f"motion is not continuous at knot {k + 1} ({t[k + 1]:.6g} s into the segment): rho there is "
                 f"{gap[k] + tol:.3g} outside what piece {k} reaches with its jerk bounds",
@@ -589,15 +604,15 @@ def _junctions(robot, mode, *, t, rho, v, a, jl, jh, xk, leaves, abs_tol, pose_t
         # The same solution on both: the junction's inside the box's unique region, or the
         # box's enclosure inside the junction's unique region (a tiny box, e.g. the last
         # fraction of a sample period, is narrower than the junction's rho uncertainty).
-        same = (np.all((El >= box_lo[sd]) & (Eh <= box_hi[sd]), axis=1)
-                | np.all((enc_lo[sd] >= jlo) & (enc_hi[sd] <= jhi), axis=1))
+        same = (((El >= box_lo[sd]) & (Eh <= box_hi[sd])).all(axis=1)
+                | ((enc_lo[sd] >= jlo) & (enc_hi[sd] <= jhi)).all(axis=1))
         inside &= ~valid | same
     dist = np.abs(xk[knot] - np.clip(xk[knot], El, Eh))
     ai = robot.model(mode).spec.angle_index
     if ai is not None:
         dist[:, ai] = np.abs(wrap(dist[:, ai]))
     anchored = at_knot if every_knot else at_knot & ((knot == 0) | (knot == t.size - 1))
-    on_branch = ~anchored | np.all(dist <= pose_tol, axis=1)
+    on_branch = ~anchored | (dist <= pose_tol).all(axis=1)
     ok = proved & inside & on_branch
     if ok.all():
         if record is not None:
