@@ -370,7 +370,8 @@ def check_stop(robot: Robot, req: PlanRequest, which: str, wp: Waypoint) -> np.n
         raise SingularPoseError(
             f"{which}: |det B| = {float(db):.4g} is below the mode-{int(wp.mode)} margin {eb:.4g} "
             f"(too close to a serial singularity)", value=float(db), margin=eb, check=Check.DET_B_MARGIN)
-    for c, col, excess, tol in pose_bound_excess(Context.of(robot, req), wp.mode, wp.pose[None]):
+    for c, col, excess, tol in (pose_bound_excess(Context.of(robot, req), wp.mode, wp.pose[None])
+                                if req.pose_bounds else ()):
         if not excess[0] <= tol:
             raise UnreachablePoseError(f"{which}: {c} = {col[0]:.6g} is outside the pose bounds "
                                        f"{list(req.pose_bounds[c])}", check=Check.POSE_BOUND)
@@ -684,7 +685,7 @@ def _alpha_flips(robot: Robot, req: PlanRequest, choice) -> list[tuple[int, ...]
             continue
         short = wrap(wp.pose[ai] - prev.pose[ai])
         ways = [short, short - 2 * np.pi * np.sign(short or 1.0)]
-        crosses = [_line_leaves_aspect(robot, wp.mode, prev.pose, wp.pose, ai, d, req.working_mode) for d in ways]
+        crosses = _lines_leave_aspect(robot, wp.mode, prev.pose, wp.pose, ai, ways, req.working_mode)
         if crosses[0] and not crosses[1]:
             preferred[i] = 1
     if any(preferred):
@@ -693,19 +694,31 @@ def _alpha_flips(robot: Robot, req: PlanRequest, choice) -> list[tuple[int, ...]
     return flips
 
 
-def _line_leaves_aspect(robot: Robot, mode: Mode, a: np.ndarray, b: np.ndarray, ai: int,
-                        turn: float, sigma) -> bool:
-    """Whether the straight line from a to b (alpha turning by `turn`) changes a det A factor's
-    sign or leaves the workspace."""
+def _lines_leave_aspect(robot: Robot, mode: Mode, a: np.ndarray, b: np.ndarray, ai: int,
+                        turns: list[float], sigma) -> list[bool]:
+    """For each turn, whether the straight line from a to b (alpha turning by it) changes a
+    det A factor's sign or leaves the workspace; the lines' IK and det A factors evaluated in
+    one call each (point by point: the same values as one line at a time)."""
     s = np.linspace(0.0, 1.0, 101)[:, None]
-    d = b - a
-    d[ai] = turn
-    line = a + s * d
+    lines = []
+    for turn in turns:
+        d = b - a
+        d[ai] = turn
+        lines.append(a + s * d)
+    line = np.stack(lines)
     rho = robot.ik(mode, line, sigma)
-    if not np.isfinite(rho).all():
-        return True
-    signs = robot.aspect_signs(mode, line, rho)
-    return bool((signs != signs[0]).any())
+    finite = np.isfinite(rho).all(axis=(1, 2))
+    if not finite.any():
+        return [True] * len(turns)
+    signs = robot.aspect_signs(mode, line[finite], rho[finite])
+    out, k = [], 0
+    for ok in finite:
+        if ok:
+            out.append(bool((signs[k] != signs[k][0]).any()))
+            k += 1
+        else:
+            out.append(True)
+    return out
 
 
 # -- one route ------------------------------------------------------------------------------------------

@@ -130,7 +130,7 @@ def find_routes(robot: Robot, start: tuple[Mode, np.ndarray], *, goal: tuple[Mod
                 if len(modes) >= 2 and modes[-2] == nxt and lab_b == _label_before(switches):
                     continue  # going straight back where we came from
                 queue.append((modes + (nxt,), lab_b, switches + (_pick(options, middle),)))
-    if limits is not None:
+    if limits is not None and len(found) > 1:  # (one route: nothing to order)
         found.sort(key=lambda r: (len(r.switches), _estimate(robot, r, start=start, goal=goal, sigma=sigma,
                                                              limits=limits, dwell=dwell)))
     return found[:limit]
