@@ -18,8 +18,12 @@ from . import kernels as _kernels
 from . import transitions as _tr
 from .errors import UnreachableError
 from .geometry import Geometry
-from .modes import Mode, as_mode, as_working_mode
+from .modes import FULL_COORDS, Mode, as_mode, as_working_mode, spec
 from .symbolic import ModeModel, build_mode_model
+
+
+_FULL_INDEX: dict[int, list[int]] = {m: list(spec(m).index) for m in Mode}
+"""Per mode, where its pose coordinates sit in the full pose (`Robot.to_full`)."""
 
 
 def _batch(name: str, value, allow_nan: bool = False) -> np.ndarray:
@@ -204,7 +208,13 @@ class Robot:
     @staticmethod
     def to_full(mode: int | Mode, pose) -> np.ndarray:
         """Full pose (..., 4) = (x, y, z, alpha) of a mode pose; locked coordinates are 0."""
-        return _tr.to_full(mode, _batch("pose", pose))
+        pose = _batch("pose", pose)
+        index = _FULL_INDEX.get(mode) if type(mode) is int or type(mode) is Mode else None  # noqa: E721
+        if index is None:  # as_mode's checks (and its error) on anything else
+            return _tr.to_full(mode, pose)
+        full = np.zeros(pose.shape[:-1] + (len(FULL_COORDS),))
+        full[..., index] = pose  # what transitions.to_full does, without deriving the index each time
+        return full
 
     @staticmethod
     def from_full(mode: int | Mode, full_pose, tol: float = 1e-9) -> np.ndarray:
