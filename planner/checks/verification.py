@@ -198,10 +198,20 @@ def dense_times(seg: SegmentResult) -> np.ndarray:
 def dk_candidates(robot: Robot, mode: Mode, rho: np.ndarray, sigma) -> np.ndarray:
     """DK solutions (m, K, 3) with those outside working mode sigma (or non-finite) set to NaN."""
     sols = robot.dk(mode, rho)
-    rho_b = np.broadcast_to(rho[:, None, :], sols.shape)
-    with np.errstate(invalid="ignore"):
+    finite = np.isfinite(sols).all(axis=-1)
+    if not np.isfinite(rho).all():  # the B_ii's evaluation refuses it (as it did before)
+        rho_b = np.broadcast_to(rho[:, None, :], sols.shape)
         signs = np.sign(robot.det_b_factors(mode, np.nan_to_num(sols), rho_b))
-    ok = (signs == np.asarray(sigma)).all(axis=-1) & np.isfinite(sols).all(axis=-1)
+        ok = (signs == np.asarray(sigma)).all(axis=-1) & finite
+        return np.where(ok[..., None], sols, np.nan)
+    # the working mode's signs at the real solutions only (point by point: the same values;
+    # a missing solution is no candidate whatever its signs)
+    ok = finite.copy()
+    at = np.nonzero(finite)
+    if at[0].size:
+        with np.errstate(invalid="ignore"):
+            signs = np.sign(robot.det_b_factors(mode, sols[at], rho[at[0]]))
+        ok[at] = (signs == np.asarray(sigma)).all(axis=-1)
     return np.where(ok[..., None], sols, np.nan)
 
 
