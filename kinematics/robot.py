@@ -7,7 +7,6 @@ the robot's unit, alpha in rad) and rho = (rho1, rho2, rho3). Leading dimensions
 
 from __future__ import annotations
 
-import math
 from typing import Sequence
 
 import casadi as ca
@@ -30,9 +29,7 @@ def _batch(name: str, value, allow_nan: bool = False) -> np.ndarray:
     arr = np.asarray(value, dtype=float)
     if arr.ndim == 0 or arr.shape[-1] != 3:
         raise ValueError(f"{name}: expected an array of shape (..., 3), got shape {arr.shape}")
-    # the sum is finite when every entry is (a NaN or an infinity makes it non-finite); a
-    # non-finite sum of finite entries (an overflow) is told apart by the full test
-    if not allow_nan and not math.isfinite(arr.sum()) and not np.isfinite(arr).all():
+    if not allow_nan and not np.isfinite(arr).all():
         raise ValueError(f"{name}: contains NaN or infinite values")
     return arr
 

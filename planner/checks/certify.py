@@ -39,7 +39,6 @@ solution.
 from __future__ import annotations
 
 import functools
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -275,9 +274,8 @@ def _witness(robot: Robot, mode: Mode, *, x, rho, sigma, sign_f, eps_a, eps_b, l
 
 # -- the certificate ----------------------------------------------------------------------------------
 def _finite(arr: np.ndarray) -> bool:
-    """Every entry finite: the sum is finite when they all are (a NaN or an infinity makes it
-    not), and an overflowing sum of finite entries is told apart by the full test."""
-    return math.isfinite(arr.sum()) or bool(np.isfinite(arr).all())
+    """Every entry finite."""
+    return bool(np.isfinite(arr).all())
 
 
 def _unit_signs(arr: np.ndarray) -> bool:
