@@ -536,7 +536,10 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
         return merged
     deadline = None if options.plan_time_budget is None else t0 + options.plan_time_budget
     warm: dict[Signature, WarmStart] = dict(warm_starts or {})  # this call's own
-    req = replace(request, margins=request.margins.resolve(robot))
+    margins = request.margins.resolve(robot)
+    # (the request itself when its margins are already this robot's: a frozen request that
+    # a replace would only validate again, ~40 us)
+    req = request if margins is request.margins else replace(request, margins=margins)
     sigma = np.asarray(req.working_mode, float)
     names = stop_names(req)
     for name, wp in zip(names, req.stops):
