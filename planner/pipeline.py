@@ -36,7 +36,7 @@ from .errors import (GridError, NoRouteError, PlanningError, ProfileError, Singu
 from planner.model.motion import Motion, Node, NodeKind, aligned_starts, node_rests
 from planner.model.problem import (MAX_DT, MIN_DT, ActuatorStart, Objective, PlanRequest, Policy, Waypoint, check_flag,
                                    check_instance, check_int, check_number, start_state)
-from planner.search.route import Route, find_routes, ik_point, label
+from planner.search.route import Route, factor_signs, find_routes, ik_point, label
 from planner.search.timing import lower_bound
 from planner.model.trajectory import MAX_ROWS, Trajectory
 from planner.model.properties import LIMIT_CHECKS, MARGIN_CHECKS, Check
@@ -831,8 +831,7 @@ def _signs(robot: Robot, chain: _Layout, sigma) -> list[np.ndarray]:
     """det A factor signs of each segment's aspect, at its start node."""
     out = []
     for s, m in enumerate(chain.modes):
-        p = chain.pose(robot, s, m)
-        out.append(np.sign(robot.det_a_factors(m, p, ik_point(robot, m, p, sigma))))
+        out.append(factor_signs(robot, m, chain.pose(robot, s, m), sigma))
     return out
 
 

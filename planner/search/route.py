@@ -59,9 +59,24 @@ def ik_point(robot: Robot, mode: Mode, pose, sigma) -> np.ndarray:
                      tuple(int(x) for x in np.asarray(sigma))).copy()
 
 
+@lru_cache(maxsize=8192)
+def _factor_signs(robot: Robot, mode: Mode, pose: tuple[float, ...], sigma: tuple[int, ...]) -> np.ndarray:
+    x = np.array(pose)
+    out = np.sign(robot.det_a_factors(mode, x, _ik_point(robot, mode, pose, sigma)))
+    out.setflags(write=False)
+    return out
+
+
+def factor_signs(robot: Robot, mode: Mode, pose, sigma) -> np.ndarray:
+    """The det A factors' signs (k,) (+-1, 0 on a singularity) at one pose (3,) and its IK,
+    cached as `ik_point` is: the route search's labels and the pipeline's aspect signs ask for
+    the same stops'."""
+    return _factor_signs(robot, Mode(int(mode)), tuple(float(x) for x in np.asarray(pose, float)),
+                         tuple(int(x) for x in np.asarray(sigma))).copy()
+
+
 def label(robot: Robot, mode: Mode, pose: np.ndarray, sigma) -> tuple[int, ...]:
-    rho = ik_point(robot, mode, pose, sigma)
-    return tuple(int(s) for s in robot.aspect_signs(mode, pose, rho))
+    return tuple(int(s) for s in factor_signs(robot, mode, pose, sigma).astype(int))
 
 
 def switch_candidates(robot: Robot, a: Mode, b: Mode, *, sigma, margins: Margins, policy: Policy,
