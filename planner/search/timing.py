@@ -44,6 +44,9 @@ def rest_to_rest_time(distance: np.ndarray, vmax: np.ndarray, amax: np.ndarray,
 
 def lower_bound(rho_start: np.ndarray, rho_goal: np.ndarray, limits) -> float:
     """No motion from rho_start to rho_goal (at rest) within `limits` can be faster (s)."""
-    d = np.asarray(rho_goal, float) - np.asarray(rho_start, float)
-    v, a, j = limits.max_velocity, limits.max_acceleration, limits.max_jerk
-    return max(one_dof_time(float(d[i]), float(v[i]), float(a[i]), float(j[i])) for i in range(3))
+    # Python floats (tolist: the same doubles as float(x[i])): the closed form is scalar
+    # arithmetic, and the switch height search calls this hundreds of times per plan
+    d = (np.asarray(rho_goal, float) - np.asarray(rho_start, float)).tolist()
+    v, a, j = limits.max_velocity.tolist(), limits.max_acceleration.tolist(), limits.max_jerk.tolist()
+    return max(one_dof_time(d[0], v[0], a[0], j[0]), one_dof_time(d[1], v[1], a[1], j[1]),
+               one_dof_time(d[2], v[2], a[2], j[2]))
