@@ -92,7 +92,7 @@ class SegmentPhases:
             live = np.flatnonzero(self.dur[i] > 0)
             t0 = self.t0[i][live]
             k = np.searchsorted(t0, t, side="right") - 1
-            np.clip(k, 0, len(t0) - 1, out=k)
+            np.minimum(np.maximum(k, 0, out=k), len(t0) - 1, out=k)  # np.clip(k, 0, len - 1)
             tau = t - t0[k]
             idx = live[k]
             p, v, a, j = (arr[i][idx] for arr in (self.p, self.v, self.a, self.j))
