@@ -342,22 +342,26 @@ def krawczyk_kernel(model, lengths=None) -> Callable | None:
             raise KernelsUnavailable(f"{ENV}=c: {why}")
         return None
     g_lo, g_hi = (np.asarray(b, dtype=float) for b in _length_box(model, lengths))
+    g_ptrs = (_ptr(g_lo), _ptr(g_hi))  # the lengths' box: the same arrays (kept by the closure) every call
 
     def iterate(model, rho_lo, rho_hi, xc, Xl, Xh, Y, iterations, rho_mid, velocity, half_time):
         n = xc.shape[0]
         c = np.ascontiguousarray
         rho_lo, rho_hi, xc, Xl, Xh, Y = (c(a, dtype=float) for a in (rho_lo, rho_hi, xc, Xl, Xh, Y))
         path = rho_mid is not None
+        ptrs = [_ptr(a) for a in (rho_lo, rho_hi, xc, Xl, Xh, Y)]
         if path:
             ml, mh, vl, vh = (c(a, dtype=float) for a in (*rho_mid, *velocity))
             half = c(np.broadcast_to(half_time, (n,)), dtype=float)
+            ptrs += [_ptr(a) for a in (ml, mh, vl, vh, half)]
         else:
-            ml = mh = vl = vh = half = xc  # not read
+            ptrs += [ptrs[2]] * 5  # not read
         proved = np.zeros(n, dtype=np.uint8)
         out_l, out_h, k_l, k_h = (np.empty((n, 3)) for _ in range(4))
-        fn(n, int(iterations), int(path), *(_ptr(a) for a in (
-            rho_lo, rho_hi, xc, Xl, Xh, Y, ml, mh, vl, vh, half, g_lo, g_hi, proved, out_l, out_h, k_l, k_h)))
+        fn(n, int(iterations), int(path), *ptrs, *g_ptrs, *(_ptr(a) for a in (proved, out_l, out_h, k_l, k_h)))
         return proved.astype(bool), out_l, out_h, ((k_l, k_h) if iterations > 0 else None)
+
+    iterate.lengths = (g_lo, g_hi)  # type: ignore[attr-defined]  # the memory g_ptrs point to
 
     return iterate
 
@@ -396,13 +400,15 @@ def newton_kernel(model) -> Callable | None:
             raise KernelsUnavailable(f"{ENV}=c: {why}")
         return None
     g = np.asarray(model.geometry.lengths(), dtype=float)
+    g_ptr = _ptr(g)
 
     def run(x: np.ndarray, rho: np.ndarray, iterations: int) -> np.ndarray:
         x = np.array(x, dtype=float, order="C")  # a copy: iterated in place
         rho = np.ascontiguousarray(rho, dtype=float)
-        fn(x.shape[0], int(iterations), _ptr(x), _ptr(rho), _ptr(g))
+        fn(x.shape[0], int(iterations), _ptr(x), _ptr(rho), g_ptr)
         return x
 
+    run.lengths = g  # type: ignore[attr-defined]  # the memory g_ptr points to
     return run
 
 
@@ -467,13 +473,16 @@ def pose_kernels(model) -> tuple[Callable, Callable] | None:
             raise KernelsUnavailable(f"{ENV}=c: {why}")
         return None
     g = np.asarray(model.geometry.lengths(), dtype=float)
+    g_ptr = _ptr(g)
     c = np.ascontiguousarray
 
     def inverse(x, rho):
         x, rho = c(x, dtype=float), c(rho, dtype=float)
         Y = np.empty((x.shape[0], 3, 3))
-        fns[0](x.shape[0], _ptr(x), _ptr(rho), _ptr(g), _ptr(Y))
+        fns[0](x.shape[0], _ptr(x), _ptr(rho), g_ptr, _ptr(Y))
         return Y
+
+    inverse.lengths = g  # type: ignore[attr-defined]  # the memory g_ptr points to
 
     def spread(x, rho, mid, vel, half):
         x, rho, ml, mh = (c(a, dtype=float) for a in (x, rho, *mid))
@@ -484,8 +493,10 @@ def pose_kernels(model) -> tuple[Callable, Callable] | None:
             vl, vh = (c(a, dtype=float) for a in vel)
             hf = c(np.broadcast_to(np.asarray(half, dtype=float), (n,)))
         out = np.empty((n, 3))
-        fns[1](n, int(vel is not None), *(_ptr(a) for a in (x, rho, ml, mh, vl, vh, hf, g, out)))
+        fns[1](n, int(vel is not None), *(_ptr(a) for a in (x, rho, ml, mh, vl, vh, hf)), g_ptr, _ptr(out))
         return out
+
+    spread.lengths = g  # type: ignore[attr-defined]
 
     return inverse, spread
 
