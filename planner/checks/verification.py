@@ -342,6 +342,9 @@ def pose_bound_excess(ctx: Context, mode: Mode, poses: np.ndarray):
 
 def check_pose_bounds(ctx: Context, mode: Mode, *, poses: np.ndarray, t: np.ndarray, seg,
                       out: list[Violation]) -> None:
+    """The pose bounds at the samples poses (m, 3) (finite: the DK's, on the branch)."""
+    if not ctx.pose_bounds:  # nothing to check: not even the full poses to make
+        return
     for c, col, excess, tol in pose_bound_excess(ctx, mode, poses):
         if not excess.max() <= tol:
             k = int(np.argmax(excess))
