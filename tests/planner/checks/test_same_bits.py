@@ -224,3 +224,35 @@ def test_ruckig_segment_knots_and_jerks_are_the_separate_evaluations():
     a[[0, -1]] = 0.0
     assert _same(seg.rho, rho) and _same(seg.v, v) and _same(seg.a, a)
     assert _same(seg.j, ph.evaluate(0.5 * (seg.t[:-1] + seg.t[1:]))[3])
+
+
+def test_cached_factor_signs_and_labels_are_the_direct_evaluation():
+    from planner.search.route import factor_signs, ik_point, label
+
+    robot = Robot()
+    rng = np.random.default_rng(5)
+    for mode in Mode:
+        for _ in range(5):
+            pose = robot.home_pose(mode, 1.0) + rng.normal(0.0, 0.05, 3)
+            rho = robot.ik(mode, pose)
+            want = np.sign(robot.det_a_factors(mode, pose, rho))
+            got = factor_signs(robot, mode, pose, (1, 1, 1))
+            got[...] = 7.0  # a copy: the cache is not the caller's to change
+            assert _same(factor_signs(robot, mode, pose, np.ones(3)), want)
+            assert _same(ik_point(robot, mode, pose, (1, 1, 1)), rho)
+            assert label(robot, mode, pose, (1, 1, 1)) == tuple(int(s) for s in robot.aspect_signs(mode, pose, rho))
+    with pytest.raises(ValueError, match="rho"):  # out of reach: no aspect, as before
+        label(robot, Mode.TRANSLATION, np.array([5.0, 0.0, 0.0]), (1, 1, 1))
+
+
+def test_lower_bound_is_the_per_actuator_closed_form():
+    from planner.search.timing import lower_bound, one_dof_time
+
+    rng = np.random.default_rng(2)
+    for _ in range(50):
+        limits = Limits(rng.uniform(0.1, 2.0, 3), rng.uniform(0.5, 10.0, 3), rng.uniform(5.0, 100.0, 3))
+        a, b = rng.normal(0.0, 0.5, 3), rng.normal(0.0, 0.5, 3)
+        d = b - a
+        want = max(one_dof_time(float(d[i]), float(limits.max_velocity[i]), float(limits.max_acceleration[i]),
+                                float(limits.max_jerk[i])) for i in range(3))
+        assert lower_bound(a, b, limits) == want
