@@ -356,10 +356,12 @@ def least_duration(robot: Robot, request: PlanRequest) -> float:
 # -- stops ------------------------------------------------------------------------------------------
 def check_stop(robot: Robot, req: PlanRequest, which: str, wp: Waypoint) -> np.ndarray:
     """rho (3,) of a stop; raises UnreachablePoseError or SingularPoseError (with both values)."""
-    try:
-        rho = robot.ik(wp.mode, wp.pose, req.working_mode, strict=True)
-    except UnreachableError as exc:
-        raise UnreachablePoseError(f"{which}: {exc}", leg=exc.leg, discriminant=exc.discriminant) from exc
+    rho = ik_point(robot, wp.mode, wp.pose, req.working_mode)  # the IK the plan asks for again (cached)
+    if not np.isfinite(rho).all():
+        try:  # the strict IK says which leg cannot reach, and how far
+            robot.ik(wp.mode, wp.pose, req.working_mode, strict=True)
+        except UnreachableError as exc:
+            raise UnreachablePoseError(f"{which}: {exc}", leg=exc.leg, discriminant=exc.discriminant) from exc
     da, db = robot.margins(wp.mode, wp.pose, rho)
     ea, eb = req.margins.det_a[wp.mode], req.margins.det_b[wp.mode]
     if da < ea:
