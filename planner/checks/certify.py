@@ -409,12 +409,13 @@ def certify_segment(robot: Robot, mode: int | Mode, sigma, *, sign_f, t, rho, v,
             bnd["pose"] = _inside_bounds(Xl, Xh, pose_bounds, ai)
             ok = proved & _proved(bnd, bound_values(eps_a, eps_b)) & bnd["pose"]
             if ok.any():
+                sel = slice(None) if ok.all() else ok  # every box: the arrays themselves (none is changed later)
                 for name, check in MINIMA:  # a row left out of the table proves nothing
                     if check in bnd:
-                        mins[name] = np.minimum(mins[name], bnd[check][ok].min(axis=0))
-                leaf = (piece[ok], s0[ok], s1[ok], xt[ok], radius[ok], Xl[ok], Xh[ok])
+                        mins[name] = np.minimum(mins[name], bnd[check][sel].min(axis=0))
+                leaf = (piece[sel], s0[sel], s1[sel], xt[sel], radius[sel], Xl[sel], Xh[sel])
                 if record:  # what the certificate file needs besides (`Tiles`)
-                    leaf += (Rl[ok], Rh[ok], *(bnd[row.check][ok] for row in KINEMATIC_BOUNDS))
+                    leaf += (Rl[sel], Rh[sel], *(bnd[row.check][sel] for row in KINEMATIC_BOUNDS))
                 leaves.append(leaf)
             bad = np.flatnonzero(~ok)
             if bad.size == 0:
