@@ -68,10 +68,23 @@ class KernelsUnavailable(RuntimeError):
     """MMPR_KERNELS=c, but the compiled kernels are missing or stale."""
 
 
+_ENVIRON = os.environ
+_ENV_DATA = getattr(os.environ, "_data", None)
+"""os.environ's own dict (CPython's os._Environ keeps the variables there, keys encoded by
+its encodekey), read by `requested` on every point evaluation: a variable set or removed
+later (os.environ[...] =, monkeypatch.setenv, del) is there at once."""
+try:
+    _ENV_KEY = os.environ.encodekey(ENV)  # type: ignore[attr-defined]
+except (AttributeError, TypeError):  # not CPython's os._Environ: the ordinary lookup only
+    _ENV_KEY, _ENV_DATA = None, None
+
+
 def requested() -> str:
     """The evaluator MMPR_KERNELS asks for (auto when unset); ValueError naming it if invalid."""
+    if _ENV_DATA is not None and os.environ is _ENVIRON and _ENV_KEY not in _ENV_DATA:
+        return "auto"  # the usual case, on every point evaluation: a dict lookup
     raw = os.environ.get(ENV)
-    if raw is None:  # the usual case, on every point evaluation: quick
+    if raw is None:
         return "auto"
     value = raw.strip().lower() or "auto"
     if value not in CHOICES:
@@ -244,18 +257,22 @@ def model_intervals(model, names: tuple[str, ...], lengths=None) -> Callable[...
             for name in names}
     if not all(f.compiled for f in funs.values()):
         return lambda *boxes: {name: f(*boxes) for name, f in funs.items()}
-    return _packed_many(mode, tuple(names), np.asarray(g_lo, dtype=float), np.asarray(g_hi, dtype=float))
+    names = tuple(names)
+    return _packed_many(mode, names, g_lo, g_hi, tuple(_compiled(mode, name)[0] for name in names))
 
 
-def _packed_many(mode: Mode, names: tuple[str, ...], g_lo: np.ndarray,
-                 g_hi: np.ndarray) -> Callable[..., dict[str, list[iv.Interval]]]:
-    """The kernels of `names` on boxes (n, 3) packed once (see `_packed`); the lengths' box
-    [g_lo, g_hi] (5,)."""
+@lru_cache(maxsize=256)
+def _packed_many(mode: Mode, names: tuple[str, ...], g_lo: tuple, g_hi: tuple,
+                 runs: tuple) -> Callable[..., dict[str, list[iv.Interval]]]:
+    """The kernels `runs` of `names` on boxes (n, 3) packed once (see `_packed`); the lengths'
+    box [g_lo, g_hi] (5 floats each). Made once per mode, names, box and kernels (its layout,
+    read from the Functions, costs more than the kernels on the few boxes of a call)."""
+    g_lo, g_hi = np.asarray(g_lo, dtype=float), np.asarray(g_hi, dtype=float)
     parts = []
-    for name in names:
+    for name, run in zip(names, runs):
         shapes = list(_parametric(mode).programs[name].out_shapes)
         cuts = np.cumsum([r * c for r, c in shapes])
-        parts.append((name, _compiled(mode, name)[0], shapes, [0, *cuts[:-1]], cuts, int(cuts[-1])))
+        parts.append((name, run, shapes, [0, *cuts[:-1]], cuts, int(cuts[-1])))
 
     def evaluate(X_lo, X_hi, rho_lo, rho_hi) -> dict[str, list[iv.Interval]]:
         arrays = [np.asarray(a, dtype=float) for a in (X_lo, X_hi, rho_lo, rho_hi)]
@@ -335,22 +352,26 @@ def krawczyk_kernel(model, lengths=None) -> Callable | None:
             raise KernelsUnavailable(f"{ENV}=c: {why}")
         return None
     g_lo, g_hi = (np.asarray(b, dtype=float) for b in _length_box(model, lengths))
+    g_ptrs = (_ptr(g_lo), _ptr(g_hi))  # the lengths' box: the same arrays (kept by the closure) every call
 
     def iterate(model, rho_lo, rho_hi, xc, Xl, Xh, Y, iterations, rho_mid, velocity, half_time):
         n = xc.shape[0]
         c = np.ascontiguousarray
         rho_lo, rho_hi, xc, Xl, Xh, Y = (c(a, dtype=float) for a in (rho_lo, rho_hi, xc, Xl, Xh, Y))
         path = rho_mid is not None
+        ptrs = [_ptr(a) for a in (rho_lo, rho_hi, xc, Xl, Xh, Y)]
         if path:
             ml, mh, vl, vh = (c(a, dtype=float) for a in (*rho_mid, *velocity))
             half = c(np.broadcast_to(half_time, (n,)), dtype=float)
+            ptrs += [_ptr(a) for a in (ml, mh, vl, vh, half)]
         else:
-            ml = mh = vl = vh = half = xc  # not read
+            ptrs += [ptrs[2]] * 5  # not read
         proved = np.zeros(n, dtype=np.uint8)
         out_l, out_h, k_l, k_h = (np.empty((n, 3)) for _ in range(4))
-        fn(n, int(iterations), int(path), *(_ptr(a) for a in (
-            rho_lo, rho_hi, xc, Xl, Xh, Y, ml, mh, vl, vh, half, g_lo, g_hi, proved, out_l, out_h, k_l, k_h)))
+        fn(n, int(iterations), int(path), *ptrs, *g_ptrs, *(_ptr(a) for a in (proved, out_l, out_h, k_l, k_h)))
         return proved.astype(bool), out_l, out_h, ((k_l, k_h) if iterations > 0 else None)
+
+    iterate.lengths = (g_lo, g_hi)  # type: ignore[attr-defined]  # the memory g_ptrs point to
 
     return iterate
 
@@ -389,13 +410,15 @@ def newton_kernel(model) -> Callable | None:
             raise KernelsUnavailable(f"{ENV}=c: {why}")
         return None
     g = np.asarray(model.geometry.lengths(), dtype=float)
+    g_ptr = _ptr(g)
 
     def run(x: np.ndarray, rho: np.ndarray, iterations: int) -> np.ndarray:
         x = np.array(x, dtype=float, order="C")  # a copy: iterated in place
         rho = np.ascontiguousarray(rho, dtype=float)
-        fn(x.shape[0], int(iterations), _ptr(x), _ptr(rho), _ptr(g))
+        fn(x.shape[0], int(iterations), _ptr(x), _ptr(rho), g_ptr)
         return x
 
+    run.lengths = g  # type: ignore[attr-defined]  # the memory g_ptr points to
     return run
 
 
@@ -460,13 +483,16 @@ def pose_kernels(model) -> tuple[Callable, Callable] | None:
             raise KernelsUnavailable(f"{ENV}=c: {why}")
         return None
     g = np.asarray(model.geometry.lengths(), dtype=float)
+    g_ptr = _ptr(g)
     c = np.ascontiguousarray
 
     def inverse(x, rho):
         x, rho = c(x, dtype=float), c(rho, dtype=float)
         Y = np.empty((x.shape[0], 3, 3))
-        fns[0](x.shape[0], _ptr(x), _ptr(rho), _ptr(g), _ptr(Y))
+        fns[0](x.shape[0], _ptr(x), _ptr(rho), g_ptr, _ptr(Y))
         return Y
+
+    inverse.lengths = g  # type: ignore[attr-defined]  # the memory g_ptr points to
 
     def spread(x, rho, mid, vel, half):
         x, rho, ml, mh = (c(a, dtype=float) for a in (x, rho, *mid))
@@ -477,8 +503,10 @@ def pose_kernels(model) -> tuple[Callable, Callable] | None:
             vl, vh = (c(a, dtype=float) for a in vel)
             hf = c(np.broadcast_to(np.asarray(half, dtype=float), (n,)))
         out = np.empty((n, 3))
-        fns[1](n, int(vel is not None), *(_ptr(a) for a in (x, rho, ml, mh, vl, vh, hf, g, out)))
+        fns[1](n, int(vel is not None), *(_ptr(a) for a in (x, rho, ml, mh, vl, vh, hf)), g_ptr, _ptr(out))
         return out
+
+    spread.lengths = g  # type: ignore[attr-defined]
 
     return inverse, spread
 
@@ -550,10 +578,13 @@ def point_kernel(fun, plan=None) -> Callable | None:
             ops.append((slot, _NUMPY_UFUNCS[ufunc], operands))
         foreign.append(ops)
 
+    k_ptr = _ptr(K)  # K lives as long as `run`
+    single = stages[0] if len(stages) == 1 else None
+
     def run(n: int, inputs: list[np.ndarray], outputs: list[np.ndarray]) -> None:
         ptrs = [_ptr(a) for a in inputs] + [_ptr(o) for o in outputs]
-        if len(stages) == 1:
-            stages[0](n, _ptr(K), None, *ptrs)
+        if single is not None:
+            single(n, k_ptr, None, *ptrs)
             return
         # several stages: chunks of CHUNK points, so that the workspace stays small (and in cache)
         row_bytes = [8 * a.shape[1] for a in inputs] + [8 * o.shape[1] for o in outputs]
@@ -574,4 +605,5 @@ def point_kernel(fun, plan=None) -> Callable | None:
                     fn(m, kp, wp, *at)
 
     run.symbol = symbol  # type: ignore[attr-defined]
+    run.constants = K  # type: ignore[attr-defined]  # the memory k_ptr points to, kept alive with `run`
     return run

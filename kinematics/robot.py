@@ -17,15 +17,19 @@ from . import kernels as _kernels
 from . import transitions as _tr
 from .errors import UnreachableError
 from .geometry import Geometry
-from .modes import Mode, as_mode, as_working_mode
+from .modes import FULL_COORDS, Mode, as_mode, as_working_mode, spec
 from .symbolic import ModeModel, build_mode_model
+
+
+_FULL_INDEX: dict[int, list[int]] = {m: list(spec(m).index) for m in Mode}
+"""Per mode, where its pose coordinates sit in the full pose (`Robot.to_full`)."""
 
 
 def _batch(name: str, value, allow_nan: bool = False) -> np.ndarray:
     arr = np.asarray(value, dtype=float)
     if arr.ndim == 0 or arr.shape[-1] != 3:
         raise ValueError(f"{name}: expected an array of shape (..., 3), got shape {arr.shape}")
-    if not allow_nan and not np.all(np.isfinite(arr)):
+    if not allow_nan and not np.isfinite(arr).all():
         raise ValueError(f"{name}: contains NaN or infinite values")
     return arr
 
@@ -36,6 +40,14 @@ class Robot:
     def __init__(self, d1: float = 0.5, d2: float = 1.0, d3: float = 0.1, d4: float = 0.1,
                  l: float = 1.0, *, geometry: Geometry | None = None):
         self.geometry = geometry if geometry is not None else Geometry(d1, d2, d3, d4, l)
+        self._models: dict[int, ModeModel] = {}  # `model`'s, by mode number (a lookup per evaluation)
+
+    def __getstate__(self) -> dict:
+        return {"geometry": self.geometry}  # the models are derived (or read from the cache) again
+
+    def __setstate__(self, state: dict) -> None:
+        self.geometry = state["geometry"]
+        self._models = {}
 
     def __repr__(self) -> str:
         g = self.geometry
@@ -50,6 +62,11 @@ class Robot:
     # -- symbolic access --------------------------------------------------------------------
     def model(self, mode: int | Mode) -> ModeModel:
         """The derived model of a mode (CasADi Functions in `.functions`, numpy in `.numpy`)."""
+        if type(mode) is int or type(mode) is Mode:  # noqa: E721 (bool, 2.0 and the like: as_mode's rules)
+            found = self._models.get(mode)
+            if found is None:
+                found = self._models[mode] = build_mode_model(self.geometry, as_mode(mode))
+            return found
         return build_mode_model(self.geometry, as_mode(mode))
 
     def casadi(self, mode: int | Mode) -> dict[str, ca.Function]:
@@ -188,7 +205,13 @@ class Robot:
     @staticmethod
     def to_full(mode: int | Mode, pose) -> np.ndarray:
         """Full pose (..., 4) = (x, y, z, alpha) of a mode pose; locked coordinates are 0."""
-        return _tr.to_full(mode, _batch("pose", pose))
+        pose = _batch("pose", pose)
+        index = _FULL_INDEX.get(mode) if type(mode) is int or type(mode) is Mode else None  # noqa: E721
+        if index is None:  # as_mode's checks (and its error) on anything else
+            return _tr.to_full(mode, pose)
+        full = np.zeros(pose.shape[:-1] + (len(FULL_COORDS),))
+        full[..., index] = pose  # what transitions.to_full does, without deriving the index each time
+        return full
 
     @staticmethod
     def from_full(mode: int | Mode, full_pose, tol: float = 1e-9) -> np.ndarray:

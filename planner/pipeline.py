@@ -36,7 +36,7 @@ from .errors import (GridError, NoRouteError, PlanningError, ProfileError, Singu
 from planner.model.motion import Motion, Node, NodeKind, aligned_starts, node_rests
 from planner.model.problem import (MAX_DT, MIN_DT, ActuatorStart, Objective, PlanRequest, Policy, Waypoint, check_flag,
                                    check_instance, check_int, check_number, start_state)
-from planner.search.route import Route, find_routes, ik_point, label
+from planner.search.route import Route, factor_signs, find_routes, ik_point, label
 from planner.search.timing import lower_bound
 from planner.model.trajectory import MAX_ROWS, Trajectory
 from planner.model.properties import LIMIT_CHECKS, MARGIN_CHECKS, Check
@@ -356,10 +356,12 @@ def least_duration(robot: Robot, request: PlanRequest) -> float:
 # -- stops ------------------------------------------------------------------------------------------
 def check_stop(robot: Robot, req: PlanRequest, which: str, wp: Waypoint) -> np.ndarray:
     """rho (3,) of a stop; raises UnreachablePoseError or SingularPoseError (with both values)."""
-    try:
-        rho = robot.ik(wp.mode, wp.pose, req.working_mode, strict=True)
-    except UnreachableError as exc:
-        raise UnreachablePoseError(f"{which}: {exc}", leg=exc.leg, discriminant=exc.discriminant) from exc
+    rho = ik_point(robot, wp.mode, wp.pose, req.working_mode)  # the IK the plan asks for again (cached)
+    if not np.isfinite(rho).all():
+        try:  # the strict IK says which leg cannot reach, and how far
+            robot.ik(wp.mode, wp.pose, req.working_mode, strict=True)
+        except UnreachableError as exc:
+            raise UnreachablePoseError(f"{which}: {exc}", leg=exc.leg, discriminant=exc.discriminant) from exc
     da, db = robot.margins(wp.mode, wp.pose, rho)
     ea, eb = req.margins.det_a[wp.mode], req.margins.det_b[wp.mode]
     if da < ea:
@@ -370,7 +372,8 @@ def check_stop(robot: Robot, req: PlanRequest, which: str, wp: Waypoint) -> np.n
         raise SingularPoseError(
             f"{which}: |det B| = {float(db):.4g} is below the mode-{int(wp.mode)} margin {eb:.4g} "
             f"(too close to a serial singularity)", value=float(db), margin=eb, check=Check.DET_B_MARGIN)
-    for c, col, excess, tol in pose_bound_excess(Context.of(robot, req), wp.mode, wp.pose[None]):
+    for c, col, excess, tol in (pose_bound_excess(Context.of(robot, req), wp.mode, wp.pose[None])
+                                if req.pose_bounds else ()):
         if not excess[0] <= tol:
             raise UnreachablePoseError(f"{which}: {c} = {col[0]:.6g} is outside the pose bounds "
                                        f"{list(req.pose_bounds[c])}", check=Check.POSE_BOUND)
@@ -535,7 +538,10 @@ def plan(robot: Robot, request: PlanRequest, options: PlannerOptions = PlannerOp
         return merged
     deadline = None if options.plan_time_budget is None else t0 + options.plan_time_budget
     warm: dict[Signature, WarmStart] = dict(warm_starts or {})  # this call's own
-    req = replace(request, margins=request.margins.resolve(robot))
+    margins = request.margins.resolve(robot)
+    # (the request itself when its margins are already this robot's: a frozen request that
+    # a replace would only validate again, ~40 us)
+    req = request if margins is request.margins else replace(request, margins=margins)
     sigma = np.asarray(req.working_mode, float)
     names = stop_names(req)
     for name, wp in zip(names, req.stops):
@@ -684,7 +690,7 @@ def _alpha_flips(robot: Robot, req: PlanRequest, choice) -> list[tuple[int, ...]
             continue
         short = wrap(wp.pose[ai] - prev.pose[ai])
         ways = [short, short - 2 * np.pi * np.sign(short or 1.0)]
-        crosses = [_line_leaves_aspect(robot, wp.mode, prev.pose, wp.pose, ai, d, req.working_mode) for d in ways]
+        crosses = _lines_leave_aspect(robot, wp.mode, prev.pose, wp.pose, ai, ways, req.working_mode)
         if crosses[0] and not crosses[1]:
             preferred[i] = 1
     if any(preferred):
@@ -693,19 +699,31 @@ def _alpha_flips(robot: Robot, req: PlanRequest, choice) -> list[tuple[int, ...]
     return flips
 
 
-def _line_leaves_aspect(robot: Robot, mode: Mode, a: np.ndarray, b: np.ndarray, ai: int,
-                        turn: float, sigma) -> bool:
-    """Whether the straight line from a to b (alpha turning by `turn`) changes a det A factor's
-    sign or leaves the workspace."""
+def _lines_leave_aspect(robot: Robot, mode: Mode, a: np.ndarray, b: np.ndarray, ai: int,
+                        turns: list[float], sigma) -> list[bool]:
+    """For each turn, whether the straight line from a to b (alpha turning by it) changes a
+    det A factor's sign or leaves the workspace; the lines' IK and det A factors evaluated in
+    one call each (point by point: the same values as one line at a time)."""
     s = np.linspace(0.0, 1.0, 101)[:, None]
-    d = b - a
-    d[ai] = turn
-    line = a + s * d
+    lines = []
+    for turn in turns:
+        d = b - a
+        d[ai] = turn
+        lines.append(a + s * d)
+    line = np.stack(lines)
     rho = robot.ik(mode, line, sigma)
-    if not np.isfinite(rho).all():
-        return True
-    signs = robot.aspect_signs(mode, line, rho)
-    return bool((signs != signs[0]).any())
+    finite = np.isfinite(rho).all(axis=(1, 2))
+    if not finite.any():
+        return [True] * len(turns)
+    signs = robot.aspect_signs(mode, line[finite], rho[finite])
+    out, k = [], 0
+    for ok in finite:
+        if ok:
+            out.append(bool((signs[k] != signs[k][0]).any()))
+            k += 1
+        else:
+            out.append(True)
+    return out
 
 
 # -- one route ------------------------------------------------------------------------------------------
@@ -815,8 +833,7 @@ def _signs(robot: Robot, chain: _Layout, sigma) -> list[np.ndarray]:
     """det A factor signs of each segment's aspect, at its start node."""
     out = []
     for s, m in enumerate(chain.modes):
-        p = chain.pose(robot, s, m)
-        out.append(np.sign(robot.det_a_factors(m, p, ik_point(robot, m, p, sigma))))
+        out.append(factor_signs(robot, m, chain.pose(robot, s, m), sigma))
     return out
 
 

@@ -23,11 +23,12 @@ violated property with its time, value and bound, and the minimum margins found.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from functools import lru_cache
 from typing import NamedTuple
 
 import numpy as np
 
-from kinematics import FULL_COORDS, MODE_NUMBERS, Mode, Robot, Uncertainty, manifold, pose_difference
+from kinematics import FULL_COORDS, MODE_NUMBERS, Mode, Robot, Uncertainty, manifold, pose_difference, spec, wrap
 
 from planner.model import jerk_profile
 from planner.model.motion import Motion, Node, NodeKind
@@ -198,21 +199,37 @@ def dense_times(seg: SegmentResult) -> np.ndarray:
 def dk_candidates(robot: Robot, mode: Mode, rho: np.ndarray, sigma) -> np.ndarray:
     """DK solutions (m, K, 3) with those outside working mode sigma (or non-finite) set to NaN."""
     sols = robot.dk(mode, rho)
-    rho_b = np.broadcast_to(rho[:, None, :], sols.shape)
-    with np.errstate(invalid="ignore"):
+    finite = np.isfinite(sols).all(axis=-1)
+    if not np.isfinite(rho).all():  # the B_ii's evaluation refuses it (as it did before)
+        rho_b = np.broadcast_to(rho[:, None, :], sols.shape)
         signs = np.sign(robot.det_b_factors(mode, np.nan_to_num(sols), rho_b))
-    ok = np.all(signs == np.asarray(sigma), axis=-1) & np.isfinite(sols).all(axis=-1)
+        ok = (signs == np.asarray(sigma)).all(axis=-1) & finite
+        return np.where(ok[..., None], sols, np.nan)
+    # the working mode's signs at the real solutions only (point by point: the same values;
+    # a missing solution is no candidate whatever its signs)
+    ok = finite.copy()
+    at = np.nonzero(finite)
+    if at[0].size:
+        with np.errstate(invalid="ignore"):
+            signs = np.sign(robot.det_b_factors(mode, sols[at], rho[at[0]]))
+        ok[at] = (signs == np.asarray(sigma)).all(axis=-1)
     return np.where(ok[..., None], sols, np.nan)
 
 
 def _nearest(ai, cands: np.ndarray, ref: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Index (m,) of the candidate (m, K, 3) nearest to ref (m, 3) (angle modulo 2 pi), and the
     candidate as an offset from ref (m, 3) (so alpha comes out unwrapped next to ref)."""
-    diff = pose_difference(ai, cands, ref[:, None, :])
-    dist = np.where(np.isfinite(diff).all(axis=-1), np.einsum("mki,mki->mk", diff, diff), np.inf)
-    best = np.argmin(dist, axis=-1)
-    off = np.take_along_axis(diff, best[:, None, None], axis=1)[:, 0, :]
-    off[~np.isfinite(np.take_along_axis(dist, best[:, None], axis=1)[:, 0])] = np.nan
+    diff = cands - ref[:, None, :]
+    if ai is not None:
+        diff[..., ai] = wrap(diff[..., ai])
+    # the squared distance is NaN or infinite exactly where diff is not finite (or overflows
+    # to infinity): infinite there
+    dist = np.einsum("mki,mki->mk", diff, diff)
+    np.copyto(dist, np.inf, where=np.isnan(dist))
+    best = dist.argmin(axis=-1)
+    rows = np.arange(best.size)
+    off = diff[rows, best]
+    off[~np.isfinite(dist[rows, best])] = np.nan
     return best, off
 
 
@@ -233,13 +250,16 @@ def follow_dk(robot: Robot, mode: Mode, rho: np.ndarray, *, sigma, reference: np
     if not np.isfinite(chosen).all():
         k = int(np.argmax(~np.isfinite(chosen).all(axis=1)))
         return chosen, (Check.WORKING_MODE, f"no DK solution in working mode {np.asarray(sigma).astype(int).tolist()}"), k
-    b0, off0 = _nearest(ai, cands[:1], np.asarray(start, float)[None])
+    # each sample's candidates against its predecessor's choice, the first's against `start`:
+    # one search (rows are independent)
+    prev, off_prev = _nearest(ai, cands, np.concatenate([np.asarray(start, float)[None], chosen[:-1]]))
+    off0 = off_prev[:1]
     tol = 1e-7 * max(1.0, robot.geometry.l)
     if not np.isfinite(off0).all() or np.abs(off0).max() > tol:
         return chosen, (Check.DK_BRANCH, "the DK at the segment's start is not its start pose"), 0
-    if b0[0] != best[0]:
+    if prev[0] != best[0]:
         return chosen, (Check.DK_BRANCH, "the DK branch at the start is ambiguous"), 0
-    succ, _ = _nearest(ai, cands[1:], chosen[:-1])
+    succ = prev[1:]
     bad = np.nonzero(succ != best[1:])[0]
     if bad.size:
         return chosen, (Check.DK_BRANCH, "the DK branch is not followed continuously"), int(bad[0]) + 1
@@ -323,6 +343,9 @@ def pose_bound_excess(ctx: Context, mode: Mode, poses: np.ndarray):
 
 def check_pose_bounds(ctx: Context, mode: Mode, *, poses: np.ndarray, t: np.ndarray, seg,
                       out: list[Violation]) -> None:
+    """The pose bounds at the samples poses (m, 3) (finite: the DK's, on the branch)."""
+    if not ctx.pose_bounds:  # nothing to check: not even the full poses to make
+        return
     for c, col, excess, tol in pose_bound_excess(ctx, mode, poses):
         if not excess.max() <= tol:
             k = int(np.argmax(excess))
@@ -362,17 +385,18 @@ def piece_extrema(seg: SegmentResult) -> tuple[np.ndarray, ...]:
         tz = {k: np.zeros(3) for k in ("velocity", "acceleration", "jerk", "rho_min", "rho_max")}
         return np.abs(v[0]), np.abs(a[0]), z, p[0].copy(), p[0].copy(), tz
     h = np.diff(t)[:, None]
-    # candidate (time, value) tables, shape (c, N, 3)
-    kt = np.broadcast_to(t[:-1, None], j.shape)
-    ke = np.broadcast_to(t[1:, None], j.shape)
+    N = j.shape[0]
+    # candidate (time, value) tables: values stacked (c, N, 3), the times as c arrays (N, 3) or
+    # (N, 1), read only at the chosen candidate
+    kt, ke = t[:-1, None], t[1:, None]
     with np.errstate(divide="ignore", invalid="ignore"):
         tau_v = np.where(j != 0, -a[:-1] / j, np.nan)
     inside = (tau_v > 0) & (tau_v < h)
     tau_v = np.where(inside, tau_v, 0.0)
     v_pk = v[:-1] + tau_v * (a[:-1] + tau_v * j / 2)
     v_pk = np.where(inside, v_pk, v[:-1])
-    vt = np.stack([kt, ke, kt + tau_v]); vv = np.abs(np.stack([v[:-1], v[1:], v_pk]))
-    at = np.stack([kt, ke]); av = np.abs(np.stack([a[:-1], a[1:]]))
+    vv = np.abs(np.stack([v[:-1], v[1:], v_pk]))
+    av = np.abs(np.stack([a[:-1], a[1:]]))
     # rho extrema: piece ends and the roots of v + a tau + j tau^2 / 2 inside a piece
     qa, qb, qc = j / 2, a[:-1], v[:-1]
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -380,27 +404,35 @@ def piece_extrema(seg: SegmentResult) -> tuple[np.ndarray, ...]:
         sq = np.sqrt(np.where(disc >= 0, disc, np.nan))
         roots = [np.where(qa != 0, (-qb + sq) / (2 * qa), np.where(qb != 0, -qc / qb, np.nan)),
                  np.where(qa != 0, (-qb - sq) / (2 * qa), np.nan)]
-    rt, rv = [kt, ke], [p[:-1], p[1:]]
+    r_off, rv = [], [p[:-1], p[1:]]
     for r in roots:
         ok = np.isfinite(r) & (r > 0) & (r < h)
         r = np.where(ok, r, 0.0)
         pr = p[:-1] + r * (v[:-1] + r * (a[:-1] / 2 + r * j / 6))
-        rt.append(kt + r)
+        r_off.append(r)
         rv.append(np.where(ok, pr, p[:-1]))
-    rt, rv = np.stack(rt), np.stack(rv)
+    rv = np.stack(rv)
+    cols = np.arange(3)
 
-    def arg(vals, times, fn):
+    def arg(vals, offsets, fn):
+        """The extreme candidate per actuator (NaN never chosen unless all are), and its time:
+        the piece's start (c = 0), end (c = 1), or start + offsets[c - 2]."""
         flat = vals.reshape(-1, 3)
         k = fn(np.where(np.isnan(flat), -np.inf if fn is np.argmax else np.inf, flat), axis=0)
-        return flat[k, np.arange(3)], times.reshape(-1, 3)[k, np.arange(3)]
+        c, q = np.divmod(k, N)
+        times = np.empty(3)
+        for i in range(3):
+            ci, qi = int(c[i]), int(q[i])
+            times[i] = kt[qi, 0] if ci == 0 else ke[qi, 0] if ci == 1 else kt[qi, 0] + offsets[ci - 2][qi, i]
+        return flat[k, cols], times
 
-    vmax, tv = arg(vv, vt, np.argmax)
-    amax, ta = arg(av, at, np.argmax)
+    vmax, tv = arg(vv, [tau_v], np.argmax)
+    amax, ta = arg(av, [], np.argmax)
     jabs = np.abs(j)
     kj = np.argmax(np.where(np.isnan(jabs), np.inf, jabs), axis=0)
-    jmax, tj = jabs[kj, np.arange(3)], t[kj]
-    rmin, tmin = arg(rv, rt, np.argmin)
-    rmax, tmax = arg(rv, rt, np.argmax)
+    jmax, tj = jabs[kj, cols], t[kj]
+    rmin, tmin = arg(rv, r_off, np.argmin)
+    rmax, tmax = arg(rv, r_off, np.argmax)
     if not (np.isfinite(v).all() and np.isfinite(a).all() and np.isfinite(j).all()):
         vmax = amax = jmax = np.full(3, np.nan)
     return vmax, amax, jmax, rmin, rmax, {"velocity": tv, "acceleration": ta, "jerk": tj,
@@ -544,10 +576,29 @@ def fac_signs_min(robot: Robot, mode: Mode, poses, rho, sign_f) -> np.ndarray:
 def _pose_error(ctx: Context, mode: Mode, pose: np.ndarray, wp) -> float:
     """Distance (in units of the tolerance) of a pose in `mode` from a waypoint in its mode."""
     full = ctx.robot.to_full(mode, pose)
-    other = ctx.robot.from_full(wp.mode, full, tol=np.inf)
-    diff = pose_difference(ctx.robot.model(wp.mode).spec.angle_index, other, wp.pose)
-    locked = np.abs(np.delete(full, list(ctx.robot.model(wp.mode).spec.index))).max(initial=0.0)
-    return float(max(np.max(np.abs(diff) / ctx.tol.pose(wp.mode)), locked / ctx.tol.position))
+    index, locked_at, ai = _layout(wp.mode)
+    diff = full[..., index] - np.asarray(wp.pose, dtype=float)  # from_full(wp.mode, full, tol=inf) - wp.pose
+    if ai is not None:
+        diff[..., ai] = wrap(diff[..., ai])
+    locked = np.abs(full[..., locked_at]).max(initial=0.0)
+    return float(max(np.max(np.abs(diff) / _pose_tolerance(ctx.tol, wp.mode)), locked / ctx.tol.position))
+
+
+@lru_cache(maxsize=None)
+def _layout(mode: Mode) -> tuple[list[int], list[int], int | None]:
+    """A mode's pose coordinates in the full pose (their indices), the locked ones', and its
+    angle's index in the mode pose (None: no angle)."""
+    ms = spec(mode)
+    index = list(ms.index)
+    return index, [q for q in range(len(FULL_COORDS)) if q not in index], ms.angle_index
+
+
+@lru_cache(maxsize=64)
+def _pose_tolerance(tol: Tolerances, mode: Mode) -> np.ndarray:
+    """`tol.pose(mode)`, made once (read-only)."""
+    out = tol.pose(mode)
+    out.setflags(write=False)
+    return out
 
 
 def _check_arguments(robot, request, certify) -> None:
