@@ -20,7 +20,7 @@ of at most ALL_FREE intervals), then the segment is lengthened by one interval a
 to EXTRA_INTERVALS; from rest it then follows the plan slowed down to its new length, which
 gives every limit room). Last, the free jerks are polished by least squares so that the end
 state is met to rounding. `motion_on_grid` does this for every segment of a motion. The grid
-motion is then what is verified, certified and written: its limits hold exactly, and its
+motion is then what mmpr-plan verifies, certifies and writes: its limits hold exactly, and its
 margins are proved on its own pieces.
 """
 
