@@ -213,6 +213,16 @@ class Plan:
     `warm_starts` and those its solves found (read-only). Pass them to the next `plan` call to
     warm-start it (`PlannerOptions.warm_start`), as `planner.online.replan` does."""
 
+    def __getstate__(self) -> dict:
+        # a mappingproxy cannot be pickled (a plan sent to another process, a worker's result)
+        state = dict(self.__dict__)
+        state["warm_starts"] = dict(self.warm_starts)
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
+        self.warm_starts = MappingProxyType(dict(state["warm_starts"]))
+
     @property
     def segments(self) -> tuple[SegmentResult, ...]:
         return self.motion.segments

@@ -197,3 +197,27 @@ def test_one_segment_problem_solved_on_four_threads_gives_the_sequential_solutio
         threaded = [f.result() for f in [pool.submit(problem.solve, x0, g, limits) for g in goals]]
     for k, (s, t) in enumerate(zip(sequential, threaded)):
         assert s.check.ok and np.array_equal(s.rho, t.rho) and np.array_equal(s.j, t.j) and s.T == t.T, k
+
+
+def test_a_plan_crosses_a_process_boundary_whole():
+    """A plan pickles (a worker process's result, a plan sent to another): the unpickled plan
+    writes the same rows, on its own grid and on one it never computed, keeps its warm starts
+    read-only, and warm-starts the next plan as the original does."""
+    import pickle
+
+    robot, a = _request("mode3-move")
+    b = replace(a, goal=Waypoint(a.goal.mode, a.goal.pose + np.array([1e-3, -1e-3, 1e-3])))
+    warm = replace(NLP, warm_start=True)
+    first = plan(robot, a, warm)
+    first.trajectory()  # a cached grid motion travels too
+    copy = pickle.loads(pickle.dumps(first))
+    for dt in (None, 4e-3):
+        mine, theirs = first.trajectory(dt), copy.trajectory(dt)
+        assert np.array_equal(mine.t, theirs.t) and np.array_equal(mine.rho, theirs.rho)
+        assert np.array_equal(mine.j, theirs.j)
+    assert copy.duration == first.duration and copy.verification.certified == first.verification.certified
+    assert dict(copy.warm_starts).keys() == dict(first.warm_starts).keys()
+    with pytest.raises(TypeError):
+        copy.warm_starts[next(iter(copy.warm_starts))] = None  # still read-only
+    hot = plan(robot, b, warm, warm_starts=copy.warm_starts)
+    assert hot.stats.solver["warm_start"] and hot.stats.solver["iter_count"] < 10
