@@ -68,23 +68,10 @@ class KernelsUnavailable(RuntimeError):
     """MMPR_KERNELS=c, but the compiled kernels are missing or stale."""
 
 
-_ENVIRON = os.environ
-_ENV_DATA = getattr(os.environ, "_data", None)
-"""os.environ's own dict (CPython's os._Environ keeps the variables there, keys encoded by
-its encodekey), read by `requested` on every point evaluation: a variable set or removed
-later (os.environ[...] =, monkeypatch.setenv, del) is there at once."""
-try:
-    _ENV_KEY = os.environ.encodekey(ENV)  # type: ignore[attr-defined]
-except (AttributeError, TypeError):  # not CPython's os._Environ: the ordinary lookup only
-    _ENV_KEY, _ENV_DATA = None, None
-
-
 def requested() -> str:
     """The evaluator MMPR_KERNELS asks for (auto when unset); ValueError naming it if invalid."""
-    if _ENV_DATA is not None and os.environ is _ENVIRON and _ENV_KEY not in _ENV_DATA:
-        return "auto"  # the usual case, on every point evaluation: a dict lookup
     raw = os.environ.get(ENV)
-    if raw is None:
+    if raw is None:  # the usual case, on every point evaluation: about a microsecond
         return "auto"
     value = raw.strip().lower() or "auto"
     if value not in CHOICES:
