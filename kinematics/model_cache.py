@@ -273,10 +273,10 @@ class CachedFunction:
         return len(self._outs)
 
     def sparsity_in(self, i: int):
-        return _Sparsity(self, "in", i, self._ins[i])
+        return _Sparsity(self, True, i, self._ins[i])
 
     def sparsity_out(self, j: int):
-        return _Sparsity(self, "out", j, self._outs[j])
+        return _Sparsity(self, False, j, self._outs[j])
 
     def __getattr__(self, attr: str):  # anything else: the Function's
         if attr.startswith("__"):
@@ -297,10 +297,10 @@ class _Sparsity:
     """The shape of an input or output of a `CachedFunction` (numel, size1, size2, nnz); any
     other question goes to the Function's own Sparsity."""
 
-    __slots__ = ("_owner", "_side", "_index", "_shape")
+    __slots__ = ("_owner", "_input", "_index", "_shape")
 
-    def __init__(self, owner: CachedFunction, side: str, index: int, shape: tuple[int, int, int]):
-        self._owner, self._side, self._index, self._shape = owner, side, index, shape
+    def __init__(self, owner: CachedFunction, is_input: bool, index: int, shape: tuple[int, int, int]):
+        self._owner, self._input, self._index, self._shape = owner, is_input, index, shape
 
     def size1(self) -> int:
         return self._shape[0]
@@ -318,7 +318,7 @@ class _Sparsity:
         if attr.startswith("__"):
             raise AttributeError(attr)
         fun = self._owner.function
-        real = fun.sparsity_in(self._index) if self._side == "in" else fun.sparsity_out(self._index)
+        real = fun.sparsity_in(self._index) if self._input else fun.sparsity_out(self._index)
         return getattr(real, attr)
 
 
